@@ -1,0 +1,390 @@
+//! The closed-form time-optimal solution.
+//!
+//! # The math
+//!
+//! For ẍ = u with |u| ≤ U and the target (0, 0), the optimal control is bang-bang
+//! (Pontryagin: the Hamiltonian is linear in u and the double integrator has no
+//! singular arc), with at most one switch. Under a constant control u the state moves
+//! on a parabola, x + v²/(2·(−u)) = const, so the only states that reach the origin
+//! without a switch lie on the **switching curve**
+//!
+//! ```text
+//! x = −v·|v| / (2U)
+//! ```
+//!
+//! Let σ = x0 + v0·|v0|/(2U) and s = sign(σ). Above the curve (σ > 0) the first control
+//! is −U, below it (σ < 0) +U: in both cases u₁ = −s·U and u₂ = +s·U. The first arc meets
+//! the curve where, with r = √(s·U·x0 + v0²/2),
+//!
+//! ```text
+//! v_switch = −s·r            x_switch = s·r²/(2U)
+//! t_switch = (s·v0 + r)/U    t_final  = t_switch + r/U = (s·v0 + 2r)/U
+//! ```
+//!
+//! For the worked example x0 = 8, v0 = 2, U = 3: σ = 8 + 4/6 > 0, r = √(24 + 2) = √26,
+//! t_switch = (2 + √26)/3 ≈ 2.36634, t_final = (2 + 2√26)/3 ≈ 4.06601. Only when v0 = 0
+//! does t_final equal 2·t_switch.
+//!
+//! # Numerics
+//!
+//! * `s·v0 + r` cancels when s·v0 < 0 and the state is near the curve. There
+//!   r² − v0² = U·|σ|, so we use the stable forms r = √(U|σ| + v0²) and
+//!   t_switch = |σ| / (r + |v0|); when s·v0 ≥ 0, r = √(U|σ|) and every term is positive.
+//! * The problem is first rescaled by powers of two (exact in binary floating point) to
+//!   units where U ≈ 1 and the larger of |x0| and the braking distance v0²/(2U) is ≈ 1,
+//!   solved there, and scaled back. No intermediate value overflows or underflows unless
+//!   the answer itself does, so inputs anywhere from 1e-300 to 1e300 are solved to
+//!   rounding accuracy. An answer that does not fit in an `f64` is an error
+//!   ([`SolveError::Overflow`]), never an infinity or a NaN.
+//!
+//! # Degenerate cases
+//!
+//! * **The origin** (x0 = v0 = 0, exactly): nothing to do; t_final = 0, no arcs.
+//! * **On the curve**: the state is called on the curve when
+//!   |σ| ≤ [`CURVE_TOLERANCE`] · (|x0| + v0²/(2U)), i.e. when σ is zero to within the
+//!   rounding error of computing it. Then there is one arc, u = −sign(v0)·U, of length
+//!   |v0|/U, and no switch.
+//! * **Tiny and huge magnitudes**: handled by the rescaling above. A start state whose
+//!   velocity is negligible next to its position (or the reverse) is solved as if the
+//!   negligible part were zero, which is the rounded exact answer.
+
+use super::problem::Problem;
+use std::fmt;
+
+/// Relative tolerance for calling a state "on the switching curve": a few units of
+/// rounding in σ = x0 + v0|v0|/(2U), relative to |x0| + v0²/(2U). Inside it the sign of
+/// σ is not determined by the arithmetic, and the switch would come within rounding of
+/// t = 0 anyway.
+pub const CURVE_TOLERANCE: f64 = 4.0 * f64::EPSILON;
+
+/// Where the start state lies relative to the switching curve.
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub enum Case {
+    /// x0 = v0 = 0: already at the target.
+    Origin,
+    /// On the switching curve: one arc, no switch.
+    OnCurve,
+    /// σ > 0: brake first (u = −U), then push (u = +U).
+    AboveCurve,
+    /// σ < 0: push first (u = +U), then brake (u = −U).
+    BelowCurve,
+}
+
+impl Case {
+    /// The name the API uses.
+    pub fn name(self) -> &'static str {
+        match self {
+            Case::Origin => "origin",
+            Case::OnCurve => "on_curve",
+            Case::AboveCurve => "above_curve",
+            Case::BelowCurve => "below_curve",
+        }
+    }
+}
+
+/// A piece of the trajectory under constant control `u`, from `t_start` to `t_end`.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct Arc {
+    pub u: f64,
+    pub t_start: f64,
+    pub t_end: f64,
+    pub x_start: f64,
+    pub v_start: f64,
+    pub x_end: f64,
+    pub v_end: f64,
+}
+
+/// The instant and the state at which the control flips.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct Switch {
+    pub t: f64,
+    pub x: f64,
+    pub v: f64,
+}
+
+/// The solver could not represent the answer.
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub enum SolveError {
+    /// A quantity of the answer (named) is larger than the largest finite `f64`.
+    Overflow { quantity: &'static str },
+}
+
+impl fmt::Display for SolveError {
+    fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
+        match self {
+            SolveError::Overflow { quantity } => write!(
+                f,
+                "the answer is too large to represent: {quantity} exceeds the range of a 64-bit float"
+            ),
+        }
+    }
+}
+
+impl std::error::Error for SolveError {}
+
+/// The time-optimal solution of a [`Problem`].
+#[derive(Debug, Clone, PartialEq)]
+pub struct Solution {
+    problem: Problem,
+    case: Case,
+    t_final: f64,
+    switch: Option<Switch>,
+    arcs: [Arc; 2],
+    arc_count: usize,
+}
+
+impl Solution {
+    pub fn problem(&self) -> &Problem {
+        &self.problem
+    }
+
+    pub fn case(&self) -> Case {
+        self.case
+    }
+
+    /// Minimum time to reach the origin.
+    pub fn t_final(&self) -> f64 {
+        self.t_final
+    }
+
+    /// The switch, if the control flips (`None` at the origin and on the curve).
+    pub fn switch(&self) -> Option<Switch> {
+        self.switch
+    }
+
+    /// Number of control switches: 0 or 1.
+    pub fn switches(&self) -> u8 {
+        u8::from(self.switch.is_some())
+    }
+
+    /// The control applied from t = 0 (`None` at the origin).
+    pub fn first_control(&self) -> Option<f64> {
+        self.arcs().first().map(|arc| arc.u)
+    }
+
+    /// The control applied after the switch (`None` when there is no switch).
+    pub fn second_control(&self) -> Option<f64> {
+        self.arcs().get(1).map(|arc| arc.u)
+    }
+
+    /// The constant-control pieces, contiguous from 0 to t_final; empty at the origin.
+    pub fn arcs(&self) -> &[Arc] {
+        &self.arcs[..self.arc_count]
+    }
+}
+
+/// Solves the problem exactly (to rounding). See the module documentation for the
+/// formulas and the degenerate cases.
+///
+/// ```
+/// use bangbang::control::{solve, Problem};
+/// let solution = solve(&Problem::new(8.0, 2.0, 3.0).unwrap()).unwrap();
+/// let root26 = 26f64.sqrt();
+/// assert!((solution.t_final() - (2.0 + 2.0 * root26) / 3.0).abs() < 1e-12);
+/// assert_eq!(solution.first_control(), Some(-3.0));
+/// ```
+pub fn solve(problem: &Problem) -> Result<Solution, SolveError> {
+    let (x0, v0, u_max) = (problem.x0(), problem.v0(), problem.u_max());
+    let empty = Arc {
+        u: 0.0,
+        t_start: 0.0,
+        t_end: 0.0,
+        x_start: 0.0,
+        v_start: 0.0,
+        x_end: 0.0,
+        v_end: 0.0,
+    };
+    if x0 == 0.0 && v0 == 0.0 {
+        return Ok(Solution {
+            problem: *problem,
+            case: Case::Origin,
+            t_final: 0.0,
+            switch: None,
+            arcs: [empty; 2],
+            arc_count: 0,
+        });
+    }
+
+    let units = Units::for_problem(x0, v0, u_max);
+    let (x, v, u) = (units.to_x(x0), units.to_v(v0), units.to_u(u_max));
+
+    let braking = braking_distance(v, u);
+    let sigma = x + v.signum() * braking;
+    let scale = x.abs() + braking;
+
+    if sigma.abs() <= CURVE_TOLERANCE * scale {
+        let t_final = units.from_t(v.abs() / u);
+        check_finite(t_final, "t_final")?;
+        let arc = Arc {
+            u: -v.signum() * u_max,
+            t_start: 0.0,
+            t_end: t_final,
+            x_start: x0,
+            v_start: v0,
+            x_end: 0.0,
+            v_end: 0.0,
+        };
+        return Ok(Solution {
+            problem: *problem,
+            case: Case::OnCurve,
+            t_final,
+            switch: None,
+            arcs: [arc, empty],
+            arc_count: 1,
+        });
+    }
+
+    let s = sigma.signum();
+    let (r, t_switch) = if s * v >= 0.0 {
+        let r = (u * sigma.abs()).sqrt();
+        (r, (v.abs() + r) / u)
+    } else {
+        let r = (u * sigma.abs() + v * v).sqrt();
+        (r, sigma.abs() / (r + v.abs()))
+    };
+    let t_final_n = t_switch + r / u;
+    let x_switch_n = s * r * (r / u) * 0.5;
+    let v_switch_n = -s * r;
+
+    let t_switch = units.from_t(t_switch);
+    let t_final = units.from_t(t_final_n);
+    let x_switch = units.from_x(x_switch_n);
+    let v_switch = units.from_v(v_switch_n);
+    check_finite(t_final, "t_final")?;
+    check_finite(x_switch, "x_switch")?;
+    check_finite(v_switch, "v_switch")?;
+
+    let first = -s * u_max;
+    let arcs = [
+        Arc {
+            u: first,
+            t_start: 0.0,
+            t_end: t_switch,
+            x_start: x0,
+            v_start: v0,
+            x_end: x_switch,
+            v_end: v_switch,
+        },
+        Arc {
+            u: -first,
+            t_start: t_switch,
+            t_end: t_final,
+            x_start: x_switch,
+            v_start: v_switch,
+            x_end: 0.0,
+            v_end: 0.0,
+        },
+    ];
+    Ok(Solution {
+        problem: *problem,
+        case: if s > 0.0 {
+            Case::AboveCurve
+        } else {
+            Case::BelowCurve
+        },
+        t_final,
+        switch: Some(Switch {
+            t: t_switch,
+            x: x_switch,
+            v: v_switch,
+        }),
+        arcs,
+        arc_count: 2,
+    })
+}
+
+/// v²/(2U), ordered so that it overflows only when the result does.
+pub(crate) fn braking_distance(v: f64, u: f64) -> f64 {
+    v.abs() * (v.abs() / (2.0 * u))
+}
+
+fn check_finite(value: f64, quantity: &'static str) -> Result<(), SolveError> {
+    if value.is_finite() {
+        Ok(())
+    } else {
+        Err(SolveError::Overflow { quantity })
+    }
+}
+
+/// Power-of-two units of length (2^p) and time (2^q) in which the problem is moderate:
+/// U ≈ 1 and max(|x0|, v0²/(2U)) ≈ 1. Converting is exact (only the exponent changes)
+/// unless the converted value leaves the range of `f64`, which only happens for values
+/// negligible next to the others (underflow) or for answers that do not fit (overflow).
+#[derive(Debug, Clone, Copy)]
+pub(crate) struct Units {
+    p: i32,
+    q: i32,
+}
+
+impl Units {
+    pub(crate) fn for_problem(x0: f64, v0: f64, u_max: f64) -> Units {
+        let lu = u_max.log2();
+        let lx = if x0 == 0.0 {
+            f64::NEG_INFINITY
+        } else {
+            x0.abs().log2()
+        };
+        let ld = if v0 == 0.0 {
+            f64::NEG_INFINITY
+        } else {
+            2.0 * v0.abs().log2() - lu - 1.0
+        };
+        // At least one of the two is finite: the origin is handled before.
+        let length = lx.max(ld);
+        let length = if length.is_finite() { length } else { 0.0 };
+        let p = length.round() as i32;
+        let q = ((f64::from(p) - lu) / 2.0).round() as i32;
+        Units { p, q }
+    }
+
+    pub(crate) fn to_x(self, x: f64) -> f64 {
+        ldexp(x, -self.p)
+    }
+    pub(crate) fn to_v(self, v: f64) -> f64 {
+        ldexp(v, self.q - self.p)
+    }
+    pub(crate) fn to_u(self, u: f64) -> f64 {
+        ldexp(u, 2 * self.q - self.p)
+    }
+    pub(crate) fn from_x(self, x: f64) -> f64 {
+        ldexp(x, self.p)
+    }
+    pub(crate) fn from_v(self, v: f64) -> f64 {
+        ldexp(v, self.p - self.q)
+    }
+    pub(crate) fn from_t(self, t: f64) -> f64 {
+        ldexp(t, self.q)
+    }
+}
+
+/// x · 2^k, in steps that stay inside the normal range, so the only rounding is the
+/// final one (into the subnormals or to infinity).
+pub(crate) fn ldexp(mut x: f64, mut k: i32) -> f64 {
+    const STEP: i32 = 1000;
+    let up = f64::from_bits(((1023 + STEP) as u64) << 52);
+    let down = f64::from_bits(((1023 - STEP) as u64) << 52);
+    while k > STEP {
+        x *= up;
+        k -= STEP;
+    }
+    while k < -STEP {
+        x *= down;
+        k += STEP;
+    }
+    x * f64::from_bits(((1023 + k) as u64) << 52)
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn ldexp_is_exact_across_the_range() {
+        assert_eq!(ldexp(1.5, 3), 12.0);
+        assert_eq!(ldexp(1.0, -1074), f64::from_bits(1));
+        assert_eq!(ldexp(2f64.powi(-1000), 2000), 2f64.powi(1000));
+        assert_eq!(ldexp(2f64.powi(1000), -2000), 2f64.powi(-1000));
+        assert_eq!(ldexp(1.0, 1024), f64::INFINITY);
+        assert_eq!(ldexp(f64::MAX, -1023), f64::MAX / 2f64.powi(1023));
+    }
+}

@@ -1,0 +1,362 @@
+//! Strict request parameters, shared by `GET` query strings and `POST` JSON bodies.
+//!
+//! Both sources become one [`Params`]: a set of named raw values, read once each with
+//! the same rules whichever way they came. Reading is strict: a duplicate or unknown
+//! name, a missing required value, a wrong type, a non-finite or out-of-range number
+//! are all client errors that name the parameter and say what is allowed.
+
+use super::error::{ApiError, ProblemKind};
+use axum::http::{HeaderMap, header};
+use serde::de::{Deserialize, Deserializer, MapAccess, Visitor};
+use std::fmt;
+
+/// A raw value as it arrived.
+#[derive(Debug, Clone, PartialEq)]
+enum Raw {
+    /// From a query string: always text.
+    Text(String),
+    /// From a JSON body: a JSON value of any type.
+    Json(serde_json::Value),
+}
+
+/// The allowed range of a number parameter, inclusive at both ends.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct Range {
+    pub min: f64,
+    pub max: f64,
+}
+
+impl Range {
+    pub const fn new(min: f64, max: f64) -> Range {
+        Range { min, max }
+    }
+
+    fn contains(self, value: f64) -> bool {
+        value >= self.min && value <= self.max
+    }
+}
+
+impl fmt::Display for Range {
+    fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
+        write!(f, "{} to {}", Short(self.min), Short(self.max))
+    }
+}
+
+/// A number as a person writes it: `1e12`, not `1000000000000`.
+struct Short(f64);
+
+impl fmt::Display for Short {
+    fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
+        let magnitude = self.0.abs();
+        if magnitude != 0.0 && !(1e-3..1e6).contains(&magnitude) {
+            write!(f, "{:e}", self.0)
+        } else {
+            write!(f, "{}", self.0)
+        }
+    }
+}
+
+/// The parameters of one request, checked against the names the operation accepts.
+#[derive(Debug)]
+pub struct Params {
+    entries: Vec<(String, Raw)>,
+}
+
+impl Params {
+    /// Parses a query string (`None` is an empty one).
+    pub fn from_query(query: Option<&str>, allowed: &[&str]) -> Result<Params, ApiError> {
+        let entries = form_urlencoded::parse(query.unwrap_or("").as_bytes())
+            .map(|(name, value)| (name.into_owned(), Raw::Text(value.into_owned())))
+            .collect();
+        Params::checked(entries, allowed)
+    }
+
+    /// Parses a `POST` body: it must be declared `application/json` and hold one JSON
+    /// object whose keys are parameter names.
+    pub fn from_json_body(
+        headers: &HeaderMap,
+        body: &[u8],
+        allowed: &[&str],
+    ) -> Result<Params, ApiError> {
+        if !is_json_content_type(headers) {
+            return Err(ApiError::new(
+                ProblemKind::UnsupportedMediaType,
+                "a POST body must be a JSON object sent with Content-Type: application/json",
+            ));
+        }
+        let Entries(entries) = serde_json::from_slice(body).map_err(|err| {
+            ApiError::new(
+                ProblemKind::MalformedRequest,
+                format!("the body is not a valid JSON object of parameters: {err}"),
+            )
+        })?;
+        let entries = entries
+            .into_iter()
+            .map(|(name, value)| (name, Raw::Json(value)))
+            .collect();
+        Params::checked(entries, allowed)
+    }
+
+    fn checked(entries: Vec<(String, Raw)>, allowed: &[&str]) -> Result<Params, ApiError> {
+        for (index, (name, _)) in entries.iter().enumerate() {
+            if !allowed.contains(&name.as_str()) {
+                return Err(ApiError::parameter(
+                    ProblemKind::UnknownParameter,
+                    name,
+                    format!(
+                        "unknown parameter {}; this operation accepts: {}",
+                        quoted(name),
+                        allowed.join(", ")
+                    ),
+                ));
+            }
+            if entries[..index].iter().any(|(earlier, _)| earlier == name) {
+                return Err(ApiError::parameter(
+                    ProblemKind::DuplicateParameter,
+                    name,
+                    format!("{name} is given more than once; give each parameter once"),
+                ));
+            }
+        }
+        Ok(Params { entries })
+    }
+
+    fn take(&mut self, name: &str) -> Option<Raw> {
+        let index = self.entries.iter().position(|(key, _)| key == name)?;
+        Some(self.entries.swap_remove(index).1)
+    }
+
+    /// A required finite number within `range`.
+    pub fn number(&mut self, name: &str, range: Range) -> Result<f64, ApiError> {
+        match self.take(name) {
+            Some(raw) => parse_number(name, raw, range),
+            None => Err(ApiError::parameter(
+                ProblemKind::MissingParameter,
+                name,
+                format!("{name} is required: a number from {range}"),
+            )),
+        }
+    }
+
+    /// An optional finite number within `range`.
+    pub fn optional_number(&mut self, name: &str, range: Range) -> Result<Option<f64>, ApiError> {
+        self.take(name)
+            .map(|raw| parse_number(name, raw, range))
+            .transpose()
+    }
+
+    /// An optional whole number from `min` to `max`.
+    pub fn optional_count(
+        &mut self,
+        name: &str,
+        min: u64,
+        max: u64,
+    ) -> Result<Option<u64>, ApiError> {
+        let Some(raw) = self.take(name) else {
+            return Ok(None);
+        };
+        let rule = format!("{name} must be a whole number from {min} to {max}");
+        let value = match &raw {
+            Raw::Text(text) => text.trim().parse::<u64>().ok(),
+            Raw::Json(value) => value.as_u64(),
+        };
+        let negative_or_fraction = match &raw {
+            Raw::Text(text) => text.trim().parse::<f64>().is_ok(),
+            Raw::Json(value) => value.is_number(),
+        };
+        match value {
+            Some(value) if (min..=max).contains(&value) => Ok(Some(value)),
+            Some(_) => Err(ApiError::parameter(
+                ProblemKind::OutOfRange,
+                name,
+                format!("{rule} (got {})", display_raw(&raw)),
+            )),
+            None if negative_or_fraction => Err(ApiError::parameter(
+                ProblemKind::OutOfRange,
+                name,
+                format!("{rule} (got {})", display_raw(&raw)),
+            )),
+            None => Err(ApiError::parameter(
+                ProblemKind::InvalidType,
+                name,
+                format!("{rule} (got {})", display_raw(&raw)),
+            )),
+        }
+    }
+
+    /// An optional choice among `allowed` words.
+    pub fn optional_choice(
+        &mut self,
+        name: &str,
+        allowed: &[&'static str],
+    ) -> Result<Option<&'static str>, ApiError> {
+        let Some(raw) = self.take(name) else {
+            return Ok(None);
+        };
+        let text = match &raw {
+            Raw::Text(text) => Some(text.as_str()),
+            Raw::Json(serde_json::Value::String(text)) => Some(text.as_str()),
+            Raw::Json(_) => None,
+        };
+        let choices = allowed.join(", ");
+        match text {
+            Some(text) => allowed
+                .iter()
+                .find(|choice| **choice == text)
+                .copied()
+                .map(Some)
+                .ok_or_else(|| {
+                    ApiError::parameter(
+                        ProblemKind::OutOfRange,
+                        name,
+                        format!("{name} must be one of: {choices} (got {})", quoted(text)),
+                    )
+                }),
+            None => Err(ApiError::parameter(
+                ProblemKind::InvalidType,
+                name,
+                format!(
+                    "{name} must be a string, one of: {choices} (got {})",
+                    display_raw(&raw)
+                ),
+            )),
+        }
+    }
+}
+
+fn parse_number(name: &str, raw: Raw, range: Range) -> Result<f64, ApiError> {
+    let rule = format!("{name} must be a finite number from {range}");
+    let value = match &raw {
+        Raw::Text(text) => text.trim().parse::<f64>().ok(),
+        Raw::Json(value) => value.as_f64(),
+    };
+    match value {
+        Some(value) if range.contains(value) => Ok(value),
+        Some(_) => Err(ApiError::parameter(
+            ProblemKind::OutOfRange,
+            name,
+            format!("{rule} (got {})", display_raw(&raw)),
+        )),
+        None => Err(ApiError::parameter(
+            ProblemKind::InvalidType,
+            name,
+            format!("{rule} (got {})", display_raw(&raw)),
+        )),
+    }
+}
+
+/// The value as the client sent it, shortened, for error messages.
+fn display_raw(raw: &Raw) -> String {
+    let text = match raw {
+        Raw::Text(text) => quoted(text),
+        Raw::Json(value) => value.to_string(),
+    };
+    if text.chars().count() > 40 {
+        let short: String = text.chars().take(40).collect();
+        format!("{short}…")
+    } else {
+        text
+    }
+}
+
+fn quoted(text: &str) -> String {
+    let mut out = serde_json::Value::String(text.to_owned()).to_string();
+    if out.chars().count() > 42 {
+        out = out.chars().take(41).collect::<String>() + "…\"";
+    }
+    out
+}
+
+fn is_json_content_type(headers: &HeaderMap) -> bool {
+    let Some(value) = headers
+        .get(header::CONTENT_TYPE)
+        .and_then(|value| value.to_str().ok())
+    else {
+        return false;
+    };
+    let essence = value.split(';').next().unwrap_or("").trim();
+    essence.eq_ignore_ascii_case("application/json")
+}
+
+/// A JSON object read as an ordered list of entries, so duplicate keys can be seen
+/// (a map would silently keep the last).
+struct Entries(Vec<(String, serde_json::Value)>);
+
+impl<'de> Deserialize<'de> for Entries {
+    fn deserialize<D: Deserializer<'de>>(deserializer: D) -> Result<Entries, D::Error> {
+        struct EntriesVisitor;
+        impl<'de> Visitor<'de> for EntriesVisitor {
+            type Value = Entries;
+            fn expecting(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
+                f.write_str("a JSON object")
+            }
+            fn visit_map<A: MapAccess<'de>>(self, mut map: A) -> Result<Entries, A::Error> {
+                let mut entries = Vec::with_capacity(map.size_hint().unwrap_or(4).min(64));
+                while let Some(entry) = map.next_entry::<String, serde_json::Value>()? {
+                    entries.push(entry);
+                }
+                Ok(Entries(entries))
+            }
+        }
+        deserializer.deserialize_map(EntriesVisitor)
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    const ALLOWED: &[&str] = &["x0", "samples", "format"];
+
+    fn json_headers() -> HeaderMap {
+        let mut headers = HeaderMap::new();
+        headers.insert(header::CONTENT_TYPE, "application/json".parse().unwrap());
+        headers
+    }
+
+    #[test]
+    fn a_duplicate_json_key_is_rejected() {
+        let err =
+            Params::from_json_body(&json_headers(), br#"{"x0":1,"x0":2}"#, ALLOWED).unwrap_err();
+        assert_eq!(err.kind, ProblemKind::DuplicateParameter);
+        assert_eq!(err.parameter.as_deref(), Some("x0"));
+    }
+
+    #[test]
+    fn query_text_and_json_numbers_follow_the_same_rules() {
+        let range = Range::new(-10.0, 10.0);
+        for query in ["x0=NaN", "x0=inf", "x0=-infinity", "x0=11"] {
+            let mut params = Params::from_query(Some(query), ALLOWED).unwrap();
+            let err = params.number("x0", range).unwrap_err();
+            assert_eq!(err.kind, ProblemKind::OutOfRange, "{query}");
+        }
+        let mut params = Params::from_query(Some("x0=abc"), ALLOWED).unwrap();
+        assert_eq!(
+            params.number("x0", range).unwrap_err().kind,
+            ProblemKind::InvalidType
+        );
+        let mut params =
+            Params::from_json_body(&json_headers(), br#"{"x0":"1"}"#, ALLOWED).unwrap();
+        assert_eq!(
+            params.number("x0", range).unwrap_err().kind,
+            ProblemKind::InvalidType
+        );
+        let mut params =
+            Params::from_json_body(&json_headers(), br#"{"x0":-2.5}"#, ALLOWED).unwrap();
+        assert_eq!(params.number("x0", range), Ok(-2.5));
+    }
+
+    #[test]
+    fn counts_must_be_whole_numbers_in_range() {
+        for (query, kind) in [
+            ("samples=1", ProblemKind::OutOfRange),
+            ("samples=2.5", ProblemKind::OutOfRange),
+            ("samples=-3", ProblemKind::OutOfRange),
+            ("samples=ten", ProblemKind::InvalidType),
+        ] {
+            let mut params = Params::from_query(Some(query), ALLOWED).unwrap();
+            let err = params.optional_count("samples", 2, 10).unwrap_err();
+            assert_eq!(err.kind, kind, "{query}");
+        }
+    }
+}

@@ -1,0 +1,137 @@
+// api.js — the page's only door to the bangbang JSON API (same origin, GET only).
+//
+// Module map of the front end:
+//   app.js (entry, /app.js)  wires the DOM: controls, URL state, results, presets, examples
+//   js/api.js                fetches /solve and /trajectory, turns problem+json into ApiError,
+//                            and LatestOnly, which keeps live updates to one request in flight
+//   js/format.js             number formatting (3 decimals, true minus sign, units)
+//   js/charts.js             Canvas 2D charts: phase plane, x/v over time, u over time (+ overlays)
+//   js/player.js             the animation clock (play/pause, speed, loop, reduced motion)
+
+/** An answer from the API that is not a solution: a problem+json body, or no answer at all. */
+export class ApiError extends Error {
+  /**
+   * @param {string} detail  human-readable explanation, shown to the user
+   * @param {string|null} parameter  the query parameter at fault, when the API names one
+   * @param {number} status  HTTP status, 0 when the server could not be reached
+   */
+  constructor(detail, parameter, status) {
+    super(detail);
+    this.name = "ApiError";
+    this.detail = detail;
+    this.parameter = parameter;
+    this.status = status;
+  }
+}
+
+const TIMEOUT_MS = 10000;
+const FRAME_FALLBACK_MS = 100;
+
+function query(params) {
+  const search = new URLSearchParams();
+  for (const [key, value] of Object.entries(params)) search.set(key, String(value));
+  return search.toString();
+}
+
+async function getJson(path, params) {
+  let response;
+  try {
+    response = await fetch(`${path}?${query(params)}`, {
+      headers: { Accept: "application/json, application/problem+json" },
+      signal: AbortSignal.timeout(TIMEOUT_MS),
+    });
+  } catch {
+    throw new ApiError("The server could not be reached. Check that it is running, then try again.", null, 0);
+  }
+  if (response.ok) return response.json();
+
+  let problem = null;
+  try {
+    problem = await response.json();
+  } catch {
+    // A body that is not JSON still gets a message below.
+  }
+  const detail = problem && typeof problem.detail === "string" ? problem.detail
+    : problem && typeof problem.title === "string" ? problem.title
+    : `The server answered ${response.status} ${response.statusText}.`;
+  const parameter = problem && typeof problem.parameter === "string" ? problem.parameter : null;
+  throw new ApiError(detail, parameter, response.status);
+}
+
+/** GET /solve: the solution object alone. */
+export function fetchSolution(params) {
+  return getJson("/solve", params);
+}
+
+/** GET /trajectory: { solution, t, x, v, u, switching_curve }. */
+export function fetchTrajectory(params, samples = 400) {
+  return getJson("/trajectory", { ...params, samples });
+}
+
+/**
+ * Live updates for a stream of parameter changes (a slider being dragged).
+ *
+ * submit() may be called any number of times per frame; requests are coalesced to one per
+ * animation frame, at most one is in flight, and the newest parameters win. An answer is handed
+ * to onAnswer only if it is newer than the last one shown, so a slow old answer can never
+ * overwrite a newer one.
+ */
+export class LatestOnly {
+  #send;
+  #onAnswer;
+  #onError;
+  #pending = null;
+  #frame = 0;
+  #timer = 0;
+  #inFlight = false;
+  #sent = 0;
+  #shown = 0;
+
+  constructor(send, onAnswer, onError) {
+    this.#send = send;
+    this.#onAnswer = onAnswer;
+    this.#onError = onError;
+  }
+
+  submit(params) {
+    this.#pending = params;
+    if (this.#frame) return;
+    // Normally the next animation frame sends it; the timer covers pages that get no frames
+    // (a background tab, a headless renderer), so an answer still arrives.
+    const fire = () => {
+      cancelAnimationFrame(this.#frame);
+      clearTimeout(this.#timer);
+      this.#frame = 0;
+      this.#pump();
+    };
+    this.#frame = requestAnimationFrame(fire);
+    this.#timer = setTimeout(fire, FRAME_FALLBACK_MS);
+  }
+
+  #pump() {
+    if (this.#inFlight || this.#pending === null) return;
+    const params = this.#pending;
+    this.#pending = null;
+    const id = ++this.#sent;
+    this.#inFlight = true;
+    this.#send(params)
+      .then(
+        (answer) => {
+          if (id > this.#shown) {
+            this.#shown = id;
+            this.#onAnswer(answer, params);
+          }
+        },
+        (error) => {
+          if (id > this.#shown) {
+            this.#shown = id;
+            this.#onError(error, params);
+          }
+        },
+      )
+      .finally(() => {
+        this.#inFlight = false;
+        this.#pump();
+      });
+  }
+}

@@ -1,0 +1,808 @@
+// charts.js — the three Canvas 2D charts: the phase plane (data-chart="phase"), position and
+// velocity over time ("state") and the control over time ("control"). Part of the module map in
+// api.js.
+//
+// Why Canvas 2D of our own: no dependency, a few kilobytes, and full control of the phase plane
+// (shaded regions bounded by the switching curve, arcs coloured by their control, markers).
+// Every number drawn comes from a /trajectory answer; the charts only map data to pixels.
+//
+// Each chart paints its static content (grid, axes, curves) into an off-screen cache when the data,
+// size or palette changes, and per animation frame only copies the cache and draws the cursor, so
+// animation costs almost nothing. Canvases are sized to device pixels (devicePixelContentBoxSize)
+// for crisp lines on high-DPI screens, and colours come from CSS custom properties.
+//
+// Overlays: ChartSet.setOverlays([{ label, t, x, v, u, colour: "--c-overlay" }]) draws extra
+// trajectories (dashed) on all three charts, with their own moving cursor; every field but t is
+// optional, so a closed-loop simulation can be compared with the ideal solution.
+
+import { fixed3, signedControl, tick } from "./format.js";
+
+const PALETTE_KEYS = [
+  "chart-bg", "chart-grid", "chart-axis", "chart-text", "chart-title", "c-minus", "c-plus",
+  "region-minus", "region-plus", "c-curve", "c-x", "c-v", "c-switch", "c-marker-ring", "c-overlay",
+];
+
+/** The chart colours and font, read from the CSS custom properties of the page. */
+export function readPalette() {
+  const root = getComputedStyle(document.documentElement);
+  const palette = {};
+  for (const key of PALETTE_KEYS) palette[key] = root.getPropertyValue(`--${key}`).trim() || "#888";
+  palette.font = getComputedStyle(document.body).fontFamily || "system-ui, sans-serif";
+  return palette;
+}
+
+/** Round numbers for axis ticks: steps of 1, 2 or 5 times a power of ten. */
+function niceTicks(min, max, count) {
+  const span = max - min;
+  if (!(span > 0) || !Number.isFinite(span)) return { step: 1, values: [min] };
+  const raw = span / Math.max(1, count);
+  const power = 10 ** Math.floor(Math.log10(raw));
+  const fraction = raw / power;
+  const step = (fraction < 1.5 ? 1 : fraction < 3.5 ? 2 : fraction < 7.5 ? 5 : 10) * power;
+  const values = [];
+  for (let k = Math.ceil(min / step - 1e-9); k * step <= max + step * 1e-9; k += 1) {
+    values.push(Math.abs(k * step) < step * 1e-9 ? 0 : k * step);
+  }
+  return { step, values };
+}
+
+function extent(arrays, initial = [Infinity, -Infinity]) {
+  let [lo, hi] = initial;
+  for (const array of arrays) {
+    if (!array) continue;
+    for (const value of array) {
+      if (Number.isFinite(value)) {
+        if (value < lo) lo = value;
+        if (value > hi) hi = value;
+      }
+    }
+  }
+  return [lo, hi];
+}
+
+function pad([lo, hi], fraction, fallback = 1) {
+  if (!Number.isFinite(lo) || !Number.isFinite(hi)) return [-fallback, fallback];
+  const span = hi - lo;
+  if (span <= Math.max(Math.abs(lo), Math.abs(hi)) * 1e-12 || span === 0) {
+    const half = Math.max(Math.abs(lo), fallback) * 0.5 || fallback;
+    return [lo - half, hi + half];
+  }
+  return [lo - span * fraction, hi + span * fraction];
+}
+
+/** Index i with t[i] <= time < t[i+1] (clamped), by bisection: samples are ascending in t. */
+function bracket(t, time) {
+  let lo = 0;
+  let hi = t.length - 1;
+  if (hi <= 0 || time <= t[0]) return 0;
+  if (time >= t[hi]) return hi;
+  while (hi - lo > 1) {
+    const mid = (lo + hi) >> 1;
+    if (t[mid] <= time) lo = mid;
+    else hi = mid;
+  }
+  return lo;
+}
+
+/** Linear interpolation of a sampled series at `time` (drawing only: the samples are exact). */
+export function interpolate(t, series, time) {
+  if (!t || !series || t.length === 0) return NaN;
+  const i = bracket(t, time);
+  if (i >= t.length - 1) return series[t.length - 1];
+  const span = t[i + 1] - t[i];
+  const fraction = span > 0 ? Math.min(1, Math.max(0, (time - t[i]) / span)) : 0;
+  return series[i] + (series[i + 1] - series[i]) * fraction;
+}
+
+/** The control in force at `time`: u[i] applies from t[i] on (a step, not interpolated). */
+export function stepAt(t, u, time) {
+  if (!t || !u || t.length === 0) return NaN;
+  return u[bracket(t, time)];
+}
+
+/** The sample index of the switch: the API puts t_switch exactly on a sample. */
+function switchIndex(trajectory) {
+  const tSwitch = trajectory.solution.t_switch;
+  if (tSwitch === null || tSwitch === undefined) return -1;
+  const i = bracket(trajectory.t, tSwitch);
+  const next = Math.min(i + 1, trajectory.t.length - 1);
+  return Math.abs(trajectory.t[next] - tSwitch) < Math.abs(trajectory.t[i] - tSwitch) ? next : i;
+}
+
+function controlColour(palette, u) {
+  if (u < 0) return palette["c-minus"];
+  if (u > 0) return palette["c-plus"];
+  return palette["c-curve"];
+}
+
+/** A linear map from data to CSS pixels inside the plot rectangle. */
+function scale(domain, range) {
+  const [d0, d1] = domain;
+  const [r0, r1] = range;
+  const k = (r1 - r0) / (d1 - d0);
+  const map = (value) => r0 + (value - d0) * k;
+  map.domain = domain;
+  map.range = range;
+  return map;
+}
+
+/** Common machinery: device-pixel sizing, cached static layer, per-frame cursor. */
+class CanvasChart {
+  constructor(canvas) {
+    this.canvas = canvas;
+    this.context = canvas.getContext("2d");
+    this.cache = document.createElement("canvas");
+    this.cacheContext = this.cache.getContext("2d");
+    this.width = 0;
+    this.height = 0;
+    this.ratio = 1;
+    this.trajectory = null;
+    this.overlays = [];
+    this.palette = null;
+    this.time = 0;
+    this.stale = true;
+  }
+
+  resize(cssWidth, cssHeight, deviceWidth, deviceHeight) {
+    if (cssWidth <= 0 || cssHeight <= 0) return;
+    this.width = cssWidth;
+    this.height = cssHeight;
+    this.ratio = deviceWidth / cssWidth;
+    for (const canvas of [this.canvas, this.cache]) {
+      canvas.width = deviceWidth;
+      canvas.height = deviceHeight;
+    }
+    this.stale = true;
+  }
+
+  setTrajectory(trajectory) {
+    this.trajectory = trajectory;
+    this.stale = true;
+  }
+
+  setOverlays(overlays) {
+    this.overlays = overlays;
+    this.stale = true;
+  }
+
+  setPalette(palette) {
+    this.palette = palette;
+    this.stale = true;
+  }
+
+  /** Paint the chart for animation time `time` (seconds); repaints the cache only if needed. */
+  render(time) {
+    this.time = time;
+    if (!this.palette || this.width === 0) return false;
+    const repainted = this.stale;
+    if (this.stale) {
+      const context = this.cacheContext;
+      context.setTransform(this.ratio, 0, 0, this.ratio, 0, 0);
+      context.clearRect(0, 0, this.width, this.height);
+      context.fillStyle = this.palette["chart-bg"];
+      context.fillRect(0, 0, this.width, this.height);
+      this.layout();
+      if (this.trajectory) this.paintStatic(context);
+      else this.paintEmpty(context);
+      this.stale = false;
+    }
+    const context = this.context;
+    context.setTransform(1, 0, 0, 1, 0, 0);
+    context.clearRect(0, 0, this.canvas.width, this.canvas.height);
+    context.drawImage(this.cache, 0, 0);
+    if (this.trajectory) {
+      context.setTransform(this.ratio, 0, 0, this.ratio, 0, 0);
+      this.paintCursor(context, time);
+    }
+    return repainted;
+  }
+
+  get compact() {
+    return this.width < 480;
+  }
+
+  /** Plot rectangle in CSS pixels. */
+  frame() {
+    const left = this.compact ? 50 : 62;
+    const bottom = this.compact ? 40 : 44;
+    return { left, top: 14, right: this.width - 14, bottom: this.height - bottom };
+  }
+
+  font(size, weight = 400) {
+    return `${weight} ${size}px ${this.palette.font}`;
+  }
+
+  paintEmpty(context) {
+    context.fillStyle = this.palette["chart-text"];
+    context.font = this.font(13);
+    context.textAlign = "center";
+    context.textBaseline = "middle";
+    context.fillText("Waiting for a valid case…", this.width / 2, this.height / 2);
+  }
+
+  /** Grid, tick labels and axis titles. */
+  paintAxes(context, sx, sy, xTicks, yTicks, xTitle, yTitle, yLabel = (value) => tick(value, yTicks.step)) {
+    const f = this.frame();
+    const p = this.palette;
+    context.save();
+    context.lineWidth = 1;
+    context.strokeStyle = p["chart-grid"];
+    context.beginPath();
+    for (const value of xTicks.values) {
+      const x = Math.round(sx(value)) + 0.5;
+      context.moveTo(x, f.top);
+      context.lineTo(x, f.bottom);
+    }
+    for (const value of yTicks.values) {
+      const y = Math.round(sy(value)) + 0.5;
+      context.moveTo(f.left, y);
+      context.lineTo(f.right, y);
+    }
+    context.stroke();
+
+    context.strokeStyle = p["chart-axis"];
+    context.strokeRect(f.left + 0.5, f.top + 0.5, f.right - f.left - 1, f.bottom - f.top - 1);
+
+    context.fillStyle = p["chart-text"];
+    context.font = this.font(this.compact ? 11 : 12);
+    context.textAlign = "center";
+    context.textBaseline = "top";
+    let lastRight = -Infinity;
+    for (const value of xTicks.values) {
+      const x = sx(value);
+      const text = tick(value, xTicks.step);
+      const half = context.measureText(text).width / 2;
+      if (x - half < lastRight + 6) continue;
+      context.fillText(text, x, f.bottom + 6);
+      lastRight = x + half;
+    }
+    context.textAlign = "right";
+    context.textBaseline = "middle";
+    for (const value of yTicks.values) context.fillText(yLabel(value), f.left - 7, sy(value));
+
+    context.fillStyle = p["chart-title"];
+    context.font = this.font(this.compact ? 11 : 12, 600);
+    context.textAlign = "center";
+    context.textBaseline = "bottom";
+    context.fillText(xTitle, (f.left + f.right) / 2, this.height - 4);
+    context.translate(14, (f.top + f.bottom) / 2);
+    context.rotate(-Math.PI / 2);
+    context.textBaseline = "middle";
+    context.fillText(yTitle, 0, 0);
+    context.restore();
+  }
+
+  clipToFrame(context) {
+    const f = this.frame();
+    context.beginPath();
+    context.rect(f.left, f.top, f.right - f.left, f.bottom - f.top);
+    context.clip();
+  }
+
+  /** Text with a halo in the background colour, so it reads over lines and shading. */
+  label(context, text, x, y, colour, align = "left", baseline = "bottom", weight = 600) {
+    const f = this.frame();
+    context.save();
+    context.font = this.font(this.compact ? 11 : 12, weight);
+    const width = context.measureText(text).width;
+    let left = align === "left" ? x : align === "right" ? x - width : x - width / 2;
+    left = Math.min(Math.max(left, f.left + 3), f.right - width - 3);
+    let top = baseline === "bottom" ? y - 12 : baseline === "top" ? y : y - 6;
+    top = Math.min(Math.max(top, f.top + 2), f.bottom - 14);
+    context.textAlign = "left";
+    context.textBaseline = "top";
+    context.lineJoin = "round";
+    context.lineWidth = 4;
+    context.strokeStyle = this.palette["chart-bg"];
+    context.strokeText(text, left, top);
+    context.fillStyle = colour;
+    context.fillText(text, left, top);
+    context.restore();
+  }
+}
+
+function polyline(context, xs, ys, sx, sy, from = 0, to = xs.length - 1) {
+  context.beginPath();
+  let started = false;
+  for (let i = from; i <= to; i += 1) {
+    const x = xs[i];
+    const y = ys[i];
+    if (!Number.isFinite(x) || !Number.isFinite(y)) {
+      started = false;
+      continue;
+    }
+    if (started) context.lineTo(sx(x), sy(y));
+    else context.moveTo(sx(x), sy(y));
+    started = true;
+  }
+}
+
+function arrowhead(context, x0, y0, x1, y1, size) {
+  const angle = Math.atan2(y1 - y0, x1 - x0);
+  context.beginPath();
+  context.moveTo(x1 + Math.cos(angle) * size * 0.6, y1 + Math.sin(angle) * size * 0.6);
+  context.lineTo(x1 - Math.cos(angle - 0.5) * size, y1 - Math.sin(angle - 0.5) * size);
+  context.lineTo(x1 - Math.cos(angle + 0.5) * size, y1 - Math.sin(angle + 0.5) * size);
+  context.closePath();
+  context.fill();
+}
+
+function dot(context, x, y, radius, fill, ring, ringWidth = 2) {
+  context.beginPath();
+  context.arc(x, y, radius, 0, Math.PI * 2);
+  context.fillStyle = fill;
+  context.fill();
+  if (ring) {
+    context.lineWidth = ringWidth;
+    context.strokeStyle = ring;
+    context.stroke();
+  }
+}
+
+/** Phase plane: x across, v up, switching curve, shaded regions, arcs, markers, moving state. */
+export class PhasePlaneChart extends CanvasChart {
+  layout() {
+    if (!this.trajectory) return;
+    const f = this.frame();
+    const { x, v, switching_curve: curve } = this.trajectory;
+    const curveV = extent([curve && curve.v]);
+    const trajectoryV = extent([v]);
+    const overlayV = extent(this.overlays.map((o) => o.v));
+    const allV = extent([[curveV[0], curveV[1], overlayV[0], overlayV[1]]], trajectoryV);
+    // The view spans the switching curve's v range exactly, so both branches run from the bottom
+    // edge to the top edge and the shaded regions are bounded by the curve alone. Only if the curve
+    // does not cover everything to draw (or is degenerate) does the view get padding.
+    const curveCovers = curveV[1] - curveV[0] > 1e-12 && curveV[0] <= allV[0] && curveV[1] >= allV[1];
+    const vRange = curveCovers ? curveV : pad(allV, 0.12);
+    const xRange = pad(extent([x, curve && curve.x, ...this.overlays.map((o) => o.x), [0]]), 0.07);
+    this.sx = scale(xRange, [f.left, f.right]);
+    this.sy = scale(vRange, [f.bottom, f.top]);
+  }
+
+  paintStatic(context) {
+    const p = this.palette;
+    const f = this.frame();
+    const { sx, sy } = this;
+    const trajectory = this.trajectory;
+    const { solution, x, v, switching_curve: curve } = trajectory;
+    const xTicks = niceTicks(sx.domain[0], sx.domain[1], Math.max(3, Math.floor((f.right - f.left) / 80)));
+    const yTicks = niceTicks(sy.domain[0], sy.domain[1], Math.max(3, Math.floor((f.bottom - f.top) / 48)));
+
+    context.save();
+    this.clipToFrame(context);
+    const hasCurve = curve && curve.x && curve.x.length >= 2;
+    if (hasCurve) {
+      const n = curve.x.length;
+      const beyondTop = f.top - 50;
+      const beyondBottom = f.bottom + 50;
+      // Above the curve (σ > 0): u = −u_max. Curve points run from the bottom (v lowest) to the top.
+      const region = (side, fill) => {
+        polyline(context, curve.x, curve.v, sx, sy);
+        context.lineTo(sx(curve.x[n - 1]), beyondTop);
+        context.lineTo(side, beyondTop);
+        context.lineTo(side, beyondBottom);
+        context.lineTo(sx(curve.x[0]), beyondBottom);
+        context.closePath();
+        context.fillStyle = fill;
+        context.fill();
+      };
+      region(f.right + 50, p["region-minus"]);
+      region(f.left - 50, p["region-plus"]);
+    }
+    context.restore();
+
+    this.paintAxes(context, sx, sy, xTicks, yTicks, "position x (m)", "velocity v (m/s)");
+
+    context.save();
+    this.clipToFrame(context);
+    // The axes of the phase plane cross at the target.
+    context.strokeStyle = p["chart-axis"];
+    context.lineWidth = 1;
+    context.beginPath();
+    context.moveTo(Math.round(sx(0)) + 0.5, f.top);
+    context.lineTo(Math.round(sx(0)) + 0.5, f.bottom);
+    context.moveTo(f.left, Math.round(sy(0)) + 0.5);
+    context.lineTo(f.right, Math.round(sy(0)) + 0.5);
+    context.stroke();
+
+    if (hasCurve) {
+      context.setLineDash([7, 5]);
+      context.lineWidth = 1.75;
+      context.strokeStyle = p["c-curve"];
+      polyline(context, curve.x, curve.v, sx, sy);
+      context.stroke();
+      context.setLineDash([]);
+    }
+
+    for (const overlay of this.overlays) {
+      if (!overlay.x || !overlay.v) continue;
+      context.setLineDash([3, 4]);
+      context.lineWidth = 2.25;
+      context.strokeStyle = p[(overlay.colour || "--c-overlay").replace(/^--/, "")] || p["c-overlay"];
+      polyline(context, overlay.x, overlay.v, sx, sy);
+      context.stroke();
+      context.setLineDash([]);
+    }
+
+    // The arcs, each in the colour of its control, with an arrow showing the direction of motion.
+    const split = switchIndex(trajectory);
+    const last = x.length - 1;
+    const arcs = split > 0 ? [[0, split], [split, last]] : [[0, last]];
+    const controls = [solution.first_control, solution.second_control];
+    context.lineWidth = 3;
+    context.lineCap = "round";
+    context.lineJoin = "round";
+    arcs.forEach(([from, to], k) => {
+      if (to <= from) return;
+      const colour = controlColour(p, controls[k]);
+      context.strokeStyle = colour;
+      polyline(context, x, v, sx, sy, from, to);
+      context.stroke();
+      const mid = Math.floor((from + to) / 2);
+      context.fillStyle = colour;
+      arrowhead(context, sx(x[mid]), sy(v[mid]), sx(x[mid + 1]), sy(v[mid + 1]), 9);
+    });
+    context.restore();
+
+    // Markers: origin (target), start, switch point.
+    const ink = p["c-curve"];
+    const ox = sx(0);
+    const oy = sy(0);
+    context.lineWidth = 2;
+    context.strokeStyle = ink;
+    context.beginPath();
+    context.arc(ox, oy, 7, 0, Math.PI * 2);
+    context.stroke();
+    dot(context, ox, oy, 2.5, ink);
+    this.label(context, "origin", ox + 10, oy + 4, p["chart-title"], "left", "top");
+
+    if (solution.case !== "origin") {
+      const startX = sx(solution.x0);
+      const startY = sy(solution.v0);
+      context.lineWidth = 2.5;
+      context.beginPath();
+      context.arc(startX, startY, 6, 0, Math.PI * 2);
+      context.fillStyle = p["chart-bg"];
+      context.fill();
+      context.strokeStyle = ink;
+      context.stroke();
+      this.label(context, "start", startX + 10, startY - 6, p["chart-title"]);
+    }
+
+    if (solution.x_switch !== null && solution.v_switch !== null) {
+      const switchX = sx(solution.x_switch);
+      const switchY = sy(solution.v_switch);
+      context.beginPath();
+      context.moveTo(switchX, switchY - 7);
+      context.lineTo(switchX + 7, switchY);
+      context.lineTo(switchX, switchY + 7);
+      context.lineTo(switchX - 7, switchY);
+      context.closePath();
+      context.fillStyle = ink;
+      context.fill();
+      context.lineWidth = 1.5;
+      context.strokeStyle = p["chart-bg"];
+      context.stroke();
+      const toRight = switchX < (f.left + f.right) / 2;
+      this.label(context, "switch", switchX + (toRight ? 11 : -11), switchY, p["chart-title"], toRight ? "left" : "right", "middle");
+    }
+
+    // Region names, in the corners that always lie on their side of the curve.
+    const u = solution.u_max;
+    this.label(context, `u = ${signedControl(-u)}`, f.right - 8, f.top + 6, p["c-minus"], "right", "top");
+    this.label(context, `u = ${signedControl(u)}`, f.left + 8, f.bottom - 6, p["c-plus"], "left", "bottom");
+  }
+
+  paintCursor(context, time) {
+    const p = this.palette;
+    const { t, x, v, u } = this.trajectory;
+    for (const overlay of this.overlays) {
+      if (!overlay.t || !overlay.x || !overlay.v) continue;
+      const ox = interpolate(overlay.t, overlay.x, time);
+      const ov = interpolate(overlay.t, overlay.v, time);
+      if (Number.isFinite(ox) && Number.isFinite(ov)) {
+        dot(context, this.sx(ox), this.sy(ov), 5, p[(overlay.colour || "--c-overlay").replace(/^--/, "")] || p["c-overlay"], p["c-marker-ring"]);
+      }
+    }
+    const px = this.sx(interpolate(t, x, time));
+    const py = this.sy(interpolate(t, v, time));
+    if (!Number.isFinite(px) || !Number.isFinite(py)) return;
+    const colour = controlColour(p, stepAt(t, u, time));
+    context.save();
+    context.globalAlpha = 0.22;
+    dot(context, px, py, 13, colour);
+    context.restore();
+    dot(context, px, py, 7, colour, p["c-marker-ring"], 2.5);
+  }
+}
+
+/** Shared time axis for the two time charts, so their cursors line up. */
+function timeDomain(trajectory, overlays) {
+  let end = trajectory.solution.t_final;
+  for (const overlay of overlays) {
+    if (overlay.t && overlay.t.length) end = Math.max(end, overlay.t[overlay.t.length - 1]);
+  }
+  return end > 0 && Number.isFinite(end) ? [0, end * 1.04] : [0, 1];
+}
+
+class TimeChart extends CanvasChart {
+  paintTimeMarks(context, yTop) {
+    const p = this.palette;
+    const f = this.frame();
+    const { solution } = this.trajectory;
+    context.save();
+    context.strokeStyle = p["c-switch"];
+    context.lineWidth = 1.5;
+    context.setLineDash([2, 4]);
+    if (solution.t_switch !== null) {
+      const xs = Math.round(this.sx(solution.t_switch)) + 0.5;
+      context.beginPath();
+      context.moveTo(xs, f.top);
+      context.lineTo(xs, f.bottom);
+      context.stroke();
+      this.label(context, `switch ${fixed3(solution.t_switch)} s`, xs + 6, yTop, p["chart-title"], "left", "top");
+    }
+    context.restore();
+  }
+
+  paintTimeCursor(context, time) {
+    const f = this.frame();
+    const x = Math.round(this.sx(Math.min(time, this.sx.domain[1]))) + 0.5;
+    context.save();
+    context.strokeStyle = this.palette["chart-title"];
+    context.globalAlpha = 0.55;
+    context.lineWidth = 1;
+    context.beginPath();
+    context.moveTo(x, f.top);
+    context.lineTo(x, f.bottom);
+    context.stroke();
+    context.restore();
+  }
+
+  overlayColour(overlay) {
+    return this.palette[(overlay.colour || "--c-overlay").replace(/^--/, "")] || this.palette["c-overlay"];
+  }
+}
+
+/** Position x(t) and velocity v(t) on one time axis. */
+export class StateChart extends TimeChart {
+  layout() {
+    if (!this.trajectory) return;
+    const f = this.frame();
+    const { x, v } = this.trajectory;
+    const values = extent([x, v, [0], ...this.overlays.flatMap((o) => [o.x, o.v])]);
+    this.sx = scale(timeDomain(this.trajectory, this.overlays), [f.left, f.right]);
+    this.sy = scale(pad(values, 0.1), [f.bottom, f.top]);
+  }
+
+  paintStatic(context) {
+    const p = this.palette;
+    const f = this.frame();
+    const { sx, sy } = this;
+    const { t, x, v } = this.trajectory;
+    const xTicks = niceTicks(sx.domain[0], sx.domain[1], Math.max(3, Math.floor((f.right - f.left) / 80)));
+    const yTicks = niceTicks(sy.domain[0], sy.domain[1], Math.max(2, Math.floor((f.bottom - f.top) / 40)));
+    this.paintAxes(context, sx, sy, xTicks, yTicks, "time t (s)", "x (m) · v (m/s)");
+
+    context.save();
+    this.clipToFrame(context);
+    context.strokeStyle = p["chart-axis"];
+    context.lineWidth = 1;
+    context.beginPath();
+    context.moveTo(f.left, Math.round(sy(0)) + 0.5);
+    context.lineTo(f.right, Math.round(sy(0)) + 0.5);
+    context.stroke();
+
+    for (const overlay of this.overlays) {
+      if (!overlay.t) continue;
+      context.strokeStyle = this.overlayColour(overlay);
+      context.lineWidth = 1.75;
+      context.setLineDash([3, 4]);
+      for (const series of [overlay.x, overlay.v]) {
+        if (!series) continue;
+        polyline(context, overlay.t, series, sx, sy);
+        context.stroke();
+      }
+      context.setLineDash([]);
+    }
+
+    context.lineWidth = 2.5;
+    context.lineJoin = "round";
+    context.strokeStyle = p["c-x"];
+    polyline(context, t, x, sx, sy);
+    context.stroke();
+    context.strokeStyle = p["c-v"];
+    context.setLineDash([7, 4]);
+    polyline(context, t, v, sx, sy);
+    context.stroke();
+    context.setLineDash([]);
+    context.restore();
+
+    this.paintTimeMarks(context, f.top + 4);
+  }
+
+  paintCursor(context, time) {
+    const p = this.palette;
+    const { t, x, v } = this.trajectory;
+    this.paintTimeCursor(context, time);
+    const cx = this.sx(Math.min(time, t[t.length - 1]));
+    dot(context, cx, this.sy(interpolate(t, x, time)), 4.5, p["c-x"], p["c-marker-ring"]);
+    dot(context, cx, this.sy(interpolate(t, v, time)), 4.5, p["c-v"], p["c-marker-ring"]);
+    for (const overlay of this.overlays) {
+      if (!overlay.t) continue;
+      const ox = this.sx(Math.min(time, overlay.t[overlay.t.length - 1]));
+      for (const series of [overlay.x, overlay.v]) {
+        if (series) dot(context, ox, this.sy(interpolate(overlay.t, series, time)), 3.5, this.overlayColour(overlay), p["c-marker-ring"]);
+      }
+    }
+  }
+}
+
+/** The control u(t): a square wave between −u_max and +u_max, zero once the target is reached. */
+export class ControlChart extends TimeChart {
+  layout() {
+    if (!this.trajectory) return;
+    const f = this.frame();
+    const bound = Math.abs(this.trajectory.solution.u_max) || 1;
+    const values = extent([[-bound, bound], ...this.overlays.map((o) => o.u)]);
+    const top = Math.max(Math.abs(values[0]), Math.abs(values[1])) * 1.3;
+    this.sx = scale(timeDomain(this.trajectory, this.overlays), [f.left, f.right]);
+    this.sy = scale([-top, top], [f.bottom, f.top]);
+  }
+
+  /** The step path of u over t: u[i] holds from t[i] to t[i+1], then u = 0 after the end. */
+  stepPath(context, t, u, end) {
+    const { sx, sy } = this;
+    context.beginPath();
+    context.moveTo(sx(t[0]), sy(u[0]));
+    for (let i = 1; i < t.length; i += 1) {
+      context.lineTo(sx(t[i]), sy(u[i - 1]));
+      context.lineTo(sx(t[i]), sy(u[i]));
+    }
+    context.lineTo(sx(end), sy(u[u.length - 1]));
+  }
+
+  paintStatic(context) {
+    const p = this.palette;
+    const f = this.frame();
+    const { sx, sy } = this;
+    const { t, u, solution } = this.trajectory;
+    const bound = solution.u_max;
+    const xTicks = niceTicks(sx.domain[0], sx.domain[1], Math.max(3, Math.floor((f.right - f.left) / 80)));
+    const yTicks = { step: bound, values: [-bound, 0, bound] };
+    this.paintAxes(context, sx, sy, xTicks, yTicks, "time t (s)", "u (m/s²)", (value) => (value === 0 ? "0" : fixed3(value).replace(/\.?0+$/, "")));
+
+    context.save();
+    this.clipToFrame(context);
+    context.strokeStyle = p["chart-axis"];
+    context.lineWidth = 1;
+    context.beginPath();
+    context.moveTo(f.left, Math.round(sy(0)) + 0.5);
+    context.lineTo(f.right, Math.round(sy(0)) + 0.5);
+    context.stroke();
+
+    // Each constant piece: a tinted bar to zero and a thick line at its level.
+    const end = sx.domain[1];
+    const pieces = [];
+    for (let i = 0; i < t.length; i += 1) {
+      const from = t[i];
+      const to = i + 1 < t.length ? t[i + 1] : end;
+      const last = pieces[pieces.length - 1];
+      if (last && last.u === u[i]) last.to = to;
+      else pieces.push({ u: u[i], from, to });
+    }
+    for (const piece of pieces) {
+      if (piece.u === 0) continue;
+      context.fillStyle = piece.u < 0 ? p["region-minus"] : p["region-plus"];
+      const y0 = sy(0);
+      const y1 = sy(piece.u);
+      context.fillRect(sx(piece.from), Math.min(y0, y1), sx(piece.to) - sx(piece.from), Math.abs(y1 - y0));
+    }
+    context.lineWidth = 3;
+    context.lineCap = "round";
+    context.lineJoin = "round";
+    for (let k = 0; k < pieces.length; k += 1) {
+      const piece = pieces[k];
+      context.strokeStyle = controlColour(p, piece.u);
+      context.beginPath();
+      context.moveTo(sx(piece.from), sy(piece.u));
+      context.lineTo(sx(piece.to), sy(piece.u));
+      context.stroke();
+      const next = pieces[k + 1];
+      if (next) {
+        context.strokeStyle = p["c-curve"];
+        context.lineWidth = 1.5;
+        context.beginPath();
+        context.moveTo(sx(next.from), sy(piece.u));
+        context.lineTo(sx(next.from), sy(next.u));
+        context.stroke();
+        context.lineWidth = 3;
+      }
+    }
+
+    for (const overlay of this.overlays) {
+      if (!overlay.t || !overlay.u) continue;
+      context.strokeStyle = this.overlayColour(overlay);
+      context.lineWidth = 1.75;
+      context.setLineDash([3, 4]);
+      this.stepPath(context, overlay.t, overlay.u, overlay.t[overlay.t.length - 1]);
+      context.stroke();
+      context.setLineDash([]);
+    }
+    context.restore();
+
+    this.paintTimeMarks(context, f.top + 4);
+  }
+
+  paintCursor(context, time) {
+    const p = this.palette;
+    const { t, u } = this.trajectory;
+    this.paintTimeCursor(context, time);
+    const value = stepAt(t, u, time);
+    dot(context, this.sx(Math.min(time, this.sx.domain[1])), this.sy(value), 5, controlColour(p, value), p["c-marker-ring"]);
+  }
+}
+
+/**
+ * The three charts of the page, kept in step: one trajectory, one set of overlays, one time.
+ * Sizing follows each canvas's box (ResizeObserver); colours follow the colour scheme.
+ */
+export class ChartSet {
+  constructor({ phase, state, control }) {
+    this.charts = [new PhasePlaneChart(phase), new StateChart(state), new ControlChart(control)];
+    this.time = 0;
+    this.onRepaint = null;
+    const palette = readPalette();
+    for (const chart of this.charts) chart.setPalette(palette);
+
+    const byCanvas = new Map(this.charts.map((chart) => [chart.canvas, chart]));
+    this.observer = new ResizeObserver((entries) => {
+      for (const entry of entries) {
+        const chart = byCanvas.get(entry.target);
+        const box = entry.devicePixelContentBoxSize && entry.devicePixelContentBoxSize[0];
+        const { width, height } = entry.contentRect;
+        const ratio = window.devicePixelRatio || 1;
+        chart.resize(width, height, box ? box.inlineSize : Math.round(width * ratio), box ? box.blockSize : Math.round(height * ratio));
+      }
+      this.render();
+    });
+    for (const chart of this.charts) {
+      try {
+        this.observer.observe(chart.canvas, { box: "device-pixel-content-box" });
+      } catch {
+        this.observer.observe(chart.canvas);
+      }
+    }
+
+    const scheme = window.matchMedia("(prefers-color-scheme: dark)");
+    scheme.addEventListener("change", () => this.refreshPalette());
+  }
+
+  refreshPalette() {
+    const palette = readPalette();
+    for (const chart of this.charts) chart.setPalette(palette);
+    this.render();
+  }
+
+  setTrajectory(trajectory) {
+    for (const chart of this.charts) chart.setTrajectory(trajectory);
+    this.render();
+  }
+
+  /** Extra trajectories to draw over the ideal one, e.g. a closed-loop simulation. */
+  setOverlays(overlays) {
+    for (const chart of this.charts) chart.setOverlays(overlays || []);
+    this.render();
+  }
+
+  setTime(time) {
+    this.time = time;
+    this.render();
+  }
+
+  render() {
+    let repainted = false;
+    for (const chart of this.charts) repainted = chart.render(this.time) || repainted;
+    if (repainted && this.onRepaint) this.onRepaint();
+  }
+}

@@ -1,0 +1,234 @@
+//! Every class of bad input gets a clear 4xx problem+json naming the parameter.
+
+use crate::helpers::{expect_problem, spawn_app};
+
+#[tokio::test]
+async fn non_finite_numbers_are_rejected_with_422() {
+    let app = spawn_app().await;
+    for (query, parameter) in [
+        ("x0=NaN&v0=0&u_max=1", "x0"),
+        ("x0=1&v0=inf&u_max=1", "v0"),
+        ("x0=1&v0=0&u_max=-infinity", "u_max"),
+        ("x0=1&v0=0&u_max=infinity", "u_max"),
+    ] {
+        expect_problem(
+            app.get(&format!("/solve?{query}")).await,
+            422,
+            Some(parameter),
+        )
+        .await;
+    }
+}
+
+#[tokio::test]
+async fn out_of_range_numbers_are_rejected_with_422() {
+    let app = spawn_app().await;
+    for (query, parameter) in [
+        ("x0=1&v0=0&u_max=0", "u_max"),
+        ("x0=1&v0=0&u_max=-3", "u_max"),
+        ("x0=2e12&v0=0&u_max=1", "x0"),
+        ("x0=1&v0=-1e13&u_max=1", "v0"),
+        ("x0=1&v0=0&u_max=1e300", "u_max"),
+    ] {
+        let body = expect_problem(
+            app.get(&format!("/solve?{query}")).await,
+            422,
+            Some(parameter),
+        )
+        .await;
+        assert!(
+            body["detail"].as_str().unwrap().contains(" to "),
+            "says what is allowed: {body}"
+        );
+    }
+    let body = expect_problem(
+        app.post_json("/solve", r#"{"x0":1,"v0":0,"u_max":0}"#)
+            .await,
+        422,
+        Some("u_max"),
+    )
+    .await;
+    assert_eq!(body["type"], "/problems/out-of-range");
+}
+
+#[tokio::test]
+async fn a_missing_parameter_is_named() {
+    let app = spawn_app().await;
+    expect_problem(app.get("/solve?x0=1&v0=0").await, 422, Some("u_max")).await;
+    expect_problem(app.get("/trajectory").await, 422, Some("x0")).await;
+    expect_problem(
+        app.post_json("/solve", r#"{"x0":1,"u_max":2}"#).await,
+        422,
+        Some("v0"),
+    )
+    .await;
+}
+
+#[tokio::test]
+async fn an_unknown_parameter_is_named_with_the_accepted_ones() {
+    let app = spawn_app().await;
+    let body = expect_problem(app.get("/solve?x0=1&v0=0&umax=1").await, 400, Some("umax")).await;
+    assert!(body["detail"].as_str().unwrap().contains("u_max"));
+    expect_problem(
+        app.post_json("/trajectory", r#"{"x0":1,"v0":0,"u_max":1,"extra":true}"#)
+            .await,
+        400,
+        Some("extra"),
+    )
+    .await;
+    expect_problem(
+        app.get("/solve?x0=1&v0=0&u_max=1&samples=3").await,
+        400,
+        Some("samples"),
+    )
+    .await;
+}
+
+#[tokio::test]
+async fn a_wrong_type_is_rejected_with_422() {
+    let app = spawn_app().await;
+    expect_problem(
+        app.get("/solve?x0=eight&v0=0&u_max=1").await,
+        422,
+        Some("x0"),
+    )
+    .await;
+    expect_problem(app.get("/solve?x0=&v0=0&u_max=1").await, 422, Some("x0")).await;
+    for body in [
+        r#"{"x0":"8","v0":2,"u_max":3}"#,
+        r#"{"x0":null,"v0":2,"u_max":3}"#,
+        r#"{"x0":[8],"v0":2,"u_max":3}"#,
+        r#"{"x0":true,"v0":2,"u_max":3}"#,
+    ] {
+        expect_problem(app.post_json("/solve", body).await, 422, Some("x0")).await;
+    }
+    expect_problem(
+        app.post_json("/trajectory", r#"{"x0":8,"v0":2,"u_max":3,"format":1}"#)
+            .await,
+        422,
+        Some("format"),
+    )
+    .await;
+}
+
+#[tokio::test]
+async fn malformed_json_and_non_objects_are_rejected_with_400() {
+    let app = spawn_app().await;
+    for body in [
+        r#"{"x0":8,"v0":2,"#,
+        "[8,2,3]",
+        "8",
+        "",
+        r#"{"x0":1e400,"v0":2,"u_max":3}"#,
+        "\u{0}",
+    ] {
+        expect_problem(app.post_json("/solve", body).await, 400, None).await;
+    }
+}
+
+#[tokio::test]
+async fn a_wrong_content_type_is_rejected_with_415() {
+    let app = spawn_app().await;
+    let response = app
+        .client
+        .post(app.url("/solve"))
+        .header("content-type", "text/plain")
+        .body(r#"{"x0":8,"v0":2,"u_max":3}"#)
+        .send()
+        .await
+        .unwrap();
+    expect_problem(response, 415, None).await;
+    let response = app
+        .client
+        .post(app.url("/trajectory"))
+        .body(r#"{"x0":8,"v0":2,"u_max":3}"#)
+        .send()
+        .await
+        .unwrap();
+    expect_problem(response, 415, None).await;
+}
+
+#[tokio::test]
+async fn duplicate_keys_are_rejected_in_query_and_json() {
+    let app = spawn_app().await;
+    expect_problem(
+        app.get("/solve?x0=1&x0=2&v0=0&u_max=1").await,
+        400,
+        Some("x0"),
+    )
+    .await;
+    expect_problem(
+        app.post_json("/solve", r#"{"x0":1,"v0":0,"u_max":1,"u_max":2}"#)
+            .await,
+        400,
+        Some("u_max"),
+    )
+    .await;
+}
+
+#[tokio::test]
+async fn samples_out_of_range_are_rejected() {
+    let app = spawn_app().await;
+    for samples in ["1", "0", "10001", "-5", "2.5", "1e3", "many"] {
+        expect_problem(
+            app.get(&format!("/trajectory?x0=1&v0=0&u_max=1&samples={samples}"))
+                .await,
+            422,
+            Some("samples"),
+        )
+        .await;
+    }
+    expect_problem(
+        app.get("/trajectory?x0=1&v0=0&u_max=1&format=xml").await,
+        422,
+        Some("format"),
+    )
+    .await;
+    assert_eq!(
+        app.get("/trajectory?x0=1&v0=0&u_max=1&samples=10000")
+            .await
+            .status(),
+        200
+    );
+}
+
+#[tokio::test]
+async fn a_body_over_16_kib_gets_413() {
+    let app = spawn_app().await;
+    let padding = " ".repeat(17 * 1024);
+    let body = format!(r#"{{"x0":1,"v0":0,"u_max":1}}{padding}"#);
+    expect_problem(app.post_json("/solve", &body).await, 413, None).await;
+    let small = format!(r#"{{"x0":1,"v0":0,"u_max":1}}{}"#, " ".repeat(15 * 1024));
+    assert_eq!(app.post_json("/solve", &small).await.status(), 200);
+}
+
+#[tokio::test]
+async fn a_wrong_method_gets_405_with_allow() {
+    let app = spawn_app().await;
+    let response = app.client.delete(app.url("/solve")).send().await.unwrap();
+    let allow = response
+        .headers()
+        .get("allow")
+        .map(|v| v.to_str().unwrap().to_owned());
+    expect_problem(response, 405, None).await;
+    let allow = allow.expect("an Allow header");
+    assert!(allow.contains("GET") && allow.contains("POST"), "{allow}");
+}
+
+#[tokio::test]
+async fn an_unknown_path_gets_404_problem() {
+    let app = spawn_app().await;
+    expect_problem(app.get("/no/such/thing").await, 404, None).await;
+}
+
+#[tokio::test]
+async fn a_query_string_on_a_post_is_refused() {
+    let app = spawn_app().await;
+    expect_problem(
+        app.post_json("/solve?x0=1", r#"{"x0":1,"v0":0,"u_max":1}"#)
+            .await,
+        400,
+        Some("x0"),
+    )
+    .await;
+}

@@ -1,0 +1,97 @@
+//! Starting the real application on a free port, and small request helpers.
+
+use std::net::SocketAddr;
+
+pub struct TestApp {
+    pub address: SocketAddr,
+    pub client: reqwest::Client,
+    _shutdown: tokio::sync::oneshot::Sender<()>,
+}
+
+impl TestApp {
+    pub fn url(&self, path_and_query: &str) -> String {
+        format!("http://{}{}", self.address, path_and_query)
+    }
+
+    pub async fn get(&self, path_and_query: &str) -> reqwest::Response {
+        self.client
+            .get(self.url(path_and_query))
+            .send()
+            .await
+            .expect("the server answers")
+    }
+
+    pub async fn post_json(&self, path: &str, body: &str) -> reqwest::Response {
+        self.client
+            .post(self.url(path))
+            .header("content-type", "application/json")
+            .body(body.to_owned())
+            .send()
+            .await
+            .expect("the server answers")
+    }
+
+    pub async fn get_json(&self, path_and_query: &str) -> serde_json::Value {
+        let response = self.get(path_and_query).await;
+        assert_eq!(response.status(), 200, "GET {path_and_query}");
+        response.json().await.expect("a JSON body")
+    }
+}
+
+/// Binds port 0, serves the same application `main` serves, and stops it when the
+/// returned value is dropped.
+pub async fn spawn_app() -> TestApp {
+    let listener = tokio::net::TcpListener::bind("127.0.0.1:0")
+        .await
+        .expect("bind port 0");
+    let address = listener.local_addr().expect("bound address");
+    let (shutdown, stopped) = tokio::sync::oneshot::channel::<()>();
+    let app = bangbang::http::app(bangbang::http::Config::default());
+    tokio::spawn(bangbang::server::serve(listener, app, async move {
+        let _ = stopped.await;
+    }));
+    TestApp {
+        address,
+        client: reqwest::Client::builder()
+            .no_proxy()
+            .build()
+            .expect("an HTTP client"),
+        _shutdown: shutdown,
+    }
+}
+
+/// Asserts an RFC 9457 problem response and returns its body.
+pub async fn expect_problem(
+    response: reqwest::Response,
+    status: u16,
+    parameter: Option<&str>,
+) -> serde_json::Value {
+    assert_eq!(response.status().as_u16(), status, "status");
+    let content_type = response
+        .headers()
+        .get("content-type")
+        .and_then(|value| value.to_str().ok())
+        .unwrap_or("")
+        .to_owned();
+    assert_eq!(content_type, "application/problem+json");
+    let body: serde_json::Value = response.json().await.expect("a JSON problem body");
+    for field in ["type", "title", "detail"] {
+        assert!(body[field].is_string(), "problem has a {field}: {body}");
+    }
+    assert_eq!(body["status"], status);
+    if let Some(parameter) = parameter {
+        assert_eq!(body["parameter"], parameter, "{body}");
+        let detail = body["detail"].as_str().unwrap_or("");
+        assert!(
+            detail.contains(parameter),
+            "detail names {parameter}: {detail}"
+        );
+    }
+    body
+}
+
+pub fn number(value: &serde_json::Value) -> f64 {
+    value
+        .as_f64()
+        .unwrap_or_else(|| panic!("a number, got {value}"))
+}

@@ -1,0 +1,136 @@
+//! The service around the API: health, spec, docs, CORS, compression, the page.
+
+use crate::helpers::spawn_app;
+
+#[tokio::test]
+async fn healthz_answers_ok() {
+    let app = spawn_app().await;
+    let response = app.get("/healthz").await;
+    assert_eq!(response.status(), 200);
+    assert_eq!(response.text().await.unwrap(), "ok");
+}
+
+#[tokio::test]
+async fn the_committed_spec_equals_the_served_one() {
+    let app = spawn_app().await;
+    let served: serde_json::Value = app.get_json("/openapi.json").await;
+    let committed = std::fs::read_to_string(concat!(env!("CARGO_MANIFEST_DIR"), "/openapi.yaml"))
+        .expect("openapi.yaml is committed");
+    let generated = bangbang::http::openapi_yaml().expect("the spec renders");
+    assert!(
+        committed == generated,
+        "openapi.yaml is stale: regenerate it with `cargo run -- openapi > openapi.yaml`"
+    );
+    let from_yaml = bangbang::http::openapi();
+    assert_eq!(served, serde_json::to_value(from_yaml).unwrap());
+    for path in ["/solve", "/trajectory", "/healthz"] {
+        assert!(served["paths"][path].is_object(), "{path} is documented");
+    }
+}
+
+#[tokio::test]
+async fn the_spec_ranges_are_the_ranges_the_server_enforces() {
+    use bangbang::http::solve::{U_MAX_RANGE, V0_RANGE, X0_RANGE};
+    let app = spawn_app().await;
+    let spec = app.get_json("/openapi.json").await;
+    let params = spec["paths"]["/solve"]["get"]["parameters"]
+        .as_array()
+        .unwrap();
+    for (name, range) in [("x0", X0_RANGE), ("v0", V0_RANGE), ("u_max", U_MAX_RANGE)] {
+        let param = params
+            .iter()
+            .find(|p| p["name"] == name)
+            .expect("documented");
+        assert_eq!(
+            param["schema"]["minimum"].as_f64(),
+            Some(range.min),
+            "{name}"
+        );
+        assert_eq!(
+            param["schema"]["maximum"].as_f64(),
+            Some(range.max),
+            "{name}"
+        );
+        assert_eq!(param["required"], true);
+    }
+}
+
+#[tokio::test]
+async fn the_api_docs_page_is_served_offline() {
+    let app = spawn_app().await;
+    let response = app.get("/docs/").await;
+    assert_eq!(response.status(), 200);
+    let html = response.text().await.unwrap();
+    assert!(html.contains("swagger"), "a Swagger UI page");
+    assert!(!html.contains("https://"), "no assets from elsewhere");
+    assert_eq!(app.get("/docs/swagger-ui-bundle.js").await.status(), 200);
+}
+
+#[tokio::test]
+async fn any_origin_may_call_the_api_without_credentials() {
+    let app = spawn_app().await;
+    let response = app
+        .client
+        .get(app.url("/solve?x0=1&v0=0&u_max=1"))
+        .header("origin", "https://school.example")
+        .send()
+        .await
+        .unwrap();
+    assert_eq!(response.headers()["access-control-allow-origin"], "*");
+    assert!(
+        response
+            .headers()
+            .get("access-control-allow-credentials")
+            .is_none()
+    );
+    let preflight = app
+        .client
+        .request(reqwest::Method::OPTIONS, app.url("/solve"))
+        .header("origin", "https://school.example")
+        .header("access-control-request-method", "POST")
+        .header("access-control-request-headers", "content-type")
+        .send()
+        .await
+        .unwrap();
+    assert!(preflight.status().is_success());
+    assert_eq!(preflight.headers()["access-control-allow-origin"], "*");
+    assert!(preflight.headers().get("access-control-max-age").is_some());
+}
+
+#[tokio::test]
+async fn responses_are_compressed_when_asked() {
+    let app = spawn_app().await;
+    for encoding in ["gzip", "br"] {
+        let response = app
+            .client
+            .get(app.url("/trajectory?x0=8&v0=2&u_max=3&samples=1000"))
+            .header("accept-encoding", encoding)
+            .send()
+            .await
+            .unwrap();
+        assert_eq!(response.status(), 200);
+        assert_eq!(response.headers()["content-encoding"], encoding);
+    }
+}
+
+#[tokio::test]
+async fn the_page_is_served_at_the_root_with_an_etag() {
+    let app = spawn_app().await;
+    let response = app.get("/").await;
+    assert_eq!(response.status(), 200);
+    assert!(
+        response.headers()["content-type"]
+            .to_str()
+            .unwrap()
+            .starts_with("text/html")
+    );
+    let etag = response.headers()["etag"].to_str().unwrap().to_owned();
+    let again = app
+        .client
+        .get(app.url("/"))
+        .header("if-none-match", &etag)
+        .send()
+        .await
+        .unwrap();
+    assert_eq!(again.status(), 304);
+}

@@ -1,0 +1,430 @@
+//! The control core, checked against independent computations: hand-derived known
+//! cases, exact integration of the returned arcs, re-solving along the path, and a
+//! brute-force search over switch times.
+
+use bangbang::control::{Case, Problem, Solution, solve};
+use proptest::prelude::*;
+
+fn solved(x0: f64, v0: f64, u_max: f64) -> Solution {
+    let problem = Problem::new(x0, v0, u_max).expect("a valid problem");
+    solve(&problem).expect("a representable answer")
+}
+
+fn close(actual: f64, expected: f64, tolerance: f64) -> bool {
+    (actual - expected).abs() <= tolerance * expected.abs().max(1.0)
+}
+
+/// Exact integration of constant control u over dt, written out here on purpose
+/// instead of calling the crate.
+fn integrate(x: f64, v: f64, u: f64, dt: f64) -> (f64, f64) {
+    let du = u * dt;
+    (x + dt * (v + 0.5 * du), v + du)
+}
+
+// x0 = 8, v0 = 2, u_max = 3. σ = 8 + 2·2/6 > 0: above the curve, brake first (u = −3).
+// Under u = −3 the energy x + v²/6 stays 8 + 4/6 = 26/3. The arc meets the lower branch
+// of the curve, x = v²/6 (v < 0), where 2·v²/6 = 26/3, so v = −√26 ≈ −5.09902 and
+// x = 26/6 ≈ 4.33333. Reaching v = −√26 from v = 2 at rate 3 takes (2 + √26)/3 ≈ 2.36634 s;
+// braking from −√26 to 0 at rate 3 takes √26/3 ≈ 1.69967 s more: t_final ≈ 4.06601 s.
+#[test]
+fn the_worked_example_brakes_then_pushes() {
+    let solution = solved(8.0, 2.0, 3.0);
+    let switch = solution.switch().expect("one switch");
+    let root = 26f64.sqrt();
+    assert_eq!(solution.case(), Case::AboveCurve);
+    assert!(close(switch.t, (2.0 + root) / 3.0, 1e-14));
+    assert!(close(switch.v, -root, 1e-14));
+    assert!(close(switch.x, 26.0 / 6.0, 1e-14));
+    assert!(close(solution.t_final(), (2.0 + 2.0 * root) / 3.0, 1e-14));
+    assert!((switch.t - 2.36634).abs() < 5e-6);
+    assert!((switch.v + 5.09902).abs() < 5e-6);
+    assert!((solution.t_final() - 4.06601).abs() < 5e-6);
+    assert_eq!(solution.first_control(), Some(-3.0));
+    assert_eq!(solution.second_control(), Some(3.0));
+    assert_eq!(solution.switches(), 1);
+}
+
+// x0 = −5, v0 = −1, u_max = 10. σ = −5 − 1/20 < 0: below the curve, push first (u = +10).
+// Under u = +10, x − v²/20 stays −5 − 1/20 = −101/20. The arc meets the upper branch,
+// x = −v²/20 (v > 0), where −2·v²/20 = −101/20: v = √50.5 ≈ 7.10634. From v = −1 that takes
+// (1 + √50.5)/10 ≈ 0.81063 s, then √50.5/10 ≈ 0.71063 s of braking: t_final ≈ 1.52127 s.
+// (The seed's 0.63 s and 1.26 s contradict its own formulas.)
+#[test]
+fn the_second_worked_example_pushes_then_brakes() {
+    let solution = solved(-5.0, -1.0, 10.0);
+    let switch = solution.switch().expect("one switch");
+    let root = 50.5f64.sqrt();
+    assert_eq!(solution.case(), Case::BelowCurve);
+    assert!(close(switch.t, (1.0 + root) / 10.0, 1e-14));
+    assert!(close(switch.v, root, 1e-14));
+    assert!(close(switch.x, -50.5 / 20.0, 1e-14));
+    assert!(close(solution.t_final(), (1.0 + 2.0 * root) / 10.0, 1e-14));
+    assert!((switch.t - 0.81063).abs() < 5e-6);
+    assert!((solution.t_final() - 1.52127).abs() < 5e-6);
+    assert_eq!(solution.first_control(), Some(10.0));
+    assert_eq!(solution.second_control(), Some(-10.0));
+}
+
+// From rest at x0 = 1 with u_max = 1 the motion is symmetric: brake to the midpoint
+// x = 1/2 in time t with t²/2 = 1/2, so t_switch = 1, v_switch = −1, t_final = 2 = 2·t_switch.
+#[test]
+fn from_rest_the_switch_comes_at_half_time() {
+    let solution = solved(1.0, 0.0, 1.0);
+    let switch = solution.switch().expect("one switch");
+    assert!(close(switch.t, 1.0, 1e-15));
+    assert!(close(switch.v, -1.0, 1e-15));
+    assert!(close(switch.x, 0.5, 1e-15));
+    assert!(close(solution.t_final(), 2.0, 1e-15));
+}
+
+// x0 = 0, v0 = 1, u_max = 1: σ = 1/2 > 0, brake. x + v²/2 stays 1/2; the lower branch
+// x = v²/2 is met at v² = 1/2, v = −1/√2, after 1 + 1/√2 s; t_final = 1 + 2/√2 = 1 + √2.
+#[test]
+fn moving_through_the_target_overshoots_and_comes_back() {
+    let solution = solved(0.0, 1.0, 1.0);
+    let switch = solution.switch().expect("one switch");
+    assert!(close(switch.t, 1.0 + 0.5f64.sqrt(), 1e-15));
+    assert!(close(switch.v, -(0.5f64.sqrt()), 1e-15));
+    assert!(close(solution.t_final(), 1.0 + 2f64.sqrt(), 1e-15));
+}
+
+// x0 = −2, v0 = 2, u_max = 1 lies on the curve (−v|v|/2 = −2): brake at −1 for 2 s, no switch.
+#[test]
+fn a_state_on_the_curve_needs_no_switch() {
+    let solution = solved(-2.0, 2.0, 1.0);
+    assert_eq!(solution.case(), Case::OnCurve);
+    assert_eq!(solution.switches(), 0);
+    assert_eq!(solution.switch(), None);
+    assert_eq!(solution.second_control(), None);
+    assert_eq!(solution.first_control(), Some(-1.0));
+    assert!(close(solution.t_final(), 2.0, 1e-15));
+    assert_eq!(solution.arcs().len(), 1);
+}
+
+#[test]
+fn at_the_origin_nothing_is_done() {
+    let solution = solved(0.0, -0.0, 5.0);
+    assert_eq!(solution.case(), Case::Origin);
+    assert_eq!(solution.t_final(), 0.0);
+    assert_eq!(solution.first_control(), None);
+    assert!(solution.arcs().is_empty());
+    let samples = solution.sample(50);
+    assert_eq!(samples.t, vec![0.0]);
+    assert_eq!((samples.x[0], samples.v[0], samples.u[0]), (0.0, 0.0, 0.0));
+}
+
+#[test]
+fn u_max_of_zero_is_rejected_and_named() {
+    let err = Problem::new(1.0, 1.0, 0.0).unwrap_err();
+    assert_eq!(err.field().name(), "u_max");
+    assert!(Problem::new(1.0, 1.0, -2.0).is_err());
+    assert_eq!(
+        Problem::new(f64::NAN, 1.0, 1.0).unwrap_err().field().name(),
+        "x0"
+    );
+    assert_eq!(
+        Problem::new(1.0, f64::INFINITY, 1.0)
+            .unwrap_err()
+            .field()
+            .name(),
+        "v0"
+    );
+}
+
+#[test]
+fn an_answer_too_large_for_f64_is_an_error_not_an_infinity() {
+    let problem = Problem::new(1.0, 1e300, 1e-300).unwrap();
+    assert!(solve(&problem).is_err());
+}
+
+// x0 = 0, v0 = 1e-200, u_max = 1e200: σ = v0²/(2U) = 5e-601 > 0, so brake first;
+// t_final = (1 + √2)·v0/U ≈ 2.4e-400, far below the smallest positive f64 (4.9e-324).
+// The correctly rounded answer is 0: the solver says so rather than inventing a time.
+#[test]
+fn times_below_the_f64_range_round_to_zero() {
+    let solution = solved(0.0, 1e-200, 1e200);
+    assert_eq!(solution.t_final(), 0.0);
+    assert_eq!(solution.case(), Case::AboveCurve);
+    assert!(solution.arcs().iter().all(|arc| arc.t_end == 0.0));
+}
+
+/// Largest |x| and |v| along the path, from the arcs and the turn point, computed here.
+fn path_scale(solution: &Solution) -> (f64, f64) {
+    let (mut x, mut v) = (0f64, 0f64);
+    for arc in solution.arcs() {
+        x = x.max(arc.x_start.abs()).max(arc.x_end.abs());
+        v = v.max(arc.v_start.abs()).max(arc.v_end.abs());
+        if arc.v_start * arc.v_end < 0.0 {
+            let (x_turn, _) = integrate(arc.x_start, arc.v_start, arc.u, -arc.v_start / arc.u);
+            x = x.max(x_turn.abs());
+        }
+    }
+    (x, v)
+}
+
+/// Integrates the arcs one after the other from (x0, v0), checks each stated end and
+/// the final state; residuals are relative to the path's scale.
+fn check_arcs_reach_the_origin(solution: &Solution, tolerance: f64) -> Result<(), TestCaseError> {
+    let problem = solution.problem();
+    let (x_scale, v_scale) = path_scale(solution);
+    let (mut x, mut v, mut t) = (problem.x0(), problem.v0(), 0.0);
+    for arc in solution.arcs() {
+        prop_assert_eq!(arc.t_start, t);
+        prop_assert!(arc.t_end >= arc.t_start);
+        prop_assert_eq!(arc.u.abs(), problem.u_max());
+        prop_assert!((arc.x_start - x).abs() <= tolerance * x_scale);
+        prop_assert!((arc.v_start - v).abs() <= tolerance * v_scale);
+        (x, v) = integrate(x, v, arc.u, arc.t_end - arc.t_start);
+        t = arc.t_end;
+        prop_assert!(
+            (arc.x_end - x).abs() <= tolerance * x_scale,
+            "arc end x {} vs integrated {}",
+            arc.x_end,
+            x
+        );
+        prop_assert!((arc.v_end - v).abs() <= tolerance * v_scale);
+    }
+    prop_assert_eq!(t, solution.t_final());
+    prop_assert!(
+        x.abs() <= tolerance * x_scale,
+        "final x {x} (scale {x_scale})"
+    );
+    prop_assert!(
+        v.abs() <= tolerance * v_scale,
+        "final v {v} (scale {v_scale})"
+    );
+    Ok(())
+}
+
+/// A number spread over many orders of magnitude, both signs, and zero.
+fn wide(max_exponent: f64) -> impl Strategy<Value = f64> {
+    prop_oneof![
+        1 => Just(0.0),
+        12 => (-max_exponent..max_exponent, any::<bool>())
+            .prop_map(|(exponent, negative)| {
+                let magnitude = 10f64.powf(exponent);
+                if negative { -magnitude } else { magnitude }
+            }),
+    ]
+}
+
+fn positive(max_exponent: f64) -> impl Strategy<Value = f64> {
+    (-max_exponent..max_exponent).prop_map(|exponent| 10f64.powf(exponent))
+}
+
+/// The page's own ranges, where most teaching happens.
+fn classroom() -> impl Strategy<Value = (f64, f64, f64)> {
+    (-10.0..10.0f64, -5.0..5.0f64, 1.0..50.0f64)
+}
+
+proptest! {
+    #![proptest_config(ProptestConfig::with_cases(10_000))]
+
+    #[test]
+    fn the_arcs_integrated_exactly_end_at_the_origin(
+        x0 in wide(100.0), v0 in wide(100.0), u_max in positive(100.0)
+    ) {
+        let solution = solved(x0, v0, u_max);
+        check_arcs_reach_the_origin(&solution, 1e-9)?;
+    }
+
+    #[test]
+    fn extreme_magnitudes_give_finite_answers_or_an_overflow_error(
+        x0 in wide(307.0), v0 in wide(307.0), u_max in positive(307.0)
+    ) {
+        let problem = Problem::new(x0, v0, u_max).unwrap();
+        match solve(&problem) {
+            Ok(solution) => {
+                let values = [solution.t_final()]
+                    .into_iter()
+                    .chain(solution.arcs().iter().flat_map(|arc| {
+                        [arc.u, arc.t_start, arc.t_end, arc.x_start, arc.v_start, arc.x_end, arc.v_end]
+                    }));
+                for value in values {
+                    prop_assert!(value.is_finite());
+                }
+                let switch = solution.switch();
+                if let Some(switch) = switch {
+                    prop_assert!(0.0 <= switch.t && switch.t <= solution.t_final());
+                }
+                // Durations below the normal f64 range are rounded (to subnormals or 0),
+                // so exact integration cannot close the path there; see
+                // times_below_the_f64_range_round_to_zero.
+                if solution.t_final() >= f64::MIN_POSITIVE {
+                    check_arcs_reach_the_origin(&solution, 1e-9)?;
+                }
+            }
+            Err(_) => {
+                // Only when the answer really is out of range: estimate the time and the
+                // distances in logarithms, independently of the solver.
+                let (lx, lv, lu) = (x0.abs().log10(), v0.abs().log10(), u_max.log10());
+                let time = (lv - lu).max((lx - lu) / 2.0);
+                let distance = lx.max(2.0 * lv - lu);
+                let speed = lv.max((lx + lu) / 2.0);
+                prop_assert!(time.max(distance).max(speed) > 306.0,
+                    "overflow reported for log10 t≈{time}, x≈{distance}, v≈{speed}");
+            }
+        }
+    }
+
+    #[test]
+    fn the_switch_comes_between_start_and_finish(
+        x0 in wide(50.0), v0 in wide(50.0), u_max in positive(50.0)
+    ) {
+        let solution = solved(x0, v0, u_max);
+        if let Some(switch) = solution.switch() {
+            prop_assert!(0.0 <= switch.t);
+            prop_assert!(switch.t <= solution.t_final());
+            prop_assert_eq!(solution.switches(), 1);
+        }
+        prop_assert!(solution.t_final() >= 0.0);
+    }
+}
+
+proptest! {
+    #![proptest_config(ProptestConfig::with_cases(2_000))]
+
+    /// Bellman: from the state reached at time t on the optimal path, the optimal time
+    /// to go is t_final − t. Near the second arc the state is on the curve only to
+    /// rounding, and the time to go grows like 2·√(δσ/U) on one side of the curve, so
+    /// the tolerance carries that square-root term for δσ of a few ulps.
+    #[test]
+    fn the_remaining_time_falls_at_rate_one(
+        x0 in wide(30.0), v0 in wide(30.0), u_max in positive(30.0), fraction in 0.0..1.0f64
+    ) {
+        let solution = solved(x0, v0, u_max);
+        let t = solution.t_final() * fraction;
+        let state = solution.state_at(t);
+        let rest = solved(state.x, state.v, u_max);
+        let reach = state.x.abs() + state.v * state.v / (2.0 * u_max);
+        let tolerance = 1e-9 * solution.t_final() + 2.0 * (16.0 * f64::EPSILON * reach / u_max).sqrt();
+        prop_assert!(
+            (rest.t_final() - (solution.t_final() - t)).abs() <= tolerance,
+            "at t = {t}: time to go {} vs {}", rest.t_final(), solution.t_final() - t
+        );
+    }
+
+    /// Across the curve the time to go changes continuously: a small step δ either side
+    /// of a curve point changes it by at most about 2·√(δ/U), and not by a jump.
+    #[test]
+    fn the_final_time_is_continuous_across_the_switching_curve(
+        v in wide(30.0), u_max in positive(30.0), step in prop_oneof![Just(1e-6), Just(1e-10)]
+    ) {
+        prop_assume!(v != 0.0);
+        let x = -v * v.abs() / (2.0 * u_max);
+        let on = solved(x, v, u_max).t_final();
+        let delta = step * x.abs();
+        let bound = 3.0 * (delta / u_max).sqrt() + 1e-12 * on;
+        for side in [-1.0, 1.0] {
+            let near = solved(x + side * delta, v, u_max).t_final();
+            prop_assert!((near - on).abs() <= bound, "side {side}: {near} vs {on} (bound {bound})");
+        }
+        prop_assert!(close(on, v.abs() / u_max, 1e-12));
+    }
+
+    #[test]
+    fn samples_follow_the_arcs_and_include_the_switch_exactly(
+        (x0, v0, u_max) in classroom(), n in 2usize..400
+    ) {
+        let solution = solved(x0, v0, u_max);
+        let samples = solution.sample(n);
+        let len = samples.len();
+        prop_assert!(len == n || len == n + 1);
+        prop_assert_eq!(samples.x.len(), len);
+        prop_assert_eq!(samples.v.len(), len);
+        prop_assert_eq!(samples.u.len(), len);
+        prop_assert_eq!(samples.t[0], 0.0);
+        prop_assert_eq!(samples.t[len - 1], solution.t_final());
+        prop_assert!(samples.t.windows(2).all(|pair| pair[0] < pair[1]));
+        if let Some(switch) = solution.switch() {
+            prop_assert!(samples.t.contains(&switch.t));
+        }
+        prop_assert_eq!(samples.u[len - 1], 0.0);
+        let (x_scale, v_scale) = path_scale(&solution);
+        for i in 0..len {
+            let t = samples.t[i];
+            let arc = solution.arcs().iter().find(|arc| t < arc.t_end);
+            let Some(arc) = arc else { continue };
+            prop_assert_eq!(samples.u[i], arc.u);
+            let (x, v) = integrate(arc.x_start, arc.v_start, arc.u, t - arc.t_start);
+            prop_assert!((samples.x[i] - x).abs() <= 1e-9 * x_scale);
+            prop_assert!((samples.v[i] - v).abs() <= 1e-9 * v_scale);
+        }
+    }
+}
+
+/// All one-switch bang-bang schedules that end at rest at the origin, found by scanning
+/// the first arc's length on a grid and refining sign changes by bisection. Returns the
+/// shortest total time and its switch time.
+///
+/// With first control u1 for τ1 and u2 = −u1 for τ2, the final velocity is
+/// v0 + u1·(τ1 − τ2), so τ2 = τ1 + v0/u1, and the final position is a function of τ1 alone.
+fn brute_force_fastest(x0: f64, v0: f64, u_max: f64) -> Option<(f64, f64)> {
+    // A feasible (not optimal) plan bounds the search: stop, then go from rest.
+    let stop = v0.abs() / u_max;
+    let x_stopped = x0 + v0 * stop / 2.0;
+    let horizon = 1.01 * (stop + 2.0 * (x_stopped.abs() / u_max).sqrt()) + 1e-9;
+    let mut best: Option<(f64, f64)> = None;
+    for u1 in [u_max, -u_max] {
+        let first = (-v0 / u1).max(0.0);
+        let x_final = |tau1: f64| {
+            let tau2 = tau1 + v0 / u1;
+            let (x, v) = integrate(x0, v0, u1, tau1);
+            integrate(x, v, -u1, tau2).0
+        };
+        let steps = 20_000;
+        let mut previous = (first, x_final(first));
+        let mut consider = |tau1: f64| {
+            let total = tau1 + tau1 + v0 / u1;
+            if best.is_none_or(|(time, _)| total < time) {
+                best = Some((total, tau1));
+            }
+        };
+        if previous.1 == 0.0 {
+            consider(first);
+        }
+        for i in 1..=steps {
+            let tau = first + (horizon - first) * (i as f64 / steps as f64);
+            let value = x_final(tau);
+            if value == 0.0 {
+                consider(tau);
+            } else if previous.1 * value < 0.0 {
+                let (mut lo, mut hi) = (previous.0, tau);
+                for _ in 0..200 {
+                    let mid = 0.5 * (lo + hi);
+                    if (x_final(mid) < 0.0) == (x_final(lo) < 0.0) {
+                        lo = mid;
+                    } else {
+                        hi = mid;
+                    }
+                }
+                consider(0.5 * (lo + hi));
+            }
+            previous = (tau, value);
+        }
+    }
+    best
+}
+
+proptest! {
+    #![proptest_config(ProptestConfig::with_cases(300))]
+
+    #[test]
+    fn no_bang_bang_schedule_found_by_search_is_faster(
+        (x0, v0, u_max) in classroom()
+    ) {
+        let solution = solved(x0, v0, u_max);
+        prop_assume!(solution.case() != Case::Origin);
+        let (fastest, switch_time) = brute_force_fastest(x0, v0, u_max)
+            .expect("the search finds the schedules that reach the origin");
+        let t_final = solution.t_final();
+        prop_assert!(fastest >= t_final * (1.0 - 1e-9), "search found {fastest} < {t_final}");
+        prop_assert!(fastest <= t_final * (1.0 + 1e-7), "search's best {fastest} vs {t_final}");
+        let solver_switch = solution.switch().map_or(0.0, |switch| switch.t);
+        // On the curve the search's best has τ1 = 0 or τ2 = 0 (a single arc).
+        if solution.switch().is_some() {
+            prop_assert!((switch_time - solver_switch).abs() <= 1e-6 * t_final,
+                "switch {switch_time} vs {solver_switch}");
+        }
+    }
+}
