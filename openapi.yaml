@@ -23,6 +23,264 @@ paths:
               schema:
                 type: string
               example: ok
+  /simulate:
+    get:
+      tags:
+      - simulation
+      summary: Simulate by query string.
+      description: |-
+        A fixed-step simulation of ẍ = gain·u + disturbance − viscous·v − coulomb·sign(v)
+        under the chosen controller, sampled every sample_period with a zero-order hold,
+        optionally with measurement noise and delay and a rate-limited actuator; the
+        trajectory downsampled to `samples` points and metrics on the full resolution.
+      operationId: simulate_get
+      parameters:
+      - name: x0
+        in: query
+        description: Initial position x0 (m).
+        required: true
+        schema:
+          type: number
+          format: double
+          maximum: 1000
+          minimum: -1000
+        example: 8
+      - name: v0
+        in: query
+        description: Initial velocity v0 (m/s).
+        required: true
+        schema:
+          type: number
+          format: double
+          maximum: 1000
+          minimum: -1000
+        example: 2
+      - name: u_max
+        in: query
+        description: 'The actuator bound the controller assumes (m/s²): commands lie in [−u_max, u_max].'
+        required: true
+        schema:
+          type: number
+          format: double
+          maximum: 1000
+          minimum: 0.001
+        example: 3
+      - name: controller
+        in: query
+        required: false
+        schema:
+          type: string
+          description: The controller driving the plant; default `switching_curve`.
+          enum:
+          - open_loop
+          - switching_curve
+          - boundary_layer
+          - hybrid
+          - fhan
+      - name: sample_period
+        in: query
+        description: Controller sampling period h (s); the command is held between samples.
+        required: false
+        schema:
+          type: number
+          format: double
+          default: 0.001
+          maximum: 1
+          minimum: 0.00001
+      - name: gain
+        in: query
+        description: 'Actual / assumed authority: the plant receives gain·u.'
+        required: false
+        schema:
+          type: number
+          format: double
+          default: 1
+          maximum: 10
+          minimum: 0
+      - name: disturbance
+        in: query
+        description: Constant acceleration acting on the plant (m/s²).
+        required: false
+        schema:
+          type: number
+          format: double
+          default: 0
+          maximum: 1000
+          minimum: -1000
+      - name: viscous
+        in: query
+        description: Viscous friction c in −c·v (1/s).
+        required: false
+        schema:
+          type: number
+          format: double
+          default: 0
+          maximum: 1000
+          minimum: 0
+      - name: coulomb
+        in: query
+        description: |-
+          Coulomb friction μ in −μ·sign(v), also the static friction: at rest the mass
+          sticks while |gain·u + disturbance| ≤ μ (m/s²).
+        required: false
+        schema:
+          type: number
+          format: double
+          default: 0
+          maximum: 1000
+          minimum: 0
+      - name: delay
+        in: query
+        description: Measurement delay (s), rounded to whole sample periods.
+        required: false
+        schema:
+          type: number
+          format: double
+          default: 0
+          maximum: 1
+          minimum: 0
+      - name: noise_std
+        in: query
+        description: Standard deviation of the Gaussian noise added to the measured x and v.
+        required: false
+        schema:
+          type: number
+          format: double
+          default: 0
+          maximum: 1000
+          minimum: 0
+      - name: seed
+        in: query
+        description: 'Seed of the noise: the same seed gives the same run.'
+        required: false
+        schema:
+          type: integer
+          format: int64
+          default: 0
+          maximum: 9007199254740991
+          minimum: 0
+      - name: rate_limit
+        in: query
+        description: |-
+          Largest |du/dt| of the applied control (m/s³); absent for no limit. The applied
+          control starts from 0.
+        required: false
+        schema:
+          type: number
+          format: double
+          maximum: 1000000000
+          minimum: 0.001
+      - name: duration
+        in: query
+        description: Simulated time (s); absent for min(2·t_final + 2, 60) with t_final the ideal one.
+        required: false
+        schema:
+          type: number
+          format: double
+          maximum: 60
+          minimum: 0.001
+      - name: tolerance
+        in: query
+        description: Radius of the goal region √(x² + v²) ≤ tolerance, for settle_time.
+        required: false
+        schema:
+          type: number
+          format: double
+          default: 0.01
+          maximum: 1000
+          minimum: 1e-6
+      - name: samples
+        in: query
+        description: Output points, evenly spaced over the duration, both ends included.
+        required: false
+        schema:
+          type: integer
+          format: int32
+          default: 1000
+          maximum: 10000
+          minimum: 2
+      - name: width
+        in: query
+        description: Boundary-layer width in σ units (m); used by `boundary_layer` only.
+        required: false
+        schema:
+          type: number
+          format: double
+          default: 0.05
+          maximum: 1000
+          minimum: 1e-6
+      - name: handover_radius
+        in: query
+        description: Hand-over radius in the (x, v) plane; used by `hybrid` only.
+        required: false
+        schema:
+          type: number
+          format: double
+          default: 0.1
+          maximum: 1000
+          minimum: 1e-6
+      responses:
+        '200':
+          description: The simulation
+          content:
+            application/json:
+              schema:
+                $ref: '#/components/schemas/Simulation'
+        '400':
+          description: Malformed query, duplicate or unknown parameter
+          content:
+            application/problem+json:
+              schema:
+                $ref: '#/components/schemas/Problem'
+        '422':
+          description: Missing, mistyped or out-of-range parameter, or more than 2000000 steps
+          content:
+            application/problem+json:
+              schema:
+                $ref: '#/components/schemas/Problem'
+    post:
+      tags:
+      - simulation
+      summary: Simulate by JSON body.
+      description: Same parameters and rules as the GET form, as one JSON object.
+      operationId: simulate_post
+      requestBody:
+        content:
+          application/json:
+            schema:
+              $ref: '#/components/schemas/SimulateRequest'
+        required: true
+      responses:
+        '200':
+          description: The simulation
+          content:
+            application/json:
+              schema:
+                $ref: '#/components/schemas/Simulation'
+        '400':
+          description: Malformed JSON, duplicate or unknown parameter
+          content:
+            application/problem+json:
+              schema:
+                $ref: '#/components/schemas/Problem'
+        '413':
+          description: Body larger than 16 KiB
+          content:
+            application/problem+json:
+              schema:
+                $ref: '#/components/schemas/Problem'
+        '415':
+          description: Body not sent as application/json
+          content:
+            application/problem+json:
+              schema:
+                $ref: '#/components/schemas/Problem'
+        '422':
+          description: Missing, mistyped or out-of-range parameter, or more than 2000000 steps
+          content:
+            application/problem+json:
+              schema:
+                $ref: '#/components/schemas/Problem'
   /solve:
     get:
       tags:
@@ -183,7 +441,9 @@ paths:
         required: false
         schema:
           type: string
-          description: Output format of a trajectory.
+          description: |-
+            Output format of a trajectory: `json` (the default) or `csv` (header `t,x,v,u`, one
+            row per sample).
           enum:
           - json
           - csv
@@ -307,6 +567,15 @@ components:
       - on_curve
       - above_curve
       - below_curve
+    ControllerName:
+      type: string
+      description: The controller driving the plant; default `switching_curve`.
+      enum:
+      - open_loop
+      - switching_curve
+      - boundary_layer
+      - hybrid
+      - fhan
     CurveBody:
       type: object
       description: Points of the switching curve x = −v|v|/(2·u_max), by v ascending.
@@ -324,6 +593,14 @@ components:
           items:
             type: number
             format: double
+    Format:
+      type: string
+      description: |-
+        Output format of a trajectory: `json` (the default) or `csv` (header `t,x,v,u`, one
+        row per sample).
+      enum:
+      - json
+      - csv
     Problem:
       type: object
       description: An RFC 9457 problem details object.
@@ -357,6 +634,266 @@ components:
           type: string
           description: A URI reference that identifies the problem class, e.g. `/problems/out-of-range`.
           example: /problems/out-of-range
+    SimulateRequest:
+      type: object
+      description: |-
+        The start state, the controller and the plant's departures from the ideal. Every
+        parameter but x0, v0 and u_max is optional; the defaults reproduce the ideal plant.
+        The number of steps, duration / sample_period, may not exceed 2000000.
+      required:
+      - x0
+      - v0
+      - u_max
+      properties:
+        controller:
+          type: string
+          description: The controller driving the plant; default `switching_curve`.
+          enum:
+          - open_loop
+          - switching_curve
+          - boundary_layer
+          - hybrid
+          - fhan
+        coulomb:
+          type: number
+          format: double
+          description: |-
+            Coulomb friction μ in −μ·sign(v), also the static friction: at rest the mass
+            sticks while |gain·u + disturbance| ≤ μ (m/s²).
+          default: 0
+          maximum: 1000
+          minimum: 0
+        delay:
+          type: number
+          format: double
+          description: Measurement delay (s), rounded to whole sample periods.
+          default: 0
+          maximum: 1
+          minimum: 0
+        disturbance:
+          type: number
+          format: double
+          description: Constant acceleration acting on the plant (m/s²).
+          default: 0
+          maximum: 1000
+          minimum: -1000
+        duration:
+          type: number
+          format: double
+          description: Simulated time (s); absent for min(2·t_final + 2, 60) with t_final the ideal one.
+          maximum: 60
+          minimum: 0.001
+        gain:
+          type: number
+          format: double
+          description: 'Actual / assumed authority: the plant receives gain·u.'
+          default: 1
+          maximum: 10
+          minimum: 0
+        handover_radius:
+          type: number
+          format: double
+          description: Hand-over radius in the (x, v) plane; used by `hybrid` only.
+          default: 0.1
+          maximum: 1000
+          minimum: 1e-6
+        noise_std:
+          type: number
+          format: double
+          description: Standard deviation of the Gaussian noise added to the measured x and v.
+          default: 0
+          maximum: 1000
+          minimum: 0
+        rate_limit:
+          type: number
+          format: double
+          description: |-
+            Largest |du/dt| of the applied control (m/s³); absent for no limit. The applied
+            control starts from 0.
+          maximum: 1000000000
+          minimum: 0.001
+        sample_period:
+          type: number
+          format: double
+          description: Controller sampling period h (s); the command is held between samples.
+          default: 0.001
+          maximum: 1
+          minimum: 0.00001
+        samples:
+          type: integer
+          format: int32
+          description: Output points, evenly spaced over the duration, both ends included.
+          default: 1000
+          maximum: 10000
+          minimum: 2
+        seed:
+          type: integer
+          format: int64
+          description: 'Seed of the noise: the same seed gives the same run.'
+          default: 0
+          maximum: 9007199254740991
+          minimum: 0
+        tolerance:
+          type: number
+          format: double
+          description: Radius of the goal region √(x² + v²) ≤ tolerance, for settle_time.
+          default: 0.01
+          maximum: 1000
+          minimum: 1e-6
+        u_max:
+          type: number
+          format: double
+          description: 'The actuator bound the controller assumes (m/s²): commands lie in [−u_max, u_max].'
+          example: 3
+          maximum: 1000
+          minimum: 0.001
+        v0:
+          type: number
+          format: double
+          description: Initial velocity v0 (m/s).
+          example: 2
+          maximum: 1000
+          minimum: -1000
+        viscous:
+          type: number
+          format: double
+          description: Viscous friction c in −c·v (1/s).
+          default: 0
+          maximum: 1000
+          minimum: 0
+        width:
+          type: number
+          format: double
+          description: Boundary-layer width in σ units (m); used by `boundary_layer` only.
+          default: 0.05
+          maximum: 1000
+          minimum: 1e-6
+        x0:
+          type: number
+          format: double
+          description: Initial position x0 (m).
+          example: 8
+          maximum: 1000
+          minimum: -1000
+    Simulation:
+      type: object
+      description: 'A simulation: columnar samples of equal length and the metrics.'
+      required:
+      - controller
+      - t
+      - x
+      - v
+      - u
+      - metrics
+      properties:
+        controller:
+          $ref: '#/components/schemas/ControllerName'
+        metrics:
+          $ref: '#/components/schemas/SimulationMetrics'
+        t:
+          type: array
+          items:
+            type: number
+            format: double
+          description: Times (s), evenly spaced from 0 to the duration, ascending.
+        u:
+          type: array
+          items:
+            type: number
+            format: double
+          description: |-
+            Applied control from each time on (m/s²); at the last time, the one applied
+            just before.
+        v:
+          type: array
+          items:
+            type: number
+            format: double
+          description: Velocity at each time (m/s).
+        x:
+          type: array
+          items:
+            type: number
+            format: double
+          description: 'Position at each time (m): the exact simulated state, not an interpolation.'
+    SimulationMetrics:
+      type: object
+      description: |-
+        What the simulation measured, on its full resolution (every step), not on the
+        returned samples.
+      required:
+      - switches
+      - settle_time
+      - final_x
+      - final_v
+      - overshoot
+      - effort
+      - ideal_t_final
+      - time_penalty
+      - duration
+      - steps
+      - delay_steps
+      properties:
+        delay_steps:
+          type: integer
+          format: int64
+          description: The measurement delay in sample periods.
+          minimum: 0
+        duration:
+          type: number
+          format: double
+          description: The simulated time (s).
+        effort:
+          type: number
+          format: double
+          description: ∫|u| dt of the applied control (m/s).
+          minimum: 0
+        final_v:
+          type: number
+          format: double
+          description: Final velocity (m/s).
+        final_x:
+          type: number
+          format: double
+          description: Final position (m).
+        ideal_t_final:
+          type: number
+          format: double
+          description: Minimum time of the ideal problem (s).
+          minimum: 0
+        overshoot:
+          type: number
+          format: double
+          description: Largest excursion past the origin on the side away from the ideal approach (m).
+          minimum: 0
+        settle_time:
+          type:
+          - number
+          - 'null'
+          format: double
+          description: |-
+            First time after which √(x² + v²) ≤ tolerance until the end (s); null if the
+            final state is outside.
+        steps:
+          type: integer
+          format: int64
+          description: Integration steps (controller updates).
+          minimum: 1
+        switches:
+          type: integer
+          format: int64
+          description: |-
+            Sign changes of the applied control between strictly positive and strictly
+            negative (zero has no sign).
+          minimum: 0
+        time_penalty:
+          type:
+          - number
+          - 'null'
+          format: double
+          description: |-
+            settle_time − ideal_t_final (s); null if never settled. Slightly negative when
+            the state enters the goal region before t_final.
     Solution:
       type: object
       description: The time-optimal solution.
@@ -454,6 +991,7 @@ components:
           example: 8
           maximum: 1000000000000
           minimum: -1000000000000
+      additionalProperties: false
     Trajectory:
       type: object
       description: |-
@@ -497,25 +1035,19 @@ components:
           description: Position at each time (m).
     TrajectoryRequest:
       type: object
-      description: The start state, the bound, and how to sample the trajectory.
+      description: |-
+        The start state, the bound, and how to sample the trajectory. An optional
+        parameter is left out to take its default (`null` is not a value).
       required:
       - x0
       - v0
       - u_max
       properties:
         format:
-          oneOf:
-          - type: string
-            description: Output format of a trajectory.
-            enum:
-            - json
-            - csv
-          - type: 'null'
+          $ref: '#/components/schemas/Format'
           description: '`json` (default) or `csv` (header `t,x,v,u`, one row per sample).'
         samples:
-          type:
-          - integer
-          - 'null'
+          type: integer
           format: int32
           description: |-
             Number of evenly spaced samples over [0, t_final]; the switch instant is added
@@ -544,6 +1076,7 @@ components:
           example: 8
           maximum: 1000000000000
           minimum: -1000000000000
+      additionalProperties: false
 tags:
 - name: solver
   description: The exact time-optimal solution

@@ -1,57 +1,180 @@
-//! The `bangbang` binary: serve the API and page, or print the OpenAPI spec.
+//! The `bangbang` binary: serve the API and page, print the OpenAPI spec, or check a
+//! running server's health.
 
 use bangbang::{http, server};
-use std::io::Write;
+use std::io::{Read, Write};
+use std::net::{SocketAddr, TcpStream, ToSocketAddrs};
 use std::process::ExitCode;
+use std::time::Duration;
 
 const USAGE: &str = "\
 bangbang — exact time-optimal (bang-bang) control of the double integrator
 
 USAGE:
-    bangbang [serve] [--addr HOST:PORT]   serve the API and the page
-    bangbang openapi                      print the OpenAPI spec as YAML
+    bangbang [serve] [OPTIONS]             serve the API and the page
+    bangbang openapi                       print the OpenAPI spec as YAML
+    bangbang healthcheck [--addr HOST:PORT]
+                                           GET /healthz from a running server; exit 0
+                                           if it answers 200 within 3 s (for Docker)
 
 OPTIONS:
-    --addr HOST:PORT   address to listen on (env BANGBANG_ADDR; default 127.0.0.1:8080;
-                       port 0 picks a free port)
-    -h, --help         print this help
-    -V, --version      print the version
+    --addr HOST:PORT          address to listen on (env BANGBANG_ADDR; default
+                              127.0.0.1:8080; port 0 picks a free port)
+    --frame-ancestors SOURCES who may embed the page in a frame: the CSP
+                              frame-ancestors sources, e.g. \"'self' https://school.example\"
+                              or \"'none'\" (env BANGBANG_FRAME_ANCESTORS; default *, any site)
+    --max-concurrent N        requests handled at once; more are refused at once with 503
+                              and Retry-After (env BANGBANG_MAX_CONCURRENT; default 512)
+    --request-timeout SECS    longest a request may take, body included; then 503
+                              (env BANGBANG_REQUEST_TIMEOUT; default 10)
+    --header-timeout SECS     longest a client may take to send a request head, and
+                              longest a keep-alive connection may idle; then the
+                              connection is closed (env BANGBANG_HEADER_TIMEOUT; default 5)
+    --shutdown-grace SECS     on SIGTERM or Ctrl+C, new connections are refused at once and
+                              requests in flight get this long to finish
+                              (env BANGBANG_SHUTDOWN_GRACE; default 10)
+    -h, --help                print this help
+    -V, --version             print the version
 
-Logs go to stderr; set RUST_LOG (e.g. RUST_LOG=debug) to change the level.";
+Flags win over environment variables. SECS may have a fraction (0.5).
+Logs go to stderr; set RUST_LOG (e.g. RUST_LOG=debug for one line per request) to change
+the level.";
 
 const DEFAULT_ADDR: &str = "127.0.0.1:8080";
 
+#[derive(Debug)]
 enum Command {
-    Serve { addr: String },
+    Serve(Box<ServeOptions>),
     OpenApi,
+    Healthcheck { addr: String },
     Help,
     Version,
 }
 
+#[derive(Debug)]
+struct ServeOptions {
+    addr: String,
+    app: http::Config,
+    server: server::ServerConfig,
+}
+
+/// One option, read from its flag or else from its environment variable.
+struct Setting {
+    flag: &'static str,
+    env: &'static str,
+    value: Option<String>,
+}
+
+impl Setting {
+    fn new(flag: &'static str, env: &'static str) -> Setting {
+        Setting {
+            flag,
+            env,
+            value: None,
+        }
+    }
+
+    fn get(&self) -> Option<(String, String)> {
+        match &self.value {
+            Some(value) => Some((self.flag.to_owned(), value.clone())),
+            None => std::env::var(self.env)
+                .ok()
+                .map(|value| (self.env.to_owned(), value)),
+        }
+    }
+
+    fn seconds(&self, default: Duration) -> Result<Duration, String> {
+        let Some((source, text)) = self.get() else {
+            return Ok(default);
+        };
+        text.trim()
+            .parse::<f64>()
+            .ok()
+            .filter(|secs| *secs > 0.0)
+            .and_then(|secs| Duration::try_from_secs_f64(secs).ok())
+            .ok_or_else(|| format!("{source} must be a positive number of seconds (got {text:?})"))
+    }
+
+    fn count(&self, default: usize) -> Result<usize, String> {
+        let Some((source, text)) = self.get() else {
+            return Ok(default);
+        };
+        text.trim()
+            .parse::<usize>()
+            .ok()
+            .filter(|n| *n > 0)
+            .ok_or_else(|| format!("{source} must be a whole number from 1 (got {text:?})"))
+    }
+}
+
 fn parse_args(args: impl Iterator<Item = String>) -> Result<Command, String> {
-    let mut addr = std::env::var("BANGBANG_ADDR").unwrap_or_else(|_| DEFAULT_ADDR.to_owned());
+    let mut addr = Setting::new("--addr", "BANGBANG_ADDR");
+    let mut frame_ancestors = Setting::new("--frame-ancestors", "BANGBANG_FRAME_ANCESTORS");
+    let mut max_concurrent = Setting::new("--max-concurrent", "BANGBANG_MAX_CONCURRENT");
+    let mut request_timeout = Setting::new("--request-timeout", "BANGBANG_REQUEST_TIMEOUT");
+    let mut header_timeout = Setting::new("--header-timeout", "BANGBANG_HEADER_TIMEOUT");
+    let mut shutdown_grace = Setting::new("--shutdown-grace", "BANGBANG_SHUTDOWN_GRACE");
     let mut command = None;
     let mut args = args.peekable();
     while let Some(arg) = args.next() {
-        match arg.as_str() {
+        let (name, inline) = match arg.split_once('=') {
+            Some((name, value)) if name.starts_with("--") => (name, Some(value.to_owned())),
+            _ => (arg.as_str(), None),
+        };
+        let setting = match name {
             "-h" | "--help" => return Ok(Command::Help),
             "-V" | "--version" => return Ok(Command::Version),
-            "--addr" => {
-                addr = args
-                    .next()
-                    .ok_or_else(|| "--addr needs a value, HOST:PORT".to_owned())?;
+            "serve" | "openapi" | "healthcheck" if command.is_none() => {
+                command = Some(arg.clone());
+                continue;
             }
-            other if other.starts_with("--addr=") => {
-                addr = other["--addr=".len()..].to_owned();
-            }
-            "serve" | "openapi" if command.is_none() => command = Some(arg),
-            other => return Err(format!("unexpected argument {other:?}")),
-        }
+            "--addr" => &mut addr,
+            "--frame-ancestors" => &mut frame_ancestors,
+            "--max-concurrent" => &mut max_concurrent,
+            "--request-timeout" => &mut request_timeout,
+            "--header-timeout" => &mut header_timeout,
+            "--shutdown-grace" => &mut shutdown_grace,
+            _ => return Err(format!("unexpected argument {arg:?}")),
+        };
+        let value = match inline {
+            Some(value) => value,
+            None => args
+                .next()
+                .ok_or_else(|| format!("{} needs a value", setting.flag))?,
+        };
+        setting.value = Some(value);
     }
+    let addr = addr
+        .get()
+        .map_or_else(|| DEFAULT_ADDR.to_owned(), |(_, value)| value);
     match command.as_deref() {
-        Some("openapi") => Ok(Command::OpenApi),
-        _ => Ok(Command::Serve { addr }),
+        Some("openapi") => return Ok(Command::OpenApi),
+        Some("healthcheck") => return Ok(Command::Healthcheck { addr }),
+        _ => {}
     }
+    let app_defaults = http::Config::default();
+    let server_defaults = server::ServerConfig::default();
+    let frame_ancestors = match frame_ancestors.get() {
+        Some((source, value)) => {
+            http::security::check_frame_ancestors(&value)
+                .map_err(|err| format!("{source}: {err}"))?;
+            value.trim().to_owned()
+        }
+        None => app_defaults.frame_ancestors.clone(),
+    };
+    Ok(Command::Serve(Box::new(ServeOptions {
+        addr,
+        app: http::Config {
+            frame_ancestors,
+            max_concurrent_requests: max_concurrent.count(app_defaults.max_concurrent_requests)?,
+            request_timeout: request_timeout.seconds(app_defaults.request_timeout)?,
+            ..app_defaults
+        },
+        server: server::ServerConfig {
+            header_read_timeout: header_timeout.seconds(server_defaults.header_read_timeout)?,
+            shutdown_grace: shutdown_grace.seconds(server_defaults.shutdown_grace)?,
+        },
+    })))
 }
 
 fn main() -> ExitCode {
@@ -81,11 +204,61 @@ fn main() -> ExitCode {
                 ExitCode::FAILURE
             }
         },
-        Command::Serve { addr } => serve(&addr),
+        Command::Healthcheck { addr } => match healthcheck(&addr) {
+            Ok(()) => ExitCode::SUCCESS,
+            Err(err) => {
+                eprintln!("bangbang: unhealthy: {err}");
+                ExitCode::FAILURE
+            }
+        },
+        Command::Serve(options) => serve(*options),
     }
 }
 
-fn serve(addr: &str) -> ExitCode {
+/// A minimal HTTP/1.1 GET of `/healthz`, so the container image needs no HTTP client.
+/// A wildcard listen address (0.0.0.0, [::]) is checked on loopback.
+fn healthcheck(addr: &str) -> Result<(), String> {
+    let timeout = Duration::from_secs(3);
+    let targets: Vec<SocketAddr> = addr
+        .to_socket_addrs()
+        .map_err(|err| format!("cannot resolve {addr}: {err}"))?
+        .map(|mut target| {
+            if target.ip().is_unspecified() {
+                target.set_ip(match target {
+                    SocketAddr::V4(_) => std::net::Ipv4Addr::LOCALHOST.into(),
+                    SocketAddr::V6(_) => std::net::Ipv6Addr::LOCALHOST.into(),
+                });
+            }
+            target
+        })
+        .collect();
+    let target = targets
+        .first()
+        .ok_or_else(|| format!("{addr} resolves to no address"))?;
+    let mut stream = TcpStream::connect_timeout(target, timeout)
+        .map_err(|err| format!("cannot connect to {target}: {err}"))?;
+    let io = |err: std::io::Error| format!("talking to {target}: {err}");
+    stream.set_read_timeout(Some(timeout)).map_err(io)?;
+    stream.set_write_timeout(Some(timeout)).map_err(io)?;
+    write!(
+        stream,
+        "GET /healthz HTTP/1.1\r\nHost: {target}\r\nConnection: close\r\n\r\n"
+    )
+    .map_err(io)?;
+    let mut answer = Vec::new();
+    stream.take(4096).read_to_end(&mut answer).map_err(io)?;
+    let answer = String::from_utf8_lossy(&answer);
+    let status_line = answer.lines().next().unwrap_or("");
+    let ok = status_line.split(' ').nth(1) == Some("200")
+        && answer.split("\r\n\r\n").nth(1) == Some("ok");
+    if ok {
+        Ok(())
+    } else {
+        Err(format!("{target}/healthz answered {status_line:?}"))
+    }
+}
+
+fn serve(options: ServeOptions) -> ExitCode {
     tracing_subscriber::fmt()
         .with_writer(std::io::stderr)
         .with_env_filter(
@@ -100,8 +273,11 @@ fn serve(addr: &str) -> ExitCode {
             return ExitCode::FAILURE;
         }
     };
+    let ServeOptions { addr, app, server } = options;
     runtime.block_on(async {
-        let listener = match tokio::net::TcpListener::bind(addr).await {
+        // Before the "listening" line: a SIGTERM from then on is a graceful shutdown.
+        let shutdown = server::shutdown_signal();
+        let listener = match tokio::net::TcpListener::bind(&addr).await {
             Ok(listener) => listener,
             Err(err) => {
                 eprintln!("bangbang: cannot listen on {addr}: {err}");
@@ -117,14 +293,8 @@ fn serve(addr: &str) -> ExitCode {
         };
         println!("listening on http://{local}");
         let _ = std::io::stdout().flush();
-        tracing::info!(%local, "listening");
-        match server::serve(
-            listener,
-            http::app(http::Config::default()),
-            server::shutdown_signal(),
-        )
-        .await
-        {
+        tracing::info!(%local, ?app, ?server, "listening");
+        match server::serve_with(listener, http::app(app), shutdown, server).await {
             Ok(()) => {
                 tracing::info!("stopped");
                 ExitCode::SUCCESS
@@ -135,4 +305,71 @@ fn serve(addr: &str) -> ExitCode {
             }
         }
     })
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    fn parse(args: &[&str]) -> Result<Command, String> {
+        parse_args(args.iter().map(|arg| (*arg).to_owned()))
+    }
+
+    #[test]
+    fn flags_set_the_limits_and_timeouts() {
+        let Ok(Command::Serve(options)) = parse(&[
+            "serve",
+            "--addr=127.0.0.1:0",
+            "--frame-ancestors",
+            "'self' https://school.example",
+            "--max-concurrent",
+            "8",
+            "--request-timeout=2.5",
+            "--header-timeout",
+            "1",
+            "--shutdown-grace",
+            "3",
+        ]) else {
+            panic!("the flags parse");
+        };
+        assert_eq!(options.addr, "127.0.0.1:0");
+        assert_eq!(options.app.frame_ancestors, "'self' https://school.example");
+        assert_eq!(options.app.max_concurrent_requests, 8);
+        assert_eq!(options.app.request_timeout, Duration::from_millis(2500));
+        assert_eq!(options.server.header_read_timeout, Duration::from_secs(1));
+        assert_eq!(options.server.shutdown_grace, Duration::from_secs(3));
+    }
+
+    #[test]
+    fn bad_values_are_refused_with_the_flag_named() {
+        for (args, flag) in [
+            (&["--max-concurrent", "0"][..], "--max-concurrent"),
+            (&["--request-timeout", "-1"][..], "--request-timeout"),
+            (&["--header-timeout", "soon"][..], "--header-timeout"),
+            (
+                &["--frame-ancestors", "*; script-src *"][..],
+                "--frame-ancestors",
+            ),
+            (&["--shutdown-grace"][..], "--shutdown-grace"),
+        ] {
+            let err = parse(args).expect_err("refused");
+            assert!(err.contains(flag), "{err}");
+        }
+    }
+
+    #[test]
+    fn every_flag_is_in_the_help() {
+        for flag in [
+            "--addr",
+            "--frame-ancestors",
+            "--max-concurrent",
+            "--request-timeout",
+            "--header-timeout",
+            "--shutdown-grace",
+            "healthcheck",
+            "BANGBANG_FRAME_ANCESTORS",
+        ] {
+            assert!(USAGE.contains(flag), "{flag}");
+        }
+    }
 }

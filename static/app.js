@@ -10,6 +10,8 @@
 //
 // The page computes no control: every number it shows comes from an API answer.
 // For tests and measurements, <html data-render-count> counts chart repaints.
+// It exports the live chart set and player, so another panel can draw overlays on them:
+//   import { charts } from "/app.js"; charts.setOverlays([{ label, t, x, v, u }]);
 
 import { ApiError, LatestOnly, fetchSolution, fetchTrajectory } from "./js/api.js";
 import { ChartSet } from "./js/charts.js";
@@ -90,7 +92,25 @@ function writeInputs() {
   markPreset();
 }
 
+// Browsers ignore history updates that come too fast (Chromium: about 200 in 10 s), so during a
+// drag the address is written at most every ADDRESS_INTERVAL_MS, and always for the last answer.
+const ADDRESS_INTERVAL_MS = 200;
+let addressWritten = 0;
+let addressTimer = 0;
+let addressParams = null;
+
 function writeAddress(params) {
+  addressParams = params;
+  if (addressTimer) return;
+  const wait = addressWritten + ADDRESS_INTERVAL_MS - performance.now();
+  if (wait > 0) {
+    addressTimer = setTimeout(() => {
+      addressTimer = 0;
+      writeAddress(addressParams);
+    }, wait);
+    return;
+  }
+  addressWritten = performance.now();
   const search = new URLSearchParams();
   for (const name of PARAMETERS) search.set(name, params[name]);
   const next = `${window.location.pathname}?${search}${window.location.hash}`;
@@ -303,6 +323,8 @@ function fillExamples() {
 }
 
 for (const element of $$("[data-origin]")) element.textContent = window.location.origin;
+
+export { charts, player };
 
 readAddress();
 writeInputs();

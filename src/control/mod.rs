@@ -5,6 +5,7 @@
 //! the degenerate cases); [`Solution::state_at`] and [`Solution::sample`] evaluate it.
 
 mod problem;
+pub mod simulate;
 pub mod solve;
 mod trajectory;
 

@@ -213,7 +213,7 @@ pub fn solve(problem: &Problem) -> Result<Solution, SolveError> {
     let scale = x.abs() + braking;
 
     if sigma.abs() <= CURVE_TOLERANCE * scale {
-        let t_final = units.from_t(v.abs() / u);
+        let t_final = units.restore_t(v.abs() / u);
         check_finite(t_final, "t_final")?;
         let arc = Arc {
             u: -v.signum() * u_max,
@@ -246,10 +246,10 @@ pub fn solve(problem: &Problem) -> Result<Solution, SolveError> {
     let x_switch_n = s * r * (r / u) * 0.5;
     let v_switch_n = -s * r;
 
-    let t_switch = units.from_t(t_switch);
-    let t_final = units.from_t(t_final_n);
-    let x_switch = units.from_x(x_switch_n);
-    let v_switch = units.from_v(v_switch_n);
+    let t_switch = units.restore_t(t_switch);
+    let t_final = units.restore_t(t_final_n);
+    let x_switch = units.restore_x(x_switch_n);
+    let v_switch = units.restore_v(v_switch_n);
     check_finite(t_final, "t_final")?;
     check_finite(x_switch, "x_switch")?;
     check_finite(v_switch, "v_switch")?;
@@ -346,13 +346,13 @@ impl Units {
     pub(crate) fn to_u(self, u: f64) -> f64 {
         ldexp(u, 2 * self.q - self.p)
     }
-    pub(crate) fn from_x(self, x: f64) -> f64 {
+    pub(crate) fn restore_x(self, x: f64) -> f64 {
         ldexp(x, self.p)
     }
-    pub(crate) fn from_v(self, v: f64) -> f64 {
+    pub(crate) fn restore_v(self, v: f64) -> f64 {
         ldexp(v, self.p - self.q)
     }
-    pub(crate) fn from_t(self, t: f64) -> f64 {
+    pub(crate) fn restore_t(self, t: f64) -> f64 {
         ldexp(t, self.q)
     }
 }

@@ -6,18 +6,26 @@
 pub mod assets;
 pub mod error;
 pub mod params;
+pub mod security;
+pub mod simulate;
 pub mod solve;
 
 use axum::Router;
+use axum::error_handling::HandleErrorLayer;
 use axum::extract::DefaultBodyLimit;
 use axum::http::{HeaderValue, Method, StatusCode, header};
 use axum::response::Response;
 use axum::routing::get;
 use error::{ApiError, ProblemKind};
 use std::time::Duration;
+use tower::ServiceBuilder;
+use tower::limit::GlobalConcurrencyLimitLayer;
+use tower::load_shed::LoadShedLayer;
+use tower::timeout::TimeoutLayer;
 use tower_http::compression::CompressionLayer;
 use tower_http::cors::{Any, CorsLayer};
-use tower_http::trace::TraceLayer;
+use tower_http::set_header::SetResponseHeaderLayer;
+use tower_http::trace::{DefaultOnFailure, TraceLayer};
 use utoipa::OpenApi;
 use utoipa_axum::router::OpenApiRouter;
 use utoipa_swagger_ui::SwaggerUi;
@@ -25,17 +33,28 @@ use utoipa_swagger_ui::SwaggerUi;
 /// Largest accepted request body.
 pub const BODY_LIMIT_BYTES: usize = 16 * 1024;
 
-/// Settings of the application (not of the socket).
+/// Settings of the application (not of the socket; see [`crate::server::ServerConfig`]).
 #[derive(Debug, Clone)]
 pub struct Config {
     /// How long browsers may cache a CORS preflight answer.
     pub cors_max_age: Duration,
+    /// The longest a request may take, reading its body included; past it, 503.
+    pub request_timeout: Duration,
+    /// Requests handled at once, over all clients; beyond it a request is refused at
+    /// once with 503 and `Retry-After` instead of waiting in a queue.
+    pub max_concurrent_requests: usize,
+    /// The CSP `frame-ancestors` sources: who may embed the page in a frame (`*`, any
+    /// site; `'none'`; or a list such as `'self' https://school.example`).
+    pub frame_ancestors: String,
 }
 
 impl Default for Config {
     fn default() -> Config {
         Config {
             cors_max_age: Duration::from_secs(86_400),
+            request_timeout: Duration::from_secs(10),
+            max_concurrent_requests: 512,
+            frame_ancestors: "*".to_owned(),
         }
     }
 }
@@ -55,6 +74,7 @@ struct ApiDoc;
 fn api() -> (Router, utoipa::openapi::OpenApi) {
     OpenApiRouter::with_openapi(ApiDoc::openapi())
         .merge(solve::router())
+        .merge(simulate::router())
         .routes(utoipa_axum::routes!(healthz))
         .split_for_parts()
 }
@@ -88,16 +108,53 @@ pub fn app(config: Config) -> Router {
         .allow_methods([Method::GET, Method::POST, Method::HEAD, Method::OPTIONS])
         .allow_headers([header::CONTENT_TYPE, header::ACCEPT])
         .max_age(config.cors_max_age);
+    // Innermost first: the deadline runs while a request holds one of the global
+    // permits; with no permit free the request is shed at once, never queued.
+    let request_timeout = config.request_timeout;
+    let load = ServiceBuilder::new()
+        .layer(HandleErrorLayer::new(move |err| {
+            security::refused(err, request_timeout)
+        }))
+        .layer(LoadShedLayer::new())
+        .layer(GlobalConcurrencyLimitLayer::new(
+            config.max_concurrent_requests.max(1),
+        ))
+        .layer(TimeoutLayer::new(request_timeout));
+    let csp = security::csp_header(security::page_csp, &config.frame_ancestors);
+    let docs = Router::from(SwaggerUi::new("/docs").url("/openapi.json", openapi)).layer(
+        SetResponseHeaderLayer::overriding(
+            header::CONTENT_SECURITY_POLICY,
+            security::csp_header(security::docs_csp, &config.frame_ancestors),
+        ),
+    );
     Router::new()
         .merge(api)
-        .merge(SwaggerUi::new("/docs").url("/openapi.json", openapi))
+        .merge(docs)
         .route("/", get(assets::static_file))
         .fallback(assets::static_file)
         .layer(DefaultBodyLimit::max(BODY_LIMIT_BYTES))
+        .layer(load)
         .layer(axum::middleware::map_response(framework_errors_as_problems))
+        .layer(SetResponseHeaderLayer::if_not_present(
+            header::CONTENT_SECURITY_POLICY,
+            csp,
+        ))
+        .layer(SetResponseHeaderLayer::overriding(
+            header::X_CONTENT_TYPE_OPTIONS,
+            HeaderValue::from_static("nosniff"),
+        ))
+        .layer(SetResponseHeaderLayer::overriding(
+            header::REFERRER_POLICY,
+            HeaderValue::from_static("strict-origin-when-cross-origin"),
+        ))
         .layer(CompressionLayer::new())
         .layer(cors)
-        .layer(TraceLayer::new_for_http())
+        // Per-request spans and events are debug-level; 5xx the service means are
+        // logged where they arise, so shed or timed-out requests do not flood the log.
+        .layer(
+            TraceLayer::new_for_http()
+                .on_failure(DefaultOnFailure::new().level(tracing::Level::DEBUG)),
+        )
 }
 
 /// Responses the framework makes itself (405 with its `Allow` header, for one) carry

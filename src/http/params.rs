@@ -158,7 +158,14 @@ impl Params {
         let rule = format!("{name} must be a whole number from {min} to {max}");
         let value = match &raw {
             Raw::Text(text) => text.trim().parse::<u64>().ok(),
-            Raw::Json(value) => value.as_u64(),
+            // JSON has one number type: 1596.0 is the integer 1596 (as JSON Schema's
+            // `integer` says), a whole-valued float is a count.
+            Raw::Json(value) => value.as_u64().or_else(|| {
+                value
+                    .as_f64()
+                    .filter(|f| f.fract() == 0.0 && (0.0..=u64::MAX as f64).contains(f))
+                    .map(|f| f as u64)
+            }),
         };
         let negative_or_fraction = match &raw {
             Raw::Text(text) => text.trim().parse::<f64>().is_ok(),
@@ -344,6 +351,17 @@ mod tests {
         let mut params =
             Params::from_json_body(&json_headers(), br#"{"x0":-2.5}"#, ALLOWED).unwrap();
         assert_eq!(params.number("x0", range), Ok(-2.5));
+    }
+
+    #[test]
+    fn a_whole_valued_json_float_is_a_count() {
+        let mut params =
+            Params::from_json_body(&json_headers(), br#"{"samples":8.0}"#, ALLOWED).unwrap();
+        assert_eq!(params.optional_count("samples", 2, 10), Ok(Some(8)));
+        let mut params =
+            Params::from_json_body(&json_headers(), br#"{"samples":8.5}"#, ALLOWED).unwrap();
+        let err = params.optional_count("samples", 2, 10).unwrap_err();
+        assert_eq!(err.kind, ProblemKind::OutOfRange);
     }
 
     #[test]

@@ -2,7 +2,7 @@
 
 use super::error::{ApiError, ProblemBody, ProblemKind};
 use super::params::{Params, Range};
-use crate::control::{self, Problem, Samples, Solution};
+use crate::control::{self, CurvePoints, Problem, Samples, Solution};
 use axum::body::Bytes;
 use axum::extract::RawQuery;
 use axum::extract::rejection::BytesRejection;
@@ -36,6 +36,7 @@ pub fn router() -> OpenApiRouter {
 /// The start state and the actuator bound.
 #[derive(Debug, Clone, Copy, ToSchema, IntoParams)]
 #[into_params(parameter_in = Query)]
+#[serde(deny_unknown_fields)]
 #[allow(dead_code)]
 pub struct SolveRequest {
     /// Initial position x0 (m).
@@ -52,7 +53,8 @@ pub struct SolveRequest {
     u_max: f64,
 }
 
-/// Output format of a trajectory.
+/// Output format of a trajectory: `json` (the default) or `csv` (header `t,x,v,u`, one
+/// row per sample).
 #[derive(Debug, Clone, Copy, PartialEq, Eq, ToSchema, Serialize)]
 #[serde(rename_all = "lowercase")]
 pub enum Format {
@@ -60,9 +62,11 @@ pub enum Format {
     Csv,
 }
 
-/// The start state, the bound, and how to sample the trajectory.
+/// The start state, the bound, and how to sample the trajectory. An optional
+/// parameter is left out to take its default (`null` is not a value).
 #[derive(Debug, Clone, Copy, ToSchema, IntoParams)]
 #[into_params(parameter_in = Query)]
+#[serde(deny_unknown_fields)]
 #[allow(dead_code)]
 pub struct TrajectoryRequest {
     /// Initial position x0 (m).
@@ -80,11 +84,11 @@ pub struct TrajectoryRequest {
     /// Number of evenly spaced samples over [0, t_final]; the switch instant is added
     /// when it is not one of them.
     #[param(minimum = 2, maximum = 10000, default = 200)]
-    #[schema(minimum = 2, maximum = 10000, default = 200)]
+    #[schema(minimum = 2, maximum = 10000, default = 200, nullable = false)]
     samples: Option<u32>,
     /// `json` (default) or `csv` (header `t,x,v,u`, one row per sample).
     #[param(inline)]
-    #[schema(inline)]
+    #[schema(nullable = false)]
     format: Option<Format>,
 }
 
@@ -267,22 +271,45 @@ fn trajectory_answer(mut params: Params) -> Result<Response, ApiError> {
         return Ok(csv_response(&samples));
     }
     let curve = solution.switching_curve(CURVE_POINTS);
-    Ok(json_response(&TrajectoryBody {
-        solution: SolutionBody::from(&solution),
-        t: &samples.t,
-        x: &samples.x,
-        v: &samples.v,
-        u: &samples.u,
-        switching_curve: CurveBody {
-            x: &curve.x,
-            v: &curve.v,
+    Ok(json_bytes_response(trajectory_json(
+        &solution, &samples, &curve,
+    )))
+}
+
+/// The JSON body `/trajectory` sends: the solution, the samples, the switching curve.
+pub fn trajectory_json(
+    solution: &Solution,
+    samples: &Samples,
+    curve: &CurvePoints,
+) -> serde_json::Result<Vec<u8>> {
+    // A number takes at most 24 bytes with its comma: size the buffer once instead of
+    // growing (and copying) it a dozen times.
+    let numbers = 4 * samples.len() + 2 * curve.x.len();
+    let mut out = Vec::with_capacity(1024 + 24 * numbers);
+    serde_json::to_writer(
+        &mut out,
+        &TrajectoryBody {
+            solution: SolutionBody::from(solution),
+            t: &samples.t,
+            x: &samples.x,
+            v: &samples.v,
+            u: &samples.u,
+            switching_curve: CurveBody {
+                x: &curve.x,
+                v: &curve.v,
+            },
         },
-    }))
+    )?;
+    Ok(out)
 }
 
 /// Serializes a body as JSON.
 pub fn json_response<T: Serialize>(body: &T) -> Response {
-    match serde_json::to_vec(body) {
+    json_bytes_response(serde_json::to_vec(body))
+}
+
+fn json_bytes_response(bytes: serde_json::Result<Vec<u8>>) -> Response {
+    match bytes {
         Ok(bytes) => (
             [(
                 header::CONTENT_TYPE,

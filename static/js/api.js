@@ -71,19 +71,20 @@ export function fetchTrajectory(params, samples = 400) {
 /**
  * Live updates for a stream of parameter changes (a slider being dragged).
  *
- * submit() may be called any number of times per frame; requests are coalesced to one per
- * animation frame, at most one is in flight, and the newest parameters win. An answer is handed
- * to onAnswer only if it is newer than the last one shown, so a slow old answer can never
- * overwrite a newer one.
+ * submit() may be called any number of times per frame. The first change goes out at once;
+ * later ones are coalesced so that at most one request starts per animation frame and at most
+ * one is in flight, and only the newest parameters are sent. An answer is handed to onAnswer
+ * only if it is newer than the last one shown, so an old answer never overwrites a newer one.
  */
 export class LatestOnly {
   #send;
   #onAnswer;
   #onError;
   #pending = null;
+  #inFlight = false;
+  #sentThisFrame = false;
   #frame = 0;
   #timer = 0;
-  #inFlight = false;
   #sent = 0;
   #shown = 0;
 
@@ -95,25 +96,21 @@ export class LatestOnly {
 
   submit(params) {
     this.#pending = params;
-    if (this.#frame) return;
-    // Normally the next animation frame sends it; the timer covers pages that get no frames
-    // (a background tab, a headless renderer), so an answer still arrives.
-    const fire = () => {
-      cancelAnimationFrame(this.#frame);
-      clearTimeout(this.#timer);
-      this.#frame = 0;
-      this.#pump();
-    };
-    this.#frame = requestAnimationFrame(fire);
-    this.#timer = setTimeout(fire, FRAME_FALLBACK_MS);
+    this.#pump();
   }
 
   #pump() {
     if (this.#inFlight || this.#pending === null) return;
+    if (this.#sentThisFrame) {
+      this.#awaitFrame();
+      return;
+    }
     const params = this.#pending;
     this.#pending = null;
     const id = ++this.#sent;
     this.#inFlight = true;
+    this.#sentThisFrame = true;
+    this.#awaitFrame();
     this.#send(params)
       .then(
         (answer) => {
@@ -133,5 +130,20 @@ export class LatestOnly {
         this.#inFlight = false;
         this.#pump();
       });
+  }
+
+  /** The next frame allows the next request. A timer stands in when no frames come (a
+   *  background tab, a headless renderer), so the newest parameters are still sent. */
+  #awaitFrame() {
+    if (this.#frame) return;
+    const next = () => {
+      cancelAnimationFrame(this.#frame);
+      clearTimeout(this.#timer);
+      this.#frame = 0;
+      this.#sentThisFrame = false;
+      this.#pump();
+    };
+    this.#frame = requestAnimationFrame(next);
+    this.#timer = setTimeout(next, FRAME_FALLBACK_MS);
   }
 }

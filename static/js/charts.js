@@ -759,10 +759,13 @@ export class ChartSet {
     this.observer = new ResizeObserver((entries) => {
       for (const entry of entries) {
         const chart = byCanvas.get(entry.target);
-        const box = entry.devicePixelContentBoxSize && entry.devicePixelContentBoxSize[0];
         const { width, height } = entry.contentRect;
         const ratio = window.devicePixelRatio || 1;
-        chart.resize(width, height, box ? box.inlineSize : Math.round(width * ratio), box ? box.blockSize : Math.round(height * ratio));
+        // The exact device-pixel box avoids resampling blur; it is trusted when it agrees with
+        // devicePixelRatio (emulated screens can report CSS pixels there).
+        const box = entry.devicePixelContentBoxSize && entry.devicePixelContentBoxSize[0];
+        const exact = box && Math.abs(box.inlineSize - width * ratio) <= 1 && Math.abs(box.blockSize - height * ratio) <= 1;
+        chart.resize(width, height, exact ? box.inlineSize : Math.round(width * ratio), exact ? box.blockSize : Math.round(height * ratio));
       }
       this.render();
     });

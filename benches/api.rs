@@ -1,0 +1,55 @@
+//! The HTTP layer: serializing a 1000-point trajectory, and whole requests through
+//! the application (`Router::oneshot`: routing, parsing, middleware, body; no sockets).
+//!
+//! `cargo bench --bench api`; the figures are in `bench/RESULTS.md`.
+
+use axum::body::Body;
+use axum::http::Request;
+use bangbang::control::{Problem, solve};
+use bangbang::http::solve::{CURVE_POINTS, trajectory_json};
+use criterion::{Criterion, criterion_group, criterion_main};
+use std::hint::black_box;
+use tower::ServiceExt;
+
+fn serialization(c: &mut Criterion) {
+    let solution = solve(&Problem::new(8.0, 2.0, 3.0).expect("valid")).expect("solvable");
+    let samples = solution.sample(1000);
+    let curve = solution.switching_curve(CURVE_POINTS);
+    let bytes = trajectory_json(&solution, &samples, &curve).expect("serializable");
+    eprintln!("trajectory JSON, 1000 samples: {} bytes", bytes.len());
+    c.bench_function("trajectory JSON 1000 samples", |b| {
+        b.iter(|| trajectory_json(black_box(&solution), black_box(&samples), black_box(&curve)))
+    });
+}
+
+fn requests(c: &mut Criterion) {
+    let runtime = tokio::runtime::Builder::new_current_thread()
+        .enable_all()
+        .build()
+        .expect("a runtime");
+    let app = bangbang::http::app(bangbang::http::Config::default());
+    for (name, uri) in [
+        ("GET /healthz (in process)", "/healthz"),
+        ("GET /solve (in process)", "/solve?x0=8&v0=2&u_max=3"),
+        (
+            "GET /trajectory 1000 samples (in process)",
+            "/trajectory?x0=8&v0=2&u_max=3&samples=1000",
+        ),
+    ] {
+        c.bench_function(name, |b| {
+            b.iter(|| {
+                runtime.block_on(async {
+                    let request = Request::get(uri).body(Body::empty()).expect("a request");
+                    let response = app.clone().oneshot(request).await.expect("infallible");
+                    assert!(response.status().is_success());
+                    axum::body::to_bytes(response.into_body(), usize::MAX)
+                        .await
+                        .expect("a body")
+                })
+            })
+        });
+    }
+}
+
+criterion_group!(benches, serialization, requests);
+criterion_main!(benches);

@@ -1,0 +1,31 @@
+//! The control core on its own: one solve, sampling a 1000-point trajectory, the
+//! switching curve sent with it, and a default closed-loop simulation.
+//!
+//! `cargo bench --bench control`; the figures are in `bench/RESULTS.md`.
+
+use bangbang::control::simulate::{Settings, SimConfig, simulate};
+use bangbang::control::{Problem, solve};
+use criterion::{Criterion, criterion_group, criterion_main};
+use std::hint::black_box;
+
+fn control(c: &mut Criterion) {
+    let problem = Problem::new(8.0, 2.0, 3.0).expect("a valid problem");
+    c.bench_function("solve (8, 2, 3)", |b| b.iter(|| solve(black_box(&problem))));
+    c.bench_function("Problem::new + solve (8, 2, 3)", |b| {
+        b.iter(|| Problem::new(black_box(8.0), black_box(2.0), black_box(3.0)).map(|p| solve(&p)))
+    });
+    let solution = solve(&problem).expect("solvable");
+    c.bench_function("sample 1000 points", |b| {
+        b.iter(|| black_box(&solution).sample(black_box(1000)))
+    });
+    c.bench_function("switching curve 201 points", |b| {
+        b.iter(|| black_box(&solution).switching_curve(black_box(201)))
+    });
+    let config = SimConfig::new(Settings::new(8.0, 2.0, 3.0)).expect("a valid simulation");
+    c.bench_function("simulate default (8, 2, 3)", |b| {
+        b.iter(|| simulate(black_box(&config)))
+    });
+}
+
+criterion_group!(benches, control);
+criterion_main!(benches);

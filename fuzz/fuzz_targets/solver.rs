@@ -1,0 +1,65 @@
+//! The solver on any three floats (NaN, infinities, subnormals, the extremes): a
+//! `Problem` is refused or solved; a solution is finite and its samples, states and
+//! switching curve are finite; nothing panics.
+#![no_main]
+
+use bangbang::control::{Problem, solve};
+use libfuzzer_sys::fuzz_target;
+
+fn float(bytes: &[u8]) -> f64 {
+    let mut word = [0u8; 8];
+    word[..bytes.len().min(8)].copy_from_slice(&bytes[..bytes.len().min(8)]);
+    f64::from_le_bytes(word)
+}
+
+fuzz_target!(|data: &[u8]| {
+    if data.len() < 24 {
+        return;
+    }
+    let (x0, v0, u_max) = (
+        float(&data[0..8]),
+        float(&data[8..16]),
+        float(&data[16..24]),
+    );
+    let n = data.get(24).map_or(2, |&n| usize::from(n) * 8);
+    let fraction = data.get(25).map_or(0.5, |&f| f64::from(f) / 255.0);
+    let Ok(problem) = Problem::new(x0, v0, u_max) else {
+        return;
+    };
+    let Ok(solution) = solve(&problem) else {
+        return;
+    };
+    let t_final = solution.t_final();
+    assert!(
+        t_final.is_finite() && t_final >= 0.0,
+        "{problem:?}: t_final {t_final}"
+    );
+    if let Some(switch) = solution.switch() {
+        assert!(
+            0.0 <= switch.t && switch.t <= t_final,
+            "{problem:?}: {switch:?}"
+        );
+    }
+    let samples = solution.sample(n);
+    for column in [&samples.t, &samples.x, &samples.v, &samples.u] {
+        assert!(column.iter().all(|value| value.is_finite()), "{problem:?}");
+    }
+    assert!(
+        samples.t.windows(2).all(|pair| pair[0] <= pair[1]),
+        "{problem:?}: times ascend"
+    );
+    let state = solution.state_at(t_final * fraction);
+    assert!(
+        state.x.is_finite() && state.v.is_finite(),
+        "{problem:?}: {state:?}"
+    );
+    let curve = solution.switching_curve(n);
+    assert!(
+        curve
+            .x
+            .iter()
+            .chain(&curve.v)
+            .all(|value| value.is_finite()),
+        "{problem:?}"
+    );
+});

@@ -1,0 +1,218 @@
+//! Reading and driving the bangbang page: waiting for conditions (never fixed sleeps), reading
+//! the results, fingerprinting the charts, and the page's formatting rule for numbers.
+
+use crate::harness::Page;
+use serde_json::{Value, json};
+use std::time::{Duration, Instant};
+
+const WAIT_TIMEOUT: Duration = Duration::from_secs(20);
+pub const RESULT_KEYS: [&str; 8] = [
+    "t_final",
+    "t_switch",
+    "first_control",
+    "second_control",
+    "v_switch",
+    "x_switch",
+    "u_max",
+    "switches",
+];
+pub const CHARTS: [&str; 3] = ["phase", "state", "control"];
+
+/// The page's rule: three decimals, U+2212 for minus, no sign on a value that rounds to zero.
+pub fn fixed3(value: f64) -> String {
+    let text = format!("{value:.3}");
+    let text = if text == "-0.000" {
+        "0.000".to_owned()
+    } else {
+        text
+    };
+    text.replace('-', "\u{2212}")
+}
+
+/// What the page should show in `[data-result=key]` for a /solve answer.
+pub fn expected_result(solution: &Value, key: &str) -> String {
+    let number = |name: &str| solution[name].as_f64();
+    let unit = match key {
+        "t_final" | "t_switch" => "s",
+        "first_control" | "second_control" | "u_max" => "m/s²",
+        "v_switch" => "m/s",
+        "x_switch" => "m",
+        _ => "",
+    };
+    match key {
+        "switches" => solution["switches"].to_string(),
+        "first_control" => {
+            number(key).map_or_else(|| "none".to_owned(), |v| format!("{} {unit}", fixed3(v)))
+        }
+        _ => number(key).map_or_else(
+            || "no switch".to_owned(),
+            |v| format!("{} {unit}", fixed3(v)),
+        ),
+    }
+}
+
+pub async fn execute(page: &Page, script: &str, args: Vec<Value>) -> Value {
+    page.client
+        .execute(script, args)
+        .await
+        .unwrap_or_else(|error| panic!("script failed: {error}\n{script}"))
+}
+
+pub async fn execute_async(page: &Page, script: &str, args: Vec<Value>) -> Value {
+    page.client
+        .execute_async(script, args)
+        .await
+        .unwrap_or_else(|error| panic!("async script failed: {error}\n{script}"))
+}
+
+/// Polls the JavaScript expression `condition` until it is truthy.
+pub async fn wait_for(page: &Page, what: &str, condition: &str) {
+    let script = format!("return Boolean({condition});");
+    let started = Instant::now();
+    loop {
+        if execute(page, &script, vec![]).await == json!(true) {
+            return;
+        }
+        assert!(
+            started.elapsed() < WAIT_TIMEOUT,
+            "timed out waiting for {what} ({condition})"
+        );
+        tokio::time::sleep(Duration::from_millis(40)).await;
+    }
+}
+
+pub async fn render_count(page: &Page) -> u64 {
+    execute(
+        page,
+        "return Number(document.documentElement.dataset.renderCount || 0);",
+        vec![],
+    )
+    .await
+    .as_u64()
+    .unwrap_or(0)
+}
+
+/// Loads `path` and waits until the charts have drawn an answer.
+pub async fn open(page: &Page, path: &str) {
+    page.client
+        .goto(&page.url(path))
+        .await
+        .unwrap_or_else(|error| panic!("cannot load {path}: {error}"));
+    wait_for(
+        page,
+        "the first answer",
+        "Number(document.documentElement.dataset.renderCount || 0) > 0 \
+         && document.querySelector('[data-result=\"t_final\"]').textContent.endsWith(' s')",
+    )
+    .await;
+}
+
+pub async fn result(page: &Page, key: &str) -> String {
+    execute(
+        page,
+        "return document.querySelector(`[data-result=\"${arguments[0]}\"]`).textContent;",
+        vec![json!(key)],
+    )
+    .await
+    .as_str()
+    .unwrap_or_default()
+    .to_owned()
+}
+
+/// Waits until every result on the page reads as `solution` says it should.
+pub async fn wait_for_results_of(page: &Page, solution: &Value) {
+    let expected: Vec<Value> = RESULT_KEYS
+        .iter()
+        .map(|key| json!([key, expected_result(solution, key)]))
+        .collect();
+    let script = "return arguments[0].every(([key, text]) => \
+        document.querySelector(`[data-result=\"${key}\"]`).textContent === text);";
+    let started = Instant::now();
+    while execute(page, script, vec![json!(expected)]).await != json!(true) {
+        if started.elapsed() > WAIT_TIMEOUT {
+            let mut shown = Vec::new();
+            for key in RESULT_KEYS {
+                shown.push(format!(
+                    "{key}: shown {:?}, expected {:?}",
+                    result(page, key).await,
+                    expected_result(solution, key)
+                ));
+            }
+            panic!("the results never matched /solve:\n{}", shown.join("\n"));
+        }
+        tokio::time::sleep(Duration::from_millis(40)).await;
+    }
+}
+
+/// Stops the animation so the canvases hold still.
+pub async fn pause(page: &Page) {
+    execute(
+        page,
+        "const play = document.querySelector('#play'); \
+         if (play.getAttribute('aria-pressed') === 'true') play.click();",
+        vec![],
+    )
+    .await;
+    wait_for(
+        page,
+        "the animation to pause",
+        "document.querySelector('#play').getAttribute('aria-pressed') === 'false'",
+    )
+    .await;
+}
+
+/// A fingerprint of each chart's pixels (FNV-1a of its PNG data URL).
+pub async fn chart_hashes(page: &Page) -> Vec<String> {
+    let value = execute(
+        page,
+        "return arguments[0].map((name) => { \
+           const url = document.querySelector(`canvas[data-chart=\"${name}\"]`).toDataURL(); \
+           let hash = 0x811c9dc5; \
+           for (let i = 0; i < url.length; i += 1) { hash ^= url.charCodeAt(i); hash = Math.imul(hash, 0x01000193) >>> 0; } \
+           return `${url.length}:${hash.toString(16)}`; });",
+        vec![json!(CHARTS)],
+    )
+    .await;
+    serde_json::from_value(value).expect("a list of hashes")
+}
+
+/// The fraction of a chart's pixels that differ from its background (top-left pixel).
+pub async fn ink_fraction(page: &Page, chart: &str) -> f64 {
+    execute(
+        page,
+        "const canvas = document.querySelector(`canvas[data-chart=\"${arguments[0]}\"]`); \
+         const { data } = canvas.getContext('2d').getImageData(0, 0, canvas.width, canvas.height); \
+         let ink = 0; \
+         for (let i = 0; i < data.length; i += 4) { \
+           const d = Math.abs(data[i] - data[0]) + Math.abs(data[i + 1] - data[1]) + Math.abs(data[i + 2] - data[2]); \
+           if (d > 24) ink += 1; } \
+         return ink / (data.length / 4);",
+        vec![json!(chart)],
+    )
+    .await
+    .as_f64()
+    .unwrap_or(0.0)
+}
+
+/// Moves the range slider `name` to `value` the way a drag does: set it, fire `input`.
+pub async fn slide(page: &Page, name: &str, value: f64) {
+    execute(
+        page,
+        "const slider = document.querySelector(`input[type=\"range\"][name=\"${arguments[0]}\"]`); \
+         slider.value = String(arguments[1]); \
+         slider.dispatchEvent(new Event('input', { bubbles: true }));",
+        vec![json!(name), json!(value)],
+    )
+    .await;
+}
+
+pub async fn save_screenshot(page: &Page, name: &str) {
+    let png = page
+        .client
+        .screenshot()
+        .await
+        .expect("a screenshot of the viewport");
+    let path = crate::harness::artifacts_dir().join(name);
+    std::fs::write(&path, png).expect("write the screenshot");
+    eprintln!("screenshot: {}", path.display());
+}

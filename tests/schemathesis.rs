@@ -1,0 +1,85 @@
+//! The committed `openapi.yaml` against the real server: schemathesis derives requests
+//! from the spec (its examples, boundary and invalid values, then random ones), sends
+//! them, and checks every answer with all its checks (no 5xx, documented status codes,
+//! content types and schemas, schema-valid requests accepted, invalid ones refused).
+//!
+//! Needs `schemathesis` on the PATH (`pip install schemathesis==4.32.5`). Without it
+//! the test prints a notice and passes, unless `CI` is set: then it fails.
+
+use std::process::Stdio;
+use std::time::Duration;
+
+const MAX_EXAMPLES_PER_OPERATION: &str = "100";
+const TIME_LIMIT: Duration = Duration::from_secs(300);
+
+fn schemathesis_is_installed() -> bool {
+    std::process::Command::new("schemathesis")
+        .arg("--version")
+        .stdout(Stdio::null())
+        .stderr(Stdio::null())
+        .status()
+        .is_ok_and(|status| status.success())
+}
+
+#[tokio::test(flavor = "multi_thread", worker_threads = 2)]
+async fn every_operation_conforms_to_the_committed_openapi_spec() {
+    if !schemathesis_is_installed() {
+        assert!(
+            std::env::var_os("CI").is_none(),
+            "schemathesis is not installed, and CI needs the contract test: \
+             pip install schemathesis==4.32.5"
+        );
+        eprintln!(
+            "notice: schemathesis is not installed; skipping the contract test \
+             (pip install schemathesis==4.32.5)"
+        );
+        return;
+    }
+    let listener = tokio::net::TcpListener::bind("127.0.0.1:0")
+        .await
+        .expect("bind port 0");
+    let address = listener.local_addr().expect("bound address");
+    let (_stop, stopped) = tokio::sync::oneshot::channel::<()>();
+    tokio::spawn(bangbang::server::serve(
+        listener,
+        bangbang::http::app(bangbang::http::Config::default()),
+        async move {
+            let _ = stopped.await;
+        },
+    ));
+
+    let spec = concat!(env!("CARGO_MANIFEST_DIR"), "/openapi.yaml");
+    // Its working files (example database, reports) go to a scratch directory, not
+    // the checkout.
+    let scratch = std::env::temp_dir().join(format!("bangbang-schemathesis-{}", address.port()));
+    std::fs::create_dir_all(&scratch).expect("a scratch directory");
+    let run = tokio::process::Command::new("schemathesis")
+        .args(["run", spec, "--url", &format!("http://{address}")])
+        .args([
+            "--checks",
+            "all",
+            "--max-examples",
+            MAX_EXAMPLES_PER_OPERATION,
+        ])
+        .args(["--generation-database", "none", "--no-color"])
+        .current_dir(&scratch)
+        .kill_on_drop(true)
+        .output();
+    let output = tokio::time::timeout(TIME_LIMIT, run)
+        .await
+        .expect("schemathesis finishes within the time limit")
+        .expect("schemathesis runs");
+    let _ = std::fs::remove_dir_all(&scratch);
+    let stdout = String::from_utf8_lossy(&output.stdout);
+    let stderr = String::from_utf8_lossy(&output.stderr);
+    assert!(
+        output.status.success(),
+        "schemathesis found problems ({}):\n{stdout}\n{stderr}",
+        output.status
+    );
+    let summary: Vec<&str> = stdout
+        .lines()
+        .skip_while(|line| !line.contains("SUMMARY"))
+        .collect();
+    eprintln!("{}", summary.join("\n"));
+}
