@@ -233,7 +233,13 @@ paths:
               schema:
                 $ref: '#/components/schemas/Problem'
         '422':
-          description: Missing, mistyped or out-of-range parameter, or more than 2000000 steps
+          description: Missing, mistyped or out-of-range parameter, or too many steps (2000000; 250000 with friction)
+          content:
+            application/problem+json:
+              schema:
+                $ref: '#/components/schemas/Problem'
+        '503':
+          description: The server is at capacity or the simulation took too long; retry later
           content:
             application/problem+json:
               schema:
@@ -276,7 +282,13 @@ paths:
               schema:
                 $ref: '#/components/schemas/Problem'
         '422':
-          description: Missing, mistyped or out-of-range parameter, or more than 2000000 steps
+          description: Missing, mistyped or out-of-range parameter, or too many steps (2000000; 250000 with friction)
+          content:
+            application/problem+json:
+              schema:
+                $ref: '#/components/schemas/Problem'
+        '503':
+          description: The server is at capacity or the simulation took too long; retry later
           content:
             application/problem+json:
               schema:
@@ -639,7 +651,8 @@ components:
       description: |-
         The start state, the controller and the plant's departures from the ideal. Every
         parameter but x0, v0 and u_max is optional; the defaults reproduce the ideal plant.
-        The number of steps, duration / sample_period, may not exceed 2000000.
+        The number of steps, duration / sample_period, may not exceed 2000000 (250000 with
+        viscous or Coulomb friction).
       required:
       - x0
       - v0
@@ -775,6 +788,7 @@ components:
           example: 8
           maximum: 1000
           minimum: -1000
+      additionalProperties: false
     Simulation:
       type: object
       description: 'A simulation: columnar samples of equal length and the metrics.'

@@ -7,7 +7,7 @@
 //! A tour of the crate:
 //!
 //! * [`control`] — the pure core: [`control::Problem`] (valid by construction),
-//!   [`control::solve`] (closed form, documented formulas and degenerate cases) and
+//!   [`control::solve()`] (closed form, documented formulas and degenerate cases) and
 //!   sampling. No HTTP in it.
 //! * [`http`] — the axum application: parameter parsing, the `/solve` and `/trajectory`
 //!   handlers, RFC 9457 errors, the OpenAPI document, the embedded static page.

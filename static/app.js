@@ -3,7 +3,8 @@
 //
 // Module map:
 //   app.js          this file: DOM wiring and page state (the three inputs, as typed)
-//   js/api.js       fetch /solve and /trajectory; ApiError; LatestOnly (coalesced live requests)
+//   js/realworld.js the "Real world" panel: /simulate under a real controller, drawn as an overlay
+//   js/api.js       fetch /solve, /trajectory, /simulate; ApiError; LatestOnly (coalesced live requests)
 //   js/format.js    number formatting ("4.066 s", "−3.000 m/s²")
 //   js/charts.js    ChartSet: phase plane, x/v over time, u over time, with overlays
 //   js/player.js    Player: animation clock with play/pause, speed and looping
@@ -17,6 +18,7 @@ import { ApiError, LatestOnly, fetchSolution, fetchTrajectory } from "./js/api.j
 import { ChartSet } from "./js/charts.js";
 import { fixed3, quantity, signedControl } from "./js/format.js";
 import { Player } from "./js/player.js";
+import { RealWorld } from "./js/realworld.js";
 
 const PARAMETERS = ["x0", "v0", "u_max"];
 const DEFAULTS = { x0: "8", v0: "2", u_max: "3" };
@@ -72,6 +74,20 @@ const player = new Player(
 
 const live = new LatestOnly((params) => fetchTrajectory(params, SAMPLES), showAnswer, showError);
 
+/** The animation covers the ideal run and, while the Real world panel is on, the simulated one. */
+function fitDuration() {
+  if (!shown) return;
+  player.setDuration(Math.max(shown.solution.t_final, realWorld.duration));
+  showClock(player.time);
+}
+
+const realWorld = new RealWorld({
+  charts,
+  onDuration: fitDuration,
+  onAddress: () => writeAddress(),
+  onRestart: () => (reducedMotion.matches ? player.seek(0) : player.restart()),
+});
+
 // ---- state <-> inputs <-> address bar ----
 
 function readAddress() {
@@ -99,9 +115,10 @@ let addressWritten = 0;
 let addressTimer = 0;
 let addressParams = null;
 
-function writeAddress(params) {
+/** The address holds the case on screen: the last answered start and the Real world panel. */
+function writeAddress(params = addressParams) {
   addressParams = params;
-  if (addressTimer) return;
+  if (!params || addressTimer) return;
   const wait = addressWritten + ADDRESS_INTERVAL_MS - performance.now();
   if (wait > 0) {
     addressTimer = setTimeout(() => {
@@ -113,6 +130,7 @@ function writeAddress(params) {
   addressWritten = performance.now();
   const search = new URLSearchParams();
   for (const name of PARAMETERS) search.set(name, params[name]);
+  for (const [name, value] of realWorld.addressEntries()) search.set(name, value);
   const next = `${window.location.pathname}?${search}${window.location.hash}`;
   if (next !== `${window.location.pathname}${window.location.search}${window.location.hash}`) {
     history.replaceState(history.state, "", next);
@@ -121,6 +139,7 @@ function writeAddress(params) {
 
 function request() {
   live.submit({ ...state });
+  realWorld.submit(state);
 }
 
 function markPreset() {
@@ -170,12 +189,13 @@ function showAnswer(trajectory, params) {
   showLegend(solution);
   describeCharts(solution);
 
-  player.setDuration(solution.t_final);
+  player.setDuration(Math.max(solution.t_final, realWorld.duration));
   charts.time = player.time;
   charts.setTrajectory(trajectory);
   showClock(player.time);
   writeAddress(params);
   markPreset();
+  realWorld.setIdeal(solution);
 
   if (firstAnswer) {
     firstAnswer = false;
@@ -328,6 +348,7 @@ export { charts, player };
 
 readAddress();
 writeInputs();
+realWorld.readAddress(new URLSearchParams(window.location.search));
 request();
 fillExamples();
 if (reducedMotion.matches) $(".chart-sub").textContent = "position x across, velocity v up; press Play to animate";

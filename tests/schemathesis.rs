@@ -53,7 +53,9 @@ async fn every_operation_conforms_to_the_committed_openapi_spec() {
     // the checkout.
     let scratch = std::env::temp_dir().join(format!("bangbang-schemathesis-{}", address.port()));
     std::fs::create_dir_all(&scratch).expect("a scratch directory");
+    let config = concat!(env!("CARGO_MANIFEST_DIR"), "/tests/schemathesis.toml");
     let run = tokio::process::Command::new("schemathesis")
+        .args(["--config-file", config])
         .args(["run", spec, "--url", &format!("http://{address}")])
         .args([
             "--checks",

@@ -7,7 +7,7 @@
 mod helpers;
 
 use bangbang::control::simulate::{
-    Controller, MAX_SEED, MAX_STEPS, Param, Settings, SimConfig, SimError, Simulation, simulate,
+    Controller, MAX_SEED, MAX_STEPS, MAX_STEPS_WITH_FRICTION, Param, Settings, SimConfig, SimError, Simulation, simulate,
 };
 use bangbang::control::{Problem, solve};
 use helpers::{expect_problem, number, spawn_app};
@@ -333,6 +333,33 @@ fn too_many_steps_is_an_error_naming_the_sample_period() {
 }
 
 #[test]
+fn friction_lowers_the_step_limit() {
+    let settings = Settings {
+        sample_period: 1e-4,
+        duration: Some(25.0),
+        coulomb: 0.1,
+        ..Settings::new(1.0, 0.0, 1.0)
+    };
+    let at_limit = SimConfig::new(settings).expect("at the friction limit");
+    assert_eq!(at_limit.steps(), MAX_STEPS_WITH_FRICTION);
+    let error = SimConfig::new(Settings {
+        duration: Some(25.001),
+        ..settings
+    })
+    .expect_err("over the friction limit");
+    assert!(matches!(error, SimError::TooManySteps { .. }));
+    assert!(error.to_string().contains("250000"));
+    let error = SimConfig::new(Settings {
+        viscous: 0.5,
+        coulomb: 0.0,
+        duration: Some(25.001),
+        ..settings
+    })
+    .expect_err("viscous friction counts too");
+    assert_eq!(error.param(), Param::SamplePeriod);
+}
+
+#[test]
 fn every_out_of_range_setting_is_rejected_with_its_name() {
     let base = Settings::new(1.0, 0.0, 1.0);
     let cases: [(Settings, Param); 8] = [
@@ -531,7 +558,7 @@ async fn a_request_at_the_step_limit_completes() {
     let started = std::time::Instant::now();
     let body = app
         .get_json(&format!(
-            "/simulate?{START}&sample_period=0.00001&duration=20&coulomb=0.5&viscous=0.3&noise_std=0.01&rate_limit=100&delay=0.01"
+            "/simulate?{START}&sample_period=0.00001&duration=20&noise_std=0.01&rate_limit=100&delay=0.01"
         ))
         .await;
     eprintln!(
@@ -540,6 +567,13 @@ async fn a_request_at_the_step_limit_completes() {
         started.elapsed()
     );
     assert_eq!(body["metrics"]["steps"], MAX_STEPS);
+    // With friction the limit is lower; a request at it completes too.
+    let body = app
+        .get_json(&format!(
+            "/simulate?{START}&sample_period=0.0001&duration=25&coulomb=0.5&viscous=0.3&noise_std=0.01&rate_limit=100&delay=0.01"
+        ))
+        .await;
+    assert_eq!(body["metrics"]["steps"], MAX_STEPS_WITH_FRICTION);
 }
 
 #[test]

@@ -137,6 +137,66 @@ fn an_answer_too_large_for_f64_is_an_error_not_an_infinity() {
     assert!(solve(&problem).is_err());
 }
 
+// x0 = −2 + 4ε, v0 = 2, u_max = 1 is two rounding units of 2 above the curve (x = −2):
+// σ = x0 + 2 is exactly 4ε = 2⁻⁵⁰ (Sterbenz). Brake first; s·v0 > 0, so r = √(U·σ) = 2⁻²⁵
+// and t_final = (v0 + 2r)/U = 2 + 2⁻²⁴ ≈ 2 + 6e-8: far more than a rounding unit of 2,
+// so the state must not be treated as on the curve.
+#[test]
+fn a_state_two_rounding_units_off_the_curve_keeps_its_switch() {
+    let x0 = -2.0 + 4.0 * f64::EPSILON;
+    let solution = solved(x0, 2.0, 1.0);
+    assert_eq!(solution.case(), Case::AboveCurve);
+    let expected = 2.0 + 2f64.powi(-24);
+    assert!((solution.t_final() - expected).abs() <= 4.0 * f64::EPSILON);
+    let samples = solution.sample(5);
+    assert_eq!(samples.t[0], 0.0);
+    assert_eq!(samples.u[0], -1.0);
+}
+
+// x0 = −0.446727485203222, v0 = 2.9605393528354256, u_max = 9.81: a state so close to the
+// curve that σ = x0 + v0|v0|/(2U) loses most digits in plain arithmetic. Here σ is
+// evaluated independently with exact rational arithmetic on the binary values (integers
+// scaled by powers of two), then t_switch = |σ|/(r + |v0|) with r = √(U|σ| + v0²) since
+// s·v0 < 0 below the curve.
+#[test]
+fn near_the_curve_the_switch_time_is_accurate_to_rounding() {
+    let (x0, v0, u_max): (f64, f64, f64) = (-0.446727485203222, 2.9605393528354256, 9.81);
+    let sigma = exact_sigma(x0, v0, u_max);
+    assert!(sigma != 0.0);
+    let solution = solved(x0, v0, u_max);
+    let r = (u_max * sigma.abs() + v0 * v0).sqrt();
+    let expected = sigma.abs() / (r + v0.abs());
+    let t_switch = solution.switch().expect("a switch").t;
+    assert!(
+        (t_switch - expected).abs() <= 1e-12 * expected,
+        "{t_switch} vs {expected}"
+    );
+}
+
+/// σ = x + v|v|/(2u) rounded once from its exact value: each f64 is m·2^e exactly, so
+/// 2u·x + v|v| is an exact integer combination at a common scale (i128 suffices for
+/// these moderate inputs), divided by 2u at the end.
+fn exact_sigma(x: f64, v: f64, u: f64) -> f64 {
+    fn parts(value: f64) -> (i128, i32) {
+        let bits = value.to_bits();
+        let exponent = ((bits >> 52) & 0x7ff) as i32;
+        let mantissa = (bits & ((1 << 52) - 1)) as i128 | (1 << 52);
+        let sign = if value < 0.0 { -1 } else { 1 };
+        (sign * mantissa, exponent - 1075)
+    }
+    let (mx, ex) = parts(x);
+    let (mv, ev) = parts(v);
+    let (mu, eu) = parts(u);
+    // 2u·x = 2·mu·mx·2^(eu+ex); v|v| = mv·|mv|·2^(2ev).
+    let (a, ea) = (2 * mu * mx, eu + ex);
+    let (b, eb) = (mv * mv.abs(), 2 * ev);
+    let low = ea.min(eb);
+    let sum = (a << (ea - low)) + (b << (eb - low));
+    // sum·2^low / (2u) = sum / (2·mu) · 2^(low − eu)
+    let quotient = sum as f64 / (2 * mu) as f64;
+    quotient * 2f64.powi(low - eu)
+}
+
 // x0 = 0, v0 = 1e-200, u_max = 1e200: σ = v0²/(2U) = 5e-601 > 0, so brake first;
 // t_final = (1 + √2)·v0/U ≈ 2.4e-400, far below the smallest positive f64 (4.9e-324).
 // The correctly rounded answer is 0: the solver says so rather than inventing a time.
@@ -314,12 +374,16 @@ proptest! {
         let x = -v * v.abs() / (2.0 * u_max);
         let on = solved(x, v, u_max).t_final();
         let delta = step * x.abs();
-        let bound = 3.0 * (delta / u_max).sqrt() + 1e-12 * on;
+        let bound = 3.0 * (delta / u_max).sqrt() + 1e-12 * on
+            + 2.0 * (f64::EPSILON * x.abs() / u_max).sqrt();
         for side in [-1.0, 1.0] {
             let near = solved(x + side * delta, v, u_max).t_final();
             prop_assert!((near - on).abs() <= bound, "side {side}: {near} vs {on} (bound {bound})");
         }
-        prop_assert!(close(on, v.abs() / u_max, 1e-12));
+        // x itself is rounded, so "on" may be off the curve by a rounding unit, which
+        // costs at most 2·√(|δσ|/U) with |δσ| ≤ ε·|x|.
+        let rounding = 2.0 * (f64::EPSILON * x.abs() / u_max).sqrt();
+        prop_assert!((on - v.abs() / u_max).abs() <= rounding + 1e-12 * on);
     }
 
     #[test]

@@ -29,6 +29,11 @@ fuzz_target!(|data: &[u8]| {
     let Ok(solution) = solve(&problem) else {
         return;
     };
+    let (x_extent, v_extent) = solution.extent();
+    assert!(
+        x_extent.is_finite() && v_extent.is_finite(),
+        "{problem:?}: solved, but the path leaves the f64 range: extent ({x_extent}, {v_extent})"
+    );
     let t_final = solution.t_final();
     assert!(
         t_final.is_finite() && t_final >= 0.0,

@@ -1,7 +1,7 @@
 //! The control core: the time-optimal problem, its exact solution and its samples.
 //!
-//! Nothing here knows about HTTP. A [`Problem`] is valid by construction; [`solve`]
-//! returns the closed-form [`Solution`] (see [`solve`'s module](solve) for the math and
+//! Nothing here knows about HTTP. A [`Problem`] is valid by construction; [`solve()`]
+//! returns the closed-form [`Solution`] (see [the `solve` module](mod@solve) for the math and
 //! the degenerate cases); [`Solution::state_at`] and [`Solution::sample`] evaluate it.
 
 mod problem;
@@ -10,5 +10,5 @@ pub mod solve;
 mod trajectory;
 
 pub use problem::{Field, Problem, ProblemError};
-pub use solve::{Arc, CURVE_TOLERANCE, Case, Solution, SolveError, Switch, solve};
+pub use solve::{Arc, Case, Solution, SolveError, Switch, solve};
 pub use trajectory::{CurvePoints, Samples, State};

@@ -40,22 +40,22 @@
 //! # Degenerate cases
 //!
 //! * **The origin** (x0 = v0 = 0, exactly): nothing to do; t_final = 0, no arcs.
-//! * **On the curve**: the state is called on the curve when
-//!   |σ| ≤ [`CURVE_TOLERANCE`] · (|x0| + v0²/(2U)), i.e. when σ is zero to within the
-//!   rounding error of computing it. Then there is one arc, u = −sign(v0)·U, of length
-//!   |v0|/U, and no switch.
+//! * **On the curve**: σ is computed without cancellation (below), and the state is
+//!   on the curve when σ is exactly 0. Then there is one arc, u = −sign(v0)·U, of length
+//!   |v0|/U, and no switch. A state off the curve by a single rounding unit gets its
+//!   (tiny) switch: where s·v0 > 0 that switch comes near the end and shortens nothing,
+//!   but it adds 2√(|σ|/U) to t_final, which is far more than a rounding unit of
+//!   t_final, so snapping such a state onto the curve would not be exact.
+//! * **σ near zero**: σ = x0 + v0|v0|/(2U) cancels near the curve. The solver forms
+//!   2U·σ = 2U·x0 + v0·|v0| from error-free products (fused multiply-add gives each
+//!   product's rounding error exactly) and sums the four parts with a compensated sum,
+//!   so σ is accurate to about one rounding unit of itself, not of x0.
 //! * **Tiny and huge magnitudes**: handled by the rescaling above. A start state whose
 //!   velocity is negligible next to its position (or the reverse) is solved as if the
 //!   negligible part were zero, which is the rounded exact answer.
 
 use super::problem::Problem;
 use std::fmt;
-
-/// Relative tolerance for calling a state "on the switching curve": a few units of
-/// rounding in σ = x0 + v0|v0|/(2U), relative to |x0| + v0²/(2U). Inside it the sign of
-/// σ is not determined by the arithmetic, and the switch would come within rounding of
-/// t = 0 anyway.
-pub const CURVE_TOLERANCE: f64 = 4.0 * f64::EPSILON;
 
 /// Where the start state lies relative to the switching curve.
 #[derive(Debug, Clone, Copy, PartialEq, Eq)]
@@ -208,11 +208,8 @@ pub fn solve(problem: &Problem) -> Result<Solution, SolveError> {
     let units = Units::for_problem(x0, v0, u_max);
     let (x, v, u) = (units.to_x(x0), units.to_v(v0), units.to_u(u_max));
 
-    let braking = braking_distance(v, u);
-    let sigma = x + v.signum() * braking;
-    let scale = x.abs() + braking;
-
-    if sigma.abs() <= CURVE_TOLERANCE * scale {
+    let sigma = switching_function(x, v, u);
+    if sigma == 0.0 {
         let t_final = units.restore_t(v.abs() / u);
         check_finite(t_final, "t_final")?;
         let arc = Arc {
@@ -254,6 +251,11 @@ pub fn solve(problem: &Problem) -> Result<Solution, SolveError> {
     check_finite(x_switch, "x_switch")?;
     check_finite(v_switch, "v_switch")?;
 
+    if s * v > 0.0 {
+        // The first arc turns (v = 0) at x = σ: the farthest point from the origin.
+        check_finite(units.restore_x(sigma), "x")?;
+    }
+
     let first = -s * u_max;
     let arcs = [
         Arc {
@@ -291,6 +293,22 @@ pub fn solve(problem: &Problem) -> Result<Solution, SolveError> {
         arcs,
         arc_count: 2,
     })
+}
+
+/// σ = x + v|v|/(2u) for moderate (rescaled) values, accurate to about one rounding
+/// unit of σ itself: 2u·x and v·|v| are split into their rounded values and exact errors
+/// by fused multiply-adds, and the four parts are summed with a compensated (two-sum)
+/// sum, so cancellation between the two terms loses nothing.
+fn switching_function(x: f64, v: f64, u: f64) -> f64 {
+    let two_u = 2.0 * u;
+    let position = two_u * x;
+    let position_error = two_u.mul_add(x, -position);
+    let speed = v * v.abs();
+    let speed_error = v.mul_add(v.abs(), -speed);
+    let sum = position + speed;
+    let back = sum - position;
+    let sum_error = (position - (sum - back)) + (speed - back);
+    (sum + (sum_error + position_error + speed_error)) / two_u
 }
 
 /// v²/(2U), ordered so that it overflows only when the result does.

@@ -87,8 +87,10 @@ impl Solution {
     }
 
     /// `n` samples evenly spaced over [0, t_final], plus the switch instant, exactly,
-    /// when it is not already one of them (a grid time within rounding of it is
-    /// replaced by it). So the result has `n` or `n + 1` points. At the origin
+    /// when it is not already one of them (an interior grid time within rounding of it
+    /// is replaced by it; the first and last never are). So the result has `n` or `n + 1`
+    /// points, strictly ascending. A switch that rounds to t = 0 or to t_final (its arc
+    /// lasts less than a rounding unit) adds no point. At the origin
     /// (t_final = 0) the trajectory is the single point t = 0. `n` below 2 is taken as 2.
     pub fn sample(&self, n: usize) -> Samples {
         let t_final = self.t_final();
@@ -99,14 +101,18 @@ impl Solution {
         }
         let n = n.max(2);
         let last = (n - 1) as f64;
-        let switch = self.switch().map(|switch| switch.t);
+        let switch = self
+            .switch()
+            .map(|switch| switch.t)
+            .filter(|&t| 0.0 < t && t < t_final);
         let snap = 4.0 * f64::EPSILON * t_final;
         let mut pending_switch = switch;
         let mut samples = Samples::with_capacity(n + 1);
         for i in 0..n {
             let mut t = t_final * (i as f64 / last);
+            let interior = 0 < i && i < n - 1;
             if let Some(t_switch) = pending_switch {
-                if (t - t_switch).abs() <= snap {
+                if interior && (t - t_switch).abs() <= snap {
                     t = t_switch;
                     pending_switch = None;
                 } else if t > t_switch {

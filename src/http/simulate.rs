@@ -88,8 +88,10 @@ impl From<Controller> for ControllerName {
 
 /// The start state, the controller and the plant's departures from the ideal. Every
 /// parameter but x0, v0 and u_max is optional; the defaults reproduce the ideal plant.
-/// The number of steps, duration / sample_period, may not exceed 2000000.
+/// The number of steps, duration / sample_period, may not exceed 2000000 (250000 with
+/// viscous or Coulomb friction).
 #[derive(Debug, Clone, Copy, ToSchema, IntoParams)]
+#[serde(deny_unknown_fields)]
 #[into_params(parameter_in = Query)]
 #[allow(dead_code)]
 pub struct SimulateRequest {
@@ -344,7 +346,8 @@ async fn simulate_answer(mut params: Params) -> Result<Response, ApiError> {
     responses(
         (status = 200, description = "The simulation", body = SimulationBody),
         (status = 400, description = "Malformed query, duplicate or unknown parameter", body = ProblemBody, content_type = "application/problem+json"),
-        (status = 422, description = "Missing, mistyped or out-of-range parameter, or more than 2000000 steps", body = ProblemBody, content_type = "application/problem+json"),
+        (status = 422, description = "Missing, mistyped or out-of-range parameter, or too many steps (2000000; 250000 with friction)", body = ProblemBody, content_type = "application/problem+json"),
+        (status = 503, description = "The server is at capacity or the simulation took too long; retry later", body = ProblemBody, content_type = "application/problem+json"),
     )
 )]
 pub async fn simulate_get(RawQuery(query): RawQuery) -> Result<Response, ApiError> {
@@ -364,7 +367,8 @@ pub async fn simulate_get(RawQuery(query): RawQuery) -> Result<Response, ApiErro
         (status = 400, description = "Malformed JSON, duplicate or unknown parameter", body = ProblemBody, content_type = "application/problem+json"),
         (status = 413, description = "Body larger than 16 KiB", body = ProblemBody, content_type = "application/problem+json"),
         (status = 415, description = "Body not sent as application/json", body = ProblemBody, content_type = "application/problem+json"),
-        (status = 422, description = "Missing, mistyped or out-of-range parameter, or more than 2000000 steps", body = ProblemBody, content_type = "application/problem+json"),
+        (status = 422, description = "Missing, mistyped or out-of-range parameter, or too many steps (2000000; 250000 with friction)", body = ProblemBody, content_type = "application/problem+json"),
+        (status = 503, description = "The server is at capacity or the simulation took too long; retry later", body = ProblemBody, content_type = "application/problem+json"),
     )
 )]
 pub async fn simulate_post(

@@ -2,8 +2,10 @@
 //
 // Module map of the front end:
 //   app.js (entry, /app.js)  wires the DOM: controls, URL state, results, presets, examples
-//   js/api.js                fetches /solve and /trajectory, turns problem+json into ApiError,
-//                            and LatestOnly, which keeps live updates to one request in flight
+//   js/realworld.js          the "Real world" panel: /simulate settings, metrics, overlay
+//   js/api.js                fetches /solve, /trajectory and /simulate, turns problem+json into
+//                            ApiError, and LatestOnly, which keeps live updates to one request
+//                            in flight
 //   js/format.js             number formatting (3 decimals, true minus sign, units)
 //   js/charts.js             Canvas 2D charts: phase plane, x/v over time, u over time (+ overlays)
 //   js/player.js             the animation clock (play/pause, speed, loop, reduced motion)
@@ -66,6 +68,11 @@ export function fetchSolution(params) {
 /** GET /trajectory: { solution, t, x, v, u, switching_curve }. */
 export function fetchTrajectory(params, samples = 400) {
   return getJson("/trajectory", { ...params, samples });
+}
+
+/** GET /simulate: { controller, t, x, v, u, metrics }. */
+export function fetchSimulation(params, samples = 1500) {
+  return getJson("/simulate", { ...params, samples });
 }
 
 /**

@@ -12,8 +12,10 @@
 // for crisp lines on high-DPI screens, and colours come from CSS custom properties.
 //
 // Overlays: ChartSet.setOverlays([{ label, t, x, v, u, colour: "--c-overlay" }]) draws extra
-// trajectories (dashed) on all three charts, with their own moving cursor; every field but t is
-// optional, so a closed-loop simulation can be compared with the ideal solution.
+// trajectories over the ideal one on all three charts, with their own moving cursor: a dashed
+// path on the phase plane, x dotted and v dash-dotted over time, u as a thin step line (fine
+// enough to show a control that flips every sample). Every field but t is optional, so a
+// closed-loop simulation can be compared with the ideal solution.
 
 import { fixed3, signedControl, tick } from "./format.js";
 
@@ -107,6 +109,10 @@ function switchIndex(trajectory) {
   const i = bracket(trajectory.t, tSwitch);
   const next = Math.min(i + 1, trajectory.t.length - 1);
   return Math.abs(trajectory.t[next] - tSwitch) < Math.abs(trajectory.t[i] - tSwitch) ? next : i;
+}
+
+function overlayColour(palette, overlay) {
+  return palette[(overlay.colour || "--c-overlay").replace(/^--/, "")] || palette["c-overlay"];
 }
 
 function controlColour(palette, u) {
@@ -339,6 +345,9 @@ function dot(context, x, y, radius, fill, ring, ringWidth = 2) {
   }
 }
 
+/** How much the phase plane's inset magnifies the neighbourhood of the origin. */
+const INSET_ZOOM = 20;
+
 /** Phase plane: x across, v up, switching curve, shaded regions, arcs, markers, moving state. */
 export class PhasePlaneChart extends CanvasChart {
   layout() {
@@ -414,16 +423,6 @@ export class PhasePlaneChart extends CanvasChart {
       context.setLineDash([]);
     }
 
-    for (const overlay of this.overlays) {
-      if (!overlay.x || !overlay.v) continue;
-      context.setLineDash([3, 4]);
-      context.lineWidth = 2.25;
-      context.strokeStyle = p[(overlay.colour || "--c-overlay").replace(/^--/, "")] || p["c-overlay"];
-      polyline(context, overlay.x, overlay.v, sx, sy);
-      context.stroke();
-      context.setLineDash([]);
-    }
-
     // The arcs, each in the colour of its control, with an arrow showing the direction of motion.
     const split = switchIndex(trajectory);
     const last = x.length - 1;
@@ -442,6 +441,18 @@ export class PhasePlaneChart extends CanvasChart {
       context.fillStyle = colour;
       arrowhead(context, sx(x[mid]), sy(v[mid]), sx(x[mid + 1]), sy(v[mid + 1]), 9);
     });
+
+    // Overlays go on top: dashed, so the ideal arc shows through the gaps where they coincide.
+    for (const overlay of this.overlays) {
+      if (!overlay.x || !overlay.v) continue;
+      context.setLineDash([6, 4]);
+      context.lineWidth = 2.5;
+      context.lineCap = "butt";
+      context.strokeStyle = overlayColour(p, overlay);
+      polyline(context, overlay.x, overlay.v, sx, sy);
+      context.stroke();
+      context.setLineDash([]);
+    }
     context.restore();
 
     // Markers: origin (target), start, switch point.
@@ -491,28 +502,168 @@ export class PhasePlaneChart extends CanvasChart {
     const u = solution.u_max;
     this.label(context, `u = ${signedControl(-u)}`, f.right - 8, f.top + 6, p["c-minus"], "right", "top");
     this.label(context, `u = ${signedControl(u)}`, f.left + 8, f.bottom - 6, p["c-plus"], "left", "bottom");
+
+    this.inset = this.insetLayout();
+    if (this.inset) this.paintInset(context, this.inset);
+  }
+
+  /**
+   * With an overlay, a view of the origin magnified INSET_ZOOM times, where a sampled law
+   * chatters and a boundary layer or a hand-over makes its difference. It sits in the corner
+   * the ideal path never visits: lower left when the start is above the curve (its arcs stay
+   * right of or above the origin), upper right in the mirror case. Same shape as the plot, so
+   * x and v are magnified alike.
+   */
+  insetLayout() {
+    if (!this.overlays.some((o) => o.x && o.v)) return null;
+    const f = this.frame();
+    const plotW = f.right - f.left;
+    const plotH = f.bottom - f.top;
+    const { solution } = this.trajectory;
+    const lowerLeft = solution.case === "above_curve" || solution.case === "origin" || (solution.case === "on_curve" && solution.x0 > 0);
+    // It must stay inside its quadrant, clear of the origin and of the region name below it.
+    const roomX = lowerLeft ? this.sx(0) - f.left - 14 : f.right - this.sx(0) - 14;
+    const roomY = lowerLeft ? f.bottom - this.sy(0) - 34 : this.sy(0) - f.top - 34;
+    const width = Math.round(Math.min(260, plotW * 0.34, roomX, (roomY * plotW) / plotH));
+    if (!(width >= 80)) return null;
+    const height = Math.round((width * plotH) / plotW);
+    const left = lowerLeft ? f.left + 10 : f.right - 10 - width;
+    const top = lowerLeft ? f.bottom - 30 - height : f.top + 30;
+    const halfX = (width * (this.sx.domain[1] - this.sx.domain[0])) / (2 * INSET_ZOOM * plotW);
+    const halfV = (height * (this.sy.domain[1] - this.sy.domain[0])) / (2 * INSET_ZOOM * plotH);
+    return {
+      left, top, width, height, halfX, halfV,
+      zx: scale([-halfX, halfX], [left, left + width]),
+      zy: scale([-halfV, halfV], [top + height, top]),
+    };
+  }
+
+  paintInset(context, inset) {
+    const p = this.palette;
+    const { left, top, width, height, zx, zy } = inset;
+    const { x, v, switching_curve: curve, solution } = this.trajectory;
+
+    // Where the inset looks, marked on the main plot.
+    context.save();
+    context.strokeStyle = p["chart-title"];
+    context.globalAlpha = 0.7;
+    context.lineWidth = 1;
+    context.strokeRect(Math.round(this.sx(-inset.halfX)) + 0.5, Math.round(this.sy(inset.halfV)) + 0.5,
+      Math.round(this.sx(inset.halfX) - this.sx(-inset.halfX)), Math.round(this.sy(-inset.halfV) - this.sy(inset.halfV)));
+    context.restore();
+
+    context.save();
+    context.fillStyle = p["chart-bg"];
+    context.fillRect(left, top, width, height);
+    context.beginPath();
+    context.rect(left, top, width, height);
+    context.clip();
+    if (curve && curve.x && curve.x.length >= 2) {
+      const n = curve.x.length;
+      const region = (side, fill) => {
+        polyline(context, curve.x, curve.v, zx, zy);
+        context.lineTo(zx(curve.x[n - 1]), top - 50);
+        context.lineTo(side, top - 50);
+        context.lineTo(side, top + height + 50);
+        context.lineTo(zx(curve.x[0]), top + height + 50);
+        context.closePath();
+        context.fillStyle = fill;
+        context.fill();
+      };
+      region(left + width + 50, p["region-minus"]);
+      region(left - 50, p["region-plus"]);
+    }
+    context.strokeStyle = p["chart-axis"];
+    context.lineWidth = 1;
+    context.beginPath();
+    context.moveTo(Math.round(zx(0)) + 0.5, top);
+    context.lineTo(Math.round(zx(0)) + 0.5, top + height);
+    context.moveTo(left, Math.round(zy(0)) + 0.5);
+    context.lineTo(left + width, Math.round(zy(0)) + 0.5);
+    context.stroke();
+    if (curve && curve.x) {
+      context.setLineDash([7, 5]);
+      context.lineWidth = 1.5;
+      context.strokeStyle = p["c-curve"];
+      polyline(context, curve.x, curve.v, zx, zy);
+      context.stroke();
+      context.setLineDash([]);
+    }
+    const split = switchIndex(this.trajectory);
+    const last = x.length - 1;
+    const arcs = split > 0 ? [[0, split], [split, last]] : [[0, last]];
+    const controls = [solution.first_control, solution.second_control];
+    context.lineWidth = 3;
+    context.lineCap = "round";
+    arcs.forEach(([from, to], k) => {
+      if (to <= from) return;
+      context.strokeStyle = controlColour(p, controls[k]);
+      polyline(context, x, v, zx, zy, from, to);
+      context.stroke();
+    });
+    for (const overlay of this.overlays) {
+      if (!overlay.x || !overlay.v) continue;
+      context.setLineDash([6, 4]);
+      context.lineWidth = 2;
+      context.lineCap = "butt";
+      context.strokeStyle = overlayColour(p, overlay);
+      polyline(context, overlay.x, overlay.v, zx, zy);
+      context.stroke();
+      context.setLineDash([]);
+    }
+    context.lineWidth = 1.5;
+    context.strokeStyle = p["c-curve"];
+    context.beginPath();
+    context.arc(zx(0), zy(0), 5, 0, Math.PI * 2);
+    context.stroke();
+    context.restore();
+
+    context.strokeStyle = p["chart-axis"];
+    context.lineWidth = 1;
+    context.strokeRect(left + 0.5, top + 0.5, width - 1, height - 1);
+    context.save();
+    context.font = this.font(this.compact ? 10 : 11, 600);
+    context.textAlign = "left";
+    context.textBaseline = "top";
+    context.lineJoin = "round";
+    context.lineWidth = 4;
+    context.strokeStyle = p["chart-bg"];
+    const title = `around the origin, ×${INSET_ZOOM}`;
+    context.strokeText(title, left + 6, top + 5);
+    context.fillStyle = p["chart-title"];
+    context.fillText(title, left + 6, top + 5);
+    context.restore();
   }
 
   paintCursor(context, time) {
     const p = this.palette;
     const { t, x, v, u } = this.trajectory;
+    const px = this.sx(interpolate(t, x, time));
+    const py = this.sy(interpolate(t, v, time));
+    if (Number.isFinite(px) && Number.isFinite(py)) {
+      const colour = controlColour(p, stepAt(t, u, time));
+      context.save();
+      context.globalAlpha = 0.22;
+      dot(context, px, py, 13, colour);
+      context.restore();
+      dot(context, px, py, 7, colour, p["c-marker-ring"], 2.5);
+    }
+    // The overlay's marker last, so it stays visible while it runs on top of the ideal one.
+    const inset = this.inset;
+    const inInset = (a, b) => inset && Math.abs(a) <= inset.halfX && Math.abs(b) <= inset.halfV;
+    if (inset) {
+      const ix = interpolate(t, x, time);
+      const iv = interpolate(t, v, time);
+      if (inInset(ix, iv)) dot(context, inset.zx(ix), inset.zy(iv), 4.5, controlColour(p, stepAt(t, u, time)), p["c-marker-ring"], 1.5);
+    }
     for (const overlay of this.overlays) {
       if (!overlay.t || !overlay.x || !overlay.v) continue;
       const ox = interpolate(overlay.t, overlay.x, time);
       const ov = interpolate(overlay.t, overlay.v, time);
-      if (Number.isFinite(ox) && Number.isFinite(ov)) {
-        dot(context, this.sx(ox), this.sy(ov), 5, p[(overlay.colour || "--c-overlay").replace(/^--/, "")] || p["c-overlay"], p["c-marker-ring"]);
-      }
+      if (!Number.isFinite(ox) || !Number.isFinite(ov)) continue;
+      dot(context, this.sx(ox), this.sy(ov), 5.5, overlayColour(p, overlay), p["c-marker-ring"], 2);
+      if (inInset(ox, ov)) dot(context, inset.zx(ox), inset.zy(ov), 4.5, overlayColour(p, overlay), p["c-marker-ring"], 1.5);
     }
-    const px = this.sx(interpolate(t, x, time));
-    const py = this.sy(interpolate(t, v, time));
-    if (!Number.isFinite(px) || !Number.isFinite(py)) return;
-    const colour = controlColour(p, stepAt(t, u, time));
-    context.save();
-    context.globalAlpha = 0.22;
-    dot(context, px, py, 13, colour);
-    context.restore();
-    dot(context, px, py, 7, colour, p["c-marker-ring"], 2.5);
   }
 }
 
@@ -560,7 +711,7 @@ class TimeChart extends CanvasChart {
   }
 
   overlayColour(overlay) {
-    return this.palette[(overlay.colour || "--c-overlay").replace(/^--/, "")] || this.palette["c-overlay"];
+    return overlayColour(this.palette, overlay);
   }
 }
 
@@ -593,19 +744,6 @@ export class StateChart extends TimeChart {
     context.lineTo(f.right, Math.round(sy(0)) + 0.5);
     context.stroke();
 
-    for (const overlay of this.overlays) {
-      if (!overlay.t) continue;
-      context.strokeStyle = this.overlayColour(overlay);
-      context.lineWidth = 1.75;
-      context.setLineDash([3, 4]);
-      for (const series of [overlay.x, overlay.v]) {
-        if (!series) continue;
-        polyline(context, overlay.t, series, sx, sy);
-        context.stroke();
-      }
-      context.setLineDash([]);
-    }
-
     context.lineWidth = 2.5;
     context.lineJoin = "round";
     context.strokeStyle = p["c-x"];
@@ -616,6 +754,22 @@ export class StateChart extends TimeChart {
     polyline(context, t, v, sx, sy);
     context.stroke();
     context.setLineDash([]);
+
+    // Overlays on top: x dotted, v dash-dotted, both unlike the ideal's solid x and dashed v.
+    for (const overlay of this.overlays) {
+      if (!overlay.t) continue;
+      context.strokeStyle = this.overlayColour(overlay);
+      context.lineWidth = 2.25;
+      for (const [series, dash, cap] of [[overlay.x, [0.1, 4.5], "round"], [overlay.v, [9, 3, 2, 3], "butt"]]) {
+        if (!series) continue;
+        context.setLineDash(dash);
+        context.lineCap = cap;
+        polyline(context, overlay.t, series, sx, sy);
+        context.stroke();
+      }
+      context.setLineDash([]);
+      context.lineCap = "butt";
+    }
     context.restore();
 
     this.paintTimeMarks(context, f.top + 4);
@@ -723,11 +877,11 @@ export class ControlChart extends TimeChart {
     for (const overlay of this.overlays) {
       if (!overlay.t || !overlay.u) continue;
       context.strokeStyle = this.overlayColour(overlay);
-      context.lineWidth = 1.75;
-      context.setLineDash([3, 4]);
+      context.lineWidth = 1.5;
+      context.lineCap = "butt";
+      context.lineJoin = "miter";
       this.stepPath(context, overlay.t, overlay.u, overlay.t[overlay.t.length - 1]);
       context.stroke();
-      context.setLineDash([]);
     }
     context.restore();
 
@@ -740,6 +894,11 @@ export class ControlChart extends TimeChart {
     this.paintTimeCursor(context, time);
     const value = stepAt(t, u, time);
     dot(context, this.sx(Math.min(time, this.sx.domain[1])), this.sy(value), 5, controlColour(p, value), p["c-marker-ring"]);
+    for (const overlay of this.overlays) {
+      if (!overlay.t || !overlay.u) continue;
+      const ox = this.sx(Math.min(time, overlay.t[overlay.t.length - 1]));
+      dot(context, ox, this.sy(stepAt(overlay.t, overlay.u, time)), 4, this.overlayColour(overlay), p["c-marker-ring"]);
+    }
   }
 }
 

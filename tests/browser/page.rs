@@ -216,3 +216,52 @@ pub async fn save_screenshot(page: &Page, name: &str) {
     std::fs::write(&path, png).expect("write the screenshot");
     eprintln!("screenshot: {}", path.display());
 }
+
+/// Saves the part of the page from the top of `from` to the bottom of `to` (CSS selectors), also
+/// beyond the viewport, at the device's pixel ratio.
+pub async fn save_region(page: &Page, from: &str, to: &str, name: &str) {
+    let region = execute(
+        page,
+        "const a = document.querySelector(arguments[0]).getBoundingClientRect(); \
+         const b = document.querySelector(arguments[1]).getBoundingClientRect(); \
+         return { x: 0, y: a.top + window.scrollY - 8, width: document.documentElement.clientWidth, \
+                  height: b.bottom - a.top + 16 };",
+        vec![json!(from), json!(to)],
+    )
+    .await;
+    let mut clip = region.clone();
+    clip["scale"] = json!(1);
+    let shot = page
+        .cdp(
+            "Page.captureScreenshot",
+            json!({ "format": "png", "captureBeyondViewport": true, "clip": clip }),
+        )
+        .await;
+    let png = decode_base64(shot["data"].as_str().expect("the screenshot data"));
+    let path = crate::harness::artifacts_dir().join(name);
+    std::fs::write(&path, png).expect("write the screenshot");
+    eprintln!("screenshot: {}", path.display());
+}
+
+/// Standard base64 (RFC 4648), as CDP sends binary data; the crate has no decoder dependency.
+fn decode_base64(text: &str) -> Vec<u8> {
+    let value = |c: u8| match c {
+        b'A'..=b'Z' => Some(c - b'A'),
+        b'a'..=b'z' => Some(c - b'a' + 26),
+        b'0'..=b'9' => Some(c - b'0' + 52),
+        b'+' => Some(62),
+        b'/' => Some(63),
+        _ => None,
+    };
+    let mut out = Vec::with_capacity(text.len() / 4 * 3);
+    let (mut buffer, mut bits) = (0u32, 0u32);
+    for sextet in text.bytes().filter_map(value) {
+        buffer = (buffer << 6) | u32::from(sextet);
+        bits += 6;
+        if bits >= 8 {
+            bits -= 8;
+            out.push((buffer >> bits) as u8);
+        }
+    }
+    out
+}

@@ -6,8 +6,14 @@ use crate::control::{Problem, ProblemError, SolveError, solve};
 use std::fmt;
 
 /// The most integration steps, duration / sample_period, one simulation may take. At
-/// this limit a run takes about a tenth of a second in release mode.
+/// this limit a run without friction takes about a tenth of a second in release mode.
 pub const MAX_STEPS: u64 = 2_000_000;
+
+/// The step limit when the plant has viscous or Coulomb friction. Each step then
+/// evaluates exponentials and may hold several stop/stick events, about 30 times the
+/// work of a frictionless step, so the limit is lower to keep the worst request (every
+/// friction event at every step) under a second.
+pub const MAX_STEPS_WITH_FRICTION: u64 = 250_000;
 
 /// The most output points.
 pub const MAX_SAMPLES: usize = 10_000;
@@ -131,8 +137,9 @@ pub enum SimError {
         value: f64,
         range: Range,
     },
-    /// duration / sample_period exceeds [`MAX_STEPS`].
-    TooManySteps { steps: f64 },
+    /// duration / sample_period exceeds the step limit ([`MAX_STEPS`], or
+    /// [`MAX_STEPS_WITH_FRICTION`] with friction).
+    TooManySteps { steps: f64, limit: u64 },
     /// The ideal schedule cannot be represented (unreachable within the ranges).
     Solve(SolveError),
 }
@@ -165,10 +172,11 @@ impl fmt::Display for SimError {
                 range.min,
                 range.max
             ),
-            SimError::TooManySteps { steps } => write!(
+            SimError::TooManySteps { steps, limit } => write!(
                 f,
                 "sample_period is too small for the duration: duration / sample_period must \
-                 not exceed {MAX_STEPS} steps (got {steps})"
+                 not exceed {limit} steps ({MAX_STEPS} without friction, \
+                 {MAX_STEPS_WITH_FRICTION} with viscous or coulomb friction; got {steps})"
             ),
             SimError::Solve(error) => error.fmt(f),
         }
@@ -274,6 +282,10 @@ pub struct SimConfig {
     pub(super) settings: Settings,
     pub(super) problem: Problem,
     pub(super) ideal_t_final: f64,
+    /// The side of x the ideal final arc approaches the origin from (+1, −1, or 0 at
+    /// the origin), taken from the solver's case so that a start on the curve is
+    /// classified as the solver classifies it.
+    pub(super) approach_side: f64,
     pub(super) schedule: Schedule,
     pub(super) duration: f64,
     pub(super) steps: u64,
@@ -359,12 +371,23 @@ impl SimConfig {
         let problem = Problem::new(s.x0, s.v0, s.u_max)?;
         let solution = solve(&problem).map_err(SimError::Solve)?;
         let ideal_t_final = solution.t_final();
+        let approach_side = match solution.case() {
+            crate::control::Case::AboveCurve => 1.0,
+            crate::control::Case::BelowCurve => -1.0,
+            crate::control::Case::OnCurve => s.x0.signum(),
+            crate::control::Case::Origin => 0.0,
+        };
         let duration = s
             .duration
             .unwrap_or_else(|| (2.0 * ideal_t_final + 2.0).min(MAX_DURATION));
         let steps = step_count(duration, s.sample_period);
-        if steps > MAX_STEPS as f64 {
-            return Err(SimError::TooManySteps { steps });
+        let limit = if s.viscous > 0.0 || s.coulomb > 0.0 {
+            MAX_STEPS_WITH_FRICTION
+        } else {
+            MAX_STEPS
+        };
+        if steps > limit as f64 {
+            return Err(SimError::TooManySteps { steps, limit });
         }
         let steps = steps as u64;
         let delay_steps = ((s.delay / s.sample_period).round() as u64).min(steps);
@@ -372,6 +395,7 @@ impl SimConfig {
             settings,
             problem,
             ideal_t_final,
+            approach_side,
             schedule: Schedule::from_solution(&solution),
             duration,
             steps,

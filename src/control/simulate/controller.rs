@@ -301,9 +301,10 @@ mod tests {
         assert_eq!(fhan(10.0, 0.0, 1.0, 0.01), -1.0);
         assert_eq!(fhan(-10.0, 0.0, 1.0, 0.01), 1.0);
         assert_eq!(fhan(0.0, 0.0, 1.0, 0.01), 0.0);
-        // |y| ≤ d₀ and |a| ≤ d: a = v + y/h, u = −r·a/d.
+        // Near the origin fhan is the PD law u = −x/h² − 2v/h (critically damped,
+        // ω = 1/h): at x = 2e-5, v = 0, h = 0.01 that is −2e-5/1e-4 = −0.2.
         let (x, v, r, h) = (2e-5, 0.0, 1.0, 0.01);
-        let expected = -r * ((v + (x + h * v) / h) / (r * h));
+        let expected = -0.2;
         assert!((fhan(x, v, r, h) - expected).abs() < 1e-12);
     }
 }

@@ -62,7 +62,7 @@ mod noise;
 mod plant;
 
 pub use config::{
-    MAX_DURATION, MAX_SAMPLES, MAX_SEED, MAX_STEPS, Param, Range, Settings, SimConfig, SimError,
+    MAX_DURATION, MAX_SAMPLES, MAX_SEED, MAX_STEPS, MAX_STEPS_WITH_FRICTION, Param, Range, Settings, SimConfig, SimError,
 };
 pub use controller::{Controller, FHAN_STEP_FACTOR};
 
@@ -160,14 +160,7 @@ impl<'a> Run<'a> {
     fn new(config: &'a SimConfig) -> Run<'a> {
         let s = &config.settings;
         let samples = s.samples.max(2);
-        let sigma = s.x0 + s.v0 * (s.v0.abs() / (2.0 * s.u_max));
-        let approach_side = if sigma != 0.0 {
-            sigma.signum()
-        } else if s.x0 != 0.0 {
-            s.x0.signum()
-        } else {
-            0.0
-        };
+        let approach_side = config.approach_side;
         let mut run = Run {
             config,
             plant: Plant {

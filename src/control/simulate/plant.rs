@@ -190,18 +190,30 @@ impl Free {
         if dir * self.state_at(end).v > 0.0 {
             return None;
         }
-        // dir·v > 0 on (0, s*) and ≤ 0 at `end`: bisect on that predicate.
+        // dir·v > 0 on (0, s*) and ≤ 0 at `end`: Newton's method on v(s), with
+        // v'(s) = f + k·s − c·v(s), kept inside the bracket [lo, hi] (bisecting when a
+        // step would leave it). It converges in a handful of evaluations where plain
+        // bisection takes ~55; this runs on nearly every step of a sticking plant.
         let (mut lo, mut hi) = (0.0_f64, end);
-        for _ in 0..200 {
-            let mid = lo + 0.5 * (hi - lo);
-            if mid <= lo || mid >= hi {
+        let mut s = end;
+        for _ in 0..100 {
+            let v = self.state_at(s).v;
+            if dir * v > 0.0 {
+                lo = s;
+            } else {
+                hi = s;
+            }
+            let accel = self.f + self.k * s - self.c * v;
+            let newton = s - v / accel;
+            let next = if accel != 0.0 && newton > lo && newton < hi {
+                newton
+            } else {
+                lo + 0.5 * (hi - lo)
+            };
+            if (next - s).abs() <= 4.0 * f64::EPSILON * hi || next <= lo || next >= hi {
                 break;
             }
-            if dir * self.state_at(mid).v > 0.0 {
-                lo = mid;
-            } else {
-                hi = mid;
-            }
+            s = next;
         }
         Some(hi)
     }
