@@ -508,7 +508,7 @@ export class PhasePlaneChart extends CanvasChart {
   }
 
   /**
-   * With an overlay, a view of the origin magnified INSET_ZOOM times, where a sampled law
+   * With an overlay that comes near the origin, a view of it magnified INSET_ZOOM times, where a sampled law
    * chatters and a boundary layer or a hand-over makes its difference. It sits in the corner
    * the ideal path never visits: lower left when the start is above the curve (its arcs stay
    * right of or above the origin), upper right in the mirror case. Same shape as the plot, so
@@ -531,6 +531,9 @@ export class PhasePlaneChart extends CanvasChart {
     const top = lowerLeft ? f.bottom - 30 - height : f.top + 30;
     const halfX = (width * (this.sx.domain[1] - this.sx.domain[0])) / (2 * INSET_ZOOM * plotW);
     const halfV = (height * (this.sy.domain[1] - this.sy.domain[0])) / (2 * INSET_ZOOM * plotH);
+    // Nothing to magnify if no overlay comes near the origin (an open-loop miss, say).
+    const near = (o) => o.x && o.v && o.x.some((value, i) => Math.abs(value) <= halfX && Math.abs(o.v[i]) <= halfV);
+    if (!this.overlays.some(near)) return null;
     return {
       left, top, width, height, halfX, halfV,
       zx: scale([-halfX, halfX], [left, left + width]),
@@ -628,7 +631,8 @@ export class PhasePlaneChart extends CanvasChart {
     context.lineJoin = "round";
     context.lineWidth = 4;
     context.strokeStyle = p["chart-bg"];
-    const title = `around the origin, ×${INSET_ZOOM}`;
+    const long = `around the origin, ×${INSET_ZOOM}`;
+    const title = context.measureText(long).width <= width - 12 ? long : `×${INSET_ZOOM}`;
     context.strokeText(title, left + 6, top + 5);
     context.fillStyle = p["chart-title"];
     context.fillText(title, left + 6, top + 5);

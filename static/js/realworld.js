@@ -43,7 +43,7 @@ const CONTROLLER_NAME = {
   open_loop: "open loop",
   switching_curve: "switching curve",
   boundary_layer: "boundary layer",
-  hybrid: "hybrid, hand-over to linear",
+  hybrid: "hybrid (hand-over to linear)",
   fhan: "fhan",
 };
 const CONTROLLER_HINT = {
@@ -89,9 +89,9 @@ function settingsOf(params) {
 
 const key = (params) => JSON.stringify(Object.entries(params).sort());
 const seconds = (value) => quantity(value, "s");
-const plural = (count, word, many = `${word}es`) => `${count} ${count === 1 ? word : many}`;
+const plural = (count, word, many = `${word}s`) => `${count} ${count === 1 ? word : many}`;
 /** A value that shows as 0.000 is zero on this page. */
-const shown = (value) => Math.abs(value) >= 0.0005;
+const nonzero = (value) => Math.abs(value) >= 0.0005;
 
 /** What the page shows in each [data-sim-result]: 3 decimals and a unit, switches as a count. */
 const METRICS = {
@@ -109,11 +109,11 @@ const METRICS = {
 
 function settleSentence(m) {
   if (m.settle_time === null) {
-    const drift = shown(m.final_v) ? `, still moving at v = ${quantity(m.final_v, "m/s")}` : ", at rest";
+    const drift = nonzero(m.final_v) ? `, still moving at v = ${quantity(m.final_v, "m/s")}` : ", at rest";
     return `It never settles: at the end of the run, t = ${seconds(m.duration)}, it is at x = ${quantity(m.final_x, "m")}${drift}.`;
   }
   const penalty = m.time_penalty;
-  const when = !shown(penalty) ? "right at the ideal time"
+  const when = !nonzero(penalty) ? "right at the ideal time"
     : penalty > 0 ? `${seconds(penalty)} after the ideal ${seconds(m.ideal_t_final)}`
     : `${seconds(-penalty)} before the ideal ${seconds(m.ideal_t_final)}, because it enters the goal circle just before the exact arrival`;
   return `It settles at ${seconds(m.settle_time)}, ${when}.`;
@@ -160,7 +160,8 @@ function explain(s, m, ideal) {
   const h = `h = ${s.sample_period} s`;
   const idealSwitches = ideal ? ideal.switches : 1;
   const chatters = m.switches > idealSwitches + 4;
-  const count = plural(m.switches, "switch");
+  const count = plural(m.switches, "switch", "switches");
+  const remarks = imperfectionRemarks(s, m);
   const paragraphs = [];
 
   if (s.controller === "open_loop") {
@@ -172,7 +173,7 @@ function explain(s, m, ideal) {
     if (errors.length === 0) {
       paragraphs.push(`With an exact model that is all it takes, and the simulated path lies on the ideal one. ${settleSentence(m)} Now give the model an error: a gain of 0.9 is enough to miss.`);
     } else {
-      const overshoot = shown(m.overshoot) ? ` On the way the state passes the origin by ${quantity(m.overshoot, "m")}.` : "";
+      const overshoot = nonzero(m.overshoot) ? ` On the way the state passes the origin by ${quantity(m.overshoot, "m")}.` : "";
       paragraphs.push(`But the real machine has ${listed(errors)}. The switch instant was computed for the model, so it comes at the wrong moment for the real machine, and the braking that should end exactly at the origin ends somewhere else.${overshoot} Nobody measures the error, so nothing corrects it. ${settleSentence(m)}`);
       paragraphs.push("A feedback law would notice and correct the miss: try the switching-curve controller with the same settings.");
     }
@@ -183,32 +184,33 @@ function explain(s, m, ideal) {
   if (s.controller === "switching_curve") {
     paragraphs.push(`The switching law measures the state every ${h}, pushes with −u_max above the switching curve and +u_max below it, and holds that command until the next sample.`);
     if (chatters) {
-      const ideally = ideal ? ` where the ideal control needs ${ideal.switches}` : "";
-      const smaller = m.settle_time !== null ? " A shorter sample period makes the chatter smaller and faster, but it never goes away: the actuator still slams between its limits." : "";
-      paragraphs.push(`Between two samples the state crosses the curve unseen, so the control flips up to one sample late, with the state already past the curve. It pushes back, overshoots the curve the other way and flips again. Near the origin this repeats almost every sample: ${count}${ideally}. ${settleSentence(m)}${smaller}`);
+      const ideally = ideal ? ` where the ideal control needs only ${ideal.switches}` : "";
+      const often = m.switches >= 30 ? " Near the origin this repeats almost every sample:" : "";
+      const smaller = m.settle_time !== null && remarks.length === 0 ? " A shorter sample period makes the chatter smaller and faster, but it never goes away: the actuator still slams between its limits." : "";
+      paragraphs.push(`Between two samples the state crosses the curve unseen, so the control flips up to one sample late, with the state already past the curve. It pushes back, overshoots the curve the other way and flips again.${often} ${count}${ideally}. ${settleSentence(m)}${smaller}`);
     } else {
       paragraphs.push(`Here the sampled law stays close to the ideal path: ${count}. ${settleSentence(m)}`);
     }
   } else if (s.controller === "boundary_layer") {
     paragraphs.push(`Within a layer of width w = ${s.width} m around the switching curve, the control stops slamming between its limits: the push is proportional to the distance from the curve, and a damping term lets the state slide in along a gentler curve.`);
     if (chatters) {
-      paragraphs.push(`Still ${count}: this layer is too thin for the sample period ${h}, so the state crosses it between two samples and the law chatters like the plain switching law. Widen the layer. ${settleSentence(m)}`);
+      paragraphs.push(`But the layer is too thin for the sample period ${h}: the state crosses it between two samples, so the law chatters like the plain switching law, ${count}. Widen the layer. ${settleSentence(m)}`);
     } else {
       paragraphs.push(`That removes the chattering: ${count}. The price is time. Inside the layer the push is weaker than u_max, so the mass brakes earlier and more gently than the time-optimal law. ${settleSentence(m)} A wider layer is smoother and slower; one too thin for the sample period chatters again.`);
     }
   } else if (s.controller === "hybrid") {
     paragraphs.push(`Far from the target this is the switching law at full effort. Once the measured state comes within R = ${s.handover_radius} of the origin, a linear feedback law (a spring and a damper: u proportional to −x and −v) takes over for good, so near the origin the control no longer flips between its limits.`);
-    const overshoot = shown(m.overshoot) ? ` Before the hand-over the sampled switching law still overshoots the curve: the state passes the origin by ${quantity(m.overshoot, "m")}.` : "";
+    const overshoot = nonzero(m.overshoot) ? ` Before the hand-over the sampled switching law still overshoots the curve: the state passes the origin by ${quantity(m.overshoot, "m")}.` : "";
     paragraphs.push(chatters
-      ? `Still ${count}: the switching law chatters before the state reaches the hand-over circle.${overshoot} ${settleSentence(m)}`
+      ? `The switching law still chatters before the state reaches the hand-over circle: ${count}.${overshoot} ${settleSentence(m)}`
       : `${count[0].toUpperCase()}${count.slice(1)} in all.${overshoot} ${settleSentence(m)} The linear finish is gentle and does not chatter, but it is slower than braking at full strength.`);
   } else if (s.controller === "fhan") {
     paragraphs.push(`fhan is a time-optimal law for sampled control itself. It knows the command can only change every ${h}, so instead of aiming at the continuous switching curve, which a sampled law can only overshoot, it plans the last approach in whole samples and blends into a linear finish.`);
     paragraphs.push(chatters
-      ? `Here it still switches ${m.switches} times: the imperfections below are more than it was designed for. ${settleSentence(m)}`
+      ? `It still switches ${m.switches} times here${remarks.length ? ": the imperfections below are more than it was designed for" : ""}. ${settleSentence(m)}`
       : `It lands in a couple of samples without chattering: ${count}. ${settleSentence(m)}`);
   }
-  paragraphs.push(...imperfectionRemarks(s, m));
+  paragraphs.push(...remarks);
   return paragraphs;
 }
 
@@ -313,6 +315,8 @@ export class RealWorld {
         this.#settings[name] = number.value.trim();
         const value = Number(this.#settings[name]);
         if (slider && this.#settings[name] !== "" && Number.isFinite(value)) slider.value = String(value);
+        // An emptied rate limit is no limit: untick its box.
+        if (name === "rate_limit") this.#writeInputs();
         this.#request();
         this.#markPreset();
       });
@@ -389,6 +393,11 @@ export class RealWorld {
     $("#real-world-intro").hidden = on;
     $("#side").classList.toggle("is-long", on);
     for (const element of $$("[data-sim-legend], [data-sim-ideal]")) element.hidden = !on;
+    // Screen readers hear the explanation of the run with each chart.
+    for (const canvas of $$("canvas[data-chart]")) {
+      if (on) canvas.setAttribute("aria-describedby", "sim-explain");
+      else canvas.removeAttribute("aria-describedby");
+    }
     if (on) {
       this.#request();
     } else {
@@ -477,13 +486,14 @@ export class RealWorld {
     const detail = error instanceof ApiError ? error.detail : "Something went wrong while simulating this case.";
     const parameter = error instanceof ApiError ? error.parameter : null;
     const kept = this.#simulation ? " The charts still show the last valid simulation." : "";
+    if (!this.#simulation) $("#sim-explain").replaceChildren(Object.assign(document.createElement("p"), { textContent: "Nothing to show until the settings are valid." }));
     if (parameter && this.errors[parameter]) {
       this.errors[parameter].textContent = detail;
       this.errors[parameter].hidden = false;
       for (const input of $$(`[data-sim-param="${parameter}"]`, this.form)) input.setAttribute("aria-invalid", "true");
-      this.status.textContent = kept.trim();
+      this.status.textContent = `A setting is not valid; the message beside it says why.${kept}`;
     } else if (parameter && START.includes(parameter) && params) {
-      this.status.textContent = `The starting state above is not valid, so there is nothing to simulate.${kept}`;
+      this.status.textContent = `The starting state is not valid (see its field), so there is nothing to simulate.${kept}`;
       this.status.classList.add("is-error");
     } else {
       this.status.textContent = `${detail}${kept}`;

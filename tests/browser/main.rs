@@ -11,6 +11,7 @@
 
 mod harness;
 mod page;
+mod real_world;
 
 use harness::{Page, with_page};
 use page::{

@@ -260,7 +260,7 @@ fn decode_base64(text: &str) -> Vec<u8> {
         bits += 6;
         if bits >= 8 {
             bits -= 8;
-            out.push((buffer >> bits) as u8);
+            out.push(u8::try_from((buffer >> bits) & 0xFF).unwrap_or_default());
         }
     }
     out

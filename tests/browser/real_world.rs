@@ -46,10 +46,10 @@ fn expected_metric(metrics: &Value, key: &str) -> String {
 
 /// GET /simulate from outside the browser: the start, `settings` and the page's sample count.
 async fn simulate(page: &Page, settings: &[(String, String)]) -> Value {
-    let mut query = format!("/simulate?{START}&samples={SAMPLES}");
-    for (name, value) in settings {
-        query.push_str(&format!("&{name}={value}"));
-    }
+    let query = settings.iter().fold(
+        format!("/simulate?{START}&samples={SAMPLES}"),
+        |query, (name, value)| format!("{query}&{name}={value}"),
+    );
     let answer = page.api_json(&query).await;
     assert!(answer["metrics"].is_object(), "{query}: {answer}");
     answer
@@ -141,6 +141,34 @@ async fn overlay_pixels(page: &Page) -> Vec<u64> {
     serde_json::from_value(value).expect("pixel counts")
 }
 
+/// A fingerprint of each chart's pixels without its bottom row, which a fractional CSS height
+/// leaves partly covered, so a layout shift of a fraction of a pixel does not count as a change.
+async fn pixel_hashes(page: &Page) -> Vec<String> {
+    let value = execute(
+        page,
+        "return arguments[0].map((name) => { \
+           const canvas = document.querySelector(`canvas[data-chart=\"${name}\"]`); \
+           const { data } = canvas.getContext('2d').getImageData(0, 0, canvas.width, canvas.height - 1); \
+           let hash = 0x811c9dc5; \
+           for (let i = 0; i < data.length; i += 1) { hash ^= data[i]; hash = Math.imul(hash, 0x01000193) >>> 0; } \
+           return `${canvas.width}x${canvas.height}:${hash.toString(16)}`; });",
+        vec![json!(CHARTS)],
+    )
+    .await;
+    serde_json::from_value(value).expect("a list of hashes")
+}
+
+/// Moves the paused animation to t = 0, so two views can be compared pixel for pixel.
+async fn rewind(page: &Page) {
+    execute(
+        page,
+        "const scrub = document.querySelector('#scrub'); scrub.value = '0'; \
+         scrub.dispatchEvent(new Event('input', { bubbles: true }));",
+        vec![],
+    )
+    .await;
+}
+
 fn severe(log: &[Value]) -> Vec<String> {
     log.iter()
         .filter(|entry| entry["level"] == json!("SEVERE"))
@@ -179,7 +207,9 @@ async fn each_preset_draws_its_simulation_over_the_ideal_case_with_the_metrics_o
     with_page(|page| async move {
         open(&page, &format!("/?{START}")).await;
         pause(&page).await;
+        rewind(&page).await;
         let ideal_only = chart_hashes(&page).await;
+        let ideal_pixels_hash = pixel_hashes(&page).await;
         let ideal_pixels = overlay_pixels(&page).await;
 
         switch_on(&page).await;
@@ -222,21 +252,21 @@ async fn each_preset_draws_its_simulation_over_the_ideal_case_with_the_metrics_o
                     ideal_pixels[k]
                 );
             }
+            // Legend entries for both: the ideal's are always there, the simulation's name its law.
             let legends = execute(
                 &page,
-                "return [...document.querySelectorAll('[data-sim-legend]')].map((e) => !e.hidden && e.textContent.includes(arguments[0]));",
+                "const entries = [...document.querySelectorAll('[data-sim-legend]')];                  return { shown: entries.every((e) => !e.hidden), \
+                          named: entries.filter((e) => e.textContent.includes(arguments[0])).length };",
                 vec![json!(simulation["controller"].as_str().unwrap_or_default().replace('_', " "))],
             )
             .await;
-            assert!(
-                legends.as_array().is_some_and(|all| all.iter().all(|shown| shown == &json!(true))),
-                "{name}: legend entries for the simulation {legends}"
-            );
+            assert_eq!(legends, json!({ "shown": true, "named": 3 }), "{name}: the legends");
             let explanation = execute(&page, "return document.querySelector('#sim-explain').textContent;", vec![]).await;
             let explanation = explanation.as_str().unwrap_or_default();
+            let settle = expected_metric(&simulation["metrics"], "settle_time");
             assert!(
-                explanation.contains(&expected_metric(&simulation["metrics"], "switches")),
-                "{name}: the explanation quotes the run: {explanation}"
+                explanation.contains(&settle),
+                "{name}: the explanation quotes the run ({settle}): {explanation}"
             );
             switches.insert(name.clone(), simulation["metrics"]["switches"].as_u64().unwrap_or(0));
             println!("{name}: {}", shown_metrics(&page).await);
@@ -250,7 +280,12 @@ async fn each_preset_draws_its_simulation_over_the_ideal_case_with_the_metrics_o
         // Off again: the ideal case exactly as before.
         click(&page, "#real-world-toggle").await;
         wait_for(&page, "the panel to close", "document.querySelector('#sim-results').hidden").await;
-        assert_eq!(chart_hashes(&page).await, ideal_only, "the ideal-only view came back");
+        rewind(&page).await;
+        assert_eq!(
+            pixel_hashes(&page).await,
+            ideal_pixels_hash,
+            "the ideal-only view came back"
+        );
         let log = page.browser_log().await;
         assert_eq!(severe(&log), Vec::<String>::new(), "console errors: {log:#?}");
     })
@@ -351,8 +386,11 @@ async fn an_out_of_range_sample_period_shows_the_api_error_next_to_its_field() {
             .find(fantoccini::Locator::Css(r#"input[type="number"][data-sim-param="sample_period"]"#))
             .await
             .expect("the sample period field");
-        field.clear().await.expect("clear");
-        field.send_keys("5\u{E007}").await.expect("type 5 and Enter");
+        // Select all and type over it, so no empty value is sent on the way.
+        field
+            .send_keys("\u{E009}a\u{E000}5\u{E007}")
+            .await
+            .expect("type 5 and Enter");
         wait_for(
             &page,
             "the sample_period error",
@@ -384,8 +422,10 @@ async fn an_out_of_range_sample_period_shows_the_api_error_next_to_its_field() {
             json!(expected_metric(&simulation["metrics"], "switches"))
         );
 
-        field.clear().await.expect("clear");
-        field.send_keys("0.02\u{E007}").await.expect("type 0.02 and Enter");
+        field
+            .send_keys("\u{E009}a\u{E000}0.02\u{E007}")
+            .await
+            .expect("type 0.02 and Enter");
         wait_for(
             &page,
             "the error to go",
@@ -415,9 +455,8 @@ async fn a_drag_keeps_one_simulation_in_flight_and_ends_on_the_latest_settings()
             ))
             .await
             .expect("script timeout");
-        // Two seconds of one input event per frame on the gain slider, then the simulations it
-        // caused, from Resource Timing.
-        let measured = execute_async(
+        // Two seconds of one input event per frame on the gain slider.
+        let drag = execute_async(
             &page,
             "const done = arguments[arguments.length - 1]; \
              (async () => { \
@@ -431,32 +470,41 @@ async fn a_drag_keeps_one_simulation_in_flight_and_ends_on_the_latest_settings()
                  const now = await frame(); frames += 1; \
                  slider.value = (0.8 + 0.4 * Math.abs(Math.sin((now - start) / 400))).toFixed(2); \
                  slider.dispatchEvent(new Event('input', { bubbles: true })); } \
-               const last = slider.value; \
-               while (new URLSearchParams(location.search).get('gain') !== String(Number(last)) && Number(last) !== 1) await frame(); \
-               const runs = performance.getEntriesByType('resource').filter((e) => e.name.includes('/simulate')) \
-                 .sort((a, b) => a.startTime - b.startTime); \
-               let overlapping = 0; \
-               for (let i = 1; i < runs.length; i += 1) if (runs[i].startTime < runs[i - 1].responseEnd - 0.5) overlapping += 1; \
-               const lastRun = runs.length ? new URL(runs[runs.length - 1].name).searchParams.get('gain') : null; \
-               done({ frames, requests: runs.length, overlapping, last, lastRun }); \
+               done({ frames, last: slider.value }); \
              })().catch((error) => done({ error: String(error) }));",
             vec![],
         )
         .await;
-        println!("2 s drag of the gain slider: {measured}");
-        assert_eq!(measured["overlapping"], json!(0), "{measured}");
-        assert!(measured["requests"].as_u64() > Some(1), "{measured}");
-        assert!(
-            measured["requests"].as_u64() <= measured["frames"].as_u64().map(|f| f + 1),
-            "{measured}"
-        );
-        let last = measured["last"].as_str().unwrap_or_default().to_owned();
+        // The page ends on the last value, never on an older answer.
+        let last = drag["last"].as_str().unwrap_or_default().to_owned();
         let mut settings = vec![("sample_period".to_owned(), "0.01".to_owned())];
-        if last != "1" && last != "1.00" {
+        if last != "1" {
             settings.push(("gain".to_owned(), last.clone()));
         }
         let simulation = simulate(&page, &settings).await;
         wait_for_metrics_of(&page, &simulation["metrics"]).await;
+
+        let runs = execute(
+            &page,
+            "const runs = performance.getEntriesByType('resource').filter((e) => e.name.includes('/simulate')) \
+               .sort((a, b) => a.startTime - b.startTime); \
+             let overlapping = 0; \
+             for (let i = 1; i < runs.length; i += 1) if (runs[i].startTime < runs[i - 1].responseEnd - 0.5) overlapping += 1; \
+             return { requests: runs.length, overlapping, \
+                      longest: Math.max(...runs.map((e) => e.responseEnd - e.startTime)), \
+                      last: runs.length ? new URL(runs[runs.length - 1].name).searchParams.get('gain') : null };",
+            vec![],
+        )
+        .await;
+        println!("2 s drag of the gain slider, {} frames: /simulate {runs}", drag["frames"]);
+        assert_eq!(runs["overlapping"], json!(0), "{runs}");
+        assert!(runs["requests"].as_u64() > Some(1), "{runs}");
+        assert!(
+            runs["requests"].as_u64() <= drag["frames"].as_u64().map(|f| f + 1),
+            "{runs} for {drag}"
+        );
+        let expected_last = if last == "1" { Value::Null } else { json!(last) };
+        assert_eq!(runs["last"], expected_last, "the last request sent the last value");
     })
     .await;
 }
