@@ -2,14 +2,18 @@
 # Load test of the release server on this machine, in one run:
 #
 #  1. closed loop (wrk): the most requests per second each endpoint sustains, as a
-#     ratio to /healthz, which does no work and so is the framework's ceiling;
-#  2. open loop (oha at a constant rate of half that maximum, latencies measured from
-#     the intended send time, so a stall is not hidden by coordinated omission):
-#     p50, p99 and p99.9.
+#     ratio to /healthz, which does no work and so is the framework's ceiling. The
+#     endpoints are measured in turn, ROUNDS times, and the best round counts: other
+#     work on the machine can only lower a figure, never raise it;
+#  2. open loop (benches/open_loop.rs, like wrk2: a constant rate of half that
+#     maximum, latencies measured from the intended send time, so a stall is not
+#     hidden by coordinated omission): p50, p99 and p99.9.
 #
 # Usage: bench/load.sh            (from anywhere; builds, starts, measures, stops)
-# Env:   DURATION=10 (seconds per measurement), CONNECTIONS=64, THREADS (wrk threads,
-#        default: the load generator's CPUs), and CARGO_TARGET_DIR as for cargo.
+# Env:   DURATION=10 (seconds of each open-loop run), ROUNDS=3 and ROUND_SECONDS=5
+#        (closed loop), LOAD_FRACTION=0.5 (open-loop rate as a fraction of the
+#        maximum), CONNECTIONS=64, THREADS (wrk threads; default: the load
+#        generator's CPUs), and CARGO_TARGET_DIR as for cargo.
 #
 # Only 127.0.0.1 is loaded; every measurement is bounded in time; the server is
 # stopped on exit. With two or more CPUs the server is pinned to the first half and
@@ -18,41 +22,44 @@ set -euo pipefail
 cd "$(dirname "$0")/.."
 
 DURATION="${DURATION:-10}"
+ROUNDS="${ROUNDS:-3}"
+ROUND_SECONDS="${ROUND_SECONDS:-5}"
+LOAD_FRACTION="${LOAD_FRACTION:-0.5}"
 CONNECTIONS="${CONNECTIONS:-64}"
 say() { printf '%s\n' "$*" >&2; }
 
 if ! command -v wrk >/dev/null; then
   if [ "$(id -u)" = 0 ] && command -v apt-get >/dev/null; then
     say "installing wrk"
-    apt-get install -y -q --no-install-recommends wrk >/dev/null
+    apt-get update -q >/dev/null && apt-get install -y -q --no-install-recommends wrk >/dev/null
   else
     say "bench/load.sh needs wrk (Debian: apt-get install wrk)"; exit 1
   fi
 fi
-if ! command -v oha >/dev/null; then
-  say "installing oha (constant-rate load generator; a few minutes, once)"
-  cargo install oha --locked --quiet
-fi
-
-say "building the release binary"
+say "building the release binary and the load generator"
 cargo build --release --locked --quiet --bin bangbang
 target_dir="$(cargo metadata --format-version 1 --no-deps |
   python3 -c 'import json, sys; print(json.load(sys.stdin)["target_directory"])')"
 binary="$target_dir/release/bangbang"
+open_loop="$(cargo bench --locked --quiet --bench open_loop --no-run --message-format json |
+  python3 -c 'import json, sys
+for line in sys.stdin:
+    m = json.loads(line)
+    if m.get("reason") == "compiler-artifact" and m["target"]["name"] == "open_loop" and m.get("executable"):
+        print(m["executable"])')"
+[ -x "$open_loop" ] || { say "cannot build benches/open_loop.rs"; exit 1; }
 
 cpus="$(nproc)"
-server_cpus="" load_cpus=""
+server_cpus="all" load_cpus="all" on_server_cpus=() on_load_cpus=()
 if [ "$cpus" -ge 2 ] && command -v taskset >/dev/null; then
   half=$((cpus / 2))
   server_cpus="0-$((half - 1))"
   load_cpus="$half-$((cpus - 1))"
+  on_server_cpus=(taskset -c "$server_cpus")
+  on_load_cpus=(taskset -c "$load_cpus")
   THREADS="${THREADS:-$((cpus - half))}"
 fi
 THREADS="${THREADS:-1}"
-pin() { # pin CPUS COMMAND...
-  local cpus="$1"; shift
-  if [ -n "$cpus" ]; then taskset -c "$cpus" "$@"; else "$@"; fi
-}
 
 scratch="$(mktemp -d)"
 server_pid=""
@@ -63,7 +70,8 @@ cleanup() {
 trap cleanup EXIT
 
 # A high concurrency limit: here we measure speed, not load shedding.
-RUST_LOG=warn pin "$server_cpus" "$binary" serve --addr 127.0.0.1:0 --max-concurrent 100000 \
+# Started directly (taskset execs it), so $! is the server itself.
+RUST_LOG=warn "${on_server_cpus[@]}" "$binary" serve --addr 127.0.0.1:0 --max-concurrent 100000 \
   >"$scratch/stdout" 2>"$scratch/stderr" &
 server_pid=$!
 for _ in $(seq 100); do
@@ -73,53 +81,70 @@ done
 base="$(sed -n 's/^listening on //p' "$scratch/stdout")"
 [ -n "$base" ] || { say "the server did not start:"; cat "$scratch/stderr" >&2; exit 1; }
 
+# PATH|ACCEPT-ENCODING. Uncompressed answers measure our work; the page's own request
+# (400 samples) with `br`, which every browser asks for, adds the compression cost.
 endpoints=(
-  "/healthz"
-  "/solve?x0=8&v0=2&u_max=3"
-  "/trajectory?x0=8&v0=2&u_max=3&samples=1000"
+  "/healthz|identity"
+  "/solve?x0=8&v0=2&u_max=3|identity"
+  "/trajectory?x0=8&v0=2&u_max=3&samples=1000|identity"
 )
 if [ "$(curl -s -o /dev/null -w '%{http_code}' "$base/simulate?x0=8&v0=2&u_max=3")" = 200 ]; then
-  endpoints+=("/simulate?x0=8&v0=2&u_max=3")
+  endpoints+=("/simulate?x0=8&v0=2&u_max=3|identity")
 fi
+endpoints+=("/trajectory?x0=8&v0=2&u_max=3&samples=400|br")
 
-say "server $base (CPUs ${server_cpus:-all}), load generators on CPUs ${load_cpus:-all};"
-say "${DURATION} s per measurement, $CONNECTIONS connections"
+say "server $base (CPUs $server_cpus), load generators on CPUs $load_cpus;"
+say "$CONNECTIONS connections; closed loop $ROUNDS x $ROUND_SECONDS s, open loop $DURATION s"
 printf '\n# %s, %s CPUs (%s), load average %s\n' "$(date -u +%FT%TZ)" "$cpus" \
   "$(lscpu | sed -n 's/^Model name: *//p' | head -1)" "$(cut -d' ' -f1-3 /proc/loadavg)"
 
-declare -A max_rps
-printf '\n## Maximum throughput (wrk -t%s -c%s -d%ss)\n\n' "$THREADS" "$CONNECTIONS" "$DURATION"
-printf '| endpoint | requests/s | ratio to /healthz | errors |\n| --- | ---: | ---: | ---: |\n'
-for endpoint in "${endpoints[@]}"; do
-  curl -sf -o /dev/null "$base$endpoint" # warm
-  pin "$load_cpus" wrk -t"$THREADS" -c"$CONNECTIONS" -d"${DURATION}s" "$base$endpoint" >"$scratch/wrk"
-  rps="$(sed -n 's/^Requests\/sec: *\([0-9.]*\).*/\1/p' "$scratch/wrk")"
-  errors="$(sed -n 's/^ *Non-2xx or 3xx responses: *//p' "$scratch/wrk")"
-  if grep -q 'Socket errors' "$scratch/wrk"; then
-    errors="${errors:-0}; $(sed -n 's/^ *Socket errors: *//p' "$scratch/wrk")"
-  fi
-  max_rps["$endpoint"]="$rps"
-  ratio="$(python3 -c "print(f'{$rps / ${max_rps[/healthz]}:.3f}')")"
-  printf '| `%s` | %.0f | %s | %s |\n' "$endpoint" "$rps" "$ratio" "${errors:-0}"
+declare -A max_rps rounds errors
+for entry in "${endpoints[@]}"; do
+  endpoint="${entry%|*}" encoding="${entry##*|}"
+  curl -sf -o /dev/null -H "accept-encoding: $encoding" "$base$endpoint" # warm
+  max_rps["$entry"]=0 rounds["$entry"]="" errors["$entry"]=0
+done
+for round in $(seq "$ROUNDS"); do
+  say "closed loop, round $round of $ROUNDS"
+  for entry in "${endpoints[@]}"; do
+    endpoint="${entry%|*}" encoding="${entry##*|}"
+    "${on_load_cpus[@]}" wrk -t"$THREADS" -c"$CONNECTIONS" -d"${ROUND_SECONDS}s" \
+      -H "accept-encoding: $encoding" "$base$endpoint" >"$scratch/wrk"
+    rps="$(sed -n 's/^Requests\/sec: *\([0-9.]*\).*/\1/p' "$scratch/wrk")"
+    bad="$(sed -n 's/^ *Non-2xx or 3xx responses: *//p' "$scratch/wrk")"
+    socket="$(sed -n 's/^ *Socket errors: *//p' "$scratch/wrk")"
+    [ -z "$socket" ] || bad="${bad:-0} (socket errors: $socket)"
+    [ -z "$bad" ] || errors["$entry"]="$bad"
+    rounds["$entry"]+="${rounds[$entry]:+ / }$(printf '%.0f' "$rps")"
+    max_rps["$entry"]="$(python3 -c "print(max($rps, ${max_rps[$entry]}))")"
+  done
+done
+printf '\n## Maximum throughput (wrk -t%s -c%s, %s rounds of %s s, best round)\n\n' \
+  "$THREADS" "$CONNECTIONS" "$ROUNDS" "$ROUND_SECONDS"
+printf '| endpoint | Accept-Encoding | requests/s | ratio to /healthz | rounds | errors |\n'
+printf '| --- | --- | ---: | ---: | --- | ---: |\n'
+for entry in "${endpoints[@]}"; do
+  endpoint="${entry%|*}" encoding="${entry##*|}" rps="${max_rps[$entry]}"
+  ratio="$(python3 -c "print(f'{$rps / ${max_rps[/healthz|identity]}:.3f}')")"
+  printf '| `%s` | %s | %.0f | %s | %s | %s |\n' "$endpoint" "$encoding" "$rps" "$ratio" \
+    "${rounds[$entry]}" "${errors[$entry]}"
 done
 
-printf '\n## Latency at half the maximum (oha -q RATE --latency-correction -c%s -z %ss)\n\n' \
-  "$CONNECTIONS" "$DURATION"
-printf '| endpoint | rate (req/s) | achieved | p50 (ms) | p99 (ms) | p99.9 (ms) | max (ms) | non-200 |\n'
-printf '| --- | ---: | ---: | ---: | ---: | ---: | ---: | ---: |\n'
-for endpoint in "${endpoints[@]}"; do
-  rate="$(python3 -c "print(max(1, int(${max_rps[$endpoint]} / 2)))")"
-  pin "$load_cpus" oha --no-tui --output-format json -q "$rate" --latency-correction \
-    -c "$CONNECTIONS" -z "${DURATION}s" "$base$endpoint" >"$scratch/oha.json"
-  python3 - "$endpoint" "$rate" "$scratch/oha.json" <<'PY'
+printf '\n## Latency at %s of the maximum (open loop, %s connections, %s s, from the intended send time)\n\n' \
+  "$LOAD_FRACTION" "$CONNECTIONS" "$DURATION"
+printf '| endpoint | Accept-Encoding | rate (req/s) | achieved | p50 (ms) | p99 (ms) | p99.9 (ms) | max (ms) | non-2xx | errors |\n'
+printf '| --- | --- | ---: | ---: | ---: | ---: | ---: | ---: | ---: | ---: |\n'
+for entry in "${endpoints[@]}"; do
+  endpoint="${entry%|*}" encoding="${entry##*|}"
+  rate="$(python3 -c "print(max(1, int(${max_rps[$entry]} * $LOAD_FRACTION)))")"
+  say "open loop: $endpoint at $rate/s"
+  "${on_load_cpus[@]}" "$open_loop" "$base$endpoint" "$rate" "$DURATION" "$CONNECTIONS" "$encoding" \
+    >"$scratch/open_loop.json"
+  python3 - "$endpoint" "$encoding" "$scratch/open_loop.json" <<'PY'
 import json, sys
-endpoint, rate, path = sys.argv[1], sys.argv[2], sys.argv[3]
-report = json.load(open(path))
-p = report["latencyPercentiles"]
-ms = lambda seconds: f"{1000 * seconds:.3f}" if seconds is not None else "-"
-codes = report.get("statusCodeDistribution", {})
-bad = sum(n for code, n in codes.items() if code != "200") + sum(report.get("errorDistribution", {}).values())
-print(f"| `{endpoint}` | {rate} | {report['summary']['requestsPerSec']:.0f} | {ms(p['p50'])} | "
-      f"{ms(p['p99'])} | {ms(p['p99.9'])} | {ms(report['summary']['slowest'])} | {bad} |")
+endpoint, encoding, path = sys.argv[1:4]
+r = json.load(open(path))
+print(f"| `{endpoint}` | {encoding} | {r['rate']:.0f} | {r['achieved_rps']:.0f} | {r['p50_ms']:.3f} | "
+      f"{r['p99_ms']:.3f} | {r['p999_ms']:.3f} | {r['max_ms']:.3f} | {r['non_2xx']} | {r['errors']} |")
 PY
 done

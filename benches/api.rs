@@ -1,7 +1,7 @@
 //! The HTTP layer: serializing a 1000-point trajectory, and whole requests through
 //! the application (`Router::oneshot`: routing, parsing, middleware, body; no sockets).
 //!
-//! `cargo bench --bench api`; the figures are in `bench/RESULTS.md`.
+//! `cargo bench --bench api`; the figures are in the README's Performance section.
 
 use axum::body::Body;
 use axum::http::Request;
@@ -28,18 +28,37 @@ fn requests(c: &mut Criterion) {
         .build()
         .expect("a runtime");
     let app = bangbang::http::app(bangbang::http::Config::default());
-    for (name, uri) in [
-        ("GET /healthz (in process)", "/healthz"),
-        ("GET /solve (in process)", "/solve?x0=8&v0=2&u_max=3"),
+    let trajectory = "/trajectory?x0=8&v0=2&u_max=3&samples=1000";
+    for (name, uri, encoding) in [
+        ("GET /healthz (in process)", "/healthz", "identity"),
+        (
+            "GET /solve (in process)",
+            "/solve?x0=8&v0=2&u_max=3",
+            "identity",
+        ),
         (
             "GET /trajectory 1000 samples (in process)",
-            "/trajectory?x0=8&v0=2&u_max=3&samples=1000",
+            trajectory,
+            "identity",
+        ),
+        (
+            "GET /trajectory 1000 samples, gzip (in process)",
+            trajectory,
+            "gzip",
+        ),
+        (
+            "GET /trajectory 1000 samples, br (in process)",
+            trajectory,
+            "br",
         ),
     ] {
         c.bench_function(name, |b| {
             b.iter(|| {
                 runtime.block_on(async {
-                    let request = Request::get(uri).body(Body::empty()).expect("a request");
+                    let request = Request::get(uri)
+                        .header("accept-encoding", encoding)
+                        .body(Body::empty())
+                        .expect("a request");
                     let response = app.clone().oneshot(request).await.expect("infallible");
                     assert!(response.status().is_success());
                     axum::body::to_bytes(response.into_body(), usize::MAX)

@@ -7,7 +7,8 @@
 mod helpers;
 
 use bangbang::control::simulate::{
-    Controller, MAX_SEED, MAX_STEPS, MAX_STEPS_WITH_FRICTION, Param, Settings, SimConfig, SimError, Simulation, simulate,
+    Controller, MAX_SEED, MAX_STEPS, MAX_STEPS_WITH_FRICTION, Param, Settings, SimConfig, SimError,
+    Simulation, simulate,
 };
 use bangbang::control::{Problem, solve};
 use helpers::{expect_problem, number, spawn_app};

@@ -22,6 +22,7 @@ use tower::ServiceBuilder;
 use tower::limit::GlobalConcurrencyLimitLayer;
 use tower::load_shed::LoadShedLayer;
 use tower::timeout::TimeoutLayer;
+use tower_http::CompressionLevel;
 use tower_http::compression::CompressionLayer;
 use tower_http::cors::{Any, CorsLayer};
 use tower_http::set_header::SetResponseHeaderLayer;
@@ -108,18 +109,6 @@ pub fn app(config: Config) -> Router {
         .allow_methods([Method::GET, Method::POST, Method::HEAD, Method::OPTIONS])
         .allow_headers([header::CONTENT_TYPE, header::ACCEPT])
         .max_age(config.cors_max_age);
-    // Innermost first: the deadline runs while a request holds one of the global
-    // permits; with no permit free the request is shed at once, never queued.
-    let request_timeout = config.request_timeout;
-    let load = ServiceBuilder::new()
-        .layer(HandleErrorLayer::new(move |err| {
-            security::refused(err, request_timeout)
-        }))
-        .layer(LoadShedLayer::new())
-        .layer(GlobalConcurrencyLimitLayer::new(
-            config.max_concurrent_requests.max(1),
-        ))
-        .layer(TimeoutLayer::new(request_timeout));
     let csp = security::csp_header(security::page_csp, &config.frame_ancestors);
     let docs = Router::from(SwaggerUi::new("/docs").url("/openapi.json", openapi)).layer(
         SetResponseHeaderLayer::overriding(
@@ -127,34 +116,52 @@ pub fn app(config: Config) -> Router {
             security::csp_header(security::docs_csp, &config.frame_ancestors),
         ),
     );
-    Router::new()
+    let routes = Router::new()
         .merge(api)
         .merge(docs)
         .route("/", get(assets::static_file))
-        .fallback(assets::static_file)
-        .layer(DefaultBodyLimit::max(BODY_LIMIT_BYTES))
-        .layer(load)
-        .layer(axum::middleware::map_response(framework_errors_as_problems))
-        .layer(SetResponseHeaderLayer::if_not_present(
-            header::CONTENT_SECURITY_POLICY,
-            csp,
-        ))
-        .layer(SetResponseHeaderLayer::overriding(
-            header::X_CONTENT_TYPE_OPTIONS,
-            HeaderValue::from_static("nosniff"),
-        ))
-        .layer(SetResponseHeaderLayer::overriding(
-            header::REFERRER_POLICY,
-            HeaderValue::from_static("strict-origin-when-cross-origin"),
-        ))
-        .layer(CompressionLayer::new())
-        .layer(cors)
+        .fallback(assets::static_file);
+    let request_timeout = config.request_timeout;
+    // One stack around the whole router, outermost first. (`Router::layer` would wrap
+    // every route in each layer separately, boxing and cloning each layer per request.)
+    let stack = ServiceBuilder::new()
         // Per-request spans and events are debug-level; 5xx the service means are
         // logged where they arise, so shed or timed-out requests do not flood the log.
         .layer(
             TraceLayer::new_for_http()
                 .on_failure(DefaultOnFailure::new().level(tracing::Level::DEBUG)),
         )
+        .layer(cors)
+        // Browsers always ask for br or gzip. At the default levels compressing a
+        // 1000-sample trajectory took 2.7-3 ms, thirty times the work of computing it;
+        // the fastest levels take a sixth of that for answers about 10% larger.
+        .layer(CompressionLayer::new().quality(CompressionLevel::Fastest))
+        .layer(SetResponseHeaderLayer::overriding(
+            header::REFERRER_POLICY,
+            HeaderValue::from_static("strict-origin-when-cross-origin"),
+        ))
+        .layer(SetResponseHeaderLayer::overriding(
+            header::X_CONTENT_TYPE_OPTIONS,
+            HeaderValue::from_static("nosniff"),
+        ))
+        .layer(SetResponseHeaderLayer::if_not_present(
+            header::CONTENT_SECURITY_POLICY,
+            csp,
+        ))
+        .layer(axum::middleware::map_response(framework_errors_as_problems))
+        // Load: with no permit free a request is shed at once (503, Retry-After), never
+        // queued; the deadline runs while a request holds its permit.
+        .layer(HandleErrorLayer::new(move |err| {
+            security::refused(err, request_timeout)
+        }))
+        .layer(LoadShedLayer::new())
+        .layer(GlobalConcurrencyLimitLayer::new(
+            config.max_concurrent_requests.max(1),
+        ))
+        .layer(TimeoutLayer::new(request_timeout))
+        .layer(DefaultBodyLimit::max(BODY_LIMIT_BYTES))
+        .service(routes);
+    Router::new().fallback_service(stack)
 }
 
 /// Responses the framework makes itself (405 with its `Allow` header, for one) carry

@@ -155,7 +155,17 @@ impl Params {
         let Some(raw) = self.take(name) else {
             return Ok(None);
         };
-        let rule = format!("{name} must be a whole number from {min} to {max}");
+        // The message is built only on failure: a valid request allocates no error text.
+        let fail = |kind| {
+            ApiError::parameter(
+                kind,
+                name,
+                format!(
+                    "{name} must be a whole number from {min} to {max} (got {})",
+                    display_raw(&raw)
+                ),
+            )
+        };
         let value = match &raw {
             Raw::Text(text) => text.trim().parse::<u64>().ok(),
             // JSON has one number type: 1596.0 is the integer 1596 (as JSON Schema's
@@ -167,27 +177,20 @@ impl Params {
                     .map(|f| f as u64)
             }),
         };
-        let negative_or_fraction = match &raw {
-            Raw::Text(text) => text.trim().parse::<f64>().is_ok(),
-            Raw::Json(value) => value.is_number(),
-        };
         match value {
             Some(value) if (min..=max).contains(&value) => Ok(Some(value)),
-            Some(_) => Err(ApiError::parameter(
-                ProblemKind::OutOfRange,
-                name,
-                format!("{rule} (got {})", display_raw(&raw)),
-            )),
-            None if negative_or_fraction => Err(ApiError::parameter(
-                ProblemKind::OutOfRange,
-                name,
-                format!("{rule} (got {})", display_raw(&raw)),
-            )),
-            None => Err(ApiError::parameter(
-                ProblemKind::InvalidType,
-                name,
-                format!("{rule} (got {})", display_raw(&raw)),
-            )),
+            Some(_) => Err(fail(ProblemKind::OutOfRange)),
+            None => {
+                let negative_or_fraction = match &raw {
+                    Raw::Text(text) => text.trim().parse::<f64>().is_ok(),
+                    Raw::Json(value) => value.is_number(),
+                };
+                Err(fail(if negative_or_fraction {
+                    ProblemKind::OutOfRange
+                } else {
+                    ProblemKind::InvalidType
+                }))
+            }
         }
     }
 
@@ -232,23 +235,25 @@ impl Params {
 }
 
 fn parse_number(name: &str, raw: Raw, range: Range) -> Result<f64, ApiError> {
-    let rule = format!("{name} must be a finite number from {range}");
+    // The message is built only on failure: a valid request allocates no error text.
+    let fail = |kind| {
+        ApiError::parameter(
+            kind,
+            name,
+            format!(
+                "{name} must be a finite number from {range} (got {})",
+                display_raw(&raw)
+            ),
+        )
+    };
     let value = match &raw {
         Raw::Text(text) => text.trim().parse::<f64>().ok(),
         Raw::Json(value) => value.as_f64(),
     };
     match value {
         Some(value) if range.contains(value) => Ok(value),
-        Some(_) => Err(ApiError::parameter(
-            ProblemKind::OutOfRange,
-            name,
-            format!("{rule} (got {})", display_raw(&raw)),
-        )),
-        None => Err(ApiError::parameter(
-            ProblemKind::InvalidType,
-            name,
-            format!("{rule} (got {})", display_raw(&raw)),
-        )),
+        Some(_) => Err(fail(ProblemKind::OutOfRange)),
+        None => Err(fail(ProblemKind::InvalidType)),
     }
 }
 

@@ -303,9 +303,10 @@ pub fn trajectory_json(
     Ok(out)
 }
 
-/// Serializes a body as JSON.
+/// Serializes a body as JSON (into one buffer big enough for a solution).
 pub fn json_response<T: Serialize>(body: &T) -> Response {
-    json_bytes_response(serde_json::to_vec(body))
+    let mut bytes = Vec::with_capacity(1024);
+    json_bytes_response(serde_json::to_writer(&mut bytes, body).map(|()| bytes))
 }
 
 fn json_bytes_response(bytes: serde_json::Result<Vec<u8>>) -> Response {

@@ -62,7 +62,8 @@ mod noise;
 mod plant;
 
 pub use config::{
-    MAX_DURATION, MAX_SAMPLES, MAX_SEED, MAX_STEPS, MAX_STEPS_WITH_FRICTION, Param, Range, Settings, SimConfig, SimError,
+    MAX_DURATION, MAX_SAMPLES, MAX_SEED, MAX_STEPS, MAX_STEPS_WITH_FRICTION, Param, Range,
+    Settings, SimConfig, SimError,
 };
 pub use controller::{Controller, FHAN_STEP_FACTOR};
 
