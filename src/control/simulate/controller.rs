@@ -153,8 +153,8 @@ pub(super) enum Feedback {
     },
 }
 
-/// sign with sign(0) = 0.
-fn sign(value: f64) -> f64 {
+/// sign with sign(0) = 0 (unlike `f64::signum`, which gives ±1 for ±0).
+pub(super) fn sign(value: f64) -> f64 {
     if value > 0.0 {
         1.0
     } else if value < 0.0 {

@@ -27,6 +27,8 @@
 //! equals kinetic friction); under a ramp it breaks away at the instant |F| = μ; when
 //! |F| > μ it moves in the direction of F with f = F − μ·sign(F).
 
+use super::controller::sign;
+
 /// The physical plant: actual authority, constant disturbance and friction.
 #[derive(Debug, Clone, Copy, PartialEq)]
 pub(super) struct Plant {
@@ -240,16 +242,6 @@ impl PhiCache {
                 phi
             }
         }
-    }
-}
-
-fn sign(value: f64) -> f64 {
-    if value > 0.0 {
-        1.0
-    } else if value < 0.0 {
-        -1.0
-    } else {
-        0.0
     }
 }
 
