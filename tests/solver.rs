@@ -256,6 +256,125 @@ fn check_arcs_reach_the_origin(solution: &Solution, tolerance: f64) -> Result<()
     Ok(())
 }
 
+/// Found by the solver fuzz target: x runs from −0.30·MAX to +0.78·MAX on the first arc,
+/// so the distance covered mid-arc exceeds f64::MAX although every state is finite.
+/// Each sample is checked against exact integration done here in units scaled by 2⁻⁶⁰⁰,
+/// where nothing overflows, and against the energy invariant of the first arc.
+#[test]
+fn states_near_the_top_of_the_range_do_not_overflow_mid_arc() {
+    let (x0, v0, u_max) = (
+        -5.3369014941225e307,
+        1.4572195762110348e306,
+        5.486144516377135e303,
+    );
+    let solution = solved(x0, v0, u_max);
+    let arc = solution.arcs()[0];
+    assert_eq!(arc.u, -u_max);
+    let scale = 2f64.powi(-600);
+    let energy = x0 * scale + (v0 * scale) * (v0 * scale) / (2.0 * u_max * scale);
+    let samples = solution.sample(1000);
+    let mut checked = 0;
+    for i in 0..samples.len() {
+        let (t, x, v) = (samples.t[i], samples.x[i], samples.v[i]);
+        assert!(x.is_finite() && v.is_finite(), "t = {t}: ({x}, {v})");
+        if t > arc.t_end {
+            continue;
+        }
+        let (x_ref, v_ref) = integrate(x0 * scale, v0 * scale, arc.u * scale, t);
+        assert!(
+            close(x * scale, x_ref, 1e-12),
+            "t = {t}: x {x} vs {}",
+            x_ref / scale
+        );
+        assert!(
+            close(v * scale, v_ref, 1e-12),
+            "t = {t}: v {v} vs {}",
+            v_ref / scale
+        );
+        let e = x * scale + (v * scale) * (v * scale) / (2.0 * u_max * scale);
+        assert!(close(e, energy, 1e-12), "t = {t}: energy {e} vs {energy}");
+        checked += 1;
+    }
+    assert!(checked > 500, "only {checked} samples on the first arc");
+}
+
+/// The switching-curve points for the phase plane: finite, on the curve
+/// x = −v|v|/(2·u_max) (checked in logarithms, so nothing overflows in the check),
+/// symmetric, and spanning the trajectory's extent unless that part of the curve lies
+/// beyond the f64 range.
+fn check_switching_curve(solution: &Solution) -> Result<(), TestCaseError> {
+    let problem = solution.problem();
+    let u_max = problem.u_max();
+    let n = 33;
+    let curve = solution.switching_curve(n);
+    prop_assert_eq!(curve.x.len(), n);
+    prop_assert_eq!(curve.v.len(), n);
+    for (&x, &v) in curve.x.iter().zip(&curve.v) {
+        prop_assert!(
+            x.is_finite() && v.is_finite(),
+            "{:?}: ({}, {})",
+            problem,
+            x,
+            v
+        );
+        prop_assert!(
+            x == 0.0 || x.signum() == -v.signum(),
+            "{:?}: ({}, {})",
+            problem,
+            x,
+            v
+        );
+        let log_expected = 2.0 * v.abs().ln() - std::f64::consts::LN_2 - u_max.ln();
+        if x.abs() == f64::MAX {
+            // Where the span is capped, the end point may round up past the range.
+            prop_assert!(
+                (log_expected - f64::MAX.ln()).abs() < 1e-12,
+                "{:?}: ({}, {}) is clamped off the curve",
+                problem,
+                x,
+                v
+            );
+        } else if x.abs() >= f64::MIN_POSITIVE {
+            prop_assert!(
+                (x.abs().ln() - log_expected).abs() < 1e-12,
+                "{:?}: ({}, {}) is off the curve",
+                problem,
+                x,
+                v
+            );
+        } else {
+            // Rounded to a subnormal or to zero: the exact value is that small too.
+            prop_assert!(
+                log_expected < f64::MIN_POSITIVE.ln() + 1e-9,
+                "{:?}: ({}, {}) is off the curve",
+                problem,
+                x,
+                v
+            );
+        }
+    }
+    prop_assert_eq!(curve.v[0], -curve.v[n - 1]);
+    let (x_extent, v_extent) = solution.extent();
+    let (x_reach, v_reach) = (curve.x[0], curve.v[n - 1]);
+    let capped = v_reach == f64::MAX || x_reach >= f64::MAX * (1.0 - 1e-12);
+    prop_assert!(
+        v_reach >= v_extent || capped,
+        "{:?}: v up to {} of {}",
+        problem,
+        v_reach,
+        v_extent
+    );
+    prop_assert!(
+        x_reach >= x_extent * (1.0 - 1e-12) || capped,
+        "{:?}: x up to {} of {}",
+        problem,
+        x_reach,
+        x_extent
+    );
+    prop_assert!(v_reach > 0.0);
+    Ok(())
+}
+
 /// A number spread over many orders of magnitude, both signs, and zero.
 fn wide(max_exponent: f64) -> impl Strategy<Value = f64> {
     prop_oneof![
@@ -307,6 +426,12 @@ proptest! {
                 if let Some(switch) = switch {
                     prop_assert!(0.0 <= switch.t && switch.t <= solution.t_final());
                 }
+                // A solved problem's path is inside the f64 range, so every sample on it
+                // is finite, including those where the formula's intermediates are not.
+                let samples = solution.sample(64);
+                for value in samples.x.iter().chain(&samples.v).chain(&samples.t) {
+                    prop_assert!(value.is_finite(), "{:?}", problem);
+                }
                 // Durations below the normal f64 range are rounded (to subnormals or 0),
                 // so exact integration cannot close the path there; see
                 // times_below_the_f64_range_round_to_zero.
@@ -325,6 +450,46 @@ proptest! {
                     "overflow reported for log10 t≈{time}, x≈{distance}, v≈{speed}");
             }
         }
+    }
+
+    /// Paths that span most of the f64 range: x0 anywhere in it, and a braking
+    /// distance v0²/(2·u_max) of up to twice f64::MAX. Log-uniform magnitudes seldom
+    /// land here, where a formula's intermediates overflow first.
+    #[test]
+    fn paths_across_the_whole_f64_range_sample_finitely(
+        x_fraction in -1.0..1.0f64,
+        braking_fraction in 0.0..2.0f64,
+        forward in any::<bool>(),
+        u_exponent in 250.0..306.0f64,
+    ) {
+        let u_max = 10f64.powf(u_exponent);
+        let x0 = x_fraction * f64::MAX;
+        let speed = (2.0 * braking_fraction).sqrt() * u_max.sqrt() * f64::MAX.sqrt();
+        let v0 = if forward { speed } else { -speed };
+        let problem = Problem::new(x0, v0, u_max).unwrap();
+        if let Ok(solution) = solve(&problem) {
+            let (x_extent, v_extent) = solution.extent();
+            prop_assert!(x_extent.is_finite() && v_extent.is_finite(), "{:?}", problem);
+            let samples = solution.sample(257);
+            for i in 0..samples.len() {
+                prop_assert!(
+                    samples.x[i].is_finite() && samples.v[i].is_finite(),
+                    "{:?} at t = {}", problem, samples.t[i]
+                );
+                prop_assert!(samples.x[i].abs() <= x_extent && samples.v[i].abs() <= v_extent);
+            }
+            check_switching_curve(&solution)?;
+        }
+    }
+
+    /// The switching-curve points for the phase plane, over the whole f64 range.
+    #[test]
+    fn the_switching_curve_points_lie_on_the_curve_and_span_the_path(
+        x0 in wide(308.0), v0 in wide(308.0), u_max in positive(308.25)
+    ) {
+        let problem = Problem::new(x0, v0, u_max).unwrap();
+        let Ok(solution) = solve(&problem) else { return Ok(()) };
+        check_switching_curve(&solution)?;
     }
 
     #[test]

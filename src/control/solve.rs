@@ -311,9 +311,10 @@ fn switching_function(x: f64, v: f64, u: f64) -> f64 {
     (sum + (sum_error + position_error + speed_error)) / two_u
 }
 
-/// v²/(2U), ordered so that it overflows only when the result does.
+/// v²/(2U), ordered so that it overflows only when the result does (2U itself would
+/// overflow for U above f64::MAX/2), and underflows only where the result is negligible.
 pub(crate) fn braking_distance(v: f64, u: f64) -> f64 {
-    v.abs() * (v.abs() / (2.0 * u))
+    (0.5 * v.abs()) * (v.abs() / u)
 }
 
 fn check_finite(value: f64, quantity: &'static str) -> Result<(), SolveError> {

@@ -159,18 +159,21 @@ impl Solution {
     }
 
     /// `n` points of the switching curve for v in [−V, V], where V is chosen so that the
-    /// curve spans the trajectory's extent in both x and v with a 15 % margin. `n`
-    /// below 2 is taken as 2. At the origin the span is that of a unit braking distance.
+    /// curve spans the trajectory's extent in both x and v with a 15 % margin (capped
+    /// where x or v would leave the f64 range, so every point is on the curve). `n` below 2 is taken as 2. At the origin the span is that of a unit
+    /// braking distance, V = √(2·u_max). Written as √2·√u·√x, so that no u_max up to
+    /// f64::MAX overflows on the way.
     pub fn switching_curve(&self, n: usize) -> CurvePoints {
         let u_max = self.problem().u_max();
         let (x_max, v_max) = self.extent();
-        let mut span = v_max.max((2.0 * u_max).sqrt() * x_max.sqrt()) * 1.15;
-        if !(span.is_finite() && span > 0.0) {
-            span = if span > 0.0 {
-                f64::MAX
-            } else {
-                (2.0 * u_max).sqrt()
-            };
+        let reach = std::f64::consts::SQRT_2 * u_max.sqrt();
+        // Beyond V = √(2·u_max·MAX) the curve's x is out of the f64 range.
+        let x_limit = reach * f64::MAX.sqrt();
+        let mut span = (v_max.max(reach * x_max.sqrt()) * 1.15)
+            .min(x_limit)
+            .min(f64::MAX);
+        if span.is_nan() || span <= 0.0 {
+            span = reach;
         }
         let n = n.max(2);
         let last = (n - 1) as f64;
@@ -190,19 +193,36 @@ impl Solution {
 
 impl Arc {
     /// (x, v) at time `t` within this arc (exact integration under constant u).
+    ///
+    /// Near the top of the f64 range a product inside the formula can overflow while
+    /// the state itself is finite (τ·(v + u·τ/2) is the distance travelled, which can
+    /// exceed f64::MAX when x runs from −0.3·MAX to +0.8·MAX). Then the same formula is
+    /// evaluated on the state and control scaled by 1/4, which is exact for numbers
+    /// that large, and the result is scaled back: the same bits, without the overflow.
     pub fn state_at(&self, t: f64) -> (f64, f64) {
+        let (x, v) = self.integrate(t, 1.0);
+        if x.is_finite() && v.is_finite() {
+            return (x, v);
+        }
+        let (x, v) = self.integrate(t, 0.25);
+        (x * 4.0, v * 4.0)
+    }
+
+    /// Forward from the start in the arc's first half, backward from its end in the
+    /// second, on x, v and u multiplied by `scale` (a power of two).
+    fn integrate(&self, t: f64, scale: f64) -> (f64, f64) {
+        let u = self.u * scale;
         let midpoint = self.t_start + 0.5 * (self.t_end - self.t_start);
         if t <= midpoint {
             let tau = t - self.t_start;
-            let du = self.u * tau;
-            (
-                self.x_start + tau * (self.v_start + 0.5 * du),
-                self.v_start + du,
-            )
+            let (x_start, v_start) = (self.x_start * scale, self.v_start * scale);
+            let du = u * tau;
+            (x_start + tau * (v_start + 0.5 * du), v_start + du)
         } else {
             let tau = self.t_end - t;
-            let du = self.u * tau;
-            (self.x_end - tau * (self.v_end - 0.5 * du), self.v_end - du)
+            let (x_end, v_end) = (self.x_end * scale, self.v_end * scale);
+            let du = u * tau;
+            (x_end - tau * (v_end - 0.5 * du), v_end - du)
         }
     }
 }
