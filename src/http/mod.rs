@@ -23,6 +23,7 @@ use tower::limit::GlobalConcurrencyLimitLayer;
 use tower::load_shed::LoadShedLayer;
 use tower::timeout::TimeoutLayer;
 use tower_http::CompressionLevel;
+use tower_http::catch_panic::CatchPanicLayer;
 use tower_http::compression::CompressionLayer;
 use tower_http::cors::{Any, CorsLayer};
 use tower_http::set_header::SetResponseHeaderLayer;
@@ -104,12 +105,6 @@ async fn healthz() -> &'static str {
 /// The whole application.
 pub fn app(config: Config) -> Router {
     let (api, openapi) = api();
-    let cors = CorsLayer::new()
-        .allow_origin(Any)
-        .allow_methods([Method::GET, Method::POST, Method::HEAD, Method::OPTIONS])
-        .allow_headers([header::CONTENT_TYPE, header::ACCEPT])
-        .max_age(config.cors_max_age);
-    let csp = security::csp_header(security::page_csp, &config.frame_ancestors);
     let docs = Router::from(SwaggerUi::new("/docs").url("/openapi.json", openapi)).layer(
         SetResponseHeaderLayer::overriding(
             header::CONTENT_SECURITY_POLICY,
@@ -121,6 +116,17 @@ pub fn app(config: Config) -> Router {
         .merge(docs)
         .route("/", get(assets::static_file))
         .fallback(assets::static_file);
+    with_middleware(&config, routes)
+}
+
+/// The middleware stack around `routes`: what every response passes through.
+fn with_middleware(config: &Config, routes: Router) -> Router {
+    let cors = CorsLayer::new()
+        .allow_origin(Any)
+        .allow_methods([Method::GET, Method::POST, Method::HEAD, Method::OPTIONS])
+        .allow_headers([header::CONTENT_TYPE, header::ACCEPT])
+        .max_age(config.cors_max_age);
+    let csp = security::csp_header(security::page_csp, &config.frame_ancestors);
     let request_timeout = config.request_timeout;
     // One stack around the whole router, outermost first. (`Router::layer` would wrap
     // every route in each layer separately, boxing and cloning each layer per request.)
@@ -160,8 +166,21 @@ pub fn app(config: Config) -> Router {
         ))
         .layer(TimeoutLayer::new(request_timeout))
         .layer(DefaultBodyLimit::max(BODY_LIMIT_BYTES))
+        // A panic in a handler is a bug of ours: log it and answer a problem+json 500
+        // through the rest of the stack, instead of dropping the connection.
+        .layer(CatchPanicLayer::custom(panic_as_problem))
         .service(routes);
     Router::new().fallback_service(stack)
+}
+
+fn panic_as_problem(panic: Box<dyn std::any::Any + Send + 'static>) -> Response {
+    let message = panic
+        .downcast_ref::<&str>()
+        .copied()
+        .or_else(|| panic.downcast_ref::<String>().map(String::as_str))
+        .unwrap_or("(no message)");
+    tracing::error!(panic = message, "a handler panicked");
+    axum::response::IntoResponse::into_response(ApiError::new(ProblemKind::Internal, message))
 }
 
 /// Responses the framework makes itself (405 with its `Allow` header, for one) carry
@@ -202,4 +221,47 @@ async fn framework_errors_as_problems(response: Response) -> Response {
         HeaderValue::from_static(error::PROBLEM_JSON),
     );
     Response::from_parts(parts, problem.into_body())
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use axum::body::{Body, to_bytes};
+    use axum::http::Request;
+    use tower::ServiceExt;
+
+    /// No route of ours is known to panic, so one is made to, inside the real stack.
+    #[tokio::test]
+    async fn a_panicking_handler_answers_a_problem_500_through_the_whole_stack() {
+        let routes = Router::new().route(
+            "/boom",
+            get(|| async {
+                let empty: Vec<u8> = Vec::new();
+                // An out-of-bounds index: the kind of bug the layer is for.
+                std::hint::black_box(&empty)[7].to_string()
+            }),
+        );
+        let app = with_middleware(&Config::default(), routes);
+        let request = Request::get("/boom")
+            .header(header::ORIGIN, "https://teaching.example")
+            .body(Body::empty())
+            .expect("a request");
+        let response = app.oneshot(request).await.expect("an answer, not an error");
+        assert_eq!(response.status(), StatusCode::INTERNAL_SERVER_ERROR);
+        let headers = response.headers();
+        assert_eq!(headers[header::CONTENT_TYPE], error::PROBLEM_JSON);
+        assert_eq!(headers[header::ACCESS_CONTROL_ALLOW_ORIGIN], "*");
+        assert_eq!(headers[header::X_CONTENT_TYPE_OPTIONS], "nosniff");
+        let body = to_bytes(response.into_body(), 4096).await.expect("a body");
+        let problem: serde_json::Value = serde_json::from_slice(&body).expect("JSON");
+        assert_eq!(problem["status"], 500);
+        assert_eq!(problem["type"], "/problems/internal");
+        // The panic message is logged, not sent.
+        assert!(
+            !problem["detail"]
+                .as_str()
+                .unwrap_or("")
+                .contains("index out of bounds")
+        );
+    }
 }

@@ -23,7 +23,8 @@ use utoipa::{IntoParams, ToSchema};
 use utoipa_axum::router::OpenApiRouter;
 use utoipa_axum::routes;
 
-const SIMULATE_PARAMS: &[&str] = &[
+/// The parameters `/simulate` accepts.
+pub const SIMULATE_PARAMS: &[&str] = &[
     "x0",
     "v0",
     "u_max",
