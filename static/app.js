@@ -16,7 +16,7 @@
 
 import { ApiError, LatestOnly, fetchSolution, fetchTrajectory } from "./js/api.js";
 import { ChartSet } from "./js/charts.js";
-import { fixed3, quantity, signedControl } from "./js/format.js";
+import { fixed3, quantity, richText, signedControl } from "./js/format.js";
 import { Player } from "./js/player.js";
 import { RealWorld } from "./js/realworld.js";
 
@@ -29,6 +29,41 @@ const CASE_TEXT = {
   on_curve: "On the switching curve: one braking arc straight into the origin, no switch.",
   origin: "Already at rest at the origin: there is nothing to do.",
 };
+
+// The API's ranges for the start (see /docs). The sliders cover only the usual part of them;
+// any value in these ranges may be typed into a box.
+const LIMITS = {
+  x0: { min: -1e12, max: 1e12, range: "−10¹² to 10¹²", unit: "m", what: "the initial position x0" },
+  v0: { min: -1e12, max: 1e12, range: "−10¹² to 10¹²", unit: "m/s", what: "the initial velocity v0" },
+  u_max: { min: 1e-12, max: 1e12, range: "10⁻¹² to 10¹²", unit: "m/s²", what: "the control bound u_max" },
+};
+/** A decimal number as the API reads one: digits with an optional point and exponent. */
+const DECIMAL = /^[+-]?(\d+\.?\d*|\.\d+)(e[+-]?\d+)?$/i;
+
+/** What is wrong with each start field, as { name: message }; empty when all three are valid. */
+function checkStart(values) {
+  const problems = {};
+  for (const name of PARAMETERS) {
+    const text = String(values[name] ?? "").trim();
+    const { min, max, range, unit, what } = LIMITS[name];
+    const typed = `“${text.length > 24 ? `${text.slice(0, 24)}…` : text}”`;
+    if (text === "") {
+      problems[name] = `Enter ${what}, a number in ${unit}.`;
+    } else if (/^[+-]?\d*,\d+$/.test(text)) {
+      problems[name] = `${typed} is not a number: use a point as the decimal separator, as in ${text.replace(",", ".")}.`;
+    } else if (!DECIMAL.test(text)) {
+      problems[name] = `${typed} is not a number. Enter ${what} in ${unit}, for example ${DEFAULTS[name]}.`;
+    } else {
+      const value = Number(text);
+      if (name === "u_max" && value <= 0) {
+        problems[name] = `The control bound u_max must be greater than 0, and ${typed} is not: it is the size of the strongest push, which acts in either direction.`;
+      } else if (!(value >= min && value <= max)) {
+        problems[name] = `${what[0].toUpperCase()}${what.slice(1)} must be from ${range} ${unit}; ${typed} is outside that range.`;
+      }
+    }
+  }
+  return problems;
+}
 
 const $ = (selector, root = document) => root.querySelector(selector);
 const $$ = (selector, root = document) => [...root.querySelectorAll(selector)];
@@ -44,10 +79,12 @@ const clock = $("#clock");
 const reducedMotion = window.matchMedia("(prefers-reduced-motion: reduce)");
 
 const sliders = Object.fromEntries(PARAMETERS.map((name) => [name, $(`input[type="range"][data-param="${name}"]`)]));
-const numbers = Object.fromEntries(PARAMETERS.map((name) => [name, $(`input[type="number"][data-param="${name}"]`)]));
+const numbers = Object.fromEntries(PARAMETERS.map((name) => [name, $(`#${name}-number`)]));
 const fieldErrors = Object.fromEntries(PARAMETERS.map((name) => [name, $(`[data-error-for="${name}"]`)]));
 
-/** The three inputs exactly as the user typed them; the API is the judge of their validity. */
+/** The three inputs exactly as the user typed them. They are checked here against the API's own
+ *  rules (checkStart) so that every bad field gets its message at once; the API remains the judge
+ *  of anything else. */
 const state = { ...DEFAULTS };
 let shown = null;
 let firstAnswer = true;
@@ -78,6 +115,7 @@ const live = new LatestOnly((params) => fetchTrajectory(params, SAMPLES), showAn
 function fitDuration() {
   if (!shown) return;
   player.setDuration(Math.max(shown.solution.t_final, realWorld.duration));
+  showPlayable();
   showClock(player.time);
 }
 
@@ -138,7 +176,10 @@ function writeAddress(params = addressParams) {
 }
 
 function request() {
-  live.submit({ ...state });
+  const problems = checkStart(state);
+  if (Object.keys(problems).length > 0) showProblems(problems);
+  else live.submit({ ...state });
+  // The panel asks /simulate in any case; for a bad start it says there is nothing to simulate.
   realWorld.submit(state);
 }
 
@@ -159,10 +200,27 @@ function markBusy() {
 
 // ---- answers ----
 
-function setResult(key, text, none = false) {
+const written = new Map();
+/** Writes a result; `rich` text gets its symbols typeset (u_max as u with a subscript). */
+function setResult(key, text, none = false, rich = false) {
   const element = $(`[data-result="${key}"]`);
-  if (element.textContent !== text) element.textContent = text;
+  if (written.get(key) !== text) {
+    written.set(key, text);
+    if (rich) element.replaceChildren(richText(text));
+    else element.textContent = text;
+  }
   element.classList.toggle("is-none", none);
+}
+
+/** Nothing valid has been shown yet: say so, instead of numbers. */
+function showNothing(caseText) {
+  setResult("case", caseText, false, true);
+  for (const key of ["t_final", "t_switch", "first_control", "second_control", "v_switch", "x_switch", "u_max", "switches"]) setResult(key, "—", true);
+  $("#case-dot").classList.remove("is-minus", "is-plus");
+  // The charts draw nothing yet, so their legends have nothing to explain.
+  for (const legend of $$(".legend")) legend.hidden = true;
+  showPlayable();
+  showClock(0);
 }
 
 function showAnswer(trajectory, params) {
@@ -172,11 +230,11 @@ function showAnswer(trajectory, params) {
   resultsLive.classList.remove("is-stale");
 
   const hasSwitch = solution.t_switch !== null;
-  setResult("case", CASE_TEXT[solution.case] || solution.case);
+  setResult("case", CASE_TEXT[solution.case] || solution.case, false, true);
   setResult("t_final", quantity(solution.t_final, "s"));
   setResult("t_switch", hasSwitch ? quantity(solution.t_switch, "s") : "no switch", !hasSwitch);
-  setResult("first_control", solution.first_control !== null ? quantity(solution.first_control, "m/s²") : "none", solution.first_control === null);
-  setResult("second_control", solution.second_control !== null ? quantity(solution.second_control, "m/s²") : "no switch", solution.second_control === null);
+  setResult("first_control", solution.first_control !== null ? signedControl(solution.first_control) : "none", solution.first_control === null);
+  setResult("second_control", solution.second_control !== null ? signedControl(solution.second_control) : "no switch", solution.second_control === null);
   setResult("v_switch", solution.v_switch !== null ? quantity(solution.v_switch, "m/s") : "no switch", solution.v_switch === null);
   setResult("x_switch", solution.x_switch !== null ? quantity(solution.x_switch, "m") : "no switch", solution.x_switch === null);
   setResult("u_max", quantity(solution.u_max, "m/s²"));
@@ -186,10 +244,12 @@ function showAnswer(trajectory, params) {
   dot.classList.toggle("is-minus", solution.first_control !== null && solution.first_control < 0);
   dot.classList.toggle("is-plus", solution.first_control !== null && solution.first_control > 0);
 
+  for (const legend of $$(".legend")) legend.hidden = false;
   showLegend(solution);
   describeCharts(solution);
 
   player.setDuration(Math.max(solution.t_final, realWorld.duration));
+  showPlayable();
   charts.time = player.time;
   charts.setTrajectory(trajectory);
   showClock(player.time);
@@ -197,13 +257,28 @@ function showAnswer(trajectory, params) {
   markPreset();
   realWorld.setIdeal(solution);
 
-  if (firstAnswer) {
+  // The answer may be older than the inputs, which may have become invalid meanwhile.
+  const problems = checkStart(state);
+  if (Object.keys(problems).length > 0) showProblems(problems);
+
+  if (firstAnswer && player.duration > 0) {
     firstAnswer = false;
     if (!reducedMotion.matches) player.play();
   }
 }
 
 function showLegend(solution) {
+  // Only what the charts draw: no start marker at the origin, no switch marker or line without
+  // a switch, and a control level only if the ideal control takes it.
+  const controls = [solution.first_control, solution.second_control];
+  const shows = {
+    start: solution.case !== "origin",
+    switch: solution.x_switch !== null && solution.v_switch !== null,
+    "switch-instant": solution.t_switch !== null,
+    "u-minus": controls.some((u) => u !== null && u < 0),
+    "u-plus": controls.some((u) => u !== null && u > 0),
+  };
+  for (const item of $$("[data-legend]")) item.hidden = !shows[item.dataset.legend];
   const arcs = [
     ["#legend-first-arc", "First arc", solution.first_control],
     ["#legend-second-arc", "Second arc", solution.second_control],
@@ -232,6 +307,26 @@ function describeCharts(s) {
     : `Control over time: ${fixed3(s.first_control)} m/s²${s.second_control !== null ? ` until ${fixed3(s.t_switch)} s, then ${fixed3(s.second_control)} m/s²` : ""} until ${fixed3(s.t_final)} s, then zero.`);
 }
 
+function flagField(name, message) {
+  fieldErrors[name].replaceChildren(richText(message));
+  fieldErrors[name].hidden = false;
+  numbers[name].setAttribute("aria-invalid", "true");
+}
+
+/** Local problems with the start fields: each gets its message, and no request is sent. */
+function showProblems(problems) {
+  clearErrors();
+  const names = Object.keys(problems);
+  for (const name of names) flagField(name, problems[name]);
+  const which = names.length === 1 ? "One value needs" : `${names.length} values need`;
+  status.textContent = shown
+    ? `${which} fixing; the message beside each says why. The results and charts still show the last valid case.`
+    : `${which} fixing; the message beside each says why.`;
+  status.classList.add("is-error");
+  if (shown) resultsLive.classList.add("is-stale");
+  else showNothing("No case to show yet: fix the values marked in the starting state.");
+}
+
 function clearErrors() {
   for (const name of PARAMETERS) {
     fieldErrors[name].hidden = true;
@@ -243,26 +338,41 @@ function clearErrors() {
 }
 
 function showError(error) {
+  const problems = checkStart(state);
+  if (Object.keys(problems).length > 0) {
+    showProblems(problems);
+    return;
+  }
   clearErrors();
   const detail = error instanceof ApiError ? error.detail : "Something went wrong while computing this case.";
   const parameter = error instanceof ApiError ? error.parameter : null;
+  const kept = shown ? " The results and charts still show the last valid case." : "";
   if (parameter && fieldErrors[parameter]) {
+    // The API's message names the parameter as the API spells it.
     fieldErrors[parameter].textContent = detail;
     fieldErrors[parameter].hidden = false;
     numbers[parameter].setAttribute("aria-invalid", "true");
-    status.textContent = shown ? "The charts still show the last valid case." : "";
+    status.textContent = `One value needs fixing; the message beside it says why.${kept}`;
   } else {
-    status.textContent = shown ? `${detail} The charts still show the last valid case.` : detail;
-    status.classList.add("is-error");
+    status.textContent = `${detail}${kept}`;
   }
+  status.classList.add("is-error");
   if (shown) resultsLive.classList.add("is-stale");
+  else showNothing(parameter ? "No case to show yet: fix the value marked in the starting state." : "No case to show: the solver gave no answer.");
 }
 
 // ---- animation ----
 
+/** A run of length zero (at rest at the origin) has nothing to play. */
+function showPlayable() {
+  const idle = !(player.duration > 0);
+  playButton.disabled = idle;
+  scrub.disabled = idle;
+}
+
 function showClock(time) {
   const duration = player.duration;
-  clock.textContent = `t = ${fixed3(time)} s of ${fixed3(duration)} s`;
+  clock.textContent = duration > 0 ? `t = ${fixed3(time)} s of ${fixed3(duration)} s` : "at rest: nothing to play";
   scrub.value = String(duration > 0 ? Math.round((time / duration) * 1000) : 0);
   scrub.setAttribute("aria-valuetext", `${fixed3(time)} seconds`);
 }
@@ -289,6 +399,19 @@ for (const name of PARAMETERS) {
     if (state[name] !== "" && Number.isFinite(value)) sliders[name].value = String(value);
     request();
   });
+  // The boxes are text fields (so a mistyped value stays visible next to its message); the
+  // arrow keys step them as they would a number field, by the slider's step.
+  numbers[name].addEventListener("keydown", (event) => {
+    if (event.key !== "ArrowUp" && event.key !== "ArrowDown") return;
+    const value = Number(numbers[name].value.trim());
+    if (numbers[name].value.trim() === "" || !Number.isFinite(value)) return;
+    event.preventDefault();
+    const step = Number(sliders[name].step) * (event.shiftKey ? 10 : 1);
+    const next = Math.round((value + (event.key === "ArrowUp" ? step : -step)) / step) * step;
+    // Round away the binary noise of the multiplication (0.30000000000000004).
+    numbers[name].value = String(Number(next.toPrecision(12)));
+    numbers[name].dispatchEvent(new Event("change"));
+  });
 }
 
 form.addEventListener("submit", (event) => {
@@ -296,7 +419,8 @@ form.addEventListener("submit", (event) => {
   for (const name of PARAMETERS) state[name] = numbers[name].value.trim();
   writeInputs();
   request();
-  player.restart();
+  // Invalid values leave the last valid case on screen as it was.
+  if (Object.keys(checkStart(state)).length === 0) player.restart();
 });
 
 function loadCase(values) {
@@ -316,11 +440,12 @@ for (const button of $$("[data-preset]")) {
 async function fillExample(article) {
   const params = { x0: article.dataset.x0, v0: article.dataset.v0, u_max: article.dataset.u_max };
   const solution = await fetchSolution(params);
-  const units = { t_final: "s", t_switch: "s", first_control: "m/s²", second_control: "m/s²", x_switch: "m", v_switch: "m/s" };
+  const units = { t_final: "s", t_switch: "s", x_switch: "m", v_switch: "m/s" };
   for (const element of $$("[data-example-value]", article)) {
     const key = element.dataset.exampleValue;
     const value = solution[key];
-    element.textContent = value === null || value === undefined ? "—" : quantity(value, units[key]);
+    // Controls carry their sign, as in the results and the legends: "+3.000 m/s²".
+    element.textContent = value === null || value === undefined ? "—" : units[key] ? quantity(value, units[key]) : signedControl(value);
   }
 }
 

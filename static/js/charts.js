@@ -13,15 +13,17 @@
 //
 // Overlays: ChartSet.setOverlays([{ label, t, x, v, u, colour: "--c-overlay" }]) draws extra
 // trajectories over the ideal one on all three charts, with their own moving cursor: a dashed
-// path on the phase plane, x dotted and v dash-dotted over time, u as a thin step line (fine
-// enough to show a control that flips every sample). Every field but t is optional, so a
-// closed-loop simulation can be compared with the ideal solution.
+// path on the phase plane, x dotted (in its own colour, "--c-overlay-x" unless colourX says
+// otherwise) and v dash-dotted over time, u as a thin step line (fine enough to show a control
+// that flips every sample). Every field but t is optional, so a closed-loop simulation can be
+// compared with the ideal solution.
 
-import { fixed3, signedControl, tick } from "./format.js";
+import { MINUS, fixed3, signedControl, tick } from "./format.js";
 
 const PALETTE_KEYS = [
   "chart-bg", "chart-grid", "chart-axis", "chart-text", "chart-title", "c-minus", "c-plus",
   "region-minus", "region-plus", "c-curve", "c-x", "c-v", "c-switch", "c-marker-ring", "c-overlay",
+  "c-overlay-x",
 ];
 
 /** The chart colours and font, read from the CSS custom properties of the page. */
@@ -111,8 +113,8 @@ function switchIndex(trajectory) {
   return Math.abs(trajectory.t[next] - tSwitch) < Math.abs(trajectory.t[i] - tSwitch) ? next : i;
 }
 
-function overlayColour(palette, overlay) {
-  return palette[(overlay.colour || "--c-overlay").replace(/^--/, "")] || palette["c-overlay"];
+function overlayColour(palette, overlay, key = "colour", fallback = "--c-overlay") {
+  return palette[(overlay[key] || fallback).replace(/^--/, "")] || palette[fallback.slice(2)];
 }
 
 function controlColour(palette, u) {
@@ -343,6 +345,11 @@ function dot(context, x, y, radius, fill, ring, ringWidth = 2) {
     context.strokeStyle = ring;
     context.stroke();
   }
+}
+
+/** A positive number to two significant digits, for the inset's extent: "0.35", "1.2", "40". */
+function twoDigits(value) {
+  return String(Number(value.toPrecision(2))).replace("-", MINUS);
 }
 
 /** How much the phase plane's inset magnifies the neighbourhood of the origin. */
@@ -624,6 +631,13 @@ export class PhasePlaneChart extends CanvasChart {
     context.strokeStyle = p["chart-axis"];
     context.lineWidth = 1;
     context.strokeRect(left + 0.5, top + 0.5, width - 1, height - 1);
+  }
+
+  /** The inset's title and extent, drawn with the moving markers (after them), so that no
+   *  marker passing by covers them. */
+  paintInsetText(context, inset) {
+    const p = this.palette;
+    const { left, top, width, height } = inset;
     context.save();
     context.font = this.font(this.compact ? 10 : 11, 600);
     context.textAlign = "left";
@@ -631,11 +645,20 @@ export class PhasePlaneChart extends CanvasChart {
     context.lineJoin = "round";
     context.lineWidth = 4;
     context.strokeStyle = p["chart-bg"];
+    const fits = (text) => context.measureText(text).width <= width - 12;
     const long = `around the origin, ×${INSET_ZOOM}`;
-    const title = context.measureText(long).width <= width - 12 ? long : `×${INSET_ZOOM}`;
-    context.strokeText(title, left + 6, top + 5);
-    context.fillStyle = p["chart-title"];
-    context.fillText(title, left + 6, top + 5);
+    const title = fits(long) ? long : `origin ×${INSET_ZOOM}`;
+    // Its extent: the inset spans −halfX to +halfX across and −halfV to +halfV up.
+    const spanX = `x ±${twoDigits(inset.halfX)} m`;
+    const spanV = `v ±${twoDigits(inset.halfV)} m/s`;
+    const lines = [title, ...(fits(`${spanX}, ${spanV}`) ? [`${spanX}, ${spanV}`] : [spanX, spanV])];
+    const lineHeight = this.compact ? 12 : 13;
+    lines.forEach((text, k) => {
+      const y = k === 0 ? top + 5 : top + height - 5 - (lines.length - k) * lineHeight;
+      context.strokeText(text, left + 6, y);
+      context.fillStyle = k === 0 ? p["chart-title"] : p["chart-text"];
+      context.fillText(text, left + 6, y);
+    });
     context.restore();
   }
 
@@ -668,6 +691,7 @@ export class PhasePlaneChart extends CanvasChart {
       dot(context, this.sx(ox), this.sy(ov), 5.5, overlayColour(p, overlay), p["c-marker-ring"], 2);
       if (inInset(ox, ov)) dot(context, inset.zx(ox), inset.zy(ov), 4.5, overlayColour(p, overlay), p["c-marker-ring"], 1.5);
     }
+    if (inset) this.paintInsetText(context, inset);
   }
 }
 
@@ -681,22 +705,34 @@ function timeDomain(trajectory, overlays) {
 }
 
 class TimeChart extends CanvasChart {
-  paintTimeMarks(context, yTop) {
+  /** A strip above the plot holds the switch label, where no curve or level line can cross it. */
+  frame() {
+    return { ...super.frame(), top: this.compact ? 22 : 24 };
+  }
+
+  paintTimeMarks(context) {
     const p = this.palette;
     const f = this.frame();
     const { solution } = this.trajectory;
+    if (solution.t_switch === null) return;
     context.save();
     context.strokeStyle = p["c-switch"];
     context.lineWidth = 1.5;
     context.setLineDash([2, 4]);
-    if (solution.t_switch !== null) {
-      const xs = Math.round(this.sx(solution.t_switch)) + 0.5;
-      context.beginPath();
-      context.moveTo(xs, f.top);
-      context.lineTo(xs, f.bottom);
-      context.stroke();
-      this.label(context, `switch ${fixed3(solution.t_switch)} s`, xs + 6, yTop, p["chart-title"], "left", "top");
-    }
+    const xs = Math.round(this.sx(solution.t_switch)) + 0.5;
+    context.beginPath();
+    context.moveTo(xs, f.top - 5);
+    context.lineTo(xs, f.bottom);
+    context.stroke();
+    const text = `switch ${fixed3(solution.t_switch)} s`;
+    context.font = this.font(this.compact ? 11 : 12, 600);
+    const width = context.measureText(text).width;
+    // Right of the line if it fits, else left of it; never beyond the chart.
+    const left = xs + 5 + width <= this.width - 4 ? xs + 5 : Math.max(4, xs - 5 - width);
+    context.fillStyle = p["chart-title"];
+    context.textAlign = "left";
+    context.textBaseline = "alphabetic";
+    context.fillText(text, left, f.top - 6);
     context.restore();
   }
 
@@ -716,6 +752,11 @@ class TimeChart extends CanvasChart {
 
   overlayColour(overlay) {
     return overlayColour(this.palette, overlay);
+  }
+
+  /** The colour of an overlay's x(t), distinct from its v(t). */
+  overlayColourX(overlay) {
+    return overlayColour(this.palette, overlay, "colourX", "--c-overlay-x");
   }
 }
 
@@ -737,7 +778,7 @@ export class StateChart extends TimeChart {
     const { t, x, v } = this.trajectory;
     const xTicks = niceTicks(sx.domain[0], sx.domain[1], Math.max(3, Math.floor((f.right - f.left) / 80)));
     const yTicks = niceTicks(sy.domain[0], sy.domain[1], Math.max(2, Math.floor((f.bottom - f.top) / 40)));
-    this.paintAxes(context, sx, sy, xTicks, yTicks, "time t (s)", "x (m) · v (m/s)");
+    this.paintAxes(context, sx, sy, xTicks, yTicks, "time t (s)", "x (m), v (m/s)");
 
     context.save();
     this.clipToFrame(context);
@@ -759,13 +800,14 @@ export class StateChart extends TimeChart {
     context.stroke();
     context.setLineDash([]);
 
-    // Overlays on top: x dotted, v dash-dotted, both unlike the ideal's solid x and dashed v.
+    // Overlays on top: x dotted, v dash-dotted, both unlike the ideal's solid x and dashed v, and
+    // each in its own colour, so the two stay apart where they run close together near zero.
     for (const overlay of this.overlays) {
       if (!overlay.t) continue;
-      context.strokeStyle = this.overlayColour(overlay);
       context.lineWidth = 2.25;
-      for (const [series, dash, cap] of [[overlay.x, [0.1, 4.5], "round"], [overlay.v, [9, 3, 2, 3], "butt"]]) {
+      for (const [series, dash, cap, colour] of [[overlay.x, [0.1, 4.5], "round", this.overlayColourX(overlay)], [overlay.v, [9, 3, 2, 3], "butt", this.overlayColour(overlay)]]) {
         if (!series) continue;
+        context.strokeStyle = colour;
         context.setLineDash(dash);
         context.lineCap = cap;
         polyline(context, overlay.t, series, sx, sy);
@@ -776,7 +818,7 @@ export class StateChart extends TimeChart {
     }
     context.restore();
 
-    this.paintTimeMarks(context, f.top + 4);
+    this.paintTimeMarks(context);
   }
 
   paintCursor(context, time) {
@@ -789,14 +831,15 @@ export class StateChart extends TimeChart {
     for (const overlay of this.overlays) {
       if (!overlay.t) continue;
       const ox = this.sx(Math.min(time, overlay.t[overlay.t.length - 1]));
-      for (const series of [overlay.x, overlay.v]) {
-        if (series) dot(context, ox, this.sy(interpolate(overlay.t, series, time)), 3.5, this.overlayColour(overlay), p["c-marker-ring"]);
+      for (const [series, colour] of [[overlay.x, this.overlayColourX(overlay)], [overlay.v, this.overlayColour(overlay)]]) {
+        if (series) dot(context, ox, this.sy(interpolate(overlay.t, series, time)), 3.5, colour, p["c-marker-ring"]);
       }
     }
   }
 }
 
-/** The control u(t): a square wave between −u_max and +u_max, zero once the target is reached. */
+/** The control u(t): ideally one limit, then the other, zero from t_final on (zero throughout at
+ *  the origin); an overlay's control may take any value in between. */
 export class ControlChart extends TimeChart {
   layout() {
     if (!this.trajectory) return;
@@ -889,7 +932,7 @@ export class ControlChart extends TimeChart {
     }
     context.restore();
 
-    this.paintTimeMarks(context, f.top + 4);
+    this.paintTimeMarks(context);
   }
 
   paintCursor(context, time) {

@@ -1,5 +1,6 @@
 // format.js — how numbers from the API are written on the page: three decimals, a true minus
-// sign (U+2212) and the unit after a space, e.g. "−3.000 m/s²". Part of the module map in api.js.
+// sign (U+2212) and the unit after a space, e.g. "−3.000 m/s²"; and symbols in page text typeset
+// as the HTML typesets them (richText). Part of the module map in api.js.
 
 export const MINUS = "\u2212";
 
@@ -35,4 +36,26 @@ export function tick(value, step) {
     if (/^-0(\.0*)?$/.test(text)) text = text.slice(1);
   }
   return text.replace("-", MINUS);
+}
+
+/** Symbols written the way the page's HTML writes them: u_max, t_switch, t_final, t_settle as a
+ *  letter with a subscript, and likewise x0 and v0. Nothing else in the text changes. */
+const SYMBOL = /\b([a-z])_(max|switch|final|settle)\b|\b([xv])0\b/g;
+
+/** `text` as a fragment of text nodes and <var>/<sub> elements, to append where textContent
+ *  would show the plain names. */
+export function richText(text) {
+  const fragment = document.createDocumentFragment();
+  let last = 0;
+  for (const match of text.matchAll(SYMBOL)) {
+    fragment.append(text.slice(last, match.index));
+    const symbol = document.createElement("var");
+    symbol.textContent = match[1] || match[3];
+    const sub = document.createElement("sub");
+    sub.textContent = match[2] || "0";
+    fragment.append(symbol, sub);
+    last = match.index + match[0].length;
+  }
+  fragment.append(text.slice(last));
+  return fragment;
 }

@@ -32,6 +32,8 @@ export class Player {
   setDuration(duration) {
     this.duration = Number.isFinite(duration) && duration > 0 ? duration : 0;
     if (this.#elapsed > this.duration) this.#elapsed = 0;
+    // A run of length zero has nothing to play.
+    if (this.duration === 0) this.pause();
   }
 
   setSpeed(speed) {
@@ -39,7 +41,7 @@ export class Player {
   }
 
   play() {
-    if (this.playing) return;
+    if (this.playing || this.duration === 0) return;
     if (this.#elapsed >= this.duration) this.#elapsed = 0;
     this.playing = true;
     this.#last = performance.now();

@@ -10,7 +10,7 @@
 // ideal solution that app.js hands over; the explanations only put those numbers into words.
 
 import { ApiError, LatestOnly, fetchSimulation } from "./api.js";
-import { quantity, signedControl } from "./format.js";
+import { quantity, richText, signedControl } from "./format.js";
 
 /** Enough points to draw a chattering control; the metrics are computed on every step anyway. */
 const SAMPLES = 1500;
@@ -156,8 +156,36 @@ function imperfectionRemarks(s, m) {
   return remarks;
 }
 
-function explain(s, m, ideal) {
+/**
+ * The median time between successive switches of a run, read from its output samples; null
+ * unless those resolve every switch (spaced closer than one sample period, and showing as many
+ * sign changes as the metrics count on the full resolution).
+ */
+function medianSwitchGap(run, m, period) {
+  const { t, u } = run || {};
+  if (!t || !u || t.length < 2 || !t.every((time, i) => i === 0 || time - t[i - 1] < period)) return null;
+  const times = [];
+  let last = 0;
+  u.forEach((value, i) => {
+    const sign = Math.sign(value);
+    if (sign === 0) return;
+    if (last !== 0 && sign !== last) times.push(t[i]);
+    last = sign;
+  });
+  if (times.length !== m.switches || times.length < 3) return null;
+  const gaps = times.slice(1).map((time, i) => time - times[i]).sort((a, b) => a - b);
+  const middle = gaps.length >> 1;
+  return gaps.length % 2 ? gaps[middle] : (gaps[middle - 1] + gaps[middle]) / 2;
+}
+
+function explain(s, m, ideal, run) {
   const h = `h = ${s.sample_period} s`;
+  const period = Number(s.sample_period);
+  /** A time as a count of sample periods: "about 4 samples". */
+  const inSamples = (time) => {
+    const count = Math.max(1, Math.round(time / period));
+    return `about ${count === 1 ? "one sample" : plural(count, "sample")} of ${h}`;
+  };
   const idealSwitches = ideal ? ideal.switches : 1;
   const chatters = m.switches > idealSwitches + 4;
   const count = plural(m.switches, "switch", "switches");
@@ -184,10 +212,11 @@ function explain(s, m, ideal) {
   if (s.controller === "switching_curve") {
     paragraphs.push(`The switching law measures the state every ${h}, pushes with −u_max above the switching curve and +u_max below it, and holds that command until the next sample.`);
     if (chatters) {
-      const ideally = ideal ? ` where the ideal control needs only ${ideal.switches}` : "";
-      const often = m.switches >= 30 ? " Near the origin this repeats almost every sample:" : "";
+      const ideally = ideal ? `, where the ideal control needs only ${ideal.switches}` : "";
+      const gap = medianSwitchGap(run, m, period);
+      const often = gap !== null ? `; the median time between two switches is ${seconds(gap)}, ${inSamples(gap)}` : "";
       const smaller = m.settle_time !== null && remarks.length === 0 ? " A shorter sample period makes the chatter smaller and faster, but it never goes away: the actuator still slams between its limits." : "";
-      paragraphs.push(`Between two samples the state crosses the curve unseen, so the control flips up to one sample late, with the state already past the curve. It pushes back, overshoots the curve the other way and flips again.${often} ${count}${ideally}. ${settleSentence(m)}${smaller}`);
+      paragraphs.push(`Between two samples the state crosses the curve unseen, so the control flips up to one sample late, with the state already past the curve. It pushes back, overshoots the curve the other way and flips again: ${count} in all${ideally}${often}. ${settleSentence(m)}${smaller}`);
     } else {
       paragraphs.push(`Here the sampled law stays close to the ideal path: ${count}. ${settleSentence(m)}`);
     }
@@ -208,7 +237,7 @@ function explain(s, m, ideal) {
     paragraphs.push(`fhan is a time-optimal law for sampled control itself. It knows the command can only change every ${h}, so instead of aiming at the continuous switching curve, which a sampled law can only overshoot, it plans the last approach in whole samples and blends into a linear finish.`);
     paragraphs.push(chatters
       ? `It still switches ${m.switches} times here${remarks.length ? ": the imperfections below are more than it was designed for" : ""}. ${settleSentence(m)}`
-      : `It lands in a couple of samples without chattering: ${count}. ${settleSentence(m)}`);
+      : `It does not chatter: ${count}. ${settleSentence(m)}${m.time_penalty !== null && m.time_penalty >= period / 2 ? ` That delay is ${inSamples(m.time_penalty)}.` : ""}`);
   }
   paragraphs.push(...remarks);
   return paragraphs;
@@ -356,7 +385,7 @@ export class RealWorld {
   #writeInputs() {
     const s = this.#settings;
     this.select.value = CONTROLLER_NAME[s.controller] ? s.controller : DEFAULTS.controller;
-    $("#controller-hint").textContent = CONTROLLER_HINT[this.select.value];
+    $("#controller-hint").replaceChildren(richText(CONTROLLER_HINT[this.select.value]));
     for (const name of NUMERIC) {
       const slider = this.sliders[name];
       const number = this.numbers[name];
@@ -458,11 +487,11 @@ export class RealWorld {
     const ideal = this.#ideal;
     // The ideal answer may belong to a newer start than the simulation on screen.
     const matches = ideal && START.every((name) => Number(params[name]) === ideal[name]);
-    const paragraphs = explain(settingsOf(params), this.#simulation.metrics, matches ? ideal : null);
+    const paragraphs = explain(settingsOf(params), this.#simulation.metrics, matches ? ideal : null, this.#simulation);
     const box = $("#sim-explain");
     box.replaceChildren(...paragraphs.map((text) => {
       const p = document.createElement("p");
-      p.textContent = text;
+      p.append(richText(text));
       return p;
     }));
   }

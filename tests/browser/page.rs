@@ -39,11 +39,15 @@ pub fn expected_result(solution: &Value, key: &str) -> String {
         "x_switch" => "m",
         _ => "",
     };
+    // Controls carry an explicit sign, as in the legends: "+3.000 m/s²".
+    let signed = |v: f64| {
+        let plus = if v > 0.0 { "+" } else { "" };
+        format!("{plus}{} {unit}", fixed3(v))
+    };
     match key {
         "switches" => solution["switches"].to_string(),
-        "first_control" => {
-            number(key).map_or_else(|| "none".to_owned(), |v| format!("{} {unit}", fixed3(v)))
-        }
+        "first_control" => number(key).map_or_else(|| "none".to_owned(), signed),
+        "second_control" => number(key).map_or_else(|| "no switch".to_owned(), signed),
         _ => number(key).map_or_else(
             || "no switch".to_owned(),
             |v| format!("{} {unit}", fixed3(v)),
