@@ -5,6 +5,7 @@
 
 pub mod assets;
 pub mod error;
+mod panic;
 pub mod params;
 pub mod security;
 pub mod simulate;
@@ -23,7 +24,6 @@ use tower::limit::GlobalConcurrencyLimitLayer;
 use tower::load_shed::LoadShedLayer;
 use tower::timeout::TimeoutLayer;
 use tower_http::CompressionLevel;
-use tower_http::catch_panic::CatchPanicLayer;
 use tower_http::compression::CompressionLayer;
 use tower_http::cors::{Any, CorsLayer};
 use tower_http::set_header::SetResponseHeaderLayer;
@@ -168,19 +168,9 @@ fn with_middleware(config: &Config, routes: Router) -> Router {
         .layer(DefaultBodyLimit::max(BODY_LIMIT_BYTES))
         // A panic in a handler is a bug of ours: log it and answer a problem+json 500
         // through the rest of the stack, instead of dropping the connection.
-        .layer(CatchPanicLayer::custom(panic_as_problem))
+        .layer(panic::PanicGuardLayer)
         .service(routes);
     Router::new().fallback_service(stack)
-}
-
-fn panic_as_problem(panic: Box<dyn std::any::Any + Send + 'static>) -> Response {
-    let message = panic
-        .downcast_ref::<&str>()
-        .copied()
-        .or_else(|| panic.downcast_ref::<String>().map(String::as_str))
-        .unwrap_or("(no message)");
-    tracing::error!(panic = message, "a handler panicked");
-    axum::response::IntoResponse::into_response(ApiError::new(ProblemKind::Internal, message))
 }
 
 /// Responses the framework makes itself (405 with its `Allow` header, for one) carry
