@@ -199,17 +199,27 @@ impl Arc {
     /// exceed f64::MAX when x runs from −0.3·MAX to +0.8·MAX). Then the same formula is
     /// evaluated on the state and control scaled by 1/4, which is exact for numbers
     /// that large, and the result is scaled back: the same bits, without the overflow.
+    #[inline]
     pub fn state_at(&self, t: f64) -> (f64, f64) {
         let (x, v) = self.integrate(t, 1.0);
-        if x.is_finite() && v.is_finite() {
+        if (x + v).is_finite() {
             return (x, v);
         }
+        self.state_at_scaled(t)
+    }
+
+    /// [`Arc::state_at`] near the top of the range, evaluated in quarter units.
+    #[cold]
+    #[inline(never)]
+    fn state_at_scaled(&self, t: f64) -> (f64, f64) {
         let (x, v) = self.integrate(t, 0.25);
         (x * 4.0, v * 4.0)
     }
 
     /// Forward from the start in the arc's first half, backward from its end in the
-    /// second, on x, v and u multiplied by `scale` (a power of two).
+    /// second, on x, v and u multiplied by `scale` (a power of two). Inlined, so the
+    /// common call with scale 1 costs no multiplications.
+    #[inline(always)]
     fn integrate(&self, t: f64, scale: f64) -> (f64, f64) {
         let u = self.u * scale;
         let midpoint = self.t_start + 0.5 * (self.t_end - self.t_start);
