@@ -33,6 +33,12 @@ OPTIONS:
     --shutdown-grace SECS     on SIGTERM or Ctrl+C, new connections are refused at once and
                               requests in flight get this long to finish
                               (env BANGBANG_SHUTDOWN_GRACE; default 10)
+    --rate-limit N            per client address, at most N requests a second on average;
+                              beyond it 429 with Retry-After (env BANGBANG_RATE_LIMIT;
+                              default off: a classroom behind one NAT address is one
+                              address). Behind a reverse proxy, limit at the proxy.
+    --rate-burst N            requests a client address may send at once under
+                              --rate-limit (env BANGBANG_RATE_BURST; default 2 × N)
     -h, --help                print this help
     -V, --version             print the version
 
@@ -114,6 +120,8 @@ fn parse_args(args: impl Iterator<Item = String>) -> Result<Command, String> {
     let mut request_timeout = Setting::new("--request-timeout", "BANGBANG_REQUEST_TIMEOUT");
     let mut header_timeout = Setting::new("--header-timeout", "BANGBANG_HEADER_TIMEOUT");
     let mut shutdown_grace = Setting::new("--shutdown-grace", "BANGBANG_SHUTDOWN_GRACE");
+    let mut rate_limit = Setting::new("--rate-limit", "BANGBANG_RATE_LIMIT");
+    let mut rate_burst = Setting::new("--rate-burst", "BANGBANG_RATE_BURST");
     let mut command = None;
     let mut args = args.peekable();
     while let Some(arg) = args.next() {
@@ -134,6 +142,8 @@ fn parse_args(args: impl Iterator<Item = String>) -> Result<Command, String> {
             "--request-timeout" => &mut request_timeout,
             "--header-timeout" => &mut header_timeout,
             "--shutdown-grace" => &mut shutdown_grace,
+            "--rate-limit" => &mut rate_limit,
+            "--rate-burst" => &mut rate_burst,
             _ => return Err(format!("unexpected argument {arg:?}")),
         };
         let value = match inline {
@@ -162,12 +172,31 @@ fn parse_args(args: impl Iterator<Item = String>) -> Result<Command, String> {
         }
         None => app_defaults.frame_ancestors.clone(),
     };
+    let rate_limit = match rate_limit.get() {
+        None => {
+            if let Some((source, _)) = rate_burst.get() {
+                return Err(format!(
+                    "{source} needs --rate-limit (or BANGBANG_RATE_LIMIT)"
+                ));
+            }
+            None
+        }
+        Some(_) => {
+            let per_second = rate_limit.count(1)?;
+            let burst = rate_burst.count(per_second.saturating_mul(2))?;
+            Some(http::ratelimit::RateLimit {
+                per_second: per_second as f64,
+                burst: u32::try_from(burst).unwrap_or(u32::MAX),
+            })
+        }
+    };
     Ok(Command::Serve(Box::new(ServeOptions {
         addr,
         app: http::Config {
             frame_ancestors,
             max_concurrent_requests: max_concurrent.count(app_defaults.max_concurrent_requests)?,
             request_timeout: request_timeout.seconds(app_defaults.request_timeout)?,
+            rate_limit,
             ..app_defaults
         },
         server: server::ServerConfig {
@@ -338,6 +367,26 @@ mod tests {
         assert_eq!(options.app.request_timeout, Duration::from_millis(2500));
         assert_eq!(options.server.header_read_timeout, Duration::from_secs(1));
         assert_eq!(options.server.shutdown_grace, Duration::from_secs(3));
+        assert_eq!(options.app.rate_limit, None, "off unless asked for");
+    }
+
+    #[test]
+    fn the_rate_limit_is_off_by_default_and_its_burst_defaults_to_two_seconds_worth() {
+        let Ok(Command::Serve(options)) = parse(&["--rate-limit", "30"]) else {
+            panic!("the flags parse");
+        };
+        let rate = options.app.rate_limit.expect("a rate limit");
+        assert_eq!((rate.per_second, rate.burst), (30.0, 60));
+        let Ok(Command::Serve(options)) = parse(&["--rate-limit=5", "--rate-burst=7"]) else {
+            panic!("the flags parse");
+        };
+        let rate = options.app.rate_limit.expect("a rate limit");
+        assert_eq!((rate.per_second, rate.burst), (5.0, 7));
+        let err = parse(&["--rate-burst", "7"]).expect_err("a burst needs a rate");
+        assert!(
+            err.contains("--rate-burst") && err.contains("--rate-limit"),
+            "{err}"
+        );
     }
 
     #[test]
@@ -351,6 +400,11 @@ mod tests {
                 "--frame-ancestors",
             ),
             (&["--shutdown-grace"][..], "--shutdown-grace"),
+            (&["--rate-limit", "0"][..], "--rate-limit"),
+            (
+                &["--rate-limit", "2", "--rate-burst", "x"][..],
+                "--rate-burst",
+            ),
         ] {
             let err = parse(args).expect_err("refused");
             assert!(err.contains(flag), "{err}");
@@ -366,6 +420,8 @@ mod tests {
             "--request-timeout",
             "--header-timeout",
             "--shutdown-grace",
+            "--rate-limit",
+            "--rate-burst",
             "healthcheck",
             "BANGBANG_FRAME_ANCESTORS",
         ] {

@@ -18,6 +18,7 @@
 //! after [`ServerConfig::shutdown_grace`] is dropped.
 
 use axum::Router;
+use axum::extract::ConnectInfo;
 use hyper_util::rt::{TokioExecutor, TokioIo, TokioTimer};
 use hyper_util::server::conn::auto;
 use hyper_util::server::graceful::GracefulShutdown;
@@ -27,6 +28,7 @@ use std::sync::Arc;
 use std::time::Duration;
 use tokio::net::TcpListener;
 use tokio::task::JoinSet;
+use tower::ServiceExt;
 
 /// Settings of the connection layer.
 #[derive(Debug, Clone)]
@@ -89,8 +91,8 @@ pub async fn serve_with(
             () = &mut shutdown => break,
             Some(_) = connections.join_next(), if !connections.is_empty() => {}
             accepted = listener.accept() => {
-                let stream = match accepted {
-                    Ok((stream, _peer)) => stream,
+                let (stream, peer) = match accepted {
+                    Ok(accepted) => accepted,
                     Err(err) => {
                         accept_error(err).await;
                         continue;
@@ -99,7 +101,13 @@ pub async fn serve_with(
                 if let Err(err) = stream.set_nodelay(true) {
                     tracing::debug!(%err, "cannot set TCP_NODELAY");
                 }
-                let service = TowerToHyperService::new(router.clone());
+                // The peer address, for the optional per-client rate limit.
+                let service = TowerToHyperService::new(router.clone().map_request(
+                    move |mut request: axum::http::Request<hyper::body::Incoming>| {
+                        request.extensions_mut().insert(ConnectInfo(peer));
+                        request
+                    },
+                ));
                 let builder = Arc::clone(&builder);
                 let watcher = graceful.watcher();
                 connections.spawn(async move {

@@ -469,3 +469,78 @@ fn the_healthcheck_subcommand_reports_a_running_server_and_a_missing_one() {
     drop(binary);
     assert!(!check(&address.to_string()).success());
 }
+
+/// One token every 5 s and a burst of 3, so no refill can happen during the test.
+fn slow_rate() -> bangbang::http::Config {
+    bangbang::http::Config {
+        rate_limit: Some(bangbang::http::ratelimit::RateLimit {
+            per_second: 0.2,
+            burst: 3,
+        }),
+        ..Default::default()
+    }
+}
+
+fn client_from(local: std::net::IpAddr) -> reqwest::Client {
+    reqwest::Client::builder()
+        .no_proxy()
+        .local_address(local)
+        .timeout(Duration::from_secs(10))
+        .build()
+        .expect("an HTTP client")
+}
+
+#[tokio::test]
+async fn with_a_rate_limit_a_client_over_its_burst_gets_429_with_retry_after_and_others_do_not() {
+    let server = spawn_server(slow_rate(), Default::default()).await;
+    let url = format!("http://{}/solve?x0=8&v0=2&u_max=3", server.address);
+    let first = client_from("127.0.0.1".parse().expect("an address"));
+    for i in 0..3 {
+        let response = first.get(&url).send().await.expect("an answer");
+        assert_eq!(response.status(), 200, "request {i} is within the burst");
+    }
+    for _ in 0..3 {
+        let response = first
+            .get(&url)
+            .header("origin", "https://teaching.example")
+            .send()
+            .await
+            .expect("an answer");
+        assert_eq!(response.status(), 429);
+        let headers = response.headers();
+        let retry_after = headers
+            .get("retry-after")
+            .and_then(|value| value.to_str().ok())
+            .and_then(|value| value.parse::<u64>().ok());
+        assert!(
+            retry_after.is_some_and(|seconds| (1..=5).contains(&seconds)),
+            "one token in at most 5 s: {retry_after:?}"
+        );
+        assert_eq!(headers["content-type"], "application/problem+json");
+        assert_eq!(
+            headers["access-control-allow-origin"], "*",
+            "a page calling the API can read the refusal"
+        );
+        let body: serde_json::Value = response.json().await.expect("a problem body");
+        assert_eq!(body["status"], 429);
+        assert_eq!(body["type"], "/problems/too-many-requests");
+        let detail = body["detail"].as_str().unwrap_or_default();
+        assert!(detail.contains("0.2") && detail.contains('3'), "{detail}");
+    }
+    // Another client address has its own bucket.
+    let second = client_from("127.0.0.2".parse().expect("an address"));
+    let response = second.get(&url).send().await.expect("an answer");
+    assert_eq!(response.status(), 200, "a second client is not limited");
+}
+
+#[tokio::test]
+async fn without_a_rate_limit_one_address_may_send_a_classroom_of_requests() {
+    let server = spawn_server(Default::default(), Default::default()).await;
+    let url = format!("http://{}/solve?x0=8&v0=2&u_max=3", server.address);
+    let client = client();
+    // Thirty students' worth of slider frames from one NAT address.
+    for i in 0..300 {
+        let response = client.get(&url).send().await.expect("an answer");
+        assert_eq!(response.status(), 200, "request {i}");
+    }
+}

@@ -38,6 +38,8 @@ pub enum ProblemKind {
     NotFound,
     /// The resource exists but not with this method.
     MethodNotAllowed,
+    /// This client address sent more requests than the configured rate allows.
+    TooManyRequests,
     /// The server is at capacity or the request took too long.
     Unavailable,
     /// A failure of ours.
@@ -58,6 +60,7 @@ impl ProblemKind {
             ProblemKind::PayloadTooLarge => StatusCode::PAYLOAD_TOO_LARGE,
             ProblemKind::NotFound => StatusCode::NOT_FOUND,
             ProblemKind::MethodNotAllowed => StatusCode::METHOD_NOT_ALLOWED,
+            ProblemKind::TooManyRequests => StatusCode::TOO_MANY_REQUESTS,
             ProblemKind::Unavailable => StatusCode::SERVICE_UNAVAILABLE,
             ProblemKind::Internal => StatusCode::INTERNAL_SERVER_ERROR,
         }
@@ -77,6 +80,7 @@ impl ProblemKind {
             ProblemKind::PayloadTooLarge => "/problems/payload-too-large",
             ProblemKind::NotFound => "/problems/not-found",
             ProblemKind::MethodNotAllowed => "/problems/method-not-allowed",
+            ProblemKind::TooManyRequests => "/problems/too-many-requests",
             ProblemKind::Unavailable => "/problems/unavailable",
             ProblemKind::Internal => "/problems/internal",
         }
@@ -95,6 +99,7 @@ impl ProblemKind {
             ProblemKind::PayloadTooLarge => "Payload too large",
             ProblemKind::NotFound => "Not found",
             ProblemKind::MethodNotAllowed => "Method not allowed",
+            ProblemKind::TooManyRequests => "Too many requests",
             ProblemKind::Unavailable => "Service unavailable",
             ProblemKind::Internal => "Internal error",
         }

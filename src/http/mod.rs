@@ -7,6 +7,7 @@ pub mod assets;
 pub mod error;
 mod panic;
 pub mod params;
+pub mod ratelimit;
 pub mod security;
 pub mod simulate;
 pub mod solve;
@@ -48,6 +49,9 @@ pub struct Config {
     /// The CSP `frame-ancestors` sources: who may embed the page in a frame (`*`, any
     /// site; `'none'`; or a list such as `'self' https://school.example`).
     pub frame_ancestors: String,
+    /// Per-client-address rate limit (429 with `Retry-After` beyond it); `None`, the
+    /// default, for none. See [`ratelimit`].
+    pub rate_limit: Option<ratelimit::RateLimit>,
 }
 
 impl Default for Config {
@@ -57,6 +61,7 @@ impl Default for Config {
             request_timeout: Duration::from_secs(10),
             max_concurrent_requests: 512,
             frame_ancestors: "*".to_owned(),
+            rate_limit: None,
         }
     }
 }
@@ -74,11 +79,58 @@ struct ApiDoc;
 
 /// The API routes and their OpenAPI document, before middleware.
 fn api() -> (Router, utoipa::openapi::OpenApi) {
-    OpenApiRouter::with_openapi(ApiDoc::openapi())
+    let (router, mut doc) = OpenApiRouter::with_openapi(ApiDoc::openapi())
         .merge(solve::router())
         .merge(simulate::router())
         .routes(utoipa_axum::routes!(healthz))
-        .split_for_parts()
+        .split_for_parts();
+    document_service_responses(&mut doc);
+    (router, doc)
+}
+
+/// The answers the middleware may give on any operation: 503 when the server is at
+/// capacity or a request runs out of time, and 429 when a rate limit is configured.
+/// An operation that documents its own 503 keeps it.
+fn document_service_responses(doc: &mut utoipa::openapi::OpenApi) {
+    use utoipa::openapi::{ContentBuilder, Ref, ResponseBuilder};
+    let problem = |description: &str| {
+        ResponseBuilder::new()
+            .description(description)
+            .content(
+                error::PROBLEM_JSON,
+                ContentBuilder::new()
+                    .schema(Some(Ref::from_schema_name("Problem")))
+                    .build(),
+            )
+            .header(
+                "Retry-After",
+                utoipa::openapi::HeaderBuilder::new()
+                    .schema(Some(
+                        utoipa::openapi::ObjectBuilder::new()
+                            .schema_type(utoipa::openapi::schema::Type::Integer)
+                            .minimum(Some(1)),
+                    ))
+                    .description(Some("Seconds to wait before retrying"))
+                    .build(),
+            )
+            .build()
+    };
+    for item in doc.paths.paths.values_mut() {
+        for operation in [&mut item.get, &mut item.post].into_iter().flatten() {
+            let responses = &mut operation.responses.responses;
+            responses.entry("429".to_owned()).or_insert_with(|| {
+                problem(
+                    "Too many requests from this client address; only when the server runs \
+                     with --rate-limit",
+                )
+                .into()
+            });
+            responses.entry("503".to_owned()).or_insert_with(|| {
+                problem("The server is at capacity or the request took too long; retry later")
+                    .into()
+            });
+        }
+    }
 }
 
 /// The OpenAPI document served at `/openapi.json`.
@@ -155,6 +207,14 @@ fn with_middleware(config: &Config, routes: Router) -> Router {
             csp,
         ))
         .layer(axum::middleware::map_response(framework_errors_as_problems))
+        // Off unless configured; counted before the concurrency limit, so a client
+        // over its rate takes no permit.
+        .option_layer(config.rate_limit.map(|rate| {
+            axum::middleware::from_fn_with_state(
+                std::sync::Arc::new(ratelimit::Limiter::new(rate)),
+                ratelimit::limit,
+            )
+        }))
         // Load: with no permit free a request is shed at once (503, Retry-After), never
         // queued; the deadline runs while a request holds its permit.
         .layer(HandleErrorLayer::new(move |err| {
