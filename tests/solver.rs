@@ -298,6 +298,69 @@ fn states_near_the_top_of_the_range_do_not_overflow_mid_arc() {
     assert!(checked > 500, "only {checked} samples on the first arc");
 }
 
+/// Each sample against exact integration done here, in units scaled by 2⁻⁶⁰⁰ where
+/// nothing overflows, forward from the start of the sample's arc.
+fn check_samples_in_scaled_units(solution: &Solution, n: usize) {
+    let scale = 2f64.powi(-600);
+    let samples = solution.sample(n);
+    for i in 0..samples.len() {
+        let (t, x, v) = (samples.t[i], samples.x[i], samples.v[i]);
+        assert!(x.is_finite() && v.is_finite(), "t = {t}: ({x}, {v})");
+        let arc = solution
+            .arcs()
+            .iter()
+            .find(|arc| t <= arc.t_end)
+            .expect("an arc");
+        let (x_ref, v_ref) = integrate(
+            arc.x_start * scale,
+            arc.v_start * scale,
+            arc.u * scale,
+            t - arc.t_start,
+        );
+        // Forward integration over the arc cancels down to the arc's own size: errors
+        // are relative to it.
+        let v_size = arc.v_start.abs().max(arc.v_end.abs()) * scale;
+        let x_size = arc.x_start.abs().max(arc.x_end.abs()).max(x.abs()) * scale;
+        assert!(
+            (x * scale - x_ref).abs() <= 1e-12 * x_size,
+            "t = {t}: x {x} vs {}",
+            x_ref / scale
+        );
+        assert!(
+            (v * scale - v_ref).abs() <= 1e-12 * v_size,
+            "t = {t}: v {v} vs {}",
+            v_ref / scale
+        );
+    }
+}
+
+/// Found in review: the first arc turns within a rounding unit of f64::MAX, and the
+/// scaled-back state rounded past it to infinity.
+#[test]
+fn a_turning_point_at_the_edge_of_the_range_samples_finitely() {
+    let solution = solved(
+        -1.7976931348623151e308,
+        7.2776230740481e297,
+        7.365522594040195e286,
+    );
+    let (x_extent, v_extent) = solution.extent();
+    assert!(
+        x_extent.is_finite() && v_extent.is_finite(),
+        "{x_extent}, {v_extent}"
+    );
+    check_samples_in_scaled_units(&solution, 3);
+    check_samples_in_scaled_units(&solution, 1001);
+    check_switching_curve(&solution).expect("the curve");
+}
+
+/// Found in review: with a subnormal u_max, |v|/u_max overflows although the curve's
+/// x = v²/(2·u_max) is in range, and the curve's end was clamped off the curve.
+#[test]
+fn the_switching_curve_of_a_tiny_bound_stays_on_the_curve() {
+    let solution = solved(1.28e308, -1.6, 1e-308);
+    check_switching_curve(&solution).expect("the curve");
+}
+
 /// The switching-curve points for the phase plane: finite, on the curve
 /// x = −v|v|/(2·u_max) (checked in logarithms, so nothing overflows in the check),
 /// symmetric, and spanning the trajectory's extent unless that part of the curve lies
@@ -490,6 +553,33 @@ proptest! {
         let problem = Problem::new(x0, v0, u_max).unwrap();
         let Ok(solution) = solve(&problem) else { return Ok(()) };
         check_switching_curve(&solution)?;
+    }
+
+    /// Starts near −MAX whose first arc turns near +MAX: the whole path is as wide as
+    /// the f64 range allows.
+    #[test]
+    fn paths_from_edge_to_edge_of_the_range_sample_finitely(
+        x_fraction in 0.999_999..1.0f64,
+        speed_fraction in 0.999_999..1.0f64,
+        u_exponent in 200.0..300.0f64,
+    ) {
+        let u_max = 10f64.powf(u_exponent);
+        let x0 = -x_fraction * f64::MAX;
+        // v0²/(2·u_max) = 2·MAX·f²: the turning point is near MAX.
+        let v0 = 2.0 * u_max.sqrt() * f64::MAX.sqrt() * speed_fraction;
+        let problem = Problem::new(x0, v0, u_max).unwrap();
+        if let Ok(solution) = solve(&problem) {
+            let (x_extent, v_extent) = solution.extent();
+            prop_assert!(x_extent.is_finite() && v_extent.is_finite(), "{:?}", problem);
+            let samples = solution.sample(101);
+            for i in 0..samples.len() {
+                prop_assert!(
+                    samples.x[i].is_finite() && samples.v[i].is_finite(),
+                    "{:?} at t = {}", problem, samples.t[i]
+                );
+            }
+            check_switching_curve(&solution)?;
+        }
     }
 
     #[test]

@@ -312,9 +312,16 @@ fn switching_function(x: f64, v: f64, u: f64) -> f64 {
 }
 
 /// v²/(2U), ordered so that it overflows only when the result does (2U itself would
-/// overflow for U above f64::MAX/2), and underflows only where the result is negligible.
+/// overflow for U above f64::MAX/2, |v|/U for tiny U), and underflows only where the
+/// result is negligible.
 pub(crate) fn braking_distance(v: f64, u: f64) -> f64 {
-    (0.5 * v.abs()) * (v.abs() / u)
+    let ratio = v.abs() / u;
+    if ratio.is_finite() {
+        (0.5 * v.abs()) * ratio
+    } else {
+        // u is tiny (below 1, often subnormal): |v|/u overflows where v²/(2u) may not.
+        (0.5 * v.abs() * v.abs()) / u
+    }
 }
 
 fn check_finite(value: f64, quantity: &'static str) -> Result<(), SolveError> {

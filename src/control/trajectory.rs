@@ -198,7 +198,8 @@ impl Arc {
     /// the state itself is finite (τ·(v + u·τ/2) is the distance travelled, which can
     /// exceed f64::MAX when x runs from −0.3·MAX to +0.8·MAX). Then the same formula is
     /// evaluated on the state and control scaled by 1/4, which is exact for numbers
-    /// that large, and the result is scaled back: the same bits, without the overflow.
+    /// that large (unless u/4 is subnormal, where it costs a rounding unit), and the
+    /// result is scaled back.
     #[inline]
     pub fn state_at(&self, t: f64) -> (f64, f64) {
         let (x, v) = self.integrate(t, 1.0);
@@ -208,12 +209,18 @@ impl Arc {
         self.state_at_scaled(t)
     }
 
-    /// [`Arc::state_at`] near the top of the range, evaluated in quarter units.
+    /// [`Arc::state_at`] near the top of the range, evaluated in quarter units. A state
+    /// within a rounding unit of f64::MAX can still round past it when scaled back;
+    /// the path of a solved problem is inside the range (the solver checks its
+    /// extremes), so the result is clamped to it.
     #[cold]
     #[inline(never)]
     fn state_at_scaled(&self, t: f64) -> (f64, f64) {
         let (x, v) = self.integrate(t, 0.25);
-        (x * 4.0, v * 4.0)
+        (
+            (x * 4.0).clamp(-f64::MAX, f64::MAX),
+            (v * 4.0).clamp(-f64::MAX, f64::MAX),
+        )
     }
 
     /// Forward from the start in the arc's first half, backward from its end in the

@@ -209,12 +209,7 @@ fn with_middleware(config: &Config, routes: Router) -> Router {
         .layer(axum::middleware::map_response(framework_errors_as_problems))
         // Off unless configured; counted before the concurrency limit, so a client
         // over its rate takes no permit.
-        .option_layer(config.rate_limit.map(|rate| {
-            axum::middleware::from_fn_with_state(
-                std::sync::Arc::new(ratelimit::Limiter::new(rate)),
-                ratelimit::limit,
-            )
-        }))
+        .option_layer(config.rate_limit.map(ratelimit::RateLimitLayer::new))
         // Load: with no permit free a request is shed at once (503, Retry-After), never
         // queued; the deadline runs while a request holds its permit.
         .layer(HandleErrorLayer::new(move |err| {

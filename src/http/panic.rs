@@ -92,7 +92,11 @@ fn problem(panic: &(dyn Any + Send)) -> Response {
         .copied()
         .or_else(|| panic.downcast_ref::<String>().map(String::as_str))
         .unwrap_or("(no message)");
-    tracing::error!(panic = message, "a handler panicked");
-    // Internal errors are logged in full and answered with a generic detail.
-    ApiError::new(ProblemKind::Internal, message).into_response()
+    // An internal error is logged with its detail (here the panic message) and
+    // answered with a generic one.
+    ApiError::new(
+        ProblemKind::Internal,
+        format!("a handler panicked: {message}"),
+    )
+    .into_response()
 }

@@ -3,26 +3,36 @@
 //! clients. When on, each client address has a token bucket: `per_second` tokens a
 //! second, up to `burst`; a request takes one token, and a request that finds none is
 //! answered 429 with `Retry-After` (whole seconds until a token is back) and is not
-//! handled. IPv6 clients are counted per /64 (one host's usual allocation), IPv4 per
-//! address. The address is the TCP peer's: behind a reverse proxy every client looks
-//! alike, so limit at the proxy instead. CORS preflights are answered before this.
+//! handled: it takes no concurrency permit. IPv6 clients are counted per /64 (one
+//! host's usual allocation), IPv4 per address. The address is the TCP peer's: behind a
+//! reverse proxy every client looks alike, so limit at the proxy instead. CORS
+//! preflights are answered before this, and `/healthz` is not counted (a container's
+//! health check comes from the same address every few seconds).
 //!
-//! Memory is bounded: at most [`MAX_CLIENTS`] buckets are kept; when the table is full,
-//! buckets that have refilled (clients idle long enough) are dropped, and if none has,
-//! a new client is let through uncounted rather than refused.
+//! Memory is bounded: at most [`MAX_CLIENTS`] buckets are kept. When the table is full,
+//! buckets that have refilled (clients idle long enough) are dropped, at most once a
+//! second; new clients that still find no room share one overflow bucket, so filling
+//! the table from many addresses buys no unlimited requests.
 
 use super::error::{ApiError, ProblemKind, problem_response};
-use axum::extract::{ConnectInfo, Request, State};
+use axum::extract::{ConnectInfo, Request};
 use axum::http::{HeaderValue, header};
-use axum::middleware::Next;
 use axum::response::Response;
 use std::collections::HashMap;
+use std::convert::Infallible;
+use std::future::Future;
 use std::net::{IpAddr, Ipv6Addr, SocketAddr};
+use std::pin::Pin;
 use std::sync::{Arc, Mutex, PoisonError};
+use std::task::{Context, Poll};
 use std::time::{Duration, Instant};
+use tower::{Layer, Service, ServiceExt};
 
 /// The most client buckets kept at once.
 pub const MAX_CLIENTS: usize = 65_536;
+
+/// How often a full table may be scanned for refilled buckets.
+const PRUNE_INTERVAL: Duration = Duration::from_secs(1);
 
 /// A per-client rate: `per_second` requests a second on average, `burst` at once.
 #[derive(Debug, Clone, Copy, PartialEq)]
@@ -37,21 +47,34 @@ struct Bucket {
     updated: Instant,
 }
 
+#[derive(Debug)]
+struct Table {
+    buckets: HashMap<IpAddr, Bucket>,
+    /// Shared by the new clients that find the table full.
+    overflow: Option<Bucket>,
+    next_prune: Instant,
+}
+
 /// The buckets of every client seen recently.
 #[derive(Debug)]
 pub struct Limiter {
     rate: RateLimit,
-    buckets: Mutex<HashMap<IpAddr, Bucket>>,
+    table: Mutex<Table>,
 }
 
 impl Limiter {
+    /// A rate below one request in 10⁹ s (about 32 years) is taken as that.
     pub fn new(rate: RateLimit) -> Limiter {
         Limiter {
             rate: RateLimit {
-                per_second: rate.per_second.max(f64::MIN_POSITIVE),
+                per_second: rate.per_second.max(1e-9),
                 burst: rate.burst.max(1),
             },
-            buckets: Mutex::new(HashMap::new()),
+            table: Mutex::new(Table {
+                buckets: HashMap::new(),
+                overflow: None,
+                next_prune: Instant::now(),
+            }),
         }
     }
 
@@ -63,20 +86,32 @@ impl Limiter {
             let elapsed = now.saturating_duration_since(bucket.updated).as_secs_f64();
             (bucket.tokens + elapsed * per_second).min(burst)
         };
-        // A panic elsewhere cannot leave a bucket half-written: each update is one store.
-        let mut buckets = self.buckets.lock().unwrap_or_else(PoisonError::into_inner);
+        // Each update is a plain store, so a poisoned lock holds consistent buckets.
+        let mut table = self.table.lock().unwrap_or_else(PoisonError::into_inner);
+        let table = &mut *table;
         let key = client_key(client);
-        if !buckets.contains_key(&key) && buckets.len() >= MAX_CLIENTS {
-            buckets.retain(|_, bucket| refilled(bucket) < burst);
-            if buckets.len() >= MAX_CLIENTS {
-                tracing::warn!("rate-limit table full; a new client goes uncounted");
-                return Ok(());
+        if !table.buckets.contains_key(&key)
+            && table.buckets.len() >= MAX_CLIENTS
+            && now >= table.next_prune
+        {
+            table.buckets.retain(|_, bucket| refilled(bucket) < burst);
+            table.next_prune = now + PRUNE_INTERVAL;
+            if table.buckets.len() >= MAX_CLIENTS {
+                tracing::warn!(
+                    clients = table.buckets.len(),
+                    "rate-limit table full; new clients share one bucket"
+                );
             }
         }
-        let bucket = buckets.entry(key).or_insert(Bucket {
+        let fresh = Bucket {
             tokens: burst,
             updated: now,
-        });
+        };
+        let bucket = if table.buckets.contains_key(&key) || table.buckets.len() < MAX_CLIENTS {
+            table.buckets.entry(key).or_insert(fresh)
+        } else {
+            table.overflow.get_or_insert(fresh)
+        };
         let tokens = refilled(bucket);
         bucket.updated = now;
         if tokens >= 1.0 {
@@ -84,12 +119,77 @@ impl Limiter {
             Ok(())
         } else {
             bucket.tokens = tokens;
-            Err(Duration::from_secs_f64((1.0 - tokens) / per_second))
+            let wait = (1.0 - tokens) / per_second;
+            Err(Duration::try_from_secs_f64(wait).unwrap_or(Duration::MAX))
         }
     }
 
     pub fn rate(&self) -> RateLimit {
         self.rate
+    }
+}
+
+/// Counts requests against a [`Limiter`] before they reach the inner service.
+#[derive(Debug, Clone)]
+pub struct RateLimitLayer {
+    limiter: Arc<Limiter>,
+}
+
+impl RateLimitLayer {
+    pub fn new(rate: RateLimit) -> RateLimitLayer {
+        RateLimitLayer {
+            limiter: Arc::new(Limiter::new(rate)),
+        }
+    }
+}
+
+impl<S> Layer<S> for RateLimitLayer {
+    type Service = RateLimited<S>;
+
+    fn layer(&self, inner: S) -> RateLimited<S> {
+        RateLimited {
+            inner,
+            limiter: Arc::clone(&self.limiter),
+        }
+    }
+}
+
+/// The rate-limited service. It is always ready: the inner service is asked for
+/// readiness (and so for a concurrency permit) only once a request is let through.
+#[derive(Debug, Clone)]
+pub struct RateLimited<S> {
+    inner: S,
+    limiter: Arc<Limiter>,
+}
+
+type Answer = Pin<Box<dyn Future<Output = Result<Response, Infallible>> + Send>>;
+
+impl<S> Service<Request> for RateLimited<S>
+where
+    S: Service<Request, Response = Response, Error = Infallible> + Clone + Send + 'static,
+    S::Future: Send,
+{
+    type Response = Response;
+    type Error = Infallible;
+    type Future = Answer;
+
+    fn poll_ready(&mut self, _cx: &mut Context<'_>) -> Poll<Result<(), Infallible>> {
+        Poll::Ready(Ok(()))
+    }
+
+    fn call(&mut self, request: Request) -> Answer {
+        let peer = request
+            .extensions()
+            .get::<ConnectInfo<SocketAddr>>()
+            .map(|ConnectInfo(peer)| peer.ip());
+        // In-process calls carry no peer address and are not counted.
+        if let Some(peer) = peer.filter(|_| request.uri().path() != "/healthz")
+            && let Err(wait) = self.limiter.check(peer, Instant::now())
+        {
+            let response = too_many(self.limiter.rate(), wait);
+            return Box::pin(std::future::ready(Ok(response)));
+        }
+        Box::pin(self.inner.clone().oneshot(request))
     }
 }
 
@@ -101,21 +201,6 @@ fn client_key(address: IpAddr) -> IpAddr {
             Some(v4) => IpAddr::V4(v4),
             None => IpAddr::V6(Ipv6Addr::from_bits(v6.to_bits() & !u128::from(u64::MAX))),
         },
-    }
-}
-
-/// The middleware: requests without a peer address (in-process calls) pass.
-pub async fn limit(State(limiter): State<Arc<Limiter>>, request: Request, next: Next) -> Response {
-    let peer = request
-        .extensions()
-        .get::<ConnectInfo<SocketAddr>>()
-        .map(|ConnectInfo(peer)| peer.ip());
-    let Some(peer) = peer else {
-        return next.run(request).await;
-    };
-    match limiter.check(peer, Instant::now()) {
-        Ok(()) => next.run(request).await,
-        Err(wait) => too_many(limiter.rate(), wait),
     }
 }
 
@@ -190,7 +275,7 @@ mod tests {
     }
 
     #[test]
-    fn a_full_table_drops_refilled_buckets_and_never_refuses_a_new_client() {
+    fn a_full_table_drops_refilled_buckets_and_new_clients_share_one_bucket() {
         let limiter = Limiter::new(RateLimit {
             per_second: 1000.0,
             burst: 1,
@@ -200,13 +285,44 @@ mod tests {
             let client = IpAddr::V4((0x0a00_0000 + i).into());
             assert_eq!(limiter.check(client, start), Ok(()));
         }
+        // Every bucket is empty at `start`, so none is dropped: newcomers share one.
         let newcomer: IpAddr = "203.0.113.1".parse().expect("an address");
-        // All buckets are empty at `start`: the table stays full, the newcomer passes.
+        let another: IpAddr = "203.0.113.2".parse().expect("an address");
         assert_eq!(limiter.check(newcomer, start), Ok(()));
-        assert!(limiter.buckets.lock().expect("lock").len() <= MAX_CLIENTS);
-        // A millisecond later every bucket has refilled and is dropped.
-        let later = start + Duration::from_millis(1);
+        assert!(
+            limiter.check(another, start).is_err(),
+            "the shared bucket is spent"
+        );
+        let len = || limiter.table.lock().expect("lock").buckets.len();
+        assert_eq!(len(), MAX_CLIENTS);
+        // Within the prune interval the table is not scanned again, though it could be.
+        let soon = start + Duration::from_millis(500);
+        assert_eq!(
+            limiter.check(newcomer, soon),
+            Ok(()),
+            "the shared bucket refilled"
+        );
+        assert_eq!(len(), MAX_CLIENTS, "no second scan within a second");
+        // After it, every refilled bucket is dropped and the newcomer gets its own.
+        let later = start + PRUNE_INTERVAL;
         assert_eq!(limiter.check(newcomer, later), Ok(()));
-        assert_eq!(limiter.buckets.lock().expect("lock").len(), 1);
+        assert_eq!(len(), 1);
+    }
+
+    #[test]
+    fn an_absurdly_slow_rate_waits_a_bounded_time_and_does_not_panic() {
+        let limiter = Limiter::new(RateLimit {
+            per_second: 1e-300,
+            burst: 1,
+        });
+        let client: IpAddr = "192.0.2.1".parse().expect("an address");
+        let now = Instant::now();
+        assert_eq!(limiter.check(client, now), Ok(()));
+        let wait = limiter.check(client, now).expect_err("spent");
+        // Clamped to one request in 10⁹ s, and finite.
+        assert!(wait >= Duration::from_secs(999_999_999), "{wait:?}");
+        let response = too_many(limiter.rate(), wait);
+        assert_eq!(response.status(), axum::http::StatusCode::TOO_MANY_REQUESTS);
+        assert!(response.headers().contains_key(header::RETRY_AFTER));
     }
 }
