@@ -44,12 +44,14 @@ async fn spawn_server(
     }
 }
 
-fn client() -> reqwest::Client {
+fn client_builder() -> reqwest::ClientBuilder {
     reqwest::Client::builder()
         .no_proxy()
         .timeout(Duration::from_secs(10))
-        .build()
-        .expect("an HTTP client")
+}
+
+fn client() -> reqwest::Client {
+    client_builder().build().expect("an HTTP client")
 }
 
 /// A `POST /solve` whose headers are sent and whose body is not, yet.
@@ -482,10 +484,8 @@ fn slow_rate() -> bangbang::http::Config {
 }
 
 fn client_from(local: std::net::IpAddr) -> reqwest::Client {
-    reqwest::Client::builder()
-        .no_proxy()
+    client_builder()
         .local_address(local)
-        .timeout(Duration::from_secs(10))
         .build()
         .expect("an HTTP client")
 }

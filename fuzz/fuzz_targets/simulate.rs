@@ -59,18 +59,7 @@ fn settings(bytes: &mut Bytes) -> Settings {
         bytes.value(Param::UMax),
     );
     settings.controller = Controller::ALL[usize::from(bytes.byte()) % Controller::ALL.len()];
-    for (param, field) in [
-        (Param::SamplePeriod, &mut settings.sample_period),
-        (Param::Gain, &mut settings.gain),
-        (Param::Disturbance, &mut settings.disturbance),
-        (Param::Viscous, &mut settings.viscous),
-        (Param::Coulomb, &mut settings.coulomb),
-        (Param::Delay, &mut settings.delay),
-        (Param::NoiseStd, &mut settings.noise_std),
-        (Param::Tolerance, &mut settings.tolerance),
-        (Param::Width, &mut settings.width),
-        (Param::HandoverRadius, &mut settings.handover_radius),
-    ] {
+    for (param, field) in settings.numeric_fields_mut() {
         // Bit 0 of a flag byte keeps the default, so defaults are explored too.
         if bytes.byte() & 1 == 1 {
             *field = bytes.value(param);

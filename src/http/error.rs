@@ -196,6 +196,15 @@ pub fn problem_response(error: &ApiError) -> Response {
     response
 }
 
+/// A refusal to retry later (429, 503): the problem body and `Retry-After: seconds`.
+pub fn retry_later(error: &ApiError, seconds: u64) -> Response {
+    let mut response = problem_response(error);
+    response
+        .headers_mut()
+        .insert(header::RETRY_AFTER, HeaderValue::from(seconds));
+    response
+}
+
 impl IntoResponse for ApiError {
     fn into_response(self) -> Response {
         if self.kind == ProblemKind::Internal {

@@ -14,9 +14,8 @@
 //! second; new clients that still find no room share one overflow bucket, so filling
 //! the table from many addresses buys no unlimited requests.
 
-use super::error::{ApiError, ProblemKind, problem_response};
+use super::error::{ApiError, ProblemKind, retry_later};
 use axum::extract::{ConnectInfo, Request};
-use axum::http::{HeaderValue, header};
 use axum::response::Response;
 use std::collections::HashMap;
 use std::convert::Infallible;
@@ -212,13 +211,12 @@ fn too_many(rate: RateLimit, wait: Duration) -> Response {
          retry after the time in the Retry-After header",
         rate.per_second, rate.burst
     );
-    let mut response = problem_response(&ApiError::new(ProblemKind::TooManyRequests, detail));
-    // At most u32::MAX seconds; with a rate of at least MIN_POSITIVE a wait is finite.
-    let header_value = HeaderValue::from(seconds.min(f64::from(u32::MAX)) as u64);
-    response
-        .headers_mut()
-        .insert(header::RETRY_AFTER, header_value);
-    response
+    // At most u32::MAX seconds (a wait is at most 10⁹ s; see Limiter::new).
+    let seconds = seconds.min(f64::from(u32::MAX)) as u64;
+    retry_later(
+        &ApiError::new(ProblemKind::TooManyRequests, detail),
+        seconds,
+    )
 }
 
 #[cfg(test)]
@@ -323,6 +321,10 @@ mod tests {
         assert!(wait >= Duration::from_secs(999_999_999), "{wait:?}");
         let response = too_many(limiter.rate(), wait);
         assert_eq!(response.status(), axum::http::StatusCode::TOO_MANY_REQUESTS);
-        assert!(response.headers().contains_key(header::RETRY_AFTER));
+        assert!(
+            response
+                .headers()
+                .contains_key(axum::http::header::RETRY_AFTER)
+        );
     }
 }

@@ -12,7 +12,7 @@
 
 use super::error::{self, ApiError, ProblemKind};
 use axum::BoxError;
-use axum::http::{HeaderValue, header};
+use axum::http::HeaderValue;
 use axum::response::{IntoResponse, Response};
 use std::time::Duration;
 
@@ -92,11 +92,10 @@ pub async fn refused(err: BoxError, request_timeout: Duration) -> Response {
     } else {
         return ApiError::new(ProblemKind::Internal, err.to_string()).into_response();
     };
-    let mut response = error::problem_response(&ApiError::new(ProblemKind::Unavailable, detail));
-    response
-        .headers_mut()
-        .insert(header::RETRY_AFTER, HeaderValue::from(RETRY_AFTER_SECONDS));
-    response
+    error::retry_later(
+        &ApiError::new(ProblemKind::Unavailable, detail),
+        RETRY_AFTER_SECONDS,
+    )
 }
 
 #[cfg(test)]

@@ -297,18 +297,7 @@ pub fn config_params(params: &mut Params) -> Result<SimConfig, ApiError> {
     if let Some(name) = params.optional_choice("controller", &CONTROLLER_NAMES)? {
         settings.controller = Controller::from_name(name).unwrap_or(settings.controller);
     }
-    for (param, field) in [
-        (Param::SamplePeriod, &mut settings.sample_period),
-        (Param::Gain, &mut settings.gain),
-        (Param::Disturbance, &mut settings.disturbance),
-        (Param::Viscous, &mut settings.viscous),
-        (Param::Coulomb, &mut settings.coulomb),
-        (Param::Delay, &mut settings.delay),
-        (Param::NoiseStd, &mut settings.noise_std),
-        (Param::Tolerance, &mut settings.tolerance),
-        (Param::Width, &mut settings.width),
-        (Param::HandoverRadius, &mut settings.handover_radius),
-    ] {
+    for (param, field) in settings.numeric_fields_mut() {
         if let Some(value) = optional(params, param)? {
             *field = value;
         }

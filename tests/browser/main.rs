@@ -660,6 +660,20 @@ fn assert_flagged(fields: &Value, name: &str, value: &str, mentions: &str) {
     );
 }
 
+/// Clears a start box, types `value` and presses Enter.
+async fn type_into_box(page: &Page, name: &str, value: &str) {
+    let field = page
+        .client
+        .find(fantoccini::Locator::Id(&format!("{name}-number")))
+        .await
+        .expect("the number box");
+    field.clear().await.expect("clear");
+    field
+        .send_keys(&format!("{value}\u{E007}"))
+        .await
+        .expect("type and Enter");
+}
+
 #[tokio::test(flavor = "multi_thread", worker_threads = 2)]
 async fn every_invalid_start_field_gets_its_own_message_and_the_status_says_what_to_do() {
     with_page(|page| async move {
@@ -698,16 +712,7 @@ async fn every_invalid_start_field_gets_its_own_message_and_the_status_says_what
 
         // Fixing them shows the case.
         for (name, value) in [("x0", "8"), ("u_max", "3")] {
-            let field = page
-                .client
-                .find(fantoccini::Locator::Id(&format!("{name}-number")))
-                .await
-                .expect("the number box");
-            field.clear().await.expect("clear");
-            field
-                .send_keys(&format!("{value}\u{E007}"))
-                .await
-                .expect("type and Enter");
+            type_into_box(&page, name, value).await;
         }
         let solution = solve(&page, "8", "2", "3").await;
         wait_for_results_of(&page, &solution).await;
@@ -721,16 +726,7 @@ async fn every_invalid_start_field_gets_its_own_message_and_the_status_says_what
 
         // With a good answer on screen, two bad values keep it and flag both.
         for (name, value) in [("v0", "2,5"), ("u_max", "0")] {
-            let field = page
-                .client
-                .find(fantoccini::Locator::Id(&format!("{name}-number")))
-                .await
-                .expect("the number box");
-            field.clear().await.expect("clear");
-            field
-                .send_keys(&format!("{value}\u{E007}"))
-                .await
-                .expect("type and Enter");
+            type_into_box(&page, name, value).await;
         }
         wait_for(
             &page,

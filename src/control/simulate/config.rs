@@ -250,6 +250,23 @@ pub struct Settings {
 }
 
 impl Settings {
+    /// The plain numeric settings with their parameters: everything but the start,
+    /// `controller`, `seed`, `samples` and the optional `rate_limit` and `duration`.
+    pub fn numeric_fields_mut(&mut self) -> [(Param, &mut f64); 10] {
+        [
+            (Param::SamplePeriod, &mut self.sample_period),
+            (Param::Gain, &mut self.gain),
+            (Param::Disturbance, &mut self.disturbance),
+            (Param::Viscous, &mut self.viscous),
+            (Param::Coulomb, &mut self.coulomb),
+            (Param::Delay, &mut self.delay),
+            (Param::NoiseStd, &mut self.noise_std),
+            (Param::Tolerance, &mut self.tolerance),
+            (Param::Width, &mut self.width),
+            (Param::HandoverRadius, &mut self.handover_radius),
+        ]
+    }
+
     /// The ideal case for this start state and bound: every other field at its default.
     pub fn new(x0: f64, v0: f64, u_max: f64) -> Settings {
         Settings {
