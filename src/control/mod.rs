@@ -4,11 +4,13 @@
 //! returns the closed-form [`Solution`] (see [the `solve` module](mod@solve) for the math and
 //! the degenerate cases); [`Solution::state_at`] and [`Solution::sample`] evaluate it.
 
+mod dd;
+mod general;
 mod problem;
 pub mod simulate;
 pub mod solve;
 mod trajectory;
 
-pub use problem::{Field, Problem, ProblemError};
-pub use solve::{Arc, Case, Solution, SolveError, Switch, solve};
-pub use trajectory::{CurvePoints, Samples, State};
+pub use problem::{ControlBounds, Field, PhaseState, Problem, ProblemError, VelocityLimits};
+pub use solve::{Arc, Case, MAX_ARCS, Piece, Solution, SolveError, Switch, solve};
+pub use trajectory::{CurvePoints, PathBox, Samples, State};

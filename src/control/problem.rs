@@ -1,18 +1,43 @@
-//! The problem: a start state and an actuator bound, valid by construction.
+//! The problem: a start state, a target state, the control bounds and optional velocity
+//! limits, each valid by construction.
 
 use std::fmt;
 
-/// A time-optimal control problem for the double integrator ẍ = u, |u| ≤ `u_max`:
-/// drive the state from (`x0`, `v0`) to the origin (0, 0) in minimum time.
+/// A point of the phase plane: position `x` and velocity `v`, both finite.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct PhaseState {
+    x: f64,
+    v: f64,
+}
+
+/// The control bounds u_min ≤ u ≤ u_max, with u_min < 0 < u_max, both finite.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct ControlBounds {
+    u_min: f64,
+    u_max: f64,
+}
+
+/// The velocity limits v_min ≤ v ≤ v_max, with v_min < 0 < v_max, both finite.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct VelocityLimits {
+    v_min: f64,
+    v_max: f64,
+}
+
+/// A time-optimal control problem for the double integrator ẍ = u,
+/// u_min ≤ u ≤ u_max, optionally v_min ≤ v ≤ v_max: drive the state from `start` to
+/// `target` in minimum time.
 ///
-/// A `Problem` can only be built through [`Problem::new`], which rejects non-finite
-/// numbers and a bound that is not strictly positive, so every solver that takes a
-/// `Problem` can rely on those facts.
+/// A `Problem` can only be built from parts that are each valid by construction, and
+/// [`Problem::general`] also checks that the target velocity is within the limits, so a
+/// solver can rely on all of it. A start velocity outside the limits is allowed: the
+/// solution brakes back to the limit first.
 #[derive(Debug, Clone, Copy, PartialEq)]
 pub struct Problem {
-    x0: f64,
-    v0: f64,
-    u_max: f64,
+    start: PhaseState,
+    target: PhaseState,
+    bounds: ControlBounds,
+    limits: Option<VelocityLimits>,
 }
 
 /// The fields of a [`Problem`], used to name which one an error is about.
@@ -21,6 +46,11 @@ pub enum Field {
     X0,
     V0,
     UMax,
+    UMin,
+    XTarget,
+    VTarget,
+    VMax,
+    VMin,
 }
 
 impl Field {
@@ -30,25 +60,36 @@ impl Field {
             Field::X0 => "x0",
             Field::V0 => "v0",
             Field::UMax => "u_max",
+            Field::UMin => "u_min",
+            Field::XTarget => "x_target",
+            Field::VTarget => "v_target",
+            Field::VMax => "v_max",
+            Field::VMin => "v_min",
         }
     }
 }
 
-/// Why a [`Problem`] could not be built: which field, and the rule it broke.
+/// Why a part of a [`Problem`] could not be built: which field, and the rule it broke.
 #[derive(Debug, Clone, Copy, PartialEq)]
 pub enum ProblemError {
     /// The field is NaN or infinite.
     NotFinite { field: Field, value: f64 },
-    /// `u_max` is zero or negative: the actuator must be able to push.
-    NonPositiveBound { value: f64 },
+    /// `u_max` or `v_max` is zero or negative.
+    NotPositive { field: Field, value: f64 },
+    /// `u_min` or `v_min` is zero or positive.
+    NotNegative { field: Field, value: f64 },
+    /// The target velocity is outside [v_min, v_max]: no admissible path ends there.
+    TargetOutsideLimits { value: f64, v_min: f64, v_max: f64 },
 }
 
 impl ProblemError {
     /// The field the error is about.
     pub fn field(&self) -> Field {
         match self {
-            ProblemError::NotFinite { field, .. } => *field,
-            ProblemError::NonPositiveBound { .. } => Field::UMax,
+            ProblemError::NotFinite { field, .. }
+            | ProblemError::NotPositive { field, .. }
+            | ProblemError::NotNegative { field, .. } => *field,
+            ProblemError::TargetOutsideLimits { .. } => Field::VTarget,
         }
     }
 }
@@ -59,18 +100,135 @@ impl fmt::Display for ProblemError {
             ProblemError::NotFinite { field, value } => {
                 write!(f, "{} must be a finite number (got {value})", field.name())
             }
-            ProblemError::NonPositiveBound { value } => {
-                write!(f, "u_max must be greater than 0 (got {value})")
+            ProblemError::NotPositive { field, value } => {
+                write!(f, "{} must be greater than 0 (got {value})", field.name())
             }
+            ProblemError::NotNegative { field, value } => {
+                write!(f, "{} must be less than 0 (got {value})", field.name())
+            }
+            ProblemError::TargetOutsideLimits {
+                value,
+                v_min,
+                v_max,
+            } => write!(
+                f,
+                "v_target must be within the velocity limits [v_min, v_max] = [{v_min}, {v_max}] (got {value})"
+            ),
         }
     }
 }
 
 impl std::error::Error for ProblemError {}
 
+fn finite(field: Field, value: f64) -> Result<f64, ProblemError> {
+    if value.is_finite() {
+        Ok(value)
+    } else {
+        Err(ProblemError::NotFinite { field, value })
+    }
+}
+
+fn positive(field: Field, value: f64) -> Result<f64, ProblemError> {
+    if finite(field, value)? > 0.0 {
+        Ok(value)
+    } else {
+        Err(ProblemError::NotPositive { field, value })
+    }
+}
+
+fn negative(field: Field, value: f64) -> Result<f64, ProblemError> {
+    if finite(field, value)? < 0.0 {
+        Ok(value)
+    } else {
+        Err(ProblemError::NotNegative { field, value })
+    }
+}
+
+impl PhaseState {
+    /// A start state: `x` and `v` must be finite (reported as `x0`, `v0`).
+    pub fn start(x: f64, v: f64) -> Result<PhaseState, ProblemError> {
+        Ok(PhaseState {
+            x: finite(Field::X0, x)?,
+            v: finite(Field::V0, v)?,
+        })
+    }
+
+    /// A target state: `x` and `v` must be finite (reported as `x_target`, `v_target`).
+    pub fn target(x: f64, v: f64) -> Result<PhaseState, ProblemError> {
+        Ok(PhaseState {
+            x: finite(Field::XTarget, x)?,
+            v: finite(Field::VTarget, v)?,
+        })
+    }
+
+    /// The origin at rest.
+    pub const ORIGIN: PhaseState = PhaseState { x: 0.0, v: 0.0 };
+
+    pub fn x(&self) -> f64 {
+        self.x
+    }
+
+    pub fn v(&self) -> f64 {
+        self.v
+    }
+}
+
+impl ControlBounds {
+    /// u_min < 0 < u_max, both finite.
+    pub fn new(u_min: f64, u_max: f64) -> Result<ControlBounds, ProblemError> {
+        let u_max = positive(Field::UMax, u_max)?;
+        let u_min = negative(Field::UMin, u_min)?;
+        Ok(ControlBounds { u_min, u_max })
+    }
+
+    /// The symmetric bounds −u_max ≤ u ≤ u_max.
+    pub fn symmetric(u_max: f64) -> Result<ControlBounds, ProblemError> {
+        let u_max = positive(Field::UMax, u_max)?;
+        Ok(ControlBounds {
+            u_min: -u_max,
+            u_max,
+        })
+    }
+
+    pub fn u_min(&self) -> f64 {
+        self.u_min
+    }
+
+    pub fn u_max(&self) -> f64 {
+        self.u_max
+    }
+
+    pub fn is_symmetric(&self) -> bool {
+        self.u_min == -self.u_max
+    }
+}
+
+impl VelocityLimits {
+    /// v_min < 0 < v_max, both finite.
+    pub fn new(v_min: f64, v_max: f64) -> Result<VelocityLimits, ProblemError> {
+        let v_max = positive(Field::VMax, v_max)?;
+        let v_min = negative(Field::VMin, v_min)?;
+        Ok(VelocityLimits { v_min, v_max })
+    }
+
+    pub fn v_min(&self) -> f64 {
+        self.v_min
+    }
+
+    pub fn v_max(&self) -> f64 {
+        self.v_max
+    }
+
+    /// Whether `v` is within [v_min, v_max].
+    pub fn contains(&self, v: f64) -> bool {
+        self.v_min <= v && v <= self.v_max
+    }
+}
+
 impl Problem {
-    /// Builds a problem, checking that `x0` and `v0` are finite and that `u_max` is
-    /// finite and strictly positive.
+    /// The textbook problem: from (`x0`, `v0`) to rest at the origin under
+    /// |u| ≤ `u_max`, with no velocity limit. Rejects non-finite numbers and a bound
+    /// that is not strictly positive.
     ///
     /// ```
     /// use bangbang::control::Problem;
@@ -79,29 +237,91 @@ impl Problem {
     /// assert!(Problem::new(f64::NAN, 2.0, 3.0).is_err());
     /// ```
     pub fn new(x0: f64, v0: f64, u_max: f64) -> Result<Problem, ProblemError> {
-        for (field, value) in [(Field::X0, x0), (Field::V0, v0), (Field::UMax, u_max)] {
-            if !value.is_finite() {
-                return Err(ProblemError::NotFinite { field, value });
-            }
+        let start = PhaseState::start(x0, v0)?;
+        Problem::general(
+            start,
+            PhaseState::ORIGIN,
+            ControlBounds::symmetric(u_max)?,
+            None,
+        )
+    }
+
+    /// The general problem. The target velocity must be within the limits (when there
+    /// are limits); the start velocity may be outside them.
+    ///
+    /// ```
+    /// use bangbang::control::{ControlBounds, PhaseState, Problem, VelocityLimits};
+    /// let start = PhaseState::start(0.0, 0.0)?;
+    /// let target = PhaseState::target(10.0, 0.0)?;
+    /// let bounds = ControlBounds::new(-1.0, 2.0)?;
+    /// let limits = VelocityLimits::new(-1.5, 1.5)?;
+    /// assert!(Problem::general(start, target, bounds, Some(limits)).is_ok());
+    /// let too_fast = PhaseState::target(10.0, 2.0)?;
+    /// assert!(Problem::general(start, too_fast, bounds, Some(limits)).is_err());
+    /// # Ok::<(), bangbang::control::ProblemError>(())
+    /// ```
+    pub fn general(
+        start: PhaseState,
+        target: PhaseState,
+        bounds: ControlBounds,
+        limits: Option<VelocityLimits>,
+    ) -> Result<Problem, ProblemError> {
+        if let Some(limits) = limits
+            && !limits.contains(target.v)
+        {
+            return Err(ProblemError::TargetOutsideLimits {
+                value: target.v,
+                v_min: limits.v_min,
+                v_max: limits.v_max,
+            });
         }
-        if u_max <= 0.0 {
-            return Err(ProblemError::NonPositiveBound { value: u_max });
-        }
-        Ok(Problem { x0, v0, u_max })
+        Ok(Problem {
+            start,
+            target,
+            bounds,
+            limits,
+        })
+    }
+
+    pub fn start(&self) -> PhaseState {
+        self.start
+    }
+
+    pub fn target(&self) -> PhaseState {
+        self.target
+    }
+
+    pub fn bounds(&self) -> ControlBounds {
+        self.bounds
+    }
+
+    pub fn limits(&self) -> Option<VelocityLimits> {
+        self.limits
     }
 
     /// Initial position.
     pub fn x0(&self) -> f64 {
-        self.x0
+        self.start.x
     }
 
     /// Initial velocity.
     pub fn v0(&self) -> f64 {
-        self.v0
+        self.start.v
     }
 
-    /// Actuator bound: the control takes values in [−u_max, u_max].
+    /// Upper control bound.
     pub fn u_max(&self) -> f64 {
-        self.u_max
+        self.bounds.u_max
+    }
+
+    /// Lower control bound (negative).
+    pub fn u_min(&self) -> f64 {
+        self.bounds.u_min
+    }
+
+    /// Whether this is the textbook problem: rest at the origin, symmetric bounds, no
+    /// velocity limit.
+    pub fn is_classic(&self) -> bool {
+        self.target == PhaseState::ORIGIN && self.bounds.is_symmetric() && self.limits.is_none()
     }
 }

@@ -57,16 +57,17 @@
 use super::problem::Problem;
 use std::fmt;
 
-/// Where the start state lies relative to the switching curve.
+/// Where the start state lies relative to the switching curve through the target (after
+/// the braking arc, when the start is faster than the limits allow).
 #[derive(Debug, Clone, Copy, PartialEq, Eq)]
 pub enum Case {
-    /// x0 = v0 = 0: already at the target.
+    /// Already at the target: nothing to do.
     Origin,
-    /// On the switching curve: one arc, no switch.
+    /// On the switching curve (or on a coast line into the target): one piece, no switch.
     OnCurve,
-    /// σ > 0: brake first (u = −U), then push (u = +U).
+    /// σ > 0: brake first (u = u_min), then push (u = u_max).
     AboveCurve,
-    /// σ < 0: push first (u = +U), then brake (u = −U).
+    /// σ < 0: push first (u = u_max), then brake (u = u_min).
     BelowCurve,
 }
 
@@ -83,6 +84,7 @@ impl Case {
 }
 
 /// A piece of the trajectory under constant control `u`, from `t_start` to `t_end`.
+/// `u` is u_max, u_min, or 0 while coasting at a velocity limit.
 #[derive(Debug, Clone, Copy, PartialEq)]
 pub struct Arc {
     pub u: f64,
@@ -94,7 +96,7 @@ pub struct Arc {
     pub v_end: f64,
 }
 
-/// The instant and the state at which the control flips.
+/// An instant at which the control changes, and the state there.
 #[derive(Debug, Clone, Copy, PartialEq)]
 pub struct Switch {
     pub t: f64,
@@ -122,56 +124,172 @@ impl fmt::Display for SolveError {
 
 impl std::error::Error for SolveError {}
 
-/// The time-optimal solution of a [`Problem`].
+/// The most pieces a solution has: a braking arc back into the velocity limits, then
+/// push, coast and brake.
+pub const MAX_ARCS: usize = 4;
+
+/// The time-optimal solution of a [`Problem`]: its list of constant-control arcs,
+/// contiguous from 0 to t_final. Everything else (switches, controls, the case, the
+/// profile's name) is derived from the arcs.
 #[derive(Debug, Clone, PartialEq)]
 pub struct Solution {
     problem: Problem,
-    case: Case,
     t_final: f64,
-    switch: Option<Switch>,
-    arcs: [Arc; 2],
+    arcs: [Arc; MAX_ARCS],
     arc_count: usize,
 }
 
+/// One word of a profile's name: what an arc does.
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub enum Piece {
+    /// Back into the velocity limits at full effort (the start was too fast).
+    Brake,
+    /// Full effort, u_max or u_min.
+    Bang,
+    /// u = 0 at a velocity limit.
+    Coast,
+}
+
 impl Solution {
+    pub(crate) fn from_arcs(problem: Problem, arcs: &[Arc]) -> Solution {
+        let mut stored = [EMPTY_ARC; MAX_ARCS];
+        let arc_count = arcs.len().min(MAX_ARCS);
+        stored[..arc_count].copy_from_slice(&arcs[..arc_count]);
+        Solution {
+            problem,
+            t_final: stored[..arc_count].last().map_or(0.0, |arc| arc.t_end),
+            arcs: stored,
+            arc_count,
+        }
+    }
+
     pub fn problem(&self) -> &Problem {
         &self.problem
     }
 
-    pub fn case(&self) -> Case {
-        self.case
-    }
-
-    /// Minimum time to reach the origin.
+    /// Minimum time to reach the target.
     pub fn t_final(&self) -> f64 {
         self.t_final
     }
 
-    /// The switch, if the control flips (`None` at the origin and on the curve).
+    /// The constant-control pieces, contiguous from 0 to t_final; empty at the target.
+    pub fn arcs(&self) -> &[Arc] {
+        &self.arcs[..self.arc_count]
+    }
+
+    /// Every instant at which the control changes, in order, with the state there. A
+    /// boundary between two arcs of the same control (the braking arc and a first arc
+    /// that brakes on) is not a switch.
+    pub fn switches_iter(&self) -> impl Iterator<Item = Switch> + '_ {
+        self.arcs().windows(2).filter_map(|pair| {
+            (pair[0].u != pair[1].u).then_some(Switch {
+                t: pair[0].t_end,
+                x: pair[0].x_end,
+                v: pair[0].v_end,
+            })
+        })
+    }
+
+    /// The first switch, if the control changes at all.
     pub fn switch(&self) -> Option<Switch> {
-        self.switch
+        self.switches_iter().next()
     }
 
-    /// Number of control switches: 0 or 1.
+    /// Number of control switches: 0, 1 or 2.
     pub fn switches(&self) -> u8 {
-        u8::from(self.switch.is_some())
+        self.switches_iter().count() as u8
     }
 
-    /// The control applied from t = 0 (`None` at the origin).
+    /// The control applied from t = 0 (`None` at the target).
     pub fn first_control(&self) -> Option<f64> {
         self.arcs().first().map(|arc| arc.u)
     }
 
-    /// The control applied after the switch (`None` when there is no switch).
+    /// The control applied after the first switch (`None` when there is none).
     pub fn second_control(&self) -> Option<f64> {
-        self.arcs().get(1).map(|arc| arc.u)
+        let first = self.first_control()?;
+        self.arcs().iter().map(|arc| arc.u).find(|&u| u != first)
     }
 
-    /// The constant-control pieces, contiguous from 0 to t_final; empty at the origin.
-    pub fn arcs(&self) -> &[Arc] {
-        &self.arcs[..self.arc_count]
+    /// Whether the first arc brakes back into the velocity limits.
+    fn brakes_first(&self) -> bool {
+        match (self.problem.limits(), self.arcs().first()) {
+            (Some(limits), Some(arc)) => !limits.contains(arc.v_start),
+            _ => false,
+        }
+    }
+
+    /// What each arc does, in order.
+    pub fn pieces(&self) -> impl Iterator<Item = Piece> + '_ {
+        let brakes_first = self.brakes_first();
+        self.arcs().iter().enumerate().map(move |(index, arc)| {
+            if index == 0 && brakes_first {
+                Piece::Brake
+            } else if arc.u == 0.0 {
+                Piece::Coast
+            } else {
+                Piece::Bang
+            }
+        })
+    }
+
+    /// Where the start lies relative to the switching curve through the target, read
+    /// off the arcs after the braking arc: none left is the target (or, after braking,
+    /// on the curve), one is on the curve, else the first decides: pushing (or coasting
+    /// at v_max, where pushing is not allowed) is below the curve, braking (or coasting
+    /// at v_min) above it.
+    pub fn case(&self) -> Case {
+        let skip = usize::from(self.brakes_first());
+        let rest = &self.arcs()[skip..];
+        match rest {
+            [] if skip == 0 => Case::Origin,
+            [] | [_] => Case::OnCurve,
+            [first, ..] => {
+                let pushes = first.u > 0.0 || (first.u == 0.0 && first.v_start > 0.0);
+                if pushes {
+                    Case::BelowCurve
+                } else {
+                    Case::AboveCurve
+                }
+            }
+        }
+    }
+
+    /// The profile's name: `rest` at the target, else its pieces joined by `_`, with
+    /// `brake_then_` before the rest when the start was too fast: `bang`,
+    /// `bang_bang`, `bang_coast_bang`, `coast_bang`, `brake_then_bang_bang`, ….
+    pub fn profile(&self) -> String {
+        let mut name = String::new();
+        for (index, piece) in self.pieces().enumerate() {
+            let word = match piece {
+                Piece::Brake => "brake_then",
+                Piece::Bang => "bang",
+                Piece::Coast => "coast",
+            };
+            if index > 0 {
+                name.push('_');
+            }
+            name.push_str(word);
+        }
+        if name.is_empty() {
+            name.push_str("rest");
+        } else if name == "brake_then" {
+            // The braking arc alone reaches the target.
+            name.push_str("_rest");
+        }
+        name
     }
 }
+
+pub(crate) const EMPTY_ARC: Arc = Arc {
+    u: 0.0,
+    t_start: 0.0,
+    t_end: 0.0,
+    x_start: 0.0,
+    v_start: 0.0,
+    x_end: 0.0,
+    v_end: 0.0,
+};
 
 /// Solves the problem exactly (to rounding). See the module documentation for the
 /// formulas and the degenerate cases.
@@ -184,25 +302,19 @@ impl Solution {
 /// assert_eq!(solution.first_control(), Some(-3.0));
 /// ```
 pub fn solve(problem: &Problem) -> Result<Solution, SolveError> {
+    if problem.is_classic() {
+        solve_classic(problem)
+    } else {
+        super::general::solve_general(problem)
+    }
+}
+
+/// The textbook problem (rest at the origin, |u| ≤ U, no limits), by the closed form of
+/// the module documentation.
+fn solve_classic(problem: &Problem) -> Result<Solution, SolveError> {
     let (x0, v0, u_max) = (problem.x0(), problem.v0(), problem.u_max());
-    let empty = Arc {
-        u: 0.0,
-        t_start: 0.0,
-        t_end: 0.0,
-        x_start: 0.0,
-        v_start: 0.0,
-        x_end: 0.0,
-        v_end: 0.0,
-    };
     if x0 == 0.0 && v0 == 0.0 {
-        return Ok(Solution {
-            problem: *problem,
-            case: Case::Origin,
-            t_final: 0.0,
-            switch: None,
-            arcs: [empty; 2],
-            arc_count: 0,
-        });
+        return Ok(Solution::from_arcs(*problem, &[]));
     }
 
     let units = Units::for_problem(x0, v0, u_max);
@@ -221,14 +333,7 @@ pub fn solve(problem: &Problem) -> Result<Solution, SolveError> {
             x_end: 0.0,
             v_end: 0.0,
         };
-        return Ok(Solution {
-            problem: *problem,
-            case: Case::OnCurve,
-            t_final,
-            switch: None,
-            arcs: [arc, empty],
-            arc_count: 1,
-        });
+        return Ok(Solution::from_arcs(*problem, &[arc]));
     }
 
     let s = sigma.signum();
@@ -277,22 +382,7 @@ pub fn solve(problem: &Problem) -> Result<Solution, SolveError> {
             v_end: 0.0,
         },
     ];
-    Ok(Solution {
-        problem: *problem,
-        case: if s > 0.0 {
-            Case::AboveCurve
-        } else {
-            Case::BelowCurve
-        },
-        t_final,
-        switch: Some(Switch {
-            t: t_switch,
-            x: x_switch,
-            v: v_switch,
-        }),
-        arcs,
-        arc_count: 2,
-    })
+    Ok(Solution::from_arcs(*problem, &arcs))
 }
 
 /// σ = x + v|v|/(2u) for moderate (rescaled) values, accurate to about one rounding
@@ -324,7 +414,7 @@ pub(crate) fn braking_distance(v: f64, u: f64) -> f64 {
     }
 }
 
-fn check_finite(value: f64, quantity: &'static str) -> Result<(), SolveError> {
+pub(crate) fn check_finite(value: f64, quantity: &'static str) -> Result<(), SolveError> {
     if value.is_finite() {
         Ok(())
     } else {
@@ -360,6 +450,34 @@ impl Units {
         let length = if length.is_finite() { length } else { 0.0 };
         let p = length.round() as i32;
         let q = ((f64::from(p) - lu) / 2.0).round() as i32;
+        Units { p, q }
+    }
+
+    /// Units for the general problem: the larger bound ≈ 1, and the largest of |x0|,
+    /// |xT| and the braking distances v²/(2·min(a, b)) of v0, vT and the limits ≈ 1.
+    pub(crate) fn for_general(problem: &Problem) -> Units {
+        let (a, b) = (problem.u_max(), -problem.u_min());
+        let u_big = a.max(b).log2();
+        let u_small = a.min(b).log2();
+        let log = |value: f64| {
+            if value == 0.0 {
+                f64::NEG_INFINITY
+            } else {
+                value.abs().log2()
+            }
+        };
+        let (start, target) = (problem.start(), problem.target());
+        let mut length = log(start.x()).max(log(target.x()));
+        let limits = problem.limits().map(|l| [l.v_min(), l.v_max()]);
+        for v in [start.v(), target.v()]
+            .into_iter()
+            .chain(limits.into_iter().flatten())
+        {
+            length = length.max(2.0 * log(v) - u_small - 1.0);
+        }
+        let length = if length.is_finite() { length } else { 0.0 };
+        let p = length.round().clamp(-3200.0, 3200.0) as i32;
+        let q = ((f64::from(p) - u_big) / 2.0).round() as i32;
         Units { p, q }
     }
 

@@ -86,60 +86,66 @@ impl Solution {
         arcs.iter().find(|arc| t < arc.t_end).or(arcs.last())
     }
 
-    /// `n` samples evenly spaced over [0, t_final], plus the switch instant, exactly,
+    /// `n` samples evenly spaced over [0, t_final], plus every instant where one arc
+    /// ends and the next begins (the switches, and the end of a braking arc), exactly,
     /// when it is not already one of them (an interior grid time within rounding of it
-    /// is replaced by it; the first and last never are). So the result has `n` or `n + 1`
-    /// points, strictly ascending. A switch that rounds to t = 0 or to t_final (its arc
-    /// lasts less than a rounding unit) adds no point. At the origin
-    /// (t_final = 0) the trajectory is the single point t = 0. `n` below 2 is taken as 2.
+    /// is replaced by it; the first and last never are). So the result has at least `n`
+    /// points, strictly ascending. A boundary that rounds to t = 0, to t_final or to the
+    /// boundary before it (its arc lasts less than a rounding unit) adds no point. At
+    /// the target (t_final = 0) the trajectory is the single point t = 0. `n` below 2
+    /// is taken as 2.
     pub fn sample(&self, n: usize) -> Samples {
         let t_final = self.t_final();
-        if self.arcs().is_empty() {
+        let arcs = self.arcs();
+        if arcs.is_empty() {
             let mut samples = Samples::with_capacity(1);
             samples.push(0.0, self.state_at(0.0));
             return samples;
         }
         let n = n.max(2);
         let last = (n - 1) as f64;
-        let switch = self
-            .switch()
-            .map(|switch| switch.t)
-            .filter(|&t| 0.0 < t && t < t_final);
         let snap = 4.0 * f64::EPSILON * t_final;
-        let mut pending_switch = switch;
-        let mut samples = Samples::with_capacity(n + 1);
+        // The state at a boundary is the next arc's start, with the next arc's control.
+        let mut boundaries = arcs[1..]
+            .iter()
+            .map(|arc| {
+                (
+                    arc.t_start,
+                    State {
+                        x: arc.x_start,
+                        v: arc.v_start,
+                        u: arc.u,
+                    },
+                )
+            })
+            .filter(|&(t, _)| 0.0 < t && t < t_final)
+            .peekable();
+        let mut samples = Samples::with_capacity(n + arcs.len());
+        let mut previous = f64::NEG_INFINITY;
         for i in 0..n {
             let mut t = t_final * (i as f64 / last);
             let interior = 0 < i && i < n - 1;
-            if let Some(t_switch) = pending_switch {
-                if interior && (t - t_switch).abs() <= snap {
-                    t = t_switch;
-                    pending_switch = None;
-                } else if t > t_switch {
-                    samples.push(t_switch, self.switch_state());
-                    pending_switch = None;
+            let mut state = None;
+            while let Some(&(t_boundary, boundary)) = boundaries.peek() {
+                if t_boundary <= previous {
+                    boundaries.next();
+                } else if interior && (t - t_boundary).abs() <= snap {
+                    t = t_boundary;
+                    state = Some(boundary);
+                    boundaries.next();
+                    break;
+                } else if t > t_boundary {
+                    samples.push(t_boundary, boundary);
+                    previous = t_boundary;
+                    boundaries.next();
+                } else {
+                    break;
                 }
             }
-            let state = if Some(t) == switch {
-                self.switch_state()
-            } else {
-                self.state_at(t)
-            };
-            samples.push(t, state);
+            samples.push(t, state.unwrap_or_else(|| self.state_at(t)));
+            previous = t;
         }
         samples
-    }
-
-    /// The switch state with the second control, as [`Solution::state_at`] gives it.
-    fn switch_state(&self) -> State {
-        match (self.switch(), self.second_control()) {
-            (Some(switch), Some(u)) => State {
-                x: switch.x,
-                v: switch.v,
-                u,
-            },
-            _ => self.state_at(0.0),
-        }
     }
 
     /// The largest |x| and |v| reached along the optimal trajectory.
@@ -164,6 +170,9 @@ impl Solution {
     /// braking distance, V = √(2·u_max). Written as √2·√u·√x, so that no u_max up to
     /// f64::MAX overflows on the way.
     pub fn switching_curve(&self, n: usize) -> CurvePoints {
+        if !self.problem().is_classic() {
+            return self.general_switching_curve(n);
+        }
         let u_max = self.problem().u_max();
         let (x_max, v_max) = self.extent();
         let reach = std::f64::consts::SQRT_2 * u_max.sqrt();
@@ -188,6 +197,161 @@ impl Solution {
             points.x.push(x.clamp(-f64::MAX, f64::MAX));
         }
         points
+    }
+
+    /// The smallest box [x_lo, x_hi] × [v_lo, v_hi] holding the whole path and the
+    /// target.
+    pub fn path_box(&self) -> PathBox {
+        let target = self.problem().target();
+        let start = self.problem().start();
+        let mut area = PathBox {
+            x_lo: start.x().min(target.x()),
+            x_hi: start.x().max(target.x()),
+            v_lo: start.v().min(target.v()),
+            v_hi: start.v().max(target.v()),
+        };
+        for arc in self.arcs() {
+            area.include(arc.x_end, arc.v_end);
+            if arc.u != 0.0 && arc.v_start * arc.v_end < 0.0 {
+                let t_turn = arc.t_start + arc.v_start / (-arc.u);
+                area.include(arc.state_at(t_turn).0, 0.0);
+            }
+        }
+        area
+    }
+
+    /// The pieces of the switching curve through the target, each a constant-control
+    /// arc that runs into the target side, spanning the path's box with a 15 % margin
+    /// in velocity: the half-parabola under u_max that arrives at the target from
+    /// below (v ≤ v_target), the one under u_min that arrives from above, and with
+    /// velocity limits, the coast lines (u = 0) at v_min and v_max that lead onto them.
+    /// Each arc starts at t = 0. Values beyond the f64 range are clamped to it.
+    pub fn switching_curve_arcs(&self) -> Vec<Arc> {
+        let problem = self.problem();
+        let target = problem.target();
+        let (xt, vt) = (target.x(), target.v());
+        let (a, b) = (problem.u_max(), -problem.u_min());
+        let area = self.path_box();
+        let clamp = |value: f64| value.clamp(-f64::MAX, f64::MAX);
+        // Γ(v) on each side of the target.
+        let x_on_push = |v: f64| clamp(xt + (v - vt) * ((v + vt) / (2.0 * a)));
+        let x_on_brake = |v: f64| clamp(xt - (v - vt) * ((v + vt) / (2.0 * b)));
+        let unit = (2.0 * a.min(b)).sqrt();
+        // How far below the target the push branch must reach: to the path's lowest
+        // velocity, and to where it passes the path's largest x.
+        let below = (vt - area.v_lo)
+            .max((vt * vt + 2.0 * a * (area.x_hi - xt).max(0.0)).sqrt() + vt)
+            .max(0.0);
+        let above = (area.v_hi - vt)
+            .max((vt * vt + 2.0 * b * (xt - area.x_lo).max(0.0)).sqrt() - vt)
+            .max(0.0);
+        let margin = |span: f64| clamp(if span > 0.0 { span * 1.15 } else { unit });
+        let mut v_lo = clamp(vt - margin(below));
+        let mut v_hi = clamp(vt + margin(above));
+        let limits = problem.limits();
+        if let Some(limits) = limits {
+            v_lo = v_lo.max(limits.v_min());
+            v_hi = v_hi.min(limits.v_max());
+        }
+        let mut arcs = Vec::with_capacity(4);
+        let arc = |u: f64,
+                   (x_start, v_start): (f64, f64),
+                   (x_end, v_end): (f64, f64),
+                   duration: f64| Arc {
+            u,
+            t_start: 0.0,
+            t_end: clamp(duration),
+            x_start,
+            v_start,
+            x_end,
+            v_end,
+        };
+        let low = (x_on_push(v_lo), v_lo);
+        let high = (x_on_brake(v_hi), v_hi);
+        if let Some(limits) = limits {
+            let x_span = (area.x_hi - area.x_lo).max(unit);
+            if v_lo == limits.v_min() && v_lo < vt {
+                let far = clamp(low.0.max(area.x_hi) + 0.15 * x_span);
+                arcs.push(arc(0.0, (far, v_lo), low, (low.0 - far) / v_lo));
+            }
+            if v_hi == limits.v_max() && v_hi > vt {
+                let far = clamp(high.0.min(area.x_lo) - 0.15 * x_span);
+                arcs.push(arc(0.0, (far, v_hi), high, (high.0 - far) / v_hi));
+            }
+        }
+        arcs.push(arc(a, low, (xt, vt), (vt - v_lo) / a));
+        arcs.push(arc(-b, high, (xt, vt), (v_hi - vt) / b));
+        for arc in &mut arcs {
+            arc.u = match arc.u {
+                u if u > 0.0 => problem.u_max(),
+                u if u < 0.0 => problem.u_min(),
+                _ => 0.0,
+            };
+        }
+        arcs
+    }
+
+    /// [`Solution::switching_curve`] for the general problem: `n` points along the
+    /// curve pieces of [`Solution::switching_curve_arcs`], ordered by v ascending (the
+    /// coast line at v_min first, from its far end; the one at v_max last).
+    fn general_switching_curve(&self, n: usize) -> CurvePoints {
+        let n = n.max(2);
+        let arcs = self.switching_curve_arcs();
+        let mut points = CurvePoints {
+            x: Vec::with_capacity(n + 4),
+            v: Vec::with_capacity(n + 4),
+        };
+        let mut push = |x: f64, v: f64| {
+            points.x.push(x.clamp(-f64::MAX, f64::MAX));
+            points.v.push(v);
+        };
+        let coast_low = arcs.iter().find(|arc| arc.u == 0.0 && arc.v_start < 0.0);
+        let coast_high = arcs.iter().find(|arc| arc.u == 0.0 && arc.v_start > 0.0);
+        let push_branch = arcs.iter().find(|arc| arc.u > 0.0);
+        let brake_branch = arcs.iter().find(|arc| arc.u < 0.0);
+        if let Some(coast) = coast_low {
+            push(coast.x_start, coast.v_start);
+        }
+        // The push branch from its low end up to the target, then the brake branch from
+        // the target up to its high end: v ascends along both.
+        let half = (n / 2).max(2);
+        if let Some(branch) = push_branch {
+            for i in 0..half {
+                let t = branch.t_end * (i as f64 / half as f64);
+                let (x, v) = branch.state_at(t);
+                push(x, v);
+            }
+        }
+        if let Some(branch) = brake_branch {
+            let rest = (n - half).max(2);
+            for i in (0..rest).rev() {
+                let t = branch.t_end * (i as f64 / (rest - 1) as f64);
+                let (x, v) = branch.state_at(t);
+                push(x, v);
+            }
+        }
+        if let Some(coast) = coast_high {
+            push(coast.x_start, coast.v_start);
+        }
+        points
+    }
+}
+
+/// An axis-aligned box of the phase plane.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct PathBox {
+    pub x_lo: f64,
+    pub x_hi: f64,
+    pub v_lo: f64,
+    pub v_hi: f64,
+}
+
+impl PathBox {
+    fn include(&mut self, x: f64, v: f64) {
+        self.x_lo = self.x_lo.min(x);
+        self.x_hi = self.x_hi.max(x);
+        self.v_lo = self.v_lo.min(v);
+        self.v_hi = self.v_hi.max(v);
     }
 }
 

@@ -186,18 +186,22 @@ impl fmt::Display for SimError {
 impl std::error::Error for SimError {}
 
 impl From<ProblemError> for SimError {
+    /// The simulation builds only the textbook problem, so only x0, v0 and u_max can
+    /// be at fault.
     fn from(error: ProblemError) -> SimError {
         let param = match error.field() {
             crate::control::Field::X0 => Param::X0,
             crate::control::Field::V0 => Param::V0,
-            crate::control::Field::UMax => Param::UMax,
+            _ => Param::UMax,
         };
         match error {
             ProblemError::NotFinite { value, .. } => SimError::NotFinite { param, value },
-            ProblemError::NonPositiveBound { value } => SimError::OutOfRange {
+            ProblemError::NotPositive { value, .. }
+            | ProblemError::NotNegative { value, .. }
+            | ProblemError::TargetOutsideLimits { value, .. } => SimError::OutOfRange {
                 param,
                 value,
-                range: Param::UMax.range().unwrap_or(Range {
+                range: param.range().unwrap_or(Range {
                     min: 0.0,
                     max: f64::MAX,
                 }),

@@ -1,0 +1,349 @@
+//! The general problem: any target, asymmetric bounds, optional velocity limits.
+//!
+//! # The math
+//!
+//! ẍ = u with −b ≤ u ≤ a (a = u_max > 0, b = −u_min > 0), optionally
+//! v_min ≤ v ≤ v_max, from (x0, v0) to (xT, vT) in minimum time. Under a constant
+//! control u a state moves on the parabola v² − v_s² = 2u·(x − x_s). The states that
+//! reach the target under one control form the **switching curve through the target**:
+//!
+//! ```text
+//! x = Γ(v) = xT − (v² − vT²)/(2b)   for v ≥ vT   (braking into the target, u = −b)
+//! x = Γ(v) = xT + (v² − vT²)/(2a)   for v ≤ vT   (pushing into the target, u = +a)
+//! ```
+//!
+//! With D_b = x0 − xT + (v0² − vT²)/(2b) and D_a = x0 − xT − (v0² − vT²)/(2a) (the
+//! start's offset from each half-parabola, extended), σ = x0 − Γ(v0) is D_b when
+//! v0 ≥ vT and D_a when v0 < vT. Below the curve (σ < 0) the optimal control pushes
+//! with +a, then brakes with −b; above it (σ > 0) the mirror image; on it (σ = 0) one
+//! arc. With c = 2ab/(a + b), the push-first switch happens at the peak speed R, where
+//!
+//! ```text
+//! R² = v0² − c·D_b = vT² − c·D_a,
+//! t_push  = (R − v0)/a = −c·D_b / ((R + v0)·a),
+//! t_brake = (R − vT)/b = −c·D_a / ((R + vT)·b),
+//! x_switch = xT − (R² − vT²)/(2b) = xT + c·D_a/(2b).
+//! ```
+//!
+//! The second form of each duration is the one used when v0 > 0 (resp. vT > 0), where the
+//! first cancels. A state above the curve is solved as the mirror image (x → −x,
+//! v → −v, a ↔ b, v_min ↔ −v_max) of one below it.
+//!
+//! **Velocity limits.** If R > v_max the push stops at v_max, the state coasts (u = 0)
+//! at v_max, and brakes onto the target from the point where the braking half-parabola
+//! crosses v_max: bang-coast-bang. The coast lasts (R² − v_max²)/(c·v_max), which is
+//! the distance the unconstrained profile would have gained above v_max, covered at
+//! v_max. A start velocity outside [v_min, v_max] is first **braked at full effort back
+//! to the limit** (u = −b down to v_max, or +a up to v_min), and the optimal profile is
+//! then solved from there. This is Ruckig's convention: it is the fastest way back into
+//! the admissible set, though not a minimum-time solution of a problem that would let
+//! the start stay outside. The target velocity must be within the limits (the
+//! [`Problem`] checks it).
+//!
+//! # Numerics
+//!
+//! The problem is rescaled by powers of two (exactly) so that the larger bound is ≈ 1
+//! and the largest of |x0|, |xT| and the braking distances v²/(2·min(a, b)) is ≈ 1.
+//! There D_a, D_b, R², R and the durations are computed in double-double arithmetic
+//! ([`Dd`]): the differences x0 − xT, v0 − vT, v0 + vT are exact, products and quotients
+//! carry about 106 bits, so σ near zero (a start near the curve), D_a near zero (a
+//! target near the start's braking parabola) and R near v_max (a peak just at the
+//! limit) lose bits of a 106-bit number. A wrong case decision costs √|σ error|, which
+//! at 106 bits is below a rounding unit of t_final. Each value is rounded to `f64` once,
+//! at the end. The last arc ends exactly at the target, the braking arc exactly at the
+//! limit.
+//!
+//! # Degenerate cases
+//!
+//! * **The target equals the start** (exactly): no arcs, t_final = 0, profile `rest`.
+//! * **A start on the curve** (σ = 0 in double-double): one arc straight into the
+//!   target. A start within rounding of the curve gets its tiny switch (see the classic
+//!   solver's note: snapping it onto the curve would not be exact).
+//! * **A peak exactly at the limit** (R² = v_max²): no coast; the peak speed is clamped to
+//!   v_max, so no rounding takes it past the limit.
+//! * **A coast of zero length**, a push of zero length (a start at v_max below the
+//!   curve), a brake of zero length (a target at v_max): an arc whose duration is
+//!   exactly zero is left out. An arc whose duration is positive but below a rounding
+//!   unit of its start time is kept: its state change is real.
+//! * **A start already braked onto the target** (v0 > v_max with the target on the
+//!   braking parabola at v_max): the braking arc alone, profile `brake_then_rest`.
+//! * **Tiny and huge magnitudes**: handled by the rescaling. Bounds whose ratio is beyond
+//!   about 1e150 can make an intermediate overflow; that is reported as
+//!   [`SolveError::Overflow`], never as an infinity or a NaN.
+
+use super::dd::Dd;
+use super::problem::Problem;
+use super::solve::{Arc, EMPTY_ARC, MAX_ARCS, Solution, SolveError, Units, check_finite};
+
+/// A piece in scaled units: the control in original units (it is one of u_max, u_min,
+/// 0 exactly), the scaled control, the duration, and the end state (scaled, in the
+/// orientation of the caller).
+#[derive(Debug, Clone, Copy)]
+struct Piece {
+    u: f64,
+    u_scaled: f64,
+    duration: Dd,
+    x_end: Dd,
+    v_end: Dd,
+}
+
+/// Up to [`MAX_ARCS`] pieces.
+#[derive(Debug, Default)]
+struct Pieces {
+    items: [Option<Piece>; MAX_ARCS],
+    len: usize,
+}
+
+impl Pieces {
+    /// Adds the piece unless its duration is exactly zero (or, by rounding, negative).
+    fn push(&mut self, piece: Piece) {
+        if piece.duration.hi > 0.0 && self.len < MAX_ARCS {
+            self.items[self.len] = Some(piece);
+            self.len += 1;
+        }
+    }
+
+    fn iter(&self) -> impl Iterator<Item = Piece> + '_ {
+        self.items[..self.len].iter().flatten().copied()
+    }
+}
+
+/// The scaled problem, in the orientation being solved.
+#[derive(Debug, Clone, Copy)]
+struct Oriented {
+    xt: f64,
+    vt: f64,
+    /// Push magnitude (scaled) and its control in original units.
+    a: f64,
+    u_push: f64,
+    /// Brake magnitude (scaled) and its control in original units.
+    b: f64,
+    u_brake: f64,
+    /// The limit in the push direction (scaled), if any.
+    v_limit: Option<f64>,
+    /// +1, or −1 when this is the mirror image of the problem.
+    sign: f64,
+}
+
+pub(crate) fn solve_general(problem: &Problem) -> Result<Solution, SolveError> {
+    let (start, target) = (problem.start(), problem.target());
+    if start == target {
+        return Ok(Solution::from_arcs(*problem, &[]));
+    }
+    let (u_max, u_min) = (problem.u_max(), problem.u_min());
+    let limits = problem.limits();
+    let units = Units::for_general(problem);
+
+    let (a, b) = (units.to_u(u_max), units.to_u(-u_min));
+    let (xt, vt) = (units.to_x(target.x()), units.to_v(target.v()));
+    let scaled_limits = limits.map(|l| (units.to_v(l.v_min()), units.to_v(l.v_max())));
+    let mut x = Dd::from(units.to_x(start.x()));
+    let mut v = units.to_v(start.v());
+
+    let mut pieces = Pieces::default();
+    // Back into the limits at full effort first (Ruckig's convention).
+    if let Some((v_min, v_max)) = scaled_limits {
+        let limit = if v > v_max {
+            Some((v_max, -b, u_min))
+        } else if v < v_min {
+            Some((v_min, a, u_max))
+        } else {
+            None
+        };
+        if let Some((limit, u_scaled, u)) = limit {
+            // v² − v0² = 2u·(x − x0), and the duration is (v − v0)/u, both ≥ 0 here.
+            let dv = Dd::diff(limit, v);
+            x = x + dv * Dd::sum(limit, v) / (2.0 * u_scaled);
+            pieces.push(Piece {
+                u,
+                u_scaled,
+                duration: dv / u_scaled,
+                x_end: x,
+                v_end: Dd::from(limit),
+            });
+            v = limit;
+        }
+    }
+
+    let dx = x - Dd::from(xt);
+    let dv = Dd::diff(v, vt);
+    if !(dx.is_zero() && dv.is_zero()) {
+        let sigma = if dv.hi >= 0.0 {
+            dx + dv * Dd::sum(v, vt) / (2.0 * b)
+        } else {
+            dx - dv * Dd::sum(v, vt) / (2.0 * a)
+        };
+        if !sigma.is_finite() {
+            return Err(SolveError::Overflow { quantity: "σ" });
+        }
+        if sigma.is_zero() {
+            let (u_scaled, u) = if dv.hi > 0.0 { (-b, u_min) } else { (a, u_max) };
+            pieces.push(Piece {
+                u,
+                u_scaled,
+                duration: dv / -u_scaled,
+                x_end: Dd::from(xt),
+                v_end: Dd::from(vt),
+            });
+        } else if sigma.hi < 0.0 {
+            let below = Oriented {
+                xt,
+                vt,
+                a,
+                u_push: u_max,
+                b,
+                u_brake: u_min,
+                v_limit: scaled_limits.map(|(_, v_max)| v_max),
+                sign: 1.0,
+            };
+            push_first(&below, x, v, &mut pieces);
+        } else {
+            let above = Oriented {
+                xt: -xt,
+                vt: -vt,
+                a: b,
+                u_push: u_min,
+                b: a,
+                u_brake: u_max,
+                v_limit: scaled_limits.map(|(v_min, _)| -v_min),
+                sign: -1.0,
+            };
+            push_first(&above, -x, -v, &mut pieces);
+        }
+    }
+    arcs_from_pieces(problem, &units, &pieces)
+}
+
+/// The optimal pieces from a start below the curve (σ < 0) in the orientation `o`,
+/// appended to `pieces` with their end states turned back to the problem's orientation.
+fn push_first(o: &Oriented, x: Dd, v: f64, pieces: &mut Pieces) {
+    let (a, b, xt, vt) = (o.a, o.b, o.xt, o.vt);
+    let dx = x - Dd::from(xt);
+    let square_difference = Dd::diff(v, vt) * Dd::sum(v, vt);
+    let d_b = dx + square_difference / (2.0 * b);
+    let d_a = dx - square_difference / (2.0 * a);
+    let c = Dd::from(2.0 * a) * b / Dd::sum(a, b);
+    let v_squared = Dd::from(v) * v;
+    let vt_squared = Dd::from(vt) * vt;
+    // R² ≥ max(v0², vT²) in exact arithmetic (σ < 0); rounding may not take it below.
+    let peak_squared = (v_squared - c * d_b).max(v_squared).max(vt_squared);
+    let oriented = |x: Dd| x.scale(o.sign);
+
+    if let Some(v_limit) = o.v_limit
+        && (peak_squared - Dd::from(v_limit) * v_limit).hi > 0.0
+    {
+        // Bang-coast-bang: push to the limit, coast, brake onto the target.
+        let to_limit = Dd::diff(v_limit, v);
+        let x_reach = x + to_limit * Dd::sum(v_limit, v) / (2.0 * a);
+        let from_limit = Dd::diff(v_limit, vt);
+        let x_leave = Dd::from(xt) - from_limit * Dd::sum(v_limit, vt) / (2.0 * b);
+        let coast = (peak_squared - Dd::from(v_limit) * v_limit) / (c * v_limit);
+        pieces.push(Piece {
+            u: o.u_push,
+            u_scaled: o.sign * a,
+            duration: to_limit / a,
+            x_end: oriented(x_reach),
+            v_end: oriented(Dd::from(v_limit)),
+        });
+        pieces.push(Piece {
+            u: 0.0,
+            u_scaled: 0.0,
+            duration: coast,
+            x_end: oriented(x_leave),
+            v_end: oriented(Dd::from(v_limit)),
+        });
+        pieces.push(Piece {
+            u: o.u_brake,
+            u_scaled: -o.sign * b,
+            duration: from_limit / b,
+            x_end: oriented(Dd::from(xt)),
+            v_end: oriented(Dd::from(vt)),
+        });
+        return;
+    }
+
+    let mut peak = peak_squared.sqrt();
+    if let Some(v_limit) = o.v_limit {
+        // R² ≤ v_limit² here; the root may not round past the limit.
+        peak = Dd {
+            hi: peak.hi.min(v_limit),
+            lo: if peak.hi < v_limit { peak.lo } else { 0.0 },
+        };
+    }
+    let push = if v > 0.0 {
+        -(c * d_b) / ((peak + Dd::from(v)) * a)
+    } else {
+        (peak - Dd::from(v)) / a
+    };
+    let brake = if vt > 0.0 {
+        -(c * d_a) / ((peak + Dd::from(vt)) * b)
+    } else {
+        (peak - Dd::from(vt)) / b
+    };
+    let x_switch = Dd::from(xt) + c * d_a / (2.0 * b);
+    pieces.push(Piece {
+        u: o.u_push,
+        u_scaled: o.sign * a,
+        duration: push,
+        x_end: oriented(x_switch),
+        v_end: oriented(peak),
+    });
+    pieces.push(Piece {
+        u: o.u_brake,
+        u_scaled: -o.sign * b,
+        duration: brake,
+        x_end: oriented(Dd::from(xt)),
+        v_end: oriented(Dd::from(vt)),
+    });
+}
+
+/// The arcs in the problem's units: times accumulated in double-double, every value
+/// rounded once and scaled back, the last arc ending exactly at the target and the
+/// braking arc exactly at its limit. Fails when any value, or the farthest point of an
+/// arc that turns, is beyond the `f64` range.
+fn arcs_from_pieces(
+    problem: &Problem,
+    units: &Units,
+    pieces: &Pieces,
+) -> Result<Solution, SolveError> {
+    let target = problem.target();
+    let mut arcs = [EMPTY_ARC; MAX_ARCS];
+    let mut t = Dd::ZERO;
+    let (mut x_start, mut v_start) = (problem.x0(), problem.v0());
+    let (mut x_scaled, mut v_scaled) = (units.to_x(x_start), units.to_v(v_start));
+    for (index, piece) in pieces.iter().enumerate() {
+        let t_end = t + piece.duration;
+        let last = index + 1 == pieces.len;
+        let (x_end, v_end) = if last {
+            (target.x(), target.v())
+        } else {
+            (
+                units.restore_x(piece.x_end.value()),
+                units.restore_v(piece.v_end.value()),
+            )
+        };
+        let arc = Arc {
+            u: piece.u,
+            t_start: units.restore_t(t.value()),
+            t_end: units.restore_t(t_end.value()),
+            x_start,
+            v_start,
+            x_end,
+            v_end,
+        };
+        check_finite(arc.t_end, "t_final")?;
+        check_finite(arc.x_end, "x")?;
+        check_finite(arc.v_end, "v")?;
+        let v_end_scaled = piece.v_end.value();
+        if piece.u_scaled != 0.0 && v_scaled * v_end_scaled < 0.0 {
+            // The arc turns (v = 0) at its farthest point: x_s − v_s²/(2u).
+            let turn = x_scaled - v_scaled * (v_scaled / (2.0 * piece.u_scaled));
+            check_finite(units.restore_x(turn), "x")?;
+        }
+        arcs[index] = arc;
+        (x_start, v_start) = (x_end, v_end);
+        (x_scaled, v_scaled) = (piece.x_end.value(), v_end_scaled);
+        t = t_end;
+    }
+    Ok(Solution::from_arcs(*problem, &arcs[..pieces.len]))
+}
