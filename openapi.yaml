@@ -68,7 +68,7 @@ paths:
           format: double
           maximum: 1000
           minimum: -1000
-        example: 8
+        example: 8.0
       - name: v0
         in: query
         description: Initial velocity v0 (m/s).
@@ -78,7 +78,7 @@ paths:
           format: double
           maximum: 1000
           minimum: -1000
-        example: 2
+        example: 2.0
       - name: u_max
         in: query
         description: 'The actuator bound the controller assumes (m/s²): commands lie in [−u_max, u_max].'
@@ -88,13 +88,24 @@ paths:
           format: double
           maximum: 1000
           minimum: 0.001
-        example: 3
+        example: 3.0
+      - name: x_target
+        in: query
+        description: 'Target position (m): the plant is translation-invariant, so the run is the one to the origin shifted by x_target.'
+        required: false
+        schema:
+          type: number
+          format: double
+          default: 0.0
+          maximum: 1000
+          minimum: -1000
       - name: controller
         in: query
+        description: 'The controller driving the plant: open_loop (the ideal schedule of /solve, played blind), switching_curve (u = −u_max·sign(σ), sampled and held), boundary_layer (u = −u_max·sat(σ/width) with damping), hybrid (the switching law, then critically damped linear feedback within handover_radius), fhan (Han''s discrete time-optimal synthesis).'
         required: false
         schema:
           type: string
-          description: The controller driving the plant; default `switching_curve`.
+          default: switching_curve
           enum:
           - open_loop
           - switching_curve
@@ -118,7 +129,7 @@ paths:
         schema:
           type: number
           format: double
-          default: 1
+          default: 1.0
           maximum: 10
           minimum: 0
       - name: disturbance
@@ -128,7 +139,7 @@ paths:
         schema:
           type: number
           format: double
-          default: 0
+          default: 0.0
           maximum: 1000
           minimum: -1000
       - name: viscous
@@ -138,19 +149,17 @@ paths:
         schema:
           type: number
           format: double
-          default: 0
+          default: 0.0
           maximum: 1000
           minimum: 0
       - name: coulomb
         in: query
-        description: |-
-          Coulomb friction μ in −μ·sign(v), also the static friction: at rest the mass
-          sticks while |gain·u + disturbance| ≤ μ (m/s²).
+        description: 'Coulomb friction μ in −μ·sign(v), also the static friction: at rest the mass sticks while |gain·u + disturbance| ≤ μ (m/s²).'
         required: false
         schema:
           type: number
           format: double
-          default: 0
+          default: 0.0
           maximum: 1000
           minimum: 0
       - name: delay
@@ -160,7 +169,7 @@ paths:
         schema:
           type: number
           format: double
-          default: 0
+          default: 0.0
           maximum: 1
           minimum: 0
       - name: noise_std
@@ -170,7 +179,7 @@ paths:
         schema:
           type: number
           format: double
-          default: 0
+          default: 0.0
           maximum: 1000
           minimum: 0
       - name: seed
@@ -179,15 +188,12 @@ paths:
         required: false
         schema:
           type: integer
-          format: int64
           default: 0
           maximum: 9007199254740991
           minimum: 0
       - name: rate_limit
         in: query
-        description: |-
-          Largest |du/dt| of the applied control (m/s³); absent for no limit. The applied
-          control starts from 0.
+        description: 'Largest |du/dt| of the applied control (m/s³). The applied control starts from 0. Absent: no limit.'
         required: false
         schema:
           type: number
@@ -196,7 +202,7 @@ paths:
           minimum: 0.001
       - name: duration
         in: query
-        description: Simulated time (s); absent for min(2·t_final + 2, 60) with t_final the ideal one.
+        description: 'Simulated time (s). Absent: min(2·t_final + 2, 60) with t_final the ideal one.'
         required: false
         schema:
           type: number
@@ -219,13 +225,12 @@ paths:
         required: false
         schema:
           type: integer
-          format: int32
           default: 1000
           maximum: 10000
           minimum: 2
       - name: width
         in: query
-        description: Boundary-layer width in σ units (m); used by `boundary_layer` only.
+        description: Boundary-layer width in σ units (m); used by boundary_layer only.
         required: false
         schema:
           type: number
@@ -235,7 +240,7 @@ paths:
           minimum: 1e-6
       - name: handover_radius
         in: query
-        description: Hand-over radius in the (x, v) plane; used by `hybrid` only.
+        description: Hand-over radius in the (x, v) plane; used by hybrid only.
         required: false
         schema:
           type: number
@@ -347,8 +352,10 @@ paths:
       - solver
       summary: Solve by query string.
       description: |-
-        The time-optimal bang-bang solution from (x0, v0) to the origin under |u| ≤ u_max:
-        switch time and state, final time, the two controls and the arcs.
+        The time-optimal solution from (x0, v0) to (x_target, v_target) under
+        u_min ≤ u ≤ u_max, optionally v_min ≤ v ≤ v_max: the arcs (bang-bang, or
+        bang-coast-bang at a velocity limit, after braking into the limits when the start
+        is outside them), the switch instants, the final time.
       operationId: solve_get
       parameters:
       - name: x0
@@ -360,7 +367,7 @@ paths:
           format: double
           maximum: 1000000000000
           minimum: -1000000000000
-        example: 8
+        example: 8.0
       - name: v0
         in: query
         description: Initial velocity v0 (m/s).
@@ -370,17 +377,71 @@ paths:
           format: double
           maximum: 1000000000000
           minimum: -1000000000000
-        example: 2
+        example: 2.0
       - name: u_max
         in: query
-        description: 'Actuator bound u_max (m/s²): the control takes values in [−u_max, u_max].'
+        description: 'Upper control bound u_max (m/s²): the largest push, > 0.'
         required: true
         schema:
           type: number
           format: double
           maximum: 1000000000000
           minimum: 1e-12
-        example: 3
+        example: 3.0
+      - name: u_min
+        in: query
+        description: 'Lower control bound u_min (m/s²), < 0: the strongest push the other way. Absent: −u_max (symmetric bounds).'
+        required: false
+        schema:
+          type: number
+          format: double
+          maximum: -1e-12
+          minimum: -1000000000000
+      - name: x_target
+        in: query
+        description: Target position (m).
+        required: false
+        schema:
+          type: number
+          format: double
+          default: 0.0
+          maximum: 1000000000000
+          minimum: -1000000000000
+      - name: v_target
+        in: query
+        description: 'Target velocity (m/s): the velocity on arrival; within [v_min, v_max] when limits are given.'
+        required: false
+        schema:
+          type: number
+          format: double
+          default: 0.0
+          maximum: 1000000000000
+          minimum: -1000000000000
+      - name: v_max
+        in: query
+        description: 'Upper velocity limit v_max (m/s), > 0. A start faster than the limits is braked at full effort back to the limit first. Absent: no velocity limit.'
+        required: false
+        schema:
+          type: number
+          format: double
+          maximum: 1000000000000
+          minimum: 1e-12
+      - name: v_min
+        in: query
+        description: 'Lower velocity limit v_min (m/s), < 0; only together with v_max. Absent: −v_max; allowed only with v_max.'
+        required: false
+        schema:
+          type: number
+          format: double
+          maximum: -1e-12
+          minimum: -1000000000000
+      - name: curve
+        in: query
+        description: Also answer the switching curve through the target as arcs (switching_curve), for drawing it.
+        required: false
+        schema:
+          type: boolean
+          default: false
       responses:
         '200':
           description: The solution
@@ -497,8 +558,9 @@ paths:
       - solver
       summary: Trajectory by query string.
       description: |-
-        Samples of x, v and u over [0, t_final] (the switch instant included), the
-        solution, and points of the switching curve; or CSV with `format=csv`.
+        Samples of x, v and u over [0, t_final] (every switch instant included), the
+        solution, and points of the switching curve through the target; or CSV with
+        `format=csv`.
       operationId: trajectory_get
       parameters:
       - name: x0
@@ -510,7 +572,7 @@ paths:
           format: double
           maximum: 1000000000000
           minimum: -1000000000000
-        example: 8
+        example: 8.0
       - name: v0
         in: query
         description: Initial velocity v0 (m/s).
@@ -520,38 +582,80 @@ paths:
           format: double
           maximum: 1000000000000
           minimum: -1000000000000
-        example: 2
+        example: 2.0
       - name: u_max
         in: query
-        description: Actuator bound u_max (m/s²).
+        description: 'Upper control bound u_max (m/s²): the largest push, > 0.'
         required: true
         schema:
           type: number
           format: double
           maximum: 1000000000000
           minimum: 1e-12
-        example: 3
+        example: 3.0
+      - name: u_min
+        in: query
+        description: 'Lower control bound u_min (m/s²), < 0: the strongest push the other way. Absent: −u_max (symmetric bounds).'
+        required: false
+        schema:
+          type: number
+          format: double
+          maximum: -1e-12
+          minimum: -1000000000000
+      - name: x_target
+        in: query
+        description: Target position (m).
+        required: false
+        schema:
+          type: number
+          format: double
+          default: 0.0
+          maximum: 1000000000000
+          minimum: -1000000000000
+      - name: v_target
+        in: query
+        description: 'Target velocity (m/s): the velocity on arrival; within [v_min, v_max] when limits are given.'
+        required: false
+        schema:
+          type: number
+          format: double
+          default: 0.0
+          maximum: 1000000000000
+          minimum: -1000000000000
+      - name: v_max
+        in: query
+        description: 'Upper velocity limit v_max (m/s), > 0. A start faster than the limits is braked at full effort back to the limit first. Absent: no velocity limit.'
+        required: false
+        schema:
+          type: number
+          format: double
+          maximum: 1000000000000
+          minimum: 1e-12
+      - name: v_min
+        in: query
+        description: 'Lower velocity limit v_min (m/s), < 0; only together with v_max. Absent: −v_max; allowed only with v_max.'
+        required: false
+        schema:
+          type: number
+          format: double
+          maximum: -1e-12
+          minimum: -1000000000000
       - name: samples
         in: query
-        description: |-
-          Number of evenly spaced samples over [0, t_final]; the switch instant is added
-          when it is not one of them.
+        description: Number of evenly spaced samples over [0, t_final]; every arc boundary (the switch instants) is added when it is not one of them.
         required: false
         schema:
           type: integer
-          format: int32
           default: 200
           maximum: 10000
           minimum: 2
       - name: format
         in: query
-        description: '`json` (default) or `csv` (header `t,x,v,u`, one row per sample).'
+        description: json, or csv (header t,x,v,u, one row per sample).
         required: false
         schema:
           type: string
-          description: |-
-            Output format of a trajectory: `json` (the default) or `csv` (header `t,x,v,u`, one
-            row per sample).
+          default: json
           enum:
           - json
           - csv
@@ -681,7 +785,9 @@ components:
   schemas:
     ArcBody:
       type: object
-      description: One constant-control piece of the optimal trajectory.
+      description: |-
+        One constant-control piece: x(t) = x_start + v_start·τ + u·τ²/2,
+        v(t) = v_start + u·τ, τ = t − t_start.
       required:
       - u
       - t_start
@@ -700,7 +806,7 @@ components:
         u:
           type: number
           format: double
-          description: 'The control on this arc (m/s²): +u_max or −u_max.'
+          description: 'The control on this arc (m/s²): u_max, u_min, or 0 while coasting at a limit.'
         v_end:
           type: number
           format: double
@@ -716,8 +822,9 @@ components:
     CaseBody:
       type: string
       description: |-
-        Where the start state lies: `origin`, `on_curve`, `above_curve` (brake first) or
-        `below_curve` (push first).
+        Where the start lies relative to the switching curve through the target (after
+        braking into the limits): `origin` (already at the target), `on_curve`,
+        `above_curve` (brake first) or `below_curve` (push first).
       enum:
       - origin
       - on_curve
@@ -734,7 +841,9 @@ components:
       - fhan
     CurveBody:
       type: object
-      description: Points of the switching curve x = −v|v|/(2·u_max), by v ascending.
+      description: |-
+        Points of the switching curve through the target, by v ascending (with velocity
+        limits, the coast lines' far ends first and last).
       required:
       - x
       - v
@@ -749,14 +858,6 @@ components:
           items:
             type: number
             format: double
-    Format:
-      type: string
-      description: |-
-        Output format of a trajectory: `json` (the default) or `csv` (header `t,x,v,u`, one
-        row per sample).
-      enum:
-      - json
-      - csv
     Problem:
       type: object
       description: An RFC 9457 problem details object.
@@ -792,11 +893,6 @@ components:
           example: /problems/out-of-range
     SimulateRequest:
       type: object
-      description: |-
-        The start state, the controller and the plant's departures from the ideal. Every
-        parameter but x0, v0 and u_max is optional; the defaults reproduce the ideal plant.
-        The number of steps, duration / sample_period, may not exceed 2000000 (250000 with
-        viscous or Coulomb friction).
       required:
       - x0
       - v0
@@ -804,7 +900,8 @@ components:
       properties:
         controller:
           type: string
-          description: The controller driving the plant; default `switching_curve`.
+          description: 'The controller driving the plant: open_loop (the ideal schedule of /solve, played blind), switching_curve (u = −u_max·sign(σ), sampled and held), boundary_layer (u = −u_max·sat(σ/width) with damping), hybrid (the switching law, then critically damped linear feedback within handover_radius), fhan (Han''s discrete time-optimal synthesis).'
+          default: switching_curve
           enum:
           - open_loop
           - switching_curve
@@ -814,43 +911,41 @@ components:
         coulomb:
           type: number
           format: double
-          description: |-
-            Coulomb friction μ in −μ·sign(v), also the static friction: at rest the mass
-            sticks while |gain·u + disturbance| ≤ μ (m/s²).
-          default: 0
+          description: 'Coulomb friction μ in −μ·sign(v), also the static friction: at rest the mass sticks while |gain·u + disturbance| ≤ μ (m/s²).'
+          default: 0.0
           maximum: 1000
           minimum: 0
         delay:
           type: number
           format: double
           description: Measurement delay (s), rounded to whole sample periods.
-          default: 0
+          default: 0.0
           maximum: 1
           minimum: 0
         disturbance:
           type: number
           format: double
           description: Constant acceleration acting on the plant (m/s²).
-          default: 0
+          default: 0.0
           maximum: 1000
           minimum: -1000
         duration:
           type: number
           format: double
-          description: Simulated time (s); absent for min(2·t_final + 2, 60) with t_final the ideal one.
+          description: 'Simulated time (s). Absent: min(2·t_final + 2, 60) with t_final the ideal one.'
           maximum: 60
           minimum: 0.001
         gain:
           type: number
           format: double
           description: 'Actual / assumed authority: the plant receives gain·u.'
-          default: 1
+          default: 1.0
           maximum: 10
           minimum: 0
         handover_radius:
           type: number
           format: double
-          description: Hand-over radius in the (x, v) plane; used by `hybrid` only.
+          description: Hand-over radius in the (x, v) plane; used by hybrid only.
           default: 0.1
           maximum: 1000
           minimum: 1e-6
@@ -858,15 +953,13 @@ components:
           type: number
           format: double
           description: Standard deviation of the Gaussian noise added to the measured x and v.
-          default: 0
+          default: 0.0
           maximum: 1000
           minimum: 0
         rate_limit:
           type: number
           format: double
-          description: |-
-            Largest |du/dt| of the applied control (m/s³); absent for no limit. The applied
-            control starts from 0.
+          description: 'Largest |du/dt| of the applied control (m/s³). The applied control starts from 0. Absent: no limit.'
           maximum: 1000000000
           minimum: 0.001
         sample_period:
@@ -878,14 +971,12 @@ components:
           minimum: 0.00001
         samples:
           type: integer
-          format: int32
           description: Output points, evenly spaced over the duration, both ends included.
           default: 1000
           maximum: 10000
           minimum: 2
         seed:
           type: integer
-          format: int64
           description: 'Seed of the noise: the same seed gives the same run.'
           default: 0
           maximum: 9007199254740991
@@ -901,27 +992,29 @@ components:
           type: number
           format: double
           description: 'The actuator bound the controller assumes (m/s²): commands lie in [−u_max, u_max].'
-          example: 3
+          examples:
+          - 3.0
           maximum: 1000
           minimum: 0.001
         v0:
           type: number
           format: double
           description: Initial velocity v0 (m/s).
-          example: 2
+          examples:
+          - 2.0
           maximum: 1000
           minimum: -1000
         viscous:
           type: number
           format: double
           description: Viscous friction c in −c·v (1/s).
-          default: 0
+          default: 0.0
           maximum: 1000
           minimum: 0
         width:
           type: number
           format: double
-          description: Boundary-layer width in σ units (m); used by `boundary_layer` only.
+          description: Boundary-layer width in σ units (m); used by boundary_layer only.
           default: 0.05
           maximum: 1000
           minimum: 1e-6
@@ -929,7 +1022,15 @@ components:
           type: number
           format: double
           description: Initial position x0 (m).
-          example: 8
+          examples:
+          - 8.0
+          maximum: 1000
+          minimum: -1000
+        x_target:
+          type: number
+          format: double
+          description: 'Target position (m): the plant is translation-invariant, so the run is the one to the origin shifted by x_target.'
+          default: 0.0
           maximum: 1000
           minimum: -1000
       additionalProperties: false
@@ -1054,21 +1155,33 @@ components:
             the state enters the goal region before t_final.
     Solution:
       type: object
-      description: The time-optimal solution.
+      description: 'The time-optimal solution: the inputs echoed, the arcs, and what is read off them.'
       required:
       - x0
       - v0
       - u_max
+      - u_min
+      - x_target
+      - v_target
+      - v_max
+      - v_min
       - case
+      - profile
       - t_final
+      - t_switch
       - switches
+      - switch_times
+      - first_control
+      - second_control
+      - x_switch
+      - v_switch
       - arcs
       properties:
         arcs:
           type: array
           items:
             $ref: '#/components/schemas/ArcBody'
-          description: Constant-control pieces, contiguous from 0 to t_final; empty at the origin.
+          description: Constant-control pieces (at most 4), contiguous from 0 to t_final; empty at the target.
         case:
           $ref: '#/components/schemas/CaseBody'
         first_control:
@@ -1076,41 +1189,79 @@ components:
           - number
           - 'null'
           format: double
-          description: The control from t = 0 (m/s²); null at the origin.
+          description: The control from t = 0 (m/s²); null at the target.
+        profile:
+          type: string
+          description: |-
+            The pieces' names: rest, bang, bang_bang, bang_coast, coast_bang,
+            bang_coast_bang, or brake_then_ and one of those (the start was outside the
+            velocity limits), or brake_then_rest.
         second_control:
           type:
           - number
           - 'null'
           format: double
-          description: The control after the switch (m/s²); null when there is no switch.
+          description: The control after the first switch (m/s²); null when there is no switch.
+        switch_times:
+          type: array
+          items:
+            type: number
+            format: double
+          description: Every instant the control changes (s), ascending.
         switches:
           type: integer
           format: int32
-          description: 'Number of switches: 0 or 1.'
-          maximum: 1
+          description: 'Number of control changes: 0, 1 or 2.'
+          maximum: 2
           minimum: 0
+        switching_curve:
+          type: array
+          items:
+            $ref: '#/components/schemas/ArcBody'
+          description: |-
+            With curve=true only: the switching curve through the target as arcs, each
+            running into the target side from t = 0: the half-parabolas under u_max and
+            u_min that end at the target, and coast lines (u = 0) at the velocity limits.
         t_final:
           type: number
           format: double
-          description: Minimum time to reach the origin (s).
+          description: Minimum time to reach the target (s).
         t_switch:
           type:
           - number
           - 'null'
           format: double
-          description: When the control flips (s); null when there is no switch.
+          description: When the control first changes (s); null when it never does.
         u_max:
+          type: number
+          format: double
+        u_min:
           type: number
           format: double
         v0:
           type: number
           format: double
+        v_max:
+          type:
+          - number
+          - 'null'
+          format: double
+          description: Null when there is no velocity limit.
+        v_min:
+          type:
+          - number
+          - 'null'
+          format: double
+          description: Null when there is no velocity limit.
         v_switch:
           type:
           - number
           - 'null'
           format: double
-          description: Velocity at the switch (m/s); null when there is no switch.
+          description: Velocity at the first switch (m/s); null when there is no switch.
+        v_target:
+          type: number
+          format: double
         x0:
           type: number
           format: double
@@ -1119,34 +1270,75 @@ components:
           - number
           - 'null'
           format: double
-          description: Position at the switch (m); null when there is no switch.
+          description: Position at the first switch (m); null when there is no switch.
+        x_target:
+          type: number
+          format: double
     SolveRequest:
       type: object
-      description: The start state and the actuator bound.
       required:
       - x0
       - v0
       - u_max
       properties:
+        curve:
+          type: boolean
+          description: Also answer the switching curve through the target as arcs (switching_curve), for drawing it.
+          default: false
         u_max:
           type: number
           format: double
-          description: 'Actuator bound u_max (m/s²): the control takes values in [−u_max, u_max].'
-          example: 3
+          description: 'Upper control bound u_max (m/s²): the largest push, > 0.'
+          examples:
+          - 3.0
           maximum: 1000000000000
           minimum: 1e-12
+        u_min:
+          type: number
+          format: double
+          description: 'Lower control bound u_min (m/s²), < 0: the strongest push the other way. Absent: −u_max (symmetric bounds).'
+          maximum: -1e-12
+          minimum: -1000000000000
         v0:
           type: number
           format: double
           description: Initial velocity v0 (m/s).
-          example: 2
+          examples:
+          - 2.0
+          maximum: 1000000000000
+          minimum: -1000000000000
+        v_max:
+          type: number
+          format: double
+          description: 'Upper velocity limit v_max (m/s), > 0. A start faster than the limits is braked at full effort back to the limit first. Absent: no velocity limit.'
+          maximum: 1000000000000
+          minimum: 1e-12
+        v_min:
+          type: number
+          format: double
+          description: 'Lower velocity limit v_min (m/s), < 0; only together with v_max. Absent: −v_max; allowed only with v_max.'
+          maximum: -1e-12
+          minimum: -1000000000000
+        v_target:
+          type: number
+          format: double
+          description: 'Target velocity (m/s): the velocity on arrival; within [v_min, v_max] when limits are given.'
+          default: 0.0
           maximum: 1000000000000
           minimum: -1000000000000
         x0:
           type: number
           format: double
           description: Initial position x0 (m).
-          example: 8
+          examples:
+          - 8.0
+          maximum: 1000000000000
+          minimum: -1000000000000
+        x_target:
+          type: number
+          format: double
+          description: Target position (m).
+          default: 0.0
           maximum: 1000000000000
           minimum: -1000000000000
       additionalProperties: false
@@ -1172,7 +1364,7 @@ components:
           items:
             type: number
             format: double
-          description: Times (s), from 0 to t_final, ascending, the switch instant included.
+          description: Times (s), from 0 to t_final, ascending, every arc boundary included.
         u:
           type: array
           items:
@@ -1193,45 +1385,78 @@ components:
           description: Position at each time (m).
     TrajectoryRequest:
       type: object
-      description: |-
-        The start state, the bound, and how to sample the trajectory. An optional
-        parameter is left out to take its default (`null` is not a value).
       required:
       - x0
       - v0
       - u_max
       properties:
         format:
-          $ref: '#/components/schemas/Format'
-          description: '`json` (default) or `csv` (header `t,x,v,u`, one row per sample).'
+          type: string
+          description: json, or csv (header t,x,v,u, one row per sample).
+          default: json
+          enum:
+          - json
+          - csv
         samples:
           type: integer
-          format: int32
-          description: |-
-            Number of evenly spaced samples over [0, t_final]; the switch instant is added
-            when it is not one of them.
+          description: Number of evenly spaced samples over [0, t_final]; every arc boundary (the switch instants) is added when it is not one of them.
           default: 200
           maximum: 10000
           minimum: 2
         u_max:
           type: number
           format: double
-          description: Actuator bound u_max (m/s²).
-          example: 3
+          description: 'Upper control bound u_max (m/s²): the largest push, > 0.'
+          examples:
+          - 3.0
           maximum: 1000000000000
           minimum: 1e-12
+        u_min:
+          type: number
+          format: double
+          description: 'Lower control bound u_min (m/s²), < 0: the strongest push the other way. Absent: −u_max (symmetric bounds).'
+          maximum: -1e-12
+          minimum: -1000000000000
         v0:
           type: number
           format: double
           description: Initial velocity v0 (m/s).
-          example: 2
+          examples:
+          - 2.0
+          maximum: 1000000000000
+          minimum: -1000000000000
+        v_max:
+          type: number
+          format: double
+          description: 'Upper velocity limit v_max (m/s), > 0. A start faster than the limits is braked at full effort back to the limit first. Absent: no velocity limit.'
+          maximum: 1000000000000
+          minimum: 1e-12
+        v_min:
+          type: number
+          format: double
+          description: 'Lower velocity limit v_min (m/s), < 0; only together with v_max. Absent: −v_max; allowed only with v_max.'
+          maximum: -1e-12
+          minimum: -1000000000000
+        v_target:
+          type: number
+          format: double
+          description: 'Target velocity (m/s): the velocity on arrival; within [v_min, v_max] when limits are given.'
+          default: 0.0
           maximum: 1000000000000
           minimum: -1000000000000
         x0:
           type: number
           format: double
           description: Initial position x0 (m).
-          example: 8
+          examples:
+          - 8.0
+          maximum: 1000000000000
+          minimum: -1000000000000
+        x_target:
+          type: number
+          format: double
+          description: Target position (m).
+          default: 0.0
           maximum: 1000000000000
           minimum: -1000000000000
       additionalProperties: false

@@ -418,6 +418,7 @@ prop_compose! {
     /// Any settings within the documented ranges, with at most 10000 steps.
     fn any_settings()(
         x0 in -1e3..=1e3f64, v0 in -1e3..=1e3f64, u_max in 1e-3..=1e3f64,
+        x_target in prop_oneof![Just(0.0), -1e3..=1e3f64],
         controller in any_controller(),
         sample_period in 1e-3..=1.0f64, gain in 0.0..=10.0f64,
         disturbance in -1e3..=1e3f64, viscous in prop_oneof![Just(0.0), 0.0..=1e3f64],
@@ -430,7 +431,7 @@ prop_compose! {
     ) -> Settings {
         let duration = duration.or(Some(10.0));
         Settings {
-            x0, v0, u_max, controller, sample_period, gain, disturbance, viscous, coulomb,
+            x0, v0, u_max, x_target, controller, sample_period, gain, disturbance, viscous, coulomb,
             delay, noise_std, seed, rate_limit, duration, tolerance, samples, width,
             handover_radius,
         }

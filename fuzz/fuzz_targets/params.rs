@@ -5,20 +5,19 @@
 
 use axum::http::{HeaderMap, HeaderValue, header};
 use bangbang::http::error::ApiError;
-use bangbang::http::params::Params;
-use bangbang::http::solve::{SAMPLES_MAX, SAMPLES_MIN, solve_params};
+use bangbang::control::solve;
+use bangbang::http::params::{FromParams, Params};
+use bangbang::http::solve::TrajectoryRequest;
+use bangbang::http::spec;
 use libfuzzer_sys::fuzz_target;
-
-const ALLOWED: &[&str] = &["x0", "v0", "u_max", "samples", "format"];
 
 fn answer(params: Result<Params, ApiError>) {
     let result = params.and_then(|mut params| {
-        let solution = solve_params(&mut params)?;
-        let samples = params
-            .optional_count("samples", SAMPLES_MIN, SAMPLES_MAX)?
-            .unwrap_or(SAMPLES_MIN);
-        params.optional_choice("format", &["json", "csv"])?;
-        let samples = solution.sample(usize::try_from(samples).unwrap_or(usize::MAX));
+        let request = TrajectoryRequest::from_params(&mut params)?;
+        let Ok(solution) = solve(&request.problem) else {
+            return Ok(());
+        };
+        let samples = solution.sample(request.samples.min(10_000));
         assert!(
             samples
                 .t
@@ -37,12 +36,12 @@ fn answer(params: Result<Params, ApiError>) {
 
 fuzz_target!(|data: &[u8]| {
     if let Ok(query) = std::str::from_utf8(data) {
-        answer(Params::from_query(Some(query), ALLOWED));
+        answer(Params::from_query(Some(query), &spec::TRAJECTORY));
     }
     let mut headers = HeaderMap::new();
     headers.insert(
         header::CONTENT_TYPE,
         HeaderValue::from_static("application/json"),
     );
-    answer(Params::from_json_body(&headers, data, ALLOWED));
+    answer(Params::from_json_body(&headers, data, &spec::TRAJECTORY));
 });

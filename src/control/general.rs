@@ -223,10 +223,10 @@ fn push_first(o: &Oriented, x: Dd, v: f64, pieces: &mut Pieces) {
     let d_b = dx + square_difference / (2.0 * b);
     let d_a = dx - square_difference / (2.0 * a);
     let c = Dd::from(2.0 * a) * b / Dd::sum(a, b);
-    let v_squared = Dd::from(v) * v;
-    let vt_squared = Dd::from(vt) * vt;
-    // R² ≥ max(v0², vT²) in exact arithmetic (σ < 0); rounding may not take it below.
-    let peak_squared = (v_squared - c * d_b).max(v_squared).max(vt_squared);
+    // The peak R is at least max(v0, vT) (and at least 0): in exact arithmetic when
+    // σ < 0; rounding may not take it below.
+    let floor = v.max(vt).max(0.0);
+    let peak_squared = (Dd::from(v) * v - c * d_b).max(Dd::from(floor) * floor);
     let oriented = |x: Dd| x.scale(o.sign);
 
     if let Some(v_limit) = o.v_limit

@@ -258,26 +258,32 @@ impl Solution {
     /// The profile's name: `rest` at the target, else its pieces joined by `_`, with
     /// `brake_then_` before the rest when the start was too fast: `bang`,
     /// `bang_bang`, `bang_coast_bang`, `coast_bang`, `brake_then_bang_bang`, ….
-    pub fn profile(&self) -> String {
-        let mut name = String::new();
-        for (index, piece) in self.pieces().enumerate() {
-            let word = match piece {
-                Piece::Brake => "brake_then",
-                Piece::Bang => "bang",
-                Piece::Coast => "coast",
-            };
-            if index > 0 {
-                name.push('_');
-            }
-            name.push_str(word);
+    pub fn profile(&self) -> &'static str {
+        use Piece::{Bang, Brake, Coast};
+        let mut pieces = [Bang; MAX_ARCS];
+        let mut count = 0;
+        for piece in self.pieces() {
+            pieces[count] = piece;
+            count += 1;
         }
-        if name.is_empty() {
-            name.push_str("rest");
-        } else if name == "brake_then" {
-            // The braking arc alone reaches the target.
-            name.push_str("_rest");
+        match &pieces[..count] {
+            [] => "rest",
+            [Bang] => "bang",
+            [Coast] => "coast",
+            [Bang, Bang] => "bang_bang",
+            [Bang, Coast] => "bang_coast",
+            [Coast, Bang] => "coast_bang",
+            [Bang, Coast, Bang] => "bang_coast_bang",
+            [Brake] => "brake_then_rest",
+            [Brake, Bang] => "brake_then_bang",
+            [Brake, Coast] => "brake_then_coast",
+            [Brake, Bang, Bang] => "brake_then_bang_bang",
+            [Brake, Bang, Coast] => "brake_then_bang_coast",
+            [Brake, Coast, Bang] => "brake_then_coast_bang",
+            [Brake, Bang, Coast, Bang] => "brake_then_bang_coast_bang",
+            // No solve produces another sequence (a property test checks it).
+            _ => "irregular",
         }
-        name
     }
 }
 
@@ -454,7 +460,7 @@ impl Units {
     }
 
     /// Units for the general problem: the larger bound ≈ 1, and the largest of |x0|,
-    /// |xT| and the braking distances v²/(2·min(a, b)) of v0, vT and the limits ≈ 1.
+    /// |xT| and the braking distances v²/(2·min(a, b)) of v0 and vT ≈ 1.
     pub(crate) fn for_general(problem: &Problem) -> Units {
         let (a, b) = (problem.u_max(), -problem.u_min());
         let u_big = a.max(b).log2();
@@ -468,11 +474,9 @@ impl Units {
         };
         let (start, target) = (problem.start(), problem.target());
         let mut length = log(start.x()).max(log(target.x()));
-        let limits = problem.limits().map(|l| [l.v_min(), l.v_max()]);
-        for v in [start.v(), target.v()]
-            .into_iter()
-            .chain(limits.into_iter().flatten())
-        {
+        // Not the limits: one far beyond the path would shrink every other number to
+        // nothing; the path's own speeds (start, target, peak) are what matter.
+        for v in [start.v(), target.v()] {
             length = length.max(2.0 * log(v) - u_small - 1.0);
         }
         let length = if length.is_finite() { length } else { 0.0 };

@@ -11,6 +11,7 @@ pub mod ratelimit;
 pub mod security;
 pub mod simulate;
 pub mod solve;
+pub mod spec;
 
 use axum::Router;
 use axum::error_handling::HandleErrorLayer;
@@ -167,6 +168,7 @@ pub fn app(config: Config) -> Router {
         .merge(api)
         .merge(docs)
         .route("/", get(assets::static_file))
+        .route("/js/spec.js", get(assets::spec_module))
         .fallback(assets::static_file);
     with_middleware(&config, routes)
 }

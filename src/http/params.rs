@@ -6,7 +6,11 @@
 //! are all client errors that name the parameter and say what is allowed.
 
 use super::error::{ApiError, ProblemKind};
-use axum::http::{HeaderMap, header};
+use super::spec::{Kind, Operation, Spec};
+use axum::body::Bytes;
+use axum::extract::{FromRequest, FromRequestParts, Request};
+use axum::http::request::Parts;
+use axum::http::{HeaderMap, StatusCode, header};
 use serde::de::{Deserialize, Deserializer, MapAccess, Visitor};
 use std::fmt;
 
@@ -64,7 +68,7 @@ pub struct Params {
 
 impl Params {
     /// Parses a query string (`None` is an empty one).
-    pub fn from_query(query: Option<&str>, allowed: &[&str]) -> Result<Params, ApiError> {
+    pub fn from_query(query: Option<&str>, allowed: &Operation) -> Result<Params, ApiError> {
         let entries = form_urlencoded::parse(query.unwrap_or("").as_bytes())
             .map(|(name, value)| (name.into_owned(), Raw::Text(value.into_owned())))
             .collect();
@@ -76,7 +80,7 @@ impl Params {
     pub fn from_json_body(
         headers: &HeaderMap,
         body: &[u8],
-        allowed: &[&str],
+        allowed: &Operation,
     ) -> Result<Params, ApiError> {
         if !is_json_content_type(headers) {
             return Err(ApiError::new(
@@ -97,16 +101,16 @@ impl Params {
         Params::checked(entries, allowed)
     }
 
-    fn checked(entries: Vec<(String, Raw)>, allowed: &[&str]) -> Result<Params, ApiError> {
+    fn checked(entries: Vec<(String, Raw)>, allowed: &Operation) -> Result<Params, ApiError> {
         for (index, (name, _)) in entries.iter().enumerate() {
-            if !allowed.contains(&name.as_str()) {
+            if allowed.spec(name).is_none() {
                 return Err(ApiError::parameter(
                     ProblemKind::UnknownParameter,
                     name,
                     format!(
                         "unknown parameter {}; this operation accepts: {}",
                         quoted(name),
-                        allowed.join(", ")
+                        allowed.names().collect::<Vec<_>>().join(", ")
                     ),
                 ));
             }
@@ -126,32 +130,57 @@ impl Params {
         Some(self.entries.swap_remove(index).1)
     }
 
-    /// A required finite number within `range`.
-    pub fn number(&mut self, name: &str, range: Range) -> Result<f64, ApiError> {
-        match self.take(name) {
-            Some(raw) => parse_number(name, raw, range),
+    /// A required finite number within the spec's range.
+    pub fn number(&mut self, spec: &Spec) -> Result<f64, ApiError> {
+        let range = number_range(spec);
+        match self.take(spec.name) {
+            Some(raw) => parse_number(spec.name, raw, range),
             None => Err(ApiError::parameter(
                 ProblemKind::MissingParameter,
-                name,
-                format!("{name} is required: a number from {range}"),
+                spec.name,
+                format!("{} is required: a number from {range}", spec.name),
             )),
         }
     }
 
-    /// An optional finite number within `range`.
-    pub fn optional_number(&mut self, name: &str, range: Range) -> Result<Option<f64>, ApiError> {
-        self.take(name)
-            .map(|raw| parse_number(name, raw, range))
+    /// An optional finite number within the spec's range.
+    pub fn optional_number(&mut self, spec: &Spec) -> Result<Option<f64>, ApiError> {
+        let range = number_range(spec);
+        self.take(spec.name)
+            .map(|raw| parse_number(spec.name, raw, range))
             .transpose()
     }
 
-    /// An optional whole number from `min` to `max`.
-    pub fn optional_count(
-        &mut self,
-        name: &str,
-        min: u64,
-        max: u64,
-    ) -> Result<Option<u64>, ApiError> {
+    /// Whether a parameter was given (without reading it).
+    pub fn has(&self, spec: &Spec) -> bool {
+        self.entries.iter().any(|(key, _)| key == spec.name)
+    }
+
+    /// An optional `true` or `false` (JSON booleans, or those words in a query).
+    pub fn optional_flag(&mut self, spec: &Spec) -> Result<Option<bool>, ApiError> {
+        let name = spec.name;
+        let Some(raw) = self.take(name) else {
+            return Ok(None);
+        };
+        match &raw {
+            Raw::Text(text) if text == "true" => Ok(Some(true)),
+            Raw::Text(text) if text == "false" => Ok(Some(false)),
+            Raw::Json(serde_json::Value::Bool(value)) => Ok(Some(*value)),
+            _ => Err(ApiError::parameter(
+                ProblemKind::InvalidType,
+                name,
+                format!("{name} must be true or false (got {})", display_raw(&raw)),
+            )),
+        }
+    }
+
+    /// An optional whole number within the spec's range.
+    pub fn optional_count(&mut self, spec: &Spec) -> Result<Option<u64>, ApiError> {
+        let name = spec.name;
+        let (min, max) = match spec.kind {
+            Kind::Count { min, max } => (min, max),
+            _ => (0, u64::MAX),
+        };
         let Some(raw) = self.take(name) else {
             return Ok(None);
         };
@@ -194,12 +223,13 @@ impl Params {
         }
     }
 
-    /// An optional choice among `allowed` words.
-    pub fn optional_choice(
-        &mut self,
-        name: &str,
-        allowed: &[&'static str],
-    ) -> Result<Option<&'static str>, ApiError> {
+    /// An optional choice among the spec's words.
+    pub fn optional_choice(&mut self, spec: &Spec) -> Result<Option<&'static str>, ApiError> {
+        let name = spec.name;
+        let allowed: &[&'static str] = match spec.kind {
+            Kind::Choice(words) => words,
+            _ => &[],
+        };
         let Some(raw) = self.take(name) else {
             return Ok(None);
         };
@@ -231,6 +261,13 @@ impl Params {
                 ),
             )),
         }
+    }
+}
+
+fn number_range(spec: &Spec) -> Range {
+    match spec.kind {
+        Kind::Number { min, max } => Range::new(min, max),
+        _ => Range::new(f64::MIN, f64::MAX),
     }
 }
 
@@ -290,6 +327,87 @@ fn is_json_content_type(headers: &HeaderMap) -> bool {
     essence.eq_ignore_ascii_case("application/json")
 }
 
+/// A request type read from the parameters of one operation, with the strict rules
+/// above. [`FromQuery`] and [`FromJson`] extract it from a `GET` query string or a
+/// `POST` JSON body, rejecting with the API's problem+json error.
+pub trait FromParams: Sized {
+    /// The operation whose parameters these are.
+    const OPERATION: &'static Operation;
+    /// Reads every parameter (each at most once) and builds the request.
+    fn from_params(params: &mut Params) -> Result<Self, ApiError>;
+}
+
+/// A request read from a `GET` query string.
+#[derive(Debug)]
+pub struct FromQuery<T>(pub T);
+
+impl<S: Send + Sync, T: FromParams> FromRequestParts<S> for FromQuery<T> {
+    type Rejection = ApiError;
+
+    async fn from_request_parts(parts: &mut Parts, _state: &S) -> Result<Self, ApiError> {
+        let mut params = Params::from_query(parts.uri.query(), T::OPERATION)?;
+        T::from_params(&mut params).map(FromQuery)
+    }
+}
+
+/// A request read from a `POST` JSON body (a query string is refused: a POST takes its
+/// parameters in the body).
+#[derive(Debug)]
+pub struct FromJson<T>(pub T);
+
+impl<S: Send + Sync, T: FromParams> FromRequest<S> for FromJson<T> {
+    type Rejection = ApiError;
+
+    async fn from_request(request: Request, state: &S) -> Result<Self, ApiError> {
+        let params = json_body_params(request, state, T::OPERATION).await?;
+        let mut params = params;
+        T::from_params(&mut params).map(FromJson)
+    }
+}
+
+/// The parameters of a `POST` body, for `operation`; the body limit's 413 and the
+/// framework's body errors become problem+json.
+pub async fn json_body_params<S: Send + Sync>(
+    request: Request,
+    state: &S,
+    operation: &Operation,
+) -> Result<Params, ApiError> {
+    if let Some(name) = request
+        .uri()
+        .query()
+        .and_then(|query| form_urlencoded::parse(query.as_bytes()).next())
+        .map(|(name, _)| name.into_owned())
+    {
+        return Err(ApiError::parameter(
+            ProblemKind::UnknownParameter,
+            &name,
+            format!(
+                "a POST takes its parameters in the JSON body, not the query string (got {name} in the query)"
+            ),
+        ));
+    }
+    let headers = request.headers().clone();
+    let body = Bytes::from_request(request, state)
+        .await
+        .map_err(|rejection| {
+            if rejection.status() == StatusCode::PAYLOAD_TOO_LARGE {
+                ApiError::new(
+                    ProblemKind::PayloadTooLarge,
+                    format!(
+                        "the request body is larger than {} bytes",
+                        super::BODY_LIMIT_BYTES
+                    ),
+                )
+            } else {
+                ApiError::new(
+                    ProblemKind::MalformedRequest,
+                    format!("the request body could not be read: {rejection}"),
+                )
+            }
+        })?;
+    Params::from_json_body(&headers, &body, operation)
+}
+
 /// A JSON object read as an ordered list of entries, so duplicate keys can be seen
 /// (a map would silently keep the last).
 struct Entries(Vec<(String, serde_json::Value)>);
@@ -318,7 +436,23 @@ impl<'de> Deserialize<'de> for Entries {
 mod tests {
     use super::*;
 
-    const ALLOWED: &[&str] = &["x0", "samples", "format"];
+    use crate::http::spec::{self, Spec};
+
+    static SMALL_X: Spec = Spec {
+        kind: Kind::Number {
+            min: -10.0,
+            max: 10.0,
+        },
+        ..spec::X0
+    };
+    static FEW_SAMPLES: Spec = Spec {
+        kind: Kind::Count { min: 2, max: 10 },
+        ..spec::SAMPLES
+    };
+    static ALLOWED: Operation = Operation {
+        name: "test",
+        params: &[&SMALL_X, &FEW_SAMPLES, &spec::FORMAT],
+    };
 
     fn json_headers() -> HeaderMap {
         let mut headers = HeaderMap::new();
@@ -329,43 +463,42 @@ mod tests {
     #[test]
     fn a_duplicate_json_key_is_rejected() {
         let err =
-            Params::from_json_body(&json_headers(), br#"{"x0":1,"x0":2}"#, ALLOWED).unwrap_err();
+            Params::from_json_body(&json_headers(), br#"{"x0":1,"x0":2}"#, &ALLOWED).unwrap_err();
         assert_eq!(err.kind, ProblemKind::DuplicateParameter);
         assert_eq!(err.parameter.as_deref(), Some("x0"));
     }
 
     #[test]
     fn query_text_and_json_numbers_follow_the_same_rules() {
-        let range = Range::new(-10.0, 10.0);
         for query in ["x0=NaN", "x0=inf", "x0=-infinity", "x0=11"] {
-            let mut params = Params::from_query(Some(query), ALLOWED).unwrap();
-            let err = params.number("x0", range).unwrap_err();
+            let mut params = Params::from_query(Some(query), &ALLOWED).unwrap();
+            let err = params.number(&SMALL_X).unwrap_err();
             assert_eq!(err.kind, ProblemKind::OutOfRange, "{query}");
         }
-        let mut params = Params::from_query(Some("x0=abc"), ALLOWED).unwrap();
+        let mut params = Params::from_query(Some("x0=abc"), &ALLOWED).unwrap();
         assert_eq!(
-            params.number("x0", range).unwrap_err().kind,
+            params.number(&SMALL_X).unwrap_err().kind,
             ProblemKind::InvalidType
         );
         let mut params =
-            Params::from_json_body(&json_headers(), br#"{"x0":"1"}"#, ALLOWED).unwrap();
+            Params::from_json_body(&json_headers(), br#"{"x0":"1"}"#, &ALLOWED).unwrap();
         assert_eq!(
-            params.number("x0", range).unwrap_err().kind,
+            params.number(&SMALL_X).unwrap_err().kind,
             ProblemKind::InvalidType
         );
         let mut params =
-            Params::from_json_body(&json_headers(), br#"{"x0":-2.5}"#, ALLOWED).unwrap();
-        assert_eq!(params.number("x0", range), Ok(-2.5));
+            Params::from_json_body(&json_headers(), br#"{"x0":-2.5}"#, &ALLOWED).unwrap();
+        assert_eq!(params.number(&SMALL_X), Ok(-2.5));
     }
 
     #[test]
     fn a_whole_valued_json_float_is_a_count() {
         let mut params =
-            Params::from_json_body(&json_headers(), br#"{"samples":8.0}"#, ALLOWED).unwrap();
-        assert_eq!(params.optional_count("samples", 2, 10), Ok(Some(8)));
+            Params::from_json_body(&json_headers(), br#"{"samples":8.0}"#, &ALLOWED).unwrap();
+        assert_eq!(params.optional_count(&FEW_SAMPLES), Ok(Some(8)));
         let mut params =
-            Params::from_json_body(&json_headers(), br#"{"samples":8.5}"#, ALLOWED).unwrap();
-        let err = params.optional_count("samples", 2, 10).unwrap_err();
+            Params::from_json_body(&json_headers(), br#"{"samples":8.5}"#, &ALLOWED).unwrap();
+        let err = params.optional_count(&FEW_SAMPLES).unwrap_err();
         assert_eq!(err.kind, ProblemKind::OutOfRange);
     }
 
@@ -377,8 +510,8 @@ mod tests {
             ("samples=-3", ProblemKind::OutOfRange),
             ("samples=ten", ProblemKind::InvalidType),
         ] {
-            let mut params = Params::from_query(Some(query), ALLOWED).unwrap();
-            let err = params.optional_count("samples", 2, 10).unwrap_err();
+            let mut params = Params::from_query(Some(query), &ALLOWED).unwrap();
+            let err = params.optional_count(&FEW_SAMPLES).unwrap_err();
             assert_eq!(err.kind, kind, "{query}");
         }
     }

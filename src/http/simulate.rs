@@ -8,50 +8,18 @@
 //! OpenAPI document states the same numbers.
 
 use super::error::{ApiError, ProblemBody, ProblemKind};
-use super::params::{Params, Range};
-use super::solve::{json_params, json_response};
-use crate::control::simulate::{
-    Controller, MAX_SAMPLES, MAX_SEED, Param, Settings, SimConfig, SimError, Simulation, simulate,
-};
-use axum::body::Bytes;
-use axum::extract::RawQuery;
-use axum::extract::rejection::BytesRejection;
-use axum::http::HeaderMap;
+use super::params::{FromJson, FromParams, FromQuery, Params};
+use super::solve::{documented_by_spec, json_response};
+use super::spec::{self, Operation, Spec};
+use crate::control::simulate::{Controller, SimConfig, SimError, Simulation, simulate};
 use axum::response::Response;
 use serde::Serialize;
-use utoipa::{IntoParams, ToSchema};
+use std::borrow::Cow;
+use utoipa::openapi::path::{Parameter, ParameterIn};
+use utoipa::openapi::{RefOr, schema::Schema};
+use utoipa::{IntoParams, PartialSchema, ToSchema};
 use utoipa_axum::router::OpenApiRouter;
 use utoipa_axum::routes;
-
-/// The parameters `/simulate` accepts.
-pub const SIMULATE_PARAMS: &[&str] = &[
-    "x0",
-    "v0",
-    "u_max",
-    "controller",
-    "sample_period",
-    "gain",
-    "disturbance",
-    "viscous",
-    "coulomb",
-    "delay",
-    "noise_std",
-    "seed",
-    "rate_limit",
-    "duration",
-    "tolerance",
-    "samples",
-    "width",
-    "handover_radius",
-];
-
-const CONTROLLER_NAMES: [&str; 5] = [
-    Controller::OpenLoop.name(),
-    Controller::SwitchingCurve.name(),
-    Controller::BoundaryLayer.name(),
-    Controller::Hybrid.name(),
-    Controller::Fhan.name(),
-];
 
 pub fn router() -> OpenApiRouter {
     OpenApiRouter::new().routes(routes!(simulate_get, simulate_post))
@@ -87,99 +55,22 @@ impl From<Controller> for ControllerName {
     }
 }
 
-/// The start state, the controller and the plant's departures from the ideal. Every
+/// The parameters of `/simulate`, checked into a runnable configuration. Every
 /// parameter but x0, v0 and u_max is optional; the defaults reproduce the ideal plant.
 /// The number of steps, duration / sample_period, may not exceed 2000000 (250000 with
 /// viscous or Coulomb friction).
-#[derive(Debug, Clone, Copy, ToSchema, IntoParams)]
-#[serde(deny_unknown_fields)]
-#[into_params(parameter_in = Query)]
-#[allow(dead_code)]
+#[derive(Debug, Clone)]
 pub struct SimulateRequest {
-    /// Initial position x0 (m).
-    #[param(minimum = -1000, maximum = 1000, example = 8)]
-    #[schema(minimum = -1000, maximum = 1000, example = 8)]
-    x0: f64,
-    /// Initial velocity v0 (m/s).
-    #[param(minimum = -1000, maximum = 1000, example = 2)]
-    #[schema(minimum = -1000, maximum = 1000, example = 2)]
-    v0: f64,
-    /// The actuator bound the controller assumes (m/s²): commands lie in [−u_max, u_max].
-    #[param(minimum = 0.001, maximum = 1000, example = 3)]
-    #[schema(minimum = 0.001, maximum = 1000, example = 3)]
-    u_max: f64,
-    #[param(inline, required = false)]
-    #[schema(inline, required = false)]
-    controller: ControllerName,
-    /// Controller sampling period h (s); the command is held between samples.
-    #[param(required = false, minimum = 0.00001, maximum = 1, default = 0.001)]
-    #[schema(required = false, minimum = 0.00001, maximum = 1, default = 0.001)]
-    sample_period: f64,
-    /// Actual / assumed authority: the plant receives gain·u.
-    #[param(required = false, minimum = 0, maximum = 10, default = 1)]
-    #[schema(required = false, minimum = 0, maximum = 10, default = 1)]
-    gain: f64,
-    /// Constant acceleration acting on the plant (m/s²).
-    #[param(required = false, minimum = -1000, maximum = 1000, default = 0)]
-    #[schema(required = false, minimum = -1000, maximum = 1000, default = 0)]
-    disturbance: f64,
-    /// Viscous friction c in −c·v (1/s).
-    #[param(required = false, minimum = 0, maximum = 1000, default = 0)]
-    #[schema(required = false, minimum = 0, maximum = 1000, default = 0)]
-    viscous: f64,
-    /// Coulomb friction μ in −μ·sign(v), also the static friction: at rest the mass
-    /// sticks while |gain·u + disturbance| ≤ μ (m/s²).
-    #[param(required = false, minimum = 0, maximum = 1000, default = 0)]
-    #[schema(required = false, minimum = 0, maximum = 1000, default = 0)]
-    coulomb: f64,
-    /// Measurement delay (s), rounded to whole sample periods.
-    #[param(required = false, minimum = 0, maximum = 1, default = 0)]
-    #[schema(required = false, minimum = 0, maximum = 1, default = 0)]
-    delay: f64,
-    /// Standard deviation of the Gaussian noise added to the measured x and v.
-    #[param(required = false, minimum = 0, maximum = 1000, default = 0)]
-    #[schema(required = false, minimum = 0, maximum = 1000, default = 0)]
-    noise_std: f64,
-    /// Seed of the noise: the same seed gives the same run.
-    #[param(
-        required = false,
-        minimum = 0,
-        maximum = 9007199254740991_u64,
-        default = 0
-    )]
-    #[schema(
-        required = false,
-        minimum = 0,
-        maximum = 9007199254740991_u64,
-        default = 0
-    )]
-    seed: u64,
-    /// Largest |du/dt| of the applied control (m/s³); absent for no limit. The applied
-    /// control starts from 0.
-    #[param(required = false, minimum = 0.001, maximum = 1e9)]
-    #[schema(required = false, minimum = 0.001, maximum = 1e9)]
-    rate_limit: f64,
-    /// Simulated time (s); absent for min(2·t_final + 2, 60) with t_final the ideal one.
-    #[param(required = false, minimum = 0.001, maximum = 60)]
-    #[schema(required = false, minimum = 0.001, maximum = 60)]
-    duration: f64,
-    /// Radius of the goal region √(x² + v²) ≤ tolerance, for settle_time.
-    #[param(required = false, minimum = 0.000001, maximum = 1000, default = 0.01)]
-    #[schema(required = false, minimum = 0.000001, maximum = 1000, default = 0.01)]
-    tolerance: f64,
-    /// Output points, evenly spaced over the duration, both ends included.
-    #[param(required = false, minimum = 2, maximum = 10000, default = 1000)]
-    #[schema(required = false, minimum = 2, maximum = 10000, default = 1000)]
-    samples: u32,
-    /// Boundary-layer width in σ units (m); used by `boundary_layer` only.
-    #[param(required = false, minimum = 0.000001, maximum = 1000, default = 0.05)]
-    #[schema(required = false, minimum = 0.000001, maximum = 1000, default = 0.05)]
-    width: f64,
-    /// Hand-over radius in the (x, v) plane; used by `hybrid` only.
-    #[param(required = false, minimum = 0.000001, maximum = 1000, default = 0.1)]
-    #[schema(required = false, minimum = 0.000001, maximum = 1000, default = 0.1)]
-    handover_radius: f64,
+    pub config: SimConfig,
 }
+
+impl FromParams for SimulateRequest {
+    const OPERATION: &'static Operation = &spec::SIMULATE;
+    fn from_params(params: &mut Params) -> Result<SimulateRequest, ApiError> {
+        config_params(params).map(|config| SimulateRequest { config })
+    }
+}
+documented_by_spec!(SimulateRequest, "SimulateRequest");
 
 /// What the simulation measured, on its full resolution (every step), not on the
 /// returned samples.
@@ -265,18 +156,6 @@ impl<'a> SimulationBody<'a> {
     }
 }
 
-fn range(param: Param) -> Range {
-    param
-        .range()
-        .map_or(Range::new(f64::MIN, f64::MAX), |range| {
-            Range::new(range.min, range.max)
-        })
-}
-
-fn optional(params: &mut Params, param: Param) -> Result<Option<f64>, ApiError> {
-    params.optional_number(param.name(), range(param))
-}
-
 fn simulation_error(error: SimError) -> ApiError {
     match error {
         SimError::Solve(_) => ApiError::new(ProblemKind::Unrepresentable, error.to_string()),
@@ -288,33 +167,43 @@ fn simulation_error(error: SimError) -> ApiError {
     }
 }
 
+/// The spec of a simulation parameter, by the core's name for it.
+fn simulation_spec(name: &str) -> Option<&'static Spec> {
+    spec::SIMULATE.spec(name)
+}
+
 /// Reads the settings from parsed parameters and checks them into a runnable config.
 pub fn config_params(params: &mut Params) -> Result<SimConfig, ApiError> {
-    let x0 = params.number("x0", range(Param::X0))?;
-    let v0 = params.number("v0", range(Param::V0))?;
-    let u_max = params.number("u_max", range(Param::UMax))?;
-    let mut settings = Settings::new(x0, v0, u_max);
-    if let Some(name) = params.optional_choice("controller", &CONTROLLER_NAMES)? {
+    let x0 = params.number(&spec::SIM_X0)?;
+    let v0 = params.number(&spec::SIM_V0)?;
+    let u_max = params.number(&spec::SIM_U_MAX)?;
+    let mut settings = crate::control::simulate::Settings::new(x0, v0, u_max);
+    if let Some(x_target) = params.optional_number(&spec::SIM_X_TARGET)? {
+        settings.x_target = x_target;
+    }
+    if let Some(name) = params.optional_choice(&spec::CONTROLLER)? {
         settings.controller = Controller::from_name(name).unwrap_or(settings.controller);
     }
     for (param, field) in settings.numeric_fields_mut() {
-        if let Some(value) = optional(params, param)? {
+        if let Some(spec) = simulation_spec(param.name())
+            && let Some(value) = params.optional_number(spec)?
+        {
             *field = value;
         }
     }
-    settings.rate_limit = optional(params, Param::RateLimit)?;
-    settings.duration = optional(params, Param::Duration)?;
-    if let Some(seed) = params.optional_count("seed", 0, MAX_SEED)? {
+    settings.rate_limit = params.optional_number(&spec::RATE_LIMIT)?;
+    settings.duration = params.optional_number(&spec::DURATION)?;
+    if let Some(seed) = params.optional_count(&spec::SEED)? {
         settings.seed = seed;
     }
-    if let Some(samples) = params.optional_count("samples", 2, MAX_SAMPLES as u64)? {
-        settings.samples = usize::try_from(samples).unwrap_or(MAX_SAMPLES);
+    if let Some(samples) = params.optional_count(&spec::SIM_SAMPLES)? {
+        settings.samples = usize::try_from(samples).unwrap_or(settings.samples);
     }
     SimConfig::new(settings).map_err(simulation_error)
 }
 
-async fn simulate_answer(mut params: Params) -> Result<Response, ApiError> {
-    let config = config_params(&mut params)?;
+async fn simulate_answer(request: SimulateRequest) -> Result<Response, ApiError> {
+    let config = request.config;
     let controller = config.settings().controller;
     let simulation = tokio::task::spawn_blocking(move || simulate(&config))
         .await
@@ -340,8 +229,10 @@ async fn simulate_answer(mut params: Params) -> Result<Response, ApiError> {
         (status = 503, description = "The server is at capacity or the simulation took too long; retry later", body = ProblemBody, content_type = "application/problem+json"),
     )
 )]
-pub async fn simulate_get(RawQuery(query): RawQuery) -> Result<Response, ApiError> {
-    simulate_answer(Params::from_query(query.as_deref(), SIMULATE_PARAMS)?).await
+pub async fn simulate_get(
+    FromQuery(request): FromQuery<SimulateRequest>,
+) -> Result<Response, ApiError> {
+    simulate_answer(request).await
 }
 
 /// Simulate by JSON body.
@@ -362,15 +253,7 @@ pub async fn simulate_get(RawQuery(query): RawQuery) -> Result<Response, ApiErro
     )
 )]
 pub async fn simulate_post(
-    RawQuery(query): RawQuery,
-    headers: HeaderMap,
-    body: Result<Bytes, BytesRejection>,
+    FromJson(request): FromJson<SimulateRequest>,
 ) -> Result<Response, ApiError> {
-    simulate_answer(json_params(
-        query.as_deref(),
-        &headers,
-        body,
-        SIMULATE_PARAMS,
-    )?)
-    .await
+    simulate_answer(request).await
 }

@@ -1,31 +1,23 @@
 //! `/solve` and `/trajectory`: the exact solution, and its samples for charts.
 
 use super::error::{ApiError, ProblemBody, ProblemKind};
-use super::params::{Params, Range};
-use crate::control::{self, CurvePoints, Problem, Samples, Solution};
-use axum::body::Bytes;
-use axum::extract::RawQuery;
-use axum::extract::rejection::BytesRejection;
-use axum::http::{HeaderMap, HeaderValue, header};
+use super::params::{FromJson, FromParams, FromQuery, Params};
+use super::spec::{self, Operation};
+use crate::control::{
+    self, Arc, ControlBounds, CurvePoints, PhaseState, Problem, Samples, Solution, VelocityLimits,
+};
+use axum::http::{HeaderValue, header};
 use axum::response::{IntoResponse, Response};
 use serde::Serialize;
-use utoipa::{IntoParams, ToSchema};
+use std::borrow::Cow;
+use utoipa::openapi::path::{Parameter, ParameterIn};
+use utoipa::openapi::{RefOr, schema::Schema};
+use utoipa::{IntoParams, PartialSchema, ToSchema};
 use utoipa_axum::router::OpenApiRouter;
 use utoipa_axum::routes;
 
-/// Allowed |x0|: wide enough for any teaching example, small enough that every answer
-/// in the allowed domain is a finite `f64` (the core itself takes any finite input).
-pub const X0_RANGE: Range = Range::new(-1e12, 1e12);
-pub const V0_RANGE: Range = Range::new(-1e12, 1e12);
-pub const U_MAX_RANGE: Range = Range::new(1e-12, 1e12);
-pub const SAMPLES_DEFAULT: u64 = 200;
-pub const SAMPLES_MIN: u64 = 2;
-pub const SAMPLES_MAX: u64 = 10_000;
 /// Points of the switching curve sent with a trajectory.
 pub const CURVE_POINTS: usize = 201;
-
-const SOLVE_PARAMS: &[&str] = &["x0", "v0", "u_max"];
-const TRAJECTORY_PARAMS: &[&str] = &["x0", "v0", "u_max", "samples", "format"];
 
 pub fn router() -> OpenApiRouter {
     OpenApiRouter::new()
@@ -33,69 +25,133 @@ pub fn router() -> OpenApiRouter {
         .routes(routes!(trajectory_get, trajectory_post))
 }
 
-/// The start state and the actuator bound.
-#[derive(Debug, Clone, Copy, ToSchema, IntoParams)]
-#[into_params(parameter_in = Query)]
-#[serde(deny_unknown_fields)]
-#[allow(dead_code)]
-pub struct SolveRequest {
-    /// Initial position x0 (m).
-    #[param(minimum = -1e12, maximum = 1e12, example = 8)]
-    #[schema(minimum = -1e12, maximum = 1e12, example = 8)]
-    x0: f64,
-    /// Initial velocity v0 (m/s).
-    #[param(minimum = -1e12, maximum = 1e12, example = 2)]
-    #[schema(minimum = -1e12, maximum = 1e12, example = 2)]
-    v0: f64,
-    /// Actuator bound u_max (m/s²): the control takes values in [−u_max, u_max].
-    #[param(minimum = 1e-12, maximum = 1e12, example = 3)]
-    #[schema(minimum = 1e-12, maximum = 1e12, example = 3)]
-    u_max: f64,
+/// Declares a request type's OpenAPI parameters and body schema from its operation's
+/// specs (see [`spec`]), so the document states what the parser enforces.
+macro_rules! documented_by_spec {
+    ($request:ty, $schema_name:literal) => {
+        impl IntoParams for $request {
+            fn into_params(_: impl Fn() -> Option<ParameterIn>) -> Vec<Parameter> {
+                <$request as FromParams>::OPERATION.parameters()
+            }
+        }
+        impl PartialSchema for $request {
+            fn schema() -> RefOr<Schema> {
+                <$request as FromParams>::OPERATION.schema()
+            }
+        }
+        impl ToSchema for $request {
+            fn name() -> Cow<'static, str> {
+                Cow::Borrowed($schema_name)
+            }
+        }
+    };
+}
+pub(crate) use documented_by_spec;
+
+/// Reads the problem's parameters (those of [`spec::SOLVE`] before `curve`) into a
+/// [`Problem`]: u_min defaults to −u_max, the target to rest at the origin, v_min to
+/// −v_max, and v_min is refused without v_max.
+pub fn problem_params(params: &mut Params) -> Result<Problem, ApiError> {
+    let x0 = params.number(&spec::X0)?;
+    let v0 = params.number(&spec::V0)?;
+    let u_max = params.number(&spec::U_MAX)?;
+    let u_min = params.optional_number(&spec::U_MIN)?;
+    let x_target = params.optional_number(&spec::X_TARGET)?;
+    let v_target = params.optional_number(&spec::V_TARGET)?;
+    let v_max = params.optional_number(&spec::V_MAX)?;
+    let v_min = params.optional_number(&spec::V_MIN)?;
+    if v_min.is_some() && v_max.is_none() {
+        return Err(ApiError::parameter(
+            ProblemKind::OutOfRange,
+            spec::V_MIN.name,
+            "v_min is allowed only together with v_max (give v_max, or leave v_min out)",
+        ));
+    }
+    let invalid = |err: control::ProblemError| {
+        ApiError::parameter(ProblemKind::OutOfRange, err.field().name(), err.to_string())
+    };
+    let start = PhaseState::start(x0, v0).map_err(invalid)?;
+    let target = PhaseState::target(
+        x_target.unwrap_or_else(|| spec::number_default(&spec::X_TARGET)),
+        v_target.unwrap_or_else(|| spec::number_default(&spec::V_TARGET)),
+    )
+    .map_err(invalid)?;
+    let bounds = ControlBounds::new(u_min.unwrap_or(-u_max), u_max).map_err(invalid)?;
+    let limits = v_max
+        .map(|v_max| VelocityLimits::new(v_min.unwrap_or(-v_max), v_max))
+        .transpose()
+        .map_err(invalid)?;
+    Problem::general(start, target, bounds, limits).map_err(invalid)
 }
 
-/// Output format of a trajectory: `json` (the default) or `csv` (header `t,x,v,u`, one
-/// row per sample).
-#[derive(Debug, Clone, Copy, PartialEq, Eq, ToSchema, Serialize)]
-#[serde(rename_all = "lowercase")]
+fn solved(problem: &Problem) -> Result<Solution, ApiError> {
+    control::solve(problem)
+        .map_err(|err| ApiError::new(ProblemKind::Unrepresentable, err.to_string()))
+}
+
+/// The parameters of `/solve`: the problem, and whether to add the switching curve.
+#[derive(Debug, Clone, Copy)]
+pub struct SolveRequest {
+    pub problem: Problem,
+    pub curve: bool,
+}
+
+impl FromParams for SolveRequest {
+    const OPERATION: &'static Operation = &spec::SOLVE;
+    fn from_params(params: &mut Params) -> Result<SolveRequest, ApiError> {
+        Ok(SolveRequest {
+            problem: problem_params(params)?,
+            curve: params
+                .optional_flag(&spec::CURVE)?
+                .unwrap_or_else(|| spec::flag_default(&spec::CURVE)),
+        })
+    }
+}
+documented_by_spec!(SolveRequest, "SolveRequest");
+
+/// Output format of a trajectory.
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
 pub enum Format {
     Json,
     Csv,
 }
 
-/// The start state, the bound, and how to sample the trajectory. An optional
-/// parameter is left out to take its default (`null` is not a value).
-#[derive(Debug, Clone, Copy, ToSchema, IntoParams)]
-#[into_params(parameter_in = Query)]
-#[serde(deny_unknown_fields)]
-#[allow(dead_code)]
+/// The parameters of `/trajectory`: the problem and how to sample it.
+#[derive(Debug, Clone, Copy)]
 pub struct TrajectoryRequest {
-    /// Initial position x0 (m).
-    #[param(minimum = -1e12, maximum = 1e12, example = 8)]
-    #[schema(minimum = -1e12, maximum = 1e12, example = 8)]
-    x0: f64,
-    /// Initial velocity v0 (m/s).
-    #[param(minimum = -1e12, maximum = 1e12, example = 2)]
-    #[schema(minimum = -1e12, maximum = 1e12, example = 2)]
-    v0: f64,
-    /// Actuator bound u_max (m/s²).
-    #[param(minimum = 1e-12, maximum = 1e12, example = 3)]
-    #[schema(minimum = 1e-12, maximum = 1e12, example = 3)]
-    u_max: f64,
-    /// Number of evenly spaced samples over [0, t_final]; the switch instant is added
-    /// when it is not one of them.
-    #[param(minimum = 2, maximum = 10000, default = 200)]
-    #[schema(minimum = 2, maximum = 10000, default = 200, nullable = false)]
-    samples: Option<u32>,
-    /// `json` (default) or `csv` (header `t,x,v,u`, one row per sample).
-    #[param(inline)]
-    #[schema(nullable = false)]
-    format: Option<Format>,
+    pub problem: Problem,
+    pub samples: usize,
+    pub format: Format,
 }
 
-/// One constant-control piece of the optimal trajectory.
+impl FromParams for TrajectoryRequest {
+    const OPERATION: &'static Operation = &spec::TRAJECTORY;
+    fn from_params(params: &mut Params) -> Result<TrajectoryRequest, ApiError> {
+        let problem = problem_params(params)?;
+        let samples = params
+            .optional_count(&spec::SAMPLES)?
+            .unwrap_or_else(|| spec::count_default(&spec::SAMPLES));
+        let format = params
+            .optional_choice(&spec::FORMAT)?
+            .unwrap_or_else(|| spec::choice_default(&spec::FORMAT));
+        Ok(TrajectoryRequest {
+            problem,
+            samples: usize::try_from(samples).unwrap_or(usize::MAX),
+            format: if format == "csv" {
+                Format::Csv
+            } else {
+                Format::Json
+            },
+        })
+    }
+}
+documented_by_spec!(TrajectoryRequest, "TrajectoryRequest");
+
+/// One constant-control piece: x(t) = x_start + v_start·τ + u·τ²/2,
+/// v(t) = v_start + u·τ, τ = t − t_start.
 #[derive(Debug, Serialize, ToSchema)]
 pub struct ArcBody {
-    /// The control on this arc (m/s²): +u_max or −u_max.
+    /// The control on this arc (m/s²): u_max, u_min, or 0 while coasting at a limit.
     u: f64,
     t_start: f64,
     t_end: f64,
@@ -105,8 +161,23 @@ pub struct ArcBody {
     v_end: f64,
 }
 
-/// Where the start state lies: `origin`, `on_curve`, `above_curve` (brake first) or
-/// `below_curve` (push first).
+impl From<&Arc> for ArcBody {
+    fn from(arc: &Arc) -> ArcBody {
+        ArcBody {
+            u: arc.u,
+            t_start: arc.t_start,
+            t_end: arc.t_end,
+            x_start: arc.x_start,
+            v_start: arc.v_start,
+            x_end: arc.x_end,
+            v_end: arc.v_end,
+        }
+    }
+}
+
+/// Where the start lies relative to the switching curve through the target (after
+/// braking into the limits): `origin` (already at the target), `on_curve`,
+/// `above_curve` (brake first) or `below_curve` (push first).
 #[derive(Debug, Clone, Copy, Serialize, ToSchema)]
 #[serde(rename_all = "snake_case")]
 pub enum CaseBody {
@@ -116,72 +187,109 @@ pub enum CaseBody {
     BelowCurve,
 }
 
-/// The time-optimal solution.
+/// The time-optimal solution: the inputs echoed, the arcs, and what is read off them.
 #[derive(Debug, Serialize, ToSchema)]
 #[schema(as = Solution)]
 pub struct SolutionBody {
     x0: f64,
     v0: f64,
     u_max: f64,
+    u_min: f64,
+    x_target: f64,
+    v_target: f64,
+    /// Null when there is no velocity limit.
+    #[schema(required = true)]
+    v_max: Option<f64>,
+    /// Null when there is no velocity limit.
+    #[schema(required = true)]
+    v_min: Option<f64>,
     case: CaseBody,
-    /// Minimum time to reach the origin (s).
+    /// The pieces' names: rest, bang, bang_bang, bang_coast, coast_bang,
+    /// bang_coast_bang, or brake_then_ and one of those (the start was outside the
+    /// velocity limits), or brake_then_rest.
+    profile: &'static str,
+    /// Minimum time to reach the target (s).
     t_final: f64,
-    /// When the control flips (s); null when there is no switch.
+    /// When the control first changes (s); null when it never does.
+    #[schema(required = true)]
     t_switch: Option<f64>,
-    /// Number of switches: 0 or 1.
-    #[schema(minimum = 0, maximum = 1)]
+    /// Number of control changes: 0, 1 or 2.
+    #[schema(minimum = 0, maximum = 2)]
     switches: u8,
-    /// The control from t = 0 (m/s²); null at the origin.
+    /// Every instant the control changes (s), ascending.
+    switch_times: Vec<f64>,
+    /// The control from t = 0 (m/s²); null at the target.
+    #[schema(required = true)]
     first_control: Option<f64>,
-    /// The control after the switch (m/s²); null when there is no switch.
+    /// The control after the first switch (m/s²); null when there is no switch.
+    #[schema(required = true)]
     second_control: Option<f64>,
-    /// Position at the switch (m); null when there is no switch.
+    /// Position at the first switch (m); null when there is no switch.
+    #[schema(required = true)]
     x_switch: Option<f64>,
-    /// Velocity at the switch (m/s); null when there is no switch.
+    /// Velocity at the first switch (m/s); null when there is no switch.
+    #[schema(required = true)]
     v_switch: Option<f64>,
-    /// Constant-control pieces, contiguous from 0 to t_final; empty at the origin.
+    /// Constant-control pieces (at most 4), contiguous from 0 to t_final; empty at the target.
     arcs: Vec<ArcBody>,
+    /// With curve=true only: the switching curve through the target as arcs, each
+    /// running into the target side from t = 0: the half-parabolas under u_max and
+    /// u_min that end at the target, and coast lines (u = 0) at the velocity limits.
+    #[serde(skip_serializing_if = "Option::is_none")]
+    #[schema(nullable = false)]
+    switching_curve: Option<Vec<ArcBody>>,
 }
 
-impl From<&Solution> for SolutionBody {
-    fn from(solution: &Solution) -> SolutionBody {
+impl SolutionBody {
+    fn new(solution: &Solution, curve: bool) -> SolutionBody {
         let problem = solution.problem();
+        let target = problem.target();
+        let limits = problem.limits();
         let switch = solution.switch();
         SolutionBody {
             x0: problem.x0(),
             v0: problem.v0(),
             u_max: problem.u_max(),
+            u_min: problem.u_min(),
+            x_target: target.x(),
+            v_target: target.v(),
+            v_max: limits.map(|l| l.v_max()),
+            v_min: limits.map(|l| l.v_min()),
             case: match solution.case() {
                 control::Case::Origin => CaseBody::Origin,
                 control::Case::OnCurve => CaseBody::OnCurve,
                 control::Case::AboveCurve => CaseBody::AboveCurve,
                 control::Case::BelowCurve => CaseBody::BelowCurve,
             },
+            profile: solution.profile(),
             t_final: solution.t_final(),
             t_switch: switch.map(|s| s.t),
             switches: solution.switches(),
+            switch_times: solution.switches_iter().map(|s| s.t).collect(),
             first_control: solution.first_control(),
             second_control: solution.second_control(),
             x_switch: switch.map(|s| s.x),
             v_switch: switch.map(|s| s.v),
-            arcs: solution
-                .arcs()
-                .iter()
-                .map(|arc| ArcBody {
-                    u: arc.u,
-                    t_start: arc.t_start,
-                    t_end: arc.t_end,
-                    x_start: arc.x_start,
-                    v_start: arc.v_start,
-                    x_end: arc.x_end,
-                    v_end: arc.v_end,
-                })
-                .collect(),
+            arcs: solution.arcs().iter().map(ArcBody::from).collect(),
+            switching_curve: curve.then(|| {
+                solution
+                    .switching_curve_arcs()
+                    .iter()
+                    .map(ArcBody::from)
+                    .collect()
+            }),
         }
     }
 }
 
-/// Points of the switching curve x = −v|v|/(2·u_max), by v ascending.
+impl From<&Solution> for SolutionBody {
+    fn from(solution: &Solution) -> SolutionBody {
+        SolutionBody::new(solution, false)
+    }
+}
+
+/// Points of the switching curve through the target, by v ascending (with velocity
+/// limits, the coast lines' far ends first and last).
 #[derive(Debug, Serialize, ToSchema)]
 pub struct CurveBody<'a> {
     x: &'a [f64],
@@ -194,7 +302,7 @@ pub struct CurveBody<'a> {
 #[schema(as = Trajectory)]
 pub struct TrajectoryBody<'a> {
     solution: SolutionBody,
-    /// Times (s), from 0 to t_final, ascending, the switch instant included.
+    /// Times (s), from 0 to t_final, ascending, every arc boundary included.
     t: &'a [f64],
     /// Position at each time (m).
     x: &'a [f64],
@@ -205,69 +313,19 @@ pub struct TrajectoryBody<'a> {
     switching_curve: CurveBody<'a>,
 }
 
-/// Reads the problem from parsed parameters and solves it.
-pub fn solve_params(params: &mut Params) -> Result<Solution, ApiError> {
-    let x0 = params.number("x0", X0_RANGE)?;
-    let v0 = params.number("v0", V0_RANGE)?;
-    let u_max = params.number("u_max", U_MAX_RANGE)?;
-    let problem = Problem::new(x0, v0, u_max).map_err(|err| {
-        ApiError::parameter(ProblemKind::OutOfRange, err.field().name(), err.to_string())
-    })?;
-    control::solve(&problem)
-        .map_err(|err| ApiError::new(ProblemKind::Unrepresentable, err.to_string()))
+/// The `/solve` answer for one request (also what `/solve/batch` answers per item).
+pub fn solve_body(request: &SolveRequest) -> Result<SolutionBody, ApiError> {
+    Ok(SolutionBody::new(&solved(&request.problem)?, request.curve))
 }
 
-/// Reads a POST body (mapping the framework's body errors to problem+json).
-pub fn json_params(
-    query: Option<&str>,
-    headers: &HeaderMap,
-    body: Result<Bytes, BytesRejection>,
-    allowed: &[&str],
-) -> Result<Params, ApiError> {
-    if let Some(name) = query
-        .and_then(|query| form_urlencoded::parse(query.as_bytes()).next())
-        .map(|(name, _)| name.into_owned())
-    {
-        return Err(ApiError::parameter(
-            ProblemKind::UnknownParameter,
-            &name,
-            format!(
-                "a POST takes its parameters in the JSON body, not the query string (got {name} in the query)"
-            ),
-        ));
-    }
-    let body = body.map_err(|rejection| {
-        if rejection.status() == axum::http::StatusCode::PAYLOAD_TOO_LARGE {
-            ApiError::new(
-                ProblemKind::PayloadTooLarge,
-                format!(
-                    "the request body is larger than {} bytes",
-                    super::BODY_LIMIT_BYTES
-                ),
-            )
-        } else {
-            ApiError::new(
-                ProblemKind::MalformedRequest,
-                format!("the request body could not be read: {rejection}"),
-            )
-        }
-    })?;
-    Params::from_json_body(headers, &body, allowed)
+fn solve_answer(request: &SolveRequest) -> Result<Response, ApiError> {
+    Ok(json_response(&solve_body(request)?))
 }
 
-fn solve_answer(mut params: Params) -> Result<Response, ApiError> {
-    let solution = solve_params(&mut params)?;
-    Ok(json_response(&SolutionBody::from(&solution)))
-}
-
-fn trajectory_answer(mut params: Params) -> Result<Response, ApiError> {
-    let solution = solve_params(&mut params)?;
-    let samples = params
-        .optional_count("samples", SAMPLES_MIN, SAMPLES_MAX)?
-        .unwrap_or(SAMPLES_DEFAULT);
-    let format = params.optional_choice("format", &["json", "csv"])?;
-    let samples = solution.sample(usize::try_from(samples).unwrap_or(usize::MAX));
-    if format == Some("csv") {
+fn trajectory_answer(request: &TrajectoryRequest) -> Result<Response, ApiError> {
+    let solution = solved(&request.problem)?;
+    let samples = solution.sample(request.samples);
+    if request.format == Format::Csv {
         return Ok(csv_response(&samples));
     }
     let curve = solution.switching_curve(CURVE_POINTS);
@@ -362,8 +420,10 @@ fn csv_response(samples: &Samples) -> Response {
 
 /// Solve by query string.
 ///
-/// The time-optimal bang-bang solution from (x0, v0) to the origin under |u| ≤ u_max:
-/// switch time and state, final time, the two controls and the arcs.
+/// The time-optimal solution from (x0, v0) to (x_target, v_target) under
+/// u_min ≤ u ≤ u_max, optionally v_min ≤ v ≤ v_max: the arcs (bang-bang, or
+/// bang-coast-bang at a velocity limit, after braking into the limits when the start
+/// is outside them), the switch instants, the final time.
 #[utoipa::path(
     get,
     path = "/solve",
@@ -375,8 +435,8 @@ fn csv_response(samples: &Samples) -> Response {
         (status = 422, description = "Missing, mistyped or out-of-range parameter", body = ProblemBody, content_type = "application/problem+json"),
     )
 )]
-pub async fn solve_get(RawQuery(query): RawQuery) -> Result<Response, ApiError> {
-    solve_answer(Params::from_query(query.as_deref(), SOLVE_PARAMS)?)
+pub async fn solve_get(FromQuery(request): FromQuery<SolveRequest>) -> Result<Response, ApiError> {
+    solve_answer(&request)
 }
 
 /// Solve by JSON body.
@@ -395,18 +455,15 @@ pub async fn solve_get(RawQuery(query): RawQuery) -> Result<Response, ApiError> 
         (status = 422, description = "Missing, mistyped or out-of-range parameter", body = ProblemBody, content_type = "application/problem+json"),
     )
 )]
-pub async fn solve_post(
-    RawQuery(query): RawQuery,
-    headers: HeaderMap,
-    body: Result<Bytes, BytesRejection>,
-) -> Result<Response, ApiError> {
-    solve_answer(json_params(query.as_deref(), &headers, body, SOLVE_PARAMS)?)
+pub async fn solve_post(FromJson(request): FromJson<SolveRequest>) -> Result<Response, ApiError> {
+    solve_answer(&request)
 }
 
 /// Trajectory by query string.
 ///
-/// Samples of x, v and u over [0, t_final] (the switch instant included), the
-/// solution, and points of the switching curve; or CSV with `format=csv`.
+/// Samples of x, v and u over [0, t_final] (every switch instant included), the
+/// solution, and points of the switching curve through the target; or CSV with
+/// `format=csv`.
 #[utoipa::path(
     get,
     path = "/trajectory",
@@ -421,8 +478,10 @@ pub async fn solve_post(
         (status = 422, description = "Missing, mistyped or out-of-range parameter", body = ProblemBody, content_type = "application/problem+json"),
     )
 )]
-pub async fn trajectory_get(RawQuery(query): RawQuery) -> Result<Response, ApiError> {
-    trajectory_answer(Params::from_query(query.as_deref(), TRAJECTORY_PARAMS)?)
+pub async fn trajectory_get(
+    FromQuery(request): FromQuery<TrajectoryRequest>,
+) -> Result<Response, ApiError> {
+    trajectory_answer(&request)
 }
 
 /// Trajectory by JSON body.
@@ -445,14 +504,7 @@ pub async fn trajectory_get(RawQuery(query): RawQuery) -> Result<Response, ApiEr
     )
 )]
 pub async fn trajectory_post(
-    RawQuery(query): RawQuery,
-    headers: HeaderMap,
-    body: Result<Bytes, BytesRejection>,
+    FromJson(request): FromJson<TrajectoryRequest>,
 ) -> Result<Response, ApiError> {
-    trajectory_answer(json_params(
-        query.as_deref(),
-        &headers,
-        body,
-        TRAJECTORY_PARAMS,
-    )?)
+    trajectory_answer(&request)
 }

@@ -29,30 +29,79 @@ async fn the_committed_spec_equals_the_served_one() {
 }
 
 #[tokio::test]
-async fn the_spec_ranges_are_the_ranges_the_server_enforces() {
-    use bangbang::http::solve::{U_MAX_RANGE, V0_RANGE, X0_RANGE};
+async fn the_spec_states_the_parameter_table_the_parser_enforces() {
+    use bangbang::http::spec::{Kind, OPERATIONS};
     let app = spawn_app().await;
-    let spec = app.get_json("/openapi.json").await;
-    let params = spec["paths"]["/solve"]["get"]["parameters"]
-        .as_array()
-        .unwrap();
-    for (name, range) in [("x0", X0_RANGE), ("v0", V0_RANGE), ("u_max", U_MAX_RANGE)] {
-        let param = params
+    let document = app.get_json("/openapi.json").await;
+    for operation in OPERATIONS {
+        let path = format!("/{}", operation.name);
+        let get = document["paths"][&path]["get"]["parameters"]
+            .as_array()
+            .unwrap_or_else(|| panic!("{path} GET has parameters"));
+        let post =
+            &document["components"]["schemas"][format!("{}Request", capitalized(operation.name))];
+        let documented: Vec<_> = get
             .iter()
-            .find(|p| p["name"] == name)
-            .expect("documented");
-        assert_eq!(
-            param["schema"]["minimum"].as_f64(),
-            Some(range.min),
-            "{name}"
-        );
-        assert_eq!(
-            param["schema"]["maximum"].as_f64(),
-            Some(range.max),
-            "{name}"
-        );
-        assert_eq!(param["required"], true);
+            .map(|p| p["name"].as_str().unwrap_or(""))
+            .collect();
+        let stated: Vec<_> = operation.names().collect();
+        assert_eq!(documented, stated, "{path}: the same parameters, in order");
+        for spec in operation.params {
+            let query = get
+                .iter()
+                .find(|p| p["name"] == spec.name)
+                .expect("documented");
+            let body = &post["properties"][spec.name];
+            assert_eq!(query["required"], spec.required, "{path} {}", spec.name);
+            let required_in_body = post["required"]
+                .as_array()
+                .is_some_and(|names| names.iter().any(|n| n == spec.name));
+            assert_eq!(required_in_body, spec.required, "{path} {}", spec.name);
+            if let Kind::Number { min, max } = spec.kind {
+                for schema in [&query["schema"], body] {
+                    assert_eq!(
+                        schema["minimum"].as_f64(),
+                        Some(min),
+                        "{path} {}",
+                        spec.name
+                    );
+                    assert_eq!(
+                        schema["maximum"].as_f64(),
+                        Some(max),
+                        "{path} {}",
+                        spec.name
+                    );
+                }
+                // Just past each end is refused, naming the parameter.
+                for outside in [min - min.abs().max(1.0), max + max.abs().max(1.0)] {
+                    let mut query = String::from("x0=1&v0=0&u_max=1");
+                    if ["x0", "v0", "u_max"].contains(&spec.name) {
+                        query = query
+                            .split('&')
+                            .filter(|pair| !pair.starts_with(&format!("{}=", spec.name)))
+                            .collect::<Vec<_>>()
+                            .join("&");
+                    }
+                    if spec.name == "v_min" {
+                        query.push_str("&v_max=1");
+                    }
+                    query.push_str(&format!("&{}={outside:e}", spec.name));
+                    let response = app.get(&format!("{path}?{query}")).await;
+                    assert_eq!(response.status(), 422, "{path}?{query}");
+                    let problem: serde_json::Value = response.json().await.expect("JSON");
+                    assert_eq!(problem["parameter"], spec.name, "{path}?{query}");
+                }
+            }
+        }
     }
+}
+
+fn capitalized(name: &str) -> String {
+    let mut chars = name.chars();
+    chars
+        .next()
+        .map(|first| first.to_uppercase().chain(chars).collect())
+        .unwrap_or_default()
 }
 
 #[tokio::test]

@@ -27,6 +27,7 @@ pub enum Param {
     X0,
     V0,
     UMax,
+    XTarget,
     Controller,
     SamplePeriod,
     Gain,
@@ -53,10 +54,11 @@ pub struct Range {
 
 impl Param {
     /// Every parameter, in the order the API documents them.
-    pub const ALL: [Param; 18] = [
+    pub const ALL: [Param; 19] = [
         Param::X0,
         Param::V0,
         Param::UMax,
+        Param::XTarget,
         Param::Controller,
         Param::SamplePeriod,
         Param::Gain,
@@ -75,11 +77,12 @@ impl Param {
     ];
 
     /// The parameter name as the API spells it.
-    pub fn name(self) -> &'static str {
+    pub const fn name(self) -> &'static str {
         match self {
             Param::X0 => "x0",
             Param::V0 => "v0",
             Param::UMax => "u_max",
+            Param::XTarget => "x_target",
             Param::Controller => "controller",
             Param::SamplePeriod => "sample_period",
             Param::Gain => "gain",
@@ -101,9 +104,9 @@ impl Param {
     /// The allowed values of a numeric parameter (`None` for `controller`). `seed` takes
     /// the integers up to 2⁵³ − 1, the ones every JSON reader represents exactly;
     /// `samples` takes integers.
-    pub fn range(self) -> Option<Range> {
+    pub const fn range(self) -> Option<Range> {
         let (min, max) = match self {
-            Param::X0 | Param::V0 => (-1e3, 1e3),
+            Param::X0 | Param::V0 | Param::XTarget => (-1e3, 1e3),
             Param::UMax => (1e-3, 1e3),
             Param::Controller => return None,
             Param::SamplePeriod => (1e-5, 1.0),
@@ -221,6 +224,9 @@ pub struct Settings {
     pub v0: f64,
     /// The actuator bound the controller assumes: commands lie in [−u_max, u_max] (m/s²).
     pub u_max: f64,
+    /// Target position (m): the plant is translation-invariant, so the run is the one
+    /// from (x0 − x_target, v0) to the origin, shifted by x_target. Default 0.
+    pub x_target: f64,
     /// Default [`Controller::SwitchingCurve`].
     pub controller: Controller,
     /// Controller sampling period h (s); default 0.001.
@@ -272,11 +278,12 @@ impl Settings {
     }
 
     /// The ideal case for this start state and bound: every other field at its default.
-    pub fn new(x0: f64, v0: f64, u_max: f64) -> Settings {
+    pub const fn new(x0: f64, v0: f64, u_max: f64) -> Settings {
         Settings {
             x0,
             v0,
             u_max,
+            x_target: 0.0,
             controller: Controller::SwitchingCurve,
             sample_period: 1e-3,
             gain: 1.0,
@@ -300,7 +307,10 @@ impl Settings {
 /// [`MAX_STEPS`], and the ideal solution computed.
 #[derive(Debug, Clone, PartialEq)]
 pub struct SimConfig {
+    /// The settings as run: toward the origin, from x0 − x_target.
     pub(super) settings: Settings,
+    /// The target position the run is shifted back by.
+    pub(super) x_target: f64,
     pub(super) problem: Problem,
     pub(super) ideal_t_final: f64,
     /// The side of x the ideal final arc approaches the origin from (+1, −1, or 0 at
@@ -355,6 +365,7 @@ impl SimConfig {
         let s = &settings;
         for (param, value) in [
             (Param::X0, s.x0),
+            (Param::XTarget, s.x_target),
             (Param::V0, s.v0),
             (Param::UMax, s.u_max),
             (Param::SamplePeriod, s.sample_period),
@@ -389,6 +400,11 @@ impl SimConfig {
             check(Param::Duration, duration)?;
         }
 
+        let x_target = s.x_target;
+        let mut settings = settings;
+        settings.x0 -= x_target;
+        settings.x_target = 0.0;
+        let s = &settings;
         let problem = Problem::new(s.x0, s.v0, s.u_max)?;
         let solution = solve(&problem).map_err(SimError::Solve)?;
         let ideal_t_final = solution.t_final();
@@ -414,6 +430,7 @@ impl SimConfig {
         let delay_steps = ((s.delay / s.sample_period).round() as u64).min(steps);
         Ok(SimConfig {
             settings,
+            x_target,
             problem,
             ideal_t_final,
             approach_side,
@@ -424,9 +441,15 @@ impl SimConfig {
         })
     }
 
-    /// The settings, as given.
+    /// The settings as run: toward the origin, from x0 − x_target (see
+    /// [`SimConfig::x_target`]).
     pub fn settings(&self) -> &Settings {
         &self.settings
+    }
+
+    /// The target position: the run is the one to the origin, shifted by it.
+    pub fn x_target(&self) -> f64 {
+        self.x_target
     }
 
     /// The simulated time: as given, or the default min(2·t_final + 2, 60).

@@ -122,7 +122,16 @@ pub struct Simulation {
 pub fn simulate(config: &SimConfig) -> Simulation {
     let mut run = Run::new(config);
     run.run_steps();
-    run.finish()
+    let mut simulation = run.finish();
+    // The run went to the origin from x0 − x_target; put it back where the target is.
+    let offset = config.x_target;
+    if offset != 0.0 {
+        for x in &mut simulation.samples.x {
+            *x += offset;
+        }
+        simulation.metrics.final_x += offset;
+    }
+    simulation
 }
 
 /// States smaller than this (m, m/s) are taken as exactly 0. A law that converges
