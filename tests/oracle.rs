@@ -142,7 +142,7 @@ fn general_answers_agree_with_a_60_digit_enumeration_and_with_ruckig() {
         eprintln!("notice: python3 mpmath/ruckig missing; skipping the oracle comparison");
         return;
     }
-    let mut draw = Draw(0x5EED_0F_BA4C_BA4C);
+    let mut draw = Draw(0x005E_ED0F_BA4C_BA4C);
     let mut input = String::new();
     for _ in 0..CASES {
         let problem = random_problem(&mut draw);
