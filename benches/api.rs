@@ -37,6 +37,11 @@ fn requests(c: &mut Criterion) {
             "identity",
         ),
         (
+            "GET /solve general (in process)",
+            "/solve?x0=8&v0=2&u_max=3&u_min=-1&x_target=-1&v_target=0.5&v_max=4",
+            "identity",
+        ),
+        (
             "GET /trajectory 1000 samples (in process)",
             trajectory,
             "identity",

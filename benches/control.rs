@@ -4,7 +4,7 @@
 //! `cargo bench --bench control`; the figures are in the README's Performance section.
 
 use bangbang::control::simulate::{Settings, SimConfig, simulate};
-use bangbang::control::{Problem, solve};
+use bangbang::control::{ControlBounds, PhaseState, Problem, VelocityLimits, solve};
 use criterion::{Criterion, criterion_group, criterion_main};
 use std::hint::black_box;
 
@@ -13,6 +13,29 @@ fn control(c: &mut Criterion) {
     c.bench_function("solve (8, 2, 3)", |b| b.iter(|| solve(black_box(&problem))));
     c.bench_function("Problem::new + solve (8, 2, 3)", |b| {
         b.iter(|| Problem::new(black_box(8.0), black_box(2.0), black_box(3.0)).map(|p| solve(&p)))
+    });
+    // The general problem: asymmetric bounds, a moving target, and a trapezoid with a
+    // coast at the limit (the most work: every piece of the general solver).
+    let general = |start: (f64, f64), target: (f64, f64), limits: Option<(f64, f64)>| {
+        Problem::general(
+            PhaseState::start(start.0, start.1).expect("finite"),
+            PhaseState::target(target.0, target.1).expect("finite"),
+            ControlBounds::new(-1.0, 3.0).expect("valid"),
+            limits.map(|(low, high)| VelocityLimits::new(low, high).expect("valid")),
+        )
+        .expect("valid")
+    };
+    let moving = general((8.0, 2.0), (-1.0, 0.5), None);
+    c.bench_function("solve general: asymmetric, moving target", |b| {
+        b.iter(|| solve(black_box(&moving)))
+    });
+    let trapezoid = general((0.0, 0.0), (10.0, 0.0), Some((-1.5, 1.5)));
+    c.bench_function("solve general: bang-coast-bang", |b| {
+        b.iter(|| solve(black_box(&trapezoid)))
+    });
+    let too_fast = general((0.0, 5.0), (10.0, 0.0), Some((-2.0, 2.0)));
+    c.bench_function("solve general: brake then bang-bang", |b| {
+        b.iter(|| solve(black_box(&too_fast)))
     });
     let solution = solve(&problem).expect("solvable");
     c.bench_function("sample 1000 points", |b| {

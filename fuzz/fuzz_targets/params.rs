@@ -4,8 +4,8 @@
 #![no_main]
 
 use axum::http::{HeaderMap, HeaderValue, header};
-use bangbang::http::error::ApiError;
 use bangbang::control::solve;
+use bangbang::http::error::ApiError;
 use bangbang::http::params::{FromParams, Params};
 use bangbang::http::solve::TrajectoryRequest;
 use bangbang::http::spec;

@@ -1,9 +1,11 @@
-//! The solver on any three floats (NaN, infinities, subnormals, the extremes): a
-//! `Problem` is refused or solved; a solution is finite and its samples, states and
-//! switching curve are finite; nothing panics.
+//! The solver on any floats (NaN, infinities, subnormals, the extremes): the classic
+//! problem from the first three, and with 41 more bytes the general one (target,
+//! u_min, velocity limits). A `Problem` is refused or solved; a solution is finite,
+//! its arcs are contiguous, and its samples, states and switching curve are finite;
+//! nothing panics.
 #![no_main]
 
-use bangbang::control::{Problem, solve};
+use bangbang::control::{ControlBounds, PhaseState, Problem, VelocityLimits, solve};
 use libfuzzer_sys::fuzz_target;
 
 fn float(bytes: &[u8]) -> f64 {
@@ -23,7 +25,28 @@ fuzz_target!(|data: &[u8]| {
     );
     let n = data.get(24).map_or(2, |&n| usize::from(n) * 8);
     let fraction = data.get(25).map_or(0.5, |&f| f64::from(f) / 255.0);
-    let Ok(problem) = Problem::new(x0, v0, u_max) else {
+    let problem = match data.get(26..).filter(|rest| rest.len() >= 41) {
+        None => Problem::new(x0, v0, u_max),
+        Some(rest) => {
+            let (x_target, v_target, u_min, v_max, v_min) = (
+                float(&rest[0..8]),
+                float(&rest[8..16]),
+                float(&rest[16..24]),
+                float(&rest[24..32]),
+                float(&rest[32..40]),
+            );
+            let limits = (rest[40] & 1 == 1).then(|| VelocityLimits::new(v_min, v_max));
+            (|| {
+                Problem::general(
+                    PhaseState::start(x0, v0)?,
+                    PhaseState::target(x_target, v_target)?,
+                    ControlBounds::new(u_min, u_max)?,
+                    limits.transpose()?,
+                )
+            })()
+        }
+    };
+    let Ok(problem) = problem else {
         return;
     };
     let Ok(solution) = solve(&problem) else {
@@ -35,6 +58,27 @@ fuzz_target!(|data: &[u8]| {
         "{problem:?}: solved, but the path leaves the f64 range: extent ({x_extent}, {v_extent})"
     );
     let t_final = solution.t_final();
+    let mut clock = 0.0;
+    let (mut x, mut v) = (problem.x0(), problem.v0());
+    for arc in solution.arcs() {
+        assert!(
+            arc.t_start == clock
+                && arc.x_start == x
+                && arc.v_start == v
+                && arc.t_end >= arc.t_start,
+            "{problem:?}: arcs not contiguous at {arc:?}"
+        );
+        for value in [arc.t_end, arc.x_end, arc.v_end, arc.u] {
+            assert!(value.is_finite(), "{problem:?}: {arc:?}");
+        }
+        (clock, x, v) = (arc.t_end, arc.x_end, arc.v_end);
+    }
+    let _ = solution.profile();
+    for arc in solution.switching_curve_arcs() {
+        for value in [arc.t_end, arc.x_start, arc.v_start, arc.x_end, arc.v_end] {
+            assert!(value.is_finite(), "{problem:?}: curve {arc:?}");
+        }
+    }
     assert!(
         t_final.is_finite() && t_final >= 0.0,
         "{problem:?}: t_final {t_final}"

@@ -1,14 +1,11 @@
 //! Double-double arithmetic: a number as an unevaluated sum `hi + lo` of two `f64`s with
 //! |lo| ≤ ½ ulp(hi), about 106 bits of precision.
 //!
-//! The general solver computes its few key quantities (σ, the peak speed, the arc
-//! durations) in this form, so that the cancellations of the general problem (a start
-//! near the switching curve, a target near the start's braking parabola, a peak just
-//! at the velocity limit) cost bits of a 106-bit number, not of a 53-bit one. Each
-//! operation is the textbook error-free transformation (Knuth's two-sum, the
+//! The general solver carries the end of a braking arc in this form, so that the
+//! rounding of that intermediate state costs no accuracy in what is solved from it.
+//! Each operation is the textbook error-free transformation (Knuth's two-sum, the
 //! fused-multiply-add two-product) followed by a renormalisation; none of them can
-//! panic, and non-finite inputs give non-finite outputs, which the solver reports as
-//! an overflow.
+//! panic, and non-finite inputs give non-finite outputs.
 
 use std::ops::{Add, Div, Mul, Neg, Sub};
 
@@ -48,8 +45,6 @@ fn two_prod(a: f64, b: f64) -> Dd {
 }
 
 impl Dd {
-    pub const ZERO: Dd = Dd { hi: 0.0, lo: 0.0 };
-
     #[inline]
     pub fn from(x: f64) -> Dd {
         Dd { hi: x, lo: 0.0 }
@@ -71,47 +66,6 @@ impl Dd {
     #[inline]
     pub fn value(self) -> f64 {
         self.hi + self.lo
-    }
-
-    #[inline]
-    pub fn is_finite(self) -> bool {
-        self.hi.is_finite() && self.lo.is_finite()
-    }
-
-    #[inline]
-    pub fn is_zero(self) -> bool {
-        self.hi == 0.0
-    }
-
-    /// The square root, by one Newton step on the `f64` root; √ of a negative number
-    /// (a rounding artefact of a quantity that is ≥ 0 in exact arithmetic) is 0.
-    #[inline]
-    pub fn sqrt(self) -> Dd {
-        if self.hi <= 0.0 {
-            return Dd::ZERO;
-        }
-        let root = self.hi.sqrt();
-        let square = two_prod(root, root);
-        let residual = (self - square).value();
-        quick_two_sum(root, residual / (2.0 * root))
-    }
-
-    #[inline]
-    pub fn scale(self, k: f64) -> Dd {
-        // Only ever called with powers of two, so the scaling is exact.
-        Dd {
-            hi: self.hi * k,
-            lo: self.lo * k,
-        }
-    }
-
-    #[inline]
-    pub fn max(self, other: Dd) -> Dd {
-        if (self - other).hi >= 0.0 {
-            self
-        } else {
-            other
-        }
     }
 }
 
@@ -195,14 +149,6 @@ mod tests {
         let third = Dd::from(1.0) / Dd::from(3.0);
         let back = third * 3.0 - Dd::from(1.0);
         assert!(back.value().abs() < 1e-31, "{back:?}");
-    }
-
-    #[test]
-    fn the_square_root_of_two_squares_back_to_two() {
-        let root = Dd::from(2.0).sqrt();
-        let error = (root * root - Dd::from(2.0)).value();
-        assert!(error.abs() < 1e-31, "{error}");
-        assert_eq!(Dd::from(-1e-300).sqrt(), Dd::ZERO);
     }
 
     #[test]

@@ -44,14 +44,18 @@
 //!
 //! The problem is rescaled by powers of two (exactly) so that the larger bound is ≈ 1
 //! and the largest of |x0|, |xT| and the braking distances v²/(2·min(a, b)) is ≈ 1.
-//! There D_a, D_b, R², R and the durations are computed in double-double arithmetic
-//! ([`Dd`]): the differences x0 − xT, v0 − vT, v0 + vT are exact, products and quotients
-//! carry about 106 bits, so σ near zero (a start near the curve), D_a near zero (a
-//! target near the start's braking parabola) and R near v_max (a peak just at the
-//! limit) lose bits of a 106-bit number. A wrong case decision costs √|σ error|, which
-//! at 106 bits is below a rounding unit of t_final. Each value is rounded to `f64` once,
-//! at the end. The last arc ends exactly at the target, the braking arc exactly at the
-//! limit.
+//! Every cancellation of the general problem sits in D_a and D_b: σ near zero (a start
+//! near the curve), D_a near zero (a target near the start's braking parabola). They
+//! are formed as 2b·D_b = 2b·x0 − 2b·xT + v0² − vT² (and 2a·D_a = 2a·x0 − 2a·xT − v0² + vT²)
+//! from error-free products (fused multiply-add gives each product's rounding error
+//! exactly) summed with a compensated sum, so each is accurate to about a rounding unit
+//! of itself. Everything else is written so that no two terms of opposite sign meet:
+//! R² = v0² − c·D_b when v0 ≥ vT (D_b = σ < 0) and vT² − c·D_a otherwise, the durations
+//! in the second form above when v0 > 0 (resp. vT > 0), R² − v0² = −c·D_b and
+//! R² − vT² = −c·D_a exactly in algebra. A wrong case decision costs √|σ error|, which
+//! at that accuracy is a rounding unit of t_final. The braking arc's end is carried as
+//! a double-double ([`Dd`]) into the sums, so braking costs no accuracy. The last arc
+//! ends exactly at the target, the braking arc exactly at the limit.
 //!
 //! # Degenerate cases
 //!
@@ -77,14 +81,14 @@ use super::solve::{Arc, EMPTY_ARC, MAX_ARCS, Solution, SolveError, Units, check_
 
 /// A piece in scaled units: the control in original units (it is one of u_max, u_min,
 /// 0 exactly), the scaled control, the duration, and the end state (scaled, in the
-/// orientation of the caller).
+/// problem's orientation).
 #[derive(Debug, Clone, Copy)]
 struct Piece {
     u: f64,
     u_scaled: f64,
-    duration: Dd,
-    x_end: Dd,
-    v_end: Dd,
+    duration: f64,
+    x_end: f64,
+    v_end: f64,
 }
 
 /// Up to [`MAX_ARCS`] pieces.
@@ -97,7 +101,7 @@ struct Pieces {
 impl Pieces {
     /// Adds the piece unless its duration is exactly zero (or, by rounding, negative).
     fn push(&mut self, piece: Piece) {
-        if piece.duration.hi > 0.0 && self.len < MAX_ARCS {
+        if piece.duration > 0.0 && self.len < MAX_ARCS {
             self.items[self.len] = Some(piece);
             self.len += 1;
         }
@@ -123,6 +127,53 @@ struct Oriented {
     v_limit: Option<f64>,
     /// +1, or −1 when this is the mirror image of the problem.
     sign: f64,
+}
+
+/// a·b as an unevaluated sum (p, e), exactly.
+#[inline]
+fn product(a: f64, b: f64) -> (f64, f64) {
+    let p = a * b;
+    (p, a.mul_add(b, -p))
+}
+
+/// The sum of `parts`, as if added in twice the precision (Ogita, Rump and Oishi's
+/// Sum2): each addition's rounding error is recovered exactly and added back at the end.
+#[inline]
+fn compensated_sum(parts: &[f64]) -> f64 {
+    let mut sum = 0.0;
+    let mut error = 0.0;
+    for &part in parts {
+        let next = sum + part;
+        let back = next - sum;
+        error += (sum - (next - back)) + (part - back);
+        sum = next;
+    }
+    sum + error
+}
+
+/// (D_a, D_b) for the start (x, v) — x a double-double, the braking arc's end — and
+/// the target (xt, vt): 2b·D_b = 2b·(x − xt) + v² − vt², 2a·D_a = 2a·(x − xt) − v² + vt²,
+/// from exact products by a compensated sum.
+#[inline]
+fn offsets(x: Dd, v: f64, xt: f64, vt: f64, a: f64, b: f64) -> (f64, f64) {
+    let (v2, v2e) = product(v, v);
+    let (t2, t2e) = product(vt, vt);
+    let side = |u2: f64, sign: f64| {
+        let (px, pxe) = product(u2, x.hi);
+        let (pt, pte) = product(u2, xt);
+        compensated_sum(&[
+            px,
+            -pt,
+            sign * v2,
+            -sign * t2,
+            pxe,
+            -pte,
+            u2 * x.lo,
+            sign * v2e,
+            -sign * t2e,
+        ]) / u2
+    };
+    (side(2.0 * a, -1.0), side(2.0 * b, 1.0))
 }
 
 pub(crate) fn solve_general(problem: &Problem) -> Result<Solution, SolveError> {
@@ -157,35 +208,30 @@ pub(crate) fn solve_general(problem: &Problem) -> Result<Solution, SolveError> {
             pieces.push(Piece {
                 u,
                 u_scaled,
-                duration: dv / u_scaled,
-                x_end: x,
-                v_end: Dd::from(limit),
+                duration: (dv / u_scaled).value(),
+                x_end: x.value(),
+                v_end: limit,
             });
             v = limit;
         }
     }
 
-    let dx = x - Dd::from(xt);
-    let dv = Dd::diff(v, vt);
-    if !(dx.is_zero() && dv.is_zero()) {
-        let sigma = if dv.hi >= 0.0 {
-            dx + dv * Dd::sum(v, vt) / (2.0 * b)
-        } else {
-            dx - dv * Dd::sum(v, vt) / (2.0 * a)
-        };
+    if !(x.hi == xt && x.lo == 0.0 && v == vt) {
+        let (d_a, d_b) = offsets(x, v, xt, vt, a, b);
+        let sigma = if v >= vt { d_b } else { d_a };
         if !sigma.is_finite() {
             return Err(SolveError::Overflow { quantity: "σ" });
         }
-        if sigma.is_zero() {
-            let (u_scaled, u) = if dv.hi > 0.0 { (-b, u_min) } else { (a, u_max) };
+        if sigma == 0.0 {
+            let (u_scaled, u) = if v > vt { (-b, u_min) } else { (a, u_max) };
             pieces.push(Piece {
                 u,
                 u_scaled,
-                duration: dv / -u_scaled,
-                x_end: Dd::from(xt),
-                v_end: Dd::from(vt),
+                duration: (vt - v) / u_scaled,
+                x_end: xt,
+                v_end: vt,
             });
-        } else if sigma.hi < 0.0 {
+        } else if sigma < 0.0 {
             let below = Oriented {
                 xt,
                 vt,
@@ -196,8 +242,9 @@ pub(crate) fn solve_general(problem: &Problem) -> Result<Solution, SolveError> {
                 v_limit: scaled_limits.map(|(_, v_max)| v_max),
                 sign: 1.0,
             };
-            push_first(&below, x, v, &mut pieces);
+            push_first(&below, x.value(), v, (d_a, d_b), &mut pieces);
         } else {
+            // The mirror image: x → −x, v → −v, a ↔ b, so D_a → −D_b and D_b → −D_a.
             let above = Oriented {
                 xt: -xt,
                 vt: -vt,
@@ -208,56 +255,63 @@ pub(crate) fn solve_general(problem: &Problem) -> Result<Solution, SolveError> {
                 v_limit: scaled_limits.map(|(v_min, _)| -v_min),
                 sign: -1.0,
             };
-            push_first(&above, -x, -v, &mut pieces);
+            push_first(&above, -x.value(), -v, (-d_b, -d_a), &mut pieces);
         }
     }
     arcs_from_pieces(problem, &units, &pieces)
 }
 
-/// The optimal pieces from a start below the curve (σ < 0) in the orientation `o`,
-/// appended to `pieces` with their end states turned back to the problem's orientation.
-fn push_first(o: &Oriented, x: Dd, v: f64, pieces: &mut Pieces) {
+/// The optimal pieces from a start (x, v) below the curve (σ < 0) in the orientation
+/// `o`, with that orientation's (D_a, D_b), appended to `pieces` with their end states
+/// turned back to the problem's orientation.
+fn push_first(o: &Oriented, x: f64, v: f64, (d_a, d_b): (f64, f64), pieces: &mut Pieces) {
     let (a, b, xt, vt) = (o.a, o.b, o.xt, o.vt);
-    let dx = x - Dd::from(xt);
-    let square_difference = Dd::diff(v, vt) * Dd::sum(v, vt);
-    let d_b = dx + square_difference / (2.0 * b);
-    let d_a = dx - square_difference / (2.0 * a);
-    let c = Dd::from(2.0 * a) * b / Dd::sum(a, b);
-    // The peak R is at least max(v0, vT) (and at least 0): in exact arithmetic when
-    // σ < 0; rounding may not take it below.
+    let c = 2.0 * a * (b / (a + b));
+    // R² as a sum of non-negative terms (σ < 0 is D_b when v ≥ vT, D_a otherwise); the
+    // peak R is at least max(v0, vT, 0), which rounding may not undo.
     let floor = v.max(vt).max(0.0);
-    let peak_squared = (Dd::from(v) * v - c * d_b).max(Dd::from(floor) * floor);
-    let oriented = |x: Dd| x.scale(o.sign);
+    let peak_squared = if v >= vt {
+        v.mul_add(v, -c * d_b)
+    } else {
+        vt.mul_add(vt, -c * d_a)
+    }
+    .max(floor * floor);
+    let sign = o.sign;
 
     if let Some(v_limit) = o.v_limit
-        && (peak_squared - Dd::from(v_limit) * v_limit).hi > 0.0
+        && peak_squared > v_limit * v_limit
     {
-        // Bang-coast-bang: push to the limit, coast, brake onto the target.
-        let to_limit = Dd::diff(v_limit, v);
-        let x_reach = x + to_limit * Dd::sum(v_limit, v) / (2.0 * a);
-        let from_limit = Dd::diff(v_limit, vt);
-        let x_leave = Dd::from(xt) - from_limit * Dd::sum(v_limit, vt) / (2.0 * b);
-        let coast = (peak_squared - Dd::from(v_limit) * v_limit) / (c * v_limit);
+        // Bang-coast-bang: push to the limit, coast, brake onto the target. The coast
+        // covers (R² − v_limit²)/c at v_limit, with R² − v_limit² written from the same
+        // side as R² (v0² − v_limit² is exact where it cancels, by Sterbenz's lemma), so
+        // a coast that is the whole path (a start and target at the limit) is exact.
+        let coast = if v >= vt {
+            (v - v_limit).mul_add(v + v_limit, -c * d_b)
+        } else {
+            (vt - v_limit).mul_add(vt + v_limit, -c * d_a)
+        };
+        let x_reach = x + (v_limit - v) * ((v_limit + v) / (2.0 * a));
+        let x_leave = xt - (v_limit - vt) * ((v_limit + vt) / (2.0 * b));
         pieces.push(Piece {
             u: o.u_push,
-            u_scaled: o.sign * a,
-            duration: to_limit / a,
-            x_end: oriented(x_reach),
-            v_end: oriented(Dd::from(v_limit)),
+            u_scaled: sign * a,
+            duration: (v_limit - v) / a,
+            x_end: sign * x_reach,
+            v_end: sign * v_limit,
         });
         pieces.push(Piece {
             u: 0.0,
             u_scaled: 0.0,
-            duration: coast,
-            x_end: oriented(x_leave),
-            v_end: oriented(Dd::from(v_limit)),
+            duration: coast / (c * v_limit),
+            x_end: sign * x_leave,
+            v_end: sign * v_limit,
         });
         pieces.push(Piece {
             u: o.u_brake,
-            u_scaled: -o.sign * b,
-            duration: from_limit / b,
-            x_end: oriented(Dd::from(xt)),
-            v_end: oriented(Dd::from(vt)),
+            u_scaled: -sign * b,
+            duration: (v_limit - vt) / b,
+            x_end: sign * xt,
+            v_end: sign * vt,
         });
         return;
     }
@@ -265,42 +319,39 @@ fn push_first(o: &Oriented, x: Dd, v: f64, pieces: &mut Pieces) {
     let mut peak = peak_squared.sqrt();
     if let Some(v_limit) = o.v_limit {
         // R² ≤ v_limit² here; the root may not round past the limit.
-        peak = Dd {
-            hi: peak.hi.min(v_limit),
-            lo: if peak.hi < v_limit { peak.lo } else { 0.0 },
-        };
+        peak = peak.min(v_limit);
     }
+    // R² − v0² = −c·D_b and R² − vT² = −c·D_a, with no cancellation.
     let push = if v > 0.0 {
-        -(c * d_b) / ((peak + Dd::from(v)) * a)
+        -c * d_b / ((peak + v) * a)
     } else {
-        (peak - Dd::from(v)) / a
+        (peak - v) / a
     };
     let brake = if vt > 0.0 {
-        -(c * d_a) / ((peak + Dd::from(vt)) * b)
+        -c * d_a / ((peak + vt) * b)
     } else {
-        (peak - Dd::from(vt)) / b
+        (peak - vt) / b
     };
-    let x_switch = Dd::from(xt) + c * d_a / (2.0 * b);
+    let x_switch = xt + c * d_a / (2.0 * b);
     pieces.push(Piece {
         u: o.u_push,
-        u_scaled: o.sign * a,
+        u_scaled: sign * a,
         duration: push,
-        x_end: oriented(x_switch),
-        v_end: oriented(peak),
+        x_end: sign * x_switch,
+        v_end: sign * peak,
     });
     pieces.push(Piece {
         u: o.u_brake,
-        u_scaled: -o.sign * b,
+        u_scaled: -sign * b,
         duration: brake,
-        x_end: oriented(Dd::from(xt)),
-        v_end: oriented(Dd::from(vt)),
+        x_end: sign * xt,
+        v_end: sign * vt,
     });
 }
 
-/// The arcs in the problem's units: times accumulated in double-double, every value
-/// rounded once and scaled back, the last arc ending exactly at the target and the
-/// braking arc exactly at its limit. Fails when any value, or the farthest point of an
-/// arc that turns, is beyond the `f64` range.
+/// The arcs in the problem's units: each value scaled back, the last arc ending
+/// exactly at the target and the braking arc exactly at its limit. Fails when any
+/// value, or the farthest point of an arc that turns, is beyond the `f64` range.
 fn arcs_from_pieces(
     problem: &Problem,
     units: &Units,
@@ -308,42 +359,38 @@ fn arcs_from_pieces(
 ) -> Result<Solution, SolveError> {
     let target = problem.target();
     let mut arcs = [EMPTY_ARC; MAX_ARCS];
-    let mut t = Dd::ZERO;
+    let mut t = 0.0;
+    let mut t_start = 0.0;
     let (mut x_start, mut v_start) = (problem.x0(), problem.v0());
     let (mut x_scaled, mut v_scaled) = (units.to_x(x_start), units.to_v(v_start));
     for (index, piece) in pieces.iter().enumerate() {
-        let t_end = t + piece.duration;
+        t += piece.duration;
+        let t_end = units.restore_t(t);
         let last = index + 1 == pieces.len;
         let (x_end, v_end) = if last {
             (target.x(), target.v())
         } else {
-            (
-                units.restore_x(piece.x_end.value()),
-                units.restore_v(piece.v_end.value()),
-            )
+            (units.restore_x(piece.x_end), units.restore_v(piece.v_end))
         };
-        let arc = Arc {
+        check_finite(t_end, "t_final")?;
+        check_finite(x_end, "x")?;
+        check_finite(v_end, "v")?;
+        if piece.u_scaled != 0.0 && v_scaled * piece.v_end < 0.0 {
+            // The arc turns (v = 0) at its farthest point: x_s − v_s²/(2u).
+            let turn = x_scaled - v_scaled * (v_scaled / (2.0 * piece.u_scaled));
+            check_finite(units.restore_x(turn), "x")?;
+        }
+        arcs[index] = Arc {
             u: piece.u,
-            t_start: units.restore_t(t.value()),
-            t_end: units.restore_t(t_end.value()),
+            t_start,
+            t_end,
             x_start,
             v_start,
             x_end,
             v_end,
         };
-        check_finite(arc.t_end, "t_final")?;
-        check_finite(arc.x_end, "x")?;
-        check_finite(arc.v_end, "v")?;
-        let v_end_scaled = piece.v_end.value();
-        if piece.u_scaled != 0.0 && v_scaled * v_end_scaled < 0.0 {
-            // The arc turns (v = 0) at its farthest point: x_s − v_s²/(2u).
-            let turn = x_scaled - v_scaled * (v_scaled / (2.0 * piece.u_scaled));
-            check_finite(units.restore_x(turn), "x")?;
-        }
-        arcs[index] = arc;
-        (x_start, v_start) = (x_end, v_end);
-        (x_scaled, v_scaled) = (piece.x_end.value(), v_end_scaled);
-        t = t_end;
+        (x_start, v_start, t_start) = (x_end, v_end, t_end);
+        (x_scaled, v_scaled) = (piece.x_end, piece.v_end);
     }
     Ok(Solution::from_arcs(*problem, &arcs[..pieces.len]))
 }

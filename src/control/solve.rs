@@ -463,25 +463,24 @@ impl Units {
     /// |xT| and the braking distances v²/(2·min(a, b)) of v0 and vT ≈ 1.
     pub(crate) fn for_general(problem: &Problem) -> Units {
         let (a, b) = (problem.u_max(), -problem.u_min());
-        let u_big = a.max(b).log2();
-        let u_small = a.min(b).log2();
-        let log = |value: f64| {
-            if value == 0.0 {
-                f64::NEG_INFINITY
-            } else {
-                value.abs().log2()
-            }
-        };
+        let u_big = exponent(a.max(b));
+        let u_small = exponent(a.min(b));
         let (start, target) = (problem.start(), problem.target());
-        let mut length = log(start.x()).max(log(target.x()));
         // Not the limits: one far beyond the path would shrink every other number to
         // nothing; the path's own speeds (start, target, peak) are what matter.
+        let mut length = exponent(start.x()).max(exponent(target.x()));
         for v in [start.v(), target.v()] {
-            length = length.max(2.0 * log(v) - u_small - 1.0);
+            if v != 0.0 {
+                length = length.max(2 * exponent(v) - u_small - 1);
+            }
         }
-        let length = if length.is_finite() { length } else { 0.0 };
-        let p = length.round().clamp(-3200.0, 3200.0) as i32;
-        let q = ((f64::from(p) - u_big) / 2.0).round() as i32;
+        if length == i32::MIN {
+            length = 0;
+        }
+        let p = length.clamp(-3200, 3200);
+        // p − u_big is within about ±6300: no overflow, and halving rounds toward −∞,
+        // which only changes the time unit by a factor of two.
+        let q = (p - u_big).div_euclid(2);
         Units { p, q }
     }
 
@@ -505,6 +504,22 @@ impl Units {
     }
 }
 
+/// ⌊log₂|x|⌋ for a finite non-zero x (subnormals included), `i32::MIN` for 0, read
+/// off the bits: the general solver's units need no more than the binary exponent.
+pub(crate) fn exponent(x: f64) -> i32 {
+    let bits = x.to_bits() & !(1 << 63);
+    if bits == 0 {
+        return i32::MIN;
+    }
+    let biased = (bits >> 52) as i32;
+    if biased == 0 {
+        // Subnormal: the exponent of the leading set bit of the fraction.
+        -1011 - (bits.leading_zeros() as i32)
+    } else {
+        biased - 1023
+    }
+}
+
 /// x · 2^k, in steps that stay inside the normal range, so the only rounding is the
 /// final one (into the subnormals or to infinity).
 pub(crate) fn ldexp(mut x: f64, mut k: i32) -> f64 {
@@ -525,6 +540,18 @@ pub(crate) fn ldexp(mut x: f64, mut k: i32) -> f64 {
 #[cfg(test)]
 mod tests {
     use super::*;
+
+    #[test]
+    fn the_exponent_is_the_floor_of_the_binary_logarithm() {
+        for x in [1.0, 1.5, 2.0, 3.0, 0.75, 1e300, 1e-300, f64::MIN_POSITIVE] {
+            assert_eq!(exponent(x), x.log2().floor() as i32, "{x}");
+            assert_eq!(exponent(-x), exponent(x));
+        }
+        assert_eq!(exponent(f64::MAX), 1023);
+        assert_eq!(exponent(f64::from_bits(1)), -1074);
+        assert_eq!(exponent(f64::from_bits(3)), -1073);
+        assert_eq!(exponent(0.0), i32::MIN);
+    }
 
     #[test]
     fn ldexp_is_exact_across_the_range() {

@@ -137,6 +137,7 @@ def ruckig_time(p):
 
 def main():
     cases = failures = 0
+    worst_case = None
     worst = 0.0
     ruckig = {"agree": 0, "differ": 0, "refused": 0, "missing": 0}
     ruckig_worst = 0.0
@@ -164,7 +165,10 @@ def main():
             continue
         scale = max(abs(expected), mpf("1e-300"))
         error = float(abs(got - expected) / scale)
-        worst = max(worst, error)
+        if error > worst:
+            worst, worst_case = error, {"problem": inputs(p), "t_final": case["t_final"],
+                                        "oracle": mpmath.nstr(expected, 25),
+                                        "profile": p.get("profile")}
         if error > 1e-12:
             failures += 1
             if len(bad) < 20:
@@ -198,7 +202,7 @@ def main():
                                    "ruckig": other, "oracle": mpmath.nstr(expected, 20),
                                    "reason": reason})
     print(json.dumps({
-        "cases": cases, "failures": failures, "worst_relative_error": worst,
+        "cases": cases, "failures": failures, "worst_relative_error": worst, "worst_case": worst_case,
         "ruckig": ruckig, "ruckig_worst_relative_error": ruckig_worst,
         "failing": bad, "ruckig_differ_reasons": reasons, "ruckig_differs": differ, "ruckig_refused": refused,
     }, indent=1))
