@@ -39,6 +39,10 @@ OPTIONS:
                               address). Behind a reverse proxy, limit at the proxy.
     --rate-burst N            requests a client address may send at once under
                               --rate-limit (env BANGBANG_RATE_BURST; default 2 × N)
+    --cache-max-age SECS      how long browsers and shared caches may keep a GET answer
+                              of the API (Cache-Control: public, max-age); 0 for no-cache,
+                              revalidate every time (env BANGBANG_CACHE_MAX_AGE; default
+                              86400, a day)
     -h, --help                print this help
     -V, --version             print the version
 
@@ -101,6 +105,18 @@ impl Setting {
             .ok_or_else(|| format!("{source} must be a positive number of seconds (got {text:?})"))
     }
 
+    fn whole_seconds(&self, default: Duration) -> Result<Duration, String> {
+        let Some((source, text)) = self.get() else {
+            return Ok(default);
+        };
+        text.trim()
+            .parse::<u64>()
+            .map(Duration::from_secs)
+            .map_err(|_| {
+                format!("{source} must be a whole number of seconds from 0 (got {text:?})")
+            })
+    }
+
     fn count(&self, default: usize) -> Result<usize, String> {
         let Some((source, text)) = self.get() else {
             return Ok(default);
@@ -122,6 +138,7 @@ fn parse_args(args: impl Iterator<Item = String>) -> Result<Command, String> {
     let mut shutdown_grace = Setting::new("--shutdown-grace", "BANGBANG_SHUTDOWN_GRACE");
     let mut rate_limit = Setting::new("--rate-limit", "BANGBANG_RATE_LIMIT");
     let mut rate_burst = Setting::new("--rate-burst", "BANGBANG_RATE_BURST");
+    let mut cache_max_age = Setting::new("--cache-max-age", "BANGBANG_CACHE_MAX_AGE");
     let mut command = None;
     let mut args = args.peekable();
     while let Some(arg) = args.next() {
@@ -144,6 +161,7 @@ fn parse_args(args: impl Iterator<Item = String>) -> Result<Command, String> {
             "--shutdown-grace" => &mut shutdown_grace,
             "--rate-limit" => &mut rate_limit,
             "--rate-burst" => &mut rate_burst,
+            "--cache-max-age" => &mut cache_max_age,
             _ => return Err(format!("unexpected argument {arg:?}")),
         };
         let value = match inline {
@@ -197,6 +215,7 @@ fn parse_args(args: impl Iterator<Item = String>) -> Result<Command, String> {
             max_concurrent_requests: max_concurrent.count(app_defaults.max_concurrent_requests)?,
             request_timeout: request_timeout.seconds(app_defaults.request_timeout)?,
             rate_limit,
+            cache_max_age: cache_max_age.whole_seconds(app_defaults.cache_max_age)?,
             ..app_defaults
         },
         server: server::ServerConfig {
@@ -368,6 +387,17 @@ mod tests {
         assert_eq!(options.server.header_read_timeout, Duration::from_secs(1));
         assert_eq!(options.server.shutdown_grace, Duration::from_secs(3));
         assert_eq!(options.app.rate_limit, None, "off unless asked for");
+        assert_eq!(options.app.cache_max_age, Duration::from_secs(86_400));
+    }
+
+    #[test]
+    fn the_cache_max_age_is_whole_seconds_and_may_be_zero() {
+        for (arg, secs) in [("--cache-max-age=0", 0), ("--cache-max-age=600", 600)] {
+            let Ok(Command::Serve(options)) = parse(&[arg]) else {
+                panic!("{arg} parses");
+            };
+            assert_eq!(options.app.cache_max_age, Duration::from_secs(secs));
+        }
     }
 
     #[test]
@@ -401,6 +431,8 @@ mod tests {
             ),
             (&["--shutdown-grace"][..], "--shutdown-grace"),
             (&["--rate-limit", "0"][..], "--rate-limit"),
+            (&["--cache-max-age", "-1"][..], "--cache-max-age"),
+            (&["--cache-max-age", "1.5"][..], "--cache-max-age"),
             (
                 &["--rate-limit", "2", "--rate-burst", "x"][..],
                 "--rate-burst",
@@ -422,6 +454,8 @@ mod tests {
             "--shutdown-grace",
             "--rate-limit",
             "--rate-burst",
+            "--cache-max-age",
+            "BANGBANG_CACHE_MAX_AGE",
             "healthcheck",
             "BANGBANG_FRAME_ANCESTORS",
         ] {

@@ -1,7 +1,7 @@
 //! The static page, embedded in the binary at build time (so it runs from any directory).
 
 use super::error::{ApiError, ProblemKind};
-use axum::http::{HeaderMap, HeaderValue, StatusCode, Uri, header};
+use axum::http::{HeaderValue, Uri, header};
 use axum::response::{IntoResponse, Response};
 use rust_embed::Embed;
 
@@ -10,8 +10,9 @@ use rust_embed::Embed;
 struct Assets;
 
 /// Serves `static/` at `/`, with `index.html` for directories, a strong ETag from the
-/// file's SHA-256, and `Cache-Control: no-cache` so browsers revalidate (a 304 is cheap).
-pub async fn static_file(uri: Uri, headers: HeaderMap) -> Response {
+/// file's SHA-256, and `Cache-Control: no-cache` so browsers revalidate (a 304 is cheap;
+/// [`super::cache`] answers `If-None-Match`).
+pub async fn static_file(uri: Uri) -> Response {
     let path = uri.path().trim_start_matches('/');
     let path = if path.is_empty() || path.ends_with('/') {
         format!("{path}index.html")
@@ -35,21 +36,6 @@ pub async fn static_file(uri: Uri, headers: HeaderMap) -> Response {
     );
     let etag = HeaderValue::from_str(&etag).unwrap_or(HeaderValue::from_static("\"0\""));
     let cache = HeaderValue::from_static("no-cache");
-    let matches = headers
-        .get(header::IF_NONE_MATCH)
-        .and_then(|value| value.to_str().ok())
-        .is_some_and(|value| {
-            value
-                .split(',')
-                .any(|tag| tag.trim() == etag.to_str().unwrap_or("") || tag.trim() == "*")
-        });
-    if matches {
-        return (
-            StatusCode::NOT_MODIFIED,
-            [(header::ETAG, etag), (header::CACHE_CONTROL, cache)],
-        )
-            .into_response();
-    }
     let mime = HeaderValue::from_str(file.metadata.mimetype())
         .unwrap_or(HeaderValue::from_static("application/octet-stream"));
     (

@@ -4,6 +4,8 @@
 //! its own `router()`, collected here with its OpenAPI paths by `utoipa-axum`.
 
 pub mod assets;
+pub mod cache;
+pub mod compression;
 pub mod error;
 mod panic;
 pub mod params;
@@ -19,13 +21,12 @@ use axum::http::{HeaderValue, Method, StatusCode, header};
 use axum::response::Response;
 use axum::routing::get;
 use error::{ApiError, ProblemKind};
+use std::sync::Arc;
 use std::time::Duration;
 use tower::ServiceBuilder;
 use tower::limit::GlobalConcurrencyLimitLayer;
 use tower::load_shed::LoadShedLayer;
 use tower::timeout::TimeoutLayer;
-use tower_http::CompressionLevel;
-use tower_http::compression::CompressionLayer;
 use tower_http::cors::{Any, CorsLayer};
 use tower_http::set_header::SetResponseHeaderLayer;
 use tower_http::trace::{DefaultOnFailure, TraceLayer};
@@ -52,6 +53,9 @@ pub struct Config {
     /// Per-client-address rate limit (429 with `Retry-After` beyond it); `None`, the
     /// default, for none. See [`ratelimit`].
     pub rate_limit: Option<ratelimit::RateLimit>,
+    /// How long browsers and shared caches may keep a GET API answer without asking
+    /// again (`Cache-Control: public, max-age`); zero for `no-cache`. See [`cache`].
+    pub cache_max_age: Duration,
 }
 
 impl Default for Config {
@@ -62,6 +66,7 @@ impl Default for Config {
             max_concurrent_requests: 512,
             frame_ancestors: "*".to_owned(),
             rate_limit: None,
+            cache_max_age: Duration::from_secs(86_400),
         }
     }
 }
@@ -157,22 +162,22 @@ async fn healthz() -> &'static str {
 /// The whole application.
 pub fn app(config: Config) -> Router {
     let (api, openapi) = api();
-    let docs = Router::from(SwaggerUi::new("/docs").url("/openapi.json", openapi)).layer(
-        SetResponseHeaderLayer::overriding(
+    let cache = Arc::new(cache::CachePolicy::new(&openapi, config.cache_max_age));
+    let docs = Router::from(SwaggerUi::new(cache::DOCS_PREFIX).url(cache::OPENAPI_JSON, openapi))
+        .layer(SetResponseHeaderLayer::overriding(
             header::CONTENT_SECURITY_POLICY,
             security::csp_header(security::docs_csp, &config.frame_ancestors),
-        ),
-    );
+        ));
     let routes = Router::new()
         .merge(api)
         .merge(docs)
         .route("/", get(assets::static_file))
         .fallback(assets::static_file);
-    with_middleware(&config, routes)
+    with_middleware(&config, cache, routes)
 }
 
 /// The middleware stack around `routes`: what every response passes through.
-fn with_middleware(config: &Config, routes: Router) -> Router {
+fn with_middleware(config: &Config, cache: Arc<cache::CachePolicy>, routes: Router) -> Router {
     let cors = CorsLayer::new()
         .allow_origin(Any)
         .allow_methods([Method::GET, Method::POST, Method::HEAD, Method::OPTIONS])
@@ -190,10 +195,17 @@ fn with_middleware(config: &Config, routes: Router) -> Router {
                 .on_failure(DefaultOnFailure::new().level(tracing::Level::DEBUG)),
         )
         .layer(cors)
-        // Browsers always ask for br or gzip. At the default levels compressing a
-        // 1000-sample trajectory took 2.7-3 ms, thirty times the work of computing it;
-        // the fastest levels take a sixth of that for answers about 10% larger.
-        .layer(CompressionLayer::new().quality(CompressionLevel::Fastest))
+        // Caching headers and 304s outside the compression, the identity body's tag
+        // inside it: see `cache`.
+        .layer(axum::middleware::from_fn_with_state(
+            cache.clone(),
+            cache::conditional,
+        ))
+        .layer(compression::layer())
+        .layer(axum::middleware::from_fn_with_state(
+            cache,
+            cache::identity_etag,
+        ))
         .layer(SetResponseHeaderLayer::overriding(
             header::REFERRER_POLICY,
             HeaderValue::from_static("strict-origin-when-cross-origin"),
@@ -286,7 +298,9 @@ mod tests {
                 std::hint::black_box(&empty)[7].to_string()
             }),
         );
-        let app = with_middleware(&Config::default(), routes);
+        let config = Config::default();
+        let cache = cache::CachePolicy::new(&openapi(), config.cache_max_age);
+        let app = with_middleware(&config, Arc::new(cache), routes);
         let request = Request::get("/boom")
             .header(header::ORIGIN, "https://teaching.example")
             .body(Body::empty())

@@ -41,12 +41,17 @@ impl TestApp {
 /// Binds port 0, serves the same application `main` serves, and stops it when the
 /// returned value is dropped.
 pub async fn spawn_app() -> TestApp {
+    spawn_app_with(bangbang::http::Config::default()).await
+}
+
+/// [`spawn_app`] with settings of its own.
+pub async fn spawn_app_with(config: bangbang::http::Config) -> TestApp {
     let listener = tokio::net::TcpListener::bind("127.0.0.1:0")
         .await
         .expect("bind port 0");
     let address = listener.local_addr().expect("bound address");
     let (shutdown, stopped) = tokio::sync::oneshot::channel::<()>();
-    let app = bangbang::http::app(bangbang::http::Config::default());
+    let app = bangbang::http::app(config);
     tokio::spawn(bangbang::server::serve(listener, app, async move {
         let _ = stopped.await;
     }));

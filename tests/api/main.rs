@@ -1,5 +1,6 @@
 //! API tests against the real server on port 0: one binary, one module per concern.
 
+mod caching;
 mod errors;
 mod helpers;
 mod service;

@@ -1,0 +1,297 @@
+//! Caching headers and conditional requests, for every GET in one place.
+//!
+//! A GET API answer is a pure function of its query, so any browser, CDN or shared
+//! cache may keep it: `Cache-Control: public, max-age=N` (`no-cache` when N is 0), a
+//! strong `ETag`, `Vary: Accept-Encoding`, and `If-None-Match` answered with 304.
+//! Errors are `no-store`; POST answers get no caching headers at all.
+//!
+//! **The ETag** is the 128-bit XXH3 hash of the identity body, in hex. It is taken
+//! from the body rather than from the crate version and the query because the body
+//! is what a cache stores: two spellings of one question (`x0=8` and `x0=8.0`, or the
+//! parameters in another order) get one tag, an answer that a new release changes gets
+//! a new one, and no list of "what makes two queries equal" has to be kept beside the
+//! parser. XXH3 is a published, stable algorithm, so every replica running any build
+//! tags an answer alike. Hashing costs a fraction of serializing the answer.
+//!
+//! **Per encoding.** A strong tag names one exact sequence of bytes, so a gzip body
+//! and the identity body cannot share one (RFC 9110 §8.8.1). The tag of an encoded
+//! answer gets the encoding as a suffix: `"<hash>"`, `"<hash>-br"`, `"<hash>-gzip"`.
+//!
+//! Two layers do it, on either side of the compression layer:
+//! * [`identity_etag`], inside it, tags answers that have no tag yet (API answers, the
+//!   Swagger UI and `/openapi.json`) from their identity body;
+//! * [`conditional`], outside it, adds the encoding suffix to any tag (the static
+//!   page's too), sets `Cache-Control` and `Vary`, and turns a 200 whose tag the
+//!   request's `If-None-Match` lists into a 304. The compressed body of such an answer
+//!   is dropped unread, so a 304 costs no compression.
+
+use super::error::{ApiError, ProblemKind};
+use axum::body::Body;
+use axum::extract::{Request, State};
+use axum::http::{HeaderMap, HeaderValue, Method, StatusCode, header};
+use axum::middleware::Next;
+use axum::response::{IntoResponse, Response};
+use std::collections::HashSet;
+use std::sync::Arc;
+use std::time::Duration;
+
+/// Which answers are cached how.
+#[derive(Debug)]
+pub struct CachePolicy {
+    /// `Cache-Control` of a GET API answer (200 or 304).
+    api_cache_control: HeaderValue,
+    /// Paths of the GET API operations.
+    api_paths: HashSet<String>,
+}
+
+/// How a GET request's answer is cached.
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+enum Class {
+    /// A GET API answer: public, for the configured time.
+    Api,
+    /// The Swagger UI and the spec: the same for a given build, but their addresses
+    /// do not name the build, so caches revalidate (a cheap 304) every time.
+    Docs,
+    /// Anything else (the static page tags and marks its own files).
+    Other,
+}
+
+/// Where the Swagger UI and the document it shows are served.
+pub const DOCS_PREFIX: &str = "/docs";
+/// The OpenAPI document, as JSON.
+pub const OPENAPI_JSON: &str = "/openapi.json";
+
+/// `Cache-Control` for `max_age`: `public, max-age=N`, or `no-cache` for 0 (caches
+/// may store the answer but must revalidate it every time).
+pub fn cache_control(max_age: Duration) -> HeaderValue {
+    match max_age.as_secs() {
+        0 => HeaderValue::from_static("no-cache"),
+        secs => HeaderValue::from_str(&format!("public, max-age={secs}"))
+            .unwrap_or(HeaderValue::from_static("no-cache")),
+    }
+}
+
+impl CachePolicy {
+    /// The policy for `doc`'s operations: every GET operation is cached, except those
+    /// tagged `service`, which report on the running server (`/healthz`), not on a
+    /// question.
+    pub fn new(doc: &utoipa::openapi::OpenApi, max_age: Duration) -> CachePolicy {
+        let api_paths = doc
+            .paths
+            .paths
+            .iter()
+            .filter(|(_, item)| {
+                item.get.as_ref().is_some_and(|operation| {
+                    !operation
+                        .tags
+                        .iter()
+                        .flatten()
+                        .any(|tag| tag.as_str() == "service")
+                })
+            })
+            .map(|(path, _)| path.clone())
+            .collect();
+        CachePolicy {
+            api_cache_control: cache_control(max_age),
+            api_paths,
+        }
+    }
+
+    fn class(&self, method: &Method, path: &str) -> Option<Class> {
+        if method != Method::GET && method != Method::HEAD {
+            return None;
+        }
+        Some(if self.api_paths.contains(path) {
+            Class::Api
+        } else if path == OPENAPI_JSON
+            || path
+                .strip_prefix(DOCS_PREFIX)
+                .is_some_and(|rest| rest.is_empty() || rest.starts_with('/'))
+        {
+            Class::Docs
+        } else {
+            Class::Other
+        })
+    }
+}
+
+/// The strong tag of an identity body: its XXH3-128 hash as quoted hex.
+pub fn etag_of(body: &[u8]) -> HeaderValue {
+    let tag = format!("\"{:032x}\"", xxhash_rust::xxh3::xxh3_128(body));
+    HeaderValue::from_str(&tag).unwrap_or(HeaderValue::from_static("\"0\""))
+}
+
+/// Inside the compression layer: tags a 200 API or docs answer that has no `ETag` from
+/// its identity body. A HEAD is answered as the GET it stands for, so both carry the
+/// same tag, then its body is dropped.
+pub async fn identity_etag(
+    State(policy): State<Arc<CachePolicy>>,
+    mut request: Request,
+    next: Next,
+) -> Response {
+    let method = request.method().clone();
+    if !matches!(
+        policy.class(&method, request.uri().path()),
+        Some(Class::Api | Class::Docs)
+    ) {
+        return next.run(request).await;
+    }
+    if method == Method::HEAD {
+        *request.method_mut() = Method::GET;
+    }
+    let response = next.run(request).await;
+    if response.status() != StatusCode::OK || response.headers().contains_key(header::ETAG) {
+        return response;
+    }
+    let (mut parts, body) = response.into_parts();
+    let bytes = match axum::body::to_bytes(body, usize::MAX).await {
+        Ok(bytes) => bytes,
+        Err(err) => {
+            return ApiError::new(ProblemKind::Internal, format!("reading an answer: {err}"))
+                .into_response();
+        }
+    };
+    parts.headers.insert(header::ETAG, etag_of(&bytes));
+    let body = if method == Method::HEAD {
+        parts
+            .headers
+            .insert(header::CONTENT_LENGTH, HeaderValue::from(bytes.len()));
+        Body::empty()
+    } else {
+        Body::from(bytes)
+    };
+    Response::from_parts(parts, body)
+}
+
+/// Outside the compression layer: the encoding suffix of the tag, `Cache-Control`,
+/// `Vary`, and 304 for a GET or HEAD whose `If-None-Match` lists the tag.
+pub async fn conditional(
+    State(policy): State<Arc<CachePolicy>>,
+    request: Request,
+    next: Next,
+) -> Response {
+    let Some(class) = policy.class(request.method(), request.uri().path()) else {
+        return next.run(request).await;
+    };
+    let if_none_match = request.headers().get(header::IF_NONE_MATCH).cloned();
+    let mut response = next.run(request).await;
+    let status = response.status();
+    let headers = response.headers_mut();
+    if status != StatusCode::OK {
+        if class == Class::Api && (status.is_client_error() || status.is_server_error()) {
+            headers.insert(header::CACHE_CONTROL, HeaderValue::from_static("no-store"));
+        }
+        return response;
+    }
+    match class {
+        Class::Api => {
+            headers.insert(header::CACHE_CONTROL, policy.api_cache_control.clone());
+        }
+        Class::Docs => {
+            headers.insert(header::CACHE_CONTROL, HeaderValue::from_static("no-cache"));
+        }
+        Class::Other => {}
+    }
+    let Some(etag) = headers
+        .get(header::ETAG)
+        .and_then(|tag| encoded_tag(tag, headers))
+    else {
+        return response;
+    };
+    headers.insert(header::ETAG, etag.clone());
+    if !varies_on_accept_encoding(headers) {
+        headers.append(header::VARY, HeaderValue::from_static("accept-encoding"));
+    }
+    if if_none_match.is_some_and(|list| lists(&list, &etag)) {
+        return not_modified(response);
+    }
+    response
+}
+
+/// The tag of the representation sent: the identity tag, with `-<encoding>` inside the
+/// quotes when the body is encoded. `None` for a weak or malformed tag.
+fn encoded_tag(tag: &HeaderValue, headers: &HeaderMap) -> Option<HeaderValue> {
+    let tag = tag.to_str().ok()?;
+    let opaque = tag.strip_prefix('"')?.strip_suffix('"')?;
+    match headers
+        .get(header::CONTENT_ENCODING)
+        .and_then(|encoding| encoding.to_str().ok())
+    {
+        None | Some("identity") => HeaderValue::from_str(tag).ok(),
+        Some(encoding) => HeaderValue::from_str(&format!("\"{opaque}-{encoding}\"")).ok(),
+    }
+}
+
+fn varies_on_accept_encoding(headers: &HeaderMap) -> bool {
+    headers.get_all(header::VARY).iter().any(|value| {
+        value.to_str().is_ok_and(|value| {
+            value.split(',').any(|name| {
+                name.trim().eq_ignore_ascii_case("accept-encoding") || name.trim() == "*"
+            })
+        })
+    })
+}
+
+/// Whether an `If-None-Match` list names `etag`, by the weak comparison RFC 9110
+/// §13.1.2 prescribes for it (`W/` is ignored), or is `*`.
+fn lists(if_none_match: &HeaderValue, etag: &HeaderValue) -> bool {
+    let Ok(list) = if_none_match.to_str() else {
+        return false;
+    };
+    let etag = etag.to_str().unwrap_or_default();
+    let etag = etag.strip_prefix("W/").unwrap_or(etag);
+    list.split(',').map(str::trim).any(|candidate| {
+        candidate == "*" || candidate.strip_prefix("W/").unwrap_or(candidate) == etag
+    })
+}
+
+/// A 304 for `response`: its headers without those of the body (RFC 9110 §15.4.5
+/// keeps `ETag`, `Cache-Control`, `Vary` and the rest), and no body.
+fn not_modified(response: Response) -> Response {
+    let (mut parts, _unread) = response.into_parts();
+    parts.status = StatusCode::NOT_MODIFIED;
+    for name in [
+        header::CONTENT_LENGTH,
+        header::CONTENT_TYPE,
+        header::CONTENT_ENCODING,
+    ] {
+        parts.headers.remove(name);
+    }
+    Response::from_parts(parts, Body::empty())
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    fn value(text: &str) -> HeaderValue {
+        HeaderValue::from_str(text).expect("a header value")
+    }
+
+    #[test]
+    fn if_none_match_compares_weakly_and_accepts_lists_and_a_star() {
+        let tag = value("\"abc-br\"");
+        assert!(lists(&value("\"abc-br\""), &tag));
+        assert!(lists(&value("W/\"abc-br\""), &tag));
+        assert!(lists(&value("\"x\", \"abc-br\""), &tag));
+        assert!(lists(&value("*"), &tag));
+        assert!(!lists(&value("\"abc\""), &tag), "the identity tag differs");
+        assert!(!lists(&value("\"abc-gzip\""), &tag));
+    }
+
+    #[test]
+    fn an_encoded_body_gets_its_own_tag() {
+        let mut headers = HeaderMap::new();
+        let tag = value("\"abc\"");
+        assert_eq!(encoded_tag(&tag, &headers), Some(value("\"abc\"")));
+        headers.insert(header::CONTENT_ENCODING, value("gzip"));
+        assert_eq!(encoded_tag(&tag, &headers), Some(value("\"abc-gzip\"")));
+        assert_eq!(encoded_tag(&value("W/\"abc\""), &headers), None);
+    }
+
+    #[test]
+    fn a_max_age_of_zero_means_revalidate_every_time() {
+        assert_eq!(cache_control(Duration::ZERO), "no-cache");
+        assert_eq!(cache_control(Duration::from_secs(60)), "public, max-age=60");
+    }
+}
