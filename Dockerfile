@@ -2,11 +2,23 @@
 # Build stage: compile the release binary (static files are embedded in it).
 FROM rust:1.95-slim-bookworm AS build
 WORKDIR /src
+# The dependencies first, in a layer of their own that is rebuilt only when
+# Cargo.toml or Cargo.lock change: a stand-in crate with the same manifest (every
+# target it names must exist) builds them all.
 COPY Cargo.toml Cargo.lock ./
+RUN mkdir -p src benches \
+    && echo 'fn main() {}' > src/main.rs \
+    && touch src/lib.rs \
+    && for bench in control api open_loop; do echo 'fn main() {}' > "benches/$bench.rs"; done \
+    && cargo build --release --locked --bin bangbang \
+    && rm -rf src benches
+# Then the crate itself. COPY keeps the files' times, which may be older than the
+# stand-in's build: touch them so cargo rebuilds the crate.
 COPY src ./src
 COPY static ./static
 COPY benches ./benches
-RUN cargo build --release --locked --bin bangbang
+RUN touch src/lib.rs src/main.rs \
+    && cargo build --release --locked --bin bangbang
 
 # Run stage: just the binary, as an unprivileged user.
 FROM debian:bookworm-slim

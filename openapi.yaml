@@ -212,7 +212,7 @@ paths:
           format: double
           default: 0.01
           maximum: 1000
-          minimum: 1e-6
+          minimum: 1.0e-6
       - name: samples
         in: query
         description: Output points, evenly spaced over the duration, both ends included.
@@ -232,7 +232,7 @@ paths:
           format: double
           default: 0.05
           maximum: 1000
-          minimum: 1e-6
+          minimum: 1.0e-6
       - name: handover_radius
         in: query
         description: Hand-over radius in the (x, v) plane; used by `hybrid` only.
@@ -242,7 +242,7 @@ paths:
           format: double
           default: 0.1
           maximum: 1000
-          minimum: 1e-6
+          minimum: 1.0e-6
       responses:
         '200':
           description: The simulation
@@ -379,7 +379,7 @@ paths:
           type: number
           format: double
           maximum: 1000000000000
-          minimum: 1e-12
+          minimum: 1.0e-12
         example: 3
       responses:
         '200':
@@ -529,7 +529,7 @@ paths:
           type: number
           format: double
           maximum: 1000000000000
-          minimum: 1e-12
+          minimum: 1.0e-12
         example: 3
       - name: samples
         in: query
@@ -853,7 +853,7 @@ components:
           description: Hand-over radius in the (x, v) plane; used by `hybrid` only.
           default: 0.1
           maximum: 1000
-          minimum: 1e-6
+          minimum: 1.0e-6
         noise_std:
           type: number
           format: double
@@ -896,7 +896,7 @@ components:
           description: Radius of the goal region √(x² + v²) ≤ tolerance, for settle_time.
           default: 0.01
           maximum: 1000
-          minimum: 1e-6
+          minimum: 1.0e-6
         u_max:
           type: number
           format: double
@@ -924,7 +924,7 @@ components:
           description: Boundary-layer width in σ units (m); used by `boundary_layer` only.
           default: 0.05
           maximum: 1000
-          minimum: 1e-6
+          minimum: 1.0e-6
         x0:
           type: number
           format: double
@@ -1134,7 +1134,7 @@ components:
           description: 'Actuator bound u_max (m/s²): the control takes values in [−u_max, u_max].'
           example: 3
           maximum: 1000000000000
-          minimum: 1e-12
+          minimum: 1.0e-12
         v0:
           type: number
           format: double
@@ -1219,7 +1219,7 @@ components:
           description: Actuator bound u_max (m/s²).
           example: 3
           maximum: 1000000000000
-          minimum: 1e-12
+          minimum: 1.0e-12
         v0:
           type: number
           format: double

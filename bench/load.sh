@@ -86,6 +86,7 @@ base="$(sed -n 's/^listening on //p' "$scratch/stdout")"
 endpoints=(
   "/healthz|identity"
   "/solve?x0=8&v0=2&u_max=3|identity"
+  "/solve?x0=8&v0=2&u_max=3|br"
   "/trajectory?x0=8&v0=2&u_max=3&samples=1000|identity"
 )
 if [ "$(curl -s -o /dev/null -w '%{http_code}' "$base/simulate?x0=8&v0=2&u_max=3")" = 200 ]; then

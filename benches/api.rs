@@ -1,7 +1,7 @@
 //! The HTTP layer: serializing a 1000-point trajectory, and whole requests through
 //! the application (`Router::oneshot`: routing, parsing, middleware, body; no sockets).
 //!
-//! `cargo bench --bench api`; the figures are in the README's Performance section.
+//! `cargo bench --bench api`; the figures are in `bench/README.md`.
 
 use axum::body::Body;
 use axum::http::Request;
@@ -35,6 +35,12 @@ fn requests(c: &mut Criterion) {
             "GET /solve (in process)",
             "/solve?x0=8&v0=2&u_max=3",
             "identity",
+        ),
+        // What every browser sends: issue 12 asks for at least 0.9x the above.
+        (
+            "GET /solve, br (in process)",
+            "/solve?x0=8&v0=2&u_max=3",
+            "br",
         ),
         (
             "GET /trajectory 1000 samples (in process)",

@@ -13,6 +13,7 @@ pub mod ratelimit;
 pub mod security;
 pub mod simulate;
 pub mod solve;
+pub mod yaml;
 
 use axum::Router;
 use axum::error_handling::HandleErrorLayer;
@@ -143,9 +144,13 @@ pub fn openapi() -> utoipa::openapi::OpenApi {
     api().1
 }
 
-/// The OpenAPI document as YAML, as `bangbang openapi` prints it.
+/// The OpenAPI document as YAML, as `bangbang openapi` prints it, with its numbers
+/// written so that YAML 1.1 readers read them as numbers too (see [`yaml`]).
 pub fn openapi_yaml() -> Result<String, String> {
-    openapi().to_yaml().map_err(|err| err.to_string())
+    openapi()
+        .to_yaml()
+        .map(|yaml| yaml::yaml_1_1_numbers(&yaml))
+        .map_err(|err| err.to_string())
 }
 
 /// Liveness.
