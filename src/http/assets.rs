@@ -9,9 +9,7 @@ use rust_embed::Embed;
 #[folder = "static/"]
 struct Assets;
 
-/// Serves `static/` at `/`, with `index.html` for directories, a strong ETag from the
-/// file's SHA-256, and `Cache-Control: no-cache` so browsers revalidate (a 304 is cheap;
-/// [`super::cache`] answers `If-None-Match`).
+/// Serves `static/` at `/`, with `index.html` for directories.
 pub async fn static_file(uri: Uri) -> Response {
     let path = uri.path().trim_start_matches('/');
     let path = if path.is_empty() || path.ends_with('/') {
@@ -19,13 +17,20 @@ pub async fn static_file(uri: Uri) -> Response {
     } else {
         path.to_owned()
     };
-    let Some(file) = Assets::get(&path) else {
-        return ApiError::new(
+    embedded(&path).unwrap_or_else(|| {
+        ApiError::new(
             ProblemKind::NotFound,
             format!("no resource at {}", uri.path()),
         )
-        .into_response();
-    };
+        .into_response()
+    })
+}
+
+/// The embedded file at `path` (relative to `static/`), with its type, a strong ETag
+/// from its SHA-256, and `Cache-Control: no-cache` so browsers revalidate (a 304 is
+/// cheap; [`super::cache`] answers `If-None-Match`). `None` if there is no such file.
+pub fn embedded(path: &str) -> Option<Response> {
+    let file = Assets::get(path)?;
     let etag = format!(
         "\"{}\"",
         file.metadata
@@ -35,18 +40,19 @@ pub async fn static_file(uri: Uri) -> Response {
             .collect::<String>()
     );
     let etag = HeaderValue::from_str(&etag).unwrap_or(HeaderValue::from_static("\"0\""));
-    let cache = HeaderValue::from_static("no-cache");
     let mime = HeaderValue::from_str(file.metadata.mimetype())
         .unwrap_or(HeaderValue::from_static("application/octet-stream"));
-    (
-        [
-            (header::CONTENT_TYPE, mime),
-            (header::ETAG, etag),
-            (header::CACHE_CONTROL, cache),
-        ],
-        file.data,
+    Some(
+        (
+            [
+                (header::CONTENT_TYPE, mime),
+                (header::ETAG, etag),
+                (header::CACHE_CONTROL, HeaderValue::from_static("no-cache")),
+            ],
+            file.data,
+        )
+            .into_response(),
     )
-        .into_response()
 }
 
 /// Names of all embedded files (for tests and the page-weight check).

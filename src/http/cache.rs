@@ -25,6 +25,7 @@
 //!   request's `If-None-Match` lists into a 304. The compressed body of such an answer
 //!   is dropped unread, so a 304 costs no compression.
 
+use super::docs::{DOCS_PREFIX, OPENAPI_JSON};
 use super::error::{ApiError, ProblemKind};
 use axum::body::Body;
 use axum::extract::{Request, State};
@@ -55,11 +56,6 @@ enum Class {
     /// Anything else (the static page tags and marks its own files).
     Other,
 }
-
-/// Where the Swagger UI and the document it shows are served.
-pub const DOCS_PREFIX: &str = "/docs";
-/// The OpenAPI document, as JSON.
-pub const OPENAPI_JSON: &str = "/openapi.json";
 
 /// `Cache-Control` for `max_age`: `public, max-age=N`, or `no-cache` for 0 (caches
 /// may store the answer but must revalidate it every time).

@@ -6,6 +6,7 @@
 pub mod assets;
 pub mod cache;
 pub mod compression;
+pub mod docs;
 pub mod error;
 mod panic;
 pub mod params;
@@ -33,7 +34,6 @@ use tower_http::set_header::SetResponseHeaderLayer;
 use tower_http::trace::{DefaultOnFailure, TraceLayer};
 use utoipa::OpenApi;
 use utoipa_axum::router::OpenApiRouter;
-use utoipa_swagger_ui::SwaggerUi;
 
 /// Largest accepted request body.
 pub const BODY_LIMIT_BYTES: usize = 16 * 1024;
@@ -168,11 +168,10 @@ async fn healthz() -> &'static str {
 pub fn app(config: Config) -> Router {
     let (api, openapi) = api();
     let cache = Arc::new(cache::CachePolicy::new(&openapi, config.cache_max_age));
-    let docs = Router::from(SwaggerUi::new(cache::DOCS_PREFIX).url(cache::OPENAPI_JSON, openapi))
-        .layer(SetResponseHeaderLayer::overriding(
-            header::CONTENT_SECURITY_POLICY,
-            security::csp_header(security::docs_csp, &config.frame_ancestors),
-        ));
+    let docs = docs::router(&openapi).layer(SetResponseHeaderLayer::overriding(
+        header::CONTENT_SECURITY_POLICY,
+        security::csp_header(security::docs_csp, &config.frame_ancestors),
+    ));
     let routes = Router::new()
         .merge(api)
         .merge(docs)

@@ -234,11 +234,14 @@ async fn a_cache_max_age_of_zero_asks_caches_to_revalidate_every_time() {
 #[tokio::test]
 async fn the_swagger_ui_assets_and_the_spec_are_tagged_and_revalidated() {
     let app = spawn_app().await;
-    for path in [
-        "/docs/",
-        "/docs/swagger-ui.css",
-        "/docs/swagger-ui-bundle.js",
-        "/openapi.json",
+    // Swagger UI's files and the spec are tagged by the XXH3 of their body; the page
+    // that wraps Swagger UI, like the other page files, by its SHA-256.
+    for (path, tagged_by_xxh3) in [
+        ("/docs/", false),
+        ("/docs/docs.js", false),
+        ("/docs/swagger-ui.css", true),
+        ("/docs/swagger-ui-bundle.js", true),
+        ("/openapi.json", true),
     ] {
         for encoding in ["identity", "br"] {
             let first = get(&app, path, &[("accept-encoding", encoding)]).await;
@@ -250,8 +253,13 @@ async fn the_swagger_ui_assets_and_the_spec_are_tagged_and_revalidated() {
             let identity_tag = xxh3_tag(&body);
             let tag = first.header("etag").expect("a tag");
             assert!(
-                tag.starts_with(identity_tag.trim_end_matches('"')),
+                !tagged_by_xxh3 || tag.starts_with(identity_tag.trim_end_matches('"')),
                 "{path} {encoding}: {tag} is of the identity body"
+            );
+            assert_eq!(
+                tag.ends_with("-br\""),
+                first.header("content-encoding") == Some("br"),
+                "{path} {encoding}: {tag}"
             );
             assert_eq!(first.header("cache-control"), Some("no-cache"), "{path}");
             let again = get(

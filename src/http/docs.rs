@@ -1,0 +1,108 @@
+//! The API documentation: the OpenAPI document at `/openapi.json` and Swagger UI at
+//! `/docs/`.
+//!
+//! Swagger UI's own files (scripts, stylesheet) are the ones `utoipa-swagger-ui`
+//! vendors; the page that wraps them is ours (`static/docs/`): a viewport for phones,
+//! the layout without the "explore" bar (its URL box is unlabelled and the spec is
+//! fixed anyway), no deep links inside the operation buttons (a link in a button is a
+//! control nested in a control), a stylesheet that gives the badges enough contrast,
+//! and a name for the theme button. `tests/browser/axe.rs` holds the page to that.
+
+use super::assets;
+use super::error::{ApiError, ProblemKind};
+use axum::Router;
+use axum::extract::Path;
+use axum::http::{HeaderValue, header};
+use axum::response::{IntoResponse, Redirect, Response};
+use axum::routing::get;
+use bytes::Bytes;
+use std::sync::Arc;
+
+/// Where Swagger UI is served.
+pub const DOCS_PREFIX: &str = "/docs";
+/// The OpenAPI document, as JSON.
+pub const OPENAPI_JSON: &str = "/openapi.json";
+
+/// `/openapi.json`, `/docs` (a redirect to `/docs/`) and everything under `/docs/`.
+pub fn router(openapi: &utoipa::openapi::OpenApi) -> Router {
+    // Serialized once: the document does not change while the server runs.
+    let document = match serde_json::to_vec(openapi) {
+        Ok(json) => Ok(Bytes::from(json)),
+        Err(err) => Err(err.to_string()),
+    };
+    let config = Arc::new(utoipa_swagger_ui::Config::new([OPENAPI_JSON]));
+    let file_config = config.clone();
+    Router::new()
+        .route(
+            OPENAPI_JSON,
+            get(move || {
+                let document = document.clone();
+                async move {
+                    match document {
+                        Ok(json) => (
+                            [(
+                                header::CONTENT_TYPE,
+                                HeaderValue::from_static("application/json"),
+                            )],
+                            json,
+                        )
+                            .into_response(),
+                        Err(err) => ApiError::new(
+                            ProblemKind::Internal,
+                            format!("cannot serialize the OpenAPI document: {err}"),
+                        )
+                        .into_response(),
+                    }
+                }
+            }),
+        )
+        .route(
+            DOCS_PREFIX,
+            get(|| async { Redirect::permanent(&format!("{DOCS_PREFIX}/")) }),
+        )
+        .route(
+            &format!("{DOCS_PREFIX}/"),
+            get(move || docs_file(String::new(), config.clone())),
+        )
+        .route(
+            &format!("{DOCS_PREFIX}/{{*file}}"),
+            get(move |Path(file): Path<String>| docs_file(file, file_config.clone())),
+        )
+}
+
+/// A file of the docs: ours from `static/docs/` if there is one by that name, else
+/// one of Swagger UI's.
+async fn docs_file(file: String, config: Arc<utoipa_swagger_ui::Config<'static>>) -> Response {
+    let file = if file.is_empty() {
+        "index.html"
+    } else {
+        file.as_str()
+    };
+    if let Some(ours) = assets::embedded(&format!("docs/{file}")) {
+        return ours;
+    }
+    match utoipa_swagger_ui::serve(file, config) {
+        Ok(Some(vendored)) => {
+            let content_type = HeaderValue::from_str(&vendored.content_type)
+                .unwrap_or(HeaderValue::from_static("application/octet-stream"));
+            let mut response =
+                ([(header::CONTENT_TYPE, content_type)], vendored.bytes).into_response();
+            if vendored.gzpipped {
+                response
+                    .headers_mut()
+                    .insert(header::CONTENT_ENCODING, HeaderValue::from_static("gzip"));
+            }
+            response
+        }
+        Ok(None) => ApiError::new(
+            ProblemKind::NotFound,
+            format!("no resource at {DOCS_PREFIX}/{file}"),
+        )
+        .into_response(),
+        Err(err) => ApiError::new(
+            ProblemKind::Internal,
+            format!("cannot serve {DOCS_PREFIX}/{file}: {err}"),
+        )
+        .into_response(),
+    }
+}

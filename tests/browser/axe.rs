@@ -1,0 +1,129 @@
+//! Accessibility: axe-core's serious and critical findings, at desktop and phone width.
+//!
+//! axe-core comes from npm (`.ci/run` installs it into `.ci/node_modules`; the
+//! `AXE_CORE_JS` environment variable may point at another `axe.min.js`) and is
+//! injected through WebDriver, so the page itself carries nothing for the test.
+//! [`axe_findings`] is meant for every page: `/docs/` here, `/` and `/embed` too.
+
+use crate::harness::{Page, with_page};
+use crate::page::{execute, execute_async, save_screenshot, wait_for};
+use serde_json::{Value, json};
+use std::path::PathBuf;
+
+/// The widths axe is run at: a desktop window, and a phone held upright.
+pub const VIEWPORTS: [(&str, u32, u32, bool); 2] =
+    [("desktop", 1280, 800, false), ("phone", 390, 844, true)];
+
+/// axe-core's source, or `None` (with a notice) where it is not installed, which
+/// under `CI` is a failure.
+pub fn axe_source() -> Option<String> {
+    let path = std::env::var_os("AXE_CORE_JS")
+        .map(PathBuf::from)
+        .unwrap_or_else(|| {
+            PathBuf::from(env!("CARGO_MANIFEST_DIR")).join(".ci/node_modules/axe-core/axe.min.js")
+        });
+    match std::fs::read_to_string(&path) {
+        Ok(source) => Some(source),
+        Err(err) => {
+            let message = format!(
+                "axe-core is not at {} ({err}): npm install --prefix .ci axe-core",
+                path.display()
+            );
+            assert!(std::env::var_os("CI").is_none(), "{message}, and CI is set");
+            eprintln!("SKIPPED: {message}");
+            None
+        }
+    }
+}
+
+/// Emulates a viewport of `width` x `height` CSS pixels (`mobile` also emulates a
+/// phone's handling of the viewport meta tag).
+pub async fn set_viewport(page: &Page, width: u32, height: u32, mobile: bool) {
+    page.cdp(
+        "Emulation.setDeviceMetricsOverride",
+        json!({ "width": width, "height": height, "deviceScaleFactor": if mobile { 3 } else { 1 }, "mobile": mobile }),
+    )
+    .await;
+}
+
+/// The serious and critical axe findings on the page now shown, each as
+/// `{id, impact, help, nodes}` (the first few offending elements' selectors).
+pub async fn axe_findings_here(page: &Page, axe: &str) -> Vec<Value> {
+    execute(page, &format!("{axe}\n;return typeof axe;"), vec![]).await;
+    let findings = execute_async(
+        page,
+        "const done = arguments[arguments.length - 1];
+         axe.run(document, { resultTypes: ['violations'] })
+           .then((result) => done(result.violations
+             .filter((v) => v.impact === 'serious' || v.impact === 'critical')
+             .map((v) => ({ id: v.id, impact: v.impact, help: v.help,
+                            nodes: v.nodes.slice(0, 5).map((n) => n.target.join(' ')) }))))
+           .catch((error) => done([{ id: 'axe failed', help: String(error) }]));",
+        vec![],
+    )
+    .await;
+    findings.as_array().cloned().unwrap_or_default()
+}
+
+/// Loads `url` (a path of the application), waits until `ready` (a JavaScript
+/// expression) holds, and returns its serious and critical axe findings.
+pub async fn axe_findings(page: &Page, axe: &str, url: &str, ready: &str) -> Vec<Value> {
+    page.client
+        .goto(&page.url(url))
+        .await
+        .unwrap_or_else(|error| panic!("cannot load {url}: {error}"));
+    wait_for(page, &format!("{url} to be ready"), ready).await;
+    axe_findings_here(page, axe).await
+}
+
+#[tokio::test(flavor = "multi_thread", worker_threads = 2)]
+async fn the_api_docs_have_no_serious_axe_findings_at_desktop_or_phone_width() {
+    let Some(axe) = axe_source() else {
+        return;
+    };
+    with_page(|page| async move {
+        let mut all = Vec::new();
+        for (device, width, height, mobile) in VIEWPORTS {
+            set_viewport(&page, width, height, mobile).await;
+            let mut findings = axe_findings(
+                &page,
+                &axe,
+                "/docs/",
+                "document.querySelectorAll('.swagger-ui .opblock').length > 0",
+            )
+            .await;
+            // And with every operation and schema open: parameters, answers, forms.
+            execute(
+                &page,
+                "document.querySelectorAll('.opblock-summary-control, .models-control, \
+                   .json-schema-2020-12-accordion').forEach((b) => b.click());",
+                vec![],
+            )
+            .await;
+            wait_for(
+                &page,
+                "the operations to open",
+                "document.querySelectorAll('.opblock.is-open .parameters-container, \
+                   .opblock.is-open .opblock-section').length > 0",
+            )
+            .await;
+            findings.extend(axe_findings_here(&page, &axe).await);
+            save_screenshot(&page, &format!("docs-{device}.png")).await;
+            all.extend(
+                findings
+                    .into_iter()
+                    .map(|finding| json!({ "at": device, "finding": finding })),
+            );
+        }
+        assert_eq!(all, Vec::<Value>::new(), "{all:#?}");
+        // Nothing blocked by the page's policy, nothing failed to load.
+        let errors: Vec<Value> = page
+            .browser_log()
+            .await
+            .into_iter()
+            .filter(|entry| entry["level"] == json!("SEVERE"))
+            .collect();
+        assert_eq!(errors, Vec::<Value>::new(), "console errors on /docs/");
+    })
+    .await;
+}
