@@ -1,7 +1,7 @@
 //! The control core on its own: one solve, sampling a 1000-point trajectory, the
 //! switching curve sent with it, and a default closed-loop simulation.
 //!
-//! `cargo bench --bench control`; the figures are in the README's Performance section.
+//! `cargo bench --bench control`; the figures are in `bench/README.md`.
 
 use bangbang::control::simulate::{Settings, SimConfig, simulate};
 use bangbang::control::{Problem, solve};
