@@ -62,6 +62,7 @@ fi
 THREADS="${THREADS:-1}"
 
 scratch="$(mktemp -d)"
+scratch_random_lua="$scratch/random.lua"
 server_pid=""
 cleanup() {
   if [ -n "$server_pid" ]; then kill "$server_pid" 2>/dev/null || true; wait "$server_pid" 2>/dev/null || true; fi
@@ -82,17 +83,36 @@ base="$(sed -n 's/^listening on //p' "$scratch/stdout")"
 [ -n "$base" ] || { say "the server did not start:"; cat "$scratch/stderr" >&2; exit 1; }
 
 # PATH|ACCEPT-ENCODING. Uncompressed answers measure our work; the page's own request
-# (400 samples) with `br`, which every browser asks for, adds the compression cost.
+# with the browser's Accept-Encoding measures a slider move as a student makes it.
+# A repeated question is answered from the answer cache (src/http/answers.rs); a PATH
+# starting with `random:` asks a new question every time (x0 drawn at random by a wrk
+# script), so those rows measure the solve, serialization and compression themselves.
+# Random rows are closed loop only.
+browser="gzip, deflate, br"
 endpoints=(
   "/healthz|identity"
   "/solve?x0=8&v0=2&u_max=3|identity"
+  "random:/solve?v0=2&u_max=3|identity"
   "/solve?x0=8&v0=2&u_max=3|br"
+  "/solve?x0=8&v0=2&u_max=3&u_min=-1&x_target=-1&v_target=0.5&v_max=4|identity"
+  "random:/solve?v0=2&u_max=3&u_min=-1&x_target=-1&v_target=0.5&v_max=4|identity"
+  "/healthz|$browser"
+  "/solve?x0=8&v0=2&u_max=3&curve=true|$browser"
+  "random:/solve?v0=2&u_max=3&curve=true|$browser"
   "/trajectory?x0=8&v0=2&u_max=3&samples=1000|identity"
 )
 if [ "$(curl -s -o /dev/null -w '%{http_code}' "$base/simulate?x0=8&v0=2&u_max=3")" = 200 ]; then
   endpoints+=("/simulate?x0=8&v0=2&u_max=3|identity")
 fi
 endpoints+=("/trajectory?x0=8&v0=2&u_max=3&samples=400|br")
+
+# wrk script for the random rows: every request a new x0 in (−10, 10).
+cat >"$scratch_random_lua" <<'LUA'
+math.randomseed(42)
+request = function()
+  return wrk.format("GET", wrk.path .. "&x0=" .. string.format("%.17g", math.random() * 20 - 10))
+end
+LUA
 
 say "server $base (CPUs $server_cpus), load generators on CPUs $load_cpus;"
 say "$CONNECTIONS connections; closed loop $ROUNDS x $ROUND_SECONDS s, open loop $DURATION s"
@@ -102,6 +122,7 @@ printf '\n# %s, %s CPUs (%s), load average %s\n' "$(date -u +%FT%TZ)" "$cpus" \
 declare -A max_rps rounds errors
 for entry in "${endpoints[@]}"; do
   endpoint="${entry%|*}" encoding="${entry##*|}"
+  if [ "${endpoint#random:}" != "$endpoint" ]; then endpoint="${endpoint#random:}&x0=1"; fi
   curl -sf -o /dev/null -H "accept-encoding: $encoding" "$base$endpoint" # warm
   max_rps["$entry"]=0 rounds["$entry"]="" errors["$entry"]=0
 done
@@ -109,7 +130,11 @@ for round in $(seq "$ROUNDS"); do
   say "closed loop, round $round of $ROUNDS"
   for entry in "${endpoints[@]}"; do
     endpoint="${entry%|*}" encoding="${entry##*|}"
-    "${on_load_cpus[@]}" wrk -t"$THREADS" -c"$CONNECTIONS" -d"${ROUND_SECONDS}s" \
+    script=()
+    if [ "${endpoint#random:}" != "$endpoint" ]; then
+      endpoint="${endpoint#random:}" script=(-s "$scratch_random_lua")
+    fi
+    "${on_load_cpus[@]}" wrk -t"$THREADS" -c"$CONNECTIONS" -d"${ROUND_SECONDS}s" "${script[@]}" \
       -H "accept-encoding: $encoding" "$base$endpoint" >"$scratch/wrk"
     rps="$(sed -n 's/^Requests\/sec: *\([0-9.]*\).*/\1/p' "$scratch/wrk")"
     bad="$(sed -n 's/^ *Non-2xx or 3xx responses: *//p' "$scratch/wrk")"
@@ -126,7 +151,9 @@ printf '| endpoint | Accept-Encoding | requests/s | ratio to /healthz | rounds |
 printf '| --- | --- | ---: | ---: | --- | ---: |\n'
 for entry in "${endpoints[@]}"; do
   endpoint="${entry%|*}" encoding="${entry##*|}" rps="${max_rps[$entry]}"
-  ratio="$(python3 -c "print(f'{$rps / ${max_rps[/healthz|identity]}:.3f}')")"
+  # Each row against /healthz with the same Accept-Encoding (identity if none).
+  reference="${max_rps[/healthz|$encoding]:-${max_rps[/healthz|identity]}}"
+  ratio="$(python3 -c "print(f'{$rps / $reference:.3f}')")"
   printf '| `%s` | %s | %.0f | %s | %s | %s |\n' "$endpoint" "$encoding" "$rps" "$ratio" \
     "${rounds[$entry]}" "${errors[$entry]}"
 done
@@ -137,6 +164,7 @@ printf '| endpoint | Accept-Encoding | rate (req/s) | achieved | p50 (ms) | p99 
 printf '| --- | --- | ---: | ---: | ---: | ---: | ---: | ---: | ---: | ---: |\n'
 for entry in "${endpoints[@]}"; do
   endpoint="${entry%|*}" encoding="${entry##*|}"
+  [ "${endpoint#random:}" = "$endpoint" ] || continue
   rate="$(python3 -c "print(max(1, int(${max_rps[$entry]} * $LOAD_FRACTION)))")"
   say "open loop: $endpoint at $rate/s"
   "${on_load_cpus[@]}" "$open_loop" "$base$endpoint" "$rate" "$DURATION" "$CONNECTIONS" "$encoding" \

@@ -1,27 +1,42 @@
 //! # bangbang
 //!
-//! The time-optimal (bang-bang) control of the double integrator ẍ = u, |u| ≤ u_max,
-//! that drives a state (x0, v0) to the origin in minimum time, computed exactly and
-//! served as a JSON API with an interactive page.
+//! The time-optimal control of the double integrator ẍ = u, u_min ≤ u ≤ u_max,
+//! optionally v_min ≤ v ≤ v_max, that drives a state (x0, v0) to a target state in
+//! minimum time — bang-bang, or bang-coast-bang at a velocity limit — computed exactly
+//! and served as a JSON API with an interactive page.
 //!
 //! A tour of the crate:
 //!
-//! * [`control`] — the pure core: [`control::Problem`] (valid by construction),
-//!   [`control::solve()`] (closed form, documented formulas and degenerate cases) and
-//!   sampling. No HTTP in it.
-//! * [`http`] — the axum application: parameter parsing, the `/solve` and `/trajectory`
-//!   handlers, RFC 9457 errors, the OpenAPI document, the embedded static page.
+//! * [`control`] — the pure core: [`control::Problem`] (start, target, bounds and limits,
+//!   each valid by construction), [`control::solve()`] (closed forms, documented
+//!   formulas and degenerate cases; the textbook case in `solve`, the general one in
+//!   `general`), a [`control::Solution`] that is its list of arcs, sampling, and the
+//!   closed-loop simulation. No HTTP in it.
+//! * [`http`] — the axum application: the parameter table ([`http::spec`], every
+//!   parameter stated once), strict parsing behind typed extractors ([`http::params`]),
+//!   the handlers, RFC 9457 errors, caching, the OpenAPI document, the embedded page.
 //! * [`server`] — binding, serving and graceful shutdown, shared by `main` and tests.
 //!
 //! ```
-//! use bangbang::control::{solve, Problem};
+//! use bangbang::control::{solve, ControlBounds, PhaseState, Problem, VelocityLimits};
 //!
-//! let problem = Problem::new(8.0, 2.0, 3.0)?;
-//! let solution = solve(&problem)?;
+//! // The textbook problem: from (8, 2) to rest at the origin under |u| ≤ 3.
+//! let solution = solve(&Problem::new(8.0, 2.0, 3.0)?)?;
 //! let switch = solution.switch().expect("this state is above the curve");
 //! assert!((switch.t - 2.36634).abs() < 1e-5);
 //! assert!((solution.t_final() - 4.06601).abs() < 1e-5);
 //! assert_eq!((solution.first_control(), solution.second_control()), (Some(-3.0), Some(3.0)));
+//!
+//! // A lift: 10 m up from rest to rest, |u| ≤ 1 m/s², at most 2 m/s: a trapezoid.
+//! let lift = Problem::general(
+//!     PhaseState::start(0.0, 0.0)?,
+//!     PhaseState::target(10.0, 0.0)?,
+//!     ControlBounds::new(-1.0, 1.0)?,
+//!     Some(VelocityLimits::new(-2.0, 2.0)?),
+//! )?;
+//! let trapezoid = solve(&lift)?;
+//! assert_eq!(trapezoid.profile(), "bang_coast_bang");
+//! assert_eq!(trapezoid.t_final(), 7.0);
 //! # Ok::<(), Box<dyn std::error::Error>>(())
 //! ```
 

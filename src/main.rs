@@ -43,6 +43,9 @@ OPTIONS:
                               of the API (Cache-Control: public, max-age); 0 for no-cache,
                               revalidate every time (env BANGBANG_CACHE_MAX_AGE; default
                               86400, a day)
+    --answer-cache N          how many finished GET API answers (solved, serialized and
+                              compressed) are kept for repeated questions; 0 for none
+                              (env BANGBANG_ANSWER_CACHE; default 4096)
     -h, --help                print this help
     -V, --version             print the version
 
@@ -139,6 +142,7 @@ fn parse_args(args: impl Iterator<Item = String>) -> Result<Command, String> {
     let mut rate_limit = Setting::new("--rate-limit", "BANGBANG_RATE_LIMIT");
     let mut rate_burst = Setting::new("--rate-burst", "BANGBANG_RATE_BURST");
     let mut cache_max_age = Setting::new("--cache-max-age", "BANGBANG_CACHE_MAX_AGE");
+    let mut answer_cache = Setting::new("--answer-cache", "BANGBANG_ANSWER_CACHE");
     let mut command = None;
     let mut args = args.peekable();
     while let Some(arg) = args.next() {
@@ -162,6 +166,7 @@ fn parse_args(args: impl Iterator<Item = String>) -> Result<Command, String> {
             "--rate-limit" => &mut rate_limit,
             "--rate-burst" => &mut rate_burst,
             "--cache-max-age" => &mut cache_max_age,
+            "--answer-cache" => &mut answer_cache,
             _ => return Err(format!("unexpected argument {arg:?}")),
         };
         let value = match inline {
@@ -216,6 +221,12 @@ fn parse_args(args: impl Iterator<Item = String>) -> Result<Command, String> {
             request_timeout: request_timeout.seconds(app_defaults.request_timeout)?,
             rate_limit,
             cache_max_age: cache_max_age.whole_seconds(app_defaults.cache_max_age)?,
+            answer_cache_entries: match answer_cache.get() {
+                None => app_defaults.answer_cache_entries,
+                Some((source, text)) => text.trim().parse::<usize>().map_err(|_| {
+                    format!("{source} must be a whole number from 0 (got {text:?})")
+                })?,
+            },
             ..app_defaults
         },
         server: server::ServerConfig {

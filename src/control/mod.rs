@@ -1,11 +1,13 @@
 //! The control core: the time-optimal problem, its exact solution and its samples.
 //!
 //! Nothing here knows about HTTP. A [`Problem`] is valid by construction; [`solve()`]
-//! returns the closed-form [`Solution`] (see [the `solve` module](mod@solve) for the math and
-//! the degenerate cases); [`Solution::state_at`] and [`Solution::sample`] evaluate it.
+//! returns the closed-form [`Solution`], a list of constant-control arcs (see [the
+//! `solve` module](mod@solve) for the textbook case and the [`general`] module for any
+//! target, asymmetric bounds and velocity limits: the math, the numerics and the
+//! degenerate cases); [`Solution::state_at`] and [`Solution::sample`] evaluate it.
 
 mod dd;
-mod general;
+pub mod general;
 mod problem;
 pub mod simulate;
 pub mod solve;

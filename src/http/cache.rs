@@ -93,6 +93,11 @@ impl CachePolicy {
         }
     }
 
+    /// Whether `path` is a GET API operation (cached publicly).
+    pub fn is_api_path(&self, path: &str) -> bool {
+        self.api_paths.contains(path)
+    }
+
     fn class(&self, method: &Method, path: &str) -> Option<Class> {
         if method != Method::GET && method != Method::HEAD {
             return None;

@@ -3,6 +3,7 @@
 //! [`app`] builds the whole `Router` (tests call it too); each endpoint module exports
 //! its own `router()`, collected here with its OpenAPI paths by `utoipa-axum`.
 
+pub mod answers;
 pub mod assets;
 pub mod cache;
 pub mod compression;
@@ -58,6 +59,9 @@ pub struct Config {
     /// How long browsers and shared caches may keep a GET API answer without asking
     /// again (`Cache-Control: public, max-age`); zero for `no-cache`. See [`cache`].
     pub cache_max_age: Duration,
+    /// How many finished GET API answers are kept for repeated questions (0 for none).
+    /// See [`answers`].
+    pub answer_cache_entries: usize,
 }
 
 impl Default for Config {
@@ -69,6 +73,7 @@ impl Default for Config {
             frame_ancestors: "*".to_owned(),
             rate_limit: None,
             cache_max_age: Duration::from_secs(86_400),
+            answer_cache_entries: 4096,
         }
     }
 }
@@ -206,6 +211,14 @@ fn with_middleware(config: &Config, cache: Arc<cache::CachePolicy>, routes: Rout
         .layer(axum::middleware::from_fn_with_state(
             cache.clone(),
             cache::conditional,
+        ))
+        // Repeated questions answered from their finished, encoded bytes.
+        .layer(axum::middleware::from_fn_with_state(
+            Arc::new(answers::AnswerCache::new(
+                config.answer_cache_entries,
+                cache.clone(),
+            )),
+            answers::answer_cache,
         ))
         .layer(compression::layer())
         .layer(axum::middleware::from_fn_with_state(

@@ -1,0 +1,214 @@
+//! Answers to repeated questions, kept encoded.
+//!
+//! A classroom asks the same few questions again and again: the page's default state,
+//! its presets, the worked examples. A GET API answer is a pure function of its path,
+//! its query and the encoding the client accepts, so the finished answer — solved,
+//! serialized, tagged and compressed — is kept and sent again as it is, skipping all
+//! of that work. Only the bytes are reused; every number is the one computed the first
+//! time, so nothing about exactness changes.
+//!
+//! The table sits between the caching-headers layer and the compression layer (see
+//! [`super::with_middleware`]): a hit still gets its `Cache-Control`, `Vary`, ETag
+//! suffix and 304 handling. It holds at most [`AnswerCache::entries`] answers of at most
+//! [`MAX_ANSWER_BYTES`] each; when full it is emptied and refills with what is asked
+//! next (a crude policy, but bounded, and the repeated questions come back at once).
+//! The key is the raw path, query and `Accept-Encoding`: two spellings of one question
+//! are two entries, which costs memory, never a wrong answer.
+
+use super::cache::CachePolicy;
+use axum::body::{Body, Bytes};
+use axum::extract::{Request, State};
+use axum::http::{HeaderMap, Method, StatusCode, header};
+use axum::middleware::Next;
+use axum::response::Response;
+use std::collections::HashMap;
+use std::sync::{Arc, Mutex};
+
+/// The largest answer kept (a 1000-sample trajectory is about 70 KB in identity).
+pub const MAX_ANSWER_BYTES: usize = 256 * 1024;
+
+/// A finished answer.
+#[derive(Debug, Clone)]
+struct Kept {
+    headers: HeaderMap,
+    body: Bytes,
+}
+
+/// The table of kept answers.
+#[derive(Debug)]
+pub struct AnswerCache {
+    entries: usize,
+    policy: Arc<CachePolicy>,
+    table: Mutex<HashMap<String, Kept>>,
+}
+
+impl AnswerCache {
+    /// A table of at most `entries` answers (0 keeps none) for the GET API operations of
+    /// `policy`.
+    pub fn new(entries: usize, policy: Arc<CachePolicy>) -> AnswerCache {
+        AnswerCache {
+            entries,
+            policy,
+            table: Mutex::new(HashMap::new()),
+        }
+    }
+
+    /// How many answers the table holds at most.
+    pub fn entries(&self) -> usize {
+        self.entries
+    }
+
+    fn key(request: &Request) -> String {
+        let uri = request.uri();
+        let encoding = request
+            .headers()
+            .get(header::ACCEPT_ENCODING)
+            .and_then(|value| value.to_str().ok())
+            .unwrap_or("");
+        let mut key = String::with_capacity(uri.path().len() + 96);
+        key.push_str(uri.path());
+        key.push('?');
+        key.push_str(uri.query().unwrap_or(""));
+        key.push('\n');
+        key.push_str(encoding);
+        key
+    }
+
+    fn get(&self, key: &str) -> Option<Kept> {
+        self.table.lock().ok()?.get(key).cloned()
+    }
+
+    fn keep(&self, key: String, kept: Kept) {
+        if let Ok(mut table) = self.table.lock() {
+            if table.len() >= self.entries {
+                table.clear();
+            }
+            table.insert(key, kept);
+        }
+    }
+}
+
+/// Answers a repeated GET API question from the table, or asks the handlers and keeps
+/// a 200 answer that is small enough.
+pub async fn answer_cache(
+    State(answers): State<Arc<AnswerCache>>,
+    request: Request,
+    next: Next,
+) -> Response {
+    if answers.entries == 0
+        || request.method() != Method::GET
+        || !answers.policy.is_api_path(request.uri().path())
+    {
+        return next.run(request).await;
+    }
+    let key = AnswerCache::key(&request);
+    if let Some(kept) = answers.get(&key) {
+        let mut response = Response::new(Body::from(kept.body));
+        *response.headers_mut() = kept.headers;
+        return response;
+    }
+    let response = next.run(request).await;
+    if response.status() != StatusCode::OK {
+        return response;
+    }
+    // The API's answers are built whole (at most about a megabyte), so reading the body
+    // costs no waiting; one that is too large to keep is passed on as read.
+    let (parts, body) = response.into_parts();
+    match axum::body::to_bytes(body, usize::MAX).await {
+        Ok(bytes) => {
+            if bytes.len() <= MAX_ANSWER_BYTES {
+                answers.keep(
+                    key,
+                    Kept {
+                        headers: parts.headers.clone(),
+                        body: bytes.clone(),
+                    },
+                );
+            }
+            Response::from_parts(parts, Body::from(bytes))
+        }
+        Err(err) => super::error::problem_response(&super::error::ApiError::new(
+            super::error::ProblemKind::Internal,
+            format!("the answer could not be read: {err}"),
+        )),
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::http::{Config, app};
+    use axum::http::Request as HttpRequest;
+    use tower::ServiceExt;
+
+    async fn get(app: &axum::Router, uri: &str, encoding: &str) -> (StatusCode, HeaderMap, Bytes) {
+        let request = HttpRequest::get(uri)
+            .header(header::ACCEPT_ENCODING, encoding)
+            .body(Body::empty())
+            .expect("a request");
+        let response = app.clone().oneshot(request).await.expect("an answer");
+        let (parts, body) = response.into_parts();
+        let body = axum::body::to_bytes(body, 1 << 24).await.expect("a body");
+        (parts.status, parts.headers, body)
+    }
+
+    #[tokio::test]
+    async fn a_repeated_question_gets_the_same_bytes_and_headers_in_each_encoding() {
+        let app = app(Config::default());
+        let uri = "/trajectory?x0=8&v0=2&u_max=3&samples=400";
+        for encoding in ["identity", "br", "gzip"] {
+            let first = get(&app, uri, encoding).await;
+            let second = get(&app, uri, encoding).await;
+            assert_eq!(first.0, StatusCode::OK);
+            assert_eq!(first.2, second.2, "{encoding}: the same body");
+            assert_eq!(first.1[header::ETAG], second.1[header::ETAG], "{encoding}");
+            assert_eq!(
+                first.1.get(header::CONTENT_ENCODING),
+                second.1.get(header::CONTENT_ENCODING),
+                "{encoding}"
+            );
+        }
+        // The encodings are kept apart: a br answer is never sent to an identity client.
+        let plain = get(&app, uri, "identity").await;
+        assert!(plain.1.get(header::CONTENT_ENCODING).is_none());
+        let parsed: serde_json::Value = serde_json::from_slice(&plain.2).expect("JSON");
+        assert!(parsed["t"].as_array().is_some_and(|t| t.len() >= 400));
+    }
+
+    #[tokio::test]
+    async fn errors_are_not_kept_and_a_kept_answer_still_gets_its_304() {
+        let app = app(Config::default());
+        let bad = get(&app, "/solve?x0=8&v0=2&u_max=0", "identity").await;
+        assert_eq!(bad.0, StatusCode::UNPROCESSABLE_ENTITY);
+        let again = get(&app, "/solve?x0=8&v0=2&u_max=0", "identity").await;
+        assert_eq!(again.0, StatusCode::UNPROCESSABLE_ENTITY);
+        let uri = "/solve?x0=8&v0=2&u_max=3";
+        let (_, headers, _) = get(&app, uri, "identity").await;
+        let tag = headers[header::ETAG].clone();
+        let request = HttpRequest::get(uri)
+            .header(header::IF_NONE_MATCH, tag)
+            .body(Body::empty())
+            .expect("a request");
+        let response = app.clone().oneshot(request).await.expect("an answer");
+        assert_eq!(response.status(), StatusCode::NOT_MODIFIED);
+    }
+
+    #[test]
+    fn a_full_table_is_emptied_before_it_grows() {
+        let policy = Arc::new(CachePolicy::new(
+            &crate::http::openapi(),
+            std::time::Duration::from_secs(1),
+        ));
+        let answers = AnswerCache::new(2, policy);
+        let kept = Kept {
+            headers: HeaderMap::new(),
+            body: Bytes::from_static(b"{}"),
+        };
+        for key in ["a", "b", "c"] {
+            answers.keep(key.to_owned(), kept.clone());
+        }
+        let table = answers.table.lock().expect("the lock");
+        assert_eq!(table.len(), 1);
+        assert!(table.contains_key("c"));
+    }
+}
