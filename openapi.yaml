@@ -47,6 +47,102 @@ paths:
             application/problem+json:
               schema:
                 $ref: '#/components/schemas/Problem'
+  /oembed:
+    get:
+      tags:
+      - embedding
+      summary: oEmbed for a page.
+      description: |-
+        How to embed a page of this server: an `<iframe>` of `/embed` with the same query
+        parameters (oEmbed 1.0, `rich`). A `url` that is not this server's `/` or `/embed`
+        is 404; a `format` other than `json` is 501, as oEmbed says.
+      operationId: oembed
+      parameters:
+      - name: url
+        in: query
+        description: The address of this server's page (`/`) or embed (`/embed`), with its query parameters.
+        required: true
+        schema:
+          type: string
+          maxLength: 4096
+      - name: format
+        in: query
+        description: 'The address of this server''s page (`/`) or embed (`/embed`), with its query parameters. Absent: json, the only format answered (any other: 501).'
+        required: false
+        schema:
+          type: string
+          maxLength: 64
+      - name: maxwidth
+        in: query
+        description: 'The widest embed the consumer can show (px). Absent: 800.'
+        required: false
+        schema:
+          type: integer
+          maximum: 100000
+          minimum: 1
+      - name: maxheight
+        in: query
+        description: 'The tallest embed the consumer can show (px). Absent: 600.'
+        required: false
+        schema:
+          type: integer
+          maximum: 100000
+          minimum: 1
+      responses:
+        '200':
+          description: The embed
+          content:
+            application/json:
+              schema:
+                $ref: '#/components/schemas/Oembed'
+        '400':
+          description: Malformed query, duplicate or unknown parameter
+          content:
+            application/problem+json:
+              schema:
+                $ref: '#/components/schemas/Problem'
+        '404':
+          description: The url is not a page of this server
+          content:
+            application/problem+json:
+              schema:
+                $ref: '#/components/schemas/Problem'
+        '422':
+          description: Missing, mistyped or out-of-range parameter
+          content:
+            application/problem+json:
+              schema:
+                $ref: '#/components/schemas/Problem'
+        '429':
+          description: Too many requests from this client address; only when the server runs with --rate-limit
+          headers:
+            Retry-After:
+              schema:
+                type: integer
+                minimum: 1
+              description: Seconds to wait before retrying
+          content:
+            application/problem+json:
+              schema:
+                $ref: '#/components/schemas/Problem'
+        '501':
+          description: A format other than json
+          content:
+            application/problem+json:
+              schema:
+                $ref: '#/components/schemas/Problem'
+        '503':
+          description: The server is at capacity or the request took too long; retry later
+          headers:
+            Retry-After:
+              schema:
+                type: integer
+                minimum: 1
+              description: Seconds to wait before retrying
+          content:
+            application/problem+json:
+              schema:
+                $ref: '#/components/schemas/Problem'
   /simulate:
     get:
       tags:
@@ -552,6 +648,88 @@ paths:
             application/problem+json:
               schema:
                 $ref: '#/components/schemas/Problem'
+  /solve/batch:
+    post:
+      tags:
+      - solver
+      summary: Solve many.
+      description: |-
+        Each item is one `POST /solve` body, read by the same rules, and is answered with
+        what `/solve` answers for it (`ok: true` and the `solution`) or the problem it has
+        (`ok: false` and the `error`, status included); an item's problem does not fail
+        the batch. At most 10,000 items. Send `{"items": [...]}` as `application/json`, or
+        one item per line as `application/x-ndjson` (blank lines are skipped; a line that
+        is not JSON is an item with a problem). With `Accept: application/x-ndjson` the
+        answer is one result per line, without the `errors` count.
+      operationId: solve_batch
+      requestBody:
+        description: '`{"items": [...]}`, or one item per line as NDJSON'
+        content:
+          application/json:
+            schema:
+              $ref: '#/components/schemas/BatchRequest'
+          application/x-ndjson:
+            schema:
+              $ref: '#/components/schemas/SolveRequest'
+        required: true
+      responses:
+        '200':
+          description: 'One result per item, in order: `{"results": [...], "errors": n}`, or with `Accept: application/x-ndjson` one result per line'
+          content:
+            application/json:
+              schema:
+                $ref: '#/components/schemas/BatchAnswer'
+            application/x-ndjson:
+              schema:
+                $ref: '#/components/schemas/BatchResult'
+        '400':
+          description: Malformed body, or an unknown or duplicate top-level name
+          content:
+            application/problem+json:
+              schema:
+                $ref: '#/components/schemas/Problem'
+        '413':
+          description: Body larger than 4 MiB
+          content:
+            application/problem+json:
+              schema:
+                $ref: '#/components/schemas/Problem'
+        '415':
+          description: Body sent neither as application/json nor as application/x-ndjson
+          content:
+            application/problem+json:
+              schema:
+                $ref: '#/components/schemas/Problem'
+        '422':
+          description: '`items` missing, not a list, or longer than 10,000'
+          content:
+            application/problem+json:
+              schema:
+                $ref: '#/components/schemas/Problem'
+        '429':
+          description: Too many requests from this client address; only when the server runs with --rate-limit
+          headers:
+            Retry-After:
+              schema:
+                type: integer
+                minimum: 1
+              description: Seconds to wait before retrying
+          content:
+            application/problem+json:
+              schema:
+                $ref: '#/components/schemas/Problem'
+        '503':
+          description: The server is at capacity or the request took too long; retry later
+          headers:
+            Retry-After:
+              schema:
+                type: integer
+                minimum: 1
+              description: Seconds to wait before retrying
+          content:
+            application/problem+json:
+              schema:
+                $ref: '#/components/schemas/Problem'
   /trajectory:
     get:
       tags:
@@ -819,6 +997,69 @@ components:
         x_start:
           type: number
           format: double
+    BatchAnswer:
+      type: object
+      description: The answer to a batch in JSON.
+      required:
+      - results
+      - errors
+      properties:
+        errors:
+          type: integer
+          description: How many items have a problem.
+          minimum: 0
+        results:
+          type: array
+          items:
+            $ref: '#/components/schemas/BatchResult'
+          description: One result per item, in the items' order.
+    BatchRequest:
+      type: object
+      description: 'A batch as sent in JSON: up to 10,000 `/solve` request objects.'
+      required:
+      - items
+      properties:
+        items:
+          type: array
+          items:
+            $ref: '#/components/schemas/SolveRequest'
+          description: Each item is what a `POST /solve` takes.
+          maxItems: 10000
+    BatchResult:
+      oneOf:
+      - type: object
+        required:
+        - index
+        - ok
+        - solution
+        properties:
+          index:
+            type: integer
+            description: The item's position in the request, from 0.
+            minimum: 0
+          ok:
+            type: boolean
+            description: 'True: the item was solved.'
+          solution:
+            $ref: '#/components/schemas/Solution'
+            description: Exactly what `/solve` answers for this item.
+      - type: object
+        required:
+        - index
+        - ok
+        - error
+        properties:
+          error:
+            $ref: '#/components/schemas/Problem'
+            description: The problem `/solve` would answer for this item, naming the parameter.
+          index:
+            type: integer
+            description: The item's position in the request, from 0.
+            minimum: 0
+          ok:
+            type: boolean
+            description: 'False: the item has a problem.'
+      description: 'One item''s result: the `/solve` answer, or the problem with that item.'
     CaseBody:
       type: string
       description: |-
@@ -858,6 +1099,44 @@ components:
           items:
             type: number
             format: double
+    Oembed:
+      type: object
+      description: An oEmbed 1.0 `rich` response.
+      required:
+      - type
+      - version
+      - title
+      - provider_name
+      - provider_url
+      - html
+      - width
+      - height
+      properties:
+        height:
+          type: integer
+          format: int64
+          description: 'The iframe''s height (px): 600, or less to fit maxheight.'
+          minimum: 0
+        html:
+          type: string
+          description: An `<iframe>` of `/embed` with the page's query parameters.
+        provider_name:
+          type: string
+        provider_url:
+          type: string
+        title:
+          type: string
+        type:
+          type: string
+          description: 'Always `rich`: the embed is HTML.'
+        version:
+          type: string
+          description: Always `1.0`.
+        width:
+          type: integer
+          format: int64
+          description: 'The iframe''s width (px): 800, or less to fit maxwidth.'
+          minimum: 0
     Problem:
       type: object
       description: An RFC 9457 problem details object.

@@ -70,5 +70,56 @@ fn requests(c: &mut Criterion) {
     }
 }
 
-criterion_group!(benches, serialization, requests);
+/// 10,000 random valid `/solve` items in one `POST /solve/batch`, through the whole
+/// application and answered in JSON; and the same body answered without HTTP.
+fn batch(c: &mut Criterion) {
+    let runtime = tokio::runtime::Builder::new_current_thread()
+        .enable_all()
+        .build()
+        .expect("a runtime");
+    let app = bangbang::http::app(bangbang::http::Config::default());
+    let mut state = 0x2545_f491_4f6c_dd1d_u64;
+    let mut uniform = |low: f64, high: f64| {
+        state ^= state << 13;
+        state ^= state >> 7;
+        state ^= state << 17;
+        low + (high - low) * (state >> 11) as f64 / (1u64 << 53) as f64
+    };
+    let items: Vec<String> = (0..10_000)
+        .map(|_| {
+            format!(
+                "{{\"x0\":{},\"v0\":{},\"u_max\":{}}}",
+                uniform(-50.0, 50.0),
+                uniform(-20.0, 20.0),
+                uniform(0.1, 10.0)
+            )
+        })
+        .collect();
+    let body = bytes::Bytes::from(format!("{{\"items\":[{}]}}", items.join(",")));
+    eprintln!("batch of 10,000 items: {} bytes", body.len());
+    let mut group = c.benchmark_group("batch");
+    group.sample_size(20);
+    group.bench_function("POST /solve/batch 10,000 items (in process)", |b| {
+        b.iter(|| {
+            runtime.block_on(async {
+                let request = Request::post("/solve/batch")
+                    .header("content-type", "application/json")
+                    .header("accept-encoding", "identity")
+                    .body(Body::from(body.clone()))
+                    .expect("a request");
+                let response = app.clone().oneshot(request).await.expect("infallible");
+                assert!(response.status().is_success());
+                axum::body::to_bytes(response.into_body(), usize::MAX)
+                    .await
+                    .expect("a body")
+            })
+        })
+    });
+    group.bench_function("10,000 items answered without HTTP", |b| {
+        b.iter(|| bangbang::http::batch::answer_json_body(black_box(&body)).expect("a batch"))
+    });
+    group.finish();
+}
+
+criterion_group!(benches, serialization, requests, batch);
 criterion_main!(benches);

@@ -107,6 +107,11 @@ pub async fn spec_module(headers: HeaderMap) -> Response {
         .into_response()
 }
 
+/// One embedded file, for handlers that serve a file with something added.
+pub fn embedded_file(path: &str) -> Option<rust_embed::EmbeddedFile> {
+    Assets::get(path)
+}
+
 /// Names of all embedded files (for tests and the page-weight check).
 pub fn file_names() -> impl Iterator<Item = String> {
     Assets::iter().map(|name| name.into_owned())

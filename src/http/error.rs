@@ -42,6 +42,8 @@ pub enum ProblemKind {
     TooManyRequests,
     /// The server is at capacity or the request took too long.
     Unavailable,
+    /// A valid request for something this server does not do (an oEmbed format).
+    NotImplemented,
     /// A failure of ours.
     Internal,
 }
@@ -62,6 +64,7 @@ impl ProblemKind {
             ProblemKind::MethodNotAllowed => StatusCode::METHOD_NOT_ALLOWED,
             ProblemKind::TooManyRequests => StatusCode::TOO_MANY_REQUESTS,
             ProblemKind::Unavailable => StatusCode::SERVICE_UNAVAILABLE,
+            ProblemKind::NotImplemented => StatusCode::NOT_IMPLEMENTED,
             ProblemKind::Internal => StatusCode::INTERNAL_SERVER_ERROR,
         }
     }
@@ -82,6 +85,7 @@ impl ProblemKind {
             ProblemKind::MethodNotAllowed => "/problems/method-not-allowed",
             ProblemKind::TooManyRequests => "/problems/too-many-requests",
             ProblemKind::Unavailable => "/problems/unavailable",
+            ProblemKind::NotImplemented => "/problems/not-implemented",
             ProblemKind::Internal => "/problems/internal",
         }
     }
@@ -101,6 +105,7 @@ impl ProblemKind {
             ProblemKind::MethodNotAllowed => "Method not allowed",
             ProblemKind::TooManyRequests => "Too many requests",
             ProblemKind::Unavailable => "Service unavailable",
+            ProblemKind::NotImplemented => "Not implemented",
             ProblemKind::Internal => "Internal error",
         }
     }

@@ -4,6 +4,8 @@
 //! its own `router()`, collected here with its OpenAPI paths by `utoipa-axum`.
 
 pub mod assets;
+pub mod batch;
+pub mod embed;
 pub mod error;
 mod panic;
 pub mod params;
@@ -82,6 +84,8 @@ struct ApiDoc;
 fn api() -> (Router, utoipa::openapi::OpenApi) {
     let (router, mut doc) = OpenApiRouter::with_openapi(ApiDoc::openapi())
         .merge(solve::router())
+        .merge(batch::router())
+        .merge(embed::router())
         .merge(simulate::router())
         .routes(utoipa_axum::routes!(healthz))
         .split_for_parts();
@@ -167,7 +171,8 @@ pub fn app(config: Config) -> Router {
     let routes = Router::new()
         .merge(api)
         .merge(docs)
-        .route("/", get(assets::static_file))
+        .route("/", get(embed::page))
+        .route("/embed", get(embed::page))
         .route("/js/spec.js", get(assets::spec_module))
         .fallback(assets::static_file);
     with_middleware(&config, routes)

@@ -11,7 +11,7 @@ use axum::body::Bytes;
 use axum::extract::{FromRequest, FromRequestParts, Request};
 use axum::http::request::Parts;
 use axum::http::{HeaderMap, StatusCode, header};
-use serde::de::{Deserialize, Deserializer, MapAccess, Visitor};
+use serde::de::{Deserialize, Deserializer, IgnoredAny, MapAccess, SeqAccess, Visitor};
 use std::fmt;
 
 /// A raw value as it arrived.
@@ -99,6 +99,24 @@ impl Params {
             .map(|(name, value)| (name, Raw::Json(value)))
             .collect();
         Params::checked(entries, allowed)
+    }
+
+    /// Reads one JSON value that should be an object of parameters (a batch item),
+    /// with the same rules as a `POST` body.
+    pub fn from_json_item(item: JsonItem, allowed: &Operation) -> Result<Params, ApiError> {
+        match item {
+            JsonItem::Object(entries) => Params::checked(
+                entries
+                    .into_iter()
+                    .map(|(name, value)| (name, Raw::Json(value)))
+                    .collect(),
+                allowed,
+            ),
+            JsonItem::NotAnObject(kind) => Err(ApiError::new(
+                ProblemKind::MalformedRequest,
+                format!("an item must be a JSON object of parameters (got {kind})"),
+            )),
+        }
     }
 
     fn checked(entries: Vec<(String, Raw)>, allowed: &Operation) -> Result<Params, ApiError> {
@@ -223,6 +241,34 @@ impl Params {
         }
     }
 
+    /// An optional text of at most the spec's length.
+    pub fn optional_text(&mut self, spec: &Spec) -> Result<Option<String>, ApiError> {
+        let name = spec.name;
+        let max_len = match spec.kind {
+            Kind::Text { max_len } => max_len,
+            _ => usize::MAX,
+        };
+        let text = match self.take(name) {
+            None => return Ok(None),
+            Some(Raw::Text(text) | Raw::Json(serde_json::Value::String(text))) => text,
+            Some(raw) => {
+                return Err(ApiError::parameter(
+                    ProblemKind::InvalidType,
+                    name,
+                    format!("{name} must be a string (got {})", display_raw(&raw)),
+                ));
+            }
+        };
+        if text.chars().count() > max_len {
+            return Err(ApiError::parameter(
+                ProblemKind::OutOfRange,
+                name,
+                format!("{name} may be at most {max_len} characters long"),
+            ));
+        }
+        Ok(Some(text))
+    }
+
     /// An optional choice among the spec's words.
     pub fn optional_choice(&mut self, spec: &Spec) -> Result<Option<&'static str>, ApiError> {
         let name = spec.name;
@@ -317,6 +363,11 @@ fn quoted(text: &str) -> String {
 }
 
 fn is_json_content_type(headers: &HeaderMap) -> bool {
+    has_content_type(headers, "application/json")
+}
+
+/// Whether the body is declared as `media_type` (parameters such as `charset` aside).
+pub fn has_content_type(headers: &HeaderMap, media_type: &str) -> bool {
     let Some(value) = headers
         .get(header::CONTENT_TYPE)
         .and_then(|value| value.to_str().ok())
@@ -324,7 +375,7 @@ fn is_json_content_type(headers: &HeaderMap) -> bool {
         return false;
     };
     let essence = value.split(';').next().unwrap_or("").trim();
-    essence.eq_ignore_ascii_case("application/json")
+    essence.eq_ignore_ascii_case(media_type)
 }
 
 /// A request type read from the parameters of one operation, with the strict rules
@@ -372,6 +423,14 @@ pub async fn json_body_params<S: Send + Sync>(
     state: &S,
     operation: &Operation,
 ) -> Result<Params, ApiError> {
+    refuse_query(&request)?;
+    let headers = request.headers().clone();
+    let body = body_bytes(request, state, super::BODY_LIMIT_BYTES).await?;
+    Params::from_json_body(&headers, &body, operation)
+}
+
+/// A POST takes its parameters in the body: a query string is an unknown parameter.
+pub fn refuse_query(request: &Request) -> Result<(), ApiError> {
     if let Some(name) = request
         .uri()
         .query()
@@ -386,17 +445,23 @@ pub async fn json_body_params<S: Send + Sync>(
             ),
         ));
     }
-    let headers = request.headers().clone();
-    let body = Bytes::from_request(request, state)
+    Ok(())
+}
+
+/// A request's body, whose route allows at most `limit` bytes; the body limit's 413 and
+/// the framework's body errors become problem+json.
+pub async fn body_bytes<S: Send + Sync>(
+    request: Request,
+    state: &S,
+    limit: usize,
+) -> Result<Bytes, ApiError> {
+    Bytes::from_request(request, state)
         .await
         .map_err(|rejection| {
             if rejection.status() == StatusCode::PAYLOAD_TOO_LARGE {
                 ApiError::new(
                     ProblemKind::PayloadTooLarge,
-                    format!(
-                        "the request body is larger than {} bytes",
-                        super::BODY_LIMIT_BYTES
-                    ),
+                    format!("the request body is larger than {limit} bytes"),
                 )
             } else {
                 ApiError::new(
@@ -404,8 +469,7 @@ pub async fn json_body_params<S: Send + Sync>(
                     format!("the request body could not be read: {rejection}"),
                 )
             }
-        })?;
-    Params::from_json_body(&headers, &body, operation)
+        })
 }
 
 /// A JSON object read as an ordered list of entries, so duplicate keys can be seen
@@ -414,21 +478,79 @@ struct Entries(Vec<(String, serde_json::Value)>);
 
 impl<'de> Deserialize<'de> for Entries {
     fn deserialize<D: Deserializer<'de>>(deserializer: D) -> Result<Entries, D::Error> {
-        struct EntriesVisitor;
-        impl<'de> Visitor<'de> for EntriesVisitor {
-            type Value = Entries;
-            fn expecting(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
-                f.write_str("a JSON object")
-            }
-            fn visit_map<A: MapAccess<'de>>(self, mut map: A) -> Result<Entries, A::Error> {
-                let mut entries = Vec::with_capacity(map.size_hint().unwrap_or(4).min(64));
-                while let Some(entry) = map.next_entry::<String, serde_json::Value>()? {
-                    entries.push(entry);
-                }
-                Ok(Entries(entries))
-            }
-        }
         deserializer.deserialize_map(EntriesVisitor)
+    }
+}
+
+struct EntriesVisitor;
+
+impl<'de> Visitor<'de> for EntriesVisitor {
+    type Value = Entries;
+    fn expecting(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
+        f.write_str("a JSON object")
+    }
+    fn visit_map<A: MapAccess<'de>>(self, mut map: A) -> Result<Entries, A::Error> {
+        let mut entries = Vec::with_capacity(map.size_hint().unwrap_or(4).min(64));
+        while let Some(entry) = map.next_entry::<String, serde_json::Value>()? {
+            entries.push(entry);
+        }
+        Ok(Entries(entries))
+    }
+}
+
+/// A [`Visitor`]'s methods for the JSON scalars, each answering `$wrong(kind)`: for a
+/// visitor that accepts one shape of value and says what else it got.
+macro_rules! other_json_values {
+    ($wrong:path) => {
+        fn visit_bool<E>(self, _: bool) -> Result<Self::Value, E> {
+            Ok($wrong("a boolean"))
+        }
+        fn visit_i64<E>(self, _: i64) -> Result<Self::Value, E> {
+            Ok($wrong("a number"))
+        }
+        fn visit_u64<E>(self, _: u64) -> Result<Self::Value, E> {
+            Ok($wrong("a number"))
+        }
+        fn visit_f64<E>(self, _: f64) -> Result<Self::Value, E> {
+            Ok($wrong("a number"))
+        }
+        fn visit_str<E>(self, _: &str) -> Result<Self::Value, E> {
+            Ok($wrong("a string"))
+        }
+        fn visit_unit<E>(self) -> Result<Self::Value, E> {
+            Ok($wrong("null"))
+        }
+    };
+}
+pub(crate) use other_json_values;
+
+/// A JSON value that should be an object of parameters: its entries in order (so a
+/// duplicate key is seen and refused), or what kind of value it was instead.
+#[derive(Debug, Clone, PartialEq)]
+pub enum JsonItem {
+    Object(Vec<(String, serde_json::Value)>),
+    NotAnObject(&'static str),
+}
+
+impl<'de> Deserialize<'de> for JsonItem {
+    fn deserialize<D: Deserializer<'de>>(deserializer: D) -> Result<JsonItem, D::Error> {
+        struct ItemVisitor;
+        impl<'de> Visitor<'de> for ItemVisitor {
+            type Value = JsonItem;
+            fn expecting(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
+                f.write_str("a JSON value")
+            }
+            fn visit_map<A: MapAccess<'de>>(self, map: A) -> Result<JsonItem, A::Error> {
+                let Entries(entries) = EntriesVisitor.visit_map(map)?;
+                Ok(JsonItem::Object(entries))
+            }
+            fn visit_seq<A: SeqAccess<'de>>(self, mut seq: A) -> Result<JsonItem, A::Error> {
+                while seq.next_element::<IgnoredAny>()?.is_some() {}
+                Ok(JsonItem::NotAnObject("an array"))
+            }
+            other_json_values!(JsonItem::NotAnObject);
+        }
+        deserializer.deserialize_any(ItemVisitor)
     }
 }
 

@@ -25,6 +25,8 @@ pub enum Kind {
     Choice(&'static [&'static str]),
     /// `true` or `false`.
     Flag,
+    /// Text of at most this many characters.
+    Text { max_len: usize },
 }
 
 /// A parameter's default, when it has one that a client could also send.
@@ -148,6 +150,9 @@ impl Spec {
                 .schema_type(SchemaType::new(Type::String))
                 .enum_values(Some(words.iter().copied())),
             Kind::Flag => builder.schema_type(SchemaType::new(Type::Boolean)),
+            Kind::Text { max_len } => builder
+                .schema_type(SchemaType::new(Type::String))
+                .max_length(Some(max_len)),
         };
         if let Some(default) = self.default {
             builder = builder.default(Some(default_json(default)));
@@ -281,6 +286,10 @@ impl Operation {
                 }
                 Kind::Flag => {
                     entry.insert("type".into(), json!("boolean"));
+                }
+                Kind::Text { max_len } => {
+                    entry.insert("type".into(), json!("text"));
+                    entry.insert("max_length".into(), json!(max_len));
                 }
             }
             entry.insert("required".into(), json!(spec.required));

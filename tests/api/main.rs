@@ -1,5 +1,7 @@
 //! API tests against the real server on port 0: one binary, one module per concern.
 
+mod batch;
+mod embed;
 mod errors;
 mod helpers;
 mod service;

@@ -1,0 +1,373 @@
+//! Embedding the page in other sites: oEmbed (`/oembed`), and the pages `/` and
+//! `/embed` served with their oEmbed discovery link.
+//!
+//! oEmbed (<https://oembed.com>) lets a site that is given a page's address ask how to
+//! embed it: `/oembed?url=…` answers a `rich` object whose `html` is an `<iframe>` of
+//! `/embed` with the page's query parameters. Absolute addresses are built from the
+//! request's `Host` (and `X-Forwarded-Proto: https` behind a TLS proxy), so the answer
+//! names the server as the client reached it.
+
+use super::error::{ApiError, ProblemBody, ProblemKind};
+use super::params::{FromParams, FromQuery, Params};
+use super::solve::{documented_by_spec, json_response};
+use super::spec::{Kind, Operation, Spec};
+use axum::http::{HeaderMap, HeaderValue, StatusCode, Uri, header};
+use axum::response::{IntoResponse, Response};
+use serde::Serialize;
+use std::borrow::Cow;
+use std::hash::{Hash, Hasher};
+use utoipa::openapi::path::{Parameter, ParameterIn};
+use utoipa::openapi::{RefOr, schema::Schema};
+use utoipa::{IntoParams, PartialSchema, ToSchema};
+use utoipa_axum::router::OpenApiRouter;
+use utoipa_axum::routes;
+
+/// The embed's size when the consumer sets no maximum: what `/embed` is laid out for.
+pub const WIDTH: u64 = 800;
+pub const HEIGHT: u64 = 600;
+
+/// What the embed is called (the iframe's `title`, for screen readers, and oEmbed's).
+const TITLE: &str = "Time-optimal control of the double integrator";
+
+static URL: Spec = Spec {
+    name: "url",
+    kind: Kind::Text { max_len: 4096 },
+    required: true,
+    default: None,
+    absent: None,
+    unit: "",
+    description: "The address of this server's page (`/`) or embed (`/embed`), with its query parameters.",
+    example: None,
+    slider: None,
+};
+
+static FORMAT: Spec = Spec {
+    name: "format",
+    kind: Kind::Text { max_len: 64 },
+    required: false,
+    default: None,
+    absent: Some("json, the only format answered (any other: 501)"),
+    ..URL
+};
+
+static MAXWIDTH: Spec = Spec {
+    name: "maxwidth",
+    kind: Kind::Count {
+        min: 1,
+        max: 100_000,
+    },
+    required: false,
+    absent: Some("800"),
+    unit: "px",
+    description: "The widest embed the consumer can show (px).",
+    ..FORMAT
+};
+
+static MAXHEIGHT: Spec = Spec {
+    name: "maxheight",
+    absent: Some("600"),
+    description: "The tallest embed the consumer can show (px).",
+    ..MAXWIDTH
+};
+
+static OEMBED: Operation = Operation {
+    name: "oembed",
+    params: &[&URL, &FORMAT, &MAXWIDTH, &MAXHEIGHT],
+};
+
+pub fn router() -> OpenApiRouter {
+    OpenApiRouter::new().routes(routes!(oembed))
+}
+
+/// The parameters of `/oembed`.
+#[derive(Debug)]
+pub struct OembedRequest {
+    url: String,
+    format: Option<String>,
+    max_width: Option<u64>,
+    max_height: Option<u64>,
+}
+
+impl FromParams for OembedRequest {
+    const OPERATION: &'static Operation = &OEMBED;
+    fn from_params(params: &mut Params) -> Result<OembedRequest, ApiError> {
+        let url = params.optional_text(&URL)?.ok_or_else(|| {
+            ApiError::parameter(
+                ProblemKind::MissingParameter,
+                URL.name,
+                "url is required: the address of this server's page or embed",
+            )
+        })?;
+        Ok(OembedRequest {
+            url,
+            format: params.optional_text(&FORMAT)?,
+            max_width: params.optional_count(&MAXWIDTH)?,
+            max_height: params.optional_count(&MAXHEIGHT)?,
+        })
+    }
+}
+documented_by_spec!(OembedRequest, "OembedRequest");
+
+/// An oEmbed 1.0 `rich` response.
+#[derive(Debug, Serialize, ToSchema)]
+#[schema(as = Oembed)]
+pub struct OembedBody {
+    /// Always `rich`: the embed is HTML.
+    r#type: &'static str,
+    /// Always `1.0`.
+    version: &'static str,
+    title: &'static str,
+    provider_name: &'static str,
+    provider_url: String,
+    /// An `<iframe>` of `/embed` with the page's query parameters.
+    html: String,
+    /// The iframe's width (px): 800, or less to fit maxwidth.
+    width: u64,
+    /// The iframe's height (px): 600, or less to fit maxheight.
+    height: u64,
+}
+
+/// oEmbed for a page.
+///
+/// How to embed a page of this server: an `<iframe>` of `/embed` with the same query
+/// parameters (oEmbed 1.0, `rich`). A `url` that is not this server's `/` or `/embed`
+/// is 404; a `format` other than `json` is 501, as oEmbed says.
+#[utoipa::path(
+    get,
+    path = "/oembed",
+    tag = "embedding",
+    params(OembedRequest),
+    responses(
+        (status = 200, description = "The embed", body = OembedBody),
+        (status = 400, description = "Malformed query, duplicate or unknown parameter", body = ProblemBody, content_type = "application/problem+json"),
+        (status = 404, description = "The url is not a page of this server", body = ProblemBody, content_type = "application/problem+json"),
+        (status = 422, description = "Missing, mistyped or out-of-range parameter", body = ProblemBody, content_type = "application/problem+json"),
+        (status = 501, description = "A format other than json", body = ProblemBody, content_type = "application/problem+json"),
+    )
+)]
+async fn oembed(
+    uri: Uri,
+    headers: HeaderMap,
+    FromQuery(request): FromQuery<OembedRequest>,
+) -> Result<Response, ApiError> {
+    if let Some(format) = request.format.as_deref().filter(|f| *f != "json") {
+        return Err(ApiError::parameter(
+            ProblemKind::NotImplemented,
+            FORMAT.name,
+            format!("format {format:?} is not answered; this server answers format=json"),
+        ));
+    }
+    let origin = origin(&uri, &headers).ok_or_else(|| {
+        ApiError::new(
+            ProblemKind::MalformedRequest,
+            "the request names no host (Host header), so no address can be built",
+        )
+    })?;
+    let query = page_query(&request.url, &origin).ok_or_else(|| {
+        ApiError::parameter(
+            ProblemKind::NotFound,
+            URL.name,
+            format!(
+                "url must be this server's page, {origin}/ or {origin}/embed, with its query parameters"
+            ),
+        )
+    })?;
+    let width = request.max_width.map_or(WIDTH, |max| max.min(WIDTH));
+    let height = request.max_height.map_or(HEIGHT, |max| max.min(HEIGHT));
+    let src = if query.is_empty() {
+        format!("{origin}/embed")
+    } else {
+        format!("{origin}/embed?{query}")
+    };
+    let html = format!(
+        "<iframe src=\"{}\" width=\"{width}\" height=\"{height}\" title=\"{}\" \
+         style=\"border:0\" loading=\"lazy\"></iframe>",
+        escape_attribute(&src),
+        escape_attribute(TITLE),
+    );
+    Ok(json_response(&OembedBody {
+        r#type: "rich",
+        version: "1.0",
+        title: TITLE,
+        provider_name: "bangbang",
+        provider_url: format!("{origin}/"),
+        html,
+        width,
+        height,
+    }))
+}
+
+/// `scheme://host[:port]` as the client reached this server, when the request names
+/// a host made only of the characters a host may hold.
+fn origin(uri: &Uri, headers: &HeaderMap) -> Option<String> {
+    let host = headers
+        .get(header::HOST)
+        .and_then(|value| value.to_str().ok())
+        .or_else(|| uri.authority().map(|authority| authority.as_str()))?;
+    let valid = !host.is_empty()
+        && host
+            .chars()
+            .all(|c| c.is_ascii_alphanumeric() || ".-:[]_".contains(c));
+    let https = headers
+        .get("x-forwarded-proto")
+        .and_then(|value| value.to_str().ok())
+        .is_some_and(|proto| proto.trim().eq_ignore_ascii_case("https"));
+    let scheme = if https { "https" } else { "http" };
+    valid.then(|| format!("{scheme}://{}", host.to_ascii_lowercase()))
+}
+
+/// The query of `url` re-encoded, when `url` is this server's page or embed (either
+/// scheme: a proxy may end TLS); `None` otherwise.
+fn page_query(url: &str, origin: &str) -> Option<String> {
+    let host = origin.split_once("://").map_or(origin, |(_, host)| host);
+    let rest = url
+        .strip_prefix("https://")
+        .or_else(|| url.strip_prefix("http://"))?;
+    let end = rest.find(['/', '?', '#']).unwrap_or(rest.len());
+    let (authority, rest) = rest.split_at(end);
+    if !authority.eq_ignore_ascii_case(host) {
+        return None;
+    }
+    let rest = rest.split('#').next().unwrap_or("");
+    let (path, query) = rest.split_once('?').unwrap_or((rest, ""));
+    if !matches!(path, "" | "/" | "/index.html" | "/embed") {
+        return None;
+    }
+    // Re-encoding leaves nothing of the client's text that could end the attribute.
+    let mut serializer = form_urlencoded::Serializer::new(String::new());
+    for (name, value) in form_urlencoded::parse(query.as_bytes()) {
+        serializer.append_pair(&name, &value);
+    }
+    Some(serializer.finish())
+}
+
+/// Text made safe inside a double-quoted HTML attribute.
+fn escape_attribute(text: &str) -> String {
+    let mut out = String::with_capacity(text.len() + 16);
+    for c in text.chars() {
+        match c {
+            '&' => out.push_str("&amp;"),
+            '"' => out.push_str("&quot;"),
+            '\'' => out.push_str("&#39;"),
+            '<' => out.push_str("&lt;"),
+            '>' => out.push_str("&gt;"),
+            c => out.push(c),
+        }
+    }
+    out
+}
+
+/// `/` and `/embed`: the page files with the oEmbed discovery link for this very
+/// address in their head (absolute, as oEmbed requires), revalidated like the other
+/// files (`no-cache` and a strong ETag of what is sent).
+pub async fn page(uri: Uri, headers: HeaderMap) -> Response {
+    let name = if uri.path() == "/embed" {
+        "embed.html"
+    } else {
+        "index.html"
+    };
+    let Some(file) = super::assets::embedded_file(name) else {
+        return ApiError::new(
+            ProblemKind::NotFound,
+            format!("no resource at {}", uri.path()),
+        )
+        .into_response();
+    };
+    let link = origin(&uri, &headers).map(|origin| {
+        let page_url = format!(
+            "{origin}{}",
+            uri.path_and_query().map_or("/", |pq| pq.as_str())
+        );
+        let href = format!(
+            "{origin}/oembed?{}",
+            form_urlencoded::Serializer::new(String::new())
+                .append_pair("url", &page_url)
+                .append_pair("format", "json")
+                .finish()
+        );
+        format!(
+            "<link rel=\"alternate\" type=\"application/json+oembed\" href=\"{}\" title=\"{}\">\n",
+            escape_attribute(&href),
+            escape_attribute(TITLE)
+        )
+    });
+    let text = String::from_utf8_lossy(&file.data);
+    let body = match (&link, text.find("</head>")) {
+        (Some(link), Some(at)) => format!("{}{link}{}", &text[..at], &text[at..]),
+        _ => text.into_owned(),
+    };
+    let mut hasher = std::collections::hash_map::DefaultHasher::new();
+    file.metadata.sha256_hash().hash(&mut hasher);
+    link.hash(&mut hasher);
+    let etag = HeaderValue::from_str(&format!("\"page-{:016x}\"", hasher.finish()))
+        .unwrap_or(HeaderValue::from_static("\"0\""));
+    let cache = HeaderValue::from_static("no-cache");
+    let matches = headers
+        .get(header::IF_NONE_MATCH)
+        .and_then(|value| value.to_str().ok())
+        .is_some_and(|value| {
+            value
+                .split(',')
+                .any(|tag| tag.trim() == etag.to_str().unwrap_or("") || tag.trim() == "*")
+        });
+    if matches {
+        return (
+            StatusCode::NOT_MODIFIED,
+            [(header::ETAG, etag), (header::CACHE_CONTROL, cache)],
+        )
+            .into_response();
+    }
+    (
+        [
+            (
+                header::CONTENT_TYPE,
+                HeaderValue::from_static("text/html; charset=utf-8"),
+            ),
+            (header::ETAG, etag),
+            (header::CACHE_CONTROL, cache),
+        ],
+        body,
+    )
+        .into_response()
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn only_this_servers_pages_have_a_query() {
+        let origin = "http://school.example:8080";
+        assert_eq!(
+            page_query("http://school.example:8080/?x0=1&v0=2", origin).as_deref(),
+            Some("x0=1&v0=2")
+        );
+        assert_eq!(
+            page_query("https://SCHOOL.example:8080/embed", origin).as_deref(),
+            Some("")
+        );
+        for url in [
+            "http://other.example:8080/?x0=1",
+            "http://school.example/?x0=1",
+            "http://school.example:8080/docs",
+            "http://school.example:8080.evil.example/",
+            "/?x0=1",
+            "ftp://school.example:8080/",
+        ] {
+            assert_eq!(page_query(url, origin), None, "{url}");
+        }
+    }
+
+    #[test]
+    fn a_query_cannot_break_out_of_the_attribute() {
+        let query = page_query(
+            "http://h/?x0=1\"><script>alert(1)</script>&v0='",
+            "http://h",
+        )
+        .unwrap_or_default();
+        let html = escape_attribute(&format!("http://h/embed?{query}"));
+        for forbidden in ['"', '<', '>', '\''] {
+            assert!(!html.contains(forbidden), "{html}");
+        }
+    }
+}

@@ -1,0 +1,167 @@
+// embed-page.js — the compact page /embed: the u_max, x0 and v0 sliders, the results and the
+// charts in one screen, and the postMessage protocol for the page that embeds it:
+//
+//   out (target origin "*": the page holds no secrets)
+//     {type: "bangbang:ready"}                                  once, when listening
+//     {type: "bangbang:state", params, solution}                after every answered change
+//                                                               (solution: the /solve answer)
+//     {type: "bangbang:error", parameter, detail}               a refused set, or an API error
+//     {type: "lti.frameResize", subject: "lti.frameResize", height}   on a size change (Canvas LMS)
+//   in
+//     {type: "bangbang:set", params: {...}}    changes the state as if the student had
+//     {type: "bangbang:get"}                   answered with a state message
+//     anything else is ignored.
+//
+// Incoming parameters are checked like API input, against the server's own table
+// (/js/spec.js): unknown names, wrong types and out-of-range values are refused; the API
+// checks the rest (v_min without v_max, say) and its problem is passed on.
+
+import { OPERATIONS } from "/js/spec.js";
+import { ApiError, LatestOnly, fetchTrajectory } from "./api.js";
+import { ChartSet } from "./charts.js";
+import { quantity, signedControl } from "./format.js";
+
+const SPEC = Object.fromEntries(Object.entries(OPERATIONS.solve).filter(([name]) => name !== "curve"));
+const SLIDERS = ["u_max", "x0", "v0"];
+const SAMPLES = 300;
+
+const $ = (selector) => document.querySelector(selector);
+
+/** The problem parameters of a query string that the table knows, as numbers. */
+function paramsFromQuery(search) {
+  const params = {};
+  for (const [name, spec] of Object.entries(SPEC)) if (spec.required) params[name] = spec.example;
+  for (const [name, text] of new URLSearchParams(search)) {
+    const value = Number(text);
+    if (SPEC[name] && text.trim() !== "" && Number.isFinite(value)) params[name] = value;
+  }
+  return params;
+}
+
+/** What is wrong with parameters sent by the parent, as {parameter, detail}, or null. */
+export function checkParams(params) {
+  if (typeof params !== "object" || params === null || Array.isArray(params)) {
+    return { parameter: null, detail: "params must be an object of parameters" };
+  }
+  for (const [name, value] of Object.entries(params)) {
+    const spec = SPEC[name];
+    if (!spec) {
+      return { parameter: name, detail: `unknown parameter "${name}"; the embed accepts: ${Object.keys(SPEC).join(", ")}` };
+    }
+    if (value === null && !spec.required) continue;
+    if (typeof value !== "number") {
+      return { parameter: name, detail: `${name} must be a number (got ${JSON.stringify(value)})` };
+    }
+    if (!(value >= spec.min && value <= spec.max)) {
+      return { parameter: name, detail: `${name} must be a finite number from ${spec.min} to ${spec.max} (got ${value})` };
+    }
+  }
+  return null;
+}
+
+function post(message) {
+  if (window.parent !== window) window.parent.postMessage(message, "*");
+}
+
+let params = paramsFromQuery(window.location.search);
+let answered = null;
+
+const charts = new ChartSet({
+  phase: $('canvas[data-chart="phase"]'),
+  state: $('canvas[data-chart="state"]'),
+  control: $('canvas[data-chart="control"]'),
+});
+
+const sliders = new Map();
+for (const name of SLIDERS) {
+  const spec = SPEC[name];
+  const label = document.createElement("label");
+  const input = document.createElement("input");
+  const output = document.createElement("output");
+  input.type = "range";
+  input.name = name;
+  input.min = String(spec.slider.min);
+  input.max = String(spec.slider.max);
+  input.step = String(spec.slider.step);
+  label.append(`${name} (${spec.unit}) `, output, input);
+  $(".embed-sliders").append(label);
+  input.addEventListener("input", () => change({ ...params, [name]: Number(input.value) }));
+  sliders.set(name, { input, output });
+}
+
+function showParams() {
+  for (const [name, { input, output }] of sliders) {
+    input.value = String(params[name]);
+    output.textContent = quantity(params[name], SPEC[name].unit);
+  }
+  const query = new URLSearchParams();
+  for (const [name, value] of Object.entries(params)) if (value !== null && value !== undefined) query.set(name, String(value));
+  $("[data-full-page]").href = `/?${query}`;
+}
+
+function setResult(key, text) {
+  $(`[data-result="${key}"]`).textContent = text;
+}
+
+function showSolution(solution) {
+  setResult("t_final", quantity(solution.t_final, "s"));
+  setResult("t_switch", solution.t_switch !== null ? quantity(solution.t_switch, "s") : "no switch");
+  setResult("first_control", solution.first_control !== null ? signedControl(solution.first_control) : "none");
+  setResult("second_control", solution.second_control !== null ? signedControl(solution.second_control) : "none");
+  setResult("switches", String(solution.switches));
+  setResult("case", solution.case.replace("_", " "));
+}
+
+function showError(detail) {
+  const box = $(".embed-error");
+  box.textContent = detail || "";
+  box.hidden = !detail;
+}
+
+const live = new LatestOnly(
+  (sent) => fetchTrajectory(sent, SAMPLES),
+  (trajectory, sent) => {
+    answered = { params: sent, solution: trajectory.solution };
+    showError("");
+    showSolution(trajectory.solution);
+    charts.setTrajectory(trajectory);
+    post({ type: "bangbang:state", ...answered });
+  },
+  (error, sent) => {
+    const detail = error instanceof ApiError ? error.detail : String(error);
+    showError(detail);
+    post({ type: "bangbang:error", parameter: error.parameter ?? null, detail, params: sent });
+  },
+);
+
+function change(next) {
+  params = next;
+  showParams();
+  live.submit({ ...Object.fromEntries(Object.entries(params).filter(([, value]) => value !== null)) });
+}
+
+window.addEventListener("message", (event) => {
+  const message = event.data;
+  if (typeof message !== "object" || message === null) return;
+  if (message.type === "bangbang:get") {
+    if (answered) event.source?.postMessage({ type: "bangbang:state", ...answered }, "*");
+  } else if (message.type === "bangbang:set") {
+    const problem = checkParams(message.params);
+    if (problem) {
+      event.source?.postMessage({ type: "bangbang:error", ...problem }, "*");
+      return;
+    }
+    change({ ...params, ...message.params });
+  }
+});
+
+let lastHeight = 0;
+new ResizeObserver(() => {
+  const height = document.documentElement.scrollHeight;
+  if (height === lastHeight) return;
+  lastHeight = height;
+  post({ type: "lti.frameResize", subject: "lti.frameResize", height });
+}).observe(document.documentElement);
+
+change(params);
+post({ type: "bangbang:ready" });

@@ -1,0 +1,157 @@
+//! `/oembed` and the pages' oEmbed discovery links, read back with an HTML-attribute
+//! and URL decoder of the test's own.
+
+use crate::helpers::{expect_problem, spawn_app};
+
+/// The value of `name="..."` in a tag, with the HTML entities we may emit decoded.
+fn attribute(tag: &str, name: &str) -> String {
+    let start = tag
+        .find(&format!(" {name}=\""))
+        .unwrap_or_else(|| panic!("{name} in {tag}"))
+        + name.len()
+        + 3;
+    let end = start + tag[start..].find('"').expect("a closing quote");
+    tag[start..end]
+        .replace("&quot;", "\"")
+        .replace("&#39;", "'")
+        .replace("&lt;", "<")
+        .replace("&gt;", ">")
+        .replace("&amp;", "&")
+}
+
+fn query_pairs(url: &str) -> Vec<(String, String)> {
+    let query = url.split_once('?').map_or("", |(_, query)| query);
+    form_urlencoded::parse(query.as_bytes())
+        .map(|(k, v)| (k.into_owned(), v.into_owned()))
+        .collect()
+}
+
+#[tokio::test]
+async fn oembed_answers_a_rich_iframe_of_the_embed_with_the_pages_parameters() {
+    let app = spawn_app().await;
+    let origin = format!("http://{}", app.address);
+    let page = format!("{origin}/?x0=-4.5&v0=1&u_max=2&v_max=3");
+    let query = form_urlencoded::Serializer::new(String::new())
+        .append_pair("url", &page)
+        .append_pair("format", "json")
+        .finish();
+    let body = app.get_json(&format!("/oembed?{query}")).await;
+    assert_eq!(body["type"], "rich");
+    assert_eq!(body["version"], "1.0");
+    assert_eq!(body["provider_name"], "bangbang");
+    assert!(body["title"].as_str().is_some_and(|t| !t.is_empty()));
+    assert_eq!(
+        (body["width"].clone(), body["height"].clone()),
+        (800.into(), 600.into())
+    );
+    let html = body["html"].as_str().expect("html");
+    assert!(
+        html.starts_with("<iframe ") && html.ends_with("</iframe>"),
+        "{html}"
+    );
+    let src = attribute(html, "src");
+    assert!(src.starts_with(&format!("{origin}/embed?")), "{src}");
+    assert_eq!(query_pairs(&src), query_pairs(&page));
+    assert_eq!(attribute(html, "width"), "800");
+    assert_eq!(attribute(html, "height"), "600");
+    // The iframe's address serves the embed.
+    let embed = app.get(&src.replace(&origin, "")).await;
+    assert_eq!(embed.status(), 200);
+}
+
+#[tokio::test]
+async fn oembed_fits_the_consumers_maximum_size() {
+    let app = spawn_app().await;
+    let url = format!("http://{}/embed", app.address);
+    let body = app
+        .get_json(&format!("/oembed?url={url}&maxwidth=480&maxheight=2000"))
+        .await;
+    assert_eq!(
+        (body["width"].clone(), body["height"].clone()),
+        (480.into(), 600.into())
+    );
+    let html = body["html"].as_str().expect("html");
+    assert_eq!(attribute(html, "width"), "480");
+}
+
+#[tokio::test]
+async fn a_hostile_query_in_the_url_stays_inside_the_src_attribute() {
+    let app = spawn_app().await;
+    let page = format!(
+        "http://{}/?x0=1\"><script>alert(1)</script>&v0=' onload='x",
+        app.address
+    );
+    let query = form_urlencoded::Serializer::new(String::new())
+        .append_pair("url", &page)
+        .finish();
+    let body = app.get_json(&format!("/oembed?{query}")).await;
+    let html = body["html"].as_str().expect("html");
+    assert!(!html.contains("<script"), "{html}");
+    assert_eq!(
+        html.matches('"').count(),
+        12,
+        "six attributes, each quoted once: {html}"
+    );
+    let src = attribute(html, "src");
+    assert_eq!(query_pairs(&src), query_pairs(&page));
+}
+
+#[tokio::test]
+async fn a_url_that_is_not_this_servers_page_is_404_and_another_format_is_501() {
+    let app = spawn_app().await;
+    let here = app.address;
+    for url in [
+        "http://elsewhere.example/?x0=1".to_owned(),
+        format!("http://{here}/docs"),
+        format!("http://{here}.evil.example/"),
+        "/?x0=1".to_owned(),
+    ] {
+        let query = form_urlencoded::Serializer::new(String::new())
+            .append_pair("url", &url)
+            .finish();
+        expect_problem(app.get(&format!("/oembed?{query}")).await, 404, Some("url")).await;
+    }
+    let url = format!("http://{here}/");
+    expect_problem(
+        app.get(&format!("/oembed?url={url}&format=xml")).await,
+        501,
+        Some("format"),
+    )
+    .await;
+    expect_problem(app.get("/oembed").await, 422, Some("url")).await;
+    expect_problem(
+        app.get(&format!("/oembed?url={url}&maxwidth=0")).await,
+        422,
+        Some("maxwidth"),
+    )
+    .await;
+}
+
+#[tokio::test]
+async fn each_page_links_its_own_absolute_oembed_address() {
+    let app = spawn_app().await;
+    for path in ["/?x0=3&v0=-1&u_max=2", "/embed?x0=3&v0=-1&u_max=2", "/"] {
+        let response = app.get(path).await;
+        assert_eq!(response.status(), 200);
+        let html = response.text().await.expect("a page");
+        let head = &html[..html.find("</head>").expect("a head")];
+        let start = head
+            .find("<link rel=\"alternate\" type=\"application/json+oembed\"")
+            .unwrap_or_else(|| panic!("{path}: no discovery link"));
+        let tag = &head[start..start + head[start..].find('>').expect("tag end")];
+        let href = attribute(tag, "href");
+        assert!(
+            href.starts_with(&format!("http://{}/oembed?", app.address)),
+            "{href}"
+        );
+        let pairs = query_pairs(&href);
+        assert!(pairs.contains(&("format".to_owned(), "json".to_owned())));
+        let url = &pairs.iter().find(|(k, _)| k == "url").expect("a url").1;
+        assert_eq!(url, &format!("http://{}{path}", app.address));
+        // Following it gives the embed.
+        let body = app
+            .get_json(&href.replace(&format!("http://{}", app.address), ""))
+            .await;
+        assert_eq!(body["type"], "rich");
+    }
+}
