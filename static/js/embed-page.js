@@ -71,6 +71,11 @@ const charts = new ChartSet({
   state: $('canvas[data-chart="state"]'),
   control: $('canvas[data-chart="control"]'),
 });
+// The page's one test hook, as on the full page: a count of chart repaints.
+charts.onRepaint = () => {
+  const root = document.documentElement;
+  root.dataset.renderCount = String(Number(root.dataset.renderCount || 0) + 1);
+};
 
 const sliders = new Map();
 for (const name of SLIDERS) {

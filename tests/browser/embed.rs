@@ -1,0 +1,324 @@
+//! `/embed` in a teaching site's frame: everything in view at 800×600, and the postMessage
+//! protocol, spoken with a parent page of another origin (a second tiny server of the test's
+//! own, serving tests/fixtures/embed-parent.*), both directly and through embed.js.
+
+use crate::harness::{Page, with_page};
+use crate::page::{execute, expected_result, open, save_screenshot, wait_for};
+use serde_json::{Value, json};
+
+/// Serves the parent page on another port (so another origin) until the test ends.
+async fn spawn_parent_site() -> String {
+    use axum::http::header;
+    use axum::routing::get;
+    let routes = axum::Router::new()
+        .route(
+            "/parent.html",
+            get(|| async {
+                (
+                    [(header::CONTENT_TYPE, "text/html; charset=utf-8")],
+                    include_str!("../fixtures/embed-parent.html"),
+                )
+            }),
+        )
+        .route(
+            "/embed-parent.js",
+            get(|| async {
+                (
+                    [(header::CONTENT_TYPE, "text/javascript")],
+                    include_str!("../fixtures/embed-parent.js"),
+                )
+            }),
+        );
+    let listener = tokio::net::TcpListener::bind("127.0.0.1:0")
+        .await
+        .expect("bind the parent site");
+    let address = listener.local_addr().expect("its address");
+    tokio::spawn(async move { axum::serve(listener, routes).await });
+    format!("http://{address}")
+}
+
+/// A JSON value with every number as a float: WebDriver hands back 3 for JSON's 3.0.
+fn floats(value: &Value) -> Value {
+    match value {
+        Value::Number(number) => json!(number.as_f64()),
+        Value::Array(items) => Value::Array(items.iter().map(floats).collect()),
+        Value::Object(map) => {
+            Value::Object(map.iter().map(|(k, v)| (k.clone(), floats(v))).collect())
+        }
+        other => other.clone(),
+    }
+}
+
+fn severe(log: &[Value]) -> Vec<String> {
+    log.iter()
+        .filter(|entry| entry["level"] == json!("SEVERE"))
+        .map(|entry| entry["message"].as_str().unwrap_or_default().to_owned())
+        .collect()
+}
+
+#[tokio::test(flavor = "multi_thread", worker_threads = 2)]
+async fn in_an_800_by_600_frame_the_slider_the_results_and_the_phase_plane_are_all_in_view() {
+    with_page(|page| async move {
+        let solution = page.api_json("/solve?x0=-6&v0=3&u_max=2").await;
+        for scheme in ["light", "dark"] {
+            page.cdp(
+                "Emulation.setEmulatedMedia",
+                json!({ "features": [{ "name": "prefers-color-scheme", "value": scheme }] }),
+            )
+            .await;
+            page.cdp(
+                "Emulation.setDeviceMetricsOverride",
+                json!({ "width": 800, "height": 600, "deviceScaleFactor": 1, "mobile": false }),
+            )
+            .await;
+            open(&page, "/embed?x0=-6&v0=3&u_max=2").await;
+            let t_final = expected_result(&solution, "t_final");
+            wait_for(
+                &page,
+                "the answer",
+                &format!(
+                    "document.querySelector('[data-result=\"t_final\"]').textContent === {}",
+                    json!(t_final)
+                ),
+            )
+            .await;
+            let boxes = execute(
+                &page,
+                "const box = (e) => { const r = e.getBoundingClientRect(); \
+                   return { left: r.left, top: r.top, right: r.right, bottom: r.bottom }; }; \
+                 return { \
+                   slider: box(document.querySelector('input[type=\"range\"][name=\"u_max\"]')), \
+                   results: [...document.querySelectorAll('[data-result]')].map(box), \
+                   phase: box(document.querySelector('canvas[data-chart=\"phase\"]')), \
+                   link: box(document.querySelector('[data-full-page]')), \
+                   scroll: [document.documentElement.scrollWidth, document.documentElement.scrollHeight], \
+                   view: [window.innerWidth, window.innerHeight] };",
+                vec![],
+            )
+            .await;
+            assert_eq!(boxes["view"], json!([800, 600]), "{boxes}");
+            let inside = |b: &Value| {
+                b["left"].as_f64() >= Some(0.0)
+                    && b["top"].as_f64() >= Some(0.0)
+                    && b["right"].as_f64() <= Some(800.0)
+                    && b["bottom"].as_f64() <= Some(600.0)
+                    && b["right"].as_f64() > b["left"].as_f64()
+                    && b["bottom"].as_f64() > b["top"].as_f64()
+            };
+            assert!(inside(&boxes["slider"]), "{scheme}: slider {boxes}");
+            assert!(inside(&boxes["phase"]), "{scheme}: phase plane {boxes}");
+            assert!(inside(&boxes["link"]), "{scheme}: link {boxes}");
+            let results = boxes["results"].as_array().expect("results");
+            assert!(results.len() >= 5);
+            assert!(results.iter().all(inside), "{scheme}: results {boxes}");
+            // Nothing to scroll to.
+            assert!(
+                boxes["scroll"].as_array().is_some_and(|s| s[0].as_f64() <= Some(800.0)
+                    && s[1].as_f64() <= Some(600.0)),
+                "{scheme}: {boxes}"
+            );
+            // The phase plane is big enough to read.
+            let phase = &boxes["phase"];
+            let width = phase["right"].as_f64().unwrap_or(0.0) - phase["left"].as_f64().unwrap_or(0.0);
+            let height = phase["bottom"].as_f64().unwrap_or(0.0) - phase["top"].as_f64().unwrap_or(0.0);
+            assert!(width >= 400.0 && height >= 250.0, "{boxes}");
+            save_screenshot(&page, &format!("embed-800x600-{scheme}.png")).await;
+        }
+        // The link opens the full page with the same parameters.
+        let href = execute(&page, "return document.querySelector('[data-full-page]').href;", vec![]).await;
+        let href = href.as_str().unwrap_or_default().to_owned();
+        assert!(href.starts_with(&format!("{}/?", page.base)), "{href}");
+        let query = href.split_once('?').map_or("", |(_, q)| q);
+        let mut pairs: Vec<(String, String)> = form_urlencoded::parse(query.as_bytes())
+            .map(|(k, v)| (k.into_owned(), v.into_owned()))
+            .collect();
+        pairs.sort();
+        assert_eq!(
+            pairs,
+            [("u_max", "2"), ("v0", "3"), ("x0", "-6")]
+                .map(|(k, v)| (k.to_owned(), v.to_owned()))
+        );
+        let log = page.browser_log().await;
+        assert_eq!(severe(&log), Vec::<String>::new(), "console errors: {log:#?}");
+        // No inline script: the CSP forbids it, and the page needs none.
+        let inline = execute(&page, "return [...document.scripts].filter((s) => !s.src).length;", vec![]).await;
+        assert_eq!(inline, json!(0));
+    })
+    .await;
+}
+
+/// Loads a page of another origin (the parent site).
+async fn goto(page: &Page, url: &str) {
+    page.client
+        .goto(url)
+        .await
+        .unwrap_or_else(|error| panic!("cannot load {url}: {error}"));
+}
+
+/// The messages the parent has received from the frame, of one type.
+async fn received(page: &Page, kind: &str) -> Vec<Value> {
+    let all = execute(
+        page,
+        "return window.received.filter((m) => m.data && m.data.type === arguments[0]);",
+        vec![json!(kind)],
+    )
+    .await;
+    all.as_array().cloned().unwrap_or_default()
+}
+
+async fn wait_for_count(page: &Page, kind: &str, count: usize) -> Vec<Value> {
+    wait_for(
+        page,
+        &format!("{count} {kind} messages"),
+        &format!(
+            "window.received.filter((m) => m.data && m.data.type === {}).length >= {count}",
+            json!(kind)
+        ),
+    )
+    .await;
+    received(page, kind).await
+}
+
+async fn send(page: &Page, message: Value) {
+    execute(page, "window.sendToFrame(arguments[0]);", vec![message]).await;
+}
+
+#[tokio::test(flavor = "multi_thread", worker_threads = 2)]
+async fn a_parent_of_another_origin_gets_ready_and_state_and_sets_gets_and_is_told_of_errors() {
+    with_page(|page| async move {
+        let parent = spawn_parent_site().await;
+        let frame = format!("{}/embed?x0=8&v0=2&u_max=3", page.base);
+        let query = form_urlencoded::Serializer::new(String::new())
+            .append_pair("frame", &frame)
+            .finish();
+        goto(&page, &format!("{parent}/parent.html?{query}")).await;
+
+        let ready = wait_for_count(&page, "bangbang:ready", 1).await;
+        assert_eq!(
+            ready[0]["origin"],
+            json!(page.base),
+            "from the embed's origin"
+        );
+        let states = wait_for_count(&page, "bangbang:state", 1).await;
+        let first = &states[0]["data"];
+        assert_eq!(
+            floats(&first["params"]),
+            floats(&json!({"x0": 8, "v0": 2, "u_max": 3}))
+        );
+        assert_eq!(
+            floats(&first["solution"]),
+            floats(&page.api_json("/solve?x0=8&v0=2&u_max=3").await)
+        );
+        let resize = wait_for_count(&page, "lti.frameResize", 1).await;
+        assert!(
+            resize[0]["data"]["height"].as_f64() > Some(0.0),
+            "{resize:?}"
+        );
+
+        // A set changes the state as if the student had; the answer is /solve's.
+        send(
+            &page,
+            json!({"type": "bangbang:set", "params": {"u_max": 5, "v_max": 4}}),
+        )
+        .await;
+        let states = wait_for_count(&page, "bangbang:state", 2).await;
+        let second = &states[1]["data"];
+        assert_eq!(
+            floats(&second["params"]),
+            floats(&json!({"x0": 8, "v0": 2, "u_max": 5, "v_max": 4}))
+        );
+        assert_eq!(
+            floats(&second["solution"]),
+            floats(&page.api_json("/solve?x0=8&v0=2&u_max=5&v_max=4").await)
+        );
+
+        // Bad parameters are refused, each naming the parameter, and change nothing.
+        let bad = [
+            (json!({"speed": 1}), "speed"),
+            (json!({"u_max": "5"}), "u_max"),
+            (json!({"u_max": 0}), "u_max"),
+            (json!({"x0": 1e13}), "x0"),
+            // Only the API knows this rule: v_min needs v_max.
+            (json!({"v_max": null, "v_min": -1}), "v_min"),
+        ];
+        for (count, (params, parameter)) in bad.iter().enumerate() {
+            send(&page, json!({"type": "bangbang:set", "params": params})).await;
+            let errors = wait_for_count(&page, "bangbang:error", count + 1).await;
+            let error = &errors[count]["data"];
+            assert_eq!(error["parameter"], json!(parameter), "{params}: {error}");
+            assert!(
+                error["detail"]
+                    .as_str()
+                    .is_some_and(|d| d.contains(parameter)),
+                "{error}"
+            );
+        }
+        // Unknown types and non-objects are ignored; a get answers the latest state.
+        send(&page, json!({"type": "bangbang:dance"})).await;
+        send(&page, json!("bangbang:get")).await;
+        send(
+            &page,
+            json!({"type": "bangbang:set", "params": {"v_min": null, "v_max": null, "x0": -1}}),
+        )
+        .await;
+        let states = wait_for_count(&page, "bangbang:state", 3).await;
+        assert_eq!(
+            floats(&states[2]["data"]["params"]),
+            floats(&json!({"x0": -1, "v0": 2, "u_max": 5}))
+        );
+        send(&page, json!({"type": "bangbang:get"})).await;
+        let states = wait_for_count(&page, "bangbang:state", 4).await;
+        assert_eq!(states[3]["data"], states[2]["data"]);
+        assert_eq!(
+            floats(&states[3]["data"]["solution"]),
+            floats(&page.api_json("/solve?x0=-1&v0=2&u_max=5").await)
+        );
+        assert_eq!(received(&page, "bangbang:error").await.len(), bad.len());
+    })
+    .await;
+}
+
+#[tokio::test(flavor = "multi_thread", worker_threads = 2)]
+async fn embed_js_mounts_the_frame_and_reports_state_and_errors() {
+    with_page(|page| async move {
+        let parent = spawn_parent_site().await;
+        let query = form_urlencoded::Serializer::new(String::new())
+            .append_pair("mount", &page.base)
+            .finish();
+        goto(&page, &format!("{parent}/parent.html?{query}")).await;
+        let events = |name: &'static str| {
+            let page = page.clone();
+            async move {
+                execute(
+                    &page,
+                    "return window.events.filter((e) => e.name === arguments[0]).map((e) => e.detail);",
+                    vec![json!(name)],
+                )
+                .await
+                .as_array()
+                .cloned()
+                .unwrap_or_default()
+            }
+        };
+        wait_for(&page, "a state", "window.events.some((e) => e.name === 'state')").await;
+        let state = &events("state").await[0];
+        assert_eq!(floats(&state["params"]), floats(&json!({"x0": -3, "v0": 1, "u_max": 2})));
+        assert_eq!(floats(&state["solution"]), floats(&page.api_json("/solve?x0=-3&v0=1&u_max=2").await));
+        assert_eq!(events("ready").await.len(), 1);
+
+        execute(&page, "window.simulator.set({ v0: -2 });", vec![]).await;
+        wait_for(&page, "a second state", "window.events.filter((e) => e.name === 'state').length >= 2").await;
+        let state = &events("state").await[1];
+        assert_eq!(floats(&state["solution"]), floats(&page.api_json("/solve?x0=-3&v0=-2&u_max=2").await));
+
+        execute(&page, "window.simulator.set({ u_max: -1 });", vec![]).await;
+        wait_for(&page, "an error", "window.events.some((e) => e.name === 'error')").await;
+        assert_eq!(events("error").await[0]["parameter"], json!("u_max"));
+        let frame = execute(&page, "return document.querySelector('iframe').src;", vec![]).await;
+        assert_eq!(
+            frame,
+            json!(format!("{}/embed?x0=-3&v0=1&u_max=2", page.base))
+        );
+    })
+    .await;
+}
