@@ -6,6 +6,7 @@
 
 mod dd;
 mod general;
+pub mod jerk;
 mod problem;
 pub mod simulate;
 pub mod solve;

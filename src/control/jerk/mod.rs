@@ -1,0 +1,16 @@
+//! Jerk-limited, time-optimal motion: the triple integrator x''' = j, |j| ≤ j_max,
+//! optionally |a| ≤ a_max and |v| ≤ v_max, from (x0, v0, a0) to rest at x_target.
+//!
+//! Like the double integrator's core, nothing here knows about HTTP. A [`Problem`] is
+//! valid by construction; [`solve()`] returns the [`Solution`] as its list of
+//! constant-jerk [`Arc`]s (see [the `solve` module](mod@solve) for the math, the
+//! numerics and the degenerate cases); [`Solution::state_at`] and [`Solution::sample`]
+//! evaluate it.
+
+mod problem;
+pub mod solve;
+mod trajectory;
+
+pub use problem::{Field, Problem, ProblemError};
+pub use solve::{Arc, Solution, SolveError, solve};
+pub use trajectory::{Samples, State};

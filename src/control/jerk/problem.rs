@@ -1,0 +1,164 @@
+//! The jerk-limited problem: a start state (x0, v0, a0), a target position, the jerk
+//! bound and optional acceleration and velocity limits, each valid by construction.
+
+use std::fmt;
+
+/// The fields of a jerk [`Problem`], used to name which one an error is about.
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub enum Field {
+    X0,
+    V0,
+    A0,
+    JMax,
+    XTarget,
+    AMax,
+    VMax,
+}
+
+impl Field {
+    /// The parameter name as the API spells it.
+    pub fn name(self) -> &'static str {
+        match self {
+            Field::X0 => "x0",
+            Field::V0 => "v0",
+            Field::A0 => "a0",
+            Field::JMax => "j_max",
+            Field::XTarget => "x_target",
+            Field::AMax => "a_max",
+            Field::VMax => "v_max",
+        }
+    }
+}
+
+/// Why a jerk [`Problem`] could not be built: which field, and the rule it broke.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub enum ProblemError {
+    /// The field is NaN or infinite.
+    NotFinite { field: Field, value: f64 },
+    /// `j_max`, `a_max` or `v_max` is zero or negative.
+    NotPositive { field: Field, value: f64 },
+}
+
+impl ProblemError {
+    /// The field the error is about.
+    pub fn field(&self) -> Field {
+        match self {
+            ProblemError::NotFinite { field, .. } | ProblemError::NotPositive { field, .. } => {
+                *field
+            }
+        }
+    }
+}
+
+impl fmt::Display for ProblemError {
+    fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
+        match self {
+            ProblemError::NotFinite { field, value } => {
+                write!(f, "{} must be a finite number (got {value})", field.name())
+            }
+            ProblemError::NotPositive { field, value } => {
+                write!(f, "{} must be greater than 0 (got {value})", field.name())
+            }
+        }
+    }
+}
+
+impl std::error::Error for ProblemError {}
+
+fn finite(field: Field, value: f64) -> Result<f64, ProblemError> {
+    if value.is_finite() {
+        Ok(value)
+    } else {
+        Err(ProblemError::NotFinite { field, value })
+    }
+}
+
+fn positive(field: Field, value: f64) -> Result<f64, ProblemError> {
+    if finite(field, value)? > 0.0 {
+        Ok(value)
+    } else {
+        Err(ProblemError::NotPositive { field, value })
+    }
+}
+
+/// A time-optimal problem for the triple integrator x''' = j, |j| ≤ j_max, optionally
+/// |a| ≤ a_max and |v| ≤ v_max: drive (x0, v0, a0) to rest (v = a = 0) at x_target in
+/// minimum time. Every number is finite and every bound strictly positive.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct Problem {
+    x0: f64,
+    v0: f64,
+    a0: f64,
+    j_max: f64,
+    x_target: f64,
+    a_max: Option<f64>,
+    v_max: Option<f64>,
+}
+
+impl Problem {
+    /// Jerk only, to rest at the origin.
+    ///
+    /// ```
+    /// use bangbang::control::jerk::Problem;
+    /// assert!(Problem::new(1.0, 0.0, 0.0, 2.0).is_ok());
+    /// assert!(Problem::new(1.0, 0.0, 0.0, 0.0).is_err());
+    /// assert!(Problem::new(1.0, f64::NAN, 0.0, 2.0).is_err());
+    /// ```
+    pub fn new(x0: f64, v0: f64, a0: f64, j_max: f64) -> Result<Problem, ProblemError> {
+        Problem::general(x0, v0, a0, j_max, 0.0, None, None)
+    }
+
+    /// The general problem: any target position, optional limits.
+    pub fn general(
+        x0: f64,
+        v0: f64,
+        a0: f64,
+        j_max: f64,
+        x_target: f64,
+        a_max: Option<f64>,
+        v_max: Option<f64>,
+    ) -> Result<Problem, ProblemError> {
+        Ok(Problem {
+            x0: finite(Field::X0, x0)?,
+            v0: finite(Field::V0, v0)?,
+            a0: finite(Field::A0, a0)?,
+            j_max: positive(Field::JMax, j_max)?,
+            x_target: finite(Field::XTarget, x_target)?,
+            a_max: a_max.map(|a| positive(Field::AMax, a)).transpose()?,
+            v_max: v_max.map(|v| positive(Field::VMax, v)).transpose()?,
+        })
+    }
+
+    pub fn x0(&self) -> f64 {
+        self.x0
+    }
+
+    pub fn v0(&self) -> f64 {
+        self.v0
+    }
+
+    pub fn a0(&self) -> f64 {
+        self.a0
+    }
+
+    pub fn j_max(&self) -> f64 {
+        self.j_max
+    }
+
+    pub fn x_target(&self) -> f64 {
+        self.x_target
+    }
+
+    pub fn a_max(&self) -> Option<f64> {
+        self.a_max
+    }
+
+    pub fn v_max(&self) -> Option<f64> {
+        self.v_max
+    }
+
+    /// Whether the start is at rest (v0 = a0 = 0).
+    pub fn starts_at_rest(&self) -> bool {
+        self.v0 == 0.0 && self.a0 == 0.0
+    }
+}

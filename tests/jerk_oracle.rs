@@ -1,0 +1,179 @@
+//! bangbang's jerk-limited answers against `tests/oracle/jerk.py`: mpmath at 50 digits
+//! (the textbook S-curve candidates from rest, t_final within 1e-12 relative; from a
+//! moving start a scan over the first arc's duration refined by findroot, within 1e-11),
+//! and Ruckig (third order), whose agreement is counted and printed.
+//!
+//! Ruckig's reported failures are among the cases: pantor/ruckig#141 (a valid profile
+//! dropped by a 1-ulp comparison), #194 (large limits), and #80/#109/#201 (durations
+//! past Ruckig's 7.6e3 s cap).
+//!
+//! Needs python3 with `mpmath` and `ruckig` (`pip install mpmath ruckig`). Without them
+//! the test prints a notice and passes, unless `CI` is set: then it fails.
+
+use bangbang::control::jerk::{Problem, Solution, solve};
+use std::io::Write;
+use std::process::{Command, Stdio};
+
+const CASES: usize = 800;
+
+fn python_has(modules: &str) -> bool {
+    Command::new("python3")
+        .args(["-c", &format!("import {modules}")])
+        .stdout(Stdio::null())
+        .stderr(Stdio::null())
+        .status()
+        .is_ok_and(|status| status.success())
+}
+
+/// A small deterministic generator (SplitMix64), so a failure can be replayed.
+struct Draw(u64);
+
+impl Draw {
+    fn next(&mut self) -> u64 {
+        self.0 = self.0.wrapping_add(0x9E37_79B9_7F4A_7C15);
+        let mut z = self.0;
+        z = (z ^ (z >> 30)).wrapping_mul(0xBF58_476D_1CE4_E5B9);
+        z = (z ^ (z >> 27)).wrapping_mul(0x94D0_49BB_1331_11EB);
+        z ^ (z >> 31)
+    }
+
+    fn unit(&mut self) -> f64 {
+        (self.next() >> 11) as f64 / (1u64 << 53) as f64
+    }
+
+    /// A magnitude spread over decades, with either sign.
+    fn wide(&mut self, decades: f64) -> f64 {
+        let sign = if self.next() & 1 == 0 { 1.0 } else { -1.0 };
+        sign * 10f64.powf(decades * (2.0 * self.unit() - 1.0))
+    }
+}
+
+/// Half moving starts without limits, half rests with limits (each limit present or
+/// not).
+fn random_problem(draw: &mut Draw) -> Problem {
+    let j = draw.wide(2.0).abs();
+    let x0 = draw.wide(2.0);
+    let xt = if draw.next().is_multiple_of(3) {
+        0.0
+    } else {
+        draw.wide(2.0)
+    };
+    if draw.next() & 1 == 0 {
+        let v0 = draw.wide(1.5);
+        let a0 = if draw.next().is_multiple_of(4) {
+            0.0
+        } else {
+            draw.wide(1.5)
+        };
+        Problem::general(x0, v0, a0, j, xt, None, None).expect("valid")
+    } else {
+        let a_max = (!draw.next().is_multiple_of(4)).then(|| draw.wide(1.5).abs());
+        let v_max = (!draw.next().is_multiple_of(4)).then(|| draw.wide(1.5).abs());
+        Problem::general(x0, 0.0, 0.0, j, xt, a_max, v_max).expect("valid")
+    }
+}
+
+/// Ruckig's reported failures, with their inputs (one degree of freedom each).
+// The inputs as the issues print them (more digits than an f64 keeps).
+#[allow(clippy::excessive_precision)]
+fn ruckig_issues() -> Vec<Problem> {
+    let rest = |x0: f64, xt: f64, v: f64, a: f64, j: f64| {
+        Problem::general(x0, 0.0, 0.0, j, xt, Some(a), Some(v)).expect("valid")
+    };
+    vec![
+        // pantor/ruckig#141: a valid profile dropped by a 1-ulp comparison.
+        rest(0.0049921875, 0.005, 0.1, 2.5, 2000.0),
+        // pantor/ruckig#194: large limits (the fourth axis).
+        rest(
+            0.0,
+            719.0,
+            546.454545454545,
+            27272.72727272725,
+            1363636.363636363,
+        ),
+        // pantor/ruckig#201 (and the 7.6e3 s cap of #80, #109): v = a = j = 1 over
+        // 7599 takes 7599 + 2 s, past the cap.
+        rest(0.0, 7599.0, 1.0, 1.0, 1.0),
+        // pantor/ruckig#80: its first axis without the limits its start breaks,
+        // 51 km away with j = 1.
+        Problem::general(
+            0.0,
+            -6.6706965561032989,
+            0.21350997812776198,
+            1.0000000000000004,
+            51002.562712464198,
+            None,
+            None,
+        )
+        .expect("valid"),
+    ]
+}
+
+fn peaks(solution: &Solution) -> (f64, f64) {
+    let problem = solution.problem();
+    let mut a = problem.a0().abs();
+    let mut v = problem.v0().abs();
+    for arc in solution.arcs() {
+        a = a.max(arc.a_end.abs());
+        v = v.max(arc.v_end.abs());
+        if arc.a_start * arc.a_end < 0.0 {
+            let (_, v_turn, _) = arc.state_at(arc.t_start - arc.a_start / arc.j);
+            v = v.max(v_turn.abs());
+        }
+    }
+    (a, v)
+}
+
+#[test]
+fn jerk_answers_agree_with_a_50_digit_computation_and_with_ruckig() {
+    if !python_has("mpmath, ruckig") {
+        assert!(
+            std::env::var_os("CI").is_none(),
+            "python3 with mpmath and ruckig is needed in CI: pip install mpmath ruckig"
+        );
+        eprintln!("notice: python3 mpmath/ruckig missing; skipping the jerk oracle comparison");
+        return;
+    }
+    let mut draw = Draw(0x7E4C_0001_5EED_0003);
+    let mut problems = ruckig_issues();
+    problems.extend((0..CASES).map(|_| random_problem(&mut draw)));
+    let mut input = String::new();
+    for problem in &problems {
+        let solution = solve(problem).expect("solvable in this domain");
+        let (peak_a, peak_v) = peaks(&solution);
+        let case = serde_json::json!({
+            "problem": {
+                "x0": problem.x0(), "v0": problem.v0(), "a0": problem.a0(),
+                "j_max": problem.j_max(), "x_target": problem.x_target(),
+                "a_max": problem.a_max(), "v_max": problem.v_max(),
+            },
+            "t_final": solution.t_final(),
+            "peak_a": peak_a,
+            "peak_v": peak_v,
+        });
+        input.push_str(&case.to_string());
+        input.push('\n');
+    }
+    let script = concat!(env!("CARGO_MANIFEST_DIR"), "/tests/oracle/jerk.py");
+    let mut child = Command::new("python3")
+        .arg(script)
+        .stdin(Stdio::piped())
+        .stdout(Stdio::piped())
+        .stderr(Stdio::inherit())
+        .spawn()
+        .expect("python3 starts");
+    child
+        .stdin
+        .take()
+        .expect("stdin")
+        .write_all(input.as_bytes())
+        .expect("the cases are sent");
+    let output = child.wait_with_output().expect("the oracle finishes");
+    let report = String::from_utf8_lossy(&output.stdout);
+    println!("{report}");
+    let summary: serde_json::Value = serde_json::from_str(&report).expect("a JSON report");
+    assert_eq!(summary["cases"], problems.len(), "{report}");
+    assert!(output.status.success(), "disagreements: {report}");
+    assert_eq!(summary["failures"], 0, "{report}");
+    assert_eq!(summary["ruckig"]["missing"], 0, "{report}");
+}
