@@ -47,6 +47,415 @@ paths:
             application/problem+json:
               schema:
                 $ref: '#/components/schemas/Problem'
+  /jerk/solve:
+    get:
+      tags:
+      - jerk
+      summary: Jerk-limited solve by query string.
+      description: |-
+        The time-optimal motion of x''' = j, |j| ≤ j_max, optionally |a| ≤ a_max and
+        |v| ≤ v_max, from (x0, v0, a0) to rest at x_target: the constant-jerk arcs (at most
+        two switches without limits; the 7-segment S-curve from rest with limits), the
+        switch instants, the final time.
+      operationId: jerk_solve_get
+      parameters:
+      - name: x0
+        in: query
+        description: Initial position x0 (m).
+        required: true
+        schema:
+          type: number
+          format: double
+          maximum: 1000000000000
+          minimum: -1000000000000
+        example: -1.0
+      - name: v0
+        in: query
+        description: Initial velocity v0 (m/s).
+        required: true
+        schema:
+          type: number
+          format: double
+          maximum: 1000000000000
+          minimum: -1000000000000
+        example: 0.0
+      - name: a0
+        in: query
+        description: Initial acceleration a0 (m/s²).
+        required: false
+        schema:
+          type: number
+          format: double
+          default: 0.0
+          maximum: 1000000000000
+          minimum: -1000000000000
+      - name: j_max
+        in: query
+        description: 'Jerk bound j_max (m/s³), > 0: the jerk (rate of change of acceleration) is within ±j_max.'
+        required: true
+        schema:
+          type: number
+          format: double
+          maximum: 1000000000000
+          minimum: 1e-12
+        example: 2.0
+      - name: x_target
+        in: query
+        description: 'Target position (m): the move ends there at rest (v = a = 0).'
+        required: false
+        schema:
+          type: number
+          format: double
+          default: 0.0
+          maximum: 1000000000000
+          minimum: -1000000000000
+      - name: a_max
+        in: query
+        description: 'Acceleration limit a_max (m/s²), > 0: |a| ≤ a_max. From a start not at rest, answered only when the fastest path without limits keeps within them (otherwise 422 naming the limit: braking profiles are not implemented). Absent: no acceleration limit.'
+        required: false
+        schema:
+          type: number
+          format: double
+          maximum: 1000000000000
+          minimum: 1e-12
+      - name: v_max
+        in: query
+        description: 'Velocity limit v_max (m/s), > 0: |v| ≤ v_max. From a start not at rest, answered only when the fastest path without limits keeps within them (otherwise 422 naming the limit: braking profiles are not implemented). Absent: no velocity limit.'
+        required: false
+        schema:
+          type: number
+          format: double
+          maximum: 1000000000000
+          minimum: 1e-12
+      responses:
+        '200':
+          description: The solution
+          content:
+            application/json:
+              schema:
+                $ref: '#/components/schemas/JerkSolution'
+        '400':
+          description: Malformed query, duplicate or unknown parameter
+          content:
+            application/problem+json:
+              schema:
+                $ref: '#/components/schemas/Problem'
+        '422':
+          description: Missing, mistyped or out-of-range parameter, or limits with a moving start that the fastest free path would break
+          content:
+            application/problem+json:
+              schema:
+                $ref: '#/components/schemas/Problem'
+        '429':
+          description: Too many requests from this client address; only when the server runs with --rate-limit
+          headers:
+            Retry-After:
+              schema:
+                type: integer
+                minimum: 1
+              description: Seconds to wait before retrying
+          content:
+            application/problem+json:
+              schema:
+                $ref: '#/components/schemas/Problem'
+        '503':
+          description: The server is at capacity or the request took too long; retry later
+          headers:
+            Retry-After:
+              schema:
+                type: integer
+                minimum: 1
+              description: Seconds to wait before retrying
+          content:
+            application/problem+json:
+              schema:
+                $ref: '#/components/schemas/Problem'
+    post:
+      tags:
+      - jerk
+      summary: Jerk-limited solve by JSON body.
+      description: Same parameters and rules as the GET form, as one JSON object.
+      operationId: jerk_solve_post
+      requestBody:
+        content:
+          application/json:
+            schema:
+              $ref: '#/components/schemas/JerkSolveRequest'
+        required: true
+      responses:
+        '200':
+          description: The solution
+          content:
+            application/json:
+              schema:
+                $ref: '#/components/schemas/JerkSolution'
+        '400':
+          description: Malformed JSON, duplicate or unknown parameter
+          content:
+            application/problem+json:
+              schema:
+                $ref: '#/components/schemas/Problem'
+        '413':
+          description: Body larger than 16 KiB
+          content:
+            application/problem+json:
+              schema:
+                $ref: '#/components/schemas/Problem'
+        '415':
+          description: Body not sent as application/json
+          content:
+            application/problem+json:
+              schema:
+                $ref: '#/components/schemas/Problem'
+        '422':
+          description: Missing, mistyped or out-of-range parameter, or limits with a moving start that the fastest free path would break
+          content:
+            application/problem+json:
+              schema:
+                $ref: '#/components/schemas/Problem'
+        '429':
+          description: Too many requests from this client address; only when the server runs with --rate-limit
+          headers:
+            Retry-After:
+              schema:
+                type: integer
+                minimum: 1
+              description: Seconds to wait before retrying
+          content:
+            application/problem+json:
+              schema:
+                $ref: '#/components/schemas/Problem'
+        '503':
+          description: The server is at capacity or the request took too long; retry later
+          headers:
+            Retry-After:
+              schema:
+                type: integer
+                minimum: 1
+              description: Seconds to wait before retrying
+          content:
+            application/problem+json:
+              schema:
+                $ref: '#/components/schemas/Problem'
+  /jerk/trajectory:
+    get:
+      tags:
+      - jerk
+      summary: Jerk-limited trajectory by query string.
+      description: |-
+        Samples of x, v, a and j over [0, t_final] (every switch instant included) and the
+        solution; or CSV with `format=csv`.
+      operationId: jerk_trajectory_get
+      parameters:
+      - name: x0
+        in: query
+        description: Initial position x0 (m).
+        required: true
+        schema:
+          type: number
+          format: double
+          maximum: 1000000000000
+          minimum: -1000000000000
+        example: -1.0
+      - name: v0
+        in: query
+        description: Initial velocity v0 (m/s).
+        required: true
+        schema:
+          type: number
+          format: double
+          maximum: 1000000000000
+          minimum: -1000000000000
+        example: 0.0
+      - name: a0
+        in: query
+        description: Initial acceleration a0 (m/s²).
+        required: false
+        schema:
+          type: number
+          format: double
+          default: 0.0
+          maximum: 1000000000000
+          minimum: -1000000000000
+      - name: j_max
+        in: query
+        description: 'Jerk bound j_max (m/s³), > 0: the jerk (rate of change of acceleration) is within ±j_max.'
+        required: true
+        schema:
+          type: number
+          format: double
+          maximum: 1000000000000
+          minimum: 1e-12
+        example: 2.0
+      - name: x_target
+        in: query
+        description: 'Target position (m): the move ends there at rest (v = a = 0).'
+        required: false
+        schema:
+          type: number
+          format: double
+          default: 0.0
+          maximum: 1000000000000
+          minimum: -1000000000000
+      - name: a_max
+        in: query
+        description: 'Acceleration limit a_max (m/s²), > 0: |a| ≤ a_max. From a start not at rest, answered only when the fastest path without limits keeps within them (otherwise 422 naming the limit: braking profiles are not implemented). Absent: no acceleration limit.'
+        required: false
+        schema:
+          type: number
+          format: double
+          maximum: 1000000000000
+          minimum: 1e-12
+      - name: v_max
+        in: query
+        description: 'Velocity limit v_max (m/s), > 0: |v| ≤ v_max. From a start not at rest, answered only when the fastest path without limits keeps within them (otherwise 422 naming the limit: braking profiles are not implemented). Absent: no velocity limit.'
+        required: false
+        schema:
+          type: number
+          format: double
+          maximum: 1000000000000
+          minimum: 1e-12
+      - name: samples
+        in: query
+        description: Number of evenly spaced samples over [0, t_final]; every switch instant is added exactly when it is not one of them.
+        required: false
+        schema:
+          type: integer
+          default: 200
+          maximum: 10000
+          minimum: 2
+      - name: format
+        in: query
+        description: json, or csv (header t,x,v,a,j, one row per sample).
+        required: false
+        schema:
+          type: string
+          default: json
+          enum:
+          - json
+          - csv
+      responses:
+        '200':
+          description: The sampled trajectory
+          content:
+            application/json:
+              schema:
+                $ref: '#/components/schemas/JerkTrajectory'
+            text/csv:
+              schema:
+                type: string
+              example: |
+                t,x,v,a,j
+                0,-1,0,0,2
+        '400':
+          description: Malformed query, duplicate or unknown parameter
+          content:
+            application/problem+json:
+              schema:
+                $ref: '#/components/schemas/Problem'
+        '422':
+          description: Missing, mistyped or out-of-range parameter, or limits with a moving start that the fastest free path would break
+          content:
+            application/problem+json:
+              schema:
+                $ref: '#/components/schemas/Problem'
+        '429':
+          description: Too many requests from this client address; only when the server runs with --rate-limit
+          headers:
+            Retry-After:
+              schema:
+                type: integer
+                minimum: 1
+              description: Seconds to wait before retrying
+          content:
+            application/problem+json:
+              schema:
+                $ref: '#/components/schemas/Problem'
+        '503':
+          description: The server is at capacity or the request took too long; retry later
+          headers:
+            Retry-After:
+              schema:
+                type: integer
+                minimum: 1
+              description: Seconds to wait before retrying
+          content:
+            application/problem+json:
+              schema:
+                $ref: '#/components/schemas/Problem'
+    post:
+      tags:
+      - jerk
+      summary: Jerk-limited trajectory by JSON body.
+      description: Same parameters and rules as the GET form, as one JSON object.
+      operationId: jerk_trajectory_post
+      requestBody:
+        content:
+          application/json:
+            schema:
+              $ref: '#/components/schemas/JerkTrajectoryRequest'
+        required: true
+      responses:
+        '200':
+          description: The sampled trajectory
+          content:
+            application/json:
+              schema:
+                $ref: '#/components/schemas/JerkTrajectory'
+            text/csv:
+              schema:
+                type: string
+              example: |
+                t,x,v,a,j
+                0,-1,0,0,2
+        '400':
+          description: Malformed JSON, duplicate or unknown parameter
+          content:
+            application/problem+json:
+              schema:
+                $ref: '#/components/schemas/Problem'
+        '413':
+          description: Body larger than 16 KiB
+          content:
+            application/problem+json:
+              schema:
+                $ref: '#/components/schemas/Problem'
+        '415':
+          description: Body not sent as application/json
+          content:
+            application/problem+json:
+              schema:
+                $ref: '#/components/schemas/Problem'
+        '422':
+          description: Missing, mistyped or out-of-range parameter, or limits with a moving start that the fastest free path would break
+          content:
+            application/problem+json:
+              schema:
+                $ref: '#/components/schemas/Problem'
+        '429':
+          description: Too many requests from this client address; only when the server runs with --rate-limit
+          headers:
+            Retry-After:
+              schema:
+                type: integer
+                minimum: 1
+              description: Seconds to wait before retrying
+          content:
+            application/problem+json:
+              schema:
+                $ref: '#/components/schemas/Problem'
+        '503':
+          description: The server is at capacity or the request took too long; retry later
+          headers:
+            Retry-After:
+              schema:
+                type: integer
+                minimum: 1
+              description: Seconds to wait before retrying
+          content:
+            application/problem+json:
+              schema:
+                $ref: '#/components/schemas/Problem'
   /simulate:
     get:
       tags:
@@ -858,6 +1267,294 @@ components:
           items:
             type: number
             format: double
+    JerkArcBody:
+      type: object
+      description: |-
+        One constant-jerk piece: with τ = t − t_start,
+        a = a_start + j·τ, v = v_start + a_start·τ + j·τ²/2,
+        x = x_start + v_start·τ + a_start·τ²/2 + j·τ³/6.
+      required:
+      - j
+      - t_start
+      - t_end
+      - x_start
+      - v_start
+      - a_start
+      - x_end
+      - v_end
+      - a_end
+      properties:
+        a_end:
+          type: number
+          format: double
+        a_start:
+          type: number
+          format: double
+        j:
+          type: number
+          format: double
+          description: 'The jerk on this arc (m/s³): ±j_max, or 0 while |a| = a_max or |v| = v_max.'
+        t_end:
+          type: number
+          format: double
+        t_start:
+          type: number
+          format: double
+        v_end:
+          type: number
+          format: double
+        v_start:
+          type: number
+          format: double
+        x_end:
+          type: number
+          format: double
+        x_start:
+          type: number
+          format: double
+    JerkSolution:
+      type: object
+      description: |-
+        The time-optimal jerk-limited solution: the inputs echoed, the arcs, and what is
+        read off them.
+      required:
+      - x0
+      - v0
+      - a0
+      - j_max
+      - x_target
+      - a_max
+      - v_max
+      - profile
+      - t_final
+      - switches
+      - switch_times
+      - arcs
+      properties:
+        a0:
+          type: number
+          format: double
+        a_max:
+          type:
+          - number
+          - 'null'
+          format: double
+          description: Null when there is no acceleration limit.
+        arcs:
+          type: array
+          items:
+            $ref: '#/components/schemas/JerkArcBody'
+          description: Constant-jerk pieces (at most 7), contiguous from 0 to t_final; empty at the target.
+        j_max:
+          type: number
+          format: double
+        profile:
+          type: string
+          description: |-
+            One sign per arc for its jerk: `+`, `-` or `0` (`+-+` for jerk only,
+            `+0-0-0+` for an S-curve reaching both limits), or `rest` when there are no arcs.
+        switch_times:
+          type: array
+          items:
+            type: number
+            format: double
+          description: Every instant the jerk changes (s), ascending.
+        switches:
+          type: integer
+          description: 'Number of jerk changes: at most 2 without limits, at most 6 with them.'
+          maximum: 6
+          minimum: 0
+        t_final:
+          type: number
+          format: double
+          description: Minimum time to reach rest at the target (s).
+        v0:
+          type: number
+          format: double
+        v_max:
+          type:
+          - number
+          - 'null'
+          format: double
+          description: Null when there is no velocity limit.
+        x0:
+          type: number
+          format: double
+        x_target:
+          type: number
+          format: double
+    JerkSolveRequest:
+      type: object
+      required:
+      - x0
+      - v0
+      - j_max
+      properties:
+        a0:
+          type: number
+          format: double
+          description: Initial acceleration a0 (m/s²).
+          default: 0.0
+          maximum: 1000000000000
+          minimum: -1000000000000
+        a_max:
+          type: number
+          format: double
+          description: 'Acceleration limit a_max (m/s²), > 0: |a| ≤ a_max. From a start not at rest, answered only when the fastest path without limits keeps within them (otherwise 422 naming the limit: braking profiles are not implemented). Absent: no acceleration limit.'
+          maximum: 1000000000000
+          minimum: 1e-12
+        j_max:
+          type: number
+          format: double
+          description: 'Jerk bound j_max (m/s³), > 0: the jerk (rate of change of acceleration) is within ±j_max.'
+          examples:
+          - 2.0
+          maximum: 1000000000000
+          minimum: 1e-12
+        v0:
+          type: number
+          format: double
+          description: Initial velocity v0 (m/s).
+          examples:
+          - 0.0
+          maximum: 1000000000000
+          minimum: -1000000000000
+        v_max:
+          type: number
+          format: double
+          description: 'Velocity limit v_max (m/s), > 0: |v| ≤ v_max. From a start not at rest, answered only when the fastest path without limits keeps within them (otherwise 422 naming the limit: braking profiles are not implemented). Absent: no velocity limit.'
+          maximum: 1000000000000
+          minimum: 1e-12
+        x0:
+          type: number
+          format: double
+          description: Initial position x0 (m).
+          examples:
+          - -1.0
+          maximum: 1000000000000
+          minimum: -1000000000000
+        x_target:
+          type: number
+          format: double
+          description: 'Target position (m): the move ends there at rest (v = a = 0).'
+          default: 0.0
+          maximum: 1000000000000
+          minimum: -1000000000000
+      additionalProperties: false
+    JerkTrajectory:
+      type: object
+      description: 'A sampled jerk-limited trajectory: columnar arrays of equal length and the solution.'
+      required:
+      - solution
+      - t
+      - x
+      - v
+      - a
+      - j
+      properties:
+        a:
+          type: array
+          items:
+            type: number
+            format: double
+          description: Acceleration at each time (m/s²).
+        j:
+          type: array
+          items:
+            type: number
+            format: double
+          description: Jerk applied from each time on (m/s³); 0 at t_final.
+        solution:
+          $ref: '#/components/schemas/JerkSolution'
+        t:
+          type: array
+          items:
+            type: number
+            format: double
+          description: Times (s), from 0 to t_final, ascending, every switch instant included.
+        v:
+          type: array
+          items:
+            type: number
+            format: double
+          description: Velocity at each time (m/s).
+        x:
+          type: array
+          items:
+            type: number
+            format: double
+          description: Position at each time (m).
+    JerkTrajectoryRequest:
+      type: object
+      required:
+      - x0
+      - v0
+      - j_max
+      properties:
+        a0:
+          type: number
+          format: double
+          description: Initial acceleration a0 (m/s²).
+          default: 0.0
+          maximum: 1000000000000
+          minimum: -1000000000000
+        a_max:
+          type: number
+          format: double
+          description: 'Acceleration limit a_max (m/s²), > 0: |a| ≤ a_max. From a start not at rest, answered only when the fastest path without limits keeps within them (otherwise 422 naming the limit: braking profiles are not implemented). Absent: no acceleration limit.'
+          maximum: 1000000000000
+          minimum: 1e-12
+        format:
+          type: string
+          description: json, or csv (header t,x,v,a,j, one row per sample).
+          default: json
+          enum:
+          - json
+          - csv
+        j_max:
+          type: number
+          format: double
+          description: 'Jerk bound j_max (m/s³), > 0: the jerk (rate of change of acceleration) is within ±j_max.'
+          examples:
+          - 2.0
+          maximum: 1000000000000
+          minimum: 1e-12
+        samples:
+          type: integer
+          description: Number of evenly spaced samples over [0, t_final]; every switch instant is added exactly when it is not one of them.
+          default: 200
+          maximum: 10000
+          minimum: 2
+        v0:
+          type: number
+          format: double
+          description: Initial velocity v0 (m/s).
+          examples:
+          - 0.0
+          maximum: 1000000000000
+          minimum: -1000000000000
+        v_max:
+          type: number
+          format: double
+          description: 'Velocity limit v_max (m/s), > 0: |v| ≤ v_max. From a start not at rest, answered only when the fastest path without limits keeps within them (otherwise 422 naming the limit: braking profiles are not implemented). Absent: no velocity limit.'
+          maximum: 1000000000000
+          minimum: 1e-12
+        x0:
+          type: number
+          format: double
+          description: Initial position x0 (m).
+          examples:
+          - -1.0
+          maximum: 1000000000000
+          minimum: -1000000000000
+        x_target:
+          type: number
+          format: double
+          description: 'Target position (m): the move ends there at rest (v = a = 0).'
+          default: 0.0
+          maximum: 1000000000000
+          minimum: -1000000000000
+      additionalProperties: false
     Problem:
       type: object
       description: An RFC 9457 problem details object.
@@ -1463,3 +2160,5 @@ components:
 tags:
 - name: solver
   description: The exact time-optimal solution
+- name: jerk
+  description: Jerk-limited time-optimal motion (the triple integrator)

@@ -5,6 +5,7 @@
 
 pub mod assets;
 pub mod error;
+pub mod jerk;
 mod panic;
 pub mod params;
 pub mod ratelimit;
@@ -74,7 +75,10 @@ impl Default for Config {
         description = "Exact time-optimal (bang-bang) control of the double integrator ẍ = u, |u| ≤ u_max, from (x0, v0) to the origin.\n\nEvery operation takes its parameters either as a query string (GET) or as one JSON object (POST, application/json), with the same names and rules. Errors are RFC 9457 application/problem+json objects whose `detail` names the parameter and what is allowed.",
         license(name = "MIT OR Apache-2.0")
     ),
-    tags((name = "solver", description = "The exact time-optimal solution"))
+    tags(
+        (name = "solver", description = "The exact time-optimal solution"),
+        (name = "jerk", description = "Jerk-limited time-optimal motion (the triple integrator)")
+    )
 )]
 struct ApiDoc;
 
@@ -83,6 +87,7 @@ fn api() -> (Router, utoipa::openapi::OpenApi) {
     let (router, mut doc) = OpenApiRouter::with_openapi(ApiDoc::openapi())
         .merge(solve::router())
         .merge(simulate::router())
+        .merge(jerk::router())
         .routes(utoipa_axum::routes!(healthz))
         .split_for_parts();
     document_service_responses(&mut doc);

@@ -2,6 +2,7 @@
 
 mod errors;
 mod helpers;
+mod jerk;
 mod service;
 mod solve;
 mod trajectory;

@@ -74,8 +74,15 @@ async fn the_spec_states_the_parameter_table_the_parser_enforces() {
                 }
                 // Just past each end is refused, naming the parameter.
                 for outside in [min - min.abs().max(1.0), max + max.abs().max(1.0)] {
-                    let mut query = String::from("x0=1&v0=0&u_max=1");
-                    if ["x0", "v0", "u_max"].contains(&spec.name) {
+                    // Every required parameter at 1, but the one under test.
+                    let mut query = operation
+                        .params
+                        .iter()
+                        .filter(|other| other.required)
+                        .map(|other| format!("{}=1", other.name))
+                        .collect::<Vec<_>>()
+                        .join("&");
+                    if spec.required {
                         query = query
                             .split('&')
                             .filter(|pair| !pair.starts_with(&format!("{}=", spec.name)))
@@ -96,12 +103,17 @@ async fn the_spec_states_the_parameter_table_the_parser_enforces() {
     }
 }
 
+/// The schema name's stem of an operation: `solve` → `Solve`, `jerk/solve` → `JerkSolve`.
 fn capitalized(name: &str) -> String {
-    let mut chars = name.chars();
-    chars
-        .next()
-        .map(|first| first.to_uppercase().chain(chars).collect())
-        .unwrap_or_default()
+    name.split('/')
+        .map(|part| {
+            let mut chars = part.chars();
+            chars
+                .next()
+                .map(|first| first.to_uppercase().chain(chars).collect::<String>())
+                .unwrap_or_default()
+        })
+        .collect()
 }
 
 #[tokio::test]

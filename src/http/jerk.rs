@@ -1,0 +1,350 @@
+//! `/jerk/solve` and `/jerk/trajectory`: jerk-limited motion (the triple integrator),
+//! its exact solution and its samples for charts.
+
+use super::error::{ApiError, ProblemBody, ProblemKind};
+use super::params::{FromJson, FromParams, FromQuery, Params};
+use super::solve::{documented_by_spec, json_response};
+use super::spec::{self, Operation};
+use crate::control::jerk::{self, Arc, Problem, Samples, Solution, SolveError};
+use axum::http::{HeaderValue, header};
+use axum::response::{IntoResponse, Response};
+use serde::Serialize;
+use std::borrow::Cow;
+use utoipa::openapi::path::{Parameter, ParameterIn};
+use utoipa::openapi::{RefOr, schema::Schema};
+use utoipa::{IntoParams, PartialSchema, ToSchema};
+use utoipa_axum::router::OpenApiRouter;
+use utoipa_axum::routes;
+
+pub fn router() -> OpenApiRouter {
+    OpenApiRouter::new()
+        .routes(routes!(jerk_solve_get, jerk_solve_post))
+        .routes(routes!(jerk_trajectory_get, jerk_trajectory_post))
+}
+
+/// Reads the jerk problem's parameters (those of [`spec::JERK_SOLVE`]).
+fn problem_params(params: &mut Params) -> Result<Problem, ApiError> {
+    let x0 = params.number(&spec::JERK_X0)?;
+    let v0 = params.number(&spec::JERK_V0)?;
+    let a0 = params
+        .optional_number(&spec::A0)?
+        .unwrap_or_else(|| spec::number_default(&spec::A0));
+    let j_max = params.number(&spec::J_MAX)?;
+    let x_target = params
+        .optional_number(&spec::JERK_X_TARGET)?
+        .unwrap_or_else(|| spec::number_default(&spec::JERK_X_TARGET));
+    let a_max = params.optional_number(&spec::A_MAX)?;
+    let v_max = params.optional_number(&spec::JERK_V_MAX)?;
+    Problem::general(x0, v0, a0, j_max, x_target, a_max, v_max).map_err(|err| {
+        ApiError::parameter(ProblemKind::OutOfRange, err.field().name(), err.to_string())
+    })
+}
+
+fn solved(problem: &Problem) -> Result<Solution, ApiError> {
+    jerk::solve(problem).map_err(|err| match err {
+        SolveError::Unsupported { field } => {
+            ApiError::parameter(ProblemKind::OutOfRange, field.name(), err.to_string())
+        }
+        SolveError::Overflow { .. } => ApiError::new(ProblemKind::Unrepresentable, err.to_string()),
+    })
+}
+
+/// The parameters of `/jerk/solve`.
+#[derive(Debug, Clone, Copy)]
+pub struct JerkSolveRequest {
+    pub problem: Problem,
+}
+
+impl FromParams for JerkSolveRequest {
+    const OPERATION: &'static Operation = &spec::JERK_SOLVE;
+    fn from_params(params: &mut Params) -> Result<JerkSolveRequest, ApiError> {
+        Ok(JerkSolveRequest {
+            problem: problem_params(params)?,
+        })
+    }
+}
+documented_by_spec!(JerkSolveRequest, "JerkSolveRequest");
+
+/// The parameters of `/jerk/trajectory`: the problem and how to sample it.
+#[derive(Debug, Clone, Copy)]
+pub struct JerkTrajectoryRequest {
+    pub problem: Problem,
+    pub samples: usize,
+    pub csv: bool,
+}
+
+impl FromParams for JerkTrajectoryRequest {
+    const OPERATION: &'static Operation = &spec::JERK_TRAJECTORY;
+    fn from_params(params: &mut Params) -> Result<JerkTrajectoryRequest, ApiError> {
+        let problem = problem_params(params)?;
+        let samples = params
+            .optional_count(&spec::JERK_SAMPLES)?
+            .unwrap_or_else(|| spec::count_default(&spec::JERK_SAMPLES));
+        let format = params
+            .optional_choice(&spec::JERK_FORMAT)?
+            .unwrap_or_else(|| spec::choice_default(&spec::JERK_FORMAT));
+        Ok(JerkTrajectoryRequest {
+            problem,
+            samples: usize::try_from(samples).unwrap_or(usize::MAX),
+            csv: format == "csv",
+        })
+    }
+}
+documented_by_spec!(JerkTrajectoryRequest, "JerkTrajectoryRequest");
+
+/// One constant-jerk piece: with τ = t − t_start,
+/// a = a_start + j·τ, v = v_start + a_start·τ + j·τ²/2,
+/// x = x_start + v_start·τ + a_start·τ²/2 + j·τ³/6.
+#[derive(Debug, Serialize, ToSchema)]
+pub struct JerkArcBody {
+    /// The jerk on this arc (m/s³): ±j_max, or 0 while |a| = a_max or |v| = v_max.
+    j: f64,
+    t_start: f64,
+    t_end: f64,
+    x_start: f64,
+    v_start: f64,
+    a_start: f64,
+    x_end: f64,
+    v_end: f64,
+    a_end: f64,
+}
+
+impl From<&Arc> for JerkArcBody {
+    fn from(arc: &Arc) -> JerkArcBody {
+        JerkArcBody {
+            j: arc.j,
+            t_start: arc.t_start,
+            t_end: arc.t_end,
+            x_start: arc.x_start,
+            v_start: arc.v_start,
+            a_start: arc.a_start,
+            x_end: arc.x_end,
+            v_end: arc.v_end,
+            a_end: arc.a_end,
+        }
+    }
+}
+
+/// The time-optimal jerk-limited solution: the inputs echoed, the arcs, and what is
+/// read off them.
+#[derive(Debug, Serialize, ToSchema)]
+#[schema(as = JerkSolution)]
+pub struct JerkSolutionBody {
+    x0: f64,
+    v0: f64,
+    a0: f64,
+    j_max: f64,
+    x_target: f64,
+    /// Null when there is no acceleration limit.
+    #[schema(required = true)]
+    a_max: Option<f64>,
+    /// Null when there is no velocity limit.
+    #[schema(required = true)]
+    v_max: Option<f64>,
+    /// One sign per arc for its jerk: `+`, `-` or `0` (`+-+` for jerk only,
+    /// `+0-0-0+` for an S-curve reaching both limits), or `rest` when there are no arcs.
+    profile: String,
+    /// Minimum time to reach rest at the target (s).
+    t_final: f64,
+    /// Number of jerk changes: at most 2 without limits, at most 6 with them.
+    #[schema(minimum = 0, maximum = 6)]
+    switches: usize,
+    /// Every instant the jerk changes (s), ascending.
+    switch_times: Vec<f64>,
+    /// Constant-jerk pieces (at most 7), contiguous from 0 to t_final; empty at the target.
+    arcs: Vec<JerkArcBody>,
+}
+
+impl From<&Solution> for JerkSolutionBody {
+    fn from(solution: &Solution) -> JerkSolutionBody {
+        let problem = solution.problem();
+        JerkSolutionBody {
+            x0: problem.x0(),
+            v0: problem.v0(),
+            a0: problem.a0(),
+            j_max: problem.j_max(),
+            x_target: problem.x_target(),
+            a_max: problem.a_max(),
+            v_max: problem.v_max(),
+            profile: solution.profile(),
+            t_final: solution.t_final(),
+            switches: solution.switches(),
+            switch_times: solution.switch_times().collect(),
+            arcs: solution.arcs().iter().map(JerkArcBody::from).collect(),
+        }
+    }
+}
+
+/// A sampled jerk-limited trajectory: columnar arrays of equal length and the solution.
+#[derive(Debug, Serialize, ToSchema)]
+#[schema(as = JerkTrajectory)]
+pub struct JerkTrajectoryBody<'a> {
+    solution: JerkSolutionBody,
+    /// Times (s), from 0 to t_final, ascending, every switch instant included.
+    t: &'a [f64],
+    /// Position at each time (m).
+    x: &'a [f64],
+    /// Velocity at each time (m/s).
+    v: &'a [f64],
+    /// Acceleration at each time (m/s²).
+    a: &'a [f64],
+    /// Jerk applied from each time on (m/s³); 0 at t_final.
+    j: &'a [f64],
+}
+
+fn solve_answer(request: &JerkSolveRequest) -> Result<Response, ApiError> {
+    Ok(json_response(&JerkSolutionBody::from(&solved(
+        &request.problem,
+    )?)))
+}
+
+fn trajectory_answer(request: &JerkTrajectoryRequest) -> Result<Response, ApiError> {
+    let solution = solved(&request.problem)?;
+    let samples = solution.sample(request.samples);
+    if request.csv {
+        return Ok(csv_response(&samples));
+    }
+    Ok(json_response(&JerkTrajectoryBody {
+        solution: JerkSolutionBody::from(&solution),
+        t: &samples.t,
+        x: &samples.x,
+        v: &samples.v,
+        a: &samples.a,
+        j: &samples.j,
+    }))
+}
+
+/// `t,x,v,a,j` rows, floats in their shortest round-trip form.
+pub fn csv_bytes(samples: &Samples) -> Vec<u8> {
+    let mut out = Vec::with_capacity(16 + samples.len() * 80);
+    out.extend_from_slice(b"t,x,v,a,j\n");
+    let mut buffer = ryu::Buffer::new();
+    for i in 0..samples.len() {
+        let row = [
+            samples.t[i],
+            samples.x[i],
+            samples.v[i],
+            samples.a[i],
+            samples.j[i],
+        ];
+        for (column, value) in row.into_iter().enumerate() {
+            if column > 0 {
+                out.push(b',');
+            }
+            out.extend_from_slice(buffer.format(value).as_bytes());
+        }
+        out.push(b'\n');
+    }
+    out
+}
+
+fn csv_response(samples: &Samples) -> Response {
+    (
+        [
+            (
+                header::CONTENT_TYPE,
+                HeaderValue::from_static("text/csv; charset=utf-8; header=present"),
+            ),
+            (
+                header::CONTENT_DISPOSITION,
+                HeaderValue::from_static("inline; filename=\"jerk-trajectory.csv\""),
+            ),
+        ],
+        csv_bytes(samples),
+    )
+        .into_response()
+}
+
+/// Jerk-limited solve by query string.
+///
+/// The time-optimal motion of x''' = j, |j| ≤ j_max, optionally |a| ≤ a_max and
+/// |v| ≤ v_max, from (x0, v0, a0) to rest at x_target: the constant-jerk arcs (at most
+/// two switches without limits; the 7-segment S-curve from rest with limits), the
+/// switch instants, the final time.
+#[utoipa::path(
+    get,
+    path = "/jerk/solve",
+    tag = "jerk",
+    params(JerkSolveRequest),
+    responses(
+        (status = 200, description = "The solution", body = JerkSolutionBody),
+        (status = 400, description = "Malformed query, duplicate or unknown parameter", body = ProblemBody, content_type = "application/problem+json"),
+        (status = 422, description = "Missing, mistyped or out-of-range parameter, or limits with a moving start that the fastest free path would break", body = ProblemBody, content_type = "application/problem+json"),
+    )
+)]
+pub async fn jerk_solve_get(
+    FromQuery(request): FromQuery<JerkSolveRequest>,
+) -> Result<Response, ApiError> {
+    solve_answer(&request)
+}
+
+/// Jerk-limited solve by JSON body.
+///
+/// Same parameters and rules as the GET form, as one JSON object.
+#[utoipa::path(
+    post,
+    path = "/jerk/solve",
+    tag = "jerk",
+    request_body(content = JerkSolveRequest, content_type = "application/json"),
+    responses(
+        (status = 200, description = "The solution", body = JerkSolutionBody),
+        (status = 400, description = "Malformed JSON, duplicate or unknown parameter", body = ProblemBody, content_type = "application/problem+json"),
+        (status = 413, description = "Body larger than 16 KiB", body = ProblemBody, content_type = "application/problem+json"),
+        (status = 415, description = "Body not sent as application/json", body = ProblemBody, content_type = "application/problem+json"),
+        (status = 422, description = "Missing, mistyped or out-of-range parameter, or limits with a moving start that the fastest free path would break", body = ProblemBody, content_type = "application/problem+json"),
+    )
+)]
+pub async fn jerk_solve_post(
+    FromJson(request): FromJson<JerkSolveRequest>,
+) -> Result<Response, ApiError> {
+    solve_answer(&request)
+}
+
+/// Jerk-limited trajectory by query string.
+///
+/// Samples of x, v, a and j over [0, t_final] (every switch instant included) and the
+/// solution; or CSV with `format=csv`.
+#[utoipa::path(
+    get,
+    path = "/jerk/trajectory",
+    tag = "jerk",
+    params(JerkTrajectoryRequest),
+    responses(
+        (status = 200, description = "The sampled trajectory", content(
+            (JerkTrajectoryBody = "application/json"),
+            (String = "text/csv", example = "t,x,v,a,j\n0,-1,0,0,2\n")
+        )),
+        (status = 400, description = "Malformed query, duplicate or unknown parameter", body = ProblemBody, content_type = "application/problem+json"),
+        (status = 422, description = "Missing, mistyped or out-of-range parameter, or limits with a moving start that the fastest free path would break", body = ProblemBody, content_type = "application/problem+json"),
+    )
+)]
+pub async fn jerk_trajectory_get(
+    FromQuery(request): FromQuery<JerkTrajectoryRequest>,
+) -> Result<Response, ApiError> {
+    trajectory_answer(&request)
+}
+
+/// Jerk-limited trajectory by JSON body.
+///
+/// Same parameters and rules as the GET form, as one JSON object.
+#[utoipa::path(
+    post,
+    path = "/jerk/trajectory",
+    tag = "jerk",
+    request_body(content = JerkTrajectoryRequest, content_type = "application/json"),
+    responses(
+        (status = 200, description = "The sampled trajectory", content(
+            (JerkTrajectoryBody = "application/json"),
+            (String = "text/csv", example = "t,x,v,a,j\n0,-1,0,0,2\n")
+        )),
+        (status = 400, description = "Malformed JSON, duplicate or unknown parameter", body = ProblemBody, content_type = "application/problem+json"),
+        (status = 413, description = "Body larger than 16 KiB", body = ProblemBody, content_type = "application/problem+json"),
+        (status = 415, description = "Body not sent as application/json", body = ProblemBody, content_type = "application/problem+json"),
+        (status = 422, description = "Missing, mistyped or out-of-range parameter, or limits with a moving start that the fastest free path would break", body = ProblemBody, content_type = "application/problem+json"),
+    )
+)]
+pub async fn jerk_trajectory_post(
+    FromJson(request): FromJson<JerkTrajectoryRequest>,
+) -> Result<Response, ApiError> {
+    trajectory_answer(&request)
+}

@@ -1,0 +1,152 @@
+//! `/jerk/solve` and `/jerk/trajectory`: the answers, the samples, CSV, and the errors.
+
+use crate::helpers::{expect_problem, number, spawn_app};
+use serde_json::Value;
+
+fn column(body: &Value, name: &str) -> Vec<f64> {
+    body[name]
+        .as_array()
+        .unwrap_or_else(|| panic!("{name} is an array"))
+        .iter()
+        .map(number)
+        .collect()
+}
+
+#[tokio::test]
+async fn rest_to_rest_takes_the_cube_root_of_32_d_over_j_by_get_and_post() {
+    let app = spawn_app().await;
+    // d = 4, j_max = 2: T = ∛(32·4/2) = 4.
+    let by_get = app.get_json("/jerk/solve?x0=-4&v0=0&j_max=2").await;
+    let response = app
+        .post_json("/jerk/solve", r#"{"x0": -4, "v0": 0, "j_max": 2}"#)
+        .await;
+    assert_eq!(response.status(), 200);
+    let by_post: Value = response.json().await.unwrap();
+    assert_eq!(by_get, by_post);
+    assert!((number(&by_get["t_final"]) - 4.0).abs() < 1e-12);
+    assert_eq!(by_get["switches"], 2);
+    assert_eq!(by_get["profile"], "+-+");
+    assert_eq!(by_get["a0"], 0.0);
+    assert_eq!(by_get["x_target"], 0.0);
+    assert!(by_get["a_max"].is_null() && by_get["v_max"].is_null());
+    let arcs = by_get["arcs"].as_array().unwrap();
+    assert_eq!(arcs.len(), 3);
+    assert_eq!(arcs[0]["j"], 2.0);
+    assert_eq!(arcs[2]["x_end"], 0.0);
+    assert_eq!(arcs[2]["v_end"], 0.0);
+    assert_eq!(arcs[2]["a_end"], 0.0);
+}
+
+#[tokio::test]
+async fn an_s_curve_has_seven_arcs_with_zero_jerk_only_at_the_limits() {
+    let app = spawn_app().await;
+    // By hand: tj = 1, tc = 1, ramp distance 6, cruise (10 − 6)/2 = 2; T = 8.
+    let body = app
+        .get_json("/jerk/solve?x0=0&v0=0&j_max=1&x_target=10&a_max=1&v_max=2")
+        .await;
+    assert!((number(&body["t_final"]) - 8.0).abs() < 1e-12);
+    assert_eq!(body["profile"], "+0-0-0+");
+    for arc in body["arcs"].as_array().unwrap() {
+        if arc["j"] == 0.0 {
+            let a = number(&arc["a_start"]).abs();
+            let v = number(&arc["v_start"]).abs();
+            assert!((a - 1.0).abs() < 1e-12 || (a == 0.0 && (v - 2.0).abs() < 1e-12));
+        }
+    }
+}
+
+#[tokio::test]
+async fn trajectory_samples_include_every_switch_and_reach_rest() {
+    let app = spawn_app().await;
+    let body = app
+        .get_json("/jerk/trajectory?x0=1&v0=0.5&a0=-1&j_max=3&samples=50")
+        .await;
+    let (t, x, v, a, j) = (
+        column(&body, "t"),
+        column(&body, "x"),
+        column(&body, "v"),
+        column(&body, "a"),
+        column(&body, "j"),
+    );
+    assert!(t.len() >= 50);
+    assert!([&x, &v, &a, &j].iter().all(|c| c.len() == t.len()));
+    assert!(t.windows(2).all(|w| w[0] < w[1]));
+    let solution = &body["solution"];
+    for switch in solution["switch_times"].as_array().unwrap() {
+        assert!(t.contains(&number(switch)), "switch {switch} sampled");
+    }
+    assert_eq!(*t.last().unwrap(), number(&solution["t_final"]));
+    assert_eq!(
+        (x[x.len() - 1], v[v.len() - 1], a[a.len() - 1]),
+        (0.0, 0.0, 0.0)
+    );
+    assert_eq!(j[j.len() - 1], 0.0);
+    // Each sample follows from the one before under its jerk (Taylor, integrated here).
+    for i in 1..t.len() {
+        let tau = t[i] - t[i - 1];
+        let expected = x[i - 1]
+            + v[i - 1] * tau
+            + a[i - 1] * tau * tau / 2.0
+            + j[i - 1] * tau * tau * tau / 6.0;
+        assert!((x[i] - expected).abs() < 1e-9, "x at {}", t[i]);
+    }
+}
+
+#[tokio::test]
+async fn trajectory_csv_has_the_header_t_x_v_a_j() {
+    let app = spawn_app().await;
+    let response = app
+        .get("/jerk/trajectory?x0=-4&v0=0&j_max=2&samples=5&format=csv")
+        .await;
+    assert_eq!(response.status(), 200);
+    assert!(
+        response.headers()["content-type"]
+            .to_str()
+            .unwrap()
+            .starts_with("text/csv")
+    );
+    let text = response.text().await.unwrap();
+    let mut lines = text.lines();
+    assert_eq!(lines.next(), Some("t,x,v,a,j"));
+    let rows: Vec<Vec<f64>> = lines
+        .map(|line| line.split(',').map(|cell| cell.parse().unwrap()).collect())
+        .collect();
+    // 5 grid points; the switches at 1 and 3 s are grid points of [0, 4].
+    assert_eq!(rows.len(), 5);
+    assert!(rows.iter().all(|row| row.len() == 5));
+    assert_eq!(rows[0], vec![0.0, -4.0, 0.0, 0.0, 2.0]);
+}
+
+#[tokio::test]
+async fn bad_input_gets_a_problem_naming_the_parameter() {
+    let app = spawn_app().await;
+    for (query, status, parameter) in [
+        ("/jerk/solve?x0=1&v0=0", 422, "j_max"),
+        ("/jerk/solve?x0=1&v0=0&j_max=0", 422, "j_max"),
+        ("/jerk/solve?x0=1&v0=0&j_max=-1", 422, "j_max"),
+        ("/jerk/solve?x0=NaN&v0=0&j_max=1", 422, "x0"),
+        ("/jerk/solve?x0=1&v0=0&j_max=1&a0=inf", 422, "a0"),
+        ("/jerk/solve?x0=1&v0=0&j_max=1&a_max=0", 422, "a_max"),
+        ("/jerk/solve?x0=1&v0=0&j_max=1&v_max=-2", 422, "v_max"),
+        ("/jerk/solve?x0=1&v0=0&j_max=1&u_max=1", 400, "u_max"),
+        ("/jerk/solve?x0=1&v0=0&j_max=1&j_max=2", 400, "j_max"),
+        (
+            "/jerk/trajectory?x0=1&v0=0&j_max=1&samples=1",
+            422,
+            "samples",
+        ),
+        (
+            "/jerk/trajectory?x0=1&v0=0&j_max=1&format=xml",
+            422,
+            "format",
+        ),
+        // A moving start whose free path passes the limit: braking is not implemented.
+        ("/jerk/solve?x0=0&v0=5&j_max=1&v_max=1", 422, "v_max"),
+    ] {
+        expect_problem(app.get(query).await, status, Some(parameter)).await;
+    }
+    let response = app
+        .post_json("/jerk/solve", r#"{"x0": 1, "v0": 0, "j_max": "fast"}"#)
+        .await;
+    expect_problem(response, 422, Some("j_max")).await;
+}
