@@ -1,5 +1,6 @@
 //! The control core on its own: one solve, sampling a 1000-point trajectory, the
-//! switching curve sent with it, and a default closed-loop simulation.
+//! switching curve sent with it, a default closed-loop simulation, and the jerk-limited
+//! solver (jerk only from a moving start; the S-curve with both limits).
 //!
 //! `cargo bench --bench control`; the figures are in the README's Performance section.
 
@@ -27,5 +28,22 @@ fn control(c: &mut Criterion) {
     });
 }
 
-criterion_group!(benches, control);
+fn jerk(c: &mut Criterion) {
+    use bangbang::control::jerk;
+    let moving = jerk::Problem::new(1.0, 0.5, -1.0, 3.0).expect("a valid problem");
+    c.bench_function("jerk solve, jerk only (1, 0.5, -1, j 3)", |b| {
+        b.iter(|| jerk::solve(black_box(&moving)))
+    });
+    let limited = jerk::Problem::general(0.0, 0.0, 0.0, 1.0, 10.0, Some(1.0), Some(2.0))
+        .expect("a valid problem");
+    c.bench_function("jerk solve, S-curve (d 10, j 1, a 1, v 2)", |b| {
+        b.iter(|| jerk::solve(black_box(&limited)))
+    });
+    let solution = jerk::solve(&moving).expect("solvable");
+    c.bench_function("jerk sample 1000 points", |b| {
+        b.iter(|| black_box(&solution).sample(black_box(1000)))
+    });
+}
+
+criterion_group!(benches, control, jerk);
 criterion_main!(benches);

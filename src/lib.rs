@@ -8,7 +8,8 @@
 //!
 //! * [`control`] — the pure core: [`control::Problem`] (valid by construction),
 //!   [`control::solve()`] (closed form, documented formulas and degenerate cases) and
-//!   sampling. No HTTP in it.
+//!   sampling. No HTTP in it. [`control::jerk`] is the same for jerk-limited motion (the
+//!   triple integrator).
 //! * [`http`] — the axum application: parameter parsing, the `/solve` and `/trajectory`
 //!   handlers, RFC 9457 errors, the OpenAPI document, the embedded static page.
 //! * [`server`] — binding, serving and graceful shutdown, shared by `main` and tests.

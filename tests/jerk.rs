@@ -328,3 +328,45 @@ fn ruckigs_reported_failures_get_valid_arcs() {
         check_structure(&solution).unwrap();
     }
 }
+
+fn any_float() -> impl Strategy<Value = f64> {
+    prop_oneof![
+        any::<f64>(),
+        Just(f64::MAX),
+        Just(-f64::MAX),
+        Just(f64::MIN_POSITIVE),
+        Just(5e-324),
+        Just(0.0),
+        (-300.0..300.0f64).prop_map(|e| 10f64.powf(e)),
+        (-300.0..300.0f64).prop_map(|e| -(10f64.powf(e))),
+    ]
+}
+
+proptest! {
+    #![proptest_config(ProptestConfig::with_cases(20000))]
+
+    #[test]
+    fn any_floats_are_refused_or_answered_with_finite_arcs_and_samples(
+        (x0, v0, a0, j, xt) in (any_float(), any_float(), any_float(), any_float(), any_float()),
+        a_max in proptest::option::of(any_float()),
+        v_max in proptest::option::of(any_float()),
+    ) {
+        let Ok(problem) = Problem::general(x0, v0, a0, j, xt, a_max, v_max) else {
+            return Ok(());
+        };
+        let Ok(solution) = solve(&problem) else {
+            return Ok(());
+        };
+        prop_assert!(solution.t_final().is_finite());
+        for arc in solution.arcs() {
+            for value in [arc.t_end, arc.x_end, arc.v_end, arc.a_end] {
+                prop_assert!(value.is_finite(), "{:?}", arc);
+            }
+        }
+        let samples = solution.sample(64);
+        for column in [&samples.t, &samples.x, &samples.v, &samples.a, &samples.j] {
+            prop_assert!(column.iter().all(|value| value.is_finite()), "{:?}", problem);
+        }
+        prop_assert!(samples.t.windows(2).all(|pair| pair[0] < pair[1]), "{:?}", samples.t);
+    }
+}

@@ -3,6 +3,7 @@
 //! Nothing here knows about HTTP. A [`Problem`] is valid by construction; [`solve()`]
 //! returns the closed-form [`Solution`] (see [the `solve` module](mod@solve) for the math and
 //! the degenerate cases); [`Solution::state_at`] and [`Solution::sample`] evaluate it.
+//! [`jerk`] is the jerk-limited problem (the triple integrator), in the same style.
 
 mod dd;
 mod general;

@@ -524,8 +524,9 @@ fn build(problem: &Problem, pieces: &Pieces) -> Result<Vec<Arc>, SolveError> {
         previous.v_end = v;
         previous.a_end = a;
     }
+    // Every state at an arc's ends, and x where it turns inside an arc, must be in range.
     let finite = arcs.iter().all(|arc| {
-        [
+        let ends = [
             arc.t_end,
             arc.x_start,
             arc.v_start,
@@ -533,9 +534,12 @@ fn build(problem: &Problem, pieces: &Pieces) -> Result<Vec<Arc>, SolveError> {
             arc.x_end,
             arc.v_end,
             arc.a_end,
-        ]
-        .iter()
-        .all(|value| value.is_finite())
+        ];
+        let turns = arc.turning_times().into_iter().flatten().map(|t| {
+            let (x, v, a) = arc.integrate_plain(t);
+            x + v + a
+        });
+        ends.into_iter().chain(turns).all(f64::is_finite)
     });
     if !finite {
         return Err(SolveError::Overflow {
@@ -543,6 +547,18 @@ fn build(problem: &Problem, pieces: &Pieces) -> Result<Vec<Arc>, SolveError> {
         });
     }
     Ok(arcs)
+}
+
+impl Arc {
+    /// The state at `t` from the arc's start, with no fallback: non-finite when any
+    /// intermediate leaves the f64 range (then the answer is refused as an overflow).
+    fn integrate_plain(&self, t: f64) -> (f64, f64, f64) {
+        advance(
+            (self.x_start, self.v_start, self.a_start),
+            self.j,
+            t - self.t_start,
+        )
+    }
 }
 
 /// A moving start's jerk-only path must keep within the limits (module documentation).

@@ -56,18 +56,64 @@ impl Arc {
     /// (x, v, a) at time `t` within this arc, integrated exactly under constant jerk:
     /// forward from the start in the arc's first half, backward from its end in the
     /// second, so both ends are met exactly.
+    ///
+    /// Near the top of the f64 range a product inside the polynomial can overflow while
+    /// the state is finite; then the same polynomial is evaluated on the state and jerk
+    /// scaled by 1/16 (exact for numbers that large) and scaled back, clamped to the
+    /// range (the solver checks that the path's extremes are inside it).
     #[inline]
     pub fn state_at(&self, t: f64) -> (f64, f64, f64) {
-        let midpoint = self.t_start + 0.5 * (self.t_end - self.t_start);
-        if t <= midpoint {
-            advance(
-                (self.x_start, self.v_start, self.a_start),
-                self.j,
-                t - self.t_start,
-            )
-        } else {
-            advance((self.x_end, self.v_end, self.a_end), self.j, t - self.t_end)
+        let (x, v, a) = self.integrate(t, 1.0);
+        if (x + v + a).is_finite() {
+            return (x, v, a);
         }
+        let (x, v, a) = self.integrate(t, 1.0 / 16.0);
+        let back = |value: f64| (value * 16.0).clamp(-f64::MAX, f64::MAX);
+        (back(x), back(v), back(a))
+    }
+
+    #[inline(always)]
+    fn integrate(&self, t: f64, scale: f64) -> (f64, f64, f64) {
+        let midpoint = self.t_start + 0.5 * (self.t_end - self.t_start);
+        let j = self.j * scale;
+        if t <= midpoint {
+            let start = (
+                self.x_start * scale,
+                self.v_start * scale,
+                self.a_start * scale,
+            );
+            advance(start, j, t - self.t_start)
+        } else {
+            let end = (self.x_end * scale, self.v_end * scale, self.a_end * scale);
+            advance(end, j, t - self.t_end)
+        }
+    }
+
+    /// The instants inside the arc where v = 0 (where x turns), at most two: the roots
+    /// of v_start + a_start·τ + j·τ²/2, in the stable form, computed in units where
+    /// |a_start| or √|j·v_start| is 1 so no square overflows.
+    pub(crate) fn turning_times(&self) -> [Option<f64>; 2] {
+        let (v, a, j) = (self.v_start, self.a_start, self.j);
+        let duration = self.t_end - self.t_start;
+        let inside = |tau: f64| (tau > 0.0 && tau < duration).then_some(self.t_start + tau);
+        if j == 0.0 {
+            return [if a == 0.0 { None } else { inside(-v / a) }, None];
+        }
+        let k = a.abs().max(j.abs().sqrt() * v.abs().sqrt());
+        if k == 0.0 || !k.is_finite() {
+            return [None, None];
+        }
+        let (a1, jv) = (a / k, (j / k) * (v / k));
+        let disc = a1.mul_add(a1, -2.0 * jv);
+        if disc < 0.0 {
+            return [None, None];
+        }
+        let sign = if a1 < 0.0 { -1.0 } else { 1.0 };
+        let q = -(a + sign * k * disc.sqrt());
+        if q == 0.0 {
+            return [None, None];
+        }
+        [inside(q / j), inside(2.0 * v / q)]
     }
 }
 
