@@ -10,7 +10,7 @@
 //! Needs python3 with `mpmath` and `ruckig` (`pip install mpmath ruckig`). Without them
 //! the test prints a notice and passes, unless `CI` is set: then it fails.
 
-use bangbang::control::jerk::{Problem, Solution, solve};
+use bangbang::control::jerk::{Problem, Solution, SolveError, solve};
 use std::io::Write;
 use std::process::{Command, Stdio};
 
@@ -48,8 +48,9 @@ impl Draw {
     }
 }
 
-/// Half moving starts without limits, half rests with limits (each limit present or
-/// not).
+/// A third moving starts without limits, a third rests with limits (each limit present
+/// or not), a third moving starts with limits (answered only when the free path keeps
+/// within them).
 fn random_problem(draw: &mut Draw) -> Problem {
     let j = draw.wide(2.0).abs();
     let x0 = draw.wide(2.0);
@@ -58,7 +59,14 @@ fn random_problem(draw: &mut Draw) -> Problem {
     } else {
         draw.wide(2.0)
     };
-    if draw.next() & 1 == 0 {
+    let kind = draw.next() % 3;
+    if kind == 2 {
+        let v0 = draw.wide(1.5);
+        let a0 = draw.wide(1.5);
+        let a_max = Some(a0.abs() * (1.0 + 3.0 * draw.unit()));
+        let v_max = Some(v0.abs() * (1.0 + 3.0 * draw.unit()));
+        Problem::general(x0, v0, a0, j, xt, a_max, v_max).expect("valid")
+    } else if kind == 0 {
         let v0 = draw.wide(1.5);
         let a0 = if draw.next().is_multiple_of(4) {
             0.0
@@ -138,8 +146,18 @@ fn jerk_answers_agree_with_a_50_digit_computation_and_with_ruckig() {
     let mut problems = ruckig_issues();
     problems.extend((0..CASES).map(|_| random_problem(&mut draw)));
     let mut input = String::new();
+    let mut answered = 0;
+    let mut unsupported = 0;
     for problem in &problems {
-        let solution = solve(problem).expect("solvable in this domain");
+        let solution = match solve(problem) {
+            Ok(solution) => solution,
+            Err(SolveError::Unsupported { .. }) if !problem.starts_at_rest() => {
+                unsupported += 1;
+                continue;
+            }
+            Err(err) => panic!("{problem:?}: {err}"),
+        };
+        answered += 1;
         let (peak_a, peak_v) = peaks(&solution);
         let case = serde_json::json!({
             "problem": {
@@ -171,8 +189,9 @@ fn jerk_answers_agree_with_a_50_digit_computation_and_with_ruckig() {
     let output = child.wait_with_output().expect("the oracle finishes");
     let report = String::from_utf8_lossy(&output.stdout);
     println!("{report}");
+    println!("moving starts with limits the free path would break (not sent): {unsupported}");
     let summary: serde_json::Value = serde_json::from_str(&report).expect("a JSON report");
-    assert_eq!(summary["cases"], problems.len(), "{report}");
+    assert_eq!(summary["cases"], answered, "{report}");
     assert!(output.status.success(), "disagreements: {report}");
     assert_eq!(summary["failures"], 0, "{report}");
     assert_eq!(summary["ruckig"]["missing"], 0, "{report}");
