@@ -5,6 +5,7 @@ mod caching;
 mod embed;
 mod errors;
 mod helpers;
+mod jerk;
 mod service;
 mod solve;
 mod trajectory;
