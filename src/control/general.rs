@@ -96,12 +96,17 @@ struct Piece {
 struct Pieces {
     items: [Option<Piece>; MAX_ARCS],
     len: usize,
+    /// A duration or end state that is not a finite number (an intermediate overflowed
+    /// at the extremes of the `f64` range).
+    overflowed: bool,
 }
 
 impl Pieces {
     /// Adds the piece unless its duration is exactly zero (or, by rounding, negative).
     fn push(&mut self, piece: Piece) {
-        if piece.duration > 0.0 && self.len < MAX_ARCS {
+        if !(piece.duration.is_finite() && piece.x_end.is_finite() && piece.v_end.is_finite()) {
+            self.overflowed = true;
+        } else if piece.duration > 0.0 && self.len < MAX_ARCS {
             self.items[self.len] = Some(piece);
             self.len += 1;
         }
@@ -357,6 +362,11 @@ fn arcs_from_pieces(
     units: &Units,
     pieces: &Pieces,
 ) -> Result<Solution, SolveError> {
+    if pieces.overflowed {
+        return Err(SolveError::Overflow {
+            quantity: "an intermediate of the solution",
+        });
+    }
     let target = problem.target();
     let mut arcs = [EMPTY_ARC; MAX_ARCS];
     let mut t = 0.0;

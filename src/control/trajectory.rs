@@ -301,9 +301,13 @@ impl Solution {
             x: Vec::with_capacity(n + 4),
             v: Vec::with_capacity(n + 4),
         };
+        // Near the top of the f64 range a point of a long branch can be out of reach
+        // (an intermediate of the integration overflows): it is left out.
         let mut push = |x: f64, v: f64| {
-            points.x.push(x.clamp(-f64::MAX, f64::MAX));
-            points.v.push(v);
+            if x.is_finite() && v.is_finite() {
+                points.x.push(x);
+                points.v.push(v);
+            }
         };
         let coast_low = arcs.iter().find(|arc| arc.u == 0.0 && arc.v_start < 0.0);
         let coast_high = arcs.iter().find(|arc| arc.u == 0.0 && arc.v_start > 0.0);
