@@ -7,13 +7,15 @@
 //! of that work. Only the bytes are reused; every number is the one computed the first
 //! time, so nothing about exactness changes.
 //!
-//! The table sits between the caching-headers layer and the compression layer (see
-//! [`super::with_middleware`]): a hit still gets its `Cache-Control`, `Vary`, ETag
-//! suffix and 304 handling. It holds at most [`AnswerCache::entries`] answers of at most
+//! The table sits inside the rate limit and the caching-headers layer and outside the
+//! compression layer (see `with_middleware` in [`super`]): a repeated question still
+//! counts against a client's rate, and a hit still gets its `Cache-Control`, `Vary`,
+//! ETag suffix and 304 handling. It holds at most [`AnswerCache::entries`] answers of at most
 //! [`MAX_ANSWER_BYTES`] each; when full it is emptied and refills with what is asked
 //! next (a crude policy, but bounded, and the repeated questions come back at once).
-//! The key is the raw path, query and `Accept-Encoding`: two spellings of one question
-//! are two entries, which costs memory, never a wrong answer.
+//! The key is the raw path, query, `Accept-Encoding` and `Host` (an answer may name its
+//! own address, as `/oembed` does): two spellings of one question are two entries,
+//! which costs memory, never a wrong answer.
 
 use super::cache::CachePolicy;
 use axum::body::{Body, Bytes};
@@ -65,12 +67,19 @@ impl AnswerCache {
             .get(header::ACCEPT_ENCODING)
             .and_then(|value| value.to_str().ok())
             .unwrap_or("");
-        let mut key = String::with_capacity(uri.path().len() + 96);
+        let host = request
+            .headers()
+            .get(header::HOST)
+            .and_then(|value| value.to_str().ok())
+            .unwrap_or("");
+        let mut key = String::with_capacity(uri.path().len() + 128);
         key.push_str(uri.path());
         key.push('?');
         key.push_str(uri.query().unwrap_or(""));
         key.push('\n');
         key.push_str(encoding);
+        key.push('\n');
+        key.push_str(host);
         key
     }
 

@@ -222,19 +222,6 @@ fn with_middleware(config: &Config, cache: Arc<cache::CachePolicy>, routes: Rout
             cache.clone(),
             cache::conditional,
         ))
-        // Repeated questions answered from their finished, encoded bytes.
-        .layer(axum::middleware::from_fn_with_state(
-            Arc::new(answers::AnswerCache::new(
-                config.answer_cache_entries,
-                cache.clone(),
-            )),
-            answers::answer_cache,
-        ))
-        .layer(compression::layer())
-        .layer(axum::middleware::from_fn_with_state(
-            cache,
-            cache::identity_etag,
-        ))
         .layer(SetResponseHeaderLayer::overriding(
             header::REFERRER_POLICY,
             HeaderValue::from_static("strict-origin-when-cross-origin"),
@@ -249,8 +236,23 @@ fn with_middleware(config: &Config, cache: Arc<cache::CachePolicy>, routes: Rout
         ))
         .layer(axum::middleware::map_response(framework_errors_as_problems))
         // Off unless configured; counted before the concurrency limit, so a client
-        // over its rate takes no permit.
+        // over its rate takes no permit, and before the answer cache, so a repeated
+        // question counts too.
         .option_layer(config.rate_limit.map(ratelimit::RateLimitLayer::new))
+        // Repeated questions answered from their finished, encoded bytes (outside the
+        // compression, so the encoded bytes are what is kept).
+        .layer(axum::middleware::from_fn_with_state(
+            Arc::new(answers::AnswerCache::new(
+                config.answer_cache_entries,
+                cache.clone(),
+            )),
+            answers::answer_cache,
+        ))
+        .layer(compression::layer())
+        .layer(axum::middleware::from_fn_with_state(
+            cache,
+            cache::identity_etag,
+        ))
         // Load: with no permit free a request is shed at once (503, Retry-After), never
         // queued; the deadline runs while a request holds its permit.
         .layer(HandleErrorLayer::new(move |err| {
