@@ -442,22 +442,31 @@ async fn input_to_repaint_time_and_the_longest_task_of_a_drag_are_measured() {
             .await
             .expect("script timeout");
         let measured = execute_async(&page, MEASURE, vec![]).await;
-        let stat = |key: &str| -> (f64, f64) {
+        let stat = |key: &str| -> (f64, f64, usize) {
             let mut values: Vec<f64> = measured[key]
                 .as_array()
                 .map(|a| a.iter().filter_map(Value::as_f64).collect())
                 .unwrap_or_default();
             values.sort_by(f64::total_cmp);
-            let median = values.get(values.len() / 2).copied().unwrap_or(f64::NAN);
-            (median, values.last().copied().unwrap_or(f64::NAN))
+            let at = |q: f64| {
+                let rank = (q * values.len() as f64).ceil() as usize;
+                values
+                    .get(rank.saturating_sub(1))
+                    .copied()
+                    .unwrap_or(f64::NAN)
+            };
+            (at(0.5), at(0.9), values.len())
         };
-        let (drawn_median, drawn_max) = stat("drawn");
-        let (frame_median, frame_max) = stat("frame");
-        let (fetch_median, fetch_max) = stat("fetch");
+        let (drawn_median, drawn_p90, moves) = stat("drawn");
+        let (painted_median, painted_p90, _) = stat("frame");
+        let (fetch_median, fetch_p90, _) = stat("fetch");
+        let (bytes_median, _, _) = stat("bytes");
         println!(
-            "input -> charts drawn: median {drawn_median:.1} ms, max {drawn_max:.1} ms; \
-             input -> next frame: median {frame_median:.1} ms, max {frame_max:.1} ms; \
-             of which the /trajectory request: median {fetch_median:.1} ms, max {fetch_max:.1} ms (20 moves)"
+            "input -> charts drawn: median {drawn_median:.1} ms, p90 {drawn_p90:.1} ms; \
+             input -> results painted (next frame): median {painted_median:.1} ms, p90 {painted_p90:.1} ms; \
+             of which the request: median {fetch_median:.1} ms, p90 {fetch_p90:.1} ms, \
+             {bytes_median} bytes on the wire ({moves} moves, requests {})",
+            measured["paths"]
         );
         println!(
             "3 s drag: {} frames, {} requests, {} repaints, longest task {} ms (long tasks: {}), longest frame gap {:.1} ms",
@@ -479,15 +488,18 @@ async fn input_to_repaint_time_and_the_longest_task_of_a_drag_are_measured() {
     .await;
 }
 
-/// Runs in the page. Part 1: 20 single slider moves, each timed from the input event to the
+/// Runs in the page. Part 1: 60 single slider moves, each timed from the input event to the
 /// chart repaint (MutationObserver on data-render-count) and to the next animation frame.
 /// Part 2: a 3-second drag with one input event per frame, watching long tasks, frame gaps and
-/// the /trajectory requests (from Resource Timing) it caused.
+/// the requests for the ideal case (from Resource Timing) it caused.
 const MEASURE: &str = r#"
 const done = arguments[arguments.length - 1];
 (async () => {
   const root = document.documentElement;
   const slider = document.querySelector('input[type="range"][name="x0"]');
+  const MOVES = 60;
+  // The ideal case's answers: whatever the page asks for them, never /simulate.
+  const isAnswer = (e) => /\/(solve|trajectory)\?/.test(e.name);
   const frame = () => new Promise((resolve) => requestAnimationFrame(resolve));
   const count = () => Number(root.dataset.renderCount || 0);
   const repainted = (before) => new Promise((resolve) => {
@@ -500,7 +512,7 @@ const done = arguments[arguments.length - 1];
   performance.clearResourceTimings();
   const drawn = [];
   const nextFrame = [];
-  for (let k = 0; k < 20; k += 1) {
+  for (let k = 0; k < MOVES; k += 1) {
     await frame();
     const before = count();
     const painted = repainted(before);
@@ -512,9 +524,10 @@ const done = arguments[arguments.length - 1];
     nextFrame.push(performance.now() - start);
   }
 
-  const fetchTimes = performance.getEntriesByType('resource')
-    .filter((e) => e.name.includes('/trajectory'))
-    .map((e) => e.responseEnd - e.startTime);
+  const answers = performance.getEntriesByType('resource').filter(isAnswer);
+  const fetchTimes = answers.map((e) => e.responseEnd - e.startTime);
+  const bytes = answers.map((e) => e.transferSize);
+  const paths = [...new Set(answers.map((e) => new URL(e.name).pathname))];
   performance.clearResourceTimings();
   const longTasks = [];
   const observer = new PerformanceObserver((list) => {
@@ -541,14 +554,14 @@ const done = arguments[arguments.length - 1];
   for (const entry of observer.takeRecords()) longTasks.push(entry.duration);
   observer.disconnect();
   const fetches = performance.getEntriesByType('resource')
-    .filter((e) => e.name.includes('/trajectory'))
+    .filter(isAnswer)
     .sort((a, b) => a.startTime - b.startTime);
   let overlapping = 0;
   for (let i = 1; i < fetches.length; i += 1) {
     if (fetches[i].startTime < fetches[i - 1].responseEnd - 0.5) overlapping += 1;
   }
   done({
-    drawn, frame: nextFrame, fetch: fetchTimes, frames, requests: fetches.length, overlapping,
+    drawn, frame: nextFrame, fetch: fetchTimes, bytes, paths: paths.join(' '), frames, requests: fetches.length, overlapping,
     repaints: count() - repaintsBefore,
     longTasks: longTasks.length,
     longestTask: longTasks.length ? Math.max(...longTasks) : '< 50 (none reported)',
