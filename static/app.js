@@ -5,6 +5,7 @@
 //   app.js          this file: DOM wiring and page state (the three inputs, as typed)
 //   js/realworld.js the "Real world" panel: /simulate under a real controller, drawn as an overlay
 //   js/api.js       fetch /solve, /trajectory, /simulate; ApiError; LatestOnly (coalesced live requests)
+//   js/arcs.js      the arcs as columns and exact Bézier segments, the state at a time
 //   js/format.js    number formatting ("4.066 s", "−3.000 m/s²")
 //   js/charts.js    ChartSet: phase plane, x/v over time, u over time, with overlays
 //   js/player.js    Player: animation clock with play/pause, speed and looping
@@ -14,7 +15,8 @@
 // It exports the live chart set and player, so another panel can draw overlays on them:
 //   import { charts } from "/app.js"; charts.setOverlays([{ label, t, x, v, u }]);
 
-import { ApiError, LatestOnly, fetchSolution, fetchTrajectory } from "./js/api.js";
+import { ApiError, LatestOnly, fetchCase, fetchSolution } from "./js/api.js";
+import { pathOfArcs, polylineSegments } from "./js/arcs.js";
 import { ChartSet } from "./js/charts.js";
 import { fixed3, quantity, richText, signedControl } from "./js/format.js";
 import { Player } from "./js/player.js";
@@ -22,7 +24,6 @@ import { RealWorld } from "./js/realworld.js";
 
 const PARAMETERS = ["x0", "v0", "u_max"];
 const DEFAULTS = { x0: "8", v0: "2", u_max: "3" };
-const SAMPLES = 400;
 const CASE_TEXT = {
   above_curve: "Above the switching curve: push with −u_max, switch once, finish with +u_max.",
   below_curve: "Below the switching curve: push with +u_max, switch once, finish with −u_max.",
@@ -109,12 +110,12 @@ const player = new Player(
   },
 );
 
-const live = new LatestOnly((params) => fetchTrajectory(params, SAMPLES), showAnswer, showError);
+const live = new LatestOnly(fetchCase, showAnswer, showError);
 
 /** The animation covers the ideal run and, while the Real world panel is on, the simulated one. */
 function fitDuration() {
   if (!shown) return;
-  player.setDuration(Math.max(shown.solution.t_final, realWorld.duration));
+  player.setDuration(Math.max(shown.t_final, realWorld.duration));
   showPlayable();
   showClock(player.time);
 }
@@ -223,9 +224,27 @@ function showNothing(caseText) {
   showClock(0);
 }
 
-function showAnswer(trajectory, params) {
-  const solution = trajectory.solution;
-  shown = trajectory;
+/** What the charts draw of a solution: its arcs as columns, its marks and the switching curve. */
+function idealOf(solution, curve) {
+  const start = [solution.x0, solution.v0];
+  const path = pathOfArcs(solution.arcs, start);
+  const switches = [];
+  for (let k = 1; k < path.u.length; k += 1) {
+    if (path.u[k] !== path.u[k - 1]) switches.push({ t: path.t[k], x: path.x[k], v: path.v[k] });
+  }
+  return {
+    path,
+    curve: curve && curve.x.length >= 2 ? polylineSegments(curve.x, curve.v) : null,
+    start: solution.case === "origin" ? null : start,
+    target: [solution.x_target ?? 0, solution.v_target ?? 0],
+    switches,
+    controls: [solution.u_min ?? -solution.u_max, solution.u_max],
+    t_final: solution.t_final,
+  };
+}
+
+function showAnswer({ solution, curve }, params) {
+  shown = solution;
   clearErrors();
   resultsLive.classList.remove("is-stale");
 
@@ -251,7 +270,7 @@ function showAnswer(trajectory, params) {
   player.setDuration(Math.max(solution.t_final, realWorld.duration));
   showPlayable();
   charts.time = player.time;
-  charts.setTrajectory(trajectory);
+  charts.setIdeal(idealOf(solution, curve));
   showClock(player.time);
   writeAddress(params);
   markPreset();

@@ -3,6 +3,7 @@
 // Module map of the front end:
 //   app.js (entry, /app.js)  wires the DOM: controls, URL state, results, presets, examples
 //   js/realworld.js          the "Real world" panel: /simulate settings, metrics, overlay
+//   js/arcs.js               the geometry of the arcs: exact state at a time, Bézier segments
 //   js/api.js                fetches /solve, /trajectory and /simulate, turns problem+json into
 //                            ApiError, and LatestOnly, which keeps live updates to one request
 //                            in flight
@@ -65,9 +66,12 @@ export function fetchSolution(params) {
   return getJson("/solve", params);
 }
 
-/** GET /trajectory: { solution, t, x, v, u, switching_curve }. */
-export function fetchTrajectory(params, samples = 400) {
-  return getJson("/trajectory", { ...params, samples });
+/** What the page draws of a case, in one request: { solution, curve }, the solution with its
+ *  arcs and the switching curve as points { x, v } by v ascending. The arcs are the drawing;
+ *  the two samples /trajectory must send are not used. */
+export async function fetchCase(params) {
+  const answer = await getJson("/trajectory", { ...params, samples: 2 });
+  return { solution: answer.solution, curve: answer.switching_curve };
 }
 
 /** GET /simulate: { controller, t, x, v, u, metrics }. */

@@ -4,7 +4,17 @@
 //
 // Why Canvas 2D of our own: no dependency, a few kilobytes, and full control of the phase plane
 // (shaded regions bounded by the switching curve, arcs coloured by their control, markers).
-// Every number drawn comes from a /trajectory answer; the charts only map data to pixels.
+// Every number drawn comes from an API answer; the charts only map data to pixels. The ideal
+// case comes as columns (see arcs.js): its path as arcs, drawn exactly as quadratic Bézier
+// segments, the marker integrated exactly on its arc, and the switching curve as segments.
+//
+// ChartSet.setIdeal({ path, curve, start, target, switches, controls, t_final }):
+//   path      arcs as columns { t, x, v, u } (arcs.js)
+//   curve     the switching curve as phase-plane segments { x0, y0, cx, cy, x1, y1 }, from the
+//             bottom of the view to the top, or null
+//   start     [x, v], or null when the start is the target; target [x, v]
+//   switches  [{ t, x, v }], the switch instants and states
+//   controls  [u_lo, u_hi], the control bounds; t_final the end of the path
 //
 // Each chart paints its static content (grid, axes, curves) into an off-screen cache when the data,
 // size or palette changes, and per animation frame only copies the cache and draws the cursor, so
@@ -18,6 +28,7 @@
 // that flips every sample). Every field but t is optional, so a closed-loop simulation can be
 // compared with the ideal solution.
 
+import { bounds, phaseSegments, pointOn, positionSegments, stateAt, velocitySegments } from "./arcs.js";
 import { MINUS, fixed3, signedControl, tick } from "./format.js";
 
 const PALETTE_KEYS = [
@@ -104,15 +115,6 @@ export function stepAt(t, u, time) {
   return u[bracket(t, time)];
 }
 
-/** The sample index of the switch: the API puts t_switch exactly on a sample. */
-function switchIndex(trajectory) {
-  const tSwitch = trajectory.solution.t_switch;
-  if (tSwitch === null || tSwitch === undefined) return -1;
-  const i = bracket(trajectory.t, tSwitch);
-  const next = Math.min(i + 1, trajectory.t.length - 1);
-  return Math.abs(trajectory.t[next] - tSwitch) < Math.abs(trajectory.t[i] - tSwitch) ? next : i;
-}
-
 function overlayColour(palette, overlay, key = "colour", fallback = "--c-overlay") {
   return palette[(overlay[key] || fallback).replace(/^--/, "")] || palette[fallback.slice(2)];
 }
@@ -144,7 +146,7 @@ class CanvasChart {
     this.width = 0;
     this.height = 0;
     this.ratio = 1;
-    this.trajectory = null;
+    this.ideal = null;
     this.overlays = [];
     this.palette = null;
     this.time = 0;
@@ -163,8 +165,8 @@ class CanvasChart {
     this.stale = true;
   }
 
-  setTrajectory(trajectory) {
-    this.trajectory = trajectory;
+  setIdeal(ideal) {
+    this.ideal = ideal;
     this.stale = true;
   }
 
@@ -190,7 +192,7 @@ class CanvasChart {
       context.fillStyle = this.palette["chart-bg"];
       context.fillRect(0, 0, this.width, this.height);
       this.layout();
-      if (this.trajectory) this.paintStatic(context);
+      if (this.ideal) this.paintStatic(context);
       else this.paintEmpty(context);
       this.stale = false;
     }
@@ -198,7 +200,7 @@ class CanvasChart {
     context.setTransform(1, 0, 0, 1, 0, 0);
     context.clearRect(0, 0, this.canvas.width, this.canvas.height);
     context.drawImage(this.cache, 0, 0);
-    if (this.trajectory) {
+    if (this.ideal) {
       context.setTransform(this.ratio, 0, 0, this.ratio, 0, 0);
       this.paintCursor(context, time);
     }
@@ -325,6 +327,23 @@ function polyline(context, xs, ys, sx, sy, from = 0, to = xs.length - 1) {
   }
 }
 
+/** Quadratic Bézier segments (columns, see arcs.js) as one path, through the scales. */
+function bezier(context, seg, sx, sy, from = 0, to = seg.x0.length - 1) {
+  context.beginPath();
+  for (let i = from; i <= to; i += 1) {
+    if (i === from || seg.x0[i] !== seg.x1[i - 1] || seg.y0[i] !== seg.y1[i - 1]) context.moveTo(sx(seg.x0[i]), sy(seg.y0[i]));
+    context.quadraticCurveTo(sx(seg.cx[i]), sy(seg.cy[i]), sx(seg.x1[i]), sy(seg.y1[i]));
+  }
+}
+
+/** Continues the current path along the segments, without lifting the pen. */
+function bezierOn(context, seg, sx, sy) {
+  for (let i = 0; i < seg.x0.length; i += 1) {
+    context.lineTo(sx(seg.x0[i]), sy(seg.y0[i]));
+    context.quadraticCurveTo(sx(seg.cx[i]), sy(seg.cy[i]), sx(seg.x1[i]), sy(seg.y1[i]));
+  }
+}
+
 function arrowhead(context, x0, y0, x1, y1, size) {
   const angle = Math.atan2(y1 - y0, x1 - x0);
   context.beginPath();
@@ -355,63 +374,90 @@ function twoDigits(value) {
 /** How much the phase plane's inset magnifies the neighbourhood of the origin. */
 const INSET_ZOOM = 20;
 
+/** The arcs of the ideal path in the phase plane, each in the colour of its control, with an
+ *  arrow at its middle showing the direction of motion. */
+function paintArcs(context, palette, seg, sx, sy, width, arrows) {
+  context.lineWidth = width;
+  context.lineCap = "round";
+  context.lineJoin = "round";
+  for (let i = 0; i < seg.x0.length; i += 1) {
+    const colour = controlColour(palette, seg.u[i]);
+    context.strokeStyle = colour;
+    bezier(context, seg, sx, sy, i, i);
+    context.stroke();
+    if (!arrows) continue;
+    const mid = pointOn(seg, i, 0.5);
+    const dx = sx(mid.x + mid.dx) - sx(mid.x);
+    const dy = sy(mid.y + mid.dy) - sy(mid.y);
+    const length = Math.hypot(dx, dy);
+    if (!(length > 0)) continue;
+    context.fillStyle = colour;
+    const [px, py] = [sx(mid.x), sy(mid.y)];
+    arrowhead(context, px - dx / length, py - dy / length, px, py, 9);
+  }
+}
+
 /** Phase plane: x across, v up, switching curve, shaded regions, arcs, markers, moving state. */
 export class PhasePlaneChart extends CanvasChart {
   layout() {
-    if (!this.trajectory) return;
+    if (!this.ideal) return;
     const f = this.frame();
-    const { x, v, switching_curve: curve } = this.trajectory;
-    const curveV = extent([curve && curve.v]);
-    const trajectoryV = extent([v]);
+    const { path, curve, target } = this.ideal;
+    this.arcs = phaseSegments(path);
+    const arcBox = bounds(this.arcs);
+    const curveBox = curve ? bounds(curve) : { x: [Infinity, -Infinity], y: [Infinity, -Infinity] };
     const overlayV = extent(this.overlays.map((o) => o.v));
-    const allV = extent([[curveV[0], curveV[1], overlayV[0], overlayV[1]]], trajectoryV);
+    const allV = extent([[curveBox.y[0], curveBox.y[1], overlayV[0], overlayV[1], ...arcBox.y, ...path.v, target[1]]]);
     // The view spans the switching curve's v range exactly, so both branches run from the bottom
     // edge to the top edge and the shaded regions are bounded by the curve alone. Only if the curve
     // does not cover everything to draw (or is degenerate) does the view get padding.
+    const curveV = curveBox.y;
     const curveCovers = curveV[1] - curveV[0] > 1e-12 && curveV[0] <= allV[0] && curveV[1] >= allV[1];
     const vRange = curveCovers ? curveV : pad(allV, 0.12);
-    const xRange = pad(extent([x, curve && curve.x, ...this.overlays.map((o) => o.x), [0]]), 0.07);
+    const xRange = pad(extent([arcBox.x, curveBox.x, path.x, ...this.overlays.map((o) => o.x), [0, target[0]]]), 0.07);
     this.sx = scale(xRange, [f.left, f.right]);
     this.sy = scale(vRange, [f.bottom, f.top]);
+  }
+
+  /** Shades the two sides of the switching curve: beyond it to the right the control is the
+   *  lower bound, to the left the upper one. The curve runs from the bottom to the top. */
+  paintRegions(context, sx, sy, top, bottom, left, right) {
+    const p = this.palette;
+    const { curve } = this.ideal;
+    if (!curve || curve.x0.length === 0) return;
+    const n = curve.x0.length;
+    const region = (side, fill) => {
+      context.beginPath();
+      context.moveTo(sx(curve.x0[0]), bottom);
+      bezierOn(context, curve, sx, sy);
+      context.lineTo(sx(curve.x1[n - 1]), top);
+      context.lineTo(side, top);
+      context.lineTo(side, bottom);
+      context.closePath();
+      context.fillStyle = fill;
+      context.fill();
+    };
+    region(right, p["region-minus"]);
+    region(left, p["region-plus"]);
   }
 
   paintStatic(context) {
     const p = this.palette;
     const f = this.frame();
     const { sx, sy } = this;
-    const trajectory = this.trajectory;
-    const { solution, x, v, switching_curve: curve } = trajectory;
+    const { curve, start, target, switches, controls } = this.ideal;
     const xTicks = niceTicks(sx.domain[0], sx.domain[1], Math.max(3, Math.floor((f.right - f.left) / 80)));
     const yTicks = niceTicks(sy.domain[0], sy.domain[1], Math.max(3, Math.floor((f.bottom - f.top) / 48)));
 
     context.save();
     this.clipToFrame(context);
-    const hasCurve = curve && curve.x && curve.x.length >= 2;
-    if (hasCurve) {
-      const n = curve.x.length;
-      const beyondTop = f.top - 50;
-      const beyondBottom = f.bottom + 50;
-      // Above the curve (σ > 0): u = −u_max. Curve points run from the bottom (v lowest) to the top.
-      const region = (side, fill) => {
-        polyline(context, curve.x, curve.v, sx, sy);
-        context.lineTo(sx(curve.x[n - 1]), beyondTop);
-        context.lineTo(side, beyondTop);
-        context.lineTo(side, beyondBottom);
-        context.lineTo(sx(curve.x[0]), beyondBottom);
-        context.closePath();
-        context.fillStyle = fill;
-        context.fill();
-      };
-      region(f.right + 50, p["region-minus"]);
-      region(f.left - 50, p["region-plus"]);
-    }
+    this.paintRegions(context, sx, sy, f.top - 50, f.bottom + 50, f.left - 50, f.right + 50);
     context.restore();
 
     this.paintAxes(context, sx, sy, xTicks, yTicks, "position x (m)", "velocity v (m/s)");
 
     context.save();
     this.clipToFrame(context);
-    // The axes of the phase plane cross at the target.
     context.strokeStyle = p["chart-axis"];
     context.lineWidth = 1;
     context.beginPath();
@@ -421,33 +467,16 @@ export class PhasePlaneChart extends CanvasChart {
     context.lineTo(f.right, Math.round(sy(0)) + 0.5);
     context.stroke();
 
-    if (hasCurve) {
+    if (curve) {
       context.setLineDash([7, 5]);
       context.lineWidth = 1.75;
       context.strokeStyle = p["c-curve"];
-      polyline(context, curve.x, curve.v, sx, sy);
+      bezier(context, curve, sx, sy);
       context.stroke();
       context.setLineDash([]);
     }
 
-    // The arcs, each in the colour of its control, with an arrow showing the direction of motion.
-    const split = switchIndex(trajectory);
-    const last = x.length - 1;
-    const arcs = split > 0 ? [[0, split], [split, last]] : [[0, last]];
-    const controls = [solution.first_control, solution.second_control];
-    context.lineWidth = 3;
-    context.lineCap = "round";
-    context.lineJoin = "round";
-    arcs.forEach(([from, to], k) => {
-      if (to <= from) return;
-      const colour = controlColour(p, controls[k]);
-      context.strokeStyle = colour;
-      polyline(context, x, v, sx, sy, from, to);
-      context.stroke();
-      const mid = Math.floor((from + to) / 2);
-      context.fillStyle = colour;
-      arrowhead(context, sx(x[mid]), sy(v[mid]), sx(x[mid + 1]), sy(v[mid + 1]), 9);
-    });
+    paintArcs(context, p, this.arcs, sx, sy, 3, true);
 
     // Overlays go on top: dashed, so the ideal arc shows through the gaps where they coincide.
     for (const overlay of this.overlays) {
@@ -462,21 +491,22 @@ export class PhasePlaneChart extends CanvasChart {
     }
     context.restore();
 
-    // Markers: origin (target), start, switch point.
+    // Markers: the target, the start, the switch points.
     const ink = p["c-curve"];
-    const ox = sx(0);
-    const oy = sy(0);
+    const ox = sx(target[0]);
+    const oy = sy(target[1]);
     context.lineWidth = 2;
     context.strokeStyle = ink;
     context.beginPath();
     context.arc(ox, oy, 7, 0, Math.PI * 2);
     context.stroke();
     dot(context, ox, oy, 2.5, ink);
-    this.label(context, "origin", ox + 10, oy + 4, p["chart-title"], "left", "top");
+    const atOrigin = target[0] === 0 && target[1] === 0;
+    this.label(context, atOrigin ? "origin" : "target", ox + 10, oy + 4, p["chart-title"], "left", "top");
 
-    if (solution.case !== "origin") {
-      const startX = sx(solution.x0);
-      const startY = sy(solution.v0);
+    if (start) {
+      const startX = sx(start[0]);
+      const startY = sy(start[1]);
       context.lineWidth = 2.5;
       context.beginPath();
       context.arc(startX, startY, 6, 0, Math.PI * 2);
@@ -487,9 +517,9 @@ export class PhasePlaneChart extends CanvasChart {
       this.label(context, "start", startX + 10, startY - 6, p["chart-title"]);
     }
 
-    if (solution.x_switch !== null && solution.v_switch !== null) {
-      const switchX = sx(solution.x_switch);
-      const switchY = sy(solution.v_switch);
+    for (const point of switches) {
+      const switchX = sx(point.x);
+      const switchY = sy(point.v);
       context.beginPath();
       context.moveTo(switchX, switchY - 7);
       context.lineTo(switchX + 7, switchY);
@@ -506,31 +536,31 @@ export class PhasePlaneChart extends CanvasChart {
     }
 
     // Region names, in the corners that always lie on their side of the curve.
-    const u = solution.u_max;
-    this.label(context, `u = ${signedControl(-u)}`, f.right - 8, f.top + 6, p["c-minus"], "right", "top");
-    this.label(context, `u = ${signedControl(u)}`, f.left + 8, f.bottom - 6, p["c-plus"], "left", "bottom");
+    this.label(context, `u = ${signedControl(controls[0])}`, f.right - 8, f.top + 6, p["c-minus"], "right", "top");
+    this.label(context, `u = ${signedControl(controls[1])}`, f.left + 8, f.bottom - 6, p["c-plus"], "left", "bottom");
 
     this.inset = this.insetLayout();
     if (this.inset) this.paintInset(context, this.inset);
   }
 
   /**
-   * With an overlay that comes near the origin, a view of it magnified INSET_ZOOM times, where a sampled law
-   * chatters and a boundary layer or a hand-over makes its difference. It sits in the corner
-   * the ideal path never visits: lower left when the start is above the curve (its arcs stay
-   * right of or above the origin), upper right in the mirror case. Same shape as the plot, so
-   * x and v are magnified alike.
+   * With an overlay that comes near the target, a view of it magnified INSET_ZOOM times, where a
+   * sampled law chatters and a boundary layer or a hand-over makes its difference. It sits in the
+   * corner the ideal path never visits: lower left when the path lies right of the target (a
+   * start above the curve stays right of or above it), upper right in the mirror case. Same shape
+   * as the plot, so x and v are magnified alike.
    */
   insetLayout() {
     if (!this.overlays.some((o) => o.x && o.v)) return null;
     const f = this.frame();
     const plotW = f.right - f.left;
     const plotH = f.bottom - f.top;
-    const { solution } = this.trajectory;
-    const lowerLeft = solution.case === "above_curve" || solution.case === "origin" || (solution.case === "on_curve" && solution.x0 > 0);
-    // It must stay inside its quadrant, clear of the origin and of the region name below it.
-    const roomX = lowerLeft ? this.sx(0) - f.left - 14 : f.right - this.sx(0) - 14;
-    const roomY = lowerLeft ? f.bottom - this.sy(0) - 34 : this.sy(0) - f.top - 34;
+    const [tx, tv] = this.ideal.target;
+    const box = bounds(this.arcs);
+    const lowerLeft = !(box.x[0] < tx) || (box.x[0] + box.x[1]) / 2 >= tx;
+    // It must stay inside its quadrant, clear of the target and of the region name below it.
+    const roomX = lowerLeft ? this.sx(tx) - f.left - 14 : f.right - this.sx(tx) - 14;
+    const roomY = lowerLeft ? f.bottom - this.sy(tv) - 34 : this.sy(tv) - f.top - 34;
     const width = Math.round(Math.min(260, plotW * 0.34, roomX, (roomY * plotW) / plotH));
     if (!(width >= 80)) return null;
     const height = Math.round((width * plotH) / plotW);
@@ -538,28 +568,28 @@ export class PhasePlaneChart extends CanvasChart {
     const top = lowerLeft ? f.bottom - 30 - height : f.top + 30;
     const halfX = (width * (this.sx.domain[1] - this.sx.domain[0])) / (2 * INSET_ZOOM * plotW);
     const halfV = (height * (this.sy.domain[1] - this.sy.domain[0])) / (2 * INSET_ZOOM * plotH);
-    // Nothing to magnify if no overlay comes near the origin (an open-loop miss, say).
-    const near = (o) => o.x && o.v && o.x.some((value, i) => Math.abs(value) <= halfX && Math.abs(o.v[i]) <= halfV);
+    // Nothing to magnify if no overlay comes near the target (an open-loop miss, say).
+    const near = (o) => o.x && o.v && o.x.some((value, i) => Math.abs(value - tx) <= halfX && Math.abs(o.v[i] - tv) <= halfV);
     if (!this.overlays.some(near)) return null;
     return {
-      left, top, width, height, halfX, halfV,
-      zx: scale([-halfX, halfX], [left, left + width]),
-      zy: scale([-halfV, halfV], [top + height, top]),
+      left, top, width, height, halfX, halfV, tx, tv,
+      zx: scale([tx - halfX, tx + halfX], [left, left + width]),
+      zy: scale([tv - halfV, tv + halfV], [top + height, top]),
     };
   }
 
   paintInset(context, inset) {
     const p = this.palette;
-    const { left, top, width, height, zx, zy } = inset;
-    const { x, v, switching_curve: curve, solution } = this.trajectory;
+    const { left, top, width, height, zx, zy, tx, tv } = inset;
+    const { curve } = this.ideal;
 
     // Where the inset looks, marked on the main plot.
     context.save();
     context.strokeStyle = p["chart-title"];
     context.globalAlpha = 0.7;
     context.lineWidth = 1;
-    context.strokeRect(Math.round(this.sx(-inset.halfX)) + 0.5, Math.round(this.sy(inset.halfV)) + 0.5,
-      Math.round(this.sx(inset.halfX) - this.sx(-inset.halfX)), Math.round(this.sy(-inset.halfV) - this.sy(inset.halfV)));
+    context.strokeRect(Math.round(this.sx(tx - inset.halfX)) + 0.5, Math.round(this.sy(tv + inset.halfV)) + 0.5,
+      Math.round(this.sx(tx + inset.halfX) - this.sx(tx - inset.halfX)), Math.round(this.sy(tv - inset.halfV) - this.sy(tv + inset.halfV)));
     context.restore();
 
     context.save();
@@ -568,49 +598,24 @@ export class PhasePlaneChart extends CanvasChart {
     context.beginPath();
     context.rect(left, top, width, height);
     context.clip();
-    if (curve && curve.x && curve.x.length >= 2) {
-      const n = curve.x.length;
-      const region = (side, fill) => {
-        polyline(context, curve.x, curve.v, zx, zy);
-        context.lineTo(zx(curve.x[n - 1]), top - 50);
-        context.lineTo(side, top - 50);
-        context.lineTo(side, top + height + 50);
-        context.lineTo(zx(curve.x[0]), top + height + 50);
-        context.closePath();
-        context.fillStyle = fill;
-        context.fill();
-      };
-      region(left + width + 50, p["region-minus"]);
-      region(left - 50, p["region-plus"]);
-    }
+    this.paintRegions(context, zx, zy, top - 50, top + height + 50, left - 50, left + width + 50);
     context.strokeStyle = p["chart-axis"];
     context.lineWidth = 1;
     context.beginPath();
-    context.moveTo(Math.round(zx(0)) + 0.5, top);
-    context.lineTo(Math.round(zx(0)) + 0.5, top + height);
-    context.moveTo(left, Math.round(zy(0)) + 0.5);
-    context.lineTo(left + width, Math.round(zy(0)) + 0.5);
+    context.moveTo(Math.round(zx(tx)) + 0.5, top);
+    context.lineTo(Math.round(zx(tx)) + 0.5, top + height);
+    context.moveTo(left, Math.round(zy(tv)) + 0.5);
+    context.lineTo(left + width, Math.round(zy(tv)) + 0.5);
     context.stroke();
-    if (curve && curve.x) {
+    if (curve) {
       context.setLineDash([7, 5]);
       context.lineWidth = 1.5;
       context.strokeStyle = p["c-curve"];
-      polyline(context, curve.x, curve.v, zx, zy);
+      bezier(context, curve, zx, zy);
       context.stroke();
       context.setLineDash([]);
     }
-    const split = switchIndex(this.trajectory);
-    const last = x.length - 1;
-    const arcs = split > 0 ? [[0, split], [split, last]] : [[0, last]];
-    const controls = [solution.first_control, solution.second_control];
-    context.lineWidth = 3;
-    context.lineCap = "round";
-    arcs.forEach(([from, to], k) => {
-      if (to <= from) return;
-      context.strokeStyle = controlColour(p, controls[k]);
-      polyline(context, x, v, zx, zy, from, to);
-      context.stroke();
-    });
+    paintArcs(context, p, this.arcs, zx, zy, 3, false);
     for (const overlay of this.overlays) {
       if (!overlay.x || !overlay.v) continue;
       context.setLineDash([6, 4]);
@@ -624,7 +629,7 @@ export class PhasePlaneChart extends CanvasChart {
     context.lineWidth = 1.5;
     context.strokeStyle = p["c-curve"];
     context.beginPath();
-    context.arc(zx(0), zy(0), 5, 0, Math.PI * 2);
+    context.arc(zx(tx), zy(tv), 5, 0, Math.PI * 2);
     context.stroke();
     context.restore();
 
@@ -646,9 +651,10 @@ export class PhasePlaneChart extends CanvasChart {
     context.lineWidth = 4;
     context.strokeStyle = p["chart-bg"];
     const fits = (text) => context.measureText(text).width <= width - 12;
-    const long = `around the origin, ×${INSET_ZOOM}`;
-    const title = fits(long) ? long : `origin ×${INSET_ZOOM}`;
-    // Its extent: the inset spans −halfX to +halfX across and −halfV to +halfV up.
+    const atOrigin = inset.tx === 0 && inset.tv === 0;
+    const long = `around the ${atOrigin ? "origin" : "target"}, ×${INSET_ZOOM}`;
+    const title = fits(long) ? long : `${atOrigin ? "origin" : "target"} ×${INSET_ZOOM}`;
+    // Its extent: the inset spans ±halfX across and ±halfV up around the target.
     const spanX = `x ±${twoDigits(inset.halfX)} m`;
     const spanV = `v ±${twoDigits(inset.halfV)} m/s`;
     const lines = [title, ...(fits(`${spanX}, ${spanV}`) ? [`${spanX}, ${spanV}`] : [spanX, spanV])];
@@ -664,11 +670,11 @@ export class PhasePlaneChart extends CanvasChart {
 
   paintCursor(context, time) {
     const p = this.palette;
-    const { t, x, v, u } = this.trajectory;
-    const px = this.sx(interpolate(t, x, time));
-    const py = this.sy(interpolate(t, v, time));
+    const state = stateAt(this.ideal.path, time);
+    const px = this.sx(state.x);
+    const py = this.sy(state.v);
+    const colour = controlColour(p, state.u);
     if (Number.isFinite(px) && Number.isFinite(py)) {
-      const colour = controlColour(p, stepAt(t, u, time));
       context.save();
       context.globalAlpha = 0.22;
       dot(context, px, py, 13, colour);
@@ -677,12 +683,8 @@ export class PhasePlaneChart extends CanvasChart {
     }
     // The overlay's marker last, so it stays visible while it runs on top of the ideal one.
     const inset = this.inset;
-    const inInset = (a, b) => inset && Math.abs(a) <= inset.halfX && Math.abs(b) <= inset.halfV;
-    if (inset) {
-      const ix = interpolate(t, x, time);
-      const iv = interpolate(t, v, time);
-      if (inInset(ix, iv)) dot(context, inset.zx(ix), inset.zy(iv), 4.5, controlColour(p, stepAt(t, u, time)), p["c-marker-ring"], 1.5);
-    }
+    const inInset = (a, b) => inset && Math.abs(a - inset.tx) <= inset.halfX && Math.abs(b - inset.tv) <= inset.halfV;
+    if (inInset(state.x, state.v)) dot(context, inset.zx(state.x), inset.zy(state.v), 4.5, colour, p["c-marker-ring"], 1.5);
     for (const overlay of this.overlays) {
       if (!overlay.t || !overlay.x || !overlay.v) continue;
       const ox = interpolate(overlay.t, overlay.x, time);
@@ -696,8 +698,8 @@ export class PhasePlaneChart extends CanvasChart {
 }
 
 /** Shared time axis for the two time charts, so their cursors line up. */
-function timeDomain(trajectory, overlays) {
-  let end = trajectory.solution.t_final;
+function timeDomain(ideal, overlays) {
+  let end = ideal.t_final;
   for (const overlay of overlays) {
     if (overlay.t && overlay.t.length) end = Math.max(end, overlay.t[overlay.t.length - 1]);
   }
@@ -710,29 +712,33 @@ class TimeChart extends CanvasChart {
     return { ...super.frame(), top: this.compact ? 22 : 24 };
   }
 
+  /** A dotted line at each switch instant, labelled where the label fits. */
   paintTimeMarks(context) {
     const p = this.palette;
     const f = this.frame();
-    const { solution } = this.trajectory;
-    if (solution.t_switch === null) return;
     context.save();
-    context.strokeStyle = p["c-switch"];
-    context.lineWidth = 1.5;
-    context.setLineDash([2, 4]);
-    const xs = Math.round(this.sx(solution.t_switch)) + 0.5;
-    context.beginPath();
-    context.moveTo(xs, f.top - 5);
-    context.lineTo(xs, f.bottom);
-    context.stroke();
-    const text = `switch ${fixed3(solution.t_switch)} s`;
     context.font = this.font(this.compact ? 11 : 12, 600);
-    const width = context.measureText(text).width;
-    // Right of the line if it fits, else left of it; never beyond the chart.
-    const left = xs + 5 + width <= this.width - 4 ? xs + 5 : Math.max(4, xs - 5 - width);
-    context.fillStyle = p["chart-title"];
-    context.textAlign = "left";
-    context.textBaseline = "alphabetic";
-    context.fillText(text, left, f.top - 6);
+    let lastRight = -Infinity;
+    for (const { t } of this.ideal.switches) {
+      context.strokeStyle = p["c-switch"];
+      context.lineWidth = 1.5;
+      context.setLineDash([2, 4]);
+      const xs = Math.round(this.sx(t)) + 0.5;
+      context.beginPath();
+      context.moveTo(xs, f.top - 5);
+      context.lineTo(xs, f.bottom);
+      context.stroke();
+      const text = `switch ${fixed3(t)} s`;
+      const width = context.measureText(text).width;
+      // Right of the line if it fits, else left of it; never beyond the chart nor over another.
+      const left = xs + 5 + width <= this.width - 4 ? xs + 5 : Math.max(4, xs - 5 - width);
+      if (left < lastRight + 8) continue;
+      lastRight = left + width;
+      context.fillStyle = p["chart-title"];
+      context.textAlign = "left";
+      context.textBaseline = "alphabetic";
+      context.fillText(text, left, f.top - 6);
+    }
     context.restore();
   }
 
@@ -763,11 +769,13 @@ class TimeChart extends CanvasChart {
 /** Position x(t) and velocity v(t) on one time axis. */
 export class StateChart extends TimeChart {
   layout() {
-    if (!this.trajectory) return;
+    if (!this.ideal) return;
     const f = this.frame();
-    const { x, v } = this.trajectory;
-    const values = extent([x, v, [0], ...this.overlays.flatMap((o) => [o.x, o.v])]);
-    this.sx = scale(timeDomain(this.trajectory, this.overlays), [f.left, f.right]);
+    const { path } = this.ideal;
+    this.position = positionSegments(path);
+    this.velocity = velocitySegments(path);
+    const values = extent([bounds(this.position).y, path.x, path.v, [0], ...this.overlays.flatMap((o) => [o.x, o.v])]);
+    this.sx = scale(timeDomain(this.ideal, this.overlays), [f.left, f.right]);
     this.sy = scale(pad(values, 0.1), [f.bottom, f.top]);
   }
 
@@ -775,7 +783,6 @@ export class StateChart extends TimeChart {
     const p = this.palette;
     const f = this.frame();
     const { sx, sy } = this;
-    const { t, x, v } = this.trajectory;
     const xTicks = niceTicks(sx.domain[0], sx.domain[1], Math.max(3, Math.floor((f.right - f.left) / 80)));
     const yTicks = niceTicks(sy.domain[0], sy.domain[1], Math.max(2, Math.floor((f.bottom - f.top) / 40)));
     this.paintAxes(context, sx, sy, xTicks, yTicks, "time t (s)", "x (m), v (m/s)");
@@ -792,11 +799,11 @@ export class StateChart extends TimeChart {
     context.lineWidth = 2.5;
     context.lineJoin = "round";
     context.strokeStyle = p["c-x"];
-    polyline(context, t, x, sx, sy);
+    bezier(context, this.position, sx, sy);
     context.stroke();
     context.strokeStyle = p["c-v"];
     context.setLineDash([7, 4]);
-    polyline(context, t, v, sx, sy);
+    bezier(context, this.velocity, sx, sy);
     context.stroke();
     context.setLineDash([]);
 
@@ -823,11 +830,12 @@ export class StateChart extends TimeChart {
 
   paintCursor(context, time) {
     const p = this.palette;
-    const { t, x, v } = this.trajectory;
+    const { path, t_final: end } = this.ideal;
     this.paintTimeCursor(context, time);
-    const cx = this.sx(Math.min(time, t[t.length - 1]));
-    dot(context, cx, this.sy(interpolate(t, x, time)), 4.5, p["c-x"], p["c-marker-ring"]);
-    dot(context, cx, this.sy(interpolate(t, v, time)), 4.5, p["c-v"], p["c-marker-ring"]);
+    const cx = this.sx(Math.min(time, end));
+    const state = stateAt(path, time);
+    dot(context, cx, this.sy(state.x), 4.5, p["c-x"], p["c-marker-ring"]);
+    dot(context, cx, this.sy(state.v), 4.5, p["c-v"], p["c-marker-ring"]);
     for (const overlay of this.overlays) {
       if (!overlay.t) continue;
       const ox = this.sx(Math.min(time, overlay.t[overlay.t.length - 1]));
@@ -842,12 +850,11 @@ export class StateChart extends TimeChart {
  *  the origin); an overlay's control may take any value in between. */
 export class ControlChart extends TimeChart {
   layout() {
-    if (!this.trajectory) return;
+    if (!this.ideal) return;
     const f = this.frame();
-    const bound = Math.abs(this.trajectory.solution.u_max) || 1;
-    const values = extent([[-bound, bound], ...this.overlays.map((o) => o.u)]);
-    const top = Math.max(Math.abs(values[0]), Math.abs(values[1])) * 1.3;
-    this.sx = scale(timeDomain(this.trajectory, this.overlays), [f.left, f.right]);
+    const values = extent([this.ideal.controls, ...this.overlays.map((o) => o.u)]);
+    const top = (Math.max(Math.abs(values[0]), Math.abs(values[1])) || 1) * 1.3;
+    this.sx = scale(timeDomain(this.ideal, this.overlays), [f.left, f.right]);
     this.sy = scale([-top, top], [f.bottom, f.top]);
   }
 
@@ -867,10 +874,9 @@ export class ControlChart extends TimeChart {
     const p = this.palette;
     const f = this.frame();
     const { sx, sy } = this;
-    const { t, u, solution } = this.trajectory;
-    const bound = solution.u_max;
+    const { path, controls } = this.ideal;
     const xTicks = niceTicks(sx.domain[0], sx.domain[1], Math.max(3, Math.floor((f.right - f.left) / 80)));
-    const yTicks = { step: bound, values: [-bound, 0, bound] };
+    const yTicks = { step: Math.min(-controls[0], controls[1]), values: [controls[0], 0, controls[1]] };
     this.paintAxes(context, sx, sy, xTicks, yTicks, "time t (s)", "u (m/s²)", (value) => (value === 0 ? "0" : fixed3(value).replace(/\.?0+$/, "")));
 
     context.save();
@@ -882,16 +888,9 @@ export class ControlChart extends TimeChart {
     context.lineTo(f.right, Math.round(sy(0)) + 0.5);
     context.stroke();
 
-    // Each constant piece: a tinted bar to zero and a thick line at its level.
-    const end = sx.domain[1];
-    const pieces = [];
-    for (let i = 0; i < t.length; i += 1) {
-      const from = t[i];
-      const to = i + 1 < t.length ? t[i + 1] : end;
-      const last = pieces[pieces.length - 1];
-      if (last && last.u === u[i]) last.to = to;
-      else pieces.push({ u: u[i], from, to });
-    }
+    // Each arc: a tinted bar to zero and a thick line at its level; then zero to the end.
+    const pieces = path.u.map((u, i) => ({ u, from: path.t[i], to: path.t[i + 1] }));
+    pieces.push({ u: 0, from: path.t[path.t.length - 1], to: sx.domain[1] });
     for (const piece of pieces) {
       if (piece.u === 0) continue;
       context.fillStyle = piece.u < 0 ? p["region-minus"] : p["region-plus"];
@@ -937,9 +936,8 @@ export class ControlChart extends TimeChart {
 
   paintCursor(context, time) {
     const p = this.palette;
-    const { t, u } = this.trajectory;
     this.paintTimeCursor(context, time);
-    const value = stepAt(t, u, time);
+    const value = stateAt(this.ideal.path, time).u;
     dot(context, this.sx(Math.min(time, this.sx.domain[1])), this.sy(value), 5, controlColour(p, value), p["c-marker-ring"]);
     for (const overlay of this.overlays) {
       if (!overlay.t || !overlay.u) continue;
@@ -950,7 +948,7 @@ export class ControlChart extends TimeChart {
 }
 
 /**
- * The three charts of the page, kept in step: one trajectory, one set of overlays, one time.
+ * The three charts of the page, kept in step: one ideal case, one set of overlays, one time.
  * Sizing follows each canvas's box (ResizeObserver); colours follow the colour scheme.
  */
 export class ChartSet {
@@ -993,8 +991,9 @@ export class ChartSet {
     this.render();
   }
 
-  setTrajectory(trajectory) {
-    for (const chart of this.charts) chart.setTrajectory(trajectory);
+  /** The ideal case (see the top of this file). */
+  setIdeal(ideal) {
+    for (const chart of this.charts) chart.setIdeal(ideal);
     this.render();
   }
 

@@ -1,0 +1,152 @@
+// arcs.js — the geometry of the API's answer, for drawing: a solution is a list of arcs of
+// constant control u, and on each arc x(τ) = x_start + v_start·τ + u·τ²/2, v(τ) = v_start + u·τ.
+// Part of the module map in api.js.
+//
+// A path is the arcs as columns (uPlot's shape): knots t, x, v (one more than the arcs, the start
+// of each arc and the end of the last) and the control u of each arc.
+//
+// Curves are handed to the charts as quadratic Bézier segments, also as columns
+// { x0, y0, cx, cy, x1, y1 }: a parabola is exactly a quadratic Bézier, so every arc is drawn
+// exactly, at any zoom, from the API's own numbers. With τ running over [0, T] the control point
+// is where the tangents at both ends meet: P0 + (T/2)·P0′. In the phase plane that is
+// (x_start + v_start·T/2, v_start + u·T/2); over time it is (t_start + T/2, x_start + v_start·T/2),
+// and v(t) is a straight line. Nothing here decides a control: the arcs are the API's answer.
+
+/** The API's arcs as a path; no arcs (at rest on the target) is the single knot `start`. */
+export function pathOfArcs(arcs, start) {
+  if (!arcs || arcs.length === 0) return { t: [0], x: [start[0]], v: [start[1]], u: [] };
+  const path = { t: [arcs[0].t_start], x: [arcs[0].x_start], v: [arcs[0].v_start], u: [] };
+  for (const arc of arcs) {
+    path.t.push(arc.t_end);
+    path.x.push(arc.x_end);
+    path.v.push(arc.v_end);
+    path.u.push(arc.u);
+  }
+  return path;
+}
+
+/** The arc in force at `time`: the last one that starts at or before it (clamped). */
+function arcAt(path, time) {
+  let lo = 0;
+  let hi = path.u.length - 1;
+  while (lo < hi) {
+    const mid = (lo + hi + 1) >> 1;
+    if (path.t[mid] <= time) lo = mid;
+    else hi = mid - 1;
+  }
+  return lo;
+}
+
+/** The state { x, v, u } at `time`, integrated exactly on its arc; before the start it is the
+ *  start, after the end the end, with u = 0 (nothing left to do). */
+export function stateAt(path, time) {
+  const n = path.u.length;
+  const last = path.t.length - 1;
+  if (n === 0 || !(time < path.t[last])) return { x: path.x[last], v: path.v[last], u: 0 };
+  const i = arcAt(path, time);
+  const tau = Math.max(0, time - path.t[i]);
+  const u = path.u[i];
+  return { x: path.x[i] + tau * (path.v[i] + (u * tau) / 2), v: path.v[i] + u * tau, u };
+}
+
+function segments() {
+  return { x0: [], y0: [], cx: [], cy: [], x1: [], y1: [], u: [] };
+}
+
+function push(s, x0, y0, cx, cy, x1, y1, u) {
+  s.x0.push(x0);
+  s.y0.push(y0);
+  s.cx.push(cx);
+  s.cy.push(cy);
+  s.x1.push(x1);
+  s.y1.push(y1);
+  s.u.push(u);
+}
+
+/** The path in the phase plane (x across, v up), one segment per arc. */
+export function phaseSegments(path) {
+  const s = segments();
+  for (let i = 0; i < path.u.length; i += 1) {
+    const half = (path.t[i + 1] - path.t[i]) / 2;
+    push(s, path.x[i], path.v[i], path.x[i] + path.v[i] * half, path.v[i] + path.u[i] * half, path.x[i + 1], path.v[i + 1], path.u[i]);
+  }
+  return s;
+}
+
+/** x over t, one parabola per arc. */
+export function positionSegments(path) {
+  const s = segments();
+  for (let i = 0; i < path.u.length; i += 1) {
+    const half = (path.t[i + 1] - path.t[i]) / 2;
+    push(s, path.t[i], path.x[i], path.t[i] + half, path.x[i] + path.v[i] * half, path.t[i + 1], path.x[i + 1], path.u[i]);
+  }
+  return s;
+}
+
+/** v over t, one straight line per arc. */
+export function velocitySegments(path) {
+  const s = segments();
+  for (let i = 0; i < path.u.length; i += 1) {
+    const [t0, t1, v0, v1] = [path.t[i], path.t[i + 1], path.v[i], path.v[i + 1]];
+    push(s, t0, v0, (t0 + t1) / 2, (v0 + v1) / 2, t1, v1, path.u[i]);
+  }
+  return s;
+}
+
+/** Several segment sets as one, in order. */
+export function joinSegments(parts) {
+  const s = segments();
+  for (const part of parts) for (const key of Object.keys(s)) s[key].push(...part[key]);
+  return s;
+}
+
+/** Sampled points (x[i], y[i]) as straight segments, for a curve the API sends as points. */
+export function polylineSegments(xs, ys) {
+  const s = segments();
+  for (let i = 0; i + 1 < xs.length; i += 1) {
+    push(s, xs[i], ys[i], (xs[i] + xs[i + 1]) / 2, (ys[i] + ys[i + 1]) / 2, xs[i + 1], ys[i + 1], 0);
+  }
+  return s;
+}
+
+/** The least and greatest value of one coordinate of a quadratic Bézier over the segment. */
+function range(p0, p1, p2) {
+  let lo = Math.min(p0, p2);
+  let hi = Math.max(p0, p2);
+  const denominator = p0 - 2 * p1 + p2;
+  if (denominator !== 0) {
+    const s = (p0 - p1) / denominator;
+    if (s > 0 && s < 1) {
+      const value = (1 - s) * (1 - s) * p0 + 2 * s * (1 - s) * p1 + s * s * p2;
+      lo = Math.min(lo, value);
+      hi = Math.max(hi, value);
+    }
+  }
+  return [lo, hi];
+}
+
+/** The exact bounding box of the segments: { x: [lo, hi], y: [lo, hi] } (infinite if none). */
+export function bounds(s) {
+  const box = { x: [Infinity, -Infinity], y: [Infinity, -Infinity] };
+  for (let i = 0; i < s.x0.length; i += 1) {
+    for (const [axis, a, b, c] of [["x", s.x0[i], s.cx[i], s.x1[i]], ["y", s.y0[i], s.cy[i], s.y1[i]]]) {
+      const [lo, hi] = range(a, b, c);
+      if (Number.isFinite(lo) && lo < box[axis][0]) box[axis][0] = lo;
+      if (Number.isFinite(hi) && hi > box[axis][1]) box[axis][1] = hi;
+    }
+  }
+  return box;
+}
+
+/** The point of segment i at Bézier parameter s, and the direction of motion there. */
+export function pointOn(seg, i, s) {
+  const a = (1 - s) * (1 - s);
+  const b = 2 * s * (1 - s);
+  const c = s * s;
+  return {
+    x: a * seg.x0[i] + b * seg.cx[i] + c * seg.x1[i],
+    y: a * seg.y0[i] + b * seg.cy[i] + c * seg.y1[i],
+    dx: 2 * (1 - s) * (seg.cx[i] - seg.x0[i]) + 2 * s * (seg.x1[i] - seg.cx[i]),
+    dy: 2 * (1 - s) * (seg.cy[i] - seg.y0[i]) + 2 * s * (seg.y1[i] - seg.cy[i]),
+  };
+}
