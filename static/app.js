@@ -88,7 +88,6 @@ const fieldErrors = Object.fromEntries(PARAMETERS.map((name) => [name, $(`[data-
  *  of anything else. */
 const state = { ...DEFAULTS };
 let shown = null;
-let firstAnswer = true;
 
 const charts = new ChartSet({
   phase: $('canvas[data-chart="phase"]'),
@@ -280,10 +279,8 @@ function showAnswer({ solution, curve }, params) {
   const problems = checkStart(state);
   if (Object.keys(problems).length > 0) showProblems(problems);
 
-  if (firstAnswer && player.duration > 0) {
-    firstAnswer = false;
-    if (!reducedMotion.matches) player.play();
-  }
+  // A change plays the motion again for a while (with reduced motion, only after Play).
+  player.nudge();
 }
 
 function showLegend(solution) {
@@ -396,7 +393,20 @@ function showClock(time) {
   scrub.setAttribute("aria-valuetext", `${fixed3(time)} seconds`);
 }
 
+// With reduced motion the animation waits for Play.
+player.held = reducedMotion.matches;
 playButton.addEventListener("click", () => player.toggle());
+// The pointer over the charts asks for the motion again; off screen or in a hidden tab, the
+// animation asks for no frames.
+const chartsPanel = $(".charts");
+chartsPanel.addEventListener("pointerenter", () => player.nudge());
+let chartsOnScreen = true;
+const showVisibility = () => player.setVisible(chartsOnScreen && !document.hidden);
+new IntersectionObserver((entries) => {
+  chartsOnScreen = entries[entries.length - 1].isIntersecting;
+  showVisibility();
+}).observe(chartsPanel);
+document.addEventListener("visibilitychange", showVisibility);
 speedSelect.addEventListener("change", () => player.setSpeed(Number(speedSelect.value)));
 scrub.addEventListener("input", () => {
   player.pause();

@@ -9,6 +9,7 @@
 //! Without Chromium and chromedriver the tests print a notice and pass, except under `CI`,
 //! where they fail. Screenshots go to `target/browser-artifacts/`.
 
+mod classroom;
 mod harness;
 mod page;
 mod real_world;
