@@ -93,6 +93,7 @@ const charts = new ChartSet({
   phase: $('canvas[data-chart="phase"]'),
   state: $('canvas[data-chart="state"]'),
   control: $('canvas[data-chart="control"]'),
+  glance: $('canvas[data-chart="glance"]'),
 });
 charts.onRepaint = () => {
   root.dataset.renderCount = String(Number(root.dataset.renderCount || 0) + 1);
@@ -190,12 +191,24 @@ function markPreset() {
   }
 }
 
-let busyTimer = 0;
-function markBusy() {
-  // While a slider is dragged, screen readers wait and then announce the settled result once.
-  resultsLive.setAttribute("aria-busy", "true");
-  clearTimeout(busyTimer);
-  busyTimer = setTimeout(() => resultsLive.setAttribute("aria-busy", "false"), 500);
+/** The answer in one short line, for the phone's glance and for screen readers:
+ *  "t_final 4.066 s, one switch at 2.366 s". */
+function summaryOf(solution) {
+  const times = solution.switch_times ?? (solution.t_switch !== null ? [solution.t_switch] : []);
+  const switches = times.length === 0 ? "no switch"
+    : times.length === 1 ? `one switch at ${quantity(times[0], "s")}`
+    : `${times.length} switches, at ${times.map(fixed3).join(", ")} s`;
+  return `t_final ${quantity(solution.t_final, "s")}, ${switches}`;
+}
+
+// Screen readers hear the summary once the answer has settled, not every step of a drag.
+const SETTLED_MS = 500;
+let summaryTimer = 0;
+function announce(text) {
+  clearTimeout(summaryTimer);
+  summaryTimer = setTimeout(() => {
+    $("#results-summary").textContent = text.replace("t_final", "Minimum time");
+  }, SETTLED_MS);
 }
 
 // ---- answers ----
@@ -216,6 +229,7 @@ function setResult(key, text, none = false, rich = false) {
 function showNothing(caseText) {
   setResult("case", caseText, false, true);
   for (const key of ["t_final", "t_switch", "first_control", "second_control", "v_switch", "x_switch", "u_max", "switches"]) setResult(key, "—", true);
+  setResult("glance", "—", true);
   $("#case-dot").classList.remove("is-minus", "is-plus");
   // The charts draw nothing yet, so their legends have nothing to explain.
   for (const legend of $$(".legend")) legend.hidden = true;
@@ -257,6 +271,8 @@ function showAnswer({ solution, curve }, params) {
   setResult("x_switch", solution.x_switch !== null ? quantity(solution.x_switch, "m") : "no switch", solution.x_switch === null);
   setResult("u_max", quantity(solution.u_max, "m/s²"));
   setResult("switches", String(solution.switches));
+  setResult("glance", summaryOf(solution), false, true);
+  announce(summaryOf(solution));
 
   const dot = $("#case-dot");
   dot.classList.toggle("is-minus", solution.first_control !== null && solution.first_control < 0);
@@ -419,7 +435,6 @@ for (const name of PARAMETERS) {
   sliders[name].addEventListener("input", () => {
     state[name] = sliders[name].value;
     numbers[name].value = state[name];
-    markBusy();
     request();
   });
   numbers[name].addEventListener("change", () => {

@@ -154,7 +154,11 @@ class CanvasChart {
   }
 
   resize(cssWidth, cssHeight, deviceWidth, deviceHeight) {
-    if (cssWidth <= 0 || cssHeight <= 0) return;
+    // Hidden (the phone's glance on a wide screen): nothing to paint until it shows again.
+    if (cssWidth <= 0 || cssHeight <= 0) {
+      this.width = 0;
+      return;
+    }
     this.width = cssWidth;
     this.height = cssHeight;
     this.ratio = deviceWidth / cssWidth;
@@ -952,8 +956,10 @@ export class ControlChart extends TimeChart {
  * Sizing follows each canvas's box (ResizeObserver); colours follow the colour scheme.
  */
 export class ChartSet {
-  constructor({ phase, state, control }) {
+  /** `glance`, optional: a second, compact phase plane (the phone's pinned view). */
+  constructor({ phase, state, control, glance }) {
     this.charts = [new PhasePlaneChart(phase), new StateChart(state), new ControlChart(control)];
+    if (glance) this.charts.push(new PhasePlaneChart(glance));
     this.time = 0;
     this.onRepaint = null;
     const palette = readPalette();

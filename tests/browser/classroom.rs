@@ -131,3 +131,88 @@ async fn with_reduced_motion_a_change_does_not_start_the_motion() {
     })
     .await;
 }
+
+/// The parts of the viewport the page shows: the u_max slider, the headline numbers and the
+/// phase plane, each as the fraction of its box inside the viewport and not covered.
+const IN_VIEW: &str = "const visible = (element) => { \
+       const r = element.getBoundingClientRect(); \
+       const top = Math.max(r.top, 0), bottom = Math.min(r.bottom, innerHeight); \
+       const left = Math.max(r.left, 0), right = Math.min(r.right, innerWidth); \
+       if (bottom <= top || right <= left) return 0; \
+       const x = (left + right) / 2, y = (top + bottom) / 2; \
+       const hit = document.elementFromPoint(x, y); \
+       if (!(hit === element || element.contains(hit))) return 0; \
+       return ((bottom - top) * (right - left)) / (r.height * r.width); }; \
+     const phase = [...document.querySelectorAll('canvas[data-chart=\"phase\"], canvas[data-chart=\"glance\"]')]; \
+     const times = [...document.querySelectorAll('[data-result=\"t_final\"], [data-result=\"glance\"]')]; \
+     return { slider: visible(document.querySelector('input[type=\"range\"][name=\"u_max\"]')), \
+              phase: Math.max(...phase.map(visible)), \
+              t_final: Math.max(...times.filter((e) => e.textContent.includes(arguments[0])).map(visible), 0) };";
+
+#[tokio::test(flavor = "multi_thread", worker_threads = 2)]
+async fn on_a_phone_the_answer_stays_in_view_while_the_u_max_slider_moves() {
+    with_page(|page| async move {
+        page.cdp(
+            "Emulation.setDeviceMetricsOverride",
+            json!({ "width": 390, "height": 844, "deviceScaleFactor": 2, "mobile": true }),
+        )
+        .await;
+        open(&page, "/?x0=8&v0=2&u_max=3").await;
+        let solution: Value = page.api_json("/solve?x0=8&v0=2&u_max=3").await;
+        let t_final = crate::page::expected_result(&solution, "t_final");
+        for block in ["start", "center", "end", "nearest"] {
+            execute(
+                &page,
+                "document.querySelector('input[type=\"range\"][name=\"u_max\"]').scrollIntoView({ block: arguments[0] });",
+                vec![json!(block)],
+            )
+            .await;
+            let seen = execute(&page, IN_VIEW, vec![json!(t_final)]).await;
+            assert!(seen["slider"].as_f64() > Some(0.95), "{block}: the slider is not in view: {seen}");
+            assert_eq!(seen["t_final"], json!(1), "{block}: t_final is not in view: {seen}");
+            assert!(seen["phase"].as_f64() >= Some(0.5), "{block}: under half the phase plane in view: {seen}");
+            if block == "center" {
+                crate::page::save_screenshot(&page, "phone-u_max-slider.png").await;
+            }
+        }
+        // The pinned copy follows the slider: its headline changes with the answer.
+        crate::page::slide(&page, "u_max", 12.0).await;
+        let solution: Value = page.api_json("/solve?x0=8&v0=2&u_max=12").await;
+        let t_final = crate::page::expected_result(&solution, "t_final");
+        crate::page::wait_for_results_of(&page, &solution).await;
+        let seen = execute(&page, IN_VIEW, vec![json!(t_final)]).await;
+        assert_eq!(seen["t_final"], json!(1), "{seen}");
+    })
+    .await;
+}
+
+#[tokio::test(flavor = "multi_thread", worker_threads = 2)]
+async fn the_live_region_announces_a_short_summary_once_the_answer_settles() {
+    with_page(|page| async move {
+        open(&page, "/?x0=8&v0=2&u_max=3").await;
+        for value in [2.5, 2.0, 1.5, -1.0] {
+            crate::page::slide(&page, "v0", value).await;
+        }
+        let solution: Value = page.api_json("/solve?x0=8&v0=-1&u_max=3").await;
+        let expected = format!(
+            "Minimum time {}, one switch at {}",
+            crate::page::expected_result(&solution, "t_final"),
+            crate::page::expected_result(&solution, "t_switch")
+        );
+        wait_for(
+            &page,
+            "the summary",
+            &format!("document.querySelector('#results-summary').textContent === {}", json!(expected)),
+        )
+        .await;
+        let live = execute(
+            &page,
+            "return [...document.querySelectorAll('[aria-live]')].filter((e) => !e.closest('[hidden]')) \
+               .map((e) => [e.id, e.textContent.trim().length]);",
+            vec![],
+        )
+        .await;
+        assert_eq!(live, json!([["results-summary", expected.chars().count()]]), "what is announced");
+    })
+    .await;
+}

@@ -580,7 +580,7 @@ async fn screenshots_at_desktop_and_phone_width_in_light_and_dark_are_saved() {
                 json!({ "features": [{ "name": "prefers-color-scheme", "value": scheme }] }),
             )
             .await;
-            for (device, width, height, ratio) in [("desktop", 1280, 900, 1), ("phone", 360, 800, 2)] {
+            for (device, width, height, ratio) in [("desktop", 1280, 900, 1), ("phone", 390, 844, 2)] {
                 page.cdp(
                     "Emulation.setDeviceMetricsOverride",
                     json!({ "width": width, "height": height, "deviceScaleFactor": ratio, "mobile": device == "phone" }),

@@ -101,6 +101,14 @@ async fn presets(page: &Page) -> Vec<(String, Vec<(String, String)>)> {
 }
 
 async fn click(page: &Page, selector: &str) {
+    // As a user would: bring it to the middle of the screen first, clear of the phone's pinned
+    // glance at the top (WebDriver's own scrolling would leave it underneath).
+    execute(
+        page,
+        "document.querySelector(arguments[0])?.scrollIntoView({ block: 'center' });",
+        vec![json!(selector)],
+    )
+    .await;
     page.client
         .find(fantoccini::Locator::Css(selector))
         .await
