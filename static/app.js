@@ -15,51 +15,83 @@
 // It exports the live chart set and player, so another panel can draw overlays on them:
 //   import { charts } from "/app.js"; charts.setOverlays([{ label, t, x, v, u }]);
 
-import { ApiError, LatestOnly, fetchCase, fetchSolution } from "./js/api.js";
-import { pathOfArcs, polylineSegments } from "./js/arcs.js";
+import { ApiError, LatestOnly, fetchSolution } from "./js/api.js";
+import { curveSegments, pathOfArcs } from "./js/arcs.js";
 import { ChartSet } from "./js/charts.js";
 import { fixed3, quantity, richText, signedControl } from "./js/format.js";
 import { Player } from "./js/player.js";
 import { RealWorld } from "./js/realworld.js";
+import { OPERATIONS } from "/js/spec.js";
 
-const PARAMETERS = ["x0", "v0", "u_max"];
-const DEFAULTS = { x0: "8", v0: "2", u_max: "3" };
+// Every parameter's range, default, unit and slider range comes from the server's one table.
+const SPEC = OPERATIONS.solve;
+/** The start: a slider and a box each, always sent. */
+const START = ["x0", "v0", "u_max"];
+/** The options, in the Options disclosure: a box each, sent (and in the address) only when set. */
+const OPTIONS = ["x_target", "v_target", "u_min", "v_max", "v_min"];
+const PARAMETERS = [...START, ...OPTIONS];
+const DEFAULTS = { x0: "8", v0: "2", u_max: "3", ...Object.fromEntries(OPTIONS.map((name) => [name, ""])) };
+/** Where the start lies, relative to the switching curve through the target. */
 const CASE_TEXT = {
-  above_curve: "Above the switching curve: push with −u_max, switch once, finish with +u_max.",
-  below_curve: "Below the switching curve: push with +u_max, switch once, finish with −u_max.",
-  on_curve: "On the switching curve: one braking arc straight into the origin, no switch.",
-  origin: "Already at rest at the origin: there is nothing to do.",
+  above_curve: "Above the switching curve",
+  below_curve: "Below the switching curve",
+  on_curve: "On the switching curve",
+  origin: "Already at rest on the target",
 };
+/** What the profile does, in words. */
+const PROFILE_TEXT = {
+  rest: "there is nothing to do",
+  bang: "one arc at full effort straight into the target, no switch",
+  bang_bang: "full effort one way, one switch, full effort the other way",
+  bang_coast_bang: "full effort up to the speed limit, coast at it, then full effort the other way (a trapezoid)",
+  coast_bang: "coast at the speed limit, then full effort into the target",
+};
+function profileText(profile) {
+  if (PROFILE_TEXT[profile]) return PROFILE_TEXT[profile];
+  const braked = /^brake_then_(.*)$/.exec(profile);
+  if (braked) return `faster than the speed limit: brake at full effort back to it, then ${profileText(braked[1])}`;
+  return profile.replaceAll("_", " ");
+}
+const caseLine = (solution) => `${CASE_TEXT[solution.case] || solution.case}: ${profileText(solution.profile)}.`;
 
-// The API's ranges for the start (see /docs). The sliders cover only the usual part of them;
-// any value in these ranges may be typed into a box.
-const LIMITS = {
-  x0: { min: -1e12, max: 1e12, range: "−10¹² to 10¹²", unit: "m", what: "the initial position x0" },
-  v0: { min: -1e12, max: 1e12, range: "−10¹² to 10¹²", unit: "m/s", what: "the initial velocity v0" },
-  u_max: { min: 1e-12, max: 1e12, range: "10⁻¹² to 10¹²", unit: "m/s²", what: "the control bound u_max" },
-};
+const SUPERSCRIPT = { "-": "⁻", 0: "⁰", 1: "¹", 2: "²", 3: "³", 4: "⁴", 5: "⁵", 6: "⁶", 7: "⁷", 8: "⁸", 9: "⁹" };
+/** A bound as a reader writes it: "10¹²", "−10⁻¹²", "1000". */
+function boundText(value) {
+  const exponent = Math.log10(Math.abs(value));
+  const sign = value < 0 ? "−" : "";
+  if (Number.isInteger(exponent) && Math.abs(exponent) >= 4) return `${sign}10${String(exponent).replace(/./g, (c) => SUPERSCRIPT[c])}`;
+  return fixed3(value).replace(/\.?0+$/, "");
+}
+const what = (name) => SPEC[name].description.replace(/ \(.*$/, "").replace(/[,:].*$/, "").replace(/^./, (c) => c.toLowerCase());
+
 /** A decimal number as the API reads one: digits with an optional point and exponent. */
 const DECIMAL = /^[+-]?(\d+\.?\d*|\.\d+)(e[+-]?\d+)?$/i;
 
-/** What is wrong with each start field, as { name: message }; empty when all three are valid. */
+/** What is wrong with each field, as { name: message }; empty when every field is valid. The
+ *  rules are the API's own (its table); rules between fields are left to the API. */
 function checkStart(values) {
   const problems = {};
   for (const name of PARAMETERS) {
     const text = String(values[name] ?? "").trim();
-    const { min, max, range, unit, what } = LIMITS[name];
+    const { min, max, unit } = SPEC[name];
     const typed = `“${text.length > 24 ? `${text.slice(0, 24)}…` : text}”`;
+    const range = `${boundText(min)} to ${boundText(max)} ${unit}`;
     if (text === "") {
-      problems[name] = `Enter ${what}, a number in ${unit}.`;
+      if (START.includes(name)) problems[name] = `Enter ${what(name)}, a number in ${unit}.`;
     } else if (/^[+-]?\d*,\d+$/.test(text)) {
       problems[name] = `${typed} is not a number: use a point as the decimal separator, as in ${text.replace(",", ".")}.`;
     } else if (!DECIMAL.test(text)) {
-      problems[name] = `${typed} is not a number. Enter ${what} in ${unit}, for example ${DEFAULTS[name]}.`;
+      problems[name] = `${typed} is not a number. Enter ${what(name)} in ${unit}, for example ${DEFAULTS[name] || SPEC[name].slider?.min || 1}.`;
     } else {
       const value = Number(text);
       if (name === "u_max" && value <= 0) {
-        problems[name] = `The control bound u_max must be greater than 0, and ${typed} is not: it is the size of the strongest push, which acts in either direction.`;
+        problems[name] = `The control bound u_max must be greater than 0, and ${typed} is not: it is the size of the strongest push.`;
+      } else if (min > 0 && value <= 0) {
+        problems[name] = `${name} must be greater than 0, and ${typed} is not.`;
+      } else if (max < 0 && value >= 0) {
+        problems[name] = `${name} must be less than 0, and ${typed} is not: it is a push or a speed the other way.`;
       } else if (!(value >= min && value <= max)) {
-        problems[name] = `${what[0].toUpperCase()}${what.slice(1)} must be from ${range} ${unit}; ${typed} is outside that range.`;
+        problems[name] = `${name} must be from ${range}; ${typed} is outside that range.`;
       }
     }
   }
@@ -79,7 +111,19 @@ const scrub = $("#scrub");
 const clock = $("#clock");
 const reducedMotion = window.matchMedia("(prefers-reduced-motion: reduce)");
 
-const sliders = Object.fromEntries(PARAMETERS.map((name) => [name, $(`input[type="range"][data-param="${name}"]`)]));
+const sliders = Object.fromEntries(START.map((name) => [name, $(`input[type="range"][data-param="${name}"]`)]));
+// The sliders' ranges and the options' hints, from the server's table.
+for (const name of START) {
+  const { min, max, step } = SPEC[name].slider;
+  Object.assign(sliders[name], { min: String(min), max: String(max), step: String(step) });
+}
+for (const name of OPTIONS) {
+  const { min, max, unit, default: fallback, absent } = SPEC[name];
+  const empty = absent ?? `${fallback}`;
+  $(`#${name}-number`).placeholder = absent ? absent.replace(/[;(].*$/, "").trim() : empty;
+  $(`[data-hint-for="${name}"]`).replaceChildren(richText(`${SPEC[name].description} Empty: ${empty}. ${boundText(min)} to ${boundText(max)} ${unit}.`));
+}
+const optionsBox = $("#options");
 const numbers = Object.fromEntries(PARAMETERS.map((name) => [name, $(`#${name}-number`)]));
 const fieldErrors = Object.fromEntries(PARAMETERS.map((name) => [name, $(`[data-error-for="${name}"]`)]));
 
@@ -110,7 +154,7 @@ const player = new Player(
   },
 );
 
-const live = new LatestOnly(fetchCase, showAnswer, showError);
+const live = new LatestOnly((params) => fetchSolution({ ...params, curve: true }), showAnswer, showError);
 
 /** The animation covers the ideal run and, while the Real world panel is on, the simulated one. */
 function fitDuration() {
@@ -142,9 +186,16 @@ function writeInputs() {
     numbers[name].value = state[name];
     const value = Number(state[name]);
     // Out-of-range values stay in the number box; the slider rests at its nearest end.
-    if (state[name] !== "" && Number.isFinite(value)) sliders[name].value = String(value);
+    if (sliders[name] && state[name] !== "" && Number.isFinite(value)) sliders[name].value = String(value);
   }
+  // Options that are set show themselves.
+  if (OPTIONS.some((name) => state[name] !== "")) optionsBox.open = true;
   markPreset();
+}
+
+/** What the API is asked: the start, and the options that are set. */
+function paramsOf(values) {
+  return Object.fromEntries(PARAMETERS.filter((name) => START.includes(name) || String(values[name]).trim() !== "").map((name) => [name, String(values[name]).trim()]));
 }
 
 // Browsers ignore history updates that come too fast (Chromium: about 200 in 10 s), so during a
@@ -168,7 +219,7 @@ function writeAddress(params = addressParams) {
   }
   addressWritten = performance.now();
   const search = new URLSearchParams();
-  for (const name of PARAMETERS) search.set(name, params[name]);
+  for (const [name, value] of Object.entries(params)) search.set(name, value);
   for (const [name, value] of realWorld.addressEntries()) search.set(name, value);
   const next = `${window.location.pathname}?${search}${window.location.hash}`;
   if (next !== `${window.location.pathname}${window.location.search}${window.location.hash}`) {
@@ -179,14 +230,17 @@ function writeAddress(params = addressParams) {
 function request() {
   const problems = checkStart(state);
   if (Object.keys(problems).length > 0) showProblems(problems);
-  else live.submit({ ...state });
+  else live.submit(paramsOf(state));
   // The panel asks /simulate in any case; for a bad start it says there is nothing to simulate.
-  realWorld.submit(state);
+  realWorld.submit(paramsOf(state));
 }
 
 function markPreset() {
   for (const button of $$("[data-preset]")) {
-    const same = PARAMETERS.every((name) => Number(button.dataset[name]) === Number(state[name]) && state[name] !== "");
+    const same = PARAMETERS.every((name) => {
+      const preset = button.dataset[name] ?? "";
+      return preset === "" ? state[name] === "" : state[name] !== "" && Number(preset) === Number(state[name]);
+    });
     button.setAttribute("aria-pressed", String(same));
   }
 }
@@ -228,7 +282,7 @@ function setResult(key, text, none = false, rich = false) {
 /** Nothing valid has been shown yet: say so, instead of numbers. */
 function showNothing(caseText) {
   setResult("case", caseText, false, true);
-  for (const key of ["t_final", "t_switch", "first_control", "second_control", "v_switch", "x_switch", "u_max", "switches"]) setResult(key, "—", true);
+  for (const key of ["t_final", "t_switch", "first_control", "second_control", "v_switch", "x_switch", "u_max", "switches", "profile", "switch_times"]) setResult(key, "—", true);
   setResult("glance", "—", true);
   $("#case-dot").classList.remove("is-minus", "is-plus");
   // The charts draw nothing yet, so their legends have nothing to explain.
@@ -238,8 +292,9 @@ function showNothing(caseText) {
 }
 
 /** What the charts draw of a solution: its arcs as columns, its marks and the switching curve. */
-function idealOf(solution, curve) {
+function idealOf(solution) {
   const start = [solution.x0, solution.v0];
+  const target = [solution.x_target, solution.v_target];
   const path = pathOfArcs(solution.arcs, start);
   const switches = [];
   for (let k = 1; k < path.u.length; k += 1) {
@@ -247,22 +302,23 @@ function idealOf(solution, curve) {
   }
   return {
     path,
-    curve: curve && curve.x.length >= 2 ? polylineSegments(curve.x, curve.v) : null,
+    curve: curveSegments(solution.switching_curve, target),
     start: solution.case === "origin" ? null : start,
-    target: [solution.x_target ?? 0, solution.v_target ?? 0],
+    target,
     switches,
-    controls: [solution.u_min ?? -solution.u_max, solution.u_max],
+    controls: [solution.u_min, solution.u_max],
+    limits: solution.v_max !== null ? [solution.v_min, solution.v_max] : null,
     t_final: solution.t_final,
   };
 }
 
-function showAnswer({ solution, curve }, params) {
+function showAnswer(solution, params) {
   shown = solution;
   clearErrors();
   resultsLive.classList.remove("is-stale");
 
   const hasSwitch = solution.t_switch !== null;
-  setResult("case", CASE_TEXT[solution.case] || solution.case, false, true);
+  setResult("case", caseLine(solution), false, true);
   setResult("t_final", quantity(solution.t_final, "s"));
   setResult("t_switch", hasSwitch ? quantity(solution.t_switch, "s") : "no switch", !hasSwitch);
   setResult("first_control", solution.first_control !== null ? signedControl(solution.first_control) : "none", solution.first_control === null);
@@ -271,6 +327,8 @@ function showAnswer({ solution, curve }, params) {
   setResult("x_switch", solution.x_switch !== null ? quantity(solution.x_switch, "m") : "no switch", solution.x_switch === null);
   setResult("u_max", quantity(solution.u_max, "m/s²"));
   setResult("switches", String(solution.switches));
+  setResult("profile", solution.profile.replaceAll("_", "-"));
+  setResult("switch_times", solution.switch_times.length ? solution.switch_times.map((t) => quantity(t, "s")).join(", ") : "no switch", solution.switch_times.length === 0);
   setResult("glance", summaryOf(solution), false, true);
   announce(summaryOf(solution));
 
@@ -285,7 +343,7 @@ function showAnswer({ solution, curve }, params) {
   player.setDuration(Math.max(solution.t_final, realWorld.duration));
   showPlayable();
   charts.time = player.time;
-  charts.setIdeal(idealOf(solution, curve));
+  charts.setIdeal(idealOf(solution));
   showClock(player.time);
   writeAddress(params);
   markPreset();
@@ -431,16 +489,20 @@ scrub.addEventListener("input", () => {
 
 // ---- controls ----
 
-for (const name of PARAMETERS) {
+for (const name of START) {
   sliders[name].addEventListener("input", () => {
     state[name] = sliders[name].value;
     numbers[name].value = state[name];
     request();
   });
-  numbers[name].addEventListener("change", () => {
+}
+for (const name of PARAMETERS) {
+  const slider = sliders[name];
+  // An option updates as it is typed; a start box when it is left (its slider moves live).
+  numbers[name].addEventListener(slider ? "change" : "input", () => {
     state[name] = numbers[name].value.trim();
     const value = Number(state[name]);
-    if (state[name] !== "" && Number.isFinite(value)) sliders[name].value = String(value);
+    if (slider && state[name] !== "" && Number.isFinite(value)) slider.value = String(value);
     request();
   });
   // The boxes are text fields (so a mistyped value stays visible next to its message); the
@@ -450,11 +512,11 @@ for (const name of PARAMETERS) {
     const value = Number(numbers[name].value.trim());
     if (numbers[name].value.trim() === "" || !Number.isFinite(value)) return;
     event.preventDefault();
-    const step = Number(sliders[name].step) * (event.shiftKey ? 10 : 1);
+    const step = Number(slider ? slider.step : SPEC[name].slider?.step ?? 0.1) * (event.shiftKey ? 10 : 1);
     const next = Math.round((value + (event.key === "ArrowUp" ? step : -step)) / step) * step;
     // Round away the binary noise of the multiplication (0.30000000000000004).
     numbers[name].value = String(Number(next.toPrecision(12)));
-    numbers[name].dispatchEvent(new Event("change"));
+    numbers[name].dispatchEvent(new Event(slider ? "change" : "input"));
   });
 }
 
@@ -468,7 +530,7 @@ form.addEventListener("submit", (event) => {
 });
 
 function loadCase(values) {
-  for (const name of PARAMETERS) state[name] = values[name];
+  for (const name of PARAMETERS) state[name] = values[name] ?? "";
   writeInputs();
   request();
   if (reducedMotion.matches) player.seek(0);
@@ -476,7 +538,7 @@ function loadCase(values) {
 }
 
 for (const button of $$("[data-preset]")) {
-  button.addEventListener("click", () => loadCase({ x0: button.dataset.x0, v0: button.dataset.v0, u_max: button.dataset.u_max }));
+  button.addEventListener("click", () => loadCase(Object.fromEntries(PARAMETERS.map((name) => [name, button.dataset[name]]))));
 }
 
 // ---- worked examples and the API section ----

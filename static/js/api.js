@@ -61,17 +61,9 @@ async function getJson(path, params) {
   throw new ApiError(detail, parameter, response.status);
 }
 
-/** GET /solve: the solution object alone. */
+/** GET /solve: the solution, with its arcs (and, with curve: true, the switching curve's). */
 export function fetchSolution(params) {
   return getJson("/solve", params);
-}
-
-/** What the page draws of a case, in one request: { solution, curve }, the solution with its
- *  arcs and the switching curve as points { x, v } by v ascending. The arcs are the drawing;
- *  the two samples /trajectory must send are not used. */
-export async function fetchCase(params) {
-  const answer = await getJson("/trajectory", { ...params, samples: 2 });
-  return { solution: answer.solution, curve: answer.switching_curve };
 }
 
 /** GET /simulate: { controller, t, x, v, u, metrics }. */

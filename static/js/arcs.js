@@ -150,3 +150,42 @@ export function pointOn(seg, i, s) {
     dy: 2 * (1 - s) * (seg.cy[i] - seg.y0[i]) + 2 * s * (seg.y1[i] - seg.cy[i]),
   };
 }
+
+/** Segment i of `s` run backwards (a Bézier reversed keeps its control point). */
+function pushReversed(into, s, i) {
+  push(into, s.x1[i], s.y1[i], s.cx[i], s.cy[i], s.x0[i], s.y0[i], s.u[i]);
+}
+
+const near = (a, b) => Math.abs(a - b) <= 1e-9 * (1 + Math.abs(a) + Math.abs(b));
+
+/**
+ * The switching curve through the target as one chain of phase-plane segments from its lower
+ * end to its upper end, from the API's pieces: each piece is an arc that runs into the target,
+ * either straight (the two half-parabolas) or through another piece (a coast line at a velocity
+ * limit feeds the half-parabola that starts where it ends). The branch that comes in from the
+ * right of the target is the lower one.
+ */
+export function curveSegments(pieces, target) {
+  if (!pieces || pieces.length === 0) return null;
+  const arcs = pieces.map((arc) => phaseSegments(pathOfArcs([arc])));
+  const chains = [];
+  pieces.forEach((arc, k) => {
+    if (!(near(arc.x_end, target[0]) && near(arc.v_end, target[1]))) return;
+    const chain = [k];
+    for (let guard = 0; guard < pieces.length; guard += 1) {
+      const head = pieces[chain[0]];
+      const feeder = pieces.findIndex((other, j) => !chain.includes(j) && near(other.x_end, head.x_start) && near(other.v_end, head.v_start));
+      if (feeder < 0) break;
+      chain.unshift(feeder);
+    }
+    chains.push(chain);
+  });
+  const outer = (chain) => pieces[chain[0]].x_start;
+  const lower = chains.filter((chain) => outer(chain) > target[0]);
+  const upper = chains.filter((chain) => !(outer(chain) > target[0]));
+  const s = segments();
+  // Lower branch forwards (outer end up to the target), then the upper one backwards.
+  for (const chain of lower) for (const k of chain) for (const key of Object.keys(s)) s[key].push(arcs[k][key][0]);
+  for (const chain of upper) for (const k of [...chain].reverse()) pushReversed(s, arcs[k], 0);
+  return s.x0.length > 0 ? s : null;
+}

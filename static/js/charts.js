@@ -15,6 +15,7 @@
 //   start     [x, v], or null when the start is the target; target [x, v]
 //   switches  [{ t, x, v }], the switch instants and states
 //   controls  [u_lo, u_hi], the control bounds; t_final the end of the path
+//   limits    [v_min, v_max], the velocity limits, or null
 //
 // Each chart paints its static content (grid, axes, curves) into an off-screen cache when the data,
 // size or palette changes, and per animation frame only copies the cache and draws the cursor, so
@@ -411,7 +412,8 @@ export class PhasePlaneChart extends CanvasChart {
     const arcBox = bounds(this.arcs);
     const curveBox = curve ? bounds(curve) : { x: [Infinity, -Infinity], y: [Infinity, -Infinity] };
     const overlayV = extent(this.overlays.map((o) => o.v));
-    const allV = extent([[curveBox.y[0], curveBox.y[1], overlayV[0], overlayV[1], ...arcBox.y, ...path.v, target[1]]]);
+    const limits = this.ideal.limits || [];
+    const allV = extent([[curveBox.y[0], curveBox.y[1], overlayV[0], overlayV[1], ...arcBox.y, ...path.v, target[1], ...limits]]);
     // The view spans the switching curve's v range exactly, so both branches run from the bottom
     // edge to the top edge and the shaded regions are bounded by the curve alone. Only if the curve
     // does not cover everything to draw (or is degenerate) does the view get padding.
@@ -423,26 +425,55 @@ export class PhasePlaneChart extends CanvasChart {
     this.sy = scale(vRange, [f.bottom, f.top]);
   }
 
-  /** Shades the two sides of the switching curve: beyond it to the right the control is the
-   *  lower bound, to the left the upper one. The curve runs from the bottom to the top. */
+  /** Shades the two sides of the switching curve: right of and above it the control is the
+   *  lower bound, left of and below it the upper one. The curve runs from its lower end to its
+   *  upper end; an end that is a coast line (horizontal, at a velocity limit) goes on to the
+   *  side it comes from, an end of a half-parabola to the edge above or below. */
   paintRegions(context, sx, sy, top, bottom, left, right) {
     const p = this.palette;
     const { curve } = this.ideal;
     if (!curve || curve.x0.length === 0) return;
     const n = curve.x0.length;
+    const flat = (i) => curve.y0[i] === curve.y1[i];
+    const start = flat(0) ? [curve.x0[0] > curve.x1[0] ? right : left, sy(curve.y0[0])] : [sx(curve.x0[0]), bottom];
+    const end = flat(n - 1) ? [curve.x1[n - 1] > curve.x0[n - 1] ? right : left, sy(curve.y1[n - 1])] : [sx(curve.x1[n - 1]), top];
     const region = (side, fill) => {
       context.beginPath();
-      context.moveTo(sx(curve.x0[0]), bottom);
+      context.moveTo(start[0], start[1]);
       bezierOn(context, curve, sx, sy);
-      context.lineTo(sx(curve.x1[n - 1]), top);
+      context.lineTo(end[0], end[1]);
+      context.lineTo(end[0], top);
       context.lineTo(side, top);
       context.lineTo(side, bottom);
+      context.lineTo(start[0], bottom);
       context.closePath();
       context.fillStyle = fill;
       context.fill();
     };
     region(right, p["region-minus"]);
     region(left, p["region-plus"]);
+  }
+
+  /** The velocity limits, as thin lines across the plot with their names. */
+  paintLimits(context) {
+    const { limits } = this.ideal;
+    if (!limits) return;
+    const p = this.palette;
+    const f = this.frame();
+    context.save();
+    context.strokeStyle = p["c-switch"];
+    context.lineWidth = 1.25;
+    context.setLineDash([1.5, 3.5]);
+    for (const [value, name] of [[limits[1], "v_max"], [limits[0], "v_min"]]) {
+      const y = Math.round(this.sy(value)) + 0.5;
+      if (y < f.top || y > f.bottom) continue;
+      context.beginPath();
+      context.moveTo(f.left, y);
+      context.lineTo(f.right, y);
+      context.stroke();
+      this.label(context, `${name} ${fixed3(value)}`, f.left + 8, name === "v_max" ? y - 3 : y + 3, p["chart-text"], "left", name === "v_max" ? "bottom" : "top", 500);
+    }
+    context.restore();
   }
 
   paintStatic(context) {
@@ -480,6 +511,7 @@ export class PhasePlaneChart extends CanvasChart {
       context.setLineDash([]);
     }
 
+    this.paintLimits(context);
     paintArcs(context, p, this.arcs, sx, sy, 3, true);
 
     // Overlays go on top: dashed, so the ideal arc shows through the gaps where they coincide.

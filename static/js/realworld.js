@@ -15,7 +15,10 @@ import { quantity, richText, signedControl } from "./format.js";
 /** Enough points to draw a chattering control; the metrics are computed on every step anyway. */
 const SAMPLES = 1500;
 const SWITCH_PARAM = "real_world";
-const START = ["x0", "v0", "u_max"];
+/** What the panel takes from the ideal case: the start, and the target position (the plant is
+ *  translation-invariant). The other options of the ideal case it cannot follow. */
+const START = ["x0", "v0", "u_max", "x_target"];
+const NOT_SIMULATED = ["v_target", "u_min", "v_max", "v_min"];
 
 /** The API's defaults (see /docs); "" is an absent parameter (rate_limit: no limit). */
 const DEFAULTS = {
@@ -256,6 +259,7 @@ export class RealWorld {
   #settings = { ...DEFAULTS };
   #on = false;
   #start = null;
+  #ignored = [];
   #latest = "";
   #simulation = null;
   #params = null;
@@ -309,7 +313,12 @@ export class RealWorld {
 
   /** A new start state (as typed): simulate it, if the panel is on. */
   submit(start) {
-    this.#start = { ...start };
+    this.#start = Object.fromEntries(Object.entries(start).filter(([name]) => START.includes(name)));
+    const ignored = NOT_SIMULATED.filter((name) => name in start);
+    this.#ignored = ignored;
+    const note = $("#real-world-ignores");
+    note.hidden = ignored.length === 0;
+    note.replaceChildren(richText(ignored.length === 0 ? "" : `The simulation cannot follow ${ignored.join(", ")}: it runs a symmetric bound ±u_max to the target at rest, with no speed limit, so it does not compare with this ideal case.`));
     this.#request();
   }
 
@@ -486,7 +495,7 @@ export class RealWorld {
     const params = this.#params;
     const ideal = this.#ideal;
     // The ideal answer may belong to a newer start than the simulation on screen.
-    const matches = ideal && START.every((name) => Number(params[name]) === ideal[name]);
+    const matches = ideal && START.every((name) => Number(params[name] ?? 0) === ideal[name]) && this.#ignored.length === 0;
     const paragraphs = explain(settingsOf(params), this.#simulation.metrics, matches ? ideal : null, this.#simulation);
     const box = $("#sim-explain");
     box.replaceChildren(...paragraphs.map((text) => {

@@ -11,6 +11,7 @@
 
 mod classroom;
 mod harness;
+mod options;
 mod page;
 mod real_world;
 
@@ -316,8 +317,9 @@ async fn the_presets_load_their_cases() {
         .await;
         let presets: Vec<[String; 4]> = serde_json::from_value(presets).expect("presets");
         let names: Vec<&str> = presets.iter().map(|p| p[0].as_str()).collect();
-        assert_eq!(names, ["example-a", "example-b", "on-curve", "origin"]);
-        for [name, x0, v0, u_max] in &presets {
+        // The presets of the general problem (options set) have their own test, in options.rs.
+        assert_eq!(&names[..4], ["example-a", "example-b", "on-curve", "origin"]);
+        for [name, x0, v0, u_max] in &presets[..4] {
             page.client
                 .find(fantoccini::Locator::Css(&format!("[data-preset=\"{name}\"]")))
                 .await

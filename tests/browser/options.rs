@@ -1,0 +1,190 @@
+//! The general problem on the page (issue 8): the Options disclosure, its presets and its
+//! permalink. What the page shows is checked against /solve; what each preset is meant to show
+//! (a trapezoid, weaker braking, a moving target, a start too fast) is checked on the answer.
+
+use crate::harness::{Page, with_page};
+use crate::page::{execute, expected_result, open, result, wait_for, wait_for_results_of};
+use serde_json::{Value, json};
+
+const OPTIONS: [&str; 5] = ["x_target", "v_target", "u_min", "v_max", "v_min"];
+
+/// Every preset: its name and its parameters, as its data attributes give them.
+async fn presets(page: &Page) -> Vec<(String, Vec<(String, String)>)> {
+    let value = execute(
+        page,
+        "return [...document.querySelectorAll('[data-preset]')].map((b) => [b.dataset.preset, \
+           ['x0', 'v0', 'u_max', 'x_target', 'v_target', 'u_min', 'v_max', 'v_min'] \
+             .filter((n) => b.dataset[n] !== undefined).map((n) => [n, b.dataset[n]])]);",
+        vec![],
+    )
+    .await;
+    serde_json::from_value(value).expect("the presets")
+}
+
+fn query(params: &[(String, String)]) -> String {
+    params
+        .iter()
+        .map(|(name, value)| format!("{name}={value}"))
+        .collect::<Vec<_>>()
+        .join("&")
+}
+
+async fn shown_options(page: &Page) -> Value {
+    execute(
+        page,
+        "return Object.fromEntries(arguments[0].map((n) => [n, document.querySelector(`input[name=\"${n}\"]`).value]));",
+        vec![json!(OPTIONS)],
+    )
+    .await
+}
+
+#[tokio::test(flavor = "multi_thread", worker_threads = 2)]
+async fn the_options_are_closed_by_default_and_each_preset_of_the_general_problem_shows_its_case() {
+    with_page(|page| async move {
+        open(&page, "/?x0=8&v0=2&u_max=3").await;
+        let closed = execute(&page, "return !document.querySelector('#options').open;", vec![]).await;
+        assert_eq!(closed, json!(true), "the Options disclosure starts closed");
+
+        let general: Vec<_> = presets(&page)
+            .await
+            .into_iter()
+            .filter(|(_, params)| params.iter().any(|(n, _)| OPTIONS.contains(&n.as_str())))
+            .collect();
+        let names: Vec<&str> = general.iter().map(|(n, _)| n.as_str()).collect();
+        assert_eq!(names, ["elevator", "thruster", "moving-target", "too-fast"]);
+        for (name, params) in &general {
+            execute(
+                &page,
+                "const b = document.querySelector(`[data-preset=\"${arguments[0]}\"]`); b.scrollIntoView({ block: 'center' }); b.click();",
+                vec![json!(name)],
+            )
+            .await;
+            let solution = page.api_json(&format!("/solve?{}", query(params))).await;
+            wait_for_results_of(&page, &solution).await;
+            let value = |key: &str| solution[key].as_f64().unwrap_or(f64::NAN);
+            let profile = solution["profile"].as_str().unwrap_or_default();
+            match name.as_str() {
+                "elevator" => assert_eq!(profile, "bang_coast_bang", "a trapezoid"),
+                "thruster" => assert_eq!(value("u_min"), -value("u_max") / 3.0),
+                "moving-target" => assert!(value("v_target") != 0.0),
+                _ => {
+                    assert!(value("v0") > value("v_max"), "{solution}");
+                    assert!(profile.starts_with("brake_then_"), "{solution}");
+                }
+            }
+            // Every switch instant, and the options the preset sets, in their boxes.
+            let times: Vec<String> = solution["switch_times"]
+                .as_array()
+                .map(|a| a.iter().filter_map(Value::as_f64).map(|t| format!("{} s", crate::page::fixed3(t))).collect())
+                .unwrap_or_default();
+            assert_eq!(result(&page, "switch_times").await, times.join(", "), "{name}");
+            let shown = shown_options(&page).await;
+            for option in OPTIONS {
+                let set = params.iter().find(|(n, _)| n == option).map(|(_, v)| v.as_str()).unwrap_or("");
+                assert_eq!(shown[option], json!(set), "{name}: {option}");
+            }
+            let pressed = execute(
+                &page,
+                "return document.querySelector(`[data-preset=\"${arguments[0]}\"]`).getAttribute('aria-pressed');",
+                vec![json!(name)],
+            )
+            .await;
+            assert_eq!(pressed, json!("true"), "{name}");
+            // The address carries the options that are set, and no other.
+            let mut expected: Vec<&str> = params.iter().map(|(n, _)| n.as_str()).collect();
+            expected.sort_unstable();
+            let expected = json!(json!(expected).to_string());
+            wait_for(
+                &page,
+                "the address",
+                &format!(
+                    "JSON.stringify([...new URLSearchParams(location.search).keys()].sort()) === {}",
+                    expected
+                ),
+            )
+            .await;
+        }
+    })
+    .await;
+}
+
+#[tokio::test(flavor = "multi_thread", worker_threads = 2)]
+async fn an_option_typed_in_updates_the_case_live_and_its_permalink_restores_it() {
+    with_page(|page| async move {
+        open(&page, "/?x0=8&v0=2&u_max=3").await;
+        execute(&page, "document.querySelector('#options').open = true;", vec![]).await;
+        let field = page
+            .client
+            .find(fantoccini::Locator::Css("input[name=\"v_max\"]"))
+            .await
+            .expect("the v_max box");
+        field.send_keys("3").await.expect("type 3");
+        let solution = page.api_json("/solve?x0=8&v0=2&u_max=3&v_max=3").await;
+        // Live: no Enter, no Simulate.
+        wait_for_results_of(&page, &solution).await;
+        assert_eq!(
+            result(&page, "t_final").await,
+            expected_result(&solution, "t_final")
+        );
+        wait_for(
+            &page,
+            "the address to carry v_max",
+            "new URLSearchParams(location.search).get('v_max') === '3' \
+             && !new URLSearchParams(location.search).has('u_min')",
+        )
+        .await;
+        let url = page.client.current_url().await.expect("the address");
+        open(&page, &format!("/?{}", url.query().unwrap_or_default())).await;
+        wait_for_results_of(&page, &solution).await;
+        let restored = execute(
+            &page,
+            "return [document.querySelector('#options').open, document.querySelector('input[name=\"v_max\"]').value];",
+            vec![],
+        )
+        .await;
+        assert_eq!(restored, json!([true, "3"]), "the permalink opens the options it sets");
+    })
+    .await;
+}
+
+#[tokio::test(flavor = "multi_thread", worker_threads = 2)]
+async fn a_bad_option_gets_its_message_beside_it_from_the_page_or_from_the_api() {
+    with_page(|page| async move {
+        open(&page, "/?x0=8&v0=2&u_max=3").await;
+        let t_final = result(&page, "t_final").await;
+        execute(&page, "document.querySelector('#options').open = true;", vec![]).await;
+        let error_of = |name: &'static str| {
+            let page = page.clone();
+            async move {
+                execute(
+                    &page,
+                    "const e = document.querySelector(`[data-error-for=\"${arguments[0]}\"]`); \
+                     return e.hidden ? null : [e.textContent, document.querySelector(`input[name=\"${arguments[0]}\"]`).getAttribute('aria-invalid')];",
+                    vec![json!(name)],
+                )
+                .await
+            }
+        };
+        // A positive u_min: the page knows the rule from the API's table.
+        let u_min = page.client.find(fantoccini::Locator::Css("input[name=\"u_min\"]")).await.expect("u_min");
+        u_min.send_keys("1").await.expect("type 1");
+        wait_for(&page, "the u_min message", "!document.querySelector('[data-error-for=\"u_min\"]').hidden").await;
+        let shown = error_of("u_min").await;
+        assert!(shown[0].as_str().unwrap_or_default().contains("less than 0"), "{shown}");
+        assert_eq!(shown[1], json!("true"));
+        assert_eq!(result(&page, "t_final").await, t_final, "the last valid case stays");
+        u_min.clear().await.expect("clear");
+        execute(&page, "document.querySelector('input[name=\"u_min\"]').dispatchEvent(new Event('input'));", vec![]).await;
+
+        // v_min without v_max: a rule between fields, judged by the API, which names v_min.
+        let rejected = page.api_json("/solve?x0=8&v0=2&u_max=3&v_min=-1").await;
+        assert_eq!(rejected["parameter"], json!("v_min"));
+        let v_min = page.client.find(fantoccini::Locator::Css("input[name=\"v_min\"]")).await.expect("v_min");
+        v_min.send_keys("-1").await.expect("type -1");
+        wait_for(&page, "the v_min message", "!document.querySelector('[data-error-for=\"v_min\"]').hidden").await;
+        let shown = error_of("v_min").await;
+        assert_eq!(shown[0], rejected["detail"], "the API's own message");
+        assert!(error_of("u_min").await.is_null(), "the fixed field is clear");
+    })
+    .await;
+}
