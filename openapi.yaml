@@ -218,7 +218,7 @@ paths:
           format: double
           default: 0.01
           maximum: 1000
-          minimum: 1e-6
+          minimum: 1.0e-6
       - name: samples
         in: query
         description: Output points, evenly spaced over the duration, both ends included.
@@ -237,7 +237,7 @@ paths:
           format: double
           default: 0.05
           maximum: 1000
-          minimum: 1e-6
+          minimum: 1.0e-6
       - name: handover_radius
         in: query
         description: Hand-over radius in the (x, v) plane; used by hybrid only.
@@ -247,7 +247,7 @@ paths:
           format: double
           default: 0.1
           maximum: 1000
-          minimum: 1e-6
+          minimum: 1.0e-6
       responses:
         '200':
           description: The simulation
@@ -386,7 +386,7 @@ paths:
           type: number
           format: double
           maximum: 1000000000000
-          minimum: 1e-12
+          minimum: 1.0e-12
         example: 3.0
       - name: u_min
         in: query
@@ -395,7 +395,7 @@ paths:
         schema:
           type: number
           format: double
-          maximum: -1e-12
+          maximum: -1.0e-12
           minimum: -1000000000000
       - name: x_target
         in: query
@@ -425,7 +425,7 @@ paths:
           type: number
           format: double
           maximum: 1000000000000
-          minimum: 1e-12
+          minimum: 1.0e-12
       - name: v_min
         in: query
         description: 'Lower velocity limit v_min (m/s), < 0; only together with v_max. Absent: −v_max; allowed only with v_max.'
@@ -433,7 +433,7 @@ paths:
         schema:
           type: number
           format: double
-          maximum: -1e-12
+          maximum: -1.0e-12
           minimum: -1000000000000
       - name: curve
         in: query
@@ -591,7 +591,7 @@ paths:
           type: number
           format: double
           maximum: 1000000000000
-          minimum: 1e-12
+          minimum: 1.0e-12
         example: 3.0
       - name: u_min
         in: query
@@ -600,7 +600,7 @@ paths:
         schema:
           type: number
           format: double
-          maximum: -1e-12
+          maximum: -1.0e-12
           minimum: -1000000000000
       - name: x_target
         in: query
@@ -630,7 +630,7 @@ paths:
           type: number
           format: double
           maximum: 1000000000000
-          minimum: 1e-12
+          minimum: 1.0e-12
       - name: v_min
         in: query
         description: 'Lower velocity limit v_min (m/s), < 0; only together with v_max. Absent: −v_max; allowed only with v_max.'
@@ -638,7 +638,7 @@ paths:
         schema:
           type: number
           format: double
-          maximum: -1e-12
+          maximum: -1.0e-12
           minimum: -1000000000000
       - name: samples
         in: query
@@ -948,7 +948,7 @@ components:
           description: Hand-over radius in the (x, v) plane; used by hybrid only.
           default: 0.1
           maximum: 1000
-          minimum: 1e-6
+          minimum: 1.0e-6
         noise_std:
           type: number
           format: double
@@ -987,7 +987,7 @@ components:
           description: Radius of the goal region √(x² + v²) ≤ tolerance, for settle_time.
           default: 0.01
           maximum: 1000
-          minimum: 1e-6
+          minimum: 1.0e-6
         u_max:
           type: number
           format: double
@@ -1017,7 +1017,7 @@ components:
           description: Boundary-layer width in σ units (m); used by boundary_layer only.
           default: 0.05
           maximum: 1000
-          minimum: 1e-6
+          minimum: 1.0e-6
         x0:
           type: number
           format: double
@@ -1292,12 +1292,12 @@ components:
           examples:
           - 3.0
           maximum: 1000000000000
-          minimum: 1e-12
+          minimum: 1.0e-12
         u_min:
           type: number
           format: double
           description: 'Lower control bound u_min (m/s²), < 0: the strongest push the other way. Absent: −u_max (symmetric bounds).'
-          maximum: -1e-12
+          maximum: -1.0e-12
           minimum: -1000000000000
         v0:
           type: number
@@ -1312,12 +1312,12 @@ components:
           format: double
           description: 'Upper velocity limit v_max (m/s), > 0. A start faster than the limits is braked at full effort back to the limit first. Absent: no velocity limit.'
           maximum: 1000000000000
-          minimum: 1e-12
+          minimum: 1.0e-12
         v_min:
           type: number
           format: double
           description: 'Lower velocity limit v_min (m/s), < 0; only together with v_max. Absent: −v_max; allowed only with v_max.'
-          maximum: -1e-12
+          maximum: -1.0e-12
           minimum: -1000000000000
         v_target:
           type: number
@@ -1410,12 +1410,12 @@ components:
           examples:
           - 3.0
           maximum: 1000000000000
-          minimum: 1e-12
+          minimum: 1.0e-12
         u_min:
           type: number
           format: double
           description: 'Lower control bound u_min (m/s²), < 0: the strongest push the other way. Absent: −u_max (symmetric bounds).'
-          maximum: -1e-12
+          maximum: -1.0e-12
           minimum: -1000000000000
         v0:
           type: number
@@ -1430,12 +1430,12 @@ components:
           format: double
           description: 'Upper velocity limit v_max (m/s), > 0. A start faster than the limits is braked at full effort back to the limit first. Absent: no velocity limit.'
           maximum: 1000000000000
-          minimum: 1e-12
+          minimum: 1.0e-12
         v_min:
           type: number
           format: double
           description: 'Lower velocity limit v_min (m/s), < 0; only together with v_max. Absent: −v_max; allowed only with v_max.'
-          maximum: -1e-12
+          maximum: -1.0e-12
           minimum: -1000000000000
         v_target:
           type: number

@@ -1,7 +1,7 @@
 //! The static page, embedded in the binary at build time (so it runs from any directory).
 
 use super::error::{ApiError, ProblemKind};
-use axum::http::{HeaderMap, HeaderValue, StatusCode, Uri, header};
+use axum::http::{HeaderValue, Uri, header};
 use axum::response::{IntoResponse, Response};
 use rust_embed::Embed;
 
@@ -9,22 +9,28 @@ use rust_embed::Embed;
 #[folder = "static/"]
 struct Assets;
 
-/// Serves `static/` at `/`, with `index.html` for directories, a strong ETag from the
-/// file's SHA-256, and `Cache-Control: no-cache` so browsers revalidate (a 304 is cheap).
-pub async fn static_file(uri: Uri, headers: HeaderMap) -> Response {
+/// Serves `static/` at `/`, with `index.html` for directories.
+pub async fn static_file(uri: Uri) -> Response {
     let path = uri.path().trim_start_matches('/');
     let path = if path.is_empty() || path.ends_with('/') {
         format!("{path}index.html")
     } else {
         path.to_owned()
     };
-    let Some(file) = Assets::get(&path) else {
-        return ApiError::new(
+    embedded(&path).unwrap_or_else(|| {
+        ApiError::new(
             ProblemKind::NotFound,
             format!("no resource at {}", uri.path()),
         )
-        .into_response();
-    };
+        .into_response()
+    })
+}
+
+/// The embedded file at `path` (relative to `static/`), with its type, a strong ETag
+/// from its SHA-256, and `Cache-Control: no-cache` so browsers revalidate (a 304 is
+/// cheap; [`super::cache`] answers `If-None-Match`). `None` if there is no such file.
+pub fn embedded(path: &str) -> Option<Response> {
+    let file = Assets::get(path)?;
     let etag = format!(
         "\"{}\"",
         file.metadata
@@ -34,41 +40,28 @@ pub async fn static_file(uri: Uri, headers: HeaderMap) -> Response {
             .collect::<String>()
     );
     let etag = HeaderValue::from_str(&etag).unwrap_or(HeaderValue::from_static("\"0\""));
-    let cache = HeaderValue::from_static("no-cache");
-    let matches = headers
-        .get(header::IF_NONE_MATCH)
-        .and_then(|value| value.to_str().ok())
-        .is_some_and(|value| {
-            value
-                .split(',')
-                .any(|tag| tag.trim() == etag.to_str().unwrap_or("") || tag.trim() == "*")
-        });
-    if matches {
-        return (
-            StatusCode::NOT_MODIFIED,
-            [(header::ETAG, etag), (header::CACHE_CONTROL, cache)],
-        )
-            .into_response();
-    }
     let mime = HeaderValue::from_str(file.metadata.mimetype())
         .unwrap_or(HeaderValue::from_static("application/octet-stream"));
-    (
-        [
-            (header::CONTENT_TYPE, mime),
-            (header::ETAG, etag),
-            (header::CACHE_CONTROL, cache),
-        ],
-        file.data,
+    Some(
+        (
+            [
+                (header::CONTENT_TYPE, mime),
+                (header::ETAG, etag),
+                (header::CACHE_CONTROL, HeaderValue::from_static("no-cache")),
+            ],
+            file.data,
+        )
+            .into_response(),
     )
-        .into_response()
 }
 
 /// `/js/spec.js`: the parameter table as an ES module ([`super::spec::page_module`]),
-/// built once, with an ETag of its content and the same revalidation as the files.
-pub async fn spec_module(headers: HeaderMap) -> Response {
+/// built once, tagged like the embedded files (a hash of its text and the crate
+/// version) and revalidated (the cache layer answers `If-None-Match`).
+pub async fn spec_module() -> Response {
     use std::hash::{Hash, Hasher};
     use std::sync::LazyLock;
-    static MODULE: LazyLock<(String, String)> = LazyLock::new(|| {
+    static MODULE: LazyLock<(String, HeaderValue)> = LazyLock::new(|| {
         let text = super::spec::page_module();
         let mut hasher = std::collections::hash_map::DefaultHasher::new();
         text.hash(&mut hasher);
@@ -77,30 +70,18 @@ pub async fn spec_module(headers: HeaderMap) -> Response {
             hasher.finish(),
             env!("CARGO_PKG_VERSION")
         );
+        let etag = HeaderValue::from_str(&etag).unwrap_or(HeaderValue::from_static("\"spec\""));
         (text, etag)
     });
     let (text, etag) = &*MODULE;
-    let etag = HeaderValue::from_str(etag).unwrap_or(HeaderValue::from_static("\"0\""));
-    let cache = HeaderValue::from_static("no-cache");
-    let matches = headers
-        .get(header::IF_NONE_MATCH)
-        .and_then(|value| value.to_str().ok())
-        .is_some_and(|value| value.split(',').any(|tag| tag.trim() == etag));
-    if matches {
-        return (
-            StatusCode::NOT_MODIFIED,
-            [(header::ETAG, etag), (header::CACHE_CONTROL, cache)],
-        )
-            .into_response();
-    }
     (
         [
             (
                 header::CONTENT_TYPE,
                 HeaderValue::from_static("text/javascript; charset=utf-8"),
             ),
-            (header::ETAG, etag),
-            (header::CACHE_CONTROL, cache),
+            (header::ETAG, etag.clone()),
+            (header::CACHE_CONTROL, HeaderValue::from_static("no-cache")),
         ],
         text.clone(),
     )
