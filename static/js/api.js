@@ -3,6 +3,7 @@
 // Module map of the front end:
 //   app.js (entry, /app.js)  wires the DOM: controls, URL state, results, presets, examples
 //   js/realworld.js          the "Real world" panel: /simulate settings, metrics, overlay
+//   js/arcs.js               the geometry of the arcs: exact state at a time, Bézier segments
 //   js/api.js                fetches /solve, /trajectory and /simulate, turns problem+json into
 //                            ApiError, and LatestOnly, which keeps live updates to one request
 //                            in flight
@@ -60,14 +61,9 @@ async function getJson(path, params) {
   throw new ApiError(detail, parameter, response.status);
 }
 
-/** GET /solve: the solution object alone. */
+/** GET /solve: the solution, with its arcs (and, with curve: true, the switching curve's). */
 export function fetchSolution(params) {
   return getJson("/solve", params);
-}
-
-/** GET /trajectory: { solution, t, x, v, u, switching_curve }. */
-export function fetchTrajectory(params, samples = 400) {
-  return getJson("/trajectory", { ...params, samples });
 }
 
 /** GET /simulate: { controller, t, x, v, u, metrics }. */
