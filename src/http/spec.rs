@@ -65,9 +65,14 @@ pub struct Spec {
 
 impl Spec {
     const fn number(name: &'static str, min: f64, max: f64) -> Spec {
+        Spec::of(name, Kind::Number { min, max })
+    }
+
+    /// A parameter of any kind, optional, with nothing else said yet.
+    pub const fn of(name: &'static str, kind: Kind) -> Spec {
         Spec {
             name,
-            kind: Kind::Number { min, max },
+            kind,
             required: false,
             default: None,
             absent: None,
@@ -364,29 +369,20 @@ pub static V_MIN: Spec = Spec::number("v_min", -STATE_LIMIT, -BOUND_MIN)
     .unit("m/s")
     .describe("Lower velocity limit v_min (m/s), < 0; only together with v_max.")
     .slider(-10.0, -0.5, 0.1);
-pub static CURVE: Spec = Spec {
-    kind: Kind::Flag,
-    ..Spec::number("curve", 0.0, 0.0)
-}
+pub static CURVE: Spec = Spec::of("curve", Kind::Flag)
 .default(Default::Flag(false))
 .describe(
     "Also answer the switching curve through the target as arcs (switching_curve), for drawing it.",
 );
-pub static SAMPLES: Spec = Spec {
-    kind: Kind::Count {
+pub static SAMPLES: Spec = Spec::of("samples", Kind::Count {
         min: 2,
         max: 10_000,
-    },
-    ..Spec::number("samples", 0.0, 0.0)
-}
+    })
 .default(Default::Count(200))
 .describe("Number of evenly spaced samples over [0, t_final]; every arc boundary (the switch instants) is added when it is not one of them.");
-pub static FORMAT: Spec = Spec {
-    kind: Kind::Choice(&["json", "csv"]),
-    ..Spec::number("format", 0.0, 0.0)
-}
-.default(Default::Choice("json"))
-.describe("json, or csv (header t,x,v,u, one row per sample).");
+pub static FORMAT: Spec = Spec::of("format", Kind::Choice(&["json", "csv"]))
+    .default(Default::Choice("json"))
+    .describe("json, or csv (header t,x,v,u, one row per sample).");
 
 /// The problem's parameters, shared by /solve, /trajectory and /simulate's start.
 const PROBLEM: [&Spec; 8] = [
@@ -434,16 +430,13 @@ pub static SIM_X_TARGET: Spec = Spec::simulation(Param::XTarget)
     .default(Default::Number(IDEAL.x_target))
     .unit("m")
     .describe("Target position (m): the plant is translation-invariant, so the run is the one to the origin shifted by x_target.");
-pub static CONTROLLER: Spec = Spec {
-    kind: Kind::Choice(&[
+pub static CONTROLLER: Spec = Spec::of("controller", Kind::Choice(&[
         "open_loop",
         "switching_curve",
         "boundary_layer",
         "hybrid",
         "fhan",
-    ]),
-    ..Spec::number("controller", 0.0, 0.0)
-}
+    ]))
 .default(Default::Choice(IDEAL.controller.name()))
 .describe("The controller driving the plant: open_loop (the ideal schedule of /solve, played blind), switching_curve (u = −u_max·sign(σ), sampled and held), boundary_layer (u = −u_max·sat(σ/width) with damping), hybrid (the switching law, then critically damped linear feedback within handover_radius), fhan (Han's discrete time-optimal synthesis).");
 pub static SAMPLE_PERIOD: Spec = Spec::simulation(Param::SamplePeriod)
@@ -472,13 +465,13 @@ pub static DELAY: Spec = Spec::simulation(Param::Delay)
 pub static NOISE_STD: Spec = Spec::simulation(Param::NoiseStd)
     .default(Default::Number(IDEAL.noise_std))
     .describe("Standard deviation of the Gaussian noise added to the measured x and v.");
-pub static SEED: Spec = Spec {
-    kind: Kind::Count {
+pub static SEED: Spec = Spec::of(
+    "seed",
+    Kind::Count {
         min: 0,
         max: MAX_SEED,
     },
-    ..Spec::number("seed", 0.0, 0.0)
-}
+)
 .default(Default::Count(IDEAL.seed))
 .describe("Seed of the noise: the same seed gives the same run.");
 pub static RATE_LIMIT: Spec = Spec::simulation(Param::RateLimit)
@@ -492,13 +485,13 @@ pub static DURATION: Spec = Spec::simulation(Param::Duration)
 pub static TOLERANCE: Spec = Spec::simulation(Param::Tolerance)
     .default(Default::Number(IDEAL.tolerance))
     .describe("Radius of the goal region √(x² + v²) ≤ tolerance, for settle_time.");
-pub static SIM_SAMPLES: Spec = Spec {
-    kind: Kind::Count {
+pub static SIM_SAMPLES: Spec = Spec::of(
+    "samples",
+    Kind::Count {
         min: 2,
         max: MAX_SAMPLES as u64,
     },
-    ..Spec::number("samples", 0.0, 0.0)
-}
+)
 .default(Default::Count(IDEAL.samples as u64))
 .describe("Output points, evenly spaced over the duration, both ends included.");
 pub static WIDTH: Spec = Spec::simulation(Param::Width)
