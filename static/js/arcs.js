@@ -189,3 +189,28 @@ export function curveSegments(pieces, target) {
   for (const chain of upper) for (const k of [...chain].reverse()) pushReversed(s, arcs[k], 0);
   return s.x0.length > 0 ? s : null;
 }
+
+/**
+ * What the charts draw of a /solve answer (asked with curve=true): the path of its arcs, the
+ * switching curve through the target, the start and target markers, the switch points, the
+ * control bounds and the velocity limits, for ChartSet.setIdeal.
+ */
+export function idealOf(solution) {
+  const start = [solution.x0, solution.v0];
+  const target = [solution.x_target, solution.v_target];
+  const path = pathOfArcs(solution.arcs, start);
+  const switches = [];
+  for (let k = 1; k < path.u.length; k += 1) {
+    if (path.u[k] !== path.u[k - 1]) switches.push({ t: path.t[k], x: path.x[k], v: path.v[k] });
+  }
+  return {
+    path,
+    curve: curveSegments(solution.switching_curve, target),
+    start: solution.case === "origin" ? null : start,
+    target,
+    switches,
+    controls: [solution.u_min, solution.u_max],
+    limits: solution.v_max !== null ? [solution.v_min, solution.v_max] : null,
+    t_final: solution.t_final,
+  };
+}
