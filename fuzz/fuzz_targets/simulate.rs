@@ -9,7 +9,8 @@
 use axum::http::{HeaderMap, HeaderValue, header};
 use bangbang::control::simulate::{Controller, MAX_STEPS, Param, Settings, SimConfig, simulate};
 use bangbang::http::params::Params;
-use bangbang::http::simulate::{SIMULATE_PARAMS, config_params};
+use bangbang::http::simulate::config_params;
+use bangbang::http::spec;
 use libfuzzer_sys::fuzz_target;
 
 const STEP_BUDGET: u64 = 20_000;
@@ -58,6 +59,9 @@ fn settings(bytes: &mut Bytes) -> Settings {
         bytes.value(Param::V0),
         bytes.value(Param::UMax),
     );
+    if bytes.byte() & 1 == 1 {
+        settings.x_target = bytes.value(Param::XTarget);
+    }
     settings.controller = Controller::ALL[usize::from(bytes.byte()) % Controller::ALL.len()];
     for (param, field) in settings.numeric_fields_mut() {
         // Bit 0 of a flag byte keeps the default, so defaults are explored too.
@@ -135,14 +139,14 @@ fuzz_target!(|data: &[u8]| {
     match data.split_first() {
         Some((0, text)) => {
             if let Ok(query) = std::str::from_utf8(text) {
-                parsed(Params::from_query(Some(query), SIMULATE_PARAMS));
+                parsed(Params::from_query(Some(query), &spec::SIMULATE));
             }
             let mut headers = HeaderMap::new();
             headers.insert(
                 header::CONTENT_TYPE,
                 HeaderValue::from_static("application/json"),
             );
-            parsed(Params::from_json_body(&headers, text, SIMULATE_PARAMS));
+            parsed(Params::from_json_body(&headers, text, &spec::SIMULATE));
         }
         _ => {
             let settings = settings(&mut Bytes(data));
