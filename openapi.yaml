@@ -97,7 +97,7 @@ paths:
           type: number
           format: double
           maximum: 1000000000000
-          minimum: 1e-12
+          minimum: 1.0e-12
         example: 2.0
       - name: x_target
         in: query
@@ -117,7 +117,7 @@ paths:
           type: number
           format: double
           maximum: 1000000000000
-          minimum: 1e-12
+          minimum: 1.0e-12
       - name: v_max
         in: query
         description: 'Velocity limit v_max (m/s), > 0: |v| ≤ v_max. From a start not at rest, answered only when the fastest path without limits keeps within them (otherwise 422 naming the limit: braking profiles are not implemented). Absent: no velocity limit.'
@@ -126,7 +126,7 @@ paths:
           type: number
           format: double
           maximum: 1000000000000
-          minimum: 1e-12
+          minimum: 1.0e-12
       responses:
         '200':
           description: The solution
@@ -285,7 +285,7 @@ paths:
           type: number
           format: double
           maximum: 1000000000000
-          minimum: 1e-12
+          minimum: 1.0e-12
         example: 2.0
       - name: x_target
         in: query
@@ -305,7 +305,7 @@ paths:
           type: number
           format: double
           maximum: 1000000000000
-          minimum: 1e-12
+          minimum: 1.0e-12
       - name: v_max
         in: query
         description: 'Velocity limit v_max (m/s), > 0: |v| ≤ v_max. From a start not at rest, answered only when the fastest path without limits keeps within them (otherwise 422 naming the limit: braking profiles are not implemented). Absent: no velocity limit.'
@@ -314,7 +314,7 @@ paths:
           type: number
           format: double
           maximum: 1000000000000
-          minimum: 1e-12
+          minimum: 1.0e-12
       - name: samples
         in: query
         description: Number of evenly spaced samples over [0, t_final]; every switch instant is added exactly when it is not one of them.
@@ -627,7 +627,7 @@ paths:
           format: double
           default: 0.01
           maximum: 1000
-          minimum: 1e-6
+          minimum: 1.0e-6
       - name: samples
         in: query
         description: Output points, evenly spaced over the duration, both ends included.
@@ -646,7 +646,7 @@ paths:
           format: double
           default: 0.05
           maximum: 1000
-          minimum: 1e-6
+          minimum: 1.0e-6
       - name: handover_radius
         in: query
         description: Hand-over radius in the (x, v) plane; used by hybrid only.
@@ -656,7 +656,7 @@ paths:
           format: double
           default: 0.1
           maximum: 1000
-          minimum: 1e-6
+          minimum: 1.0e-6
       responses:
         '200':
           description: The simulation
@@ -795,7 +795,7 @@ paths:
           type: number
           format: double
           maximum: 1000000000000
-          minimum: 1e-12
+          minimum: 1.0e-12
         example: 3.0
       - name: u_min
         in: query
@@ -804,7 +804,7 @@ paths:
         schema:
           type: number
           format: double
-          maximum: -1e-12
+          maximum: -1.0e-12
           minimum: -1000000000000
       - name: x_target
         in: query
@@ -834,7 +834,7 @@ paths:
           type: number
           format: double
           maximum: 1000000000000
-          minimum: 1e-12
+          minimum: 1.0e-12
       - name: v_min
         in: query
         description: 'Lower velocity limit v_min (m/s), < 0; only together with v_max. Absent: −v_max; allowed only with v_max.'
@@ -842,7 +842,7 @@ paths:
         schema:
           type: number
           format: double
-          maximum: -1e-12
+          maximum: -1.0e-12
           minimum: -1000000000000
       - name: curve
         in: query
@@ -1000,7 +1000,7 @@ paths:
           type: number
           format: double
           maximum: 1000000000000
-          minimum: 1e-12
+          minimum: 1.0e-12
         example: 3.0
       - name: u_min
         in: query
@@ -1009,7 +1009,7 @@ paths:
         schema:
           type: number
           format: double
-          maximum: -1e-12
+          maximum: -1.0e-12
           minimum: -1000000000000
       - name: x_target
         in: query
@@ -1039,7 +1039,7 @@ paths:
           type: number
           format: double
           maximum: 1000000000000
-          minimum: 1e-12
+          minimum: 1.0e-12
       - name: v_min
         in: query
         description: 'Lower velocity limit v_min (m/s), < 0; only together with v_max. Absent: −v_max; allowed only with v_max.'
@@ -1047,7 +1047,7 @@ paths:
         schema:
           type: number
           format: double
-          maximum: -1e-12
+          maximum: -1.0e-12
           minimum: -1000000000000
       - name: samples
         in: query
@@ -1402,7 +1402,7 @@ components:
           format: double
           description: 'Acceleration limit a_max (m/s²), > 0: |a| ≤ a_max. From a start not at rest, answered only when the fastest path without limits keeps within them (otherwise 422 naming the limit: braking profiles are not implemented). Absent: no acceleration limit.'
           maximum: 1000000000000
-          minimum: 1e-12
+          minimum: 1.0e-12
         j_max:
           type: number
           format: double
@@ -1410,7 +1410,7 @@ components:
           examples:
           - 2.0
           maximum: 1000000000000
-          minimum: 1e-12
+          minimum: 1.0e-12
         v0:
           type: number
           format: double
@@ -1424,7 +1424,7 @@ components:
           format: double
           description: 'Velocity limit v_max (m/s), > 0: |v| ≤ v_max. From a start not at rest, answered only when the fastest path without limits keeps within them (otherwise 422 naming the limit: braking profiles are not implemented). Absent: no velocity limit.'
           maximum: 1000000000000
-          minimum: 1e-12
+          minimum: 1.0e-12
         x0:
           type: number
           format: double
@@ -1503,7 +1503,7 @@ components:
           format: double
           description: 'Acceleration limit a_max (m/s²), > 0: |a| ≤ a_max. From a start not at rest, answered only when the fastest path without limits keeps within them (otherwise 422 naming the limit: braking profiles are not implemented). Absent: no acceleration limit.'
           maximum: 1000000000000
-          minimum: 1e-12
+          minimum: 1.0e-12
         format:
           type: string
           description: json, or csv (header t,x,v,a,j, one row per sample).
@@ -1518,7 +1518,7 @@ components:
           examples:
           - 2.0
           maximum: 1000000000000
-          minimum: 1e-12
+          minimum: 1.0e-12
         samples:
           type: integer
           description: Number of evenly spaced samples over [0, t_final]; every switch instant is added exactly when it is not one of them.
@@ -1538,7 +1538,7 @@ components:
           format: double
           description: 'Velocity limit v_max (m/s), > 0: |v| ≤ v_max. From a start not at rest, answered only when the fastest path without limits keeps within them (otherwise 422 naming the limit: braking profiles are not implemented). Absent: no velocity limit.'
           maximum: 1000000000000
-          minimum: 1e-12
+          minimum: 1.0e-12
         x0:
           type: number
           format: double
@@ -1645,7 +1645,7 @@ components:
           description: Hand-over radius in the (x, v) plane; used by hybrid only.
           default: 0.1
           maximum: 1000
-          minimum: 1e-6
+          minimum: 1.0e-6
         noise_std:
           type: number
           format: double
@@ -1684,7 +1684,7 @@ components:
           description: Radius of the goal region √(x² + v²) ≤ tolerance, for settle_time.
           default: 0.01
           maximum: 1000
-          minimum: 1e-6
+          minimum: 1.0e-6
         u_max:
           type: number
           format: double
@@ -1714,7 +1714,7 @@ components:
           description: Boundary-layer width in σ units (m); used by boundary_layer only.
           default: 0.05
           maximum: 1000
-          minimum: 1e-6
+          minimum: 1.0e-6
         x0:
           type: number
           format: double
@@ -1989,12 +1989,12 @@ components:
           examples:
           - 3.0
           maximum: 1000000000000
-          minimum: 1e-12
+          minimum: 1.0e-12
         u_min:
           type: number
           format: double
           description: 'Lower control bound u_min (m/s²), < 0: the strongest push the other way. Absent: −u_max (symmetric bounds).'
-          maximum: -1e-12
+          maximum: -1.0e-12
           minimum: -1000000000000
         v0:
           type: number
@@ -2009,12 +2009,12 @@ components:
           format: double
           description: 'Upper velocity limit v_max (m/s), > 0. A start faster than the limits is braked at full effort back to the limit first. Absent: no velocity limit.'
           maximum: 1000000000000
-          minimum: 1e-12
+          minimum: 1.0e-12
         v_min:
           type: number
           format: double
           description: 'Lower velocity limit v_min (m/s), < 0; only together with v_max. Absent: −v_max; allowed only with v_max.'
-          maximum: -1e-12
+          maximum: -1.0e-12
           minimum: -1000000000000
         v_target:
           type: number
@@ -2107,12 +2107,12 @@ components:
           examples:
           - 3.0
           maximum: 1000000000000
-          minimum: 1e-12
+          minimum: 1.0e-12
         u_min:
           type: number
           format: double
           description: 'Lower control bound u_min (m/s²), < 0: the strongest push the other way. Absent: −u_max (symmetric bounds).'
-          maximum: -1e-12
+          maximum: -1.0e-12
           minimum: -1000000000000
         v0:
           type: number
@@ -2127,12 +2127,12 @@ components:
           format: double
           description: 'Upper velocity limit v_max (m/s), > 0. A start faster than the limits is braked at full effort back to the limit first. Absent: no velocity limit.'
           maximum: 1000000000000
-          minimum: 1e-12
+          minimum: 1.0e-12
         v_min:
           type: number
           format: double
           description: 'Lower velocity limit v_min (m/s), < 0; only together with v_max. Absent: −v_max; allowed only with v_max.'
-          maximum: -1e-12
+          maximum: -1.0e-12
           minimum: -1000000000000
         v_target:
           type: number

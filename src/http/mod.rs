@@ -3,7 +3,11 @@
 //! [`app`] builds the whole `Router` (tests call it too); each endpoint module exports
 //! its own `router()`, collected here with its OpenAPI paths by `utoipa-axum`.
 
+pub mod answers;
 pub mod assets;
+pub mod cache;
+pub mod compression;
+pub mod docs;
 pub mod error;
 pub mod jerk;
 mod panic;
@@ -13,6 +17,7 @@ pub mod security;
 pub mod simulate;
 pub mod solve;
 pub mod spec;
+pub mod yaml;
 
 use axum::Router;
 use axum::error_handling::HandleErrorLayer;
@@ -21,19 +26,17 @@ use axum::http::{HeaderValue, Method, StatusCode, header};
 use axum::response::Response;
 use axum::routing::get;
 use error::{ApiError, ProblemKind};
+use std::sync::Arc;
 use std::time::Duration;
 use tower::ServiceBuilder;
 use tower::limit::GlobalConcurrencyLimitLayer;
 use tower::load_shed::LoadShedLayer;
 use tower::timeout::TimeoutLayer;
-use tower_http::CompressionLevel;
-use tower_http::compression::CompressionLayer;
 use tower_http::cors::{Any, CorsLayer};
 use tower_http::set_header::SetResponseHeaderLayer;
 use tower_http::trace::{DefaultOnFailure, TraceLayer};
 use utoipa::OpenApi;
 use utoipa_axum::router::OpenApiRouter;
-use utoipa_swagger_ui::SwaggerUi;
 
 /// Largest accepted request body.
 pub const BODY_LIMIT_BYTES: usize = 16 * 1024;
@@ -54,6 +57,12 @@ pub struct Config {
     /// Per-client-address rate limit (429 with `Retry-After` beyond it); `None`, the
     /// default, for none. See [`ratelimit`].
     pub rate_limit: Option<ratelimit::RateLimit>,
+    /// How long browsers and shared caches may keep a GET API answer without asking
+    /// again (`Cache-Control: public, max-age`); zero for `no-cache`. See [`cache`].
+    pub cache_max_age: Duration,
+    /// How many finished GET API answers are kept for repeated questions (0 for none).
+    /// See [`answers`].
+    pub answer_cache_entries: usize,
 }
 
 impl Default for Config {
@@ -64,6 +73,8 @@ impl Default for Config {
             max_concurrent_requests: 512,
             frame_ancestors: "*".to_owned(),
             rate_limit: None,
+            cache_max_age: Duration::from_secs(86_400),
+            answer_cache_entries: 4096,
         }
     }
 }
@@ -144,9 +155,13 @@ pub fn openapi() -> utoipa::openapi::OpenApi {
     api().1
 }
 
-/// The OpenAPI document as YAML, as `bangbang openapi` prints it.
+/// The OpenAPI document as YAML, as `bangbang openapi` prints it, with its numbers
+/// written so that YAML 1.1 readers read them as numbers too (see [`yaml`]).
 pub fn openapi_yaml() -> Result<String, String> {
-    openapi().to_yaml().map_err(|err| err.to_string())
+    openapi()
+        .to_yaml()
+        .map(|yaml| yaml::yaml_1_1_numbers(&yaml))
+        .map_err(|err| err.to_string())
 }
 
 /// Liveness.
@@ -163,23 +178,22 @@ async fn healthz() -> &'static str {
 /// The whole application.
 pub fn app(config: Config) -> Router {
     let (api, openapi) = api();
-    let docs = Router::from(SwaggerUi::new("/docs").url("/openapi.json", openapi)).layer(
-        SetResponseHeaderLayer::overriding(
-            header::CONTENT_SECURITY_POLICY,
-            security::csp_header(security::docs_csp, &config.frame_ancestors),
-        ),
-    );
+    let cache = Arc::new(cache::CachePolicy::new(&openapi, config.cache_max_age));
+    let docs = docs::router(&openapi).layer(SetResponseHeaderLayer::overriding(
+        header::CONTENT_SECURITY_POLICY,
+        security::csp_header(security::docs_csp, &config.frame_ancestors),
+    ));
     let routes = Router::new()
         .merge(api)
         .merge(docs)
         .route("/", get(assets::static_file))
         .route("/js/spec.js", get(assets::spec_module))
         .fallback(assets::static_file);
-    with_middleware(&config, routes)
+    with_middleware(&config, cache, routes)
 }
 
 /// The middleware stack around `routes`: what every response passes through.
-fn with_middleware(config: &Config, routes: Router) -> Router {
+fn with_middleware(config: &Config, cache: Arc<cache::CachePolicy>, routes: Router) -> Router {
     let cors = CorsLayer::new()
         .allow_origin(Any)
         .allow_methods([Method::GET, Method::POST, Method::HEAD, Method::OPTIONS])
@@ -197,10 +211,25 @@ fn with_middleware(config: &Config, routes: Router) -> Router {
                 .on_failure(DefaultOnFailure::new().level(tracing::Level::DEBUG)),
         )
         .layer(cors)
-        // Browsers always ask for br or gzip. At the default levels compressing a
-        // 1000-sample trajectory took 2.7-3 ms, thirty times the work of computing it;
-        // the fastest levels take a sixth of that for answers about 10% larger.
-        .layer(CompressionLayer::new().quality(CompressionLevel::Fastest))
+        // Caching headers and 304s outside the compression, the identity body's tag
+        // inside it: see `cache`.
+        .layer(axum::middleware::from_fn_with_state(
+            cache.clone(),
+            cache::conditional,
+        ))
+        // Repeated questions answered from their finished, encoded bytes.
+        .layer(axum::middleware::from_fn_with_state(
+            Arc::new(answers::AnswerCache::new(
+                config.answer_cache_entries,
+                cache.clone(),
+            )),
+            answers::answer_cache,
+        ))
+        .layer(compression::layer())
+        .layer(axum::middleware::from_fn_with_state(
+            cache,
+            cache::identity_etag,
+        ))
         .layer(SetResponseHeaderLayer::overriding(
             header::REFERRER_POLICY,
             HeaderValue::from_static("strict-origin-when-cross-origin"),
@@ -293,7 +322,9 @@ mod tests {
                 std::hint::black_box(&empty)[7].to_string()
             }),
         );
-        let app = with_middleware(&Config::default(), routes);
+        let config = Config::default();
+        let cache = cache::CachePolicy::new(&openapi(), config.cache_max_age);
+        let app = with_middleware(&config, Arc::new(cache), routes);
         let request = Request::get("/boom")
             .header(header::ORIGIN, "https://teaching.example")
             .body(Body::empty())
