@@ -1,6 +1,8 @@
 //! API tests against the real server on port 0: one binary, one module per concern.
 
+mod batch;
 mod caching;
+mod embed;
 mod errors;
 mod helpers;
 mod jerk;

@@ -10,6 +10,7 @@
 //! where they fail. Screenshots go to `target/browser-artifacts/`.
 
 mod axe;
+mod embed;
 mod harness;
 mod page;
 mod real_world;
