@@ -1079,7 +1079,7 @@ paths:
               $ref: '#/components/schemas/BatchRequest'
           application/x-ndjson:
             schema:
-              $ref: '#/components/schemas/SolveRequest'
+              $ref: '#/components/schemas/BatchItem'
         required: true
       responses:
         '200':
@@ -1422,18 +1422,20 @@ components:
           items:
             $ref: '#/components/schemas/BatchResult'
           description: One result per item, in the items' order.
+    BatchItem:
+      description: One POST /solve body a line (see SolveRequest); a line that is not one is answered with its problem
     BatchRequest:
       type: object
-      description: 'A batch as sent in JSON: up to 10,000 `/solve` request objects.'
       required:
       - items
       properties:
         items:
           type: array
           items:
-            $ref: '#/components/schemas/SolveRequest'
-          description: Each item is what a `POST /solve` takes.
+            description: One POST /solve body (see SolveRequest); an item that is not one is answered with its problem
+          description: The questions, each what a POST /solve takes
           maxItems: 10000
+      additionalProperties: false
     BatchResult:
       oneOf:
       - type: object

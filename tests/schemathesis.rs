@@ -64,6 +64,9 @@ async fn every_operation_conforms_to_the_committed_openapi_spec() {
             MAX_EXAMPLES_PER_OPERATION,
         ])
         .args(["--generation-database", "none", "--no-color"])
+        // NDJSON bodies of /solve/batch are written by tests/schemathesis_hooks.py.
+        .env("SCHEMATHESIS_HOOKS", "schemathesis_hooks")
+        .env("PYTHONPATH", concat!(env!("CARGO_MANIFEST_DIR"), "/tests"))
         .current_dir(&scratch)
         .kill_on_drop(true)
         .output();

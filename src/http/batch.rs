@@ -43,14 +43,58 @@ pub fn router() -> OpenApiRouter {
         .layer(DefaultBodyLimit::max(BODY_LIMIT_BYTES))
 }
 
-/// A batch as sent in JSON: up to 10,000 `/solve` request objects.
-#[derive(ToSchema)]
-#[schema(as = BatchRequest)]
-#[allow(dead_code)] // Only its schema is used: the body is read by `BatchBody`.
-struct BatchRequestDoc {
-    /// Each item is what a `POST /solve` takes.
-    #[schema(max_items = 10000)]
-    items: Vec<SolveRequest>,
+/// A batch as sent in JSON: `{"items": [...]}`, up to 10,000 items. Its schema is
+/// written by hand: the items are any JSON values, because each item is checked on its
+/// own (an item that is not a valid `/solve` request gets its problem as its result,
+/// and the batch goes on), while the top level takes only `items`.
+struct BatchRequestDoc;
+
+impl utoipa::PartialSchema for BatchRequestDoc {
+    fn schema() -> utoipa::openapi::RefOr<utoipa::openapi::schema::Schema> {
+        use utoipa::openapi::schema::{AdditionalProperties, ArrayBuilder, ObjectBuilder, Type};
+        ObjectBuilder::new()
+            .schema_type(Type::Object)
+            .property(
+                "items",
+                ArrayBuilder::new()
+                    .items(ObjectBuilder::new().schema_type(utoipa::openapi::schema::SchemaType::AnyValue).description(Some(
+                        "One POST /solve body (see SolveRequest); an item that is not one is \
+                         answered with its problem",
+                    )))
+                    .max_items(Some(MAX_ITEMS))
+                    .description(Some("The questions, each what a POST /solve takes")),
+            )
+            .required("items")
+            .additional_properties(Some(AdditionalProperties::FreeForm(false)))
+            .into()
+    }
+}
+
+/// One line of an NDJSON batch: one item, any JSON value, checked on its own.
+struct BatchItemDoc;
+
+impl utoipa::PartialSchema for BatchItemDoc {
+    fn schema() -> utoipa::openapi::RefOr<utoipa::openapi::schema::Schema> {
+        utoipa::openapi::schema::ObjectBuilder::new()
+            .schema_type(utoipa::openapi::schema::SchemaType::AnyValue)
+            .description(Some(
+                "One POST /solve body a line (see SolveRequest); a line that is not one is \
+                 answered with its problem",
+            ))
+            .into()
+    }
+}
+
+impl ToSchema for BatchItemDoc {
+    fn name() -> std::borrow::Cow<'static, str> {
+        std::borrow::Cow::Borrowed("BatchItem")
+    }
+}
+
+impl ToSchema for BatchRequestDoc {
+    fn name() -> std::borrow::Cow<'static, str> {
+        std::borrow::Cow::Borrowed("BatchRequest")
+    }
 }
 
 /// One item's result: the `/solve` answer, or the problem with that item.
@@ -102,7 +146,7 @@ struct BatchAnswerDoc<'a> {
     tag = "solver",
     request_body(content(
         (BatchRequestDoc = "application/json"),
-        (SolveRequest = "application/x-ndjson"),
+        (BatchItemDoc = "application/x-ndjson"),
     ), description = "`{\"items\": [...]}`, or one item per line as NDJSON"),
     responses(
         (status = 200, description = "One result per item, in order: `{\"results\": [...], \"errors\": n}`, or with `Accept: application/x-ndjson` one result per line", content(
