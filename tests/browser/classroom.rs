@@ -216,3 +216,39 @@ async fn the_live_region_announces_a_short_summary_once_the_answer_settles() {
     })
     .await;
 }
+
+#[tokio::test(flavor = "multi_thread", worker_threads = 2)]
+async fn the_page_has_no_serious_axe_findings_at_desktop_or_phone_width() {
+    let Some(axe) = crate::axe::axe_source() else {
+        return;
+    };
+    with_page(|page| async move {
+        let mut all = Vec::new();
+        for (device, width, height, mobile) in crate::axe::VIEWPORTS {
+            crate::axe::set_viewport(&page, width, height, mobile).await;
+            let ready = "Number(document.documentElement.dataset.renderCount || 0) > 0 \
+                 && [...document.querySelectorAll('[data-example-value]')].every((e) => e.textContent !== '…')";
+            let findings = crate::axe::axe_findings(&page, &axe, "/", ready).await;
+            all.extend(findings.into_iter().map(|f| json!({ "device": device, "state": "default", "finding": f })));
+            // The general problem shown, its options open and the Real world panel on.
+            execute(
+                &page,
+                "document.querySelector('[data-preset=\"too-fast\"]').click(); \
+                 document.querySelector('#real-world-toggle').click();",
+                vec![],
+            )
+            .await;
+            wait_for(
+                &page,
+                "the options and the simulation",
+                "document.querySelector('#options').open && !document.querySelector('#sim-results').hidden \
+                 && document.querySelector('[data-result=\"profile\"]').textContent.startsWith('brake')",
+            )
+            .await;
+            let findings = crate::axe::axe_findings_here(&page, &axe).await;
+            all.extend(findings.into_iter().map(|f| json!({ "device": device, "state": "options", "finding": f })));
+        }
+        assert_eq!(all, Vec::<Value>::new(), "serious or critical axe findings on /");
+    })
+    .await;
+}

@@ -188,3 +188,35 @@ async fn a_bad_option_gets_its_message_beside_it_from_the_page_or_from_the_api()
     })
     .await;
 }
+
+#[tokio::test(flavor = "multi_thread", worker_threads = 2)]
+async fn screenshots_of_the_general_presets_at_desktop_and_phone_width_in_light_and_dark_are_saved()
+{
+    with_page(|page| async move {
+        for scheme in ["light", "dark"] {
+            page.cdp(
+                "Emulation.setEmulatedMedia",
+                json!({ "features": [{ "name": "prefers-color-scheme", "value": scheme }] }),
+            )
+            .await;
+            for (device, width, height, ratio) in [("desktop", 1280, 800, 1), ("phone", 390, 844, 2)] {
+                page.cdp(
+                    "Emulation.setDeviceMetricsOverride",
+                    json!({ "width": width, "height": height, "deviceScaleFactor": ratio, "mobile": device == "phone" }),
+                )
+                .await;
+                open(&page, "/").await;
+                for (name, params) in presets(&page).await.into_iter().skip(4) {
+                    open(&page, &format!("/?{}", query(&params))).await;
+                    let solution = page.api_json(&format!("/solve?{}", query(&params))).await;
+                    wait_for_results_of(&page, &solution).await;
+                    crate::page::pause(&page).await;
+                    let overflow = execute(&page, "return document.documentElement.scrollWidth - window.innerWidth;", vec![]).await;
+                    assert!(overflow.as_f64() <= Some(0.0), "{name} {device}: sideways scroll {overflow}");
+                    crate::page::save_region(&page, ".results", ".charts", &format!("general-{name}-{device}-{scheme}.png")).await;
+                }
+            }
+        }
+    })
+    .await;
+}
