@@ -369,6 +369,8 @@ function showLegend(solution) {
     "u-plus": controls.some((u) => u !== null && u > 0),
   };
   for (const item of $$("[data-legend]")) item.hidden = !shows[item.dataset.legend];
+  const atOrigin = solution.x_target === 0 && solution.v_target === 0;
+  $(".swatch-origin").nextElementSibling.textContent = atOrigin ? "origin" : "target";
   const arcs = [
     ["#legend-first-arc", "First arc", solution.first_control],
     ["#legend-second-arc", "Second arc", solution.second_control],
