@@ -252,3 +252,76 @@ async fn the_page_has_no_serious_axe_findings_at_desktop_or_phone_width() {
     })
     .await;
 }
+
+#[tokio::test(flavor = "multi_thread", worker_threads = 2)]
+async fn a_slider_move_asks_one_small_solve_and_the_marker_runs_exactly_on_its_arcs() {
+    with_page(|page| async move {
+        open(&page, "/?x0=8&v0=2&u_max=3").await;
+        execute(
+            &page,
+            "performance.setResourceTimingBufferSize(10000); performance.clearResourceTimings();",
+            vec![],
+        )
+        .await;
+        crate::page::slide(&page, "u_max", 6.0).await;
+        let solution: Value = page.api_json("/solve?x0=8&v0=2&u_max=6").await;
+        crate::page::wait_for_results_of(&page, &solution).await;
+        let asked = execute(
+            &page,
+            "return performance.getEntriesByType('resource').map((e) => new URL(e.name)) \
+               .filter((u) => u.pathname !== '/favicon.svg').map((u) => u.pathname + u.search);",
+            vec![],
+        )
+        .await;
+        assert_eq!(
+            asked,
+            json!(["/solve?x0=8&v0=2&u_max=6&curve=true"]),
+            "one request for the move"
+        );
+
+        // The marker's state, from the page's own module, in the middle of each arc, against
+        // the motion under constant control from the API's start and switch states.
+        let number = |key: &str| solution[key].as_f64().unwrap_or(f64::NAN);
+        let (t_switch, t_final) = (number("t_switch"), number("t_final"));
+        let times = [t_switch / 2.0, (t_switch + t_final) / 2.0];
+        let at = execute(
+            &page,
+            "return import('/js/arcs.js').then(({ pathOfArcs, stateAt }) => { \
+               const s = arguments[0]; const path = pathOfArcs(s.arcs, [s.x0, s.v0]); \
+               return arguments[1].map((t) => stateAt(path, t)); });",
+            vec![solution.clone(), json!(times)],
+        )
+        .await;
+        let starts = [
+            (number("x0"), number("v0"), number("first_control"), 0.0),
+            (
+                number("x_switch"),
+                number("v_switch"),
+                number("second_control"),
+                t_switch,
+            ),
+        ];
+        for ((x, v, u, from), (time, shown)) in starts
+            .iter()
+            .zip(times.iter().zip(at.as_array().into_iter().flatten()))
+        {
+            let tau = time - from;
+            let expected = (x + v * tau + u * tau * tau / 2.0, v + u * tau);
+            let got = (
+                shown["x"].as_f64().unwrap_or(f64::NAN),
+                shown["v"].as_f64().unwrap_or(f64::NAN),
+            );
+            assert!(
+                (got.0 - expected.0).abs() <= 1e-12 * 10.0
+                    && (got.1 - expected.1).abs() <= 1e-12 * 10.0,
+                "at t = {time}: {got:?} vs {expected:?}"
+            );
+            assert_eq!(
+                shown["u"].as_f64(),
+                Some(*u),
+                "the control in force at t = {time}"
+            );
+        }
+    })
+    .await;
+}
