@@ -5,9 +5,11 @@
 //! `solve` module](mod@solve) for the textbook case and the [`general`] module for any
 //! target, asymmetric bounds and velocity limits: the math, the numerics and the
 //! degenerate cases); [`Solution::state_at`] and [`Solution::sample`] evaluate it.
+//! [`jerk`] is the jerk-limited problem (the triple integrator), in the same style.
 
 mod dd;
 pub mod general;
+pub mod jerk;
 mod problem;
 pub mod simulate;
 pub mod solve;

@@ -25,6 +25,8 @@ pub enum Kind {
     Choice(&'static [&'static str]),
     /// `true` or `false`.
     Flag,
+    /// Text of at most this many characters.
+    Text { max_len: usize },
 }
 
 /// A parameter's default, when it has one that a client could also send.
@@ -63,9 +65,14 @@ pub struct Spec {
 
 impl Spec {
     const fn number(name: &'static str, min: f64, max: f64) -> Spec {
+        Spec::of(name, Kind::Number { min, max })
+    }
+
+    /// A parameter of any kind, optional, with nothing else said yet.
+    pub const fn of(name: &'static str, kind: Kind) -> Spec {
         Spec {
             name,
-            kind: Kind::Number { min, max },
+            kind,
             required: false,
             default: None,
             absent: None,
@@ -148,6 +155,9 @@ impl Spec {
                 .schema_type(SchemaType::new(Type::String))
                 .enum_values(Some(words.iter().copied())),
             Kind::Flag => builder.schema_type(SchemaType::new(Type::Boolean)),
+            Kind::Text { max_len } => builder
+                .schema_type(SchemaType::new(Type::String))
+                .max_length(Some(max_len)),
         };
         if let Some(default) = self.default {
             builder = builder.default(Some(default_json(default)));
@@ -282,6 +292,10 @@ impl Operation {
                 Kind::Flag => {
                     entry.insert("type".into(), json!("boolean"));
                 }
+                Kind::Text { max_len } => {
+                    entry.insert("type".into(), json!("text"));
+                    entry.insert("max_length".into(), json!(max_len));
+                }
             }
             entry.insert("required".into(), json!(spec.required));
             if let Some(default) = spec.default {
@@ -355,29 +369,20 @@ pub static V_MIN: Spec = Spec::number("v_min", -STATE_LIMIT, -BOUND_MIN)
     .unit("m/s")
     .describe("Lower velocity limit v_min (m/s), < 0; only together with v_max.")
     .slider(-10.0, -0.5, 0.1);
-pub static CURVE: Spec = Spec {
-    kind: Kind::Flag,
-    ..Spec::number("curve", 0.0, 0.0)
-}
+pub static CURVE: Spec = Spec::of("curve", Kind::Flag)
 .default(Default::Flag(false))
 .describe(
     "Also answer the switching curve through the target as arcs (switching_curve), for drawing it.",
 );
-pub static SAMPLES: Spec = Spec {
-    kind: Kind::Count {
+pub static SAMPLES: Spec = Spec::of("samples", Kind::Count {
         min: 2,
         max: 10_000,
-    },
-    ..Spec::number("samples", 0.0, 0.0)
-}
+    })
 .default(Default::Count(200))
 .describe("Number of evenly spaced samples over [0, t_final]; every arc boundary (the switch instants) is added when it is not one of them.");
-pub static FORMAT: Spec = Spec {
-    kind: Kind::Choice(&["json", "csv"]),
-    ..Spec::number("format", 0.0, 0.0)
-}
-.default(Default::Choice("json"))
-.describe("json, or csv (header t,x,v,u, one row per sample).");
+pub static FORMAT: Spec = Spec::of("format", Kind::Choice(&["json", "csv"]))
+    .default(Default::Choice("json"))
+    .describe("json, or csv (header t,x,v,u, one row per sample).");
 
 /// The problem's parameters, shared by /solve, /trajectory and /simulate's start.
 const PROBLEM: [&Spec; 8] = [
@@ -425,16 +430,13 @@ pub static SIM_X_TARGET: Spec = Spec::simulation(Param::XTarget)
     .default(Default::Number(IDEAL.x_target))
     .unit("m")
     .describe("Target position (m): the plant is translation-invariant, so the run is the one to the origin shifted by x_target.");
-pub static CONTROLLER: Spec = Spec {
-    kind: Kind::Choice(&[
+pub static CONTROLLER: Spec = Spec::of("controller", Kind::Choice(&[
         "open_loop",
         "switching_curve",
         "boundary_layer",
         "hybrid",
         "fhan",
-    ]),
-    ..Spec::number("controller", 0.0, 0.0)
-}
+    ]))
 .default(Default::Choice(IDEAL.controller.name()))
 .describe("The controller driving the plant: open_loop (the ideal schedule of /solve, played blind), switching_curve (u = −u_max·sign(σ), sampled and held), boundary_layer (u = −u_max·sat(σ/width) with damping), hybrid (the switching law, then critically damped linear feedback within handover_radius), fhan (Han's discrete time-optimal synthesis).");
 pub static SAMPLE_PERIOD: Spec = Spec::simulation(Param::SamplePeriod)
@@ -463,13 +465,13 @@ pub static DELAY: Spec = Spec::simulation(Param::Delay)
 pub static NOISE_STD: Spec = Spec::simulation(Param::NoiseStd)
     .default(Default::Number(IDEAL.noise_std))
     .describe("Standard deviation of the Gaussian noise added to the measured x and v.");
-pub static SEED: Spec = Spec {
-    kind: Kind::Count {
+pub static SEED: Spec = Spec::of(
+    "seed",
+    Kind::Count {
         min: 0,
         max: MAX_SEED,
     },
-    ..Spec::number("seed", 0.0, 0.0)
-}
+)
 .default(Default::Count(IDEAL.seed))
 .describe("Seed of the noise: the same seed gives the same run.");
 pub static RATE_LIMIT: Spec = Spec::simulation(Param::RateLimit)
@@ -483,13 +485,13 @@ pub static DURATION: Spec = Spec::simulation(Param::Duration)
 pub static TOLERANCE: Spec = Spec::simulation(Param::Tolerance)
     .default(Default::Number(IDEAL.tolerance))
     .describe("Radius of the goal region √(x² + v²) ≤ tolerance, for settle_time.");
-pub static SIM_SAMPLES: Spec = Spec {
-    kind: Kind::Count {
+pub static SIM_SAMPLES: Spec = Spec::of(
+    "samples",
+    Kind::Count {
         min: 2,
         max: MAX_SAMPLES as u64,
     },
-    ..Spec::number("samples", 0.0, 0.0)
-}
+)
 .default(Default::Count(IDEAL.samples as u64))
 .describe("Output points, evenly spaced over the duration, both ends included.");
 pub static WIDTH: Spec = Spec::simulation(Param::Width)
@@ -525,8 +527,97 @@ pub static SIMULATE: Operation = Operation {
     ],
 };
 
+// The jerk-limited problem (/jerk/solve, /jerk/trajectory). The same state range as the
+// problem above; bounds in [1e-12, 1e12] keep every answer a finite f64.
+
+pub static JERK_X0: Spec = Spec::number("x0", -STATE_LIMIT, STATE_LIMIT)
+    .required()
+    .unit("m")
+    .describe("Initial position x0 (m).")
+    .example(-1.0)
+    .slider(-10.0, 10.0, 0.1);
+pub static JERK_V0: Spec = Spec::number("v0", -STATE_LIMIT, STATE_LIMIT)
+    .required()
+    .unit("m/s")
+    .describe("Initial velocity v0 (m/s).")
+    .example(0.0)
+    .slider(-5.0, 5.0, 0.1);
+pub static A0: Spec = Spec::number("a0", -STATE_LIMIT, STATE_LIMIT)
+    .default(Default::Number(0.0))
+    .unit("m/s²")
+    .describe("Initial acceleration a0 (m/s²).")
+    .slider(-5.0, 5.0, 0.1);
+pub static J_MAX: Spec = Spec::number("j_max", BOUND_MIN, STATE_LIMIT)
+    .required()
+    .unit("m/s³")
+    .describe(
+        "Jerk bound j_max (m/s³), > 0: the jerk (rate of change of acceleration) is within ±j_max.",
+    )
+    .example(2.0)
+    .slider(0.5, 50.0, 0.5);
+pub static JERK_X_TARGET: Spec = Spec::number("x_target", -STATE_LIMIT, STATE_LIMIT)
+    .default(Default::Number(0.0))
+    .unit("m")
+    .describe("Target position (m): the move ends there at rest (v = a = 0).")
+    .slider(-10.0, 10.0, 0.1);
+pub static A_MAX: Spec = Spec::number("a_max", BOUND_MIN, STATE_LIMIT)
+    .absent("no acceleration limit")
+    .unit("m/s²")
+    .describe("Acceleration limit a_max (m/s²), > 0: |a| ≤ a_max. From a start not at rest, answered only when the fastest path without limits keeps within them (otherwise 422 naming the limit: braking profiles are not implemented).")
+    .slider(0.5, 20.0, 0.5);
+pub static JERK_V_MAX: Spec = Spec::number("v_max", BOUND_MIN, STATE_LIMIT)
+    .absent("no velocity limit")
+    .unit("m/s")
+    .describe("Velocity limit v_max (m/s), > 0: |v| ≤ v_max. From a start not at rest, answered only when the fastest path without limits keeps within them (otherwise 422 naming the limit: braking profiles are not implemented).")
+    .slider(0.5, 10.0, 0.1);
+pub static JERK_SAMPLES: Spec = Spec {
+    description: "Number of evenly spaced samples over [0, t_final]; every switch instant is added exactly when it is not one of them.",
+    ..SAMPLES
+};
+pub static JERK_FORMAT: Spec = Spec {
+    description: "json, or csv (header t,x,v,a,j, one row per sample).",
+    ..FORMAT
+};
+
+/// The jerk problem's parameters, shared by /jerk/solve and /jerk/trajectory.
+const JERK_PROBLEM: [&Spec; 7] = [
+    &JERK_X0,
+    &JERK_V0,
+    &A0,
+    &J_MAX,
+    &JERK_X_TARGET,
+    &A_MAX,
+    &JERK_V_MAX,
+];
+
+pub static JERK_SOLVE: Operation = Operation {
+    name: "jerk/solve",
+    params: &JERK_PROBLEM,
+};
+
+pub static JERK_TRAJECTORY: Operation = Operation {
+    name: "jerk/trajectory",
+    params: &[
+        JERK_PROBLEM[0],
+        JERK_PROBLEM[1],
+        JERK_PROBLEM[2],
+        JERK_PROBLEM[3],
+        JERK_PROBLEM[4],
+        JERK_PROBLEM[5],
+        JERK_PROBLEM[6],
+        &JERK_SAMPLES,
+        &JERK_FORMAT,
+    ],
+};
+
 /// Every operation the page may call.
-pub static OPERATIONS: [&Operation; 3] = [&SOLVE, &TRAJECTORY, &SIMULATE];
+pub static OPERATIONS: [&Operation; 5] = [
+    &SOLVE,
+    &TRAJECTORY,
+    &SIMULATE,
+    &JERK_SOLVE,
+    &JERK_TRAJECTORY,
+];
 
 /// The ES module served at `/js/spec.js`: `export const OPERATIONS = {solve: {x0:
 /// {type, min, max, required, default?, absent?, unit, description, slider?}, …}, …};`

@@ -11,6 +11,7 @@
 
 mod axe;
 mod classroom;
+mod embed;
 mod harness;
 mod options;
 mod page;
