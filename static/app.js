@@ -16,7 +16,7 @@
 //   import { charts } from "/app.js"; charts.setOverlays([{ label, t, x, v, u }]);
 
 import { ApiError, LatestOnly, fetchSolution } from "./js/api.js";
-import { curveSegments, pathOfArcs } from "./js/arcs.js";
+import { idealOf } from "./js/arcs.js";
 import { ChartSet } from "./js/charts.js";
 import { fixed3, quantity, richText, signedControl } from "./js/format.js";
 import { Player } from "./js/player.js";
@@ -289,27 +289,6 @@ function showNothing(caseText) {
   for (const legend of $$(".legend")) legend.hidden = true;
   showPlayable();
   showClock(0);
-}
-
-/** What the charts draw of a solution: its arcs as columns, its marks and the switching curve. */
-function idealOf(solution) {
-  const start = [solution.x0, solution.v0];
-  const target = [solution.x_target, solution.v_target];
-  const path = pathOfArcs(solution.arcs, start);
-  const switches = [];
-  for (let k = 1; k < path.u.length; k += 1) {
-    if (path.u[k] !== path.u[k - 1]) switches.push({ t: path.t[k], x: path.x[k], v: path.v[k] });
-  }
-  return {
-    path,
-    curve: curveSegments(solution.switching_curve, target),
-    start: solution.case === "origin" ? null : start,
-    target,
-    switches,
-    controls: [solution.u_min, solution.u_max],
-    limits: solution.v_max !== null ? [solution.v_min, solution.v_max] : null,
-    t_final: solution.t_final,
-  };
 }
 
 function showAnswer(solution, params) {

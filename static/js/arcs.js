@@ -93,22 +93,6 @@ export function velocitySegments(path) {
   return s;
 }
 
-/** Several segment sets as one, in order. */
-export function joinSegments(parts) {
-  const s = segments();
-  for (const part of parts) for (const key of Object.keys(s)) s[key].push(...part[key]);
-  return s;
-}
-
-/** Sampled points (x[i], y[i]) as straight segments, for a curve the API sends as points. */
-export function polylineSegments(xs, ys) {
-  const s = segments();
-  for (let i = 0; i + 1 < xs.length; i += 1) {
-    push(s, xs[i], ys[i], (xs[i] + xs[i + 1]) / 2, (ys[i] + ys[i + 1]) / 2, xs[i + 1], ys[i + 1], 0);
-  }
-  return s;
-}
-
 /** The least and greatest value of one coordinate of a quadratic Bézier over the segment. */
 function range(p0, p1, p2) {
   let lo = Math.min(p0, p2);
@@ -188,4 +172,26 @@ export function curveSegments(pieces, target) {
   for (const chain of lower) for (const k of chain) for (const key of Object.keys(s)) s[key].push(arcs[k][key][0]);
   for (const chain of upper) for (const k of [...chain].reverse()) pushReversed(s, arcs[k], 0);
   return s.x0.length > 0 ? s : null;
+}
+
+/** What the charts draw of a /solve answer (ChartSet.setIdeal): its arcs as a path, its marks,
+ *  and the switching curve when the answer has one (curve=true). */
+export function idealOf(solution) {
+  const start = [solution.x0, solution.v0];
+  const target = [solution.x_target, solution.v_target];
+  const path = pathOfArcs(solution.arcs, start);
+  const switches = [];
+  for (let k = 1; k < path.u.length; k += 1) {
+    if (path.u[k] !== path.u[k - 1]) switches.push({ t: path.t[k], x: path.x[k], v: path.v[k] });
+  }
+  return {
+    path,
+    curve: curveSegments(solution.switching_curve, target),
+    start: solution.case === "origin" ? null : start,
+    target,
+    switches,
+    controls: [solution.u_min, solution.u_max],
+    limits: solution.v_max !== null ? [solution.v_min, solution.v_max] : null,
+    t_final: solution.t_final,
+  };
 }

@@ -17,13 +17,13 @@
 // checks the rest (v_min without v_max, say) and its problem is passed on.
 
 import { OPERATIONS } from "/js/spec.js";
-import { ApiError, LatestOnly, fetchTrajectory } from "./api.js";
+import { ApiError, LatestOnly, fetchSolution } from "./api.js";
+import { idealOf } from "./arcs.js";
 import { ChartSet } from "./charts.js";
 import { quantity, signedControl } from "./format.js";
 
 const SPEC = Object.fromEntries(Object.entries(OPERATIONS.solve).filter(([name]) => name !== "curve"));
 const SLIDERS = ["u_max", "x0", "v0"];
-const SAMPLES = 300;
 
 const $ = (selector) => document.querySelector(selector);
 
@@ -124,12 +124,14 @@ function showError(detail) {
 }
 
 const live = new LatestOnly(
-  (sent) => fetchTrajectory(sent, SAMPLES),
-  (trajectory, sent) => {
-    answered = { params: sent, solution: trajectory.solution };
+  (sent) => fetchSolution({ ...sent, curve: true }),
+  (answer, sent) => {
+    // The parent hears the /solve answer itself; the curve's arcs are for drawing.
+    const { switching_curve: _curve, ...solution } = answer;
+    answered = { params: sent, solution };
     showError("");
-    showSolution(trajectory.solution);
-    charts.setTrajectory(trajectory);
+    showSolution(solution);
+    charts.setIdeal(idealOf(answer));
     post({ type: "bangbang:state", ...answered });
   },
   (error, sent) => {
