@@ -291,6 +291,7 @@ function showNothing(caseText) {
   showClock(0);
 }
 
+/** What the charts draw of a solution: its arcs as columns, its marks and the switching curve. */
 function showAnswer(solution, params) {
   shown = solution;
   clearErrors();
@@ -348,8 +349,6 @@ function showLegend(solution) {
     "u-plus": controls.some((u) => u !== null && u > 0),
   };
   for (const item of $$("[data-legend]")) item.hidden = !shows[item.dataset.legend];
-  const atOrigin = solution.x_target === 0 && solution.v_target === 0;
-  $(".swatch-origin").nextElementSibling.textContent = atOrigin ? "origin" : "target";
   const arcs = [
     ["#legend-first-arc", "First arc", solution.first_control],
     ["#legend-second-arc", "Second arc", solution.second_control],

@@ -93,6 +93,22 @@ export function velocitySegments(path) {
   return s;
 }
 
+/** Several segment sets as one, in order. */
+export function joinSegments(parts) {
+  const s = segments();
+  for (const part of parts) for (const key of Object.keys(s)) s[key].push(...part[key]);
+  return s;
+}
+
+/** Sampled points (x[i], y[i]) as straight segments, for a curve the API sends as points. */
+export function polylineSegments(xs, ys) {
+  const s = segments();
+  for (let i = 0; i + 1 < xs.length; i += 1) {
+    push(s, xs[i], ys[i], (xs[i] + xs[i + 1]) / 2, (ys[i] + ys[i + 1]) / 2, xs[i + 1], ys[i + 1], 0);
+  }
+  return s;
+}
+
 /** The least and greatest value of one coordinate of a quadratic Bézier over the segment. */
 function range(p0, p1, p2) {
   let lo = Math.min(p0, p2);
@@ -174,8 +190,11 @@ export function curveSegments(pieces, target) {
   return s.x0.length > 0 ? s : null;
 }
 
-/** What the charts draw of a /solve answer (ChartSet.setIdeal): its arcs as a path, its marks,
- *  and the switching curve when the answer has one (curve=true). */
+/**
+ * What the charts draw of a /solve answer (asked with curve=true): the path of its arcs, the
+ * switching curve through the target, the start and target markers, the switch points, the
+ * control bounds and the velocity limits, for ChartSet.setIdeal.
+ */
 export function idealOf(solution) {
   const start = [solution.x0, solution.v0];
   const target = [solution.x_target, solution.v_target];

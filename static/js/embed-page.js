@@ -124,9 +124,10 @@ function showError(detail) {
 }
 
 const live = new LatestOnly(
+  // One small request per change: the arcs and the switching curve, drawn exactly.
   (sent) => fetchSolution({ ...sent, curve: true }),
   (answer, sent) => {
-    // The parent hears the /solve answer itself; the curve's arcs are for drawing.
+    // The parent gets what /solve answers for these parameters (without the curve).
     const { switching_curve: _curve, ...solution } = answer;
     answered = { params: sent, solution };
     showError("");
