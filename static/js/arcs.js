@@ -93,22 +93,6 @@ export function velocitySegments(path) {
   return s;
 }
 
-/** Several segment sets as one, in order. */
-export function joinSegments(parts) {
-  const s = segments();
-  for (const part of parts) for (const key of Object.keys(s)) s[key].push(...part[key]);
-  return s;
-}
-
-/** Sampled points (x[i], y[i]) as straight segments, for a curve the API sends as points. */
-export function polylineSegments(xs, ys) {
-  const s = segments();
-  for (let i = 0; i + 1 < xs.length; i += 1) {
-    push(s, xs[i], ys[i], (xs[i] + xs[i + 1]) / 2, (ys[i] + ys[i + 1]) / 2, xs[i + 1], ys[i + 1], 0);
-  }
-  return s;
-}
-
 /** The least and greatest value of one coordinate of a quadratic Bézier over the segment. */
 function range(p0, p1, p2) {
   let lo = Math.min(p0, p2);
