@@ -448,3 +448,31 @@ fn an_asymmetric_thruster_takes_longer_to_brake() {
     let first = solution.arcs()[0];
     assert!((first.t_end - r / a).abs() <= 4.0 * f64::EPSILON * expected);
 }
+
+#[test]
+fn the_switching_curve_of_an_extreme_problem_is_finite() {
+    // Found by the solver fuzz target: a target far faster than a tiny bound can follow
+    // made 0 × ∞ at the target's own point of the curve.
+    let problem = problem(
+        (4.549015744964479e-308, 5.89723104518263e-306),
+        (5.411157587663e-312, -3.023107565111871e56),
+        (-7.972998812635107e-113, 1.0656017256583769e-255),
+        None,
+    );
+    let Ok(solution) = solve(&problem) else {
+        return;
+    };
+    for arc in solution.switching_curve_arcs() {
+        for value in [arc.t_end, arc.x_start, arc.v_start, arc.x_end, arc.v_end] {
+            assert!(value.is_finite(), "{arc:?}");
+        }
+    }
+    let curve = solution.switching_curve(201);
+    assert!(
+        curve
+            .x
+            .iter()
+            .chain(&curve.v)
+            .all(|value| value.is_finite())
+    );
+}

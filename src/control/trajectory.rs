@@ -233,9 +233,18 @@ impl Solution {
         let (a, b) = (problem.u_max(), -problem.u_min());
         let area = self.path_box();
         let clamp = |value: f64| value.clamp(-f64::MAX, f64::MAX);
-        // Γ(v) on each side of the target.
-        let x_on_push = |v: f64| clamp(xt + (v - vt) * ((v + vt) / (2.0 * a)));
-        let x_on_brake = |v: f64| clamp(xt - (v - vt) * ((v + vt) / (2.0 * b)));
+        // Γ(v) on each side of the target: xT ± (v − vT)(v + vT)/(2u), with v = vT
+        // exactly at the target (where (v + vT)/(2u) may overflow for a tiny u).
+        let offset = |v: f64, u: f64| {
+            let dv = v - vt;
+            if dv == 0.0 {
+                0.0
+            } else {
+                dv * ((v + vt) / (2.0 * u))
+            }
+        };
+        let x_on_push = |v: f64| clamp(xt + offset(v, a));
+        let x_on_brake = |v: f64| clamp(xt - offset(v, b));
         let unit = (2.0 * a.min(b)).sqrt();
         // How far below the target the push branch must reach: to the path's lowest
         // velocity, and to where it passes the path's largest x.
@@ -288,6 +297,13 @@ impl Solution {
                 _ => 0.0,
             };
         }
+        // At the extremes of the f64 range a piece can be out of reach (an intermediate
+        // is not a number): it is left out rather than drawn wrong.
+        arcs.retain(|arc| {
+            [arc.t_end, arc.x_start, arc.v_start, arc.x_end, arc.v_end]
+                .iter()
+                .all(|value| value.is_finite())
+        });
         arcs
     }
 
