@@ -55,6 +55,31 @@ pub fn embedded(path: &str) -> Option<Response> {
     )
 }
 
+/// `/js/spec.js`: the parameter table as an ES module ([`super::spec::page_module`]),
+/// built once, with an ETag of its content and the same revalidation as the files
+/// ([`super::cache`] answers `If-None-Match`).
+pub async fn spec_module() -> Response {
+    use std::sync::LazyLock;
+    static MODULE: LazyLock<(String, HeaderValue)> = LazyLock::new(|| {
+        let text = super::spec::page_module();
+        let etag = super::cache::etag_of(text.as_bytes());
+        (text, etag)
+    });
+    let (text, etag) = &*MODULE;
+    (
+        [
+            (
+                header::CONTENT_TYPE,
+                HeaderValue::from_static("text/javascript; charset=utf-8"),
+            ),
+            (header::ETAG, etag.clone()),
+            (header::CACHE_CONTROL, HeaderValue::from_static("no-cache")),
+        ],
+        text.clone(),
+    )
+        .into_response()
+}
+
 /// Names of all embedded files (for tests and the page-weight check).
 pub fn file_names() -> impl Iterator<Item = String> {
     Assets::iter().map(|name| name.into_owned())

@@ -14,6 +14,7 @@ pub mod ratelimit;
 pub mod security;
 pub mod simulate;
 pub mod solve;
+pub mod spec;
 pub mod yaml;
 
 use axum::Router;
@@ -176,6 +177,7 @@ pub fn app(config: Config) -> Router {
         .merge(api)
         .merge(docs)
         .route("/", get(assets::static_file))
+        .route("/js/spec.js", get(assets::spec_module))
         .fallback(assets::static_file);
     with_middleware(&config, cache, routes)
 }
