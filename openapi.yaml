@@ -251,10 +251,30 @@ paths:
       responses:
         '200':
           description: The simulation
+          headers:
+            Cache-Control:
+              schema:
+                type: string
+              description: '`public, max-age=N`, N the server''s `--cache-max-age` (a day unless configured), or `no-cache` when that is 0'
+            ETag:
+              schema:
+                type: string
+              description: 'A strong tag of this answer: the XXH3-128 hash of its uncompressed body, in hex, quoted; with `-br` or `-gzip` inside the quotes when the body is so encoded. Send it back in `If-None-Match` to be answered 304 while the answer is unchanged.'
           content:
             application/json:
               schema:
                 $ref: '#/components/schemas/Simulation'
+        '304':
+          description: 'Not Modified: `If-None-Match` lists this answer''s current ETag; no body'
+          headers:
+            Cache-Control:
+              schema:
+                type: string
+              description: '`public, max-age=N`, N the server''s `--cache-max-age` (a day unless configured), or `no-cache` when that is 0'
+            ETag:
+              schema:
+                type: string
+              description: 'A strong tag of this answer: the XXH3-128 hash of its uncompressed body, in hex, quoted; with `-br` or `-gzip` inside the quotes when the body is so encoded. Send it back in `If-None-Match` to be answered 304 while the answer is unchanged.'
         '400':
           description: Malformed query, duplicate or unknown parameter
           content:
@@ -445,10 +465,30 @@ paths:
       responses:
         '200':
           description: The solution
+          headers:
+            Cache-Control:
+              schema:
+                type: string
+              description: '`public, max-age=N`, N the server''s `--cache-max-age` (a day unless configured), or `no-cache` when that is 0'
+            ETag:
+              schema:
+                type: string
+              description: 'A strong tag of this answer: the XXH3-128 hash of its uncompressed body, in hex, quoted; with `-br` or `-gzip` inside the quotes when the body is so encoded. Send it back in `If-None-Match` to be answered 304 while the answer is unchanged.'
           content:
             application/json:
               schema:
                 $ref: '#/components/schemas/Solution'
+        '304':
+          description: 'Not Modified: `If-None-Match` lists this answer''s current ETag; no body'
+          headers:
+            Cache-Control:
+              schema:
+                type: string
+              description: '`public, max-age=N`, N the server''s `--cache-max-age` (a day unless configured), or `no-cache` when that is 0'
+            ETag:
+              schema:
+                type: string
+              description: 'A strong tag of this answer: the XXH3-128 hash of its uncompressed body, in hex, quoted; with `-br` or `-gzip` inside the quotes when the body is so encoded. Send it back in `If-None-Match` to be answered 304 while the answer is unchanged.'
         '400':
           description: Malformed query, duplicate or unknown parameter
           content:
@@ -662,6 +702,15 @@ paths:
       responses:
         '200':
           description: The sampled trajectory
+          headers:
+            Cache-Control:
+              schema:
+                type: string
+              description: '`public, max-age=N`, N the server''s `--cache-max-age` (a day unless configured), or `no-cache` when that is 0'
+            ETag:
+              schema:
+                type: string
+              description: 'A strong tag of this answer: the XXH3-128 hash of its uncompressed body, in hex, quoted; with `-br` or `-gzip` inside the quotes when the body is so encoded. Send it back in `If-None-Match` to be answered 304 while the answer is unchanged.'
           content:
             application/json:
               schema:
@@ -672,6 +721,17 @@ paths:
               example: |
                 t,x,v,u
                 0,8,2,-3
+        '304':
+          description: 'Not Modified: `If-None-Match` lists this answer''s current ETag; no body'
+          headers:
+            Cache-Control:
+              schema:
+                type: string
+              description: '`public, max-age=N`, N the server''s `--cache-max-age` (a day unless configured), or `no-cache` when that is 0'
+            ETag:
+              schema:
+                type: string
+              description: 'A strong tag of this answer: the XXH3-128 hash of its uncompressed body, in hex, quoted; with `-br` or `-gzip` inside the quotes when the body is so encoded. Send it back in `If-None-Match` to be answered 304 while the answer is unchanged.'
         '400':
           description: Malformed query, duplicate or unknown parameter
           content:

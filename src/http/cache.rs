@@ -76,15 +76,7 @@ impl CachePolicy {
             .paths
             .paths
             .iter()
-            .filter(|(_, item)| {
-                item.get.as_ref().is_some_and(|operation| {
-                    !operation
-                        .tags
-                        .iter()
-                        .flatten()
-                        .any(|tag| tag.as_str() == "service")
-                })
-            })
+            .filter(|(_, item)| item.get.as_ref().is_some_and(is_cached))
             .map(|(path, _)| path.clone())
             .collect();
         CachePolicy {
@@ -108,6 +100,61 @@ impl CachePolicy {
         } else {
             Class::Other
         })
+    }
+}
+
+/// Whether the answers of a GET operation are cached: all but those tagged `service`.
+fn is_cached(operation: &utoipa::openapi::path::Operation) -> bool {
+    !operation
+        .tags
+        .iter()
+        .flatten()
+        .any(|tag| tag.as_str() == "service")
+}
+
+/// States in the OpenAPI document what [`conditional`] does for the cached operations:
+/// the `ETag` and `Cache-Control` headers of their 200 answers, and the 304.
+pub fn document(doc: &mut utoipa::openapi::OpenApi) {
+    use utoipa::openapi::schema::Type;
+    use utoipa::openapi::{HeaderBuilder, ObjectBuilder, RefOr, ResponseBuilder};
+    let header = |description: &str| {
+        HeaderBuilder::new()
+            .schema(Some(ObjectBuilder::new().schema_type(Type::String)))
+            .description(Some(description))
+            .build()
+    };
+    let etag = header(
+        "A strong tag of this answer: the XXH3-128 hash of its uncompressed body, in hex, \
+         quoted; with `-br` or `-gzip` inside the quotes when the body is so encoded. Send it \
+         back in `If-None-Match` to be answered 304 while the answer is unchanged.",
+    );
+    let cache_control = header(
+        "`public, max-age=N`, N the server's `--cache-max-age` (a day unless configured), \
+         or `no-cache` when that is 0",
+    );
+    for operation in doc
+        .paths
+        .paths
+        .values_mut()
+        .filter_map(|item| item.get.as_mut())
+        .filter(|operation| is_cached(operation))
+    {
+        let responses = &mut operation.responses.responses;
+        if let Some(RefOr::T(ok)) = responses.get_mut("200") {
+            ok.headers.insert("ETag".to_owned(), etag.clone().into());
+            ok.headers
+                .insert("Cache-Control".to_owned(), cache_control.clone().into());
+        }
+        responses.entry("304".to_owned()).or_insert_with(|| {
+            ResponseBuilder::new()
+                .description(
+                    "Not Modified: `If-None-Match` lists this answer's current ETag; no body",
+                )
+                .header("ETag", etag.clone())
+                .header("Cache-Control", cache_control.clone())
+                .build()
+                .into()
+        });
     }
 }
 

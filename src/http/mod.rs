@@ -92,6 +92,7 @@ fn api() -> (Router, utoipa::openapi::OpenApi) {
         .routes(utoipa_axum::routes!(healthz))
         .split_for_parts();
     document_service_responses(&mut doc);
+    cache::document(&mut doc);
     (router, doc)
 }
 

@@ -319,3 +319,37 @@ async fn small_answers_are_sent_as_they_are_and_large_ones_compressed() {
         assert!(large.body.len() < decoded.len(), "{encoding} pays off");
     }
 }
+
+#[tokio::test]
+async fn the_spec_documents_the_304_and_the_caching_headers_of_exactly_the_cached_answers() {
+    let app = spawn_app().await;
+    let spec = app.get_json("/openapi.json").await;
+    let paths = spec["paths"].as_object().expect("paths");
+    for (path, item) in paths {
+        for (method, operation) in item.as_object().expect("an item") {
+            let responses = &operation["responses"];
+            // The server's own behaviour decides what "cached" means here.
+            let cached = method == "get" && {
+                let query = if path == "/healthz" {
+                    ""
+                } else {
+                    "?x0=8&v0=2&u_max=3"
+                };
+                get(&app, &format!("{path}{query}"), &[])
+                    .await
+                    .header("etag")
+                    .is_some()
+            };
+            assert_eq!(
+                responses.get("304").is_some(),
+                cached,
+                "{method} {path}: a documented 304"
+            );
+            assert_eq!(
+                responses["200"]["headers"].get("ETag").is_some(),
+                cached,
+                "{method} {path}: a documented ETag"
+            );
+        }
+    }
+}
