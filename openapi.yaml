@@ -47,6 +47,571 @@ paths:
             application/problem+json:
               schema:
                 $ref: '#/components/schemas/Problem'
+  /jerk/solve:
+    get:
+      tags:
+      - jerk
+      summary: Jerk-limited solve by query string.
+      description: |-
+        The time-optimal motion of x''' = j, |j| ≤ j_max, optionally |a| ≤ a_max and
+        |v| ≤ v_max, from (x0, v0, a0) to rest at x_target: the constant-jerk arcs (at most
+        two switches without limits; the 7-segment S-curve from rest with limits), the
+        switch instants, the final time.
+      operationId: jerk_solve_get
+      parameters:
+      - name: x0
+        in: query
+        description: Initial position x0 (m).
+        required: true
+        schema:
+          type: number
+          format: double
+          maximum: 1000000000000
+          minimum: -1000000000000
+        example: -1.0
+      - name: v0
+        in: query
+        description: Initial velocity v0 (m/s).
+        required: true
+        schema:
+          type: number
+          format: double
+          maximum: 1000000000000
+          minimum: -1000000000000
+        example: 0.0
+      - name: a0
+        in: query
+        description: Initial acceleration a0 (m/s²).
+        required: false
+        schema:
+          type: number
+          format: double
+          default: 0.0
+          maximum: 1000000000000
+          minimum: -1000000000000
+      - name: j_max
+        in: query
+        description: 'Jerk bound j_max (m/s³), > 0: the jerk (rate of change of acceleration) is within ±j_max.'
+        required: true
+        schema:
+          type: number
+          format: double
+          maximum: 1000000000000
+          minimum: 1.0e-12
+        example: 2.0
+      - name: x_target
+        in: query
+        description: 'Target position (m): the move ends there at rest (v = a = 0).'
+        required: false
+        schema:
+          type: number
+          format: double
+          default: 0.0
+          maximum: 1000000000000
+          minimum: -1000000000000
+      - name: a_max
+        in: query
+        description: 'Acceleration limit a_max (m/s²), > 0: |a| ≤ a_max. From a start not at rest, answered only when the fastest path without limits keeps within them (otherwise 422 naming the limit: braking profiles are not implemented). Absent: no acceleration limit.'
+        required: false
+        schema:
+          type: number
+          format: double
+          maximum: 1000000000000
+          minimum: 1.0e-12
+      - name: v_max
+        in: query
+        description: 'Velocity limit v_max (m/s), > 0: |v| ≤ v_max. From a start not at rest, answered only when the fastest path without limits keeps within them (otherwise 422 naming the limit: braking profiles are not implemented). Absent: no velocity limit.'
+        required: false
+        schema:
+          type: number
+          format: double
+          maximum: 1000000000000
+          minimum: 1.0e-12
+      responses:
+        '200':
+          description: The solution
+          headers:
+            Cache-Control:
+              schema:
+                type: string
+              description: '`public, max-age=N`, N the server''s `--cache-max-age` (a day unless configured), or `no-cache` when that is 0'
+            ETag:
+              schema:
+                type: string
+              description: 'A strong tag of this answer: the XXH3-128 hash of its uncompressed body, in hex, quoted; with `-br` or `-gzip` inside the quotes when the body is so encoded. Send it back in `If-None-Match` to be answered 304 while the answer is unchanged.'
+          content:
+            application/json:
+              schema:
+                $ref: '#/components/schemas/JerkSolution'
+        '304':
+          description: 'Not Modified: `If-None-Match` lists this answer''s current ETag; no body'
+          headers:
+            Cache-Control:
+              schema:
+                type: string
+              description: '`public, max-age=N`, N the server''s `--cache-max-age` (a day unless configured), or `no-cache` when that is 0'
+            ETag:
+              schema:
+                type: string
+              description: 'A strong tag of this answer: the XXH3-128 hash of its uncompressed body, in hex, quoted; with `-br` or `-gzip` inside the quotes when the body is so encoded. Send it back in `If-None-Match` to be answered 304 while the answer is unchanged.'
+        '400':
+          description: Malformed query, duplicate or unknown parameter
+          content:
+            application/problem+json:
+              schema:
+                $ref: '#/components/schemas/Problem'
+        '422':
+          description: Missing, mistyped or out-of-range parameter, or limits with a moving start that the fastest free path would break
+          content:
+            application/problem+json:
+              schema:
+                $ref: '#/components/schemas/Problem'
+        '429':
+          description: Too many requests from this client address; only when the server runs with --rate-limit
+          headers:
+            Retry-After:
+              schema:
+                type: integer
+                minimum: 1
+              description: Seconds to wait before retrying
+          content:
+            application/problem+json:
+              schema:
+                $ref: '#/components/schemas/Problem'
+        '503':
+          description: The server is at capacity or the request took too long; retry later
+          headers:
+            Retry-After:
+              schema:
+                type: integer
+                minimum: 1
+              description: Seconds to wait before retrying
+          content:
+            application/problem+json:
+              schema:
+                $ref: '#/components/schemas/Problem'
+    post:
+      tags:
+      - jerk
+      summary: Jerk-limited solve by JSON body.
+      description: Same parameters and rules as the GET form, as one JSON object.
+      operationId: jerk_solve_post
+      requestBody:
+        content:
+          application/json:
+            schema:
+              $ref: '#/components/schemas/JerkSolveRequest'
+        required: true
+      responses:
+        '200':
+          description: The solution
+          content:
+            application/json:
+              schema:
+                $ref: '#/components/schemas/JerkSolution'
+        '400':
+          description: Malformed JSON, duplicate or unknown parameter
+          content:
+            application/problem+json:
+              schema:
+                $ref: '#/components/schemas/Problem'
+        '413':
+          description: Body larger than 16 KiB
+          content:
+            application/problem+json:
+              schema:
+                $ref: '#/components/schemas/Problem'
+        '415':
+          description: Body not sent as application/json
+          content:
+            application/problem+json:
+              schema:
+                $ref: '#/components/schemas/Problem'
+        '422':
+          description: Missing, mistyped or out-of-range parameter, or limits with a moving start that the fastest free path would break
+          content:
+            application/problem+json:
+              schema:
+                $ref: '#/components/schemas/Problem'
+        '429':
+          description: Too many requests from this client address; only when the server runs with --rate-limit
+          headers:
+            Retry-After:
+              schema:
+                type: integer
+                minimum: 1
+              description: Seconds to wait before retrying
+          content:
+            application/problem+json:
+              schema:
+                $ref: '#/components/schemas/Problem'
+        '503':
+          description: The server is at capacity or the request took too long; retry later
+          headers:
+            Retry-After:
+              schema:
+                type: integer
+                minimum: 1
+              description: Seconds to wait before retrying
+          content:
+            application/problem+json:
+              schema:
+                $ref: '#/components/schemas/Problem'
+  /jerk/trajectory:
+    get:
+      tags:
+      - jerk
+      summary: Jerk-limited trajectory by query string.
+      description: |-
+        Samples of x, v, a and j over [0, t_final] (every switch instant included) and the
+        solution; or CSV with `format=csv`.
+      operationId: jerk_trajectory_get
+      parameters:
+      - name: x0
+        in: query
+        description: Initial position x0 (m).
+        required: true
+        schema:
+          type: number
+          format: double
+          maximum: 1000000000000
+          minimum: -1000000000000
+        example: -1.0
+      - name: v0
+        in: query
+        description: Initial velocity v0 (m/s).
+        required: true
+        schema:
+          type: number
+          format: double
+          maximum: 1000000000000
+          minimum: -1000000000000
+        example: 0.0
+      - name: a0
+        in: query
+        description: Initial acceleration a0 (m/s²).
+        required: false
+        schema:
+          type: number
+          format: double
+          default: 0.0
+          maximum: 1000000000000
+          minimum: -1000000000000
+      - name: j_max
+        in: query
+        description: 'Jerk bound j_max (m/s³), > 0: the jerk (rate of change of acceleration) is within ±j_max.'
+        required: true
+        schema:
+          type: number
+          format: double
+          maximum: 1000000000000
+          minimum: 1.0e-12
+        example: 2.0
+      - name: x_target
+        in: query
+        description: 'Target position (m): the move ends there at rest (v = a = 0).'
+        required: false
+        schema:
+          type: number
+          format: double
+          default: 0.0
+          maximum: 1000000000000
+          minimum: -1000000000000
+      - name: a_max
+        in: query
+        description: 'Acceleration limit a_max (m/s²), > 0: |a| ≤ a_max. From a start not at rest, answered only when the fastest path without limits keeps within them (otherwise 422 naming the limit: braking profiles are not implemented). Absent: no acceleration limit.'
+        required: false
+        schema:
+          type: number
+          format: double
+          maximum: 1000000000000
+          minimum: 1.0e-12
+      - name: v_max
+        in: query
+        description: 'Velocity limit v_max (m/s), > 0: |v| ≤ v_max. From a start not at rest, answered only when the fastest path without limits keeps within them (otherwise 422 naming the limit: braking profiles are not implemented). Absent: no velocity limit.'
+        required: false
+        schema:
+          type: number
+          format: double
+          maximum: 1000000000000
+          minimum: 1.0e-12
+      - name: samples
+        in: query
+        description: Number of evenly spaced samples over [0, t_final]; every switch instant is added exactly when it is not one of them.
+        required: false
+        schema:
+          type: integer
+          default: 200
+          maximum: 10000
+          minimum: 2
+      - name: format
+        in: query
+        description: json, or csv (header t,x,v,a,j, one row per sample).
+        required: false
+        schema:
+          type: string
+          default: json
+          enum:
+          - json
+          - csv
+      responses:
+        '200':
+          description: The sampled trajectory
+          headers:
+            Cache-Control:
+              schema:
+                type: string
+              description: '`public, max-age=N`, N the server''s `--cache-max-age` (a day unless configured), or `no-cache` when that is 0'
+            ETag:
+              schema:
+                type: string
+              description: 'A strong tag of this answer: the XXH3-128 hash of its uncompressed body, in hex, quoted; with `-br` or `-gzip` inside the quotes when the body is so encoded. Send it back in `If-None-Match` to be answered 304 while the answer is unchanged.'
+          content:
+            application/json:
+              schema:
+                $ref: '#/components/schemas/JerkTrajectory'
+            text/csv:
+              schema:
+                type: string
+              example: |
+                t,x,v,a,j
+                0,-1,0,0,2
+        '304':
+          description: 'Not Modified: `If-None-Match` lists this answer''s current ETag; no body'
+          headers:
+            Cache-Control:
+              schema:
+                type: string
+              description: '`public, max-age=N`, N the server''s `--cache-max-age` (a day unless configured), or `no-cache` when that is 0'
+            ETag:
+              schema:
+                type: string
+              description: 'A strong tag of this answer: the XXH3-128 hash of its uncompressed body, in hex, quoted; with `-br` or `-gzip` inside the quotes when the body is so encoded. Send it back in `If-None-Match` to be answered 304 while the answer is unchanged.'
+        '400':
+          description: Malformed query, duplicate or unknown parameter
+          content:
+            application/problem+json:
+              schema:
+                $ref: '#/components/schemas/Problem'
+        '422':
+          description: Missing, mistyped or out-of-range parameter, or limits with a moving start that the fastest free path would break
+          content:
+            application/problem+json:
+              schema:
+                $ref: '#/components/schemas/Problem'
+        '429':
+          description: Too many requests from this client address; only when the server runs with --rate-limit
+          headers:
+            Retry-After:
+              schema:
+                type: integer
+                minimum: 1
+              description: Seconds to wait before retrying
+          content:
+            application/problem+json:
+              schema:
+                $ref: '#/components/schemas/Problem'
+        '503':
+          description: The server is at capacity or the request took too long; retry later
+          headers:
+            Retry-After:
+              schema:
+                type: integer
+                minimum: 1
+              description: Seconds to wait before retrying
+          content:
+            application/problem+json:
+              schema:
+                $ref: '#/components/schemas/Problem'
+    post:
+      tags:
+      - jerk
+      summary: Jerk-limited trajectory by JSON body.
+      description: Same parameters and rules as the GET form, as one JSON object.
+      operationId: jerk_trajectory_post
+      requestBody:
+        content:
+          application/json:
+            schema:
+              $ref: '#/components/schemas/JerkTrajectoryRequest'
+        required: true
+      responses:
+        '200':
+          description: The sampled trajectory
+          content:
+            application/json:
+              schema:
+                $ref: '#/components/schemas/JerkTrajectory'
+            text/csv:
+              schema:
+                type: string
+              example: |
+                t,x,v,a,j
+                0,-1,0,0,2
+        '400':
+          description: Malformed JSON, duplicate or unknown parameter
+          content:
+            application/problem+json:
+              schema:
+                $ref: '#/components/schemas/Problem'
+        '413':
+          description: Body larger than 16 KiB
+          content:
+            application/problem+json:
+              schema:
+                $ref: '#/components/schemas/Problem'
+        '415':
+          description: Body not sent as application/json
+          content:
+            application/problem+json:
+              schema:
+                $ref: '#/components/schemas/Problem'
+        '422':
+          description: Missing, mistyped or out-of-range parameter, or limits with a moving start that the fastest free path would break
+          content:
+            application/problem+json:
+              schema:
+                $ref: '#/components/schemas/Problem'
+        '429':
+          description: Too many requests from this client address; only when the server runs with --rate-limit
+          headers:
+            Retry-After:
+              schema:
+                type: integer
+                minimum: 1
+              description: Seconds to wait before retrying
+          content:
+            application/problem+json:
+              schema:
+                $ref: '#/components/schemas/Problem'
+        '503':
+          description: The server is at capacity or the request took too long; retry later
+          headers:
+            Retry-After:
+              schema:
+                type: integer
+                minimum: 1
+              description: Seconds to wait before retrying
+          content:
+            application/problem+json:
+              schema:
+                $ref: '#/components/schemas/Problem'
+  /oembed:
+    get:
+      tags:
+      - embedding
+      summary: oEmbed for a page.
+      description: |-
+        How to embed a page of this server: an `<iframe>` of `/embed` with the same query
+        parameters (oEmbed 1.0, `rich`). A `url` that is not this server's `/` or `/embed`
+        is 404; a `format` other than `json` is 501, as oEmbed says.
+      operationId: oembed
+      parameters:
+      - name: url
+        in: query
+        description: The address of this server's page (`/`) or embed (`/embed`), with its query parameters.
+        required: true
+        schema:
+          type: string
+          maxLength: 4096
+      - name: format
+        in: query
+        description: 'The address of this server''s page (`/`) or embed (`/embed`), with its query parameters. Absent: json, the only format answered (any other: 501).'
+        required: false
+        schema:
+          type: string
+          maxLength: 64
+      - name: maxwidth
+        in: query
+        description: 'The widest embed the consumer can show (px). Absent: 800.'
+        required: false
+        schema:
+          type: integer
+          maximum: 100000
+          minimum: 1
+      - name: maxheight
+        in: query
+        description: 'The tallest embed the consumer can show (px). Absent: 600.'
+        required: false
+        schema:
+          type: integer
+          maximum: 100000
+          minimum: 1
+      responses:
+        '200':
+          description: The embed
+          headers:
+            Cache-Control:
+              schema:
+                type: string
+              description: '`public, max-age=N`, N the server''s `--cache-max-age` (a day unless configured), or `no-cache` when that is 0'
+            ETag:
+              schema:
+                type: string
+              description: 'A strong tag of this answer: the XXH3-128 hash of its uncompressed body, in hex, quoted; with `-br` or `-gzip` inside the quotes when the body is so encoded. Send it back in `If-None-Match` to be answered 304 while the answer is unchanged.'
+          content:
+            application/json:
+              schema:
+                $ref: '#/components/schemas/Oembed'
+        '304':
+          description: 'Not Modified: `If-None-Match` lists this answer''s current ETag; no body'
+          headers:
+            Cache-Control:
+              schema:
+                type: string
+              description: '`public, max-age=N`, N the server''s `--cache-max-age` (a day unless configured), or `no-cache` when that is 0'
+            ETag:
+              schema:
+                type: string
+              description: 'A strong tag of this answer: the XXH3-128 hash of its uncompressed body, in hex, quoted; with `-br` or `-gzip` inside the quotes when the body is so encoded. Send it back in `If-None-Match` to be answered 304 while the answer is unchanged.'
+        '400':
+          description: Malformed query, duplicate or unknown parameter
+          content:
+            application/problem+json:
+              schema:
+                $ref: '#/components/schemas/Problem'
+        '404':
+          description: The url is not a page of this server
+          content:
+            application/problem+json:
+              schema:
+                $ref: '#/components/schemas/Problem'
+        '422':
+          description: Missing, mistyped or out-of-range parameter
+          content:
+            application/problem+json:
+              schema:
+                $ref: '#/components/schemas/Problem'
+        '429':
+          description: Too many requests from this client address; only when the server runs with --rate-limit
+          headers:
+            Retry-After:
+              schema:
+                type: integer
+                minimum: 1
+              description: Seconds to wait before retrying
+          content:
+            application/problem+json:
+              schema:
+                $ref: '#/components/schemas/Problem'
+        '501':
+          description: A format other than json
+          content:
+            application/problem+json:
+              schema:
+                $ref: '#/components/schemas/Problem'
+        '503':
+          description: The server is at capacity or the request took too long; retry later
+          headers:
+            Retry-After:
+              schema:
+                type: integer
+                minimum: 1
+              description: Seconds to wait before retrying
+          content:
+            application/problem+json:
+              schema:
+                $ref: '#/components/schemas/Problem'
   /simulate:
     get:
       tags:
@@ -592,6 +1157,88 @@ paths:
             application/problem+json:
               schema:
                 $ref: '#/components/schemas/Problem'
+  /solve/batch:
+    post:
+      tags:
+      - solver
+      summary: Solve many.
+      description: |-
+        Each item is one `POST /solve` body, read by the same rules, and is answered with
+        what `/solve` answers for it (`ok: true` and the `solution`) or the problem it has
+        (`ok: false` and the `error`, status included); an item's problem does not fail
+        the batch. At most 10,000 items. Send `{"items": [...]}` as `application/json`, or
+        one item per line as `application/x-ndjson` (blank lines are skipped; a line that
+        is not JSON is an item with a problem). With `Accept: application/x-ndjson` the
+        answer is one result per line, without the `errors` count.
+      operationId: solve_batch
+      requestBody:
+        description: '`{"items": [...]}`, or one item per line as NDJSON'
+        content:
+          application/json:
+            schema:
+              $ref: '#/components/schemas/BatchRequest'
+          application/x-ndjson:
+            schema:
+              $ref: '#/components/schemas/SolveRequest'
+        required: true
+      responses:
+        '200':
+          description: 'One result per item, in order: `{"results": [...], "errors": n}`, or with `Accept: application/x-ndjson` one result per line'
+          content:
+            application/json:
+              schema:
+                $ref: '#/components/schemas/BatchAnswer'
+            application/x-ndjson:
+              schema:
+                $ref: '#/components/schemas/BatchResult'
+        '400':
+          description: Malformed body, or an unknown or duplicate top-level name
+          content:
+            application/problem+json:
+              schema:
+                $ref: '#/components/schemas/Problem'
+        '413':
+          description: Body larger than 4 MiB
+          content:
+            application/problem+json:
+              schema:
+                $ref: '#/components/schemas/Problem'
+        '415':
+          description: Body sent neither as application/json nor as application/x-ndjson
+          content:
+            application/problem+json:
+              schema:
+                $ref: '#/components/schemas/Problem'
+        '422':
+          description: '`items` missing, not a list, or longer than 10,000'
+          content:
+            application/problem+json:
+              schema:
+                $ref: '#/components/schemas/Problem'
+        '429':
+          description: Too many requests from this client address; only when the server runs with --rate-limit
+          headers:
+            Retry-After:
+              schema:
+                type: integer
+                minimum: 1
+              description: Seconds to wait before retrying
+          content:
+            application/problem+json:
+              schema:
+                $ref: '#/components/schemas/Problem'
+        '503':
+          description: The server is at capacity or the request took too long; retry later
+          headers:
+            Retry-After:
+              schema:
+                type: integer
+                minimum: 1
+              description: Seconds to wait before retrying
+          content:
+            application/problem+json:
+              schema:
+                $ref: '#/components/schemas/Problem'
   /trajectory:
     get:
       tags:
@@ -879,6 +1526,69 @@ components:
         x_start:
           type: number
           format: double
+    BatchAnswer:
+      type: object
+      description: The answer to a batch in JSON.
+      required:
+      - results
+      - errors
+      properties:
+        errors:
+          type: integer
+          description: How many items have a problem.
+          minimum: 0
+        results:
+          type: array
+          items:
+            $ref: '#/components/schemas/BatchResult'
+          description: One result per item, in the items' order.
+    BatchRequest:
+      type: object
+      description: 'A batch as sent in JSON: up to 10,000 `/solve` request objects.'
+      required:
+      - items
+      properties:
+        items:
+          type: array
+          items:
+            $ref: '#/components/schemas/SolveRequest'
+          description: Each item is what a `POST /solve` takes.
+          maxItems: 10000
+    BatchResult:
+      oneOf:
+      - type: object
+        required:
+        - index
+        - ok
+        - solution
+        properties:
+          index:
+            type: integer
+            description: The item's position in the request, from 0.
+            minimum: 0
+          ok:
+            type: boolean
+            description: 'True: the item was solved.'
+          solution:
+            $ref: '#/components/schemas/Solution'
+            description: Exactly what `/solve` answers for this item.
+      - type: object
+        required:
+        - index
+        - ok
+        - error
+        properties:
+          error:
+            $ref: '#/components/schemas/Problem'
+            description: The problem `/solve` would answer for this item, naming the parameter.
+          index:
+            type: integer
+            description: The item's position in the request, from 0.
+            minimum: 0
+          ok:
+            type: boolean
+            description: 'False: the item has a problem.'
+      description: 'One item''s result: the `/solve` answer, or the problem with that item.'
     CaseBody:
       type: string
       description: |-
@@ -918,6 +1628,332 @@ components:
           items:
             type: number
             format: double
+    JerkArcBody:
+      type: object
+      description: |-
+        One constant-jerk piece: with τ = t − t_start,
+        a = a_start + j·τ, v = v_start + a_start·τ + j·τ²/2,
+        x = x_start + v_start·τ + a_start·τ²/2 + j·τ³/6.
+      required:
+      - j
+      - t_start
+      - t_end
+      - x_start
+      - v_start
+      - a_start
+      - x_end
+      - v_end
+      - a_end
+      properties:
+        a_end:
+          type: number
+          format: double
+        a_start:
+          type: number
+          format: double
+        j:
+          type: number
+          format: double
+          description: 'The jerk on this arc (m/s³): ±j_max, or 0 while |a| = a_max or |v| = v_max.'
+        t_end:
+          type: number
+          format: double
+        t_start:
+          type: number
+          format: double
+        v_end:
+          type: number
+          format: double
+        v_start:
+          type: number
+          format: double
+        x_end:
+          type: number
+          format: double
+        x_start:
+          type: number
+          format: double
+    JerkSolution:
+      type: object
+      description: |-
+        The time-optimal jerk-limited solution: the inputs echoed, the arcs, and what is
+        read off them.
+      required:
+      - x0
+      - v0
+      - a0
+      - j_max
+      - x_target
+      - a_max
+      - v_max
+      - profile
+      - t_final
+      - switches
+      - switch_times
+      - arcs
+      properties:
+        a0:
+          type: number
+          format: double
+        a_max:
+          type:
+          - number
+          - 'null'
+          format: double
+          description: Null when there is no acceleration limit.
+        arcs:
+          type: array
+          items:
+            $ref: '#/components/schemas/JerkArcBody'
+          description: Constant-jerk pieces (at most 7), contiguous from 0 to t_final; empty at the target.
+        j_max:
+          type: number
+          format: double
+        profile:
+          type: string
+          description: |-
+            One sign per arc for its jerk: `+`, `-` or `0` (`+-+` for jerk only,
+            `+0-0-0+` for an S-curve reaching both limits), or `rest` when there are no arcs.
+        switch_times:
+          type: array
+          items:
+            type: number
+            format: double
+          description: Every instant the jerk changes (s), ascending.
+        switches:
+          type: integer
+          description: 'Number of jerk changes: at most 2 without limits, at most 6 with them.'
+          maximum: 6
+          minimum: 0
+        t_final:
+          type: number
+          format: double
+          description: Minimum time to reach rest at the target (s).
+        v0:
+          type: number
+          format: double
+        v_max:
+          type:
+          - number
+          - 'null'
+          format: double
+          description: Null when there is no velocity limit.
+        x0:
+          type: number
+          format: double
+        x_target:
+          type: number
+          format: double
+    JerkSolveRequest:
+      type: object
+      required:
+      - x0
+      - v0
+      - j_max
+      properties:
+        a0:
+          type: number
+          format: double
+          description: Initial acceleration a0 (m/s²).
+          default: 0.0
+          maximum: 1000000000000
+          minimum: -1000000000000
+        a_max:
+          type: number
+          format: double
+          description: 'Acceleration limit a_max (m/s²), > 0: |a| ≤ a_max. From a start not at rest, answered only when the fastest path without limits keeps within them (otherwise 422 naming the limit: braking profiles are not implemented). Absent: no acceleration limit.'
+          maximum: 1000000000000
+          minimum: 1.0e-12
+        j_max:
+          type: number
+          format: double
+          description: 'Jerk bound j_max (m/s³), > 0: the jerk (rate of change of acceleration) is within ±j_max.'
+          examples:
+          - 2.0
+          maximum: 1000000000000
+          minimum: 1.0e-12
+        v0:
+          type: number
+          format: double
+          description: Initial velocity v0 (m/s).
+          examples:
+          - 0.0
+          maximum: 1000000000000
+          minimum: -1000000000000
+        v_max:
+          type: number
+          format: double
+          description: 'Velocity limit v_max (m/s), > 0: |v| ≤ v_max. From a start not at rest, answered only when the fastest path without limits keeps within them (otherwise 422 naming the limit: braking profiles are not implemented). Absent: no velocity limit.'
+          maximum: 1000000000000
+          minimum: 1.0e-12
+        x0:
+          type: number
+          format: double
+          description: Initial position x0 (m).
+          examples:
+          - -1.0
+          maximum: 1000000000000
+          minimum: -1000000000000
+        x_target:
+          type: number
+          format: double
+          description: 'Target position (m): the move ends there at rest (v = a = 0).'
+          default: 0.0
+          maximum: 1000000000000
+          minimum: -1000000000000
+      additionalProperties: false
+    JerkTrajectory:
+      type: object
+      description: 'A sampled jerk-limited trajectory: columnar arrays of equal length and the solution.'
+      required:
+      - solution
+      - t
+      - x
+      - v
+      - a
+      - j
+      properties:
+        a:
+          type: array
+          items:
+            type: number
+            format: double
+          description: Acceleration at each time (m/s²).
+        j:
+          type: array
+          items:
+            type: number
+            format: double
+          description: Jerk applied from each time on (m/s³); 0 at t_final.
+        solution:
+          $ref: '#/components/schemas/JerkSolution'
+        t:
+          type: array
+          items:
+            type: number
+            format: double
+          description: Times (s), from 0 to t_final, ascending, every switch instant included.
+        v:
+          type: array
+          items:
+            type: number
+            format: double
+          description: Velocity at each time (m/s).
+        x:
+          type: array
+          items:
+            type: number
+            format: double
+          description: Position at each time (m).
+    JerkTrajectoryRequest:
+      type: object
+      required:
+      - x0
+      - v0
+      - j_max
+      properties:
+        a0:
+          type: number
+          format: double
+          description: Initial acceleration a0 (m/s²).
+          default: 0.0
+          maximum: 1000000000000
+          minimum: -1000000000000
+        a_max:
+          type: number
+          format: double
+          description: 'Acceleration limit a_max (m/s²), > 0: |a| ≤ a_max. From a start not at rest, answered only when the fastest path without limits keeps within them (otherwise 422 naming the limit: braking profiles are not implemented). Absent: no acceleration limit.'
+          maximum: 1000000000000
+          minimum: 1.0e-12
+        format:
+          type: string
+          description: json, or csv (header t,x,v,a,j, one row per sample).
+          default: json
+          enum:
+          - json
+          - csv
+        j_max:
+          type: number
+          format: double
+          description: 'Jerk bound j_max (m/s³), > 0: the jerk (rate of change of acceleration) is within ±j_max.'
+          examples:
+          - 2.0
+          maximum: 1000000000000
+          minimum: 1.0e-12
+        samples:
+          type: integer
+          description: Number of evenly spaced samples over [0, t_final]; every switch instant is added exactly when it is not one of them.
+          default: 200
+          maximum: 10000
+          minimum: 2
+        v0:
+          type: number
+          format: double
+          description: Initial velocity v0 (m/s).
+          examples:
+          - 0.0
+          maximum: 1000000000000
+          minimum: -1000000000000
+        v_max:
+          type: number
+          format: double
+          description: 'Velocity limit v_max (m/s), > 0: |v| ≤ v_max. From a start not at rest, answered only when the fastest path without limits keeps within them (otherwise 422 naming the limit: braking profiles are not implemented). Absent: no velocity limit.'
+          maximum: 1000000000000
+          minimum: 1.0e-12
+        x0:
+          type: number
+          format: double
+          description: Initial position x0 (m).
+          examples:
+          - -1.0
+          maximum: 1000000000000
+          minimum: -1000000000000
+        x_target:
+          type: number
+          format: double
+          description: 'Target position (m): the move ends there at rest (v = a = 0).'
+          default: 0.0
+          maximum: 1000000000000
+          minimum: -1000000000000
+      additionalProperties: false
+    Oembed:
+      type: object
+      description: An oEmbed 1.0 `rich` response.
+      required:
+      - type
+      - version
+      - title
+      - provider_name
+      - provider_url
+      - html
+      - width
+      - height
+      properties:
+        height:
+          type: integer
+          format: int64
+          description: 'The iframe''s height (px): 600, or less to fit maxheight.'
+          minimum: 0
+        html:
+          type: string
+          description: An `<iframe>` of `/embed` with the page's query parameters.
+        provider_name:
+          type: string
+        provider_url:
+          type: string
+        title:
+          type: string
+        type:
+          type: string
+          description: 'Always `rich`: the embed is HTML.'
+        version:
+          type: string
+          description: Always `1.0`.
+        width:
+          type: integer
+          format: int64
+          description: 'The iframe''s width (px): 800, or less to fit maxwidth.'
+          minimum: 0
     Problem:
       type: object
       description: An RFC 9457 problem details object.
@@ -1523,3 +2559,5 @@ components:
 tags:
 - name: solver
   description: The exact time-optimal solution
+- name: jerk
+  description: Jerk-limited time-optimal motion (the triple integrator)

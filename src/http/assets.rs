@@ -56,13 +56,21 @@ pub fn embedded(path: &str) -> Option<Response> {
 }
 
 /// `/js/spec.js`: the parameter table as an ES module ([`super::spec::page_module`]),
-/// built once, with an ETag of its content and the same revalidation as the files
-/// ([`super::cache`] answers `If-None-Match`).
+/// built once, tagged like the embedded files (a hash of its text and the crate
+/// version) and revalidated (the cache layer answers `If-None-Match`).
 pub async fn spec_module() -> Response {
+    use std::hash::{Hash, Hasher};
     use std::sync::LazyLock;
     static MODULE: LazyLock<(String, HeaderValue)> = LazyLock::new(|| {
         let text = super::spec::page_module();
-        let etag = super::cache::etag_of(text.as_bytes());
+        let mut hasher = std::collections::hash_map::DefaultHasher::new();
+        text.hash(&mut hasher);
+        let etag = format!(
+            "\"spec-{:016x}-{}\"",
+            hasher.finish(),
+            env!("CARGO_PKG_VERSION")
+        );
+        let etag = HeaderValue::from_str(&etag).unwrap_or(HeaderValue::from_static("\"spec\""));
         (text, etag)
     });
     let (text, etag) = &*MODULE;
@@ -78,6 +86,11 @@ pub async fn spec_module() -> Response {
         text.clone(),
     )
         .into_response()
+}
+
+/// One embedded file, for handlers that serve a file with something added.
+pub fn embedded_file(path: &str) -> Option<rust_embed::EmbeddedFile> {
+    Assets::get(path)
 }
 
 /// Names of all embedded files (for tests and the page-weight check).

@@ -3,11 +3,15 @@
 //! [`app`] builds the whole `Router` (tests call it too); each endpoint module exports
 //! its own `router()`, collected here with its OpenAPI paths by `utoipa-axum`.
 
+pub mod answers;
 pub mod assets;
+pub mod batch;
 pub mod cache;
 pub mod compression;
 pub mod docs;
+pub mod embed;
 pub mod error;
+pub mod jerk;
 mod panic;
 pub mod params;
 pub mod ratelimit;
@@ -58,6 +62,9 @@ pub struct Config {
     /// How long browsers and shared caches may keep a GET API answer without asking
     /// again (`Cache-Control: public, max-age`); zero for `no-cache`. See [`cache`].
     pub cache_max_age: Duration,
+    /// How many finished GET API answers are kept for repeated questions (0 for none).
+    /// See [`answers`].
+    pub answer_cache_entries: usize,
 }
 
 impl Default for Config {
@@ -69,6 +76,7 @@ impl Default for Config {
             frame_ancestors: "*".to_owned(),
             rate_limit: None,
             cache_max_age: Duration::from_secs(86_400),
+            answer_cache_entries: 4096,
         }
     }
 }
@@ -80,7 +88,10 @@ impl Default for Config {
         description = "Exact time-optimal (bang-bang) control of the double integrator ẍ = u, |u| ≤ u_max, from (x0, v0) to the origin.\n\nEvery operation takes its parameters either as a query string (GET) or as one JSON object (POST, application/json), with the same names and rules. Errors are RFC 9457 application/problem+json objects whose `detail` names the parameter and what is allowed.",
         license(name = "MIT OR Apache-2.0")
     ),
-    tags((name = "solver", description = "The exact time-optimal solution"))
+    tags(
+        (name = "solver", description = "The exact time-optimal solution"),
+        (name = "jerk", description = "Jerk-limited time-optimal motion (the triple integrator)")
+    )
 )]
 struct ApiDoc;
 
@@ -88,7 +99,10 @@ struct ApiDoc;
 fn api() -> (Router, utoipa::openapi::OpenApi) {
     let (router, mut doc) = OpenApiRouter::with_openapi(ApiDoc::openapi())
         .merge(solve::router())
+        .merge(batch::router())
+        .merge(embed::router())
         .merge(simulate::router())
+        .merge(jerk::router())
         .routes(utoipa_axum::routes!(healthz))
         .split_for_parts();
     document_service_responses(&mut doc);
@@ -177,7 +191,8 @@ pub fn app(config: Config) -> Router {
     let routes = Router::new()
         .merge(api)
         .merge(docs)
-        .route("/", get(assets::static_file))
+        .route("/", get(embed::page))
+        .route("/embed", get(embed::page))
         .route("/js/spec.js", get(assets::spec_module))
         .fallback(assets::static_file);
     with_middleware(&config, cache, routes)
@@ -208,11 +223,6 @@ fn with_middleware(config: &Config, cache: Arc<cache::CachePolicy>, routes: Rout
             cache.clone(),
             cache::conditional,
         ))
-        .layer(compression::layer())
-        .layer(axum::middleware::from_fn_with_state(
-            cache,
-            cache::identity_etag,
-        ))
         .layer(SetResponseHeaderLayer::overriding(
             header::REFERRER_POLICY,
             HeaderValue::from_static("strict-origin-when-cross-origin"),
@@ -227,8 +237,23 @@ fn with_middleware(config: &Config, cache: Arc<cache::CachePolicy>, routes: Rout
         ))
         .layer(axum::middleware::map_response(framework_errors_as_problems))
         // Off unless configured; counted before the concurrency limit, so a client
-        // over its rate takes no permit.
+        // over its rate takes no permit, and before the answer cache, so a repeated
+        // question counts too.
         .option_layer(config.rate_limit.map(ratelimit::RateLimitLayer::new))
+        // Repeated questions answered from their finished, encoded bytes (outside the
+        // compression, so the encoded bytes are what is kept).
+        .layer(axum::middleware::from_fn_with_state(
+            Arc::new(answers::AnswerCache::new(
+                config.answer_cache_entries,
+                cache.clone(),
+            )),
+            answers::answer_cache,
+        ))
+        .layer(compression::layer())
+        .layer(axum::middleware::from_fn_with_state(
+            cache,
+            cache::identity_etag,
+        ))
         // Load: with no permit free a request is shed at once (503, Retry-After), never
         // queued; the deadline runs while a request holds its permit.
         .layer(HandleErrorLayer::new(move |err| {

@@ -328,17 +328,32 @@ async fn the_spec_documents_the_304_and_the_caching_headers_of_exactly_the_cache
     for (path, item) in paths {
         for (method, operation) in item.as_object().expect("an item") {
             let responses = &operation["responses"];
-            // The server's own behaviour decides what "cached" means here.
+            // The server's own behaviour decides what "cached" means here: each GET
+            // is asked with its required parameters' documented examples.
             let cached = method == "get" && {
-                let query = if path == "/healthz" {
-                    ""
-                } else {
-                    "?x0=8&v0=2&u_max=3"
-                };
-                get(&app, &format!("{path}{query}"), &[])
-                    .await
-                    .header("etag")
-                    .is_some()
+                let query: Vec<String> = operation["parameters"]
+                    .as_array()
+                    .into_iter()
+                    .flatten()
+                    .filter(|parameter| parameter["required"] == true)
+                    .map(|parameter| {
+                        let name = parameter["name"].as_str().unwrap_or("");
+                        let example = &parameter["example"];
+                        let value = match (name, example) {
+                            // /oembed's page address has no example: it names this server.
+                            ("url", serde_json::Value::Null) => {
+                                form_urlencoded::byte_serialize(app.url("/embed").as_bytes())
+                                    .collect()
+                            }
+                            (_, serde_json::Value::String(text)) => text.clone(),
+                            (_, other) => other.to_string(),
+                        };
+                        format!("{name}={value}")
+                    })
+                    .collect();
+                let answer = get(&app, &format!("{path}?{}", query.join("&")), &[]).await;
+                assert_eq!(answer.status, 200, "GET {path}?{}", query.join("&"));
+                answer.header("etag").is_some()
             };
             assert_eq!(
                 responses.get("304").is_some(),
