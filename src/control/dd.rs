@@ -134,9 +134,14 @@ impl Div for Dd {
 
 impl Div<f64> for Dd {
     type Output = Dd;
+    /// One correction step on the quotient of the leading parts: enough for a divisor
+    /// that is a single `f64`.
     #[inline]
     fn div(self, other: f64) -> Dd {
-        self / Dd::from(other)
+        let q1 = self.hi / other;
+        let p = two_prod(q1, other);
+        let remainder = ((self.hi - p.hi) - p.lo + self.lo) / other;
+        quick_two_sum(q1, remainder)
     }
 }
 
@@ -149,6 +154,16 @@ mod tests {
         let third = Dd::from(1.0) / Dd::from(3.0);
         let back = third * 3.0 - Dd::from(1.0);
         assert!(back.value().abs() < 1e-31, "{back:?}");
+    }
+
+    #[test]
+    fn a_quotient_by_one_float_is_accurate_to_about_106_bits() {
+        let seventh = Dd::from(1.0) / 7.0;
+        let back = seventh * 7.0 - Dd::from(1.0);
+        assert!(back.value().abs() < 1e-31, "{back:?}");
+        let q = Dd::diff(1e16, 1.0) / 3.0;
+        let back = q * 3.0 - Dd::diff(1e16, 1.0);
+        assert!(back.value().abs() < 1e-15, "{back:?}");
     }
 
     #[test]
