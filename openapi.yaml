@@ -314,7 +314,7 @@ paths:
           format: double
           default: 0.01
           maximum: 1000
-          minimum: 1e-6
+          minimum: 1.0e-6
       - name: samples
         in: query
         description: Output points, evenly spaced over the duration, both ends included.
@@ -333,7 +333,7 @@ paths:
           format: double
           default: 0.05
           maximum: 1000
-          minimum: 1e-6
+          minimum: 1.0e-6
       - name: handover_radius
         in: query
         description: Hand-over radius in the (x, v) plane; used by hybrid only.
@@ -343,7 +343,7 @@ paths:
           format: double
           default: 0.1
           maximum: 1000
-          minimum: 1e-6
+          minimum: 1.0e-6
       responses:
         '200':
           description: The simulation
@@ -482,7 +482,7 @@ paths:
           type: number
           format: double
           maximum: 1000000000000
-          minimum: 1e-12
+          minimum: 1.0e-12
         example: 3.0
       - name: u_min
         in: query
@@ -491,7 +491,7 @@ paths:
         schema:
           type: number
           format: double
-          maximum: -1e-12
+          maximum: -1.0e-12
           minimum: -1000000000000
       - name: x_target
         in: query
@@ -521,7 +521,7 @@ paths:
           type: number
           format: double
           maximum: 1000000000000
-          minimum: 1e-12
+          minimum: 1.0e-12
       - name: v_min
         in: query
         description: 'Lower velocity limit v_min (m/s), < 0; only together with v_max. Absent: −v_max; allowed only with v_max.'
@@ -529,7 +529,7 @@ paths:
         schema:
           type: number
           format: double
-          maximum: -1e-12
+          maximum: -1.0e-12
           minimum: -1000000000000
       - name: curve
         in: query
@@ -769,7 +769,7 @@ paths:
           type: number
           format: double
           maximum: 1000000000000
-          minimum: 1e-12
+          minimum: 1.0e-12
         example: 3.0
       - name: u_min
         in: query
@@ -778,7 +778,7 @@ paths:
         schema:
           type: number
           format: double
-          maximum: -1e-12
+          maximum: -1.0e-12
           minimum: -1000000000000
       - name: x_target
         in: query
@@ -808,7 +808,7 @@ paths:
           type: number
           format: double
           maximum: 1000000000000
-          minimum: 1e-12
+          minimum: 1.0e-12
       - name: v_min
         in: query
         description: 'Lower velocity limit v_min (m/s), < 0; only together with v_max. Absent: −v_max; allowed only with v_max.'
@@ -816,7 +816,7 @@ paths:
         schema:
           type: number
           format: double
-          maximum: -1e-12
+          maximum: -1.0e-12
           minimum: -1000000000000
       - name: samples
         in: query
@@ -1227,7 +1227,7 @@ components:
           description: Hand-over radius in the (x, v) plane; used by hybrid only.
           default: 0.1
           maximum: 1000
-          minimum: 1e-6
+          minimum: 1.0e-6
         noise_std:
           type: number
           format: double
@@ -1266,7 +1266,7 @@ components:
           description: Radius of the goal region √(x² + v²) ≤ tolerance, for settle_time.
           default: 0.01
           maximum: 1000
-          minimum: 1e-6
+          minimum: 1.0e-6
         u_max:
           type: number
           format: double
@@ -1296,7 +1296,7 @@ components:
           description: Boundary-layer width in σ units (m); used by boundary_layer only.
           default: 0.05
           maximum: 1000
-          minimum: 1e-6
+          minimum: 1.0e-6
         x0:
           type: number
           format: double
@@ -1571,12 +1571,12 @@ components:
           examples:
           - 3.0
           maximum: 1000000000000
-          minimum: 1e-12
+          minimum: 1.0e-12
         u_min:
           type: number
           format: double
           description: 'Lower control bound u_min (m/s²), < 0: the strongest push the other way. Absent: −u_max (symmetric bounds).'
-          maximum: -1e-12
+          maximum: -1.0e-12
           minimum: -1000000000000
         v0:
           type: number
@@ -1591,12 +1591,12 @@ components:
           format: double
           description: 'Upper velocity limit v_max (m/s), > 0. A start faster than the limits is braked at full effort back to the limit first. Absent: no velocity limit.'
           maximum: 1000000000000
-          minimum: 1e-12
+          minimum: 1.0e-12
         v_min:
           type: number
           format: double
           description: 'Lower velocity limit v_min (m/s), < 0; only together with v_max. Absent: −v_max; allowed only with v_max.'
-          maximum: -1e-12
+          maximum: -1.0e-12
           minimum: -1000000000000
         v_target:
           type: number
@@ -1689,12 +1689,12 @@ components:
           examples:
           - 3.0
           maximum: 1000000000000
-          minimum: 1e-12
+          minimum: 1.0e-12
         u_min:
           type: number
           format: double
           description: 'Lower control bound u_min (m/s²), < 0: the strongest push the other way. Absent: −u_max (symmetric bounds).'
-          maximum: -1e-12
+          maximum: -1.0e-12
           minimum: -1000000000000
         v0:
           type: number
@@ -1709,12 +1709,12 @@ components:
           format: double
           description: 'Upper velocity limit v_max (m/s), > 0. A start faster than the limits is braked at full effort back to the limit first. Absent: no velocity limit.'
           maximum: 1000000000000
-          minimum: 1e-12
+          minimum: 1.0e-12
         v_min:
           type: number
           format: double
           description: 'Lower velocity limit v_min (m/s), < 0; only together with v_max. Absent: −v_max; allowed only with v_max.'
-          maximum: -1e-12
+          maximum: -1.0e-12
           minimum: -1000000000000
         v_target:
           type: number

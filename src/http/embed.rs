@@ -11,7 +11,7 @@ use super::error::{ApiError, ProblemBody, ProblemKind};
 use super::params::{FromParams, FromQuery, Params};
 use super::solve::{documented_by_spec, json_response};
 use super::spec::{Kind, Operation, Spec};
-use axum::http::{HeaderMap, HeaderValue, StatusCode, Uri, header};
+use axum::http::{HeaderMap, HeaderValue, Uri, header};
 use axum::response::{IntoResponse, Response};
 use serde::Serialize;
 use std::borrow::Cow;
@@ -259,7 +259,8 @@ fn escape_attribute(text: &str) -> String {
 
 /// `/` and `/embed`: the page files with the oEmbed discovery link for this very
 /// address in their head (absolute, as oEmbed requires), revalidated like the other
-/// files (`no-cache` and a strong ETag of what is sent).
+/// files (`no-cache` and a strong ETag of what is sent; [`super::cache`] answers
+/// `If-None-Match`).
 pub async fn page(uri: Uri, headers: HeaderMap) -> Response {
     let name = if uri.path() == "/embed" {
         "embed.html"
@@ -302,21 +303,6 @@ pub async fn page(uri: Uri, headers: HeaderMap) -> Response {
     let etag = HeaderValue::from_str(&format!("\"page-{:016x}\"", hasher.finish()))
         .unwrap_or(HeaderValue::from_static("\"0\""));
     let cache = HeaderValue::from_static("no-cache");
-    let matches = headers
-        .get(header::IF_NONE_MATCH)
-        .and_then(|value| value.to_str().ok())
-        .is_some_and(|value| {
-            value
-                .split(',')
-                .any(|tag| tag.trim() == etag.to_str().unwrap_or("") || tag.trim() == "*")
-        });
-    if matches {
-        return (
-            StatusCode::NOT_MODIFIED,
-            [(header::ETAG, etag), (header::CACHE_CONTROL, cache)],
-        )
-            .into_response();
-    }
     (
         [
             (
