@@ -1025,6 +1025,7 @@ components:
             $ref: '#/components/schemas/SolveRequest'
           description: Each item is what a `POST /solve` takes.
           maxItems: 10000
+      additionalProperties: false
     BatchResult:
       oneOf:
       - type: object

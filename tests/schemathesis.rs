@@ -64,6 +64,11 @@ async fn every_operation_conforms_to_the_committed_openapi_spec() {
             MAX_EXAMPLES_PER_OPERATION,
         ])
         .args(["--generation-database", "none", "--no-color"])
+        // NDJSON bodies (POST /solve/batch) are written and read by our hooks.
+        .env(
+            "SCHEMATHESIS_HOOKS",
+            concat!(env!("CARGO_MANIFEST_DIR"), "/tests/schemathesis_hooks.py"),
+        )
         .current_dir(&scratch)
         .kill_on_drop(true)
         .output();

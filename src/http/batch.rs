@@ -46,6 +46,7 @@ pub fn router() -> OpenApiRouter {
 /// A batch as sent in JSON: up to 10,000 `/solve` request objects.
 #[derive(ToSchema)]
 #[schema(as = BatchRequest)]
+#[serde(deny_unknown_fields)]
 #[allow(dead_code)] // Only its schema is used: the body is read by `BatchBody`.
 struct BatchRequestDoc {
     /// Each item is what a `POST /solve` takes.

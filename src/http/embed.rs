@@ -3,9 +3,10 @@
 //!
 //! oEmbed (<https://oembed.com>) lets a site that is given a page's address ask how to
 //! embed it: `/oembed?url=…` answers a `rich` object whose `html` is an `<iframe>` of
-//! `/embed` with the page's query parameters. Absolute addresses are built from the
-//! request's `Host` (and `X-Forwarded-Proto: https` behind a TLS proxy), so the answer
-//! names the server as the client reached it.
+//! `/embed` with the page's query parameters, at the url's own scheme and host (which
+//! must be the request's `Host`), so the answer is a function of the query alone, as
+//! the caches of GET answers need. The pages' discovery links are built from the
+//! request's `Host` (and `X-Forwarded-Proto: https` behind a TLS proxy).
 
 use super::error::{ApiError, ProblemBody, ProblemKind};
 use super::params::{FromParams, FromQuery, Params};
@@ -157,18 +158,18 @@ async fn oembed(
             format!("format {format:?} is not answered; this server answers format=json"),
         ));
     }
-    let origin = origin(&uri, &headers).ok_or_else(|| {
+    let host = origin(&uri, &headers).ok_or_else(|| {
         ApiError::new(
             ProblemKind::MalformedRequest,
             "the request names no host (Host header), so no address can be built",
         )
     })?;
-    let query = page_query(&request.url, &origin).ok_or_else(|| {
+    let (origin, query) = page_address(&request.url, &host).ok_or_else(|| {
         ApiError::parameter(
             ProblemKind::NotFound,
             URL.name,
             format!(
-                "url must be this server's page, {origin}/ or {origin}/embed, with its query parameters"
+                "url must be this server's page, {host}/ or {host}/embed, with its query parameters"
             ),
         )
     })?;
@@ -216,13 +217,18 @@ fn origin(uri: &Uri, headers: &HeaderMap) -> Option<String> {
     valid.then(|| format!("{scheme}://{}", host.to_ascii_lowercase()))
 }
 
-/// The query of `url` re-encoded, when `url` is this server's page or embed (either
-/// scheme: a proxy may end TLS); `None` otherwise.
-fn page_query(url: &str, origin: &str) -> Option<String> {
-    let host = origin.split_once("://").map_or(origin, |(_, host)| host);
-    let rest = url
-        .strip_prefix("https://")
-        .or_else(|| url.strip_prefix("http://"))?;
+/// The origin (`scheme://host`) and the re-encoded query of `url`, when `url` is a page
+/// or the embed of the server at `host` (`scheme://host` as the request reached it);
+/// `None` otherwise. Either scheme is taken: a proxy may end TLS. The answer is built
+/// from the url alone (its host checked against the request's), so it is a pure
+/// function of the query, as the caches of GET answers assume.
+fn page_address(url: &str, host: &str) -> Option<(String, String)> {
+    let host = host.split_once("://").map_or(host, |(_, host)| host);
+    let (scheme, rest) = if let Some(rest) = url.strip_prefix("https://") {
+        ("https", rest)
+    } else {
+        ("http", url.strip_prefix("http://")?)
+    };
     let end = rest.find(['/', '?', '#']).unwrap_or(rest.len());
     let (authority, rest) = rest.split_at(end);
     if !authority.eq_ignore_ascii_case(host) {
@@ -238,7 +244,8 @@ fn page_query(url: &str, origin: &str) -> Option<String> {
     for (name, value) in form_urlencoded::parse(query.as_bytes()) {
         serializer.append_pair(&name, &value);
     }
-    Some(serializer.finish())
+    let origin = format!("{scheme}://{}", authority.to_ascii_lowercase());
+    Some((origin, serializer.finish()))
 }
 
 /// Text made safe inside a double-quoted HTML attribute.
@@ -324,13 +331,14 @@ mod tests {
     #[test]
     fn only_this_servers_pages_have_a_query() {
         let origin = "http://school.example:8080";
+        let address = |origin: &str, query: &str| Some((origin.to_owned(), query.to_owned()));
         assert_eq!(
-            page_query("http://school.example:8080/?x0=1&v0=2", origin).as_deref(),
-            Some("x0=1&v0=2")
+            page_address("http://school.example:8080/?x0=1&v0=2", origin),
+            address(origin, "x0=1&v0=2")
         );
         assert_eq!(
-            page_query("https://SCHOOL.example:8080/embed", origin).as_deref(),
-            Some("")
+            page_address("https://SCHOOL.example:8080/embed", origin),
+            address("https://school.example:8080", "")
         );
         for url in [
             "http://other.example:8080/?x0=1",
@@ -340,13 +348,13 @@ mod tests {
             "/?x0=1",
             "ftp://school.example:8080/",
         ] {
-            assert_eq!(page_query(url, origin), None, "{url}");
+            assert_eq!(page_address(url, origin), None, "{url}");
         }
     }
 
     #[test]
     fn a_query_cannot_break_out_of_the_attribute() {
-        let query = page_query(
+        let (_, query) = page_address(
             "http://h/?x0=1\"><script>alert(1)</script>&v0='",
             "http://h",
         )

@@ -155,3 +155,36 @@ async fn each_page_links_its_own_absolute_oembed_address() {
         assert_eq!(body["type"], "rich");
     }
 }
+
+#[tokio::test]
+async fn the_embed_is_at_the_scheme_and_host_the_page_url_names() {
+    let app = spawn_app().await;
+    for (host, url) in [
+        ("school.example", "https://school.example/?x0=2"),
+        (
+            "school.example:8443",
+            "http://SCHOOL.example:8443/embed?x0=2",
+        ),
+        ("127.0.0.1:9", "http://127.0.0.1:9/"),
+    ] {
+        let query = form_urlencoded::Serializer::new(String::new())
+            .append_pair("url", url)
+            .finish();
+        let response = app
+            .client
+            .get(app.url(&format!("/oembed?{query}")))
+            .header("host", host)
+            .send()
+            .await
+            .expect("an answer");
+        assert_eq!(response.status(), 200, "{host} {url}");
+        let body: serde_json::Value = response.json().await.expect("JSON");
+        let src = attribute(body["html"].as_str().expect("html"), "src");
+        let scheme = url.split("://").next().unwrap_or_default();
+        assert!(
+            src.starts_with(&format!("{scheme}://{}/embed", host.to_ascii_lowercase())),
+            "{url}: {src}"
+        );
+        assert_eq!(query_pairs(&src), query_pairs(url));
+    }
+}
