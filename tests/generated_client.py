@@ -27,6 +27,13 @@ def check_answer(operation_id, parsed):
     """What each kind of answer must say about QUESTION."""
     if operation_id == "healthz":
         assert parsed == "ok", parsed
+    elif isinstance(parsed, models.BatchAnswer):
+        # The batch is QUESTION once: one result, the solution.
+        assert parsed.errors == 0 and len(parsed.results) == 1, parsed
+        assert math.isclose(parsed.results[0].solution.t_final, T_FINAL, rel_tol=1e-12)
+    elif isinstance(parsed, models.Oembed):
+        # The embed of the page that shows QUESTION carries QUESTION.
+        assert parsed.type_ == "rich" and "/embed?x0=8.0&amp;v0=2.0&amp;u_max=3.0" in parsed.html, parsed
     elif isinstance(parsed, models.Solution):
         assert math.isclose(parsed.t_final, T_FINAL, rel_tol=1e-12), parsed.t_final
     elif isinstance(parsed, models.Trajectory):
@@ -50,15 +57,21 @@ def main(spec_path, base_url):
             tag = operation["tags"][0]
             module = importlib.import_module(f"bangbang_client.api.{tag}.{operation_id}")
             kwargs = {}
+            # oEmbed is asked about the page that shows QUESTION.
+            page = f"{base_url}/?" + "&".join(f"{k}={v}" for k, v in QUESTION.items())
             for parameter in operation.get("parameters", []):
                 if parameter.get("required"):
                     name = parameter["name"]
-                    assert name in QUESTION, f"{operation_id}: no value for {name}"
-                    kwargs[name] = QUESTION[name]
+                    values = {**QUESTION, "url": page}
+                    assert name in values, f"{operation_id}: no value for {name}"
+                    # The generator names a parameter `url` url_query (its own code uses url).
+                    kwargs["url_query" if name == "url" else name] = values[name]
             if "requestBody" in operation:
                 schema = operation["requestBody"]["content"]["application/json"]["schema"]
-                model = getattr(models, schema["$ref"].rsplit("/", 1)[-1])
-                kwargs["body"] = model.from_dict(dict(QUESTION))
+                name = schema["$ref"].rsplit("/", 1)[-1]
+                model = getattr(models, name)
+                body = {"items": [dict(QUESTION)]} if name == "BatchRequest" else dict(QUESTION)
+                kwargs["body"] = model.from_dict(body)
             response = module.sync_detailed(client=client, **kwargs)
             assert response.status_code == 200, (operation_id, response.status_code, response.content)
             check_answer(operation_id, response.parsed)
