@@ -17,7 +17,6 @@ use axum::http::{HeaderMap, HeaderValue, header};
 use axum::response::{IntoResponse, Response};
 use serde::Serialize;
 use serde::de::{Deserialize, Deserializer, IgnoredAny, MapAccess, SeqAccess, Visitor};
-use std::convert::Infallible;
 use std::fmt;
 use utoipa::ToSchema;
 use utoipa_axum::router::OpenApiRouter;
@@ -35,7 +34,7 @@ pub const BODY_LIMIT_BYTES: usize = 4 * 1024 * 1024;
 pub const NDJSON: &str = "application/x-ndjson";
 
 /// Items answered per chunk of the streamed body.
-const CHUNK_ITEMS: usize = 128;
+const CHUNK_ITEMS: usize = 256;
 
 pub fn router() -> OpenApiRouter {
     OpenApiRouter::new()
@@ -80,7 +79,7 @@ enum ItemResult<'a> {
 /// The answer to a batch in JSON.
 #[derive(ToSchema)]
 #[schema(as = BatchAnswer)]
-#[allow(dead_code)] // Only its schema is used: the body is streamed by `Answering`.
+#[allow(dead_code)] // Only its schema is used: the body is streamed by `answer_stream`.
 struct BatchAnswerDoc<'a> {
     /// One result per item, in the items' order.
     results: Vec<ItemResult<'a>>,
@@ -132,24 +131,96 @@ async fn solve_batch(request: Request) -> Result<Response, ApiError> {
         ));
     };
     let lines = accepts_ndjson(&headers);
-    let mut answering = Answering::new(items, lines);
-    let chunks = std::iter::from_fn(move || answering.next_chunk()).map(Ok::<_, Infallible>);
     let content_type = if lines { NDJSON } else { "application/json" };
     Ok((
         [(header::CONTENT_TYPE, HeaderValue::from_static(content_type))],
-        Body::from_stream(futures_util::stream::iter(chunks)),
+        Body::from_stream(answer_stream(items, lines)),
     )
         .into_response())
 }
 
-/// Answers a batch without HTTP: the JSON answer for a JSON body (as the route sends
-/// it with `Accept: application/json`), for benchmarks and tests.
-pub fn answer_json_body(body: &[u8]) -> Result<Vec<u8>, ApiError> {
-    let mut answering = Answering::new(json_items(body)?, false);
-    let mut out = Vec::new();
-    while let Some(chunk) = answering.next_chunk() {
-        out.extend_from_slice(&chunk);
+/// The answer's body: chunks of results, each answered on the blocking pool, a few at
+/// once (one per core, up to four) and sent in order as they are done.
+fn answer_stream(
+    items: Vec<ReadItem>,
+    lines: bool,
+) -> impl futures_util::Stream<Item = Result<Bytes, std::io::Error>> + Send + 'static {
+    use futures_util::StreamExt;
+    use std::sync::Arc;
+    use std::sync::atomic::{AtomicUsize, Ordering};
+    let parallel = std::thread::available_parallelism().map_or(1, |n| n.get().min(4));
+    let errors = Arc::new(AtomicUsize::new(0));
+    let mut chunks = Vec::with_capacity(items.len().div_ceil(CHUNK_ITEMS));
+    let mut items = items.into_iter();
+    let mut first = 0;
+    loop {
+        let chunk: Vec<ReadItem> = items.by_ref().take(CHUNK_ITEMS).collect();
+        if chunk.is_empty() {
+            break;
+        }
+        let count = chunk.len();
+        chunks.push((first, chunk));
+        first += count;
     }
+    let counted = errors.clone();
+    let results = futures_util::stream::iter(chunks)
+        .map(move |(first, chunk)| {
+            let errors = counted.clone();
+            tokio::task::spawn_blocking(move || {
+                let (bytes, failed) = answer_chunk(first, chunk, lines);
+                errors.fetch_add(failed, Ordering::Relaxed);
+                bytes
+            })
+        })
+        .buffered(parallel)
+        .map(|answered| answered.map_err(std::io::Error::other));
+    let (open, close): (&[u8], bool) = if lines {
+        (b"", false)
+    } else {
+        (b"{\"results\":[", true)
+    };
+    futures_util::stream::once(async move { Ok(Bytes::from_static(open)) })
+        .chain(results)
+        .chain(futures_util::stream::once(async move {
+            Ok(if close {
+                Bytes::from(format!("],\"errors\":{}}}", errors.load(Ordering::Relaxed)))
+            } else {
+                Bytes::new()
+            })
+        }))
+        // NDJSON has no opening or closing text: send no empty chunks.
+        .filter(|chunk| std::future::ready(!matches!(chunk, Ok(bytes) if bytes.is_empty())))
+}
+
+/// The results of the items from index `first` on, as the body holds them (a comma
+/// before each but the batch's first in JSON, a newline after each in NDJSON), and how
+/// many have a problem.
+fn answer_chunk(first: usize, items: Vec<ReadItem>, lines: bool) -> (Bytes, usize) {
+    // A /solve answer is 500 to 900 bytes.
+    let mut out = Vec::with_capacity(items.len() * 1024);
+    let mut errors = 0;
+    for (index, item) in (first..).zip(items) {
+        if !lines && index > 0 {
+            out.push(b',');
+        }
+        let answer = item.and_then(answer_item);
+        errors += usize::from(answer.is_err());
+        write_result(&mut out, index, answer);
+        if lines {
+            out.push(b'\n');
+        }
+    }
+    (Bytes::from(out), errors)
+}
+
+/// Answers a batch without HTTP, on this thread: the JSON answer for a JSON body (as
+/// the route sends it with `Accept: application/json`), for benchmarks.
+pub fn answer_json_body(body: &[u8]) -> Result<Vec<u8>, ApiError> {
+    let (results, errors) = answer_chunk(0, json_items(body)?, false);
+    let mut out = Vec::with_capacity(results.len() + 32);
+    out.extend_from_slice(b"{\"results\":[");
+    out.extend_from_slice(&results);
+    out.extend_from_slice(format!("],\"errors\":{errors}}}").as_bytes());
     Ok(out)
 }
 
@@ -239,59 +310,6 @@ fn ndjson_items(body: &[u8]) -> Result<Vec<ReadItem>, ApiError> {
             })
         })
         .collect())
-}
-
-/// Answers the items a chunk at a time, as the body is sent.
-struct Answering {
-    items: std::iter::Enumerate<std::vec::IntoIter<ReadItem>>,
-    lines: bool,
-    errors: usize,
-    started: bool,
-    finished: bool,
-}
-
-impl Answering {
-    fn new(items: Vec<ReadItem>, lines: bool) -> Answering {
-        Answering {
-            items: items.into_iter().enumerate(),
-            lines,
-            errors: 0,
-            started: false,
-            finished: false,
-        }
-    }
-
-    fn next_chunk(&mut self) -> Option<Bytes> {
-        if self.finished {
-            return None;
-        }
-        // A /solve answer is 500 to 800 bytes.
-        let mut out = Vec::with_capacity(CHUNK_ITEMS * 1024);
-        if !self.started && !self.lines {
-            out.extend_from_slice(b"{\"results\":[");
-        }
-        let mut answered = 0;
-        for (index, item) in self.items.by_ref().take(CHUNK_ITEMS) {
-            if !self.lines && index > 0 {
-                out.push(b',');
-            }
-            let answer = item.and_then(answer_item);
-            self.errors += usize::from(answer.is_err());
-            write_result(&mut out, index, answer);
-            if self.lines {
-                out.push(b'\n');
-            }
-            answered += 1;
-        }
-        self.started = true;
-        if answered < CHUNK_ITEMS {
-            self.finished = true;
-            if !self.lines {
-                out.extend_from_slice(format!("],\"errors\":{}}}", self.errors).as_bytes());
-            }
-        }
-        Some(Bytes::from(out))
-    }
 }
 
 /// What `/solve` answers for one item, by its rules.
