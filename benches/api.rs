@@ -82,7 +82,8 @@ fn requests(c: &mut Criterion) {
 }
 
 /// 10,000 random valid `/solve` items in one `POST /solve/batch`, through the whole
-/// application and answered in JSON; and the same body answered without HTTP.
+/// application and answered in JSON (the route answers on every core); and the same body
+/// answered without HTTP on one thread.
 fn batch(c: &mut Criterion) {
     let runtime = tokio::runtime::Builder::new_current_thread()
         .enable_all()
@@ -126,7 +127,7 @@ fn batch(c: &mut Criterion) {
             })
         })
     });
-    group.bench_function("10,000 items answered without HTTP", |b| {
+    group.bench_function("10,000 items answered without HTTP, on one thread", |b| {
         b.iter(|| bangbang::http::batch::answer_json_body(black_box(&body)).expect("a batch"))
     });
     group.finish();
