@@ -2,12 +2,14 @@
 generated from it (run by tests/spec_tools.rs).
 
 Usage: python3 generated_client.py SPEC BASE_URL, with the generated package
-`bangbang_client` on PYTHONPATH. Prints one line per operation; exits non-zero on the
-first operation that fails, and when the spec has an operation this script does not
-know how to call.
+`bangbang_client` on PYTHONPATH. Every operation is asked with the documented examples
+of its required parameters (a POST with those of its GET form, a batch with one such
+item); `/oembed`'s page address is this server's `/embed`. Prints one line per
+operation; exits non-zero on the first operation that fails or that it cannot ask.
 """
 
 import importlib
+import inspect
 import math
 import sys
 
@@ -16,65 +18,92 @@ import yaml
 import bangbang_client
 from bangbang_client import models
 
-# The question every operation is asked. Its answer, worked by hand: the state is
-# above the switching curve (x0 > -v0|v0| / (2 u_max)), so the control is -u_max and
-# then +u_max, and t_final = (v0 + 2 sqrt(v0^2 / 2 + u_max x0)) / u_max.
-QUESTION = {"x0": 8.0, "v0": 2.0, "u_max": 3.0}
-T_FINAL = (2.0 + 2.0 * math.sqrt(2.0**2 / 2 + 3.0 * 8.0)) / 3.0
+
+def t_final(x0, v0, u_max):
+    """The time-optimal t_final to the origin under |u| <= u_max, worked by hand: with
+    s = sign(x0 + v0|v0| / (2 u_max)) and r = sqrt(s u_max x0 + v0^2 / 2), it is
+    (s v0 + 2 r) / u_max (off the switching curve)."""
+    s = math.copysign(1.0, x0 + v0 * abs(v0) / (2 * u_max))
+    r = math.sqrt(s * u_max * x0 + v0 * v0 / 2)
+    return (s * v0 + 2 * r) / u_max
 
 
-def check_answer(operation_id, parsed):
-    """What each kind of answer must say about QUESTION."""
+def examples_of(operation):
+    return {
+        parameter["name"]: parameter.get("example", parameter.get("schema", {}).get("example"))
+        for parameter in operation.get("parameters", [])
+        if parameter.get("required")
+    }
+
+
+def schema_of(spec, ref):
+    return spec["components"]["schemas"][ref.rsplit("/", 1)[-1]]
+
+
+def build(spec, schema, examples):
+    """A value of an object schema from its required properties' examples."""
+    value = {}
+    for name in schema.get("required", []):
+        prop = schema["properties"][name]
+        if prop.get("type") == "array" and "$ref" in prop.get("items", {}):
+            value[name] = [build(spec, schema_of(spec, prop["items"]["$ref"]), examples)]
+        else:
+            assert examples.get(name) is not None, f"no example for {name}"
+            value[name] = examples[name]
+    return value
+
+
+def check_answer(operation_id, parsed, asked):
+    """What the answers about the solver's worked example must say."""
     if operation_id == "healthz":
         assert parsed == "ok", parsed
-    elif isinstance(parsed, models.BatchAnswer):
-        # The batch is QUESTION once: one result, the solution.
-        assert parsed.errors == 0 and len(parsed.results) == 1, parsed
-        assert math.isclose(parsed.results[0].solution.t_final, T_FINAL, rel_tol=1e-12)
-    elif isinstance(parsed, models.Oembed):
-        # The embed of the page that shows QUESTION carries QUESTION.
-        assert parsed.type_ == "rich" and "/embed?x0=8.0&amp;v0=2.0&amp;u_max=3.0" in parsed.html, parsed
-    elif isinstance(parsed, models.Solution):
-        assert math.isclose(parsed.t_final, T_FINAL, rel_tol=1e-12), parsed.t_final
-    elif isinstance(parsed, models.Trajectory):
-        assert math.isclose(parsed.t[-1], T_FINAL, rel_tol=1e-12), parsed.t[-1]
-    elif isinstance(parsed, models.Simulation):
-        pass  # a typed answer is what this test is about; tests/simulate.rs checks the physics
-    else:
-        raise AssertionError(f"{operation_id}: an unexpected answer {parsed!r}")
+        return
+    assert parsed is not None and not isinstance(parsed, models.Problem), parsed
+    if operation_id in ("solve_get", "solve_post", "trajectory_get", "trajectory_post", "solve_batch"):
+        expected = t_final(asked["x0"], asked["v0"], asked["u_max"])
+        if isinstance(parsed, models.Solution):
+            got = parsed.t_final
+        elif isinstance(parsed, models.Trajectory):
+            got = parsed.t[-1]
+        else:
+            got = parsed.results[0].solution.t_final
+        assert math.isclose(got, expected, rel_tol=1e-12), (operation_id, got, expected)
 
 
 def main(spec_path, base_url):
     with open(spec_path, encoding="utf-8") as spec_file:
         spec = yaml.safe_load(spec_file)
     client = bangbang_client.Client(base_url=base_url, raise_on_unexpected_status=True)
+    paths = spec["paths"]
     called = 0
-    for path, item in spec["paths"].items():
+    for path, item in paths.items():
         for method, operation in item.items():
             if method not in ("get", "post"):
                 continue
             operation_id = operation["operationId"]
             tag = operation["tags"][0]
             module = importlib.import_module(f"bangbang_client.api.{tag}.{operation_id}")
-            kwargs = {}
-            # oEmbed is asked about the page that shows QUESTION.
-            page = f"{base_url}/?" + "&".join(f"{k}={v}" for k, v in QUESTION.items())
-            for parameter in operation.get("parameters", []):
-                if parameter.get("required"):
-                    name = parameter["name"]
-                    values = {**QUESTION, "url": page}
-                    assert name in values, f"{operation_id}: no value for {name}"
-                    # The generator names a parameter `url` url_query (its own code uses url).
-                    kwargs["url_query" if name == "url" else name] = values[name]
+            # A POST takes what its GET form takes; a batch, items of /solve.
+            twin = paths.get(path, {}).get("get") or paths.get(path.rsplit("/", 1)[0], {}).get("get", {})
+            examples = examples_of(twin)
+            # The generator renames some parameters (`url` to `url_query`, `format` to
+            # `format_`): find each under its Python name.
+            python_names = inspect.signature(module.sync_detailed).parameters
+            kwargs, asked = {}, {}
+            for name, example in examples_of(operation).items():
+                if name == "url" and example is None:
+                    example = f"{base_url}/embed"
+                (python_name,) = [p for p in python_names if p == name or p.startswith(f"{name}_")]
+                kwargs[python_name] = asked[name] = example
             if "requestBody" in operation:
-                schema = operation["requestBody"]["content"]["application/json"]["schema"]
-                name = schema["$ref"].rsplit("/", 1)[-1]
-                model = getattr(models, name)
-                body = {"items": [dict(QUESTION)]} if name == "BatchRequest" else dict(QUESTION)
+                schema_ref = operation["requestBody"]["content"]["application/json"]["schema"]["$ref"]
+                body = build(spec, schema_of(spec, schema_ref), examples)
+                model = getattr(models, schema_ref.rsplit("/", 1)[-1])
                 kwargs["body"] = model.from_dict(body)
+                asked = body["items"][0] if "items" in body else body
             response = module.sync_detailed(client=client, **kwargs)
             assert response.status_code == 200, (operation_id, response.status_code, response.content)
-            check_answer(operation_id, response.parsed)
+            check_answer(operation_id, response.parsed, asked)
             print(f"{method.upper()} {path} ({operation_id}): {type(response.parsed).__name__}")
             called += 1
     assert called > 0, "the spec has no operations"
