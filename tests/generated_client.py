@@ -47,6 +47,9 @@ def build(spec, schema, examples):
         prop = schema["properties"][name]
         if prop.get("type") == "array" and "$ref" in prop.get("items", {}):
             value[name] = [build(spec, schema_of(spec, prop["items"]["$ref"]), examples)]
+        elif prop.get("type") == "array" and name == "items":
+            # A batch's items are any values (each is checked on its own): ask one /solve body.
+            value[name] = [build(spec, schema_of(spec, "#/components/schemas/SolveRequest"), examples)]
         else:
             assert examples.get(name) is not None, f"no example for {name}"
             value[name] = examples[name]
