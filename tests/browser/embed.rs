@@ -322,3 +322,35 @@ async fn embed_js_mounts_the_frame_and_reports_state_and_errors() {
     })
     .await;
 }
+
+#[tokio::test(flavor = "multi_thread", worker_threads = 2)]
+async fn the_embed_page_has_no_serious_axe_findings_at_desktop_or_phone_width() {
+    let Some(axe) = crate::axe::axe_source() else {
+        return;
+    };
+    with_page(|page| async move {
+        let mut all = Vec::new();
+        // The frame sizes a teacher uses, and the two devices of the other pages.
+        let sizes = [("frame", 800, 600, false)]
+            .into_iter()
+            .chain(crate::axe::VIEWPORTS);
+        for (device, width, height, mobile) in sizes {
+            crate::axe::set_viewport(&page, width, height, mobile).await;
+            let ready = "Number(document.documentElement.dataset.renderCount || 0) > 0 \
+                 && document.querySelector('[data-result=\"t_final\"]').textContent.endsWith(' s')";
+            let findings =
+                crate::axe::axe_findings(&page, &axe, "/embed?x0=-6&v0=3&u_max=2", ready).await;
+            all.extend(
+                findings
+                    .into_iter()
+                    .map(|f| json!({ "device": device, "finding": f })),
+            );
+        }
+        assert_eq!(
+            all,
+            Vec::<Value>::new(),
+            "serious or critical axe findings on /embed"
+        );
+    })
+    .await;
+}
