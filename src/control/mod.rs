@@ -7,6 +7,7 @@
 //! degenerate cases); [`Solution::state_at`] and [`Solution::sample`] evaluate it.
 //! [`jerk`] is the jerk-limited problem (the triple integrator), in the same style.
 
+pub mod compare;
 mod dd;
 pub mod general;
 pub mod jerk;

@@ -1,0 +1,295 @@
+//! The other criteria at a chosen duration (`bangbang::control::compare`): every
+//! schedule, integrated here on its own, reaches the target at rest at T within the
+//! bounds; each is the least of the three on its own criterion; known closed forms from
+//! the textbook cases; and the limits T → t_min. The discretized optima (an LP and a QP)
+//! are in `tests/compare_oracle.rs`.
+
+use bangbang::control::compare::{CompareError, Comparison, LinearArc, Schedule, compare};
+use bangbang::control::{ControlBounds, Field, PhaseState, Problem, VelocityLimits};
+use proptest::prelude::*;
+
+fn problem(x0: f64, v0: f64, u_min: f64, u_max: f64, x_target: f64) -> Problem {
+    Problem::general(
+        PhaseState::start(x0, v0).expect("finite"),
+        PhaseState::target(x_target, 0.0).expect("finite"),
+        ControlBounds::new(u_min, u_max).expect("valid bounds"),
+        None,
+    )
+    .expect("valid")
+}
+
+/// The state after an arc, by the polynomial of a control linear in t, from the arc's
+/// own start (not the library's integrator).
+fn integrate(arc: &LinearArc) -> (f64, f64) {
+    let h = arc.t_end - arc.t_start;
+    let (p, q) = (arc.u_start, arc.u_end);
+    let k = if h > 0.0 { (q - p) / h } else { 0.0 };
+    (
+        arc.x_start + arc.v_start * h + p * h * h / 2.0 + k * h * h * h / 6.0,
+        arc.v_start + p * h + k * h * h / 2.0,
+    )
+}
+
+/// Scales for the tolerances: the distances and speeds the problem can involve.
+fn scales(problem: &Problem, duration: f64) -> (f64, f64) {
+    let u = problem.u_max().max(-problem.u_min());
+    let v = problem.v0().abs() + u * duration;
+    let x = problem.x0().abs() + problem.target().x().abs() + v * duration;
+    (x, v)
+}
+
+/// Contiguous arcs over [0, T] from the start, each ending where its own integration
+/// does, the last at the target at rest, and every control within the bounds.
+fn check_schedule(problem: &Problem, duration: f64, schedule: &Schedule) {
+    let name = schedule.criterion().name();
+    let (x_scale, v_scale) = scales(problem, duration);
+    let (x_tol, v_tol) = (1e-10 * x_scale, 1e-10 * v_scale);
+    let arcs = schedule.arcs();
+    assert!(!arcs.is_empty(), "{name}: no arcs");
+    assert_eq!(arcs[0].t_start, 0.0, "{name}");
+    assert_eq!(arcs.last().map(|arc| arc.t_end), Some(duration), "{name}");
+    let (mut x, mut v) = (problem.x0(), problem.v0());
+    let mut t = 0.0;
+    for arc in arcs {
+        assert_eq!(arc.t_start, t, "{name}: contiguous");
+        assert!(arc.t_end > arc.t_start, "{name}: {arc:?} has no length");
+        assert!(
+            (arc.x_start - x).abs() <= x_tol && (arc.v_start - v).abs() <= v_tol,
+            "{name}: {arc:?} does not start where the previous ended ({x}, {v})"
+        );
+        for u in [arc.u_start, arc.u_end] {
+            assert!(
+                problem.u_min() <= u && u <= problem.u_max(),
+                "{name}: u = {u} out of bounds"
+            );
+        }
+        (x, v) = integrate(arc);
+        assert!(
+            (arc.x_end - x).abs() <= x_tol && (arc.v_end - v).abs() <= v_tol,
+            "{name}: {arc:?} integrates to ({x}, {v})"
+        );
+        t = arc.t_end;
+    }
+    assert!(
+        (x - problem.target().x()).abs() <= x_tol && v.abs() <= v_tol,
+        "{name}: ends at ({x}, {v}), not at the target"
+    );
+    assert!(schedule.t_final() <= duration, "{name}");
+    assert!(schedule.peak_u() <= problem.u_max().max(-problem.u_min()));
+}
+
+fn check_comparison(problem: &Problem, comparison: &Comparison) {
+    let duration = comparison.duration;
+    for schedule in comparison.schedules() {
+        check_schedule(problem, duration, schedule);
+    }
+    // A schedule meets the target only to rounding, δ ≈ ε·X. A start within δ of the
+    // curve through the target is solved as the side it is on, and undoing an
+    // overshoot of δ takes a detour of about τ = 2√(2δ/u) s at full effort: a schedule
+    // that misses by δ instead may save up to u·τ of fuel and u²·τ of energy. That
+    // (plus 1e-9 relative) is the tolerance of the comparisons.
+    let u = problem.u_max().max(-problem.u_min());
+    let (x_scale, _) = scales(problem, duration);
+    let tau = 2.0 * (2.0 * 8.0 * f64::EPSILON * x_scale / u).sqrt();
+    let fuel = comparison.min_fuel.fuel();
+    let energy = comparison.min_energy.energy();
+    for other in comparison.schedules() {
+        assert!(
+            fuel <= other.fuel() * (1.0 + 1e-9) + u * tau,
+            "min_fuel's fuel {fuel} > {}'s {}",
+            other.criterion().name(),
+            other.fuel()
+        );
+        assert!(
+            energy <= other.energy() * (1.0 + 1e-9) + u * u * tau,
+            "min_energy's energy {energy} > {}'s {}",
+            other.criterion().name(),
+            other.energy()
+        );
+    }
+    assert_eq!(comparison.time_optimal.t_final(), comparison.t_min);
+    // Whatever the criterion, the velocity must change by v0: ∫|u| ≥ |v0|, to the
+    // rounding of the arcs' instants (a few ε·T each, at full effort).
+    assert!(fuel >= problem.v0().abs() - 16.0 * f64::EPSILON * duration * u);
+}
+
+#[test]
+fn rest_to_rest_matches_the_textbook_closed_forms() {
+    // From rest to rest over d in T under |u| ≤ a (Bryson and Ho, Applied Optimal
+    // Control, §3.9 and §7.x): without saturation the least energy is 12·d²/T³; the
+    // least fuel coasts at w = (aT − √(a²T² − 4ad))/2 and costs 2w.
+    for (d, a, duration) in [(10.0, 1.0, 10.0), (3.0, 2.0, 4.0), (1.0, 5.0, 1.5)] {
+        let problem = problem(0.0, 0.0, -a, a, d);
+        let comparison = compare(&problem, duration).expect("long enough");
+        check_comparison(&problem, &comparison);
+        let peak = 6.0 * d / (duration * duration);
+        if peak <= a {
+            let energy = 12.0 * d * d / duration.powi(3);
+            assert!((comparison.min_energy.energy() - energy).abs() <= 1e-12 * energy);
+            assert!((comparison.min_energy.peak_u() - peak).abs() <= 1e-12 * peak);
+        }
+        let w = (a * duration - (a * a * duration * duration - 4.0 * a * d).sqrt()) / 2.0;
+        let fuel = comparison.min_fuel.fuel();
+        assert!(
+            (fuel - 2.0 * w).abs() <= 1e-12 * fuel,
+            "{fuel} vs {}",
+            2.0 * w
+        );
+    }
+}
+
+#[test]
+fn a_duration_below_the_minimum_time_is_refused_with_the_minimum() {
+    let problem = problem(8.0, 2.0, -3.0, 3.0, 0.0);
+    // t_min = (2 + 2√26)/3 (the worked example of the solver's documentation).
+    let t_min = (2.0 + 2.0 * 26f64.sqrt()) / 3.0;
+    match compare(&problem, 4.0) {
+        Err(CompareError::Duration {
+            duration,
+            t_min: got,
+        }) => {
+            assert_eq!(duration, 4.0);
+            assert!((got - t_min).abs() < 1e-12);
+        }
+        other => panic!("expected a duration error, got {other:?}"),
+    }
+    for bad in [f64::NAN, f64::INFINITY, -1.0] {
+        assert!(matches!(
+            compare(&problem, bad),
+            Err(CompareError::Duration { .. })
+        ));
+    }
+}
+
+#[test]
+fn velocity_limits_and_a_moving_target_are_named_as_unsupported() {
+    let start = PhaseState::start(1.0, 0.0).expect("finite");
+    let bounds = ControlBounds::new(-1.0, 1.0).expect("valid");
+    let limited = Problem::general(
+        start,
+        PhaseState::ORIGIN,
+        bounds,
+        Some(VelocityLimits::new(-1.0, 1.0).expect("valid")),
+    )
+    .expect("valid");
+    let err = compare(&limited, 10.0).expect_err("unsupported");
+    assert_eq!(err, CompareError::Unsupported { field: Field::VMax });
+    let moving = Problem::general(
+        start,
+        PhaseState::target(0.0, 0.5).expect("finite"),
+        bounds,
+        None,
+    )
+    .expect("valid");
+    let err = compare(&moving, 10.0).expect_err("unsupported");
+    assert_eq!(err.field(), Some("v_target"));
+}
+
+#[test]
+fn at_the_target_every_schedule_rests() {
+    let problem = problem(2.0, 0.0, -1.0, 1.0, 2.0);
+    let comparison = compare(&problem, 3.0).expect("any duration");
+    assert_eq!(comparison.t_min, 0.0);
+    for schedule in comparison.schedules() {
+        check_schedule(&problem, 3.0, schedule);
+        assert_eq!((schedule.fuel(), schedule.energy()), (0.0, 0.0));
+        assert_eq!(schedule.t_final(), 0.0);
+    }
+}
+
+#[test]
+fn at_the_minimum_time_all_three_are_the_bang_bang_schedule() {
+    for (x0, v0, u_min, u_max, xt) in [
+        (8.0, 2.0, -3.0, 3.0, 0.0),
+        (0.0, 0.0, -1.0, 2.0, 10.0),
+        (-3.0, 4.0, -0.5, 1.5, 1.0),
+        (5.0, -1.0, -2.0, 1.0, -4.0),
+    ] {
+        let problem = problem(x0, v0, u_min, u_max, xt);
+        let t_min = compare(&problem, 1e9).expect("long enough").t_min;
+        let comparison = compare(&problem, t_min).expect("t_min is enough");
+        check_comparison(&problem, &comparison);
+        let optimal = &comparison.time_optimal;
+        for schedule in [&comparison.min_fuel, &comparison.min_energy] {
+            let name = schedule.criterion().name();
+            assert!((schedule.fuel() - optimal.fuel()).abs() <= 1e-6 * optimal.fuel());
+            assert!((schedule.energy() - optimal.energy()).abs() <= 1e-6 * optimal.energy());
+            assert!(
+                (schedule.peak_u() - optimal.peak_u()).abs() <= 1e-9 * optimal.peak_u(),
+                "{name}"
+            );
+        }
+    }
+}
+
+#[test]
+fn minimum_energy_is_not_bang_bang_and_tends_to_it_as_the_time_shrinks() {
+    let problem = problem(0.0, 0.0, -1.0, 1.0, 10.0);
+    let t_min = 2.0 * 10f64.sqrt();
+    let mut previous_energy = f64::INFINITY;
+    let mut previous_peak = 0.0;
+    for factor in [3.0, 2.0, 1.5, 1.2, 1.05, 1.01, 1.0001, 1.0] {
+        let comparison = compare(&problem, t_min * factor).expect("long enough");
+        check_comparison(&problem, &comparison);
+        let schedule = &comparison.min_energy;
+        // Less time costs more energy and needs a larger peak.
+        assert!(schedule.energy() >= previous_energy * (1.0 - 1e-12) || factor == 3.0);
+        assert!(schedule.peak_u() >= previous_peak);
+        previous_energy = schedule.energy();
+        previous_peak = schedule.peak_u();
+        // A ramp (u strictly between the bounds on an arc of positive length) unless
+        // the time is the minimum.
+        let ramps = schedule.arcs().iter().any(|arc| arc.u_start != arc.u_end);
+        assert_eq!(ramps, factor > 1.0, "at {factor}·t_min");
+    }
+    assert_eq!(previous_peak, 1.0);
+}
+
+#[test]
+fn a_start_on_its_braking_parabola_given_more_time_brakes_then_rests() {
+    // x0 = −v0²/(2b): braking at once reaches the target in v0/b; the least fuel is v0,
+    // which braking at once spends (one of many least-fuel schedules).
+    let problem = problem(-2.0, 2.0, -1.0, 3.0, 0.0);
+    let comparison = compare(&problem, 5.0).expect("long enough");
+    check_comparison(&problem, &comparison);
+    assert!((comparison.min_fuel.fuel() - 2.0).abs() < 1e-12);
+    assert!((comparison.t_min - 2.0).abs() < 1e-12);
+}
+
+proptest! {
+    #![proptest_config(ProptestConfig::with_cases(4000))]
+
+    #[test]
+    fn every_schedule_reaches_the_target_within_the_bounds_and_wins_its_own_criterion(
+        x0 in -50.0..50.0f64,
+        v0 in -10.0..10.0f64,
+        x_target in -50.0..50.0f64,
+        u_max in 0.1..10.0f64,
+        u_min in -10.0..-0.1f64,
+        factor in prop_oneof![Just(1.0), 1.0..1.000_000_01f64, 1.0..1.001f64, 1.0..4.0f64, 4.0..100.0f64],
+        on_curve in prop_oneof![Just(false), Just(false), Just(true)],
+    ) {
+        // A start on the curve through the target: braking (v0 > 0) or pushing (v0 < 0)
+        // straight into it, one arc.
+        let x0 = if on_curve {
+            let u = if v0 > 0.0 { -u_min } else { -u_max };
+            x_target - v0 * v0.abs() / (2.0 * u)
+        } else {
+            x0
+        };
+        let problem = problem(x0, v0, u_min, u_max, x_target);
+        let t_min = match compare(&problem, f64::INFINITY) {
+            Err(CompareError::Duration { t_min, .. }) => t_min,
+            other => panic!("an infinite duration is refused, got {other:?}"),
+        };
+        let duration = if t_min == 0.0 { factor } else { t_min * factor };
+        let comparison = compare(&problem, duration).expect("long enough");
+        check_comparison(&problem, &comparison);
+        let samples = comparison.min_energy.sample(50);
+        prop_assert!(samples.t.windows(2).all(|pair| pair[0] < pair[1]));
+        prop_assert_eq!(samples.t.last().copied(), Some(duration));
+        for arc in &comparison.min_energy.arcs()[1..] {
+            prop_assert!(samples.t.contains(&arc.t_start));
+        }
+    }
+}
