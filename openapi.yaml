@@ -9,6 +9,244 @@ info:
     name: MIT OR Apache-2.0
   version: 0.1.0
 paths:
+  /compare:
+    get:
+      tags:
+      - solver
+      summary: Compare criteria by query string.
+      description: |-
+        At a chosen duration T ≥ t_min, three schedules from (x0, v0) to rest at x_target
+        under u_min ≤ u ≤ u_max: the time-optimal one (bang-bang, then rest), the least fuel
+        ∫|u| dt (bang-off-bang) and the least energy ∫u² dt (u linear in t, clipped by the
+        bounds: not bang-bang). Each is sampled over [0, T] with its arcs and its costs.
+      operationId: compare_get
+      parameters:
+      - name: x0
+        in: query
+        description: Initial position x0 (m).
+        required: true
+        schema:
+          type: number
+          format: double
+          maximum: 1000000000000
+          minimum: -1000000000000
+        example: 8.0
+      - name: v0
+        in: query
+        description: Initial velocity v0 (m/s).
+        required: true
+        schema:
+          type: number
+          format: double
+          maximum: 1000000000000
+          minimum: -1000000000000
+        example: 2.0
+      - name: u_max
+        in: query
+        description: 'Upper control bound u_max (m/s²): the largest push, > 0.'
+        required: true
+        schema:
+          type: number
+          format: double
+          maximum: 1000000000000
+          minimum: 1.0e-12
+        example: 3.0
+      - name: u_min
+        in: query
+        description: 'Lower control bound u_min (m/s²), < 0: the strongest push the other way. Absent: −u_max (symmetric bounds).'
+        required: false
+        schema:
+          type: number
+          format: double
+          maximum: -1.0e-12
+          minimum: -1000000000000
+      - name: x_target
+        in: query
+        description: Target position (m).
+        required: false
+        schema:
+          type: number
+          format: double
+          default: 0.0
+          maximum: 1000000000000
+          minimum: -1000000000000
+      - name: v_target
+        in: query
+        description: 'Target velocity (m/s): the criteria are compared for a target at rest, so any value but 0 is refused (422 naming v_target).'
+        required: false
+        schema:
+          type: number
+          format: double
+          default: 0.0
+          maximum: 1000000000000
+          minimum: -1000000000000
+      - name: v_max
+        in: query
+        description: 'Not supported by /compare: the criteria are compared without velocity limits, and any value is refused (422 naming v_max). Absent: no velocity limit, the only case /compare answers.'
+        required: false
+        schema:
+          type: number
+          format: double
+          maximum: 1000000000000
+          minimum: 1.0e-12
+      - name: v_min
+        in: query
+        description: 'Not supported by /compare: the criteria are compared without velocity limits, and any value is refused (422 naming v_min). Absent: no velocity limit, the only case /compare answers.'
+        required: false
+        schema:
+          type: number
+          format: double
+          maximum: -1.0e-12
+          minimum: -1000000000000
+      - name: duration
+        in: query
+        description: 'The duration T (s): every schedule ends at the target at rest at T. At least the minimum time t_min; a shorter one is refused (422 naming duration, with t_min in the detail).'
+        required: true
+        schema:
+          type: number
+          format: double
+          maximum: 1000000000000
+          minimum: 1.0e-12
+        example: 6.0
+      - name: samples
+        in: query
+        description: Number of evenly spaced samples of each schedule over [0, duration]; every arc boundary (each switch instant) is added when it is not one of them.
+        required: false
+        schema:
+          type: integer
+          default: 200
+          maximum: 10000
+          minimum: 2
+      responses:
+        '200':
+          description: The three schedules
+          headers:
+            Cache-Control:
+              schema:
+                type: string
+              description: '`public, max-age=N`, N the server''s `--cache-max-age` (a day unless configured), or `no-cache` when that is 0'
+            ETag:
+              schema:
+                type: string
+              description: 'A strong tag of this answer: the XXH3-128 hash of its uncompressed body, in hex, quoted; with `-br` or `-gzip` inside the quotes when the body is so encoded. Send it back in `If-None-Match` to be answered 304 while the answer is unchanged.'
+          content:
+            application/json:
+              schema:
+                $ref: '#/components/schemas/Comparison'
+        '304':
+          description: 'Not Modified: `If-None-Match` lists this answer''s current ETag; no body'
+          headers:
+            Cache-Control:
+              schema:
+                type: string
+              description: '`public, max-age=N`, N the server''s `--cache-max-age` (a day unless configured), or `no-cache` when that is 0'
+            ETag:
+              schema:
+                type: string
+              description: 'A strong tag of this answer: the XXH3-128 hash of its uncompressed body, in hex, quoted; with `-br` or `-gzip` inside the quotes when the body is so encoded. Send it back in `If-None-Match` to be answered 304 while the answer is unchanged.'
+        '400':
+          description: Malformed query, duplicate or unknown parameter
+          content:
+            application/problem+json:
+              schema:
+                $ref: '#/components/schemas/Problem'
+        '422':
+          description: Missing, mistyped or out-of-range parameter; a duration below the minimum time (naming duration, with t_min in the detail); v_target other than 0, or a velocity limit (naming it)
+          content:
+            application/problem+json:
+              schema:
+                $ref: '#/components/schemas/Problem'
+        '429':
+          description: Too many requests from this client address; only when the server runs with --rate-limit
+          headers:
+            Retry-After:
+              schema:
+                type: integer
+                minimum: 1
+              description: Seconds to wait before retrying
+          content:
+            application/problem+json:
+              schema:
+                $ref: '#/components/schemas/Problem'
+        '503':
+          description: The server is at capacity or the request took too long; retry later
+          headers:
+            Retry-After:
+              schema:
+                type: integer
+                minimum: 1
+              description: Seconds to wait before retrying
+          content:
+            application/problem+json:
+              schema:
+                $ref: '#/components/schemas/Problem'
+    post:
+      tags:
+      - solver
+      summary: Compare criteria by JSON body.
+      description: Same parameters and rules as the GET form, as one JSON object.
+      operationId: compare_post
+      requestBody:
+        content:
+          application/json:
+            schema:
+              $ref: '#/components/schemas/CompareRequest'
+        required: true
+      responses:
+        '200':
+          description: The three schedules
+          content:
+            application/json:
+              schema:
+                $ref: '#/components/schemas/Comparison'
+        '400':
+          description: Malformed JSON, duplicate or unknown parameter
+          content:
+            application/problem+json:
+              schema:
+                $ref: '#/components/schemas/Problem'
+        '413':
+          description: Body larger than 16 KiB
+          content:
+            application/problem+json:
+              schema:
+                $ref: '#/components/schemas/Problem'
+        '415':
+          description: Body not sent as application/json
+          content:
+            application/problem+json:
+              schema:
+                $ref: '#/components/schemas/Problem'
+        '422':
+          description: Missing, mistyped or out-of-range parameter; a duration below the minimum time (naming duration, with t_min in the detail); v_target other than 0, or a velocity limit (naming it)
+          content:
+            application/problem+json:
+              schema:
+                $ref: '#/components/schemas/Problem'
+        '429':
+          description: Too many requests from this client address; only when the server runs with --rate-limit
+          headers:
+            Retry-After:
+              schema:
+                type: integer
+                minimum: 1
+              description: Seconds to wait before retrying
+          content:
+            application/problem+json:
+              schema:
+                $ref: '#/components/schemas/Problem'
+        '503':
+          description: The server is at capacity or the request took too long; retry later
+          headers:
+            Retry-After:
+              schema:
+                type: integer
+                minimum: 1
+              description: Seconds to wait before retrying
+          content:
+            application/problem+json:
+              schema:
+                $ref: '#/components/schemas/Problem'
   /healthz:
     get:
       tags:
@@ -1602,6 +1840,130 @@ components:
       - on_curve
       - above_curve
       - below_curve
+    CompareRequest:
+      type: object
+      required:
+      - x0
+      - v0
+      - u_max
+      - duration
+      properties:
+        duration:
+          type: number
+          format: double
+          description: 'The duration T (s): every schedule ends at the target at rest at T. At least the minimum time t_min; a shorter one is refused (422 naming duration, with t_min in the detail).'
+          examples:
+          - 6.0
+          maximum: 1000000000000
+          minimum: 1.0e-12
+        samples:
+          type: integer
+          description: Number of evenly spaced samples of each schedule over [0, duration]; every arc boundary (each switch instant) is added when it is not one of them.
+          default: 200
+          maximum: 10000
+          minimum: 2
+        u_max:
+          type: number
+          format: double
+          description: 'Upper control bound u_max (m/s²): the largest push, > 0.'
+          examples:
+          - 3.0
+          maximum: 1000000000000
+          minimum: 1.0e-12
+        u_min:
+          type: number
+          format: double
+          description: 'Lower control bound u_min (m/s²), < 0: the strongest push the other way. Absent: −u_max (symmetric bounds).'
+          maximum: -1.0e-12
+          minimum: -1000000000000
+        v0:
+          type: number
+          format: double
+          description: Initial velocity v0 (m/s).
+          examples:
+          - 2.0
+          maximum: 1000000000000
+          minimum: -1000000000000
+        v_max:
+          type: number
+          format: double
+          description: 'Not supported by /compare: the criteria are compared without velocity limits, and any value is refused (422 naming v_max). Absent: no velocity limit, the only case /compare answers.'
+          maximum: 1000000000000
+          minimum: 1.0e-12
+        v_min:
+          type: number
+          format: double
+          description: 'Not supported by /compare: the criteria are compared without velocity limits, and any value is refused (422 naming v_min). Absent: no velocity limit, the only case /compare answers.'
+          maximum: -1.0e-12
+          minimum: -1000000000000
+        v_target:
+          type: number
+          format: double
+          description: 'Target velocity (m/s): the criteria are compared for a target at rest, so any value but 0 is refused (422 naming v_target).'
+          default: 0.0
+          maximum: 1000000000000
+          minimum: -1000000000000
+        x0:
+          type: number
+          format: double
+          description: Initial position x0 (m).
+          examples:
+          - 8.0
+          maximum: 1000000000000
+          minimum: -1000000000000
+        x_target:
+          type: number
+          format: double
+          description: Target position (m).
+          default: 0.0
+          maximum: 1000000000000
+          minimum: -1000000000000
+      additionalProperties: false
+    Comparison:
+      type: object
+      description: The inputs echoed, the minimum time, and the three schedules.
+      required:
+      - x0
+      - v0
+      - u_max
+      - u_min
+      - x_target
+      - v_target
+      - duration
+      - samples
+      - t_min
+      - schedules
+      properties:
+        duration:
+          type: number
+          format: double
+        samples:
+          type: integer
+          minimum: 0
+        schedules:
+          $ref: '#/components/schemas/Schedules'
+        t_min:
+          type: number
+          format: double
+          description: 'The minimum time (s): no schedule reaches the target sooner.'
+        u_max:
+          type: number
+          format: double
+        u_min:
+          type: number
+          format: double
+        v0:
+          type: number
+          format: double
+        v_target:
+          type: number
+          format: double
+        x0:
+          type: number
+          format: double
+        x_target:
+          type: number
+          format: double
     ControllerName:
       type: string
       description: The controller driving the plant; default `switching_curve`.
@@ -1918,6 +2280,48 @@ components:
           maximum: 1000000000000
           minimum: -1000000000000
       additionalProperties: false
+    LinearArc:
+      type: object
+      description: |-
+        A piece of a schedule on which u is linear in t: with τ = t − t_start and
+        k = (u_end − u_start)/(t_end − t_start), u = u_start + k·τ,
+        v = v_start + u_start·τ + k·τ²/2, x = x_start + v_start·τ + u_start·τ²/2 + k·τ³/6.
+      required:
+      - u_start
+      - u_end
+      - t_start
+      - t_end
+      - x_start
+      - v_start
+      - x_end
+      - v_end
+      properties:
+        t_end:
+          type: number
+          format: double
+        t_start:
+          type: number
+          format: double
+        u_end:
+          type: number
+          format: double
+          description: 'The control at t_end (m/s²): equal to u_start on a bang, a coast or a rest.'
+        u_start:
+          type: number
+          format: double
+          description: The control at t_start (m/s²).
+        v_end:
+          type: number
+          format: double
+        v_start:
+          type: number
+          format: double
+        x_end:
+          type: number
+          format: double
+        x_start:
+          type: number
+          format: double
     Oembed:
       type: object
       description: An oEmbed 1.0 `rich` response.
@@ -1989,6 +2393,88 @@ components:
           type: string
           description: A URI reference that identifies the problem class, e.g. `/problems/out-of-range`.
           example: /problems/out-of-range
+    Schedule:
+      type: object
+      description: 'One schedule over [0, duration]: columns of equal length, its arcs and its costs.'
+      required:
+      - t
+      - x
+      - v
+      - u
+      - t_final
+      - fuel
+      - energy
+      - peak_u
+      - arcs
+      - method
+      properties:
+        arcs:
+          type: array
+          items:
+            $ref: '#/components/schemas/LinearArc'
+          description: Contiguous arcs from 0 to duration, u linear in t on each.
+        energy:
+          type: number
+          format: double
+          description: ∫u² dt over [0, duration] (m²/s³).
+        fuel:
+          type: number
+          format: double
+          description: ∫|u| dt over [0, duration] (m/s).
+        method:
+          type: string
+          description: How the schedule was computed, in a few words.
+        peak_u:
+          type: number
+          format: double
+          description: The largest |u| (m/s²).
+        t:
+          type: array
+          items:
+            type: number
+            format: double
+          description: Times (s), from 0 to duration, ascending, every arc boundary included.
+        t_final:
+          type: number
+          format: double
+          description: When the target is reached (s); a schedule that arrives early rests there.
+        u:
+          type: array
+          items:
+            type: number
+            format: double
+          description: |-
+            Control at each time (m/s²): at an arc boundary the next arc's, at duration the
+            last arc's final value.
+        v:
+          type: array
+          items:
+            type: number
+            format: double
+          description: Velocity at each time (m/s); the last is 0.
+        x:
+          type: array
+          items:
+            type: number
+            format: double
+          description: Position at each time (m); the last is the target.
+    Schedules:
+      type: object
+      description: The three schedules, each the least of the three on its own criterion.
+      required:
+      - time_optimal
+      - min_fuel
+      - min_energy
+      properties:
+        min_energy:
+          $ref: '#/components/schemas/Schedule'
+          description: u linear in t where no bound is active, saturated where one is; the least ∫u² dt.
+        min_fuel:
+          $ref: '#/components/schemas/Schedule'
+          description: 'Bang-off-bang: full push, coast, full brake; the least ∫|u| dt.'
+        time_optimal:
+          $ref: '#/components/schemas/Schedule'
+          description: Bang-bang, arriving at t_min, then resting at the target.
     SimulateRequest:
       type: object
       required:

@@ -7,6 +7,8 @@ pub mod answers;
 pub mod assets;
 pub mod batch;
 pub mod cache;
+// The other criteria at a chosen duration (issue 9).
+pub mod compare;
 pub mod compression;
 pub mod docs;
 pub mod embed;
@@ -103,6 +105,8 @@ fn api() -> (Router, utoipa::openapi::OpenApi) {
         .merge(embed::router())
         .merge(simulate::router())
         .merge(jerk::router())
+        // /compare (issue 9)
+        .merge(compare::router())
         .routes(utoipa_axum::routes!(healthz))
         .split_for_parts();
     document_service_responses(&mut doc);

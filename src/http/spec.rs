@@ -610,13 +610,61 @@ pub static JERK_TRAJECTORY: Operation = Operation {
     ],
 };
 
+// ---- /compare (issue 9): the other criteria at a chosen duration. The problem's
+// parameters are those above; v_target and the velocity limits are stated again for
+// what /compare does with them.
+
+pub static COMPARE_V_TARGET: Spec = Spec {
+    description: "Target velocity (m/s): the criteria are compared for a target at rest, so any value but 0 is refused (422 naming v_target).",
+    ..V_TARGET
+};
+pub static COMPARE_V_MAX: Spec = Spec {
+    absent: Some("no velocity limit, the only case /compare answers"),
+    description: "Not supported by /compare: the criteria are compared without velocity limits, and any value is refused (422 naming v_max).",
+    ..V_MAX
+};
+pub static COMPARE_V_MIN: Spec = Spec {
+    absent: Some("no velocity limit, the only case /compare answers"),
+    description: "Not supported by /compare: the criteria are compared without velocity limits, and any value is refused (422 naming v_min).",
+    ..V_MIN
+};
+/// The duration of the comparison (not the simulation's [`DURATION`]).
+pub static COMPARE_DURATION: Spec = Spec::number("duration", BOUND_MIN, STATE_LIMIT)
+    .required()
+    .unit("s")
+    .describe("The duration T (s): every schedule ends at the target at rest at T. At least the minimum time t_min; a shorter one is refused (422 naming duration, with t_min in the detail).")
+    .example(6.0);
+pub static COMPARE_SAMPLES: Spec = Spec {
+    description: "Number of evenly spaced samples of each schedule over [0, duration]; every arc boundary (each switch instant) is added when it is not one of them.",
+    ..SAMPLES
+};
+
+pub static COMPARE: Operation = Operation {
+    name: "compare",
+    params: &[
+        &X0,
+        &V0,
+        &U_MAX,
+        &U_MIN,
+        &X_TARGET,
+        &COMPARE_V_TARGET,
+        &COMPARE_V_MAX,
+        &COMPARE_V_MIN,
+        &COMPARE_DURATION,
+        &COMPARE_SAMPLES,
+    ],
+};
+
+// ---- end of /compare.
+
 /// Every operation the page may call.
-pub static OPERATIONS: [&Operation; 5] = [
+pub static OPERATIONS: [&Operation; 6] = [
     &SOLVE,
     &TRAJECTORY,
     &SIMULATE,
     &JERK_SOLVE,
     &JERK_TRAJECTORY,
+    &COMPARE,
 ];
 
 /// The ES module served at `/js/spec.js`: `export const OPERATIONS = {solve: {x0:

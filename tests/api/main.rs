@@ -2,6 +2,7 @@
 
 mod batch;
 mod caching;
+mod compare;
 mod embed;
 mod errors;
 mod helpers;

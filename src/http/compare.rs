@@ -1,0 +1,232 @@
+//! `/compare`: the time-optimal, minimum-fuel and minimum-energy schedules at a chosen
+//! duration, side by side (see [`crate::control::compare`]).
+
+use super::error::{ApiError, ProblemBody, ProblemKind};
+use super::params::{FromJson, FromParams, FromQuery, Params};
+use super::solve::{documented_by_spec, json_response, problem_params};
+use super::spec::{self, Operation};
+use crate::control::Problem;
+use crate::control::compare::{self, Comparison, LinearArc, Schedule};
+use axum::response::Response;
+use serde::Serialize;
+use std::borrow::Cow;
+use utoipa::openapi::path::{Parameter, ParameterIn};
+use utoipa::openapi::{RefOr, schema::Schema};
+use utoipa::{IntoParams, PartialSchema, ToSchema};
+use utoipa_axum::router::OpenApiRouter;
+use utoipa_axum::routes;
+
+pub fn router() -> OpenApiRouter {
+    OpenApiRouter::new().routes(routes!(compare_get, compare_post))
+}
+
+/// The parameters of `/compare`: the problem, the duration and how to sample.
+#[derive(Debug, Clone, Copy)]
+pub struct CompareRequest {
+    pub problem: Problem,
+    pub duration: f64,
+    pub samples: usize,
+}
+
+impl FromParams for CompareRequest {
+    const OPERATION: &'static Operation = &spec::COMPARE;
+    fn from_params(params: &mut Params) -> Result<CompareRequest, ApiError> {
+        // The problem's names and ranges are those of /solve; what /compare refuses of
+        // them (a moving target, velocity limits) the core names.
+        let problem = problem_params(params)?;
+        let duration = params.number(&spec::COMPARE_DURATION)?;
+        let samples = params
+            .optional_count(&spec::COMPARE_SAMPLES)?
+            .unwrap_or_else(|| spec::count_default(&spec::COMPARE_SAMPLES));
+        Ok(CompareRequest {
+            problem,
+            duration,
+            samples: usize::try_from(samples).unwrap_or(usize::MAX),
+        })
+    }
+}
+documented_by_spec!(CompareRequest, "CompareRequest");
+
+/// A piece of a schedule on which u is linear in t: with τ = t − t_start and
+/// k = (u_end − u_start)/(t_end − t_start), u = u_start + k·τ,
+/// v = v_start + u_start·τ + k·τ²/2, x = x_start + v_start·τ + u_start·τ²/2 + k·τ³/6.
+#[derive(Debug, Serialize, ToSchema)]
+#[schema(as = LinearArc)]
+pub struct LinearArcBody {
+    /// The control at t_start (m/s²).
+    u_start: f64,
+    /// The control at t_end (m/s²): equal to u_start on a bang, a coast or a rest.
+    u_end: f64,
+    t_start: f64,
+    t_end: f64,
+    x_start: f64,
+    v_start: f64,
+    x_end: f64,
+    v_end: f64,
+}
+
+impl From<&LinearArc> for LinearArcBody {
+    fn from(arc: &LinearArc) -> LinearArcBody {
+        LinearArcBody {
+            u_start: arc.u_start,
+            u_end: arc.u_end,
+            t_start: arc.t_start,
+            t_end: arc.t_end,
+            x_start: arc.x_start,
+            v_start: arc.v_start,
+            x_end: arc.x_end,
+            v_end: arc.v_end,
+        }
+    }
+}
+
+/// One schedule over [0, duration]: columns of equal length, its arcs and its costs.
+#[derive(Debug, Serialize, ToSchema)]
+#[schema(as = Schedule)]
+pub struct ScheduleBody {
+    /// Times (s), from 0 to duration, ascending, every arc boundary included.
+    t: Vec<f64>,
+    /// Position at each time (m); the last is the target.
+    x: Vec<f64>,
+    /// Velocity at each time (m/s); the last is 0.
+    v: Vec<f64>,
+    /// Control at each time (m/s²): at an arc boundary the next arc's, at duration the
+    /// last arc's final value.
+    u: Vec<f64>,
+    /// When the target is reached (s); a schedule that arrives early rests there.
+    t_final: f64,
+    /// ∫|u| dt over [0, duration] (m/s).
+    fuel: f64,
+    /// ∫u² dt over [0, duration] (m²/s³).
+    energy: f64,
+    /// The largest |u| (m/s²).
+    peak_u: f64,
+    /// Contiguous arcs from 0 to duration, u linear in t on each.
+    arcs: Vec<LinearArcBody>,
+    /// How the schedule was computed, in a few words.
+    method: &'static str,
+}
+
+impl ScheduleBody {
+    fn new(schedule: &Schedule, samples: usize) -> ScheduleBody {
+        let columns = schedule.sample(samples);
+        ScheduleBody {
+            t: columns.t,
+            x: columns.x,
+            v: columns.v,
+            u: columns.u,
+            t_final: schedule.t_final(),
+            fuel: schedule.fuel(),
+            energy: schedule.energy(),
+            peak_u: schedule.peak_u(),
+            arcs: schedule.arcs().iter().map(LinearArcBody::from).collect(),
+            method: schedule.method(),
+        }
+    }
+}
+
+/// The three schedules, each the least of the three on its own criterion.
+#[derive(Debug, Serialize, ToSchema)]
+#[schema(as = Schedules)]
+pub struct SchedulesBody {
+    /// Bang-bang, arriving at t_min, then resting at the target.
+    time_optimal: ScheduleBody,
+    /// Bang-off-bang: full push, coast, full brake; the least ∫|u| dt.
+    min_fuel: ScheduleBody,
+    /// u linear in t where no bound is active, saturated where one is; the least ∫u² dt.
+    min_energy: ScheduleBody,
+}
+
+/// The inputs echoed, the minimum time, and the three schedules.
+#[derive(Debug, Serialize, ToSchema)]
+#[schema(as = Comparison)]
+pub struct ComparisonBody {
+    x0: f64,
+    v0: f64,
+    u_max: f64,
+    u_min: f64,
+    x_target: f64,
+    v_target: f64,
+    duration: f64,
+    samples: usize,
+    /// The minimum time (s): no schedule reaches the target sooner.
+    t_min: f64,
+    schedules: SchedulesBody,
+}
+
+impl ComparisonBody {
+    fn new(request: &CompareRequest, comparison: &Comparison) -> ComparisonBody {
+        let problem = &request.problem;
+        let schedule = |schedule| ScheduleBody::new(schedule, request.samples);
+        ComparisonBody {
+            x0: problem.x0(),
+            v0: problem.v0(),
+            u_max: problem.u_max(),
+            u_min: problem.u_min(),
+            x_target: problem.target().x(),
+            v_target: problem.target().v(),
+            duration: comparison.duration,
+            samples: request.samples,
+            t_min: comparison.t_min,
+            schedules: SchedulesBody {
+                time_optimal: schedule(&comparison.time_optimal),
+                min_fuel: schedule(&comparison.min_fuel),
+                min_energy: schedule(&comparison.min_energy),
+            },
+        }
+    }
+}
+
+fn compare_answer(request: &CompareRequest) -> Result<Response, ApiError> {
+    let comparison =
+        compare::compare(&request.problem, request.duration).map_err(|err| match err.field() {
+            Some(field) => ApiError::parameter(ProblemKind::OutOfRange, field, err.to_string()),
+            None => ApiError::new(ProblemKind::Unrepresentable, err.to_string()),
+        })?;
+    Ok(json_response(&ComparisonBody::new(request, &comparison)))
+}
+
+/// Compare criteria by query string.
+///
+/// At a chosen duration T ≥ t_min, three schedules from (x0, v0) to rest at x_target
+/// under u_min ≤ u ≤ u_max: the time-optimal one (bang-bang, then rest), the least fuel
+/// ∫|u| dt (bang-off-bang) and the least energy ∫u² dt (u linear in t, clipped by the
+/// bounds: not bang-bang). Each is sampled over [0, T] with its arcs and its costs.
+#[utoipa::path(
+    get,
+    path = "/compare",
+    tag = "solver",
+    params(CompareRequest),
+    responses(
+        (status = 200, description = "The three schedules", body = ComparisonBody),
+        (status = 400, description = "Malformed query, duplicate or unknown parameter", body = ProblemBody, content_type = "application/problem+json"),
+        (status = 422, description = "Missing, mistyped or out-of-range parameter; a duration below the minimum time (naming duration, with t_min in the detail); v_target other than 0, or a velocity limit (naming it)", body = ProblemBody, content_type = "application/problem+json"),
+    )
+)]
+pub async fn compare_get(
+    FromQuery(request): FromQuery<CompareRequest>,
+) -> Result<Response, ApiError> {
+    compare_answer(&request)
+}
+
+/// Compare criteria by JSON body.
+///
+/// Same parameters and rules as the GET form, as one JSON object.
+#[utoipa::path(
+    post,
+    path = "/compare",
+    tag = "solver",
+    request_body(content = CompareRequest, content_type = "application/json"),
+    responses(
+        (status = 200, description = "The three schedules", body = ComparisonBody),
+        (status = 400, description = "Malformed JSON, duplicate or unknown parameter", body = ProblemBody, content_type = "application/problem+json"),
+        (status = 413, description = "Body larger than 16 KiB", body = ProblemBody, content_type = "application/problem+json"),
+        (status = 415, description = "Body not sent as application/json", body = ProblemBody, content_type = "application/problem+json"),
+        (status = 422, description = "Missing, mistyped or out-of-range parameter; a duration below the minimum time (naming duration, with t_min in the detail); v_target other than 0, or a velocity limit (naming it)", body = ProblemBody, content_type = "application/problem+json"),
+    )
+)]
+pub async fn compare_post(
+    FromJson(request): FromJson<CompareRequest>,
+) -> Result<Response, ApiError> {
+    compare_answer(&request)
+}
