@@ -293,3 +293,42 @@ proptest! {
         }
     }
 }
+
+/// A magnitude spread over many decades, with either sign.
+fn wide(decades: f64) -> impl Strategy<Value = f64> {
+    (-decades..decades, any::<bool>()).prop_map(|(exponent, negative)| {
+        let magnitude = 10f64.powf(exponent);
+        if negative { -magnitude } else { magnitude }
+    })
+}
+
+proptest! {
+    #![proptest_config(ProptestConfig::with_cases(4000))]
+
+    #[test]
+    fn any_finite_input_is_answered_or_refused_never_with_a_panic_or_a_non_finite_number(
+        x0 in wide(150.0),
+        v0 in prop_oneof![Just(0.0), wide(150.0)],
+        x_target in prop_oneof![Just(0.0), wide(150.0)],
+        u_max in wide(100.0),
+        u_min in wide(100.0),
+        factor in prop_oneof![Just(1.0), 1.0..1.1f64, 1.0..1e6f64],
+    ) {
+        let problem = problem(x0, v0, -u_min.abs(), u_max.abs(), x_target);
+        let t_min = match compare(&problem, f64::INFINITY) {
+            Err(CompareError::Duration { t_min, .. }) => t_min,
+            Err(CompareError::Solve(_)) => return Ok(()),
+            other => panic!("an infinite duration is refused, got {other:?}"),
+        };
+        let duration = if t_min == 0.0 { factor } else { t_min * factor };
+        if let Ok(comparison) = compare(&problem, duration) {
+            for schedule in comparison.schedules() {
+                for value in [schedule.fuel(), schedule.energy(), schedule.peak_u(), schedule.t_final()] {
+                    prop_assert!(!value.is_nan(), "{}: {value}", schedule.criterion().name());
+                }
+                let samples = schedule.sample(20);
+                prop_assert!(samples.t.iter().chain(&samples.x).chain(&samples.v).all(|value| value.is_finite()));
+            }
+        }
+    }
+}

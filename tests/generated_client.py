@@ -71,6 +71,13 @@ def check_answer(operation_id, parsed, asked):
         else:
             got = parsed.results[0].solution.t_final
         assert math.isclose(got, expected, rel_tol=1e-12), (operation_id, got, expected)
+    if operation_id in ("compare_get", "compare_post"):
+        expected = t_final(asked["x0"], asked["v0"], asked["u_max"])
+        assert math.isclose(parsed.t_min, expected, rel_tol=1e-12), (operation_id, parsed.t_min)
+        schedules = parsed.schedules
+        for schedule in (schedules.time_optimal, schedules.min_fuel, schedules.min_energy):
+            assert schedule.t[-1] == asked["duration"], (operation_id, schedule.t[-1])
+            assert schedule.x[-1] == 0 and schedule.v[-1] == 0, (operation_id, schedule.x[-1])
 
 
 def main(spec_path, base_url):
