@@ -464,6 +464,8 @@ async fn input_to_repaint_time_and_the_longest_task_of_a_drag_are_measured() {
         };
         let (drawn_median, drawn_p90, moves) = stat("drawn");
         let (painted_median, painted_p90, _) = stat("frame");
+        let (any_median, any_p90, _) = stat("anyPhase");
+        let (any_drawn_median, any_drawn_p90, _) = stat("anyPhaseDrawn");
         let (fetch_median, fetch_p90, _) = stat("fetch");
         let (bytes_median, _, _) = stat("bytes");
         println!(
@@ -472,6 +474,10 @@ async fn input_to_repaint_time_and_the_longest_task_of_a_drag_are_measured() {
              of which the request: median {fetch_median:.1} ms, p90 {fetch_p90:.1} ms, \
              {bytes_median} bytes on the wire ({moves} moves, requests {})",
             measured["paths"]
+        );
+        println!(
+            "input at a random moment of the frame -> charts drawn: median {any_drawn_median:.1} ms, p90 {any_drawn_p90:.1} ms; \
+             -> results painted (the first frame after): median {any_median:.1} ms, p90 {any_p90:.1} ms"
         );
         println!(
             "3 s drag: {} frames, {} requests, {} repaints, longest task {} ms (long tasks: {}), longest frame gap {:.1} ms",
@@ -494,7 +500,9 @@ async fn input_to_repaint_time_and_the_longest_task_of_a_drag_are_measured() {
 }
 
 /// Runs in the page. Part 1: 60 single slider moves, each timed from the input event to the
-/// chart repaint (MutationObserver on data-render-count) and to the next animation frame.
+/// chart repaint (MutationObserver on data-render-count) and to the next animation frame; the
+/// input comes right after a frame starts, so the results can show one frame later at the
+/// earliest. Part 1b: 60 more, each at a random moment of its frame, as input from a hand is.
 /// Part 2: a 3-second drag with one input event per frame, watching long tasks, frame gaps and
 /// the requests for the ideal case (from Resource Timing) it caused.
 const MEASURE: &str = r#"
@@ -527,6 +535,25 @@ const done = arguments[arguments.length - 1];
     drawn.push((await painted) - start);
     await frame();
     nextFrame.push(performance.now() - start);
+  }
+  // The same moves with the input at a random moment of the frame, as a hand's input arrives:
+  // the results show in the first frame that starts after they are drawn.
+  const sleep = (ms) => new Promise((resolve) => setTimeout(resolve, ms));
+  const anyPhase = [];
+  const anyPhaseDrawn = [];
+  let seed = 12345;
+  const random = () => { seed = (seed * 1103515245 + 12345) % 2147483648; return seed / 2147483648; };
+  for (let k = 0; k < MOVES; k += 1) {
+    await frame();
+    await sleep(random() * 14);
+    const before = count();
+    const painted = repainted(before);
+    const start = performance.now();
+    slider.value = String((k % 2 ? 5 : -5) + k * 0.1);
+    slider.dispatchEvent(new Event('input', { bubbles: true }));
+    anyPhaseDrawn.push((await painted) - start);
+    await frame();
+    anyPhase.push(performance.now() - start);
   }
 
   const answers = performance.getEntriesByType('resource').filter(isAnswer);
@@ -566,7 +593,7 @@ const done = arguments[arguments.length - 1];
     if (fetches[i].startTime < fetches[i - 1].responseEnd - 0.5) overlapping += 1;
   }
   done({
-    drawn, frame: nextFrame, fetch: fetchTimes, bytes, paths: paths.join(' '), frames, requests: fetches.length, overlapping,
+    drawn, frame: nextFrame, anyPhase, anyPhaseDrawn, fetch: fetchTimes, bytes, paths: paths.join(' '), frames, requests: fetches.length, overlapping,
     repaints: count() - repaintsBefore,
     longTasks: longTasks.length,
     longestTask: longTasks.length ? Math.max(...longTasks) : '< 50 (none reported)',
