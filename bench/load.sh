@@ -119,12 +119,16 @@ say "$CONNECTIONS connections; closed loop $ROUNDS x $ROUND_SECONDS s, open loop
 printf '\n# %s, %s CPUs (%s), load average %s\n' "$(date -u +%FT%TZ)" "$cpus" \
   "$(lscpu | sed -n 's/^Model name: *//p' | head -1)" "$(cut -d' ' -f1-3 /proc/loadavg)"
 
-declare -A max_rps rounds errors
+# The server's CPU time (user + system, all threads) in clock ticks, from /proc.
+server_ticks() { awk '{ print $14 + $15 }' "/proc/$server_pid/stat"; }
+ticks_per_second="$(getconf CLK_TCK)"
+
+declare -A max_rps rounds errors cpu_us
 for entry in "${endpoints[@]}"; do
   endpoint="${entry%|*}" encoding="${entry##*|}"
   if [ "${endpoint#random:}" != "$endpoint" ]; then endpoint="${endpoint#random:}&x0=1"; fi
   curl -sf -o /dev/null -H "accept-encoding: $encoding" "$base$endpoint" # warm
-  max_rps["$entry"]=0 rounds["$entry"]="" errors["$entry"]=0
+  max_rps["$entry"]=0 rounds["$entry"]="" errors["$entry"]=0 cpu_us["$entry"]="float('inf')"
 done
 for round in $(seq "$ROUNDS"); do
   say "closed loop, round $round of $ROUNDS"
@@ -134,9 +138,15 @@ for round in $(seq "$ROUNDS"); do
     if [ "${endpoint#random:}" != "$endpoint" ]; then
       endpoint="${endpoint#random:}" script=(-s "$scratch_random_lua")
     fi
+    before="$(server_ticks)"
     "${on_load_cpus[@]}" wrk -t"$THREADS" -c"$CONNECTIONS" -d"${ROUND_SECONDS}s" "${script[@]}" \
       -H "accept-encoding: $encoding" "$base$endpoint" >"$scratch/wrk"
+    after="$(server_ticks)"
     rps="$(sed -n 's/^Requests\/sec: *\([0-9.]*\).*/\1/p' "$scratch/wrk")"
+    done_requests="$(sed -n 's/^ *\([0-9]*\) requests in .*/\1/p' "$scratch/wrk")"
+    # The server's own cost of one request, whatever the load generator could send: the
+    # least over the rounds (other work on the machine can only add to it).
+    cpu_us["$entry"]="$(python3 -c "print(min(${cpu_us[$entry]}, ($after - $before) / $ticks_per_second * 1e6 / max(1, ${done_requests:-0})))")"
     bad="$(sed -n 's/^ *Non-2xx or 3xx responses: *//p' "$scratch/wrk")"
     socket="$(sed -n 's/^ *Socket errors: *//p' "$scratch/wrk")"
     [ -z "$socket" ] || bad="${bad:-0} (socket errors: $socket)"
@@ -147,15 +157,21 @@ for round in $(seq "$ROUNDS"); do
 done
 printf '\n## Maximum throughput (wrk -t%s -c%s, %s rounds of %s s, best round)\n\n' \
   "$THREADS" "$CONNECTIONS" "$ROUNDS" "$ROUND_SECONDS"
-printf '| endpoint | Accept-Encoding | requests/s | ratio to /healthz | rounds | errors |\n'
-printf '| --- | --- | ---: | ---: | --- | ---: |\n'
+printf 'The last two columns are the server'"'"'s CPU time per request (user + system, all its threads,\n'
+printf 'from /proc) and /healthz'"'"'s divided by the row'"'"'s: the throughput ratio the server would reach\n'
+printf 'if it alone were the limit, whatever the load generator manages to send.\n\n'
+printf '| endpoint | Accept-Encoding | requests/s | ratio to /healthz | rounds | errors | server CPU µs/request | CPU ratio |\n'
+printf '| --- | --- | ---: | ---: | --- | ---: | ---: | ---: |\n'
 for entry in "${endpoints[@]}"; do
   endpoint="${entry%|*}" encoding="${entry##*|}" rps="${max_rps[$entry]}"
   # Each row against /healthz with the same Accept-Encoding (identity if none).
   reference="${max_rps[/healthz|$encoding]:-${max_rps[/healthz|identity]}}"
   ratio="$(python3 -c "print(f'{$rps / $reference:.3f}')")"
-  printf '| `%s` | %s | %.0f | %s | %s | %s |\n' "$endpoint" "$encoding" "$rps" "$ratio" \
-    "${rounds[$entry]}" "${errors[$entry]}"
+  cpu_reference="${cpu_us[/healthz|$encoding]:-${cpu_us[/healthz|identity]}}"
+  cpu="$(python3 -c "print(f'{${cpu_us[$entry]}:.2f}')")"
+  cpu_ratio="$(python3 -c "print(f'{$cpu_reference / ${cpu_us[$entry]}:.3f}')")"
+  printf '| `%s` | %s | %.0f | %s | %s | %s | %s | %s |\n' "$endpoint" "$encoding" "$rps" "$ratio" \
+    "${rounds[$entry]}" "${errors[$entry]}" "$cpu" "$cpu_ratio"
 done
 
 printf '\n## Latency at %s of the maximum (open loop, %s connections, %s s, from the intended send time)\n\n' \
