@@ -9,7 +9,8 @@
 //     {type: "lti.frameResize", subject: "lti.frameResize", height}   on a size change (Canvas LMS)
 //   in
 //     {type: "bangbang:set", params: {...}}    changes the state as if the student had
-//     {type: "bangbang:get"}                   answered with a state message
+//     {type: "bangbang:get"}                   answered with a state message (before the
+//                                              first answer, as soon as it comes)
 //     anything else is ignored.
 //
 // Incoming parameters are checked like API input, against the server's own table
@@ -123,6 +124,10 @@ function showError(detail) {
   box.hidden = !detail;
 }
 
+/** Windows other than the parent that asked for the state before there was one (the parent
+ *  gets every state anyway). */
+const waiting = new Set();
+
 const live = new LatestOnly(
   // One small request per change: the arcs and the switching curve, drawn exactly.
   (sent) => fetchSolution({ ...sent, curve: true }),
@@ -134,6 +139,8 @@ const live = new LatestOnly(
     showSolution(solution);
     charts.setIdeal(idealOf(answer));
     post({ type: "bangbang:state", ...answered });
+    for (const source of waiting) source.postMessage({ type: "bangbang:state", ...answered }, "*");
+    waiting.clear();
   },
   (error, sent) => {
     const detail = error instanceof ApiError ? error.detail : String(error);
@@ -152,7 +159,9 @@ window.addEventListener("message", (event) => {
   const message = event.data;
   if (typeof message !== "object" || message === null) return;
   if (message.type === "bangbang:get") {
+    // Before the first answer, the state follows as soon as it is there.
     if (answered) event.source?.postMessage({ type: "bangbang:state", ...answered }, "*");
+    else if (event.source && event.source !== window.parent) waiting.add(event.source);
   } else if (message.type === "bangbang:set") {
     const problem = checkParams(message.params);
     if (problem) {
