@@ -1,6 +1,7 @@
 //! The control core on its own: one solve, sampling a 1000-point trajectory, the
 //! switching curve sent with it, a default closed-loop simulation, and the jerk-limited
-//! solver (jerk only from a moving start; the S-curve with both limits).
+//! solver (jerk only from a moving start; the S-curve with both limits), and `/compare`'s
+//! three schedules at a chosen duration.
 //!
 //! `cargo bench --bench control`; the figures are in `bench/README.md`.
 
@@ -68,5 +69,42 @@ fn jerk(c: &mut Criterion) {
     });
 }
 
-criterion_group!(benches, control, jerk);
+/// `/compare`'s core: the three schedules at a chosen duration (issue 9), for the
+/// patterns of minimum energy (saturated, unsaturated) and a start on the
+/// curve, against one solve of the same problem; and sampling all three as `/compare`
+/// does by default.
+fn criteria(c: &mut Criterion) {
+    use bangbang::control::compare::compare;
+    let problem = Problem::new(8.0, 2.0, 3.0).expect("a valid problem");
+    // t_min ≈ 4.07: at 4.5 s minimum energy saturates, at 12 s it does not.
+    c.bench_function("compare (8, 2, 3) at 4.5 s", |b| {
+        b.iter(|| compare(black_box(&problem), black_box(4.5)))
+    });
+    c.bench_function("compare (8, 2, 3) at 12 s", |b| {
+        b.iter(|| compare(black_box(&problem), black_box(12.0)))
+    });
+    let asymmetric = Problem::general(
+        PhaseState::start(-2.0, 2.0).expect("finite"),
+        PhaseState::target(0.0, 0.0).expect("finite"),
+        ControlBounds::new(-1.0, 3.0).expect("valid"),
+        None,
+    )
+    .expect("valid");
+    c.bench_function("compare on the braking parabola, asymmetric, at 3 s", |b| {
+        b.iter(|| compare(black_box(&asymmetric), black_box(3.0)))
+    });
+    let comparison = compare(&problem, 6.0).expect("long enough");
+    c.bench_function(
+        "compare: sample the three schedules, 200 points each",
+        |b| {
+            b.iter(|| {
+                black_box(&comparison)
+                    .schedules()
+                    .map(|schedule| schedule.sample(black_box(200)))
+            })
+        },
+    );
+}
+
+criterion_group!(benches, control, jerk, criteria);
 criterion_main!(benches);

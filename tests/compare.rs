@@ -256,6 +256,27 @@ fn a_start_on_its_braking_parabola_given_more_time_brakes_then_rests() {
     assert!((comparison.t_min - 2.0).abs() < 1e-12);
 }
 
+#[test]
+fn one_rounding_unit_above_the_minimum_time_every_schedule_is_still_exact() {
+    // Starts on the curve through the target (one arc), and off it, where the spare time
+    // T − t_min is a single rounding unit and v0/b may round either side of t_min.
+    for (x0, v0, u_min, u_max, xt) in [
+        (-2.0, 2.0, -1.0, 3.0, 0.0),
+        (-0.3, 0.7, -0.35, 2.0, 0.4),
+        (1.5, -3.0, -1.0, 3.0, 0.0),
+        (8.0, 2.0, -3.0, 3.0, 0.0),
+        (0.0, 0.0, -1.0, 2.0, 10.0),
+    ] {
+        let problem = problem(x0, v0, u_min, u_max, xt);
+        let t_min = compare(&problem, 1e9).expect("long enough").t_min;
+        for steps in 1..4u64 {
+            let duration = f64::from_bits(t_min.to_bits() + steps);
+            let comparison = compare(&problem, duration).expect("just enough");
+            check_comparison(&problem, &comparison);
+        }
+    }
+}
+
 proptest! {
     #![proptest_config(ProptestConfig::with_cases(4000))]
 

@@ -513,9 +513,13 @@ impl Piece {
         }
     }
 
-    /// The piece in the other orientation (u → −u).
+    /// The piece in the other orientation (u → −u); a coast stays +0, not −0.
     fn mirrored(self, sign: f64) -> Piece {
-        Piece::linear(sign * self.u_start, sign * self.u_end, self.duration)
+        Piece::linear(
+            sign * self.u_start + 0.0,
+            sign * self.u_end + 0.0,
+            self.duration,
+        )
     }
 }
 
@@ -533,6 +537,16 @@ fn build(
 ) -> Result<Schedule, CompareError> {
     let mut arcs: Vec<LinearArc> = Vec::with_capacity(pieces.len());
     let (mut t, mut x, mut v) = (0.0, x0, v0);
+    if pieces.iter().any(|piece| {
+        [piece.u_start, piece.u_end, piece.duration]
+            .iter()
+            .any(|value| value.is_nan())
+    }) {
+        // Not an input's fault: refused rather than answered wrong.
+        return Err(CompareError::Solve(SolveError::Overflow {
+            quantity: "an intermediate of the schedule",
+        }));
+    }
     for piece in pieces.iter().filter(|piece| piece.duration > 0.0) {
         let (p, q) = (piece.u_start, piece.u_end);
         let t_end = (t + piece.duration).min(duration);
@@ -681,7 +695,16 @@ fn min_fuel(problem: &Problem, reference: &Reference, duration: f64) -> (&'stati
         )
     } else {
         // v0 > 0 and the time is long: any monotone v from v0 to 0 costs |v0|.
-        let w = ((peak - v0) * (peak + v0) / (c * (duration - v0 / b))).clamp(0.0, v0);
+        // The coast lasts T − v0/b; within rounding of t_min that may round to zero
+        // or below, where w is at a border of its range [0, v0].
+        let (beyond_peak, coast) = ((peak - v0) * (peak + v0), duration - v0 / b);
+        let w = if beyond_peak == 0.0 {
+            0.0
+        } else if coast > 0.0 {
+            (beyond_peak / (c * coast)).clamp(0.0, v0)
+        } else {
+            v0
+        };
         (
             "bang-off-bang in closed form: brake, coast, brake (one of many minima: any \
              monotone velocity from v0 to 0 costs |v0|)",
