@@ -5,8 +5,8 @@ use super::error::{ApiError, ProblemBody, ProblemKind};
 use super::params::{FromJson, FromParams, FromQuery, Params};
 use super::solve::{documented_by_spec, json_response, problem_params};
 use super::spec::{self, Operation};
-use crate::control::Problem;
-use crate::control::compare::{self, Comparison, LinearArc, Schedule};
+use crate::control::compare::{self, CompareError, Comparison, LinearArc, Schedule};
+use crate::control::{Field, Problem};
 use axum::response::Response;
 use serde::Serialize;
 use std::borrow::Cow;
@@ -179,9 +179,20 @@ impl ComparisonBody {
 
 fn compare_answer(request: &CompareRequest) -> Result<Response, ApiError> {
     let comparison =
-        compare::compare(&request.problem, request.duration).map_err(|err| match err.field() {
-            Some(field) => ApiError::parameter(ProblemKind::OutOfRange, field, err.to_string()),
-            None => ApiError::new(ProblemKind::Unrepresentable, err.to_string()),
+        compare::compare(&request.problem, request.duration).map_err(|err| match err {
+            CompareError::Unsupported { field } if field != Field::VTarget => ApiError::parameter(
+                ProblemKind::OutOfRange,
+                field.name(),
+                format!(
+                    "{} is not supported by /compare: the criteria are compared without \
+                     velocity limits (leave v_max and v_min out)",
+                    field.name()
+                ),
+            ),
+            _ => match err.field() {
+                Some(field) => ApiError::parameter(ProblemKind::OutOfRange, field, err.to_string()),
+                None => ApiError::new(ProblemKind::Unrepresentable, err.to_string()),
+            },
         })?;
     Ok(json_response(&ComparisonBody::new(request, &comparison)))
 }

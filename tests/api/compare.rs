@@ -118,6 +118,10 @@ async fn velocity_limits_and_a_moving_target_are_named() {
     ] {
         let problem = refused(&format!("{EXAMPLE}&duration=6&{extra}")).await;
         assert_eq!(problem["parameter"], name, "{extra}");
+        if extra.starts_with("v_max") {
+            let detail = problem["detail"].as_str().unwrap_or("");
+            assert!(detail.contains("not supported by /compare"), "{detail}");
+        }
     }
     // v_target = 0 is the target at rest: answered.
     let app = spawn_app().await;
