@@ -2,7 +2,8 @@
 //! problem from the first three, and with 41 more bytes the general one (target,
 //! u_min, velocity limits). A `Problem` is refused or solved; a solution is finite,
 //! its arcs are contiguous, and its samples, states and switching curve are finite;
-//! nothing panics.
+//! the other criteria at a chosen duration (`compare`) are answered or refused; nothing
+//! panics.
 #![no_main]
 
 use bangbang::control::{ControlBounds, PhaseState, Problem, VelocityLimits, solve};
@@ -111,4 +112,12 @@ fuzz_target!(|data: &[u8]| {
             .all(|value| value.is_finite()),
         "{problem:?}"
     );
+    // The other criteria at a duration from t_min to 4·t_min: answered or refused, and
+    // the answer sampled, without a panic.
+    let duration = t_final * (1.0 + 3.0 * fraction);
+    if let Ok(comparison) = bangbang::control::compare::compare(&problem, duration) {
+        for schedule in comparison.schedules() {
+            let _ = schedule.sample(n);
+        }
+    }
 });
