@@ -43,7 +43,7 @@ fn scales(problem: &Problem, duration: f64) -> (f64, f64) {
 fn check_schedule(problem: &Problem, duration: f64, schedule: &Schedule) {
     let name = schedule.criterion().name();
     let (x_scale, v_scale) = scales(problem, duration);
-    let (x_tol, v_tol) = (1e-10 * x_scale, 1e-10 * v_scale);
+    let (x_tol, v_tol) = (1e-12 * x_scale, 1e-12 * v_scale);
     let arcs = schedule.arcs();
     assert!(!arcs.is_empty(), "{name}: no arcs");
     assert_eq!(arcs[0].t_start, 0.0, "{name}");
