@@ -75,6 +75,14 @@ fn least_fuel_and_least_energy_lie_between_a_discretized_optimum_and_a_dual_boun
         } else {
             draw.within(-20.0, 20.0)
         };
+        // Every fifth start on the curve through the target (one arc: a brake for
+        // v0 > 0, a push for v0 < 0), where the schedules are one-sided.
+        let x0 = if index % 5 == 1 && v0 != 0.0 {
+            let u = if v0 > 0.0 { -u_min } else { -u_max };
+            x_target - v0 * v0.abs() / (2.0 * u)
+        } else {
+            x0
+        };
         let problem = Problem::general(
             PhaseState::start(x0, v0).expect("finite"),
             PhaseState::target(x_target, 0.0).expect("finite"),
@@ -86,8 +94,13 @@ fn least_fuel_and_least_energy_lie_between_a_discretized_optimum_and_a_dual_boun
             .expect("solvable")
             .t_final();
         // From just above the minimum time (the discretized problem needs a little room
-        // for its grid) to where nothing saturates.
-        let duration = t_min * draw.within(1.1, 3.0);
+        // for its grid) to where nothing saturates, and some long ones.
+        let duration = t_min
+            * if index % 7 == 0 {
+                draw.within(3.0, 10.0)
+            } else {
+                draw.within(1.1, 3.0)
+            };
         let comparison = compare(&problem, duration).expect("long enough");
         let case = serde_json::json!({
             "problem": {"x0": x0, "v0": v0, "u_max": u_max, "u_min": u_min, "x_target": x_target},
