@@ -38,7 +38,7 @@ import numpy as np
 from scipy.optimize import linprog, minimize
 
 STEPS = 400
-QP_STEPS = 120
+QP_STEPS = 60
 GAP = 0.02
 
 
