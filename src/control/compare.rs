@@ -73,11 +73,15 @@
 //! # Degenerate cases
 //!
 //! * **The start is the target**: every schedule rests; t_final = 0.
-//! * **T = t_min**: all three schedules are the time-optimal one (to rounding).
+//! * **T = t_min**: all three schedules are the time-optimal one, arc for arc.
+//! * **T within rounding of t_min**: the formulas above stay exact (no cancellation);
+//!   `tests/compare.rs` checks every arc's end, and the target at T, to 1e-12 of the
+//!   problem's scale, down to one rounding unit above t_min.
 //! * **T < t_min, or T not finite**: [`CompareError::Duration`], carrying t_min.
 //! * **Velocity limits, or a target not at rest**: [`CompareError::Unsupported`],
 //!   naming the field.
-//! * **An answer beyond the `f64` range**: [`CompareError::Solve`], never an infinity.
+//! * **An answer beyond the `f64` range** (or an intermediate that is not a number):
+//!   [`CompareError::Solve`], never an infinity or a wrong schedule.
 
 use super::problem::{Field, Problem};
 use super::solve::{Case, SolveError, solve};
