@@ -340,7 +340,7 @@ function showAnswer(solution, params) {
 function showLegend(solution) {
   // Only what the charts draw: no start marker at the origin, no switch marker or line without
   // a switch, and a control level only if the ideal control takes it.
-  const controls = [solution.first_control, solution.second_control];
+  const controls = (solution.arcs || []).map((arc) => arc.u);
   const shows = {
     start: solution.case !== "origin",
     switch: solution.x_switch !== null && solution.v_switch !== null,
@@ -349,32 +349,51 @@ function showLegend(solution) {
     "u-plus": controls.some((u) => u !== null && u > 0),
   };
   for (const item of $$("[data-legend]")) item.hidden = !shows[item.dataset.legend];
-  const arcs = [
-    ["#legend-first-arc", "First arc", solution.first_control],
-    ["#legend-second-arc", "Second arc", solution.second_control],
-  ];
-  for (const [id, name, value] of arcs) {
-    const swatch = $(id);
-    const item = swatch.closest("li");
-    item.hidden = value === null;
-    swatch.classList.toggle("is-minus", value !== null && value < 0);
-    swatch.classList.toggle("is-plus", value !== null && value > 0);
-    $(`${id}-text`).textContent = value === null ? name : `${name}, u = ${signedControl(value)}`;
+  // The path's arcs are coloured by their control: one entry for each control it takes.
+  const arcs = solution.arcs || [];
+  const takes = {
+    plus: arcs.find((arc) => arc.u > 0),
+    minus: arcs.find((arc) => arc.u < 0),
+    coast: arcs.find((arc) => arc.u === 0),
+  };
+  for (const item of $$("[data-arc]")) {
+    const arc = takes[item.dataset.arc];
+    item.hidden = !arc;
+    if (!arc) continue;
+    const what = arc.u > 0 ? "pushing" : arc.u < 0 ? "braking" : "coasting at a speed limit";
+    $("[data-arc-text]", item).textContent = `path, ${what}: u = ${arc.u === 0 ? "0" : signedControl(arc.u)}`;
   }
+  // With an asymmetric bound the lower level is u_min; the target is the origin only at (0, 0).
+  const symmetric = solution.u_min === undefined || solution.u_min === null || solution.u_min === -solution.u_max;
+  const symbol = (tag, text) => Object.assign(document.createElement(tag), { textContent: text });
+  for (const label of $$("[data-lower-bound]")) {
+    const level = symmetric ? ["−", symbol("var", "u"), symbol("sub", "max")] : [symbol("var", "u"), symbol("sub", "min")];
+    label.replaceChildren(symbol("var", "u"), " = ", ...level);
+  }
+  const atOrigin = (solution.x_target ?? 0) === 0 && (solution.v_target ?? 0) === 0;
+  $("[data-target-name]").textContent = atOrigin ? "origin" : "target";
 }
 
 function describeCharts(s) {
+  const target = (s.x_target ?? 0) === 0 && (s.v_target ?? 0) === 0 ? "the origin" : `the target (x = ${fixed3(s.x_target)} m, v = ${fixed3(s.v_target)} m/s)`;
   const start = `Start at x = ${fixed3(s.x0)} m, v = ${fixed3(s.v0)} m/s.`;
+  const arcs = s.arcs || [];
+  const control = (u) => (u === 0 ? "u = 0 (coasting)" : `u = ${fixed3(u)} m/s²`);
   let phase;
-  if (s.case === "origin") phase = "The state is already at the origin; there is no trajectory.";
-  else if (s.switches === 0) phase = `${start} One arc with u = ${fixed3(s.first_control)} m/s² along the switching curve into the origin.`;
-  else phase = `${start} First arc with u = ${fixed3(s.first_control)} m/s² to the switch at x = ${fixed3(s.x_switch)} m, v = ${fixed3(s.v_switch)} m/s; second arc with u = ${fixed3(s.second_control)} m/s² along the switching curve into the origin.`;
+  if (arcs.length === 0) phase = `The state is already at ${target}; there is no trajectory.`;
+  else {
+    const steps = arcs.map((arc, i) => {
+      const last = i === arcs.length - 1;
+      return `${i === 0 ? "First" : "then"} ${control(arc.u)} ${last ? `into ${target}` : `to x = ${fixed3(arc.x_end)} m, v = ${fixed3(arc.v_end)} m/s`}`;
+    });
+    phase = `${start} ${steps.join("; ")}.`;
+  }
   $('canvas[data-chart="phase"]').setAttribute("aria-label", `Phase plane. ${phase}`);
-  const switchText = s.t_switch !== null ? `, switching at ${fixed3(s.t_switch)} s` : ", without a switch";
-  $('canvas[data-chart="state"]').setAttribute("aria-label", `Position and velocity over time: both reach zero at ${fixed3(s.t_final)} s${switchText}.`);
-  $('canvas[data-chart="control"]').setAttribute("aria-label", s.first_control === null
+  const switchText = s.switch_times.length ? `, switching at ${s.switch_times.map(fixed3).join(", ")} s` : ", without a switch";
+  $('canvas[data-chart="state"]').setAttribute("aria-label", `Position and velocity over time: they reach ${target} at ${fixed3(s.t_final)} s${switchText}.`);
+  $('canvas[data-chart="control"]').setAttribute("aria-label", arcs.length === 0
     ? "Control over time: zero, nothing to do."
-    : `Control over time: ${fixed3(s.first_control)} m/s²${s.second_control !== null ? ` until ${fixed3(s.t_switch)} s, then ${fixed3(s.second_control)} m/s²` : ""} until ${fixed3(s.t_final)} s, then zero.`);
+    : `Control over time: ${arcs.map((arc) => `${control(arc.u)} until ${fixed3(arc.t_end)} s`).join(", then ")}, then zero.`);
 }
 
 function flagField(name, message) {

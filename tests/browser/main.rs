@@ -850,6 +850,38 @@ async fn the_legends_list_only_what_the_charts_draw() {
             "{shown}"
         );
 
+        // A general problem: too fast, so braked at u_min; a coast at the limit; a push into
+        // a target away from the origin. The legend names each control the path takes, and
+        // the lower bound and the target by their names.
+        let query = "x0=8&v0=2&u_max=3&u_min=-1&x_target=-1&v_max=1";
+        open(&page, &format!("/?{query}")).await;
+        let solution = page.api_json(&format!("/solve?{query}")).await;
+        wait_for_results_of(&page, &solution).await;
+        let shown = legends(&page).await;
+        let controls: Vec<f64> = solution["arcs"]
+            .as_array()
+            .map(|arcs| arcs.iter().filter_map(|arc| arc["u"].as_f64()).collect())
+            .unwrap_or_default();
+        for (u, text) in [
+            (3.0, "path, pushing: u = +3.000 m/s²"),
+            (-1.0, "path, braking: u = −1.000 m/s²"),
+            (0.0, "path, coasting at a speed limit: u = 0"),
+        ] {
+            assert!(
+                controls.contains(&u),
+                "the API's arcs take u = {u}: {solution}"
+            );
+            assert!(has(&shown[phase], text), "{text}: {shown}");
+        }
+        assert!(
+            has(&shown[phase], "target") && !has(&shown[phase], "origin"),
+            "{shown}"
+        );
+        assert!(
+            has(&shown[control], "u = umin") && has(&shown[control], "u = +umax"),
+            "{shown}"
+        );
+
         // On the curve: one braking arc with u = −1, no switch.
         open(&page, "/?x0=-2&v0=2&u_max=1").await;
         let solution = solve(&page, "-2", "2", "1").await;
