@@ -12,7 +12,8 @@
 //!   formulas and degenerate cases; the textbook case in `solve`, the general one in
 //!   `general`), a [`control::Solution`] that is its list of arcs, sampling, and the
 //!   closed-loop simulation; [`control::jerk`] is the same for jerk-limited motion (the
-//!   triple integrator). No HTTP in it.
+//!   triple integrator); [`control::compare`] sets the other criteria (minimum fuel,
+//!   minimum energy) beside the time-optimal schedule at a chosen duration. No HTTP in it.
 //! * [`http`] — the axum application: the parameter table ([`http::spec`], every
 //!   parameter stated once), strict parsing behind typed extractors ([`http::params`]),
 //!   the handlers, RFC 9457 errors, caching, the OpenAPI document, the embedded page.

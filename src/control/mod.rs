@@ -6,6 +6,8 @@
 //! target, asymmetric bounds and velocity limits: the math, the numerics and the
 //! degenerate cases); [`Solution::state_at`] and [`Solution::sample`] evaluate it.
 //! [`jerk`] is the jerk-limited problem (the triple integrator), in the same style.
+//! [`compare`] puts the minimum-fuel and minimum-energy schedules beside the
+//! time-optimal one at a chosen duration.
 
 pub mod compare;
 mod dd;
