@@ -315,6 +315,32 @@ proptest! {
     }
 }
 
+proptest! {
+    #![proptest_config(ProptestConfig::with_cases(4000))]
+
+    /// The formulas are homogeneous in the units of length and time, so the same
+    /// relative accuracy holds across magnitudes (x from 1e-9 to 1e9, the bounds from
+    /// 1e-6 to 1e6 and their ratio up to 1e12, v from 1e-4 to 1e4).
+    #[test]
+    fn the_accuracy_holds_from_nanometres_to_a_million_kilometres(
+        x0 in wide(9.0),
+        v0 in prop_oneof![Just(0.0), wide(4.0)],
+        x_target in prop_oneof![Just(0.0), wide(9.0)],
+        u_max in wide(6.0),
+        u_min in wide(6.0),
+        factor in prop_oneof![1.0..1.01f64, 1.0..10.0f64],
+    ) {
+        let problem = problem(x0, v0, -u_min.abs(), u_max.abs(), x_target);
+        let t_min = match compare(&problem, f64::INFINITY) {
+            Err(CompareError::Duration { t_min, .. }) => t_min,
+            other => panic!("an infinite duration is refused, got {other:?}"),
+        };
+        let duration = if t_min == 0.0 { factor } else { t_min * factor };
+        let comparison = compare(&problem, duration).expect("long enough");
+        check_comparison(&problem, &comparison);
+    }
+}
+
 /// A magnitude spread over many decades, with either sign.
 fn wide(decades: f64) -> impl Strategy<Value = f64> {
     (-decades..decades, any::<bool>()).prop_map(|(exponent, negative)| {

@@ -676,6 +676,7 @@ fn min_fuel(problem: &Problem, reference: &Reference, duration: f64) -> (&'stati
     let Reference {
         frame: Frame { a, b, sign },
         peak,
+        push,
         spare,
         ..
     } = *reference;
@@ -688,11 +689,14 @@ fn min_fuel(problem: &Problem, reference: &Reference, duration: f64) -> (&'stati
         2.0 * cs * peak / (cs + (cs * (cs + 4.0 * peak)).sqrt())
     };
     let w = peak - e;
-    let (method, pieces) = if w >= v0 {
+    // The push lasts (w − v0)/a = p − e/a, written so that a push much weaker than the
+    // brake (R − v0 = a·p small beside v0) costs no accuracy.
+    let push_time = push - e / a;
+    let (method, pieces) = if push_time >= 0.0 {
         (
             "bang-off-bang in closed form: push, coast, brake (the unique minimum)",
             [
-                Piece::constant(a, (w - v0) / a),
+                Piece::constant(a, push_time),
                 Piece::constant(0.0, spare + 2.0 * e / c),
                 Piece::constant(-b, w / b),
             ],
@@ -701,7 +705,8 @@ fn min_fuel(problem: &Problem, reference: &Reference, duration: f64) -> (&'stati
         // v0 > 0 and the time is long: any monotone v from v0 to 0 costs |v0|.
         // The coast lasts T − v0/b; within rounding of t_min that may round to zero
         // or below, where w is at a border of its range [0, v0].
-        let (beyond_peak, coast) = ((peak - v0) * (peak + v0), duration - v0 / b);
+        // R² − v0² as a·p·(R + v0): R − v0 = a·p without cancellation.
+        let (beyond_peak, coast) = (a * push * (peak + v0), duration - v0 / b);
         let w = if beyond_peak == 0.0 {
             0.0
         } else if coast > 0.0 {
