@@ -81,6 +81,51 @@ fn requests(c: &mut Criterion) {
     }
 }
 
+/// `/solve` asking a new question every time, so the answer cache never holds it: the
+/// parse, the solve, the serialization, the tag and the cache's bookkeeping (issue 12's
+/// goal 4, against `GET /healthz (in process)` above).
+fn new_questions(c: &mut Criterion) {
+    let runtime = tokio::runtime::Builder::new_current_thread()
+        .enable_all()
+        .build()
+        .expect("a runtime");
+    let app = bangbang::http::app(bangbang::http::Config::default());
+    for (name, query) in [
+        (
+            "GET /solve, a new question each time (in process)",
+            "v0=2&u_max=3",
+        ),
+        (
+            "GET /solve?curve=true, a new question each time, br (in process)",
+            "v0=2&u_max=3&curve=true",
+        ),
+    ] {
+        let mut k = 0_u64;
+        c.bench_function(name, |b| {
+            b.iter(|| {
+                k += 1;
+                let uri = format!("/solve?{query}&x0={}", 8.0 + k as f64 * 1e-9);
+                let encoding = if query.contains("curve") {
+                    "gzip, deflate, br"
+                } else {
+                    "identity"
+                };
+                runtime.block_on(async {
+                    let request = Request::get(uri)
+                        .header("accept-encoding", encoding)
+                        .body(Body::empty())
+                        .expect("a request");
+                    let response = app.clone().oneshot(request).await.expect("infallible");
+                    assert!(response.status().is_success());
+                    axum::body::to_bytes(response.into_body(), usize::MAX)
+                        .await
+                        .expect("a body")
+                })
+            })
+        });
+    }
+}
+
 /// 10,000 random valid `/solve` items in one `POST /solve/batch`, through the whole
 /// application and answered in JSON (the route answers on every core); and the same body
 /// answered without HTTP on one thread.
@@ -133,5 +178,5 @@ fn batch(c: &mut Criterion) {
     group.finish();
 }
 
-criterion_group!(benches, serialization, requests, batch);
+criterion_group!(benches, serialization, requests, new_questions, batch);
 criterion_main!(benches);

@@ -16,6 +16,14 @@
 //! The key is the raw path, query, `Accept-Encoding` and `Host` (an answer may name its
 //! own address, as `/oembed` does): two spellings of one question are two entries,
 //! which costs memory, never a wrong answer.
+//!
+//! An answer is kept only when its question comes a second time. A slider dragged
+//! through new values asks each question once, and keeping every such answer (cloning
+//! its headers, filling the table, emptying it again) cost a fifth of a new question's
+//! work for nothing. So the first time only a 64-bit hash of the key is noted, in a set
+//! bounded like the table; the answer itself is kept when the hash is seen again. A
+//! hash collision can only keep an answer early, never serve one: hits are looked up by
+//! the whole key.
 
 use super::cache::CachePolicy;
 use axum::body::{Body, Bytes};
@@ -23,7 +31,7 @@ use axum::extract::{Request, State};
 use axum::http::{HeaderMap, Method, StatusCode, header};
 use axum::middleware::Next;
 use axum::response::Response;
-use std::collections::HashMap;
+use std::collections::{HashMap, HashSet};
 use std::sync::{Arc, Mutex};
 
 /// The largest answer kept (a 1000-sample trajectory is about 70 KB in identity).
@@ -41,7 +49,14 @@ struct Kept {
 pub struct AnswerCache {
     entries: usize,
     policy: Arc<CachePolicy>,
-    table: Mutex<HashMap<String, Kept>>,
+    table: Mutex<Table>,
+}
+
+/// The kept answers, and the hashes of the questions asked once so far.
+#[derive(Debug, Default)]
+struct Table {
+    answers: HashMap<String, Kept>,
+    seen: HashSet<u64>,
 }
 
 impl AnswerCache {
@@ -51,7 +66,7 @@ impl AnswerCache {
         AnswerCache {
             entries,
             policy,
-            table: Mutex::new(HashMap::new()),
+            table: Mutex::new(Table::default()),
         }
     }
 
@@ -84,15 +99,32 @@ impl AnswerCache {
     }
 
     fn get(&self, key: &str) -> Option<Kept> {
-        self.table.lock().ok()?.get(key).cloned()
+        self.table.lock().ok()?.answers.get(key).cloned()
+    }
+
+    /// Whether the answer to `key` is worth keeping: true when its question was asked
+    /// before (as far as the bounded set of hashes remembers), else notes it.
+    fn asked_before(&self, key: &str) -> bool {
+        let hash = xxhash_rust::xxh3::xxh3_64(key.as_bytes());
+        let Ok(mut table) = self.table.lock() else {
+            return false;
+        };
+        if table.seen.remove(&hash) {
+            return true;
+        }
+        if table.seen.len() >= self.entries {
+            table.seen.clear();
+        }
+        table.seen.insert(hash);
+        false
     }
 
     fn keep(&self, key: String, kept: Kept) {
         if let Ok(mut table) = self.table.lock() {
-            if table.len() >= self.entries {
-                table.clear();
+            if table.answers.len() >= self.entries {
+                table.answers.clear();
             }
-            table.insert(key, kept);
+            table.answers.insert(key, kept);
         }
     }
 }
@@ -117,7 +149,7 @@ pub async fn answer_cache(
         return response;
     }
     let response = next.run(request).await;
-    if response.status() != StatusCode::OK {
+    if response.status() != StatusCode::OK || !answers.asked_before(&key) {
         return response;
     }
     // The API's answers are built whole (at most about a megabyte), so reading the body
@@ -217,7 +249,49 @@ mod tests {
             answers.keep(key.to_owned(), kept.clone());
         }
         let table = answers.table.lock().expect("the lock");
-        assert_eq!(table.len(), 1);
-        assert!(table.contains_key("c"));
+        assert_eq!(table.answers.len(), 1);
+        assert!(table.answers.contains_key("c"));
+    }
+
+    #[tokio::test]
+    async fn an_answer_is_kept_from_the_second_time_its_question_comes() {
+        let config = Config::default();
+        let answers = Arc::new(AnswerCache::new(
+            8,
+            Arc::new(CachePolicy::new(
+                &crate::http::openapi(),
+                config.cache_max_age,
+            )),
+        ));
+        let kept = |uri: &str| {
+            let request = HttpRequest::get(uri)
+                .body(Body::empty())
+                .expect("a request");
+            answers.get(&AnswerCache::key(&request)).is_some()
+        };
+        let app = axum::Router::new()
+            .route("/solve", axum::routing::get(|| async { "an answer" }))
+            .layer(axum::middleware::from_fn_with_state(
+                answers.clone(),
+                answer_cache,
+            ));
+        let once = "/solve?x0=1&v0=0&u_max=1";
+        let _ = get(&app, once, "").await;
+        assert!(!kept(once), "asked once: not kept");
+        let _ = get(&app, once, "").await;
+        assert!(kept(once), "asked twice: kept");
+        // Questions asked once each fill only the set of hashes, which stays bounded.
+        for k in 0..100 {
+            let _ = get(&app, &format!("/solve?x0={k}&v0=0&u_max=1"), "").await;
+        }
+        let table = answers.table.lock().expect("the lock");
+        assert!(table.seen.len() <= 8 && table.answers.len() <= 8);
+        assert!(
+            table.answers.contains_key(&AnswerCache::key(
+                &HttpRequest::get(once)
+                    .body(Body::empty())
+                    .expect("a request")
+            ))
+        );
     }
 }
