@@ -165,8 +165,15 @@ pub fn document(doc: &mut utoipa::openapi::OpenApi) {
 
 /// The strong tag of an identity body: its XXH3-128 hash as quoted hex.
 pub fn etag_of(body: &[u8]) -> HeaderValue {
-    let tag = format!("\"{:032x}\"", xxhash_rust::xxh3::xxh3_128(body));
-    HeaderValue::from_str(&tag).unwrap_or(HeaderValue::from_static("\"0\""))
+    const HEX: &[u8; 16] = b"0123456789abcdef";
+    let hash = xxhash_rust::xxh3::xxh3_128(body);
+    // `"` and 32 lowercase hex digits, most significant first, and `"`: written into a
+    // stack buffer rather than through `format!`.
+    let mut tag = [b'"'; 34];
+    for (index, digit) in tag[1..33].iter_mut().enumerate() {
+        *digit = HEX[((hash >> (124 - 4 * index)) & 0xf) as usize];
+    }
+    HeaderValue::from_bytes(&tag).unwrap_or(HeaderValue::from_static("\"0\""))
 }
 
 /// Inside the compression layer: tags a 200 API or docs answer that has no `ETag` from
@@ -258,14 +265,14 @@ pub async fn conditional(
 
 /// The tag of the representation sent: the identity tag, with `-<encoding>` inside the
 /// quotes when the body is encoded. `None` for a weak or malformed tag.
-fn encoded_tag(tag: &HeaderValue, headers: &HeaderMap) -> Option<HeaderValue> {
-    let tag = tag.to_str().ok()?;
+fn encoded_tag(original: &HeaderValue, headers: &HeaderMap) -> Option<HeaderValue> {
+    let tag = original.to_str().ok()?;
     let opaque = tag.strip_prefix('"')?.strip_suffix('"')?;
     match headers
         .get(header::CONTENT_ENCODING)
         .and_then(|encoding| encoding.to_str().ok())
     {
-        None | Some("identity") => HeaderValue::from_str(tag).ok(),
+        None | Some("identity") => Some(original.clone()),
         Some(encoding) => HeaderValue::from_str(&format!("\"{opaque}-{encoding}\"")).ok(),
     }
 }
@@ -335,6 +342,14 @@ mod tests {
         headers.insert(header::CONTENT_ENCODING, value("gzip"));
         assert_eq!(encoded_tag(&tag, &headers), Some(value("\"abc-gzip\"")));
         assert_eq!(encoded_tag(&value("W/\"abc\""), &headers), None);
+    }
+
+    #[test]
+    fn the_tag_is_the_hash_in_quoted_zero_padded_lowercase_hex() {
+        for body in [&b""[..], b"{}", b"ok", &[0_u8; 300]] {
+            let hash = xxhash_rust::xxh3::xxh3_128(body);
+            assert_eq!(etag_of(body), value(&format!("\"{hash:032x}\"")));
+        }
     }
 
     #[test]

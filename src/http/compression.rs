@@ -48,22 +48,31 @@ pub fn compressible_type(headers: &HeaderMap) -> bool {
     else {
         return false;
     };
-    let essence = content_type
-        .split(';')
-        .next()
-        .unwrap_or_default()
-        .trim()
-        .to_ascii_lowercase();
-    essence.starts_with("text/")
-        || essence.ends_with("+json")
-        || matches!(
-            essence.as_str(),
-            "application/json"
-                | "application/x-ndjson"
-                | "application/javascript"
-                | "application/yaml"
-                | "image/svg+xml"
-        )
+    let essence = content_type.split(';').next().unwrap_or_default().trim();
+    // Compared without case and without allocating a lowercase copy.
+    let starts = |prefix: &str| {
+        essence
+            .get(..prefix.len())
+            .is_some_and(|head| head.eq_ignore_ascii_case(prefix))
+    };
+    let ends = |suffix: &str| {
+        essence
+            .len()
+            .checked_sub(suffix.len())
+            .and_then(|start| essence.get(start..))
+            .is_some_and(|tail| tail.eq_ignore_ascii_case(suffix))
+    };
+    starts("text/")
+        || ends("+json")
+        || [
+            "application/json",
+            "application/x-ndjson",
+            "application/javascript",
+            "application/yaml",
+            "image/svg+xml",
+        ]
+        .iter()
+        .any(|known| essence.eq_ignore_ascii_case(known))
 }
 
 /// The compression layer: the fastest levels (at the default ones, compressing a
@@ -100,6 +109,8 @@ mod tests {
             "text/javascript",
             "application/javascript",
             "image/svg+xml",
+            "Application/JSON; charset=utf-8",
+            "TEXT/Plain",
         ] {
             assert!(compressible_type(&typed(yes)), "{yes}");
         }
