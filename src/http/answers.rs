@@ -26,13 +26,20 @@
 //! the whole key.
 
 use super::cache::CachePolicy;
-use axum::body::{Body, Bytes};
-use axum::extract::{Request, State};
-use axum::http::{HeaderMap, Method, StatusCode, header};
-use axum::middleware::Next;
+use axum::BoxError;
+use axum::body::{Body, Bytes, HttpBody};
+use axum::extract::Request;
+use axum::http::{self, HeaderMap, Method, StatusCode, header};
 use axum::response::Response;
+use futures_util::FutureExt;
+use futures_util::future::{Either, Map, Ready, ready};
 use std::collections::{HashMap, HashSet};
+use std::convert::Infallible;
+use std::future::Future;
+use std::pin::Pin;
 use std::sync::{Arc, Mutex};
+use std::task::{Context, Poll};
+use tower::{Layer, Service};
 
 /// The largest answer kept (a 1000-sample trajectory is about 70 KB in identity).
 pub const MAX_ANSWER_BYTES: usize = 256 * 1024;
@@ -129,26 +136,97 @@ impl AnswerCache {
     }
 }
 
-/// Answers a repeated GET API question from the table, or asks the handlers and keeps
-/// a 200 answer that is small enough.
-pub async fn answer_cache(
-    State(answers): State<Arc<AnswerCache>>,
-    request: Request,
-    next: Next,
-) -> Response {
-    if answers.entries == 0
-        || request.method() != Method::GET
-        || !answers.policy.is_api_path(request.uri().path())
-    {
-        return next.run(request).await;
+/// The answer cache in the middleware stack: answers a repeated GET API question
+/// from the table, or asks the inner service and keeps a 200 answer that is small
+/// enough. (A hand-written service rather than `axum::middleware::from_fn`, which
+/// clones the whole inner stack and boxes it and its future on every request; here
+/// only a question for the table costs one boxed future, and other requests pass
+/// straight through.)
+#[derive(Debug, Clone)]
+pub struct AnswerCacheLayer {
+    answers: Arc<AnswerCache>,
+}
+
+impl AnswerCacheLayer {
+    pub fn new(answers: Arc<AnswerCache>) -> AnswerCacheLayer {
+        AnswerCacheLayer { answers }
     }
-    let key = AnswerCache::key(&request);
-    if let Some(kept) = answers.get(&key) {
-        let mut response = Response::new(Body::from(kept.body));
-        *response.headers_mut() = kept.headers;
-        return response;
+}
+
+impl<S> Layer<S> for AnswerCacheLayer {
+    type Service = Answering<S>;
+
+    fn layer(&self, inner: S) -> Answering<S> {
+        Answering {
+            answers: Arc::clone(&self.answers),
+            inner,
+        }
     }
-    let response = next.run(request).await;
+}
+
+/// The service [`AnswerCacheLayer`] makes.
+#[derive(Debug, Clone)]
+pub struct Answering<S> {
+    answers: Arc<AnswerCache>,
+    inner: S,
+}
+
+type Boxed = Pin<Box<dyn Future<Output = Result<Response, Infallible>> + Send>>;
+
+/// An inner answer passed on, its body made an axum [`Body`].
+type Passed<F, B> =
+    Map<F, fn(Result<http::Response<B>, Infallible>) -> Result<Response, Infallible>>;
+
+fn with_axum_body<B>(answer: Result<http::Response<B>, Infallible>) -> Result<Response, Infallible>
+where
+    B: HttpBody<Data = Bytes> + Send + 'static,
+    B::Error: Into<BoxError>,
+{
+    answer.map(|response| response.map(Body::new))
+}
+
+impl<S, B> Service<Request> for Answering<S>
+where
+    S: Service<Request, Response = http::Response<B>, Error = Infallible>,
+    S::Future: Send + 'static,
+    B: HttpBody<Data = Bytes> + Send + 'static,
+    B::Error: Into<BoxError>,
+{
+    type Response = Response;
+    type Error = Infallible;
+    type Future = Either<Ready<Result<Response, Infallible>>, Either<Passed<S::Future, B>, Boxed>>;
+
+    fn poll_ready(&mut self, cx: &mut Context<'_>) -> Poll<Result<(), Infallible>> {
+        self.inner.poll_ready(cx)
+    }
+
+    fn call(&mut self, request: Request) -> Self::Future {
+        let answers = &self.answers;
+        if answers.entries == 0
+            || request.method() != Method::GET
+            || !answers.policy.is_api_path(request.uri().path())
+        {
+            let pass: fn(_) -> _ = with_axum_body::<B>;
+            return Either::Right(Either::Left(self.inner.call(request).map(pass)));
+        }
+        let key = AnswerCache::key(&request);
+        if let Some(kept) = answers.get(&key) {
+            let mut response = Response::new(Body::from(kept.body));
+            *response.headers_mut() = kept.headers;
+            return Either::Left(ready(Ok(response)));
+        }
+        let answers = Arc::clone(answers);
+        let answer = self.inner.call(request);
+        Either::Right(Either::Right(Box::pin(async move {
+            let response = answer.await?.map(Body::new);
+            Ok(kept_if_asked_before(&answers, key, response).await)
+        })))
+    }
+}
+
+/// Passes on the answer to `key`, keeping it first when it is a 200 to a question
+/// asked before and small enough.
+async fn kept_if_asked_before(answers: &AnswerCache, key: String, response: Response) -> Response {
     if response.status() != StatusCode::OK || !answers.asked_before(&key) {
         return response;
     }
@@ -271,10 +349,7 @@ mod tests {
         };
         let app = axum::Router::new()
             .route("/solve", axum::routing::get(|| async { "an answer" }))
-            .layer(axum::middleware::from_fn_with_state(
-                answers.clone(),
-                answer_cache,
-            ));
+            .layer(AnswerCacheLayer::new(answers.clone()));
         let once = "/solve?x0=1&v0=0&u_max=1";
         let _ = get(&app, once, "").await;
         assert!(!kept(once), "asked once: not kept");

@@ -18,9 +18,9 @@
 //! answer gets the encoding as a suffix: `"<hash>"`, `"<hash>-br"`, `"<hash>-gzip"`.
 //!
 //! Two layers do it, on either side of the compression layer:
-//! * [`identity_etag`], inside it, tags answers that have no tag yet (API answers, the
+//! * [`IdentityEtag`], inside it, tags answers that have no tag yet (API answers, the
 //!   Swagger UI and `/openapi.json`) from their identity body;
-//! * [`conditional`], outside it, adds the encoding suffix to any tag (the static
+//! * [`Conditional`], outside it, adds the encoding suffix to any tag (the static
 //!   page's too), sets `Cache-Control` and `Vary`, and turns a 200 whose tag the
 //!   request's `If-None-Match` lists into a 304. The compressed body of such an answer
 //!   is dropped unread, so a 304 costs no compression.
@@ -28,13 +28,18 @@
 use super::docs::{DOCS_PREFIX, OPENAPI_JSON};
 use super::error::{ApiError, ProblemKind};
 use axum::body::Body;
-use axum::extract::{Request, State};
+use axum::extract::Request;
 use axum::http::{HeaderMap, HeaderValue, Method, StatusCode, header};
-use axum::middleware::Next;
 use axum::response::{IntoResponse, Response};
+use futures_util::future::Either;
 use std::collections::HashSet;
+use std::convert::Infallible;
+use std::future::Future;
+use std::pin::Pin;
 use std::sync::Arc;
+use std::task::{Context, Poll};
 use std::time::Duration;
+use tower::{Layer, Service};
 
 /// Which answers are cached how.
 #[derive(Debug)]
@@ -117,7 +122,7 @@ fn is_cached(operation: &utoipa::openapi::path::Operation) -> bool {
         .any(|tag| tag.as_str() == "service")
 }
 
-/// States in the OpenAPI document what [`conditional`] does for the cached operations:
+/// States in the OpenAPI document what [`Conditional`] does for the cached operations:
 /// the `ETag` and `Cache-Control` headers of their 200 answers, and the 304.
 pub fn document(doc: &mut utoipa::openapi::OpenApi) {
     use utoipa::openapi::schema::Type;
@@ -176,25 +181,92 @@ pub fn etag_of(body: &[u8]) -> HeaderValue {
     HeaderValue::from_bytes(&tag).unwrap_or(HeaderValue::from_static("\"0\""))
 }
 
+/// The two layers, each a hand-written service rather than
+/// `axum::middleware::from_fn` (which clones the whole inner stack and boxes it and
+/// its future on every request): a request they have nothing to do for passes
+/// straight through.
+#[derive(Debug, Clone)]
+pub struct IdentityEtagLayer(pub Arc<CachePolicy>);
+
+/// See [`IdentityEtagLayer`].
+#[derive(Debug, Clone)]
+pub struct ConditionalLayer(pub Arc<CachePolicy>);
+
 /// Inside the compression layer: tags a 200 API or docs answer that has no `ETag` from
 /// its identity body. A HEAD is answered as the GET it stands for, so both carry the
 /// same tag, then its body is dropped.
-pub async fn identity_etag(
-    State(policy): State<Arc<CachePolicy>>,
-    mut request: Request,
-    next: Next,
-) -> Response {
-    let method = request.method().clone();
-    if !matches!(
-        policy.class(&method, request.uri().path()),
-        Some(Class::Api | Class::Docs)
-    ) {
-        return next.run(request).await;
+#[derive(Debug, Clone)]
+pub struct IdentityEtag<S> {
+    policy: Arc<CachePolicy>,
+    inner: S,
+}
+
+/// Outside the compression layer: the encoding suffix of the tag, `Cache-Control`,
+/// `Vary`, and 304 for a GET or HEAD whose `If-None-Match` lists the tag.
+#[derive(Debug, Clone)]
+pub struct Conditional<S> {
+    policy: Arc<CachePolicy>,
+    inner: S,
+}
+
+impl<S> Layer<S> for IdentityEtagLayer {
+    type Service = IdentityEtag<S>;
+
+    fn layer(&self, inner: S) -> IdentityEtag<S> {
+        IdentityEtag {
+            policy: Arc::clone(&self.0),
+            inner,
+        }
     }
-    if method == Method::HEAD {
-        *request.method_mut() = Method::GET;
+}
+
+impl<S> Layer<S> for ConditionalLayer {
+    type Service = Conditional<S>;
+
+    fn layer(&self, inner: S) -> Conditional<S> {
+        Conditional {
+            policy: Arc::clone(&self.0),
+            inner,
+        }
     }
-    let response = next.run(request).await;
+}
+
+type Boxed = Pin<Box<dyn Future<Output = Result<Response, Infallible>> + Send>>;
+
+impl<S> Service<Request> for IdentityEtag<S>
+where
+    S: Service<Request, Response = Response, Error = Infallible>,
+    S::Future: Send + 'static,
+{
+    type Response = Response;
+    type Error = Infallible;
+    type Future = Either<S::Future, Boxed>;
+
+    fn poll_ready(&mut self, cx: &mut Context<'_>) -> Poll<Result<(), Infallible>> {
+        self.inner.poll_ready(cx)
+    }
+
+    fn call(&mut self, mut request: Request) -> Self::Future {
+        let head = request.method() == Method::HEAD;
+        if !matches!(
+            self.policy.class(request.method(), request.uri().path()),
+            Some(Class::Api | Class::Docs)
+        ) {
+            return Either::Left(self.inner.call(request));
+        }
+        if head {
+            *request.method_mut() = Method::GET;
+        }
+        let answer = self.inner.call(request);
+        Either::Right(Box::pin(
+            async move { Ok(tagged(answer.await?, head).await) },
+        ))
+    }
+}
+
+/// `response` with the tag of its identity body, when it is a 200 without one; with
+/// no body, for a HEAD.
+async fn tagged(response: Response, head: bool) -> Response {
     if response.status() != StatusCode::OK || response.headers().contains_key(header::ETAG) {
         return response;
     }
@@ -207,7 +279,7 @@ pub async fn identity_etag(
         }
     };
     parts.headers.insert(header::ETAG, etag_of(&bytes));
-    let body = if method == Method::HEAD {
+    let body = if head {
         parts
             .headers
             .insert(header::CONTENT_LENGTH, HeaderValue::from(bytes.len()));
@@ -218,49 +290,102 @@ pub async fn identity_etag(
     Response::from_parts(parts, body)
 }
 
-/// Outside the compression layer: the encoding suffix of the tag, `Cache-Control`,
-/// `Vary`, and 304 for a GET or HEAD whose `If-None-Match` lists the tag.
-pub async fn conditional(
-    State(policy): State<Arc<CachePolicy>>,
-    request: Request,
-    next: Next,
-) -> Response {
-    let Some(class) = policy.class(request.method(), request.uri().path()) else {
-        return next.run(request).await;
-    };
-    let if_none_match = request.headers().get(header::IF_NONE_MATCH).cloned();
-    let mut response = next.run(request).await;
-    let status = response.status();
-    let headers = response.headers_mut();
-    if status != StatusCode::OK {
-        if class == Class::Api && (status.is_client_error() || status.is_server_error()) {
-            headers.insert(header::CACHE_CONTROL, HeaderValue::from_static("no-store"));
+impl<S> Service<Request> for Conditional<S>
+where
+    S: Service<Request, Response = Response, Error = Infallible>,
+    S::Future: Unpin,
+{
+    type Response = Response;
+    type Error = Infallible;
+    type Future = ConditionalFuture<S::Future>;
+
+    fn poll_ready(&mut self, cx: &mut Context<'_>) -> Poll<Result<(), Infallible>> {
+        self.inner.poll_ready(cx)
+    }
+
+    fn call(&mut self, request: Request) -> ConditionalFuture<S::Future> {
+        let revalidate = self
+            .policy
+            .class(request.method(), request.uri().path())
+            .map(|class| Revalidate {
+                policy: Arc::clone(&self.policy),
+                class,
+                if_none_match: request.headers().get(header::IF_NONE_MATCH).cloned(),
+            });
+        ConditionalFuture {
+            answer: self.inner.call(request),
+            revalidate,
         }
-        return response;
     }
-    match class {
-        Class::Api => {
-            headers.insert(header::CACHE_CONTROL, policy.api_cache_control.clone());
+}
+
+/// The answer of [`Conditional`]'s inner service, and what is done to it.
+pub struct ConditionalFuture<F> {
+    answer: F,
+    revalidate: Option<Revalidate>,
+}
+
+/// What [`Conditional`] needs of a GET or HEAD request to finish its answer.
+struct Revalidate {
+    policy: Arc<CachePolicy>,
+    class: Class,
+    if_none_match: Option<HeaderValue>,
+}
+
+impl<F> Future for ConditionalFuture<F>
+where
+    F: Future<Output = Result<Response, Infallible>> + Unpin,
+{
+    type Output = Result<Response, Infallible>;
+
+    fn poll(mut self: Pin<&mut Self>, cx: &mut Context<'_>) -> Poll<Self::Output> {
+        let response = std::task::ready!(Pin::new(&mut self.answer).poll(cx))?;
+        Poll::Ready(Ok(match self.revalidate.take() {
+            Some(revalidate) => revalidate.finish(response),
+            None => response,
+        }))
+    }
+}
+
+impl Revalidate {
+    fn finish(self, mut response: Response) -> Response {
+        let Revalidate {
+            policy,
+            class,
+            if_none_match,
+        } = self;
+        let status = response.status();
+        let headers = response.headers_mut();
+        if status != StatusCode::OK {
+            if class == Class::Api && (status.is_client_error() || status.is_server_error()) {
+                headers.insert(header::CACHE_CONTROL, HeaderValue::from_static("no-store"));
+            }
+            return response;
         }
-        Class::Docs => {
-            headers.insert(header::CACHE_CONTROL, HeaderValue::from_static("no-cache"));
+        match class {
+            Class::Api => {
+                headers.insert(header::CACHE_CONTROL, policy.api_cache_control.clone());
+            }
+            Class::Docs => {
+                headers.insert(header::CACHE_CONTROL, HeaderValue::from_static("no-cache"));
+            }
+            Class::Other => {}
         }
-        Class::Other => {}
+        let Some(etag) = headers
+            .get(header::ETAG)
+            .and_then(|tag| encoded_tag(tag, headers))
+        else {
+            return response;
+        };
+        headers.insert(header::ETAG, etag.clone());
+        if !varies_on_accept_encoding(headers) {
+            headers.append(header::VARY, HeaderValue::from_static("accept-encoding"));
+        }
+        if if_none_match.is_some_and(|list| lists(&list, &etag)) {
+            return not_modified(response);
+        }
+        response
     }
-    let Some(etag) = headers
-        .get(header::ETAG)
-        .and_then(|tag| encoded_tag(tag, headers))
-    else {
-        return response;
-    };
-    headers.insert(header::ETAG, etag.clone());
-    if !varies_on_accept_encoding(headers) {
-        headers.append(header::VARY, HeaderValue::from_static("accept-encoding"));
-    }
-    if if_none_match.is_some_and(|list| lists(&list, &etag)) {
-        return not_modified(response);
-    }
-    response
 }
 
 /// The tag of the representation sent: the identity tag, with `-<encoding>` inside the

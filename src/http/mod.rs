@@ -223,10 +223,7 @@ fn with_middleware(config: &Config, cache: Arc<cache::CachePolicy>, routes: Rout
         .layer(cors)
         // Caching headers and 304s outside the compression, the identity body's tag
         // inside it: see `cache`.
-        .layer(axum::middleware::from_fn_with_state(
-            cache.clone(),
-            cache::conditional,
-        ))
+        .layer(cache::ConditionalLayer(cache.clone()))
         .layer(SetResponseHeaderLayer::overriding(
             header::REFERRER_POLICY,
             HeaderValue::from_static("strict-origin-when-cross-origin"),
@@ -239,25 +236,18 @@ fn with_middleware(config: &Config, cache: Arc<cache::CachePolicy>, routes: Rout
             header::CONTENT_SECURITY_POLICY,
             csp,
         ))
-        .layer(axum::middleware::map_response(framework_errors_as_problems))
+        .layer(ProblemShapeLayer)
         // Off unless configured; counted before the concurrency limit, so a client
         // over its rate takes no permit, and before the answer cache, so a repeated
         // question counts too.
         .option_layer(config.rate_limit.map(ratelimit::RateLimitLayer::new))
         // Repeated questions answered from their finished, encoded bytes (outside the
         // compression, so the encoded bytes are what is kept).
-        .layer(axum::middleware::from_fn_with_state(
-            Arc::new(answers::AnswerCache::new(
-                config.answer_cache_entries,
-                cache.clone(),
-            )),
-            answers::answer_cache,
-        ))
+        .layer(answers::AnswerCacheLayer::new(Arc::new(
+            answers::AnswerCache::new(config.answer_cache_entries, cache.clone()),
+        )))
         .layer(compression::layer())
-        .layer(axum::middleware::from_fn_with_state(
-            cache,
-            cache::identity_etag,
-        ))
+        .layer(cache::IdentityEtagLayer(cache))
         // Load: with no permit free a request is shed at once (503, Retry-After), never
         // queued; the deadline runs while a request holds its permit.
         .layer(HandleErrorLayer::new(move |err| {
@@ -276,9 +266,53 @@ fn with_middleware(config: &Config, cache: Arc<cache::CachePolicy>, routes: Rout
     Router::new().fallback_service(stack)
 }
 
+/// Gives every answer of the inner service [`framework_errors_as_problems`]'s shape (a
+/// plain map of the answer, without the boxing of `axum::middleware::map_response`).
+#[derive(Debug, Clone, Copy)]
+struct ProblemShapeLayer;
+
+#[derive(Debug, Clone)]
+struct ProblemShape<S>(S);
+
+impl<S> tower::Layer<S> for ProblemShapeLayer {
+    type Service = ProblemShape<S>;
+
+    fn layer(&self, inner: S) -> ProblemShape<S> {
+        ProblemShape(inner)
+    }
+}
+
+type Answer = Result<Response, std::convert::Infallible>;
+
+impl<S> tower::Service<axum::extract::Request> for ProblemShape<S>
+where
+    S: tower::Service<
+            axum::extract::Request,
+            Response = Response,
+            Error = std::convert::Infallible,
+        >,
+{
+    type Response = Response;
+    type Error = std::convert::Infallible;
+    type Future = futures_util::future::Map<S::Future, fn(Answer) -> Answer>;
+
+    fn poll_ready(
+        &mut self,
+        cx: &mut std::task::Context<'_>,
+    ) -> std::task::Poll<Result<(), Self::Error>> {
+        self.0.poll_ready(cx)
+    }
+
+    fn call(&mut self, request: axum::extract::Request) -> Self::Future {
+        use futures_util::FutureExt;
+        let shape: fn(Answer) -> Answer = |answer| answer.map(framework_errors_as_problems);
+        self.0.call(request).map(shape)
+    }
+}
+
 /// Responses the framework makes itself (405 with its `Allow` header, for one) carry
 /// no body of ours: give them the problem+json shape, keeping their headers.
-async fn framework_errors_as_problems(response: Response) -> Response {
+fn framework_errors_as_problems(response: Response) -> Response {
     let status = response.status();
     if !(status.is_client_error() || status.is_server_error())
         || response.headers().contains_key(header::CONTENT_TYPE)
