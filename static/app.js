@@ -9,6 +9,7 @@
 //   js/format.js    number formatting ("4.066 s", "−3.000 m/s²")
 //   js/charts.js    ChartSet: phase plane, x/v over time, u over time, with overlays
 //   js/player.js    Player: animation clock with play/pause, speed and looping
+//   js/drag.js      PhaseDrag: a click on the phase plane moves the start, the markers drag
 //
 // The page computes no control: every number it shows comes from an API answer.
 // For tests and measurements, <html data-render-count> counts chart repaints.
@@ -19,6 +20,7 @@ import { ApiError, LatestOnly, fetchSolution } from "./js/api.js";
 import { idealOf } from "./js/arcs.js";
 import { ChartSet } from "./js/charts.js";
 import { fixed3, quantity, richText, signedControl } from "./js/format.js";
+import { PhaseDrag } from "./js/drag.js";
 import { Player } from "./js/player.js";
 import { RealWorld } from "./js/realworld.js";
 import { OPERATIONS } from "/js/spec.js";
@@ -469,13 +471,43 @@ scrub.addEventListener("input", () => {
 
 // ---- controls ----
 
+/** Panels that follow the case once the user has let go (a slider released, a box left, a
+ *  marker dropped, a preset): each gets the parameters as the API is asked them. */
+const settledHooks = [];
+function settled() {
+  if (Object.keys(checkStart(state)).length > 0) return;
+  const params = paramsOf(state);
+  for (const hook of settledHooks) hook(params);
+}
+
 for (const name of START) {
   sliders[name].addEventListener("input", () => {
     state[name] = sliders[name].value;
     numbers[name].value = state[name];
     request();
   });
+  // A slider fires change when it is let go (or stepped from the keyboard).
+  sliders[name].addEventListener("change", settled);
 }
+
+/** Values set on the phase plane, as if typed into their boxes. */
+function applyValues(changes) {
+  Object.assign(state, changes);
+  writeInputs();
+  request();
+}
+
+const phaseCanvases = [$('canvas[data-chart="phase"]'), $('canvas[data-chart="glance"]')];
+charts.phaseCharts.forEach((chart, k) => {
+  new PhaseDrag(phaseCanvases[k], chart, {
+    onStart: () => charts.freezeView(true),
+    onMove: applyValues,
+    onEnd: () => {
+      charts.freezeView(false);
+      settled();
+    },
+  });
+});
 for (const name of PARAMETERS) {
   const slider = sliders[name];
   // An option updates as it is typed; a start box when it is left (its slider moves live).
@@ -484,6 +516,7 @@ for (const name of PARAMETERS) {
     const value = Number(state[name]);
     if (slider && state[name] !== "" && Number.isFinite(value)) slider.value = String(value);
     request();
+    settled();
   });
   // The boxes are text fields (so a mistyped value stays visible next to its message); the
   // arrow keys step them as they would a number field, by the slider's step.
@@ -505,6 +538,7 @@ form.addEventListener("submit", (event) => {
   for (const name of PARAMETERS) state[name] = numbers[name].value.trim();
   writeInputs();
   request();
+  settled();
   // Invalid values leave the last valid case on screen as it was.
   if (Object.keys(checkStart(state)).length === 0) player.restart();
 });
@@ -513,6 +547,7 @@ function loadCase(values) {
   for (const name of PARAMETERS) state[name] = values[name] ?? "";
   writeInputs();
   request();
+  settled();
   if (reducedMotion.matches) player.seek(0);
   else player.restart();
 }

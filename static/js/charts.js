@@ -48,7 +48,7 @@ export function readPalette() {
 }
 
 /** Round numbers for axis ticks: steps of 1, 2 or 5 times a power of ten. */
-function niceTicks(min, max, count) {
+export function niceTicks(min, max, count) {
   const span = max - min;
   if (!(span > 0) || !Number.isFinite(span)) return { step: 1, values: [min] };
   const raw = span / Math.max(1, count);
@@ -62,7 +62,7 @@ function niceTicks(min, max, count) {
   return { step, values };
 }
 
-function extent(arrays, initial = [Infinity, -Infinity]) {
+export function extent(arrays, initial = [Infinity, -Infinity]) {
   let [lo, hi] = initial;
   for (const array of arrays) {
     if (!array) continue;
@@ -76,7 +76,7 @@ function extent(arrays, initial = [Infinity, -Infinity]) {
   return [lo, hi];
 }
 
-function pad([lo, hi], fraction, fallback = 1) {
+export function pad([lo, hi], fraction, fallback = 1) {
   if (!Number.isFinite(lo) || !Number.isFinite(hi)) return [-fallback, fallback];
   const span = hi - lo;
   if (span <= Math.max(Math.abs(lo), Math.abs(hi)) * 1e-12 || span === 0) {
@@ -127,7 +127,7 @@ function controlColour(palette, u) {
 }
 
 /** A linear map from data to CSS pixels inside the plot rectangle. */
-function scale(domain, range) {
+export function scale(domain, range) {
   const [d0, d1] = domain;
   const [r0, r1] = range;
   const k = (r1 - r0) / (d1 - d0);
@@ -138,7 +138,7 @@ function scale(domain, range) {
 }
 
 /** Common machinery: device-pixel sizing, cached static layer, per-frame cursor. */
-class CanvasChart {
+export class CanvasChart {
   constructor(canvas) {
     this.canvas = canvas;
     this.context = canvas.getContext("2d");
@@ -316,7 +316,7 @@ class CanvasChart {
   }
 }
 
-function polyline(context, xs, ys, sx, sy, from = 0, to = xs.length - 1) {
+export function polyline(context, xs, ys, sx, sy, from = 0, to = xs.length - 1) {
   context.beginPath();
   let started = false;
   for (let i = from; i <= to; i += 1) {
@@ -359,7 +359,7 @@ function arrowhead(context, x0, y0, x1, y1, size) {
   context.fill();
 }
 
-function dot(context, x, y, radius, fill, ring, ringWidth = 2) {
+export function dot(context, x, y, radius, fill, ring, ringWidth = 2) {
   context.beginPath();
   context.arc(x, y, radius, 0, Math.PI * 2);
   context.fillStyle = fill;
@@ -421,8 +421,11 @@ export class PhasePlaneChart extends CanvasChart {
     const curveCovers = curveV[1] - curveV[0] > 1e-12 && curveV[0] <= allV[0] && curveV[1] >= allV[1];
     const vRange = curveCovers ? curveV : pad(allV, 0.12);
     const xRange = pad(extent([arcBox.x, curveBox.x, path.x, ...this.overlays.map((o) => o.x), [0, target[0]]]), 0.07);
-    this.sx = scale(xRange, [f.left, f.right]);
-    this.sy = scale(vRange, [f.bottom, f.top]);
+    // While a marker is dragged the view holds still (ChartSet.freezeView), so the plane does
+    // not slide under the pointer.
+    const view = this.frozenView || { x: xRange, v: vRange };
+    this.sx = scale(view.x, [f.left, f.right]);
+    this.sy = scale(view.v, [f.bottom, f.top]);
   }
 
   /** Shades the two sides of the switching curve: right of and above it the control is the
@@ -486,7 +489,9 @@ export class PhasePlaneChart extends CanvasChart {
 
     context.save();
     this.clipToFrame(context);
-    this.paintRegions(context, sx, sy, f.top - 50, f.bottom + 50, f.left - 50, f.right + 50);
+    // An underlay (the time-to-go field, field.js) shades the plane in place of the two regions.
+    if (this.underlay) this.underlay.paint(context, this);
+    else this.paintRegions(context, sx, sy, f.top - 50, f.bottom + 50, f.left - 50, f.right + 50);
     context.restore();
 
     this.paintAxes(context, sx, sy, xTicks, yTicks, "position x (m)", "velocity v (m/s)");
@@ -1032,6 +1037,30 @@ export class ChartSet {
   /** The ideal case (see the top of this file). */
   setIdeal(ideal) {
     for (const chart of this.charts) chart.setIdeal(ideal);
+    this.render();
+  }
+
+  /** The phase-plane charts: the main one first, then the phone's glance. */
+  get phaseCharts() {
+    return this.charts.filter((chart) => chart instanceof PhasePlaneChart);
+  }
+
+  /** A layer painted under the phase plane's curves instead of its two shaded regions:
+   *  { paint(context, chart) }, or null for the regions. */
+  setUnderlay(underlay) {
+    for (const chart of this.phaseCharts) {
+      chart.underlay = underlay;
+      chart.stale = true;
+    }
+    this.render();
+  }
+
+  /** Holds the phase plane's view where it is (true) or lets it fit the case again (false). */
+  freezeView(frozen) {
+    for (const chart of this.phaseCharts) {
+      chart.frozenView = frozen && chart.sx ? { x: chart.sx.domain, v: chart.sy.domain } : null;
+      chart.stale = true;
+    }
     this.render();
   }
 

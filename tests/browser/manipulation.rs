@@ -1,0 +1,317 @@
+//! Direct manipulation of the phase plane (issue 9): a click moves the start there, and the start
+//! and target markers drag live with a mouse and with a finger. Real input is sent through
+//! WebDriver actions (mouse and touch pointers); what the page shows is checked against /solve
+//! for the values the boxes, the sliders and the address hold.
+
+use crate::harness::{Page, with_page};
+use crate::page::{execute, execute_async, open, pause, wait_for, wait_for_results_of};
+use fantoccini::actions::{
+    InputSource, MOUSE_BUTTON_LEFT, MouseActions, PointerAction, TouchActions,
+};
+use serde_json::{Value, json};
+use std::time::Duration;
+
+/// The viewport position of the phase-plane point (x, v), from the chart's own scales, and the
+/// size of one pixel in x and v there.
+async fn pixel_of(page: &Page, x: f64, v: f64) -> (f64, f64, f64, f64) {
+    let at = execute_async(
+        page,
+        "const [x, v, done] = arguments; \
+         import('/app.js').then(({ charts }) => { \
+           const chart = charts.phaseCharts[0]; \
+           const box = chart.canvas.getBoundingClientRect(); \
+           const k = box.width / chart.width; \
+           done([box.left + chart.sx(x) * k, box.top + chart.sy(v) * k, \
+                 Math.abs(chart.sx.domain[1] - chart.sx.domain[0]) / (chart.sx.range[1] - chart.sx.range[0]) / k, \
+                 Math.abs(chart.sy.domain[1] - chart.sy.domain[0]) / Math.abs(chart.sy.range[1] - chart.sy.range[0]) / k]); });",
+        vec![json!(x), json!(v)],
+    )
+    .await;
+    let n = |i: usize| at[i].as_f64().expect("a number");
+    (n(0), n(1), n(2), n(3))
+}
+
+/// The phase plane's view, as the point at fractions (fx, fy) of its x and v ranges.
+async fn in_view(page: &Page, fx: f64, fv: f64) -> (f64, f64) {
+    let domains = execute_async(
+        page,
+        "const done = arguments[0]; \
+         import('/app.js').then(({ charts }) => { \
+           const chart = charts.phaseCharts[0]; done([chart.sx.domain, chart.sy.domain]); });",
+        vec![],
+    )
+    .await;
+    let at = |axis: usize, f: f64| {
+        let lo = domains[axis][0].as_f64().expect("a number");
+        let hi = domains[axis][1].as_f64().expect("a number");
+        // Round numbers, as a reader would aim at them.
+        (((lo + (hi - lo) * f) * 2.0).round() / 2.0).clamp(lo, hi)
+    };
+    (at(0, fx), at(1, fv))
+}
+
+fn move_to(x: f64, y: f64) -> PointerAction {
+    PointerAction::MoveTo {
+        duration: Some(Duration::from_millis(16)),
+        x: x.round(),
+        y: y.round(),
+    }
+}
+
+/// The values of the boxes and sliders of `names`, and the address's.
+async fn shown(page: &Page, names: &[&str]) -> Value {
+    execute(
+        page,
+        "const search = new URLSearchParams(location.search); \
+         return Object.fromEntries(arguments[0].map((n) => [n, { \
+           box: document.querySelector(`#${n}-number`).value, \
+           slider: document.querySelector(`input[type=\"range\"][name=\"${n}\"]`)?.value ?? null, \
+           address: search.get(n) }]));",
+        vec![json!(names)],
+    )
+    .await
+}
+
+fn number(value: &Value) -> f64 {
+    value
+        .as_str()
+        .and_then(|text| text.parse().ok())
+        .unwrap_or(f64::NAN)
+}
+
+/// Waits until the box of `name` holds a value within `tolerance` of `expected`.
+async fn wait_for_box(page: &Page, name: &str, expected: f64, tolerance: f64) {
+    wait_for(
+        page,
+        &format!("{name} near {expected}"),
+        &format!(
+            "Math.abs(Number(document.querySelector('#{name}-number').value || 0) - {expected}) <= {tolerance}"
+        ),
+    )
+    .await;
+}
+
+/// Each live /solve request of the page (the worked examples ask without the curve):
+/// [start, end] in ms, in order.
+async fn solve_requests(page: &Page) -> Vec<(f64, f64)> {
+    let value = execute(
+        page,
+        "return performance.getEntriesByType('resource') \
+           .filter((e) => new URL(e.name).pathname === '/solve' && new URL(e.name).searchParams.has('curve')) \
+           .map((e) => [e.startTime, e.responseEnd]);",
+        vec![],
+    )
+    .await;
+    serde_json::from_value(value).expect("the request times")
+}
+
+#[tokio::test(flavor = "multi_thread", worker_threads = 2)]
+async fn a_click_on_the_phase_plane_moves_the_start_there_and_the_boxes_sliders_and_address_follow()
+{
+    with_page(|page| async move {
+        open(&page, "/?x0=8&v0=2&u_max=3").await;
+        pause(&page).await;
+        execute(
+            &page,
+            "document.querySelector('canvas[data-chart=\"phase\"]').scrollIntoView({ block: 'center' });",
+            vec![],
+        )
+        .await;
+        let (x, v) = in_view(&page, 0.2, 0.75).await;
+        let (px, py, per_x, per_v) = pixel_of(&page, x, v).await;
+        let mouse = MouseActions::new("mouse".into())
+            .then(move_to(px, py))
+            .then(PointerAction::Down {
+                button: MOUSE_BUTTON_LEFT,
+            })
+            .then(PointerAction::Up {
+                button: MOUSE_BUTTON_LEFT,
+            });
+        page.client.perform_actions(mouse).await.expect("a click");
+        // Within a pixel (and its rounding) of where the click was.
+        wait_for_box(&page, "x0", x, 2.0 * per_x).await;
+        wait_for_box(&page, "v0", v, 2.0 * per_v).await;
+        let values = shown(&page, &["x0", "v0"]).await;
+        let (x0, v0) = (
+            values["x0"]["box"].as_str().unwrap_or_default().to_owned(),
+            values["v0"]["box"].as_str().unwrap_or_default().to_owned(),
+        );
+        for name in ["x0", "v0"] {
+            assert_eq!(
+                number(&values[name]["slider"]),
+                number(&values[name]["box"]),
+                "{values}"
+            );
+        }
+        let solution = page
+            .api_json(&format!("/solve?x0={x0}&v0={v0}&u_max=3"))
+            .await;
+        wait_for_results_of(&page, &solution).await;
+        wait_for(
+            &page,
+            "the address to follow",
+            &format!(
+                "new URLSearchParams(location.search).get('x0') === {} \
+                 && new URLSearchParams(location.search).get('v0') === {}",
+                json!(x0),
+                json!(v0)
+            ),
+        )
+        .await;
+    })
+    .await;
+}
+
+#[tokio::test(flavor = "multi_thread", worker_threads = 2)]
+async fn dragging_the_start_with_a_mouse_moves_it_live_with_one_request_in_flight_at_most() {
+    with_page(|page| async move {
+        open(&page, "/?x0=8&v0=2&u_max=3").await;
+        pause(&page).await;
+        execute(
+            &page,
+            "document.querySelector('canvas[data-chart=\"phase\"]').scrollIntoView({ block: 'center' }); \
+             performance.setResourceTimingBufferSize(10000); performance.clearResourceTimings();",
+            vec![],
+        )
+        .await;
+        let (sx, sy, _, _) = pixel_of(&page, 8.0, 2.0).await;
+        let (a_x, a_v) = in_view(&page, 0.6, 0.3).await;
+        let (b_x, b_v) = in_view(&page, 0.2, 0.8).await;
+        let (ax, ay, per_x, per_v) = pixel_of(&page, a_x, a_v).await;
+        // Press on the start marker and move in 20 steps to A, still holding.
+        let mut held = MouseActions::new("mouse".into())
+            .then(move_to(sx, sy))
+            .then(PointerAction::Down {
+                button: MOUSE_BUTTON_LEFT,
+            });
+        for k in 1..=20 {
+            let f = f64::from(k) / 20.0;
+            held = held.then(move_to(sx + (ax - sx) * f, sy + (ay - sy) * f));
+        }
+        page.client.perform_actions(held).await.expect("a drag");
+        // Live: the answer for the held position shows before the button is let go.
+        wait_for_box(&page, "x0", a_x, 2.0 * per_x).await;
+        wait_for_box(&page, "v0", a_v, 2.0 * per_v).await;
+        let values = shown(&page, &["x0", "v0"]).await;
+        let query = format!(
+            "/solve?x0={}&v0={}&u_max=3",
+            values["x0"]["box"].as_str().unwrap_or_default(),
+            values["v0"]["box"].as_str().unwrap_or_default()
+        );
+        let solution = page.api_json(&query).await;
+        wait_for_results_of(&page, &solution).await;
+        let held_down = execute(
+            &page,
+            "return document.querySelector('canvas[data-chart=\"phase\"]').classList.contains('is-dragging');",
+            vec![],
+        )
+        .await;
+        assert_eq!(held_down, json!(true), "the marker is still held");
+
+        // The view holds still while the marker is held, so B is where it was.
+        let (bx, by, per_x, per_v) = pixel_of(&page, b_x, b_v).await;
+        let mut rest = MouseActions::new("mouse".into());
+        let (from_x, from_y) = (ax, ay);
+        for k in 1..=10 {
+            let f = f64::from(k) / 10.0;
+            rest = rest.then(move_to(from_x + (bx - from_x) * f, from_y + (by - from_y) * f));
+        }
+        rest = rest.then(PointerAction::Up {
+            button: MOUSE_BUTTON_LEFT,
+        });
+        page.client.perform_actions(rest).await.expect("the drag's end");
+        wait_for_box(&page, "x0", b_x, 2.0 * per_x).await;
+        wait_for_box(&page, "v0", b_v, 2.0 * per_v).await;
+        let values = shown(&page, &["x0", "v0"]).await;
+        let (x0, v0) = (
+            values["x0"]["box"].as_str().unwrap_or_default().to_owned(),
+            values["v0"]["box"].as_str().unwrap_or_default().to_owned(),
+        );
+        let solution = page
+            .api_json(&format!("/solve?x0={x0}&v0={v0}&u_max=3"))
+            .await;
+        wait_for_results_of(&page, &solution).await;
+        wait_for(
+            &page,
+            "the address to follow",
+            &format!(
+                "new URLSearchParams(location.search).get('x0') === {}",
+                json!(x0)
+            ),
+        )
+        .await;
+
+        // 30 moves: no flood. Each request starts after the one before has been answered.
+        let requests = solve_requests(&page).await;
+        assert!(
+            requests.len() >= 2 && requests.len() <= 31,
+            "{} /solve requests for 30 moves",
+            requests.len()
+        );
+        for pair in requests.windows(2) {
+            assert!(
+                pair[1].0 >= pair[0].1,
+                "two /solve requests in flight at once: {requests:?}"
+            );
+        }
+    })
+    .await;
+}
+
+#[tokio::test(flavor = "multi_thread", worker_threads = 2)]
+async fn dragging_the_target_with_a_finger_moves_it_and_does_not_scroll_the_page() {
+    with_page(|page| async move {
+        open(&page, "/?x0=8&v0=2&u_max=3").await;
+        pause(&page).await;
+        execute(
+            &page,
+            "document.querySelector('canvas[data-chart=\"phase\"]').scrollIntoView({ block: 'center' });",
+            vec![],
+        )
+        .await;
+        let scrolled = execute(&page, "return window.scrollY;", vec![]).await;
+        let (tx, ty, _, _) = pixel_of(&page, 0.0, 0.0).await;
+        let (bx, by, per_x, per_v) = pixel_of(&page, 2.5, 1.0).await;
+        let mut finger = TouchActions::new("finger".into())
+            .then(move_to(tx, ty))
+            .then(PointerAction::Down { button: 0 });
+        for k in 1..=12 {
+            let f = f64::from(k) / 12.0;
+            finger = finger.then(move_to(tx + (bx - tx) * f, ty + (by - ty) * f));
+        }
+        finger = finger.then(PointerAction::Up { button: 0 });
+        page.client.perform_actions(finger).await.expect("a touch drag");
+        wait_for_box(&page, "x_target", 2.5, 2.0 * per_x).await;
+        wait_for_box(&page, "v_target", 1.0, 2.0 * per_v).await;
+        let values = shown(&page, &["x_target", "v_target"]).await;
+        let (x_target, v_target) = (
+            values["x_target"]["box"].as_str().unwrap_or_default().to_owned(),
+            values["v_target"]["box"].as_str().unwrap_or_default().to_owned(),
+        );
+        let solution = page
+            .api_json(&format!(
+                "/solve?x0=8&v0=2&u_max=3&x_target={x_target}&v_target={v_target}"
+            ))
+            .await;
+        wait_for_results_of(&page, &solution).await;
+        wait_for(
+            &page,
+            "the address to follow",
+            &format!(
+                "new URLSearchParams(location.search).get('x_target') === {} \
+                 && new URLSearchParams(location.search).get('v_target') === {}",
+                json!(x_target),
+                json!(v_target)
+            ),
+        )
+        .await;
+        assert_eq!(
+            execute(&page, "return window.scrollY;", vec![]).await,
+            scrolled,
+            "the page scrolled under the finger"
+        );
+        let open_options = execute(&page, "return document.querySelector('#options').open;", vec![]).await;
+        assert_eq!(open_options, json!(true), "the options the drag set are shown");
+    })
+    .await;
+}
