@@ -10,6 +10,9 @@
 //   js/charts.js    ChartSet: phase plane, x/v over time, u over time, with overlays
 //   js/player.js    Player: animation clock with play/pause, speed and looping
 //   js/drag.js      PhaseDrag: a click on the phase plane moves the start, the markers drag
+//   js/field.js     TimeField: the time-to-go field and isochrones under the phase plane
+//   js/welcome.js   Welcome: the welcome's chart of t_final against u_max (welcome-chart.js)
+//   js/compare.js   Compare: the Other criteria panel, /compare's three schedules (compare-chart.js)
 //
 // The page computes no control: every number it shows comes from an API answer.
 // For tests and measurements, <html data-render-count> counts chart repaints.
@@ -20,9 +23,12 @@ import { ApiError, LatestOnly, fetchSolution } from "./js/api.js";
 import { idealOf } from "./js/arcs.js";
 import { ChartSet } from "./js/charts.js";
 import { fixed3, quantity, richText, signedControl } from "./js/format.js";
+import { Compare } from "./js/compare.js";
 import { PhaseDrag } from "./js/drag.js";
+import { TimeField } from "./js/field.js";
 import { Player } from "./js/player.js";
 import { RealWorld } from "./js/realworld.js";
+import { Welcome } from "./js/welcome.js";
 import { OPERATIONS } from "/js/spec.js";
 
 // Every parameter's range, default, unit and slider range comes from the server's one table.
@@ -155,6 +161,17 @@ const player = new Player(
     $(".play-label", playButton).textContent = playing ? "Pause" : "Play";
   },
 );
+
+const field = new TimeField(charts, {
+  toggle: $("#field-toggle"),
+  legend: $$("[data-field-legend], [data-field-readout]"),
+  regions: $$("[data-region-legend]"),
+  scaleTop: $("[data-field-top]"),
+  readout: $("[data-field-readout]"),
+  status: $("#field-status"),
+}, { x: [SPEC.x0.slider.min, SPEC.x0.slider.max], v: [SPEC.v0.slider.min, SPEC.v0.slider.max] });
+
+const compare = new Compare($("#compare"));
 
 const live = new LatestOnly((params) => fetchSolution({ ...params, curve: true }), showAnswer, showError);
 
@@ -326,6 +343,8 @@ function showAnswer(solution, params) {
   showPlayable();
   charts.time = player.time;
   charts.setIdeal(idealOf(solution));
+  field.setCase(params);
+  compare.setSolution(solution, params);
   showClock(player.time);
   writeAddress(params);
   markPreset();
@@ -480,6 +499,9 @@ function settled() {
   for (const hook of settledHooks) hook(params);
 }
 
+const welcome = new Welcome($("#welcome"));
+settledHooks.push((params) => welcome.update(params));
+
 for (const name of START) {
   sliders[name].addEventListener("input", () => {
     state[name] = sliders[name].value;
@@ -506,6 +528,7 @@ charts.phaseCharts.forEach((chart, k) => {
       charts.freezeView(false);
       settled();
     },
+    onHover: (point) => field.hover(point),
   });
 });
 for (const name of PARAMETERS) {
@@ -596,5 +619,6 @@ readAddress();
 writeInputs();
 realWorld.readAddress(new URLSearchParams(window.location.search));
 request();
+settled();
 fillExamples();
 if (reducedMotion.matches) $(".chart-sub").textContent = "position x across, velocity v up; press Play to animate";

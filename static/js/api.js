@@ -1,4 +1,4 @@
-// api.js — the page's only door to the bangbang JSON API (same origin, GET only).
+// api.js — the page's only door to the bangbang JSON API (same origin; GET, and POST for a batch).
 //
 // Module map of the front end:
 //   app.js (entry, /app.js)  wires the DOM: controls, URL state, results, presets, examples
@@ -37,12 +37,26 @@ function query(params) {
 }
 
 async function getJson(path, params) {
+  return answerOf(() => fetch(`${path}?${query(params)}`, {
+    headers: { Accept: "application/json, application/problem+json" },
+    signal: AbortSignal.timeout(TIMEOUT_MS),
+  }));
+}
+
+async function postJson(path, body) {
+  return answerOf(() => fetch(path, {
+    method: "POST",
+    headers: { Accept: "application/json, application/problem+json", "Content-Type": "application/json" },
+    body: JSON.stringify(body),
+    signal: AbortSignal.timeout(TIMEOUT_MS),
+  }));
+}
+
+/** The JSON of a successful answer, or an ApiError from the problem+json of any other. */
+async function answerOf(send) {
   let response;
   try {
-    response = await fetch(`${path}?${query(params)}`, {
-      headers: { Accept: "application/json, application/problem+json" },
-      signal: AbortSignal.timeout(TIMEOUT_MS),
-    });
+    response = await send();
   } catch {
     throw new ApiError("The server could not be reached. Check that it is running, then try again.", null, 0);
   }
@@ -64,6 +78,21 @@ async function getJson(path, params) {
 /** GET /solve: the solution, with its arcs (and, with curve: true, the switching curve's). */
 export function fetchSolution(params) {
   return getJson("/solve", params);
+}
+
+/** GET /field: the time to go over a grid, { x, v, t_final, t_min, t_max, isochrones }. */
+export function fetchField(params) {
+  return getJson("/field", params);
+}
+
+/** GET /compare: { t_min, duration, schedules: { time_optimal, min_fuel, min_energy } }. */
+export function fetchComparison(params) {
+  return getJson("/compare", params);
+}
+
+/** POST /solve/batch: { results: [{ index, ok, solution | error }], errors }. */
+export function fetchBatch(items) {
+  return postJson("/solve/batch", { items });
 }
 
 /** GET /simulate: { controller, t, x, v, u, metrics }. */

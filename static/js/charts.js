@@ -988,6 +988,44 @@ export class ControlChart extends TimeChart {
   }
 }
 
+/** Resizes each chart to its canvas's box as it changes, then calls `then`. */
+export function observeSizes(charts, then) {
+  const byCanvas = new Map(charts.map((chart) => [chart.canvas, chart]));
+  const observer = new ResizeObserver((entries) => {
+    for (const entry of entries) {
+      const chart = byCanvas.get(entry.target);
+      const { width, height } = entry.contentRect;
+      const ratio = window.devicePixelRatio || 1;
+      // The exact device-pixel box avoids resampling blur; it is trusted when it agrees with
+      // devicePixelRatio (emulated screens can report CSS pixels there).
+      const box = entry.devicePixelContentBoxSize && entry.devicePixelContentBoxSize[0];
+      const exact = box && Math.abs(box.inlineSize - width * ratio) <= 1 && Math.abs(box.blockSize - height * ratio) <= 1;
+      chart.resize(width, height, exact ? box.inlineSize : Math.round(width * ratio), exact ? box.blockSize : Math.round(height * ratio));
+    }
+    then();
+  });
+  for (const chart of charts) {
+    try {
+      observer.observe(chart.canvas, { box: "device-pixel-content-box" });
+    } catch {
+      observer.observe(chart.canvas);
+    }
+  }
+  return observer;
+}
+
+/** One chart of its own (a panel's), sized and coloured like the page's; returns its repaint. */
+export function mountChart(chart) {
+  chart.setPalette(readPalette());
+  const paint = () => chart.render(0);
+  observeSizes([chart], paint);
+  window.matchMedia("(prefers-color-scheme: dark)").addEventListener("change", () => {
+    chart.setPalette(readPalette());
+    paint();
+  });
+  return paint;
+}
+
 /**
  * The three charts of the page, kept in step: one ideal case, one set of overlays, one time.
  * Sizing follows each canvas's box (ResizeObserver); colours follow the colour scheme.
@@ -1002,27 +1040,7 @@ export class ChartSet {
     const palette = readPalette();
     for (const chart of this.charts) chart.setPalette(palette);
 
-    const byCanvas = new Map(this.charts.map((chart) => [chart.canvas, chart]));
-    this.observer = new ResizeObserver((entries) => {
-      for (const entry of entries) {
-        const chart = byCanvas.get(entry.target);
-        const { width, height } = entry.contentRect;
-        const ratio = window.devicePixelRatio || 1;
-        // The exact device-pixel box avoids resampling blur; it is trusted when it agrees with
-        // devicePixelRatio (emulated screens can report CSS pixels there).
-        const box = entry.devicePixelContentBoxSize && entry.devicePixelContentBoxSize[0];
-        const exact = box && Math.abs(box.inlineSize - width * ratio) <= 1 && Math.abs(box.blockSize - height * ratio) <= 1;
-        chart.resize(width, height, exact ? box.inlineSize : Math.round(width * ratio), exact ? box.blockSize : Math.round(height * ratio));
-      }
-      this.render();
-    });
-    for (const chart of this.charts) {
-      try {
-        this.observer.observe(chart.canvas, { box: "device-pixel-content-box" });
-      } catch {
-        this.observer.observe(chart.canvas);
-      }
-    }
+    this.observer = observeSizes(this.charts, () => this.render());
 
     const scheme = window.matchMedia("(prefers-color-scheme: dark)");
     scheme.addEventListener("change", () => this.refreshPalette());

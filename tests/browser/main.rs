@@ -17,6 +17,7 @@ mod manipulation;
 mod options;
 mod page;
 mod real_world;
+mod welcome;
 
 use harness::{Page, with_page};
 use page::{

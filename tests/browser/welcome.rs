@@ -1,0 +1,90 @@
+//! The welcome's chart (issue 9): t_final against u_max for the current start, asked in one
+//! batch once the user lets go, with a sentence showing that doubling u_max does not halve the
+//! time. The numbers are checked against /solve at the bound and at twice it, and from rest
+//! against the closed form t_final = 2√(|x0|/u_max).
+
+use crate::harness::{Page, with_page};
+use crate::page::{execute, fixed3, open, slide, wait_for};
+use serde_json::{Value, json};
+
+async fn welcome_text(page: &Page) -> String {
+    execute(
+        page,
+        "return document.querySelector('[data-welcome-text]').textContent;",
+        vec![],
+    )
+    .await
+    .as_str()
+    .unwrap_or_default()
+    .to_owned()
+}
+
+async fn requests_to(page: &Page, path: &str) -> usize {
+    execute(
+        page,
+        "return performance.getEntriesByType('resource').filter((e) => new URL(e.name).pathname === arguments[0]).length;",
+        vec![json!(path)],
+    )
+    .await
+    .as_u64()
+    .unwrap_or(0) as usize
+}
+
+async fn t_final(page: &Page, query: &str) -> f64 {
+    let solution: Value = page.api_json(&format!("/solve?{query}")).await;
+    solution["t_final"].as_f64().expect("a t_final")
+}
+
+#[tokio::test(flavor = "multi_thread", worker_threads = 2)]
+async fn the_welcome_chart_shows_that_doubling_u_max_does_not_halve_the_time() {
+    with_page(|page| async move {
+        open(&page, "/?x0=8&v0=2&u_max=3").await;
+        let (t3, t6) = (
+            t_final(&page, "x0=8&v0=2&u_max=3").await,
+            t_final(&page, "x0=8&v0=2&u_max=6").await,
+        );
+        let expected = format!(
+            "Doubling umax from 3 to 6 m/s² takes tfinal from {} s to {} s: ×{:.2}, not ×0.5.",
+            fixed3(t3),
+            fixed3(t6),
+            t6 / t3
+        );
+        wait_for(
+            &page,
+            "the welcome sentence",
+            &format!("document.querySelector('[data-welcome-text]').textContent === {}", json!(expected)),
+        )
+        .await;
+        assert_eq!(requests_to(&page, "/solve/batch").await, 1, "one batch for the curve");
+        let ink = crate::page::ink_fraction(&page, "welcome").await;
+        assert!(ink > 0.02, "the welcome chart is nearly empty ({ink})");
+
+        // A drag's steps do not ask for it again; letting go does, for the new start.
+        slide(&page, "x0", 4.0).await;
+        slide(&page, "v0", 0.0).await;
+        let solution: Value = page.api_json("/solve?x0=4&v0=0&u_max=3").await;
+        crate::page::wait_for_results_of(&page, &solution).await;
+        assert_eq!(requests_to(&page, "/solve/batch").await, 1, "no batch while dragging");
+        execute(
+            &page,
+            "document.querySelector('input[type=\"range\"][name=\"v0\"]').dispatchEvent(new Event('change', { bubbles: true }));",
+            vec![],
+        )
+        .await;
+        // From rest the time scales as 1/√u_max exactly: 2√(4/3) and 2√(4/6), a ratio of 1/√2.
+        let (t3, t6) = (2.0 * (4.0f64 / 3.0).sqrt(), 2.0 * (4.0f64 / 6.0).sqrt());
+        let expected = format!(
+            "Doubling umax from 3 to 6 m/s² takes tfinal from {} s to {} s: ×0.71, not ×0.5.",
+            fixed3(t3),
+            fixed3(t6)
+        );
+        wait_for(
+            &page,
+            "the sentence for the start at rest",
+            &format!("document.querySelector('[data-welcome-text]').textContent === {}", json!(expected)),
+        )
+        .await;
+        assert_eq!(requests_to(&page, "/solve/batch").await, 2, "{}", welcome_text(&page).await);
+    })
+    .await;
+}
