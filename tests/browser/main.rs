@@ -11,6 +11,7 @@
 
 mod axe;
 mod classroom;
+mod compare;
 mod embed;
 mod harness;
 mod manipulation;

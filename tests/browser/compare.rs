@@ -1,0 +1,155 @@
+//! The Other criteria panel (issue 9): off by default and silent; on, the duration slider runs
+//! from the minimum time to three times it, and the table shows what GET /compare answers for
+//! the chosen duration, asked here outside the browser. An option /compare does not support
+//! gets the API's message.
+
+use crate::harness::{Page, with_page};
+use crate::page::{execute, fixed3, open, wait_for};
+use serde_json::{Value, json};
+
+const SCHEDULES: [&str; 3] = ["time_optimal", "min_fuel", "min_energy"];
+const COLUMNS: [(&str, &str); 4] = [
+    ("t_final", "s"),
+    ("fuel", "m/s"),
+    ("energy", "m²/s³"),
+    ("peak_u", "m/s²"),
+];
+
+/// The table as shown: { schedule: { column: text } }.
+async fn table(page: &Page) -> Value {
+    execute(
+        page,
+        "return Object.fromEntries([...document.querySelectorAll('#compare-table tbody tr')].map((row) => \
+           [row.dataset.schedule, Object.fromEntries([...row.querySelectorAll('td')].map((td) => [td.dataset.value, td.textContent]))]));",
+        vec![],
+    )
+    .await
+}
+
+/// What the table should show for a /compare answer.
+fn expected_table(answer: &Value) -> Value {
+    let mut rows = serde_json::Map::new();
+    for schedule in SCHEDULES {
+        let mut row = serde_json::Map::new();
+        for (column, unit) in COLUMNS {
+            let value = answer["schedules"][schedule][column]
+                .as_f64()
+                .unwrap_or(f64::NAN);
+            row.insert(column.into(), json!(format!("{} {unit}", fixed3(value))));
+        }
+        rows.insert(schedule.into(), Value::Object(row));
+    }
+    Value::Object(rows)
+}
+
+async fn duration_slider(page: &Page) -> Value {
+    execute(
+        page,
+        "const s = document.querySelector('input[name=\"duration\"]'); \
+         return [Number(s.min), Number(s.max), Number(s.value)];",
+        vec![],
+    )
+    .await
+}
+
+async fn set_duration(page: &Page, value: f64) {
+    execute(
+        page,
+        "const s = document.querySelector('input[name=\"duration\"]'); s.value = String(arguments[0]); \
+         s.dispatchEvent(new Event('input', { bubbles: true }));",
+        vec![json!(value)],
+    )
+    .await;
+}
+
+async fn wait_for_table(page: &Page, answer: &Value) {
+    let expected = expected_table(answer);
+    wait_for(
+        page,
+        &format!("the table of /compare's answer {expected}"),
+        &format!(
+            "((want, got) => Object.keys(got).length === 3 && Object.keys(want).every((s) => \
+               Object.keys(want[s]).every((c) => got[s] && got[s][c] === want[s][c]))) \
+             ({expected}, Object.fromEntries([...document.querySelectorAll('#compare-table tbody tr')].map((row) => \
+               [row.dataset.schedule, Object.fromEntries([...row.querySelectorAll('td')].map((td) => [td.dataset.value, td.textContent]))])))"
+        ),
+    )
+    .await;
+}
+
+async fn requests_to(page: &Page, path: &str) -> usize {
+    execute(
+        page,
+        "return performance.getEntriesByType('resource').filter((e) => new URL(e.name).pathname === arguments[0]).length;",
+        vec![json!(path)],
+    )
+    .await
+    .as_u64()
+    .unwrap_or(0) as usize
+}
+
+#[tokio::test(flavor = "multi_thread", worker_threads = 2)]
+async fn the_compare_panel_shows_what_compare_answers_from_the_minimum_time_to_three_times_it() {
+    with_page(|page| async move {
+        open(&page, "/?x0=8&v0=2&u_max=3").await;
+        assert_eq!(requests_to(&page, "/compare").await, 0, "off, the panel asks nothing");
+        execute(&page, "document.querySelector('#compare-toggle').click();", vec![]).await;
+
+        let solution: Value = page.api_json("/solve?x0=8&v0=2&u_max=3").await;
+        let t_min = solution["t_final"].as_f64().expect("t_final");
+        let query = |duration: f64| format!("/compare?x0=8&v0=2&u_max=3&duration={duration}&samples=2");
+        // It opens half-way up the slider: 1.5 times the minimum time.
+        let answer = page.api_json(&query(t_min * 1.5)).await;
+        wait_for_table(&page, &answer).await;
+        let slider = duration_slider(&page).await;
+        let t_min_api = answer["t_min"].as_f64().expect("t_min");
+        assert_eq!(slider[0].as_f64(), Some(t_min_api), "from the minimum time: {slider}");
+        assert!(
+            (slider[1].as_f64().unwrap_or(0.0) - 3.0 * t_min_api).abs() <= 1e-12 * t_min_api,
+            "to three times it: {slider}"
+        );
+        let least = execute(
+            &page,
+            "return [...document.querySelectorAll('#compare-table td.is-least')].map((td) => `${td.closest('tr').dataset.schedule} ${td.dataset.value}`);",
+            vec![],
+        )
+        .await;
+        for mark in ["time_optimal t_final", "min_fuel fuel", "min_energy energy"] {
+            assert!(least.as_array().is_some_and(|marks| marks.contains(&json!(mark))), "{mark} is marked least: {least}");
+        }
+        let text = execute(&page, "return document.querySelector('[data-compare-text]').textContent;", vec![]).await;
+        let energy_share = (100.0 * answer["schedules"]["min_energy"]["energy"].as_f64().unwrap_or(f64::NAN)
+            / answer["schedules"]["time_optimal"]["energy"].as_f64().unwrap_or(f64::NAN))
+        .round();
+        assert!(
+            text.as_str().unwrap_or_default().contains(&format!("{energy_share} % of the energy")),
+            "the sentence gives the energy share: {text}"
+        );
+        let ink = crate::page::ink_fraction(&page, "compare").await;
+        assert!(ink > 0.02, "the compare chart is nearly empty ({ink})");
+
+        // At three times the minimum time.
+        set_duration(&page, slider[1].as_f64().unwrap_or(0.0)).await;
+        let answer = page.api_json(&query(slider[1].as_f64().unwrap_or(0.0))).await;
+        wait_for_table(&page, &answer).await;
+
+        // At the minimum itself the three are one bang-bang schedule.
+        set_duration(&page, t_min).await;
+        let answer = page.api_json(&query(t_min)).await;
+        wait_for_table(&page, &answer).await;
+        let rows = table(&page).await;
+        assert_eq!(rows["min_fuel"], rows["time_optimal"], "{rows}");
+        assert_eq!(rows["min_energy"], rows["time_optimal"], "{rows}");
+
+        // A case /compare does not take: its message, naming the parameter.
+        open(&page, "/?x0=0&v0=0&u_max=1.5&x_target=12&v_max=2").await;
+        execute(&page, "document.querySelector('#compare-toggle').click();", vec![]).await;
+        wait_for(
+            &page,
+            "the API's message",
+            "document.querySelector('#compare-status').textContent.includes('v_max')",
+        )
+        .await;
+    })
+    .await;
+}
