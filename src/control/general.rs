@@ -182,10 +182,35 @@ fn offsets(x: Dd, v: f64, xt: f64, vt: f64, a: f64, b: f64) -> (f64, f64) {
 }
 
 pub(crate) fn solve_general(problem: &Problem) -> Result<Solution, SolveError> {
-    let (start, target) = (problem.start(), problem.target());
-    if start == target {
+    if problem.start() == problem.target() {
         return Ok(Solution::from_arcs(*problem, &[]));
     }
+    let (units, pieces) = plan(problem)?;
+    arcs_from_pieces(problem, &units, &pieces)
+}
+
+/// The minimum time alone: the pieces of [`solve_general`], their durations summed in
+/// the same order and scaled back the same way, so it equals that solution's t_final
+/// bit for bit, without building the arcs.
+pub(crate) fn time_to_go_general(problem: &Problem) -> Result<f64, SolveError> {
+    if problem.start() == problem.target() {
+        return Ok(0.0);
+    }
+    let (units, pieces) = plan(problem)?;
+    if pieces.overflowed {
+        return Err(SolveError::Overflow {
+            quantity: "an intermediate of the solution",
+        });
+    }
+    let t_final = units.restore_t(pieces.iter().fold(0.0, |t, piece| t + piece.duration));
+    check_finite(t_final, "t_final")?;
+    Ok(t_final)
+}
+
+/// The optimal pieces in scaled units (a start that is not the target).
+#[inline]
+fn plan(problem: &Problem) -> Result<(Units, Pieces), SolveError> {
+    let (start, target) = (problem.start(), problem.target());
     let (u_max, u_min) = (problem.u_max(), problem.u_min());
     let limits = problem.limits();
     let units = Units::for_general(problem);
@@ -263,7 +288,7 @@ pub(crate) fn solve_general(problem: &Problem) -> Result<Solution, SolveError> {
             push_first(&above, -x.value(), -v, (-d_b, -d_a), &mut pieces);
         }
     }
-    arcs_from_pieces(problem, &units, &pieces)
+    Ok((units, pieces))
 }
 
 /// The optimal pieces from a start (x, v) below the curve (σ < 0) in the orientation

@@ -5,9 +5,11 @@
 //! `solve` module](mod@solve) for the textbook case and the [`general`] module for any
 //! target, asymmetric bounds and velocity limits: the math, the numerics and the
 //! degenerate cases); [`Solution::state_at`] and [`Solution::sample`] evaluate it.
-//! [`jerk`] is the jerk-limited problem (the triple integrator), in the same style.
+//! [`time_to_go`] is the minimum time alone, and [`field`] the time-to-go over a grid
+//! with its exact isochrones. [`jerk`] is the jerk-limited problem (the triple integrator), in the same style.
 
 mod dd;
+pub mod field;
 pub mod general;
 pub mod jerk;
 mod problem;
@@ -16,5 +18,5 @@ pub mod solve;
 mod trajectory;
 
 pub use problem::{ControlBounds, Field, PhaseState, Problem, ProblemError, VelocityLimits};
-pub use solve::{Arc, Case, MAX_ARCS, Piece, Solution, SolveError, Switch, solve};
+pub use solve::{Arc, Case, MAX_ARCS, Piece, Solution, SolveError, Switch, solve, time_to_go};
 pub use trajectory::{CurvePoints, PathBox, Samples, State};

@@ -287,6 +287,12 @@ impl Problem {
         self.start
     }
 
+    /// The same problem from another start (the target, bounds and limits are already
+    /// checked, and any finite start is allowed).
+    pub fn with_start(&self, start: PhaseState) -> Problem {
+        Problem { start, ..*self }
+    }
+
     pub fn target(&self) -> PhaseState {
         self.target
     }

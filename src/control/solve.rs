@@ -343,13 +343,7 @@ fn solve_classic(problem: &Problem) -> Result<Solution, SolveError> {
     }
 
     let s = sigma.signum();
-    let (r, t_switch) = if s * v >= 0.0 {
-        let r = (u * sigma.abs()).sqrt();
-        (r, (v.abs() + r) / u)
-    } else {
-        let r = (u * sigma.abs() + v * v).sqrt();
-        (r, sigma.abs() / (r + v.abs()))
-    };
+    let (r, t_switch) = classic_switch(sigma, v, u);
     let t_final_n = t_switch + r / u;
     let x_switch_n = s * r * (r / u) * 0.5;
     let v_switch_n = -s * r;
@@ -389,6 +383,52 @@ fn solve_classic(problem: &Problem) -> Result<Solution, SolveError> {
         },
     ];
     Ok(Solution::from_arcs(*problem, &arcs))
+}
+
+/// r and t_switch of the classic closed form (scaled units, σ ≠ 0), in the stable
+/// forms of the module documentation.
+#[inline]
+fn classic_switch(sigma: f64, v: f64, u: f64) -> (f64, f64) {
+    if sigma.signum() * v >= 0.0 {
+        let r = (u * sigma.abs()).sqrt();
+        (r, (v.abs() + r) / u)
+    } else {
+        let r = (u * sigma.abs() + v * v).sqrt();
+        (r, sigma.abs() / (r + v.abs()))
+    }
+}
+
+/// The minimum time alone, without the arcs: the same computation as [`solve`] (the
+/// same units, formulas and order of operations), so whenever `solve` succeeds this is
+/// its `t_final()` exactly. It only checks that t_final itself is finite, so at the
+/// extremes of the `f64` range it may answer where `solve` reports a position out of
+/// range. The time-to-go field ([`super::field`]) calls it once per cell.
+///
+/// ```
+/// use bangbang::control::{solve, time_to_go, Problem};
+/// let problem = Problem::new(8.0, 2.0, 3.0).unwrap();
+/// assert_eq!(time_to_go(&problem), Ok(solve(&problem).unwrap().t_final()));
+/// ```
+pub fn time_to_go(problem: &Problem) -> Result<f64, SolveError> {
+    if !problem.is_classic() {
+        return super::general::time_to_go_general(problem);
+    }
+    let (x0, v0, u_max) = (problem.x0(), problem.v0(), problem.u_max());
+    if x0 == 0.0 && v0 == 0.0 {
+        return Ok(0.0);
+    }
+    let units = Units::for_problem(x0, v0, u_max);
+    let (x, v, u) = (units.to_x(x0), units.to_v(v0), units.to_u(u_max));
+    let sigma = switching_function(x, v, u);
+    let t_final_n = if sigma == 0.0 {
+        v.abs() / u
+    } else {
+        let (r, t_switch) = classic_switch(sigma, v, u);
+        t_switch + r / u
+    };
+    let t_final = units.restore_t(t_final_n);
+    check_finite(t_final, "t_final")?;
+    Ok(t_final)
 }
 
 /// σ = x + v|v|/(2u) for moderate (rescaled) values, accurate to about one rounding
