@@ -1,6 +1,8 @@
 //! The control core on its own: one solve, sampling a 1000-point trajectory, the
 //! switching curve sent with it, a default closed-loop simulation, and the jerk-limited
-//! solver (jerk only from a moving start; the S-curve with both limits).
+//! solver (jerk only from a moving start; the S-curve with both limits), and the
+//! time-to-go field: 201 × 201 nodes over the page's ranges (issue 9 asks for at most
+//! 2 ms), alone and with its default isochrones.
 //!
 //! `cargo bench --bench control`; the figures are in `bench/README.md`.
 
@@ -68,5 +70,38 @@ fn jerk(c: &mut Criterion) {
     });
 }
 
-criterion_group!(benches, control, jerk);
+fn field(c: &mut Criterion) {
+    use bangbang::control::field::{Grid, default_levels, isochrone, time_to_go_field};
+    let grid = || Grid::new((-10.0, 10.0), 201, (-5.0, 5.0), 201).expect("a grid");
+    let classic = Problem::new(0.0, 0.0, 3.0).expect("a valid problem");
+    c.bench_function("field 201x201 (textbook problem)", |b| {
+        b.iter(|| time_to_go_field(black_box(&classic), grid()))
+    });
+    let general = Problem::general(
+        PhaseState::ORIGIN,
+        PhaseState::target(2.0, 0.5).expect("finite"),
+        ControlBounds::new(-1.0, 3.0).expect("valid"),
+        Some(VelocityLimits::new(-2.0, 2.5).expect("valid")),
+    )
+    .expect("valid");
+    c.bench_function("field 201x201 (moving target, asymmetric, limits)", |b| {
+        b.iter(|| time_to_go_field(black_box(&general), grid()))
+    });
+    c.bench_function(
+        "field 201x201 + default isochrones (textbook problem)",
+        |b| {
+            b.iter(|| {
+                let grid = grid();
+                let levels = default_levels(black_box(&classic), &grid).expect("levels");
+                let curves: Vec<_> = levels
+                    .iter()
+                    .map(|&t| isochrone(&classic, t).expect("an isochrone"))
+                    .collect();
+                (time_to_go_field(&classic, grid), curves)
+            })
+        },
+    );
+}
+
+criterion_group!(benches, control, jerk, field);
 criterion_main!(benches);

@@ -305,6 +305,28 @@ proptest! {
         prop_assert_eq!(field.t_min(), values.iter().copied().fold(f64::INFINITY, f64::min));
         prop_assert_eq!(field.t_max(), values.iter().copied().fold(0.0, f64::max));
     }
+
+    #[test]
+    fn the_field_is_a_solve_from_every_node_at_any_magnitude(
+        x_scale in -6.0..9.0f64, u_scale in -6.0..6.0f64, vt in -1.0..1.0f64,
+        bounds in any_bounds(), limited in any::<bool>(), classic in any::<bool>(),
+    ) {
+        let (x_scale, u_scale) = (10f64.powf(x_scale), 10f64.powf(u_scale));
+        let v_scale = (x_scale * u_scale).sqrt();
+        let (u_min, u_max) = if classic { (-u_scale, u_scale) } else { (bounds.0 * u_scale, bounds.1 * u_scale) };
+        let target = if classic { (0.0, 0.0) } else { (0.3 * x_scale, vt * v_scale) };
+        let limits = (limited && !classic).then_some((-1.5 * v_scale, 1.2 * v_scale));
+        let problem = problem(target, (u_min, u_max), limits);
+        let grid = Grid::new((-x_scale, 2.0 * x_scale), 9, (-3.0 * v_scale, v_scale), 7)
+            .expect("a grid");
+        let field = time_to_go_field(&problem, grid).expect("a field");
+        for (i, row) in field.rows().enumerate() {
+            for (j, &value) in row.iter().enumerate() {
+                let node = (field.grid().x()[j], field.grid().v()[i]);
+                prop_assert_eq!(value.to_bits(), t_final(&problem, node).to_bits(), "{:?}", node);
+            }
+        }
+    }
 }
 
 /// The worked example of the textbook case (x0 = 8, v0 = 2, u_max = 3: t_final =

@@ -3,9 +3,10 @@
 //! # The field
 //!
 //! [`time_to_go_field`] evaluates the minimum time T(x, v) to the problem's target at
-//! every node of a [`Grid`], by [`time_to_go`]: the solver's own computation without
-//! building the arcs, so each value is bit for bit the `t_final` of a solve from that
-//! node.
+//! every node of a [`Grid`] by the solver's own computation without building the arcs
+//! ([`time_to_go`]), in one set of units for the whole grid (the formulas are
+//! homogeneous in the units), so each value is bit for bit the `t_final` of a solve
+//! from that node.
 //!
 //! # The isochrones
 //!
@@ -69,7 +70,7 @@
 //! replaces it by each node.
 
 use super::problem::{PhaseState, Problem};
-use super::solve::{SolveError, time_to_go};
+use super::solve::{Clock, SolveError, time_to_go};
 use super::trajectory::CurvePoints;
 use std::fmt;
 
@@ -231,11 +232,15 @@ impl TimeToGo {
 /// The minimum time to the problem's target from every node of `grid` (the problem's
 /// own start is not used). Fails only when a time is beyond the `f64` range.
 pub fn time_to_go_field(problem: &Problem, grid: Grid) -> Result<TimeToGo, FieldError> {
-    let mut t_final = Vec::with_capacity(grid.x.len() * grid.v.len());
+    let reach = |values: &[f64]| values.iter().fold(0.0_f64, |m, value| m.max(value.abs()));
+    let clock = Clock::new(problem, node(reach(&grid.x), reach(&grid.v))?);
+    let xs: Vec<f64> = grid.x.iter().map(|&x| clock.scale_x(x)).collect();
+    let mut t_final = Vec::with_capacity(xs.len() * grid.v.len());
     let (mut t_min, mut t_max) = (f64::INFINITY, 0.0_f64);
     for &v in &grid.v {
-        for &x in &grid.x {
-            let t = time_to_go(&problem.with_start(node(x, v)?))?;
+        let v = clock.scale_v(v);
+        for &x in &xs {
+            let t = clock.time_to_go(x, v)?;
             t_min = t_min.min(t);
             t_max = t_max.max(t);
             t_final.push(t);
@@ -249,8 +254,7 @@ pub fn time_to_go_field(problem: &Problem, grid: Grid) -> Result<TimeToGo, Field
     })
 }
 
-/// A grid node as a start (the grid's values are finite by construction).
-#[inline]
+/// A point of the grid as a start (the grid's values are finite by construction).
 fn node(x: f64, v: f64) -> Result<PhaseState, FieldError> {
     PhaseState::start(x, v).map_err(|_| FieldError::Axis {
         axis: Axis::X,

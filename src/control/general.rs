@@ -101,17 +101,50 @@ struct Pieces {
     overflowed: bool,
 }
 
-impl Pieces {
-    /// Adds the piece unless its duration is exactly zero (or, by rounding, negative).
+/// Where the solver puts the pieces it finds: kept ([`Pieces`], for the arcs) or only
+/// their durations summed ([`Duration`], for the time alone), by the same rule.
+trait Sink {
+    fn push(&mut self, piece: Piece);
+}
+
+/// A piece is kept unless its duration is exactly zero (or, by rounding, negative); one
+/// that is not a finite number marks the answer as overflowed.
+#[inline]
+fn admit(piece: &Piece, overflowed: &mut bool) -> bool {
+    if !(piece.duration.is_finite() && piece.x_end.is_finite() && piece.v_end.is_finite()) {
+        *overflowed = true;
+        false
+    } else {
+        piece.duration > 0.0
+    }
+}
+
+impl Sink for Pieces {
     fn push(&mut self, piece: Piece) {
-        if !(piece.duration.is_finite() && piece.x_end.is_finite() && piece.v_end.is_finite()) {
-            self.overflowed = true;
-        } else if piece.duration > 0.0 && self.len < MAX_ARCS {
+        if admit(&piece, &mut self.overflowed) && self.len < MAX_ARCS {
             self.items[self.len] = Some(piece);
             self.len += 1;
         }
     }
+}
 
+/// The pieces' durations summed in order, as [`arcs_from_pieces`] sums them.
+#[derive(Debug, Default)]
+struct Duration {
+    total: f64,
+    overflowed: bool,
+}
+
+impl Sink for Duration {
+    #[inline]
+    fn push(&mut self, piece: Piece) {
+        if admit(&piece, &mut self.overflowed) {
+            self.total += piece.duration;
+        }
+    }
+}
+
+impl Pieces {
     fn iter(&self) -> impl Iterator<Item = Piece> + '_ {
         self.items[..self.len].iter().flatten().copied()
     }
@@ -185,43 +218,91 @@ pub(crate) fn solve_general(problem: &Problem) -> Result<Solution, SolveError> {
     if problem.start() == problem.target() {
         return Ok(Solution::from_arcs(*problem, &[]));
     }
-    let (units, pieces) = plan(problem)?;
+    let units = Units::for_general(problem);
+    let scaled = Scaled::new(problem, units);
+    let mut pieces = Pieces::default();
+    let start = problem.start();
+    plan(
+        &scaled,
+        units.to_x(start.x()),
+        units.to_v(start.v()),
+        &mut pieces,
+    )?;
     arcs_from_pieces(problem, &units, &pieces)
 }
 
-/// The minimum time alone: the pieces of [`solve_general`], their durations summed in
-/// the same order and scaled back the same way, so it equals that solution's t_final
-/// bit for bit, without building the arcs.
-pub(crate) fn time_to_go_general(problem: &Problem) -> Result<f64, SolveError> {
-    if problem.start() == problem.target() {
-        return Ok(0.0);
-    }
-    let (units, pieces) = plan(problem)?;
-    if pieces.overflowed {
-        return Err(SolveError::Overflow {
-            quantity: "an intermediate of the solution",
-        });
-    }
-    let t_final = units.restore_t(pieces.iter().fold(0.0, |t, piece| t + piece.duration));
-    check_finite(t_final, "t_final")?;
-    Ok(t_final)
+/// The problem's target, bounds and limits in the units of one [`Units`]: what the
+/// solver needs besides the start. Every formula of the solver is homogeneous in the
+/// units (each term of a sum, each side of a comparison, scales by the same power of
+/// two), so the same start in any units whose values neither overflow nor underflow
+/// gives the same pieces bit for bit: the field solves all its nodes in one set.
+#[derive(Debug, Clone, Copy)]
+pub(crate) struct Scaled {
+    units: Units,
+    a: f64,
+    b: f64,
+    xt: f64,
+    vt: f64,
+    limits: Option<(f64, f64)>,
+    u_max: f64,
+    u_min: f64,
 }
 
-/// The optimal pieces in scaled units (a start that is not the target).
-#[inline]
-fn plan(problem: &Problem) -> Result<(Units, Pieces), SolveError> {
-    let (start, target) = (problem.start(), problem.target());
-    let (u_max, u_min) = (problem.u_max(), problem.u_min());
-    let limits = problem.limits();
+impl Scaled {
+    pub(crate) fn new(problem: &Problem, units: Units) -> Scaled {
+        let target = problem.target();
+        Scaled {
+            units,
+            a: units.to_u(problem.u_max()),
+            b: units.to_u(-problem.u_min()),
+            xt: units.to_x(target.x()),
+            vt: units.to_v(target.v()),
+            limits: problem
+                .limits()
+                .map(|l| (units.to_v(l.v_min()), units.to_v(l.v_max()))),
+            u_max: problem.u_max(),
+            u_min: problem.u_min(),
+        }
+    }
+
+    /// The minimum time from the start (x, v), given in these units: the pieces'
+    /// durations summed in the order [`solve_general`] sums them and scaled back the
+    /// same way, so it equals that solution's t_final bit for bit.
+    #[inline]
+    pub(crate) fn time_to_go(&self, x: f64, v: f64) -> Result<f64, SolveError> {
+        if x == self.xt && v == self.vt {
+            return Ok(0.0);
+        }
+        let mut duration = Duration::default();
+        plan(self, x, v, &mut duration)?;
+        if duration.overflowed {
+            return Err(SolveError::Overflow {
+                quantity: "an intermediate of the solution",
+            });
+        }
+        let t_final = self.units.restore_t(duration.total);
+        check_finite(t_final, "t_final")?;
+        Ok(t_final)
+    }
+}
+
+/// The minimum time alone, without building the arcs (see [`Scaled::time_to_go`]).
+pub(crate) fn time_to_go_general(problem: &Problem) -> Result<f64, SolveError> {
     let units = Units::for_general(problem);
+    let start = problem.start();
+    Scaled::new(problem, units).time_to_go(units.to_x(start.x()), units.to_v(start.v()))
+}
 
-    let (a, b) = (units.to_u(u_max), units.to_u(-u_min));
-    let (xt, vt) = (units.to_x(target.x()), units.to_v(target.v()));
-    let scaled_limits = limits.map(|l| (units.to_v(l.v_min()), units.to_v(l.v_max())));
-    let mut x = Dd::from(units.to_x(start.x()));
-    let mut v = units.to_v(start.v());
+/// The optimal pieces, in scaled units, from the start (x0, v0) (in the same units),
+/// into `pieces`.
+#[inline]
+fn plan(s: &Scaled, x0: f64, v0: f64, pieces: &mut impl Sink) -> Result<(), SolveError> {
+    let (u_max, u_min) = (s.u_max, s.u_min);
+    let (a, b, xt, vt) = (s.a, s.b, s.xt, s.vt);
+    let scaled_limits = s.limits;
+    let mut x = Dd::from(x0);
+    let mut v = v0;
 
-    let mut pieces = Pieces::default();
     // Back into the limits at full effort first (Ruckig's convention).
     if let Some((v_min, v_max)) = scaled_limits {
         let limit = if v > v_max {
@@ -272,7 +353,7 @@ fn plan(problem: &Problem) -> Result<(Units, Pieces), SolveError> {
                 v_limit: scaled_limits.map(|(_, v_max)| v_max),
                 sign: 1.0,
             };
-            push_first(&below, x.value(), v, (d_a, d_b), &mut pieces);
+            push_first(&below, x.value(), v, (d_a, d_b), pieces);
         } else {
             // The mirror image: x → −x, v → −v, a ↔ b, so D_a → −D_b and D_b → −D_a.
             let above = Oriented {
@@ -285,16 +366,17 @@ fn plan(problem: &Problem) -> Result<(Units, Pieces), SolveError> {
                 v_limit: scaled_limits.map(|(v_min, _)| -v_min),
                 sign: -1.0,
             };
-            push_first(&above, -x.value(), -v, (-d_b, -d_a), &mut pieces);
+            push_first(&above, -x.value(), -v, (-d_b, -d_a), pieces);
         }
     }
-    Ok((units, pieces))
+    Ok(())
 }
 
 /// The optimal pieces from a start (x, v) below the curve (σ < 0) in the orientation
 /// `o`, with that orientation's (D_a, D_b), appended to `pieces` with their end states
 /// turned back to the problem's orientation.
-fn push_first(o: &Oriented, x: f64, v: f64, (d_a, d_b): (f64, f64), pieces: &mut Pieces) {
+#[inline]
+fn push_first(o: &Oriented, x: f64, v: f64, (d_a, d_b): (f64, f64), pieces: &mut impl Sink) {
     let (a, b, xt, vt) = (o.a, o.b, o.xt, o.vt);
     let c = 2.0 * a * (b / (a + b));
     // R² as a sum of non-negative terms (σ < 0 is D_b when v ≥ vT, D_a otherwise); the

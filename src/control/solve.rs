@@ -402,7 +402,7 @@ fn classic_switch(sigma: f64, v: f64, u: f64) -> (f64, f64) {
 /// same units, formulas and order of operations), so whenever `solve` succeeds this is
 /// its `t_final()` exactly. It only checks that t_final itself is finite, so at the
 /// extremes of the `f64` range it may answer where `solve` reports a position out of
-/// range. The time-to-go field ([`super::field`]) calls it once per cell.
+/// range. The time-to-go field ([`super::field`]) asks it of every node.
 ///
 /// ```
 /// use bangbang::control::{solve, time_to_go, Problem};
@@ -414,11 +414,16 @@ pub fn time_to_go(problem: &Problem) -> Result<f64, SolveError> {
         return super::general::time_to_go_general(problem);
     }
     let (x0, v0, u_max) = (problem.x0(), problem.v0(), problem.u_max());
-    if x0 == 0.0 && v0 == 0.0 {
+    let units = Units::for_problem(x0, v0, u_max);
+    classic_time_to_go(units, units.to_x(x0), units.to_v(v0), units.to_u(u_max))
+}
+
+/// The classic closed form's t_final from a scaled start, scaled back.
+#[inline]
+fn classic_time_to_go(units: Units, x: f64, v: f64, u: f64) -> Result<f64, SolveError> {
+    if x == 0.0 && v == 0.0 {
         return Ok(0.0);
     }
-    let units = Units::for_problem(x0, v0, u_max);
-    let (x, v, u) = (units.to_x(x0), units.to_v(v0), units.to_u(u_max));
     let sigma = switching_function(x, v, u);
     let t_final_n = if sigma == 0.0 {
         v.abs() / u
@@ -429,6 +434,63 @@ pub fn time_to_go(problem: &Problem) -> Result<f64, SolveError> {
     let t_final = units.restore_t(t_final_n);
     check_finite(t_final, "t_final")?;
     Ok(t_final)
+}
+
+/// The minimum time toward one problem's target from many starts, in one set of units
+/// chosen for the largest of them. Every formula of both solvers is homogeneous in the
+/// units (each term of a sum and each side of a comparison scales by the same power of
+/// two), so a start in these units gives the same time, bit for bit, as a solve in the
+/// units chosen for that start alone, unless a value underflows (a start below about
+/// 2^-1000 of the largest) — and the units are chosen once, not per start.
+#[derive(Debug, Clone, Copy)]
+pub(crate) struct Clock {
+    units: Units,
+    law: Law,
+}
+
+#[derive(Debug, Clone, Copy)]
+enum Law {
+    Classic { u: f64 },
+    General(super::general::Scaled),
+}
+
+impl Clock {
+    /// Units for starts with |x| ≤ |reach.x| and |v| ≤ |reach.v|.
+    pub(crate) fn new(problem: &Problem, reach: super::problem::PhaseState) -> Clock {
+        if problem.is_classic() {
+            let units = Units::for_problem(reach.x(), reach.v(), problem.u_max());
+            Clock {
+                units,
+                law: Law::Classic {
+                    u: units.to_u(problem.u_max()),
+                },
+            }
+        } else {
+            let units = Units::for_general(&problem.with_start(reach));
+            Clock {
+                units,
+                law: Law::General(super::general::Scaled::new(problem, units)),
+            }
+        }
+    }
+
+    pub(crate) fn scale_x(&self, x: f64) -> f64 {
+        self.units.to_x(x)
+    }
+
+    pub(crate) fn scale_v(&self, v: f64) -> f64 {
+        self.units.to_v(v)
+    }
+
+    /// The minimum time from (x, v), given in these units ([`Clock::scale_x`],
+    /// [`Clock::scale_v`]).
+    #[inline]
+    pub(crate) fn time_to_go(&self, x: f64, v: f64) -> Result<f64, SolveError> {
+        match &self.law {
+            Law::Classic { u } => classic_time_to_go(self.units, x, v, *u),
+            Law::General(scaled) => scaled.time_to_go(x, v),
+        }
+    }
 }
 
 /// σ = x + v|v|/(2u) for moderate (rescaled) values, accurate to about one rounding
