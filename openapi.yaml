@@ -9,6 +9,312 @@ info:
     name: MIT OR Apache-2.0
   version: 0.1.0
 paths:
+  /field:
+    get:
+      tags:
+      - solver
+      summary: Time-to-go field by query string.
+      description: |-
+        The minimum time to the target from every node of a grid of starts (x from x_from
+        to x_to in nx points, v from v_from to v_to in nv points; at most 250000 nodes),
+        with the problem parameters of /solve (x0 and v0 optional: given together, they
+        mark a start). Each value is the t_final of /solve from that node, exactly.
+
+        The isochrones are computed exactly, not contoured: the level set {T = t} is the
+        set of starts whose optimal path reaches the target in time t, built by running the
+        optimal paths (push then brake, possibly coasting at a velocity limit, braking first
+        from beyond a limit, and the mirror images) backward from the target for a total
+        time t. Each is a chain of parabolic arcs, sent as points ordered along the closed
+        curve, every corner among them, the first point repeated at the end; none is
+        clipped to the grid. Toward a moving target (v_target ≠ 0) the time-to-go jumps
+        across the part of the switching curve where starts just beside it must loop round,
+        so {T = t} is not closed: the curve sent is then the boundary of the starts that
+        arrive within t, the level set closed by that stretch of the switching curve
+        (through the target itself when it reaches it), where the time-to-go is less than
+        t on the curve and jumps past t just beside it.
+      operationId: field_get
+      parameters:
+      - name: x0
+        in: query
+        description: 'A start to mark (m): with v0, the answer adds its time-to-go (start) and the default levels add its level. Absent: no start; x0 and v0 go together.'
+        required: false
+        schema:
+          type: number
+          format: double
+          maximum: 1000000000000
+          minimum: -1000000000000
+        example: 8.0
+      - name: v0
+        in: query
+        description: 'The start''s velocity (m/s), with x0. Absent: no start; x0 and v0 go together.'
+        required: false
+        schema:
+          type: number
+          format: double
+          maximum: 1000000000000
+          minimum: -1000000000000
+        example: 2.0
+      - name: u_max
+        in: query
+        description: 'Upper control bound u_max (m/s²): the largest push, > 0.'
+        required: true
+        schema:
+          type: number
+          format: double
+          maximum: 1000000000000
+          minimum: 1.0e-12
+        example: 3.0
+      - name: u_min
+        in: query
+        description: 'Lower control bound u_min (m/s²), < 0: the strongest push the other way. Absent: −u_max (symmetric bounds).'
+        required: false
+        schema:
+          type: number
+          format: double
+          maximum: -1.0e-12
+          minimum: -1000000000000
+      - name: x_target
+        in: query
+        description: Target position (m).
+        required: false
+        schema:
+          type: number
+          format: double
+          default: 0.0
+          maximum: 1000000000000
+          minimum: -1000000000000
+      - name: v_target
+        in: query
+        description: 'Target velocity (m/s): the velocity on arrival; within [v_min, v_max] when limits are given.'
+        required: false
+        schema:
+          type: number
+          format: double
+          default: 0.0
+          maximum: 1000000000000
+          minimum: -1000000000000
+      - name: v_max
+        in: query
+        description: 'Upper velocity limit v_max (m/s), > 0. A start faster than the limits is braked at full effort back to the limit first. Absent: no velocity limit.'
+        required: false
+        schema:
+          type: number
+          format: double
+          maximum: 1000000000000
+          minimum: 1.0e-12
+      - name: v_min
+        in: query
+        description: 'Lower velocity limit v_min (m/s), < 0; only together with v_max. Absent: −v_max; allowed only with v_max.'
+        required: false
+        schema:
+          type: number
+          format: double
+          maximum: -1.0e-12
+          minimum: -1000000000000
+      - name: x_from
+        in: query
+        description: The grid's first position (m); the default is the page's range of x0.
+        required: false
+        schema:
+          type: number
+          format: double
+          default: -10.0
+          maximum: 1000000000000
+          minimum: -1000000000000
+      - name: x_to
+        in: query
+        description: The grid's last position (m), greater than x_from.
+        required: false
+        schema:
+          type: number
+          format: double
+          default: 10.0
+          maximum: 1000000000000
+          minimum: -1000000000000
+      - name: v_from
+        in: query
+        description: The grid's first velocity (m/s); the default is the page's range of v0.
+        required: false
+        schema:
+          type: number
+          format: double
+          default: -5.0
+          maximum: 1000000000000
+          minimum: -1000000000000
+      - name: v_to
+        in: query
+        description: The grid's last velocity (m/s), greater than v_from.
+        required: false
+        schema:
+          type: number
+          format: double
+          default: 5.0
+          maximum: 1000000000000
+          minimum: -1000000000000
+      - name: nx
+        in: query
+        description: Grid points along x, both ends included; nx·nv is at most 250000.
+        required: false
+        schema:
+          type: integer
+          default: 101
+          maximum: 1001
+          minimum: 2
+      - name: nv
+        in: query
+        description: Grid points along v, both ends included; nx·nv is at most 250000.
+        required: false
+        schema:
+          type: integer
+          default: 101
+          maximum: 1001
+          minimum: 2
+      - name: isochrones
+        in: query
+        description: 'The levels of time-to-go to draw (s): comma-separated in a query (isochrones=1,2.5,4; empty for none), an array in JSON. Absent: up to 8 round levels up to the largest time-to-go at the grid''s corners, and the start''s level when x0 and v0 are given.'
+        required: false
+        schema:
+          type: array
+          items:
+            type: number
+            format: double
+            maximum: 1000000000000
+            minimum: 1.0e-12
+          maxItems: 32
+        style: form
+        explode: false
+      responses:
+        '200':
+          description: The time-to-go over the grid and its isochrones
+          headers:
+            Cache-Control:
+              schema:
+                type: string
+              description: '`public, max-age=N`, N the server''s `--cache-max-age` (a day unless configured), or `no-cache` when that is 0'
+            ETag:
+              schema:
+                type: string
+              description: 'A strong tag of this answer: the XXH3-128 hash of its uncompressed body, in hex, quoted; with `-br` or `-gzip` inside the quotes when the body is so encoded. Send it back in `If-None-Match` to be answered 304 while the answer is unchanged.'
+          content:
+            application/json:
+              schema:
+                $ref: '#/components/schemas/Field'
+        '304':
+          description: 'Not Modified: `If-None-Match` lists this answer''s current ETag; no body'
+          headers:
+            Cache-Control:
+              schema:
+                type: string
+              description: '`public, max-age=N`, N the server''s `--cache-max-age` (a day unless configured), or `no-cache` when that is 0'
+            ETag:
+              schema:
+                type: string
+              description: 'A strong tag of this answer: the XXH3-128 hash of its uncompressed body, in hex, quoted; with `-br` or `-gzip` inside the quotes when the body is so encoded. Send it back in `If-None-Match` to be answered 304 while the answer is unchanged.'
+        '400':
+          description: Malformed query, duplicate or unknown parameter
+          content:
+            application/problem+json:
+              schema:
+                $ref: '#/components/schemas/Problem'
+        '422':
+          description: Missing, mistyped or out-of-range parameter, or a grid of more than 250000 nodes
+          content:
+            application/problem+json:
+              schema:
+                $ref: '#/components/schemas/Problem'
+        '429':
+          description: Too many requests from this client address; only when the server runs with --rate-limit
+          headers:
+            Retry-After:
+              schema:
+                type: integer
+                minimum: 1
+              description: Seconds to wait before retrying
+          content:
+            application/problem+json:
+              schema:
+                $ref: '#/components/schemas/Problem'
+        '503':
+          description: The server is at capacity or the request took too long; retry later
+          headers:
+            Retry-After:
+              schema:
+                type: integer
+                minimum: 1
+              description: Seconds to wait before retrying
+          content:
+            application/problem+json:
+              schema:
+                $ref: '#/components/schemas/Problem'
+    post:
+      tags:
+      - solver
+      summary: Time-to-go field by JSON body.
+      description: |-
+        Same parameters and rules as the GET form, as one JSON object (isochrones as an
+        array of numbers).
+      operationId: field_post
+      requestBody:
+        content:
+          application/json:
+            schema:
+              $ref: '#/components/schemas/FieldRequest'
+        required: true
+      responses:
+        '200':
+          description: The time-to-go over the grid and its isochrones
+          content:
+            application/json:
+              schema:
+                $ref: '#/components/schemas/Field'
+        '400':
+          description: Malformed JSON, duplicate or unknown parameter
+          content:
+            application/problem+json:
+              schema:
+                $ref: '#/components/schemas/Problem'
+        '413':
+          description: Body larger than 16 KiB
+          content:
+            application/problem+json:
+              schema:
+                $ref: '#/components/schemas/Problem'
+        '415':
+          description: Body not sent as application/json
+          content:
+            application/problem+json:
+              schema:
+                $ref: '#/components/schemas/Problem'
+        '422':
+          description: Missing, mistyped or out-of-range parameter, or a grid of more than 250000 nodes
+          content:
+            application/problem+json:
+              schema:
+                $ref: '#/components/schemas/Problem'
+        '429':
+          description: Too many requests from this client address; only when the server runs with --rate-limit
+          headers:
+            Retry-After:
+              schema:
+                type: integer
+                minimum: 1
+              description: Seconds to wait before retrying
+          content:
+            application/problem+json:
+              schema:
+                $ref: '#/components/schemas/Problem'
+        '503':
+          description: The server is at capacity or the request took too long; retry later
+          headers:
+            Retry-After:
+              schema:
+                type: integer
+                minimum: 1
+              description: Seconds to wait before retrying
+          content:
+            application/problem+json:
+              schema:
+                $ref: '#/components/schemas/Problem'
   /healthz:
     get:
       tags:
@@ -1630,6 +1936,220 @@ components:
           items:
             type: number
             format: double
+    Field:
+      type: object
+      description: |-
+        The time-to-go over the grid: the problem echoed, the grid, the values, the
+        isochrones, and the marked start.
+      required:
+      - u_max
+      - u_min
+      - x_target
+      - v_target
+      - v_max
+      - v_min
+      - x
+      - v
+      - t_final
+      - t_min
+      - t_max
+      - isochrones
+      properties:
+        isochrones:
+          type: array
+          items:
+            $ref: '#/components/schemas/IsochroneBody'
+          description: One curve per level, by level as asked (the default levels ascending).
+        start:
+          $ref: '#/components/schemas/StartBody'
+          description: Only with x0 and v0.
+        t_final:
+          type: array
+          items:
+            type: array
+            items:
+              type: number
+              format: double
+          description: 'nv rows of nx values: t_final[i][j] is the minimum time (s) from (x[j], v[i]).'
+        t_max:
+          type: number
+          format: double
+          description: The largest value of t_final (s).
+        t_min:
+          type: number
+          format: double
+          description: The least value of t_final (s).
+        u_max:
+          type: number
+          format: double
+        u_min:
+          type: number
+          format: double
+        v:
+          type: array
+          items:
+            type: number
+            format: double
+          description: The grid's velocities (m/s), nv of them, ascending from v_from to v_to.
+        v_max:
+          type:
+          - number
+          - 'null'
+          format: double
+          description: Null when there is no velocity limit.
+        v_min:
+          type:
+          - number
+          - 'null'
+          format: double
+          description: Null when there is no velocity limit.
+        v_target:
+          type: number
+          format: double
+        x:
+          type: array
+          items:
+            type: number
+            format: double
+          description: The grid's positions (m), nx of them, ascending from x_from to x_to.
+        x_target:
+          type: number
+          format: double
+    FieldRequest:
+      type: object
+      required:
+      - u_max
+      properties:
+        isochrones:
+          type: array
+          items:
+            type: number
+            format: double
+            maximum: 1000000000000
+            minimum: 1.0e-12
+          description: 'The levels of time-to-go to draw (s): comma-separated in a query (isochrones=1,2.5,4; empty for none), an array in JSON. Absent: up to 8 round levels up to the largest time-to-go at the grid''s corners, and the start''s level when x0 and v0 are given.'
+          maxItems: 32
+        nv:
+          type: integer
+          description: Grid points along v, both ends included; nx·nv is at most 250000.
+          default: 101
+          maximum: 1001
+          minimum: 2
+        nx:
+          type: integer
+          description: Grid points along x, both ends included; nx·nv is at most 250000.
+          default: 101
+          maximum: 1001
+          minimum: 2
+        u_max:
+          type: number
+          format: double
+          description: 'Upper control bound u_max (m/s²): the largest push, > 0.'
+          examples:
+          - 3.0
+          maximum: 1000000000000
+          minimum: 1.0e-12
+        u_min:
+          type: number
+          format: double
+          description: 'Lower control bound u_min (m/s²), < 0: the strongest push the other way. Absent: −u_max (symmetric bounds).'
+          maximum: -1.0e-12
+          minimum: -1000000000000
+        v0:
+          type: number
+          format: double
+          description: 'The start''s velocity (m/s), with x0. Absent: no start; x0 and v0 go together.'
+          examples:
+          - 2.0
+          maximum: 1000000000000
+          minimum: -1000000000000
+        v_from:
+          type: number
+          format: double
+          description: The grid's first velocity (m/s); the default is the page's range of v0.
+          default: -5.0
+          maximum: 1000000000000
+          minimum: -1000000000000
+        v_max:
+          type: number
+          format: double
+          description: 'Upper velocity limit v_max (m/s), > 0. A start faster than the limits is braked at full effort back to the limit first. Absent: no velocity limit.'
+          maximum: 1000000000000
+          minimum: 1.0e-12
+        v_min:
+          type: number
+          format: double
+          description: 'Lower velocity limit v_min (m/s), < 0; only together with v_max. Absent: −v_max; allowed only with v_max.'
+          maximum: -1.0e-12
+          minimum: -1000000000000
+        v_target:
+          type: number
+          format: double
+          description: 'Target velocity (m/s): the velocity on arrival; within [v_min, v_max] when limits are given.'
+          default: 0.0
+          maximum: 1000000000000
+          minimum: -1000000000000
+        v_to:
+          type: number
+          format: double
+          description: The grid's last velocity (m/s), greater than v_from.
+          default: 5.0
+          maximum: 1000000000000
+          minimum: -1000000000000
+        x0:
+          type: number
+          format: double
+          description: 'A start to mark (m): with v0, the answer adds its time-to-go (start) and the default levels add its level. Absent: no start; x0 and v0 go together.'
+          examples:
+          - 8.0
+          maximum: 1000000000000
+          minimum: -1000000000000
+        x_from:
+          type: number
+          format: double
+          description: The grid's first position (m); the default is the page's range of x0.
+          default: -10.0
+          maximum: 1000000000000
+          minimum: -1000000000000
+        x_target:
+          type: number
+          format: double
+          description: Target position (m).
+          default: 0.0
+          maximum: 1000000000000
+          minimum: -1000000000000
+        x_to:
+          type: number
+          format: double
+          description: The grid's last position (m), greater than x_from.
+          default: 10.0
+          maximum: 1000000000000
+          minimum: -1000000000000
+      additionalProperties: false
+    IsochroneBody:
+      type: object
+      description: 'One isochrone: a closed curve ordered along it, its first point repeated at the end.'
+      required:
+      - t
+      - x
+      - v
+      properties:
+        t:
+          type: number
+          format: double
+          description: The level (s).
+        v:
+          type: array
+          items:
+            type: number
+            format: double
+          description: Velocities of the curve's points (m/s).
+        x:
+          type: array
+          items:
+            type: number
+            format: double
+          description: Positions of the curve's points (m).
     JerkArcBody:
       type: object
       description: |-
@@ -2440,6 +2960,24 @@ components:
           maximum: 1000000000000
           minimum: -1000000000000
       additionalProperties: false
+    StartBody:
+      type: object
+      description: The marked start and its minimum time.
+      required:
+      - x0
+      - v0
+      - t_final
+      properties:
+        t_final:
+          type: number
+          format: double
+          description: Minimum time from the start (s).
+        v0:
+          type: number
+          format: double
+        x0:
+          type: number
+          format: double
     Trajectory:
       type: object
       description: |-

@@ -11,6 +11,8 @@ pub mod compression;
 pub mod docs;
 pub mod embed;
 pub mod error;
+// /field (issue 9)
+pub mod field;
 pub mod jerk;
 mod panic;
 pub mod params;
@@ -103,6 +105,8 @@ fn api() -> (Router, utoipa::openapi::OpenApi) {
         .merge(embed::router())
         .merge(simulate::router())
         .merge(jerk::router())
+        // /field (issue 9)
+        .merge(field::router())
         .routes(utoipa_axum::routes!(healthz))
         .split_for_parts();
     document_service_responses(&mut doc);

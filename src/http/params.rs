@@ -241,6 +241,55 @@ impl Params {
         }
     }
 
+    /// An optional list of numbers, each within the spec's range, at most the spec's
+    /// length: comma-separated text in a query (an empty text is no numbers), an array
+    /// in JSON.
+    pub fn optional_numbers(&mut self, spec: &Spec) -> Result<Option<Vec<f64>>, ApiError> {
+        let name = spec.name;
+        let (range, max_len) = match spec.kind {
+            Kind::Numbers { min, max, max_len } => (Range::new(min, max), max_len),
+            _ => (Range::new(f64::MIN, f64::MAX), usize::MAX),
+        };
+        let Some(raw) = self.take(name) else {
+            return Ok(None);
+        };
+        let items: Vec<Raw> = match &raw {
+            Raw::Text(text) if text.trim().is_empty() => Vec::new(),
+            Raw::Text(text) => text
+                .split(',')
+                .map(|item| Raw::Text(item.to_owned()))
+                .collect(),
+            Raw::Json(serde_json::Value::Array(values)) => {
+                values.iter().cloned().map(Raw::Json).collect()
+            }
+            Raw::Json(_) => {
+                return Err(ApiError::parameter(
+                    ProblemKind::InvalidType,
+                    name,
+                    format!(
+                        "{name} must be an array of numbers from {range} (got {})",
+                        display_raw(&raw)
+                    ),
+                ));
+            }
+        };
+        if items.len() > max_len {
+            return Err(ApiError::parameter(
+                ProblemKind::OutOfRange,
+                name,
+                format!(
+                    "{name} may hold at most {max_len} numbers (got {})",
+                    items.len()
+                ),
+            ));
+        }
+        items
+            .into_iter()
+            .map(|item| parse_number(name, item, range))
+            .collect::<Result<Vec<f64>, ApiError>>()
+            .map(Some)
+    }
+
     /// An optional text of at most the spec's length.
     pub fn optional_text(&mut self, spec: &Spec) -> Result<Option<String>, ApiError> {
         let name = spec.name;
@@ -622,6 +671,55 @@ mod tests {
             Params::from_json_body(&json_headers(), br#"{"samples":8.5}"#, &ALLOWED).unwrap();
         let err = params.optional_count(&FEW_SAMPLES).unwrap_err();
         assert_eq!(err.kind, ProblemKind::OutOfRange);
+    }
+
+    static LEVELS: Spec = Spec {
+        kind: Kind::Numbers {
+            min: 1.0,
+            max: 10.0,
+            max_len: 3,
+        },
+        ..spec::ISOCHRONES
+    };
+    static WITH_LEVELS: Operation = Operation {
+        name: "test",
+        params: &[&LEVELS],
+    };
+
+    #[test]
+    fn a_list_of_numbers_is_comma_separated_in_a_query_and_an_array_in_json() {
+        let mut params = Params::from_query(Some("isochrones=1,2.5,%204"), &WITH_LEVELS).unwrap();
+        assert_eq!(
+            params.optional_numbers(&LEVELS),
+            Ok(Some(vec![1.0, 2.5, 4.0]))
+        );
+        let mut params = Params::from_query(Some("isochrones="), &WITH_LEVELS).unwrap();
+        assert_eq!(params.optional_numbers(&LEVELS), Ok(Some(vec![])));
+        let mut params =
+            Params::from_json_body(&json_headers(), br#"{"isochrones":[1,2.5]}"#, &WITH_LEVELS)
+                .unwrap();
+        assert_eq!(params.optional_numbers(&LEVELS), Ok(Some(vec![1.0, 2.5])));
+        for (query, kind) in [
+            ("isochrones=1,,2", ProblemKind::InvalidType),
+            ("isochrones=1,x", ProblemKind::InvalidType),
+            ("isochrones=0.5", ProblemKind::OutOfRange),
+            ("isochrones=1,NaN", ProblemKind::OutOfRange),
+            ("isochrones=1,2,3,4", ProblemKind::OutOfRange),
+        ] {
+            let mut params = Params::from_query(Some(query), &WITH_LEVELS).unwrap();
+            let err = params.optional_numbers(&LEVELS).unwrap_err();
+            assert_eq!(
+                (err.kind, err.parameter.as_deref()),
+                (kind, Some("isochrones")),
+                "{query}"
+            );
+        }
+        for body in [r#"{"isochrones":2}"#, r#"{"isochrones":[1,"2"]}"#] {
+            let mut params =
+                Params::from_json_body(&json_headers(), body.as_bytes(), &WITH_LEVELS).unwrap();
+            let err = params.optional_numbers(&LEVELS).unwrap_err();
+            assert_eq!(err.kind, ProblemKind::InvalidType, "{body}");
+        }
     }
 
     #[test]

@@ -54,6 +54,13 @@ pub(crate) use documented_by_spec;
 pub fn problem_params(params: &mut Params) -> Result<Problem, ApiError> {
     let x0 = params.number(&spec::X0)?;
     let v0 = params.number(&spec::V0)?;
+    let start = PhaseState::start(x0, v0).map_err(invalid)?;
+    problem_from(params, start)
+}
+
+/// The problem's parameters after the start (u_max to v_min), read into a [`Problem`]
+/// from `start`, with the defaults and rules of [`problem_params`].
+pub fn problem_from(params: &mut Params, start: PhaseState) -> Result<Problem, ApiError> {
     let u_max = params.number(&spec::U_MAX)?;
     let u_min = params.optional_number(&spec::U_MIN)?;
     let x_target = params.optional_number(&spec::X_TARGET)?;
@@ -67,10 +74,6 @@ pub fn problem_params(params: &mut Params) -> Result<Problem, ApiError> {
             "v_min is allowed only together with v_max (give v_max, or leave v_min out)",
         ));
     }
-    let invalid = |err: control::ProblemError| {
-        ApiError::parameter(ProblemKind::OutOfRange, err.field().name(), err.to_string())
-    };
-    let start = PhaseState::start(x0, v0).map_err(invalid)?;
     let target = PhaseState::target(
         x_target.unwrap_or_else(|| spec::number_default(&spec::X_TARGET)),
         v_target.unwrap_or_else(|| spec::number_default(&spec::V_TARGET)),
@@ -82,6 +85,11 @@ pub fn problem_params(params: &mut Params) -> Result<Problem, ApiError> {
         .transpose()
         .map_err(invalid)?;
     Problem::general(start, target, bounds, limits).map_err(invalid)
+}
+
+/// A part of the problem that could not be built: 422 naming its field.
+fn invalid(err: control::ProblemError) -> ApiError {
+    ApiError::parameter(ProblemKind::OutOfRange, err.field().name(), err.to_string())
 }
 
 fn solved(problem: &Problem) -> Result<Solution, ApiError> {
@@ -367,7 +375,7 @@ pub fn json_response<T: Serialize>(body: &T) -> Response {
     json_bytes_response(serde_json::to_writer(&mut bytes, body).map(|()| bytes))
 }
 
-fn json_bytes_response(bytes: serde_json::Result<Vec<u8>>) -> Response {
+pub fn json_bytes_response(bytes: serde_json::Result<Vec<u8>>) -> Response {
     match bytes {
         Ok(bytes) => (
             [(

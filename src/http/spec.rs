@@ -27,6 +27,9 @@ pub enum Kind {
     Flag,
     /// Text of at most this many characters.
     Text { max_len: usize },
+    /// A list of at most `max_len` finite numbers, each in [min, max]: comma-separated
+    /// in a query (`1,2.5,4`; empty for none), an array in JSON.
+    Numbers { min: f64, max: f64, max_len: usize },
 }
 
 /// A parameter's default, when it has one that a client could also send.
@@ -158,6 +161,25 @@ impl Spec {
             Kind::Text { max_len } => builder
                 .schema_type(SchemaType::new(Type::String))
                 .max_length(Some(max_len)),
+            Kind::Numbers { min, max, max_len } => {
+                let item = ObjectBuilder::new()
+                    .schema_type(SchemaType::new(Type::Number))
+                    .format(Some(utoipa::openapi::SchemaFormat::KnownFormat(
+                        utoipa::openapi::KnownFormat::Double,
+                    )))
+                    .minimum(Some(min))
+                    .maximum(Some(max))
+                    .build();
+                // No default: a list's absence means what `absent` says.
+                return Schema::Array(
+                    utoipa::openapi::schema::ArrayBuilder::new()
+                        .items(utoipa::openapi::schema::ArrayItems::RefOrSchema(Box::new(
+                            RefOr::T(Schema::Object(item)),
+                        )))
+                        .max_items(Some(max_len))
+                        .build(),
+                );
+            }
         };
         if let Some(default) = self.default {
             builder = builder.default(Some(default_json(default)));
@@ -238,6 +260,12 @@ impl Operation {
                         Required::False
                     })
                     .schema(Some(spec.value_schema()));
+                if let Kind::Numbers { .. } = spec.kind {
+                    // A list in a query is one comma-separated value: `isochrones=1,2.5,4`.
+                    builder = builder
+                        .style(Some(utoipa::openapi::path::ParameterStyle::Form))
+                        .explode(Some(false));
+                }
                 if let Some(example) = spec.example {
                     builder = builder.example(Some(json!(example)));
                 }
@@ -255,8 +283,10 @@ impl Operation {
             ));
         for spec in self.params {
             let mut property = spec.value_schema();
-            if let Schema::Object(object) = &mut property {
-                object.description = Some(spec.full_description());
+            match &mut property {
+                Schema::Object(object) => object.description = Some(spec.full_description()),
+                Schema::Array(array) => array.description = Some(spec.full_description()),
+                _ => {}
             }
             if let (Schema::Object(object), Some(example)) = (&mut property, spec.example) {
                 object.examples = vec![json!(example)];
@@ -296,6 +326,12 @@ impl Operation {
                     entry.insert("type".into(), json!("text"));
                     entry.insert("max_length".into(), json!(max_len));
                 }
+                Kind::Numbers { min, max, max_len } => {
+                    entry.insert("type".into(), json!("numbers"));
+                    entry.insert("min".into(), json!(min));
+                    entry.insert("max".into(), json!(max));
+                    entry.insert("max_items".into(), json!(max_len));
+                }
             }
             entry.insert("required".into(), json!(spec.required));
             if let Some(default) = spec.default {
@@ -326,18 +362,30 @@ impl Operation {
 const STATE_LIMIT: f64 = 1e12;
 const BOUND_MIN: f64 = 1e-12;
 
+/// The page's ranges of x0 and v0 (also the default grid of /field).
+const X0_SLIDER: Slider = Slider {
+    min: -10.0,
+    max: 10.0,
+    step: 0.1,
+};
+const V0_SLIDER: Slider = Slider {
+    min: -5.0,
+    max: 5.0,
+    step: 0.1,
+};
+
 pub static X0: Spec = Spec::number("x0", -STATE_LIMIT, STATE_LIMIT)
     .required()
     .unit("m")
     .describe("Initial position x0 (m).")
     .example(8.0)
-    .slider(-10.0, 10.0, 0.1);
+    .slider(X0_SLIDER.min, X0_SLIDER.max, X0_SLIDER.step);
 pub static V0: Spec = Spec::number("v0", -STATE_LIMIT, STATE_LIMIT)
     .required()
     .unit("m/s")
     .describe("Initial velocity v0 (m/s).")
     .example(2.0)
-    .slider(-5.0, 5.0, 0.1);
+    .slider(V0_SLIDER.min, V0_SLIDER.max, V0_SLIDER.step);
 pub static U_MAX: Spec = Spec::number("u_max", BOUND_MIN, STATE_LIMIT)
     .required()
     .unit("m/s²")
@@ -610,13 +658,88 @@ pub static JERK_TRAJECTORY: Operation = Operation {
     ],
 };
 
+// ---- /field (issue 9): the time-to-go over a grid, and its isochrones ----
+
+/// The most nodes a field may have: nx·nv beyond it is refused.
+pub const FIELD_MAX_CELLS: u64 = 250_000;
+
+pub static FIELD_X0: Spec = Spec {
+    required: false,
+    absent: Some("no start; x0 and v0 go together"),
+    description: "A start to mark (m): with v0, the answer adds its time-to-go (start) and the default levels add its level.",
+    ..X0
+};
+pub static FIELD_V0: Spec = Spec {
+    required: false,
+    absent: Some("no start; x0 and v0 go together"),
+    description: "The start's velocity (m/s), with x0.",
+    ..V0
+};
+pub static X_FROM: Spec = Spec::number("x_from", -STATE_LIMIT, STATE_LIMIT)
+    .default(Default::Number(X0_SLIDER.min))
+    .unit("m")
+    .describe("The grid's first position (m); the default is the page's range of x0.");
+pub static X_TO: Spec = Spec::number("x_to", -STATE_LIMIT, STATE_LIMIT)
+    .default(Default::Number(X0_SLIDER.max))
+    .unit("m")
+    .describe("The grid's last position (m), greater than x_from.");
+pub static V_FROM: Spec = Spec::number("v_from", -STATE_LIMIT, STATE_LIMIT)
+    .default(Default::Number(V0_SLIDER.min))
+    .unit("m/s")
+    .describe("The grid's first velocity (m/s); the default is the page's range of v0.");
+pub static V_TO: Spec = Spec::number("v_to", -STATE_LIMIT, STATE_LIMIT)
+    .default(Default::Number(V0_SLIDER.max))
+    .unit("m/s")
+    .describe("The grid's last velocity (m/s), greater than v_from.");
+pub static NX: Spec = Spec::of("nx", Kind::Count { min: 2, max: 1001 })
+    .default(Default::Count(101))
+    .describe("Grid points along x, both ends included; nx·nv is at most 250000.");
+pub static NV: Spec = Spec::of("nv", Kind::Count { min: 2, max: 1001 })
+    .default(Default::Count(101))
+    .describe("Grid points along v, both ends included; nx·nv is at most 250000.");
+pub static ISOCHRONES: Spec = Spec::of(
+    "isochrones",
+    Kind::Numbers {
+        min: BOUND_MIN,
+        max: STATE_LIMIT,
+        max_len: 32,
+    },
+)
+.absent("up to 8 round levels up to the largest time-to-go at the grid's corners, and the start's level when x0 and v0 are given")
+.unit("s")
+.describe("The levels of time-to-go to draw (s): comma-separated in a query (isochrones=1,2.5,4; empty for none), an array in JSON.");
+
+pub static FIELD: Operation = Operation {
+    name: "field",
+    params: &[
+        &FIELD_X0,
+        &FIELD_V0,
+        PROBLEM[2],
+        PROBLEM[3],
+        PROBLEM[4],
+        PROBLEM[5],
+        PROBLEM[6],
+        PROBLEM[7],
+        &X_FROM,
+        &X_TO,
+        &V_FROM,
+        &V_TO,
+        &NX,
+        &NV,
+        &ISOCHRONES,
+    ],
+};
+
+// ---- end of /field ----
+
 /// Every operation the page may call.
-pub static OPERATIONS: [&Operation; 5] = [
+pub static OPERATIONS: [&Operation; 6] = [
     &SOLVE,
     &TRAJECTORY,
     &SIMULATE,
     &JERK_SOLVE,
     &JERK_TRAJECTORY,
+    &FIELD,
 ];
 
 /// The ES module served at `/js/spec.js`: `export const OPERATIONS = {solve: {x0:
@@ -645,6 +768,13 @@ mod tests {
             for (index, name) in names.iter().enumerate() {
                 assert!(!names[..index].contains(name), "{}: {name}", operation.name);
             }
+        }
+    }
+
+    #[test]
+    fn the_field_cell_limit_is_the_one_its_counts_describe() {
+        for spec in [&NX, &NV] {
+            assert!(spec.description.contains(&FIELD_MAX_CELLS.to_string()));
         }
     }
 

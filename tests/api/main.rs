@@ -4,6 +4,7 @@ mod batch;
 mod caching;
 mod embed;
 mod errors;
+mod field;
 mod helpers;
 mod jerk;
 mod service;
