@@ -13,6 +13,8 @@ pub mod compression;
 pub mod docs;
 pub mod embed;
 pub mod error;
+// /field (issue 9)
+pub mod field;
 pub mod jerk;
 mod panic;
 pub mod params;
@@ -105,8 +107,9 @@ fn api() -> (Router, utoipa::openapi::OpenApi) {
         .merge(embed::router())
         .merge(simulate::router())
         .merge(jerk::router())
-        // /compare (issue 9)
+        // /compare and /field (issue 9)
         .merge(compare::router())
+        .merge(field::router())
         .routes(utoipa_axum::routes!(healthz))
         .split_for_parts();
     document_service_responses(&mut doc);

@@ -5,6 +5,7 @@ mod caching;
 mod compare;
 mod embed;
 mod errors;
+mod field;
 mod helpers;
 mod jerk;
 mod service;
