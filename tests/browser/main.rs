@@ -13,10 +13,12 @@ mod axe;
 mod classroom;
 mod compare;
 mod embed;
+mod field;
 mod harness;
 mod manipulation;
 mod options;
 mod page;
+mod panels;
 mod real_world;
 mod welcome;
 

@@ -13,7 +13,7 @@ use std::time::Duration;
 
 /// The viewport position of the phase-plane point (x, v), from the chart's own scales, and the
 /// size of one pixel in x and v there.
-async fn pixel_of(page: &Page, x: f64, v: f64) -> (f64, f64, f64, f64) {
+pub async fn pixel_of(page: &Page, x: f64, v: f64) -> (f64, f64, f64, f64) {
     let at = execute_async(
         page,
         "const [x, v, done] = arguments; \
@@ -50,7 +50,7 @@ async fn in_view(page: &Page, fx: f64, fv: f64) -> (f64, f64) {
     (at(0, fx), at(1, fv))
 }
 
-fn move_to(x: f64, y: f64) -> PointerAction {
+pub fn move_to(x: f64, y: f64) -> PointerAction {
     PointerAction::MoveTo {
         duration: Some(Duration::from_millis(16)),
         x: x.round(),
