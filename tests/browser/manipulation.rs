@@ -243,6 +243,7 @@ async fn dragging_the_start_with_a_mouse_moves_it_live_with_one_request_in_fligh
 
         // 30 moves: no flood. Each request starts after the one before has been answered.
         let requests = solve_requests(&page).await;
+        eprintln!("a drag of 30 moves asked {} /solve requests", requests.len());
         assert!(
             requests.len() >= 2 && requests.len() <= 31,
             "{} /solve requests for 30 moves",
