@@ -121,7 +121,13 @@ export class PhaseDrag {
     const marker = this.#markerAt(pixel, event.pointerType);
     if (!marker && !this.#inFrame(pixel)) return;
     this.#grab = { id: event.pointerId, marker, from: pixel, last: "" };
-    this.#canvas.setPointerCapture(event.pointerId);
+    // Captured, the drag goes on outside the canvas (a pointer that is not active, as an
+    // event a script made, cannot be).
+    try {
+      this.#canvas.setPointerCapture(event.pointerId);
+    } catch {
+      // The drag then ends where the pointer leaves the canvas.
+    }
     if (marker) {
       event.preventDefault();
       this.#canvas.classList.add("is-dragging");

@@ -316,3 +316,52 @@ async fn dragging_the_target_with_a_finger_moves_it_and_does_not_scroll_the_page
     })
     .await;
 }
+
+#[tokio::test(flavor = "multi_thread", worker_threads = 2)]
+async fn fifty_moves_in_one_frame_ask_one_request_now_and_one_for_the_latest() {
+    with_page(|page| async move {
+        open(&page, "/?x0=8&v0=2&u_max=3").await;
+        pause(&page).await;
+        let (to_x, to_v) = in_view(&page, 0.3, 0.6).await;
+        let (_, _, per_x, per_v) = pixel_of(&page, to_x, to_v).await;
+        // Pointer events as a fast hand makes them, all in one task: press on the start, fifty
+        // moves to (to_x, to_v), let go.
+        execute_async(
+            &page,
+            "const [x, v, done] = arguments; \
+             import('/app.js').then(({ charts }) => { \
+               performance.setResourceTimingBufferSize(10000); performance.clearResourceTimings(); \
+               const chart = charts.phaseCharts[0]; const canvas = chart.canvas; \
+               const box = canvas.getBoundingClientRect(); const k = box.width / chart.width; \
+               const at = (px, py) => ({ clientX: box.left + px * k, clientY: box.top + py * k }); \
+               const [sx, sy] = [chart.sx(chart.ideal.start[0]), chart.sy(chart.ideal.start[1])]; \
+               const [ex, ey] = [chart.sx(x), chart.sy(v)]; \
+               const event = (type, point, buttons) => canvas.dispatchEvent(new PointerEvent(type, \
+                 { ...point, pointerId: 7, pointerType: 'mouse', isPrimary: true, button: 0, buttons, bubbles: true })); \
+               event('pointerdown', at(sx, sy), 1); \
+               for (let i = 1; i <= 50; i += 1) event('pointermove', at(sx + (ex - sx) * i / 50, sy + (ey - sy) * i / 50), 1); \
+               event('pointerup', at(ex, ey), 0); \
+               done(true); });",
+            vec![json!(to_x), json!(to_v)],
+        )
+        .await;
+        wait_for_box(&page, "x0", to_x, 2.0 * per_x).await;
+        wait_for_box(&page, "v0", to_v, 2.0 * per_v).await;
+        let values = shown(&page, &["x0", "v0"]).await;
+        let solution = page
+            .api_json(&format!(
+                "/solve?x0={}&v0={}&u_max=3",
+                values["x0"]["box"].as_str().unwrap_or_default(),
+                values["v0"]["box"].as_str().unwrap_or_default()
+            ))
+            .await;
+        wait_for_results_of(&page, &solution).await;
+        let requests = solve_requests(&page).await;
+        assert_eq!(
+            requests.len(),
+            2,
+            "the first move at once and the latest after it, nothing in between: {requests:?}"
+        );
+    })
+    .await;
+}
