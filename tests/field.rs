@@ -327,6 +327,26 @@ proptest! {
             }
         }
     }
+
+    #[test]
+    fn across_the_apis_ranges_nothing_panics_and_every_point_is_finite(
+        (xt, vt) in (-1e12..1e12f64, -1e12..1e12f64),
+        (b, a) in (-12.0..12.0f64, -12.0..12.0f64),
+        limits in proptest::option::of((-12.0..12.0f64, -12.0..12.0f64)),
+        t in -12.0..12.0f64,
+    ) {
+        let (a, b, t) = (10f64.powf(a), 10f64.powf(b), 10f64.powf(t));
+        let limits = limits.map(|(low, high)| {
+            (-(10f64.powf(low)).max(1.5 * vt.abs()), 10f64.powf(high).max(1.5 * vt.abs()))
+        });
+        let problem = problem((xt, vt), (-b, a), limits);
+        let curve = isochrone(&problem, t).expect("within the API's ranges nothing overflows");
+        prop_assert!(curve.x.iter().chain(&curve.v).all(|value| value.is_finite()));
+        prop_assert_eq!(curve.x.first(), curve.x.last());
+        let grid = Grid::new((-1e12, 1e12), 3, (-1e12, 1e12), 3).expect("a grid");
+        let field = time_to_go_field(&problem, grid).expect("a field");
+        prop_assert!(field.t_final().iter().all(|t| t.is_finite() && *t >= 0.0));
+    }
 }
 
 /// The worked example of the textbook case (x0 = 8, v0 = 2, u_max = 3: t_final =
