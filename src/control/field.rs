@@ -210,12 +210,12 @@ impl TimeToGo {
         &self.grid
     }
 
-    /// The minimum time from (x[j], v[i]) at index i·nx + j.
+    /// The minimum time from (`x[j]`, `v[i]`) at index i·nx + j.
     pub fn t_final(&self) -> &[f64] {
         &self.t_final
     }
 
-    /// The row of velocity v[i]: the minimum time from (x[j], v[i]) for every j.
+    /// Row i, of velocity `v[i]`: the minimum time from (`x[j]`, `v[i]`) for every j.
     pub fn rows(&self) -> impl Iterator<Item = &[f64]> + '_ {
         self.t_final.chunks(self.grid.x.len())
     }
