@@ -198,6 +198,54 @@ fn check_by_search(problem: &Problem, t: f64, point: (f64, f64)) -> Result<(), T
     Ok(())
 }
 
+/// The curve bounds the starts that arrive within t: over a 15 × 15 lattice of its box
+/// (widened by a fifth), a start the curve winds round has time-to-go at most t, and one
+/// outside it more than t. Starts within 1e-6 of the level, or within 1e-3 of the box
+/// of a point of the curve (its chords stray from the parabolas by about 2e-4), are
+/// left out.
+fn check_encloses_the_sublevel_set(
+    problem: &Problem,
+    t: f64,
+    curve: &CurvePoints,
+) -> Result<(), TestCaseError> {
+    let (x_lo, x_hi) = extent(&curve.x);
+    let (v_lo, v_hi) = extent(&curve.v);
+    let (dx, dv) = (x_hi - x_lo, v_hi - v_lo);
+    let near_the_curve = |(x, v): (f64, f64)| {
+        let points = points(curve);
+        points.windows(2).any(|pair| {
+            let (ax, av) = ((pair[0].0 - x) / dx, (pair[0].1 - v) / dv);
+            let (bx, bv) = ((pair[1].0 - x) / dx, (pair[1].1 - v) / dv);
+            let (sx, sv) = (bx - ax, bv - av);
+            let along =
+                (-(ax * sx + av * sv) / (sx * sx + sv * sv).max(f64::MIN_POSITIVE)).clamp(0.0, 1.0);
+            (ax + along * sx).hypot(av + along * sv) < 1e-3
+        })
+    };
+    for i in 0..15 {
+        for j in 0..15 {
+            let x = x_lo - 0.1 * dx + 1.2 * dx * (f64::from(i) + 0.5) / 15.0;
+            let v = v_lo - 0.1 * dv + 1.2 * dv * (f64::from(j) + 0.5) / 15.0;
+            let time = t_final(problem, (x, v));
+            if (time - t).abs() <= 1e-6 * t || near_the_curve((x, v)) {
+                continue;
+            }
+            let inside = winding(curve, (x, v)).abs() > 0.5;
+            prop_assert_eq!(
+                inside,
+                time <= t,
+                "({}, {}): time-to-go {}, level {}, inside: {}",
+                x,
+                v,
+                time,
+                t,
+                inside
+            );
+        }
+    }
+    Ok(())
+}
+
 fn any_bounds() -> impl Strategy<Value = (f64, f64)> {
     (0.05..20.0f64, 0.05..20.0f64).prop_map(|(b, a)| (-b, a))
 }
@@ -232,6 +280,7 @@ proptest! {
         let curve = isochrone(&problem, t).expect("an isochrone");
         prop_assert_eq!(check_levels(&problem, t, &curve)?, 0);
         check_closed(&curve)?;
+        check_encloses_the_sublevel_set(&problem, t, &curve)?;
         prop_assert!((winding(&curve, (xt, 0.0)).abs() - 1.0).abs() < 1e-6);
     }
 
@@ -245,6 +294,7 @@ proptest! {
         let curve = isochrone(&problem, t).expect("an isochrone");
         check_levels(&problem, t, &curve)?;
         check_closed(&curve)?;
+        check_encloses_the_sublevel_set(&problem, t, &curve)?;
     }
 
     #[test]
