@@ -81,6 +81,42 @@ fn requests(c: &mut Criterion) {
     }
 }
 
+/// `/field` (issue 9): the page's default grid (101 x 101) and levels with a start,
+/// computed every time (the answer cache off: a repeated question would be a hit).
+fn field(c: &mut Criterion) {
+    let runtime = tokio::runtime::Builder::new_current_thread()
+        .enable_all()
+        .build()
+        .expect("a runtime");
+    let app = bangbang::http::app(bangbang::http::Config {
+        answer_cache_entries: 0,
+        ..bangbang::http::Config::default()
+    });
+    for (name, encoding) in [
+        (
+            "GET /field 101x101, no answer cache (in process)",
+            "identity",
+        ),
+        ("GET /field 101x101, br, no answer cache (in process)", "br"),
+    ] {
+        c.bench_function(name, |b| {
+            b.iter(|| {
+                runtime.block_on(async {
+                    let request = Request::get("/field?x0=8&v0=2&u_max=3")
+                        .header("accept-encoding", encoding)
+                        .body(Body::empty())
+                        .expect("a request");
+                    let response = app.clone().oneshot(request).await.expect("infallible");
+                    assert!(response.status().is_success());
+                    axum::body::to_bytes(response.into_body(), usize::MAX)
+                        .await
+                        .expect("a body")
+                })
+            })
+        });
+    }
+}
+
 /// 10,000 random valid `/solve` items in one `POST /solve/batch`, through the whole
 /// application and answered in JSON (the route answers on every core); and the same body
 /// answered without HTTP on one thread.
@@ -133,5 +169,5 @@ fn batch(c: &mut Criterion) {
     group.finish();
 }
 
-criterion_group!(benches, serialization, requests, batch);
+criterion_group!(benches, serialization, requests, batch, field);
 criterion_main!(benches);
