@@ -81,28 +81,37 @@ fn requests(c: &mut Criterion) {
     }
 }
 
-/// `/field` (issue 9): the page's default grid (101 x 101) and levels with a start,
-/// computed every time (the answer cache off: a repeated question would be a hit).
-fn field(c: &mut Criterion) {
+/// `/solve` asking a new question every time, so the answer cache never holds it: the
+/// parse, the solve, the serialization, the tag and the cache's bookkeeping (issue 12's
+/// goal 4, against `GET /healthz (in process)` above).
+fn new_questions(c: &mut Criterion) {
     let runtime = tokio::runtime::Builder::new_current_thread()
         .enable_all()
         .build()
         .expect("a runtime");
-    let app = bangbang::http::app(bangbang::http::Config {
-        answer_cache_entries: 0,
-        ..bangbang::http::Config::default()
-    });
-    for (name, encoding) in [
+    let app = bangbang::http::app(bangbang::http::Config::default());
+    for (name, query) in [
         (
-            "GET /field 101x101, no answer cache (in process)",
-            "identity",
+            "GET /solve, a new question each time (in process)",
+            "v0=2&u_max=3",
         ),
-        ("GET /field 101x101, br, no answer cache (in process)", "br"),
+        (
+            "GET /solve?curve=true, a new question each time, br (in process)",
+            "v0=2&u_max=3&curve=true",
+        ),
     ] {
+        let mut k = 0_u64;
         c.bench_function(name, |b| {
             b.iter(|| {
+                k += 1;
+                let uri = format!("/solve?{query}&x0={}", 8.0 + k as f64 * 1e-9);
+                let encoding = if query.contains("curve") {
+                    "gzip, deflate, br"
+                } else {
+                    "identity"
+                };
                 runtime.block_on(async {
-                    let request = Request::get("/field?x0=8&v0=2&u_max=3")
+                    let request = Request::get(uri)
                         .header("accept-encoding", encoding)
                         .body(Body::empty())
                         .expect("a request");
@@ -169,5 +178,48 @@ fn batch(c: &mut Criterion) {
     group.finish();
 }
 
-criterion_group!(benches, serialization, requests, batch, field);
+/// `/field` (issue 9): the page's default grid (101 x 101) and levels with a start,
+/// computed every time (the answer cache off: a repeated question would be a hit).
+fn field(c: &mut Criterion) {
+    let runtime = tokio::runtime::Builder::new_current_thread()
+        .enable_all()
+        .build()
+        .expect("a runtime");
+    let app = bangbang::http::app(bangbang::http::Config {
+        answer_cache_entries: 0,
+        ..bangbang::http::Config::default()
+    });
+    for (name, encoding) in [
+        (
+            "GET /field 101x101, no answer cache (in process)",
+            "identity",
+        ),
+        ("GET /field 101x101, br, no answer cache (in process)", "br"),
+    ] {
+        c.bench_function(name, |b| {
+            b.iter(|| {
+                runtime.block_on(async {
+                    let request = Request::get("/field?x0=8&v0=2&u_max=3")
+                        .header("accept-encoding", encoding)
+                        .body(Body::empty())
+                        .expect("a request");
+                    let response = app.clone().oneshot(request).await.expect("infallible");
+                    assert!(response.status().is_success());
+                    axum::body::to_bytes(response.into_body(), usize::MAX)
+                        .await
+                        .expect("a body")
+                })
+            })
+        });
+    }
+}
+
+criterion_group!(
+    benches,
+    serialization,
+    requests,
+    new_questions,
+    batch,
+    field
+);
 criterion_main!(benches);

@@ -1,8 +1,8 @@
 //! The control core on its own: one solve, sampling a 1000-point trajectory, the
 //! switching curve sent with it, a default closed-loop simulation, and the jerk-limited
-//! solver (jerk only from a moving start; the S-curve with both limits), and the
-//! time-to-go field: 201 × 201 nodes over the page's ranges (issue 9 asks for at most
-//! 2 ms), alone and with its default isochrones.
+//! solver (jerk only from a moving start; the S-curve with both limits), the time-to-go
+//! field: 201 × 201 nodes over the page's ranges (issue 9 asks for at most 2 ms), alone
+//! and with its default isochrones, and `/compare`'s three schedules at a chosen duration.
 //!
 //! `cargo bench --bench control`; the figures are in `bench/README.md`.
 
@@ -70,6 +70,43 @@ fn jerk(c: &mut Criterion) {
     });
 }
 
+/// `/compare`'s core: the three schedules at a chosen duration (issue 9), for the
+/// patterns of minimum energy (saturated, unsaturated) and a start on the
+/// curve, against one solve of the same problem; and sampling all three as `/compare`
+/// does by default.
+fn criteria(c: &mut Criterion) {
+    use bangbang::control::compare::compare;
+    let problem = Problem::new(8.0, 2.0, 3.0).expect("a valid problem");
+    // t_min ≈ 4.07: at 4.5 s minimum energy saturates, at 12 s it does not.
+    c.bench_function("compare (8, 2, 3) at 4.5 s", |b| {
+        b.iter(|| compare(black_box(&problem), black_box(4.5)))
+    });
+    c.bench_function("compare (8, 2, 3) at 12 s", |b| {
+        b.iter(|| compare(black_box(&problem), black_box(12.0)))
+    });
+    let asymmetric = Problem::general(
+        PhaseState::start(-2.0, 2.0).expect("finite"),
+        PhaseState::target(0.0, 0.0).expect("finite"),
+        ControlBounds::new(-1.0, 3.0).expect("valid"),
+        None,
+    )
+    .expect("valid");
+    c.bench_function("compare on the braking parabola, asymmetric, at 3 s", |b| {
+        b.iter(|| compare(black_box(&asymmetric), black_box(3.0)))
+    });
+    let comparison = compare(&problem, 6.0).expect("long enough");
+    c.bench_function(
+        "compare: sample the three schedules, 200 points each",
+        |b| {
+            b.iter(|| {
+                black_box(&comparison)
+                    .schedules()
+                    .map(|schedule| schedule.sample(black_box(200)))
+            })
+        },
+    );
+}
+
 fn field(c: &mut Criterion) {
     use bangbang::control::field::{Grid, default_levels, isochrone, time_to_go_field};
     let grid = || Grid::new((-10.0, 10.0), 201, (-5.0, 5.0), 201).expect("a grid");
@@ -103,5 +140,5 @@ fn field(c: &mut Criterion) {
     );
 }
 
-criterion_group!(benches, control, jerk, field);
+criterion_group!(benches, control, jerk, field, criteria);
 criterion_main!(benches);

@@ -7,6 +7,8 @@ pub mod answers;
 pub mod assets;
 pub mod batch;
 pub mod cache;
+// The other criteria at a chosen duration (issue 9).
+pub mod compare;
 pub mod compression;
 pub mod docs;
 pub mod embed;
@@ -107,6 +109,8 @@ fn api() -> (Router, utoipa::openapi::OpenApi) {
         .merge(jerk::router())
         // /field (issue 9)
         .merge(field::router())
+        // /compare (issue 9)
+        .merge(compare::router())
         .routes(utoipa_axum::routes!(healthz))
         .split_for_parts();
     document_service_responses(&mut doc);
