@@ -43,7 +43,7 @@ fn scales(problem: &Problem, duration: f64) -> (f64, f64) {
 fn check_schedule(problem: &Problem, duration: f64, schedule: &Schedule) {
     let name = schedule.criterion().name();
     let (x_scale, v_scale) = scales(problem, duration);
-    let (x_tol, v_tol) = (1e-10 * x_scale, 1e-10 * v_scale);
+    let (x_tol, v_tol) = (1e-12 * x_scale, 1e-12 * v_scale);
     let arcs = schedule.arcs();
     assert!(!arcs.is_empty(), "{name}: no arcs");
     assert_eq!(arcs[0].t_start, 0.0, "{name}");
@@ -256,6 +256,27 @@ fn a_start_on_its_braking_parabola_given_more_time_brakes_then_rests() {
     assert!((comparison.t_min - 2.0).abs() < 1e-12);
 }
 
+#[test]
+fn one_rounding_unit_above_the_minimum_time_every_schedule_is_still_exact() {
+    // Starts on the curve through the target (one arc), and off it, where the spare time
+    // T − t_min is a single rounding unit and v0/b may round either side of t_min.
+    for (x0, v0, u_min, u_max, xt) in [
+        (-2.0, 2.0, -1.0, 3.0, 0.0),
+        (-0.3, 0.7, -0.35, 2.0, 0.4),
+        (1.5, -3.0, -1.0, 3.0, 0.0),
+        (8.0, 2.0, -3.0, 3.0, 0.0),
+        (0.0, 0.0, -1.0, 2.0, 10.0),
+    ] {
+        let problem = problem(x0, v0, u_min, u_max, xt);
+        let t_min = compare(&problem, 1e9).expect("long enough").t_min;
+        for steps in 1..4u64 {
+            let duration = f64::from_bits(t_min.to_bits() + steps);
+            let comparison = compare(&problem, duration).expect("just enough");
+            check_comparison(&problem, &comparison);
+        }
+    }
+}
+
 proptest! {
     #![proptest_config(ProptestConfig::with_cases(4000))]
 
@@ -291,6 +312,32 @@ proptest! {
         for arc in &comparison.min_energy.arcs()[1..] {
             prop_assert!(samples.t.contains(&arc.t_start));
         }
+    }
+}
+
+proptest! {
+    #![proptest_config(ProptestConfig::with_cases(4000))]
+
+    /// The formulas are homogeneous in the units of length and time, so the same
+    /// relative accuracy holds across magnitudes (x from 1e-9 to 1e9, the bounds from
+    /// 1e-6 to 1e6 and their ratio up to 1e12, v from 1e-4 to 1e4).
+    #[test]
+    fn the_accuracy_holds_from_nanometres_to_a_million_kilometres(
+        x0 in wide(9.0),
+        v0 in prop_oneof![Just(0.0), wide(4.0)],
+        x_target in prop_oneof![Just(0.0), wide(9.0)],
+        u_max in wide(6.0),
+        u_min in wide(6.0),
+        factor in prop_oneof![1.0..1.01f64, 1.0..10.0f64],
+    ) {
+        let problem = problem(x0, v0, -u_min.abs(), u_max.abs(), x_target);
+        let t_min = match compare(&problem, f64::INFINITY) {
+            Err(CompareError::Duration { t_min, .. }) => t_min,
+            other => panic!("an infinite duration is refused, got {other:?}"),
+        };
+        let duration = if t_min == 0.0 { factor } else { t_min * factor };
+        let comparison = compare(&problem, duration).expect("long enough");
+        check_comparison(&problem, &comparison);
     }
 }
 

@@ -73,11 +73,15 @@
 //! # Degenerate cases
 //!
 //! * **The start is the target**: every schedule rests; t_final = 0.
-//! * **T = t_min**: all three schedules are the time-optimal one (to rounding).
+//! * **T = t_min**: all three schedules are the time-optimal one, arc for arc.
+//! * **T within rounding of t_min**: the formulas above stay exact (no cancellation);
+//!   `tests/compare.rs` checks every arc's end, and the target at T, to 1e-12 of the
+//!   problem's scale, down to one rounding unit above t_min.
 //! * **T < t_min, or T not finite**: [`CompareError::Duration`], carrying t_min.
 //! * **Velocity limits, or a target not at rest**: [`CompareError::Unsupported`],
 //!   naming the field.
-//! * **An answer beyond the `f64` range**: [`CompareError::Solve`], never an infinity.
+//! * **An answer beyond the `f64` range** (or an intermediate that is not a number):
+//!   [`CompareError::Solve`], never an infinity or a wrong schedule.
 
 use super::problem::{Field, Problem};
 use super::solve::{Case, SolveError, solve};
@@ -513,9 +517,13 @@ impl Piece {
         }
     }
 
-    /// The piece in the other orientation (u → −u).
+    /// The piece in the other orientation (u → −u); a coast stays +0, not −0.
     fn mirrored(self, sign: f64) -> Piece {
-        Piece::linear(sign * self.u_start, sign * self.u_end, self.duration)
+        Piece::linear(
+            sign * self.u_start + 0.0,
+            sign * self.u_end + 0.0,
+            self.duration,
+        )
     }
 }
 
@@ -533,6 +541,16 @@ fn build(
 ) -> Result<Schedule, CompareError> {
     let mut arcs: Vec<LinearArc> = Vec::with_capacity(pieces.len());
     let (mut t, mut x, mut v) = (0.0, x0, v0);
+    if pieces.iter().any(|piece| {
+        [piece.u_start, piece.u_end, piece.duration]
+            .iter()
+            .any(|value| value.is_nan())
+    }) {
+        // Not an input's fault: refused rather than answered wrong.
+        return Err(CompareError::Solve(SolveError::Overflow {
+            quantity: "an intermediate of the schedule",
+        }));
+    }
     for piece in pieces.iter().filter(|piece| piece.duration > 0.0) {
         let (p, q) = (piece.u_start, piece.u_end);
         let t_end = (t + piece.duration).min(duration);
@@ -658,6 +676,7 @@ fn min_fuel(problem: &Problem, reference: &Reference, duration: f64) -> (&'stati
     let Reference {
         frame: Frame { a, b, sign },
         peak,
+        push,
         spare,
         ..
     } = *reference;
@@ -670,18 +689,31 @@ fn min_fuel(problem: &Problem, reference: &Reference, duration: f64) -> (&'stati
         2.0 * cs * peak / (cs + (cs * (cs + 4.0 * peak)).sqrt())
     };
     let w = peak - e;
-    let (method, pieces) = if w >= v0 {
+    // The push lasts (w − v0)/a = p − e/a, written so that a push much weaker than the
+    // brake (R − v0 = a·p small beside v0) costs no accuracy.
+    let push_time = push - e / a;
+    let (method, pieces) = if push_time >= 0.0 {
         (
             "bang-off-bang in closed form: push, coast, brake (the unique minimum)",
             [
-                Piece::constant(a, (w - v0) / a),
+                Piece::constant(a, push_time),
                 Piece::constant(0.0, spare + 2.0 * e / c),
                 Piece::constant(-b, w / b),
             ],
         )
     } else {
         // v0 > 0 and the time is long: any monotone v from v0 to 0 costs |v0|.
-        let w = ((peak - v0) * (peak + v0) / (c * (duration - v0 / b))).clamp(0.0, v0);
+        // The coast lasts T − v0/b; within rounding of t_min that may round to zero
+        // or below, where w is at a border of its range [0, v0].
+        // R² − v0² as a·p·(R + v0): R − v0 = a·p without cancellation.
+        let (beyond_peak, coast) = (a * push * (peak + v0), duration - v0 / b);
+        let w = if beyond_peak == 0.0 {
+            0.0
+        } else if coast > 0.0 {
+            (beyond_peak / (c * coast)).clamp(0.0, v0)
+        } else {
+            v0
+        };
         (
             "bang-off-bang in closed form: brake, coast, brake (one of many minima: any \
              monotone velocity from v0 to 0 costs |v0|)",

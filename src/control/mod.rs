@@ -6,7 +6,9 @@
 //! target, asymmetric bounds and velocity limits: the math, the numerics and the
 //! degenerate cases); [`Solution::state_at`] and [`Solution::sample`] evaluate it.
 //! [`time_to_go`] is the minimum time alone, and [`field`] the time-to-go over a grid
-//! with its exact isochrones. [`jerk`] is the jerk-limited problem (the triple integrator), in the same style.
+//! with its exact isochrones. [`jerk`] is the jerk-limited problem (the triple
+//! integrator), in the same style. [`compare`] puts the minimum-fuel and minimum-energy
+//! schedules beside the time-optimal one at a chosen duration.
 
 pub mod compare;
 mod dd;

@@ -107,9 +107,10 @@ fn api() -> (Router, utoipa::openapi::OpenApi) {
         .merge(embed::router())
         .merge(simulate::router())
         .merge(jerk::router())
-        // /compare and /field (issue 9)
-        .merge(compare::router())
+        // /field (issue 9)
         .merge(field::router())
+        // /compare (issue 9)
+        .merge(compare::router())
         .routes(utoipa_axum::routes!(healthz))
         .split_for_parts();
     document_service_responses(&mut doc);
