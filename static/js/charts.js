@@ -76,7 +76,7 @@ export function extent(arrays, initial = [Infinity, -Infinity]) {
   return [lo, hi];
 }
 
-export function pad([lo, hi], fraction, fallback = 1) {
+function pad([lo, hi], fraction, fallback = 1) {
   if (!Number.isFinite(lo) || !Number.isFinite(hi)) return [-fallback, fallback];
   const span = hi - lo;
   if (span <= Math.max(Math.abs(lo), Math.abs(hi)) * 1e-12 || span === 0) {

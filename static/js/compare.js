@@ -15,7 +15,7 @@ import { ControlsChart, schedulePath } from "./compare-chart.js";
 import { fixed3, quantity, richText } from "./format.js";
 
 /** The schedules, in the table's order, with their names and their lines on the chart. */
-export const SCHEDULES = [
+const SCHEDULES = [
   { key: "time_optimal", name: "Least time (bang-bang)", colour: "c-curve", dash: [], width: 3 },
   { key: "min_fuel", name: "Least fuel (bang-off-bang)", colour: "c-plus", dash: [9, 5], width: 2.75 },
   { key: "min_energy", name: "Least energy", colour: "c-v", dash: [1, 5], width: 3.5 },

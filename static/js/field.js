@@ -22,7 +22,7 @@ const PROBLEM = ["u_max", "u_min", "x_target", "v_target", "v_max", "v_min"];
 const MARGIN = 0.25;
 
 /** The time to go at (x, v), bilinear between the four grid points around it; NaN outside. */
-export function bilinear(field, x, v) {
+function bilinear(field, x, v) {
   const { x: xs, v: vs, t_final: t } = field;
   const fx = ((x - xs[0]) / (xs[xs.length - 1] - xs[0])) * (xs.length - 1);
   const fv = ((v - vs[0]) / (vs[vs.length - 1] - vs[0])) * (vs.length - 1);
@@ -47,11 +47,11 @@ export class TimeField {
   #asked = "";
   #field = null;
   #image = null;
-  #scaleTop = 0;
 
   /**
    * @param {object} charts  the page's ChartSet (the field goes under its phase planes)
-   * @param {object} elements  { toggle, legend, scaleTop, readout, status }
+   * @param {object} elements  { toggle, legend, regions, scaleTop, readout, status }: the toggle,
+   *                          what shows with the field, what shows without it, and its texts
    * @param {object} sliders  { x: [min, max], v: [min, max] }, the sliders' ranges
    */
   constructor(charts, elements, sliders) {
@@ -63,10 +63,6 @@ export class TimeField {
     window.matchMedia("(prefers-color-scheme: dark)").addEventListener("change", () => {
       if (this.#field) this.#paintImage();
     });
-  }
-
-  get on() {
-    return this.#on;
   }
 
   /** The case on screen ({ name: text }, as the API was asked); the view has been laid out. */
@@ -171,7 +167,6 @@ export class TimeField {
       }
     }
     if (!(top > 0)) top = field.t_max || 1;
-    this.#scaleTop = top;
     this.elements.scaleTop.textContent = quantity(top, "s");
 
     const [r, g, b] = cssColour("--field-rgb").split(/[\s,]+/).map(Number);
@@ -253,11 +248,6 @@ export class TimeField {
       placed.push(label);
       chart.label(context, label.text, label.x + 3, label.y - 2, p["chart-text"], "left", "bottom", 500);
     }
-  }
-
-  /** The longest time to go the shading shows at full strength. */
-  get scaleTop() {
-    return this.#scaleTop;
   }
 }
 
