@@ -692,11 +692,13 @@ fn min_fuel(problem: &Problem, reference: &Reference, duration: f64) -> (&'stati
     // The push lasts (w − v0)/a = p − e/a, written so that a push much weaker than the
     // brake (R − v0 = a·p small beside v0) costs no accuracy.
     let push_time = push - e / a;
-    let (method, pieces) = if push_time >= 0.0 {
+    // A start moving away (v0 ≤ 0) always pushes; at extreme magnitudes rounding can make
+    // the difference above fall just below zero (found by fuzzing), which is a push of 0.
+    let (method, pieces) = if push_time >= 0.0 || v0 <= 0.0 {
         (
             "bang-off-bang in closed form: push, coast, brake (the unique minimum)",
             [
-                Piece::constant(a, push_time),
+                Piece::constant(a, push_time.max(0.0)),
                 Piece::constant(0.0, spare + 2.0 * e / c),
                 Piece::constant(-b, w / b),
             ],
