@@ -174,6 +174,9 @@ fn capabilities(profile: &Path) -> serde_json::Map<String, Value> {
         "goog:chromeOptions": { "binary": CHROMIUM, "args": args },
         "goog:loggingPrefs": { "browser": "ALL" },
         "pageLoadStrategy": "normal",
+        // Generous: axe over the whole API reference takes tens of seconds on a busy
+        // two-core machine, and a slow machine is not what these tests are about.
+        "timeouts": { "script": 120_000, "pageLoad": 120_000 },
     });
     value.as_object().cloned().unwrap_or_default()
 }
