@@ -576,9 +576,25 @@ export class PhasePlaneChart extends CanvasChart {
       this.label(context, "switch", switchX + (toRight ? 11 : -11), switchY, p["chart-title"], toRight ? "left" : "right", "middle");
     }
 
-    // Region names, in the corners that always lie on their side of the curve.
-    this.label(context, `u = ${signedControl(controls[0])}`, f.right - 8, f.top + 6, p["c-minus"], "right", "top");
-    this.label(context, `u = ${signedControl(controls[1])}`, f.left + 8, f.bottom - 6, p["c-plus"], "left", "bottom");
+    // Region names, in the corners that always lie on their side of the curve; a name that
+    // would cover the start marker or its label is left out (the legend names the regions).
+    context.save();
+    context.font = this.font(this.compact ? 11 : 12, 600);
+    const clear = (text, left, top) => {
+      if (!start) return true;
+      const width = context.measureText(text).width;
+      const [startX, startY] = [sx(start[0]), sy(start[1])];
+      const startRight = startX + 10 + context.measureText("start").width;
+      return left > startRight + 4 || left + width < startX - 10 || top > startY + 10 || top + 14 < startY - 20;
+    };
+    const upper = `u = ${signedControl(controls[0])}`;
+    const lower = `u = ${signedControl(controls[1])}`;
+    const upperWidth = context.measureText(upper).width;
+    const upperClear = clear(upper, f.right - 8 - upperWidth, f.top + 6);
+    const lowerClear = clear(lower, f.left + 8, f.bottom - 20);
+    context.restore();
+    if (upperClear) this.label(context, upper, f.right - 8, f.top + 6, p["c-minus"], "right", "top");
+    if (lowerClear) this.label(context, lower, f.left + 8, f.bottom - 6, p["c-plus"], "left", "bottom");
 
     this.inset = this.insetLayout();
     if (this.inset) this.paintInset(context, this.inset);
