@@ -48,7 +48,7 @@ export function readPalette() {
 }
 
 /** Round numbers for axis ticks: steps of 1, 2 or 5 times a power of ten. */
-function niceTicks(min, max, count) {
+export function niceTicks(min, max, count) {
   const span = max - min;
   if (!(span > 0) || !Number.isFinite(span)) return { step: 1, values: [min] };
   const raw = span / Math.max(1, count);
@@ -62,7 +62,7 @@ function niceTicks(min, max, count) {
   return { step, values };
 }
 
-function extent(arrays, initial = [Infinity, -Infinity]) {
+export function extent(arrays, initial = [Infinity, -Infinity]) {
   let [lo, hi] = initial;
   for (const array of arrays) {
     if (!array) continue;
@@ -127,7 +127,7 @@ function controlColour(palette, u) {
 }
 
 /** A linear map from data to CSS pixels inside the plot rectangle. */
-function scale(domain, range) {
+export function scale(domain, range) {
   const [d0, d1] = domain;
   const [r0, r1] = range;
   const k = (r1 - r0) / (d1 - d0);
@@ -138,7 +138,7 @@ function scale(domain, range) {
 }
 
 /** Common machinery: device-pixel sizing, cached static layer, per-frame cursor. */
-class CanvasChart {
+export class CanvasChart {
   constructor(canvas) {
     this.canvas = canvas;
     this.context = canvas.getContext("2d");
@@ -316,7 +316,7 @@ class CanvasChart {
   }
 }
 
-function polyline(context, xs, ys, sx, sy, from = 0, to = xs.length - 1) {
+export function polyline(context, xs, ys, sx, sy, from = 0, to = xs.length - 1) {
   context.beginPath();
   let started = false;
   for (let i = from; i <= to; i += 1) {
@@ -359,7 +359,7 @@ function arrowhead(context, x0, y0, x1, y1, size) {
   context.fill();
 }
 
-function dot(context, x, y, radius, fill, ring, ringWidth = 2) {
+export function dot(context, x, y, radius, fill, ring, ringWidth = 2) {
   context.beginPath();
   context.arc(x, y, radius, 0, Math.PI * 2);
   context.fillStyle = fill;
@@ -421,8 +421,11 @@ export class PhasePlaneChart extends CanvasChart {
     const curveCovers = curveV[1] - curveV[0] > 1e-12 && curveV[0] <= allV[0] && curveV[1] >= allV[1];
     const vRange = curveCovers ? curveV : pad(allV, 0.12);
     const xRange = pad(extent([arcBox.x, curveBox.x, path.x, ...this.overlays.map((o) => o.x), [0, target[0]]]), 0.07);
-    this.sx = scale(xRange, [f.left, f.right]);
-    this.sy = scale(vRange, [f.bottom, f.top]);
+    // While a marker is dragged the view holds still (ChartSet.freezeView), so the plane does
+    // not slide under the pointer.
+    const view = this.frozenView || { x: xRange, v: vRange };
+    this.sx = scale(view.x, [f.left, f.right]);
+    this.sy = scale(view.v, [f.bottom, f.top]);
   }
 
   /** Shades the two sides of the switching curve: right of and above it the control is the
@@ -486,7 +489,9 @@ export class PhasePlaneChart extends CanvasChart {
 
     context.save();
     this.clipToFrame(context);
-    this.paintRegions(context, sx, sy, f.top - 50, f.bottom + 50, f.left - 50, f.right + 50);
+    // An underlay (the time-to-go field, field.js) shades the plane in place of the two regions.
+    if (this.underlay) this.underlay.paint(context, this);
+    else this.paintRegions(context, sx, sy, f.top - 50, f.bottom + 50, f.left - 50, f.right + 50);
     context.restore();
 
     this.paintAxes(context, sx, sy, xTicks, yTicks, "position x (m)", "velocity v (m/s)");
@@ -571,9 +576,25 @@ export class PhasePlaneChart extends CanvasChart {
       this.label(context, "switch", switchX + (toRight ? 11 : -11), switchY, p["chart-title"], toRight ? "left" : "right", "middle");
     }
 
-    // Region names, in the corners that always lie on their side of the curve.
-    this.label(context, `u = ${signedControl(controls[0])}`, f.right - 8, f.top + 6, p["c-minus"], "right", "top");
-    this.label(context, `u = ${signedControl(controls[1])}`, f.left + 8, f.bottom - 6, p["c-plus"], "left", "bottom");
+    // Region names, in the corners that always lie on their side of the curve; a name that
+    // would cover the start marker or its label is left out (the legend names the regions).
+    context.save();
+    context.font = this.font(this.compact ? 11 : 12, 600);
+    const clear = (text, left, top) => {
+      if (!start) return true;
+      const width = context.measureText(text).width;
+      const [startX, startY] = [sx(start[0]), sy(start[1])];
+      const startRight = startX + 10 + context.measureText("start").width;
+      return left > startRight + 4 || left + width < startX - 10 || top > startY + 10 || top + 14 < startY - 20;
+    };
+    const upper = `u = ${signedControl(controls[0])}`;
+    const lower = `u = ${signedControl(controls[1])}`;
+    const upperWidth = context.measureText(upper).width;
+    const upperClear = clear(upper, f.right - 8 - upperWidth, f.top + 6);
+    const lowerClear = clear(lower, f.left + 8, f.bottom - 20);
+    context.restore();
+    if (upperClear) this.label(context, upper, f.right - 8, f.top + 6, p["c-minus"], "right", "top");
+    if (lowerClear) this.label(context, lower, f.left + 8, f.bottom - 6, p["c-plus"], "left", "bottom");
 
     this.inset = this.insetLayout();
     if (this.inset) this.paintInset(context, this.inset);
@@ -983,6 +1004,44 @@ export class ControlChart extends TimeChart {
   }
 }
 
+/** Resizes each chart to its canvas's box as it changes, then calls `then`. */
+export function observeSizes(charts, then) {
+  const byCanvas = new Map(charts.map((chart) => [chart.canvas, chart]));
+  const observer = new ResizeObserver((entries) => {
+    for (const entry of entries) {
+      const chart = byCanvas.get(entry.target);
+      const { width, height } = entry.contentRect;
+      const ratio = window.devicePixelRatio || 1;
+      // The exact device-pixel box avoids resampling blur; it is trusted when it agrees with
+      // devicePixelRatio (emulated screens can report CSS pixels there).
+      const box = entry.devicePixelContentBoxSize && entry.devicePixelContentBoxSize[0];
+      const exact = box && Math.abs(box.inlineSize - width * ratio) <= 1 && Math.abs(box.blockSize - height * ratio) <= 1;
+      chart.resize(width, height, exact ? box.inlineSize : Math.round(width * ratio), exact ? box.blockSize : Math.round(height * ratio));
+    }
+    then();
+  });
+  for (const chart of charts) {
+    try {
+      observer.observe(chart.canvas, { box: "device-pixel-content-box" });
+    } catch {
+      observer.observe(chart.canvas);
+    }
+  }
+  return observer;
+}
+
+/** One chart of its own (a panel's), sized and coloured like the page's; returns its repaint. */
+export function mountChart(chart) {
+  chart.setPalette(readPalette());
+  const paint = () => chart.render(0);
+  observeSizes([chart], paint);
+  window.matchMedia("(prefers-color-scheme: dark)").addEventListener("change", () => {
+    chart.setPalette(readPalette());
+    paint();
+  });
+  return paint;
+}
+
 /**
  * The three charts of the page, kept in step: one ideal case, one set of overlays, one time.
  * Sizing follows each canvas's box (ResizeObserver); colours follow the colour scheme.
@@ -997,27 +1056,7 @@ export class ChartSet {
     const palette = readPalette();
     for (const chart of this.charts) chart.setPalette(palette);
 
-    const byCanvas = new Map(this.charts.map((chart) => [chart.canvas, chart]));
-    this.observer = new ResizeObserver((entries) => {
-      for (const entry of entries) {
-        const chart = byCanvas.get(entry.target);
-        const { width, height } = entry.contentRect;
-        const ratio = window.devicePixelRatio || 1;
-        // The exact device-pixel box avoids resampling blur; it is trusted when it agrees with
-        // devicePixelRatio (emulated screens can report CSS pixels there).
-        const box = entry.devicePixelContentBoxSize && entry.devicePixelContentBoxSize[0];
-        const exact = box && Math.abs(box.inlineSize - width * ratio) <= 1 && Math.abs(box.blockSize - height * ratio) <= 1;
-        chart.resize(width, height, exact ? box.inlineSize : Math.round(width * ratio), exact ? box.blockSize : Math.round(height * ratio));
-      }
-      this.render();
-    });
-    for (const chart of this.charts) {
-      try {
-        this.observer.observe(chart.canvas, { box: "device-pixel-content-box" });
-      } catch {
-        this.observer.observe(chart.canvas);
-      }
-    }
+    this.observer = observeSizes(this.charts, () => this.render());
 
     const scheme = window.matchMedia("(prefers-color-scheme: dark)");
     scheme.addEventListener("change", () => this.refreshPalette());
@@ -1032,6 +1071,30 @@ export class ChartSet {
   /** The ideal case (see the top of this file). */
   setIdeal(ideal) {
     for (const chart of this.charts) chart.setIdeal(ideal);
+    this.render();
+  }
+
+  /** The phase-plane charts: the main one first, then the phone's glance. */
+  get phaseCharts() {
+    return this.charts.filter((chart) => chart instanceof PhasePlaneChart);
+  }
+
+  /** A layer painted under the phase plane's curves instead of its two shaded regions:
+   *  { paint(context, chart) }, or null for the regions. */
+  setUnderlay(underlay) {
+    for (const chart of this.phaseCharts) {
+      chart.underlay = underlay;
+      chart.stale = true;
+    }
+    this.render();
+  }
+
+  /** Holds the phase plane's view where it is (true) or lets it fit the case again (false). */
+  freezeView(frozen) {
+    for (const chart of this.phaseCharts) {
+      chart.frozenView = frozen && chart.sx ? { x: chart.sx.domain, v: chart.sy.domain } : null;
+      chart.stale = true;
+    }
     this.render();
   }
 

@@ -11,12 +11,17 @@
 
 mod axe;
 mod classroom;
+mod compare;
 mod embed;
+mod field;
 mod harness;
 mod lighthouse;
+mod manipulation;
 mod options;
 mod page;
+mod panels;
 mod real_world;
+mod welcome;
 
 use harness::{Page, with_page};
 use page::{
