@@ -688,8 +688,8 @@ mod tests {
         ];
         // Starts on the switching curve x = -v|v|/2, and a spread of ordinary ones.
         queries.push("x0=-2&v0=2&u_max=1".to_owned());
-        for k in 0..200 {
-            let k = f64::from(k);
+        for index in 0..200_u32 {
+            let k = f64::from(index);
             queries.push(format!(
                 "x0={}&v0={}&u_max={}&u_min={}&v_max={}&curve={}",
                 (k * 0.37).sin() * 40.0,
@@ -697,7 +697,7 @@ mod tests {
                 0.2 + k * 0.05,
                 -0.1 - k * 0.03,
                 1.0 + k * 0.1,
-                k as u32 % 2 == 0,
+                index.is_multiple_of(2),
             ));
         }
         for query in &queries {
