@@ -161,7 +161,7 @@ paths:
               schema:
                 $ref: '#/components/schemas/Problem'
         '422':
-          description: Missing, mistyped or out-of-range parameter, or limits with a moving start that the fastest free path would break
+          description: Missing, mistyped or out-of-range parameter, or an answer too large to represent
           content:
             application/problem+json:
               schema:
@@ -228,7 +228,7 @@ paths:
               schema:
                 $ref: '#/components/schemas/Problem'
         '422':
-          description: Missing, mistyped or out-of-range parameter, or limits with a moving start that the fastest free path would break
+          description: Missing, mistyped or out-of-range parameter, or an answer too large to represent
           content:
             application/problem+json:
               schema:
@@ -394,7 +394,7 @@ paths:
               schema:
                 $ref: '#/components/schemas/Problem'
         '422':
-          description: Missing, mistyped or out-of-range parameter, or limits with a moving start that the fastest free path would break
+          description: Missing, mistyped or out-of-range parameter, or an answer too large to represent
           content:
             application/problem+json:
               schema:
@@ -467,7 +467,7 @@ paths:
               schema:
                 $ref: '#/components/schemas/Problem'
         '422':
-          description: Missing, mistyped or out-of-range parameter, or limits with a moving start that the fastest free path would break
+          description: Missing, mistyped or out-of-range parameter, or an answer too large to represent
           content:
             application/problem+json:
               schema:

@@ -7,7 +7,7 @@
 //!
 //! The high-precision and Ruckig comparisons are in `tests/jerk_oracle.rs`.
 
-use bangbang::control::jerk::{Field, Problem, Solution, SolveError, solve};
+use bangbang::control::jerk::{Problem, Solution, SolveError, solve};
 use proptest::prelude::*;
 
 /// The size of the problem's numbers: a time scale and the matching position scale.
@@ -52,6 +52,7 @@ fn check_structure(solution: &Solution) -> Result<(), TestCaseError> {
     let arcs = solution.arcs();
     let mut state = (problem.x0(), problem.v0(), problem.a0());
     let mut t = 0.0;
+    let mut band = Band::default();
     for arc in arcs {
         prop_assert_eq!(arc.t_start, t);
         prop_assert!(arc.t_end > arc.t_start);
@@ -75,12 +76,7 @@ fn check_structure(solution: &Solution) -> Result<(), TestCaseError> {
             prop_assert!(arc.a_end.abs() <= a_max * (1.0 + 1e-12), "a_max: {arc:?}");
         }
         if let Some(v_max) = problem.v_max() {
-            // Sample the arc densely with the test's own integration.
-            for step in 0..=16 {
-                let tau = (arc.t_end - arc.t_start) * f64::from(step) / 16.0;
-                let (_, v, _) = taylor((arc.x_start, arc.v_start, arc.a_start), arc.j, tau);
-                prop_assert!(v.abs() <= v_max * (1.0 + 1e-9), "v_max: {v} in {arc:?}");
-            }
+            check_velocity_band(arc, v_max, vs, &mut band)?;
         }
         state = (arc.x_end, arc.v_end, arc.a_end);
         t = arc.t_end;
@@ -88,6 +84,42 @@ fn check_structure(solution: &Solution) -> Result<(), TestCaseError> {
     prop_assert_eq!(state, (problem.x_target(), 0.0, 0.0));
     prop_assert_eq!(solution.t_final(), t);
     prop_assert!(t <= ts * (1.0 + 1e-15));
+    Ok(())
+}
+
+/// The speed at the last sample beyond the velocity band ±v_max, while it is.
+#[derive(Default)]
+struct Band {
+    beyond: Option<f64>,
+}
+
+/// The velocity limit, sampled densely with the test's own integration: beyond ±v_max
+/// (a start beyond it, or one whose acceleration carries it past however hard it
+/// brakes) the speed falls, or the jerk is full against the velocity; the path never
+/// stays beyond the band nor moves away from it otherwise.
+fn check_velocity_band(
+    arc: &bangbang::control::jerk::Arc,
+    v_max: f64,
+    v_scale: f64,
+    band: &mut Band,
+) -> Result<(), TestCaseError> {
+    let slack = v_max * (1.0 + 1e-9) + 1e-12 * v_scale;
+    for step in 0..=32 {
+        let tau = (arc.t_end - arc.t_start) * f64::from(step) / 32.0;
+        let (_, v, _) = taylor((arc.x_start, arc.v_start, arc.a_start), arc.j, tau);
+        if v.abs() <= slack {
+            band.beyond = None;
+            continue;
+        }
+        let braking = arc.j * v < 0.0;
+        if let Some(previous) = band.beyond {
+            prop_assert!(
+                braking || v.abs() < previous || tau == 0.0,
+                "beyond v_max the speed must fall or be braked: {v} after {previous} in {arc:?}"
+            );
+        }
+        band.beyond = Some(v.abs());
+    }
     Ok(())
 }
 
@@ -123,11 +155,13 @@ fn check_time_to_go(solution: &Solution, fraction: f64) -> Result<(), TestCaseEr
         state.2,
         problem.j_max(),
         problem.x_target(),
-        None,
-        None,
+        problem.a_max(),
+        problem.v_max(),
     )
     .expect("a valid problem");
-    let rest = solve(&rest).expect("solvable");
+    let rest = solve(&rest);
+    prop_assert!(rest.is_ok(), "from {state:?} at t = {t}: {rest:?}");
+    let rest = rest.expect("checked");
     // The time to go is not Lipschitz at the switching surfaces: a state off the last
     // arc by δ in position needs about ∛(δ/j) more (off the surface by δ in velocity,
     // √(δ/j)). The integrated state carries rounding errors δ of a few units of the
@@ -169,6 +203,35 @@ fn any_start() -> impl Strategy<Value = Problem> {
         })
 }
 
+/// A moving start with limits (level 3): a0 and v0 up to 1.5 times the limits, so
+/// that some starts are beyond them and braked.
+fn moving_with_limits() -> impl Strategy<Value = Problem> {
+    (
+        (signed(3.0), magnitude(2.0), signed(3.0)),
+        (magnitude(2.0), magnitude(2.0), -1.5..1.5f64, -1.5..1.5f64),
+        0..6u8,
+    )
+        .prop_map(|((x0, j, xt), (a, v, a0, v0), which)| {
+            let (a_max, v_max) = match which {
+                0 => (Some(a), None),
+                1 => (None, Some(v)),
+                _ => (Some(a), Some(v)),
+            };
+            Problem::general(x0, v0 * v, a0 * a, j, xt, a_max, v_max).expect("valid")
+        })
+}
+
+/// Whether the start is admissible: within the limits, and able to bring a to zero
+/// without passing v_max (no braking).
+fn admissible(problem: &Problem) -> bool {
+    let (v0, a0, j) = (problem.v0(), problem.a0(), problem.j_max());
+    let a_ok = problem.a_max().is_none_or(|a| a0.abs() <= a);
+    let v_ok = problem
+        .v_max()
+        .is_none_or(|v| v0.abs() <= v && (v0 + a0 * a0.abs() / (2.0 * j)).abs() <= v);
+    a_ok && v_ok
+}
+
 fn rest_with_limits() -> impl Strategy<Value = Problem> {
     (
         signed(3.0),
@@ -199,6 +262,25 @@ proptest! {
         let solution = solve(&problem).expect("solvable");
         check_structure(&solution)?;
         prop_assert!(solution.arcs().len() <= 7);
+    }
+
+    #[test]
+    fn moving_starts_with_limits_integrate_to_rest_at_the_target_within_them(
+        problem in moving_with_limits(),
+    ) {
+        let solution = solve(&problem).expect("solvable");
+        check_structure(&solution)?;
+        // Two arcs of braking, then at most seven.
+        prop_assert!(solution.arcs().len() <= 9);
+    }
+
+    #[test]
+    fn with_limits_from_an_admissible_start_the_time_to_go_falls_at_rate_one(
+        problem in moving_with_limits().prop_filter("admissible", admissible),
+        fraction in 0.0..1.0f64,
+    ) {
+        let solution = solve(&problem).expect("solvable");
+        check_time_to_go(&solution, fraction)?;
     }
 
     #[test]
@@ -273,15 +355,32 @@ fn an_s_curve_below_the_acceleration_limit_cruises_without_constant_acceleration
 }
 
 #[test]
-fn a_moving_start_whose_free_path_breaks_a_limit_is_refused_naming_it() {
-    let problem = Problem::general(0.0, 5.0, 0.0, 1.0, 0.0, None, Some(1.0)).unwrap();
-    assert_eq!(
-        solve(&problem),
-        Err(SolveError::Unsupported { field: Field::VMax })
+fn a_start_on_the_acceleration_limit_holds_it_reaches_v_max_cruises_and_stops() {
+    // (x, v, a) = (0, 0, 1), j = a_max = 1, v_max = 2, to x = 10, by hand: hold a = 1 for
+    // 1.5 s (v = 1.5, x = 9/8), ramp down 1 s (v = 2, x += 1.5 + 1/2 − 1/6: 71/24 in
+    // all); stopping from v = 2 is the S-curve's half, 3 s over 3; the cruise covers
+    // 10 − 71/24 − 3 at 2: 97/48 s. T = 1.5 + 1 + 97/48 + 3 = 361/48.
+    let problem = Problem::general(0.0, 0.0, 1.0, 1.0, 10.0, Some(1.0), Some(2.0)).unwrap();
+    let solution = solve(&problem).unwrap();
+    assert_eq!(solution.profile(), "0-0-0+");
+    assert!(
+        (solution.t_final() - 361.0 / 48.0).abs() < 1e-12,
+        "{}",
+        solution.t_final()
     );
-    // A moving start whose free path keeps within the limits gets that path.
-    let problem = Problem::general(0.0, 0.1, 0.0, 1.0, 0.0, Some(10.0), Some(10.0)).unwrap();
-    assert!(solve(&problem).is_ok());
+}
+
+#[test]
+fn a_start_beyond_v_max_is_braked_back_to_it_first() {
+    // v0 = 2 over v_max = 1 with j = 1 and no a_max: jerk −1 until v = 1, that is for
+    // √2 s (v = 2 − t²/2), reaching a = −√2 (module documentation of the convention).
+    let problem = Problem::general(0.0, 2.0, 0.0, 1.0, 50.0, None, Some(1.0)).unwrap();
+    let solution = solve(&problem).unwrap();
+    let brake = solution.arcs()[0];
+    assert_eq!(brake.j, -1.0);
+    assert!((brake.t_end - 2f64.sqrt()).abs() < 1e-12, "{brake:?}");
+    assert!((brake.v_end - 1.0).abs() < 1e-12 && (brake.a_end + 2f64.sqrt()).abs() < 1e-12);
+    check_structure(&solution).unwrap();
 }
 
 #[test]
@@ -307,6 +406,30 @@ fn huge_and_tiny_magnitudes_are_solved_or_refused_never_infinite() {
             Err(other) => panic!("{other}"),
         }
     }
+}
+
+#[test]
+fn ruckig_27_large_limits_take_the_time_of_the_same_move_scaled_down() {
+    // pantor/ruckig#27: v_max 2000, a_max 18000, j_max 190000 from 100 to 1000, outside
+    // Ruckig's numerically stable range then; its maintainer's workaround scales every
+    // length by 0.01, which leaves every time unchanged.
+    let large = Problem::general(
+        100.0,
+        0.0,
+        0.0,
+        190000.0,
+        1000.0,
+        Some(18000.0),
+        Some(2000.0),
+    );
+    let small = Problem::general(1.0, 0.0, 0.0, 1900.0, 10.0, Some(180.0), Some(20.0));
+    let (large, small) = (
+        solve(&large.unwrap()).unwrap(),
+        solve(&small.unwrap()).unwrap(),
+    );
+    check_structure(&large).unwrap();
+    assert!((large.t_final() - small.t_final()).abs() <= 1e-14 * small.t_final());
+    assert_eq!(large.profile(), small.profile());
 }
 
 #[test]

@@ -3,18 +3,22 @@
 //! moving start a scan over the first arc's duration refined by findroot, within 1e-11),
 //! and Ruckig (third order), whose agreement is counted and printed.
 //!
+//! Moving starts with limits (level 3) have no closed form to hold them to: they are
+//! compared with Ruckig alone, counted apart (agree to 1e-9 relative on t_final, differ,
+//! refused by Ruckig, with the reasons), and must never be slower than Ruckig.
+//!
 //! Ruckig's reported failures are among the cases: pantor/ruckig#141 (a valid profile
-//! dropped by a 1-ulp comparison), #194 (large limits), and #80/#109/#201 (durations
-//! past Ruckig's 7.6e3 s cap).
+//! dropped by a 1-ulp comparison), #27 and #194 (large limits), #100 (a moving start
+//! with limits), and #80/#109/#201 (durations past Ruckig's 7.6e3 s cap).
 //!
 //! Needs python3 with `mpmath` and `ruckig` (`pip install mpmath ruckig`). Without them
 //! the test prints a notice and passes, unless `CI` is set: then it fails.
 
-use bangbang::control::jerk::{Problem, Solution, SolveError, solve};
+use bangbang::control::jerk::{Problem, Solution, solve};
 use std::io::Write;
 use std::process::{Command, Stdio};
 
-const CASES: usize = 800;
+const CASES: usize = 1500;
 
 fn python_has(modules: &str) -> bool {
     Command::new("python3")
@@ -48,9 +52,9 @@ impl Draw {
     }
 }
 
-/// A third moving starts without limits, a third rests with limits (each limit present
-/// or not), a third moving starts with limits (answered only when the free path keeps
-/// within them).
+/// A third moving starts without limits (level 1), a third rests with limits (level 2,
+/// each limit present or not), a third moving starts with limits (level 3): a0 and v0
+/// drawn up to 1.5 times the limits, so that some starts are outside them and braked.
 fn random_problem(draw: &mut Draw) -> Problem {
     let j = draw.wide(2.0).abs();
     let x0 = draw.wide(2.0);
@@ -61,10 +65,15 @@ fn random_problem(draw: &mut Draw) -> Problem {
     };
     let kind = draw.next() % 3;
     if kind == 2 {
-        let v0 = draw.wide(1.5);
-        let a0 = draw.wide(1.5);
-        let a_max = Some(a0.abs() * (1.0 + 3.0 * draw.unit()));
-        let v_max = Some(v0.abs() * (1.0 + 3.0 * draw.unit()));
+        let a = draw.wide(1.5).abs();
+        let v = draw.wide(1.5).abs();
+        let a0 = a * 1.5 * (2.0 * draw.unit() - 1.0);
+        let v0 = v * 1.5 * (2.0 * draw.unit() - 1.0);
+        let (a_max, v_max) = match draw.next() % 8 {
+            0 => (Some(a), None),
+            1 => (None, Some(v)),
+            _ => (Some(a), Some(v)),
+        };
         Problem::general(x0, v0, a0, j, xt, a_max, v_max).expect("valid")
     } else if kind == 0 {
         let v0 = draw.wide(1.5);
@@ -102,6 +111,19 @@ fn ruckig_issues() -> Vec<Problem> {
         // pantor/ruckig#201 (and the 7.6e3 s cap of #80, #109): v = a = j = 1 over
         // 7599 takes 7599 + 2 s, past the cap.
         rest(0.0, 7599.0, 1.0, 1.0, 1.0),
+        // pantor/ruckig#27: large limits, outside Ruckig's numerically stable range then.
+        rest(100.0, 1000.0, 2000.0, 18000.0, 190000.0),
+        // pantor/ruckig#100: a moving start with limits (fixed in Ruckig 0.6).
+        Problem::general(
+            0.02853333333333339,
+            0.6800000000000006,
+            7.999999999999993,
+            100.0,
+            0.0,
+            Some(10.0),
+            Some(1.0),
+        )
+        .expect("valid"),
         // pantor/ruckig#80: its first axis without the limits its start breaks,
         // 51 km away with j = 1.
         Problem::general(
@@ -147,15 +169,14 @@ fn jerk_answers_agree_with_a_50_digit_computation_and_with_ruckig() {
     problems.extend((0..CASES).map(|_| random_problem(&mut draw)));
     let mut input = String::new();
     let mut answered = 0;
-    let mut unsupported = 0;
+    let mut refused = Vec::new();
     for problem in &problems {
         let solution = match solve(problem) {
             Ok(solution) => solution,
-            Err(SolveError::Unsupported { .. }) if !problem.starts_at_rest() => {
-                unsupported += 1;
+            Err(err) => {
+                refused.push(format!("{problem:?}: {err}"));
                 continue;
             }
-            Err(err) => panic!("{problem:?}: {err}"),
         };
         answered += 1;
         let (peak_a, peak_v) = peaks(&solution);
@@ -189,10 +210,17 @@ fn jerk_answers_agree_with_a_50_digit_computation_and_with_ruckig() {
     let output = child.wait_with_output().expect("the oracle finishes");
     let report = String::from_utf8_lossy(&output.stdout);
     println!("{report}");
-    println!("moving starts with limits the free path would break (not sent): {unsupported}");
+    println!("refused by bangbang: {}", refused.len());
+    for case in refused.iter().take(10) {
+        println!("  {case}");
+    }
     let summary: serde_json::Value = serde_json::from_str(&report).expect("a JSON report");
     assert_eq!(summary["cases"], answered, "{report}");
     assert!(output.status.success(), "disagreements: {report}");
     assert_eq!(summary["failures"], 0, "{report}");
     assert_eq!(summary["ruckig"]["missing"], 0, "{report}");
+    assert!(refused.is_empty(), "{refused:#?}");
+    // Level 3 is held to Ruckig: never slower than it (a profile we missed); where we
+    // are faster, the property tests hold our path to the limits.
+    assert_eq!(summary["level3"]["ruckig_faster"], 0, "{report}");
 }

@@ -42,9 +42,7 @@ fn problem_params(params: &mut Params) -> Result<Problem, ApiError> {
 
 fn solved(problem: &Problem) -> Result<Solution, ApiError> {
     jerk::solve(problem).map_err(|err| match err {
-        SolveError::Unsupported { field } => {
-            ApiError::parameter(ProblemKind::OutOfRange, field.name(), err.to_string())
-        }
+        SolveError::NoProfile => ApiError::new(ProblemKind::Unrepresentable, err.to_string()),
         SolveError::Overflow { .. } => ApiError::new(ProblemKind::Unrepresentable, err.to_string()),
     })
 }
@@ -269,7 +267,7 @@ fn csv_response(samples: &Samples) -> Response {
     responses(
         (status = 200, description = "The solution", body = JerkSolutionBody),
         (status = 400, description = "Malformed query, duplicate or unknown parameter", body = ProblemBody, content_type = "application/problem+json"),
-        (status = 422, description = "Missing, mistyped or out-of-range parameter, or limits with a moving start that the fastest free path would break", body = ProblemBody, content_type = "application/problem+json"),
+        (status = 422, description = "Missing, mistyped or out-of-range parameter, or an answer too large to represent", body = ProblemBody, content_type = "application/problem+json"),
     )
 )]
 pub async fn jerk_solve_get(
@@ -291,7 +289,7 @@ pub async fn jerk_solve_get(
         (status = 400, description = "Malformed JSON, duplicate or unknown parameter", body = ProblemBody, content_type = "application/problem+json"),
         (status = 413, description = "Body larger than 16 KiB", body = ProblemBody, content_type = "application/problem+json"),
         (status = 415, description = "Body not sent as application/json", body = ProblemBody, content_type = "application/problem+json"),
-        (status = 422, description = "Missing, mistyped or out-of-range parameter, or limits with a moving start that the fastest free path would break", body = ProblemBody, content_type = "application/problem+json"),
+        (status = 422, description = "Missing, mistyped or out-of-range parameter, or an answer too large to represent", body = ProblemBody, content_type = "application/problem+json"),
     )
 )]
 pub async fn jerk_solve_post(
@@ -315,7 +313,7 @@ pub async fn jerk_solve_post(
             (String = "text/csv", example = "t,x,v,a,j\n0,-1,0,0,2\n")
         )),
         (status = 400, description = "Malformed query, duplicate or unknown parameter", body = ProblemBody, content_type = "application/problem+json"),
-        (status = 422, description = "Missing, mistyped or out-of-range parameter, or limits with a moving start that the fastest free path would break", body = ProblemBody, content_type = "application/problem+json"),
+        (status = 422, description = "Missing, mistyped or out-of-range parameter, or an answer too large to represent", body = ProblemBody, content_type = "application/problem+json"),
     )
 )]
 pub async fn jerk_trajectory_get(
@@ -340,7 +338,7 @@ pub async fn jerk_trajectory_get(
         (status = 400, description = "Malformed JSON, duplicate or unknown parameter", body = ProblemBody, content_type = "application/problem+json"),
         (status = 413, description = "Body larger than 16 KiB", body = ProblemBody, content_type = "application/problem+json"),
         (status = 415, description = "Body not sent as application/json", body = ProblemBody, content_type = "application/problem+json"),
-        (status = 422, description = "Missing, mistyped or out-of-range parameter, or limits with a moving start that the fastest free path would break", body = ProblemBody, content_type = "application/problem+json"),
+        (status = 422, description = "Missing, mistyped or out-of-range parameter, or an answer too large to represent", body = ProblemBody, content_type = "application/problem+json"),
     )
 )]
 pub async fn jerk_trajectory_post(

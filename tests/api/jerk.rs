@@ -56,6 +56,31 @@ async fn an_s_curve_has_seven_arcs_with_zero_jerk_only_at_the_limits() {
 }
 
 #[tokio::test]
+async fn a_start_on_the_acceleration_limit_holds_it_then_cruises_at_v_max() {
+    let app = spawn_app().await;
+    // By hand (tests/jerk.rs has the working): hold a = 1 for 1.5 s, ramp down 1 s to
+    // v = 2 (71/24 covered), cruise 97/48 s, stop in 3 s over 3: T = 361/48.
+    let body = app
+        .get_json("/jerk/solve?x0=0&v0=0&a0=1&j_max=1&x_target=10&a_max=1&v_max=2")
+        .await;
+    assert!((number(&body["t_final"]) - 361.0 / 48.0).abs() < 1e-12);
+    assert_eq!(body["profile"], "0-0-0+");
+}
+
+#[tokio::test]
+async fn a_start_beyond_v_max_is_braked_first() {
+    let app = spawn_app().await;
+    // v0 = 2 over v_max = 1, j = 1: jerk −1 for √2 s brings v to 1.
+    let body = app
+        .get_json("/jerk/solve?x0=0&v0=2&j_max=1&x_target=50&v_max=1")
+        .await;
+    let first = &body["arcs"][0];
+    assert_eq!(first["j"], -1.0);
+    assert!((number(&first["t_end"]) - 2f64.sqrt()).abs() < 1e-12);
+    assert!((number(&first["v_end"]) - 1.0).abs() < 1e-12);
+}
+
+#[tokio::test]
 async fn trajectory_samples_include_every_switch_and_reach_rest() {
     let app = spawn_app().await;
     let body = app
@@ -140,8 +165,8 @@ async fn bad_input_gets_a_problem_naming_the_parameter() {
             422,
             "format",
         ),
-        // A moving start whose free path passes the limit: braking is not implemented.
-        ("/jerk/solve?x0=0&v0=5&j_max=1&v_max=1", 422, "v_max"),
+        // A limit of zero, with a moving start.
+        ("/jerk/solve?x0=0&v0=5&j_max=1&v_max=0", 422, "v_max"),
     ] {
         expect_problem(app.get(query).await, status, Some(parameter)).await;
     }

@@ -17,7 +17,8 @@ bangbang's formulas:
      findroot at 50 digits; the shortest admissible schedule over both signs s must agree
      to 1e-11 relative (the scan's bound uses bangbang's T only as a search window).
 2. Ruckig (third order), where it answers: agreement to 1e-9 relative is counted and
-   reported, with the reasons for differences. Where bangbang has no limit Ruckig gets a
+   reported, with the reasons for differences. Moving starts with limits (level 3) have
+   no mpmath check here; they are compared with Ruckig alone and counted apart. Where bangbang has no limit Ruckig gets a
    limit 100 times the path's peak, which therefore cannot bind.
 
 Prints one JSON object: counts, the worst relative errors, and the failing cases (at most
@@ -148,6 +149,15 @@ def ruckig_time(p, peak_a, peak_v):
     return trajectory.duration
 
 
+def classify(p, ours, other):
+    """Why bangbang and Ruckig differ on a case with limits and a moving start."""
+    outside = ((p["a_max"] is not None and abs(p["a0"]) > p["a_max"])
+               or (p["v_max"] is not None and abs(p["v0"]) > p["v_max"]))
+    where = "start outside the limits (braked)" if outside else "start inside the limits"
+    faster = "bangbang faster" if ours < other else "Ruckig faster"
+    return f"{faster}, {where}"
+
+
 def main():
     cases = failures = 0
     worst = 0.0
@@ -157,14 +167,44 @@ def main():
     reasons = {}
     differ = []
     refused = []
+    level3 = {"cases": 0, "agree": 0, "differ": 0, "ruckig_faster": 0, "refused": 0,
+              "worst_relative_difference": 0.0, "reasons": {}, "differs": []}
     for line in sys.stdin:
         if not line.strip():
             continue
         case = json.loads(line)
         p = case["problem"]
         ours = case["t_final"]
-        cases += 1
         at_rest = p["v0"] == 0 and p["a0"] == 0
+        limited = p["a_max"] is not None or p["v_max"] is not None
+        other = ruckig_time(p, case["peak_a"], case["peak_v"])
+        if limited and not at_rest:
+            # Level 3: no closed form to hold it to; Ruckig is the reference, counted.
+            level3["cases"] += 1
+            if other == "missing":
+                ruckig["missing"] += 1
+            elif other is None:
+                level3["refused"] += 1
+                reason = ("duration above Ruckig's 7.6e3 s cap" if ours > 7.6e3
+                          else "Ruckig reports an error")
+                level3["reasons"][reason] = level3["reasons"].get(reason, 0) + 1
+                if len(level3["differs"]) < 12:
+                    level3["differs"].append({"problem": p, "ours": ours, "ruckig": None})
+            else:
+                r = abs(other - ours) / max(ours, other, 1e-300)
+                level3["worst_relative_difference"] = max(level3["worst_relative_difference"], r)
+                if r <= 1e-9:
+                    level3["agree"] += 1
+                else:
+                    level3["differ"] += 1
+                    if other < ours:
+                        level3["ruckig_faster"] += 1
+                    reason = classify(p, ours, other)
+                    level3["reasons"][reason] = level3["reasons"].get(reason, 0) + 1
+                    if len(level3["differs"]) < 12:
+                        level3["differs"].append({"problem": p, "ours": ours, "ruckig": other})
+            continue
+        cases += 1
         if at_rest:
             expected = s_curve_time(abs(p["x_target"] - p["x0"]), p["j_max"], p["a_max"], p["v_max"])
             tolerance = 1e-12
@@ -184,7 +224,6 @@ def main():
             if len(bad) < 20:
                 bad.append({"problem": p, "t_final": ours,
                             "oracle": None if expected is None else mpmath.nstr(expected, 20)})
-        other = ruckig_time(p, case["peak_a"], case["peak_v"])
         if other == "missing":
             ruckig["missing"] += 1
         elif other is None:
@@ -205,9 +244,10 @@ def main():
                 if len(differ) < 10:
                     differ.append({"problem": p, "ours": ours, "ruckig": other})
     print(json.dumps({
-        "cases": cases, "failures": failures, "worst_relative_error": worst,
+        "cases": cases + level3["cases"], "failures": failures, "worst_relative_error": worst,
         "ruckig": ruckig, "ruckig_worst_relative_error": ruckig_worst,
-        "ruckig_differ_reasons": reasons, "ruckig_differs": differ, "ruckig_refused": refused, "failing": bad,
+        "ruckig_differ_reasons": reasons, "ruckig_differs": differ, "ruckig_refused": refused,
+        "level3": level3, "failing": bad,
     }, indent=1))
     sys.exit(1 if failures else 0)
 

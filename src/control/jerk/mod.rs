@@ -7,6 +7,7 @@
 //! numerics and the degenerate cases); [`Solution::state_at`] and [`Solution::sample`]
 //! evaluate it.
 
+mod limited;
 mod problem;
 pub mod solve;
 mod trajectory;

@@ -75,14 +75,14 @@
 //!
 //! j = 0 exactly on the arcs where |a| = a_max (tc) or |v| = v_max (tv).
 //!
-//! # Moving starts with limits
+//! # Any start with the limits
 //!
-//! A start that is not at rest, with a limit, is answered by the jerk-only solution when
-//! that path keeps within the limits (it is then optimal for the limited problem too).
-//! Otherwise the answer needs Ruckig's braking and limited profiles, which are not
-//! implemented: [`SolveError::Unsupported`] names the limit the path would break.
+//! A start that is not at rest, with a limit, is solved by [the `limited`
+//! module](super::limited): braking back inside the limits first when the start is
+//! outside them (Ruckig's convention, documented there), then the fastest of the profile
+//! families that can be optimal, each verified by integration.
 
-use super::problem::{Field, Problem};
+use super::problem::Problem;
 use crate::control::solve::ldexp;
 use std::fmt;
 
@@ -106,9 +106,10 @@ pub struct Arc {
 pub enum SolveError {
     /// A quantity of the answer (named) is larger than the largest finite `f64`.
     Overflow { quantity: &'static str },
-    /// A start that is not at rest, whose jerk-only path would break this limit: the
-    /// braking profiles this needs are not implemented.
-    Unsupported { field: Field },
+    /// No profile family gave a path that integrates to rest at the target within the
+    /// limits: a numerical failure (never expected; reported rather than answered
+    /// wrongly).
+    NoProfile,
 }
 
 impl fmt::Display for SolveError {
@@ -118,14 +119,10 @@ impl fmt::Display for SolveError {
                 f,
                 "the answer is too large to represent: {quantity} exceeds the range of a 64-bit float"
             ),
-            SolveError::Unsupported { field } => write!(
+            SolveError::NoProfile => write!(
                 f,
-                "{}: from a start that is not at rest (v0 or a0 not 0), the fastest path \
-                 without limits would exceed {} on the way; limited profiles from a moving \
-                 start are not supported yet (start at rest, or leave {} out)",
-                field.name(),
-                field.name(),
-                field.name()
+                "no profile was found that reaches rest at the target within the limits \
+                 (a numerical failure for these magnitudes)"
             ),
         }
     }
@@ -161,7 +158,8 @@ impl Solution {
         self.arcs.windows(2).map(|pair| pair[0].t_end)
     }
 
-    /// Number of jerk changes: at most 2 without limits, at most 6 with them.
+    /// Number of jerk changes: at most 2 without limits, at most 8 with them
+    /// (two of them braking).
     pub fn switches(&self) -> usize {
         self.arcs.len().saturating_sub(1)
     }
@@ -195,39 +193,44 @@ impl Solution {
 /// # Ok::<(), Box<dyn std::error::Error>>(())
 /// ```
 pub fn solve(problem: &Problem) -> Result<Solution, SolveError> {
-    let arcs = if problem.starts_at_rest() {
-        build(problem, &s_curve(problem)?)?
+    let limited = problem.a_max().is_some() || problem.v_max().is_some();
+    let pieces = if problem.starts_at_rest() {
+        s_curve(problem)?
+    } else if limited {
+        super::limited::limited(problem)?
     } else {
-        let arcs = build(problem, &jerk_only(problem)?)?;
-        check_limits(problem, &arcs)?;
-        arcs
+        jerk_only(problem)?
     };
+    let arcs = build(problem, &pieces)?;
     Ok(Solution {
         problem: *problem,
         arcs,
     })
 }
 
-/// Up to seven (jerk, duration) pieces, in order.
+/// The most pieces a solution has: two of braking, seven of the profile.
+const MAX_PIECES: usize = 9;
+
+/// Up to [`MAX_PIECES`] (jerk, duration) pieces, in order.
 #[derive(Debug, Clone, Copy, Default)]
 pub(crate) struct Pieces {
-    pieces: [(f64, f64); 7],
+    pieces: [(f64, f64); MAX_PIECES],
     len: usize,
 }
 
 impl Pieces {
-    fn push(&mut self, j: f64, duration: f64) {
+    pub(crate) fn push(&mut self, j: f64, duration: f64) {
         if self.len < self.pieces.len() {
             self.pieces[self.len] = (j, duration);
             self.len += 1;
         }
     }
 
-    fn as_slice(&self) -> &[(f64, f64)] {
+    pub(crate) fn as_slice(&self) -> &[(f64, f64)] {
         &self.pieces[..self.len]
     }
 
-    fn total(&self) -> f64 {
+    pub(crate) fn total(&self) -> f64 {
         self.as_slice().iter().map(|&(_, d)| d).sum()
     }
 }
@@ -445,6 +448,23 @@ fn s_curve(problem: &Problem) -> Result<Pieces, SolveError> {
     Ok(pieces)
 }
 
+/// The state a j = 0 arc holds its limit in: a = ±a_max on a plateau; otherwise it
+/// is a cruise, a = 0 and v = ±v_max. `state` is that state up to the rounding of the
+/// arcs before it (which, on a long path, can be many rounding units of v_max).
+#[inline]
+pub(crate) fn held(
+    state: (f64, f64, f64),
+    a_max: Option<f64>,
+    v_max: Option<f64>,
+) -> (f64, f64, f64) {
+    let (x, v, a) = state;
+    match (a_max, v_max) {
+        (Some(a_max), _) if a.abs() > 0.5 * a_max => (x, v, a_max.copysign(a)),
+        (_, Some(v_max)) => (x, v_max.copysign(v), 0.0),
+        _ => (x, v, 0.0),
+    }
+}
+
 /// (x, v, a) after `tau` under jerk `j` from (x, v, a); a negative `tau` runs backward.
 #[inline]
 pub(crate) fn advance(state: (f64, f64, f64), j: f64, tau: f64) -> (f64, f64, f64) {
@@ -461,7 +481,7 @@ pub(crate) fn advance(state: (f64, f64, f64), j: f64, tau: f64) -> (f64, f64, f6
 /// integrated forward from the start, the second half backward from rest at the target,
 /// so both ends are met exactly and the rounding sits inside the middle arc.
 fn build(problem: &Problem, pieces: &Pieces) -> Result<Vec<Arc>, SolveError> {
-    let mut merged: [(f64, f64); 7] = [(0.0, 0.0); 7];
+    let mut merged: [(f64, f64); MAX_PIECES] = [(0.0, 0.0); MAX_PIECES];
     let mut n = 0;
     for &(j, duration) in pieces.as_slice() {
         if duration <= 0.0 {
@@ -482,6 +502,9 @@ fn build(problem: &Problem, pieces: &Pieces) -> Result<Vec<Arc>, SolveError> {
     let mut t = 0.0;
     let mut state = start;
     for (index, &(j, duration)) in merged.iter().enumerate() {
+        if j == 0.0 {
+            state = held(state, problem.a_max(), problem.v_max());
+        }
         let t_end = t + duration;
         let end = if index < middle {
             advance(state, j, duration)
@@ -511,6 +534,9 @@ fn build(problem: &Problem, pieces: &Pieces) -> Result<Vec<Arc>, SolveError> {
         arc.v_end = state.1;
         arc.a_end = state.2;
         if index > middle {
+            if j == 0.0 {
+                state = held(state, problem.a_max(), problem.v_max());
+            }
             state = advance(state, j, -duration);
             arc.x_start = state.0;
             arc.v_start = state.1;
@@ -523,6 +549,38 @@ fn build(problem: &Problem, pieces: &Pieces) -> Result<Vec<Arc>, SolveError> {
         previous.x_end = x;
         previous.v_end = v;
         previous.a_end = a;
+    }
+    // A j = 0 arc holds a limit: its acceleration is that limit exactly (±a_max on a
+    // plateau, 0 on a cruise), whatever rounding the integration left.
+    for index in 0..n {
+        if arcs[index].j != 0.0 {
+            continue;
+        }
+        let arc = arcs[index];
+        let (_, v, a) = held(
+            (arc.x_start, arc.v_start, arc.a_start),
+            problem.a_max(),
+            problem.v_max(),
+        );
+        let cruise = a == 0.0;
+        arcs[index].a_start = a;
+        arcs[index].a_end = a;
+        if index > 0 {
+            arcs[index - 1].a_end = a;
+        }
+        if index + 1 < n {
+            arcs[index + 1].a_start = a;
+        }
+        if cruise {
+            arcs[index].v_start = v;
+            arcs[index].v_end = v;
+            if index > 0 {
+                arcs[index - 1].v_end = v;
+            }
+            if index + 1 < n {
+                arcs[index + 1].v_start = v;
+            }
+        }
     }
     // Every state at an arc's ends, and x where it turns inside an arc, must be in range.
     let finite = arcs.iter().all(|arc| {
@@ -559,34 +617,4 @@ impl Arc {
             t - self.t_start,
         )
     }
-}
-
-/// A moving start's jerk-only path must keep within the limits (module documentation).
-fn check_limits(problem: &Problem, arcs: &[Arc]) -> Result<(), SolveError> {
-    let slack = 1.0 + 8.0 * f64::EPSILON;
-    if let Some(a_max) = problem.a_max() {
-        let peak = arcs
-            .iter()
-            .map(|arc| arc.a_start.abs().max(arc.a_end.abs()))
-            .fold(problem.a0().abs(), f64::max);
-        if peak > a_max * slack {
-            return Err(SolveError::Unsupported { field: Field::AMax });
-        }
-    }
-    if let Some(v_max) = problem.v_max() {
-        let mut peak = problem.v0().abs();
-        for arc in arcs {
-            peak = peak.max(arc.v_start.abs()).max(arc.v_end.abs());
-            // v is extreme where a = 0 inside the arc.
-            if arc.a_start * arc.a_end < 0.0 {
-                let tau = -arc.a_start / arc.j;
-                let (_, v, _) = advance((arc.x_start, arc.v_start, arc.a_start), arc.j, tau);
-                peak = peak.max(v.abs());
-            }
-        }
-        if peak > v_max * slack {
-            return Err(SolveError::Unsupported { field: Field::VMax });
-        }
-    }
-    Ok(())
 }
