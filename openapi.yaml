@@ -111,7 +111,7 @@ paths:
           minimum: -1000000000000
       - name: a_max
         in: query
-        description: 'Acceleration limit a_max (m/s²), > 0: |a| ≤ a_max. From a start not at rest, answered only when the fastest path without limits keeps within them (otherwise 422 naming the limit: braking profiles are not implemented). Absent: no acceleration limit.'
+        description: 'Acceleration limit a_max (m/s²), > 0: |a| ≤ a_max. A start beyond it (or carried past it by its acceleration) is braked back first, as Ruckig does. Absent: no acceleration limit.'
         required: false
         schema:
           type: number
@@ -120,7 +120,7 @@ paths:
           minimum: 1.0e-12
       - name: v_max
         in: query
-        description: 'Velocity limit v_max (m/s), > 0: |v| ≤ v_max. From a start not at rest, answered only when the fastest path without limits keeps within them (otherwise 422 naming the limit: braking profiles are not implemented). Absent: no velocity limit.'
+        description: 'Velocity limit v_max (m/s), > 0: |v| ≤ v_max. A start beyond it (or carried past it by its acceleration) is braked back first, as Ruckig does. Absent: no velocity limit.'
         required: false
         schema:
           type: number
@@ -319,7 +319,7 @@ paths:
           minimum: -1000000000000
       - name: a_max
         in: query
-        description: 'Acceleration limit a_max (m/s²), > 0: |a| ≤ a_max. From a start not at rest, answered only when the fastest path without limits keeps within them (otherwise 422 naming the limit: braking profiles are not implemented). Absent: no acceleration limit.'
+        description: 'Acceleration limit a_max (m/s²), > 0: |a| ≤ a_max. A start beyond it (or carried past it by its acceleration) is braked back first, as Ruckig does. Absent: no acceleration limit.'
         required: false
         schema:
           type: number
@@ -328,7 +328,7 @@ paths:
           minimum: 1.0e-12
       - name: v_max
         in: query
-        description: 'Velocity limit v_max (m/s), > 0: |v| ≤ v_max. From a start not at rest, answered only when the fastest path without limits keeps within them (otherwise 422 naming the limit: braking profiles are not implemented). Absent: no velocity limit.'
+        description: 'Velocity limit v_max (m/s), > 0: |v| ≤ v_max. A start beyond it (or carried past it by its acceleration) is braked back first, as Ruckig does. Absent: no velocity limit.'
         required: false
         schema:
           type: number
@@ -1763,7 +1763,7 @@ components:
         a_max:
           type: number
           format: double
-          description: 'Acceleration limit a_max (m/s²), > 0: |a| ≤ a_max. From a start not at rest, answered only when the fastest path without limits keeps within them (otherwise 422 naming the limit: braking profiles are not implemented). Absent: no acceleration limit.'
+          description: 'Acceleration limit a_max (m/s²), > 0: |a| ≤ a_max. A start beyond it (or carried past it by its acceleration) is braked back first, as Ruckig does. Absent: no acceleration limit.'
           maximum: 1000000000000
           minimum: 1.0e-12
         j_max:
@@ -1785,7 +1785,7 @@ components:
         v_max:
           type: number
           format: double
-          description: 'Velocity limit v_max (m/s), > 0: |v| ≤ v_max. From a start not at rest, answered only when the fastest path without limits keeps within them (otherwise 422 naming the limit: braking profiles are not implemented). Absent: no velocity limit.'
+          description: 'Velocity limit v_max (m/s), > 0: |v| ≤ v_max. A start beyond it (or carried past it by its acceleration) is braked back first, as Ruckig does. Absent: no velocity limit.'
           maximum: 1000000000000
           minimum: 1.0e-12
         x0:
@@ -1864,7 +1864,7 @@ components:
         a_max:
           type: number
           format: double
-          description: 'Acceleration limit a_max (m/s²), > 0: |a| ≤ a_max. From a start not at rest, answered only when the fastest path without limits keeps within them (otherwise 422 naming the limit: braking profiles are not implemented). Absent: no acceleration limit.'
+          description: 'Acceleration limit a_max (m/s²), > 0: |a| ≤ a_max. A start beyond it (or carried past it by its acceleration) is braked back first, as Ruckig does. Absent: no acceleration limit.'
           maximum: 1000000000000
           minimum: 1.0e-12
         format:
@@ -1899,7 +1899,7 @@ components:
         v_max:
           type: number
           format: double
-          description: 'Velocity limit v_max (m/s), > 0: |v| ≤ v_max. From a start not at rest, answered only when the fastest path without limits keeps within them (otherwise 422 naming the limit: braking profiles are not implemented). Absent: no velocity limit.'
+          description: 'Velocity limit v_max (m/s), > 0: |v| ≤ v_max. A start beyond it (or carried past it by its acceleration) is braked back first, as Ruckig does. Absent: no velocity limit.'
           maximum: 1000000000000
           minimum: 1.0e-12
         x0:

@@ -563,12 +563,12 @@ pub static JERK_X_TARGET: Spec = Spec::number("x_target", -STATE_LIMIT, STATE_LI
 pub static A_MAX: Spec = Spec::number("a_max", BOUND_MIN, STATE_LIMIT)
     .absent("no acceleration limit")
     .unit("m/s²")
-    .describe("Acceleration limit a_max (m/s²), > 0: |a| ≤ a_max. From a start not at rest, answered only when the fastest path without limits keeps within them (otherwise 422 naming the limit: braking profiles are not implemented).")
+    .describe("Acceleration limit a_max (m/s²), > 0: |a| ≤ a_max. A start beyond it (or carried past it by its acceleration) is braked back first, as Ruckig does.")
     .slider(0.5, 20.0, 0.5);
 pub static JERK_V_MAX: Spec = Spec::number("v_max", BOUND_MIN, STATE_LIMIT)
     .absent("no velocity limit")
     .unit("m/s")
-    .describe("Velocity limit v_max (m/s), > 0: |v| ≤ v_max. From a start not at rest, answered only when the fastest path without limits keeps within them (otherwise 422 naming the limit: braking profiles are not implemented).")
+    .describe("Velocity limit v_max (m/s), > 0: |v| ≤ v_max. A start beyond it (or carried past it by its acceleration) is braked back first, as Ruckig does.")
     .slider(0.5, 10.0, 0.1);
 pub static JERK_SAMPLES: Spec = Spec {
     description: "Number of evenly spaced samples over [0, t_final]; every switch instant is added exactly when it is not one of them.",
