@@ -1,6 +1,7 @@
 //! The control core on its own: one solve, sampling a 1000-point trajectory, the
 //! switching curve sent with it, a default closed-loop simulation, and the jerk-limited
-//! solver (jerk only from a moving start; the S-curve with both limits).
+//! solver (jerk only from a moving start; the S-curve with both limits; moving starts
+//! with limits, inside them and braked).
 //!
 //! `cargo bench --bench control`; the figures are in `bench/README.md`.
 
@@ -61,6 +62,18 @@ fn jerk(c: &mut Criterion) {
         .expect("a valid problem");
     c.bench_function("jerk solve, S-curve (d 10, j 1, a 1, v 2)", |b| {
         b.iter(|| jerk::solve(black_box(&limited)))
+    });
+    // Level 3: a moving start with both limits (the profile search), and one braked
+    // back from beyond v_max first.
+    let inside = jerk::Problem::general(0.3, 0.5, -0.8, 2.0, 6.0, Some(1.0), Some(1.5))
+        .expect("a valid problem");
+    c.bench_function("jerk solve, moving start with limits", |b| {
+        b.iter(|| jerk::solve(black_box(&inside)))
+    });
+    let braked = jerk::Problem::general(0.0, 3.0, 0.5, 2.0, 6.0, Some(1.0), Some(1.5))
+        .expect("a valid problem");
+    c.bench_function("jerk solve, braked from beyond v_max", |b| {
+        b.iter(|| jerk::solve(black_box(&braked)))
     });
     let solution = jerk::solve(&moving).expect("solvable");
     c.bench_function("jerk sample 1000 points", |b| {

@@ -18,6 +18,7 @@ use bangbang::control::jerk::{Problem, Solution, solve};
 use std::io::Write;
 use std::process::{Command, Stdio};
 
+/// Random cases per run; `JERK_ORACLE_CASES` asks for more (a third of them level 3).
 const CASES: usize = 1500;
 
 fn python_has(modules: &str) -> bool {
@@ -166,7 +167,11 @@ fn jerk_answers_agree_with_a_50_digit_computation_and_with_ruckig() {
     }
     let mut draw = Draw(0x7E4C_0001_5EED_0003);
     let mut problems = ruckig_issues();
-    problems.extend((0..CASES).map(|_| random_problem(&mut draw)));
+    let cases = std::env::var("JERK_ORACLE_CASES")
+        .ok()
+        .and_then(|n| n.parse().ok())
+        .unwrap_or(CASES);
+    problems.extend((0..cases).map(|_| random_problem(&mut draw)));
     let mut input = String::new();
     let mut answered = 0;
     let mut refused = Vec::new();

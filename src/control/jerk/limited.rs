@@ -47,8 +47,9 @@
 //! 3. **Without a zero of a in between** (s, −s, 0, s): a start already accelerating
 //!    toward rest (a of the sign that slows it) that would stop short at full effort
 //!    eases off first, then holds −sA and releases. The unknown is the first extremum
-//!    u of a; the plateau's length follows from the velocity, and the position residual
-//!    is scanned and refined as in 2.
+//!    s·u of a, with −A ≤ u ≤ 0 (u > 0 would cross zero: family 2); the plateau's length
+//!    follows from the velocity, and the position residual is scanned and refined as in
+//!    2.
 //!
 //! Every candidate is integrated from the start (the same exact cubic steps as the
 //! arcs) and kept only if it ends at rest at the target (to 1e-9 of the path's scale)
@@ -511,25 +512,25 @@ fn fastest(start: State, target: f64, limits: &Limits) -> Result<Pieces, SolveEr
             }
         }
     }
-    // Family 3: easing off without a zero of a in between.
+    // Family 3: easing off without a zero of a in between, so s·a ≤ 0 all along (a
+    // first extremum u > 0 crosses zero and is family 2's).
     if limits.a.is_finite() {
         for s in [1.0, -1.0] {
             let (w, b) = (s * v, s * a);
+            if b > 0.0 {
+                continue;
+            }
             let lowest = b.max(-limits.a);
+            // The plateau is ≥ 0 where u² ≥ c.
             let c = limits.a * limits.a + 0.5 * b * b - j * w;
+            let highest = if c > 0.0 { -c.sqrt() } else { 0.0 };
             let ease = |u: f64| {
                 easing(start, s, u, limits).map_or(f64::NAN, |segments| {
                     run(start, &segments, limits).0 - target
                 })
             };
             let mut found = Vec::with_capacity(4);
-            if c <= 0.0 {
-                roots(&ease, &[lowest, limits.a], 3, &mut found);
-            } else {
-                let r = c.sqrt();
-                roots(&ease, &[lowest.max(r), limits.a], 3, &mut found);
-                roots(&ease, &[lowest, limits.a.min(-r)], 3, &mut found);
-            }
+            roots(&ease, &[lowest, highest], 3, &mut found);
             for u in found {
                 if let Some(segments) = easing(start, s, u, limits) {
                     best.offer(&segments);
