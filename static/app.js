@@ -557,9 +557,12 @@ for (const element of $$("[data-origin]")) element.textContent = window.location
 
 export { charts, player };
 
-readAddress();
-writeInputs();
-realWorld.readAddress(new URLSearchParams(window.location.search));
-request();
+// ?model=jerk: js/jerk-page.js takes the simulator's place and the address bar.
+if (new URLSearchParams(window.location.search).get("model") !== "jerk") {
+  readAddress();
+  writeInputs();
+  realWorld.readAddress(new URLSearchParams(window.location.search));
+  request();
+}
 fillExamples();
 if (reducedMotion.matches) $(".chart-sub").textContent = "position x across, velocity v up; press Play to animate";

@@ -13,6 +13,7 @@ mod axe;
 mod classroom;
 mod embed;
 mod harness;
+mod jerk;
 mod options;
 mod page;
 mod real_world;

@@ -1,0 +1,348 @@
+// jerk-page.js — the page's jerk model (?model=jerk): the triple integrator x‴ = j, |j| ≤ j_max,
+// with optional a_max and v_max, from /jerk/solve; and beside it the double integrator's
+// bang-bang answer for the same move from /solve, so the price of smoothness is in seconds.
+//
+// Without ?model=jerk in the address this module only offers the switch to it. With it, it takes
+// the simulator's place (app.js leaves the page to it) and owns the address bar. Like app.js it
+// computes no control: every number shown comes from an API answer, every curve from its arcs.
+
+import { ApiError, LatestOnly, fetchSolution } from "./api.js";
+import { fixed3, quantity } from "./format.js";
+import {
+  accelerationSegments, drawChart, jerkPalette, jerkSegments, phaseSegments, positionSegments,
+  spanOf, stepSegments, velocitySegments,
+} from "./jerk-charts.js";
+import { OPERATIONS } from "/js/spec.js";
+
+const SPEC = OPERATIONS["jerk/solve"];
+/** The fields, in the order shown: [name, label HTML, always sent]. */
+const FIELDS = [
+  ["x0", "Start position <var>x</var><sub>0</sub>", true],
+  ["v0", "Start velocity <var>v</var><sub>0</sub>", true],
+  ["a0", "Start acceleration <var>a</var><sub>0</sub>", false],
+  ["j_max", "Jerk bound <var>j</var><sub>max</sub>", true],
+  ["x_target", "Target position <var>x</var><sub>target</sub>", false],
+  ["a_max", "Acceleration limit <var>a</var><sub>max</sub>", false],
+  ["v_max", "Velocity limit <var>v</var><sub>max</sub>", false],
+];
+const NAMES = FIELDS.map(([name]) => name);
+/** A lift-like move: 8 m to the target, every limit reached (seven segments). */
+const DEFAULTS = { x0: "8", v0: "0", a0: "", j_max: "3", x_target: "", a_max: "2", v_max: "2" };
+const DECIMAL = /^[+-]?(\d+\.?\d*|\.\d+)(e[+-]?\d+)?$/i;
+const ADDRESS_INTERVAL_MS = 200;
+
+const isJerkModel = () => new URLSearchParams(window.location.search).get("model") === "jerk";
+
+function hintOf(name) {
+  const spec = SPEC[name];
+  if (spec.required) return "";
+  if (spec.default !== undefined) return `Leave empty for ${spec.default} ${spec.unit}.`;
+  return spec.absent ? `Leave empty for ${spec.absent}.` : "";
+}
+
+function fieldHtml([name, labelHtml]) {
+  const { unit } = SPEC[name];
+  const hint = hintOf(name);
+  const described = [`jerk-${name}-unit`, hint ? `jerk-${name}-hint` : "", `jerk-${name}-error`].filter(Boolean).join(" ");
+  return `<div class="field" data-param-field="${name}">
+      <div class="field-head"><label for="jerk-${name}">${labelHtml}</label></div>
+      <div class="field-inputs">
+        <input type="text" class="number" name="${name}" id="jerk-${name}" data-param="${name}" inputmode="decimal" autocomplete="off" spellcheck="false" aria-describedby="${described}">
+        <span class="unit" id="jerk-${name}-unit">${unit}</span>
+      </div>
+      ${hint ? `<p class="field-hint" id="jerk-${name}-hint">${hint}</p>` : ""}
+      <p class="field-error" id="jerk-${name}-error" data-error-for="${name}" hidden></p>
+    </div>`;
+}
+
+function chartHtml(name, title, caption) {
+  return `<figure class="panel jerk-chart">
+      <figcaption><span class="jerk-chart-title">${title}</span> <span class="jerk-chart-sub">${caption}</span></figcaption>
+      <div class="jerk-canvas-box"><canvas data-chart="${name}" role="img" aria-label="${title}"></canvas></div>
+    </figure>`;
+}
+
+const SECTION_HTML = `
+  <h2 id="jerk-title">Jerk-limited motion: the S-curve</h2>
+  <p class="jerk-lede">Here the push cannot jump: the jerk <var>j</var> = <var>x</var>‴, the rate at which the acceleration changes, is bounded by <var>j</var><sub>max</sub>, and optionally |<var>a</var>| ≤ <var>a</var><sub>max</sub> and |<var>v</var>| ≤ <var>v</var><sub>max</sub>. The fastest move to rest at the target is an S-curve of constant-jerk pieces.</p>
+  <div class="jerk-grid">
+    <form class="panel jerk-controls" id="jerk-controls" novalidate aria-labelledby="jerk-controls-title">
+      <h3 class="panel-title" id="jerk-controls-title">Start, target and limits</h3>
+      ${FIELDS.map(fieldHtml).join("")}
+      <p class="status" id="jerk-status" role="status"></p>
+    </form>
+    <div class="jerk-main">
+      <section class="panel jerk-results" aria-labelledby="jerk-results-title">
+        <h3 class="panel-title" id="jerk-results-title">The fastest S-curve</h3>
+        <dl class="result-grid" aria-live="polite">
+          <div class="result result-primary"><dt>Time to rest at the target</dt><dd data-result="t_final">…</dd></div>
+          <div class="result"><dt>Bang-bang, same move</dt><dd data-result="bang_bang_t_final">…</dd></div>
+          <div class="result"><dt>Price of smoothness</dt><dd data-result="price">…</dd></div>
+          <div class="result"><dt>Jerk switches</dt><dd data-result="switches">…</dd></div>
+          <div class="result result-wide"><dt>Jerk of each piece</dt><dd data-result="profile">…</dd></div>
+        </dl>
+        <p class="jerk-compare-note" id="jerk-compare-note"></p>
+      </section>
+      <div class="jerk-charts">
+        ${chartHtml("position", "Position x(t)", "m over s; cubic on each piece")}
+        ${chartHtml("velocity", "Velocity v(t)", "m/s over s")}
+        ${chartHtml("acceleration", "Acceleration a(t)", "m/s² over s; straight on each piece")}
+        ${chartHtml("jerk", "Jerk j(t)", "m/s³ over s: the control, switched")}
+        ${chartHtml("phase", "Phase view (v, a)", "acceleration up, velocity across; dots are the switches")}
+        ${chartHtml("compare", "The price of smoothness", "acceleration over time: bang-bang (steps) against the S-curve")}
+      </div>
+      <ul class="jerk-legend" aria-label="Legend of the comparison">
+        <li><span class="jerk-swatch jerk-swatch-scurve"></span> S-curve acceleration a(t)</li>
+        <li><span class="jerk-swatch jerk-swatch-bang"></span> double integrator, bang-bang u(t) with u<sub>max</sub> = the same acceleration limit</li>
+      </ul>
+    </div>
+  </div>
+  <section class="panel jerk-why" aria-labelledby="jerk-why-title">
+    <h3 class="panel-title" id="jerk-why-title">Why one more derivative means one more switch</h3>
+    <p>For a chain of <var>n</var> integrators driven by a bounded input, the time-optimal input is always at one bound or the other, and which one is decided by the sign of a single function of time. That function comes from the costate of the chain, and for <var>n</var> integrators it is a polynomial in <var>t</var> of degree <var>n</var> − 1. A polynomial of degree <var>n</var> − 1 changes sign at most <var>n</var> − 1 times, so the input switches at most <var>n</var> − 1 times.</p>
+    <p>The double integrator (<var>n</var> = 2) has a straight line for that function: one switch, push then brake. The triple integrator (<var>n</var> = 3) has a parabola: two switches, so the jerk goes +, −, + (or the mirror image). Intuitively, each switch undoes one more derivative: the last one stops the acceleration, the one before it the velocity. Limits on <var>a</var> and <var>v</var> add pieces where the jerk is zero while a limit holds, which is why the elevator's S-curve has up to seven pieces and six switches.</p>
+    <p>The price is time. Acceleration can no longer jump to its limit, so from a start with no acceleration the S-curve takes longer than bang-bang with the same acceleration limit; the difference is shown above, and it shrinks as <var>j</var><sub>max</sub> grows.</p>
+  </section>`;
+
+/** The model switch, offered on either model. */
+function addSwitch(jerk) {
+  const hero = document.querySelector(".hero");
+  if (!hero) return;
+  const nav = document.createElement("p");
+  nav.className = "model-switch";
+  nav.innerHTML = jerk
+    ? `Model: <a href="/">double integrator</a> · <strong aria-current="page">jerk-limited (S-curve)</strong>`
+    : `Model: <strong aria-current="page">double integrator</strong> · <a href="/?model=jerk">jerk-limited (S-curve)</a>`;
+  hero.append(nav);
+}
+
+class JerkPage {
+  constructor(section) {
+    this.section = section;
+    this.inputs = Object.fromEntries(NAMES.map((name) => [name, section.querySelector(`#jerk-${name}`)]));
+    this.status = section.querySelector("#jerk-status");
+    this.canvases = Object.fromEntries([...section.querySelectorAll("canvas[data-chart]")].map((c) => [c.dataset.chart, c]));
+    this.solution = null;
+    this.bangBang = null;
+    this.addressWritten = 0;
+    this.addressTimer = 0;
+    this.addressParams = null;
+    this.live = new LatestOnly(
+      (params) => this.fetchBoth(params),
+      (answer, params) => this.show(answer, params),
+      (error) => this.showError(error),
+    );
+    // An address with a move is that move exactly (an option it leaves out is unset); an
+    // address without one shows the default move.
+    const search = new URLSearchParams(window.location.search);
+    const given = NAMES.some((name) => search.has(name));
+    for (const [name, , required] of FIELDS) {
+      const value = search.get(name);
+      this.inputs[name].value = value !== null ? value.trim() : given && !required ? "" : DEFAULTS[name];
+      this.inputs[name].addEventListener("input", () => this.request());
+    }
+    section.querySelector("#jerk-controls").addEventListener("submit", (event) => {
+      event.preventDefault();
+      this.request();
+    });
+    // Redraw on a new size or colour scheme only: the idle page asks for no frames.
+    new ResizeObserver(() => this.draw()).observe(section.querySelector(".jerk-charts"));
+    window.matchMedia("(prefers-color-scheme: dark)").addEventListener("change", () => this.draw());
+    this.request();
+  }
+
+  values() {
+    return Object.fromEntries(NAMES.map((name) => [name, this.inputs[name].value.trim()]));
+  }
+
+  /** What is wrong with each field, by the API's own table; empty when all are valid. */
+  check(values) {
+    const problems = {};
+    for (const [name, , required] of FIELDS) {
+      const text = values[name];
+      const { min, max, unit } = SPEC[name];
+      if (text === "") {
+        if (required) problems[name] = `Enter ${name}, a number in ${unit}.`;
+      } else if (/^[+-]?\d*,\d+$/.test(text)) {
+        problems[name] = `“${text}” is not a number: use a point as the decimal separator, as in ${text.replace(",", ".")}.`;
+      } else if (!DECIMAL.test(text)) {
+        problems[name] = `“${text.slice(0, 24)}” is not a number. Enter ${name} in ${unit}.`;
+      } else {
+        const value = Number(text);
+        if (min > 0 && value <= 0) problems[name] = `${name} must be greater than 0, and “${text}” is not.`;
+        else if (!(value >= min && value <= max)) problems[name] = `${name} must be from ${min} to ${max} ${unit}; “${text}” is outside that range.`;
+      }
+    }
+    return problems;
+  }
+
+  showProblems(problems) {
+    for (const name of NAMES) {
+      const error = this.section.querySelector(`[data-error-for="${name}"]`);
+      const message = problems[name];
+      error.hidden = !message;
+      error.textContent = message || "";
+      if (message) this.inputs[name].setAttribute("aria-invalid", "true");
+      else this.inputs[name].removeAttribute("aria-invalid");
+    }
+  }
+
+  request() {
+    const values = this.values();
+    const problems = this.check(values);
+    this.showProblems(problems);
+    if (Object.keys(problems).length > 0) {
+      this.status.textContent = "Fix the marked field; the last valid move stays on screen.";
+      return;
+    }
+    const params = Object.fromEntries(NAMES.filter((name) => values[name] !== "").map((name) => [name, values[name]]));
+    this.live.submit(params);
+  }
+
+  /** The S-curve, then the double integrator for the same move with u_max = the S-curve's
+   *  acceleration limit (its peak |a| when no a_max is given). */
+  async fetchBoth(params) {
+    const query = new URLSearchParams(params);
+    const response = await fetch(`/jerk/solve?${query}`, { headers: { Accept: "application/json, application/problem+json" } }).catch(() => null);
+    if (!response) throw new ApiError("The server could not be reached. Check that it is running, then try again.", null, 0);
+    const body = await response.json().catch(() => null);
+    if (!response.ok) {
+      throw new ApiError(body?.detail || `The server answered ${response.status}.`, body?.parameter ?? null, response.status);
+    }
+    const peak = body.arcs.reduce((m, arc) => Math.max(m, Math.abs(arc.a_start), Math.abs(arc.a_end)), 0);
+    const uMax = params.a_max ?? (peak > 0 ? String(peak) : null);
+    let bangBang = null;
+    if (uMax !== null) {
+      const di = { x0: params.x0, v0: params.v0, u_max: uMax };
+      if (params.x_target !== undefined) di.x_target = params.x_target;
+      if (params.v_max !== undefined) Object.assign(di, { v_max: params.v_max, v_min: `-${params.v_max}` });
+      bangBang = await fetchSolution(di).catch(() => null);
+    }
+    return { solution: body, bangBang, uMax };
+  }
+
+  show({ solution, bangBang, uMax }, params) {
+    this.solution = solution;
+    this.bangBang = bangBang;
+    this.showProblems({});
+    const set = (key, text) => {
+      this.section.querySelector(`[data-result="${key}"]`).textContent = text;
+    };
+    set("t_final", quantity(solution.t_final, "s"));
+    set("switches", String(solution.switches));
+    set("profile", solution.profile === "rest" ? "at rest: nothing to do" : [...solution.profile].map((c) => (c === "-" ? "\u2212" : c)).join(" "));
+    const note = this.section.querySelector("#jerk-compare-note");
+    if (bangBang) {
+      set("bang_bang_t_final", quantity(bangBang.t_final, "s"));
+      const price = solution.t_final - bangBang.t_final;
+      set("price", `${price >= 0 ? "+" : ""}${fixed3(price)} s`);
+      const start = Number(params.a0 ?? 0) !== 0 ? " The double integrator has no acceleration state: it starts from the same x0 and v0." : "";
+      note.textContent = `Bang-bang with u_max = ${fixed3(Number(uMax))} m/s² (${params.a_max ? "the acceleration limit" : "the S-curve's peak acceleration, as no a_max is set"}) ${params.v_max ? "and the same v_max " : ""}switches ${bangBang.switches} time${bangBang.switches === 1 ? "" : "s"}; the S-curve ${solution.switches}.${start}`;
+    } else {
+      set("bang_bang_t_final", "—");
+      set("price", "—");
+      note.textContent = "No bang-bang comparison for this move.";
+    }
+    this.status.textContent = "";
+    this.writeAddress(params);
+    this.draw();
+  }
+
+  showError(error) {
+    if (error instanceof ApiError && error.parameter && NAMES.includes(error.parameter)) {
+      this.showProblems({ [error.parameter]: error.detail });
+      this.status.textContent = "Fix the marked field; the last valid move stays on screen.";
+    } else {
+      this.status.textContent = error instanceof ApiError ? error.detail : "Something went wrong; try again.";
+    }
+  }
+
+  /** The address holds the move on screen, at most every ADDRESS_INTERVAL_MS during typing. */
+  writeAddress(params = this.addressParams) {
+    this.addressParams = params;
+    if (!params || this.addressTimer) return;
+    const wait = this.addressWritten + ADDRESS_INTERVAL_MS - performance.now();
+    if (wait > 0) {
+      this.addressTimer = setTimeout(() => {
+        this.addressTimer = 0;
+        this.writeAddress(this.addressParams);
+      }, wait);
+      return;
+    }
+    this.addressWritten = performance.now();
+    const search = new URLSearchParams({ model: "jerk", ...params });
+    const next = `${window.location.pathname}?${search}${window.location.hash}`;
+    if (next !== `${window.location.pathname}${window.location.search}${window.location.hash}`) history.replaceState(history.state, "", next);
+  }
+
+  draw() {
+    const solution = this.solution;
+    if (!solution) return;
+    const palette = jerkPalette();
+    const arcs = solution.arcs;
+    const tEnd = Math.max(solution.t_final, this.bangBang?.t_final ?? 0, 1e-9);
+    const time = { domain: [0, tEnd * 1.02], title: "t (s)" };
+    const atRest = arcs.length === 0;
+    const restAt = (value) => ({ x0: [0], y0: [value], c1x: [tEnd / 3], c1y: [value], c2x: [(2 * tEnd) / 3], c2y: [value], x1: [tEnd], y1: [value] });
+    const charts = {
+      position: [atRest ? restAt(solution.x0) : positionSegments(arcs), palette["c-x"], "x (m)", [solution.x_target]],
+      velocity: [atRest ? restAt(0) : velocitySegments(arcs), palette["c-v"], "v (m/s)", [0]],
+      acceleration: [atRest ? restAt(0) : accelerationSegments(arcs), palette["c-plus"], "a (m/s²)", [0]],
+      jerk: [atRest ? restAt(0) : jerkSegments(arcs), palette["c-minus"], "j (m/s³)", [0, solution.j_max, -solution.j_max]],
+    };
+    for (const [name, [segments, colour, title, extra]] of Object.entries(charts)) {
+      drawChart(this.canvases[name], {
+        series: [{ segments, colour }],
+        palette,
+        x: time,
+        y: { domain: spanOf([segments], "y", extra), title },
+      });
+    }
+    // The phase view: the path through (v, a), its switches and its end at rest.
+    const phase = phaseSegments(arcs);
+    const points = arcs.slice(1).map((arc) => ({ x: arc.v_start, y: arc.a_start, fill: palette["c-curve"], r: 4 }));
+    points.push({ x: solution.v0, y: solution.a0, ring: palette["c-curve"], fill: palette["chart-bg"], r: 5 });
+    points.push({ x: 0, y: 0, fill: palette["c-curve"], ring: palette["c-marker-ring"], r: 5 });
+    drawChart(this.canvases.phase, {
+      series: [{ segments: phase, colour: palette["c-plus"] }],
+      points,
+      palette,
+      x: { domain: spanOf([phase], "x", [0, solution.v0]), title: "v (m/s)" },
+      y: { domain: spanOf([phase], "y", [0, solution.a0]), title: "a (m/s²)" },
+    });
+    // The side-by-side: bang-bang's steps against the S-curve's ramps, on one time axis.
+    const scurve = atRest ? restAt(0) : accelerationSegments(arcs);
+    const series = [{ segments: scurve, colour: palette["c-plus"] }];
+    if (this.bangBang && this.bangBang.arcs.length > 0) series.unshift({ segments: stepSegments(this.bangBang.arcs), colour: palette["c-minus"], width: 2, dash: [6, 4] });
+    drawChart(this.canvases.compare, {
+      series,
+      palette,
+      x: time,
+      y: { domain: spanOf(series.map((s) => s.segments), "y", [0]), title: "a, u (m/s²)" },
+    });
+    const root = document.documentElement;
+    root.dataset.renderCount = String(Number(root.dataset.renderCount || 0) + 1);
+  }
+}
+
+function start() {
+  const jerk = isJerkModel();
+  addSwitch(jerk);
+  if (!jerk) return;
+  document.documentElement.dataset.model = "jerk";
+  const skip = document.querySelector(".skip-link");
+  if (skip) Object.assign(skip, { href: "#jerk", textContent: "Skip to the jerk model" });
+  document.title = "Jerk-limited motion: the S-curve · bangbang";
+  const section = document.createElement("section");
+  section.id = "jerk";
+  section.className = "jerk wrap";
+  section.setAttribute("aria-labelledby", "jerk-title");
+  section.innerHTML = SECTION_HTML;
+  // The simulator is the double integrator's; in the jerk model this section takes its place.
+  const simulator = document.querySelector("#simulator");
+  if (simulator) simulator.replaceWith(section);
+  else document.querySelector("main")?.prepend(section);
+  new JerkPage(section);
+}
+
+start();

@@ -1,0 +1,226 @@
+//! The page's jerk model (`?model=jerk`, issue 10): its answer read from /jerk/solve and the
+//! double integrator's from /solve, the charts drawn, live updates with a permalink, per-field
+//! errors, no animation frames while idle, axe at desktop and phone width, and screenshots.
+
+use crate::harness::{Page, with_page};
+use crate::page::{execute, fixed3, ink_fraction, save_region, wait_for};
+use serde_json::{Value, json};
+use std::time::Duration;
+
+const CHARTS: [&str; 6] = [
+    "position",
+    "velocity",
+    "acceleration",
+    "jerk",
+    "phase",
+    "compare",
+];
+
+/// Loads `path` and waits for the jerk model's first answer on screen.
+async fn open_jerk(page: &Page, path: &str) {
+    page.client
+        .goto(&page.url(path))
+        .await
+        .unwrap_or_else(|error| panic!("cannot load {path}: {error}"));
+    wait_for(
+        page,
+        "the jerk model's first answer",
+        "document.documentElement.dataset.model === 'jerk' \
+         && Number(document.documentElement.dataset.renderCount || 0) > 0 \
+         && document.querySelector('[data-result=\"t_final\"]').textContent.endsWith(' s')",
+    )
+    .await;
+}
+
+async fn shown(page: &Page, key: &str) -> String {
+    execute(
+        page,
+        "return document.querySelector(`[data-result=\"${arguments[0]}\"]`).textContent;",
+        vec![json!(key)],
+    )
+    .await
+    .as_str()
+    .unwrap_or_default()
+    .to_owned()
+}
+
+/// Waits until the page shows `answer` (a /jerk/solve body).
+async fn wait_for_answer(page: &Page, answer: &Value) {
+    let t_final = format!("{} s", fixed3(answer["t_final"].as_f64().expect("t_final")));
+    wait_for(
+        page,
+        &format!("t_final {t_final}"),
+        &format!(
+            "document.querySelector('[data-result=\"t_final\"]').textContent === '{t_final}' \
+             && document.querySelector('[data-result=\"switches\"]').textContent === '{}'",
+            answer["switches"]
+        ),
+    )
+    .await;
+}
+
+#[tokio::test(flavor = "multi_thread", worker_threads = 2)]
+async fn the_jerk_model_shows_the_s_curve_and_the_price_of_smoothness_from_the_api() {
+    with_page(|page| async move {
+        let query = "x0=8&v0=0&j_max=3&a_max=2&v_max=2";
+        open_jerk(&page, &format!("/?model=jerk&{query}")).await;
+        let answer = page.api_json(&format!("/jerk/solve?{query}")).await;
+        wait_for_answer(&page, &answer).await;
+        // The double integrator for the same move: u_max = a_max, the same speed limit.
+        let bang_bang = page
+            .api_json("/solve?x0=8&v0=0&u_max=2&v_max=2&v_min=-2")
+            .await;
+        let price =
+            answer["t_final"].as_f64().unwrap() - bang_bang["t_final"].as_f64().unwrap();
+        assert!(price > 0.0, "smoothness costs time: {price}");
+        assert_eq!(
+            shown(&page, "bang_bang_t_final").await,
+            format!("{} s", fixed3(bang_bang["t_final"].as_f64().unwrap()))
+        );
+        assert_eq!(shown(&page, "price").await, format!("+{} s", fixed3(price)));
+        // The double integrator's simulator is not on the page; every chart has ink.
+        let simulator = execute(&page, "return document.querySelector('#simulator') === null;", vec![]).await;
+        assert_eq!(simulator, json!(true));
+        for chart in CHARTS {
+            let ink = ink_fraction(&page, chart).await;
+            assert!(ink > 0.01, "{chart}: {ink}");
+        }
+        // The text explains the growth of the switches with the order.
+        let why = execute(&page, "return document.querySelector('.jerk-why').textContent;", vec![]).await;
+        assert!(why.as_str().unwrap_or_default().contains("n − 1"), "{why}");
+        let errors: Vec<Value> = page
+            .browser_log()
+            .await
+            .into_iter()
+            .filter(|entry| entry["level"] == json!("SEVERE"))
+            .collect();
+        assert_eq!(errors, Vec::<Value>::new(), "console errors");
+        // Without the model in the address, the double integrator is the page, with a switch.
+        page.client.goto(&page.url("/")).await.expect("the default page");
+        wait_for(
+            &page,
+            "the double integrator and the switch",
+            "document.querySelector('#simulator') !== null \
+             && document.querySelector('.model-switch a[href=\"/?model=jerk\"]') !== null",
+        )
+        .await;
+    })
+    .await;
+}
+
+#[tokio::test(flavor = "multi_thread", worker_threads = 2)]
+async fn a_field_typed_in_updates_the_s_curve_live_and_its_permalink_restores_it() {
+    with_page(|page| async move {
+        open_jerk(&page, "/?model=jerk&x0=8&v0=0&j_max=3").await;
+        let field = page
+            .client
+            .find(fantoccini::Locator::Css("input[name=\"a_max\"]"))
+            .await
+            .expect("the a_max box");
+        field.clear().await.expect("clear");
+        field.send_keys("1.5").await.expect("type 1.5");
+        let answer = page.api_json("/jerk/solve?x0=8&v0=0&j_max=3&a_max=1.5").await;
+        wait_for_answer(&page, &answer).await;
+        wait_for(
+            &page,
+            "the address to carry a_max",
+            "new URLSearchParams(location.search).get('a_max') === '1.5' \
+             && new URLSearchParams(location.search).get('model') === 'jerk'",
+        )
+        .await;
+        let url = page.client.current_url().await.expect("the address");
+        open_jerk(&page, &format!("/?{}", url.query().unwrap_or_default())).await;
+        wait_for_answer(&page, &answer).await;
+        let restored = execute(&page, "return document.querySelector('input[name=\"a_max\"]').value;", vec![]).await;
+        assert_eq!(restored, json!("1.5"));
+    })
+    .await;
+}
+
+#[tokio::test(flavor = "multi_thread", worker_threads = 2)]
+async fn a_bad_field_gets_its_message_beside_it_and_the_last_move_stays() {
+    with_page(|page| async move {
+        open_jerk(&page, "/?model=jerk&x0=8&v0=0&j_max=3&a_max=2").await;
+        let t_final = shown(&page, "t_final").await;
+        let field = page
+            .client
+            .find(fantoccini::Locator::Css("input[name=\"j_max\"]"))
+            .await
+            .expect("the j_max box");
+        field.clear().await.expect("clear");
+        field.send_keys("0").await.expect("type 0");
+        wait_for(&page, "the j_max message", "!document.querySelector('[data-error-for=\"j_max\"]').hidden").await;
+        let message = execute(
+            &page,
+            "const e = document.querySelector('[data-error-for=\"j_max\"]'); \
+             return [e.textContent, document.querySelector('input[name=\"j_max\"]').getAttribute('aria-invalid')];",
+            vec![],
+        )
+        .await;
+        assert!(message[0].as_str().unwrap_or_default().contains("greater than 0"), "{message}");
+        assert_eq!(message[1], json!("true"));
+        assert_eq!(shown(&page, "t_final").await, t_final, "the last valid move stays");
+        field.send_keys(",5").await.expect("type ,5");
+        wait_for(
+            &page,
+            "the decimal-comma message",
+            "document.querySelector('[data-error-for=\"j_max\"]').textContent.includes('decimal separator')",
+        )
+        .await;
+    })
+    .await;
+}
+
+/// Counts the page's calls of requestAnimationFrame, installed before any page script runs.
+const COUNT_FRAMES: &str = "window.__frames = 0; \
+     const request = window.requestAnimationFrame.bind(window); \
+     window.requestAnimationFrame = (callback) => { window.__frames += 1; return request(callback); };";
+
+#[tokio::test(flavor = "multi_thread", worker_threads = 2)]
+async fn the_idle_jerk_page_asks_for_no_animation_frames() {
+    with_page(|page| async move {
+        page.cdp("Page.addScriptToEvaluateOnNewDocument", json!({ "source": COUNT_FRAMES })).await;
+        open_jerk(&page, "/?model=jerk").await;
+        // Let the first answer's own frame pass, then measure a quiet window.
+        let settle = execute(&page, "return window.__frames;", vec![]).await;
+        tokio::time::sleep(Duration::from_millis(500)).await;
+        let before = execute(&page, "return window.__frames;", vec![]).await.as_u64().unwrap_or(0);
+        tokio::time::sleep(Duration::from_secs(2)).await;
+        let after = execute(&page, "return window.__frames;", vec![]).await.as_u64().unwrap_or(0);
+        assert_eq!(after - before, 0, "frames asked for while idle (after {settle} at load)");
+    })
+    .await;
+}
+
+#[tokio::test(flavor = "multi_thread", worker_threads = 2)]
+async fn the_jerk_page_has_no_serious_axe_findings_and_is_photographed_at_desktop_and_phone_width() {
+    let axe = crate::axe::axe_source();
+    with_page(|page| async move {
+        let mut all = Vec::new();
+        for scheme in ["light", "dark"] {
+            page.cdp(
+                "Emulation.setEmulatedMedia",
+                json!({ "features": [{ "name": "prefers-color-scheme", "value": scheme }] }),
+            )
+            .await;
+            for (device, width, height, mobile) in crate::axe::VIEWPORTS {
+                crate::axe::set_viewport(&page, width, height, mobile).await;
+                open_jerk(&page, "/?model=jerk").await;
+                let overflow = execute(&page, "return document.documentElement.scrollWidth - window.innerWidth;", vec![]).await;
+                assert!(overflow.as_f64() <= Some(0.0), "{device}: sideways scroll {overflow}");
+                if let Some(axe) = &axe {
+                    let findings = crate::axe::axe_findings_here(&page, axe).await;
+                    all.extend(findings.into_iter().map(|f| json!({ "device": device, "scheme": scheme, "finding": f })));
+                }
+                save_region(&page, "#jerk", "#jerk", &format!("jerk-{device}-{scheme}.png")).await;
+                if mobile {
+                    // The tall phone page in pieces a reader can look at.
+                    save_region(&page, ".jerk-results", ".jerk-chart:nth-child(2)", &format!("jerk-{device}-{scheme}-results.png")).await;
+                    save_region(&page, ".jerk-chart:nth-child(5)", ".jerk-legend", &format!("jerk-{device}-{scheme}-phase.png")).await;
+                }
+            }
+        }
+        assert_eq!(all, Vec::<Value>::new(), "{all:#?}");
+    })
+    .await;
+}
