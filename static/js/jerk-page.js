@@ -2,8 +2,9 @@
 // with optional a_max and v_max, from /jerk/solve; and beside it the double integrator's
 // bang-bang answer for the same move from /solve, so the price of smoothness is in seconds.
 //
-// Without ?model=jerk in the address this module only offers the switch to it. With it, it takes
-// the simulator's place (app.js leaves the page to it) and owns the address bar. Like app.js it
+// Without ?model=jerk in the address this module does nothing (index.html offers the switch).
+// With it, it takes the simulator's place (app.js leaves the page to it) and owns the
+// address bar. Like app.js it
 // computes no control: every number shown comes from an API answer, every curve from its arcs.
 
 import { ApiError, LatestOnly, fetchSolution } from "./api.js";
@@ -104,16 +105,10 @@ const SECTION_HTML = `
     <p>The price is time. Acceleration can no longer jump to its limit, so from a start with no acceleration the S-curve takes longer than bang-bang with the same acceleration limit; the difference is shown above, and it shrinks as <var>j</var><sub>max</sub> grows.</p>
   </section>`;
 
-/** The model switch, offered on either model. */
-function addSwitch(jerk) {
-  const hero = document.querySelector(".hero");
-  if (!hero) return;
-  const nav = document.createElement("p");
-  nav.className = "model-switch";
-  nav.innerHTML = jerk
-    ? `Model: <a href="/">double integrator</a> · <strong aria-current="page">jerk-limited (S-curve)</strong>`
-    : `Model: <strong aria-current="page">double integrator</strong> · <a href="/?model=jerk">jerk-limited (S-curve)</a>`;
-  hero.append(nav);
+/** The model switch (in index.html, for the double integrator) turned round for this model. */
+function turnSwitch() {
+  const nav = document.querySelector("#model-switch");
+  if (nav) nav.innerHTML = `Model: <a href="/">double integrator</a> · <strong aria-current="page">jerk-limited (S-curve)</strong>`;
 }
 
 class JerkPage {
@@ -326,9 +321,8 @@ class JerkPage {
 }
 
 function start() {
-  const jerk = isJerkModel();
-  addSwitch(jerk);
-  if (!jerk) return;
+  if (!isJerkModel()) return;
+  turnSwitch();
   document.documentElement.dataset.model = "jerk";
   const skip = document.querySelector(".skip-link");
   if (skip) Object.assign(skip, { href: "#jerk", textContent: "Skip to the jerk model" });
