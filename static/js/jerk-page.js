@@ -109,6 +109,8 @@ const SECTION_HTML = `
 function turnSwitch() {
   const nav = document.querySelector("#model-switch");
   if (nav) nav.innerHTML = `Model: <a href="/">double integrator</a> · <strong aria-current="page">jerk-limited (S-curve)</strong>`;
+  const simulatorLink = document.querySelector('.nav-list a[href="#simulator"]');
+  if (simulatorLink) Object.assign(simulatorLink, { href: "#jerk", textContent: "S-curve" });
 }
 
 class JerkPage {
