@@ -70,8 +70,7 @@ async fn the_jerk_model_shows_the_s_curve_and_the_price_of_smoothness_from_the_a
         let bang_bang = page
             .api_json("/solve?x0=8&v0=0&u_max=2&v_max=2&v_min=-2")
             .await;
-        let price =
-            answer["t_final"].as_f64().unwrap() - bang_bang["t_final"].as_f64().unwrap();
+        let price = answer["t_final"].as_f64().unwrap() - bang_bang["t_final"].as_f64().unwrap();
         assert!(price > 0.0, "smoothness costs time: {price}");
         assert_eq!(
             shown(&page, "bang_bang_t_final").await,
@@ -79,14 +78,24 @@ async fn the_jerk_model_shows_the_s_curve_and_the_price_of_smoothness_from_the_a
         );
         assert_eq!(shown(&page, "price").await, format!("+{} s", fixed3(price)));
         // The double integrator's simulator is not on the page; every chart has ink.
-        let simulator = execute(&page, "return document.querySelector('#simulator') === null;", vec![]).await;
+        let simulator = execute(
+            &page,
+            "return document.querySelector('#simulator') === null;",
+            vec![],
+        )
+        .await;
         assert_eq!(simulator, json!(true));
         for chart in CHARTS {
             let ink = ink_fraction(&page, chart).await;
             assert!(ink > 0.01, "{chart}: {ink}");
         }
         // The text explains the growth of the switches with the order.
-        let why = execute(&page, "return document.querySelector('.jerk-why').textContent;", vec![]).await;
+        let why = execute(
+            &page,
+            "return document.querySelector('.jerk-why').textContent;",
+            vec![],
+        )
+        .await;
         assert!(why.as_str().unwrap_or_default().contains("n − 1"), "{why}");
         let errors: Vec<Value> = page
             .browser_log()
@@ -96,7 +105,10 @@ async fn the_jerk_model_shows_the_s_curve_and_the_price_of_smoothness_from_the_a
             .collect();
         assert_eq!(errors, Vec::<Value>::new(), "console errors");
         // Without the model in the address, the double integrator is the page, with a switch.
-        page.client.goto(&page.url("/")).await.expect("the default page");
+        page.client
+            .goto(&page.url("/"))
+            .await
+            .expect("the default page");
         wait_for(
             &page,
             "the double integrator and the switch",
@@ -119,7 +131,9 @@ async fn a_field_typed_in_updates_the_s_curve_live_and_its_permalink_restores_it
             .expect("the a_max box");
         field.clear().await.expect("clear");
         field.send_keys("1.5").await.expect("type 1.5");
-        let answer = page.api_json("/jerk/solve?x0=8&v0=0&j_max=3&a_max=1.5").await;
+        let answer = page
+            .api_json("/jerk/solve?x0=8&v0=0&j_max=3&a_max=1.5")
+            .await;
         wait_for_answer(&page, &answer).await;
         wait_for(
             &page,
@@ -131,7 +145,12 @@ async fn a_field_typed_in_updates_the_s_curve_live_and_its_permalink_restores_it
         let url = page.client.current_url().await.expect("the address");
         open_jerk(&page, &format!("/?{}", url.query().unwrap_or_default())).await;
         wait_for_answer(&page, &answer).await;
-        let restored = execute(&page, "return document.querySelector('input[name=\"a_max\"]').value;", vec![]).await;
+        let restored = execute(
+            &page,
+            "return document.querySelector('input[name=\"a_max\"]').value;",
+            vec![],
+        )
+        .await;
         assert_eq!(restored, json!("1.5"));
     })
     .await;
@@ -179,21 +198,36 @@ const COUNT_FRAMES: &str = "window.__frames = 0; \
 #[tokio::test(flavor = "multi_thread", worker_threads = 2)]
 async fn the_idle_jerk_page_asks_for_no_animation_frames() {
     with_page(|page| async move {
-        page.cdp("Page.addScriptToEvaluateOnNewDocument", json!({ "source": COUNT_FRAMES })).await;
+        page.cdp(
+            "Page.addScriptToEvaluateOnNewDocument",
+            json!({ "source": COUNT_FRAMES }),
+        )
+        .await;
         open_jerk(&page, "/?model=jerk").await;
         // Let the first answer's own frame pass, then measure a quiet window.
         let settle = execute(&page, "return window.__frames;", vec![]).await;
         tokio::time::sleep(Duration::from_millis(500)).await;
-        let before = execute(&page, "return window.__frames;", vec![]).await.as_u64().unwrap_or(0);
+        let before = execute(&page, "return window.__frames;", vec![])
+            .await
+            .as_u64()
+            .unwrap_or(0);
         tokio::time::sleep(Duration::from_secs(2)).await;
-        let after = execute(&page, "return window.__frames;", vec![]).await.as_u64().unwrap_or(0);
-        assert_eq!(after - before, 0, "frames asked for while idle (after {settle} at load)");
+        let after = execute(&page, "return window.__frames;", vec![])
+            .await
+            .as_u64()
+            .unwrap_or(0);
+        assert_eq!(
+            after - before,
+            0,
+            "frames asked for while idle (after {settle} at load)"
+        );
     })
     .await;
 }
 
 #[tokio::test(flavor = "multi_thread", worker_threads = 2)]
-async fn the_jerk_page_has_no_serious_axe_findings_and_is_photographed_at_desktop_and_phone_width() {
+async fn the_jerk_page_has_no_serious_axe_findings_and_is_photographed_at_desktop_and_phone_width()
+{
     let axe = crate::axe::axe_source();
     with_page(|page| async move {
         let mut all = Vec::new();
@@ -206,17 +240,47 @@ async fn the_jerk_page_has_no_serious_axe_findings_and_is_photographed_at_deskto
             for (device, width, height, mobile) in crate::axe::VIEWPORTS {
                 crate::axe::set_viewport(&page, width, height, mobile).await;
                 open_jerk(&page, "/?model=jerk").await;
-                let overflow = execute(&page, "return document.documentElement.scrollWidth - window.innerWidth;", vec![]).await;
-                assert!(overflow.as_f64() <= Some(0.0), "{device}: sideways scroll {overflow}");
+                let overflow = execute(
+                    &page,
+                    "return document.documentElement.scrollWidth - window.innerWidth;",
+                    vec![],
+                )
+                .await;
+                assert!(
+                    overflow.as_f64() <= Some(0.0),
+                    "{device}: sideways scroll {overflow}"
+                );
                 if let Some(axe) = &axe {
                     let findings = crate::axe::axe_findings_here(&page, axe).await;
-                    all.extend(findings.into_iter().map(|f| json!({ "device": device, "scheme": scheme, "finding": f })));
+                    all.extend(
+                        findings
+                            .into_iter()
+                            .map(|f| json!({ "device": device, "scheme": scheme, "finding": f })),
+                    );
                 }
-                save_region(&page, "#jerk", "#jerk", &format!("jerk-{device}-{scheme}.png")).await;
+                save_region(
+                    &page,
+                    "#jerk",
+                    "#jerk",
+                    &format!("jerk-{device}-{scheme}.png"),
+                )
+                .await;
                 if mobile {
                     // The tall phone page in pieces a reader can look at.
-                    save_region(&page, ".jerk-results", ".jerk-chart:nth-child(2)", &format!("jerk-{device}-{scheme}-results.png")).await;
-                    save_region(&page, ".jerk-chart:nth-child(5)", ".jerk-legend", &format!("jerk-{device}-{scheme}-phase.png")).await;
+                    save_region(
+                        &page,
+                        ".jerk-results",
+                        ".jerk-chart:nth-child(2)",
+                        &format!("jerk-{device}-{scheme}-results.png"),
+                    )
+                    .await;
+                    save_region(
+                        &page,
+                        ".jerk-chart:nth-child(5)",
+                        ".jerk-legend",
+                        &format!("jerk-{device}-{scheme}-phase.png"),
+                    )
+                    .await;
                 }
             }
         }

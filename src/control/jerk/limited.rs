@@ -58,9 +58,8 @@
 //! it (after braking, a start whose acceleration carries it past the limit however hard
 //! it brakes: braking stops at the point from which the limit on the other side is
 //! reached exactly) may only come back toward it, never past −v_max (resp. +v_max).
-//! Ruckig allows the same (it does not check the velocity on its profile's first
-//! segments for such starts). No candidate at all would be a
-//! numerical failure, reported as [`SolveError::NoProfile`], never a wrong answer.
+//! Ruckig's answers for such starts do the same. No candidate at all would be a numerical
+//! failure, reported as [`SolveError::NoProfile`] (a 422), never a wrong answer.
 
 use super::problem::Problem;
 use super::solve::{Pieces, SolveError, advance, held, jerk_only};
