@@ -103,7 +103,19 @@ def moving_time(x0, v0, a0, j, xt, t_hint):
             here = tail(t1, math)
             if here is None:
                 previous = None
+                outside = t1
                 continue
+            if previous is None and i > 0:
+                # The admissible t1 begin between the last sample outside and this one: a
+                # root near that edge is found from the edge itself.
+                lo, hi = outside, t1
+                for _ in range(80):
+                    mid = (lo + hi) / 2
+                    if tail(mid, math) is None:
+                        lo = mid
+                    else:
+                        hi = mid
+                previous = (hi, tail(hi, math)[0])
             if here[0] == 0 or (previous is not None and (previous[1] < 0) != (here[0] < 0)):
                 lo = mpf(previous[0]) if previous is not None else mpf(t1)
                 hi = mpf(t1)
