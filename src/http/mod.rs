@@ -13,6 +13,8 @@ pub mod compression;
 pub mod docs;
 pub mod embed;
 pub mod error;
+// /field (issue 9)
+pub mod field;
 pub mod jerk;
 mod panic;
 pub mod params;
@@ -105,6 +107,8 @@ fn api() -> (Router, utoipa::openapi::OpenApi) {
         .merge(embed::router())
         .merge(simulate::router())
         .merge(jerk::router())
+        // /field (issue 9)
+        .merge(field::router())
         // /compare (issue 9)
         .merge(compare::router())
         .routes(utoipa_axum::routes!(healthz))
