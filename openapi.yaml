@@ -655,7 +655,7 @@ paths:
           minimum: -1000000000000
       - name: a_max
         in: query
-        description: 'Acceleration limit a_max (m/s²), > 0: |a| ≤ a_max. From a start not at rest, answered only when the fastest path without limits keeps within them (otherwise 422 naming the limit: braking profiles are not implemented). Absent: no acceleration limit.'
+        description: 'Acceleration limit a_max (m/s²), > 0: |a| ≤ a_max. A start beyond it (or carried past it by its acceleration) is braked back first, as Ruckig does. Absent: no acceleration limit.'
         required: false
         schema:
           type: number
@@ -664,7 +664,7 @@ paths:
           minimum: 1.0e-12
       - name: v_max
         in: query
-        description: 'Velocity limit v_max (m/s), > 0: |v| ≤ v_max. From a start not at rest, answered only when the fastest path without limits keeps within them (otherwise 422 naming the limit: braking profiles are not implemented). Absent: no velocity limit.'
+        description: 'Velocity limit v_max (m/s), > 0: |v| ≤ v_max. A start beyond it (or carried past it by its acceleration) is braked back first, as Ruckig does. Absent: no velocity limit.'
         required: false
         schema:
           type: number
@@ -705,7 +705,7 @@ paths:
               schema:
                 $ref: '#/components/schemas/Problem'
         '422':
-          description: Missing, mistyped or out-of-range parameter, or limits with a moving start that the fastest free path would break
+          description: Missing, mistyped or out-of-range parameter, or an answer too large to represent
           content:
             application/problem+json:
               schema:
@@ -772,7 +772,7 @@ paths:
               schema:
                 $ref: '#/components/schemas/Problem'
         '422':
-          description: Missing, mistyped or out-of-range parameter, or limits with a moving start that the fastest free path would break
+          description: Missing, mistyped or out-of-range parameter, or an answer too large to represent
           content:
             application/problem+json:
               schema:
@@ -863,7 +863,7 @@ paths:
           minimum: -1000000000000
       - name: a_max
         in: query
-        description: 'Acceleration limit a_max (m/s²), > 0: |a| ≤ a_max. From a start not at rest, answered only when the fastest path without limits keeps within them (otherwise 422 naming the limit: braking profiles are not implemented). Absent: no acceleration limit.'
+        description: 'Acceleration limit a_max (m/s²), > 0: |a| ≤ a_max. A start beyond it (or carried past it by its acceleration) is braked back first, as Ruckig does. Absent: no acceleration limit.'
         required: false
         schema:
           type: number
@@ -872,7 +872,7 @@ paths:
           minimum: 1.0e-12
       - name: v_max
         in: query
-        description: 'Velocity limit v_max (m/s), > 0: |v| ≤ v_max. From a start not at rest, answered only when the fastest path without limits keeps within them (otherwise 422 naming the limit: braking profiles are not implemented). Absent: no velocity limit.'
+        description: 'Velocity limit v_max (m/s), > 0: |v| ≤ v_max. A start beyond it (or carried past it by its acceleration) is braked back first, as Ruckig does. Absent: no velocity limit.'
         required: false
         schema:
           type: number
@@ -938,7 +938,7 @@ paths:
               schema:
                 $ref: '#/components/schemas/Problem'
         '422':
-          description: Missing, mistyped or out-of-range parameter, or limits with a moving start that the fastest free path would break
+          description: Missing, mistyped or out-of-range parameter, or an answer too large to represent
           content:
             application/problem+json:
               schema:
@@ -1011,7 +1011,7 @@ paths:
               schema:
                 $ref: '#/components/schemas/Problem'
         '422':
-          description: Missing, mistyped or out-of-range parameter, or limits with a moving start that the fastest free path would break
+          description: Missing, mistyped or out-of-range parameter, or an answer too large to represent
           content:
             application/problem+json:
               schema:
@@ -2645,7 +2645,7 @@ components:
         a_max:
           type: number
           format: double
-          description: 'Acceleration limit a_max (m/s²), > 0: |a| ≤ a_max. From a start not at rest, answered only when the fastest path without limits keeps within them (otherwise 422 naming the limit: braking profiles are not implemented). Absent: no acceleration limit.'
+          description: 'Acceleration limit a_max (m/s²), > 0: |a| ≤ a_max. A start beyond it (or carried past it by its acceleration) is braked back first, as Ruckig does. Absent: no acceleration limit.'
           maximum: 1000000000000
           minimum: 1.0e-12
         j_max:
@@ -2667,7 +2667,7 @@ components:
         v_max:
           type: number
           format: double
-          description: 'Velocity limit v_max (m/s), > 0: |v| ≤ v_max. From a start not at rest, answered only when the fastest path without limits keeps within them (otherwise 422 naming the limit: braking profiles are not implemented). Absent: no velocity limit.'
+          description: 'Velocity limit v_max (m/s), > 0: |v| ≤ v_max. A start beyond it (or carried past it by its acceleration) is braked back first, as Ruckig does. Absent: no velocity limit.'
           maximum: 1000000000000
           minimum: 1.0e-12
         x0:
@@ -2746,7 +2746,7 @@ components:
         a_max:
           type: number
           format: double
-          description: 'Acceleration limit a_max (m/s²), > 0: |a| ≤ a_max. From a start not at rest, answered only when the fastest path without limits keeps within them (otherwise 422 naming the limit: braking profiles are not implemented). Absent: no acceleration limit.'
+          description: 'Acceleration limit a_max (m/s²), > 0: |a| ≤ a_max. A start beyond it (or carried past it by its acceleration) is braked back first, as Ruckig does. Absent: no acceleration limit.'
           maximum: 1000000000000
           minimum: 1.0e-12
         format:
@@ -2781,7 +2781,7 @@ components:
         v_max:
           type: number
           format: double
-          description: 'Velocity limit v_max (m/s), > 0: |v| ≤ v_max. From a start not at rest, answered only when the fastest path without limits keeps within them (otherwise 422 naming the limit: braking profiles are not implemented). Absent: no velocity limit.'
+          description: 'Velocity limit v_max (m/s), > 0: |v| ≤ v_max. A start beyond it (or carried past it by its acceleration) is braked back first, as Ruckig does. Absent: no velocity limit.'
           maximum: 1000000000000
           minimum: 1.0e-12
         x0:
