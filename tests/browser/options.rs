@@ -181,7 +181,14 @@ async fn a_bad_option_gets_its_message_beside_it_from_the_page_or_from_the_api()
         assert_eq!(rejected["parameter"], json!("v_min"));
         let v_min = page.client.find(fantoccini::Locator::Css("input[name=\"v_min\"]")).await.expect("v_min");
         v_min.send_keys("-1").await.expect("type -1");
-        wait_for(&page, "the v_min message", "!document.querySelector('[data-error-for=\"v_min\"]').hidden").await;
+        // Typed key by key, "-" alone is briefly a field of its own error: wait for the API's.
+        let detail = rejected["detail"].as_str().unwrap_or_default().replace('\\', "\\\\").replace('\'', "\\'");
+        wait_for(
+            &page,
+            "the v_min message",
+            &format!("!document.querySelector('[data-error-for=\"v_min\"]').hidden && document.querySelector('[data-error-for=\"v_min\"]').textContent === '{detail}'"),
+        )
+        .await;
         let shown = error_of("v_min").await;
         assert_eq!(shown[0], rejected["detail"], "the API's own message");
         assert!(error_of("u_min").await.is_null(), "the fixed field is clear");
