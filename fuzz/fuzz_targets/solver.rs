@@ -2,8 +2,8 @@
 //! problem from the first three, and with 41 more bytes the general one (target,
 //! u_min, velocity limits). A `Problem` is refused or solved; a solution is finite,
 //! its arcs are contiguous, and its samples, states and switching curve are finite;
-//! the other criteria at a chosen duration (`compare`) are answered or refused; nothing
-//! panics.
+//! the other criteria at a chosen duration (`compare`) and the isochrone through the
+//! start (`field`) are answered or refused; nothing panics.
 #![no_main]
 
 use bangbang::control::{ControlBounds, PhaseState, Problem, VelocityLimits, solve};
@@ -119,5 +119,17 @@ fuzz_target!(|data: &[u8]| {
         for schedule in comparison.schedules() {
             let _ = schedule.sample(n);
         }
+    }
+    // The isochrone through the start (the /field curves): answered or refused, never a
+    // panic, and finite when answered.
+    if let Ok(curve) = bangbang::control::field::isochrone(&problem, t_final) {
+        assert!(
+            curve
+                .x
+                .iter()
+                .chain(&curve.v)
+                .all(|value| value.is_finite()),
+            "{problem:?}"
+        );
     }
 });
