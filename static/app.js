@@ -634,10 +634,13 @@ for (const element of $$("[data-origin]")) element.textContent = window.location
 
 export { charts, player };
 
-readAddress();
-writeInputs();
-realWorld.readAddress(new URLSearchParams(window.location.search));
-request();
-settled();
+// ?model=jerk: js/jerk-page.js takes the simulator's place and the address bar.
+if (new URLSearchParams(window.location.search).get("model") !== "jerk") {
+  readAddress();
+  writeInputs();
+  realWorld.readAddress(new URLSearchParams(window.location.search));
+  request();
+  settled();
+}
 fillExamples();
 if (reducedMotion.matches) $(".chart-sub").textContent = "position x across, velocity v up; press Play to animate";

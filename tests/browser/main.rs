@@ -15,6 +15,7 @@ mod compare;
 mod embed;
 mod field;
 mod harness;
+mod jerk;
 mod lighthouse;
 mod manipulation;
 mod options;
