@@ -2606,8 +2606,11 @@ components:
           description: Every instant the jerk changes (s), ascending.
         switches:
           type: integer
-          description: 'Number of jerk changes: at most 2 without limits, at most 6 with them.'
-          maximum: 6
+          description: |-
+            Number of jerk changes: at most 2 without limits, at most 6 with them from inside
+            them, and at most 8 for a start braked back inside them first (two arcs of braking,
+            then at most seven).
+          maximum: 8
           minimum: 0
         t_final:
           type: number

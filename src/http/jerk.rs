@@ -144,8 +144,10 @@ pub struct JerkSolutionBody {
     profile: String,
     /// Minimum time to reach rest at the target (s).
     t_final: f64,
-    /// Number of jerk changes: at most 2 without limits, at most 6 with them.
-    #[schema(minimum = 0, maximum = 6)]
+    /// Number of jerk changes: at most 2 without limits, at most 6 with them from inside
+    /// them, and at most 8 for a start braked back inside them first (two arcs of braking,
+    /// then at most seven).
+    #[schema(minimum = 0, maximum = 8)]
     switches: usize,
     /// Every instant the jerk changes (s), ascending.
     switch_times: Vec<f64>,
