@@ -507,3 +507,43 @@ fn toward_a_moving_target_the_curve_runs_through_the_target_where_the_time_jumps
         assert!(left > t, "{left}");
     }
 }
+
+/// A grid large enough to be shared out among the cores gives, node for node and in order,
+/// the same bits as one solve per node.
+#[test]
+fn a_large_field_computed_on_every_core_is_a_solve_from_every_node_in_order() {
+    for (target, bounds, limits) in [
+        ((0.0, 0.0), (-3.0, 3.0), None),
+        ((-1.0, 0.5), (-1.0, 3.0), Some((-4.0, 4.0))),
+        ((2.0, -0.25), (-2.0, 0.5), Some((-1.0, 1.5))),
+    ] {
+        let problem = problem(target, bounds, limits);
+        let (nx, nv) = (131, 97);
+        let grid = Grid::new((-12.0, 9.0), nx, (-6.0, 5.0), nv).expect("a grid");
+        let field = time_to_go_field(&problem, grid).expect("a field");
+        let grid = field.grid();
+        let mut rows = 0;
+        for (i, row) in field.rows().enumerate() {
+            rows += 1;
+            assert_eq!(row.len(), nx);
+            for (j, &value) in row.iter().enumerate() {
+                let solved = t_final(&problem, (grid.x()[j], grid.v()[i]));
+                assert_eq!(
+                    value.to_bits(),
+                    solved.to_bits(),
+                    "({}, {})",
+                    grid.x()[j],
+                    grid.v()[i]
+                );
+            }
+        }
+        assert_eq!(rows, nv);
+        let least = field
+            .t_final()
+            .iter()
+            .copied()
+            .fold(f64::INFINITY, f64::min);
+        let largest = field.t_final().iter().copied().fold(0.0, f64::max);
+        assert_eq!((field.t_min(), field.t_max()), (least, largest));
+    }
+}

@@ -229,22 +229,66 @@ impl TimeToGo {
     }
 }
 
+/// Grids of at least this many nodes are computed on every core.
+const PARALLEL_NODES: usize = 8192;
+
+/// Some rows of the field: their times, least and largest.
+type Rows = Result<(Vec<f64>, f64, f64), FieldError>;
+
 /// The minimum time to the problem's target from every node of `grid` (the problem's
 /// own start is not used). Fails only when a time is beyond the `f64` range.
 pub fn time_to_go_field(problem: &Problem, grid: Grid) -> Result<TimeToGo, FieldError> {
     let reach = |values: &[f64]| values.iter().fold(0.0_f64, |m, value| m.max(value.abs()));
     let clock = Clock::new(problem, node(reach(&grid.x), reach(&grid.v))?);
     let xs: Vec<f64> = grid.x.iter().map(|&x| clock.scale_x(x)).collect();
+    // The rows of a large grid are shared out among the cores, in order; each node is the
+    // same computation whichever thread does it, so the answer does not depend on it.
+    let rows_of = |vs: &[f64]| -> Rows {
+        let mut values = Vec::with_capacity(xs.len() * vs.len());
+        let (mut low, mut high) = (f64::INFINITY, 0.0_f64);
+        for &v in vs {
+            let v = clock.scale_v(v);
+            for &x in &xs {
+                let t = clock.time_to_go(x, v)?;
+                low = low.min(t);
+                high = high.max(t);
+                values.push(t);
+            }
+        }
+        Ok((values, low, high))
+    };
+    let threads = if xs.len() * grid.v.len() >= PARALLEL_NODES {
+        std::thread::available_parallelism().map_or(1, |n| n.get().min(grid.v.len()))
+    } else {
+        1
+    };
+    let parts: Vec<Rows> = if threads <= 1 {
+        vec![rows_of(&grid.v)]
+    } else {
+        let chunk = grid.v.len().div_ceil(threads);
+        std::thread::scope(|scope| {
+            let handles: Vec<_> = grid
+                .v
+                .chunks(chunk)
+                .map(|vs| scope.spawn(move || rows_of(vs)))
+                .collect();
+            handles
+                .into_iter()
+                .map(|handle| {
+                    handle
+                        .join()
+                        .unwrap_or_else(|panic| std::panic::resume_unwind(panic))
+                })
+                .collect()
+        })
+    };
     let mut t_final = Vec::with_capacity(xs.len() * grid.v.len());
     let (mut t_min, mut t_max) = (f64::INFINITY, 0.0_f64);
-    for &v in &grid.v {
-        let v = clock.scale_v(v);
-        for &x in &xs {
-            let t = clock.time_to_go(x, v)?;
-            t_min = t_min.min(t);
-            t_max = t_max.max(t);
-            t_final.push(t);
-        }
+    for part in parts {
+        let (values, low, high) = part?;
+        t_final.extend(values);
+        t_min = t_min.min(low);
+        t_max = t_max.max(high);
     }
     Ok(TimeToGo {
         grid,
