@@ -1,0 +1,29 @@
+// boot.js — the page's one script. It fetches the simulator's modules (about 100 KB of script
+// for the double integrator) once the page has painted its first content, so that on a slow
+// phone link the text and the controls show first and the script does not compete with the
+// stylesheet for the link. The jerk model (?model=jerk) also loads js/jerk-page.js, after
+// app.js, in the order the two ran as separate script tags.
+
+const jerk = new URLSearchParams(window.location.search).get("model") === "jerk";
+let started = false;
+
+function start() {
+  if (started) return;
+  started = true;
+  const loaded = import("/app.js");
+  if (jerk) loaded.then(() => import("/js/jerk-page.js"));
+}
+
+// The first contentful paint is the signal; a tab opened in the background paints nothing until
+// shown, so the modules also start after a short while without it.
+if ("PerformanceObserver" in window && PerformanceObserver.supportedEntryTypes?.includes("paint")) {
+  new PerformanceObserver((entries, observer) => {
+    if (entries.getEntriesByName("first-contentful-paint").length) {
+      observer.disconnect();
+      start();
+    }
+  }).observe({ type: "paint", buffered: true });
+  setTimeout(start, 400);
+} else {
+  start();
+}
