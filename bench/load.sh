@@ -13,7 +13,9 @@
 # Env:   DURATION=10 (seconds of each open-loop run), ROUNDS=3 and ROUND_SECONDS=5
 #        (closed loop), LOAD_FRACTION=0.5 (open-loop rate as a fraction of the
 #        maximum), CONNECTIONS=64, THREADS (wrk threads; default: the load
-#        generator's CPUs), and CARGO_TARGET_DIR as for cargo.
+#        generator's CPUs), ONLY (an extended regular expression: only the rows whose
+#        PATH|ACCEPT-ENCODING matches it, and the /healthz rows they are compared with),
+#        and CARGO_TARGET_DIR as for cargo.
 #
 # Only 127.0.0.1 is loaded; every measurement is bounded in time; the server is
 # stopped on exit. With two or more CPUs the server is pinned to the first half and
@@ -105,6 +107,13 @@ if [ "$(curl -s -o /dev/null -w '%{http_code}' "$base/simulate?x0=8&v0=2&u_max=3
   endpoints+=("/simulate?x0=8&v0=2&u_max=3|identity")
 fi
 endpoints+=("/trajectory?x0=8&v0=2&u_max=3&samples=400|br")
+if [ -n "${ONLY:-}" ]; then
+  chosen=()
+  for entry in "${endpoints[@]}"; do
+    if [[ "$entry" == /healthz\|* ]] || grep -Eq -- "$ONLY" <<<"$entry"; then chosen+=("$entry"); fi
+  done
+  endpoints=("${chosen[@]}")
+fi
 
 # wrk script for the random rows: every request a new x0 in (−10, 10).
 cat >"$scratch_random_lua" <<'LUA'
