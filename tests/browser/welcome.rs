@@ -88,3 +88,41 @@ async fn the_welcome_chart_shows_that_doubling_u_max_does_not_halve_the_time() {
     })
     .await;
 }
+
+/// In the jerk model the double integrator's simulator is gone, but the welcome above it
+/// still teaches its lesson: for the default start, not a "waiting" placeholder forever.
+#[tokio::test(flavor = "multi_thread", worker_threads = 2)]
+async fn in_the_jerk_model_the_welcome_shows_the_default_start() {
+    with_page(|page| async move {
+        page.client
+            .goto(&page.url("/?model=jerk"))
+            .await
+            .expect("the jerk model's page");
+        let (t3, t6) = (
+            t_final(&page, "x0=8&v0=2&u_max=3").await,
+            t_final(&page, "x0=8&v0=2&u_max=6").await,
+        );
+        let expected = format!(
+            "Doubling umax from 3 to 6 m/s² takes tfinal from {} s to {} s: ×{:.2}, not ×0.5.",
+            fixed3(t3),
+            fixed3(t6),
+            t6 / t3
+        );
+        wait_for(
+            &page,
+            "the welcome sentence in the jerk model",
+            &format!(
+                "document.querySelector('[data-welcome-text]').textContent === {}",
+                json!(expected)
+            ),
+        )
+        .await;
+        let ink = crate::page::ink_fraction(&page, "welcome").await;
+        assert!(
+            ink > 0.02,
+            "the welcome chart is nearly empty ({ink}): {}",
+            welcome_text(&page).await
+        );
+    })
+    .await;
+}
