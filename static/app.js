@@ -169,9 +169,9 @@ const field = new TimeField(charts, {
   scaleTop: $("[data-field-top]"),
   readout: $("[data-field-readout]"),
   status: $("#field-status"),
-}, { x: [SPEC.x0.slider.min, SPEC.x0.slider.max], v: [SPEC.v0.slider.min, SPEC.v0.slider.max] });
+}, { x: [SPEC.x0.slider.min, SPEC.x0.slider.max], v: [SPEC.v0.slider.min, SPEC.v0.slider.max] }, () => writeAddress());
 
-const compare = new Compare($("#compare"));
+const compare = new Compare($("#compare"), () => writeAddress());
 
 const live = new LatestOnly((params) => fetchSolution({ ...params, curve: true }), showAnswer, showError);
 
@@ -224,7 +224,8 @@ let addressWritten = 0;
 let addressTimer = 0;
 let addressParams = null;
 
-/** The address holds the case on screen: the last answered start and the Real world panel. */
+/** The address holds the case on screen: the last answered start, and the field, the Other
+ * criteria and the Real world panels when they are on. */
 function writeAddress(params = addressParams) {
   addressParams = params;
   if (!params || addressTimer) return;
@@ -239,7 +240,9 @@ function writeAddress(params = addressParams) {
   addressWritten = performance.now();
   const search = new URLSearchParams();
   for (const [name, value] of Object.entries(params)) search.set(name, value);
-  for (const [name, value] of realWorld.addressEntries()) search.set(name, value);
+  for (const panel of [field, compare, realWorld]) {
+    for (const [name, value] of panel.addressEntries()) search.set(name, value);
+  }
   const next = `${window.location.pathname}?${search}${window.location.hash}`;
   if (next !== `${window.location.pathname}${window.location.search}${window.location.hash}`) {
     history.replaceState(history.state, "", next);
@@ -638,7 +641,8 @@ export { charts, player };
 if (new URLSearchParams(window.location.search).get("model") !== "jerk") {
   readAddress();
   writeInputs();
-  realWorld.readAddress(new URLSearchParams(window.location.search));
+  const search = new URLSearchParams(window.location.search);
+  for (const panel of [field, compare, realWorld]) panel.readAddress(search);
   request();
   settled();
 } else {

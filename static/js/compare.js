@@ -33,6 +33,9 @@ const MAX_FACTOR = 3;
 /** The slider's steps between the minimum time and three times it. */
 const STEPS = 200;
 
+/** The address's parameter: compare=F, the panel on at F times the minimum time. */
+const ADDRESS_PARAM = "compare";
+
 const percent = (part, whole) => `${Math.round((100 * part) / whole)} %`;
 
 export class Compare {
@@ -44,7 +47,11 @@ export class Compare {
   #params = null;
   #factor = FIRST_FACTOR;
 
-  constructor(panel) {
+  /**
+   * @param {Element} panel  the panel's section
+   * @param {function} onAddress  called when what the address should hold has changed
+   */
+  constructor(panel, onAddress = () => {}) {
     const $ = (selector) => panel.querySelector(selector);
     this.toggle = $("#compare-toggle");
     this.body = $("#compare-body");
@@ -58,13 +65,34 @@ export class Compare {
     this.#chart = new ControlsChart(this.canvas);
     this.#paint = mountChart(this.#chart);
     this.#live = new LatestOnly(fetchComparison, (answer) => this.#show(answer), (error) => this.#fail(error));
-    this.toggle.addEventListener("change", () => this.#setOn(this.toggle.checked));
+    this.toggle.addEventListener("change", () => {
+      this.#setOn(this.toggle.checked);
+      onAddress();
+    });
     this.slider.addEventListener("input", () => {
       const t = this.#solution?.t_final;
       if (!(t > 0)) return;
       this.#factor = Math.min(MAX_FACTOR, Math.max(1, Number(this.slider.value) / t));
       this.#request();
+      onAddress();
     });
+  }
+
+  /**
+   * Restores the panel from the address: compare=F turns it on with the duration at F times
+   * the minimum time (1 to 3; any other value, or none, keeps the first place, 1.5).
+   */
+  readAddress(search) {
+    const value = search.get(ADDRESS_PARAM);
+    if (value === null) return;
+    const factor = Number(value);
+    if (value.trim() !== "" && factor >= 1 && factor <= MAX_FACTOR) this.#factor = factor;
+    this.#setOn(true);
+  }
+
+  /** What the address bar should hold for the panel: compare=F while it is on. */
+  addressEntries() {
+    return this.#on ? [[ADDRESS_PARAM, String(Number(this.#factor.toFixed(3)))]] : [];
   }
 
   /** The case on screen: its /solve answer and the parameters it was asked with. */

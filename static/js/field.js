@@ -39,6 +39,9 @@ function cssColour(name) {
   return getComputedStyle(document.documentElement).getPropertyValue(name).trim();
 }
 
+/** The address's parameter for the toggle: field=1 while the field is shown. */
+const ADDRESS_PARAM = "field";
+
 export class TimeField {
   #charts;
   #live;
@@ -53,16 +56,30 @@ export class TimeField {
    * @param {object} elements  { toggle, legend, regions, scaleTop, readout, status }: the toggle,
    *                          what shows with the field, what shows without it, and its texts
    * @param {object} sliders  { x: [min, max], v: [min, max] }, the sliders' ranges
+   * @param {function} onAddress  called when what the address should hold has changed
    */
-  constructor(charts, elements, sliders) {
+  constructor(charts, elements, sliders, onAddress = () => {}) {
     this.#charts = charts;
     this.elements = elements;
     this.sliders = sliders;
     this.#live = new LatestOnly(fetchField, (field) => this.#show(field), (error) => this.#fail(error));
-    elements.toggle.addEventListener("change", () => this.#setOn(elements.toggle.checked));
+    elements.toggle.addEventListener("change", () => {
+      this.#setOn(elements.toggle.checked);
+      onAddress();
+    });
     window.matchMedia("(prefers-color-scheme: dark)").addEventListener("change", () => {
       if (this.#field) this.#paintImage();
     });
+  }
+
+  /** Restores the toggle from the address: field=1 turns the field on. */
+  readAddress(search) {
+    if (search.get(ADDRESS_PARAM) === "1") this.#setOn(true);
+  }
+
+  /** What the address bar should hold for the field: field=1 while it is shown. */
+  addressEntries() {
+    return this.#on ? [[ADDRESS_PARAM, "1"]] : [];
   }
 
   /** The case on screen ({ name: text }, as the API was asked); the view has been laid out. */

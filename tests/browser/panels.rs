@@ -93,3 +93,85 @@ async fn with_the_field_and_the_compare_panel_open_the_page_has_no_serious_axe_f
     })
     .await;
 }
+
+/// The field and the Other criteria panel are part of the address, like the start: a link
+/// with `field=1&compare=F` opens both, the compare panel at F times the minimum time, and
+/// turning them or moving the duration rewrites the link a teacher would copy.
+#[tokio::test(flavor = "multi_thread", worker_threads = 2)]
+async fn the_field_and_the_compare_panel_are_kept_in_the_address() {
+    with_page(|page| async move {
+        let search = |page: &Page| {
+            let page = page.clone();
+            async move {
+                execute(&page, "return window.location.search;", vec![])
+                    .await
+                    .as_str()
+                    .unwrap_or_default()
+                    .to_owned()
+            }
+        };
+        open(&page, "/?x0=8&v0=2&u_max=3&field=1&compare=2").await;
+        wait_for(
+            &page,
+            "both panels on, from the address",
+            "document.getElementById('field-toggle').checked \
+             && document.getElementById('compare-toggle').checked \
+             && document.querySelector('[data-field-top]').textContent.endsWith(' s') \
+             && document.querySelectorAll('#compare-table tbody tr').length === 3",
+        )
+        .await;
+        // The duration asked for is twice the minimum time, to the slider's own precision.
+        let answer: Value = page.api_json("/solve?x0=8&v0=2&u_max=3").await;
+        let t_min = answer["t_final"].as_f64().expect("t_final");
+        let duration = execute(
+            &page,
+            "return Number(document.querySelector('input[name=\"duration\"]').value);",
+            vec![],
+        )
+        .await
+        .as_f64()
+        .unwrap_or(f64::NAN);
+        assert!(
+            (duration - 2.0 * t_min).abs() <= 1e-9 * t_min,
+            "duration {duration} for 2 x {t_min}"
+        );
+        wait_for(
+            &page,
+            "the address with both panels",
+            "new URLSearchParams(window.location.search).get('field') === '1' \
+             && new URLSearchParams(window.location.search).get('compare') === '2'",
+        )
+        .await;
+
+        // Moving the duration to the minimum time writes compare=1; the field off drops field.
+        execute(
+            &page,
+            "const s = document.querySelector('input[name=\"duration\"]'); s.value = s.min; \
+             s.dispatchEvent(new Event('input', { bubbles: true })); \
+             document.getElementById('field-toggle').click();",
+            vec![],
+        )
+        .await;
+        wait_for(
+            &page,
+            "the address after the changes",
+            "new URLSearchParams(window.location.search).get('compare') === '1' \
+             && !new URLSearchParams(window.location.search).has('field')",
+        )
+        .await;
+        let written = search(&page).await;
+        assert!(written.contains("x0=8"), "the start stays in {written}");
+
+        // A factor out of range still opens the panel, at its first place (1.5 x).
+        open(&page, "/?x0=8&v0=2&u_max=3&compare=7").await;
+        wait_for(
+            &page,
+            "the panel at its first place",
+            "document.getElementById('compare-toggle').checked \
+             && new URLSearchParams(window.location.search).get('compare') === '1.5'",
+        )
+        .await;
+        assert!(!search(&page).await.contains("field="));
+    })
+    .await;
+}
