@@ -36,6 +36,17 @@ const STEPS = 200;
 /** The address's parameter: compare=F, the panel on at F times the minimum time. */
 const ADDRESS_PARAM = "compare";
 
+/**
+ * What of the case /compare does not take, in words, or "" if it takes it all: a speed limit
+ * (v_max, v_min), or a target that moves (v_target other than 0).
+ */
+function unsupportedBy(params) {
+  const set = (name) => name in params && String(params[name]).trim() !== "";
+  if (set("v_max") || set("v_min")) return "a speed limit (v_max)";
+  if (set("v_target") && Number(params.v_target) !== 0) return "a target that moves (v_target ≠ 0)";
+  return "";
+}
+
 const percent = (part, whole) => `${Math.round((100 * part) / whole)} %`;
 
 export class Compare {
@@ -46,6 +57,7 @@ export class Compare {
   #solution = null;
   #params = null;
   #factor = FIRST_FACTOR;
+  #blocked = false;
 
   /**
    * @param {Element} panel  the panel's section
@@ -113,6 +125,12 @@ export class Compare {
   #request() {
     const solution = this.#solution;
     if (!solution || !this.#params) return;
+    const unsupported = unsupportedBy(this.#params);
+    if (unsupported) {
+      this.#unavailable(`The other criteria are compared for a target at rest with no speed limit; this case has ${unsupported}. Take it out under Options to compare the three.`);
+      return;
+    }
+    this.#blocked = false;
     const t = solution.t_final;
     if (!(t > 0)) {
       this.#fail(null, "The start is already at rest on the target: there is no move to compare.");
@@ -135,9 +153,10 @@ export class Compare {
   }
 
   #show(answer) {
-    if (!this.#on) return;
+    // An answer for an earlier case that arrives after one /compare does not take is dropped.
+    if (!this.#on || this.#blocked) return;
     this.status.textContent = "";
-    this.body.classList.remove("is-stale");
+    this.body.classList.remove("is-stale", "is-unavailable");
     this.#showDuration(answer.duration, answer.t_min);
     const schedules = SCHEDULES.map((s) => ({ ...s, ...answer.schedules[s.key] }));
     this.#chart.setIdeal({
@@ -151,6 +170,7 @@ export class Compare {
   }
 
   #fillTable(schedules) {
+    const labels = [...this.table.tHead.rows[0].cells].slice(1).map((cell) => cell.textContent.replace(/\s+/g, " ").trim());
     const least = Object.fromEntries(COLUMNS.map(([key]) => [key, Math.min(...schedules.map((s) => s[key]))]));
     const rows = schedules.map((s) => {
       const row = document.createElement("tr");
@@ -162,9 +182,10 @@ export class Compare {
       swatch.setAttribute("aria-hidden", "true");
       head.append(swatch, ` ${s.name}`);
       row.append(head);
-      for (const [key, unit] of COLUMNS) {
+      for (const [index, [key, unit]] of COLUMNS.entries()) {
         const cell = document.createElement("td");
         cell.dataset.value = key;
+        cell.dataset.label = labels[index];
         cell.textContent = quantity(s[key], unit);
         // The least of the three (equal to three decimals counts as equal).
         if (fixed3(s[key]) === fixed3(least[key])) cell.classList.add("is-least");
@@ -196,7 +217,15 @@ export class Compare {
     this.sentence.replaceChildren(richText(parts.join(" ")));
   }
 
+  /** A case /compare does not take: say why in the panel, and show no stale chart or table. */
+  #unavailable(text) {
+    this.#blocked = true;
+    this.body.classList.add("is-unavailable");
+    this.status.textContent = text;
+  }
+
   #fail(error, text) {
+    this.body.classList.remove("is-unavailable");
     this.body.classList.add("is-stale");
     const detail = text ?? (error instanceof ApiError ? error.detail : "The comparison could not be computed.");
     this.status.textContent = text ? detail : `No comparison for this case: ${detail}`;

@@ -38,9 +38,9 @@ export function tick(value, step) {
   return text.replace("-", MINUS);
 }
 
-/** Symbols written the way the page's HTML writes them: u_max, t_switch, t_final, t_settle as a
- *  letter with a subscript, and likewise x0 and v0. Nothing else in the text changes. */
-const SYMBOL = /\b([a-z])_(max|switch|final|settle)\b|\b([xv])0\b/g;
+/** Symbols written the way the page's HTML writes them: u_max, u_min, t_switch, t_final, t_settle
+ *  as a letter with a subscript, and likewise x0 and v0. Nothing else in the text changes. */
+const SYMBOL = /\b([a-z])_(max|min|switch|final|settle)\b|\b([xv])0\b/g;
 
 /** `text` as a fragment of text nodes and <var>/<sub> elements, to append where textContent
  *  would show the plain names. */

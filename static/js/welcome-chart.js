@@ -6,6 +6,7 @@
 // ScalingChart.setIdeal({ u, t, at, twice }):
 //   u, t    columns: the bounds asked (ascending) and the minimum time at each, from the API
 //   at      { u, t }: the current bound and its time; twice { u, t }: twice the bound, or null
+//   marks   false to draw the curve without the marks and their labels (a start at the target)
 // The dotted line is t(at)·at.u/u, the time if it fell in proportion to the push: a picture of
 // the misconception, drawn from the API's one number at the current bound.
 
@@ -74,7 +75,7 @@ export class ScalingChart extends CanvasChart {
     context.stroke();
     context.restore();
 
-    const marks = [[at, "now"], ...(twice ? [[twice, "2×"]] : [])];
+    const marks = this.ideal.marks === false ? [] : [[at, "now"], ...(twice ? [[twice, "2×"]] : [])];
     for (const [point, name] of marks) {
       const x = sx(point.u);
       const y = sy(point.t);

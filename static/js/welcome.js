@@ -61,13 +61,19 @@ export class Welcome {
     }
     const twice = solved.has(AT + PER_DOUBLING) ? { u: items[AT + PER_DOUBLING].u_max, t: solved.get(AT + PER_DOUBLING) } : null;
     const indices = [...solved.keys()].sort((a, b) => a - b);
-    this.#chart.setIdeal({ u: indices.map((i) => items[i].u_max), t: indices.map((i) => solved.get(i)), at, twice });
+    // At rest on the target every time is 0: no marks to label (they would print on each other).
+    const marked = at.t > 0;
+    this.#chart.setIdeal({ u: indices.map((i) => items[i].u_max), t: indices.map((i) => solved.get(i)), at, twice: marked ? twice : null, marks: marked });
     this.#paint();
 
     let sentence;
     if (at.t === 0) sentence = "The start is already at rest on the target: t_final is 0 whatever u_max is.";
     else if (!twice) sentence = `At u_max ${short(at.u)} m/s², t_final is ${fixed3(at.t)} s.`;
-    else {
+    else if ("u_min" in items[AT]) {
+      // Both bounds are scaled: say so, since the simulator's u_max slider moves u_max alone.
+      const lower = (item) => short(item.u_min);
+      sentence = `Doubling both bounds (u_max from ${short(at.u)} to ${short(twice.u)} m/s², u_min from ${lower(items[AT])} to ${lower(items[AT + PER_DOUBLING])} m/s²) takes t_final from ${fixed3(at.t)} s to ${fixed3(twice.t)} s: ×${(twice.t / at.t).toFixed(2)}, not ×0.5.`;
+    } else {
       sentence = `Doubling u_max from ${short(at.u)} to ${short(twice.u)} m/s² takes t_final from ${fixed3(at.t)} s to ${fixed3(twice.t)} s: ×${(twice.t / at.t).toFixed(2)}, not ×0.5.`;
     }
     this.text.replaceChildren(richText(sentence));

@@ -141,15 +141,94 @@ async fn the_compare_panel_shows_what_compare_answers_from_the_minimum_time_to_t
         assert_eq!(rows["min_fuel"], rows["time_optimal"], "{rows}");
         assert_eq!(rows["min_energy"], rows["time_optimal"], "{rows}");
 
-        // A case /compare does not take: its message, naming the parameter.
-        open(&page, "/?x0=0&v0=0&u_max=1.5&x_target=12&v_max=2").await;
-        execute(&page, "document.querySelector('#compare-toggle').click();", vec![]).await;
-        wait_for(
+        // A case /compare does not take (the API would answer 422): the panel says why in the
+        // student's terms, naming the option, asks nothing, and shows no chart or table of
+        // another case.
+        for (path, what) in [
+            ("/?x0=0&v0=0&u_max=1.5&x_target=12&v_max=2", "v_max"),
+            ("/?x0=8&v0=2&u_max=3&v_target=1", "v_target"),
+        ] {
+            open(&page, path).await;
+            execute(&page, "document.querySelector('#compare-toggle').click();", vec![]).await;
+            wait_for(
+                &page,
+                "the reason",
+                &format!(
+                    "document.querySelector('#compare-status').textContent.includes({})",
+                    json!(what)
+                ),
+            )
+            .await;
+            let shown = execute(
+                &page,
+                "return ['canvas[data-chart=\"compare\"]', '#compare-table', 'input[name=\"duration\"]']                    .map((s) => document.querySelector(s).getClientRects().length > 0);",
+                vec![],
+            )
+            .await;
+            assert_eq!(shown, json!([false, false, false]), "{path}: chart, table, slider");
+            let asked = execute(
+                &page,
+                "return performance.getEntriesByType('resource')                    .filter((e) => new URL(e.name).pathname === '/compare').length;",
+                vec![],
+            )
+            .await;
+            assert_eq!(asked, json!(0), "{path}: /compare was asked");
+        }
+
+        // Taking the option out brings the comparison back.
+        execute(
             &page,
-            "the API's message",
-            "document.querySelector('#compare-status').textContent.includes('v_max')",
+            "const box = document.querySelector('#v_target-number'); box.value = ''; \
+             box.dispatchEvent(new Event('input', { bubbles: true })); \
+             box.dispatchEvent(new Event('change', { bubbles: true }));",
+            vec![],
         )
         .await;
+        wait_for(
+            &page,
+            "the comparison without v_target",
+            "document.querySelectorAll('#compare-table tbody tr').length === 3 \
+             && document.querySelector('#compare-status').textContent === '' \
+             && document.querySelector('#compare-table').getClientRects().length > 0",
+        )
+        .await;
+    })
+    .await;
+}
+
+/// On a phone the table is a block per schedule, each value with its label: nothing in the
+/// panel scrolls sideways, and the caption is whole.
+#[tokio::test(flavor = "multi_thread", worker_threads = 2)]
+async fn on_a_phone_the_comparison_table_fits_the_screen() {
+    with_page(|page| async move {
+        crate::axe::set_viewport(&page, 390, 844, true).await;
+        open(&page, "/?x0=8&v0=2&u_max=3&compare=2").await;
+        wait_for(
+            &page,
+            "the table",
+            "document.querySelectorAll('#compare-table tbody tr').length === 3",
+        )
+        .await;
+        let fit = execute(
+            &page,
+            "const box = document.querySelector('.table-scroll'); \
+             const caption = document.querySelector('#compare-table caption'); \
+             const cells = [...document.querySelectorAll('#compare-table td')]; \
+             return { sideways: box.scrollWidth - box.clientWidth, \
+                      caption: caption.getBoundingClientRect().right - box.getBoundingClientRect().right, \
+                      labels: cells.map((c) => getComputedStyle(c, '::before').content) };",
+            vec![],
+        )
+        .await;
+        assert!(fit["sideways"].as_f64() <= Some(0.0), "{fit}");
+        assert!(fit["caption"].as_f64() <= Some(0.5), "{fit}");
+        let labels = fit["labels"].as_array().cloned().unwrap_or_default();
+        assert_eq!(labels.len(), 12, "{fit}");
+        assert!(
+            labels.iter().all(|label| label.as_str().is_some_and(|l| l.len() > 4)),
+            "every value carries its label: {fit}"
+        );
+        crate::page::save_region(&page, "#compare", "#compare", "compare-phone-table.png").await;
     })
     .await;
 }

@@ -126,3 +126,34 @@ async fn in_the_jerk_model_the_welcome_shows_the_default_start() {
     })
     .await;
 }
+
+/// With u_min set the curve scales both bounds, and the sentence says so with both bounds'
+/// numbers (the simulator's u_max slider moves u_max alone, so "doubling u_max" would be
+/// another problem): the times are /solve's at (u_max, u_min) and twice both.
+#[tokio::test(flavor = "multi_thread", worker_threads = 2)]
+async fn with_u_min_set_the_welcome_says_both_bounds_are_doubled() {
+    with_page(|page| async move {
+        open(&page, "/?x0=8&v0=2&u_max=3&u_min=-1").await;
+        let (t1, t2) = (
+            t_final(&page, "x0=8&v0=2&u_max=3&u_min=-1").await,
+            t_final(&page, "x0=8&v0=2&u_max=6&u_min=-2").await,
+        );
+        let expected = format!(
+            "Doubling both bounds (umax from 3 to 6 m/s², umin from −1 to −2 m/s²) takes tfinal \
+             from {} s to {} s: ×{:.2}, not ×0.5.",
+            fixed3(t1),
+            fixed3(t2),
+            t2 / t1
+        );
+        wait_for(
+            &page,
+            "the sentence with both bounds",
+            &format!(
+                "document.querySelector('[data-welcome-text]').textContent === {}",
+                json!(expected)
+            ),
+        )
+        .await;
+    })
+    .await;
+}
