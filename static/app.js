@@ -645,10 +645,6 @@ if (new URLSearchParams(window.location.search).get("model") !== "jerk") {
   for (const panel of [field, compare, realWorld]) panel.readAddress(search);
   request();
   settled();
-} else {
-  // The welcome above the model's section is the double integrator's lesson: it shows
-  // the default start's figures rather than waiting for a case that never comes.
-  welcome.update(paramsOf(state));
 }
 fillExamples();
 if (reducedMotion.matches) $(".chart-sub").textContent = "position x across, velocity v up; press Play to animate";

@@ -5,6 +5,9 @@
 // app.js, in the order the two ran as separate script tags.
 
 const jerk = new URLSearchParams(window.location.search).get("model") === "jerk";
+// Set before the first paint, so that what belongs to the double integrator's simulator (the
+// welcome's chart) is hidden by styles.css from the start rather than once the modules run.
+if (jerk) document.documentElement.dataset.model = "jerk";
 let started = false;
 
 function start() {

@@ -339,6 +339,18 @@ function start() {
   if (simulator) simulator.replaceWith(section);
   else document.querySelector("main")?.prepend(section);
   new JerkPage(section);
+  // "How to use this page" describes the double integrator's simulator: say this model's.
+  const steps = document.querySelector("#how-to .steps");
+  if (steps) steps.innerHTML = HOW_TO_HTML;
 }
+
+/** The steps of "How to use this page" for this model. */
+const HOW_TO_HTML = `
+  <li><strong>Set the start.</strong> Type <var>x</var><sub>0</sub> (position, m), <var>v</var><sub>0</sub> (velocity, m/s) and, if the move starts while already accelerating, <var>a</var><sub>0</sub> (m/s²; empty for 0). The target is at rest at <var>x</var><sub>target</sub> (empty for 0).</li>
+  <li><strong>Set the bounds.</strong> <var>j</var><sub>max</sub> (m/s³) is how fast the acceleration may change: the one bound every move needs. <var>a</var><sub>max</sub> and <var>v</var><sub>max</sub> are optional limits on the acceleration and the speed, as on a lift; leave one empty for none. A start beyond a limit is braked back to it first.</li>
+  <li><strong>Read the answer.</strong> The time to rest at the target, the number of jerk switches and the sign of the jerk on each piece (+, − or 0 while a limit holds). Beside it, bang-bang for the same move with <var>u</var><sub>max</sub> = <var>a</var><sub>max</sub>, and the difference: the price of smoothness in seconds.</li>
+  <li><strong>Read the charts.</strong> Position, velocity, acceleration and jerk over time, every switch marked, and the (<var>v</var>, <var>a</var>) plane, where each piece is a parabola and the dots are the switches.</li>
+  <li><strong>Share or bookmark it.</strong> The address bar holds the case, for example <a href="/?model=jerk&amp;x0=8&amp;v0=0&amp;j_max=3"><code>/?model=jerk&amp;x0=8&amp;v0=0&amp;j_max=3</code></a>.</li>
+  <li><strong>Go back to the double integrator.</strong> The model switch just above this explanation (“Model: …”) leads to the page's first model, with its sliders, phase plane and panels.</li>`;
 
 start();

@@ -104,6 +104,19 @@ async fn the_jerk_model_shows_the_s_curve_and_the_price_of_smoothness_from_the_a
             .filter(|entry| entry["level"] == json!("SEVERE"))
             .collect();
         assert_eq!(errors, Vec::<Value>::new(), "console errors");
+        // "How to use this page" is this model's: its bounds, not the simulator's sliders.
+        let how_to = execute(
+            &page,
+            "return document.querySelector('#how-to .steps').textContent;",
+            vec![],
+        )
+        .await;
+        let how_to = how_to.as_str().unwrap_or_default();
+        assert!(
+            how_to.contains("jmax") && how_to.contains("price of smoothness"),
+            "{how_to}"
+        );
+        assert!(!how_to.contains("Drag x0"), "{how_to}");
         // Without the model in the address, the double integrator is the page, with a switch.
         page.client
             .goto(&page.url("/"))
@@ -116,6 +129,16 @@ async fn the_jerk_model_shows_the_s_curve_and_the_price_of_smoothness_from_the_a
              && document.querySelector('.model-switch a[href=\"/?model=jerk\"]') !== null",
         )
         .await;
+        let how_to = execute(
+            &page,
+            "return document.querySelector('#how-to .steps').textContent;",
+            vec![],
+        )
+        .await;
+        assert!(
+            how_to.as_str().is_some_and(|text| text.contains("Drag x0")),
+            "{how_to}"
+        );
     })
     .await;
 }

@@ -89,40 +89,35 @@ async fn the_welcome_chart_shows_that_doubling_u_max_does_not_halve_the_time() {
     .await;
 }
 
-/// In the jerk model the double integrator's simulator is gone, but the welcome above it
-/// still teaches its lesson: for the default start, not a "waiting" placeholder forever.
+/// In the jerk model the double integrator's simulator is gone, and with it the start the
+/// welcome's chart is about: the chart is not shown (not a "waiting" placeholder forever), and
+/// its batch is not asked.
 #[tokio::test(flavor = "multi_thread", worker_threads = 2)]
-async fn in_the_jerk_model_the_welcome_shows_the_default_start() {
+async fn in_the_jerk_model_the_welcome_chart_is_not_shown() {
     with_page(|page| async move {
         page.client
             .goto(&page.url("/?model=jerk"))
             .await
             .expect("the jerk model's page");
-        let (t3, t6) = (
-            t_final(&page, "x0=8&v0=2&u_max=3").await,
-            t_final(&page, "x0=8&v0=2&u_max=6").await,
-        );
-        let expected = format!(
-            "Doubling umax from 3 to 6 m/s² takes tfinal from {} s to {} s: ×{:.2}, not ×0.5.",
-            fixed3(t3),
-            fixed3(t6),
-            t6 / t3
-        );
         wait_for(
             &page,
-            "the welcome sentence in the jerk model",
-            &format!(
-                "document.querySelector('[data-welcome-text]').textContent === {}",
-                json!(expected)
-            ),
+            "the jerk model's first answer",
+            "document.documentElement.dataset.model === 'jerk' \
+             && Number(document.documentElement.dataset.renderCount || 0) > 0",
         )
         .await;
-        let ink = crate::page::ink_fraction(&page, "welcome").await;
-        assert!(
-            ink > 0.02,
-            "the welcome chart is nearly empty ({ink}): {}",
-            welcome_text(&page).await
+        let shown = execute(
+            &page,
+            "return document.querySelector('#welcome').getClientRects().length;",
+            vec![],
+        )
+        .await;
+        assert_eq!(
+            shown,
+            json!(0),
+            "the welcome chart is on screen in the jerk model"
         );
+        assert_eq!(requests_to(&page, "/solve/batch").await, 0);
     })
     .await;
 }
