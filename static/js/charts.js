@@ -419,7 +419,9 @@ export class PhasePlaneChart extends CanvasChart {
     // does not cover everything to draw (or is degenerate) does the view get padding.
     const curveV = curveBox.y;
     const curveCovers = curveV[1] - curveV[0] > 1e-12 && curveV[0] <= allV[0] && curveV[1] >= allV[1];
-    const vRange = curveCovers ? curveV : pad(allV, 0.12);
+    // With a velocity limit the curve ends in coast lines at the limits: padded, so that a coast
+    // (and a start on it) is not drawn on the frame.
+    const vRange = curveCovers && limits.length === 0 ? curveV : pad(allV, 0.12);
     const xRange = pad(extent([arcBox.x, curveBox.x, path.x, ...this.overlays.map((o) => o.x), [0, target[0]]]), 0.07);
     // While a marker is dragged the view holds still (ChartSet.freezeView), so the plane does
     // not slide under the pointer.
@@ -453,8 +455,25 @@ export class PhasePlaneChart extends CanvasChart {
       context.fillStyle = fill;
       context.fill();
     };
+    // Beyond a velocity limit the state is first braked back to it, whichever side of the curve
+    // it is on: the lower bound above v_max, the upper one below v_min. The two regions are
+    // clipped to between the limits and the bands beyond them take those colours.
+    const limits = this.ideal.limits;
+    const [high, low] = limits && limits.length === 2 ? [sy(limits[1]), sy(limits[0])] : [top, bottom];
+    context.save();
+    context.beginPath();
+    context.rect(left, Math.max(top, high), right - left, Math.min(bottom, low) - Math.max(top, high));
+    context.clip();
     region(right, p["region-minus"]);
     region(left, p["region-plus"]);
+    context.restore();
+    const band = (from, to, fill) => {
+      if (to <= from) return;
+      context.fillStyle = fill;
+      context.fillRect(left, from, right - left, to - from);
+    };
+    band(top, Math.min(bottom, high), p["region-minus"]);
+    band(Math.max(top, low), bottom, p["region-plus"]);
   }
 
   /** The velocity limits, as thin lines across the plot with their names. */

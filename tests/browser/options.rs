@@ -227,3 +227,45 @@ async fn screenshots_of_the_general_presets_at_desktop_and_phone_width_in_light_
     })
     .await;
 }
+
+/// With a velocity limit the phase plane is padded beyond the limits (a coast is not drawn on
+/// its frame), and the bands beyond them are shaded as the solver acts there: above v_max the
+/// lower bound (braked back, whichever side of the curve), below v_min the upper one.
+#[tokio::test(flavor = "multi_thread", worker_threads = 2)]
+async fn beyond_a_velocity_limit_the_plane_is_shaded_by_the_brake() {
+    with_page(|page| async move {
+        open(
+            &page,
+            "/?x0=8&v0=2&u_max=3&u_min=-1&x_target=-3&v_max=2",
+        )
+        .await;
+        crate::page::pause(&page).await;
+        // Pixels of the phase plane at fractions of its view across and at velocities up, clear of
+        // the grid, the labels and the paths; and the view.
+        let probe = crate::page::execute_async(
+            &page,
+            "const done = arguments[0]; \
+             import('/app.js').then(({ charts }) => { \
+               const chart = charts.phaseCharts[0]; \
+               const [x0, x1] = chart.sx.domain, [v0, v1] = chart.sy.domain; \
+               const ctx = chart.canvas.getContext('2d'); \
+               const k = chart.canvas.width / chart.width; \
+               const at = (fx, v) => Array.from(ctx.getImageData( \
+                 Math.round(chart.sx(x0 + (x1 - x0) * fx) * k), Math.round(chart.sy(v) * k), 1, 1).data).join(); \
+               done({ view: [v0, v1], \
+                 aboveLeft: at(0.05, 2 + 0.8 * (v1 - 2)), minus: at(0.62, 1.27), \
+                 belowRight: at(0.97, -2 - 0.8 * (-2 - v0)), plus: at(0.04, -1.27) }); });",
+            vec![],
+        )
+        .await;
+        let view = &probe["view"];
+        assert!(
+            view[1].as_f64() > Some(2.05) && view[0].as_f64() < Some(-2.05),
+            "the view is padded beyond the limits: {probe}"
+        );
+        assert_ne!(probe["minus"], probe["plus"], "{probe}");
+        assert_eq!(probe["aboveLeft"], probe["minus"], "above v_max: {probe}");
+        assert_eq!(probe["belowRight"], probe["plus"], "below v_min: {probe}");
+    })
+    .await;
+}
