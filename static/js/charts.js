@@ -596,15 +596,26 @@ export class PhasePlaneChart extends CanvasChart {
     }
 
     // Region names, in the corners that always lie on their side of the curve; a name that
-    // would cover the start marker or its label is left out (the legend names the regions).
+    // would cover a marker or its label (the start, a switch, the target) is left out (the
+    // legend names the regions).
     context.save();
     context.font = this.font(this.compact ? 11 : 12, 600);
-    const clear = (text, left, top) => {
-      if (!start) return true;
-      const width = context.measureText(text).width;
+    const taken = [];
+    const labelWidth = (text) => context.measureText(text).width;
+    if (start) {
       const [startX, startY] = [sx(start[0]), sy(start[1])];
-      const startRight = startX + 10 + context.measureText("start").width;
-      return left > startRight + 4 || left + width < startX - 10 || top > startY + 10 || top + 14 < startY - 20;
+      taken.push([startX - 10, startY - 20, startX + 14 + labelWidth("start"), startY + 10]);
+    }
+    for (const point of switches) {
+      const [switchX, switchY] = [sx(point.x), sy(point.v)];
+      const toRight = switchX < (f.left + f.right) / 2;
+      const width = 11 + labelWidth("switch");
+      taken.push(toRight ? [switchX - 8, switchY - 9, switchX + width + 4, switchY + 9] : [switchX - width - 4, switchY - 9, switchX + 8, switchY + 9]);
+    }
+    taken.push([ox - 9, oy - 9, ox + 14 + labelWidth("target"), oy + 20]);
+    const clear = (text, left, top) => {
+      const [right, bottom] = [left + labelWidth(text), top + 14];
+      return taken.every(([l, t, r, b]) => left > r || right < l || top > b || bottom < t);
     };
     const upper = `u = ${signedControl(controls[0])}`;
     const lower = `u = ${signedControl(controls[1])}`;
