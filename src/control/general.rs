@@ -54,7 +54,7 @@
 //! in the second form above when v0 > 0 (resp. vT > 0), R² − v0² = −c·D_b and
 //! R² − vT² = −c·D_a exactly in algebra. A wrong case decision costs √|σ error|, which
 //! at that accuracy is a rounding unit of t_final. The braking arc's end is carried as
-//! a double-double ([`Dd`]) into the sums, so braking costs no accuracy. The last arc
+//! a double-double (`Dd`, a private pair of f64) into the sums, so braking costs no accuracy. The last arc
 //! ends exactly at the target, the braking arc exactly at the limit.
 //!
 //! # Degenerate cases

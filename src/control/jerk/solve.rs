@@ -77,8 +77,8 @@
 //!
 //! # Any start with the limits
 //!
-//! A start that is not at rest, with a limit, is solved by [the `limited`
-//! module](super::limited): braking back inside the limits first when the start is
+//! A start that is not at rest, with a limit, is solved by the `limited`
+//! module (`src/control/jerk/limited.rs`): braking back inside the limits first when the start is
 //! outside them (Ruckig's convention, documented there), then the fastest of the profile
 //! families that can be optimal, each verified by integration.
 
