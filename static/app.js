@@ -128,7 +128,10 @@ for (const name of START) {
 for (const name of OPTIONS) {
   const { min, max, unit, default: fallback, absent } = SPEC[name];
   const empty = absent ?? `${fallback}`;
-  $(`#${name}-number`).placeholder = absent ? absent.replace(/[;(].*$/, "").trim() : empty;
+  // What an empty box means, short enough for it ("−u_max"; "none" for "no velocity limit");
+  // the hint below says it in full.
+  const short = absent?.startsWith("no ") ? "none" : absent?.replace(/[;(].*$/, "").trim();
+  $(`#${name}-number`).placeholder = short ?? empty;
   $(`[data-hint-for="${name}"]`).replaceChildren(richText(`${SPEC[name].description} Empty: ${empty}. ${boundText(min)} to ${boundText(max)} ${unit}.`));
 }
 const optionsBox = $("#options");

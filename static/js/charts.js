@@ -577,6 +577,13 @@ export class PhasePlaneChart extends CanvasChart {
       this.label(context, "start", startX + 10, startY - 6, p["chart-title"]);
     }
 
+    // A switch's label that would run into the previous one (two switches close together, as
+    // at the ends of a short coast on a phone) is left out; the diamonds still mark both.
+    context.save();
+    context.font = this.font(this.compact ? 11 : 12, 600);
+    const switchLabelWidth = context.measureText("switch").width;
+    context.restore();
+    const switchLabels = [];
     for (const point of switches) {
       const switchX = sx(point.x);
       const switchY = sy(point.v);
@@ -592,6 +599,10 @@ export class PhasePlaneChart extends CanvasChart {
       context.strokeStyle = p["chart-bg"];
       context.stroke();
       const toRight = switchX < (f.left + f.right) / 2;
+      const box = toRight ? [switchX + 9, switchY - 8, switchX + 13 + switchLabelWidth, switchY + 8] : [switchX - 13 - switchLabelWidth, switchY - 8, switchX - 9, switchY + 8];
+      const meets = switchLabels.some(([l, t, r, b]) => box[0] < r + 4 && box[2] > l - 4 && box[1] < b && box[3] > t);
+      if (meets) continue;
+      switchLabels.push(box);
       this.label(context, "switch", switchX + (toRight ? 11 : -11), switchY, p["chart-title"], toRight ? "left" : "right", "middle");
     }
 
@@ -613,6 +624,11 @@ export class PhasePlaneChart extends CanvasChart {
       taken.push(toRight ? [switchX - 8, switchY - 9, switchX + width + 4, switchY + 9] : [switchX - width - 4, switchY - 9, switchX + 8, switchY + 9]);
     }
     taken.push([ox - 9, oy - 9, ox + 14 + labelWidth("target"), oy + 20]);
+    // The velocity limits' names, at the left end of their lines (paintLimits).
+    for (const [value, above] of (this.ideal.limits || []).map((v, i) => [v, i === 1])) {
+      const y = sy(value);
+      taken.push([f.left + 4, above ? y - 18 : y, f.left + 12 + labelWidth("v_max −00.000"), above ? y : y + 18]);
+    }
     const clear = (text, left, top) => {
       const [right, bottom] = [left + labelWidth(text), top + 14];
       return taken.every(([l, t, r, b]) => left > r || right < l || top > b || bottom < t);

@@ -38,12 +38,12 @@ const ADDRESS_PARAM = "compare";
 
 /**
  * What of the case /compare does not take, in words, or "" if it takes it all: a speed limit
- * (v_max, v_min), or a target that moves (v_target other than 0).
+ * (v_max, v_min), or an arrival velocity (v_target other than 0).
  */
 function unsupportedBy(params) {
   const set = (name) => name in params && String(params[name]).trim() !== "";
   if (set("v_max") || set("v_min")) return "a speed limit (v_max)";
-  if (set("v_target") && Number(params.v_target) !== 0) return "a target that moves (v_target ≠ 0)";
+  if (set("v_target") && Number(params.v_target) !== 0) return "an arrival velocity (v_target ≠ 0)";
   return "";
 }
 
@@ -127,7 +127,7 @@ export class Compare {
     if (!solution || !this.#params) return;
     const unsupported = unsupportedBy(this.#params);
     if (unsupported) {
-      this.#unavailable(`The other criteria are compared for a target at rest with no speed limit; this case has ${unsupported}. Take it out under Options to compare the three.`);
+      this.#unavailable(`The other criteria are compared for an arrival at rest with no speed limit; this case has ${unsupported}. Take it out under Options to compare the three.`);
       return;
     }
     this.#blocked = false;

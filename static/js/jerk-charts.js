@@ -111,14 +111,22 @@ export function spanOf(segmentSets, axis, extra = []) {
   return [lo - pad, hi + pad];
 }
 
-/** Round tick values: steps of 1, 2 or 5 times a power of ten. */
+/** Round tick values: steps of 1, 2 or 5 times a power of ten; at least three ticks, so that a
+ *  short chart still shows a value either side of 0. */
 function ticks([lo, hi], count) {
   const raw = (hi - lo) / Math.max(1, count);
   const power = 10 ** Math.floor(Math.log10(raw));
-  const step = [1, 2, 5, 10].map((m) => m * power).find((s) => s >= raw) || power * 10;
-  const values = [];
-  for (let v = Math.ceil(lo / step) * step; v <= hi + step * 1e-9; v += step) values.push(Math.abs(v) < step * 1e-9 ? 0 : v);
-  return { values, step };
+  const steps = [0.5, 1, 2, 5, 10].map((m) => m * power);
+  let index = steps.findIndex((s) => s >= raw);
+  if (index < 0) index = steps.length - 1;
+  const at = (step) => {
+    const values = [];
+    for (let v = Math.ceil(lo / step) * step; v <= hi + step * 1e-9; v += step) values.push(Math.abs(v) < step * 1e-9 ? 0 : v);
+    return { values, step };
+  };
+  let result = at(steps[index]);
+  while (result.values.length < 3 && index > 0) result = at(steps[--index]);
+  return result;
 }
 
 function label(value, step) {

@@ -104,6 +104,19 @@ async fn the_jerk_model_shows_the_s_curve_and_the_price_of_smoothness_from_the_a
             .filter(|entry| entry["level"] == json!("SEVERE"))
             .collect();
         assert_eq!(errors, Vec::<Value>::new(), "console errors");
+        // The page's opening paragraph is this model's.
+        let ledes = execute(
+            &page,
+            "return ['.lede-double-integrator', '.lede-jerk'] \
+               .map((s) => document.querySelector(s).getClientRects().length > 0);",
+            vec![],
+        )
+        .await;
+        assert_eq!(
+            ledes,
+            json!([false, true]),
+            "the lede shown in the jerk model"
+        );
         // "How to use this page" is this model's: its bounds, not the simulator's sliders.
         let how_to = execute(
             &page,

@@ -44,6 +44,16 @@ async fn the_options_are_closed_by_default_and_each_preset_of_the_general_proble
         open(&page, "/?x0=8&v0=2&u_max=3").await;
         let closed = execute(&page, "return !document.querySelector('#options').open;", vec![]).await;
         assert_eq!(closed, json!(true), "the Options disclosure starts closed");
+        // Each empty box shows what empty means, short enough to fit: a value where there is
+        // one, "none" for no velocity limit.
+        let placeholders = execute(
+            &page,
+            "return ['x_target', 'v_target', 'u_min', 'v_max', 'v_min'] \
+               .map((n) => document.getElementById(`${n}-number`).placeholder);",
+            vec![],
+        )
+        .await;
+        assert_eq!(placeholders, json!(["0", "0", "−u_max", "none", "−v_max"]));
 
         let general: Vec<_> = presets(&page)
             .await
