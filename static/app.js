@@ -620,13 +620,18 @@ async function fillExample(article) {
 
 function fillExamples() {
   const articles = $$("[data-example]");
-  Promise.allSettled(articles.map(fillExample)).then((outcomes) => {
-    const failed = outcomes.find((outcome) => outcome.status === "rejected");
-    if (failed) {
-      const detail = failed.reason instanceof ApiError ? failed.reason.detail : "unknown error";
-      $("#example-status").textContent = `The example values could not be computed: ${detail}`;
-    }
-  });
+  // The values are asked when the browser is idle; the buttons work at once.
+  whenIdle(() =>
+    Promise.allSettled(articles.map(fillExample)).then((outcomes) => {
+      const failed = outcomes.find((outcome) => outcome.status === "rejected");
+      if (failed) {
+        const detail = failed.reason instanceof ApiError ? failed.reason.detail : "unknown error";
+        $("#example-status").textContent = `The example values could not be computed: ${detail}`;
+      }
+      // For scripts and tests: every example's answer is in.
+      document.documentElement.dataset.examples = failed ? "failed" : "filled";
+    }),
+  );
   for (const button of $$("[data-load-example]")) {
     const article = $(`[data-example="${button.dataset.loadExample}"]`);
     button.addEventListener("click", () => {
@@ -640,6 +645,12 @@ for (const element of $$("[data-origin]")) element.textContent = window.location
 
 export { charts, player };
 
+/** Runs `work` when the browser is idle (within a second at most). */
+function whenIdle(work) {
+  if ("requestIdleCallback" in window) window.requestIdleCallback(() => work(), { timeout: 1000 });
+  else setTimeout(work, 200);
+}
+
 // ?model=jerk: js/jerk-page.js takes the simulator's place and the address bar.
 if (new URLSearchParams(window.location.search).get("model") !== "jerk") {
   readAddress();
@@ -647,7 +658,9 @@ if (new URLSearchParams(window.location.search).get("model") !== "jerk") {
   const search = new URLSearchParams(window.location.search);
   for (const panel of [field, compare, realWorld]) panel.readAddress(search);
   request();
-  settled();
+  // The welcome's batch and the worked examples' answers are asked once the first answer has
+  // been handled and the browser is idle, so that they do not lengthen the page's first tasks.
+  whenIdle(settled);
 }
 fillExamples();
 if (reducedMotion.matches) $(".chart-sub").textContent = "position x across, velocity v up; press Play to animate";

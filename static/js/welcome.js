@@ -28,6 +28,7 @@ export class Welcome {
   #key = "";
 
   constructor(figure) {
+    this.figure = figure;
     this.canvas = figure.querySelector("canvas");
     this.text = figure.querySelector("[data-welcome-text]");
     this.#chart = new ScalingChart(this.canvas);
@@ -77,6 +78,7 @@ export class Welcome {
       sentence = `Doubling u_max from ${short(at.u)} to ${short(twice.u)} m/s² takes t_final from ${fixed3(at.t)} s to ${fixed3(twice.t)} s: ×${(twice.t / at.t).toFixed(2)}, not ×0.5.`;
     }
     this.text.replaceChildren(richText(sentence));
+    this.figure.dataset.state = "shown";
     this.canvas.setAttribute("aria-label", `Minimum time against the control bound, from ${short(items[0].u_max)} to ${short(items[items.length - 1].u_max)} m/s², for this start. ${spoken(sentence)}`);
   }
 
@@ -84,5 +86,6 @@ export class Welcome {
     this.#key = "";
     const detail = error instanceof ApiError ? error.detail : "this case has no answer.";
     this.text.textContent = `The chart could not be drawn: ${detail}`;
+    this.figure.dataset.state = "failed";
   }
 }

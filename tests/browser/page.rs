@@ -109,6 +109,15 @@ pub async fn open(page: &Page, path: &str) {
          && document.querySelector('[data-result=\"t_final\"]').textContent.endsWith(' s')",
     )
     .await;
+    // On the main page, what it asks once idle (the welcome's batch, the worked examples) has been
+    // answered, so that a test counting requests from here counts only its own.
+    wait_for(
+        page,
+        "the welcome and the examples",
+        "!document.querySelector('#welcome') \
+         || (document.documentElement.dataset.examples && document.querySelector('#welcome').dataset.state)",
+    )
+    .await;
 }
 
 pub async fn result(page: &Page, key: &str) -> String {
