@@ -199,18 +199,8 @@ where
         return;
     }
 
-    let listener = tokio::net::TcpListener::bind("127.0.0.1:0")
-        .await
-        .expect("bind the application to a free port");
-    let addr = listener.local_addr().expect("local address");
-    let (stop, stopped) = tokio::sync::oneshot::channel::<()>();
-    let server = tokio::spawn(bangbang::server::serve(
-        listener,
-        bangbang::http::app(bangbang::http::Config::default()),
-        async {
-            let _ = stopped.await;
-        },
-    ));
+    let app = App::start().await;
+    let addr = app.addr;
 
     let http = reqwest::Client::builder()
         .timeout(Duration::from_secs(30))
@@ -239,12 +229,43 @@ where
     let outcome = tokio::spawn(body(page)).await;
     let _ = client.close().await;
     drop(driver);
-    let _ = stop.send(());
-    let _ = server.await;
+    app.stop().await;
     if let Err(error) = outcome {
         match error.try_into_panic() {
             Ok(panic) => std::panic::resume_unwind(panic),
             Err(error) => panic!("the test body did not finish: {error}"),
         }
+    }
+}
+
+/// The application with its default configuration, served on a free loopback port until
+/// [`App::stop`].
+pub struct App {
+    pub addr: std::net::SocketAddr,
+    stop: tokio::sync::oneshot::Sender<()>,
+    server: tokio::task::JoinHandle<std::io::Result<()>>,
+}
+
+impl App {
+    pub async fn start() -> App {
+        let listener = tokio::net::TcpListener::bind("127.0.0.1:0")
+            .await
+            .expect("bind the application to a free port");
+        let addr = listener.local_addr().expect("local address");
+        let (stop, stopped) = tokio::sync::oneshot::channel::<()>();
+        let server = tokio::spawn(bangbang::server::serve(
+            listener,
+            bangbang::http::app(bangbang::http::Config::default()),
+            async {
+                let _ = stopped.await;
+            },
+        ));
+        App { addr, stop, server }
+    }
+
+    /// Stops serving and waits for the server to finish.
+    pub async fn stop(self) {
+        let _ = self.stop.send(());
+        let _ = self.server.await;
     }
 }

@@ -32,18 +32,6 @@ async fn open_jerk(page: &Page, path: &str) {
     .await;
 }
 
-async fn shown(page: &Page, key: &str) -> String {
-    execute(
-        page,
-        "return document.querySelector(`[data-result=\"${arguments[0]}\"]`).textContent;",
-        vec![json!(key)],
-    )
-    .await
-    .as_str()
-    .unwrap_or_default()
-    .to_owned()
-}
-
 /// Waits until the page shows `answer` (a /jerk/solve body).
 async fn wait_for_answer(page: &Page, answer: &Value) {
     let t_final = format!("{} s", fixed3(answer["t_final"].as_f64().expect("t_final")));
@@ -73,10 +61,13 @@ async fn the_jerk_model_shows_the_s_curve_and_the_price_of_smoothness_from_the_a
         let price = answer["t_final"].as_f64().unwrap() - bang_bang["t_final"].as_f64().unwrap();
         assert!(price > 0.0, "smoothness costs time: {price}");
         assert_eq!(
-            shown(&page, "bang_bang_t_final").await,
+            crate::page::result(&page, "bang_bang_t_final").await,
             format!("{} s", fixed3(bang_bang["t_final"].as_f64().unwrap()))
         );
-        assert_eq!(shown(&page, "price").await, format!("+{} s", fixed3(price)));
+        assert_eq!(
+            crate::page::result(&page, "price").await,
+            format!("+{} s", fixed3(price))
+        );
         // The double integrator's simulator is not on the page; every chart has ink.
         let simulator = execute(
             &page,
@@ -196,7 +187,7 @@ async fn a_field_typed_in_updates_the_s_curve_live_and_its_permalink_restores_it
 async fn a_bad_field_gets_its_message_beside_it_and_the_last_move_stays() {
     with_page(|page| async move {
         open_jerk(&page, "/?model=jerk&x0=8&v0=0&j_max=3&a_max=2").await;
-        let t_final = shown(&page, "t_final").await;
+        let t_final = crate::page::result(&page, "t_final").await;
         let field = page
             .client
             .find(fantoccini::Locator::Css("input[name=\"j_max\"]"))
@@ -214,7 +205,7 @@ async fn a_bad_field_gets_its_message_beside_it_and_the_last_move_stays() {
         .await;
         assert!(message[0].as_str().unwrap_or_default().contains("greater than 0"), "{message}");
         assert_eq!(message[1], json!("true"));
-        assert_eq!(shown(&page, "t_final").await, t_final, "the last valid move stays");
+        assert_eq!(crate::page::result(&page, "t_final").await, t_final, "the last valid move stays");
         field.send_keys(",5").await.expect("type ,5");
         wait_for(
             &page,

@@ -54,18 +54,8 @@ async fn lighthouse_scores_100_for_accessibility_best_practices_and_seo_and_repo
     let Some(cli) = lighthouse_cli() else {
         return;
     };
-    let listener = tokio::net::TcpListener::bind("127.0.0.1:0")
-        .await
-        .expect("bind the application to a free port");
-    let addr = listener.local_addr().expect("local address");
-    let (stop, stopped) = tokio::sync::oneshot::channel::<()>();
-    let server = tokio::spawn(bangbang::server::serve(
-        listener,
-        bangbang::http::app(bangbang::http::Config::default()),
-        async {
-            let _ = stopped.await;
-        },
-    ));
+    let app = crate::harness::App::start().await;
+    let addr = app.addr;
 
     let scratch = std::env::temp_dir().join(format!("bangbang-lighthouse-{}", std::process::id()));
     std::fs::create_dir_all(&scratch).expect("a scratch directory");
@@ -89,8 +79,7 @@ async fn lighthouse_scores_100_for_accessibility_best_practices_and_seo_and_repo
         tokio::task::spawn_blocking(move || command),
     )
     .await;
-    let _ = stop.send(());
-    let _ = server.await;
+    app.stop().await;
     let output = output
         .expect("Lighthouse finishes within 4 minutes")
         .expect("the Lighthouse task")
