@@ -7,7 +7,9 @@
 //   t, u     the knots of the polyline, from schedulePath
 //   colour   a palette key ("c-plus"); dash a line dash ([] for solid)
 
-import { CanvasChart, niceTicks, polyline, scale } from "./charts.js";
+import { CanvasChart } from "./charts/base.js";
+import { polyline } from "./charts/draw.js";
+import { niceTicks, scale } from "./charts/scale.js";
 import { fixed3 } from "./format.js";
 
 /** The knots of u(t) of a schedule's arcs: each arc's start and end, jumps included. */

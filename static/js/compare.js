@@ -10,7 +10,7 @@
 // minimum time, so a new start keeps its place on the slider.
 
 import { ApiError, LatestOnly, fetchComparison } from "./api.js";
-import { mountChart } from "./charts.js";
+import { mountChart } from "./charts/base.js";
 import { ControlsChart, schedulePath } from "./compare-chart.js";
 import { fixed3, quantity, richText } from "./format.js";
 

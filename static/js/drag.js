@@ -17,7 +17,7 @@ const CLICK_SLOP_PX = 6;
 /** The target snaps to the axes (at rest, or at x = 0) within this distance. */
 const SNAP_PX = 8;
 
-/** The data value at pixel `pixel` of a linear scale (charts.js `scale`). */
+/** The data value at pixel `pixel` of a linear scale (charts/scale.js `scale`). */
 function invert(map, pixel) {
   const [d0, d1] = map.domain;
   const [r0, r1] = map.range;

@@ -10,7 +10,9 @@
 // The dotted line is t(at)·at.u/u, the time if it fell in proportion to the push: a picture of
 // the misconception, drawn from the API's one number at the current bound.
 
-import { CanvasChart, dot, extent, niceTicks, polyline, scale } from "./charts.js";
+import { CanvasChart } from "./charts/base.js";
+import { dot, polyline } from "./charts/draw.js";
+import { extent, niceTicks, scale } from "./charts/scale.js";
 import { fixed3 } from "./format.js";
 
 /** A bound as a short axis label: 0.75, 1.5, 3, 12, 48. */

@@ -7,7 +7,7 @@
 // With u_min set, it is scaled with u_max, so the curve is the problem with both bounds scaled.
 
 import { ApiError, LatestOnly, fetchBatch } from "./api.js";
-import { mountChart } from "./charts.js";
+import { mountChart } from "./charts/base.js";
 import { fixed3, richText } from "./format.js";
 import { ScalingChart } from "./welcome-chart.js";
 

@@ -1,0 +1,291 @@
+// charts/phase.js — the phase plane (data-chart="phase", and the phone's glance): x across,
+// v up, the switching curve and the two regions it bounds, the path's arcs coloured by their
+// control, the start, the switches and the target, velocity limits, overlays, the moving state.
+//
+// setIdeal({ path, curve, start, target, switches, controls, limits, t_final }) (see arcs.js
+// idealOf): path the arcs as columns { t, x, v, u }; curve the switching curve as segments
+// { x0, y0, cx, cy, x1, y1 } or null; start [x, v] or null; target [x, v]; switches [{ t, x, v }];
+// controls [u_lo, u_hi]; limits [v_min, v_max] or null.
+
+import { bounds, phaseSegments, stateAt } from "../arcs.js";
+import { fixed3, signedControl } from "../format.js";
+import { CanvasChart } from "./base.js";
+import { bezier, bezierOn, dot, polyline } from "./draw.js";
+import { controlColour, overlayColour } from "./palette.js";
+import { paintArcs } from "./phase-arcs.js";
+import { insetLayout, paintInset, paintInsetText } from "./phase-inset.js";
+import { interpolate } from "./sampled.js";
+import { extent, niceTicks, pad, scale } from "./scale.js";
+
+/** Phase plane: x across, v up, switching curve, shaded regions, arcs, markers, moving state. */
+export class PhasePlaneChart extends CanvasChart {
+  layout() {
+    if (!this.ideal) return;
+    const f = this.frame();
+    const { path, curve, target } = this.ideal;
+    this.arcs = phaseSegments(path);
+    const arcBox = bounds(this.arcs);
+    const curveBox = curve ? bounds(curve) : { x: [Infinity, -Infinity], y: [Infinity, -Infinity] };
+    const overlayV = extent(this.overlays.map((o) => o.v));
+    const limits = this.ideal.limits || [];
+    const allV = extent([[curveBox.y[0], curveBox.y[1], overlayV[0], overlayV[1], ...arcBox.y, ...path.v, target[1], ...limits]]);
+    // The view spans the switching curve's v range exactly, so both branches run from the bottom
+    // edge to the top edge and the shaded regions are bounded by the curve alone. Only if the curve
+    // does not cover everything to draw (or is degenerate) does the view get padding.
+    const curveV = curveBox.y;
+    const curveCovers = curveV[1] - curveV[0] > 1e-12 && curveV[0] <= allV[0] && curveV[1] >= allV[1];
+    // With a velocity limit the curve ends in coast lines at the limits: padded, so that a coast
+    // (and a start on it) is not drawn on the frame.
+    const vRange = curveCovers && limits.length === 0 ? curveV : pad(allV, 0.12);
+    const xRange = pad(extent([arcBox.x, curveBox.x, path.x, ...this.overlays.map((o) => o.x), [0, target[0]]]), 0.07);
+    // While a marker is dragged the view holds still (ChartSet.freezeView), so the plane does
+    // not slide under the pointer.
+    const view = this.frozenView || { x: xRange, v: vRange };
+    this.sx = scale(view.x, [f.left, f.right]);
+    this.sy = scale(view.v, [f.bottom, f.top]);
+  }
+
+  /** Shades the two sides of the switching curve: right of and above it the control is the
+   *  lower bound, left of and below it the upper one. The curve runs from its lower end to its
+   *  upper end; an end that is a coast line (horizontal, at a velocity limit) goes on to the
+   *  side it comes from, an end of a half-parabola to the edge above or below. */
+  paintRegions(context, sx, sy, top, bottom, left, right) {
+    const p = this.palette;
+    const { curve } = this.ideal;
+    if (!curve || curve.x0.length === 0) return;
+    const n = curve.x0.length;
+    const flat = (i) => curve.y0[i] === curve.y1[i];
+    const start = flat(0) ? [curve.x0[0] > curve.x1[0] ? right : left, sy(curve.y0[0])] : [sx(curve.x0[0]), bottom];
+    const end = flat(n - 1) ? [curve.x1[n - 1] > curve.x0[n - 1] ? right : left, sy(curve.y1[n - 1])] : [sx(curve.x1[n - 1]), top];
+    const region = (side, fill) => {
+      context.beginPath();
+      context.moveTo(start[0], start[1]);
+      bezierOn(context, curve, sx, sy);
+      context.lineTo(end[0], end[1]);
+      context.lineTo(end[0], top);
+      context.lineTo(side, top);
+      context.lineTo(side, bottom);
+      context.lineTo(start[0], bottom);
+      context.closePath();
+      context.fillStyle = fill;
+      context.fill();
+    };
+    // Beyond a velocity limit the state is first braked back to it, whichever side of the curve
+    // it is on: the lower bound above v_max, the upper one below v_min. The two regions are
+    // clipped to between the limits and the bands beyond them take those colours.
+    const limits = this.ideal.limits;
+    const [high, low] = limits && limits.length === 2 ? [sy(limits[1]), sy(limits[0])] : [top, bottom];
+    context.save();
+    context.beginPath();
+    context.rect(left, Math.max(top, high), right - left, Math.min(bottom, low) - Math.max(top, high));
+    context.clip();
+    region(right, p["region-minus"]);
+    region(left, p["region-plus"]);
+    context.restore();
+    const band = (from, to, fill) => {
+      if (to <= from) return;
+      context.fillStyle = fill;
+      context.fillRect(left, from, right - left, to - from);
+    };
+    band(top, Math.min(bottom, high), p["region-minus"]);
+    band(Math.max(top, low), bottom, p["region-plus"]);
+  }
+
+  /** The velocity limits, as thin lines across the plot with their names. */
+  paintLimits(context) {
+    const { limits } = this.ideal;
+    if (!limits) return;
+    const p = this.palette;
+    const f = this.frame();
+    context.save();
+    context.strokeStyle = p["c-switch"];
+    context.lineWidth = 1.25;
+    context.setLineDash([1.5, 3.5]);
+    for (const [value, name] of [[limits[1], "v_max"], [limits[0], "v_min"]]) {
+      const y = Math.round(this.sy(value)) + 0.5;
+      if (y < f.top || y > f.bottom) continue;
+      context.beginPath();
+      context.moveTo(f.left, y);
+      context.lineTo(f.right, y);
+      context.stroke();
+      this.label(context, `${name} ${fixed3(value)}`, f.left + 8, name === "v_max" ? y - 3 : y + 3, p["chart-text"], "left", name === "v_max" ? "bottom" : "top", 500);
+    }
+    context.restore();
+  }
+
+  paintStatic(context) {
+    const p = this.palette;
+    const f = this.frame();
+    const { sx, sy } = this;
+    const { curve, start, target, switches, controls } = this.ideal;
+    const xTicks = niceTicks(sx.domain[0], sx.domain[1], Math.max(3, Math.floor((f.right - f.left) / 80)));
+    const yTicks = niceTicks(sy.domain[0], sy.domain[1], Math.max(3, Math.floor((f.bottom - f.top) / 48)));
+
+    context.save();
+    this.clipToFrame(context);
+    // An underlay (the time-to-go field, field.js) shades the plane in place of the two regions.
+    if (this.underlay) this.underlay.paint(context, this);
+    else this.paintRegions(context, sx, sy, f.top - 50, f.bottom + 50, f.left - 50, f.right + 50);
+    context.restore();
+
+    this.paintAxes(context, sx, sy, xTicks, yTicks, "position x (m)", "velocity v (m/s)");
+
+    context.save();
+    this.clipToFrame(context);
+    context.strokeStyle = p["chart-axis"];
+    context.lineWidth = 1;
+    context.beginPath();
+    context.moveTo(Math.round(sx(0)) + 0.5, f.top);
+    context.lineTo(Math.round(sx(0)) + 0.5, f.bottom);
+    context.moveTo(f.left, Math.round(sy(0)) + 0.5);
+    context.lineTo(f.right, Math.round(sy(0)) + 0.5);
+    context.stroke();
+
+    if (curve) {
+      context.setLineDash([7, 5]);
+      context.lineWidth = 1.75;
+      context.strokeStyle = p["c-curve"];
+      bezier(context, curve, sx, sy);
+      context.stroke();
+      context.setLineDash([]);
+    }
+
+    this.paintLimits(context);
+    paintArcs(context, p, this.arcs, sx, sy, 3, true);
+
+    // Overlays go on top: dashed, so the ideal arc shows through the gaps where they coincide.
+    for (const overlay of this.overlays) {
+      if (!overlay.x || !overlay.v) continue;
+      context.setLineDash([6, 4]);
+      context.lineWidth = 2.5;
+      context.lineCap = "butt";
+      context.strokeStyle = overlayColour(p, overlay);
+      polyline(context, overlay.x, overlay.v, sx, sy);
+      context.stroke();
+      context.setLineDash([]);
+    }
+    context.restore();
+
+    // Markers: the target, the start, the switch points.
+    const ink = p["c-curve"];
+    const ox = sx(target[0]);
+    const oy = sy(target[1]);
+    context.lineWidth = 2;
+    context.strokeStyle = ink;
+    context.beginPath();
+    context.arc(ox, oy, 7, 0, Math.PI * 2);
+    context.stroke();
+    dot(context, ox, oy, 2.5, ink);
+    const atOrigin = target[0] === 0 && target[1] === 0;
+    this.label(context, atOrigin ? "origin" : "target", ox + 10, oy + 4, p["chart-title"], "left", "top");
+
+    if (start) {
+      const startX = sx(start[0]);
+      const startY = sy(start[1]);
+      context.lineWidth = 2.5;
+      context.beginPath();
+      context.arc(startX, startY, 6, 0, Math.PI * 2);
+      context.fillStyle = p["chart-bg"];
+      context.fill();
+      context.strokeStyle = ink;
+      context.stroke();
+      this.label(context, "start", startX + 10, startY - 6, p["chart-title"]);
+    }
+
+    // A switch's label that would run into the previous one (two switches close together, as
+    // at the ends of a short coast on a phone) is left out; the diamonds still mark both.
+    context.save();
+    context.font = this.font(this.compact ? 11 : 12, 600);
+    const switchLabelWidth = context.measureText("switch").width;
+    context.restore();
+    const switchLabels = [];
+    for (const point of switches) {
+      const switchX = sx(point.x);
+      const switchY = sy(point.v);
+      context.beginPath();
+      context.moveTo(switchX, switchY - 7);
+      context.lineTo(switchX + 7, switchY);
+      context.lineTo(switchX, switchY + 7);
+      context.lineTo(switchX - 7, switchY);
+      context.closePath();
+      context.fillStyle = ink;
+      context.fill();
+      context.lineWidth = 1.5;
+      context.strokeStyle = p["chart-bg"];
+      context.stroke();
+      const toRight = switchX < (f.left + f.right) / 2;
+      const box = toRight ? [switchX + 9, switchY - 8, switchX + 13 + switchLabelWidth, switchY + 8] : [switchX - 13 - switchLabelWidth, switchY - 8, switchX - 9, switchY + 8];
+      const meets = switchLabels.some(([l, t, r, b]) => box[0] < r + 4 && box[2] > l - 4 && box[1] < b && box[3] > t);
+      if (meets) continue;
+      switchLabels.push(box);
+      this.label(context, "switch", switchX + (toRight ? 11 : -11), switchY, p["chart-title"], toRight ? "left" : "right", "middle");
+    }
+
+    // Region names, in the corners that always lie on their side of the curve; a name that
+    // would cover a marker or its label (the start, a switch, the target) is left out (the
+    // legend names the regions).
+    context.save();
+    context.font = this.font(this.compact ? 11 : 12, 600);
+    const taken = [];
+    const labelWidth = (text) => context.measureText(text).width;
+    if (start) {
+      const [startX, startY] = [sx(start[0]), sy(start[1])];
+      taken.push([startX - 10, startY - 20, startX + 14 + labelWidth("start"), startY + 10]);
+    }
+    for (const point of switches) {
+      const [switchX, switchY] = [sx(point.x), sy(point.v)];
+      const toRight = switchX < (f.left + f.right) / 2;
+      const width = 11 + labelWidth("switch");
+      taken.push(toRight ? [switchX - 8, switchY - 9, switchX + width + 4, switchY + 9] : [switchX - width - 4, switchY - 9, switchX + 8, switchY + 9]);
+    }
+    taken.push([ox - 9, oy - 9, ox + 14 + labelWidth("target"), oy + 20]);
+    // The velocity limits' names, at the left end of their lines (paintLimits).
+    for (const [value, above] of (this.ideal.limits || []).map((v, i) => [v, i === 1])) {
+      const y = sy(value);
+      taken.push([f.left + 4, above ? y - 18 : y, f.left + 12 + labelWidth("v_max −00.000"), above ? y : y + 18]);
+    }
+    const clear = (text, left, top) => {
+      const [right, bottom] = [left + labelWidth(text), top + 14];
+      return taken.every(([l, t, r, b]) => left > r || right < l || top > b || bottom < t);
+    };
+    const upper = `u = ${signedControl(controls[0])}`;
+    const lower = `u = ${signedControl(controls[1])}`;
+    const upperWidth = context.measureText(upper).width;
+    const upperClear = clear(upper, f.right - 8 - upperWidth, f.top + 6);
+    const lowerClear = clear(lower, f.left + 8, f.bottom - 20);
+    context.restore();
+    if (upperClear) this.label(context, upper, f.right - 8, f.top + 6, p["c-minus"], "right", "top");
+    if (lowerClear) this.label(context, lower, f.left + 8, f.bottom - 6, p["c-plus"], "left", "bottom");
+
+    this.inset = insetLayout(this);
+    if (this.inset) paintInset(this, context, this.inset);
+  }
+
+  paintCursor(context, time) {
+    const p = this.palette;
+    const state = stateAt(this.ideal.path, time);
+    const px = this.sx(state.x);
+    const py = this.sy(state.v);
+    const colour = controlColour(p, state.u);
+    if (Number.isFinite(px) && Number.isFinite(py)) {
+      context.save();
+      context.globalAlpha = 0.22;
+      dot(context, px, py, 13, colour);
+      context.restore();
+      dot(context, px, py, 7, colour, p["c-marker-ring"], 2.5);
+    }
+    // The overlay's marker last, so it stays visible while it runs on top of the ideal one.
+    const inset = this.inset;
+    const inInset = (a, b) => inset && Math.abs(a - inset.tx) <= inset.halfX && Math.abs(b - inset.tv) <= inset.halfV;
+    if (inInset(state.x, state.v)) dot(context, inset.zx(state.x), inset.zy(state.v), 4.5, colour, p["c-marker-ring"], 1.5);
+    for (const overlay of this.overlays) {
+      if (!overlay.t || !overlay.x || !overlay.v) continue;
+      const ox = interpolate(overlay.t, overlay.x, time);
+      const ov = interpolate(overlay.t, overlay.v, time);
+      if (!Number.isFinite(ox) || !Number.isFinite(ov)) continue;
+      dot(context, this.sx(ox), this.sy(ov), 5.5, overlayColour(p, overlay), p["c-marker-ring"], 2);
+      if (inInset(ox, ov)) dot(context, inset.zx(ox), inset.zy(ov), 4.5, overlayColour(p, overlay), p["c-marker-ring"], 1.5);
+    }
+    if (inset) paintInsetText(this, context, inset);
+  }
+}
