@@ -2,17 +2,21 @@
 // with optional a_max and v_max, from /jerk/solve; and beside it the double integrator's
 // bang-bang answer for the same move from /solve, so the price of smoothness is in seconds.
 //
-// Without ?model=jerk in the address this module does nothing (index.html offers the switch).
-// With it, it takes the simulator's place (app.js leaves the page to it) and owns the
-// address bar. Like app.js it
+// js/boot.js calls mount(document) with ?model=jerk in the address (index.html offers the
+// switch): it takes the simulator's place (app.js leaves the page to it) and owns the address
+// bar. Like app.js it
 // computes no control: every number shown comes from an API answer, every curve from its arcs.
 
 import { ApiError, LatestOnly, fetchSolution } from "./api.js";
 import { fixed3, quantity } from "./format.js";
+import { mountChart } from "./charts/base.js";
+import { CurveChart } from "./charts/curve.js";
 import {
-  accelerationSegments, drawChart, jerkPalette, jerkSegments, phaseSegments, positionSegments,
-  spanOf, stepSegments, velocitySegments,
-} from "./jerk-charts.js";
+  accelerationSegments, jerkSegments, phaseSegments, positionSegments, spanOf, stepSegments,
+  velocitySegments,
+} from "./jerk-arcs.js";
+import { startValues } from "./page/start.js";
+import { checkTyped } from "./validate.js";
 import { OPERATIONS } from "/js/spec.js";
 
 const SPEC = OPERATIONS["jerk/solve"];
@@ -27,9 +31,8 @@ const FIELDS = [
   ["v_max", "Velocity limit <var>v</var><sub>max</sub>", false],
 ];
 const NAMES = FIELDS.map(([name]) => name);
-/** A lift-like move: 8 m to the target, every limit reached (seven segments). */
-const DEFAULTS = { x0: "8", v0: "0", a0: "", j_max: "3", x_target: "", a_max: "2", v_max: "2" };
-const DECIMAL = /^[+-]?(\d+\.?\d*|\.\d+)(e[+-]?\d+)?$/i;
+/** The start move: the table's examples (a lift-like move, every limit reached). */
+const DEFAULTS = startValues(SPEC, NAMES);
 const ADDRESS_INTERVAL_MS = 200;
 
 const isJerkModel = () => new URLSearchParams(window.location.search).get("model") === "jerk";
@@ -106,10 +109,10 @@ const SECTION_HTML = `
   </section>`;
 
 /** The model switch (in index.html, for the double integrator) turned round for this model. */
-function turnSwitch() {
-  const nav = document.querySelector("#model-switch");
+function turnSwitch(root) {
+  const nav = root.querySelector("#model-switch");
   if (nav) nav.innerHTML = `Model: <a href="/">double integrator</a> · <strong aria-current="page">jerk-limited (S-curve)</strong>`;
-  const simulatorLink = document.querySelector('.nav-list a[href="#simulator"]');
+  const simulatorLink = root.querySelector('.nav-list a[href="#simulator"]');
   if (simulatorLink) Object.assign(simulatorLink, { href: "#jerk", textContent: "S-curve" });
 }
 
@@ -142,9 +145,11 @@ class JerkPage {
       event.preventDefault();
       this.request();
     });
-    // Redraw on a new size or colour scheme only: the idle page asks for no frames.
-    new ResizeObserver(() => this.draw()).observe(section.querySelector(".jerk-charts"));
-    window.matchMedia("(prefers-color-scheme: dark)").addEventListener("change", () => this.draw());
+    // Repainted on a new answer, size or colour scheme only: the idle page asks for no frames.
+    this.charts = Object.fromEntries(Object.entries(this.canvases).map(([name, canvas]) => {
+      const chart = new CurveChart(canvas);
+      return [name, { chart, paint: mountChart(chart) }];
+    }));
     this.request();
   }
 
@@ -154,23 +159,7 @@ class JerkPage {
 
   /** What is wrong with each field, by the API's own table; empty when all are valid. */
   check(values) {
-    const problems = {};
-    for (const [name, , required] of FIELDS) {
-      const text = values[name];
-      const { min, max, unit } = SPEC[name];
-      if (text === "") {
-        if (required) problems[name] = `Enter ${name}, a number in ${unit}.`;
-      } else if (/^[+-]?\d*,\d+$/.test(text)) {
-        problems[name] = `“${text}” is not a number: use a point as the decimal separator, as in ${text.replace(",", ".")}.`;
-      } else if (!DECIMAL.test(text)) {
-        problems[name] = `“${text.slice(0, 24)}” is not a number. Enter ${name} in ${unit}.`;
-      } else {
-        const value = Number(text);
-        if (min > 0 && value <= 0) problems[name] = `${name} must be greater than 0, and “${text}” is not.`;
-        else if (!(value >= min && value <= max)) problems[name] = `${name} must be from ${min} to ${max} ${unit}; “${text}” is outside that range.`;
-      }
-    }
-    return problems;
+    return checkTyped(SPEC, values, NAMES, { examples: DEFAULTS });
   }
 
   showProblems(problems) {
@@ -272,75 +261,70 @@ class JerkPage {
     if (next !== `${window.location.pathname}${window.location.search}${window.location.hash}`) history.replaceState(history.state, "", next);
   }
 
+  /** Each chart takes columns and options; colours are palette keys. */
   draw() {
     const solution = this.solution;
     if (!solution) return;
-    const palette = jerkPalette();
     const arcs = solution.arcs;
     const tEnd = Math.max(solution.t_final, this.bangBang?.t_final ?? 0, 1e-9);
     const time = { domain: [0, tEnd * 1.02], title: "t (s)" };
     const atRest = arcs.length === 0;
     const restAt = (value) => ({ x0: [0], y0: [value], c1x: [tEnd / 3], c1y: [value], c2x: [(2 * tEnd) / 3], c2y: [value], x1: [tEnd], y1: [value] });
-    const charts = {
-      position: [atRest ? restAt(solution.x0) : positionSegments(arcs), palette["c-x"], "x (m)", [solution.x_target]],
-      velocity: [atRest ? restAt(0) : velocitySegments(arcs), palette["c-v"], "v (m/s)", [0]],
-      acceleration: [atRest ? restAt(0) : accelerationSegments(arcs), palette["c-plus"], "a (m/s²)", [0]],
-      jerk: [atRest ? restAt(0) : jerkSegments(arcs), palette["c-minus"], "j (m/s³)", [0, solution.j_max, -solution.j_max]],
+    const options = {};
+    const overTime = {
+      position: [atRest ? restAt(solution.x0) : positionSegments(arcs), "c-x", "x (m)", [solution.x_target]],
+      velocity: [atRest ? restAt(0) : velocitySegments(arcs), "c-v", "v (m/s)", [0]],
+      acceleration: [atRest ? restAt(0) : accelerationSegments(arcs), "c-plus", "a (m/s²)", [0]],
+      jerk: [atRest ? restAt(0) : jerkSegments(arcs), "c-minus", "j (m/s³)", [0, solution.j_max, -solution.j_max]],
     };
-    for (const [name, [segments, colour, title, extra]] of Object.entries(charts)) {
-      drawChart(this.canvases[name], {
-        series: [{ segments, colour }],
-        palette,
-        x: time,
-        y: { domain: spanOf([segments], "y", extra), title },
-      });
+    for (const [name, [segments, colour, title, extra]] of Object.entries(overTime)) {
+      options[name] = { series: [{ segments, colour }], x: time, y: { domain: spanOf([segments], "y", extra), title } };
     }
     // The phase view: the path through (v, a), its switches and its end at rest.
     const phase = phaseSegments(arcs);
-    const points = arcs.slice(1).map((arc) => ({ x: arc.v_start, y: arc.a_start, fill: palette["c-curve"], r: 4 }));
-    points.push({ x: solution.v0, y: solution.a0, ring: palette["c-curve"], fill: palette["chart-bg"], r: 5 });
-    points.push({ x: 0, y: 0, fill: palette["c-curve"], ring: palette["c-marker-ring"], r: 5 });
-    drawChart(this.canvases.phase, {
-      series: [{ segments: phase, colour: palette["c-plus"] }],
+    const points = arcs.slice(1).map((arc) => ({ x: arc.v_start, y: arc.a_start, fill: "c-curve", r: 4 }));
+    points.push({ x: solution.v0, y: solution.a0, ring: "c-curve", fill: "chart-bg", r: 5 });
+    points.push({ x: 0, y: 0, fill: "c-curve", ring: "c-marker-ring", r: 5 });
+    options.phase = {
+      series: [{ segments: phase, colour: "c-plus" }],
       points,
-      palette,
       x: { domain: spanOf([phase], "x", [0, solution.v0]), title: "v (m/s)" },
       y: { domain: spanOf([phase], "y", [0, solution.a0]), title: "a (m/s²)" },
-    });
+    };
     // The side-by-side: bang-bang's steps against the S-curve's ramps, on one time axis.
-    const scurve = atRest ? restAt(0) : accelerationSegments(arcs);
-    const series = [{ segments: scurve, colour: palette["c-plus"] }];
-    if (this.bangBang && this.bangBang.arcs.length > 0) series.unshift({ segments: stepSegments(this.bangBang.arcs), colour: palette["c-minus"], width: 2, dash: [6, 4] });
-    drawChart(this.canvases.compare, {
-      series,
-      palette,
-      x: time,
-      y: { domain: spanOf(series.map((s) => s.segments), "y", [0]), title: "a, u (m/s²)" },
-    });
+    const series = [{ segments: atRest ? restAt(0) : accelerationSegments(arcs), colour: "c-plus" }];
+    if (this.bangBang && this.bangBang.arcs.length > 0) series.unshift({ segments: stepSegments(this.bangBang.arcs), colour: "c-minus", width: 2, dash: [6, 4] });
+    options.compare = { series, x: time, y: { domain: spanOf(series.map((s) => s.segments), "y", [0]), title: "a, u (m/s²)" } };
+    for (const [name, { chart, paint }] of Object.entries(this.charts)) {
+      if (!options[name]) continue;
+      chart.setIdeal(options[name]);
+      paint();
+    }
     const root = document.documentElement;
     root.dataset.renderCount = String(Number(root.dataset.renderCount || 0) + 1);
   }
 }
 
-function start() {
+/** Composes the jerk model in the simulator's place (only with ?model=jerk in the address). */
+export function mount(root) {
   if (!isJerkModel()) return;
-  turnSwitch();
-  document.documentElement.dataset.model = "jerk";
-  const skip = document.querySelector(".skip-link");
+  turnSwitch(root);
+  root.documentElement.dataset.model = "jerk";
+  const skip = root.querySelector(".skip-link");
   if (skip) Object.assign(skip, { href: "#jerk", textContent: "Skip to the jerk model" });
-  document.title = "Jerk-limited motion: the S-curve · bangbang";
+  root.title = "Jerk-limited motion: the S-curve · bangbang";
   const section = document.createElement("section");
   section.id = "jerk";
   section.className = "jerk wrap";
   section.setAttribute("aria-labelledby", "jerk-title");
   section.innerHTML = SECTION_HTML;
   // The simulator is the double integrator's; in the jerk model this section takes its place.
-  const simulator = document.querySelector("#simulator");
+  const simulator = root.querySelector("#simulator");
   if (simulator) simulator.replaceWith(section);
-  else document.querySelector("main")?.prepend(section);
+  else root.querySelector("main")?.prepend(section);
   new JerkPage(section);
   // "How to use this page" describes the double integrator's simulator: say this model's.
-  const steps = document.querySelector("#how-to .steps");
+  const steps = root.querySelector("#how-to .steps");
   if (steps) steps.innerHTML = HOW_TO_HTML;
 }
 
@@ -353,4 +337,3 @@ const HOW_TO_HTML = `
   <li><strong>Share or bookmark it.</strong> The address bar holds the case, for example <a href="/?model=jerk&amp;x0=8&amp;v0=0&amp;j_max=3"><code>/?model=jerk&amp;x0=8&amp;v0=0&amp;j_max=3</code></a>.</li>
   <li><strong>Go back to the double integrator.</strong> The model switch just above this explanation (“Model: …”) leads to the page's first model, with its sliders, phase plane and panels.</li>`;
 
-start();
