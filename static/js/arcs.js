@@ -198,3 +198,26 @@ export function idealOf(solution) {
     t_final: solution.t_final,
   };
 }
+
+/**
+ * What a reader wants to know of a solution, read off its arcs (never from the one-switch fields
+ * beside them): every switch { t, x, v, from, to } (each instant the control changes, so every
+ * switch of a trapezoid or a braked start), the first control, and the first switch's instant,
+ * state and new control (null without a switch).
+ */
+export function readingOf(arcs) {
+  const switches = [];
+  for (let k = 1; k < arcs.length; k += 1) {
+    if (arcs[k].u !== arcs[k - 1].u) switches.push({ t: arcs[k].t_start, x: arcs[k].x_start, v: arcs[k].v_start, from: arcs[k - 1].u, to: arcs[k].u });
+  }
+  const first = switches[0] ?? null;
+  return {
+    switches,
+    first_control: arcs.length > 0 ? arcs[0].u : null,
+    second_control: first && first.to,
+    t_switch: first && first.t,
+    x_switch: first && first.x,
+    v_switch: first && first.v,
+    controls: arcs.map((arc) => arc.u),
+  };
+}

@@ -1,8 +1,8 @@
 // boot.js — the page's one script. It fetches the simulator's modules (about 100 KB of script
 // for the double integrator) once the page has painted its first content, so that on a slow
 // phone link the text and the controls show first and the script does not compete with the
-// stylesheet for the link. The jerk model (?model=jerk) also loads js/jerk-page.js, after
-// app.js, in the order the two ran as separate script tags.
+// stylesheet for the link. Modules do nothing when imported: each page is composed by its
+// mount(root). The jerk model (?model=jerk) also mounts js/jerk-page.js, after app.js.
 
 const jerk = new URLSearchParams(window.location.search).get("model") === "jerk";
 // Set before the first paint, so that what belongs to the double integrator's simulator (the
@@ -13,8 +13,8 @@ let started = false;
 function start() {
   if (started) return;
   started = true;
-  const loaded = import("/app.js");
-  if (jerk) loaded.then(() => import("/js/jerk-page.js"));
+  const loaded = import("/app.js").then(({ mount }) => mount(document));
+  if (jerk) loaded.then(() => import("/js/jerk-page.js")).then(({ mount }) => mount(document));
 }
 
 // The first contentful paint is the signal; a tab opened in the background paints nothing until

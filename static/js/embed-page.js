@@ -13,22 +13,26 @@
 //                                              first answer, as soon as it comes)
 //     anything else is ignored.
 //
-// Incoming parameters are checked like API input, against the server's own table
-// (/js/spec.js): unknown names, wrong types and out-of-range values are refused; the API
-// checks the rest (v_min without v_max, say) and its problem is passed on.
+// Incoming parameters are checked like API input, by the page's own validator (validate.js)
+// against the server's table (/js/spec.js): unknown names, wrong types and out-of-range values
+// are refused; the API checks the rest (v_min without v_max, say) and its problem is passed on.
+// The results and charts are the page's own parts (page/results.js, charts/set.js). Nothing
+// runs at import: js/embed-main.js calls mount(document).
 
 import { OPERATIONS } from "/js/spec.js";
 import { ApiError, LatestOnly, fetchSolution } from "./api.js";
 import { idealOf } from "./arcs.js";
-import { ChartSet } from "./charts.js";
-import { quantity, signedControl } from "./format.js";
+import { ChartSet } from "./charts/set.js";
+import { quantity } from "./format.js";
+import { Results } from "./page/results.js";
+import { setSliderRange } from "./page/start.js";
+import { checkSent } from "./validate.js";
 
 const SPEC = Object.fromEntries(Object.entries(OPERATIONS.solve).filter(([name]) => name !== "curve"));
 const SLIDERS = ["u_max", "x0", "v0"];
 
-const $ = (selector) => document.querySelector(selector);
-
-/** The problem parameters of a query string that the table knows, as numbers. */
+/** The problem parameters of a query string that the table knows, as numbers; the required
+ *  ones start at the table's examples. */
 function paramsFromQuery(search) {
   const params = {};
   for (const [name, spec] of Object.entries(SPEC)) if (spec.required) params[name] = spec.example;
@@ -41,144 +45,117 @@ function paramsFromQuery(search) {
 
 /** What is wrong with parameters sent by the parent, as {parameter, detail}, or null. */
 export function checkParams(params) {
-  if (typeof params !== "object" || params === null || Array.isArray(params)) {
-    return { parameter: null, detail: "params must be an object of parameters" };
-  }
-  for (const [name, value] of Object.entries(params)) {
-    const spec = SPEC[name];
-    if (!spec) {
-      return { parameter: name, detail: `unknown parameter "${name}"; the embed accepts: ${Object.keys(SPEC).join(", ")}` };
-    }
-    if (value === null && !spec.required) continue;
-    if (typeof value !== "number") {
-      return { parameter: name, detail: `${name} must be a number (got ${JSON.stringify(value)})` };
-    }
-    if (!(value >= spec.min && value <= spec.max)) {
-      return { parameter: name, detail: `${name} must be a finite number from ${spec.min} to ${spec.max} (got ${value})` };
-    }
-  }
-  return null;
+  return checkSent(SPEC, params);
 }
 
 function post(message) {
   if (window.parent !== window) window.parent.postMessage(message, "*");
 }
 
-let params = paramsFromQuery(window.location.search);
-let answered = null;
+export function mount(root) {
+  const $ = (selector) => root.querySelector(selector);
+  let params = paramsFromQuery(window.location.search);
+  let answered = null;
 
-const charts = new ChartSet({
-  phase: $('canvas[data-chart="phase"]'),
-  state: $('canvas[data-chart="state"]'),
-  control: $('canvas[data-chart="control"]'),
-});
-// The page's one test hook, as on the full page: a count of chart repaints.
-charts.onRepaint = () => {
-  const root = document.documentElement;
-  root.dataset.renderCount = String(Number(root.dataset.renderCount || 0) + 1);
-};
+  const charts = new ChartSet({
+    phase: $('canvas[data-chart="phase"]'),
+    state: $('canvas[data-chart="state"]'),
+    control: $('canvas[data-chart="control"]'),
+  });
+  // The page's one test hook, as on the full page: a count of chart repaints.
+  charts.onRepaint = () => {
+    const html = root.documentElement;
+    html.dataset.renderCount = String(Number(html.dataset.renderCount || 0) + 1);
+  };
+  const results = new Results(root, { brief: true });
 
-const sliders = new Map();
-for (const name of SLIDERS) {
-  const spec = SPEC[name];
-  const label = document.createElement("label");
-  const input = document.createElement("input");
-  const output = document.createElement("output");
-  input.type = "range";
-  input.name = name;
-  input.min = String(spec.slider.min);
-  input.max = String(spec.slider.max);
-  input.step = String(spec.slider.step);
-  label.append(`${name} (${spec.unit}) `, output, input);
-  $(".embed-sliders").append(label);
-  input.addEventListener("input", () => change({ ...params, [name]: Number(input.value) }));
-  sliders.set(name, { input, output });
-}
-
-function showParams() {
-  for (const [name, { input, output }] of sliders) {
-    input.value = String(params[name]);
-    output.textContent = quantity(params[name], SPEC[name].unit);
+  const sliders = new Map();
+  for (const name of SLIDERS) {
+    const spec = SPEC[name];
+    const label = document.createElement("label");
+    const input = document.createElement("input");
+    const output = document.createElement("output");
+    input.type = "range";
+    input.name = name;
+    setSliderRange(input, spec);
+    label.append(`${name} (${spec.unit}) `, output, input);
+    $(".embed-sliders").append(label);
+    input.addEventListener("input", () => change({ ...params, [name]: Number(input.value) }));
+    sliders.set(name, { input, output });
   }
-  const query = new URLSearchParams();
-  for (const [name, value] of Object.entries(params)) if (value !== null && value !== undefined) query.set(name, String(value));
-  $("[data-full-page]").href = `/?${query}`;
-}
 
-function setResult(key, text) {
-  $(`[data-result="${key}"]`).textContent = text;
-}
-
-function showSolution(solution) {
-  setResult("t_final", quantity(solution.t_final, "s"));
-  setResult("t_switch", solution.t_switch !== null ? quantity(solution.t_switch, "s") : "no switch");
-  setResult("first_control", solution.first_control !== null ? signedControl(solution.first_control) : "none");
-  setResult("second_control", solution.second_control !== null ? signedControl(solution.second_control) : "none");
-  setResult("switches", String(solution.switches));
-  setResult("case", solution.case.replace("_", " "));
-}
-
-function showError(detail) {
-  const box = $(".embed-error");
-  box.textContent = detail || "";
-  box.hidden = !detail;
-}
-
-/** Windows other than the parent that asked for the state before there was one (the parent
- *  gets every state anyway). */
-const waiting = new Set();
-
-const live = new LatestOnly(
-  // One small request per change: the arcs and the switching curve, drawn exactly.
-  (sent) => fetchSolution({ ...sent, curve: true }),
-  (answer, sent) => {
-    // The parent gets what /solve answers for these parameters (without the curve).
-    const { switching_curve: _curve, ...solution } = answer;
-    answered = { params: sent, solution };
-    showError("");
-    showSolution(solution);
-    charts.setIdeal(idealOf(answer));
-    post({ type: "bangbang:state", ...answered });
-    for (const source of waiting) source.postMessage({ type: "bangbang:state", ...answered }, "*");
-    waiting.clear();
-  },
-  (error, sent) => {
-    const detail = error instanceof ApiError ? error.detail : String(error);
-    showError(detail);
-    post({ type: "bangbang:error", parameter: error.parameter ?? null, detail, params: sent });
-  },
-);
-
-function change(next) {
-  params = next;
-  showParams();
-  live.submit({ ...Object.fromEntries(Object.entries(params).filter(([, value]) => value !== null)) });
-}
-
-window.addEventListener("message", (event) => {
-  const message = event.data;
-  if (typeof message !== "object" || message === null) return;
-  if (message.type === "bangbang:get") {
-    // Before the first answer, the state follows as soon as it is there.
-    if (answered) event.source?.postMessage({ type: "bangbang:state", ...answered }, "*");
-    else if (event.source && event.source !== window.parent) waiting.add(event.source);
-  } else if (message.type === "bangbang:set") {
-    const problem = checkParams(message.params);
-    if (problem) {
-      event.source?.postMessage({ type: "bangbang:error", ...problem }, "*");
-      return;
+  function showParams() {
+    for (const [name, { input, output }] of sliders) {
+      input.value = String(params[name]);
+      output.textContent = quantity(params[name], SPEC[name].unit);
     }
-    change({ ...params, ...message.params });
+    const query = new URLSearchParams();
+    for (const [name, value] of Object.entries(params)) if (value !== null && value !== undefined) query.set(name, String(value));
+    $("[data-full-page]").href = `/?${query}`;
   }
-});
 
-let lastHeight = 0;
-new ResizeObserver(() => {
-  const height = document.documentElement.scrollHeight;
-  if (height === lastHeight) return;
-  lastHeight = height;
-  post({ type: "lti.frameResize", subject: "lti.frameResize", height });
-}).observe(document.documentElement);
+  function showError(detail) {
+    const box = $(".embed-error");
+    box.textContent = detail || "";
+    box.hidden = !detail;
+  }
 
-change(params);
-post({ type: "bangbang:ready" });
+  /** Windows other than the parent that asked for the state before there was one (the parent
+   *  gets every state anyway). */
+  const waiting = new Set();
+
+  const live = new LatestOnly(
+    // One small request per change: the arcs and the switching curve, drawn exactly.
+    (sent) => fetchSolution({ ...sent, curve: true }),
+    (answer, sent) => {
+      // The parent gets what /solve answers for these parameters (without the curve).
+      const { switching_curve: _curve, ...solution } = answer;
+      answered = { params: sent, solution };
+      showError("");
+      results.show(solution);
+      charts.setIdeal(idealOf(answer));
+      post({ type: "bangbang:state", ...answered });
+      for (const source of waiting) source.postMessage({ type: "bangbang:state", ...answered }, "*");
+      waiting.clear();
+    },
+    (error, sent) => {
+      const detail = error instanceof ApiError ? error.detail : String(error);
+      showError(detail);
+      post({ type: "bangbang:error", parameter: error.parameter ?? null, detail, params: sent });
+    },
+  );
+
+  function change(next) {
+    params = next;
+    showParams();
+    live.submit({ ...Object.fromEntries(Object.entries(params).filter(([, value]) => value !== null)) });
+  }
+
+  window.addEventListener("message", (event) => {
+    const message = event.data;
+    if (typeof message !== "object" || message === null) return;
+    if (message.type === "bangbang:get") {
+      // Before the first answer, the state follows as soon as it is there.
+      if (answered) event.source?.postMessage({ type: "bangbang:state", ...answered }, "*");
+      else if (event.source && event.source !== window.parent) waiting.add(event.source);
+    } else if (message.type === "bangbang:set") {
+      const problem = checkParams(message.params);
+      if (problem) {
+        event.source?.postMessage({ type: "bangbang:error", ...problem }, "*");
+        return;
+      }
+      change({ ...params, ...message.params });
+    }
+  });
+
+  let lastHeight = 0;
+  new ResizeObserver(() => {
+    const height = root.documentElement.scrollHeight;
+    if (height === lastHeight) return;
+    lastHeight = height;
+    post({ type: "lti.frameResize", subject: "lti.frameResize", height });
+  }).observe(root.documentElement);
+
+  change(params);
+  post({ type: "bangbang:ready" });
+}
