@@ -62,6 +62,8 @@ pub struct Spec {
     pub absent: Option<&'static str>,
     pub unit: &'static str,
     pub description: &'static str,
+    /// An example value: the OpenAPI document's, and the page's start value (the page starts
+    /// each model on its parameters' examples, and leaves a parameter without one empty).
     pub example: Option<f64>,
     pub slider: Option<Slider>,
 }
@@ -490,29 +492,36 @@ pub static CONTROLLER: Spec = Spec::of("controller", Kind::Choice(&[
 pub static SAMPLE_PERIOD: Spec = Spec::simulation(Param::SamplePeriod)
     .default(Default::Number(IDEAL.sample_period))
     .unit("s")
-    .describe("Controller sampling period h (s); the command is held between samples.");
+    .describe("Controller sampling period h (s); the command is held between samples.")
+    .slider(0.001, 0.1, 0.001);
 pub static GAIN: Spec = Spec::simulation(Param::Gain)
     .default(Default::Number(IDEAL.gain))
-    .describe("Actual / assumed authority: the plant receives gain·u.");
+    .describe("Actual / assumed authority: the plant receives gain·u.")
+    .slider(0.5, 1.5, 0.01);
 pub static DISTURBANCE: Spec = Spec::simulation(Param::Disturbance)
     .default(Default::Number(IDEAL.disturbance))
     .unit("m/s²")
-    .describe("Constant acceleration acting on the plant (m/s²).");
+    .describe("Constant acceleration acting on the plant (m/s²).")
+    .slider(-2.0, 2.0, 0.05);
 pub static VISCOUS: Spec = Spec::simulation(Param::Viscous)
     .default(Default::Number(IDEAL.viscous))
     .unit("1/s")
-    .describe("Viscous friction c in −c·v (1/s).");
+    .describe("Viscous friction c in −c·v (1/s).")
+    .slider(0.0, 2.0, 0.05);
 pub static COULOMB: Spec = Spec::simulation(Param::Coulomb)
     .default(Default::Number(IDEAL.coulomb))
     .unit("m/s²")
-    .describe("Coulomb friction μ in −μ·sign(v), also the static friction: at rest the mass sticks while |gain·u + disturbance| ≤ μ (m/s²).");
+    .describe("Coulomb friction μ in −μ·sign(v), also the static friction: at rest the mass sticks while |gain·u + disturbance| ≤ μ (m/s²).")
+    .slider(0.0, 2.0, 0.05);
 pub static DELAY: Spec = Spec::simulation(Param::Delay)
     .default(Default::Number(IDEAL.delay))
     .unit("s")
-    .describe("Measurement delay (s), rounded to whole sample periods.");
+    .describe("Measurement delay (s), rounded to whole sample periods.")
+    .slider(0.0, 0.2, 0.005);
 pub static NOISE_STD: Spec = Spec::simulation(Param::NoiseStd)
     .default(Default::Number(IDEAL.noise_std))
-    .describe("Standard deviation of the Gaussian noise added to the measured x and v.");
+    .describe("Standard deviation of the Gaussian noise added to the measured x and v.")
+    .slider(0.0, 0.2, 0.005);
 pub static SEED: Spec = Spec::of(
     "seed",
     Kind::Count {
@@ -525,7 +534,9 @@ pub static SEED: Spec = Spec::of(
 pub static RATE_LIMIT: Spec = Spec::simulation(Param::RateLimit)
     .absent("no limit")
     .unit("m/s³")
-    .describe("Largest |du/dt| of the applied control (m/s³). The applied control starts from 0.");
+    .describe("Largest |du/dt| of the applied control (m/s³). The applied control starts from 0.")
+    .example(30.0)
+    .slider(5.0, 300.0, 5.0);
 pub static DURATION: Spec = Spec::simulation(Param::Duration)
     .absent("min(2·t_final + 2, 60) with t_final the ideal one")
     .unit("s")
@@ -545,10 +556,12 @@ pub static SIM_SAMPLES: Spec = Spec::of(
 pub static WIDTH: Spec = Spec::simulation(Param::Width)
     .default(Default::Number(IDEAL.width))
     .unit("m")
-    .describe("Boundary-layer width in σ units (m); used by boundary_layer only.");
+    .describe("Boundary-layer width in σ units (m); used by boundary_layer only.")
+    .slider(0.01, 0.5, 0.01);
 pub static HANDOVER_RADIUS: Spec = Spec::simulation(Param::HandoverRadius)
     .default(Default::Number(IDEAL.handover_radius))
-    .describe("Hand-over radius in the (x, v) plane; used by hybrid only.");
+    .describe("Hand-over radius in the (x, v) plane; used by hybrid only.")
+    .slider(0.01, 1.0, 0.01);
 
 pub static SIMULATE: Operation = Operation {
     name: "simulate",
@@ -582,7 +595,7 @@ pub static JERK_X0: Spec = Spec::number("x0", -STATE_LIMIT, STATE_LIMIT)
     .required()
     .unit("m")
     .describe("Initial position x0 (m).")
-    .example(-1.0)
+    .example(8.0)
     .slider(-10.0, 10.0, 0.1);
 pub static JERK_V0: Spec = Spec::number("v0", -STATE_LIMIT, STATE_LIMIT)
     .required()
@@ -601,7 +614,7 @@ pub static J_MAX: Spec = Spec::number("j_max", BOUND_MIN, STATE_LIMIT)
     .describe(
         "Jerk bound j_max (m/s³), > 0: the jerk (rate of change of acceleration) is within ±j_max.",
     )
-    .example(2.0)
+    .example(3.0)
     .slider(0.5, 50.0, 0.5);
 pub static JERK_X_TARGET: Spec = Spec::number("x_target", -STATE_LIMIT, STATE_LIMIT)
     .default(Default::Number(0.0))
@@ -612,11 +625,13 @@ pub static A_MAX: Spec = Spec::number("a_max", BOUND_MIN, STATE_LIMIT)
     .absent("no acceleration limit")
     .unit("m/s²")
     .describe("Acceleration limit a_max (m/s²), > 0: |a| ≤ a_max. A start beyond it (or carried past it by its acceleration) is braked back first, as Ruckig does.")
+    .example(2.0)
     .slider(0.5, 20.0, 0.5);
 pub static JERK_V_MAX: Spec = Spec::number("v_max", BOUND_MIN, STATE_LIMIT)
     .absent("no velocity limit")
     .unit("m/s")
     .describe("Velocity limit v_max (m/s), > 0: |v| ≤ v_max. A start beyond it (or carried past it by its acceleration) is braked back first, as Ruckig does.")
+    .example(2.0)
     .slider(0.5, 10.0, 0.1);
 pub static JERK_SAMPLES: Spec = Spec {
     description: "Number of evenly spaced samples over [0, t_final]; every switch instant is added exactly when it is not one of them.",
@@ -837,6 +852,9 @@ mod tests {
                     }
                     if let Some(Default::Number(default)) = spec.default {
                         assert!((min..=max).contains(&default), "{}", spec.name);
+                    }
+                    if let Some(example) = spec.example {
+                        assert!((min..=max).contains(&example), "{}", spec.name);
                     }
                 }
                 assert!(!(spec.required && spec.default.is_some()), "{}", spec.name);
