@@ -6,6 +6,8 @@
 //! hook the page has is `<html data-render-count>`, bumped after each chart repaint; tests wait
 //! on it and on the DOM by polling, never by fixed sleeps.
 //!
+//! The front end's pure modules are tested with `node --test` from here too ([`js_unit`]).
+//!
 //! Without Chromium and chromedriver the tests print a notice and pass, except under `CI`,
 //! where they fail. Screenshots go to `target/browser-artifacts/`.
 
@@ -16,6 +18,7 @@ mod embed;
 mod field;
 mod harness;
 mod jerk;
+mod js_unit;
 mod lighthouse;
 mod manipulation;
 mod options;
