@@ -612,7 +612,7 @@ paths:
           format: double
           maximum: 1000000000000
           minimum: -1000000000000
-        example: -1.0
+        example: 8.0
       - name: v0
         in: query
         description: Initial velocity v0 (m/s).
@@ -642,7 +642,7 @@ paths:
           format: double
           maximum: 1000000000000
           minimum: 1.0e-12
-        example: 2.0
+        example: 3.0
       - name: x_target
         in: query
         description: 'Target position (m): the move ends there at rest (v = a = 0).'
@@ -662,6 +662,7 @@ paths:
           format: double
           maximum: 1000000000000
           minimum: 1.0e-12
+        example: 2.0
       - name: v_max
         in: query
         description: 'Velocity limit v_max (m/s), > 0: |v| ≤ v_max. A start beyond it (or carried past it by its acceleration) is braked back first, as Ruckig does. Absent: no velocity limit.'
@@ -671,6 +672,7 @@ paths:
           format: double
           maximum: 1000000000000
           minimum: 1.0e-12
+        example: 2.0
       responses:
         '200':
           description: The solution
@@ -820,7 +822,7 @@ paths:
           format: double
           maximum: 1000000000000
           minimum: -1000000000000
-        example: -1.0
+        example: 8.0
       - name: v0
         in: query
         description: Initial velocity v0 (m/s).
@@ -850,7 +852,7 @@ paths:
           format: double
           maximum: 1000000000000
           minimum: 1.0e-12
-        example: 2.0
+        example: 3.0
       - name: x_target
         in: query
         description: 'Target position (m): the move ends there at rest (v = a = 0).'
@@ -870,6 +872,7 @@ paths:
           format: double
           maximum: 1000000000000
           minimum: 1.0e-12
+        example: 2.0
       - name: v_max
         in: query
         description: 'Velocity limit v_max (m/s), > 0: |v| ≤ v_max. A start beyond it (or carried past it by its acceleration) is braked back first, as Ruckig does. Absent: no velocity limit.'
@@ -879,6 +882,7 @@ paths:
           format: double
           maximum: 1000000000000
           minimum: 1.0e-12
+        example: 2.0
       - name: samples
         in: query
         description: Number of evenly spaced samples over [0, t_final]; every switch instant is added exactly when it is not one of them.
@@ -1309,6 +1313,7 @@ paths:
           format: double
           maximum: 1000000000
           minimum: 0.001
+        example: 30.0
       - name: duration
         in: query
         description: 'Simulated time (s). Absent: min(2·t_final + 2, 60) with t_final the ideal one.'
@@ -2649,6 +2654,8 @@ components:
           type: number
           format: double
           description: 'Acceleration limit a_max (m/s²), > 0: |a| ≤ a_max. A start beyond it (or carried past it by its acceleration) is braked back first, as Ruckig does. Absent: no acceleration limit.'
+          examples:
+          - 2.0
           maximum: 1000000000000
           minimum: 1.0e-12
         j_max:
@@ -2656,7 +2663,7 @@ components:
           format: double
           description: 'Jerk bound j_max (m/s³), > 0: the jerk (rate of change of acceleration) is within ±j_max.'
           examples:
-          - 2.0
+          - 3.0
           maximum: 1000000000000
           minimum: 1.0e-12
         v0:
@@ -2671,6 +2678,8 @@ components:
           type: number
           format: double
           description: 'Velocity limit v_max (m/s), > 0: |v| ≤ v_max. A start beyond it (or carried past it by its acceleration) is braked back first, as Ruckig does. Absent: no velocity limit.'
+          examples:
+          - 2.0
           maximum: 1000000000000
           minimum: 1.0e-12
         x0:
@@ -2678,7 +2687,7 @@ components:
           format: double
           description: Initial position x0 (m).
           examples:
-          - -1.0
+          - 8.0
           maximum: 1000000000000
           minimum: -1000000000000
         x_target:
@@ -2750,6 +2759,8 @@ components:
           type: number
           format: double
           description: 'Acceleration limit a_max (m/s²), > 0: |a| ≤ a_max. A start beyond it (or carried past it by its acceleration) is braked back first, as Ruckig does. Absent: no acceleration limit.'
+          examples:
+          - 2.0
           maximum: 1000000000000
           minimum: 1.0e-12
         format:
@@ -2764,7 +2775,7 @@ components:
           format: double
           description: 'Jerk bound j_max (m/s³), > 0: the jerk (rate of change of acceleration) is within ±j_max.'
           examples:
-          - 2.0
+          - 3.0
           maximum: 1000000000000
           minimum: 1.0e-12
         samples:
@@ -2785,6 +2796,8 @@ components:
           type: number
           format: double
           description: 'Velocity limit v_max (m/s), > 0: |v| ≤ v_max. A start beyond it (or carried past it by its acceleration) is braked back first, as Ruckig does. Absent: no velocity limit.'
+          examples:
+          - 2.0
           maximum: 1000000000000
           minimum: 1.0e-12
         x0:
@@ -2792,7 +2805,7 @@ components:
           format: double
           description: Initial position x0 (m).
           examples:
-          - -1.0
+          - 8.0
           maximum: 1000000000000
           minimum: -1000000000000
         x_target:
@@ -3067,6 +3080,8 @@ components:
           type: number
           format: double
           description: 'Largest |du/dt| of the applied control (m/s³). The applied control starts from 0. Absent: no limit.'
+          examples:
+          - 30.0
           maximum: 1000000000
           minimum: 0.001
         sample_period:
