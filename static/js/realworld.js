@@ -12,6 +12,7 @@
 import { ApiError, LatestOnly, fetchSimulation } from "./api.js";
 import { richText } from "./format.js";
 import { setNumberBounds, setSliderRange, setUnit } from "./page/start.js";
+import { rangeText } from "./validate.js";
 import { CONTROLLER_HINT, CONTROLLER_NAME, METRICS, explain, plural } from "./realworld-explain.js";
 
 /** Enough points to draw a chattering control; the metrics are computed on every step anyway. */
@@ -120,8 +121,12 @@ export class RealWorld {
       setSliderRange(this.sliders[name], spec[name]);
       setNumberBounds(this.numbers[name], spec[name]);
       setUnit($(`#${name}-unit`, this.form), spec[name]);
+      const range = $(`[data-range-for="${name}"]`, this.form);
+      if (range) range.textContent = `${rangeText(spec[name])}.`;
     }
-    if (this.sliders.rate_limit) this.sliders.rate_limit.value = this.#rateOffer;
+    // Unticked, the rate limit's box and slider show what ticking it offers.
+    this.numbers.rate_limit.value = this.#rateOffer;
+    this.sliders.rate_limit.value = this.#rateOffer;
     this.#writeInputs();
     this.#bind();
   }

@@ -11,8 +11,9 @@ export const DECIMAL = /^[+-]?(\d+\.?\d*|\.\d+)(e[+-]?\d+)?$/i;
 
 const SUPERSCRIPT = { "-": "⁻", 0: "⁰", 1: "¹", 2: "²", 3: "³", 4: "⁴", 5: "⁵", 6: "⁶", 7: "⁷", 8: "⁸", 9: "⁹" };
 
-/** A bound as a reader writes it: "10¹²", "−10⁻¹²", "1000", "0.001". */
+/** A bound as a reader writes it: "10¹²", "−10⁻¹²", "1000", "0.001", "2⁵³ − 1". */
 export function boundText(value) {
+  if (value === Number.MAX_SAFE_INTEGER) return "2⁵³ − 1";
   const exponent = Math.log10(Math.abs(value));
   const sign = value < 0 ? "−" : "";
   if (Number.isInteger(exponent) && Math.abs(exponent) >= 4) return `${sign}10${String(exponent).replace(/./g, (c) => SUPERSCRIPT[c])}`;
