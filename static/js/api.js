@@ -1,21 +1,6 @@
 // api.js — the page's only door to the bangbang JSON API (same origin; GET, and POST for a batch).
 //
-// Module map of the front end:
-//   app.js (entry, /app.js)  wires the DOM: controls, URL state, results, presets, examples
-//   js/realworld.js          the "Real world" panel: /simulate settings, metrics, overlay
-//   js/arcs.js               the geometry of the arcs: exact state at a time, Bézier segments
-//   js/api.js                fetches /solve, /simulate, /field, /compare and /solve/batch, turns
-//                            problem+json into ApiError, and LatestOnly, which keeps live
-//                            updates to one request in flight
-//   js/drag.js               direct manipulation: a click moves the start, the markers drag
-//   js/field.js              the time-to-go field and its isochrones under the phase plane
-//   js/compare.js            the Other criteria panel: /compare's three schedules at a duration
-//   js/compare-chart.js      its chart of u(t), drawn from the schedules' arcs
-//   js/welcome.js            the welcome's t_final against u_max, from one batch
-//   js/welcome-chart.js      its chart, on a logarithmic u_max axis
-//   js/format.js             number formatting (3 decimals, true minus sign, units)
-//   js/charts.js             Canvas 2D charts: phase plane, x/v over time, u over time (+ overlays)
-//   js/player.js             the animation clock (play/pause, speed, loop, reduced motion)
+// The front end's modules, each of one job, are mapped in the README ("The front end").
 
 /** An answer from the API that is not a solution: a problem+json body, or no answer at all. */
 export class ApiError extends Error {

@@ -1,6 +1,6 @@
 // arcs.js — the geometry of the API's answer, for drawing: a solution is a list of arcs of
 // constant control u, and on each arc x(τ) = x_start + v_start·τ + u·τ²/2, v(τ) = v_start + u·τ.
-// Part of the module map in api.js.
+// Part of the front end mapped in the README.
 //
 // A path is the arcs as columns (uPlot's shape): knots t, x, v (one more than the arcs, the start
 // of each arc and the end of the last) and the control u of each arc.

@@ -1,7 +1,7 @@
 // compare-chart.js — the compare panel's chart: the control u(t) of several schedules over one
 // duration, each drawn exactly from its arcs (u is linear in t on each arc, so a straight line
 // from the arc's first value to its last, and a jump where one arc gives way to the next), with
-// the control bounds as thin lines. Part of the module map in api.js.
+// the control bounds as thin lines. Part of the front end mapped in the README.
 //
 // ControlsChart.setIdeal({ duration, bounds: [u_lo, u_hi], series: [{ t, u, colour, dash }] }):
 //   t, u     the knots of the polyline, from schedulePath

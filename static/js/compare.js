@@ -3,7 +3,7 @@
 // (bang-bang, then rest), the least fuel ∫|u| dt (bang-off-bang) and the least energy ∫u² dt
 // (u linear in t, clipped at the bounds). A chart of their u(t) (compare-chart.js, drawn from
 // the arcs), a table of their arrival, fuel, energy and peak |u|, and a sentence that puts this
-// case's numbers into words. Part of the module map in api.js.
+// case's numbers into words. Part of the front end mapped in the README.
 //
 // The panel is off by default and asks nothing while off; on, it asks once per answer of the
 // case (LatestOnly: one in flight, the newest next). The duration is kept as a multiple of the

@@ -1,6 +1,6 @@
 // drag.js — direct manipulation of the phase plane: a click (or a tap) moves the start there,
 // and the start and target markers can be dragged, with a mouse, a pen or a finger alike
-// (pointer events). Part of the module map in api.js.
+// (pointer events). Part of the front end mapped in the README.
 //
 // The module only turns pointer positions into values, as the number boxes would hold them;
 // app.js owns the state, the boxes, the sliders and the address, and its LatestOnly keeps a drag

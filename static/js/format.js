@@ -1,6 +1,6 @@
 // format.js — how numbers from the API are written on the page: three decimals, a true minus
 // sign (U+2212) and the unit after a space, e.g. "−3.000 m/s²"; and symbols in page text typeset
-// as the HTML typesets them (richText). Part of the module map in api.js.
+// as the HTML typesets them (richText). Part of the front end mapped in the README.
 
 export const MINUS = "\u2212";
 

@@ -1,6 +1,6 @@
 // player.js — the animation clock: real time times a speed factor, looping over [0, t_final]
 // with a short rest at the target before each new run. It only produces a time; the charts
-// decide what that time looks like. Part of the module map in api.js.
+// decide what that time looks like. Part of the front end mapped in the README.
 //
 // Idle costs nothing: after each grant (Play, a change, a hover) the motion plays at most
 // LOOPS runs and never past GRANT_MS, then rests at the end and asks for no more frames. While

@@ -1,7 +1,7 @@
 // realworld.js — the "Real world" panel: the start state of the ideal case, run by /simulate
 // through a sampled controller on an imperfect plant, drawn over the ideal solution
 // (ChartSet.setOverlays) and measured: switches, settling, final state, overshoot, effort.
-// Part of the module map in api.js.
+// Part of the front end mapped in the README.
 //
 // The panel is off by default, so the ideal case stays the default view. While it is on, the
 // address bar holds real_world=1 and every setting that differs from the API's default; a

@@ -1,7 +1,7 @@
 // welcome-chart.js — the welcome's small chart: the minimum time t_final against the control
 // bound u_max for one start, on a logarithmic u_max axis, with the current bound and twice it
-// marked, and beside the API's curve what "twice the push, half the time" would be. Part of the
-// module map in api.js.
+// marked, and beside the API's curve what "twice the push, half the time" would be. Part of the front
+// end mapped in the README.
 //
 // ScalingChart.setIdeal({ u, t, at, twice }):
 //   u, t    columns: the bounds asked (ascending) and the minimum time at each, from the API

@@ -2,7 +2,7 @@
 // start, from one POST /solve/batch of that start at bounds from a quarter of u_max to four
 // times it, eight to a doubling, so that the bound, its double and its quadruple are all asked
 // exactly. It is asked once the user lets go of a control (app.js's settled hooks), not on every
-// step of a drag, so a slider move still costs one /solve. Part of the module map in api.js.
+// step of a drag, so a slider move still costs one /solve. Part of the front end mapped in the README.
 //
 // With u_min set, it is scaled with u_max, so the curve is the problem with both bounds scaled.
 
