@@ -544,13 +544,22 @@ function applyValues(changes) {
   request();
 }
 
+// While a slider is dragged (by a pointer, not stepped from the keyboard) or a marker is, the
+// field is asked on a coarser grid; letting go asks the full one.
+for (const name of START) sliders[name].addEventListener("pointerdown", () => field.setDragging(true));
+for (const type of ["pointerup", "pointercancel"]) window.addEventListener(type, () => field.setDragging(false));
+
 const phaseCanvases = [$('canvas[data-chart="phase"]'), $('canvas[data-chart="glance"]')];
 charts.phaseCharts.forEach((chart, k) => {
   new PhaseDrag(phaseCanvases[k], chart, {
-    onStart: () => charts.freezeView(true),
+    onStart: () => {
+      charts.freezeView(true);
+      field.setDragging(true);
+    },
     onMove: applyValues,
     onEnd: () => {
       charts.freezeView(false);
+      field.setDragging(false);
       settled();
     },
     onHover: (point) => field.hover(point),

@@ -9,13 +9,17 @@
 // in api.js.
 //
 // The field is asked again only when the problem changes or the view leaves the grid, one
-// request in flight at most (LatestOnly), never per animation frame.
+// request in flight at most (LatestOnly), never per animation frame. While a slider or a marker
+// is dragged each step asks a coarser grid, a fraction of the full one on the wire (a class on
+// one school link drags together), and the full grid once the drag ends.
 
 import { ApiError, LatestOnly, fetchField } from "./api.js";
 import { fixed3, quantity } from "./format.js";
 
 /** The grid's points along each axis. */
 const POINTS = 101;
+/** The grid's points along each axis while a drag goes on. */
+const POINTS_WHILE_DRAGGING = 41;
 /** What of the case the field depends on. */
 const PROBLEM = ["u_max", "u_min", "x_target", "v_target", "v_max", "v_min"];
 /** The grid spans at least the sliders' ranges; a view beyond them gets a grid this much wider. */
@@ -50,6 +54,7 @@ export class TimeField {
   #asked = "";
   #field = null;
   #image = null;
+  #dragging = false;
 
   /**
    * @param {object} charts  the page's ChartSet (the field goes under its phase planes)
@@ -86,6 +91,13 @@ export class TimeField {
   setCase(params) {
     this.#params = params;
     if (this.#on) this.#request();
+  }
+
+  /** A slider or a marker is being dragged (true), or has been let go (false). */
+  setDragging(dragging) {
+    if (this.#dragging === dragging) return;
+    this.#dragging = dragging;
+    if (!dragging && this.#on) this.#request();
   }
 
   /** The pointer over the plane at { x, v }, or gone (null). */
@@ -125,13 +137,14 @@ export class TimeField {
     };
     const [x0, x1] = chart.sx ? chart.sx.domain : this.sliders.x;
     const [v0, v1] = chart.sy ? chart.sy.domain : this.sliders.v;
+    const points = this.#dragging ? POINTS_WHILE_DRAGGING : POINTS;
     const current = this.#field;
-    // The grid asked before still covers the view: keep it.
-    if (current && this.#asked.startsWith(this.#problemKey()) && x0 >= current.x[0] && x1 <= current.x[current.x.length - 1]
-      && v0 >= current.v[0] && v1 <= current.v[current.v.length - 1]) return null;
+    // The grid asked before still covers the view, as finely as wanted: keep it.
+    if (current && this.#asked.startsWith(this.#problemKey()) && current.x.length >= points && x0 >= current.x[0]
+      && x1 <= current.x[current.x.length - 1] && v0 >= current.v[0] && v1 <= current.v[current.v.length - 1]) return null;
     const [x_from, x_to] = range(x0, x1, this.sliders.x);
     const [v_from, v_to] = range(v0, v1, this.sliders.v);
-    return { x_from, x_to, v_from, v_to, nx: POINTS, nv: POINTS };
+    return { x_from, x_to, v_from, v_to, nx: points, nv: points };
   }
 
   #problemKey() {
