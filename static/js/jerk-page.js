@@ -27,6 +27,8 @@ const FIELDS = [
   ["v_max", "Velocity limit <var>v</var><sub>max</sub>", false],
 ];
 const NAMES = FIELDS.map(([name]) => name);
+/** The start and the bound move with a slider beside the box, as the double integrator's do. */
+const SLIDERS = ["x0", "v0", "a0", "j_max"];
 /** A lift-like move: 8 m to the target, every limit reached (seven segments). */
 const DEFAULTS = { x0: "8", v0: "0", a0: "", j_max: "3", x_target: "", a_max: "2", v_max: "2" };
 const DECIMAL = /^[+-]?(\d+\.?\d*|\.\d+)(e[+-]?\d+)?$/i;
@@ -45,9 +47,13 @@ function fieldHtml([name, labelHtml]) {
   const { unit } = SPEC[name];
   const hint = hintOf(name);
   const described = [`jerk-${name}-unit`, hint ? `jerk-${name}-hint` : "", `jerk-${name}-error`].filter(Boolean).join(" ");
+  const slider = SLIDERS.includes(name)
+    ? `<input type="range" id="jerk-${name}-range" data-range="${name}" aria-labelledby="jerk-${name}-label" aria-describedby="jerk-${name}-error">`
+    : "";
   return `<div class="field" data-param-field="${name}">
-      <div class="field-head"><label for="jerk-${name}">${labelHtml}</label></div>
-      <div class="field-inputs">
+      <div class="field-head"><label id="jerk-${name}-label" for="jerk-${name}">${labelHtml}</label></div>
+      <div class="field-inputs${slider ? " field-inputs-slider" : ""}">
+        ${slider}
         <input type="text" class="number" name="${name}" id="jerk-${name}" data-param="${name}" inputmode="decimal" autocomplete="off" spellcheck="false" aria-describedby="${described}">
         <span class="unit" id="jerk-${name}-unit">${unit}</span>
       </div>
@@ -65,7 +71,6 @@ function chartHtml(name, title, caption) {
 
 const SECTION_HTML = `
   <h2 id="jerk-title">Jerk-limited motion: the S-curve</h2>
-  <p class="jerk-lede">Here the push cannot jump: the jerk <var>j</var> = <var>x</var>‴, the rate at which the acceleration changes, is bounded by <var>j</var><sub>max</sub>, and optionally |<var>a</var>| ≤ <var>a</var><sub>max</sub> and |<var>v</var>| ≤ <var>v</var><sub>max</sub>. The fastest move to rest at the target is an S-curve of constant-jerk pieces.</p>
   <div class="jerk-grid">
     <form class="panel jerk-controls" id="jerk-controls" novalidate aria-labelledby="jerk-controls-title">
       <h3 class="panel-title" id="jerk-controls-title">Start, target and limits</h3>
@@ -85,10 +90,10 @@ const SECTION_HTML = `
         <p class="jerk-compare-note" id="jerk-compare-note"></p>
       </section>
       <div class="jerk-charts">
-        ${chartHtml("position", "Position x(t)", "m over s; cubic on each piece")}
-        ${chartHtml("velocity", "Velocity v(t)", "m/s over s")}
         ${chartHtml("acceleration", "Acceleration a(t)", "m/s² over s; straight on each piece")}
         ${chartHtml("jerk", "Jerk j(t)", "m/s³ over s: the control, switched")}
+        ${chartHtml("position", "Position x(t)", "m over s; cubic on each piece")}
+        ${chartHtml("velocity", "Velocity v(t)", "m/s over s")}
         ${chartHtml("phase", "Phase view (v, a)", "acceleration up, velocity across; dots are the switches")}
         ${chartHtml("compare", "The price of smoothness", "acceleration over time: bang-bang (steps) against the S-curve")}
       </div>
@@ -98,6 +103,7 @@ const SECTION_HTML = `
       </ul>
     </div>
   </div>
+  <p class="jerk-lede">Here the push cannot jump: the jerk <var>j</var> = <var>x</var>‴, the rate at which the acceleration changes, is bounded by <var>j</var><sub>max</sub>, and optionally |<var>a</var>| ≤ <var>a</var><sub>max</sub> and |<var>v</var>| ≤ <var>v</var><sub>max</sub>. The fastest move to rest at the target is an S-curve of constant-jerk pieces.</p>
   <section class="panel jerk-why" aria-labelledby="jerk-why-title">
     <h3 class="panel-title" id="jerk-why-title">Why one more derivative means one more switch</h3>
     <p>For a chain of <var>n</var> integrators driven by a bounded input, the time-optimal input is always at one bound or the other, and which one is decided by the sign of a single function of time. That function comes from the costate of the chain, and for <var>n</var> integrators it is a polynomial in <var>t</var> of degree <var>n</var> − 1. A polynomial of degree <var>n</var> − 1 changes sign at most <var>n</var> − 1 times, so the input switches at most <var>n</var> − 1 times.</p>
@@ -136,7 +142,23 @@ class JerkPage {
     for (const [name, , required] of FIELDS) {
       const value = search.get(name);
       this.inputs[name].value = value !== null ? value.trim() : given && !required ? "" : DEFAULTS[name];
-      this.inputs[name].addEventListener("input", () => this.request());
+      this.inputs[name].addEventListener("input", () => {
+        this.placeSlider(name);
+        this.request();
+      });
+    }
+    // A slider writes its box, as a typed value would; a box beyond the slider pins it at an end.
+    this.sliders = {};
+    for (const name of SLIDERS) {
+      const slider = section.querySelector(`#jerk-${name}-range`);
+      const { min, max, step } = SPEC[name].slider;
+      Object.assign(slider, { min: String(min), max: String(max), step: String(step) });
+      this.sliders[name] = slider;
+      this.placeSlider(name);
+      slider.addEventListener("input", () => {
+        this.inputs[name].value = slider.value;
+        this.request();
+      });
     }
     section.querySelector("#jerk-controls").addEventListener("submit", (event) => {
       event.preventDefault();
@@ -146,6 +168,14 @@ class JerkPage {
     new ResizeObserver(() => this.draw()).observe(section.querySelector(".jerk-charts"));
     window.matchMedia("(prefers-color-scheme: dark)").addEventListener("change", () => this.draw());
     this.request();
+  }
+
+  placeSlider(name) {
+    const slider = this.sliders?.[name];
+    if (!slider) return;
+    const text = this.inputs[name].value.trim();
+    const value = text === "" ? Number(SPEC[name].default ?? 0) : Number(text);
+    if (Number.isFinite(value)) slider.value = String(value);
   }
 
   values() {
