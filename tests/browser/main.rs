@@ -14,6 +14,7 @@ mod classroom;
 mod compare;
 mod embed;
 mod field;
+mod first_screen;
 mod harness;
 mod jerk;
 mod lighthouse;
