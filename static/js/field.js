@@ -19,7 +19,7 @@ import { fixed3, quantity } from "./format.js";
 /** The grid's points along each axis. */
 const POINTS = 101;
 /** The grid's points along each axis while a drag goes on. */
-const POINTS_WHILE_DRAGGING = 41;
+const POINTS_WHILE_DRAGGING = 31;
 /** What of the case the field depends on. */
 const PROBLEM = ["u_max", "u_min", "x_target", "v_target", "v_max", "v_min"];
 /** The grid spans at least the sliders' ranges; a view beyond them gets a grid this much wider. */
