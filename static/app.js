@@ -160,13 +160,22 @@ export function mount(root) {
     else showNothing(parameter ? "No case to show yet: fix the value marked in the starting state." : "No case to show: the solver gave no answer.");
   }
 
+  // While a slider is dragged (by a pointer, not stepped from the keyboard) or a marker is, the
+  // field is asked on a coarser grid; letting go asks the full one.
+  for (const slider of Object.values(form.sliders)) slider.addEventListener("pointerdown", () => field.setDragging(true));
+  for (const type of ["pointerup", "pointercancel"]) window.addEventListener(type, () => field.setDragging(false));
+
   const phaseCanvases = [$('canvas[data-chart="phase"]'), $('canvas[data-chart="glance"]')];
   charts.phaseCharts.forEach((chart, k) => {
     new PhaseDrag(phaseCanvases[k], chart, {
-      onStart: () => charts.freezeView(true),
+      onStart: () => {
+        charts.freezeView(true);
+        field.setDragging(true);
+      },
       onMove: (changes) => form.apply(changes),
       onEnd: () => {
         charts.freezeView(false);
+        field.setDragging(false);
         form.settled();
       },
       onHover: (point) => field.hover(point),
