@@ -6,7 +6,7 @@
 use axum::body::Body;
 use axum::http::Request;
 use bangbang::control::{Problem, solve};
-use bangbang::http::solve::{CURVE_POINTS, trajectory_json};
+use bangbang::http::endpoints::solve::{CURVE_POINTS, trajectory_json};
 use criterion::{Criterion, criterion_group, criterion_main};
 use std::hint::black_box;
 use tower::ServiceExt;
@@ -173,7 +173,7 @@ fn batch(c: &mut Criterion) {
         })
     });
     group.bench_function("10,000 items answered without HTTP, on one thread", |b| {
-        b.iter(|| bangbang::http::batch::answer_json_body(black_box(&body)).expect("a batch"))
+        b.iter(|| bangbang::http::endpoints::batch::answer_json_body(black_box(&body)).expect("a batch"))
     });
     group.finish();
 }

@@ -88,7 +88,7 @@ fn jerk(c: &mut Criterion) {
 /// curve, against one solve of the same problem; and sampling all three as `/compare`
 /// does by default.
 fn criteria(c: &mut Criterion) {
-    use bangbang::control::compare::compare;
+    use bangbang::control::double::compare::compare;
     let problem = Problem::new(8.0, 2.0, 3.0).expect("a valid problem");
     // t_min ≈ 4.07: at 4.5 s minimum energy saturates, at 12 s it does not.
     c.bench_function("compare (8, 2, 3) at 4.5 s", |b| {
@@ -121,7 +121,7 @@ fn criteria(c: &mut Criterion) {
 }
 
 fn field(c: &mut Criterion) {
-    use bangbang::control::field::{Grid, default_levels, isochrone, time_to_go_field};
+    use bangbang::control::double::field::{Grid, default_levels, isochrone, time_to_go_field};
     let grid = || Grid::new((-10.0, 10.0), 201, (-5.0, 5.0), 201).expect("a grid");
     let classic = Problem::new(0.0, 0.0, 3.0).expect("a valid problem");
     c.bench_function("field 201x201 (textbook problem)", |b| {

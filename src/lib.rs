@@ -7,16 +7,22 @@
 //!
 //! A tour of the crate:
 //!
-//! * [`control`] — the pure core: [`control::Problem`] (start, target, bounds and limits,
-//!   each valid by construction), [`control::solve()`] (closed forms, documented
-//!   formulas and degenerate cases; the textbook case in `solve`, the general one in
-//!   `general`), a [`control::Solution`] that is its list of arcs, sampling, and the
-//!   closed-loop simulation; [`control::jerk`] is the same for jerk-limited motion (the
-//!   triple integrator); [`control::compare`] sets the other criteria (minimum fuel,
-//!   minimum energy) beside the time-optimal schedule at a chosen duration. No HTTP in it.
-//! * [`http`] — the axum application: the parameter table ([`http::spec`], every
-//!   parameter stated once), strict parsing behind typed extractors ([`http::params`]),
-//!   the handlers, RFC 9457 errors, caching, the OpenAPI document, the embedded page.
+//! * [`control`] — the pure core, no HTTP in it, a folder per model:
+//!   [`control::double`] is the double integrator — [`control::Problem`] (start, target,
+//!   bounds and limits, each valid by construction), [`control::solve()`] (closed forms,
+//!   documented formulas and degenerate cases; the textbook case in `solve`, the general
+//!   one in `general`), a [`control::Solution`] that is its list of arcs, its sampling,
+//!   the time-to-go field and [`control::double::compare`], which sets the other
+//!   criteria (minimum fuel, minimum energy) beside the time-optimal schedule at a
+//!   chosen duration; [`control::jerk`] is the same for jerk-limited motion (the triple
+//!   integrator); [`control::simulate`] runs the closed loop on a plant unlike the model.
+//!   The numerics the models share live in `control/numeric/`. A new model is a folder
+//!   beside these.
+//! * [`http`] — the axum application, split by role: [`http::endpoints`] (a file per
+//!   operation family; a new endpoint goes there), [`http::middleware`] (the layers
+//!   every response passes through) and [`http::contract`] (the parameter table, every
+//!   parameter stated once; strict parsing behind typed extractors; RFC 9457 errors; the
+//!   JSON writer and the OpenAPI document). [`http::app`] composes them.
 //! * [`server`] — binding, serving and graceful shutdown, shared by `main` and tests.
 //!
 //! ```

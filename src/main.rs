@@ -189,7 +189,7 @@ fn parse_args(args: impl Iterator<Item = String>) -> Result<Command, String> {
     let server_defaults = server::ServerConfig::default();
     let frame_ancestors = match frame_ancestors.get() {
         Some((source, value)) => {
-            http::security::check_frame_ancestors(&value)
+            http::middleware::security::check_frame_ancestors(&value)
                 .map_err(|err| format!("{source}: {err}"))?;
             value.trim().to_owned()
         }
@@ -207,7 +207,7 @@ fn parse_args(args: impl Iterator<Item = String>) -> Result<Command, String> {
         Some(_) => {
             let per_second = rate_limit.count(1)?;
             let burst = rate_burst.count(per_second.saturating_mul(2))?;
-            Some(http::ratelimit::RateLimit {
+            Some(http::middleware::ratelimit::RateLimit {
                 per_second: per_second as f64,
                 burst: u32::try_from(burst).unwrap_or(u32::MAX),
             })

@@ -1,10 +1,10 @@
-//! The other criteria at a chosen duration (`bangbang::control::compare`): every
+//! The other criteria at a chosen duration (`bangbang::control::double::compare`): every
 //! schedule, integrated here on its own, reaches the target at rest at T within the
 //! bounds; each is the least of the three on its own criterion; known closed forms from
 //! the textbook cases; and the limits T → t_min. The discretized optima (an LP and a QP)
 //! are in `tests/compare_oracle.rs`.
 
-use bangbang::control::compare::{CompareError, Comparison, LinearArc, Schedule, compare};
+use bangbang::control::double::compare::{CompareError, Comparison, LinearArc, Schedule, compare};
 use bangbang::control::{ControlBounds, Field, PhaseState, Problem, VelocityLimits};
 use proptest::prelude::*;
 

@@ -7,7 +7,7 @@
 //! Needs python3 with `numpy` and `scipy` (`pip install scipy`). Without them the test
 //! prints a notice and passes, unless `CI` is set: then it fails.
 
-use bangbang::control::compare::compare;
+use bangbang::control::double::compare::compare;
 use bangbang::control::{ControlBounds, PhaseState, Problem};
 use std::io::Write;
 use std::process::{Command, Stdio};

@@ -1,4 +1,4 @@
-//! The time-to-go field and its isochrones (`bangbang::control::field`), checked against
+//! The time-to-go field and its isochrones (`bangbang::control::double::field`), checked against
 //! computations that do not share the isochrone's construction:
 //!
 //! * the general solver (itself checked against a 60-digit enumeration in
@@ -14,7 +14,7 @@
 //!   once round the target at rest;
 //! * every value of the field is a solve from its node, bit for bit.
 
-use bangbang::control::field::{
+use bangbang::control::double::field::{
     ARC_POINTS, Axis, DEFAULT_LEVELS, FieldError, Grid, default_levels, isochrone, time_to_go_field,
 };
 use bangbang::control::{ControlBounds, CurvePoints, PhaseState, Problem, VelocityLimits, solve};

@@ -475,7 +475,7 @@ fn the_healthcheck_subcommand_reports_a_running_server_and_a_missing_one() {
 /// One token every 5 s and a burst of 3, so no refill can happen during the test.
 fn slow_rate() -> bangbang::http::Config {
     bangbang::http::Config {
-        rate_limit: Some(bangbang::http::ratelimit::RateLimit {
+        rate_limit: Some(bangbang::http::middleware::ratelimit::RateLimit {
             per_second: 0.2,
             burst: 3,
         }),

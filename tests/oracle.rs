@@ -7,7 +7,7 @@
 //! the test prints a notice and passes, unless `CI` is set: then it fails.
 
 use bangbang::control::{ControlBounds, PhaseState, Problem, VelocityLimits, solve};
-use bangbang::http::solve::SolveRequest;
+use bangbang::http::endpoints::solve::SolveRequest;
 use std::io::Write;
 use std::process::{Command, Stdio};
 
@@ -148,7 +148,7 @@ fn general_answers_agree_with_a_60_digit_enumeration_and_with_ruckig() {
         let problem = random_problem(&mut draw);
         let solution = solve(&problem).expect("solvable in this domain");
         // The answer exactly as /solve sends it.
-        let body = bangbang::http::solve::solve_body(&SolveRequest {
+        let body = bangbang::http::endpoints::solve::solve_body(&SolveRequest {
             problem,
             curve: false,
         })

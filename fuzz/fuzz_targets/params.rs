@@ -5,10 +5,10 @@
 
 use axum::http::{HeaderMap, HeaderValue, header};
 use bangbang::control::solve;
-use bangbang::http::error::ApiError;
-use bangbang::http::params::{FromParams, Params};
-use bangbang::http::solve::TrajectoryRequest;
-use bangbang::http::spec;
+use bangbang::http::contract::error::ApiError;
+use bangbang::http::contract::params::{FromParams, Params};
+use bangbang::http::endpoints::solve::TrajectoryRequest;
+use bangbang::http::contract::spec;
 use libfuzzer_sys::fuzz_target;
 
 fn answer(params: Result<Params, ApiError>) {

@@ -8,9 +8,9 @@
 
 use axum::http::{HeaderMap, HeaderValue, header};
 use bangbang::control::simulate::{Controller, MAX_STEPS, Param, Settings, SimConfig, simulate};
-use bangbang::http::params::Params;
-use bangbang::http::simulate::config_params;
-use bangbang::http::spec;
+use bangbang::http::contract::params::Params;
+use bangbang::http::endpoints::simulate::config_params;
+use bangbang::http::contract::spec;
 use libfuzzer_sys::fuzz_target;
 
 const STEP_BUDGET: u64 = 20_000;
@@ -125,7 +125,7 @@ fn run(config: &SimConfig) {
     }
 }
 
-fn parsed(params: Result<Params, bangbang::http::error::ApiError>) {
+fn parsed(params: Result<Params, bangbang::http::contract::error::ApiError>) {
     match params.and_then(|mut params| config_params(&mut params)) {
         Ok(config) => run(&config),
         Err(err) => {

@@ -115,14 +115,14 @@ fuzz_target!(|data: &[u8]| {
     // The other criteria at a duration from t_min to 4·t_min: answered or refused, and
     // the answer sampled, without a panic.
     let duration = t_final * (1.0 + 3.0 * fraction);
-    if let Ok(comparison) = bangbang::control::compare::compare(&problem, duration) {
+    if let Ok(comparison) = bangbang::control::double::compare::compare(&problem, duration) {
         for schedule in comparison.schedules() {
             let _ = schedule.sample(n);
         }
     }
     // The isochrone through the start (the /field curves): answered or refused, never a
     // panic, and finite when answered.
-    if let Ok(curve) = bangbang::control::field::isochrone(&problem, t_final) {
+    if let Ok(curve) = bangbang::control::double::field::isochrone(&problem, t_final) {
         assert!(
             curve
                 .x

@@ -1,25 +1,23 @@
-//! The control core: the time-optimal problem, its exact solution and its samples.
+//! The control core: one folder per model, and the numerics they share.
 //!
-//! Nothing here knows about HTTP. A [`Problem`] is valid by construction; [`solve()`]
-//! returns the closed-form [`Solution`], a list of constant-control arcs (see [the
-//! `solve` module](mod@solve) for the textbook case and the [`general`] module for any
-//! target, asymmetric bounds and velocity limits: the math, the numerics and the
-//! degenerate cases); [`Solution::state_at`] and [`Solution::sample`] evaluate it.
-//! [`time_to_go`] is the minimum time alone, and [`field`] the time-to-go over a grid
-//! with its exact isochrones. [`jerk`] is the jerk-limited problem (the triple
-//! integrator), in the same style. [`compare`] puts the minimum-fuel and minimum-energy
-//! schedules beside the time-optimal one at a chosen duration.
+//! Nothing here knows about HTTP. [`double`] is the double integrator ẍ = u: a
+//! [`Problem`] valid by construction, [`solve()`] returning the closed-form [`Solution`]
+//! as a list of constant-control arcs, [`time_to_go`], the time-to-go [`double::field`]
+//! with its exact isochrones, and [`double::compare`], which puts the minimum-fuel and
+//! minimum-energy schedules beside the time-optimal one at a chosen duration. [`jerk`] is
+//! the jerk-limited problem (the triple integrator), in the same style; [`simulate`] runs
+//! the closed loop on a plant that is not the model. `numeric` holds what the models
+//! share: double-double arithmetic, power-of-two units, the sampler and the checks that
+//! make a value valid.
+//!
+//! The double integrator's types are also re-exported here, as the crate's first model.
 
-pub mod compare;
-mod dd;
-pub mod field;
-pub mod general;
+pub mod double;
 pub mod jerk;
-mod problem;
+pub(crate) mod numeric;
 pub mod simulate;
-pub mod solve;
-mod trajectory;
 
-pub use problem::{ControlBounds, Field, PhaseState, Problem, ProblemError, VelocityLimits};
-pub use solve::{Arc, Case, MAX_ARCS, Piece, Solution, SolveError, Switch, solve, time_to_go};
-pub use trajectory::{CurvePoints, PathBox, Samples, State};
+pub use double::{
+    Arc, Case, ControlBounds, CurvePoints, Field, MAX_ARCS, PathBox, PhaseState, Piece, Problem,
+    ProblemError, Samples, Solution, SolveError, State, Switch, VelocityLimits, solve, time_to_go,
+};

@@ -1,37 +1,25 @@
-//! The HTTP application: routes, middleware, the OpenAPI document.
+//! The HTTP application: [`app`] composes the endpoints, the middleware and the
+//! OpenAPI document into one `Router` (tests call it too).
 //!
-//! [`app`] builds the whole `Router` (tests call it too); each endpoint module exports
-//! its own `router()`, collected here with its OpenAPI paths by `utoipa-axum`.
+//! * [`endpoints`] — one module per operation family, each exporting its own
+//!   `router()`, collected here with its OpenAPI paths by `utoipa-axum`;
+//! * [`middleware`] — the layers every response passes through, stacked here;
+//! * [`contract`] — what the API promises: the parameter table, strict parsing behind
+//!   typed extractors, the one error type, the JSON writer and the OpenAPI document.
 
-pub mod answers;
-pub mod assets;
-pub mod batch;
-pub mod cache;
-// The other criteria at a chosen duration (issue 9).
-pub mod compare;
-pub mod compression;
-pub mod docs;
-pub mod embed;
-pub mod error;
-// /field (issue 9)
-pub mod field;
-pub mod jerk;
-mod panic;
-pub mod params;
-pub mod ratelimit;
-pub mod security;
-pub mod simulate;
-pub mod solve;
-pub mod spec;
-pub mod yaml;
+pub mod contract;
+pub mod endpoints;
+pub mod middleware;
 
 use axum::Router;
 use axum::error_handling::HandleErrorLayer;
 use axum::extract::DefaultBodyLimit;
-use axum::http::{HeaderValue, Method, StatusCode, header};
-use axum::response::Response;
+use axum::http::{HeaderValue, Method, header};
 use axum::routing::get;
-use error::{ApiError, ProblemKind};
+use contract::params::BODY_LIMIT_BYTES;
+use contract::{openapi as document, yaml};
+use endpoints::{assets, batch, compare, docs, embed, field, jerk, service, simulate, solve};
+use middleware::{answers, cache, compression, panic, problems, ratelimit, security};
 use std::sync::Arc;
 use std::time::Duration;
 use tower::ServiceBuilder;
@@ -41,11 +29,7 @@ use tower::timeout::TimeoutLayer;
 use tower_http::cors::{Any, CorsLayer};
 use tower_http::set_header::SetResponseHeaderLayer;
 use tower_http::trace::{DefaultOnFailure, TraceLayer};
-use utoipa::OpenApi;
 use utoipa_axum::router::OpenApiRouter;
-
-/// Largest accepted request body.
-pub const BODY_LIMIT_BYTES: usize = 16 * 1024;
 
 /// Settings of the application (not of the socket; see [`crate::server::ServerConfig`]).
 #[derive(Debug, Clone)]
@@ -85,82 +69,21 @@ impl Default for Config {
     }
 }
 
-#[derive(OpenApi)]
-#[openapi(
-    info(
-        title = "bangbang",
-        description = "Exact time-optimal (bang-bang) control of the double integrator ẍ = u, |u| ≤ u_max, from (x0, v0) to the origin.\n\nEvery operation takes its parameters either as a query string (GET) or as one JSON object (POST, application/json), with the same names and rules. Errors are RFC 9457 application/problem+json objects whose `detail` names the parameter and what is allowed.",
-        license(name = "MIT OR Apache-2.0")
-    ),
-    tags(
-        (name = "solver", description = "The exact time-optimal solution"),
-        (name = "jerk", description = "Jerk-limited time-optimal motion (the triple integrator)")
-    )
-)]
-struct ApiDoc;
-
 /// The API routes and their OpenAPI document, before middleware.
 fn api() -> (Router, utoipa::openapi::OpenApi) {
-    let (router, mut doc) = OpenApiRouter::with_openapi(ApiDoc::openapi())
+    let (router, mut doc) = OpenApiRouter::with_openapi(document::base())
         .merge(solve::router())
         .merge(batch::router())
         .merge(embed::router())
         .merge(simulate::router())
         .merge(jerk::router())
-        // /field (issue 9)
         .merge(field::router())
-        // /compare (issue 9)
         .merge(compare::router())
-        .routes(utoipa_axum::routes!(healthz))
+        .merge(service::router())
         .split_for_parts();
-    document_service_responses(&mut doc);
+    document::document_service_responses(&mut doc);
     cache::document(&mut doc);
     (router, doc)
-}
-
-/// The answers the middleware may give on any operation: 503 when the server is at
-/// capacity or a request runs out of time, and 429 when a rate limit is configured.
-/// An operation that documents its own 503 keeps it.
-fn document_service_responses(doc: &mut utoipa::openapi::OpenApi) {
-    use utoipa::openapi::{ContentBuilder, Ref, ResponseBuilder};
-    let problem = |description: &str| {
-        ResponseBuilder::new()
-            .description(description)
-            .content(
-                error::PROBLEM_JSON,
-                ContentBuilder::new()
-                    .schema(Some(Ref::from_schema_name("Problem")))
-                    .build(),
-            )
-            .header(
-                "Retry-After",
-                utoipa::openapi::HeaderBuilder::new()
-                    .schema(Some(
-                        utoipa::openapi::ObjectBuilder::new()
-                            .schema_type(utoipa::openapi::schema::Type::Integer)
-                            .minimum(Some(1)),
-                    ))
-                    .description(Some("Seconds to wait before retrying"))
-                    .build(),
-            )
-            .build()
-    };
-    for item in doc.paths.paths.values_mut() {
-        for operation in [&mut item.get, &mut item.post].into_iter().flatten() {
-            let responses = &mut operation.responses.responses;
-            responses.entry("429".to_owned()).or_insert_with(|| {
-                problem(
-                    "Too many requests from this client address; only when the server runs \
-                     with --rate-limit",
-                )
-                .into()
-            });
-            responses.entry("503".to_owned()).or_insert_with(|| {
-                problem("The server is at capacity or the request took too long; retry later")
-                    .into()
-            });
-        }
-    }
 }
 
 /// The OpenAPI document served at `/openapi.json`.
@@ -175,17 +98,6 @@ pub fn openapi_yaml() -> Result<String, String> {
         .to_yaml()
         .map(|yaml| yaml::yaml_1_1_numbers(&yaml))
         .map_err(|err| err.to_string())
-}
-
-/// Liveness.
-#[utoipa::path(
-    get,
-    path = "/healthz",
-    tag = "service",
-    responses((status = 200, description = "The service is up", body = String, content_type = "text/plain", example = "ok"))
-)]
-async fn healthz() -> &'static str {
-    "ok"
 }
 
 /// The whole application.
@@ -240,7 +152,7 @@ fn with_middleware(config: &Config, cache: Arc<cache::CachePolicy>, routes: Rout
             header::CONTENT_SECURITY_POLICY,
             csp,
         ))
-        .layer(ProblemShapeLayer)
+        .layer(problems::ProblemShapeLayer)
         // Off unless configured; counted before the concurrency limit, so a client
         // over its rate takes no permit, and before the answer cache, so a repeated
         // question counts too.
@@ -270,95 +182,12 @@ fn with_middleware(config: &Config, cache: Arc<cache::CachePolicy>, routes: Rout
     Router::new().fallback_service(stack)
 }
 
-/// Gives every answer of the inner service [`framework_errors_as_problems`]'s shape (a
-/// plain map of the answer, without the boxing of `axum::middleware::map_response`).
-#[derive(Debug, Clone, Copy)]
-struct ProblemShapeLayer;
-
-#[derive(Debug, Clone)]
-struct ProblemShape<S>(S);
-
-impl<S> tower::Layer<S> for ProblemShapeLayer {
-    type Service = ProblemShape<S>;
-
-    fn layer(&self, inner: S) -> ProblemShape<S> {
-        ProblemShape(inner)
-    }
-}
-
-type Answer = Result<Response, std::convert::Infallible>;
-
-impl<S> tower::Service<axum::extract::Request> for ProblemShape<S>
-where
-    S: tower::Service<
-            axum::extract::Request,
-            Response = Response,
-            Error = std::convert::Infallible,
-        >,
-{
-    type Response = Response;
-    type Error = std::convert::Infallible;
-    type Future = futures_util::future::Map<S::Future, fn(Answer) -> Answer>;
-
-    fn poll_ready(
-        &mut self,
-        cx: &mut std::task::Context<'_>,
-    ) -> std::task::Poll<Result<(), Self::Error>> {
-        self.0.poll_ready(cx)
-    }
-
-    fn call(&mut self, request: axum::extract::Request) -> Self::Future {
-        use futures_util::FutureExt;
-        let shape: fn(Answer) -> Answer = |answer| answer.map(framework_errors_as_problems);
-        self.0.call(request).map(shape)
-    }
-}
-
-/// Responses the framework makes itself (405 with its `Allow` header, for one) carry
-/// no body of ours: give them the problem+json shape, keeping their headers.
-fn framework_errors_as_problems(response: Response) -> Response {
-    let status = response.status();
-    if !(status.is_client_error() || status.is_server_error())
-        || response.headers().contains_key(header::CONTENT_TYPE)
-            && response.headers()[header::CONTENT_TYPE] == error::PROBLEM_JSON
-    {
-        return response;
-    }
-    let kind = match status {
-        StatusCode::METHOD_NOT_ALLOWED => ProblemKind::MethodNotAllowed,
-        StatusCode::NOT_FOUND => ProblemKind::NotFound,
-        StatusCode::PAYLOAD_TOO_LARGE => ProblemKind::PayloadTooLarge,
-        StatusCode::UNSUPPORTED_MEDIA_TYPE => ProblemKind::UnsupportedMediaType,
-        StatusCode::SERVICE_UNAVAILABLE | StatusCode::REQUEST_TIMEOUT => ProblemKind::Unavailable,
-        status if status.is_server_error() => ProblemKind::Internal,
-        _ => ProblemKind::MalformedRequest,
-    };
-    let detail = match kind {
-        ProblemKind::MethodNotAllowed => {
-            "this resource does not accept that method; the Allow header lists those it does"
-                .to_owned()
-        }
-        _ => status
-            .canonical_reason()
-            .unwrap_or("request failed")
-            .to_owned(),
-    };
-    let (mut parts, _) = response.into_parts();
-    let problem = error::problem_response(&ApiError::new(kind, detail));
-    parts.status = problem.status();
-    parts.headers.remove(header::CONTENT_LENGTH);
-    parts.headers.insert(
-        header::CONTENT_TYPE,
-        HeaderValue::from_static(error::PROBLEM_JSON),
-    );
-    Response::from_parts(parts, problem.into_body())
-}
-
 #[cfg(test)]
 mod tests {
     use super::*;
+    use crate::http::contract::error;
     use axum::body::{Body, to_bytes};
-    use axum::http::Request;
+    use axum::http::{Request, StatusCode};
     use tower::ServiceExt;
 
     /// No route of ours is known to panic, so one is made to, inside the real stack.

@@ -300,7 +300,7 @@ async fn the_page_files_are_revalidated_with_a_tag_per_encoding() {
 #[tokio::test]
 async fn small_answers_are_sent_as_they_are_and_large_ones_compressed() {
     let app = spawn_app().await;
-    let threshold = bangbang::http::compression::MIN_COMPRESSED_BYTES as usize;
+    let threshold = bangbang::http::middleware::compression::MIN_COMPRESSED_BYTES as usize;
     for encoding in ["gzip", "br"] {
         let small = get(&app, SOLVE, &[("accept-encoding", encoding)]).await;
         assert!(small.body.len() < threshold, "{} bytes", small.body.len());

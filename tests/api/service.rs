@@ -30,7 +30,7 @@ async fn the_committed_spec_equals_the_served_one() {
 
 #[tokio::test]
 async fn the_spec_states_the_parameter_table_the_parser_enforces() {
-    use bangbang::http::spec::{Kind, OPERATIONS};
+    use bangbang::http::contract::spec::{Kind, OPERATIONS};
     let app = spawn_app().await;
     let document = app.get_json("/openapi.json").await;
     for operation in OPERATIONS {

@@ -83,7 +83,7 @@
 //! families that can be optimal, each verified by integration.
 
 use super::problem::Problem;
-use crate::control::solve::ldexp;
+use crate::control::numeric::units::ldexp;
 use std::fmt;
 
 /// A piece of the trajectory under constant jerk `j`, from `t_start` to `t_end`, with

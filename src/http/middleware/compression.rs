@@ -7,7 +7,7 @@
 //! the measurements behind the figure. Images other than SVG, fonts and other binary
 //! types are compressed already.
 
-use super::error::{ApiError, ProblemKind};
+use crate::http::contract::error::{ApiError, ProblemKind};
 use axum::body::Body;
 use axum::extract::Request;
 use axum::http::{self, HeaderMap, HeaderValue, header};

@@ -75,9 +75,10 @@
 //!   about 1e150 can make an intermediate overflow; that is reported as
 //!   [`SolveError::Overflow`], never as an infinity or a NaN.
 
-use super::dd::Dd;
 use super::problem::Problem;
-use super::solve::{Arc, EMPTY_ARC, MAX_ARCS, Solution, SolveError, Units, check_finite};
+use super::solve::{Arc, EMPTY_ARC, MAX_ARCS, Solution, SolveError, check_finite};
+use crate::control::numeric::dd::Dd;
+use crate::control::numeric::units::Units;
 
 /// A piece in scaled units: the control in original units (it is one of u_max, u_min,
 /// 0 exactly), the scaled control, the duration, and the end state (scaled, in the
@@ -214,11 +215,22 @@ fn offsets(x: Dd, v: f64, xt: f64, vt: f64, a: f64, b: f64) -> (f64, f64) {
     (side(2.0 * a, -1.0), side(2.0 * b, 1.0))
 }
 
+/// The units the general solver works in for `problem` (see [`Units::for_general`]).
+pub(crate) fn general_units(problem: &Problem) -> Units {
+    let (start, target) = (problem.start(), problem.target());
+    Units::for_general(
+        problem.u_max(),
+        -problem.u_min(),
+        (start.x(), start.v()),
+        (target.x(), target.v()),
+    )
+}
+
 pub(crate) fn solve_general(problem: &Problem) -> Result<Solution, SolveError> {
     if problem.start() == problem.target() {
         return Ok(Solution::from_arcs(*problem, &[]));
     }
-    let units = Units::for_general(problem);
+    let units = general_units(problem);
     let scaled = Scaled::new(problem, units);
     let mut pieces = Pieces::default();
     let start = problem.start();
@@ -288,7 +300,7 @@ impl Scaled {
 
 /// The minimum time alone, without building the arcs (see [`Scaled::time_to_go`]).
 pub(crate) fn time_to_go_general(problem: &Problem) -> Result<f64, SolveError> {
-    let units = Units::for_general(problem);
+    let units = general_units(problem);
     let start = problem.start();
     Scaled::new(problem, units).time_to_go(units.to_x(start.x()), units.to_v(start.v()))
 }

@@ -1,6 +1,6 @@
 //! The static page, embedded in the binary at build time (so it runs from any directory).
 
-use super::error::{ApiError, ProblemKind};
+use crate::http::contract::error::{ApiError, ProblemKind};
 use axum::http::{HeaderValue, Uri, header};
 use axum::response::{IntoResponse, Response};
 use rust_embed::Embed;
@@ -28,7 +28,7 @@ pub async fn static_file(uri: Uri) -> Response {
 
 /// The embedded file at `path` (relative to `static/`), with its type, a strong ETag
 /// from its SHA-256, and `Cache-Control: no-cache` so browsers revalidate (a 304 is
-/// cheap; [`super::cache`] answers `If-None-Match`). `None` if there is no such file.
+/// cheap; [`crate::http::middleware::cache`] answers `If-None-Match`). `None` if there is no such file.
 pub fn embedded(path: &str) -> Option<Response> {
     let file = Assets::get(path)?;
     let etag = format!(
@@ -55,14 +55,14 @@ pub fn embedded(path: &str) -> Option<Response> {
     )
 }
 
-/// `/js/spec.js`: the parameter table as an ES module ([`super::spec::page_module`]),
+/// `/js/spec.js`: the parameter table as an ES module ([`crate::http::contract::spec::page_module`]),
 /// built once, tagged like the embedded files (a hash of its text and the crate
 /// version) and revalidated (the cache layer answers `If-None-Match`).
 pub async fn spec_module() -> Response {
     use std::hash::{Hash, Hasher};
     use std::sync::LazyLock;
     static MODULE: LazyLock<(String, HeaderValue)> = LazyLock::new(|| {
-        let text = super::spec::page_module();
+        let text = crate::http::contract::spec::page_module();
         let mut hasher = std::collections::hash_map::DefaultHasher::new();
         text.hash(&mut hasher);
         let etag = format!(

@@ -14,7 +14,7 @@
 //! second; new clients that still find no room share one overflow bucket, so filling
 //! the table from many addresses buys no unlimited requests.
 
-use super::error::{ApiError, ProblemKind, retry_later};
+use crate::http::contract::error::{ApiError, ProblemKind, retry_later};
 use axum::extract::{ConnectInfo, Request};
 use axum::response::Response;
 use std::collections::HashMap;

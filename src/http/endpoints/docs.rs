@@ -9,7 +9,7 @@
 //! and a name for the theme button. `tests/browser/axe.rs` holds the page to that.
 
 use super::assets;
-use super::error::{ApiError, ProblemKind};
+use crate::http::contract::error::{ApiError, ProblemKind};
 use axum::Router;
 use axum::extract::Path;
 use axum::http::{HeaderValue, header};

@@ -10,7 +10,7 @@
 //!   default `*` lets any teaching site embed it, which is safe because the page
 //!   carries no credentials and performs no action on anyone's behalf.
 
-use super::error::{self, ApiError, ProblemKind};
+use crate::http::contract::error::{self, ApiError, ProblemKind};
 use axum::BoxError;
 use axum::http::HeaderValue;
 use axum::response::{IntoResponse, Response};

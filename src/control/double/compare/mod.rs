@@ -20,61 +20,16 @@
 //!
 //! Each [`Schedule`] is a list of [`LinearArc`]s, u linear in t on each (constant for a
 //! bang or a coast), contiguous over [0, T] and ending at the target at T; a schedule
-//! that arrives before T rests there (u = 0) until T.
-//!
-//! # Minimum fuel
-//!
-//! ∫|u| dt is the total variation of v. It is at least |v0|, and more only when the
-//! velocity must first overshoot (or undershoot) to cover d in time. The least-fuel
-//! velocity profile is flat-topped: one bang from v0 to a coast speed w, a coast, and
-//! one bang from w to 0 that ends at T. In the orientation where the time-optimal
-//! schedule pushes first (the mirror image x → −x, v → −v, a ↔ b otherwise), with R the
-//! time-optimal peak speed, ΔT = T − t_min and c = 2ab/(a + b):
-//!
-//! ```text
-//! push to w = R − e, coast, brake:  e² + c·ΔT·e − c·R·ΔT = 0,
-//!     e = 2cRΔT / (cΔT + √(cΔT·(cΔT + 4R))),   coast = ΔT + 2e/c,
-//! ```
-//!
-//! found from the time-optimal schedule by equating the distance and the duration,
-//! written so that nothing cancels (e → 0 as T → t_min: the bang-bang schedule). This
-//! holds while w ≥ v0. Past that (v0 > 0 and a long T) the fuel is |v0| whatever the
-//! schedule does as long as v runs monotonically from v0 to 0, and **the minimum is not
-//! unique**. The one returned brakes to w, coasts and brakes at the end, arriving at T:
-//! w = (R − v0)(R + v0)/(c·(T − v0/b)), the continuation of the unique branch. A start
-//! already on its braking parabola has w = 0: it brakes and then rests.
-//!
-//! # Minimum energy
-//!
-//! Pontryagin (or the Lagrangian of the two linear constraints) gives
-//! u = clamp(c1 + c2·t, −b, a), and because the problem is convex any such control that
-//! meets the terminal conditions is the unique optimum. For a decreasing line there are
-//! four patterns, each solved in closed form from the two conditions:
-//!
-//! ```text
-//! none saturated:  u(0) = (6d − 4v0T)/T²,  u(T) = (2v0T − 6d)/T²   (the cubic)
-//! both:  a, ramp of width w centred at m, −b:   m = (bT − v0)/(a + b),
-//!        w² = 24·(v0T + a(Tm − m²/2) − b(T − m)²/2 − d)/(a + b)
-//! start: a until T − h, then linear to u(T):   h = 3(v0T + aT²/2 − d)/(v0 + aT)
-//! end:   linear from u(0) to −b at g, then −b:  g = 3(bT²/2 − d)/(bT − v0)
-//! ```
-//!
-//! and an increasing line is the mirror image. Written as they stand these cancel near
-//! t_min (the numerators vanish with T − t_min), so the saturated patterns are
-//! evaluated in the orientation where the time-optimal schedule pushes first, from its
-//! push p, its brake q and the spare time s = T − t_min: with v0 = bq − ap and
-//! d = bqp − ap²/2 + bq²/2 every numerator and denominator becomes a sum of positive
-//! terms (the ramp's overshoot, for one, is s·(R + c·s/4)). Every pattern is evaluated
-//! and the one whose shape is admissible (durations in [0, T], the line within the
-//! bounds) is taken; at the borders between patterns two are admissible and agree. So
-//! the answer is exact to rounding: there is no iteration. Near t_min the ramp is
-//! narrow (w ∝ √s), and at T = t_min exactly the time-optimal schedule is returned.
+//! that arrives before T rests there (u = 0) until T. One file per schedule:
+//! `time_optimal.rs` (the solver's arcs, and the push-first orientation the others are
+//! written in), `min_fuel.rs` (bang-off-bang) and `min_energy.rs` (the clipped line),
+//! each with its formulas.
 //!
 //! # Degenerate cases
 //!
 //! * **The start is the target**: every schedule rests; t_final = 0.
 //! * **T = t_min**: all three schedules are the time-optimal one, arc for arc.
-//! * **T within rounding of t_min**: the formulas above stay exact (no cancellation);
+//! * **T within rounding of t_min**: the formulas stay exact (no cancellation);
 //!   `tests/compare.rs` checks every arc's end, and the target at T, to 1e-12 of the
 //!   problem's scale, down to one rounding unit above t_min.
 //! * **T < t_min, or T not finite**: [`CompareError::Duration`], carrying t_min.
@@ -83,10 +38,15 @@
 //! * **An answer beyond the `f64` range** (or an intermediate that is not a number):
 //!   [`CompareError::Solve`], never an infinity or a wrong schedule.
 
+mod min_energy;
+mod min_fuel;
+mod time_optimal;
+
 use super::problem::{Field, Problem};
-use super::solve::{Case, SolveError, solve};
+use super::solve::{SolveError, solve};
 use super::trajectory::Samples;
 use std::fmt;
+use time_optimal::Reference;
 
 /// A piece of a schedule on which the control is linear in t, from `u_start` at
 /// `t_start` to `u_end` at `t_end` (equal for a bang, a coast or a rest).
@@ -380,11 +340,11 @@ impl fmt::Display for CompareError {
 impl std::error::Error for CompareError {}
 
 /// The time-optimal, minimum-fuel and minimum-energy schedules from the problem's start
-/// to its target (at rest, no velocity limits) at `duration` ≥ t_min. See the module
-/// documentation for the formulas.
+/// to its target (at rest, no velocity limits) at `duration` ≥ t_min. The formulas are
+/// in the module documentation of each schedule's file.
 ///
 /// ```
-/// use bangbang::control::{Problem, compare::compare};
+/// use bangbang::control::{Problem, double::compare::compare};
 /// let problem = Problem::new(-10.0, 0.0, 1.0)?;
 /// // t_min = 2·√10 ≈ 6.32; at 10 s the least energy is the cubic, u = 0.6 − 0.12·t.
 /// let comparison = compare(&problem, 10.0).expect("10 s is enough");
@@ -414,40 +374,7 @@ pub fn compare(problem: &Problem, duration: f64) -> Result<Comparison, CompareEr
         build(criterion, method, start, target, duration, pieces)
     };
 
-    // The solver's own arcs, then rest at the target.
-    let mut arcs: Vec<LinearArc> = solution
-        .arcs()
-        .iter()
-        .map(|arc| LinearArc {
-            u_start: arc.u,
-            u_end: arc.u,
-            t_start: arc.t_start,
-            t_end: arc.t_end,
-            x_start: arc.x_start,
-            v_start: arc.v_start,
-            x_end: arc.x_end,
-            v_end: arc.v_end,
-        })
-        .collect();
-    if duration > t_min {
-        arcs.push(LinearArc {
-            u_start: 0.0,
-            u_end: 0.0,
-            t_start: t_min,
-            t_end: duration,
-            x_start: target,
-            v_start: 0.0,
-            x_end: target,
-            v_end: 0.0,
-        });
-    }
-    let time_optimal = Schedule {
-        criterion: Criterion::TimeOptimal,
-        method: "bang-bang in closed form (the time-optimal solver), then rest at the target",
-        duration,
-        start,
-        arcs,
-    };
+    let time_optimal = time_optimal::schedule(&solution, target, duration);
 
     if solution.arcs().is_empty() {
         // At the target: nothing to spend on any criterion.
@@ -477,9 +404,9 @@ pub fn compare(problem: &Problem, duration: f64) -> Result<Comparison, CompareEr
         });
     }
     let reference = Reference::new(problem, &solution, duration);
-    let (fuel_method, fuel_pieces) = min_fuel(problem, &reference, duration);
+    let (fuel_method, fuel_pieces) = min_fuel::pieces(problem, &reference, duration);
     let min_fuel = schedule(Criterion::MinFuel, fuel_method, &fuel_pieces)?;
-    let energy_pieces = min_energy(problem, &reference, duration);
+    let energy_pieces = min_energy::pieces(problem, &reference, duration);
     let min_energy = schedule(
         Criterion::MinEnergy,
         "u = clamp(c1 + c2·t) (Pontryagin), in closed form for its saturation pattern \
@@ -611,266 +538,6 @@ fn build(
         start: (x0, v0),
         arcs,
     })
-}
-
-/// The bounds seen from one orientation: `a` the push magnitude, `b` the brake
-/// magnitude, `sign` +1, or −1 for the mirror image (x → −x, v → −v, a ↔ b).
-#[derive(Debug, Clone, Copy)]
-struct Frame {
-    a: f64,
-    b: f64,
-    sign: f64,
-}
-
-impl Frame {
-    fn both(problem: &Problem) -> [Frame; 2] {
-        let (a, b) = (problem.u_max(), -problem.u_min());
-        [
-            Frame { a, b, sign: 1.0 },
-            Frame {
-                a: b,
-                b: a,
-                sign: -1.0,
-            },
-        ]
-    }
-}
-
-/// The time-optimal schedule seen from the orientation in which it pushes first: the
-/// frame, the peak speed R, the push's duration and the spare time ΔT = T − t_min.
-#[derive(Debug, Clone, Copy)]
-struct Reference {
-    frame: Frame,
-    peak: f64,
-    push: f64,
-    brake: f64,
-    spare: f64,
-}
-
-impl Reference {
-    fn new(problem: &Problem, solution: &super::Solution, duration: f64) -> Reference {
-        let [plain, mirror] = Frame::both(problem);
-        let arcs = solution.arcs();
-        let t_min = solution.t_final();
-        let (frame, peak, push) = match (solution.case(), arcs) {
-            (Case::AboveCurve, [first, ..]) => (mirror, -first.v_end, first.t_end),
-            (Case::BelowCurve, [first, ..]) => (plain, first.v_end, first.t_end),
-            // On the curve: one arc into the target, a push from v0 ≤ 0 (peak 0) or a
-            // brake from v0 > 0 (peak v0, nothing pushed): both push-first.
-            (_, [arc]) if arc.u > 0.0 => (plain, 0.0, arc.t_end),
-            _ => (plain, problem.v0().max(0.0), 0.0),
-        };
-        Reference {
-            frame,
-            peak,
-            push,
-            brake: t_min - push,
-            spare: (duration - t_min).max(0.0),
-        }
-    }
-}
-
-/// The minimum-fuel pieces: bang-off-bang, in the orientation where the time-optimal
-/// schedule pushes first.
-fn min_fuel(problem: &Problem, reference: &Reference, duration: f64) -> (&'static str, Vec<Piece>) {
-    let Reference {
-        frame: Frame { a, b, sign },
-        peak,
-        push,
-        spare,
-        ..
-    } = *reference;
-    let v0 = sign * problem.v0();
-    let c = 2.0 * a * (b / (a + b));
-    let e = if spare == 0.0 || peak == 0.0 {
-        0.0
-    } else {
-        let cs = c * spare;
-        2.0 * cs * peak / (cs + (cs * (cs + 4.0 * peak)).sqrt())
-    };
-    let w = peak - e;
-    // The push lasts (w − v0)/a = p − e/a, written so that a push much weaker than the
-    // brake (R − v0 = a·p small beside v0) costs no accuracy.
-    let push_time = push - e / a;
-    // A start moving away (v0 ≤ 0) always pushes; at extreme magnitudes rounding can make
-    // the difference above fall just below zero (found by fuzzing), which is a push of 0.
-    let (method, pieces) = if push_time >= 0.0 || v0 <= 0.0 {
-        (
-            "bang-off-bang in closed form: push, coast, brake (the unique minimum)",
-            [
-                Piece::constant(a, push_time.max(0.0)),
-                Piece::constant(0.0, spare + 2.0 * e / c),
-                Piece::constant(-b, w / b),
-            ],
-        )
-    } else {
-        // v0 > 0 and the time is long: any monotone v from v0 to 0 costs |v0|.
-        // The coast lasts T − v0/b; within rounding of t_min that may round to zero
-        // or below, where w is at a border of its range [0, v0].
-        // R² − v0² as a·p·(R + v0): R − v0 = a·p without cancellation.
-        let (beyond_peak, coast) = (a * push * (peak + v0), duration - v0 / b);
-        let w = if beyond_peak == 0.0 {
-            0.0
-        } else if coast > 0.0 {
-            (beyond_peak / (c * coast)).clamp(0.0, v0)
-        } else {
-            v0
-        };
-        (
-            "bang-off-bang in closed form: brake, coast, brake (one of many minima: any \
-             monotone velocity from v0 to 0 costs |v0|)",
-            [
-                Piece::constant(-b, (v0 - w) / b),
-                Piece::constant(0.0, duration - v0 / b),
-                Piece::constant(-b, w / b),
-            ],
-        )
-    };
-    let mut pieces: Vec<Piece> = pieces.iter().map(|piece| piece.mirrored(sign)).collect();
-    pieces.push(Piece::constant(0.0, duration));
-    (method, pieces)
-}
-
-/// The minimum-energy pieces: every saturation pattern of u = clamp(c1 + c2·t), and
-/// the admissible one (the least violation of admissibility, which is 0 up to rounding
-/// for the optimum).
-///
-/// The saturated patterns are written in the reference frame with the time-optimal
-/// push p, brake q and spare time s = T − t_min (so v0 = bq − ap and
-/// d = bqp − ap²/2 + bq²/2): each numerator and denominator is then a sum of positive
-/// terms, and nothing cancels however close T is to t_min.
-fn min_energy(problem: &Problem, reference: &Reference, duration: f64) -> Vec<Piece> {
-    let t = duration;
-    let mut best: Option<(f64, Vec<Piece>)> = None;
-    let mut consider = |violation: f64, pieces: Vec<Piece>| {
-        let violation = if violation.is_nan() {
-            f64::INFINITY
-        } else {
-            violation
-        };
-        if best.as_ref().is_none_or(|(least, _)| violation < *least) {
-            best = Some((violation, pieces));
-        }
-    };
-    let (u_min, u_max) = (problem.u_min(), problem.u_max());
-    let span = u_max - u_min;
-    let outside = |u: f64, low: f64, high: f64| ((u - high).max(low - u) / span).max(0.0);
-    let beyond = |time: f64| ((-time).max(time - t) / t).max(0.0);
-
-    // None saturated: the cubic.
-    let d = problem.target().x() - problem.x0();
-    let v0 = problem.v0();
-    let u_start = (6.0 * d - 4.0 * v0 * t) / (t * t);
-    let u_end = (2.0 * v0 * t - 6.0 * d) / (t * t);
-    consider(
-        outside(u_start, u_min, u_max).max(outside(u_end, u_min, u_max)),
-        vec![Piece::linear(u_start, u_end, t)],
-    );
-
-    let Reference {
-        frame: Frame { a, b, sign },
-        push: p,
-        brake: q,
-        spare: s,
-        peak,
-        ..
-    } = *reference;
-    let oriented = |pieces: &[Piece]| pieces.iter().map(|piece| piece.mirrored(sign)).collect();
-    let c = 2.0 * a * (b / span);
-    // Sums that recur: (v0 + aT) and (bT − v0), positive.
-    let push_side = a * q + a * s + b * q;
-    let brake_side = a * p + b * p + b * s;
-
-    // Falling line, both ends saturated: a, a ramp of width w centred at m, −b; the
-    // step at m overshoots by s·(R + c·s/4), and the ramp takes back (a + b)·w²/24.
-    let m = p + b * s / span;
-    let w = (24.0 * s * (peak + 0.25 * c * s) / span).sqrt();
-    let (rise, fall) = (m - 0.5 * w, m + 0.5 * w);
-    consider(
-        beyond(rise).max(beyond(fall)),
-        oriented(&[
-            Piece::constant(a, rise),
-            Piece::linear(a, -b, w),
-            Piece::constant(-b, t - fall),
-        ]),
-    );
-    // Rising line, both ends saturated: −b, a ramp, a.
-    let m = push_side / span;
-    let overshoot = (2.0 * a * a * p * q
-        + 2.0 * a * a * p * s
-        + 4.0 * a * b * p * q
-        + 2.0 * a * b * p * s
-        + a * b * s * s
-        + 2.0 * b * b * p * q)
-        / (2.0 * span);
-    let w = (24.0 * overshoot / span).sqrt();
-    let (rise, fall) = (m - 0.5 * w, m + 0.5 * w);
-    consider(
-        beyond(rise).max(beyond(fall)),
-        oriented(&[
-            Piece::constant(-b, rise),
-            Piece::linear(-b, a, w),
-            Piece::constant(a, t - fall),
-        ]),
-    );
-    // Falling line saturated at the start: a until T − h, then linear to u(T) ≥ −b.
-    let h =
-        1.5 * (a * q * q + 2.0 * a * q * s + a * s * s + b * q * q + 2.0 * b * q * s) / push_side;
-    let u_end = a - 2.0 * push_side / h;
-    consider(
-        beyond(h).max(outside(u_end, -b, a)),
-        oriented(&[Piece::constant(a, t - h), Piece::linear(a, u_end, h)]),
-    );
-    // Falling line saturated at the end: linear from u(0) ≤ a to −b at g, then −b.
-    let g =
-        1.5 * (a * p * p + b * p * p + 2.0 * b * p * s + 2.0 * b * q * s + b * s * s) / brake_side;
-    let u_start = 2.0 * brake_side / g - b;
-    consider(
-        beyond(g).max(outside(u_start, -b, a)),
-        oriented(&[Piece::linear(u_start, -b, g), Piece::constant(-b, t - g)]),
-    );
-    // Rising line saturated at the start: −b until T − h, then linear to u(T) ≤ a.
-    let h = 1.5
-        * (a * p * p
-            + 2.0 * a * p * q
-            + 2.0 * a * p * s
-            + b * p * p
-            + 2.0 * b * p * q
-            + 2.0 * b * p * s
-            + b * s * s)
-        / brake_side;
-    let u_end = 2.0 * brake_side / h - b;
-    consider(
-        beyond(h).max(outside(u_end, -b, a)),
-        oriented(&[Piece::constant(-b, t - h), Piece::linear(-b, u_end, h)]),
-    );
-    // Rising line saturated at the end: linear from u(0) ≥ −b to a at g, then a.
-    let g = 1.5
-        * (2.0 * a * p * q
-            + 2.0 * a * p * s
-            + a * q * q
-            + 2.0 * a * q * s
-            + a * s * s
-            + 2.0 * b * p * q
-            + b * q * q)
-        / push_side;
-    let u_start = a - 2.0 * push_side / g;
-    consider(
-        beyond(g).max(outside(u_start, -b, a)),
-        oriented(&[Piece::linear(u_start, a, g), Piece::constant(a, t - g)]),
-    );
-
-    best.map(|(_, pieces)| pieces)
-        .unwrap_or_default()
-        .into_iter()
-        .map(|piece| {
-            Piece::linear(
-                piece.u_start.clamp(u_min, u_max),
-                piece.u_end.clamp(u_min, u_max),
-                piece.duration.clamp(0.0, duration),
-            )
-        })
-        .collect()
 }
 
 #[cfg(test)]

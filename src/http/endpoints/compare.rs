@@ -1,12 +1,13 @@
 //! `/compare`: the time-optimal, minimum-fuel and minimum-energy schedules at a chosen
-//! duration, side by side (see [`crate::control::compare`]).
+//! duration, side by side (see [`crate::control::double::compare`]).
 
-use super::error::{ApiError, ProblemBody, ProblemKind};
-use super::params::{FromJson, FromParams, FromQuery, Params};
-use super::solve::{documented_by_spec, json_response, problem_params};
-use super::spec::{self, Operation};
-use crate::control::compare::{self, CompareError, Comparison, LinearArc, Schedule};
-use crate::control::{Field, Problem};
+use crate::http::contract::error::{ApiError, ProblemBody, ProblemKind};
+use crate::http::contract::params::{FromJson, FromParams, FromQuery, Params};
+use crate::http::contract::problem::problem_params;
+use crate::http::contract::response::{documented_by_spec, json_response};
+use crate::http::contract::spec::{self, Operation};
+use crate::control::double::compare::{self, CompareError, Comparison, LinearArc, Schedule};
+use crate::control::double::{Field, Problem};
 use axum::response::Response;
 use serde::Serialize;
 use std::borrow::Cow;

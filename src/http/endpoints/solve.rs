@@ -1,11 +1,11 @@
 //! `/solve` and `/trajectory`: the exact solution, and its samples for charts.
 
-use super::error::{ApiError, ProblemBody, ProblemKind};
-use super::params::{FromJson, FromParams, FromQuery, Params};
-use super::spec::{self, Operation};
-use crate::control::{
-    self, Arc, ControlBounds, CurvePoints, PhaseState, Problem, Samples, Solution, VelocityLimits,
-};
+use crate::control::double::{self, Arc, Case, CurvePoints, Problem, Samples, Solution};
+use crate::http::contract::error::{ApiError, ProblemBody, ProblemKind};
+use crate::http::contract::params::{FromJson, FromParams, FromQuery, Params};
+use crate::http::contract::problem::problem_params;
+use crate::http::contract::response::{documented_by_spec, json_bytes_response};
+use crate::http::contract::spec::{self, Operation};
 use axum::http::{HeaderValue, header};
 use axum::response::{IntoResponse, Response};
 use serde::Serialize;
@@ -26,75 +26,10 @@ pub fn router() -> OpenApiRouter {
         .routes(routes!(trajectory_get, trajectory_post))
 }
 
-/// Declares a request type's OpenAPI parameters and body schema from its operation's
-/// specs (see [`spec`]), so the document states what the parser enforces.
-macro_rules! documented_by_spec {
-    ($request:ty, $schema_name:literal) => {
-        impl IntoParams for $request {
-            fn into_params(_: impl Fn() -> Option<ParameterIn>) -> Vec<Parameter> {
-                <$request as FromParams>::OPERATION.parameters()
-            }
-        }
-        impl PartialSchema for $request {
-            fn schema() -> RefOr<Schema> {
-                <$request as FromParams>::OPERATION.schema()
-            }
-        }
-        impl ToSchema for $request {
-            fn name() -> Cow<'static, str> {
-                Cow::Borrowed($schema_name)
-            }
-        }
-    };
-}
-pub(crate) use documented_by_spec;
 
-/// Reads the problem's parameters (those of [`spec::SOLVE`] before `curve`) into a
-/// [`Problem`]: u_min defaults to −u_max, the target to rest at the origin, v_min to
-/// −v_max, and v_min is refused without v_max.
-pub fn problem_params(params: &mut Params) -> Result<Problem, ApiError> {
-    let x0 = params.number(&spec::X0)?;
-    let v0 = params.number(&spec::V0)?;
-    let start = PhaseState::start(x0, v0).map_err(invalid)?;
-    problem_from(params, start)
-}
-
-/// The problem's parameters after the start (u_max to v_min), read into a [`Problem`]
-/// from `start`, with the defaults and rules of [`problem_params`].
-pub fn problem_from(params: &mut Params, start: PhaseState) -> Result<Problem, ApiError> {
-    let u_max = params.number(&spec::U_MAX)?;
-    let u_min = params.optional_number(&spec::U_MIN)?;
-    let x_target = params.optional_number(&spec::X_TARGET)?;
-    let v_target = params.optional_number(&spec::V_TARGET)?;
-    let v_max = params.optional_number(&spec::V_MAX)?;
-    let v_min = params.optional_number(&spec::V_MIN)?;
-    if v_min.is_some() && v_max.is_none() {
-        return Err(ApiError::parameter(
-            ProblemKind::OutOfRange,
-            spec::V_MIN.name,
-            "v_min is allowed only together with v_max (give v_max, or leave v_min out)",
-        ));
-    }
-    let target = PhaseState::target(
-        x_target.unwrap_or_else(|| spec::number_default(&spec::X_TARGET)),
-        v_target.unwrap_or_else(|| spec::number_default(&spec::V_TARGET)),
-    )
-    .map_err(invalid)?;
-    let bounds = ControlBounds::new(u_min.unwrap_or(-u_max), u_max).map_err(invalid)?;
-    let limits = v_max
-        .map(|v_max| VelocityLimits::new(v_min.unwrap_or(-v_max), v_max))
-        .transpose()
-        .map_err(invalid)?;
-    Problem::general(start, target, bounds, limits).map_err(invalid)
-}
-
-/// A part of the problem that could not be built: 422 naming its field.
-fn invalid(err: control::ProblemError) -> ApiError {
-    ApiError::parameter(ProblemKind::OutOfRange, err.field().name(), err.to_string())
-}
 
 fn solved(problem: &Problem) -> Result<Solution, ApiError> {
-    control::solve(problem)
+    double::solve(problem)
         .map_err(|err| ApiError::new(ProblemKind::Unrepresentable, err.to_string()))
 }
 
@@ -265,10 +200,10 @@ impl SolutionBody {
             v_max: limits.map(|l| l.v_max()),
             v_min: limits.map(|l| l.v_min()),
             case: match solution.case() {
-                control::Case::Origin => CaseBody::Origin,
-                control::Case::OnCurve => CaseBody::OnCurve,
-                control::Case::AboveCurve => CaseBody::AboveCurve,
-                control::Case::BelowCurve => CaseBody::BelowCurve,
+                Case::Origin => CaseBody::Origin,
+                Case::OnCurve => CaseBody::OnCurve,
+                Case::AboveCurve => CaseBody::AboveCurve,
+                Case::BelowCurve => CaseBody::BelowCurve,
             },
             profile: solution.profile(),
             t_final: solution.t_final(),
@@ -517,25 +452,6 @@ pub fn trajectory_json(
     Ok(out)
 }
 
-/// Serializes a body as JSON (into one buffer big enough for a solution).
-pub fn json_response<T: Serialize>(body: &T) -> Response {
-    let mut bytes = Vec::with_capacity(1024);
-    json_bytes_response(serde_json::to_writer(&mut bytes, body).map(|()| bytes))
-}
-
-pub fn json_bytes_response(bytes: serde_json::Result<Vec<u8>>) -> Response {
-    match bytes {
-        Ok(bytes) => (
-            [(
-                header::CONTENT_TYPE,
-                HeaderValue::from_static("application/json"),
-            )],
-            bytes,
-        )
-            .into_response(),
-        Err(err) => ApiError::new(ProblemKind::Internal, err.to_string()).into_response(),
-    }
-}
 
 /// `t,x,v,u` rows, floats in their shortest round-trip form.
 pub fn csv_bytes(samples: &Samples) -> Vec<u8> {

@@ -14,6 +14,9 @@ use axum::http::{HeaderMap, StatusCode, header};
 use serde::de::{Deserialize, Deserializer, IgnoredAny, MapAccess, SeqAccess, Visitor};
 use std::fmt;
 
+/// Largest accepted request body (the batch route has its own).
+pub const BODY_LIMIT_BYTES: usize = 16 * 1024;
+
 /// A raw value as it arrived.
 #[derive(Debug, Clone, PartialEq)]
 enum Raw {
@@ -474,7 +477,7 @@ pub async fn json_body_params<S: Send + Sync>(
 ) -> Result<Params, ApiError> {
     refuse_query(&request)?;
     let headers = request.headers().clone();
-    let body = body_bytes(request, state, super::BODY_LIMIT_BYTES).await?;
+    let body = body_bytes(request, state, BODY_LIMIT_BYTES).await?;
     Params::from_json_body(&headers, &body, operation)
 }
 
@@ -607,7 +610,7 @@ impl<'de> Deserialize<'de> for JsonItem {
 mod tests {
     use super::*;
 
-    use crate::http::spec::{self, Spec};
+    use crate::http::contract::spec::{self, Spec};
 
     static SMALL_X: Spec = Spec {
         kind: Kind::Number {

@@ -1,15 +1,16 @@
 //! `/field`: the time-to-go over a grid of starts, and its isochrones (issue 9).
 //!
-//! The handler reads the request, calls [`crate::control::field`] and writes the
+//! The handler reads the request, calls [`crate::control::double::field`] and writes the
 //! answer; the math, and what an isochrone is toward a moving target, are documented
 //! there and, for clients, in the operation's description below.
 
-use super::error::{ApiError, ProblemBody, ProblemKind};
-use super::params::{FromJson, FromParams, FromQuery, Params};
-use super::solve::{documented_by_spec, json_bytes_response, problem_from};
-use super::spec::{self, Operation};
-use crate::control::field::{self, FieldError, Grid, TimeToGo};
-use crate::control::{CurvePoints, PhaseState, Problem, time_to_go};
+use crate::http::contract::error::{ApiError, ProblemBody, ProblemKind};
+use crate::http::contract::params::{FromJson, FromParams, FromQuery, Params};
+use crate::http::contract::problem::problem_from;
+use crate::http::contract::response::{documented_by_spec, json_bytes_response};
+use crate::http::contract::spec::{self, Operation};
+use crate::control::double::field::{self, FieldError, Grid, TimeToGo};
+use crate::control::double::{CurvePoints, PhaseState, Problem, time_to_go};
 use axum::response::Response;
 use serde::ser::{Serialize, SerializeSeq, Serializer};
 use std::borrow::Cow;
@@ -238,7 +239,7 @@ pub struct FieldBody<'a> {
 }
 
 fn field_answer(request: &FieldRequest) -> Result<Response, ApiError> {
-    let unrepresentable = |err: crate::control::SolveError| {
+    let unrepresentable = |err: crate::control::double::SolveError| {
         ApiError::new(ProblemKind::Unrepresentable, err.to_string())
     };
     let start = request

@@ -246,8 +246,8 @@ async fn kept_if_asked_before(answers: &AnswerCache, key: String, response: Resp
             }
             Response::from_parts(parts, Body::from(bytes))
         }
-        Err(err) => super::error::problem_response(&super::error::ApiError::new(
-            super::error::ProblemKind::Internal,
+        Err(err) => crate::http::contract::error::problem_response(&crate::http::contract::error::ApiError::new(
+            crate::http::contract::error::ProblemKind::Internal,
             format!("the answer could not be read: {err}"),
         )),
     }

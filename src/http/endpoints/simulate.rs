@@ -7,10 +7,10 @@
 //! [`Param::range`](crate::control::simulate::Param::range); a test checks that the
 //! OpenAPI document states the same numbers.
 
-use super::error::{ApiError, ProblemBody, ProblemKind};
-use super::params::{FromJson, FromParams, FromQuery, Params};
-use super::solve::{documented_by_spec, json_response};
-use super::spec::{self, Operation, Spec};
+use crate::http::contract::error::{ApiError, ProblemBody, ProblemKind};
+use crate::http::contract::params::{FromJson, FromParams, FromQuery, Params};
+use crate::http::contract::response::{documented_by_spec, json_response};
+use crate::http::contract::spec::{self, Operation, Spec};
 use crate::control::simulate::{Controller, SimConfig, SimError, Simulation, simulate};
 use axum::response::Response;
 use serde::Serialize;

@@ -8,10 +8,10 @@
 //! the caches of GET answers need. The pages' discovery links are built from the
 //! request's `Host` (and `X-Forwarded-Proto: https` behind a TLS proxy).
 
-use super::error::{ApiError, ProblemBody, ProblemKind};
-use super::params::{FromParams, FromQuery, Params};
-use super::solve::{documented_by_spec, json_response};
-use super::spec::{Kind, Operation, Spec};
+use crate::http::contract::error::{ApiError, ProblemBody, ProblemKind};
+use crate::http::contract::params::{FromParams, FromQuery, Params};
+use crate::http::contract::response::{documented_by_spec, json_response};
+use crate::http::contract::spec::{Kind, Operation, Spec};
 use axum::http::{HeaderMap, HeaderValue, Uri, header};
 use axum::response::{IntoResponse, Response};
 use serde::Serialize;
@@ -266,7 +266,7 @@ fn escape_attribute(text: &str) -> String {
 
 /// `/` and `/embed`: the page files with the oEmbed discovery link for this very
 /// address in their head (absolute, as oEmbed requires), revalidated like the other
-/// files (`no-cache` and a strong ETag of what is sent; [`super::cache`] answers
+/// files (`no-cache` and a strong ETag of what is sent; [`crate::http::middleware::cache`] answers
 /// `If-None-Match`).
 pub async fn page(uri: Uri, headers: HeaderMap) -> Response {
     let name = if uri.path() == "/embed" {

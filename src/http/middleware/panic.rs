@@ -7,7 +7,7 @@
 //! 3.59 µs with that layer and 3.24 µs with this one, which keeps the inner future
 //! and the body as they are.
 
-use super::error::{ApiError, ProblemKind};
+use crate::http::contract::error::{ApiError, ProblemKind};
 use axum::extract::Request;
 use axum::response::{IntoResponse, Response};
 use std::any::Any;

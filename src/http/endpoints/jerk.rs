@@ -1,10 +1,10 @@
 //! `/jerk/solve` and `/jerk/trajectory`: jerk-limited motion (the triple integrator),
 //! its exact solution and its samples for charts.
 
-use super::error::{ApiError, ProblemBody, ProblemKind};
-use super::params::{FromJson, FromParams, FromQuery, Params};
-use super::solve::{documented_by_spec, json_response};
-use super::spec::{self, Operation};
+use crate::http::contract::error::{ApiError, ProblemBody, ProblemKind};
+use crate::http::contract::params::{FromJson, FromParams, FromQuery, Params};
+use crate::http::contract::response::{documented_by_spec, json_response};
+use crate::http::contract::spec::{self, Operation};
 use crate::control::jerk::{self, Arc, Problem, Samples, Solution, SolveError};
 use axum::http::{HeaderValue, header};
 use axum::response::{IntoResponse, Response};

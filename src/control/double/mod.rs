@@ -1,0 +1,22 @@
+//! The double integrator ẍ = u, u_min ≤ u ≤ u_max, optionally v_min ≤ v ≤ v_max: its
+//! time-optimal control from a start (x0, v0) to a target state, exactly.
+//!
+//! A [`Problem`] is valid by construction; [`solve()`] returns the closed-form
+//! [`Solution`], a list of constant-control arcs (see [the `solve` module](mod@solve)
+//! for the textbook case and the [`general`] module for any target, asymmetric bounds
+//! and velocity limits: the math, the numerics and the degenerate cases);
+//! [`Solution::state_at`] and [`Solution::sample`] evaluate it. [`time_to_go`] is the
+//! minimum time alone, and [`field`] the time-to-go over a grid with its exact
+//! isochrones. [`compare`] puts the minimum-fuel and minimum-energy schedules beside the
+//! time-optimal one at a chosen duration.
+
+pub mod compare;
+pub mod field;
+pub mod general;
+mod problem;
+pub mod solve;
+mod trajectory;
+
+pub use problem::{ControlBounds, Field, PhaseState, Problem, ProblemError, VelocityLimits};
+pub use solve::{Arc, Case, MAX_ARCS, Piece, Solution, SolveError, Switch, solve, time_to_go};
+pub use trajectory::{CurvePoints, PathBox, Samples, State};

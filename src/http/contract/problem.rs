@@ -1,0 +1,51 @@
+//! The double integrator's problem, read from the parameters `/solve`, `/trajectory`,
+//! `/field`, `/compare` and the batch share.
+
+use super::error::{ApiError, ProblemKind};
+use super::params::Params;
+use super::spec;
+use crate::control::double::{ControlBounds, PhaseState, Problem, ProblemError, VelocityLimits};
+
+/// Reads the problem's parameters (those of [`spec::SOLVE`] before `curve`) into a
+/// [`Problem`]: u_min defaults to −u_max, the target to rest at the origin, v_min to
+/// −v_max, and v_min is refused without v_max.
+pub fn problem_params(params: &mut Params) -> Result<Problem, ApiError> {
+    let x0 = params.number(&spec::X0)?;
+    let v0 = params.number(&spec::V0)?;
+    let start = PhaseState::start(x0, v0).map_err(invalid)?;
+    problem_from(params, start)
+}
+
+/// The problem's parameters after the start (u_max to v_min), read into a [`Problem`]
+/// from `start`, with the defaults and rules of [`problem_params`].
+pub fn problem_from(params: &mut Params, start: PhaseState) -> Result<Problem, ApiError> {
+    let u_max = params.number(&spec::U_MAX)?;
+    let u_min = params.optional_number(&spec::U_MIN)?;
+    let x_target = params.optional_number(&spec::X_TARGET)?;
+    let v_target = params.optional_number(&spec::V_TARGET)?;
+    let v_max = params.optional_number(&spec::V_MAX)?;
+    let v_min = params.optional_number(&spec::V_MIN)?;
+    if v_min.is_some() && v_max.is_none() {
+        return Err(ApiError::parameter(
+            ProblemKind::OutOfRange,
+            spec::V_MIN.name,
+            "v_min is allowed only together with v_max (give v_max, or leave v_min out)",
+        ));
+    }
+    let target = PhaseState::target(
+        x_target.unwrap_or_else(|| spec::number_default(&spec::X_TARGET)),
+        v_target.unwrap_or_else(|| spec::number_default(&spec::V_TARGET)),
+    )
+    .map_err(invalid)?;
+    let bounds = ControlBounds::new(u_min.unwrap_or(-u_max), u_max).map_err(invalid)?;
+    let limits = v_max
+        .map(|v_max| VelocityLimits::new(v_min.unwrap_or(-v_max), v_max))
+        .transpose()
+        .map_err(invalid)?;
+    Problem::general(start, target, bounds, limits).map_err(invalid)
+}
+
+/// A part of the problem that could not be built: 422 naming its field.
+fn invalid(err: ProblemError) -> ApiError {
+    ApiError::parameter(ProblemKind::OutOfRange, err.field().name(), err.to_string())
+}
