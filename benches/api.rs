@@ -173,7 +173,9 @@ fn batch(c: &mut Criterion) {
         })
     });
     group.bench_function("10,000 items answered without HTTP, on one thread", |b| {
-        b.iter(|| bangbang::http::endpoints::batch::answer_json_body(black_box(&body)).expect("a batch"))
+        b.iter(|| {
+            bangbang::http::endpoints::batch::answer_json_body(black_box(&body)).expect("a batch")
+        })
     });
     group.finish();
 }

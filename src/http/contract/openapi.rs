@@ -24,7 +24,6 @@ pub fn base() -> utoipa::openapi::OpenApi {
     ApiDoc::openapi()
 }
 
-
 /// The answers the middleware may give on any operation: 503 when the server is at
 /// capacity or a request runs out of time, and 429 when a rate limit is configured.
 /// An operation that documents its own 503 keeps it.

@@ -1,19 +1,16 @@
 //! `/compare`: the time-optimal, minimum-fuel and minimum-energy schedules at a chosen
 //! duration, side by side (see [`crate::control::double::compare`]).
 
+use crate::control::double::compare::{self, CompareError, Comparison, LinearArc, Schedule};
+use crate::control::double::{Field, Problem};
 use crate::http::contract::error::{ApiError, ProblemBody, ProblemKind};
 use crate::http::contract::params::{FromJson, FromParams, FromQuery, Params};
 use crate::http::contract::problem::problem_params;
 use crate::http::contract::response::{documented_by_spec, json_response};
 use crate::http::contract::spec::{self, Operation};
-use crate::control::double::compare::{self, CompareError, Comparison, LinearArc, Schedule};
-use crate::control::double::{Field, Problem};
 use axum::response::Response;
 use serde::Serialize;
-use std::borrow::Cow;
-use utoipa::openapi::path::{Parameter, ParameterIn};
-use utoipa::openapi::{RefOr, schema::Schema};
-use utoipa::{IntoParams, PartialSchema, ToSchema};
+use utoipa::ToSchema;
 use utoipa_axum::router::OpenApiRouter;
 use utoipa_axum::routes;
 

@@ -4,19 +4,16 @@
 //! answer; the math, and what an isochrone is toward a moving target, are documented
 //! there and, for clients, in the operation's description below.
 
+use crate::control::double::field::{self, FieldError, Grid, TimeToGo};
+use crate::control::double::{CurvePoints, PhaseState, Problem, time_to_go};
 use crate::http::contract::error::{ApiError, ProblemBody, ProblemKind};
 use crate::http::contract::params::{FromJson, FromParams, FromQuery, Params};
 use crate::http::contract::problem::problem_from;
 use crate::http::contract::response::{documented_by_spec, json_bytes_response};
 use crate::http::contract::spec::{self, Operation};
-use crate::control::double::field::{self, FieldError, Grid, TimeToGo};
-use crate::control::double::{CurvePoints, PhaseState, Problem, time_to_go};
 use axum::response::Response;
 use serde::ser::{Serialize, SerializeSeq, Serializer};
-use std::borrow::Cow;
-use utoipa::openapi::path::{Parameter, ParameterIn};
-use utoipa::openapi::{RefOr, schema::Schema};
-use utoipa::{IntoParams, PartialSchema, ToSchema};
+use utoipa::ToSchema;
 use utoipa_axum::router::OpenApiRouter;
 use utoipa_axum::routes;
 

@@ -1,18 +1,15 @@
 //! `/jerk/solve` and `/jerk/trajectory`: jerk-limited motion (the triple integrator),
 //! its exact solution and its samples for charts.
 
+use crate::control::jerk::{self, Arc, Problem, Samples, Solution, SolveError};
 use crate::http::contract::error::{ApiError, ProblemBody, ProblemKind};
 use crate::http::contract::params::{FromJson, FromParams, FromQuery, Params};
 use crate::http::contract::response::{documented_by_spec, json_response};
 use crate::http::contract::spec::{self, Operation};
-use crate::control::jerk::{self, Arc, Problem, Samples, Solution, SolveError};
 use axum::http::{HeaderValue, header};
 use axum::response::{IntoResponse, Response};
 use serde::Serialize;
-use std::borrow::Cow;
-use utoipa::openapi::path::{Parameter, ParameterIn};
-use utoipa::openapi::{RefOr, schema::Schema};
-use utoipa::{IntoParams, PartialSchema, ToSchema};
+use utoipa::ToSchema;
 use utoipa_axum::router::OpenApiRouter;
 use utoipa_axum::routes;
 

@@ -7,17 +7,14 @@
 //! [`Param::range`](crate::control::simulate::Param::range); a test checks that the
 //! OpenAPI document states the same numbers.
 
+use crate::control::simulate::{Controller, SimConfig, SimError, Simulation, simulate};
 use crate::http::contract::error::{ApiError, ProblemBody, ProblemKind};
 use crate::http::contract::params::{FromJson, FromParams, FromQuery, Params};
 use crate::http::contract::response::{documented_by_spec, json_response};
 use crate::http::contract::spec::{self, Operation, Spec};
-use crate::control::simulate::{Controller, SimConfig, SimError, Simulation, simulate};
 use axum::response::Response;
 use serde::Serialize;
-use std::borrow::Cow;
-use utoipa::openapi::path::{Parameter, ParameterIn};
-use utoipa::openapi::{RefOr, schema::Schema};
-use utoipa::{IntoParams, PartialSchema, ToSchema};
+use utoipa::ToSchema;
 use utoipa_axum::router::OpenApiRouter;
 use utoipa_axum::routes;
 

@@ -10,10 +10,7 @@ use axum::http::{HeaderValue, header};
 use axum::response::{IntoResponse, Response};
 use serde::Serialize;
 use serde_json::ser::{CompactFormatter, Formatter};
-use std::borrow::Cow;
-use utoipa::openapi::path::{Parameter, ParameterIn};
-use utoipa::openapi::{RefOr, schema::Schema};
-use utoipa::{IntoParams, PartialSchema, ToSchema};
+use utoipa::ToSchema;
 use utoipa_axum::router::OpenApiRouter;
 use utoipa_axum::routes;
 
@@ -25,8 +22,6 @@ pub fn router() -> OpenApiRouter {
         .routes(routes!(solve_get, solve_post))
         .routes(routes!(trajectory_get, trajectory_post))
 }
-
-
 
 fn solved(problem: &Problem) -> Result<Solution, ApiError> {
     double::solve(problem)
@@ -451,7 +446,6 @@ pub fn trajectory_json(
     )?;
     Ok(out)
 }
-
 
 /// `t,x,v,u` rows, floats in their shortest round-trip form.
 pub fn csv_bytes(samples: &Samples) -> Vec<u8> {

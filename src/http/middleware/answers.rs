@@ -246,10 +246,12 @@ async fn kept_if_asked_before(answers: &AnswerCache, key: String, response: Resp
             }
             Response::from_parts(parts, Body::from(bytes))
         }
-        Err(err) => crate::http::contract::error::problem_response(&crate::http::contract::error::ApiError::new(
-            crate::http::contract::error::ProblemKind::Internal,
-            format!("the answer could not be read: {err}"),
-        )),
+        Err(err) => crate::http::contract::error::problem_response(
+            &crate::http::contract::error::ApiError::new(
+                crate::http::contract::error::ProblemKind::Internal,
+                format!("the answer could not be read: {err}"),
+            ),
+        ),
     }
 }
 

@@ -25,8 +25,8 @@
 //!   request's `If-None-Match` lists into a 304. The compressed body of such an answer
 //!   is dropped unread, so a 304 costs no compression.
 
-use crate::http::endpoints::docs::{DOCS_PREFIX, OPENAPI_JSON};
 use crate::http::contract::error::{ApiError, ProblemKind};
+use crate::http::endpoints::docs::{DOCS_PREFIX, OPENAPI_JSON};
 use axum::body::Body;
 use axum::extract::Request;
 use axum::http::{HeaderMap, HeaderValue, Method, StatusCode, header};

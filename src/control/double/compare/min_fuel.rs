@@ -26,7 +26,11 @@ use crate::control::double::Problem;
 
 /// The minimum-fuel pieces: bang-off-bang, in the orientation where the time-optimal
 /// schedule pushes first.
-pub(super) fn pieces(problem: &Problem, reference: &Reference, duration: f64) -> (&'static str, Vec<Piece>) {
+pub(super) fn pieces(
+    problem: &Problem,
+    reference: &Reference,
+    duration: f64,
+) -> (&'static str, Vec<Piece>) {
     let Reference {
         frame: Frame { a, b, sign },
         peak,
