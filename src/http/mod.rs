@@ -82,6 +82,7 @@ fn api() -> (Router, utoipa::openapi::OpenApi) {
         .merge(service::router())
         .split_for_parts();
     document::document_service_responses(&mut doc);
+    document::document_parameter_errors(&mut doc);
     cache::document(&mut doc);
     (router, doc)
 }

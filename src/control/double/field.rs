@@ -70,7 +70,8 @@
 //! replaces it by each node.
 
 use super::problem::{PhaseState, Problem};
-use super::solve::{Clock, SolveError, time_to_go};
+use super::solution::SolveError;
+use super::solve::{Clock, time_to_go};
 use super::trajectory::CurvePoints;
 use std::fmt;
 

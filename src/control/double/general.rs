@@ -76,7 +76,7 @@
 //!   [`SolveError::Overflow`], never as an infinity or a NaN.
 
 use super::problem::Problem;
-use super::solve::{Arc, EMPTY_ARC, MAX_ARCS, Solution, SolveError, check_finite};
+use super::solution::{Arc, EMPTY_ARC, MAX_ARCS, Solution, SolveError, check_finite};
 use crate::control::numeric::dd::Dd;
 use crate::control::numeric::units::Units;
 

@@ -14,9 +14,11 @@ pub mod compare;
 pub mod field;
 pub mod general;
 mod problem;
+mod solution;
 pub mod solve;
 mod trajectory;
 
 pub use problem::{ControlBounds, Field, PhaseState, Problem, ProblemError, VelocityLimits};
-pub use solve::{Arc, Case, MAX_ARCS, Piece, Solution, SolveError, Switch, solve, time_to_go};
+pub use solution::{Arc, Case, MAX_ARCS, Piece, Solution, SolveError, Switch};
+pub use solve::{solve, time_to_go};
 pub use trajectory::{CurvePoints, PathBox, Samples, State};

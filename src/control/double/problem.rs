@@ -1,6 +1,7 @@
 //! The problem: a start state, a target state, the control bounds and optional velocity
 //! limits, each valid by construction.
 
+use crate::control::numeric::checks::{ProblemField, finite, positive};
 use std::fmt;
 
 /// A point of the phase plane: position `x` and velocity `v`, both finite.
@@ -120,19 +121,13 @@ impl fmt::Display for ProblemError {
 
 impl std::error::Error for ProblemError {}
 
-fn finite(field: Field, value: f64) -> Result<f64, ProblemError> {
-    if value.is_finite() {
-        Ok(value)
-    } else {
-        Err(ProblemError::NotFinite { field, value })
+impl ProblemField for Field {
+    type Error = ProblemError;
+    fn not_finite(self, value: f64) -> ProblemError {
+        ProblemError::NotFinite { field: self, value }
     }
-}
-
-fn positive(field: Field, value: f64) -> Result<f64, ProblemError> {
-    if finite(field, value)? > 0.0 {
-        Ok(value)
-    } else {
-        Err(ProblemError::NotPositive { field, value })
+    fn not_positive(self, value: f64) -> ProblemError {
+        ProblemError::NotPositive { field: self, value }
     }
 }
 

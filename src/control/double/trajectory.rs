@@ -1,7 +1,8 @@
 //! Sampling a solution: the state and control at any time, evenly spaced samples with
 //! the switch instant included exactly, and points of the switching curve.
 
-use super::solve::{Arc, Solution};
+use super::solution::{Arc, Solution};
+use crate::control::numeric::sampler;
 
 /// The state and the control applied from that instant on.
 #[derive(Debug, Clone, Copy, PartialEq)]
@@ -95,56 +96,27 @@ impl Solution {
     /// the target (t_final = 0) the trajectory is the single point t = 0. `n` below 2
     /// is taken as 2.
     pub fn sample(&self, n: usize) -> Samples {
-        let t_final = self.t_final();
         let arcs = self.arcs();
-        if arcs.is_empty() {
-            let mut samples = Samples::with_capacity(1);
-            samples.push(0.0, self.state_at(0.0));
-            return samples;
-        }
-        let n = n.max(2);
-        let last = (n - 1) as f64;
-        let snap = 4.0 * f64::EPSILON * t_final;
+        let mut samples = Samples::with_capacity(n.max(2) + arcs.len());
         // The state at a boundary is the next arc's start, with the next arc's control.
-        let mut boundaries = arcs[1..]
-            .iter()
-            .map(|arc| {
-                (
-                    arc.t_start,
-                    State {
-                        x: arc.x_start,
-                        v: arc.v_start,
-                        u: arc.u,
-                    },
-                )
-            })
-            .filter(|&(t, _)| 0.0 < t && t < t_final)
-            .peekable();
-        let mut samples = Samples::with_capacity(n + arcs.len());
-        let mut previous = f64::NEG_INFINITY;
-        for i in 0..n {
-            let mut t = t_final * (i as f64 / last);
-            let interior = 0 < i && i < n - 1;
-            let mut state = None;
-            while let Some(&(t_boundary, boundary)) = boundaries.peek() {
-                if t_boundary <= previous {
-                    boundaries.next();
-                } else if interior && (t - t_boundary).abs() <= snap {
-                    t = t_boundary;
-                    state = Some(boundary);
-                    boundaries.next();
-                    break;
-                } else if t > t_boundary {
-                    samples.push(t_boundary, boundary);
-                    previous = t_boundary;
-                    boundaries.next();
-                } else {
-                    break;
-                }
-            }
-            samples.push(t, state.unwrap_or_else(|| self.state_at(t)));
-            previous = t;
-        }
+        let boundaries = arcs.iter().skip(1).map(|arc| {
+            (
+                arc.t_start,
+                State {
+                    x: arc.x_start,
+                    v: arc.v_start,
+                    u: arc.u,
+                },
+            )
+        });
+        sampler::sample(
+            n,
+            self.t_final(),
+            !arcs.is_empty(),
+            boundaries,
+            |t| self.state_at(t),
+            |t, state| samples.push(t, state),
+        );
         samples
     }
 

@@ -61,8 +61,9 @@
 //! Ruckig's answers for such starts do the same. No candidate at all would be a numerical
 //! failure, reported as [`SolveError::NoProfile`] (a 422), never a wrong answer.
 
+use super::jerk_only::jerk_only;
 use super::problem::Problem;
-use super::solve::{Pieces, SolveError, advance, held, jerk_only};
+use super::solution::{Pieces, SolveError, advance, held};
 
 type State = (f64, f64, f64);
 

@@ -7,11 +7,14 @@
 //! numerics and the degenerate cases); [`Solution::state_at`] and [`Solution::sample`]
 //! evaluate it.
 
+mod jerk_only;
 mod limited;
 mod problem;
+mod solution;
 pub mod solve;
 mod trajectory;
 
 pub use problem::{Field, Problem, ProblemError};
-pub use solve::{Arc, Solution, SolveError, solve};
+pub use solution::{Arc, Solution, SolveError};
+pub use solve::solve;
 pub use trajectory::{Samples, State};

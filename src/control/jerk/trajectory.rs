@@ -1,7 +1,8 @@
 //! Sampling a jerk-limited solution: the state at any time, and evenly spaced samples
 //! with every switch instant included exactly.
 
-use super::solve::{Arc, Solution, advance};
+use super::solution::{Arc, Solution, advance};
+use crate::control::numeric::sampler;
 
 /// The state and the jerk applied from that instant on.
 #[derive(Debug, Clone, Copy, PartialEq)]
@@ -145,56 +146,27 @@ impl Solution {
     /// is replaced by it), strictly ascending. At the target the trajectory is the
     /// single point t = 0. `n` below 2 is taken as 2.
     pub fn sample(&self, n: usize) -> Samples {
-        let t_final = self.t_final();
         let arcs = self.arcs();
-        if arcs.is_empty() {
-            let mut samples = Samples::with_capacity(1);
-            samples.push(0.0, self.state_at(0.0));
-            return samples;
-        }
-        let n = n.max(2);
-        let last = (n - 1) as f64;
-        let snap = 4.0 * f64::EPSILON * t_final;
-        let mut boundaries = arcs[1..]
-            .iter()
-            .map(|arc| {
-                (
-                    arc.t_start,
-                    State {
-                        x: arc.x_start,
-                        v: arc.v_start,
-                        a: arc.a_start,
-                        j: arc.j,
-                    },
-                )
-            })
-            .filter(|&(t, _)| 0.0 < t && t < t_final)
-            .peekable();
-        let mut samples = Samples::with_capacity(n + arcs.len());
-        let mut previous = f64::NEG_INFINITY;
-        for i in 0..n {
-            let mut t = t_final * (i as f64 / last);
-            let interior = 0 < i && i < n - 1;
-            let mut state = None;
-            while let Some(&(t_boundary, boundary)) = boundaries.peek() {
-                if t_boundary <= previous {
-                    boundaries.next();
-                } else if interior && (t - t_boundary).abs() <= snap {
-                    t = t_boundary;
-                    state = Some(boundary);
-                    boundaries.next();
-                    break;
-                } else if t > t_boundary {
-                    samples.push(t_boundary, boundary);
-                    previous = t_boundary;
-                    boundaries.next();
-                } else {
-                    break;
-                }
-            }
-            samples.push(t, state.unwrap_or_else(|| self.state_at(t)));
-            previous = t;
-        }
+        let mut samples = Samples::with_capacity(n.max(2) + arcs.len());
+        let boundaries = arcs.iter().skip(1).map(|arc| {
+            (
+                arc.t_start,
+                State {
+                    x: arc.x_start,
+                    v: arc.v_start,
+                    a: arc.a_start,
+                    j: arc.j,
+                },
+            )
+        });
+        sampler::sample(
+            n,
+            self.t_final(),
+            !arcs.is_empty(),
+            boundaries,
+            |t| self.state_at(t),
+            |t, state| samples.push(t, state),
+        );
         samples
     }
 }

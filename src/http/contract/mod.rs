@@ -2,12 +2,14 @@
 //! parameter's name, range, default and description, stated once), strict parsing
 //! behind typed extractors ([`params`]), the double integrator's problem as the
 //! operations read it ([`problem`]), the one error type ([`error`], RFC 9457), the JSON
-//! writer ([`response`]) and the OpenAPI document's frame ([`openapi`], [`yaml`]).
+//! writers ([`response`], [`solution`]) and the OpenAPI document's frame ([`openapi`],
+//! [`yaml`]).
 
 pub mod error;
 pub mod openapi;
 pub mod params;
 pub mod problem;
 pub mod response;
+pub mod solution;
 pub mod spec;
 pub mod yaml;

@@ -3,7 +3,9 @@
 //! from the endpoints by [`crate::http::app`]'s composition.
 
 use super::error;
+use super::params::BODY_LIMIT_BYTES;
 use utoipa::OpenApi;
+use utoipa::openapi::{ContentBuilder, Ref, RefOr, Response, ResponseBuilder};
 
 #[derive(OpenApi)]
 #[openapi(
@@ -28,16 +30,8 @@ pub fn base() -> utoipa::openapi::OpenApi {
 /// capacity or a request runs out of time, and 429 when a rate limit is configured.
 /// An operation that documents its own 503 keeps it.
 pub fn document_service_responses(doc: &mut utoipa::openapi::OpenApi) {
-    use utoipa::openapi::{ContentBuilder, Ref, ResponseBuilder};
     let problem = |description: &str| {
-        ResponseBuilder::new()
-            .description(description)
-            .content(
-                error::PROBLEM_JSON,
-                ContentBuilder::new()
-                    .schema(Some(Ref::from_schema_name("Problem")))
-                    .build(),
-            )
+        problem_builder(description)
             .header(
                 "Retry-After",
                 utoipa::openapi::HeaderBuilder::new()
@@ -67,4 +61,54 @@ pub fn document_service_responses(doc: &mut utoipa::openapi::OpenApi) {
             });
         }
     }
+}
+
+/// The answers the strict parser gives on any operation that takes parameters, for
+/// those that do not document their own: 400 for a malformed query or JSON body (or a
+/// duplicate or unknown name), 413 and 415 for a body too large or of another type, and
+/// 422 for a missing, mistyped or out-of-range value. An operation that can refuse a
+/// value for another reason documents its own 422.
+pub fn document_parameter_errors(doc: &mut utoipa::openapi::OpenApi) {
+    let problem =
+        |description: &str| -> RefOr<Response> { problem_builder(description).build().into() };
+    for item in doc.paths.paths.values_mut() {
+        if let Some(operation) = &mut item.get
+            && operation.parameters.as_ref().is_some_and(|p| !p.is_empty())
+        {
+            let responses = &mut operation.responses.responses;
+            responses
+                .entry("400".to_owned())
+                .or_insert_with(|| problem("Malformed query, duplicate or unknown parameter"));
+            responses
+                .entry("422".to_owned())
+                .or_insert_with(|| problem("Missing, mistyped or out-of-range parameter"));
+        }
+        if let Some(operation) = &mut item.post
+            && operation.request_body.is_some()
+        {
+            let responses = &mut operation.responses.responses;
+            responses
+                .entry("400".to_owned())
+                .or_insert_with(|| problem("Malformed JSON, duplicate or unknown parameter"));
+            responses.entry("413".to_owned()).or_insert_with(|| {
+                problem(&format!("Body larger than {} KiB", BODY_LIMIT_BYTES / 1024))
+            });
+            responses
+                .entry("415".to_owned())
+                .or_insert_with(|| problem("Body not sent as application/json"));
+            responses
+                .entry("422".to_owned())
+                .or_insert_with(|| problem("Missing, mistyped or out-of-range parameter"));
+        }
+    }
+}
+
+/// A response of `description` whose body is a problem+json object.
+fn problem_builder(description: &str) -> ResponseBuilder {
+    ResponseBuilder::new().description(description).content(
+        error::PROBLEM_JSON,
+        ContentBuilder::new()
+            .schema(Some(Ref::from_schema_name("Problem")))
+            .build(),
+    )
 }

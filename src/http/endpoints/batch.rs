@@ -7,9 +7,10 @@
 //! a body that is not a batch does. With `Accept: application/x-ndjson` the results
 //! come one per line; either way they are streamed as they are answered.
 
-use super::solve::{SolutionBody, SolveRequest, solve_body};
+use super::solve::{SolveRequest, solve_body};
 use crate::http::contract::error::{ApiError, ProblemBody, ProblemKind};
 use crate::http::contract::params::{self, FromParams, JsonItem, Params, other_json_values};
+use crate::http::contract::solution::SolutionBody;
 use crate::http::contract::spec;
 use axum::body::{Body, Bytes};
 use axum::extract::{DefaultBodyLimit, Request};

@@ -208,7 +208,6 @@ fn compare_answer(request: &CompareRequest) -> Result<Response, ApiError> {
     params(CompareRequest),
     responses(
         (status = 200, description = "The three schedules", body = ComparisonBody),
-        (status = 400, description = "Malformed query, duplicate or unknown parameter", body = ProblemBody, content_type = "application/problem+json"),
         (status = 422, description = "Missing, mistyped or out-of-range parameter; a duration below the minimum time (naming duration, with t_min in the detail); v_target other than 0, or a velocity limit (naming it)", body = ProblemBody, content_type = "application/problem+json"),
     )
 )]
@@ -228,9 +227,6 @@ pub async fn compare_get(
     request_body(content = CompareRequest, content_type = "application/json"),
     responses(
         (status = 200, description = "The three schedules", body = ComparisonBody),
-        (status = 400, description = "Malformed JSON, duplicate or unknown parameter", body = ProblemBody, content_type = "application/problem+json"),
-        (status = 413, description = "Body larger than 16 KiB", body = ProblemBody, content_type = "application/problem+json"),
-        (status = 415, description = "Body not sent as application/json", body = ProblemBody, content_type = "application/problem+json"),
         (status = 422, description = "Missing, mistyped or out-of-range parameter; a duration below the minimum time (naming duration, with t_min in the detail); v_target other than 0, or a velocity limit (naming it)", body = ProblemBody, content_type = "application/problem+json"),
     )
 )]

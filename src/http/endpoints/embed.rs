@@ -137,9 +137,7 @@ pub struct OembedBody {
     params(OembedRequest),
     responses(
         (status = 200, description = "The embed", body = OembedBody),
-        (status = 400, description = "Malformed query, duplicate or unknown parameter", body = ProblemBody, content_type = "application/problem+json"),
         (status = 404, description = "The url is not a page of this server", body = ProblemBody, content_type = "application/problem+json"),
-        (status = 422, description = "Missing, mistyped or out-of-range parameter", body = ProblemBody, content_type = "application/problem+json"),
         (status = 501, description = "A format other than json", body = ProblemBody, content_type = "application/problem+json"),
     )
 )]

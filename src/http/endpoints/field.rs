@@ -316,7 +316,6 @@ fn field_answer(request: &FieldRequest) -> Result<Response, ApiError> {
     params(FieldRequest),
     responses(
         (status = 200, description = "The time-to-go over the grid and its isochrones", body = FieldBody),
-        (status = 400, description = "Malformed query, duplicate or unknown parameter", body = ProblemBody, content_type = "application/problem+json"),
         (status = 422, description = "Missing, mistyped or out-of-range parameter, or a grid of more than 250000 nodes", body = ProblemBody, content_type = "application/problem+json"),
     )
 )]
@@ -335,9 +334,6 @@ pub async fn field_get(FromQuery(request): FromQuery<FieldRequest>) -> Result<Re
     request_body(content = FieldRequest, content_type = "application/json"),
     responses(
         (status = 200, description = "The time-to-go over the grid and its isochrones", body = FieldBody),
-        (status = 400, description = "Malformed JSON, duplicate or unknown parameter", body = ProblemBody, content_type = "application/problem+json"),
-        (status = 413, description = "Body larger than 16 KiB", body = ProblemBody, content_type = "application/problem+json"),
-        (status = 415, description = "Body not sent as application/json", body = ProblemBody, content_type = "application/problem+json"),
         (status = 422, description = "Missing, mistyped or out-of-range parameter, or a grid of more than 250000 nodes", body = ProblemBody, content_type = "application/problem+json"),
     )
 )]

@@ -265,7 +265,6 @@ fn csv_response(samples: &Samples) -> Response {
     params(JerkSolveRequest),
     responses(
         (status = 200, description = "The solution", body = JerkSolutionBody),
-        (status = 400, description = "Malformed query, duplicate or unknown parameter", body = ProblemBody, content_type = "application/problem+json"),
         (status = 422, description = "Missing, mistyped or out-of-range parameter, or an answer too large to represent", body = ProblemBody, content_type = "application/problem+json"),
     )
 )]
@@ -285,9 +284,6 @@ pub async fn jerk_solve_get(
     request_body(content = JerkSolveRequest, content_type = "application/json"),
     responses(
         (status = 200, description = "The solution", body = JerkSolutionBody),
-        (status = 400, description = "Malformed JSON, duplicate or unknown parameter", body = ProblemBody, content_type = "application/problem+json"),
-        (status = 413, description = "Body larger than 16 KiB", body = ProblemBody, content_type = "application/problem+json"),
-        (status = 415, description = "Body not sent as application/json", body = ProblemBody, content_type = "application/problem+json"),
         (status = 422, description = "Missing, mistyped or out-of-range parameter, or an answer too large to represent", body = ProblemBody, content_type = "application/problem+json"),
     )
 )]
@@ -311,7 +307,6 @@ pub async fn jerk_solve_post(
             (JerkTrajectoryBody = "application/json"),
             (String = "text/csv", example = "t,x,v,a,j\n0,-1,0,0,2\n")
         )),
-        (status = 400, description = "Malformed query, duplicate or unknown parameter", body = ProblemBody, content_type = "application/problem+json"),
         (status = 422, description = "Missing, mistyped or out-of-range parameter, or an answer too large to represent", body = ProblemBody, content_type = "application/problem+json"),
     )
 )]
@@ -334,9 +329,6 @@ pub async fn jerk_trajectory_get(
             (JerkTrajectoryBody = "application/json"),
             (String = "text/csv", example = "t,x,v,a,j\n0,-1,0,0,2\n")
         )),
-        (status = 400, description = "Malformed JSON, duplicate or unknown parameter", body = ProblemBody, content_type = "application/problem+json"),
-        (status = 413, description = "Body larger than 16 KiB", body = ProblemBody, content_type = "application/problem+json"),
-        (status = 415, description = "Body not sent as application/json", body = ProblemBody, content_type = "application/problem+json"),
         (status = 422, description = "Missing, mistyped or out-of-range parameter, or an answer too large to represent", body = ProblemBody, content_type = "application/problem+json"),
     )
 )]

@@ -221,7 +221,6 @@ async fn simulate_answer(request: SimulateRequest) -> Result<Response, ApiError>
     params(SimulateRequest),
     responses(
         (status = 200, description = "The simulation", body = SimulationBody),
-        (status = 400, description = "Malformed query, duplicate or unknown parameter", body = ProblemBody, content_type = "application/problem+json"),
         (status = 422, description = "Missing, mistyped or out-of-range parameter, or too many steps (2000000; 250000 with friction)", body = ProblemBody, content_type = "application/problem+json"),
         (status = 503, description = "The server is at capacity or the simulation took too long; retry later", body = ProblemBody, content_type = "application/problem+json"),
     )
@@ -242,9 +241,6 @@ pub async fn simulate_get(
     request_body(content = SimulateRequest, content_type = "application/json"),
     responses(
         (status = 200, description = "The simulation", body = SimulationBody),
-        (status = 400, description = "Malformed JSON, duplicate or unknown parameter", body = ProblemBody, content_type = "application/problem+json"),
-        (status = 413, description = "Body larger than 16 KiB", body = ProblemBody, content_type = "application/problem+json"),
-        (status = 415, description = "Body not sent as application/json", body = ProblemBody, content_type = "application/problem+json"),
         (status = 422, description = "Missing, mistyped or out-of-range parameter, or too many steps (2000000; 250000 with friction)", body = ProblemBody, content_type = "application/problem+json"),
         (status = 503, description = "The server is at capacity or the simulation took too long; retry later", body = ProblemBody, content_type = "application/problem+json"),
     )

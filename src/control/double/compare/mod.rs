@@ -43,8 +43,10 @@ mod min_fuel;
 mod time_optimal;
 
 use super::problem::{Field, Problem};
-use super::solve::{SolveError, solve};
+use super::solution::SolveError;
+use super::solve::solve;
 use super::trajectory::Samples;
+use crate::control::numeric::sampler;
 use std::fmt;
 use time_optimal::Reference;
 
@@ -221,55 +223,24 @@ impl Schedule {
     /// 2; a schedule of no arcs (T = 0) is the single point t = 0.
     pub fn sample(&self, n: usize) -> Samples {
         let mut samples = Samples::default();
-        let mut push = |t: f64, (x, v, u): (f64, f64, f64)| {
-            samples.t.push(t);
-            samples.x.push(x);
-            samples.v.push(v);
-            samples.u.push(u);
-        };
-        let duration = self.duration;
-        if self.arcs.is_empty() {
-            push(0.0, self.state_at(0.0));
-            return samples;
-        }
-        let n = n.max(2);
-        let last = (n - 1) as f64;
-        let snap = 4.0 * f64::EPSILON * duration;
-        let boundaries: Vec<&LinearArc> = self.arcs[1..]
+        let boundaries = self
+            .arcs
             .iter()
-            .filter(|arc| 0.0 < arc.t_start && arc.t_start < duration)
-            .collect();
-        let at_boundary = |arc: &LinearArc| (arc.x_start, arc.v_start, arc.u_start);
-        let mut next = 0;
-        let mut previous = f64::NEG_INFINITY;
-        for i in 0..n {
-            let mut t = if i + 1 == n {
-                duration
-            } else {
-                duration * (i as f64 / last)
-            };
-            let interior = 0 < i && i + 1 < n;
-            let mut state = None;
-            while let Some(arc) = boundaries.get(next) {
-                let t_boundary = arc.t_start;
-                if t_boundary <= previous {
-                    next += 1;
-                } else if interior && (t - t_boundary).abs() <= snap {
-                    t = t_boundary;
-                    state = Some(at_boundary(arc));
-                    next += 1;
-                    break;
-                } else if t > t_boundary {
-                    push(t_boundary, at_boundary(arc));
-                    previous = t_boundary;
-                    next += 1;
-                } else {
-                    break;
-                }
-            }
-            push(t, state.unwrap_or_else(|| self.state_at(t)));
-            previous = t;
-        }
+            .skip(1)
+            .map(|arc| (arc.t_start, (arc.x_start, arc.v_start, arc.u_start)));
+        sampler::sample(
+            n,
+            self.duration,
+            !self.arcs.is_empty(),
+            boundaries,
+            |t| self.state_at(t),
+            |t, (x, v, u)| {
+                samples.t.push(t);
+                samples.x.push(x);
+                samples.v.push(v);
+                samples.u.push(u);
+            },
+        );
         samples
     }
 }

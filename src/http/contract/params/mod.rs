@@ -7,15 +7,18 @@
 
 use super::error::{ApiError, ProblemKind};
 use super::spec::{Kind, Operation, Spec};
-use axum::body::Bytes;
-use axum::extract::{FromRequest, FromRequestParts, Request};
-use axum::http::request::Parts;
-use axum::http::{HeaderMap, StatusCode, header};
-use serde::de::{Deserialize, Deserializer, IgnoredAny, MapAccess, SeqAccess, Visitor};
+use axum::http::{HeaderMap, header};
 use std::fmt;
 
-/// Largest accepted request body (the batch route has its own).
-pub const BODY_LIMIT_BYTES: usize = 16 * 1024;
+mod extract;
+mod json;
+
+pub use extract::{
+    BODY_LIMIT_BYTES, FromJson, FromParams, FromQuery, body_bytes, json_body_params, refuse_query,
+};
+use json::Entries;
+pub use json::JsonItem;
+pub(crate) use json::other_json_values;
 
 /// A raw value as it arrived.
 #[derive(Debug, Clone, PartialEq)]
@@ -428,182 +431,6 @@ pub fn has_content_type(headers: &HeaderMap, media_type: &str) -> bool {
     };
     let essence = value.split(';').next().unwrap_or("").trim();
     essence.eq_ignore_ascii_case(media_type)
-}
-
-/// A request type read from the parameters of one operation, with the strict rules
-/// above. [`FromQuery`] and [`FromJson`] extract it from a `GET` query string or a
-/// `POST` JSON body, rejecting with the API's problem+json error.
-pub trait FromParams: Sized {
-    /// The operation whose parameters these are.
-    const OPERATION: &'static Operation;
-    /// Reads every parameter (each at most once) and builds the request.
-    fn from_params(params: &mut Params) -> Result<Self, ApiError>;
-}
-
-/// A request read from a `GET` query string.
-#[derive(Debug)]
-pub struct FromQuery<T>(pub T);
-
-impl<S: Send + Sync, T: FromParams> FromRequestParts<S> for FromQuery<T> {
-    type Rejection = ApiError;
-
-    async fn from_request_parts(parts: &mut Parts, _state: &S) -> Result<Self, ApiError> {
-        let mut params = Params::from_query(parts.uri.query(), T::OPERATION)?;
-        T::from_params(&mut params).map(FromQuery)
-    }
-}
-
-/// A request read from a `POST` JSON body (a query string is refused: a POST takes its
-/// parameters in the body).
-#[derive(Debug)]
-pub struct FromJson<T>(pub T);
-
-impl<S: Send + Sync, T: FromParams> FromRequest<S> for FromJson<T> {
-    type Rejection = ApiError;
-
-    async fn from_request(request: Request, state: &S) -> Result<Self, ApiError> {
-        let params = json_body_params(request, state, T::OPERATION).await?;
-        let mut params = params;
-        T::from_params(&mut params).map(FromJson)
-    }
-}
-
-/// The parameters of a `POST` body, for `operation`; the body limit's 413 and the
-/// framework's body errors become problem+json.
-pub async fn json_body_params<S: Send + Sync>(
-    request: Request,
-    state: &S,
-    operation: &Operation,
-) -> Result<Params, ApiError> {
-    refuse_query(&request)?;
-    let headers = request.headers().clone();
-    let body = body_bytes(request, state, BODY_LIMIT_BYTES).await?;
-    Params::from_json_body(&headers, &body, operation)
-}
-
-/// A POST takes its parameters in the body: a query string is an unknown parameter.
-pub fn refuse_query(request: &Request) -> Result<(), ApiError> {
-    if let Some(name) = request
-        .uri()
-        .query()
-        .and_then(|query| form_urlencoded::parse(query.as_bytes()).next())
-        .map(|(name, _)| name.into_owned())
-    {
-        return Err(ApiError::parameter(
-            ProblemKind::UnknownParameter,
-            &name,
-            format!(
-                "a POST takes its parameters in the JSON body, not the query string (got {name} in the query)"
-            ),
-        ));
-    }
-    Ok(())
-}
-
-/// A request's body, whose route allows at most `limit` bytes; the body limit's 413 and
-/// the framework's body errors become problem+json.
-pub async fn body_bytes<S: Send + Sync>(
-    request: Request,
-    state: &S,
-    limit: usize,
-) -> Result<Bytes, ApiError> {
-    Bytes::from_request(request, state)
-        .await
-        .map_err(|rejection| {
-            if rejection.status() == StatusCode::PAYLOAD_TOO_LARGE {
-                ApiError::new(
-                    ProblemKind::PayloadTooLarge,
-                    format!("the request body is larger than {limit} bytes"),
-                )
-            } else {
-                ApiError::new(
-                    ProblemKind::MalformedRequest,
-                    format!("the request body could not be read: {rejection}"),
-                )
-            }
-        })
-}
-
-/// A JSON object read as an ordered list of entries, so duplicate keys can be seen
-/// (a map would silently keep the last).
-struct Entries(Vec<(String, serde_json::Value)>);
-
-impl<'de> Deserialize<'de> for Entries {
-    fn deserialize<D: Deserializer<'de>>(deserializer: D) -> Result<Entries, D::Error> {
-        deserializer.deserialize_map(EntriesVisitor)
-    }
-}
-
-struct EntriesVisitor;
-
-impl<'de> Visitor<'de> for EntriesVisitor {
-    type Value = Entries;
-    fn expecting(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
-        f.write_str("a JSON object")
-    }
-    fn visit_map<A: MapAccess<'de>>(self, mut map: A) -> Result<Entries, A::Error> {
-        let mut entries = Vec::with_capacity(map.size_hint().unwrap_or(4).min(64));
-        while let Some(entry) = map.next_entry::<String, serde_json::Value>()? {
-            entries.push(entry);
-        }
-        Ok(Entries(entries))
-    }
-}
-
-/// A [`Visitor`]'s methods for the JSON scalars, each answering `$wrong(kind)`: for a
-/// visitor that accepts one shape of value and says what else it got.
-macro_rules! other_json_values {
-    ($wrong:path) => {
-        fn visit_bool<E>(self, _: bool) -> Result<Self::Value, E> {
-            Ok($wrong("a boolean"))
-        }
-        fn visit_i64<E>(self, _: i64) -> Result<Self::Value, E> {
-            Ok($wrong("a number"))
-        }
-        fn visit_u64<E>(self, _: u64) -> Result<Self::Value, E> {
-            Ok($wrong("a number"))
-        }
-        fn visit_f64<E>(self, _: f64) -> Result<Self::Value, E> {
-            Ok($wrong("a number"))
-        }
-        fn visit_str<E>(self, _: &str) -> Result<Self::Value, E> {
-            Ok($wrong("a string"))
-        }
-        fn visit_unit<E>(self) -> Result<Self::Value, E> {
-            Ok($wrong("null"))
-        }
-    };
-}
-pub(crate) use other_json_values;
-
-/// A JSON value that should be an object of parameters: its entries in order (so a
-/// duplicate key is seen and refused), or what kind of value it was instead.
-#[derive(Debug, Clone, PartialEq)]
-pub enum JsonItem {
-    Object(Vec<(String, serde_json::Value)>),
-    NotAnObject(&'static str),
-}
-
-impl<'de> Deserialize<'de> for JsonItem {
-    fn deserialize<D: Deserializer<'de>>(deserializer: D) -> Result<JsonItem, D::Error> {
-        struct ItemVisitor;
-        impl<'de> Visitor<'de> for ItemVisitor {
-            type Value = JsonItem;
-            fn expecting(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
-                f.write_str("a JSON value")
-            }
-            fn visit_map<A: MapAccess<'de>>(self, map: A) -> Result<JsonItem, A::Error> {
-                let Entries(entries) = EntriesVisitor.visit_map(map)?;
-                Ok(JsonItem::Object(entries))
-            }
-            fn visit_seq<A: SeqAccess<'de>>(self, mut seq: A) -> Result<JsonItem, A::Error> {
-                while seq.next_element::<IgnoredAny>()?.is_some() {}
-                Ok(JsonItem::NotAnObject("an array"))
-            }
-            other_json_values!(JsonItem::NotAnObject);
-        }
-        deserializer.deserialize_any(ItemVisitor)
-    }
 }
 
 #[cfg(test)]

@@ -1,0 +1,299 @@
+//! The double integrator's solution on the wire (`Solution` in the OpenAPI document),
+//! as `/solve`, `/trajectory` and `/solve/batch` answer it, and its direct JSON writer.
+
+use crate::control::double::{Arc, Case, Solution};
+use serde::Serialize;
+use serde_json::ser::{CompactFormatter, Formatter};
+use utoipa::ToSchema;
+
+/// One constant-control piece: x(t) = x_start + v_start·τ + u·τ²/2,
+/// v(t) = v_start + u·τ, τ = t − t_start.
+#[derive(Debug, Serialize, ToSchema)]
+pub struct ArcBody {
+    /// The control on this arc (m/s²): u_max, u_min, or 0 while coasting at a limit.
+    u: f64,
+    t_start: f64,
+    t_end: f64,
+    x_start: f64,
+    v_start: f64,
+    x_end: f64,
+    v_end: f64,
+}
+
+impl From<&Arc> for ArcBody {
+    fn from(arc: &Arc) -> ArcBody {
+        ArcBody {
+            u: arc.u,
+            t_start: arc.t_start,
+            t_end: arc.t_end,
+            x_start: arc.x_start,
+            v_start: arc.v_start,
+            x_end: arc.x_end,
+            v_end: arc.v_end,
+        }
+    }
+}
+
+/// Where the start lies relative to the switching curve through the target (after
+/// braking into the limits): `origin` (already at the target), `on_curve`,
+/// `above_curve` (brake first) or `below_curve` (push first).
+#[derive(Debug, Clone, Copy, Serialize, ToSchema)]
+#[serde(rename_all = "snake_case")]
+pub enum CaseBody {
+    Origin,
+    OnCurve,
+    AboveCurve,
+    BelowCurve,
+}
+
+/// The time-optimal solution: the inputs echoed, the arcs, and what is read off them.
+#[derive(Debug, Serialize, ToSchema)]
+#[schema(as = Solution)]
+pub struct SolutionBody {
+    x0: f64,
+    v0: f64,
+    u_max: f64,
+    u_min: f64,
+    x_target: f64,
+    v_target: f64,
+    /// Null when there is no velocity limit.
+    #[schema(required = true)]
+    v_max: Option<f64>,
+    /// Null when there is no velocity limit.
+    #[schema(required = true)]
+    v_min: Option<f64>,
+    case: CaseBody,
+    /// The pieces' names: rest, bang, bang_bang, bang_coast, coast_bang,
+    /// bang_coast_bang, or brake_then_ and one of those (the start was outside the
+    /// velocity limits), or brake_then_rest.
+    profile: &'static str,
+    /// Minimum time to reach the target (s).
+    t_final: f64,
+    /// When the control first changes (s); null when it never does.
+    #[schema(required = true)]
+    t_switch: Option<f64>,
+    /// Number of control changes: 0, 1 or 2.
+    #[schema(minimum = 0, maximum = 2)]
+    switches: u8,
+    /// Every instant the control changes (s), ascending.
+    switch_times: Vec<f64>,
+    /// The control from t = 0 (m/s²); null at the target.
+    #[schema(required = true)]
+    first_control: Option<f64>,
+    /// The control after the first switch (m/s²); null when there is no switch.
+    #[schema(required = true)]
+    second_control: Option<f64>,
+    /// Position at the first switch (m); null when there is no switch.
+    #[schema(required = true)]
+    x_switch: Option<f64>,
+    /// Velocity at the first switch (m/s); null when there is no switch.
+    #[schema(required = true)]
+    v_switch: Option<f64>,
+    /// Constant-control pieces (at most 4), contiguous from 0 to t_final; empty at the target.
+    arcs: Vec<ArcBody>,
+    /// With curve=true only: the switching curve through the target as arcs, each
+    /// running into the target side from t = 0: the half-parabolas under u_max and
+    /// u_min that end at the target, and coast lines (u = 0) at the velocity limits.
+    #[serde(skip_serializing_if = "Option::is_none")]
+    #[schema(nullable = false)]
+    switching_curve: Option<Vec<ArcBody>>,
+}
+
+impl SolutionBody {
+    pub fn new(solution: &Solution, curve: bool) -> SolutionBody {
+        let problem = solution.problem();
+        let target = problem.target();
+        let limits = problem.limits();
+        let switch = solution.switch();
+        SolutionBody {
+            x0: problem.x0(),
+            v0: problem.v0(),
+            u_max: problem.u_max(),
+            u_min: problem.u_min(),
+            x_target: target.x(),
+            v_target: target.v(),
+            v_max: limits.map(|l| l.v_max()),
+            v_min: limits.map(|l| l.v_min()),
+            case: match solution.case() {
+                Case::Origin => CaseBody::Origin,
+                Case::OnCurve => CaseBody::OnCurve,
+                Case::AboveCurve => CaseBody::AboveCurve,
+                Case::BelowCurve => CaseBody::BelowCurve,
+            },
+            profile: solution.profile(),
+            t_final: solution.t_final(),
+            t_switch: switch.map(|s| s.t),
+            switches: solution.switches(),
+            switch_times: solution.switches_iter().map(|s| s.t).collect(),
+            first_control: solution.first_control(),
+            second_control: solution.second_control(),
+            x_switch: switch.map(|s| s.x),
+            v_switch: switch.map(|s| s.v),
+            arcs: solution.arcs().iter().map(ArcBody::from).collect(),
+            switching_curve: curve.then(|| {
+                solution
+                    .switching_curve_arcs()
+                    .iter()
+                    .map(ArcBody::from)
+                    .collect()
+            }),
+        }
+    }
+}
+
+impl SolutionBody {
+    /// The body's JSON, in one buffer sized for it (see [`SolutionBody::write_json`]).
+    pub fn json(&self) -> Vec<u8> {
+        // A number takes at most 24 bytes with its key; a solution has at most 16 arcs'
+        // worth of them with the switching curve.
+        let mut bytes = Vec::with_capacity(if self.switching_curve.is_some() {
+            2048
+        } else {
+            1024
+        });
+        self.write_json(&mut bytes);
+        bytes
+    }
+
+    /// Appends the body's JSON to `out`: the very bytes `serde_json::to_writer` writes
+    /// for the derived `Serialize` (the test `the_direct_json_is_the_serialized_json`
+    /// checks it across every profile), written straight, without the serializer's
+    /// per-key escaping and with each repeated number formatted once (an arc's end is
+    /// the next one's start; the switch and the final time appear three times).
+    /// Numbers are formatted by serde_json's own formatter, so the digits are its
+    /// digits.
+    pub fn write_json(&self, out: &mut Vec<u8>) {
+        let mut numbers = Numbers::default();
+        out.extend_from_slice(b"{\"x0\":");
+        numbers.write(out, self.x0);
+        for (key, value) in [
+            (&b",\"v0\":"[..], self.v0),
+            (b",\"u_max\":", self.u_max),
+            (b",\"u_min\":", self.u_min),
+            (b",\"x_target\":", self.x_target),
+            (b",\"v_target\":", self.v_target),
+        ] {
+            out.extend_from_slice(key);
+            numbers.write(out, value);
+        }
+        out.extend_from_slice(b",\"v_max\":");
+        numbers.write_option(out, self.v_max);
+        out.extend_from_slice(b",\"v_min\":");
+        numbers.write_option(out, self.v_min);
+        out.extend_from_slice(match self.case {
+            CaseBody::Origin => b",\"case\":\"origin\"",
+            CaseBody::OnCurve => b",\"case\":\"on_curve\"",
+            CaseBody::AboveCurve => b",\"case\":\"above_curve\"",
+            CaseBody::BelowCurve => b",\"case\":\"below_curve\"",
+        });
+        out.extend_from_slice(b",\"profile\":");
+        write_str(out, self.profile);
+        out.extend_from_slice(b",\"t_final\":");
+        numbers.write(out, self.t_final);
+        out.extend_from_slice(b",\"t_switch\":");
+        numbers.write_option(out, self.t_switch);
+        out.extend_from_slice(b",\"switches\":");
+        let _ = CompactFormatter.write_u8(out, self.switches);
+        out.extend_from_slice(b",\"switch_times\":[");
+        for (index, t) in self.switch_times.iter().enumerate() {
+            if index > 0 {
+                out.push(b',');
+            }
+            numbers.write(out, *t);
+        }
+        out.extend_from_slice(b"],\"first_control\":");
+        numbers.write_option(out, self.first_control);
+        out.extend_from_slice(b",\"second_control\":");
+        numbers.write_option(out, self.second_control);
+        out.extend_from_slice(b",\"x_switch\":");
+        numbers.write_option(out, self.x_switch);
+        out.extend_from_slice(b",\"v_switch\":");
+        numbers.write_option(out, self.v_switch);
+        out.extend_from_slice(b",\"arcs\":");
+        write_arcs(out, &mut numbers, &self.arcs);
+        if let Some(curve) = &self.switching_curve {
+            out.extend_from_slice(b",\"switching_curve\":");
+            write_arcs(out, &mut numbers, curve);
+        }
+        out.push(b'}');
+    }
+}
+
+fn write_arcs(out: &mut Vec<u8>, numbers: &mut Numbers, arcs: &[ArcBody]) {
+    out.push(b'[');
+    for (index, arc) in arcs.iter().enumerate() {
+        out.extend_from_slice(if index > 0 { b",{\"u\":" } else { b"{\"u\":" });
+        numbers.write(out, arc.u);
+        for (key, value) in [
+            (&b",\"t_start\":"[..], arc.t_start),
+            (b",\"t_end\":", arc.t_end),
+            (b",\"x_start\":", arc.x_start),
+            (b",\"v_start\":", arc.v_start),
+            (b",\"x_end\":", arc.x_end),
+            (b",\"v_end\":", arc.v_end),
+        ] {
+            out.extend_from_slice(key);
+            numbers.write(out, value);
+        }
+        out.push(b'}');
+    }
+    out.push(b']');
+}
+
+/// A JSON string as serde_json writes it: the profile names need no escapes, so they
+/// are copied; anything else goes through serde_json.
+fn write_str(out: &mut Vec<u8>, text: &str) {
+    if text.bytes().all(|b| b.is_ascii_alphanumeric() || b == b'_') {
+        out.push(b'"');
+        out.extend_from_slice(text.as_bytes());
+        out.push(b'"');
+    } else if serde_json::to_writer(&mut *out, text).is_err() {
+        out.extend_from_slice(b"null");
+    }
+}
+
+/// The numbers of one body written so far, by bit pattern, with where their text lies
+/// in the output, so that a repeated one is copied rather than formatted again.
+#[derive(Default)]
+struct Numbers {
+    seen: [(u64, usize, usize); 16],
+    count: usize,
+}
+
+impl Numbers {
+    /// `value` as serde_json writes an `f64`: its shortest round-trip form, or `null`
+    /// when it is not finite.
+    fn write(&mut self, out: &mut Vec<u8>, value: f64) {
+        let bits = value.to_bits();
+        if let Some(&(_, start, end)) = self.seen[..self.count]
+            .iter()
+            .find(|(seen, _, _)| *seen == bits)
+        {
+            out.extend_from_within(start..end);
+            return;
+        }
+        let start = out.len();
+        if value.is_finite() {
+            let _ = CompactFormatter.write_f64(out, value);
+        } else {
+            out.extend_from_slice(b"null");
+        }
+        if self.count < self.seen.len() {
+            self.seen[self.count] = (bits, start, out.len());
+            self.count += 1;
+        }
+    }
+
+    fn write_option(&mut self, out: &mut Vec<u8>, value: Option<f64>) {
+        match value {
+            Some(value) => self.write(out, value),
+            None => out.extend_from_slice(b"null"),
+        }
+    }
+}
+
+impl From<&Solution> for SolutionBody {
+    fn from(solution: &Solution) -> SolutionBody {
+        SolutionBody::new(solution, false)
+    }
+}

@@ -1,0 +1,87 @@
+//! The jerk-limited problem's parameters (`/jerk/solve`, `/jerk/trajectory`).
+
+use super::double::{FORMAT, SAMPLES};
+use super::{BOUND_MIN, Default, Operation, STATE_LIMIT, Spec};
+
+// The jerk-limited problem (/jerk/solve, /jerk/trajectory). The same state range as the
+// problem above; bounds in [1e-12, 1e12] keep every answer a finite f64.
+
+pub static JERK_X0: Spec = Spec::number("x0", -STATE_LIMIT, STATE_LIMIT)
+    .required()
+    .unit("m")
+    .describe("Initial position x0 (m).")
+    .example(-1.0)
+    .slider(-10.0, 10.0, 0.1);
+pub static JERK_V0: Spec = Spec::number("v0", -STATE_LIMIT, STATE_LIMIT)
+    .required()
+    .unit("m/s")
+    .describe("Initial velocity v0 (m/s).")
+    .example(0.0)
+    .slider(-5.0, 5.0, 0.1);
+pub static A0: Spec = Spec::number("a0", -STATE_LIMIT, STATE_LIMIT)
+    .default(Default::Number(0.0))
+    .unit("m/s²")
+    .describe("Initial acceleration a0 (m/s²).")
+    .slider(-5.0, 5.0, 0.1);
+pub static J_MAX: Spec = Spec::number("j_max", BOUND_MIN, STATE_LIMIT)
+    .required()
+    .unit("m/s³")
+    .describe(
+        "Jerk bound j_max (m/s³), > 0: the jerk (rate of change of acceleration) is within ±j_max.",
+    )
+    .example(2.0)
+    .slider(0.5, 50.0, 0.5);
+pub static JERK_X_TARGET: Spec = Spec::number("x_target", -STATE_LIMIT, STATE_LIMIT)
+    .default(Default::Number(0.0))
+    .unit("m")
+    .describe("Target position (m): the move ends there at rest (v = a = 0).")
+    .slider(-10.0, 10.0, 0.1);
+pub static A_MAX: Spec = Spec::number("a_max", BOUND_MIN, STATE_LIMIT)
+    .absent("no acceleration limit")
+    .unit("m/s²")
+    .describe("Acceleration limit a_max (m/s²), > 0: |a| ≤ a_max. A start beyond it (or carried past it by its acceleration) is braked back first, as Ruckig does.")
+    .slider(0.5, 20.0, 0.5);
+pub static JERK_V_MAX: Spec = Spec::number("v_max", BOUND_MIN, STATE_LIMIT)
+    .absent("no velocity limit")
+    .unit("m/s")
+    .describe("Velocity limit v_max (m/s), > 0: |v| ≤ v_max. A start beyond it (or carried past it by its acceleration) is braked back first, as Ruckig does.")
+    .slider(0.5, 10.0, 0.1);
+pub static JERK_SAMPLES: Spec = Spec {
+    description: "Number of evenly spaced samples over [0, t_final]; every switch instant is added exactly when it is not one of them.",
+    ..SAMPLES
+};
+pub static JERK_FORMAT: Spec = Spec {
+    description: "json, or csv (header t,x,v,a,j, one row per sample).",
+    ..FORMAT
+};
+
+/// The jerk problem's parameters, shared by /jerk/solve and /jerk/trajectory.
+const JERK_PROBLEM: [&Spec; 7] = [
+    &JERK_X0,
+    &JERK_V0,
+    &A0,
+    &J_MAX,
+    &JERK_X_TARGET,
+    &A_MAX,
+    &JERK_V_MAX,
+];
+
+pub static JERK_SOLVE: Operation = Operation {
+    name: "jerk/solve",
+    params: &JERK_PROBLEM,
+};
+
+pub static JERK_TRAJECTORY: Operation = Operation {
+    name: "jerk/trajectory",
+    params: &[
+        JERK_PROBLEM[0],
+        JERK_PROBLEM[1],
+        JERK_PROBLEM[2],
+        JERK_PROBLEM[3],
+        JERK_PROBLEM[4],
+        JERK_PROBLEM[5],
+        JERK_PROBLEM[6],
+        &JERK_SAMPLES,
+        &JERK_FORMAT,
+    ],
+};
