@@ -2,7 +2,7 @@
 //! [`SimConfig`] built from them.
 
 use super::controller::{Controller, Schedule};
-use crate::control::{Problem, ProblemError, SolveError, solve};
+use crate::control::double::{Problem, ProblemError, SolveError, solve};
 use std::fmt;
 
 /// The most integration steps, duration / sample_period, one simulation may take. At
@@ -193,8 +193,8 @@ impl From<ProblemError> for SimError {
     /// be at fault.
     fn from(error: ProblemError) -> SimError {
         let param = match error.field() {
-            crate::control::Field::X0 => Param::X0,
-            crate::control::Field::V0 => Param::V0,
+            crate::control::double::Field::X0 => Param::X0,
+            crate::control::double::Field::V0 => Param::V0,
             _ => Param::UMax,
         };
         match error {
@@ -409,10 +409,10 @@ impl SimConfig {
         let solution = solve(&problem).map_err(SimError::Solve)?;
         let ideal_t_final = solution.t_final();
         let approach_side = match solution.case() {
-            crate::control::Case::AboveCurve => 1.0,
-            crate::control::Case::BelowCurve => -1.0,
-            crate::control::Case::OnCurve => s.x0.signum(),
-            crate::control::Case::Origin => 0.0,
+            crate::control::double::Case::AboveCurve => 1.0,
+            crate::control::double::Case::BelowCurve => -1.0,
+            crate::control::double::Case::OnCurve => s.x0.signum(),
+            crate::control::double::Case::Origin => 0.0,
         };
         let duration = s
             .duration

@@ -59,7 +59,7 @@
 //!
 //! Every feedback law returns a value in [−U, U].
 
-use crate::control::Solution;
+use crate::control::double::Solution;
 
 /// h₀ / sample_period for `fhan`; see the module documentation.
 pub const FHAN_STEP_FACTOR: f64 = 2.0;

@@ -67,7 +67,7 @@ pub use config::{
 };
 pub use controller::{Controller, FHAN_STEP_FACTOR};
 
-use crate::control::Samples;
+use crate::control::double::Samples;
 use controller::Feedback;
 use noise::Gaussian;
 use plant::{Motion, PhiCache, Plant};

@@ -24,9 +24,9 @@
 //! the answer is exact to rounding: there is no iteration. Near t_min the ramp is
 //! narrow (w ∝ √s), and at T = t_min exactly the time-optimal schedule is returned.
 
-use super::Piece;
+use super::schedule::Piece;
 use super::time_optimal::{Frame, Reference};
-use crate::control::double::Problem;
+use crate::control::double::problem::Problem;
 
 /// The minimum-energy pieces: every saturation pattern of u = clamp(c1 + c2·t), and
 /// the admissible one (the least violation of admissibility, which is 0 up to rounding

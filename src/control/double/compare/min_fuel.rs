@@ -20,9 +20,9 @@
 //! w = (R − v0)(R + v0)/(c·(T − v0/b)), the continuation of the unique branch. A start
 //! already on its braking parabola has w = 0: it brakes and then rests.
 
-use super::Piece;
+use super::schedule::Piece;
 use super::time_optimal::{Frame, Reference};
-use crate::control::double::Problem;
+use crate::control::double::problem::Problem;
 
 /// The minimum-fuel pieces: bang-off-bang, in the orientation where the time-optimal
 /// schedule pushes first.

@@ -2,8 +2,9 @@
 //! followed by rest at the target, and the reference the other two schedules are
 //! written in (the orientation in which it pushes first).
 
-use super::{Criterion, LinearArc, Schedule};
-use crate::control::double::{Case, Problem, Solution};
+use super::schedule::{Criterion, LinearArc, Schedule};
+use crate::control::double::problem::Problem;
+use crate::control::double::solution::{Case, Solution};
 
 /// The solver's own arcs, then rest at the target until `duration`.
 pub(super) fn schedule(solution: &Solution, target: f64, duration: f64) -> Schedule {

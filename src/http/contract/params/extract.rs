@@ -2,7 +2,7 @@
 //! ([`FromQuery`]) or a `POST` JSON body ([`FromJson`]), rejected with the API's
 //! problem+json error; and the body limit they read with.
 
-use super::Params;
+use super::parse::Params;
 use crate::http::contract::error::{ApiError, ProblemKind};
 use crate::http::contract::spec::Operation;
 use axum::body::Bytes;

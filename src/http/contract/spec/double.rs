@@ -1,7 +1,7 @@
 //! The double integrator's parameters: the problem (`/solve`, `/trajectory`), the
 //! time-to-go field (`/field`) and the comparison of criteria (`/compare`).
 
-use super::{BOUND_MIN, Default, Kind, Operation, STATE_LIMIT, Slider, Spec};
+use super::parameter::{BOUND_MIN, Default, Kind, Operation, STATE_LIMIT, Slider, Spec};
 
 // The problem (/solve, /trajectory).
 

@@ -1,7 +1,7 @@
 //! The jerk-limited problem's parameters (`/jerk/solve`, `/jerk/trajectory`).
 
 use super::double::{FORMAT, SAMPLES};
-use super::{BOUND_MIN, Default, Operation, STATE_LIMIT, Spec};
+use super::parameter::{BOUND_MIN, Default, Operation, STATE_LIMIT, Spec};
 
 // The jerk-limited problem (/jerk/solve, /jerk/trajectory). The same state range as the
 // problem above; bounds in [1e-12, 1e12] keep every answer a finite f64.

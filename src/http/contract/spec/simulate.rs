@@ -1,7 +1,7 @@
 //! The closed-loop simulation's parameters (`/simulate`): the core's own ranges and
 //! defaults.
 
-use super::{Default, Kind, Operation, Spec};
+use super::parameter::{Default, Kind, Operation, Spec};
 
 use crate::control::simulate::{MAX_SAMPLES, MAX_SEED, Param, Settings};
 
