@@ -13,8 +13,8 @@ pub use extract::{
     BODY_LIMIT_BYTES, FromJson, FromParams, FromQuery, body_bytes, json_body_params, refuse_query,
 };
 pub use json::JsonItem;
-pub use parse::{Params, Range, has_content_type};
 pub(crate) use json::other_json_values;
+pub use parse::{Params, Range, has_content_type};
 
 #[cfg(test)]
 mod tests {

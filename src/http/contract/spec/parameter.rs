@@ -61,7 +61,7 @@ pub struct Spec {
 }
 
 impl Spec {
-    const fn number(name: &'static str, min: f64, max: f64) -> Spec {
+    pub(super) const fn number(name: &'static str, min: f64, max: f64) -> Spec {
         Spec::of(name, Kind::Number { min, max })
     }
 
@@ -80,43 +80,43 @@ impl Spec {
         }
     }
 
-    const fn required(mut self) -> Spec {
+    pub(super) const fn required(mut self) -> Spec {
         self.required = true;
         self
     }
 
-    const fn default(mut self, default: Default) -> Spec {
+    pub(super) const fn default(mut self, default: Default) -> Spec {
         self.default = Some(default);
         self
     }
 
-    const fn absent(mut self, meaning: &'static str) -> Spec {
+    pub(super) const fn absent(mut self, meaning: &'static str) -> Spec {
         self.absent = Some(meaning);
         self
     }
 
-    const fn unit(mut self, unit: &'static str) -> Spec {
+    pub(super) const fn unit(mut self, unit: &'static str) -> Spec {
         self.unit = unit;
         self
     }
 
-    const fn describe(mut self, description: &'static str) -> Spec {
+    pub(super) const fn describe(mut self, description: &'static str) -> Spec {
         self.description = description;
         self
     }
 
-    const fn example(mut self, example: f64) -> Spec {
+    pub(super) const fn example(mut self, example: f64) -> Spec {
         self.example = Some(example);
         self
     }
 
-    const fn slider(mut self, min: f64, max: f64, step: f64) -> Spec {
+    pub(super) const fn slider(mut self, min: f64, max: f64, step: f64) -> Spec {
         self.slider = Some(Slider { min, max, step });
         self
     }
 
     /// A number parameter of the simulation, with the core's range.
-    const fn simulation(param: Param) -> Spec {
+    pub(super) const fn simulation(param: Param) -> Spec {
         let (min, max) = match param.range() {
             Some(range) => (range.min, range.max),
             None => (f64::MIN, f64::MAX),
@@ -294,7 +294,7 @@ impl Operation {
     }
 
     /// The page's view of the operation: `{name: {min, max, ...}}`.
-    fn page_json(&self) -> Value {
+    pub(super) fn page_json(&self) -> Value {
         let mut map = serde_json::Map::new();
         for spec in self.params {
             let mut entry = serde_json::Map::new();
