@@ -1,0 +1,114 @@
+//! The OpenAPI document's frame: its title, description and tags, and the answers
+//! every operation may give besides its own. The operations themselves are collected
+//! from the endpoints by [`crate::http::app`]'s composition.
+
+use super::error;
+use super::params::BODY_LIMIT_BYTES;
+use utoipa::OpenApi;
+use utoipa::openapi::{ContentBuilder, Ref, RefOr, Response, ResponseBuilder};
+
+#[derive(OpenApi)]
+#[openapi(
+    info(
+        title = "bangbang",
+        description = "Exact time-optimal (bang-bang) control of the double integrator ẍ = u, |u| ≤ u_max, from (x0, v0) to the origin.\n\nEvery operation takes its parameters either as a query string (GET) or as one JSON object (POST, application/json), with the same names and rules. Errors are RFC 9457 application/problem+json objects whose `detail` names the parameter and what is allowed.",
+        license(name = "MIT OR Apache-2.0")
+    ),
+    tags(
+        (name = "solver", description = "The exact time-optimal solution"),
+        (name = "jerk", description = "Jerk-limited time-optimal motion (the triple integrator)")
+    )
+)]
+struct ApiDoc;
+
+/// The document before any operation is added.
+pub fn base() -> utoipa::openapi::OpenApi {
+    ApiDoc::openapi()
+}
+
+/// The answers the middleware may give on any operation: 503 when the server is at
+/// capacity or a request runs out of time, and 429 when a rate limit is configured.
+/// An operation that documents its own 503 keeps it.
+pub fn document_service_responses(doc: &mut utoipa::openapi::OpenApi) {
+    let problem = |description: &str| {
+        problem_builder(description)
+            .header(
+                "Retry-After",
+                utoipa::openapi::HeaderBuilder::new()
+                    .schema(Some(
+                        utoipa::openapi::ObjectBuilder::new()
+                            .schema_type(utoipa::openapi::schema::Type::Integer)
+                            .minimum(Some(1)),
+                    ))
+                    .description(Some("Seconds to wait before retrying"))
+                    .build(),
+            )
+            .build()
+    };
+    for item in doc.paths.paths.values_mut() {
+        for operation in [&mut item.get, &mut item.post].into_iter().flatten() {
+            let responses = &mut operation.responses.responses;
+            responses.entry("429".to_owned()).or_insert_with(|| {
+                problem(
+                    "Too many requests from this client address; only when the server runs \
+                     with --rate-limit",
+                )
+                .into()
+            });
+            responses.entry("503".to_owned()).or_insert_with(|| {
+                problem("The server is at capacity or the request took too long; retry later")
+                    .into()
+            });
+        }
+    }
+}
+
+/// The answers the strict parser gives on any operation that takes parameters, for
+/// those that do not document their own: 400 for a malformed query or JSON body (or a
+/// duplicate or unknown name), 413 and 415 for a body too large or of another type, and
+/// 422 for a missing, mistyped or out-of-range value. An operation that can refuse a
+/// value for another reason documents its own 422.
+pub fn document_parameter_errors(doc: &mut utoipa::openapi::OpenApi) {
+    let problem =
+        |description: &str| -> RefOr<Response> { problem_builder(description).build().into() };
+    for item in doc.paths.paths.values_mut() {
+        if let Some(operation) = &mut item.get
+            && operation.parameters.as_ref().is_some_and(|p| !p.is_empty())
+        {
+            let responses = &mut operation.responses.responses;
+            responses
+                .entry("400".to_owned())
+                .or_insert_with(|| problem("Malformed query, duplicate or unknown parameter"));
+            responses
+                .entry("422".to_owned())
+                .or_insert_with(|| problem("Missing, mistyped or out-of-range parameter"));
+        }
+        if let Some(operation) = &mut item.post
+            && operation.request_body.is_some()
+        {
+            let responses = &mut operation.responses.responses;
+            responses
+                .entry("400".to_owned())
+                .or_insert_with(|| problem("Malformed JSON, duplicate or unknown parameter"));
+            responses.entry("413".to_owned()).or_insert_with(|| {
+                problem(&format!("Body larger than {} KiB", BODY_LIMIT_BYTES / 1024))
+            });
+            responses
+                .entry("415".to_owned())
+                .or_insert_with(|| problem("Body not sent as application/json"));
+            responses
+                .entry("422".to_owned())
+                .or_insert_with(|| problem("Missing, mistyped or out-of-range parameter"));
+        }
+    }
+}
+
+/// A response of `description` whose body is a problem+json object.
+fn problem_builder(description: &str) -> ResponseBuilder {
+    ResponseBuilder::new().description(description).content(
+        error::PROBLEM_JSON,
+        ContentBuilder::new()
+            .schema(Some(Ref::from_schema_name("Problem")))
+            .build(),
+    )
+}

@@ -1,0 +1,325 @@
+//! `/solve` and `/trajectory`: the exact solution, and its samples for charts.
+
+use crate::control::double::{self, CurvePoints, Problem, Samples, Solution};
+use crate::http::contract::error::{ApiError, ProblemKind};
+use crate::http::contract::params::{FromJson, FromParams, FromQuery, Params};
+use crate::http::contract::problem::problem_params;
+use crate::http::contract::response::{documented_by_spec, json_bytes_response};
+use crate::http::contract::solution::SolutionBody;
+use crate::http::contract::spec::{self, Operation};
+use axum::http::{HeaderValue, header};
+use axum::response::{IntoResponse, Response};
+use serde::Serialize;
+use utoipa::ToSchema;
+use utoipa_axum::router::OpenApiRouter;
+use utoipa_axum::routes;
+
+/// Points of the switching curve sent with a trajectory.
+pub const CURVE_POINTS: usize = 201;
+
+pub fn router() -> OpenApiRouter {
+    OpenApiRouter::new()
+        .routes(routes!(solve_get, solve_post))
+        .routes(routes!(trajectory_get, trajectory_post))
+}
+
+fn solved(problem: &Problem) -> Result<Solution, ApiError> {
+    double::solve(problem)
+        .map_err(|err| ApiError::new(ProblemKind::Unrepresentable, err.to_string()))
+}
+
+/// The parameters of `/solve`: the problem, and whether to add the switching curve.
+#[derive(Debug, Clone, Copy)]
+pub struct SolveRequest {
+    pub problem: Problem,
+    pub curve: bool,
+}
+
+impl FromParams for SolveRequest {
+    const OPERATION: &'static Operation = &spec::SOLVE;
+    fn from_params(params: &mut Params) -> Result<SolveRequest, ApiError> {
+        Ok(SolveRequest {
+            problem: problem_params(params)?,
+            curve: params
+                .optional_flag(&spec::CURVE)?
+                .unwrap_or_else(|| spec::flag_default(&spec::CURVE)),
+        })
+    }
+}
+documented_by_spec!(SolveRequest, "SolveRequest");
+
+/// Output format of a trajectory.
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub enum Format {
+    Json,
+    Csv,
+}
+
+/// The parameters of `/trajectory`: the problem and how to sample it.
+#[derive(Debug, Clone, Copy)]
+pub struct TrajectoryRequest {
+    pub problem: Problem,
+    pub samples: usize,
+    pub format: Format,
+}
+
+impl FromParams for TrajectoryRequest {
+    const OPERATION: &'static Operation = &spec::TRAJECTORY;
+    fn from_params(params: &mut Params) -> Result<TrajectoryRequest, ApiError> {
+        let problem = problem_params(params)?;
+        let samples = params
+            .optional_count(&spec::SAMPLES)?
+            .unwrap_or_else(|| spec::count_default(&spec::SAMPLES));
+        let format = params
+            .optional_choice(&spec::FORMAT)?
+            .unwrap_or_else(|| spec::choice_default(&spec::FORMAT));
+        Ok(TrajectoryRequest {
+            problem,
+            samples: usize::try_from(samples).unwrap_or(usize::MAX),
+            format: if format == "csv" {
+                Format::Csv
+            } else {
+                Format::Json
+            },
+        })
+    }
+}
+documented_by_spec!(TrajectoryRequest, "TrajectoryRequest");
+
+/// Points of the switching curve through the target, by v ascending (with velocity
+/// limits, the coast lines' far ends first and last).
+#[derive(Debug, Serialize, ToSchema)]
+pub struct CurveBody<'a> {
+    x: &'a [f64],
+    v: &'a [f64],
+}
+
+/// A sampled trajectory: columnar arrays of equal length, the solution, and the
+/// switching curve over the trajectory's extent.
+#[derive(Debug, Serialize, ToSchema)]
+#[schema(as = Trajectory)]
+pub struct TrajectoryBody<'a> {
+    solution: SolutionBody,
+    /// Times (s), from 0 to t_final, ascending, every arc boundary included.
+    t: &'a [f64],
+    /// Position at each time (m).
+    x: &'a [f64],
+    /// Velocity at each time (m/s).
+    v: &'a [f64],
+    /// Control applied from each time on (m/s²); 0 at t_final.
+    u: &'a [f64],
+    switching_curve: CurveBody<'a>,
+}
+
+/// The `/solve` answer for one request (also what `/solve/batch` answers per item).
+pub fn solve_body(request: &SolveRequest) -> Result<SolutionBody, ApiError> {
+    Ok(SolutionBody::new(&solved(&request.problem)?, request.curve))
+}
+
+fn solve_answer(request: &SolveRequest) -> Result<Response, ApiError> {
+    Ok(json_bytes_response(Ok(solve_body(request)?.json())))
+}
+
+fn trajectory_answer(request: &TrajectoryRequest) -> Result<Response, ApiError> {
+    let solution = solved(&request.problem)?;
+    let samples = solution.sample(request.samples);
+    if request.format == Format::Csv {
+        return Ok(csv_response(&samples));
+    }
+    let curve = solution.switching_curve(CURVE_POINTS);
+    Ok(json_bytes_response(trajectory_json(
+        &solution, &samples, &curve,
+    )))
+}
+
+/// The JSON body `/trajectory` sends: the solution, the samples, the switching curve.
+pub fn trajectory_json(
+    solution: &Solution,
+    samples: &Samples,
+    curve: &CurvePoints,
+) -> serde_json::Result<Vec<u8>> {
+    // A number takes at most 24 bytes with its comma: size the buffer once instead of
+    // growing (and copying) it a dozen times.
+    let numbers = 4 * samples.len() + 2 * curve.x.len();
+    let mut out = Vec::with_capacity(1024 + 24 * numbers);
+    serde_json::to_writer(
+        &mut out,
+        &TrajectoryBody {
+            solution: SolutionBody::from(solution),
+            t: &samples.t,
+            x: &samples.x,
+            v: &samples.v,
+            u: &samples.u,
+            switching_curve: CurveBody {
+                x: &curve.x,
+                v: &curve.v,
+            },
+        },
+    )?;
+    Ok(out)
+}
+
+/// `t,x,v,u` rows, floats in their shortest round-trip form.
+pub fn csv_bytes(samples: &Samples) -> Vec<u8> {
+    let mut out = Vec::with_capacity(12 + samples.len() * 64);
+    out.extend_from_slice(b"t,x,v,u\n");
+    let mut buffer = ryu::Buffer::new();
+    for i in 0..samples.len() {
+        for (column, value) in [samples.t[i], samples.x[i], samples.v[i], samples.u[i]]
+            .into_iter()
+            .enumerate()
+        {
+            if column > 0 {
+                out.push(b',');
+            }
+            out.extend_from_slice(buffer.format(value).as_bytes());
+        }
+        out.push(b'\n');
+    }
+    out
+}
+
+fn csv_response(samples: &Samples) -> Response {
+    (
+        [
+            (
+                header::CONTENT_TYPE,
+                HeaderValue::from_static("text/csv; charset=utf-8; header=present"),
+            ),
+            (
+                header::CONTENT_DISPOSITION,
+                HeaderValue::from_static("inline; filename=\"trajectory.csv\""),
+            ),
+        ],
+        csv_bytes(samples),
+    )
+        .into_response()
+}
+
+/// Solve by query string.
+///
+/// The time-optimal solution from (x0, v0) to (x_target, v_target) under
+/// u_min ≤ u ≤ u_max, optionally v_min ≤ v ≤ v_max: the arcs (bang-bang, or
+/// bang-coast-bang at a velocity limit, after braking into the limits when the start
+/// is outside them), the switch instants, the final time.
+#[utoipa::path(
+    get,
+    path = "/solve",
+    tag = "solver",
+    params(SolveRequest),
+    responses(
+        (status = 200, description = "The solution", body = SolutionBody),
+    )
+)]
+pub async fn solve_get(FromQuery(request): FromQuery<SolveRequest>) -> Result<Response, ApiError> {
+    solve_answer(&request)
+}
+
+/// Solve by JSON body.
+///
+/// Same parameters and rules as the GET form, as one JSON object.
+#[utoipa::path(
+    post,
+    path = "/solve",
+    tag = "solver",
+    request_body(content = SolveRequest, content_type = "application/json"),
+    responses(
+        (status = 200, description = "The solution", body = SolutionBody),
+    )
+)]
+pub async fn solve_post(FromJson(request): FromJson<SolveRequest>) -> Result<Response, ApiError> {
+    solve_answer(&request)
+}
+
+/// Trajectory by query string.
+///
+/// Samples of x, v and u over [0, t_final] (every switch instant included), the
+/// solution, and points of the switching curve through the target; or CSV with
+/// `format=csv`.
+#[utoipa::path(
+    get,
+    path = "/trajectory",
+    tag = "solver",
+    params(TrajectoryRequest),
+    responses(
+        (status = 200, description = "The sampled trajectory", content(
+            (TrajectoryBody = "application/json"),
+            (String = "text/csv", example = "t,x,v,u\n0,8,2,-3\n")
+        )),
+    )
+)]
+pub async fn trajectory_get(
+    FromQuery(request): FromQuery<TrajectoryRequest>,
+) -> Result<Response, ApiError> {
+    trajectory_answer(&request)
+}
+
+/// Trajectory by JSON body.
+///
+/// Same parameters and rules as the GET form, as one JSON object.
+#[utoipa::path(
+    post,
+    path = "/trajectory",
+    tag = "solver",
+    request_body(content = TrajectoryRequest, content_type = "application/json"),
+    responses(
+        (status = 200, description = "The sampled trajectory", content(
+            (TrajectoryBody = "application/json"),
+            (String = "text/csv", example = "t,x,v,u\n0,8,2,-3\n")
+        )),
+    )
+)]
+pub async fn trajectory_post(
+    FromJson(request): FromJson<TrajectoryRequest>,
+) -> Result<Response, ApiError> {
+    trajectory_answer(&request)
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    fn body(query: &str) -> SolutionBody {
+        let mut params = Params::from_query(Some(query), &spec::SOLVE).expect("known names");
+        solve_body(&SolveRequest::from_params(&mut params).expect("valid")).expect("solvable")
+    }
+
+    /// The derived `Serialize` is the oracle: the direct writer must give its bytes.
+    #[test]
+    fn the_direct_json_is_the_serialized_json() {
+        let mut queries = vec![
+            "x0=0&v0=0&u_max=1".to_owned(),
+            "x0=0&v0=0&u_max=1&curve=true".to_owned(),
+            "x0=8&v0=2&u_max=3".to_owned(),
+            "x0=-0.5&v0=1&u_max=2&curve=true".to_owned(),
+            "x0=8&v0=2&u_max=3&u_min=-1&x_target=-1&v_target=0.5&v_max=4&curve=true".to_owned(),
+            "x0=-20&v0=9&u_max=1&v_max=2&v_min=-3&curve=true".to_owned(),
+            "x0=1e-300&v0=-1e12&u_max=1e-3&curve=true".to_owned(),
+        ];
+        // Starts on the switching curve x = -v|v|/2, and a spread of ordinary ones.
+        queries.push("x0=-2&v0=2&u_max=1".to_owned());
+        for index in 0..200_u32 {
+            let k = f64::from(index);
+            queries.push(format!(
+                "x0={}&v0={}&u_max={}&u_min={}&v_max={}&curve={}",
+                (k * 0.37).sin() * 40.0,
+                (k * 1.3).cos() * 9.0,
+                0.2 + k * 0.05,
+                -0.1 - k * 0.03,
+                1.0 + k * 0.1,
+                index.is_multiple_of(2),
+            ));
+        }
+        for query in &queries {
+            let body = body(query);
+            let mut direct = Vec::new();
+            body.write_json(&mut direct);
+            let serialized = serde_json::to_vec(&body).expect("serializable");
+            assert_eq!(
+                String::from_utf8_lossy(&direct),
+                String::from_utf8_lossy(&serialized),
+                "{query}"
+            );
+        }
+    }
+}
