@@ -1,67 +1,214 @@
 //! The `bangbang` binary: serve the API and page, print the OpenAPI spec, or check a
 //! running server's health.
+//!
+//! The command line is clap's derive: each flag names its environment variable and
+//! takes its default from [`http::Config::default`] or [`server::ServerConfig::default`],
+//! so a default is stated once, there, and `--help` shows it.
 
 use bangbang::{http, server};
+use clap::{Args, Parser, Subcommand};
 use std::io::{Read, Write};
 use std::net::{SocketAddr, TcpStream, ToSocketAddrs};
 use std::process::ExitCode;
 use std::time::Duration;
 
-const USAGE: &str = "\
-bangbang — exact time-optimal (bang-bang) control of the double integrator
+/// Where `serve` listens, and where `healthcheck` asks, unless told otherwise.
+const DEFAULT_ADDR: &str = "127.0.0.1:8080";
 
-USAGE:
-    bangbang [serve] [OPTIONS]             serve the API and the page
-    bangbang openapi                       print the OpenAPI spec as YAML
-    bangbang healthcheck [--addr HOST:PORT]
-                                           GET /healthz from a running server; exit 0
-                                           if it answers 200 within 3 s (for Docker)
-
-OPTIONS:
-    --addr HOST:PORT          address to listen on (env BANGBANG_ADDR; default
-                              127.0.0.1:8080; port 0 picks a free port)
-    --frame-ancestors SOURCES who may embed the page in a frame: the CSP
-                              frame-ancestors sources, e.g. \"'self' https://school.example\"
-                              or \"'none'\" (env BANGBANG_FRAME_ANCESTORS; default *, any site)
-    --max-concurrent N        requests handled at once; more are refused at once with 503
-                              and Retry-After (env BANGBANG_MAX_CONCURRENT; default 512)
-    --request-timeout SECS    longest a request may take, body included; then 503
-                              (env BANGBANG_REQUEST_TIMEOUT; default 10)
-    --header-timeout SECS     longest a client may take to send a request head, and
-                              longest a keep-alive connection may idle; then the
-                              connection is closed (env BANGBANG_HEADER_TIMEOUT; default 5)
-    --shutdown-grace SECS     on SIGTERM or Ctrl+C, new connections are refused at once and
-                              requests in flight get this long to finish
-                              (env BANGBANG_SHUTDOWN_GRACE; default 10)
-    --rate-limit N            per client address, at most N requests a second on average;
-                              beyond it 429 with Retry-After (env BANGBANG_RATE_LIMIT;
-                              default off: a classroom behind one NAT address is one
-                              address). Behind a reverse proxy, limit at the proxy.
-    --rate-burst N            requests a client address may send at once under
-                              --rate-limit (env BANGBANG_RATE_BURST; default 2 × N)
-    --cache-max-age SECS      how long browsers and shared caches may keep a GET answer
-                              of the API (Cache-Control: public, max-age); 0 for no-cache,
-                              revalidate every time (env BANGBANG_CACHE_MAX_AGE; default
-                              86400, a day)
-    --answer-cache N          how many finished GET API answers (solved, serialized and
-                              compressed) are kept for repeated questions; 0 for none
-                              (env BANGBANG_ANSWER_CACHE; default 4096)
-    -h, --help                print this help
-    -V, --version             print the version
-
+const AFTER_HELP: &str = "\
 Flags win over environment variables. SECS may have a fraction (0.5).
 Logs go to stderr; set RUST_LOG (e.g. RUST_LOG=debug for one line per request) to change
 the level.";
 
-const DEFAULT_ADDR: &str = "127.0.0.1:8080";
+/// bangbang — exact time-optimal (bang-bang) control of the double integrator
+#[derive(Debug, Parser)]
+#[command(
+    name = "bangbang",
+    version,
+    after_help = AFTER_HELP,
+    // `bangbang --addr …` serves, as `bangbang serve --addr …` does.
+    args_conflicts_with_subcommands = true
+)]
+struct Cli {
+    #[command(subcommand)]
+    command: Option<Command>,
+    #[command(flatten)]
+    serve: ServeArgs,
+}
 
-#[derive(Debug)]
+#[derive(Debug, Subcommand)]
 enum Command {
-    Serve(Box<ServeOptions>),
-    OpenApi,
-    Healthcheck { addr: String },
-    Help,
-    Version,
+    /// Serve the API and the page (what `bangbang` does with no subcommand)
+    Serve(ServeArgs),
+    /// Print the OpenAPI spec as YAML
+    Openapi,
+    /// GET /healthz from a running server; exit 0 if it answers 200 within 3 s (for Docker)
+    Healthcheck(Listen),
+}
+
+#[derive(Debug, Args)]
+struct Listen {
+    /// The server's address; port 0 picks a free port
+    #[arg(long, env = "BANGBANG_ADDR", value_name = "HOST:PORT", default_value = DEFAULT_ADDR)]
+    addr: String,
+}
+
+#[derive(Debug, Args)]
+struct ServeArgs {
+    #[command(flatten)]
+    listen: Listen,
+    /// Who may embed the page in a frame: the CSP frame-ancestors sources, e.g.
+    /// "'self' https://school.example" or "'none'" (* is any site)
+    #[arg(
+        long,
+        env = "BANGBANG_FRAME_ANCESTORS",
+        value_name = "SOURCES",
+        default_value_t = http::Config::default().frame_ancestors,
+        value_parser = frame_ancestors
+    )]
+    frame_ancestors: String,
+    /// Requests handled at once; more are refused at once with 503 and Retry-After
+    #[arg(
+        long,
+        env = "BANGBANG_MAX_CONCURRENT",
+        value_name = "N",
+        default_value_t = http::Config::default().max_concurrent_requests,
+        value_parser = count_from_one,
+        allow_negative_numbers = true
+    )]
+    max_concurrent: usize,
+    /// Longest a request may take, body included; then 503
+    #[arg(
+        long,
+        env = "BANGBANG_REQUEST_TIMEOUT",
+        value_name = "SECS",
+        default_value_t = Seconds(http::Config::default().request_timeout),
+        value_parser = positive_seconds,
+        allow_negative_numbers = true
+    )]
+    request_timeout: Seconds,
+    /// Longest a client may take to send a request head, and longest a keep-alive
+    /// connection may idle; then the connection is closed
+    #[arg(
+        long,
+        env = "BANGBANG_HEADER_TIMEOUT",
+        value_name = "SECS",
+        default_value_t = Seconds(server::ServerConfig::default().header_read_timeout),
+        value_parser = positive_seconds,
+        allow_negative_numbers = true
+    )]
+    header_timeout: Seconds,
+    /// On SIGTERM or Ctrl+C, new connections are refused at once and requests in flight
+    /// get this long to finish
+    #[arg(
+        long,
+        env = "BANGBANG_SHUTDOWN_GRACE",
+        value_name = "SECS",
+        default_value_t = Seconds(server::ServerConfig::default().shutdown_grace),
+        value_parser = positive_seconds,
+        allow_negative_numbers = true
+    )]
+    shutdown_grace: Seconds,
+    /// Per client address, at most N requests a second on average; beyond it 429 with
+    /// Retry-After. Off unless given: a classroom behind one NAT address is one address.
+    /// Behind a reverse proxy, limit at the proxy
+    #[arg(
+        long,
+        env = "BANGBANG_RATE_LIMIT",
+        value_name = "N",
+        value_parser = count_from_one,
+        allow_negative_numbers = true
+    )]
+    rate_limit: Option<usize>,
+    /// Requests a client address may send at once under --rate-limit [default: 2 × N]
+    #[arg(
+        long,
+        env = "BANGBANG_RATE_BURST",
+        value_name = "N",
+        requires = "rate_limit",
+        value_parser = count_from_one,
+        allow_negative_numbers = true
+    )]
+    rate_burst: Option<usize>,
+    /// How long browsers and shared caches may keep a GET answer of the API
+    /// (Cache-Control: public, max-age), in whole seconds; 0 for no-cache, revalidate
+    /// every time
+    #[arg(
+        long,
+        env = "BANGBANG_CACHE_MAX_AGE",
+        value_name = "SECS",
+        default_value_t = WholeSeconds(http::Config::default().cache_max_age),
+        value_parser = whole_seconds,
+        allow_negative_numbers = true
+    )]
+    cache_max_age: WholeSeconds,
+    /// How many finished GET API answers (solved, serialized and compressed) are kept for
+    /// repeated questions; 0 for none
+    #[arg(
+        long,
+        env = "BANGBANG_ANSWER_CACHE",
+        value_name = "N",
+        default_value_t = http::Config::default().answer_cache_entries,
+        value_parser = count_from_zero,
+        allow_negative_numbers = true
+    )]
+    answer_cache: usize,
+}
+
+/// A duration given in seconds, possibly with a fraction.
+#[derive(Debug, Clone, Copy, PartialEq)]
+struct Seconds(Duration);
+
+impl std::fmt::Display for Seconds {
+    fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
+        write!(f, "{}", self.0.as_secs_f64())
+    }
+}
+
+/// A duration given in whole seconds, zero allowed.
+#[derive(Debug, Clone, Copy, PartialEq)]
+struct WholeSeconds(Duration);
+
+impl std::fmt::Display for WholeSeconds {
+    fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
+        write!(f, "{}", self.0.as_secs())
+    }
+}
+
+fn positive_seconds(text: &str) -> Result<Seconds, String> {
+    text.trim()
+        .parse::<f64>()
+        .ok()
+        .filter(|secs| *secs > 0.0)
+        .and_then(|secs| Duration::try_from_secs_f64(secs).ok())
+        .map(Seconds)
+        .ok_or_else(|| "must be a positive number of seconds".to_owned())
+}
+
+fn whole_seconds(text: &str) -> Result<WholeSeconds, String> {
+    text.trim()
+        .parse::<u64>()
+        .map(|secs| WholeSeconds(Duration::from_secs(secs)))
+        .map_err(|_| "must be a whole number of seconds from 0".to_owned())
+}
+
+fn count_from_one(text: &str) -> Result<usize, String> {
+    text.trim()
+        .parse::<usize>()
+        .ok()
+        .filter(|n| *n > 0)
+        .ok_or_else(|| "must be a whole number from 1".to_owned())
+}
+
+fn count_from_zero(text: &str) -> Result<usize, String> {
+    text.trim()
+        .parse::<usize>()
+        .map_err(|_| "must be a whole number from 0".to_owned())
+}
+
+fn frame_ancestors(text: &str) -> Result<String, String> {
+    http::security::check_frame_ancestors(text)?;
+    Ok(text.trim().to_owned())
 }
 
 #[derive(Debug)]
@@ -71,206 +218,61 @@ struct ServeOptions {
     server: server::ServerConfig,
 }
 
-/// One option, read from its flag or else from its environment variable.
-struct Setting {
-    flag: &'static str,
-    env: &'static str,
-    value: Option<String>,
-}
-
-impl Setting {
-    fn new(flag: &'static str, env: &'static str) -> Setting {
-        Setting {
-            flag,
-            env,
-            value: None,
-        }
-    }
-
-    fn get(&self) -> Option<(String, String)> {
-        match &self.value {
-            Some(value) => Some((self.flag.to_owned(), value.clone())),
-            None => std::env::var(self.env)
-                .ok()
-                .map(|value| (self.env.to_owned(), value)),
-        }
-    }
-
-    fn seconds(&self, default: Duration) -> Result<Duration, String> {
-        let Some((source, text)) = self.get() else {
-            return Ok(default);
-        };
-        text.trim()
-            .parse::<f64>()
-            .ok()
-            .filter(|secs| *secs > 0.0)
-            .and_then(|secs| Duration::try_from_secs_f64(secs).ok())
-            .ok_or_else(|| format!("{source} must be a positive number of seconds (got {text:?})"))
-    }
-
-    fn whole_seconds(&self, default: Duration) -> Result<Duration, String> {
-        let Some((source, text)) = self.get() else {
-            return Ok(default);
-        };
-        text.trim()
-            .parse::<u64>()
-            .map(Duration::from_secs)
-            .map_err(|_| {
-                format!("{source} must be a whole number of seconds from 0 (got {text:?})")
-            })
-    }
-
-    fn count(&self, default: usize) -> Result<usize, String> {
-        let Some((source, text)) = self.get() else {
-            return Ok(default);
-        };
-        text.trim()
-            .parse::<usize>()
-            .ok()
-            .filter(|n| *n > 0)
-            .ok_or_else(|| format!("{source} must be a whole number from 1 (got {text:?})"))
-    }
-}
-
-fn parse_args(args: impl Iterator<Item = String>) -> Result<Command, String> {
-    let mut addr = Setting::new("--addr", "BANGBANG_ADDR");
-    let mut frame_ancestors = Setting::new("--frame-ancestors", "BANGBANG_FRAME_ANCESTORS");
-    let mut max_concurrent = Setting::new("--max-concurrent", "BANGBANG_MAX_CONCURRENT");
-    let mut request_timeout = Setting::new("--request-timeout", "BANGBANG_REQUEST_TIMEOUT");
-    let mut header_timeout = Setting::new("--header-timeout", "BANGBANG_HEADER_TIMEOUT");
-    let mut shutdown_grace = Setting::new("--shutdown-grace", "BANGBANG_SHUTDOWN_GRACE");
-    let mut rate_limit = Setting::new("--rate-limit", "BANGBANG_RATE_LIMIT");
-    let mut rate_burst = Setting::new("--rate-burst", "BANGBANG_RATE_BURST");
-    let mut cache_max_age = Setting::new("--cache-max-age", "BANGBANG_CACHE_MAX_AGE");
-    let mut answer_cache = Setting::new("--answer-cache", "BANGBANG_ANSWER_CACHE");
-    let mut command = None;
-    let mut args = args.peekable();
-    while let Some(arg) = args.next() {
-        let (name, inline) = match arg.split_once('=') {
-            Some((name, value)) if name.starts_with("--") => (name, Some(value.to_owned())),
-            _ => (arg.as_str(), None),
-        };
-        let setting = match name {
-            "-h" | "--help" => return Ok(Command::Help),
-            "-V" | "--version" => return Ok(Command::Version),
-            "serve" | "openapi" | "healthcheck" if command.is_none() => {
-                command = Some(arg.clone());
-                continue;
-            }
-            "--addr" => &mut addr,
-            "--frame-ancestors" => &mut frame_ancestors,
-            "--max-concurrent" => &mut max_concurrent,
-            "--request-timeout" => &mut request_timeout,
-            "--header-timeout" => &mut header_timeout,
-            "--shutdown-grace" => &mut shutdown_grace,
-            "--rate-limit" => &mut rate_limit,
-            "--rate-burst" => &mut rate_burst,
-            "--cache-max-age" => &mut cache_max_age,
-            "--answer-cache" => &mut answer_cache,
-            _ => return Err(format!("unexpected argument {arg:?}")),
-        };
-        let value = match inline {
-            Some(value) => value,
-            None => args
-                .next()
-                .ok_or_else(|| format!("{} needs a value", setting.flag))?,
-        };
-        setting.value = Some(value);
-    }
-    let addr = addr
-        .get()
-        .map_or_else(|| DEFAULT_ADDR.to_owned(), |(_, value)| value);
-    match command.as_deref() {
-        Some("openapi") => return Ok(Command::OpenApi),
-        Some("healthcheck") => return Ok(Command::Healthcheck { addr }),
-        _ => {}
-    }
-    let app_defaults = http::Config::default();
-    let server_defaults = server::ServerConfig::default();
-    let frame_ancestors = match frame_ancestors.get() {
-        Some((source, value)) => {
-            http::security::check_frame_ancestors(&value)
-                .map_err(|err| format!("{source}: {err}"))?;
-            value.trim().to_owned()
-        }
-        None => app_defaults.frame_ancestors.clone(),
-    };
-    let rate_limit = match rate_limit.get() {
-        None => {
-            if let Some((source, _)) = rate_burst.get() {
-                return Err(format!(
-                    "{source} needs --rate-limit (or BANGBANG_RATE_LIMIT)"
-                ));
-            }
-            None
-        }
-        Some(_) => {
-            let per_second = rate_limit.count(1)?;
-            let burst = rate_burst.count(per_second.saturating_mul(2))?;
-            Some(http::ratelimit::RateLimit {
+impl From<ServeArgs> for ServeOptions {
+    fn from(args: ServeArgs) -> ServeOptions {
+        let rate_limit = args
+            .rate_limit
+            .map(|per_second| http::ratelimit::RateLimit {
                 per_second: per_second as f64,
-                burst: u32::try_from(burst).unwrap_or(u32::MAX),
-            })
-        }
-    };
-    Ok(Command::Serve(Box::new(ServeOptions {
-        addr,
-        app: http::Config {
-            frame_ancestors,
-            max_concurrent_requests: max_concurrent.count(app_defaults.max_concurrent_requests)?,
-            request_timeout: request_timeout.seconds(app_defaults.request_timeout)?,
-            rate_limit,
-            cache_max_age: cache_max_age.whole_seconds(app_defaults.cache_max_age)?,
-            answer_cache_entries: match answer_cache.get() {
-                None => app_defaults.answer_cache_entries,
-                Some((source, text)) => text.trim().parse::<usize>().map_err(|_| {
-                    format!("{source} must be a whole number from 0 (got {text:?})")
-                })?,
+                burst: u32::try_from(args.rate_burst.unwrap_or(per_second.saturating_mul(2)))
+                    .unwrap_or(u32::MAX),
+            });
+        ServeOptions {
+            addr: args.listen.addr,
+            app: http::Config {
+                frame_ancestors: args.frame_ancestors,
+                max_concurrent_requests: args.max_concurrent,
+                request_timeout: args.request_timeout.0,
+                rate_limit,
+                cache_max_age: args.cache_max_age.0,
+                answer_cache_entries: args.answer_cache,
+                ..http::Config::default()
             },
-            ..app_defaults
-        },
-        server: server::ServerConfig {
-            header_read_timeout: header_timeout.seconds(server_defaults.header_read_timeout)?,
-            shutdown_grace: shutdown_grace.seconds(server_defaults.shutdown_grace)?,
-        },
-    })))
+            server: server::ServerConfig {
+                header_read_timeout: args.header_timeout.0,
+                shutdown_grace: args.shutdown_grace.0,
+            },
+        }
+    }
 }
 
 fn main() -> ExitCode {
-    let command = match parse_args(std::env::args().skip(1)) {
-        Ok(command) => command,
-        Err(err) => {
-            eprintln!("bangbang: {err}\n\n{USAGE}");
-            return ExitCode::from(2);
-        }
-    };
-    match command {
-        Command::Help => {
-            println!("{USAGE}");
-            ExitCode::SUCCESS
-        }
-        Command::Version => {
-            println!("bangbang {}", env!("CARGO_PKG_VERSION"));
-            ExitCode::SUCCESS
-        }
-        Command::OpenApi => match http::openapi_yaml() {
-            Ok(yaml) => {
-                print!("{yaml}");
-                ExitCode::SUCCESS
-            }
+    // Help and version print and exit 0; a bad flag or value says which and exits 2.
+    let cli = Cli::try_parse().unwrap_or_else(|err| err.exit());
+    match cli.command {
+        Some(Command::Openapi) => match http::openapi_yaml() {
+            // A closed pipe (`bangbang openapi | head`) is an error to report, not a panic.
+            Ok(yaml) => match std::io::stdout().lock().write_all(yaml.as_bytes()) {
+                Ok(()) => ExitCode::SUCCESS,
+                Err(err) => {
+                    eprintln!("bangbang: cannot write the OpenAPI spec: {err}");
+                    ExitCode::FAILURE
+                }
+            },
             Err(err) => {
                 eprintln!("bangbang: cannot render the OpenAPI spec: {err}");
                 ExitCode::FAILURE
             }
         },
-        Command::Healthcheck { addr } => match healthcheck(&addr) {
+        Some(Command::Healthcheck(listen)) => match healthcheck(&listen.addr) {
             Ok(()) => ExitCode::SUCCESS,
             Err(err) => {
                 eprintln!("bangbang: unhealthy: {err}");
                 ExitCode::FAILURE
             }
         },
-        Command::Serve(options) => serve(*options),
+        Some(Command::Serve(args)) => serve(args.into()),
+        None => serve(cli.serve.into()),
     }
 }
 
@@ -369,14 +371,47 @@ fn serve(options: ServeOptions) -> ExitCode {
 #[cfg(test)]
 mod tests {
     use super::*;
+    use clap::CommandFactory;
 
-    fn parse(args: &[&str]) -> Result<Command, String> {
-        parse_args(args.iter().map(|arg| (*arg).to_owned()))
+    fn parse(args: &[&str]) -> Result<ServeOptions, String> {
+        let cli = Cli::try_parse_from(std::iter::once("bangbang").chain(args.iter().copied()))
+            .map_err(|err| err.to_string())?;
+        match cli.command {
+            Some(Command::Serve(args)) => Ok(args.into()),
+            None => Ok(cli.serve.into()),
+            Some(other) => Err(format!("not serve: {other:?}")),
+        }
+    }
+
+    #[test]
+    fn the_command_line_is_consistent() {
+        Cli::command().debug_assert();
+    }
+
+    #[test]
+    fn with_no_flags_the_defaults_are_the_configs_defaults() {
+        let options = parse(&[]).expect("no flags parse");
+        let (app, server) = (http::Config::default(), server::ServerConfig::default());
+        assert_eq!(options.addr, DEFAULT_ADDR);
+        assert_eq!(options.app.frame_ancestors, app.frame_ancestors);
+        assert_eq!(
+            options.app.max_concurrent_requests,
+            app.max_concurrent_requests
+        );
+        assert_eq!(options.app.request_timeout, app.request_timeout);
+        assert_eq!(options.app.rate_limit, app.rate_limit);
+        assert_eq!(options.app.cache_max_age, app.cache_max_age);
+        assert_eq!(options.app.answer_cache_entries, app.answer_cache_entries);
+        assert_eq!(
+            options.server.header_read_timeout,
+            server.header_read_timeout
+        );
+        assert_eq!(options.server.shutdown_grace, server.shutdown_grace);
     }
 
     #[test]
     fn flags_set_the_limits_and_timeouts() {
-        let Ok(Command::Serve(options)) = parse(&[
+        let options = parse(&[
             "serve",
             "--addr=127.0.0.1:0",
             "--frame-ancestors",
@@ -388,9 +423,9 @@ mod tests {
             "1",
             "--shutdown-grace",
             "3",
-        ]) else {
-            panic!("the flags parse");
-        };
+            "--answer-cache=0",
+        ])
+        .expect("the flags parse");
         assert_eq!(options.addr, "127.0.0.1:0");
         assert_eq!(options.app.frame_ancestors, "'self' https://school.example");
         assert_eq!(options.app.max_concurrent_requests, 8);
@@ -399,28 +434,38 @@ mod tests {
         assert_eq!(options.server.shutdown_grace, Duration::from_secs(3));
         assert_eq!(options.app.rate_limit, None, "off unless asked for");
         assert_eq!(options.app.cache_max_age, Duration::from_secs(86_400));
+        assert_eq!(options.app.answer_cache_entries, 0);
+    }
+
+    #[test]
+    fn the_subcommands_take_their_own_arguments() {
+        let cli = Cli::try_parse_from(["bangbang", "healthcheck", "--addr", "0.0.0.0:9"])
+            .expect("healthcheck parses");
+        let Some(Command::Healthcheck(listen)) = cli.command else {
+            panic!("healthcheck: {:?}", cli.command);
+        };
+        assert_eq!(listen.addr, "0.0.0.0:9");
+        let cli = Cli::try_parse_from(["bangbang", "openapi"]).expect("openapi parses");
+        assert!(matches!(cli.command, Some(Command::Openapi)));
+        let err = Cli::try_parse_from(["bangbang", "openapi", "--addr", "x"])
+            .expect_err("openapi takes no flags");
+        assert!(err.to_string().contains("--addr"), "{err}");
     }
 
     #[test]
     fn the_cache_max_age_is_whole_seconds_and_may_be_zero() {
         for (arg, secs) in [("--cache-max-age=0", 0), ("--cache-max-age=600", 600)] {
-            let Ok(Command::Serve(options)) = parse(&[arg]) else {
-                panic!("{arg} parses");
-            };
+            let options = parse(&[arg]).unwrap_or_else(|err| panic!("{arg}: {err}"));
             assert_eq!(options.app.cache_max_age, Duration::from_secs(secs));
         }
     }
 
     #[test]
     fn the_rate_limit_is_off_by_default_and_its_burst_defaults_to_two_seconds_worth() {
-        let Ok(Command::Serve(options)) = parse(&["--rate-limit", "30"]) else {
-            panic!("the flags parse");
-        };
+        let options = parse(&["--rate-limit", "30"]).expect("the flags parse");
         let rate = options.app.rate_limit.expect("a rate limit");
         assert_eq!((rate.per_second, rate.burst), (30.0, 60));
-        let Ok(Command::Serve(options)) = parse(&["--rate-limit=5", "--rate-burst=7"]) else {
-            panic!("the flags parse");
-        };
+        let options = parse(&["--rate-limit=5", "--rate-burst=7"]).expect("the flags parse");
         let rate = options.app.rate_limit.expect("a rate limit");
         assert_eq!((rate.per_second, rate.burst), (5.0, 7));
         let err = parse(&["--rate-burst", "7"]).expect_err("a burst needs a rate");
@@ -435,6 +480,7 @@ mod tests {
         for (args, flag) in [
             (&["--max-concurrent", "0"][..], "--max-concurrent"),
             (&["--request-timeout", "-1"][..], "--request-timeout"),
+            (&["--request-timeout", "1e300"][..], "--request-timeout"),
             (&["--header-timeout", "soon"][..], "--header-timeout"),
             (
                 &["--frame-ancestors", "*; script-src *"][..],
@@ -444,10 +490,12 @@ mod tests {
             (&["--rate-limit", "0"][..], "--rate-limit"),
             (&["--cache-max-age", "-1"][..], "--cache-max-age"),
             (&["--cache-max-age", "1.5"][..], "--cache-max-age"),
+            (&["--answer-cache", "-1"][..], "--answer-cache"),
             (
                 &["--rate-limit", "2", "--rate-burst", "x"][..],
                 "--rate-burst",
             ),
+            (&["--no-such-flag"][..], "--no-such-flag"),
         ] {
             let err = parse(args).expect_err("refused");
             assert!(err.contains(flag), "{err}");
@@ -455,22 +503,38 @@ mod tests {
     }
 
     #[test]
-    fn every_flag_is_in_the_help() {
-        for flag in [
+    fn every_flag_its_variable_and_its_default_are_in_the_help() {
+        let help = Cli::command().render_long_help().to_string();
+        for text in [
             "--addr",
+            "BANGBANG_ADDR",
+            DEFAULT_ADDR,
             "--frame-ancestors",
+            "BANGBANG_FRAME_ANCESTORS",
             "--max-concurrent",
+            "BANGBANG_MAX_CONCURRENT",
+            "[default: 512]",
             "--request-timeout",
+            "BANGBANG_REQUEST_TIMEOUT",
             "--header-timeout",
+            "BANGBANG_HEADER_TIMEOUT",
             "--shutdown-grace",
+            "BANGBANG_SHUTDOWN_GRACE",
             "--rate-limit",
+            "BANGBANG_RATE_LIMIT",
             "--rate-burst",
+            "BANGBANG_RATE_BURST",
             "--cache-max-age",
             "BANGBANG_CACHE_MAX_AGE",
+            "[default: 86400]",
+            "--answer-cache",
+            "BANGBANG_ANSWER_CACHE",
+            "[default: 4096]",
             "healthcheck",
-            "BANGBANG_FRAME_ANCESTORS",
+            "openapi",
+            "--version",
         ] {
-            assert!(USAGE.contains(flag), "{flag}");
+            assert!(help.contains(text), "{text} in\n{help}");
         }
     }
 }
