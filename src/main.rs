@@ -207,7 +207,7 @@ fn count_from_zero(text: &str) -> Result<usize, String> {
 }
 
 fn frame_ancestors(text: &str) -> Result<String, String> {
-    http::security::check_frame_ancestors(text)?;
+    http::middleware::security::check_frame_ancestors(text)?;
     Ok(text.trim().to_owned())
 }
 
@@ -222,7 +222,7 @@ impl From<ServeArgs> for ServeOptions {
     fn from(args: ServeArgs) -> ServeOptions {
         let rate_limit = args
             .rate_limit
-            .map(|per_second| http::ratelimit::RateLimit {
+            .map(|per_second| http::middleware::ratelimit::RateLimit {
                 per_second: per_second as f64,
                 burst: u32::try_from(args.rate_burst.unwrap_or(per_second.saturating_mul(2)))
                     .unwrap_or(u32::MAX),
