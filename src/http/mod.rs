@@ -152,7 +152,7 @@ fn with_middleware(config: &Config, cache: Arc<cache::CachePolicy>, routes: Rout
             header::CONTENT_SECURITY_POLICY,
             csp,
         ))
-        .layer(problems::ProblemShapeLayer)
+        .layer(axum::middleware::map_response(problems::shaped))
         // Off unless configured; counted before the concurrency limit, so a client
         // over its rate takes no permit, and before the answer cache, so a repeated
         // question counts too.
@@ -177,7 +177,8 @@ fn with_middleware(config: &Config, cache: Arc<cache::CachePolicy>, routes: Rout
         .layer(DefaultBodyLimit::max(BODY_LIMIT_BYTES))
         // A panic in a handler is a bug of ours: log it and answer a problem+json 500
         // through the rest of the stack, instead of dropping the connection.
-        .layer(panic::PanicGuardLayer)
+        .map_response(panic::into_axum_body)
+        .layer(panic::layer())
         .service(routes);
     Router::new().fallback_service(stack)
 }

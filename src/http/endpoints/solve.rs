@@ -9,7 +9,6 @@ use crate::http::contract::spec::{self, Operation};
 use axum::http::{HeaderValue, header};
 use axum::response::{IntoResponse, Response};
 use serde::Serialize;
-use serde_json::ser::{CompactFormatter, Formatter};
 use utoipa::ToSchema;
 use utoipa_axum::router::OpenApiRouter;
 use utoipa_axum::routes;
@@ -221,144 +220,6 @@ impl SolutionBody {
     }
 }
 
-impl SolutionBody {
-    /// Appends the body's JSON to `out`: the very bytes `serde_json::to_writer` writes
-    /// for the derived `Serialize` (the test `the_direct_json_is_the_serialized_json`
-    /// checks it across every profile), written straight, without the serializer's
-    /// per-key escaping and with each repeated number formatted once (an arc's end is
-    /// the next one's start; the switch and the final time appear three times).
-    /// Numbers are formatted by serde_json's own formatter, so the digits are its
-    /// digits.
-    pub fn write_json(&self, out: &mut Vec<u8>) {
-        let mut numbers = Numbers::default();
-        out.extend_from_slice(b"{\"x0\":");
-        numbers.write(out, self.x0);
-        for (key, value) in [
-            (&b",\"v0\":"[..], self.v0),
-            (b",\"u_max\":", self.u_max),
-            (b",\"u_min\":", self.u_min),
-            (b",\"x_target\":", self.x_target),
-            (b",\"v_target\":", self.v_target),
-        ] {
-            out.extend_from_slice(key);
-            numbers.write(out, value);
-        }
-        out.extend_from_slice(b",\"v_max\":");
-        numbers.write_option(out, self.v_max);
-        out.extend_from_slice(b",\"v_min\":");
-        numbers.write_option(out, self.v_min);
-        out.extend_from_slice(match self.case {
-            CaseBody::Origin => b",\"case\":\"origin\"",
-            CaseBody::OnCurve => b",\"case\":\"on_curve\"",
-            CaseBody::AboveCurve => b",\"case\":\"above_curve\"",
-            CaseBody::BelowCurve => b",\"case\":\"below_curve\"",
-        });
-        out.extend_from_slice(b",\"profile\":");
-        write_str(out, self.profile);
-        out.extend_from_slice(b",\"t_final\":");
-        numbers.write(out, self.t_final);
-        out.extend_from_slice(b",\"t_switch\":");
-        numbers.write_option(out, self.t_switch);
-        out.extend_from_slice(b",\"switches\":");
-        let _ = CompactFormatter.write_u8(out, self.switches);
-        out.extend_from_slice(b",\"switch_times\":[");
-        for (index, t) in self.switch_times.iter().enumerate() {
-            if index > 0 {
-                out.push(b',');
-            }
-            numbers.write(out, *t);
-        }
-        out.extend_from_slice(b"],\"first_control\":");
-        numbers.write_option(out, self.first_control);
-        out.extend_from_slice(b",\"second_control\":");
-        numbers.write_option(out, self.second_control);
-        out.extend_from_slice(b",\"x_switch\":");
-        numbers.write_option(out, self.x_switch);
-        out.extend_from_slice(b",\"v_switch\":");
-        numbers.write_option(out, self.v_switch);
-        out.extend_from_slice(b",\"arcs\":");
-        write_arcs(out, &mut numbers, &self.arcs);
-        if let Some(curve) = &self.switching_curve {
-            out.extend_from_slice(b",\"switching_curve\":");
-            write_arcs(out, &mut numbers, curve);
-        }
-        out.push(b'}');
-    }
-}
-
-fn write_arcs(out: &mut Vec<u8>, numbers: &mut Numbers, arcs: &[ArcBody]) {
-    out.push(b'[');
-    for (index, arc) in arcs.iter().enumerate() {
-        out.extend_from_slice(if index > 0 { b",{\"u\":" } else { b"{\"u\":" });
-        numbers.write(out, arc.u);
-        for (key, value) in [
-            (&b",\"t_start\":"[..], arc.t_start),
-            (b",\"t_end\":", arc.t_end),
-            (b",\"x_start\":", arc.x_start),
-            (b",\"v_start\":", arc.v_start),
-            (b",\"x_end\":", arc.x_end),
-            (b",\"v_end\":", arc.v_end),
-        ] {
-            out.extend_from_slice(key);
-            numbers.write(out, value);
-        }
-        out.push(b'}');
-    }
-    out.push(b']');
-}
-
-/// A JSON string as serde_json writes it: the profile names need no escapes, so they
-/// are copied; anything else goes through serde_json.
-fn write_str(out: &mut Vec<u8>, text: &str) {
-    if text.bytes().all(|b| b.is_ascii_alphanumeric() || b == b'_') {
-        out.push(b'"');
-        out.extend_from_slice(text.as_bytes());
-        out.push(b'"');
-    } else if serde_json::to_writer(&mut *out, text).is_err() {
-        out.extend_from_slice(b"null");
-    }
-}
-
-/// The numbers of one body written so far, by bit pattern, with where their text lies
-/// in the output, so that a repeated one is copied rather than formatted again.
-#[derive(Default)]
-struct Numbers {
-    seen: [(u64, usize, usize); 16],
-    count: usize,
-}
-
-impl Numbers {
-    /// `value` as serde_json writes an `f64`: its shortest round-trip form, or `null`
-    /// when it is not finite.
-    fn write(&mut self, out: &mut Vec<u8>, value: f64) {
-        let bits = value.to_bits();
-        if let Some(&(_, start, end)) = self.seen[..self.count]
-            .iter()
-            .find(|(seen, _, _)| *seen == bits)
-        {
-            out.extend_from_within(start..end);
-            return;
-        }
-        let start = out.len();
-        if value.is_finite() {
-            let _ = CompactFormatter.write_f64(out, value);
-        } else {
-            out.extend_from_slice(b"null");
-        }
-        if self.count < self.seen.len() {
-            self.seen[self.count] = (bits, start, out.len());
-            self.count += 1;
-        }
-    }
-
-    fn write_option(&mut self, out: &mut Vec<u8>, value: Option<f64>) {
-        match value {
-            Some(value) => self.write(out, value),
-            None => out.extend_from_slice(b"null"),
-        }
-    }
-}
-
 impl From<&Solution> for SolutionBody {
     fn from(solution: &Solution) -> SolutionBody {
         SolutionBody::new(solution, false)
@@ -404,8 +265,11 @@ fn solve_answer(request: &SolveRequest) -> Result<Response, ApiError> {
     } else {
         1024
     });
-    body.write_json(&mut bytes);
-    Ok(json_bytes_response(Ok(bytes)))
+    // serde's derive, not a writer of our own: on `bench/load.sh` a hand-written one
+    // saved nothing measurable (bench/README.md, "2026-12-18: the standard layers").
+    Ok(json_bytes_response(
+        serde_json::to_writer(&mut bytes, &body).map(|()| bytes),
+    ))
 }
 
 fn trajectory_answer(request: &TrajectoryRequest) -> Result<Response, ApiError> {
@@ -573,53 +437,4 @@ pub async fn trajectory_post(
     FromJson(request): FromJson<TrajectoryRequest>,
 ) -> Result<Response, ApiError> {
     trajectory_answer(&request)
-}
-
-#[cfg(test)]
-mod tests {
-    use super::*;
-
-    fn body(query: &str) -> SolutionBody {
-        let mut params = Params::from_query(Some(query), &spec::SOLVE).expect("known names");
-        solve_body(&SolveRequest::from_params(&mut params).expect("valid")).expect("solvable")
-    }
-
-    /// The derived `Serialize` is the oracle: the direct writer must give its bytes.
-    #[test]
-    fn the_direct_json_is_the_serialized_json() {
-        let mut queries = vec![
-            "x0=0&v0=0&u_max=1".to_owned(),
-            "x0=0&v0=0&u_max=1&curve=true".to_owned(),
-            "x0=8&v0=2&u_max=3".to_owned(),
-            "x0=-0.5&v0=1&u_max=2&curve=true".to_owned(),
-            "x0=8&v0=2&u_max=3&u_min=-1&x_target=-1&v_target=0.5&v_max=4&curve=true".to_owned(),
-            "x0=-20&v0=9&u_max=1&v_max=2&v_min=-3&curve=true".to_owned(),
-            "x0=1e-300&v0=-1e12&u_max=1e-3&curve=true".to_owned(),
-        ];
-        // Starts on the switching curve x = -v|v|/2, and a spread of ordinary ones.
-        queries.push("x0=-2&v0=2&u_max=1".to_owned());
-        for index in 0..200_u32 {
-            let k = f64::from(index);
-            queries.push(format!(
-                "x0={}&v0={}&u_max={}&u_min={}&v_max={}&curve={}",
-                (k * 0.37).sin() * 40.0,
-                (k * 1.3).cos() * 9.0,
-                0.2 + k * 0.05,
-                -0.1 - k * 0.03,
-                1.0 + k * 0.1,
-                index.is_multiple_of(2),
-            ));
-        }
-        for query in &queries {
-            let body = body(query);
-            let mut direct = Vec::new();
-            body.write_json(&mut direct);
-            let serialized = serde_json::to_vec(&body).expect("serializable");
-            assert_eq!(
-                String::from_utf8_lossy(&direct),
-                String::from_utf8_lossy(&serialized),
-                "{query}"
-            );
-        }
-    }
 }

@@ -1,6 +1,12 @@
 //! When an answer is worth compressing: only when it is large enough and of a type
-//! that compresses (issue 12: compressing a small `/solve` answer cost more than
-//! sending it).
+//! that compresses (compressing a small `/solve` answer cost more than sending it).
+//!
+//! Kept by hand: [`CompressionWhenItPaysLayer`] replaces tower-http's plain
+//! `CompressionLayer` (with the same [`PaysOff`] predicate) for the answers it would
+//! pass through anyway, because the plain layer cost a new `/solve` question clearly
+//! more than 5 % of its server time on `bench/load.sh` (measured in bench/README.md,
+//! "2026-12-18: the standard layers"). Its answers are tower-http's, byte for byte (the
+//! test `answers_are_those_of_tower_http_compression_alone`).
 //!
 //! Below [`MIN_COMPRESSED_BYTES`] an answer fits in a few TCP segments either way, so
 //! compressing it saves no round trip and only spends CPU; see `bench/README.md` for

@@ -4,48 +4,14 @@ use crate::http::contract::error::{self, ApiError, ProblemKind};
 use axum::http::{HeaderValue, StatusCode, header};
 use axum::response::Response;
 
-/// Gives every answer of the inner service [`framework_errors_as_problems`]'s shape (a
-/// plain map of the answer, without the boxing of `axum::middleware::map_response`).
-#[derive(Debug, Clone, Copy)]
-pub struct ProblemShapeLayer;
-
-#[derive(Debug, Clone)]
-pub struct ProblemShape<S>(S);
-
-impl<S> tower::Layer<S> for ProblemShapeLayer {
-    type Service = ProblemShape<S>;
-
-    fn layer(&self, inner: S) -> ProblemShape<S> {
-        ProblemShape(inner)
-    }
-}
-
-type Answer = Result<Response, std::convert::Infallible>;
-
-impl<S> tower::Service<axum::extract::Request> for ProblemShape<S>
-where
-    S: tower::Service<
-            axum::extract::Request,
-            Response = Response,
-            Error = std::convert::Infallible,
-        >,
-{
-    type Response = Response;
-    type Error = std::convert::Infallible;
-    type Future = futures_util::future::Map<S::Future, fn(Answer) -> Answer>;
-
-    fn poll_ready(
-        &mut self,
-        cx: &mut std::task::Context<'_>,
-    ) -> std::task::Poll<Result<(), Self::Error>> {
-        self.0.poll_ready(cx)
-    }
-
-    fn call(&mut self, request: axum::extract::Request) -> Self::Future {
-        use futures_util::FutureExt;
-        let shape: fn(Answer) -> Answer = |answer| answer.map(framework_errors_as_problems);
-        self.0.call(request).map(shape)
-    }
+/// For `axum::middleware::map_response`: every answer of the inner service gets
+/// [`framework_errors_as_problems`]'s shape.
+///
+/// This replaced a hand-written layer that mapped the answer without boxing its future:
+/// on `bench/load.sh` the library layer's cost was within the noise (bench/README.md,
+/// "2026-12-18: the standard layers").
+pub(crate) async fn shaped(response: Response) -> Response {
+    framework_errors_as_problems(response)
 }
 
 /// Responses the framework makes itself (405 with its `Allow` header, for one) carry

@@ -1,3 +1,11 @@
+//! Kept by hand rather than `tower_governor` (not measured on `bench/load.sh`, which
+//! runs with the limit off; see bench/README.md, "2026-12-18: the standard layers"):
+//! its 429 says `Retry-After` in whole seconds rounded down (0 when a token is less
+//! than a second away) where this layer rounds up, so a header would change; it
+//! answers a request without a peer address with a 500 instead of letting it pass; it
+//! cannot leave `/healthz` out; and its table of clients grows without a bound unless
+//! a task prunes it.
+//!
 //! Optional per-client rate limiting, off by default: one school's NAT address is a
 //! whole classroom, so a limit per address only suits deployments that know their
 //! clients. When on, each client address has a token bucket: `per_second` tokens a
