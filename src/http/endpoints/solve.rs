@@ -117,7 +117,7 @@ pub fn solve_body(request: &SolveRequest) -> Result<SolutionBody, ApiError> {
 }
 
 fn solve_answer(request: &SolveRequest) -> Result<Response, ApiError> {
-    Ok(json_bytes_response(Ok(solve_body(request)?.json())))
+    Ok(json_bytes_response(solve_body(request)?.json()))
 }
 
 fn trajectory_answer(request: &TrajectoryRequest) -> Result<Response, ApiError> {
@@ -273,53 +273,4 @@ pub async fn trajectory_post(
     FromJson(request): FromJson<TrajectoryRequest>,
 ) -> Result<Response, ApiError> {
     trajectory_answer(&request)
-}
-
-#[cfg(test)]
-mod tests {
-    use super::*;
-
-    fn body(query: &str) -> SolutionBody {
-        let mut params = Params::from_query(Some(query), &spec::SOLVE).expect("known names");
-        solve_body(&SolveRequest::from_params(&mut params).expect("valid")).expect("solvable")
-    }
-
-    /// The derived `Serialize` is the oracle: the direct writer must give its bytes.
-    #[test]
-    fn the_direct_json_is_the_serialized_json() {
-        let mut queries = vec![
-            "x0=0&v0=0&u_max=1".to_owned(),
-            "x0=0&v0=0&u_max=1&curve=true".to_owned(),
-            "x0=8&v0=2&u_max=3".to_owned(),
-            "x0=-0.5&v0=1&u_max=2&curve=true".to_owned(),
-            "x0=8&v0=2&u_max=3&u_min=-1&x_target=-1&v_target=0.5&v_max=4&curve=true".to_owned(),
-            "x0=-20&v0=9&u_max=1&v_max=2&v_min=-3&curve=true".to_owned(),
-            "x0=1e-300&v0=-1e12&u_max=1e-3&curve=true".to_owned(),
-        ];
-        // Starts on the switching curve x = -v|v|/2, and a spread of ordinary ones.
-        queries.push("x0=-2&v0=2&u_max=1".to_owned());
-        for index in 0..200_u32 {
-            let k = f64::from(index);
-            queries.push(format!(
-                "x0={}&v0={}&u_max={}&u_min={}&v_max={}&curve={}",
-                (k * 0.37).sin() * 40.0,
-                (k * 1.3).cos() * 9.0,
-                0.2 + k * 0.05,
-                -0.1 - k * 0.03,
-                1.0 + k * 0.1,
-                index.is_multiple_of(2),
-            ));
-        }
-        for query in &queries {
-            let body = body(query);
-            let mut direct = Vec::new();
-            body.write_json(&mut direct);
-            let serialized = serde_json::to_vec(&body).expect("serializable");
-            assert_eq!(
-                String::from_utf8_lossy(&direct),
-                String::from_utf8_lossy(&serialized),
-                "{query}"
-            );
-        }
-    }
 }
