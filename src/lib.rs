@@ -43,5 +43,6 @@
 //! ```
 
 pub mod control;
+pub mod figure;
 pub mod http;
 pub mod server;

@@ -1,0 +1,393 @@
+//! The double integrator's figures: the phase plane, the motion x(t) and v(t), and the
+//! control u(t), drawn from a [`Solution`]'s arcs.
+//!
+//! On an arc of constant control u lasting T, x(τ) = x₀ + v₀τ + uτ²/2 and v(τ) = v₀ + uτ
+//! are polynomials of degree two at most, so the arc is one quadratic Bézier both in the
+//! phase plane and over time. Its control point is where the tangents at the two ends
+//! meet, P₀ + (T/2)·P₀′: (x₀ + v₀T/2, v₀ + uT/2) in the phase plane, (t₀ + T/2, x₀ + v₀T/2)
+//! for x(t). v(t) and u(t) are straight lines.
+
+use super::ticks::fixed3;
+use super::{Axis, Chart, Dash, LegendEntry, Marker, Path, Point, Segment, Stroke};
+use crate::control::{Arc, Solution};
+
+/// The double integrator's charts.
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub enum DoubleChart {
+    Phase,
+    Motion,
+    Control,
+}
+
+impl DoubleChart {
+    /// Every chart, by the name a figure's URL gives it.
+    pub const ALL: [DoubleChart; 3] = [
+        DoubleChart::Phase,
+        DoubleChart::Motion,
+        DoubleChart::Control,
+    ];
+
+    pub fn name(self) -> &'static str {
+        match self {
+            DoubleChart::Phase => "phase",
+            DoubleChart::Motion => "motion",
+            DoubleChart::Control => "control",
+        }
+    }
+
+    /// The chart of `solution`.
+    pub fn chart(self, solution: &Solution) -> Chart {
+        match self {
+            DoubleChart::Phase => phase(solution),
+            DoubleChart::Motion => motion(solution),
+            DoubleChart::Control => control(solution),
+        }
+    }
+}
+
+/// The palette's colour for a control: pushing, braking, or coasting.
+pub fn control_colour(u: f64) -> &'static str {
+    if u > 0.0 {
+        "c-plus"
+    } else if u < 0.0 {
+        "c-minus"
+    } else {
+        "c-curve"
+    }
+}
+
+/// The arc in the phase plane, one quadratic Bézier (a straight line while coasting).
+fn phase_segment(arc: &Arc) -> Segment {
+    let half = (arc.t_end - arc.t_start) / 2.0;
+    let end = Point::new(arc.x_end, arc.v_end);
+    if arc.u == 0.0 {
+        return Segment::Line(end);
+    }
+    Segment::Quad {
+        control: Point::new(arc.x_start + arc.v_start * half, arc.v_start + arc.u * half),
+        end,
+    }
+}
+
+/// The headline: "t_final 4.066 s, one switch at 2.366 s".
+pub fn headline(t_final: f64, switch_times: &[f64]) -> String {
+    let at = |times: &[f64]| {
+        let mut words: Vec<String> = times.iter().map(|t| format!("{} s", fixed3(*t))).collect();
+        match words.len() {
+            0 => String::new(),
+            1 => words.remove(0),
+            _ => {
+                let last = words.pop().unwrap_or_default();
+                format!("{} and {last}", words.join(", "))
+            }
+        }
+    };
+    let switches = match switch_times.len() {
+        0 => "no switch".to_owned(),
+        1 => format!("one switch at {}", at(switch_times)),
+        count @ 2..=4 => format!(
+            "{} switches at {}",
+            ["", "", "two", "three", "four"][count],
+            at(switch_times)
+        ),
+        count => format!("{count} switches"),
+    };
+    format!("t_final {} s, {switches}", fixed3(t_final))
+}
+
+fn switch_times(solution: &Solution) -> Vec<f64> {
+    solution.switches_iter().map(|switch| switch.t).collect()
+}
+
+/// The start, the problem in words, and the answer, for `<desc>`.
+fn describe(solution: &Solution, chart: &str) -> String {
+    let problem = solution.problem();
+    let (start, target) = (problem.start(), problem.target());
+    let controls: Vec<String> = solution
+        .arcs()
+        .iter()
+        .map(|arc| {
+            format!(
+                "u = {} m/s² from {} s to {} s",
+                fixed3(arc.u),
+                fixed3(arc.t_start),
+                fixed3(arc.t_end)
+            )
+        })
+        .collect();
+    let plan = if controls.is_empty() {
+        "The start is the target: nothing to do.".to_owned()
+    } else {
+        format!("The time-optimal control is {}.", controls.join(", then "))
+    };
+    format!(
+        "{chart} of the time-optimal move of the double integrator x'' = u, {} ≤ u ≤ {} m/s², \
+         from x0 = {} m, v0 = {} m/s to x = {} m, v = {} m/s. {plan} It arrives at \
+         t_final = {} s.",
+        fixed3(problem.u_min()),
+        fixed3(problem.u_max()),
+        fixed3(start.x()),
+        fixed3(start.v()),
+        fixed3(target.x()),
+        fixed3(target.v()),
+        fixed3(solution.t_final())
+    )
+}
+
+fn phase(solution: &Solution) -> Chart {
+    let problem = solution.problem();
+    let (start, target) = (problem.start(), problem.target());
+    let mut strokes: Vec<Stroke> = solution
+        .switching_curve_arcs()
+        .iter()
+        .map(|arc| Stroke {
+            path: Path {
+                start: Point::new(arc.x_start, arc.v_start),
+                segments: vec![phase_segment(arc)],
+            },
+            colour: "c-curve",
+            width: 1.75,
+            dash: Dash::Dashed,
+        })
+        .collect();
+    strokes.extend(solution.arcs().iter().map(|arc| Stroke {
+        path: Path {
+            start: Point::new(arc.x_start, arc.v_start),
+            segments: vec![phase_segment(arc)],
+        },
+        colour: control_colour(arc.u),
+        width: 3.0,
+        dash: Dash::Solid,
+    }));
+    let mut markers = vec![Marker {
+        at: Point::new(start.x(), start.v()),
+        colour: "c-x",
+        label: "start".to_owned(),
+        ring: false,
+    }];
+    markers.extend(solution.switches_iter().map(|switch| Marker {
+        at: Point::new(switch.x, switch.v),
+        colour: "c-switch",
+        label: format!("switch, t = {} s", fixed3(switch.t)),
+        ring: false,
+    }));
+    markers.push(Marker {
+        at: Point::new(target.x(), target.v()),
+        colour: "c-curve",
+        label: "target".to_owned(),
+        ring: true,
+    });
+    let mut legend = vec![LegendEntry {
+        label: "switching curve".to_owned(),
+        colour: "c-curve",
+        dash: Dash::Dashed,
+    }];
+    legend.extend(controls_in_use(solution).into_iter().map(|u| LegendEntry {
+        label: control_label(u),
+        colour: control_colour(u),
+        dash: Dash::Solid,
+    }));
+    Chart {
+        title: headline(solution.t_final(), &switch_times(solution)),
+        description: describe(solution, "The phase plane (position across, velocity up)"),
+        x_axis: Axis {
+            label: "position x (m)".to_owned(),
+            include: vec![],
+        },
+        y_axis: Axis {
+            label: "velocity v (m/s)".to_owned(),
+            include: vec![],
+        },
+        guides: vec![],
+        strokes,
+        markers,
+        legend,
+    }
+}
+
+/// The controls the solution uses, in order of first use, each once.
+fn controls_in_use(solution: &Solution) -> Vec<f64> {
+    let mut controls: Vec<f64> = Vec::new();
+    for arc in solution.arcs() {
+        if !controls.contains(&arc.u) {
+            controls.push(arc.u);
+        }
+    }
+    controls
+}
+
+fn control_label(u: f64) -> String {
+    if u == 0.0 {
+        "coast, u = 0".to_owned()
+    } else if u > 0.0 {
+        format!("u = +{} m/s²", fixed3(u))
+    } else {
+        format!("u = {} m/s²", fixed3(u))
+    }
+}
+
+/// Thin vertical lines at the switch instants, across the values in `span`.
+fn switch_guides(solution: &Solution) -> Vec<Stroke> {
+    // The lines run far past any value the chart shows; the plot clips them.
+    let reach = solution
+        .arcs()
+        .iter()
+        .flat_map(|arc| [arc.x_start, arc.v_start, arc.x_end, arc.v_end, arc.u])
+        .fold(1.0f64, |reach, value| reach.max(value.abs()))
+        * 4.0;
+    solution
+        .switches_iter()
+        .map(|switch| Stroke {
+            path: Path::line(Point::new(switch.t, -reach), Point::new(switch.t, reach)),
+            colour: "c-switch",
+            width: 1.0,
+            dash: Dash::Dotted,
+        })
+        .collect()
+}
+
+fn zero_line(solution: &Solution) -> Stroke {
+    Stroke {
+        path: Path::line(
+            Point::new(-solution.t_final().max(1.0), 0.0),
+            Point::new(2.0 * solution.t_final().max(1.0), 0.0),
+        ),
+        colour: "chart-axis",
+        width: 1.0,
+        dash: Dash::Solid,
+    }
+}
+
+fn motion(solution: &Solution) -> Chart {
+    let start = solution.problem().start();
+    let mut position = Path::new(Point::new(0.0, start.x()));
+    let mut velocity = Path::new(Point::new(0.0, start.v()));
+    for arc in solution.arcs() {
+        let half = (arc.t_end - arc.t_start) / 2.0;
+        position.segments.push(Segment::Quad {
+            control: Point::new(arc.t_start + half, arc.x_start + arc.v_start * half),
+            end: Point::new(arc.t_end, arc.x_end),
+        });
+        velocity
+            .segments
+            .push(Segment::Line(Point::new(arc.t_end, arc.v_end)));
+    }
+    Chart {
+        title: headline(solution.t_final(), &switch_times(solution)),
+        description: describe(solution, "Position x(t) and velocity v(t) over time"),
+        x_axis: Axis {
+            label: "time t (s)".to_owned(),
+            include: vec![0.0],
+        },
+        y_axis: Axis {
+            label: "x (m), v (m/s)".to_owned(),
+            include: vec![0.0],
+        },
+        guides: [zero_line(solution)]
+            .into_iter()
+            .chain(switch_guides(solution))
+            .collect(),
+        strokes: vec![
+            Stroke {
+                path: position,
+                colour: "c-x",
+                width: 2.5,
+                dash: Dash::Solid,
+            },
+            Stroke {
+                path: velocity,
+                colour: "c-v",
+                width: 2.5,
+                dash: Dash::Dashed,
+            },
+        ],
+        markers: vec![],
+        legend: vec![
+            LegendEntry {
+                label: "position x (m)".to_owned(),
+                colour: "c-x",
+                dash: Dash::Solid,
+            },
+            LegendEntry {
+                label: "velocity v (m/s)".to_owned(),
+                colour: "c-v",
+                dash: Dash::Dashed,
+            },
+        ],
+    }
+}
+
+fn control(solution: &Solution) -> Chart {
+    let problem = solution.problem();
+    let mut strokes = Vec::new();
+    let mut previous: Option<&Arc> = None;
+    for arc in solution.arcs() {
+        if let Some(before) = previous {
+            strokes.push(Stroke {
+                path: Path::line(
+                    Point::new(arc.t_start, before.u),
+                    Point::new(arc.t_start, arc.u),
+                ),
+                colour: "c-switch",
+                width: 1.5,
+                dash: Dash::Solid,
+            });
+        }
+        strokes.push(Stroke {
+            path: Path::line(Point::new(arc.t_start, arc.u), Point::new(arc.t_end, arc.u)),
+            colour: control_colour(arc.u),
+            width: 3.0,
+            dash: Dash::Solid,
+        });
+        previous = Some(arc);
+    }
+    let legend = controls_in_use(solution)
+        .into_iter()
+        .map(|u| LegendEntry {
+            label: control_label(u),
+            colour: control_colour(u),
+            dash: Dash::Solid,
+        })
+        .collect();
+    Chart {
+        title: headline(solution.t_final(), &switch_times(solution)),
+        description: describe(solution, "The control u(t) over time"),
+        x_axis: Axis {
+            label: "time t (s)".to_owned(),
+            include: vec![0.0, solution.t_final()],
+        },
+        y_axis: Axis {
+            label: "control u (m/s²)".to_owned(),
+            include: vec![problem.u_min(), problem.u_max(), 0.0],
+        },
+        guides: [zero_line(solution)]
+            .into_iter()
+            .chain(switch_guides(solution))
+            .collect(),
+        strokes,
+        markers: vec![],
+        legend,
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn the_headline_counts_switches_in_words() {
+        assert_eq!(
+            headline(4.066013, &[2.36634]),
+            "t_final 4.066 s, one switch at 2.366 s"
+        );
+        assert_eq!(headline(0.0, &[]), "t_final 0.000 s, no switch");
+        assert_eq!(
+            headline(7.0, &[2.0, 5.0]),
+            "t_final 7.000 s, two switches at 2.000 s and 5.000 s"
+        );
+        assert_eq!(
+            headline(7.0, &[1.0, 2.0, 5.0]),
+            "t_final 7.000 s, three switches at 1.000 s, 2.000 s and 5.000 s"
+        );
+    }
+}

@@ -1,0 +1,302 @@
+//! The jerk-limited model's figures, drawn from a jerk [`Solution`]'s arcs.
+//!
+//! On an arc of constant jerk j lasting T, x(τ) = x₀ + v₀τ + a₀τ²/2 + jτ³/6 is a cubic, so
+//! x(t) is one cubic Bézier with control points x₀ + v₀T/3 and x₁ − v₁T/3 at t₀ + T/3 and
+//! t₀ + 2T/3; v(τ) = v₀ + a₀τ + jτ²/2 is a parabola, one quadratic Bézier over time and in
+//! the (v, a) plane (a is linear in τ), with control point P₀ + (T/2)·P₀′; a(t) is a line.
+
+use super::double::{control_colour, headline};
+use super::ticks::fixed3;
+use super::{Axis, Chart, Dash, LegendEntry, Marker, Path, Point, Segment, Stroke};
+use crate::control::jerk::Solution;
+
+/// The jerk model's charts.
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub enum JerkChart {
+    /// The (v, a) plane.
+    Phase,
+    /// x(t) and v(t).
+    Motion,
+    /// a(t).
+    Acceleration,
+    /// The control, j(t).
+    Control,
+}
+
+impl JerkChart {
+    pub const ALL: [JerkChart; 4] = [
+        JerkChart::Phase,
+        JerkChart::Motion,
+        JerkChart::Acceleration,
+        JerkChart::Control,
+    ];
+
+    pub fn name(self) -> &'static str {
+        match self {
+            JerkChart::Phase => "phase",
+            JerkChart::Motion => "motion",
+            JerkChart::Acceleration => "acceleration",
+            JerkChart::Control => "control",
+        }
+    }
+
+    pub fn chart(self, solution: &Solution) -> Chart {
+        let switch_times: Vec<f64> = solution.switch_times().collect();
+        let mut chart = match self {
+            JerkChart::Phase => phase(solution),
+            JerkChart::Motion => motion(solution),
+            JerkChart::Acceleration => acceleration(solution),
+            JerkChart::Control => control(solution),
+        };
+        chart.title = headline(solution.t_final(), &switch_times);
+        chart.description = describe(solution, &chart.description);
+        if !matches!(self, JerkChart::Phase) {
+            chart.guides.extend(switch_guides(solution));
+        }
+        chart
+    }
+}
+
+fn describe(solution: &Solution, chart: &str) -> String {
+    let problem = solution.problem();
+    let pieces: Vec<String> = solution
+        .arcs()
+        .iter()
+        .map(|arc| {
+            format!(
+                "j = {} m/s³ from {} s to {} s",
+                fixed3(arc.j),
+                fixed3(arc.t_start),
+                fixed3(arc.t_end)
+            )
+        })
+        .collect();
+    let plan = if pieces.is_empty() {
+        "The start is the target at rest: nothing to do.".to_owned()
+    } else {
+        format!("The time-optimal jerk is {}.", pieces.join(", then "))
+    };
+    format!(
+        "{chart} of the time-optimal jerk-limited move, |j| ≤ {} m/s³, from x0 = {} m, \
+         v0 = {} m/s, a0 = {} m/s² to rest at x = {} m. {plan} It arrives at t_final = {} s.",
+        fixed3(problem.j_max()),
+        fixed3(problem.x0()),
+        fixed3(problem.v0()),
+        fixed3(problem.a0()),
+        fixed3(problem.x_target()),
+        fixed3(solution.t_final())
+    )
+}
+
+fn axis(label: &str, include: Vec<f64>) -> Axis {
+    Axis {
+        label: label.to_owned(),
+        include,
+    }
+}
+
+fn switch_guides(solution: &Solution) -> Vec<Stroke> {
+    let reach = solution
+        .arcs()
+        .iter()
+        .flat_map(|arc| [arc.x_start, arc.v_start, arc.a_start, arc.x_end, arc.j])
+        .fold(1.0f64, |reach, value| reach.max(value.abs()))
+        * 4.0;
+    solution
+        .switch_times()
+        .map(|t| Stroke {
+            path: Path::line(Point::new(t, -reach), Point::new(t, reach)),
+            colour: "c-switch",
+            width: 1.0,
+            dash: Dash::Dotted,
+        })
+        .collect()
+}
+
+fn phase(solution: &Solution) -> Chart {
+    let problem = solution.problem();
+    let strokes = solution
+        .arcs()
+        .iter()
+        .map(|arc| {
+            let half = (arc.t_end - arc.t_start) / 2.0;
+            Stroke {
+                path: Path {
+                    start: Point::new(arc.v_start, arc.a_start),
+                    segments: vec![Segment::Quad {
+                        control: Point::new(
+                            arc.v_start + arc.a_start * half,
+                            arc.a_start + arc.j * half,
+                        ),
+                        end: Point::new(arc.v_end, arc.a_end),
+                    }],
+                },
+                colour: control_colour(arc.j),
+                width: 3.0,
+                dash: Dash::Solid,
+            }
+        })
+        .collect();
+    Chart {
+        description: "The (v, a) plane (velocity across, acceleration up)".to_owned(),
+        x_axis: axis("velocity v (m/s)", vec![0.0]),
+        y_axis: axis("acceleration a (m/s²)", vec![0.0]),
+        strokes,
+        markers: vec![
+            Marker {
+                at: Point::new(problem.v0(), problem.a0()),
+                colour: "c-x",
+                label: "start".to_owned(),
+                ring: false,
+            },
+            Marker {
+                at: Point::new(0.0, 0.0),
+                colour: "c-curve",
+                label: "rest".to_owned(),
+                ring: true,
+            },
+        ],
+        legend: jerk_legend(solution),
+        ..Chart::default()
+    }
+}
+
+fn jerk_legend(solution: &Solution) -> Vec<LegendEntry> {
+    let mut seen: Vec<f64> = Vec::new();
+    for arc in solution.arcs() {
+        if !seen.contains(&arc.j) {
+            seen.push(arc.j);
+        }
+    }
+    seen.into_iter()
+        .map(|j| LegendEntry {
+            label: if j == 0.0 {
+                "j = 0 (at a limit)".to_owned()
+            } else if j > 0.0 {
+                format!("j = +{} m/s³", fixed3(j))
+            } else {
+                format!("j = {} m/s³", fixed3(j))
+            },
+            colour: control_colour(j),
+            dash: Dash::Solid,
+        })
+        .collect()
+}
+
+fn motion(solution: &Solution) -> Chart {
+    let problem = solution.problem();
+    let mut position = Path::new(Point::new(0.0, problem.x0()));
+    let mut velocity = Path::new(Point::new(0.0, problem.v0()));
+    for arc in solution.arcs() {
+        let duration = arc.t_end - arc.t_start;
+        let (third, half) = (duration / 3.0, duration / 2.0);
+        position.segments.push(Segment::Cubic {
+            c1: Point::new(arc.t_start + third, arc.x_start + arc.v_start * third),
+            c2: Point::new(arc.t_end - third, arc.x_end - arc.v_end * third),
+            end: Point::new(arc.t_end, arc.x_end),
+        });
+        velocity.segments.push(Segment::Quad {
+            control: Point::new(arc.t_start + half, arc.v_start + arc.a_start * half),
+            end: Point::new(arc.t_end, arc.v_end),
+        });
+    }
+    Chart {
+        description: "Position x(t) and velocity v(t) over time".to_owned(),
+        x_axis: axis("time t (s)", vec![0.0]),
+        y_axis: axis("x (m), v (m/s)", vec![0.0]),
+        strokes: vec![
+            Stroke {
+                path: position,
+                colour: "c-x",
+                width: 2.5,
+                dash: Dash::Solid,
+            },
+            Stroke {
+                path: velocity,
+                colour: "c-v",
+                width: 2.5,
+                dash: Dash::Dashed,
+            },
+        ],
+        legend: vec![
+            LegendEntry {
+                label: "position x (m)".to_owned(),
+                colour: "c-x",
+                dash: Dash::Solid,
+            },
+            LegendEntry {
+                label: "velocity v (m/s)".to_owned(),
+                colour: "c-v",
+                dash: Dash::Dashed,
+            },
+        ],
+        ..Chart::default()
+    }
+}
+
+fn acceleration(solution: &Solution) -> Chart {
+    let problem = solution.problem();
+    let mut path = Path::new(Point::new(0.0, problem.a0()));
+    for arc in solution.arcs() {
+        path.segments
+            .push(Segment::Line(Point::new(arc.t_end, arc.a_end)));
+    }
+    let mut include = vec![0.0];
+    if let Some(a_max) = problem.a_max() {
+        include.extend([-a_max, a_max]);
+    }
+    Chart {
+        description: "The acceleration a(t) over time".to_owned(),
+        x_axis: axis("time t (s)", vec![0.0]),
+        y_axis: axis("acceleration a (m/s²)", include),
+        strokes: vec![Stroke {
+            path,
+            colour: "c-overlay",
+            width: 2.5,
+            dash: Dash::Solid,
+        }],
+        legend: vec![LegendEntry {
+            label: "acceleration a (m/s²)".to_owned(),
+            colour: "c-overlay",
+            dash: Dash::Solid,
+        }],
+        ..Chart::default()
+    }
+}
+
+fn control(solution: &Solution) -> Chart {
+    let problem = solution.problem();
+    let mut strokes = Vec::new();
+    let mut previous: Option<f64> = None;
+    for arc in solution.arcs() {
+        if let Some(before) = previous {
+            strokes.push(Stroke {
+                path: Path::line(
+                    Point::new(arc.t_start, before),
+                    Point::new(arc.t_start, arc.j),
+                ),
+                colour: "c-switch",
+                width: 1.5,
+                dash: Dash::Solid,
+            });
+        }
+        strokes.push(Stroke {
+            path: Path::line(Point::new(arc.t_start, arc.j), Point::new(arc.t_end, arc.j)),
+            colour: control_colour(arc.j),
+            width: 3.0,
+            dash: Dash::Solid,
+        });
+        previous = Some(arc.j);
+    }
+    Chart {
+        description: "The jerk j(t), the control, over time".to_owned(),
+        x_axis: axis("time t (s)", vec![0.0, solution.t_final()]),
+        y_axis: axis(
+            "jerk j (m/s³)",
+            vec![-problem.j_max(), problem.j_max(), 0.0],
+        ),
+        strokes,
+        legend: jerk_legend(solution),
+        ..Chart::default()
+    }
+}

@@ -1,0 +1,73 @@
+//! A figure's SVG as a PNG, rasterized by resvg with the fonts bundled into the binary
+//! (DejaVu Sans, regular and bold, under `static/vendor/fonts/`), so a PNG is the same
+//! on every machine, one without any system font included.
+
+use resvg::tiny_skia;
+use resvg::usvg;
+use std::fmt;
+use std::sync::{Arc, OnceLock};
+
+const REGULAR: &[u8] = include_bytes!("../../static/vendor/fonts/DejaVuSans.ttf");
+const BOLD: &[u8] = include_bytes!("../../static/vendor/fonts/DejaVuSans-Bold.ttf");
+
+/// Why an SVG could not be made a PNG (never expected for the SVG this module's
+/// sibling writes; reported rather than panicking).
+#[derive(Debug, Clone, PartialEq, Eq)]
+pub enum RenderError {
+    Parse(String),
+    Size { width: u32, height: u32 },
+    Encode(String),
+}
+
+impl fmt::Display for RenderError {
+    fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
+        match self {
+            RenderError::Parse(why) => write!(f, "the figure's SVG could not be read: {why}"),
+            RenderError::Size { width, height } => {
+                write!(f, "a {width}×{height} image could not be allocated")
+            }
+            RenderError::Encode(why) => write!(f, "the PNG could not be encoded: {why}"),
+        }
+    }
+}
+
+impl std::error::Error for RenderError {}
+
+/// The bundled fonts, loaded once, on the first PNG.
+fn fonts() -> &'static usvg::FontdbResolver {
+    static FONTS: OnceLock<usvg::FontdbResolver> = OnceLock::new();
+    FONTS.get_or_init(|| {
+        usvg::FontdbResolver::new(|| {
+            let mut fonts = usvg::fontdb::Database::new();
+            fonts.load_font_data(REGULAR.to_vec());
+            fonts.load_font_data(BOLD.to_vec());
+            Arc::new(fonts)
+        })
+    })
+}
+
+fn options() -> &'static usvg::Options {
+    static OPTIONS: OnceLock<usvg::Options> = OnceLock::new();
+    OPTIONS.get_or_init(|| usvg::Options {
+        font_family: "DejaVu Sans".to_owned(),
+        ..usvg::Options::default()
+    })
+}
+
+/// The SVG document `svg` as PNG bytes, at the size the document states.
+pub fn render(svg: &str) -> Result<Vec<u8>, RenderError> {
+    let resolvers = usvg::Resolvers {
+        font: fonts(),
+        ..usvg::Resolvers::default()
+    };
+    let tree = usvg::Tree::from_str(svg, options(), &resolvers)
+        .map_err(|why| RenderError::Parse(why.to_string()))?;
+    let size = tree.size().to_int_size();
+    let (width, height) = (size.width(), size.height());
+    let mut pixmap =
+        tiny_skia::Pixmap::new(width, height).ok_or(RenderError::Size { width, height })?;
+    resvg::render(&tree, tiny_skia::Transform::default(), &mut pixmap.as_mut());
+    pixmap
+        .encode_png()
+        .map_err(|why| RenderError::Encode(why.to_string()))
+}

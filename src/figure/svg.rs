@@ -1,0 +1,479 @@
+//! The SVG writer: lays a [`Chart`] out in a frame (title, legend, axes, ticks, the plot)
+//! and writes every path with the command that draws it exactly.
+//!
+//! Sizes scale with the frame (a 1600×1000 figure is an 800×500 one at twice the size),
+//! so a figure reads the same at any size. Coordinates are written to a thousandth of a
+//! pixel.
+
+use super::palette::{Paint, Palette};
+use super::ticks::{nice_ticks, tick_label};
+use super::{Chart, Dash, Frame, Path, Point, Segment, Stroke, path_box};
+use std::fmt::Write;
+
+/// The font the figure names first: the one bundled for PNG rendering, then what a
+/// browser showing the SVG has.
+pub const FONT_FAMILY: &str = "DejaVu Sans, Verdana, Arial, sans-serif";
+
+/// The plot's rectangle in px and the map from chart coordinates into it.
+struct Plot {
+    left: f64,
+    top: f64,
+    width: f64,
+    height: f64,
+    x: (f64, f64),
+    y: (f64, f64),
+}
+
+impl Plot {
+    fn px(&self, p: Point) -> (f64, f64) {
+        (
+            self.left + (p.x - self.x.0) / (self.x.1 - self.x.0) * self.width,
+            self.top + self.height - (p.y - self.y.0) / (self.y.1 - self.y.0) * self.height,
+        )
+    }
+
+    /// Pixels per chart unit, across and up.
+    fn scale(&self) -> (f64, f64) {
+        (
+            self.width / (self.x.1 - self.x.0),
+            self.height / (self.y.1 - self.y.0),
+        )
+    }
+}
+
+/// A range padded by `fraction` of its span on each side; an empty span gets a unit
+/// (or a tenth of the value) either side, so that a point still lies inside.
+fn padded((lo, hi): (f64, f64), fraction: f64) -> (f64, f64) {
+    if !lo.is_finite() || !hi.is_finite() || lo > hi {
+        return (-1.0, 1.0);
+    }
+    let span = hi - lo;
+    if span <= f64::EPSILON * lo.abs().max(hi.abs()) || span == 0.0 {
+        let half = if lo == 0.0 { 1.0 } else { lo.abs() * 0.1 };
+        return (lo - half, hi + half);
+    }
+    let pad = span * fraction;
+    // Beyond the f64 range the padding is dropped rather than overflowing.
+    let padded = (lo - pad, hi + pad);
+    if padded.0.is_finite() && padded.1.is_finite() && (padded.1 - padded.0).is_finite() {
+        padded
+    } else {
+        (lo, hi)
+    }
+}
+
+fn finite_path(path: &Path) -> bool {
+    let finite = |p: &Point| p.x.is_finite() && p.y.is_finite();
+    finite(&path.start)
+        && path.segments.iter().all(|segment| match segment {
+            Segment::Line(end) => finite(end),
+            Segment::Quad { control, end } => finite(control) && finite(end),
+            Segment::Cubic { c1, c2, end } => finite(c1) && finite(c2) && finite(end),
+            Segment::Circle {
+                centre,
+                radius,
+                end,
+                ..
+            } => finite(centre) && radius.is_finite() && finite(end),
+        })
+}
+
+/// The chart's extent: every stroke, every marker and the axes' `include` values.
+fn extent(chart: &Chart) -> ((f64, f64), (f64, f64)) {
+    let mut x = (f64::INFINITY, f64::NEG_INFINITY);
+    let mut y = x;
+    let mut include = |(x_lo, x_hi, y_lo, y_hi): (f64, f64, f64, f64)| {
+        x = (x.0.min(x_lo), x.1.max(x_hi));
+        y = (y.0.min(y_lo), y.1.max(y_hi));
+    };
+    for stroke in chart.strokes.iter().filter(|s| finite_path(&s.path)) {
+        include(path_box(&stroke.path));
+    }
+    for marker in &chart.markers {
+        if marker.at.x.is_finite() && marker.at.y.is_finite() {
+            include((marker.at.x, marker.at.x, marker.at.y, marker.at.y));
+        }
+    }
+    for &value in chart.x_axis.include.iter().filter(|v| v.is_finite()) {
+        x = (x.0.min(value), x.1.max(value));
+    }
+    for &value in chart.y_axis.include.iter().filter(|v| v.is_finite()) {
+        y = (y.0.min(value), y.1.max(value));
+    }
+    (x, y)
+}
+
+/// Text as XML character data or an attribute value.
+fn escape(text: &str) -> String {
+    let mut out = String::with_capacity(text.len());
+    for c in text.chars() {
+        match c {
+            '&' => out.push_str("&amp;"),
+            '<' => out.push_str("&lt;"),
+            '>' => out.push_str("&gt;"),
+            '"' => out.push_str("&quot;"),
+            '\'' => out.push_str("&apos;"),
+            c => out.push(c),
+        }
+    }
+    out
+}
+
+/// A number as an SVG coordinate: three decimals, no "-0".
+fn n(value: f64) -> String {
+    let text = format!("{value:.3}");
+    let text = text.trim_end_matches('0').trim_end_matches('.');
+    match text {
+        "-0" | "" => "0".to_owned(),
+        text => text.to_owned(),
+    }
+}
+
+fn paint_attributes(kind: &str, paint: &Paint) -> String {
+    if paint.opacity < 1.0 {
+        format!(
+            r#"{kind}="{}" {kind}-opacity="{}""#,
+            paint.hex,
+            n(paint.opacity)
+        )
+    } else {
+        format!(r#"{kind}="{}""#, paint.hex)
+    }
+}
+
+/// The `d` attribute of a path in the plot.
+fn path_data(path: &Path, plot: &Plot) -> String {
+    let (sx, sy) = plot.scale();
+    let mut d = String::new();
+    let (x, y) = plot.px(path.start);
+    let _ = write!(d, "M{} {}", n(x), n(y));
+    for segment in &path.segments {
+        match *segment {
+            Segment::Line(end) => {
+                let (x, y) = plot.px(end);
+                let _ = write!(d, "L{} {}", n(x), n(y));
+            }
+            Segment::Quad { control, end } => {
+                let ((cx, cy), (x, y)) = (plot.px(control), plot.px(end));
+                let _ = write!(d, "Q{} {} {} {}", n(cx), n(cy), n(x), n(y));
+            }
+            Segment::Cubic { c1, c2, end } => {
+                let ((ax, ay), (bx, by), (x, y)) = (plot.px(c1), plot.px(c2), plot.px(end));
+                let _ = write!(
+                    d,
+                    "C{} {} {} {} {} {}",
+                    n(ax),
+                    n(ay),
+                    n(bx),
+                    n(by),
+                    n(x),
+                    n(y)
+                );
+            }
+            Segment::Circle {
+                radius,
+                end,
+                counter_clockwise,
+                large,
+                ..
+            } => {
+                // y is flipped on the screen, so a counter-clockwise arc of the chart is
+                // drawn clockwise in SVG's coordinates: sweep-flag 1.
+                let (x, y) = plot.px(end);
+                let _ = write!(
+                    d,
+                    "A{} {} 0 {} {} {} {}",
+                    n(radius * sx),
+                    n(radius * sy),
+                    u8::from(large),
+                    u8::from(counter_clockwise),
+                    n(x),
+                    n(y)
+                );
+            }
+        }
+    }
+    d
+}
+
+fn dash_attribute(dash: Dash, k: f64) -> String {
+    match dash {
+        Dash::Solid => String::new(),
+        Dash::Dashed => format!(r#" stroke-dasharray="{} {}""#, n(7.0 * k), n(4.0 * k)),
+        Dash::Dotted => format!(
+            r#" stroke-dasharray="{} {}" stroke-linecap="round""#,
+            n(0.5 * k),
+            n(4.0 * k)
+        ),
+    }
+}
+
+fn stroke_element(out: &mut String, stroke: &Stroke, plot: &Plot, palette: &Palette, k: f64) {
+    if !finite_path(&stroke.path) {
+        return;
+    }
+    let _ = writeln!(
+        out,
+        r#"<path d="{}" fill="none" {} stroke-width="{}" stroke-linejoin="round"{}/>"#,
+        path_data(&stroke.path, plot),
+        paint_attributes("stroke", &palette.paint(stroke.colour)),
+        n(stroke.width * k),
+        dash_attribute(stroke.dash, k)
+    );
+}
+
+/// A rough width of a line of text in the bundled font, to place the legend's entries.
+fn text_width(text: &str, size: f64) -> f64 {
+    text.chars().count() as f64 * size * 0.6
+}
+
+pub fn write(chart: &Chart, frame: Frame) -> String {
+    let palette = Palette::of(frame.theme);
+    let (w, h) = (f64::from(frame.width), f64::from(frame.height));
+    let k = (w / 800.0).min(h / 500.0).clamp(0.5, 5.0);
+    let (title_size, text_size) = (15.0 * k, 12.0 * k);
+    let top = 60.0 * k;
+    let (left, right, bottom) = (62.0 * k, 18.0 * k, 46.0 * k);
+    let (x, y) = extent(chart);
+    let plot = Plot {
+        left,
+        top,
+        width: (w - left - right).max(1.0),
+        height: (h - top - bottom).max(1.0),
+        x: padded(x, 0.04),
+        y: padded(y, 0.08),
+    };
+    let text = paint_attributes("fill", &palette.paint("chart-text"));
+    let mut out = String::with_capacity(8192);
+    let _ = writeln!(
+        out,
+        r#"<svg xmlns="http://www.w3.org/2000/svg" width="{}" height="{}" viewBox="0 0 {} {}" role="img" aria-labelledby="figure-title figure-desc" font-family="{FONT_FAMILY}">"#,
+        frame.width, frame.height, frame.width, frame.height
+    );
+    let _ = writeln!(
+        out,
+        r#"<title id="figure-title">{}</title>"#,
+        escape(&chart.title)
+    );
+    let _ = writeln!(
+        out,
+        r#"<desc id="figure-desc">{}</desc>"#,
+        escape(&chart.description)
+    );
+    let _ = writeln!(
+        out,
+        r#"<rect width="{}" height="{}" {}/>"#,
+        frame.width,
+        frame.height,
+        paint_attributes("fill", &palette.paint("chart-bg"))
+    );
+    let _ = writeln!(
+        out,
+        r#"<text x="{}" y="{}" font-size="{}" font-weight="bold" {}>{}</text>"#,
+        n(left),
+        n(24.0 * k),
+        n(title_size),
+        paint_attributes("fill", &palette.paint("chart-title")),
+        escape(&chart.title)
+    );
+
+    // The legend, one row under the title.
+    let mut at = left;
+    for entry in &chart.legend {
+        let y = 46.0 * k;
+        let _ = writeln!(
+            out,
+            r#"<path d="M{} {}h{}" {} stroke-width="{}"{}/>"#,
+            n(at),
+            n(y - 4.0 * k),
+            n(22.0 * k),
+            paint_attributes("stroke", &palette.paint(entry.colour)),
+            n(2.5 * k),
+            dash_attribute(entry.dash, k)
+        );
+        let _ = writeln!(
+            out,
+            r#"<text x="{}" y="{}" font-size="{}" {text}>{}</text>"#,
+            n(at + 28.0 * k),
+            n(y),
+            n(text_size),
+            escape(&entry.label)
+        );
+        at += 28.0 * k + text_width(&entry.label, text_size) + 18.0 * k;
+    }
+
+    // Grid, frame, ticks and axis labels.
+    let (x_step, x_ticks) = nice_ticks(
+        plot.x.0,
+        plot.x.1,
+        ((plot.width / (90.0 * k)) as usize).max(3),
+    );
+    let (y_step, y_ticks) = nice_ticks(
+        plot.y.0,
+        plot.y.1,
+        ((plot.height / (50.0 * k)) as usize).max(2),
+    );
+    let grid = paint_attributes("stroke", &palette.paint("chart-grid"));
+    let mut grid_path = String::new();
+    for &value in &x_ticks {
+        let (px, _) = plot.px(Point::new(value, plot.y.0));
+        let _ = write!(grid_path, "M{} {}v{}", n(px), n(plot.top), n(plot.height));
+    }
+    for &value in &y_ticks {
+        let (_, py) = plot.px(Point::new(plot.x.0, value));
+        let _ = write!(grid_path, "M{} {}h{}", n(plot.left), n(py), n(plot.width));
+    }
+    let _ = writeln!(
+        out,
+        r#"<path d="{grid_path}" fill="none" {grid} stroke-width="{}"/>"#,
+        n(k)
+    );
+    let _ = writeln!(
+        out,
+        r#"<rect x="{}" y="{}" width="{}" height="{}" fill="none" {} stroke-width="{}"/>"#,
+        n(plot.left),
+        n(plot.top),
+        n(plot.width),
+        n(plot.height),
+        paint_attributes("stroke", &palette.paint("chart-axis")),
+        n(k)
+    );
+    let _ = writeln!(
+        out,
+        r#"<g font-size="{}" {text} text-anchor="middle">"#,
+        n(text_size)
+    );
+    for &value in &x_ticks {
+        let (px, _) = plot.px(Point::new(value, plot.y.0));
+        let _ = writeln!(
+            out,
+            r#"<text x="{}" y="{}">{}</text>"#,
+            n(px),
+            n(plot.top + plot.height + 17.0 * k),
+            escape(&tick_label(value, x_step))
+        );
+    }
+    let _ = writeln!(
+        out,
+        r#"<text x="{}" y="{}">{}</text>"#,
+        n(plot.left + plot.width / 2.0),
+        n(plot.top + plot.height + 37.0 * k),
+        escape(&chart.x_axis.label)
+    );
+    let _ = writeln!(
+        out,
+        r#"<text transform="translate({} {}) rotate(-90)">{}</text>"#,
+        n(16.0 * k),
+        n(plot.top + plot.height / 2.0),
+        escape(&chart.y_axis.label)
+    );
+    let _ = writeln!(out, "</g>");
+    let _ = writeln!(
+        out,
+        r#"<g font-size="{}" {text} text-anchor="end">"#,
+        n(text_size)
+    );
+    for &value in &y_ticks {
+        let (_, py) = plot.px(Point::new(plot.x.0, value));
+        let _ = writeln!(
+            out,
+            r#"<text x="{}" y="{}">{}</text>"#,
+            n(plot.left - 6.0 * k),
+            n(py + 4.0 * k),
+            escape(&tick_label(value, y_step))
+        );
+    }
+    let _ = writeln!(out, "</g>");
+
+    // The plot itself, clipped to its frame.
+    let _ = writeln!(
+        out,
+        r#"<clipPath id="plot-area"><rect x="{}" y="{}" width="{}" height="{}"/></clipPath>"#,
+        n(plot.left),
+        n(plot.top),
+        n(plot.width),
+        n(plot.height)
+    );
+    let _ = writeln!(out, r#"<g clip-path="url(#plot-area)">"#);
+    for stroke in chart.guides.iter().chain(&chart.strokes) {
+        stroke_element(&mut out, stroke, &plot, palette, k);
+    }
+    let _ = writeln!(out, "</g>");
+
+    let ring = palette.paint("c-marker-ring");
+    for marker in &chart.markers {
+        if !(marker.at.x.is_finite() && marker.at.y.is_finite()) {
+            continue;
+        }
+        let (px, py) = plot.px(marker.at);
+        let colour = palette.paint(marker.colour);
+        if marker.ring {
+            let _ = writeln!(
+                out,
+                r#"<circle cx="{}" cy="{}" r="{}" fill="none" {} stroke-width="{}"/>"#,
+                n(px),
+                n(py),
+                n(6.0 * k),
+                paint_attributes("stroke", &colour),
+                n(2.5 * k)
+            );
+        } else {
+            let _ = writeln!(
+                out,
+                r#"<circle cx="{}" cy="{}" r="{}" {} {} stroke-width="{}"/>"#,
+                n(px),
+                n(py),
+                n(5.5 * k),
+                paint_attributes("fill", &colour),
+                paint_attributes("stroke", &ring),
+                n(2.0 * k)
+            );
+        }
+        if !marker.label.is_empty() {
+            // The label goes to the side with more room, inside the frame.
+            let right_side = px < plot.left + plot.width * 0.7;
+            let _ = writeln!(
+                out,
+                r#"<text x="{}" y="{}" font-size="{}" {text} text-anchor="{}">{}</text>"#,
+                n(if right_side {
+                    px + 9.0 * k
+                } else {
+                    px - 9.0 * k
+                }),
+                n(py - 8.0 * k),
+                n(text_size),
+                if right_side { "start" } else { "end" },
+                escape(&marker.label)
+            );
+        }
+    }
+    out.push_str("</svg>\n");
+    out
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn coordinates_are_short_and_never_negative_zero() {
+        assert_eq!(n(1.0), "1");
+        assert_eq!(n(-0.0001), "0");
+        assert_eq!(n(12.3456), "12.346");
+        assert_eq!(n(-2.5), "-2.5");
+    }
+
+    #[test]
+    fn text_is_escaped() {
+        assert_eq!(escape(r#"a<b & "c"'"#), "a&lt;b &amp; &quot;c&quot;&apos;");
+    }
+
+    #[test]
+    fn an_empty_range_is_widened_around_its_value() {
+        assert_eq!(padded((0.0, 0.0), 0.1), (-1.0, 1.0));
+        assert_eq!(padded((5.0, 5.0), 0.1), (4.5, 5.5));
+        assert_eq!(padded((f64::INFINITY, f64::NEG_INFINITY), 0.1), (-1.0, 1.0));
+        let (lo, hi) = padded((-f64::MAX, f64::MAX), 0.1);
+        assert!(lo.is_finite() && hi.is_finite());
+    }
+}
