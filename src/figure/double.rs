@@ -121,7 +121,7 @@ fn describe(solution: &Solution, chart: &str) -> String {
         format!("The time-optimal control is {}.", controls.join(", then "))
     };
     format!(
-        "{chart} of the time-optimal move of the double integrator x'' = u, {} ≤ u ≤ {} m/s², \
+        "{chart} of the time-optimal move of the double integrator ẍ = u, {} ≤ u ≤ {} m/s², \
          from x0 = {} m, v0 = {} m/s to x = {} m, v = {} m/s. {plan} It arrives at \
          t_final = {} s.",
         fixed3(problem.u_min()),

@@ -18,7 +18,9 @@ use axum::http::{HeaderValue, Method, header};
 use axum::routing::get;
 use contract::params::BODY_LIMIT_BYTES;
 use contract::{openapi as document, yaml};
-use endpoints::{assets, batch, compare, docs, embed, field, jerk, service, simulate, solve};
+use endpoints::{
+    assets, batch, compare, docs, embed, field, figure, jerk, service, simulate, solve,
+};
 use middleware::{answers, cache, compression, panic, problems, ratelimit, security};
 use std::sync::Arc;
 use std::time::Duration;
@@ -79,6 +81,7 @@ fn api() -> (Router, utoipa::openapi::OpenApi) {
         .merge(jerk::router())
         .merge(field::router())
         .merge(compare::router())
+        .merge(figure::router())
         .merge(service::router())
         .split_for_parts();
     document::document_service_responses(&mut doc);

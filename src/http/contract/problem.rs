@@ -1,10 +1,12 @@
-//! The double integrator's problem, read from the parameters `/solve`, `/trajectory`,
-//! `/field`, `/compare` and the batch share.
+//! The models' problems, read from their parameters: the double integrator's, which
+//! `/solve`, `/trajectory`, `/field`, `/compare`, `/figure` and the batch share, and the
+//! jerk model's, which its operations share; and their solvers' failures as API errors.
 
 use super::error::{ApiError, ProblemKind};
 use super::params::Params;
 use super::spec;
 use crate::control::double::{ControlBounds, PhaseState, Problem, ProblemError, VelocityLimits};
+use crate::control::jerk;
 
 /// Reads the problem's parameters (those of [`spec::SOLVE`] before `curve`) into a
 /// [`Problem`]: u_min defaults to −u_max, the target to rest at the origin, v_min to
@@ -45,7 +47,36 @@ pub fn problem_from(params: &mut Params, start: PhaseState) -> Result<Problem, A
     Problem::general(start, target, bounds, limits).map_err(invalid)
 }
 
+/// The double integrator's problem solved; an answer too large to represent is a 422.
+pub fn solved(problem: &Problem) -> Result<crate::control::double::Solution, ApiError> {
+    crate::control::double::solve(problem)
+        .map_err(|err| ApiError::new(ProblemKind::Unrepresentable, err.to_string()))
+}
+
 /// A part of the problem that could not be built: 422 naming its field.
 fn invalid(err: ProblemError) -> ApiError {
     ApiError::parameter(ProblemKind::OutOfRange, err.field().name(), err.to_string())
+}
+
+/// Reads the jerk problem's parameters (those of [`spec::JERK_SOLVE`]).
+pub fn jerk_problem(params: &mut Params) -> Result<jerk::Problem, ApiError> {
+    let x0 = params.number(&spec::JERK_X0)?;
+    let v0 = params.number(&spec::JERK_V0)?;
+    let a0 = params
+        .optional_number(&spec::A0)?
+        .unwrap_or_else(|| spec::number_default(&spec::A0));
+    let j_max = params.number(&spec::J_MAX)?;
+    let x_target = params
+        .optional_number(&spec::JERK_X_TARGET)?
+        .unwrap_or_else(|| spec::number_default(&spec::JERK_X_TARGET));
+    let a_max = params.optional_number(&spec::A_MAX)?;
+    let v_max = params.optional_number(&spec::JERK_V_MAX)?;
+    jerk::Problem::general(x0, v0, a0, j_max, x_target, a_max, v_max).map_err(|err| {
+        ApiError::parameter(ProblemKind::OutOfRange, err.field().name(), err.to_string())
+    })
+}
+
+/// The jerk problem solved; a failure of the solver is a 422 that says why.
+pub fn jerk_solved(problem: &jerk::Problem) -> Result<jerk::Solution, ApiError> {
+    jerk::solve(problem).map_err(|err| ApiError::new(ProblemKind::Unrepresentable, err.to_string()))
 }

@@ -779,8 +779,67 @@ pub static COMPARE: Operation = Operation {
 
 // ---- end of /compare.
 
+// ---- figures: a chart as an SVG or PNG image ----
+
+pub static FIGURE_WIDTH: Spec = Spec::of(
+    "width",
+    Kind::Count {
+        min: 16,
+        max: crate::figure::MAX_SIDE as u64,
+    },
+)
+.default(Default::Count(800))
+.unit("px")
+.describe("Width of the image in px, 16 … 4096.");
+pub static FIGURE_HEIGHT: Spec = Spec::of(
+    "height",
+    Kind::Count {
+        min: 16,
+        max: crate::figure::MAX_SIDE as u64,
+    },
+)
+.default(Default::Count(500))
+.unit("px")
+.describe("Height of the image in px, 16 … 4096.");
+pub static THEME: Spec = Spec::of("theme", Kind::Choice(&["light", "dark"]))
+    .default(Default::Choice("light"))
+    .describe("light or dark: the page's palette in either colour scheme.");
+
+pub static FIGURE: Operation = Operation {
+    name: "figure",
+    params: &[
+        PROBLEM[0],
+        PROBLEM[1],
+        PROBLEM[2],
+        PROBLEM[3],
+        PROBLEM[4],
+        PROBLEM[5],
+        PROBLEM[6],
+        PROBLEM[7],
+        &FIGURE_WIDTH,
+        &FIGURE_HEIGHT,
+        &THEME,
+    ],
+};
+
+pub static JERK_FIGURE: Operation = Operation {
+    name: "jerk/figure",
+    params: &[
+        JERK_PROBLEM[0],
+        JERK_PROBLEM[1],
+        JERK_PROBLEM[2],
+        JERK_PROBLEM[3],
+        JERK_PROBLEM[4],
+        JERK_PROBLEM[5],
+        JERK_PROBLEM[6],
+        &FIGURE_WIDTH,
+        &FIGURE_HEIGHT,
+        &THEME,
+    ],
+};
+
 /// Every operation the page may call.
-pub static OPERATIONS: [&Operation; 7] = [
+pub static OPERATIONS: [&Operation; 9] = [
     &SOLVE,
     &TRAJECTORY,
     &SIMULATE,
@@ -788,6 +847,8 @@ pub static OPERATIONS: [&Operation; 7] = [
     &JERK_TRAJECTORY,
     &FIELD,
     &COMPARE,
+    &FIGURE,
+    &JERK_FIGURE,
 ];
 
 /// The ES module served at `/js/spec.js`: `export const OPERATIONS = {solve: {x0:

@@ -11,7 +11,8 @@
 use crate::http::contract::error::{ApiError, ProblemBody, ProblemKind};
 use crate::http::contract::params::{FromParams, FromQuery, Params};
 use crate::http::contract::response::{documented_by_spec, json_response};
-use crate::http::contract::spec::{Kind, Operation, Spec};
+use crate::http::contract::spec::{self, Kind, Operation, Spec};
+use crate::http::endpoints::figure::{self, Preview};
 use axum::http::{HeaderMap, HeaderValue, Uri, header};
 use axum::response::{IntoResponse, Response};
 use serde::Serialize;
@@ -41,10 +42,11 @@ static URL: Spec = Spec {
 
 static FORMAT: Spec = Spec {
     name: "format",
-    kind: Kind::Text { max_len: 64 },
+    kind: Kind::Choice(&["json", "xml"]),
     required: false,
-    default: None,
-    absent: Some("json, the only format answered (any other: 501)"),
+    default: Some(spec::Default::Choice("json")),
+    absent: None,
+    description: "json or xml, as oEmbed 1.0 describes them.",
     ..URL
 };
 
@@ -55,10 +57,11 @@ static MAXWIDTH: Spec = Spec {
         max: 100_000,
     },
     required: false,
+    default: None,
     absent: Some("800"),
     unit: "px",
     description: "The widest embed the consumer can show (px).",
-    ..FORMAT
+    ..URL
 };
 
 static MAXHEIGHT: Spec = Spec {
@@ -81,7 +84,7 @@ pub fn router() -> OpenApiRouter {
 #[derive(Debug)]
 pub struct OembedRequest {
     url: String,
-    format: Option<String>,
+    xml: bool,
     max_width: Option<u64>,
     max_height: Option<u64>,
 }
@@ -98,7 +101,10 @@ impl FromParams for OembedRequest {
         })?;
         Ok(OembedRequest {
             url,
-            format: params.optional_text(&FORMAT)?,
+            xml: params
+                .optional_choice(&FORMAT)?
+                .unwrap_or_else(|| spec::choice_default(&FORMAT))
+                == "xml",
             max_width: params.optional_count(&MAXWIDTH)?,
             max_height: params.optional_count(&MAXHEIGHT)?,
         })
@@ -123,24 +129,73 @@ pub struct OembedBody {
     width: u64,
     /// The iframe's height (px): 600, or less to fit maxheight.
     height: u64,
+    /// The page's phase plane as a PNG (`/figure/phase.png` with its parameters),
+    /// 1200×630 or less to fit maxwidth and maxheight; absent when the page's problem
+    /// has no answer.
+    #[serde(skip_serializing_if = "Option::is_none")]
+    thumbnail_url: Option<String>,
+    #[serde(skip_serializing_if = "Option::is_none")]
+    thumbnail_width: Option<u64>,
+    #[serde(skip_serializing_if = "Option::is_none")]
+    thumbnail_height: Option<u64>,
+}
+
+impl OembedBody {
+    /// The same fields as oEmbed's XML form: `<oembed>` with one element a field, in
+    /// the order of the JSON, text escaped.
+    fn xml(&self) -> String {
+        let mut fields = vec![
+            ("type", self.r#type.to_owned()),
+            ("version", self.version.to_owned()),
+            ("title", self.title.to_owned()),
+            ("provider_name", self.provider_name.to_owned()),
+            ("provider_url", self.provider_url.clone()),
+            ("html", self.html.clone()),
+            ("width", self.width.to_string()),
+            ("height", self.height.to_string()),
+        ];
+        if let (Some(url), Some(width), Some(height)) = (
+            &self.thumbnail_url,
+            self.thumbnail_width,
+            self.thumbnail_height,
+        ) {
+            fields.push(("thumbnail_url", url.clone()));
+            fields.push(("thumbnail_width", width.to_string()));
+            fields.push(("thumbnail_height", height.to_string()));
+        }
+        let mut out = String::from(
+            "<?xml version=\"1.0\" encoding=\"utf-8\" standalone=\"yes\"?>\n<oembed>\n",
+        );
+        for (name, value) in fields {
+            out.push_str(&format!(
+                "  <{name}>{}</{name}>\n",
+                escape_attribute(&value)
+            ));
+        }
+        out.push_str("</oembed>\n");
+        out
+    }
 }
 
 /// oEmbed for a page.
 ///
 /// How to embed a page of this server: an `<iframe>` of `/embed` with the same query
-/// parameters (oEmbed 1.0, `rich`). A `url` that is not this server's `/` or `/embed`
-/// is 404; a `format` other than `json` is 501, as oEmbed says.
+/// parameters (oEmbed 1.0, `rich`), and a thumbnail, the page's phase plane as a PNG.
+/// `format=xml` answers the same fields as oEmbed's XML. A `url` that is not this
+/// server's `/` or `/embed` is 404, as oEmbed says.
 #[utoipa::path(
     get,
     path = "/oembed",
     tag = "embedding",
     params(OembedRequest),
     responses(
-        (status = 200, description = "The embed", body = OembedBody),
+        (status = 200, description = "The embed", content(
+            (OembedBody = "application/json"),
+            (String = "text/xml", example = "<?xml version=\"1.0\" encoding=\"utf-8\" standalone=\"yes\"?>\n<oembed>\n  <type>rich</type>\n  <version>1.0</version>\n</oembed>\n")
+        )),
         (status = 400, description = "Malformed query, duplicate or unknown parameter", body = ProblemBody, content_type = "application/problem+json"),
         (status = 404, description = "The url is not a page of this server", body = ProblemBody, content_type = "application/problem+json"),
         (status = 422, description = "Missing, mistyped or out-of-range parameter", body = ProblemBody, content_type = "application/problem+json"),
-        (status = 501, description = "A format other than json", body = ProblemBody, content_type = "application/problem+json"),
     )
 )]
 async fn oembed(
@@ -148,13 +203,6 @@ async fn oembed(
     headers: HeaderMap,
     FromQuery(request): FromQuery<OembedRequest>,
 ) -> Result<Response, ApiError> {
-    if let Some(format) = request.format.as_deref().filter(|f| *f != "json") {
-        return Err(ApiError::parameter(
-            ProblemKind::NotImplemented,
-            FORMAT.name,
-            format!("format {format:?} is not answered; this server answers format=json"),
-        ));
-    }
     let host = origin(&uri, &headers).ok_or_else(|| {
         ApiError::new(
             ProblemKind::MalformedRequest,
@@ -183,7 +231,12 @@ async fn oembed(
         escape_attribute(&src),
         escape_attribute(TITLE),
     );
-    Ok(json_response(&OembedBody {
+    let thumbnail = figure::preview(
+        &query,
+        request.max_width.unwrap_or(u64::MAX),
+        request.max_height.unwrap_or(u64::MAX),
+    );
+    let body = OembedBody {
         r#type: "rich",
         version: "1.0",
         title: TITLE,
@@ -192,7 +245,23 @@ async fn oembed(
         html,
         width,
         height,
-    }))
+        thumbnail_url: thumbnail
+            .as_ref()
+            .map(|preview| format!("{origin}{}", preview.image)),
+        thumbnail_width: thumbnail.as_ref().map(|preview| preview.width),
+        thumbnail_height: thumbnail.as_ref().map(|preview| preview.height),
+    };
+    if request.xml {
+        return Ok((
+            [(
+                header::CONTENT_TYPE,
+                HeaderValue::from_static("text/xml; charset=utf-8"),
+            )],
+            body.xml(),
+        )
+            .into_response());
+    }
+    Ok(json_response(&body))
 }
 
 /// `scheme://host[:port]` as the client reached this server, when the request names
@@ -261,6 +330,51 @@ fn escape_attribute(text: &str) -> String {
     out
 }
 
+/// The Open Graph and Twitter card tags of a page: its title, the headline numbers,
+/// and its phase plane as a 1200×630 PNG; without the image and the numbers when the
+/// page's problem has no answer.
+fn preview_tags(origin: &str, query: &str) -> String {
+    let mut tags = vec![
+        ("property", "og:type", "website".to_owned()),
+        ("property", "og:title", TITLE.to_owned()),
+        ("property", "og:site_name", "bangbang".to_owned()),
+    ];
+    match figure::preview(query, figure::PREVIEW_WIDTH, figure::PREVIEW_HEIGHT) {
+        Some(Preview {
+            image,
+            width,
+            height,
+            headline,
+            description,
+        }) => {
+            let headline = headline.replace("t_final", "Minimum time");
+            tags.push(("property", "og:description", format!("{headline}.")));
+            tags.push(("property", "og:image", format!("{origin}{image}")));
+            tags.push(("property", "og:image:type", "image/png".to_owned()));
+            tags.push(("property", "og:image:width", width.to_string()));
+            tags.push(("property", "og:image:height", height.to_string()));
+            tags.push(("property", "og:image:alt", description));
+            tags.push(("name", "twitter:card", "summary_large_image".to_owned()));
+        }
+        None => {
+            tags.push((
+                "property",
+                "og:description",
+                "The fastest way to bring a mass to rest, computed exactly.".to_owned(),
+            ));
+            tags.push(("name", "twitter:card", "summary".to_owned()));
+        }
+    }
+    tags.iter()
+        .map(|(key, name, content)| {
+            format!(
+                "<meta {key}=\"{name}\" content=\"{}\">\n",
+                escape_attribute(content)
+            )
+        })
+        .collect()
+}
+
 /// `/` and `/embed`: the page files with the oEmbed discovery link for this very
 /// address in their head (absolute, as oEmbed requires), revalidated like the other
 /// files (`no-cache` and a strong ETag of what is sent; [`crate::http::middleware::cache`] answers
@@ -295,6 +409,11 @@ pub async fn page(uri: Uri, headers: HeaderMap) -> Response {
             escape_attribute(&href),
             escape_attribute(TITLE)
         )
+    });
+    let link = link.map(|link| {
+        let query = uri.query().unwrap_or("");
+        let origin = origin(&uri, &headers).unwrap_or_default();
+        format!("{link}{}", preview_tags(&origin, query))
     });
     let text = String::from_utf8_lossy(&file.data);
     let body = match (&link, text.find("</head>")) {

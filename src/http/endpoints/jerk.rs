@@ -1,9 +1,10 @@
 //! `/jerk/solve` and `/jerk/trajectory`: jerk-limited motion (the triple integrator),
 //! its exact solution and its samples for charts.
 
-use crate::control::jerk::{self, Arc, Problem, Samples, Solution, SolveError};
-use crate::http::contract::error::{ApiError, ProblemBody, ProblemKind};
+use crate::control::jerk::{Arc, Problem, Samples, Solution};
+use crate::http::contract::error::{ApiError, ProblemBody};
 use crate::http::contract::params::{FromJson, FromParams, FromQuery, Params};
+use crate::http::contract::problem::{jerk_problem, jerk_solved};
 use crate::http::contract::response::{documented_by_spec, json_response};
 use crate::http::contract::spec::{self, Operation};
 use axum::http::{HeaderValue, header};
@@ -19,31 +20,6 @@ pub fn router() -> OpenApiRouter {
         .routes(routes!(jerk_trajectory_get, jerk_trajectory_post))
 }
 
-/// Reads the jerk problem's parameters (those of [`spec::JERK_SOLVE`]).
-fn problem_params(params: &mut Params) -> Result<Problem, ApiError> {
-    let x0 = params.number(&spec::JERK_X0)?;
-    let v0 = params.number(&spec::JERK_V0)?;
-    let a0 = params
-        .optional_number(&spec::A0)?
-        .unwrap_or_else(|| spec::number_default(&spec::A0));
-    let j_max = params.number(&spec::J_MAX)?;
-    let x_target = params
-        .optional_number(&spec::JERK_X_TARGET)?
-        .unwrap_or_else(|| spec::number_default(&spec::JERK_X_TARGET));
-    let a_max = params.optional_number(&spec::A_MAX)?;
-    let v_max = params.optional_number(&spec::JERK_V_MAX)?;
-    Problem::general(x0, v0, a0, j_max, x_target, a_max, v_max).map_err(|err| {
-        ApiError::parameter(ProblemKind::OutOfRange, err.field().name(), err.to_string())
-    })
-}
-
-fn solved(problem: &Problem) -> Result<Solution, ApiError> {
-    jerk::solve(problem).map_err(|err| match err {
-        SolveError::NoProfile => ApiError::new(ProblemKind::Unrepresentable, err.to_string()),
-        SolveError::Overflow { .. } => ApiError::new(ProblemKind::Unrepresentable, err.to_string()),
-    })
-}
-
 /// The parameters of `/jerk/solve`.
 #[derive(Debug, Clone, Copy)]
 pub struct JerkSolveRequest {
@@ -54,7 +30,7 @@ impl FromParams for JerkSolveRequest {
     const OPERATION: &'static Operation = &spec::JERK_SOLVE;
     fn from_params(params: &mut Params) -> Result<JerkSolveRequest, ApiError> {
         Ok(JerkSolveRequest {
-            problem: problem_params(params)?,
+            problem: jerk_problem(params)?,
         })
     }
 }
@@ -71,7 +47,7 @@ pub struct JerkTrajectoryRequest {
 impl FromParams for JerkTrajectoryRequest {
     const OPERATION: &'static Operation = &spec::JERK_TRAJECTORY;
     fn from_params(params: &mut Params) -> Result<JerkTrajectoryRequest, ApiError> {
-        let problem = problem_params(params)?;
+        let problem = jerk_problem(params)?;
         let samples = params
             .optional_count(&spec::JERK_SAMPLES)?
             .unwrap_or_else(|| spec::count_default(&spec::JERK_SAMPLES));
@@ -190,13 +166,13 @@ pub struct JerkTrajectoryBody<'a> {
 }
 
 fn solve_answer(request: &JerkSolveRequest) -> Result<Response, ApiError> {
-    Ok(json_response(&JerkSolutionBody::from(&solved(
+    Ok(json_response(&JerkSolutionBody::from(&jerk_solved(
         &request.problem,
     )?)))
 }
 
 fn trajectory_answer(request: &JerkTrajectoryRequest) -> Result<Response, ApiError> {
-    let solution = solved(&request.problem)?;
+    let solution = jerk_solved(&request.problem)?;
     let samples = solution.sample(request.samples);
     if request.csv {
         return Ok(csv_response(&samples));

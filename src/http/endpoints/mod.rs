@@ -8,6 +8,7 @@ pub mod compare;
 pub mod docs;
 pub mod embed;
 pub mod field;
+pub mod figure;
 pub mod jerk;
 pub mod service;
 pub mod simulate;

@@ -1,9 +1,9 @@
 //! `/solve` and `/trajectory`: the exact solution, and its samples for charts.
 
-use crate::control::double::{self, Arc, Case, CurvePoints, Problem, Samples, Solution};
-use crate::http::contract::error::{ApiError, ProblemBody, ProblemKind};
+use crate::control::double::{Arc, Case, CurvePoints, Problem, Samples, Solution};
+use crate::http::contract::error::{ApiError, ProblemBody};
 use crate::http::contract::params::{FromJson, FromParams, FromQuery, Params};
-use crate::http::contract::problem::problem_params;
+use crate::http::contract::problem::{problem_params, solved};
 use crate::http::contract::response::{documented_by_spec, json_bytes_response};
 use crate::http::contract::spec::{self, Operation};
 use axum::http::{HeaderValue, header};
@@ -21,11 +21,6 @@ pub fn router() -> OpenApiRouter {
     OpenApiRouter::new()
         .routes(routes!(solve_get, solve_post))
         .routes(routes!(trajectory_get, trajectory_post))
-}
-
-fn solved(problem: &Problem) -> Result<Solution, ApiError> {
-    double::solve(problem)
-        .map_err(|err| ApiError::new(ProblemKind::Unrepresentable, err.to_string()))
 }
 
 /// The parameters of `/solve`: the problem, and whether to add the switching curve.

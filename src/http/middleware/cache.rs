@@ -48,6 +48,9 @@ pub struct CachePolicy {
     api_cache_control: HeaderValue,
     /// Paths of the GET API operations.
     api_paths: HashSet<String>,
+    /// The fixed part of each templated GET API path (`/figure/` of `/figure/{file}`):
+    /// a path is one of them when it is that part and one more segment.
+    api_prefixes: Vec<String>,
 }
 
 /// How a GET request's answer is cached.
@@ -77,29 +80,39 @@ impl CachePolicy {
     /// tagged `service`, which report on the running server (`/healthz`), not on a
     /// question.
     pub fn new(doc: &utoipa::openapi::OpenApi, max_age: Duration) -> CachePolicy {
-        let api_paths = doc
+        let (templated, api_paths): (HashSet<String>, HashSet<String>) = doc
             .paths
             .paths
             .iter()
             .filter(|(_, item)| item.get.as_ref().is_some_and(is_cached))
             .map(|(path, _)| path.clone())
+            .partition(|path| path.ends_with('}'));
+        let api_prefixes = templated
+            .iter()
+            .filter_map(|path| path.rfind('{').map(|at| path[..at].to_owned()))
+            .filter(|prefix| !prefix.contains('{'))
             .collect();
         CachePolicy {
             api_cache_control: cache_control(max_age),
             api_paths,
+            api_prefixes,
         }
     }
 
     /// Whether `path` is a GET API operation (cached publicly).
     pub fn is_api_path(&self, path: &str) -> bool {
         self.api_paths.contains(path)
+            || self.api_prefixes.iter().any(|prefix| {
+                path.strip_prefix(prefix.as_str())
+                    .is_some_and(|rest| !rest.is_empty() && !rest.contains('/'))
+            })
     }
 
     fn class(&self, method: &Method, path: &str) -> Option<Class> {
         if method != Method::GET && method != Method::HEAD {
             return None;
         }
-        Some(if self.api_paths.contains(path) {
+        Some(if self.is_api_path(path) {
             Class::Api
         } else if path == OPENAPI_JSON
             || path
