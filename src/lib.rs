@@ -49,5 +49,6 @@
 //! ```
 
 pub mod control;
+pub mod figure;
 pub mod http;
 pub mod server;

@@ -76,7 +76,7 @@ pub static FORMAT: Spec = Spec::of("format", Kind::Choice(&["json", "csv"]))
     .describe("json, or csv (header t,x,v,u, one row per sample).");
 
 /// The problem's parameters, shared by /solve, /trajectory and /simulate's start.
-const PROBLEM: [&Spec; 8] = [
+pub(super) const PROBLEM: [&Spec; 8] = [
     &X0, &V0, &U_MAX, &U_MIN, &X_TARGET, &V_TARGET, &V_MAX, &V_MIN,
 ];
 

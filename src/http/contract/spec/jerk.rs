@@ -58,7 +58,7 @@ pub static JERK_FORMAT: Spec = Spec {
 };
 
 /// The jerk problem's parameters, shared by /jerk/solve and /jerk/trajectory.
-const JERK_PROBLEM: [&Spec; 7] = [
+pub(super) const JERK_PROBLEM: [&Spec; 7] = [
     &JERK_X0,
     &JERK_V0,
     &A0,

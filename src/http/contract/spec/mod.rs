@@ -9,11 +9,13 @@
 //! core's own ([`Param::range`]), read here rather than written again.
 
 mod double;
+mod figure;
 mod jerk;
 mod parameter;
 mod simulate;
 
 pub use double::*;
+pub use figure::*;
 pub use jerk::*;
 pub use parameter::*;
 pub use simulate::*;
@@ -21,7 +23,7 @@ pub use simulate::*;
 use serde_json::Value;
 
 /// Every operation the page may call.
-pub static OPERATIONS: [&Operation; 7] = [
+pub static OPERATIONS: [&Operation; 9] = [
     &SOLVE,
     &TRAJECTORY,
     &SIMULATE,
@@ -29,6 +31,8 @@ pub static OPERATIONS: [&Operation; 7] = [
     &JERK_TRAJECTORY,
     &FIELD,
     &COMPARE,
+    &FIGURE,
+    &JERK_FIGURE,
 ];
 
 /// The ES module served at `/js/spec.js`: `export const OPERATIONS = {solve: {x0:
