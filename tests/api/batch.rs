@@ -1,7 +1,7 @@
 //! `POST /solve/batch`: each result is exactly what `/solve` answers for its item
 //! (checked byte for byte against real `/solve` requests), in order, in JSON and NDJSON.
 
-use crate::helpers::{TestApp, expect_problem, spawn_app};
+use crate::support::{TestApp, expect_problem, spawn_app};
 use serde_json::Value;
 
 /// A small deterministic generator (xorshift64*), so a failure can be replayed.

@@ -4,7 +4,7 @@
 //! received (XXH3-128, a published algorithm); compressed bodies are decoded here with
 //! independent decoders (flate2, brotli) and compared with the identity body.
 
-use crate::helpers::{spawn_app, spawn_app_with};
+use crate::support::{spawn_app, spawn_app_with};
 use std::io::Read;
 use std::time::Duration;
 
@@ -25,7 +25,7 @@ impl Answer {
 }
 
 async fn fetch(
-    app: &crate::helpers::TestApp,
+    app: &crate::support::TestApp,
     method: reqwest::Method,
     path: &str,
     headers: &[(&str, &str)],
@@ -42,7 +42,7 @@ async fn fetch(
     }
 }
 
-async fn get(app: &crate::helpers::TestApp, path: &str, headers: &[(&str, &str)]) -> Answer {
+async fn get(app: &crate::support::TestApp, path: &str, headers: &[(&str, &str)]) -> Answer {
     fetch(app, reqwest::Method::GET, path, headers).await
 }
 

@@ -1,7 +1,7 @@
 //! `/compare`: the three schedules at a chosen duration, over GET and POST, and the
 //! 422s that name what is wrong.
 
-use super::helpers::spawn_app;
+use crate::support::spawn_app;
 use serde_json::Value;
 
 /// The worked example of the solver's documentation: t_min = (2 + 2√26)/3.

@@ -1,7 +1,7 @@
 //! `/oembed` and the pages' oEmbed discovery links, read back with an HTML-attribute
 //! and URL decoder of the test's own.
 
-use crate::helpers::{expect_problem, spawn_app};
+use crate::support::{expect_problem, spawn_app};
 
 /// The value of `name="..."` in a tag, with the HTML entities we may emit decoded.
 fn attribute(tag: &str, name: &str) -> String {

@@ -1,6 +1,6 @@
 //! Every class of bad input gets a clear 4xx problem+json naming the parameter.
 
-use crate::helpers::{expect_problem, spawn_app};
+use crate::support::{expect_problem, spawn_app};
 
 #[tokio::test]
 async fn non_finite_numbers_are_rejected_with_422() {

@@ -2,7 +2,7 @@
 //! from its formula, not the solver's code), the levels, the start, GET and POST, and
 //! every refusal naming its parameter.
 
-use crate::helpers::{expect_problem, number, spawn_app};
+use crate::support::{expect_problem, number, spawn_app};
 use serde_json::Value;
 
 /// The textbook minimum time to rest at the origin under |u| ≤ U (Bryson & Ho; the

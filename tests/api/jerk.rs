@@ -1,6 +1,6 @@
 //! `/jerk/solve` and `/jerk/trajectory`: the answers, the samples, CSV, and the errors.
 
-use crate::helpers::{expect_problem, number, spawn_app};
+use crate::support::{expect_problem, number, spawn_app};
 use serde_json::Value;
 
 fn column(body: &Value, name: &str) -> Vec<f64> {

@@ -1,13 +1,16 @@
 //! API tests against the real server on port 0: one binary, one module per concern.
 
+#[path = "../support/mod.rs"]
+mod support;
+
 mod batch;
 mod caching;
 mod compare;
 mod embed;
 mod errors;
 mod field;
-mod helpers;
 mod jerk;
 mod service;
+mod simulate;
 mod solve;
 mod trajectory;

@@ -1,6 +1,6 @@
 //! The service around the API: health, spec, docs, CORS, compression, the page.
 
-use crate::helpers::spawn_app;
+use crate::support::spawn_app;
 
 #[tokio::test]
 async fn healthz_answers_ok() {

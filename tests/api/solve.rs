@@ -1,6 +1,6 @@
 //! `/solve`: the answers, checked by integrating the returned arcs.
 
-use crate::helpers::{number, spawn_app};
+use crate::support::{number, spawn_app};
 use serde_json::Value;
 
 /// Integrates the returned arcs from the returned start and checks they chain and end

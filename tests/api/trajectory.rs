@@ -1,6 +1,6 @@
 //! `/trajectory`: columnar samples, the switching curve, and CSV.
 
-use crate::helpers::{number, spawn_app};
+use crate::support::{number, spawn_app};
 use serde_json::Value;
 
 fn column(body: &Value, name: &str) -> Vec<f64> {

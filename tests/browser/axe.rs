@@ -29,8 +29,7 @@ pub fn axe_source() -> Option<String> {
                 "axe-core is not at {} ({err}): npm install --prefix .ci axe-core",
                 path.display()
             );
-            assert!(std::env::var_os("CI").is_none(), "{message}, and CI is set");
-            eprintln!("SKIPPED: {message}");
+            crate::support::missing_tool(&message);
             None
         }
     }
@@ -76,8 +75,8 @@ pub async fn axe_findings(page: &Page, axe: &str, url: &str, ready: &str) -> Vec
     axe_findings_here(page, axe).await
 }
 
-#[tokio::test(flavor = "multi_thread", worker_threads = 2)]
-async fn the_api_docs_have_no_serious_axe_findings_at_desktop_or_phone_width() {
+#[test]
+fn the_api_docs_have_no_serious_axe_findings_at_desktop_or_phone_width() {
     let Some(axe) = axe_source() else {
         return;
     };
@@ -124,6 +123,5 @@ async fn the_api_docs_have_no_serious_axe_findings_at_desktop_or_phone_width() {
             .filter(|entry| entry["level"] == json!("SEVERE"))
             .collect();
         assert_eq!(errors, Vec::<Value>::new(), "console errors on /docs/");
-    })
-    .await;
+    });
 }

@@ -29,8 +29,8 @@ async fn frames_over(page: &Page, window: Duration) -> u64 {
 
 const PLAYING: &str = "document.querySelector('#play').getAttribute('aria-pressed') === 'true'";
 
-#[tokio::test(flavor = "multi_thread", worker_threads = 2)]
-async fn after_the_motion_has_played_an_untouched_page_asks_for_no_animation_frames() {
+#[test]
+fn after_the_motion_has_played_an_untouched_page_asks_for_no_animation_frames() {
     with_page(|page| async move {
         page.cdp(
             "Page.addScriptToEvaluateOnNewDocument",
@@ -95,12 +95,11 @@ async fn after_the_motion_has_played_an_untouched_page_asks_for_no_animation_fra
             frames_over(&page, Duration::from_millis(500)).await > 5,
             "back on screen it plays on"
         );
-    })
-    .await;
+    });
 }
 
-#[tokio::test(flavor = "multi_thread", worker_threads = 2)]
-async fn with_reduced_motion_a_change_does_not_start_the_motion() {
+#[test]
+fn with_reduced_motion_a_change_does_not_start_the_motion() {
     with_page(|page| async move {
         page.cdp(
             "Emulation.setEmulatedMedia",
@@ -128,8 +127,7 @@ async fn with_reduced_motion_a_change_does_not_start_the_motion() {
             execute(&page, &format!("return {PLAYING};"), vec![]).await,
             json!(false)
         );
-    })
-    .await;
+    });
 }
 
 /// The parts of the viewport the page shows: the u_max slider, the headline numbers and the
@@ -149,8 +147,8 @@ const IN_VIEW: &str = "const visible = (element) => { \
               phase: Math.max(...phase.map(visible)), \
               t_final: Math.max(...times.filter((e) => e.textContent.includes(arguments[0])).map(visible), 0) };";
 
-#[tokio::test(flavor = "multi_thread", worker_threads = 2)]
-async fn on_a_phone_the_answer_stays_in_view_while_the_u_max_slider_moves() {
+#[test]
+fn on_a_phone_the_answer_stays_in_view_while_the_u_max_slider_moves() {
     with_page(|page| async move {
         page.cdp(
             "Emulation.setDeviceMetricsOverride",
@@ -182,12 +180,11 @@ async fn on_a_phone_the_answer_stays_in_view_while_the_u_max_slider_moves() {
         crate::page::wait_for_results_of(&page, &solution).await;
         let seen = execute(&page, IN_VIEW, vec![json!(t_final)]).await;
         assert_eq!(seen["t_final"], json!(1), "{seen}");
-    })
-    .await;
+    });
 }
 
-#[tokio::test(flavor = "multi_thread", worker_threads = 2)]
-async fn the_live_region_announces_a_short_summary_once_the_answer_settles() {
+#[test]
+fn the_live_region_announces_a_short_summary_once_the_answer_settles() {
     with_page(|page| async move {
         open(&page, "/?x0=8&v0=2&u_max=3").await;
         for value in [2.5, 2.0, 1.5, -1.0] {
@@ -213,12 +210,11 @@ async fn the_live_region_announces_a_short_summary_once_the_answer_settles() {
         )
         .await;
         assert_eq!(live, json!([["results-summary", expected.chars().count()]]), "what is announced");
-    })
-    .await;
+    });
 }
 
-#[tokio::test(flavor = "multi_thread", worker_threads = 2)]
-async fn the_page_has_no_serious_axe_findings_at_desktop_or_phone_width() {
+#[test]
+fn the_page_has_no_serious_axe_findings_at_desktop_or_phone_width() {
     let Some(axe) = crate::axe::axe_source() else {
         return;
     };
@@ -249,12 +245,11 @@ async fn the_page_has_no_serious_axe_findings_at_desktop_or_phone_width() {
             all.extend(findings.into_iter().map(|f| json!({ "device": device, "state": "options", "finding": f })));
         }
         assert_eq!(all, Vec::<Value>::new(), "serious or critical axe findings on /");
-    })
-    .await;
+    });
 }
 
-#[tokio::test(flavor = "multi_thread", worker_threads = 2)]
-async fn a_slider_move_asks_one_small_solve_and_the_marker_runs_exactly_on_its_arcs() {
+#[test]
+fn a_slider_move_asks_one_small_solve_and_the_marker_runs_exactly_on_its_arcs() {
     with_page(|page| async move {
         open(&page, "/?x0=8&v0=2&u_max=3").await;
         execute(
@@ -322,6 +317,5 @@ async fn a_slider_move_asks_one_small_solve_and_the_marker_runs_exactly_on_its_a
                 "the control in force at t = {time}"
             );
         }
-    })
-    .await;
+    });
 }

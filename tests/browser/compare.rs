@@ -88,8 +88,8 @@ async fn requests_to(page: &Page, path: &str) -> usize {
     .unwrap_or(0) as usize
 }
 
-#[tokio::test(flavor = "multi_thread", worker_threads = 2)]
-async fn the_compare_panel_shows_what_compare_answers_from_the_minimum_time_to_three_times_it() {
+#[test]
+fn the_compare_panel_shows_what_compare_answers_from_the_minimum_time_to_three_times_it() {
     with_page(|page| async move {
         open(&page, "/?x0=8&v0=2&u_max=3").await;
         assert_eq!(requests_to(&page, "/compare").await, 0, "off, the panel asks nothing");
@@ -192,14 +192,13 @@ async fn the_compare_panel_shows_what_compare_answers_from_the_minimum_time_to_t
              && document.querySelector('#compare-table').getClientRects().length > 0",
         )
         .await;
-    })
-    .await;
+    });
 }
 
 /// On a phone the table is a block per schedule, each value with its label: nothing in the
 /// panel scrolls sideways, and the caption is whole.
-#[tokio::test(flavor = "multi_thread", worker_threads = 2)]
-async fn on_a_phone_the_comparison_table_fits_the_screen() {
+#[test]
+fn on_a_phone_the_comparison_table_fits_the_screen() {
     with_page(|page| async move {
         crate::axe::set_viewport(&page, 390, 844, true).await;
         open(&page, "/?x0=8&v0=2&u_max=3&compare=2").await;
@@ -229,6 +228,5 @@ async fn on_a_phone_the_comparison_table_fits_the_screen() {
             "every value carries its label: {fit}"
         );
         crate::page::save_region(&page, "#compare", "#compare", "compare-phone-table.png").await;
-    })
-    .await;
+    });
 }

@@ -1,13 +1,15 @@
 //! `/embed` in a teaching site's frame: everything in view at 800×600, and the postMessage
 //! protocol, spoken with a parent page of another origin (a second tiny server of the test's
-//! own, serving tests/fixtures/embed-parent.*), both directly and through embed.js.
+//! own, serving tests/browser/fixtures/embed-parent.*), both directly and through embed.js.
 
 use crate::harness::{Page, with_page};
+use crate::support::{TestApp, spawn_server};
 use crate::page::{execute, expected_result, open, save_screenshot, wait_for};
 use serde_json::{Value, json};
 
-/// Serves the parent page on another port (so another origin) until the test ends.
-async fn spawn_parent_site() -> String {
+/// Serves the parent page on another port (so another origin) until the returned server
+/// is dropped, at the end of the test.
+async fn spawn_parent_site() -> TestApp {
     use axum::http::header;
     use axum::routing::get;
     let routes = axum::Router::new()
@@ -16,7 +18,7 @@ async fn spawn_parent_site() -> String {
             get(|| async {
                 (
                     [(header::CONTENT_TYPE, "text/html; charset=utf-8")],
-                    include_str!("../fixtures/embed-parent.html"),
+                    include_str!("fixtures/embed-parent.html"),
                 )
             }),
         )
@@ -25,16 +27,11 @@ async fn spawn_parent_site() -> String {
             get(|| async {
                 (
                     [(header::CONTENT_TYPE, "text/javascript")],
-                    include_str!("../fixtures/embed-parent.js"),
+                    include_str!("fixtures/embed-parent.js"),
                 )
             }),
         );
-    let listener = tokio::net::TcpListener::bind("127.0.0.1:0")
-        .await
-        .expect("bind the parent site");
-    let address = listener.local_addr().expect("its address");
-    tokio::spawn(async move { axum::serve(listener, routes).await });
-    format!("http://{address}")
+    spawn_server(routes, Default::default()).await
 }
 
 /// A JSON value with every number as a float: WebDriver hands back 3 for JSON's 3.0.
@@ -56,8 +53,8 @@ fn severe(log: &[Value]) -> Vec<String> {
         .collect()
 }
 
-#[tokio::test(flavor = "multi_thread", worker_threads = 2)]
-async fn in_an_800_by_600_frame_the_slider_the_results_and_the_phase_plane_are_all_in_view() {
+#[test]
+fn in_an_800_by_600_frame_the_slider_the_results_and_the_phase_plane_are_all_in_view() {
     with_page(|page| async move {
         let solution = page.api_json("/solve?x0=-6&v0=3&u_max=2").await;
         for scheme in ["light", "dark"] {
@@ -143,8 +140,7 @@ async fn in_an_800_by_600_frame_the_slider_the_results_and_the_phase_plane_are_a
         // No inline script: the CSP forbids it, and the page needs none.
         let inline = execute(&page, "return [...document.scripts].filter((s) => !s.src).length;", vec![]).await;
         assert_eq!(inline, json!(0));
-    })
-    .await;
+    });
 }
 
 /// Loads a page of another origin (the parent site).
@@ -183,10 +179,11 @@ async fn send(page: &Page, message: Value) {
     execute(page, "window.sendToFrame(arguments[0]);", vec![message]).await;
 }
 
-#[tokio::test(flavor = "multi_thread", worker_threads = 2)]
-async fn a_parent_of_another_origin_gets_ready_and_state_and_sets_gets_and_is_told_of_errors() {
+#[test]
+fn a_parent_of_another_origin_gets_ready_and_state_and_sets_gets_and_is_told_of_errors() {
     with_page(|page| async move {
-        let parent = spawn_parent_site().await;
+        let parent_site = spawn_parent_site().await;
+        let parent = format!("http://{}", parent_site.address);
         let frame = format!("{}/embed?x0=8&v0=2&u_max=3", page.base);
         let query = form_urlencoded::Serializer::new(String::new())
             .append_pair("frame", &frame)
@@ -274,14 +271,14 @@ async fn a_parent_of_another_origin_gets_ready_and_state_and_sets_gets_and_is_to
             floats(&page.api_json("/solve?x0=-1&v0=2&u_max=5").await)
         );
         assert_eq!(received(&page, "bangbang:error").await.len(), bad.len());
-    })
-    .await;
+    });
 }
 
-#[tokio::test(flavor = "multi_thread", worker_threads = 2)]
-async fn embed_js_mounts_the_frame_and_reports_state_and_errors() {
+#[test]
+fn embed_js_mounts_the_frame_and_reports_state_and_errors() {
     with_page(|page| async move {
-        let parent = spawn_parent_site().await;
+        let parent_site = spawn_parent_site().await;
+        let parent = format!("http://{}", parent_site.address);
         let query = form_urlencoded::Serializer::new(String::new())
             .append_pair("mount", &page.base)
             .finish();
@@ -319,12 +316,11 @@ async fn embed_js_mounts_the_frame_and_reports_state_and_errors() {
             frame,
             json!(format!("{}/embed?x0=-3&v0=1&u_max=2", page.base))
         );
-    })
-    .await;
+    });
 }
 
-#[tokio::test(flavor = "multi_thread", worker_threads = 2)]
-async fn the_embed_page_has_no_serious_axe_findings_at_desktop_or_phone_width() {
+#[test]
+fn the_embed_page_has_no_serious_axe_findings_at_desktop_or_phone_width() {
     let Some(axe) = crate::axe::axe_source() else {
         return;
     };
@@ -351,6 +347,5 @@ async fn the_embed_page_has_no_serious_axe_findings_at_desktop_or_phone_width() 
             Vec::<Value>::new(),
             "serious or critical axe findings on /embed"
         );
-    })
-    .await;
+    });
 }

@@ -73,8 +73,8 @@ fn parse_number(text: &str) -> f64 {
     text.replace('\u{2212}', "-").parse().unwrap_or(f64::NAN)
 }
 
-#[tokio::test(flavor = "multi_thread", worker_threads = 2)]
-async fn the_field_toggle_shades_the_plane_by_time_to_go_and_the_pointer_reads_it() {
+#[test]
+fn the_field_toggle_shades_the_plane_by_time_to_go_and_the_pointer_reads_it() {
     with_page(|page| async move {
         open(&page, "/?x0=8&v0=2&u_max=3").await;
         pause(&page).await;
@@ -135,6 +135,5 @@ async fn the_field_toggle_shades_the_plane_by_time_to_go_and_the_pointer_reads_i
         execute(&page, "document.querySelector('input[name=\"field\"]').click();", vec![]).await;
         let regions = execute(&page, "return [...document.querySelectorAll('[data-region-legend]')].every((e) => !e.hidden);", vec![]).await;
         assert_eq!(regions, json!(true));
-    })
-    .await;
+    });
 }

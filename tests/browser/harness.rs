@@ -1,22 +1,33 @@
-//! The test bench: the real application on a free loopback port, a chromedriver child process on
-//! another, and one headless Chromium session driven through fantoccini.
+//! The test bench: one chromedriver and one headless Chromium session for the whole binary,
+//! and for each test a fresh application on a free loopback port and a fresh window.
 //!
-//! Everything a test starts is stopped by [`with_page`], also when the test panics: the session
-//! is closed (which quits Chromium), then chromedriver is killed and its profile directory removed.
+//! A fantoccini client belongs to the tokio runtime that created it, so the session and
+//! every test body live on one process-wide runtime ([`runtime`]); the tests are plain
+//! `#[test]` functions that block on it, and take turns at the browser.
+//!
+//! A test gets a new window at 1280×900 (its own DevTools target, so no emulated media or
+//! viewport is left from the test before), every other window closed, cookies and the HTTP
+//! cache cleared, the console log drained, and a server of its own (a new port is a new
+//! origin, so storage starts empty). Chromium and chromedriver run under a small shell that
+//! holds a pipe from this process: when the process ends, however it ends, the pipe closes
+//! and the shell stops their whole process group and removes the profile.
 
+use crate::support::{TestApp, spawn_app};
 use fantoccini::{Client, ClientBuilder};
 use hyper_util::client::legacy::connect::HttpConnector;
 use serde_json::{Value, json};
 use std::future::Future;
 use std::net::TcpListener as StdTcpListener;
+use std::os::unix::process::CommandExt;
 use std::path::{Path, PathBuf};
 use std::process::{Child, Command, Stdio};
-use std::sync::atomic::{AtomicUsize, Ordering};
+use std::sync::OnceLock;
 use std::time::{Duration, Instant};
 
 const CHROMEDRIVER: &str = "/usr/bin/chromedriver";
-const CHROMIUM: &str = "/usr/bin/chromium";
+pub const CHROMIUM: &str = "/usr/bin/chromium";
 const STARTUP_TIMEOUT: Duration = Duration::from_secs(30);
+const WINDOW: (u32, u32) = (1280, 900);
 
 /// What a test body gets: the browser, the page's base URL and a way to reach chromedriver
 /// directly (for the browser log and DevTools commands that WebDriver has no verb for).
@@ -49,7 +60,7 @@ impl Page {
         answer["value"].as_array().cloned().unwrap_or_default()
     }
 
-    /// One Chrome DevTools Protocol command, through chromedriver.
+    /// One Chrome DevTools Protocol command, through chromedriver, to the current window.
     pub async fn cdp(&self, cmd: &str, params: Value) -> Value {
         let answer: Value = self
             .http
@@ -84,8 +95,28 @@ impl Page {
     }
 }
 
-fn installed(path: &str) -> bool {
-    Path::new(path).is_file()
+/// The runtime every browser test runs on, and the only one the session's client knows.
+pub fn runtime() -> &'static tokio::runtime::Runtime {
+    static RUNTIME: OnceLock<tokio::runtime::Runtime> = OnceLock::new();
+    RUNTIME.get_or_init(|| {
+        tokio::runtime::Builder::new_multi_thread()
+            .worker_threads(2)
+            .enable_all()
+            .build()
+            .expect("a tokio runtime for the browser tests")
+    })
+}
+
+/// Whether Chromium and chromedriver are installed. If not, a test under `CI` fails, and
+/// elsewhere it prints a notice and passes.
+pub fn browser_installed() -> bool {
+    let installed = Path::new(CHROMEDRIVER).is_file() && Path::new(CHROMIUM).is_file();
+    if !installed {
+        crate::support::missing_tool(&format!(
+            "browser tests need {CHROMIUM} and {CHROMEDRIVER} (Debian packages chromium and chromium-driver)"
+        ));
+    }
+    installed
 }
 
 fn free_port() -> u16 {
@@ -104,39 +135,53 @@ pub fn artifacts_dir() -> PathBuf {
     dir
 }
 
-struct Driver {
-    child: Child,
-    profile: PathBuf,
+/// Runs chromedriver (and so Chromium) in a process group of its own, under a shell that
+/// waits for its stdin to close: at the end of this process it stops the group (TERM,
+/// then KILL for anything left) and removes the profile. Nothing else ever closes the
+/// pipe: the child handle lives as long as the process.
+const WATCHDOG: &str = r#"
+trap : TERM
+"$1" --port="$2" </dev/null >/dev/null 2>&1 &
+read -r _ || true
+kill -TERM 0
+wait
+sleep 1
+rm -rf "$3"
+kill -KILL 0
+"#;
+
+/// The one session of this binary.
+struct Browser {
+    client: Client,
+    driver: String,
+    session: String,
+    http: reqwest::Client,
+    _watchdog: Child,
 }
 
-impl Drop for Driver {
-    fn drop(&mut self) {
-        let _ = self.child.kill();
-        let _ = self.child.wait();
-        let _ = std::fs::remove_dir_all(&self.profile);
-    }
-}
-
-async fn start_driver(http: &reqwest::Client) -> (Driver, String) {
-    static PROFILES: AtomicUsize = AtomicUsize::new(0);
+async fn start_browser() -> Browser {
     let port = free_port();
-    let profile = std::env::temp_dir().join(format!(
-        "bangbang-browser-{}-{}",
-        std::process::id(),
-        PROFILES.fetch_add(1, Ordering::Relaxed)
-    ));
-    let child = Command::new(CHROMEDRIVER)
-        .arg(format!("--port={port}"))
-        .stdin(Stdio::null())
+    let profile =
+        std::env::temp_dir().join(format!("bangbang-browser-{}", std::process::id()));
+    let watchdog = Command::new("sh")
+        .args(["-c", WATCHDOG, "watchdog", CHROMEDRIVER])
+        .arg(port.to_string())
+        .arg(&profile)
+        .process_group(0)
+        .stdin(Stdio::piped())
         .stdout(Stdio::null())
         .stderr(Stdio::null())
         .spawn()
         .expect("start chromedriver");
-    let driver = Driver { child, profile };
-    let url = format!("http://127.0.0.1:{port}");
+    let http = reqwest::Client::builder()
+        .no_proxy()
+        .timeout(Duration::from_secs(30))
+        .build()
+        .expect("an HTTP client");
+    let driver = format!("http://127.0.0.1:{port}");
     let started = Instant::now();
     loop {
-        let ready = http.get(format!("{url}/status")).send().await;
+        let ready = http.get(format!("{driver}/status")).send().await;
         if let Ok(response) = ready
             && let Ok(status) = response.json::<Value>().await
             && status["value"]["ready"] == json!(true)
@@ -149,7 +194,23 @@ async fn start_driver(http: &reqwest::Client) -> (Driver, String) {
         );
         tokio::time::sleep(Duration::from_millis(50)).await;
     }
-    (driver, url)
+    let client = ClientBuilder::new(HttpConnector::new())
+        .capabilities(capabilities(&profile))
+        .connect(&driver)
+        .await
+        .expect("a Chromium session");
+    let session = client
+        .session_id()
+        .await
+        .expect("session id")
+        .expect("the session has an id");
+    Browser {
+        client,
+        driver,
+        session,
+        http,
+        _watchdog: watchdog,
+    }
 }
 
 fn capabilities(profile: &Path) -> serde_json::Map<String, Value> {
@@ -181,91 +242,79 @@ fn capabilities(profile: &Path) -> serde_json::Map<String, Value> {
     value.as_object().cloned().unwrap_or_default()
 }
 
-/// Runs `body` against a fresh application and browser. Skips (returns) when Chromium or
-/// chromedriver is missing, unless `CI` is set, where that is a failure.
-pub async fn with_page<F, Fut>(body: F)
+impl Browser {
+    /// The session, started on first use.
+    async fn get() -> &'static Browser {
+        static BROWSER: tokio::sync::OnceCell<Browser> = tokio::sync::OnceCell::const_new();
+        BROWSER.get_or_init(start_browser).await
+    }
+
+    /// A new window as the current one, every other window closed, and nothing left of the
+    /// tests before it.
+    async fn fresh_page(&self, app: &TestApp) -> Page {
+        let client = &self.client;
+        let old = client.windows().await.expect("the window handles");
+        let new = client
+            .new_window(false)
+            .await
+            .expect("a new window")
+            .handle;
+        for handle in old {
+            client
+                .switch_to_window(handle)
+                .await
+                .expect("switch to an old window");
+            client.close_window().await.expect("close an old window");
+        }
+        client
+            .switch_to_window(new)
+            .await
+            .expect("switch to the new window");
+        client
+            .set_window_size(WINDOW.0, WINDOW.1)
+            .await
+            .expect("the window size");
+        let page = Page {
+            client: client.clone(),
+            base: format!("http://{}", app.address),
+            driver: self.driver.clone(),
+            session: self.session.clone(),
+            http: self.http.clone(),
+        };
+        page.cdp("Network.clearBrowserCookies", json!({})).await;
+        page.cdp("Network.clearBrowserCache", json!({})).await;
+        page.browser_log().await;
+        page
+    }
+}
+
+/// Runs `body` against a fresh application and a fresh window of the binary's browser,
+/// one test at a time. Skips (returns) when Chromium or chromedriver is missing, unless
+/// `CI` is set, where that is a failure. A panic in `body` fails the test and leaves the
+/// browser to the next one.
+pub fn with_page<F, Fut>(body: F)
 where
     F: FnOnce(Page) -> Fut,
     Fut: Future<Output = ()> + Send + 'static,
 {
-    if !(installed(CHROMEDRIVER) && installed(CHROMIUM)) {
-        let message = format!(
-            "browser tests need {CHROMIUM} and {CHROMEDRIVER} (Debian packages chromium and chromium-driver)"
-        );
-        if std::env::var_os("CI").is_some() {
-            panic!("{message}, and CI is set");
-        }
-        eprintln!("SKIPPED: {message}");
+    if !browser_installed() {
         return;
     }
-
-    let app = App::start().await;
-    let addr = app.addr;
-
-    let http = reqwest::Client::builder()
-        .timeout(Duration::from_secs(30))
-        .build()
-        .expect("an HTTP client");
-    let (driver, driver_url) = start_driver(&http).await;
-    let client = ClientBuilder::new(HttpConnector::new())
-        .capabilities(capabilities(&driver.profile))
-        .connect(&driver_url)
-        .await
-        .expect("a Chromium session");
-    let session = client
-        .session_id()
-        .await
-        .expect("session id")
-        .expect("the session has an id");
-    let page = Page {
-        client: client.clone(),
-        base: format!("http://{addr}"),
-        driver: driver_url,
-        session,
-        http,
-    };
-
-    // The body runs as its own task so that a failing assertion still lets us close the browser.
-    let outcome = tokio::spawn(body(page)).await;
-    let _ = client.close().await;
-    drop(driver);
-    app.stop().await;
-    if let Err(error) = outcome {
-        match error.try_into_panic() {
-            Ok(panic) => std::panic::resume_unwind(panic),
-            Err(error) => panic!("the test body did not finish: {error}"),
+    static TURN: tokio::sync::Mutex<()> = tokio::sync::Mutex::const_new(());
+    runtime().block_on(async move {
+        let _turn = TURN.lock().await;
+        let browser = Browser::get().await;
+        let app = spawn_app().await;
+        let page = browser.fresh_page(&app).await;
+        // The body runs as its own task so that a failing assertion is caught here, after
+        // which the server is stopped and the turn passed on.
+        let outcome = tokio::spawn(body(page)).await;
+        app.stop().await;
+        if let Err(error) = outcome {
+            match error.try_into_panic() {
+                Ok(panic) => std::panic::resume_unwind(panic),
+                Err(error) => panic!("the test body did not finish: {error}"),
+            }
         }
-    }
-}
-
-/// The application with its default configuration, served on a free loopback port until
-/// [`App::stop`].
-pub struct App {
-    pub addr: std::net::SocketAddr,
-    stop: tokio::sync::oneshot::Sender<()>,
-    server: tokio::task::JoinHandle<std::io::Result<()>>,
-}
-
-impl App {
-    pub async fn start() -> App {
-        let listener = tokio::net::TcpListener::bind("127.0.0.1:0")
-            .await
-            .expect("bind the application to a free port");
-        let addr = listener.local_addr().expect("local address");
-        let (stop, stopped) = tokio::sync::oneshot::channel::<()>();
-        let server = tokio::spawn(bangbang::server::serve(
-            listener,
-            bangbang::http::app(bangbang::http::Config::default()),
-            async {
-                let _ = stopped.await;
-            },
-        ));
-        App { addr, stop, server }
-    }
-
-    /// Stops serving and waits for the server to finish.
-    pub async fn stop(self) {
-        let _ = self.stop.send(());
-        let _ = self.server.await;
-    }
+    });
 }

@@ -47,8 +47,8 @@ async fn wait_for_answer(page: &Page, answer: &Value) {
     .await;
 }
 
-#[tokio::test(flavor = "multi_thread", worker_threads = 2)]
-async fn the_jerk_model_shows_the_s_curve_and_the_price_of_smoothness_from_the_api() {
+#[test]
+fn the_jerk_model_shows_the_s_curve_and_the_price_of_smoothness_from_the_api() {
     with_page(|page| async move {
         let query = "x0=8&v0=0&j_max=3&a_max=2&v_max=2";
         open_jerk(&page, &format!("/?model=jerk&{query}")).await;
@@ -143,12 +143,11 @@ async fn the_jerk_model_shows_the_s_curve_and_the_price_of_smoothness_from_the_a
             how_to.as_str().is_some_and(|text| text.contains("Drag x0")),
             "{how_to}"
         );
-    })
-    .await;
+    });
 }
 
-#[tokio::test(flavor = "multi_thread", worker_threads = 2)]
-async fn a_field_typed_in_updates_the_s_curve_live_and_its_permalink_restores_it() {
+#[test]
+fn a_field_typed_in_updates_the_s_curve_live_and_its_permalink_restores_it() {
     with_page(|page| async move {
         open_jerk(&page, "/?model=jerk&x0=8&v0=0&j_max=3").await;
         let field = page
@@ -179,12 +178,11 @@ async fn a_field_typed_in_updates_the_s_curve_live_and_its_permalink_restores_it
         )
         .await;
         assert_eq!(restored, json!("1.5"));
-    })
-    .await;
+    });
 }
 
-#[tokio::test(flavor = "multi_thread", worker_threads = 2)]
-async fn a_bad_field_gets_its_message_beside_it_and_the_last_move_stays() {
+#[test]
+fn a_bad_field_gets_its_message_beside_it_and_the_last_move_stays() {
     with_page(|page| async move {
         open_jerk(&page, "/?model=jerk&x0=8&v0=0&j_max=3&a_max=2").await;
         let t_final = crate::page::result(&page, "t_final").await;
@@ -213,8 +211,7 @@ async fn a_bad_field_gets_its_message_beside_it_and_the_last_move_stays() {
             "document.querySelector('[data-error-for=\"j_max\"]').textContent.includes('decimal separator')",
         )
         .await;
-    })
-    .await;
+    });
 }
 
 /// Counts the page's calls of requestAnimationFrame, installed before any page script runs.
@@ -222,8 +219,8 @@ const COUNT_FRAMES: &str = "window.__frames = 0; \
      const request = window.requestAnimationFrame.bind(window); \
      window.requestAnimationFrame = (callback) => { window.__frames += 1; return request(callback); };";
 
-#[tokio::test(flavor = "multi_thread", worker_threads = 2)]
-async fn the_idle_jerk_page_asks_for_no_animation_frames() {
+#[test]
+fn the_idle_jerk_page_asks_for_no_animation_frames() {
     with_page(|page| async move {
         page.cdp(
             "Page.addScriptToEvaluateOnNewDocument",
@@ -248,12 +245,11 @@ async fn the_idle_jerk_page_asks_for_no_animation_frames() {
             0,
             "frames asked for while idle (after {settle} at load)"
         );
-    })
-    .await;
+    });
 }
 
-#[tokio::test(flavor = "multi_thread", worker_threads = 2)]
-async fn the_jerk_page_has_no_serious_axe_findings_and_is_photographed_at_desktop_and_phone_width()
+#[test]
+fn the_jerk_page_has_no_serious_axe_findings_and_is_photographed_at_desktop_and_phone_width()
 {
     let axe = crate::axe::axe_source();
     with_page(|page| async move {
@@ -312,6 +308,5 @@ async fn the_jerk_page_has_no_serious_axe_findings_and_is_photographed_at_deskto
             }
         }
         assert_eq!(all, Vec::<Value>::new(), "{all:#?}");
-    })
-    .await;
+    });
 }

@@ -10,12 +10,12 @@
 //! `LIGHTHOUSE_CLI` environment variable may point at another `cli/index.js`) and starts
 //! its own Chromium (`/usr/bin/chromium`), headless, with a fresh profile.
 
+use crate::harness::CHROMIUM;
+use crate::support::spawn_app;
 use serde_json::Value;
 use std::path::PathBuf;
 use std::process::Command;
 use std::time::Duration;
-
-const CHROMIUM: &str = "/usr/bin/chromium";
 
 /// Lighthouse's command-line entry, or `None` (with a notice) where it or Chromium is not
 /// installed, which under `CI` is a failure.
@@ -42,20 +42,23 @@ fn lighthouse_cli() -> Option<PathBuf> {
     match missing {
         None => Some(path),
         Some(message) => {
-            assert!(std::env::var_os("CI").is_none(), "{message}, and CI is set");
-            eprintln!("SKIPPED: {message}");
+            crate::support::missing_tool(&message);
             None
         }
     }
 }
 
-#[tokio::test(flavor = "multi_thread", worker_threads = 2)]
-async fn lighthouse_scores_100_for_accessibility_best_practices_and_seo_and_reports_performance() {
+#[test]
+fn lighthouse_scores_100_for_accessibility_best_practices_and_seo_and_reports_performance() {
     let Some(cli) = lighthouse_cli() else {
         return;
     };
-    let app = crate::harness::App::start().await;
-    let addr = app.addr;
+    crate::harness::runtime().block_on(audit(cli));
+}
+
+async fn audit(cli: PathBuf) {
+    let app = spawn_app().await;
+    let addr = app.address;
 
     let scratch = std::env::temp_dir().join(format!("bangbang-lighthouse-{}", std::process::id()));
     std::fs::create_dir_all(&scratch).expect("a scratch directory");

@@ -9,6 +9,9 @@
 //! Without Chromium and chromedriver the tests print a notice and pass, except under `CI`,
 //! where they fail. Screenshots go to `target/browser-artifacts/`.
 
+#[path = "../support/mod.rs"]
+mod support;
+
 mod axe;
 mod classroom;
 mod compare;
@@ -43,8 +46,8 @@ fn severe(log: &[Value]) -> Vec<String> {
         .collect()
 }
 
-#[tokio::test(flavor = "multi_thread", worker_threads = 2)]
-async fn the_page_loads_with_no_console_errors_and_no_request_leaves_the_origin() {
+#[test]
+fn the_page_loads_with_no_console_errors_and_no_request_leaves_the_origin() {
     with_page(|page| async move {
         open(&page, "/").await;
         wait_for(
@@ -98,12 +101,11 @@ async fn the_page_loads_with_no_console_errors_and_no_request_leaves_the_origin(
             inline["csp"].as_str().unwrap_or_default().contains("default-src 'self'"),
             "the page declares its CSP: {inline}"
         );
-    })
-    .await;
+    });
 }
 
-#[tokio::test(flavor = "multi_thread", worker_threads = 2)]
-async fn a_permalink_shows_its_case_and_the_results_match_solve() {
+#[test]
+fn a_permalink_shows_its_case_and_the_results_match_solve() {
     with_page(|page| async move {
         let cases = [
             ("8", "2", "3", "Above the switching curve"),
@@ -126,12 +128,11 @@ async fn a_permalink_shows_its_case_and_the_results_match_solve() {
             .await;
             assert_eq!(fields, json!([x0, v0, u_max]));
         }
-    })
-    .await;
+    });
 }
 
-#[tokio::test(flavor = "multi_thread", worker_threads = 2)]
-async fn the_worked_example_shows_t_final_4_066_for_8_2_3() {
+#[test]
+fn the_worked_example_shows_t_final_4_066_for_8_2_3() {
     with_page(|page| async move {
         open(&page, "/").await;
         wait_for(
@@ -164,12 +165,11 @@ async fn the_worked_example_shows_t_final_4_066_for_8_2_3() {
         for key in ["t_final", "t_switch", "first_control", "second_control", "x_switch", "v_switch"] {
             assert_eq!(read("b", key).await, expected_result(&b, key), "example B, {key}");
         }
-    })
-    .await;
+    });
 }
 
-#[tokio::test(flavor = "multi_thread", worker_threads = 2)]
-async fn moving_a_slider_changes_the_results_and_the_charts() {
+#[test]
+fn moving_a_slider_changes_the_results_and_the_charts() {
     with_page(|page| async move {
         open(&page, "/?x0=8&v0=2&u_max=3").await;
         pause(&page).await;
@@ -189,12 +189,11 @@ async fn moving_a_slider_changes_the_results_and_the_charts() {
         for ((name, old), new) in CHARTS.iter().zip(&before).zip(&after) {
             assert_ne!(old, new, "the {name} chart did not change");
         }
-    })
-    .await;
+    });
 }
 
-#[tokio::test(flavor = "multi_thread", worker_threads = 2)]
-async fn the_charts_have_drawn() {
+#[test]
+fn the_charts_have_drawn() {
     with_page(|page| async move {
         open(&page, "/?x0=8&v0=2&u_max=3").await;
         pause(&page).await;
@@ -210,12 +209,11 @@ async fn the_charts_have_drawn() {
         )
         .await;
         assert!(size[0].as_f64() > Some(300.0), "phase canvas size {size}");
-    })
-    .await;
+    });
 }
 
-#[tokio::test(flavor = "multi_thread", worker_threads = 2)]
-async fn an_overlay_trajectory_draws_on_all_three_charts() {
+#[test]
+fn an_overlay_trajectory_draws_on_all_three_charts() {
     with_page(|page| async move {
         open(&page, "/?x0=8&v0=2&u_max=3").await;
         pause(&page).await;
@@ -241,12 +239,11 @@ async fn an_overlay_trajectory_draws_on_all_three_charts() {
             Vec::<String>::new(),
             "console errors: {log:#?}"
         );
-    })
-    .await;
+    });
 }
 
-#[tokio::test(flavor = "multi_thread", worker_threads = 2)]
-async fn an_out_of_range_value_shows_an_error_next_to_its_field_and_the_charts_keep_the_last_answer()
+#[test]
+fn an_out_of_range_value_shows_an_error_next_to_its_field_and_the_charts_keep_the_last_answer()
  {
     with_page(|page| async move {
         open(&page, "/?x0=8&v0=2&u_max=3").await;
@@ -310,12 +307,11 @@ async fn an_out_of_range_value_shows_an_error_next_to_its_field_and_the_charts_k
         )
         .await;
         assert_eq!(state, json!([true, "50"]));
-    })
-    .await;
+    });
 }
 
-#[tokio::test(flavor = "multi_thread", worker_threads = 2)]
-async fn the_presets_load_their_cases() {
+#[test]
+fn the_presets_load_their_cases() {
     with_page(|page| async move {
         open(&page, "/?x0=1&v0=1&u_max=1").await;
         let presets = execute(
@@ -355,12 +351,11 @@ async fn the_presets_load_their_cases() {
         }
         assert_eq!(result(&page, "t_final").await, "0.000 s");
         assert_eq!(result(&page, "switches").await, "0");
-    })
-    .await;
+    });
 }
 
-#[tokio::test(flavor = "multi_thread", worker_threads = 2)]
-async fn moving_a_slider_updates_the_url_in_place() {
+#[test]
+fn moving_a_slider_updates_the_url_in_place() {
     with_page(|page| async move {
         open(&page, "/?x0=8&v0=2&u_max=3").await;
         let history = execute(&page, "return history.length;", vec![]).await;
@@ -398,12 +393,11 @@ async fn moving_a_slider_updates_the_url_in_place() {
         open(&page, &format!("/?{}", url.query().unwrap_or_default())).await;
         let solution = solve(&page, "8", "1.9", "7.5").await;
         wait_for_results_of(&page, &solution).await;
-    })
-    .await;
+    });
 }
 
-#[tokio::test(flavor = "multi_thread", worker_threads = 2)]
-async fn with_reduced_motion_the_animation_waits_for_play() {
+#[test]
+fn with_reduced_motion_the_animation_waits_for_play() {
     with_page(|page| async move {
         page.cdp(
             "Emulation.setEmulatedMedia",
@@ -437,12 +431,11 @@ async fn with_reduced_motion_the_animation_waits_for_play() {
             &format!("{pressed} === 'true'"),
         )
         .await;
-    })
-    .await;
+    });
 }
 
-#[tokio::test(flavor = "multi_thread", worker_threads = 2)]
-async fn input_to_repaint_time_and_the_longest_task_of_a_drag_are_measured() {
+#[test]
+fn input_to_repaint_time_and_the_longest_task_of_a_drag_are_measured() {
     with_page(|page| async move {
         open(&page, "/?x0=8&v0=2&u_max=3").await;
         page.client
@@ -502,8 +495,7 @@ async fn input_to_repaint_time_and_the_longest_task_of_a_drag_are_measured() {
             "{measured}"
         );
         assert!(measured["repaints"].as_u64() > Some(0), "{measured}");
-    })
-    .await;
+    });
 }
 
 /// Runs in the page. Part 1: 60 single slider moves, each timed from the input event to the
@@ -609,8 +601,8 @@ const done = arguments[arguments.length - 1];
 })().catch((error) => done({ error: String(error) }));
 "#;
 
-#[tokio::test(flavor = "multi_thread", worker_threads = 2)]
-async fn screenshots_at_desktop_and_phone_width_in_light_and_dark_are_saved() {
+#[test]
+fn screenshots_at_desktop_and_phone_width_in_light_and_dark_are_saved() {
     with_page(|page| async move {
         for scheme in ["light", "dark"] {
             page.cdp(
@@ -658,8 +650,7 @@ async fn screenshots_at_desktop_and_phone_width_in_light_and_dark_are_saved() {
         for key in RESULT_KEYS {
             assert!(!result(&page, key).await.is_empty(), "{key}");
         }
-    })
-    .await;
+    });
 }
 
 /// What the page shows about the start fields: each box as typed, each message, the status line
@@ -726,8 +717,8 @@ async fn type_into_box(page: &Page, name: &str, value: &str) {
         .expect("type and Enter");
 }
 
-#[tokio::test(flavor = "multi_thread", worker_threads = 2)]
-async fn every_invalid_start_field_gets_its_own_message_and_the_status_says_what_to_do() {
+#[test]
+fn every_invalid_start_field_gets_its_own_message_and_the_status_says_what_to_do() {
     with_page(|page| async move {
         // Nothing valid shown yet: two bad fields in the address.
         page.client
@@ -817,8 +808,7 @@ async fn every_invalid_start_field_gets_its_own_message_and_the_status_says_what
             Vec::<String>::new(),
             "console errors: {log:#?}"
         );
-    })
-    .await;
+    });
 }
 
 /// The visible entries of each legend, by its label.
@@ -833,8 +823,8 @@ async fn legends(page: &Page) -> Value {
     .await
 }
 
-#[tokio::test(flavor = "multi_thread", worker_threads = 2)]
-async fn the_legends_list_only_what_the_charts_draw() {
+#[test]
+fn the_legends_list_only_what_the_charts_draw() {
     with_page(|page| async move {
         let has = |list: &Value, text: &str| {
             list.as_array()
@@ -951,14 +941,13 @@ async fn the_legends_list_only_what_the_charts_draw() {
                 .contains("of 0.000 s"),
             "{player}"
         );
-    })
-    .await;
+    });
 }
 
 /// The start boxes are text fields; the arrow keys still step them by the slider's step,
 /// and the stepped value is solved and shown.
-#[tokio::test(flavor = "multi_thread", worker_threads = 2)]
-async fn the_arrow_keys_step_a_start_box_and_the_results_follow() {
+#[test]
+fn the_arrow_keys_step_a_start_box_and_the_results_follow() {
     with_page(|page| async move {
         open(&page, "/?x0=8&v0=2&u_max=3").await;
         let solution = solve(&page, "8", "2", "3").await;
@@ -988,6 +977,5 @@ async fn the_arrow_keys_step_a_start_box_and_the_results_follow() {
             "new URLSearchParams(location.search).get('x0') === '8.1'",
         )
         .await;
-    })
-    .await;
+    });
 }

@@ -105,8 +105,8 @@ async fn solve_requests(page: &Page) -> Vec<(f64, f64)> {
     serde_json::from_value(value).expect("the request times")
 }
 
-#[tokio::test(flavor = "multi_thread", worker_threads = 2)]
-async fn a_click_on_the_phase_plane_moves_the_start_there_and_the_boxes_sliders_and_address_follow()
+#[test]
+fn a_click_on_the_phase_plane_moves_the_start_there_and_the_boxes_sliders_and_address_follow()
 {
     with_page(|page| async move {
         open(&page, "/?x0=8&v0=2&u_max=3").await;
@@ -158,12 +158,11 @@ async fn a_click_on_the_phase_plane_moves_the_start_there_and_the_boxes_sliders_
             ),
         )
         .await;
-    })
-    .await;
+    });
 }
 
-#[tokio::test(flavor = "multi_thread", worker_threads = 2)]
-async fn dragging_the_start_with_a_mouse_moves_it_live_with_one_request_in_flight_at_most() {
+#[test]
+fn dragging_the_start_with_a_mouse_moves_it_live_with_one_request_in_flight_at_most() {
     with_page(|page| async move {
         open(&page, "/?x0=8&v0=2&u_max=3").await;
         pause(&page).await;
@@ -255,12 +254,11 @@ async fn dragging_the_start_with_a_mouse_moves_it_live_with_one_request_in_fligh
                 "two /solve requests in flight at once: {requests:?}"
             );
         }
-    })
-    .await;
+    });
 }
 
-#[tokio::test(flavor = "multi_thread", worker_threads = 2)]
-async fn dragging_the_target_with_a_finger_moves_it_and_does_not_scroll_the_page() {
+#[test]
+fn dragging_the_target_with_a_finger_moves_it_and_does_not_scroll_the_page() {
     with_page(|page| async move {
         open(&page, "/?x0=8&v0=2&u_max=3").await;
         pause(&page).await;
@@ -313,12 +311,11 @@ async fn dragging_the_target_with_a_finger_moves_it_and_does_not_scroll_the_page
         );
         let open_options = execute(&page, "return document.querySelector('#options').open;", vec![]).await;
         assert_eq!(open_options, json!(true), "the options the drag set are shown");
-    })
-    .await;
+    });
 }
 
-#[tokio::test(flavor = "multi_thread", worker_threads = 2)]
-async fn fifty_moves_in_one_frame_ask_one_request_now_and_one_for_the_latest() {
+#[test]
+fn fifty_moves_in_one_frame_ask_one_request_now_and_one_for_the_latest() {
     with_page(|page| async move {
         open(&page, "/?x0=8&v0=2&u_max=3").await;
         pause(&page).await;
@@ -362,6 +359,5 @@ async fn fifty_moves_in_one_frame_ask_one_request_now_and_one_for_the_latest() {
             2,
             "the first move at once and the latest after it, nothing in between: {requests:?}"
         );
-    })
-    .await;
+    });
 }

@@ -38,8 +38,8 @@ async fn shown_options(page: &Page) -> Value {
     .await
 }
 
-#[tokio::test(flavor = "multi_thread", worker_threads = 2)]
-async fn the_options_are_closed_by_default_and_each_preset_of_the_general_problem_shows_its_case() {
+#[test]
+fn the_options_are_closed_by_default_and_each_preset_of_the_general_problem_shows_its_case() {
     with_page(|page| async move {
         open(&page, "/?x0=8&v0=2&u_max=3").await;
         let closed = execute(&page, "return !document.querySelector('#options').open;", vec![]).await;
@@ -114,12 +114,11 @@ async fn the_options_are_closed_by_default_and_each_preset_of_the_general_proble
             )
             .await;
         }
-    })
-    .await;
+    });
 }
 
-#[tokio::test(flavor = "multi_thread", worker_threads = 2)]
-async fn an_option_typed_in_updates_the_case_live_and_its_permalink_restores_it() {
+#[test]
+fn an_option_typed_in_updates_the_case_live_and_its_permalink_restores_it() {
     with_page(|page| async move {
         open(&page, "/?x0=8&v0=2&u_max=3").await;
         execute(&page, "document.querySelector('#options').open = true;", vec![]).await;
@@ -153,12 +152,11 @@ async fn an_option_typed_in_updates_the_case_live_and_its_permalink_restores_it(
         )
         .await;
         assert_eq!(restored, json!([true, "3"]), "the permalink opens the options it sets");
-    })
-    .await;
+    });
 }
 
-#[tokio::test(flavor = "multi_thread", worker_threads = 2)]
-async fn a_bad_option_gets_its_message_beside_it_from_the_page_or_from_the_api() {
+#[test]
+fn a_bad_option_gets_its_message_beside_it_from_the_page_or_from_the_api() {
     with_page(|page| async move {
         open(&page, "/?x0=8&v0=2&u_max=3").await;
         let t_final = result(&page, "t_final").await;
@@ -202,12 +200,11 @@ async fn a_bad_option_gets_its_message_beside_it_from_the_page_or_from_the_api()
         let shown = error_of("v_min").await;
         assert_eq!(shown[0], rejected["detail"], "the API's own message");
         assert!(error_of("u_min").await.is_null(), "the fixed field is clear");
-    })
-    .await;
+    });
 }
 
-#[tokio::test(flavor = "multi_thread", worker_threads = 2)]
-async fn screenshots_of_the_general_presets_at_desktop_and_phone_width_in_light_and_dark_are_saved()
+#[test]
+fn screenshots_of_the_general_presets_at_desktop_and_phone_width_in_light_and_dark_are_saved()
 {
     with_page(|page| async move {
         for scheme in ["light", "dark"] {
@@ -234,15 +231,14 @@ async fn screenshots_of_the_general_presets_at_desktop_and_phone_width_in_light_
                 }
             }
         }
-    })
-    .await;
+    });
 }
 
 /// With a velocity limit the phase plane is padded beyond the limits (a coast is not drawn on
 /// its frame), and the bands beyond them are shaded as the solver acts there: above v_max the
 /// lower bound (braked back, whichever side of the curve), below v_min the upper one.
-#[tokio::test(flavor = "multi_thread", worker_threads = 2)]
-async fn beyond_a_velocity_limit_the_plane_is_shaded_by_the_brake() {
+#[test]
+fn beyond_a_velocity_limit_the_plane_is_shaded_by_the_brake() {
     with_page(|page| async move {
         open(
             &page,
@@ -276,6 +272,5 @@ async fn beyond_a_velocity_limit_the_plane_is_shaded_by_the_brake() {
         assert_ne!(probe["minus"], probe["plus"], "{probe}");
         assert_eq!(probe["aboveLeft"], probe["minus"], "above v_max: {probe}");
         assert_eq!(probe["belowRight"], probe["plus"], "below v_min: {probe}");
-    })
-    .await;
+    });
 }

@@ -25,8 +25,8 @@ async fn open_panels(page: &Page) {
     .await;
 }
 
-#[tokio::test(flavor = "multi_thread", worker_threads = 2)]
-async fn with_the_field_and_the_compare_panel_open_the_page_has_no_serious_axe_findings_and_fits() {
+#[test]
+fn with_the_field_and_the_compare_panel_open_the_page_has_no_serious_axe_findings_and_fits() {
     let axe = crate::axe::axe_source();
     with_page(|page| async move {
         let mut all = Vec::new();
@@ -90,15 +90,14 @@ async fn with_the_field_and_the_compare_panel_open_the_page_has_no_serious_axe_f
             Vec::<Value>::new(),
             "serious or critical axe findings with the panels open"
         );
-    })
-    .await;
+    });
 }
 
 /// The field and the Other criteria panel are part of the address, like the start: a link
 /// with `field=1&compare=F` opens both, the compare panel at F times the minimum time, and
 /// turning them or moving the duration rewrites the link a teacher would copy.
-#[tokio::test(flavor = "multi_thread", worker_threads = 2)]
-async fn the_field_and_the_compare_panel_are_kept_in_the_address() {
+#[test]
+fn the_field_and_the_compare_panel_are_kept_in_the_address() {
     with_page(|page| async move {
         let search = |page: &Page| {
             let page = page.clone();
@@ -172,6 +171,5 @@ async fn the_field_and_the_compare_panel_are_kept_in_the_address() {
         )
         .await;
         assert!(!search(&page).await.contains("field="));
-    })
-    .await;
+    });
 }

@@ -184,8 +184,8 @@ fn severe(log: &[Value]) -> Vec<String> {
         .collect()
 }
 
-#[tokio::test(flavor = "multi_thread", worker_threads = 2)]
-async fn the_real_world_panel_is_off_by_default_and_asks_for_no_simulation() {
+#[test]
+fn the_real_world_panel_is_off_by_default_and_asks_for_no_simulation() {
     with_page(|page| async move {
         open(&page, &format!("/?{START}")).await;
         let state = execute(
@@ -206,12 +206,11 @@ async fn the_real_world_panel_is_off_by_default_and_asks_for_no_simulation() {
             page.client.current_url().await.expect("URL").query(),
             Some(START)
         );
-    })
-    .await;
+    });
 }
 
-#[tokio::test(flavor = "multi_thread", worker_threads = 2)]
-async fn each_preset_draws_its_simulation_over_the_ideal_case_with_the_metrics_of_simulate() {
+#[test]
+fn each_preset_draws_its_simulation_over_the_ideal_case_with_the_metrics_of_simulate() {
     with_page(|page| async move {
         open(&page, &format!("/?{START}")).await;
         pause(&page).await;
@@ -296,12 +295,11 @@ async fn each_preset_draws_its_simulation_over_the_ideal_case_with_the_metrics_o
         );
         let log = page.browser_log().await;
         assert_eq!(severe(&log), Vec::<String>::new(), "console errors: {log:#?}");
-    })
-    .await;
+    });
 }
 
-#[tokio::test(flavor = "multi_thread", worker_threads = 2)]
-async fn the_permalink_holds_the_non_default_settings_and_restores_the_panel() {
+#[test]
+fn the_permalink_holds_the_non_default_settings_and_restores_the_panel() {
     with_page(|page| async move {
         open(&page, &format!("/?{START}")).await;
         let history = execute(&page, "return history.length;", vec![]).await;
@@ -374,12 +372,11 @@ async fn the_permalink_holds_the_non_default_settings_and_restores_the_panel() {
             &format!("location.search === '?{START}'"),
         )
         .await;
-    })
-    .await;
+    });
 }
 
-#[tokio::test(flavor = "multi_thread", worker_threads = 2)]
-async fn an_out_of_range_sample_period_shows_the_api_error_next_to_its_field() {
+#[test]
+fn an_out_of_range_sample_period_shows_the_api_error_next_to_its_field() {
     with_page(|page| async move {
         open(&page, &format!("/?{START}&real_world=1&sample_period=0.02")).await;
         let simulation = simulate(&page, &[("sample_period".into(), "0.02".into())]).await;
@@ -441,12 +438,11 @@ async fn an_out_of_range_sample_period_shows_the_api_error_next_to_its_field() {
              && !document.querySelector('#sim-live').classList.contains('is-stale')",
         )
         .await;
-    })
-    .await;
+    });
 }
 
-#[tokio::test(flavor = "multi_thread", worker_threads = 2)]
-async fn a_drag_keeps_one_simulation_in_flight_and_ends_on_the_latest_settings() {
+#[test]
+fn a_drag_keeps_one_simulation_in_flight_and_ends_on_the_latest_settings() {
     with_page(|page| async move {
         open(&page, &format!("/?{START}&real_world=1&sample_period=0.01")).await;
         wait_for(
@@ -513,12 +509,11 @@ async fn a_drag_keeps_one_simulation_in_flight_and_ends_on_the_latest_settings()
         );
         let expected_last = if last == "1" { Value::Null } else { json!(last) };
         assert_eq!(runs["last"], expected_last, "the last request sent the last value");
-    })
-    .await;
+    });
 }
 
-#[tokio::test(flavor = "multi_thread", worker_threads = 2)]
-async fn screenshots_of_each_preset_at_desktop_and_phone_width_in_light_and_dark_are_saved() {
+#[test]
+fn screenshots_of_each_preset_at_desktop_and_phone_width_in_light_and_dark_are_saved() {
     with_page(|page| async move {
         for scheme in ["light", "dark"] {
             page.cdp(
@@ -567,6 +562,5 @@ async fn screenshots_of_each_preset_at_desktop_and_phone_width_in_light_and_dark
         }
         let log = page.browser_log().await;
         assert_eq!(severe(&log), Vec::<String>::new(), "console errors: {log:#?}");
-    })
-    .await;
+    });
 }

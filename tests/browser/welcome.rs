@@ -35,8 +35,8 @@ async fn t_final(page: &Page, query: &str) -> f64 {
     solution["t_final"].as_f64().expect("a t_final")
 }
 
-#[tokio::test(flavor = "multi_thread", worker_threads = 2)]
-async fn the_welcome_chart_shows_that_doubling_u_max_does_not_halve_the_time() {
+#[test]
+fn the_welcome_chart_shows_that_doubling_u_max_does_not_halve_the_time() {
     with_page(|page| async move {
         open(&page, "/?x0=8&v0=2&u_max=3").await;
         let (t3, t6) = (
@@ -85,15 +85,14 @@ async fn the_welcome_chart_shows_that_doubling_u_max_does_not_halve_the_time() {
         )
         .await;
         assert_eq!(requests_to(&page, "/solve/batch").await, 2, "{}", welcome_text(&page).await);
-    })
-    .await;
+    });
 }
 
 /// In the jerk model the double integrator's simulator is gone, and with it the start the
 /// welcome's chart is about: the chart is not shown (not a "waiting" placeholder forever), and
 /// its batch is not asked.
-#[tokio::test(flavor = "multi_thread", worker_threads = 2)]
-async fn in_the_jerk_model_the_welcome_chart_is_not_shown() {
+#[test]
+fn in_the_jerk_model_the_welcome_chart_is_not_shown() {
     with_page(|page| async move {
         page.client
             .goto(&page.url("/?model=jerk"))
@@ -118,15 +117,14 @@ async fn in_the_jerk_model_the_welcome_chart_is_not_shown() {
             "the welcome chart is on screen in the jerk model"
         );
         assert_eq!(requests_to(&page, "/solve/batch").await, 0);
-    })
-    .await;
+    });
 }
 
 /// With u_min set the curve scales both bounds, and the sentence says so with both bounds'
 /// numbers (the simulator's u_max slider moves u_max alone, so "doubling u_max" would be
 /// another problem): the times are /solve's at (u_max, u_min) and twice both.
-#[tokio::test(flavor = "multi_thread", worker_threads = 2)]
-async fn with_u_min_set_the_welcome_says_both_bounds_are_doubled() {
+#[test]
+fn with_u_min_set_the_welcome_says_both_bounds_are_doubled() {
     with_page(|page| async move {
         open(&page, "/?x0=8&v0=2&u_max=3&u_min=-1").await;
         let (t1, t2) = (
@@ -149,6 +147,5 @@ async fn with_u_min_set_the_welcome_says_both_bounds_are_doubled() {
             ),
         )
         .await;
-    })
-    .await;
+    });
 }

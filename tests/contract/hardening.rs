@@ -7,6 +7,7 @@
 //! request is in flight: the server sends `100 Continue` when the handler starts
 //! reading the body, and the request holds its place until the body is finished.
 
+use crate::support::spawn_app_on;
 use std::net::SocketAddr;
 use std::process::{Child, Command, Stdio};
 use std::time::{Duration, Instant};
@@ -14,35 +15,6 @@ use tokio::io::{AsyncBufReadExt, AsyncReadExt, AsyncWriteExt, BufReader};
 use tokio::net::TcpStream;
 
 const BODY: &str = r#"{"x0": 8, "v0": 2, "u_max": 3}"#;
-
-/// The real application on port 0 with the given settings; stops when dropped.
-struct Server {
-    address: SocketAddr,
-    _shutdown: tokio::sync::oneshot::Sender<()>,
-}
-
-async fn spawn_server(
-    app: bangbang::http::Config,
-    server: bangbang::server::ServerConfig,
-) -> Server {
-    let listener = tokio::net::TcpListener::bind("127.0.0.1:0")
-        .await
-        .expect("bind port 0");
-    let address = listener.local_addr().expect("bound address");
-    let (shutdown, stopped) = tokio::sync::oneshot::channel::<()>();
-    tokio::spawn(bangbang::server::serve_with(
-        listener,
-        bangbang::http::app(app),
-        async move {
-            let _ = stopped.await;
-        },
-        server,
-    ));
-    Server {
-        address,
-        _shutdown: shutdown,
-    }
-}
 
 fn client_builder() -> reqwest::ClientBuilder {
     reqwest::Client::builder()
@@ -135,7 +107,7 @@ fn short_header_timeout() -> bangbang::server::ServerConfig {
 
 #[tokio::test]
 async fn a_client_that_trickles_its_headers_is_cut_off_within_the_header_timeout() {
-    let server = spawn_server(Default::default(), short_header_timeout()).await;
+    let server = spawn_app_on(Default::default(), short_header_timeout()).await;
     let stream = TcpStream::connect(server.address).await.expect("connect");
     let (mut read, mut write) = stream.into_split();
     // One byte every 100 ms: the whole head would take over 4 s.
@@ -171,7 +143,7 @@ async fn a_client_that_trickles_its_headers_is_cut_off_within_the_header_timeout
 
 #[tokio::test]
 async fn a_connection_that_sends_nothing_or_idles_is_closed_within_the_header_timeout() {
-    let server = spawn_server(Default::default(), short_header_timeout()).await;
+    let server = spawn_app_on(Default::default(), short_header_timeout()).await;
     let mut silent = TcpStream::connect(server.address).await.expect("connect");
     let elapsed = time_until_closed(&mut silent, Duration::from_secs(3)).await;
     assert!(elapsed >= Duration::from_millis(900), "{elapsed:?}");
@@ -192,7 +164,7 @@ async fn requests_beyond_the_concurrency_limit_get_503_with_retry_after_not_a_ha
         max_concurrent_requests: 2,
         ..Default::default()
     };
-    let server = spawn_server(app, Default::default()).await;
+    let server = spawn_app_on(app, Default::default()).await;
     let holding = [
         PendingPost::start(server.address).await,
         PendingPost::start(server.address).await,
@@ -241,7 +213,7 @@ async fn a_request_over_the_time_limit_gets_503() {
         request_timeout: Duration::from_millis(500),
         ..Default::default()
     };
-    let server = spawn_server(app, Default::default()).await;
+    let server = spawn_app_on(app, Default::default()).await;
     let mut post = PendingPost::start(server.address).await;
     let start = Instant::now();
     let status = read_status(&mut post.reader).await;
@@ -285,7 +257,7 @@ fn assert_security_headers(path: &str, headers: &reqwest::header::HeaderMap) {
 
 #[tokio::test]
 async fn the_page_its_assets_the_docs_and_the_api_carry_the_security_headers() {
-    let server = spawn_server(Default::default(), Default::default()).await;
+    let server = spawn_app_on(Default::default(), Default::default()).await;
     let client = client();
     for path in [
         "/",
@@ -330,7 +302,7 @@ async fn frame_ancestors_is_configurable() {
         frame_ancestors: "'self' https://school.example".to_owned(),
         ..Default::default()
     };
-    let server = spawn_server(app, Default::default()).await;
+    let server = spawn_app_on(app, Default::default()).await;
     let response = client()
         .get(format!("http://{}/", server.address))
         .send()
@@ -492,7 +464,7 @@ fn client_from(local: std::net::IpAddr) -> reqwest::Client {
 
 #[tokio::test]
 async fn with_a_rate_limit_a_client_over_its_burst_gets_429_with_retry_after_and_others_do_not() {
-    let server = spawn_server(slow_rate(), Default::default()).await;
+    let server = spawn_app_on(slow_rate(), Default::default()).await;
     let url = format!("http://{}/solve?x0=8&v0=2&u_max=3", server.address);
     let first = client_from("127.0.0.1".parse().expect("an address"));
     for i in 0..3 {
@@ -535,7 +507,7 @@ async fn with_a_rate_limit_a_client_over_its_burst_gets_429_with_retry_after_and
 
 #[tokio::test]
 async fn without_a_rate_limit_one_address_may_send_a_classroom_of_requests() {
-    let server = spawn_server(Default::default(), Default::default()).await;
+    let server = spawn_app_on(Default::default(), Default::default()).await;
     let url = format!("http://{}/solve?x0=8&v0=2&u_max=3", server.address);
     let client = client();
     // Thirty students' worth of slider frames from one NAT address.

@@ -2,52 +2,14 @@
 //! admissible schedule shape solved at 60 digits with mpmath (t_final within 1e-12
 //! relative), and Ruckig (second order, max_jerk = inf), whose agreement is counted and
 //! printed.
-//!
-//! Needs python3 with `mpmath` and `ruckig` (`pip install mpmath ruckig`). Without them
-//! the test prints a notice and passes, unless `CI` is set: then it fails.
 
 use bangbang::control::{ControlBounds, PhaseState, Problem, VelocityLimits, solve};
 use bangbang::http::solve::SolveRequest;
-use std::io::Write;
-use std::process::{Command, Stdio};
+use crate::driver::{Draw, Report, ask, python_has};
+
+const INSTALL: &str = "pip install mpmath ruckig";
 
 const CASES: usize = 3000;
-
-fn python_has(modules: &str) -> bool {
-    Command::new("python3")
-        .args(["-c", &format!("import {modules}")])
-        .stdout(Stdio::null())
-        .stderr(Stdio::null())
-        .status()
-        .is_ok_and(|status| status.success())
-}
-
-/// A small deterministic generator (SplitMix64), so a failure can be replayed.
-struct Draw(u64);
-
-impl Draw {
-    fn next(&mut self) -> u64 {
-        self.0 = self.0.wrapping_add(0x9E37_79B9_7F4A_7C15);
-        let mut z = self.0;
-        z = (z ^ (z >> 30)).wrapping_mul(0xBF58_476D_1CE4_E5B9);
-        z = (z ^ (z >> 27)).wrapping_mul(0x94D0_49BB_1331_11EB);
-        z ^ (z >> 31)
-    }
-
-    fn unit(&mut self) -> f64 {
-        (self.next() >> 11) as f64 / (1u64 << 53) as f64
-    }
-
-    /// A magnitude spread over decades, with either sign.
-    fn wide(&mut self, decades: f64) -> f64 {
-        let sign = if self.next() & 1 == 0 { 1.0 } else { -1.0 };
-        sign * 10f64.powf(decades * (2.0 * self.unit() - 1.0))
-    }
-
-    fn coin(&mut self) -> bool {
-        self.next() & 1 == 0
-    }
-}
 
 /// Random problems of four kinds (at rest or moving, with or without limits), and
 /// three degenerate ones made from them: a start on the curve through the target
@@ -134,16 +96,11 @@ fn plain_problem(draw: &mut Draw) -> Problem {
 
 #[test]
 fn general_answers_agree_with_a_60_digit_enumeration_and_with_ruckig() {
-    if !python_has("mpmath, ruckig") {
-        assert!(
-            std::env::var_os("CI").is_none(),
-            "python3 with mpmath and ruckig is needed in CI: pip install mpmath ruckig"
-        );
-        eprintln!("notice: python3 mpmath/ruckig missing; skipping the oracle comparison");
+    if !python_has("mpmath, ruckig", INSTALL) {
         return;
     }
     let mut draw = Draw(0x005E_ED0F_BA4C_BA4C);
-    let mut input = String::new();
+    let mut cases = Vec::new();
     for _ in 0..CASES {
         let problem = random_problem(&mut draw);
         let solution = solve(&problem).expect("solvable in this domain");
@@ -156,29 +113,11 @@ fn general_answers_agree_with_a_60_digit_enumeration_and_with_ruckig() {
         let body = serde_json::to_value(&body).expect("JSON");
         assert_eq!(body["t_final"].as_f64(), Some(solution.t_final()));
         let case = serde_json::json!({"problem": body, "t_final": solution.t_final()});
-        input.push_str(&case.to_string());
-        input.push('\n');
+        cases.push(case);
     }
-    let script = concat!(env!("CARGO_MANIFEST_DIR"), "/tests/oracle/general.py");
-    let mut child = Command::new("python3")
-        .arg(script)
-        .stdin(Stdio::piped())
-        .stdout(Stdio::piped())
-        .stderr(Stdio::inherit())
-        .spawn()
-        .expect("python3 starts");
-    child
-        .stdin
-        .take()
-        .expect("stdin")
-        .write_all(input.as_bytes())
-        .expect("the cases are sent");
-    let output = child.wait_with_output().expect("the oracle finishes");
-    let report = String::from_utf8_lossy(&output.stdout);
-    println!("{report}");
-    let summary: serde_json::Value = serde_json::from_str(&report).expect("a JSON report");
+    let Report { text: report, summary, agreed } = ask("general.py", &cases);
     assert_eq!(summary["cases"], CASES, "{report}");
-    assert!(output.status.success(), "disagreements: {report}");
+    assert!(agreed, "disagreements: {report}");
     assert_eq!(summary["failures"], 0, "{report}");
     assert_eq!(summary["ruckig"]["missing"], 0, "{report}");
 }

@@ -244,7 +244,7 @@ fn rest_with_limits() -> impl Strategy<Value = Problem> {
 }
 
 proptest! {
-    #![proptest_config(ProptestConfig::with_cases(3000))]
+    #![proptest_config(crate::persisted(3000))]
 
     #[test]
     fn jerk_only_arcs_integrate_to_rest_at_the_target_with_two_switches_at_most(
@@ -466,7 +466,7 @@ fn any_float() -> impl Strategy<Value = f64> {
 }
 
 proptest! {
-    #![proptest_config(ProptestConfig::with_cases(20000))]
+    #![proptest_config(crate::persisted(20000))]
 
     #[test]
     fn any_floats_are_refused_or_answered_with_finite_arcs_and_samples(

@@ -278,7 +278,7 @@ fn one_rounding_unit_above_the_minimum_time_every_schedule_is_still_exact() {
 }
 
 proptest! {
-    #![proptest_config(ProptestConfig::with_cases(4000))]
+    #![proptest_config(crate::persisted(4000))]
 
     #[test]
     fn every_schedule_reaches_the_target_within_the_bounds_and_wins_its_own_criterion(
@@ -316,7 +316,7 @@ proptest! {
 }
 
 proptest! {
-    #![proptest_config(ProptestConfig::with_cases(4000))]
+    #![proptest_config(crate::persisted(4000))]
 
     /// The formulas are homogeneous in the units of length and time, so the same
     /// relative accuracy holds across magnitudes (x from 1e-9 to 1e9, the bounds from
@@ -350,7 +350,7 @@ fn wide(decades: f64) -> impl Strategy<Value = f64> {
 }
 
 proptest! {
-    #![proptest_config(ProptestConfig::with_cases(4000))]
+    #![proptest_config(crate::persisted(4000))]
 
     #[test]
     fn any_finite_input_is_answered_or_refused_never_with_a_panic_or_a_non_finite_number(

@@ -3,59 +3,22 @@
 //! fuel, a QP for energy, both with scipy: an upper bound, since every piecewise-constant
 //! control is admissible) and a continuous-time dual bound (a lower bound by weak
 //! duality). The tolerances and why are in the script's docstring.
-//!
-//! Needs python3 with `numpy` and `scipy` (`pip install scipy`). Without them the test
-//! prints a notice and passes, unless `CI` is set: then it fails.
 
 use bangbang::control::compare::compare;
 use bangbang::control::{ControlBounds, PhaseState, Problem};
-use std::io::Write;
-use std::process::{Command, Stdio};
+use crate::driver::{Draw, Report, ask, python_has};
+
+const INSTALL: &str = "pip install scipy";
 
 const CASES: usize = 120;
 
-fn python_has(modules: &str) -> bool {
-    Command::new("python3")
-        .args(["-c", &format!("import {modules}")])
-        .stdout(Stdio::null())
-        .stderr(Stdio::null())
-        .status()
-        .is_ok_and(|status| status.success())
-}
-
-/// A small deterministic generator (SplitMix64), so a failure can be replayed.
-struct Draw(u64);
-
-impl Draw {
-    fn next(&mut self) -> u64 {
-        self.0 = self.0.wrapping_add(0x9E37_79B9_7F4A_7C15);
-        let mut z = self.0;
-        z = (z ^ (z >> 30)).wrapping_mul(0xBF58_476D_1CE4_E5B9);
-        z = (z ^ (z >> 27)).wrapping_mul(0x94D0_49BB_1331_11EB);
-        z ^ (z >> 31)
-    }
-
-    fn unit(&mut self) -> f64 {
-        (self.next() >> 11) as f64 / (1u64 << 53) as f64
-    }
-
-    fn within(&mut self, low: f64, high: f64) -> f64 {
-        low + (high - low) * self.unit()
-    }
-}
-
 #[test]
 fn least_fuel_and_least_energy_lie_between_a_discretized_optimum_and_a_dual_bound() {
-    if !python_has("numpy, scipy") {
-        assert!(
-            std::env::var_os("CI").is_none(),
-            "python3 with scipy is needed in CI: pip install scipy"
-        );
-        eprintln!("notice: python3 numpy/scipy missing; skipping the LP/QP comparison");
+    if !python_has("numpy, scipy", INSTALL) {
         return;
     }
     let mut draw = Draw(0x00C0_FFEE_F0E1_0000);
-    let mut input = String::new();
+    let mut cases = Vec::new();
     for index in 0..CASES {
         let x0 = draw.within(-20.0, 20.0);
         // Some starts at rest, some moving either way.
@@ -108,29 +71,11 @@ fn least_fuel_and_least_energy_lie_between_a_discretized_optimum_and_a_dual_boun
             "fuel": comparison.min_fuel.fuel(),
             "energy": comparison.min_energy.energy(),
         });
-        input.push_str(&case.to_string());
-        input.push('\n');
+        cases.push(case);
     }
-    let script = concat!(env!("CARGO_MANIFEST_DIR"), "/tests/oracle/compare.py");
-    let mut child = Command::new("python3")
-        .arg(script)
-        .stdin(Stdio::piped())
-        .stdout(Stdio::piped())
-        .stderr(Stdio::inherit())
-        .spawn()
-        .expect("python3 starts");
-    child
-        .stdin
-        .take()
-        .expect("stdin")
-        .write_all(input.as_bytes())
-        .expect("the cases are sent");
-    let output = child.wait_with_output().expect("the oracle finishes");
-    let report = String::from_utf8_lossy(&output.stdout);
-    println!("{report}");
-    let summary: serde_json::Value = serde_json::from_str(&report).expect("a JSON report");
+    let Report { text: report, summary, agreed } = ask("compare.py", &cases);
     assert_eq!(summary["cases"], CASES, "{report}");
-    assert!(output.status.success(), "disagreements: {report}");
+    assert!(agreed, "disagreements: {report}");
     assert_eq!(summary["failure_count"], 0, "{report}");
     // Nearly every case must be a real check (a discrete problem may, rarely, be
     // infeasible on its grid or its QP stop short).

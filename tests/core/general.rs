@@ -237,7 +237,7 @@ prop_compose! {
 }
 
 proptest! {
-    #![proptest_config(ProptestConfig::with_cases(2000))]
+    #![proptest_config(crate::persisted(2000))]
 
     #[test]
     fn the_arcs_integrate_to_the_target_within_the_bounds_and_limits(problem in any_problem()) {

@@ -6,6 +6,7 @@
 //! Needs `schemathesis` on the PATH (`pip install schemathesis==4.32.5`). Without it
 //! the test prints a notice and passes, unless `CI` is set: then it fails.
 
+use crate::support::spawn_app;
 use std::process::Stdio;
 use std::time::Duration;
 
@@ -24,36 +25,20 @@ fn schemathesis_is_installed() -> bool {
 #[tokio::test(flavor = "multi_thread", worker_threads = 2)]
 async fn every_operation_conforms_to_the_committed_openapi_spec() {
     if !schemathesis_is_installed() {
-        assert!(
-            std::env::var_os("CI").is_none(),
-            "schemathesis is not installed, and CI needs the contract test: \
-             pip install schemathesis==4.32.5"
-        );
-        eprintln!(
-            "notice: schemathesis is not installed; skipping the contract test \
-             (pip install schemathesis==4.32.5)"
+        crate::support::missing_tool(
+            "schemathesis is not installed (pip install schemathesis==4.32.5; .ci/run does)",
         );
         return;
     }
-    let listener = tokio::net::TcpListener::bind("127.0.0.1:0")
-        .await
-        .expect("bind port 0");
-    let address = listener.local_addr().expect("bound address");
-    let (_stop, stopped) = tokio::sync::oneshot::channel::<()>();
-    tokio::spawn(bangbang::server::serve(
-        listener,
-        bangbang::http::app(bangbang::http::Config::default()),
-        async move {
-            let _ = stopped.await;
-        },
-    ));
+    let app = spawn_app().await;
+    let address = app.address;
 
     let spec = concat!(env!("CARGO_MANIFEST_DIR"), "/openapi.yaml");
     // Its working files (example database, reports) go to a scratch directory, not
     // the checkout.
     let scratch = std::env::temp_dir().join(format!("bangbang-schemathesis-{}", address.port()));
     std::fs::create_dir_all(&scratch).expect("a scratch directory");
-    let config = concat!(env!("CARGO_MANIFEST_DIR"), "/tests/schemathesis.toml");
+    let config = concat!(env!("CARGO_MANIFEST_DIR"), "/tests/contract/schemathesis.toml");
     let run = tokio::process::Command::new("schemathesis")
         .args(["--config-file", config])
         .args(["run", spec, "--url", &format!("http://{address}")])
@@ -64,9 +49,9 @@ async fn every_operation_conforms_to_the_committed_openapi_spec() {
             MAX_EXAMPLES_PER_OPERATION,
         ])
         .args(["--generation-database", "none", "--no-color"])
-        // NDJSON bodies of /solve/batch are written by tests/schemathesis_hooks.py.
+        // NDJSON bodies of /solve/batch are written by tests/contract/schemathesis_hooks.py.
         .env("SCHEMATHESIS_HOOKS", "schemathesis_hooks")
-        .env("PYTHONPATH", concat!(env!("CARGO_MANIFEST_DIR"), "/tests"))
+        .env("PYTHONPATH", concat!(env!("CARGO_MANIFEST_DIR"), "/tests/contract"))
         .current_dir(&scratch)
         .kill_on_drop(true)
         .output();

@@ -259,7 +259,7 @@ fn any_level() -> impl Strategy<Value = f64> {
 }
 
 proptest! {
-    #![proptest_config(ProptestConfig::with_cases(300))]
+    #![proptest_config(crate::persisted(300))]
 
     #[test]
     fn every_point_of_an_isochrone_toward_a_target_at_rest_is_solved_in_its_time(

@@ -2,13 +2,14 @@
 //!
 //! * PyYAML, a YAML 1.1 reader (as SnakeYAML, which Java generators use), must read it
 //!   as the same data the server serves at `/openapi.json`;
-//! * `openapi-python-client` generates a client from it, and `tests/generated_client.py`
+//! * `openapi-python-client` generates a client from it, and `tests/contract/generated_client.py`
 //!   calls every operation through that client against the real server.
 //!
 //! Needs `python3` with PyYAML and `openapi-python-client` on the PATH (`.ci/run`
 //! installs them in its venv). Without them a test prints a notice and passes, unless
 //! `CI` is set: then it fails.
 
+use crate::support::spawn_app;
 use serde_json::Value;
 use std::path::Path;
 use std::process::{Command, Stdio};
@@ -25,28 +26,11 @@ fn tool_is_there(what: &str, program: &str, args: &[&str]) -> bool {
         .status()
         .is_ok_and(|status| status.success());
     if !ok {
-        let hint =
-            format!("{what} is missing (pip install pyyaml openapi-python-client; .ci/run does)");
-        assert!(std::env::var_os("CI").is_none(), "{hint}, and CI needs it");
-        eprintln!("notice: {hint}; skipping");
+        crate::support::missing_tool(&format!(
+            "{what} is missing (pip install pyyaml openapi-python-client; .ci/run does)"
+        ));
     }
     ok
-}
-
-async fn spawn_server() -> (std::net::SocketAddr, tokio::sync::oneshot::Sender<()>) {
-    let listener = tokio::net::TcpListener::bind("127.0.0.1:0")
-        .await
-        .expect("bind port 0");
-    let address = listener.local_addr().expect("bound address");
-    let (stop, stopped) = tokio::sync::oneshot::channel::<()>();
-    tokio::spawn(bangbang::server::serve(
-        listener,
-        bangbang::http::app(bangbang::http::Config::default()),
-        async move {
-            let _ = stopped.await;
-        },
-    ));
-    (address, stop)
 }
 
 /// Equal as data: numbers as floats (YAML `1.0e-12` and JSON `1e-12` are one number),
@@ -98,7 +82,8 @@ async fn a_yaml_1_1_reader_reads_the_committed_spec_as_the_served_json() {
     );
     let read: Value = serde_json::from_slice(&output.stdout).expect("JSON from python");
 
-    let (address, _stop) = spawn_server().await;
+    let app = spawn_app().await;
+    let address = app.address;
     let served: Value = reqwest::get(format!("http://{address}/openapi.json"))
         .await
         .expect("the server answers")
@@ -151,8 +136,9 @@ async fn a_client_generated_from_the_spec_calls_every_operation() {
         String::from_utf8_lossy(&generated.stderr)
     );
 
-    let (address, _stop) = spawn_server().await;
-    let script = Path::new(env!("CARGO_MANIFEST_DIR")).join("tests/generated_client.py");
+    let app = spawn_app().await;
+    let address = app.address;
+    let script = Path::new(env!("CARGO_MANIFEST_DIR")).join("tests/contract/generated_client.py");
     let run = tokio::process::Command::new("python3")
         .arg(&script)
         .arg(SPEC)

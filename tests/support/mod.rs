@@ -1,11 +1,20 @@
-//! Starting the real application on a free port, and small request helpers.
+//! The one way a test starts a server: the real application (the router `main` serves, on
+//! the server `main` runs) on a free loopback port, and small request helpers.
+//!
+//! Every test binary includes this module with `#[path = "../support/mod.rs"] mod support;`.
+
+// Each binary uses a part of this module; the rest would be reported as dead code there.
+#![allow(dead_code)]
 
 use std::net::SocketAddr;
 
+/// A server started by [`spawn_app`] and its kin. It stops when dropped; [`TestApp::stop`]
+/// also waits until it has.
 pub struct TestApp {
     pub address: SocketAddr,
     pub client: reqwest::Client,
-    _shutdown: tokio::sync::oneshot::Sender<()>,
+    shutdown: tokio::sync::oneshot::Sender<()>,
+    server: tokio::task::JoinHandle<std::io::Result<()>>,
 }
 
 impl TestApp {
@@ -36,6 +45,12 @@ impl TestApp {
         assert_eq!(response.status(), 200, "GET {path_and_query}");
         response.json().await.expect("a JSON body")
     }
+
+    /// Stops serving and waits for the server to finish.
+    pub async fn stop(self) {
+        let _ = self.shutdown.send(());
+        let _ = self.server.await;
+    }
 }
 
 /// Binds port 0, serves the same application `main` serves, and stops it when the
@@ -44,24 +59,45 @@ pub async fn spawn_app() -> TestApp {
     spawn_app_with(bangbang::http::Config::default()).await
 }
 
-/// [`spawn_app`] with settings of its own.
+/// [`spawn_app`] with application settings of its own.
 pub async fn spawn_app_with(config: bangbang::http::Config) -> TestApp {
+    spawn_server(bangbang::http::app(config), Default::default()).await
+}
+
+/// [`spawn_app`] with application and server (timeouts, limits) settings of its own.
+pub async fn spawn_app_on(
+    config: bangbang::http::Config,
+    server: bangbang::server::ServerConfig,
+) -> TestApp {
+    spawn_server(bangbang::http::app(config), server).await
+}
+
+/// Serves `router` (the application, or a test's own site) on the application's server.
+pub async fn spawn_server(
+    router: axum::Router,
+    settings: bangbang::server::ServerConfig,
+) -> TestApp {
     let listener = tokio::net::TcpListener::bind("127.0.0.1:0")
         .await
         .expect("bind port 0");
     let address = listener.local_addr().expect("bound address");
     let (shutdown, stopped) = tokio::sync::oneshot::channel::<()>();
-    let app = bangbang::http::app(config);
-    tokio::spawn(bangbang::server::serve(listener, app, async move {
-        let _ = stopped.await;
-    }));
+    let server = tokio::spawn(bangbang::server::serve_with(
+        listener,
+        router,
+        async move {
+            let _ = stopped.await;
+        },
+        settings,
+    ));
     TestApp {
         address,
         client: reqwest::Client::builder()
             .no_proxy()
             .build()
             .expect("an HTTP client"),
-        _shutdown: shutdown,
+        shutdown,
+        server,
     }
 }
 
@@ -99,4 +135,16 @@ pub fn number(value: &serde_json::Value) -> f64 {
     value
         .as_f64()
         .unwrap_or_else(|| panic!("a number, got {value}"))
+}
+
+/// Whether CI is set: there a missing tool is a failure, not a skip.
+pub fn in_ci() -> bool {
+    std::env::var_os("CI").is_some()
+}
+
+/// What a test does when a tool it needs is missing: under CI it fails with `message`,
+/// elsewhere it prints a notice (and the caller returns).
+pub fn missing_tool(message: &str) {
+    assert!(!in_ci(), "{message}, and CI is set");
+    eprintln!("SKIPPED: {message}");
 }

@@ -10,48 +10,14 @@
 //! Ruckig's reported failures are among the cases: pantor/ruckig#141 (a valid profile
 //! dropped by a 1-ulp comparison), #27 and #194 (large limits), #100 (a moving start
 //! with limits), and #80/#109/#201 (durations past Ruckig's 7.6e3 s cap).
-//!
-//! Needs python3 with `mpmath` and `ruckig` (`pip install mpmath ruckig`). Without them
-//! the test prints a notice and passes, unless `CI` is set: then it fails.
 
 use bangbang::control::jerk::{Problem, Solution, solve};
-use std::io::Write;
-use std::process::{Command, Stdio};
+use crate::driver::{Draw, Report, ask, python_has};
+
+const INSTALL: &str = "pip install mpmath ruckig";
 
 /// Random cases per run; `JERK_ORACLE_CASES` asks for more (a third of them level 3).
 const CASES: usize = 1500;
-
-fn python_has(modules: &str) -> bool {
-    Command::new("python3")
-        .args(["-c", &format!("import {modules}")])
-        .stdout(Stdio::null())
-        .stderr(Stdio::null())
-        .status()
-        .is_ok_and(|status| status.success())
-}
-
-/// A small deterministic generator (SplitMix64), so a failure can be replayed.
-struct Draw(u64);
-
-impl Draw {
-    fn next(&mut self) -> u64 {
-        self.0 = self.0.wrapping_add(0x9E37_79B9_7F4A_7C15);
-        let mut z = self.0;
-        z = (z ^ (z >> 30)).wrapping_mul(0xBF58_476D_1CE4_E5B9);
-        z = (z ^ (z >> 27)).wrapping_mul(0x94D0_49BB_1331_11EB);
-        z ^ (z >> 31)
-    }
-
-    fn unit(&mut self) -> f64 {
-        (self.next() >> 11) as f64 / (1u64 << 53) as f64
-    }
-
-    /// A magnitude spread over decades, with either sign.
-    fn wide(&mut self, decades: f64) -> f64 {
-        let sign = if self.next() & 1 == 0 { 1.0 } else { -1.0 };
-        sign * 10f64.powf(decades * (2.0 * self.unit() - 1.0))
-    }
-}
 
 /// A third moving starts without limits (level 1), a third rests with limits (level 2,
 /// each limit present or not), a third moving starts with limits (level 3): a0 and v0
@@ -157,22 +123,17 @@ fn peaks(solution: &Solution) -> (f64, f64) {
 
 #[test]
 fn jerk_answers_agree_with_a_50_digit_computation_and_with_ruckig() {
-    if !python_has("mpmath, ruckig") {
-        assert!(
-            std::env::var_os("CI").is_none(),
-            "python3 with mpmath and ruckig is needed in CI: pip install mpmath ruckig"
-        );
-        eprintln!("notice: python3 mpmath/ruckig missing; skipping the jerk oracle comparison");
+    if !python_has("mpmath, ruckig", INSTALL) {
         return;
     }
     let mut draw = Draw(0x7E4C_0001_5EED_0003);
     let mut problems = ruckig_issues();
-    let cases = std::env::var("JERK_ORACLE_CASES")
+    let count = std::env::var("JERK_ORACLE_CASES")
         .ok()
         .and_then(|n| n.parse().ok())
         .unwrap_or(CASES);
-    problems.extend((0..cases).map(|_| random_problem(&mut draw)));
-    let mut input = String::new();
+    problems.extend((0..count).map(|_| random_problem(&mut draw)));
+    let mut cases = Vec::new();
     let mut answered = 0;
     let mut refused = Vec::new();
     for problem in &problems {
@@ -195,33 +156,15 @@ fn jerk_answers_agree_with_a_50_digit_computation_and_with_ruckig() {
             "peak_a": peak_a,
             "peak_v": peak_v,
         });
-        input.push_str(&case.to_string());
-        input.push('\n');
+        cases.push(case);
     }
-    let script = concat!(env!("CARGO_MANIFEST_DIR"), "/tests/oracle/jerk.py");
-    let mut child = Command::new("python3")
-        .arg(script)
-        .stdin(Stdio::piped())
-        .stdout(Stdio::piped())
-        .stderr(Stdio::inherit())
-        .spawn()
-        .expect("python3 starts");
-    child
-        .stdin
-        .take()
-        .expect("stdin")
-        .write_all(input.as_bytes())
-        .expect("the cases are sent");
-    let output = child.wait_with_output().expect("the oracle finishes");
-    let report = String::from_utf8_lossy(&output.stdout);
-    println!("{report}");
+    let Report { text: report, summary, agreed } = ask("jerk.py", &cases);
     println!("refused by bangbang: {}", refused.len());
     for case in refused.iter().take(10) {
         println!("  {case}");
     }
-    let summary: serde_json::Value = serde_json::from_str(&report).expect("a JSON report");
     assert_eq!(summary["cases"], answered, "{report}");
-    assert!(output.status.success(), "disagreements: {report}");
+    assert!(agreed, "disagreements: {report}");
     assert_eq!(summary["failures"], 0, "{report}");
     assert_eq!(summary["ruckig"]["missing"], 0, "{report}");
     assert!(refused.is_empty(), "{refused:#?}");

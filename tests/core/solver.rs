@@ -460,7 +460,7 @@ fn classroom() -> impl Strategy<Value = (f64, f64, f64)> {
 }
 
 proptest! {
-    #![proptest_config(ProptestConfig::with_cases(10_000))]
+    #![proptest_config(crate::persisted(10_000))]
 
     #[test]
     fn the_arcs_integrated_exactly_end_at_the_origin(
@@ -597,7 +597,7 @@ proptest! {
 }
 
 proptest! {
-    #![proptest_config(ProptestConfig::with_cases(2_000))]
+    #![proptest_config(crate::persisted(2_000))]
 
     /// Bellman: from the state reached at time t on the optimal path, the optimal time
     /// to go is t_final − t. Near the second arc the state is on the curve only to
@@ -726,7 +726,7 @@ fn brute_force_fastest(x0: f64, v0: f64, u_max: f64) -> Option<(f64, f64)> {
 }
 
 proptest! {
-    #![proptest_config(ProptestConfig::with_cases(300))]
+    #![proptest_config(crate::persisted(300))]
 
     #[test]
     fn no_bang_bang_schedule_found_by_search_is_faster(
