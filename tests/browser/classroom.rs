@@ -166,9 +166,19 @@ fn on_a_phone_the_answer_stays_in_view_while_the_u_max_slider_moves() {
             )
             .await;
             let seen = execute(&page, IN_VIEW, vec![json!(t_final)]).await;
-            assert!(seen["slider"].as_f64() > Some(0.95), "{block}: the slider is not in view: {seen}");
-            assert_eq!(seen["t_final"], json!(1), "{block}: t_final is not in view: {seen}");
-            assert!(seen["phase"].as_f64() >= Some(0.5), "{block}: under half the phase plane in view: {seen}");
+            assert!(
+                seen["slider"].as_f64() > Some(0.95),
+                "{block}: the slider is not in view: {seen}"
+            );
+            assert_eq!(
+                seen["t_final"],
+                json!(1),
+                "{block}: t_final is not in view: {seen}"
+            );
+            assert!(
+                seen["phase"].as_f64() >= Some(0.5),
+                "{block}: under half the phase plane in view: {seen}"
+            );
             if block == "center" {
                 crate::page::save_screenshot(&page, "phone-u_max-slider.png").await;
             }
@@ -199,7 +209,10 @@ fn the_live_region_announces_a_short_summary_once_the_answer_settles() {
         wait_for(
             &page,
             "the summary",
-            &format!("document.querySelector('#results-summary').textContent === {}", json!(expected)),
+            &format!(
+                "document.querySelector('#results-summary').textContent === {}",
+                json!(expected)
+            ),
         )
         .await;
         let live = execute(
@@ -209,7 +222,11 @@ fn the_live_region_announces_a_short_summary_once_the_answer_settles() {
             vec![],
         )
         .await;
-        assert_eq!(live, json!([["results-summary", expected.chars().count()]]), "what is announced");
+        assert_eq!(
+            live,
+            json!([["results-summary", expected.chars().count()]]),
+            "what is announced"
+        );
     });
 }
 
@@ -225,7 +242,11 @@ fn the_page_has_no_serious_axe_findings_at_desktop_or_phone_width() {
             let ready = "Number(document.documentElement.dataset.renderCount || 0) > 0 \
                  && [...document.querySelectorAll('[data-example-value]')].every((e) => e.textContent !== '…')";
             let findings = crate::axe::axe_findings(&page, &axe, "/", ready).await;
-            all.extend(findings.into_iter().map(|f| json!({ "device": device, "state": "default", "finding": f })));
+            all.extend(
+                findings
+                    .into_iter()
+                    .map(|f| json!({ "device": device, "state": "default", "finding": f })),
+            );
             // The general problem shown, its options open and the Real world panel on.
             execute(
                 &page,
@@ -242,9 +263,17 @@ fn the_page_has_no_serious_axe_findings_at_desktop_or_phone_width() {
             )
             .await;
             let findings = crate::axe::axe_findings_here(&page, &axe).await;
-            all.extend(findings.into_iter().map(|f| json!({ "device": device, "state": "options", "finding": f })));
+            all.extend(
+                findings
+                    .into_iter()
+                    .map(|f| json!({ "device": device, "state": "options", "finding": f })),
+            );
         }
-        assert_eq!(all, Vec::<Value>::new(), "serious or critical axe findings on /");
+        assert_eq!(
+            all,
+            Vec::<Value>::new(),
+            "serious or critical axe findings on /"
+        );
     });
 }
 

@@ -92,18 +92,32 @@ async fn requests_to(page: &Page, path: &str) -> usize {
 fn the_compare_panel_shows_what_compare_answers_from_the_minimum_time_to_three_times_it() {
     with_page(|page| async move {
         open(&page, "/?x0=8&v0=2&u_max=3").await;
-        assert_eq!(requests_to(&page, "/compare").await, 0, "off, the panel asks nothing");
-        execute(&page, "document.querySelector('#compare-toggle').click();", vec![]).await;
+        assert_eq!(
+            requests_to(&page, "/compare").await,
+            0,
+            "off, the panel asks nothing"
+        );
+        execute(
+            &page,
+            "document.querySelector('#compare-toggle').click();",
+            vec![],
+        )
+        .await;
 
         let solution: Value = page.api_json("/solve?x0=8&v0=2&u_max=3").await;
         let t_min = solution["t_final"].as_f64().expect("t_final");
-        let query = |duration: f64| format!("/compare?x0=8&v0=2&u_max=3&duration={duration}&samples=2");
+        let query =
+            |duration: f64| format!("/compare?x0=8&v0=2&u_max=3&duration={duration}&samples=2");
         // It opens half-way up the slider: 1.5 times the minimum time.
         let answer = page.api_json(&query(t_min * 1.5)).await;
         wait_for_table(&page, &answer).await;
         let slider = duration_slider(&page).await;
         let t_min_api = answer["t_min"].as_f64().expect("t_min");
-        assert_eq!(slider[0].as_f64(), Some(t_min_api), "from the minimum time: {slider}");
+        assert_eq!(
+            slider[0].as_f64(),
+            Some(t_min_api),
+            "from the minimum time: {slider}"
+        );
         assert!(
             (slider[1].as_f64().unwrap_or(0.0) - 3.0 * t_min_api).abs() <= 1e-12 * t_min_api,
             "to three times it: {slider}"
@@ -115,14 +129,31 @@ fn the_compare_panel_shows_what_compare_answers_from_the_minimum_time_to_three_t
         )
         .await;
         for mark in ["time_optimal t_final", "min_fuel fuel", "min_energy energy"] {
-            assert!(least.as_array().is_some_and(|marks| marks.contains(&json!(mark))), "{mark} is marked least: {least}");
+            assert!(
+                least
+                    .as_array()
+                    .is_some_and(|marks| marks.contains(&json!(mark))),
+                "{mark} is marked least: {least}"
+            );
         }
-        let text = execute(&page, "return document.querySelector('[data-compare-text]').textContent;", vec![]).await;
-        let energy_share = (100.0 * answer["schedules"]["min_energy"]["energy"].as_f64().unwrap_or(f64::NAN)
-            / answer["schedules"]["time_optimal"]["energy"].as_f64().unwrap_or(f64::NAN))
+        let text = execute(
+            &page,
+            "return document.querySelector('[data-compare-text]').textContent;",
+            vec![],
+        )
+        .await;
+        let energy_share = (100.0
+            * answer["schedules"]["min_energy"]["energy"]
+                .as_f64()
+                .unwrap_or(f64::NAN)
+            / answer["schedules"]["time_optimal"]["energy"]
+                .as_f64()
+                .unwrap_or(f64::NAN))
         .round();
         assert!(
-            text.as_str().unwrap_or_default().contains(&format!("{energy_share} % of the energy")),
+            text.as_str()
+                .unwrap_or_default()
+                .contains(&format!("{energy_share} % of the energy")),
             "the sentence gives the energy share: {text}"
         );
         let ink = crate::page::ink_fraction(&page, "compare").await;
@@ -130,7 +161,9 @@ fn the_compare_panel_shows_what_compare_answers_from_the_minimum_time_to_three_t
 
         // At three times the minimum time.
         set_duration(&page, slider[1].as_f64().unwrap_or(0.0)).await;
-        let answer = page.api_json(&query(slider[1].as_f64().unwrap_or(0.0))).await;
+        let answer = page
+            .api_json(&query(slider[1].as_f64().unwrap_or(0.0)))
+            .await;
         wait_for_table(&page, &answer).await;
 
         // At the minimum itself the three are one bang-bang schedule.
@@ -149,7 +182,12 @@ fn the_compare_panel_shows_what_compare_answers_from_the_minimum_time_to_three_t
             ("/?x0=8&v0=2&u_max=3&v_target=1", "v_target"),
         ] {
             open(&page, path).await;
-            execute(&page, "document.querySelector('#compare-toggle').click();", vec![]).await;
+            execute(
+                &page,
+                "document.querySelector('#compare-toggle').click();",
+                vec![],
+            )
+            .await;
             wait_for(
                 &page,
                 "the reason",
@@ -165,7 +203,11 @@ fn the_compare_panel_shows_what_compare_answers_from_the_minimum_time_to_three_t
                 vec![],
             )
             .await;
-            assert_eq!(shown, json!([false, false, false]), "{path}: chart, table, slider");
+            assert_eq!(
+                shown,
+                json!([false, false, false]),
+                "{path}: chart, table, slider"
+            );
             let asked = execute(
                 &page,
                 "return performance.getEntriesByType('resource')                    .filter((e) => new URL(e.name).pathname === '/compare').length;",
@@ -224,7 +266,9 @@ fn on_a_phone_the_comparison_table_fits_the_screen() {
         let labels = fit["labels"].as_array().cloned().unwrap_or_default();
         assert_eq!(labels.len(), 12, "{fit}");
         assert!(
-            labels.iter().all(|label| label.as_str().is_some_and(|l| l.len() > 4)),
+            labels
+                .iter()
+                .all(|label| label.as_str().is_some_and(|l| l.len() > 4)),
             "every value carries its label: {fit}"
         );
         crate::page::save_region(&page, "#compare", "#compare", "compare-phone-table.png").await;

@@ -3,8 +3,8 @@
 //! own, serving tests/browser/fixtures/embed-parent.*), both directly and through embed.js.
 
 use crate::harness::{Page, with_page};
-use crate::support::{TestApp, spawn_server};
 use crate::page::{execute, expected_result, open, save_screenshot, wait_for};
+use crate::support::{TestApp, spawn_server};
 use serde_json::{Value, json};
 
 /// Serves the parent page on another port (so another origin) until the returned server
@@ -110,19 +110,27 @@ fn in_an_800_by_600_frame_the_slider_the_results_and_the_phase_plane_are_all_in_
             assert!(results.iter().all(inside), "{scheme}: results {boxes}");
             // Nothing to scroll to.
             assert!(
-                boxes["scroll"].as_array().is_some_and(|s| s[0].as_f64() <= Some(800.0)
-                    && s[1].as_f64() <= Some(600.0)),
+                boxes["scroll"]
+                    .as_array()
+                    .is_some_and(|s| s[0].as_f64() <= Some(800.0) && s[1].as_f64() <= Some(600.0)),
                 "{scheme}: {boxes}"
             );
             // The phase plane is big enough to read.
             let phase = &boxes["phase"];
-            let width = phase["right"].as_f64().unwrap_or(0.0) - phase["left"].as_f64().unwrap_or(0.0);
-            let height = phase["bottom"].as_f64().unwrap_or(0.0) - phase["top"].as_f64().unwrap_or(0.0);
+            let width =
+                phase["right"].as_f64().unwrap_or(0.0) - phase["left"].as_f64().unwrap_or(0.0);
+            let height =
+                phase["bottom"].as_f64().unwrap_or(0.0) - phase["top"].as_f64().unwrap_or(0.0);
             assert!(width >= 400.0 && height >= 250.0, "{boxes}");
             save_screenshot(&page, &format!("embed-800x600-{scheme}.png")).await;
         }
         // The link opens the full page with the same parameters.
-        let href = execute(&page, "return document.querySelector('[data-full-page]').href;", vec![]).await;
+        let href = execute(
+            &page,
+            "return document.querySelector('[data-full-page]').href;",
+            vec![],
+        )
+        .await;
         let href = href.as_str().unwrap_or_default().to_owned();
         assert!(href.starts_with(&format!("{}/?", page.base)), "{href}");
         let query = href.split_once('?').map_or("", |(_, q)| q);
@@ -132,13 +140,21 @@ fn in_an_800_by_600_frame_the_slider_the_results_and_the_phase_plane_are_all_in_
         pairs.sort();
         assert_eq!(
             pairs,
-            [("u_max", "2"), ("v0", "3"), ("x0", "-6")]
-                .map(|(k, v)| (k.to_owned(), v.to_owned()))
+            [("u_max", "2"), ("v0", "3"), ("x0", "-6")].map(|(k, v)| (k.to_owned(), v.to_owned()))
         );
         let log = page.browser_log().await;
-        assert_eq!(severe(&log), Vec::<String>::new(), "console errors: {log:#?}");
+        assert_eq!(
+            severe(&log),
+            Vec::<String>::new(),
+            "console errors: {log:#?}"
+        );
         // No inline script: the CSP forbids it, and the page needs none.
-        let inline = execute(&page, "return [...document.scripts].filter((s) => !s.src).length;", vec![]).await;
+        let inline = execute(
+            &page,
+            "return [...document.scripts].filter((s) => !s.src).length;",
+            vec![],
+        )
+        .await;
         assert_eq!(inline, json!(0));
     });
 }
@@ -297,21 +313,50 @@ fn embed_js_mounts_the_frame_and_reports_state_and_errors() {
                 .unwrap_or_default()
             }
         };
-        wait_for(&page, "a state", "window.events.some((e) => e.name === 'state')").await;
+        wait_for(
+            &page,
+            "a state",
+            "window.events.some((e) => e.name === 'state')",
+        )
+        .await;
         let state = &events("state").await[0];
-        assert_eq!(floats(&state["params"]), floats(&json!({"x0": -3, "v0": 1, "u_max": 2})));
-        assert_eq!(floats(&state["solution"]), floats(&page.api_json("/solve?x0=-3&v0=1&u_max=2").await));
+        assert_eq!(
+            floats(&state["params"]),
+            floats(&json!({"x0": -3, "v0": 1, "u_max": 2}))
+        );
+        assert_eq!(
+            floats(&state["solution"]),
+            floats(&page.api_json("/solve?x0=-3&v0=1&u_max=2").await)
+        );
         assert_eq!(events("ready").await.len(), 1);
 
         execute(&page, "window.simulator.set({ v0: -2 });", vec![]).await;
-        wait_for(&page, "a second state", "window.events.filter((e) => e.name === 'state').length >= 2").await;
+        wait_for(
+            &page,
+            "a second state",
+            "window.events.filter((e) => e.name === 'state').length >= 2",
+        )
+        .await;
         let state = &events("state").await[1];
-        assert_eq!(floats(&state["solution"]), floats(&page.api_json("/solve?x0=-3&v0=-2&u_max=2").await));
+        assert_eq!(
+            floats(&state["solution"]),
+            floats(&page.api_json("/solve?x0=-3&v0=-2&u_max=2").await)
+        );
 
         execute(&page, "window.simulator.set({ u_max: -1 });", vec![]).await;
-        wait_for(&page, "an error", "window.events.some((e) => e.name === 'error')").await;
+        wait_for(
+            &page,
+            "an error",
+            "window.events.some((e) => e.name === 'error')",
+        )
+        .await;
         assert_eq!(events("error").await[0]["parameter"], json!("u_max"));
-        let frame = execute(&page, "return document.querySelector('iframe').src;", vec![]).await;
+        let frame = execute(
+            &page,
+            "return document.querySelector('iframe').src;",
+            vec![],
+        )
+        .await;
         assert_eq!(
             frame,
             json!(format!("{}/embed?x0=-3&v0=1&u_max=2", page.base))

@@ -78,17 +78,35 @@ fn the_field_toggle_shades_the_plane_by_time_to_go_and_the_pointer_reads_it() {
     with_page(|page| async move {
         open(&page, "/?x0=8&v0=2&u_max=3").await;
         pause(&page).await;
-        assert_eq!(field_requests(&page).await, Vec::<String>::new(), "off, nothing is asked");
+        assert_eq!(
+            field_requests(&page).await,
+            Vec::<String>::new(),
+            "off, nothing is asked"
+        );
         let before = chart_hashes(&page).await;
-        execute(&page, "document.querySelector('input[name=\"field\"]').click();", vec![]).await;
-        wait_for(&page, "the field", "document.querySelector('[data-field-top]').textContent.endsWith(' s')").await;
+        execute(
+            &page,
+            "document.querySelector('input[name=\"field\"]').click();",
+            vec![],
+        )
+        .await;
+        wait_for(
+            &page,
+            "the field",
+            "document.querySelector('[data-field-top]').textContent.endsWith(' s')",
+        )
+        .await;
         let asked = field_requests(&page).await;
         assert_eq!(asked.len(), 1, "{asked:?}");
         assert!(
             asked[0].contains("u_max=3") && !asked[0].contains("x0=") && !asked[0].contains("v0="),
             "the problem, not the start: {asked:?}"
         );
-        assert_ne!(chart_hashes(&page).await[0], before[0], "the phase plane did not change");
+        assert_ne!(
+            chart_hashes(&page).await[0],
+            before[0],
+            "the phase plane did not change"
+        );
         let legend = execute(
             &page,
             "return { field: [...document.querySelectorAll('[data-field-legend]')].every((e) => !e.hidden), \
@@ -96,12 +114,19 @@ fn the_field_toggle_shades_the_plane_by_time_to_go_and_the_pointer_reads_it() {
             vec![],
         )
         .await;
-        assert_eq!(legend, json!({ "field": true, "regions": true }), "the legend explains the shading");
+        assert_eq!(
+            legend,
+            json!({ "field": true, "regions": true }),
+            "the legend explains the shading"
+        );
 
         // Longer to go, stronger shade: near the target against far below it.
         let near = tint_at(&page, -0.4, 0.4).await;
         let far = tint_at(&page, 2.0, -7.5).await;
-        assert!(far > near + 20.0, "shade near the target {near}, far from it {far}");
+        assert!(
+            far > near + 20.0,
+            "shade near the target {near}, far from it {far}"
+        );
 
         // The pointer reads the time to go where it is.
         execute(&page, "document.querySelector('canvas[data-chart=\"phase\"]').scrollIntoView({ block: 'center' });", vec![]).await;
@@ -110,29 +135,61 @@ fn the_field_toggle_shades_the_plane_by_time_to_go_and_the_pointer_reads_it() {
             .perform_actions(MouseActions::new("mouse".into()).then(move_to(px, py)))
             .await
             .expect("a hover");
-        wait_for(&page, "the readout", "document.querySelector('[data-field-readout]').textContent.startsWith('≈')").await;
-        let readout = execute(&page, "return document.querySelector('[data-field-readout]').textContent;", vec![]).await;
+        wait_for(
+            &page,
+            "the readout",
+            "document.querySelector('[data-field-readout]').textContent.startsWith('≈')",
+        )
+        .await;
+        let readout = execute(
+            &page,
+            "return document.querySelector('[data-field-readout]').textContent;",
+            vec![],
+        )
+        .await;
         let readout = readout.as_str().unwrap_or_default().to_owned();
         // "≈ 2.345 s to go at x 5.012 m, v −7.003 m/s (bilinear between grid points)"
         let words: Vec<&str> = readout.split_whitespace().collect();
-        let (t, x, v) = (parse_number(words[1]), parse_number(words[7]), parse_number(words[10]));
+        let (t, x, v) = (
+            parse_number(words[1]),
+            parse_number(words[7]),
+            parse_number(words[10]),
+        );
         assert!((x - 5.0).abs() < 0.2 && (v + 7.0).abs() < 0.2, "{readout}");
         let field = page.api_json(&asked[0]).await;
-        assert!((t - bilinear(&field, x, v)).abs() <= 0.002, "{readout} against the grid's bilinear {}", bilinear(&field, x, v));
-        let exact: Value = page.api_json(&format!("/solve?x0={x}&v0={v}&u_max=3")).await;
+        assert!(
+            (t - bilinear(&field, x, v)).abs() <= 0.002,
+            "{readout} against the grid's bilinear {}",
+            bilinear(&field, x, v)
+        );
+        let exact: Value = page
+            .api_json(&format!("/solve?x0={x}&v0={v}&u_max=3"))
+            .await;
         let exact = exact["t_final"].as_f64().unwrap_or(f64::NAN);
-        assert!((t - exact).abs() <= 0.05, "{readout} against /solve's {exact}");
+        assert!(
+            (t - exact).abs() <= 0.05,
+            "{readout} against /solve's {exact}"
+        );
 
         // A new start asks nothing; a new problem asks again.
         slide(&page, "x0", 5.0).await;
         let solution: Value = page.api_json("/solve?x0=5&v0=2&u_max=3").await;
         wait_for_results_of(&page, &solution).await;
-        assert_eq!(field_requests(&page).await.len(), 1, "a new start asked for the field");
+        assert_eq!(
+            field_requests(&page).await.len(),
+            1,
+            "a new start asked for the field"
+        );
         slide(&page, "u_max", 6.0).await;
         wait_for(&page, "the field of u_max 6", "performance.getEntriesByType('resource').some((e) => e.name.includes('/field') && e.name.includes('u_max=6'))").await;
 
         // Off, the two regions are back.
-        execute(&page, "document.querySelector('input[name=\"field\"]').click();", vec![]).await;
+        execute(
+            &page,
+            "document.querySelector('input[name=\"field\"]').click();",
+            vec![],
+        )
+        .await;
         let regions = execute(&page, "return [...document.querySelectorAll('[data-region-legend]')].every((e) => !e.hidden);", vec![]).await;
         assert_eq!(regions, json!(true));
     });

@@ -22,6 +22,7 @@ use std::os::unix::process::CommandExt;
 use std::path::{Path, PathBuf};
 use std::process::{Child, Command, Stdio};
 use std::sync::OnceLock;
+use std::sync::atomic::{AtomicUsize, Ordering};
 use std::time::{Duration, Instant};
 
 const CHROMEDRIVER: &str = "/usr/bin/chromedriver";
@@ -150,7 +151,7 @@ rm -rf "$3"
 kill -KILL 0
 "#;
 
-/// The one session of this binary.
+/// The session of this binary: one, unless a test leaves it unusable.
 struct Browser {
     client: Client,
     driver: String,
@@ -160,9 +161,14 @@ struct Browser {
 }
 
 async fn start_browser() -> Browser {
+    static STARTS: AtomicUsize = AtomicUsize::new(0);
     let port = free_port();
-    let profile =
-        std::env::temp_dir().join(format!("bangbang-browser-{}", std::process::id()));
+    // Its own profile: a browser replaced after a failure has its profile removed late.
+    let profile = std::env::temp_dir().join(format!(
+        "bangbang-browser-{}-{}",
+        std::process::id(),
+        STARTS.fetch_add(1, Ordering::Relaxed)
+    ));
     let watchdog = Command::new("sh")
         .args(["-c", WATCHDOG, "watchdog", CHROMEDRIVER])
         .arg(port.to_string())
@@ -243,37 +249,38 @@ fn capabilities(profile: &Path) -> serde_json::Map<String, Value> {
 }
 
 impl Browser {
-    /// The session, started on first use.
-    async fn get() -> &'static Browser {
-        static BROWSER: tokio::sync::OnceCell<Browser> = tokio::sync::OnceCell::const_new();
-        BROWSER.get_or_init(start_browser).await
-    }
-
     /// A new window as the current one, every other window closed, and nothing left of the
-    /// tests before it.
-    async fn fresh_page(&self, app: &TestApp) -> Page {
+    /// tests before it. An error means the browser no longer answers as it should.
+    async fn fresh_page(&self, app: &TestApp) -> Result<Page, String> {
         let client = &self.client;
-        let old = client.windows().await.expect("the window handles");
+        let failed = |what: &'static str| move |error| format!("{what}: {error}");
+        let old = client
+            .windows()
+            .await
+            .map_err(failed("the window handles"))?;
         let new = client
             .new_window(false)
             .await
-            .expect("a new window")
+            .map_err(failed("a new window"))?
             .handle;
         for handle in old {
             client
                 .switch_to_window(handle)
                 .await
-                .expect("switch to an old window");
-            client.close_window().await.expect("close an old window");
+                .map_err(failed("switch to an old window"))?;
+            client
+                .close_window()
+                .await
+                .map_err(failed("close an old window"))?;
         }
         client
             .switch_to_window(new)
             .await
-            .expect("switch to the new window");
+            .map_err(failed("switch to the new window"))?;
         client
             .set_window_size(WINDOW.0, WINDOW.1)
             .await
-            .expect("the window size");
+            .map_err(failed("the window size"))?;
         let page = Page {
             client: client.clone(),
             base: format!("http://{}", app.address),
@@ -281,10 +288,20 @@ impl Browser {
             session: self.session.clone(),
             http: self.http.clone(),
         };
-        page.cdp("Network.clearBrowserCookies", json!({})).await;
-        page.cdp("Network.clearBrowserCache", json!({})).await;
+        for cmd in ["Network.clearBrowserCookies", "Network.clearBrowserCache"] {
+            page.http
+                .post(format!(
+                    "{}/session/{}/goog/cdp/execute",
+                    page.driver, page.session
+                ))
+                .json(&json!({ "cmd": cmd, "params": {} }))
+                .send()
+                .await
+                .and_then(|response| response.error_for_status())
+                .map_err(|error| format!("{cmd}: {error}"))?;
+        }
         page.browser_log().await;
-        page
+        Ok(page)
     }
 }
 
@@ -300,19 +317,42 @@ where
     if !browser_installed() {
         return;
     }
-    static TURN: tokio::sync::Mutex<()> = tokio::sync::Mutex::const_new(());
+    // Holding the browser is holding the turn at it.
+    static BROWSER: tokio::sync::Mutex<Option<Browser>> = tokio::sync::Mutex::const_new(None);
     runtime().block_on(async move {
-        let _turn = TURN.lock().await;
-        let browser = Browser::get().await;
+        let mut browser = BROWSER.lock().await;
         let app = spawn_app().await;
-        let page = browser.fresh_page(&app).await;
+        let mut page = match browser.as_ref() {
+            Some(running) => running.fresh_page(&app).await,
+            None => Err("not started yet".to_owned()),
+        };
+        if let Err(why) = &page {
+            // A browser left unusable by the test before (a renderer that no longer
+            // answers) is replaced, so that one failure does not fail the tests after it.
+            if browser.take().is_some() {
+                eprintln!("the browser is restarted ({why})");
+            }
+            let started = browser.insert(start_browser().await);
+            page = started.fresh_page(&app).await;
+        }
+        let page = page.unwrap_or_else(|why| panic!("a fresh page in a new browser: {why}"));
         // The body runs as its own task so that a failing assertion is caught here, after
         // which the server is stopped and the turn passed on.
         let outcome = tokio::spawn(body(page)).await;
         app.stop().await;
         if let Err(error) = outcome {
+            // Panicked again here, on the test's thread, so that the test's captured
+            // output has the message: the runtime's threads print into the output of the
+            // test that happened to start them.
             match error.try_into_panic() {
-                Ok(panic) => std::panic::resume_unwind(panic),
+                Ok(panic) => {
+                    let message = panic
+                        .downcast_ref::<String>()
+                        .map(String::as_str)
+                        .or_else(|| panic.downcast_ref::<&str>().copied())
+                        .unwrap_or("(a panic without a message)");
+                    panic!("{message}");
+                }
                 Err(error) => panic!("the test body did not finish: {error}"),
             }
         }

@@ -193,7 +193,12 @@ fn a_bad_field_gets_its_message_beside_it_and_the_last_move_stays() {
             .expect("the j_max box");
         field.clear().await.expect("clear");
         field.send_keys("0").await.expect("type 0");
-        wait_for(&page, "the j_max message", "!document.querySelector('[data-error-for=\"j_max\"]').hidden").await;
+        wait_for(
+            &page,
+            "the j_max message",
+            "!document.querySelector('[data-error-for=\"j_max\"]').hidden",
+        )
+        .await;
         let message = execute(
             &page,
             "const e = document.querySelector('[data-error-for=\"j_max\"]'); \
@@ -201,9 +206,19 @@ fn a_bad_field_gets_its_message_beside_it_and_the_last_move_stays() {
             vec![],
         )
         .await;
-        assert!(message[0].as_str().unwrap_or_default().contains("greater than 0"), "{message}");
+        assert!(
+            message[0]
+                .as_str()
+                .unwrap_or_default()
+                .contains("greater than 0"),
+            "{message}"
+        );
         assert_eq!(message[1], json!("true"));
-        assert_eq!(crate::page::result(&page, "t_final").await, t_final, "the last valid move stays");
+        assert_eq!(
+            crate::page::result(&page, "t_final").await,
+            t_final,
+            "the last valid move stays"
+        );
         field.send_keys(",5").await.expect("type ,5");
         wait_for(
             &page,
@@ -249,8 +264,7 @@ fn the_idle_jerk_page_asks_for_no_animation_frames() {
 }
 
 #[test]
-fn the_jerk_page_has_no_serious_axe_findings_and_is_photographed_at_desktop_and_phone_width()
-{
+fn the_jerk_page_has_no_serious_axe_findings_and_is_photographed_at_desktop_and_phone_width() {
     let axe = crate::axe::axe_source();
     with_page(|page| async move {
         let mut all = Vec::new();

@@ -67,7 +67,11 @@ fn the_page_loads_with_no_console_errors_and_no_request_leaves_the_origin() {
         .await;
 
         let log = page.browser_log().await;
-        assert_eq!(severe(&log), Vec::<String>::new(), "console errors: {log:#?}");
+        assert_eq!(
+            severe(&log),
+            Vec::<String>::new(),
+            "console errors: {log:#?}"
+        );
 
         let origins = execute(
             &page,
@@ -98,7 +102,10 @@ fn the_page_loads_with_no_console_errors_and_no_request_leaves_the_origin() {
         assert_eq!(inline["scripts"], json!(0), "{inline}");
         assert_eq!(inline["handlers"], json!(0), "{inline}");
         assert!(
-            inline["csp"].as_str().unwrap_or_default().contains("default-src 'self'"),
+            inline["csp"]
+                .as_str()
+                .unwrap_or_default()
+                .contains("default-src 'self'"),
             "the page declares its CSP: {inline}"
         );
     });
@@ -158,12 +165,33 @@ fn the_worked_example_shows_t_final_4_066_for_8_2_3() {
         let a = solve(&page, "8", "2", "3").await;
         assert_eq!(read("a", "t_final").await, "4.066 s");
         assert_eq!(read("a", "t_final").await, expected_result(&a, "t_final"));
-        for key in ["t_switch", "first_control", "second_control", "x_switch", "v_switch"] {
-            assert_eq!(read("a", key).await, expected_result(&a, key), "example A, {key}");
+        for key in [
+            "t_switch",
+            "first_control",
+            "second_control",
+            "x_switch",
+            "v_switch",
+        ] {
+            assert_eq!(
+                read("a", key).await,
+                expected_result(&a, key),
+                "example A, {key}"
+            );
         }
         let b = solve(&page, "-5", "-1", "10").await;
-        for key in ["t_final", "t_switch", "first_control", "second_control", "x_switch", "v_switch"] {
-            assert_eq!(read("b", key).await, expected_result(&b, key), "example B, {key}");
+        for key in [
+            "t_final",
+            "t_switch",
+            "first_control",
+            "second_control",
+            "x_switch",
+            "v_switch",
+        ] {
+            assert_eq!(
+                read("b", key).await,
+                expected_result(&b, key),
+                "example B, {key}"
+            );
         }
     });
 }
@@ -243,8 +271,7 @@ fn an_overlay_trajectory_draws_on_all_three_charts() {
 }
 
 #[test]
-fn an_out_of_range_value_shows_an_error_next_to_its_field_and_the_charts_keep_the_last_answer()
- {
+fn an_out_of_range_value_shows_an_error_next_to_its_field_and_the_charts_keep_the_last_answer() {
     with_page(|page| async move {
         open(&page, "/?x0=8&v0=2&u_max=3").await;
         pause(&page).await;
@@ -286,7 +313,10 @@ fn an_out_of_range_value_shows_an_error_next_to_its_field_and_the_charts_keep_th
         )
         .await;
         let text = error["text"].as_str().unwrap_or_default();
-        assert!(text.contains("control bound") && text.contains("greater than 0"), "{error}");
+        assert!(
+            text.contains("control bound") && text.contains("greater than 0"),
+            "{error}"
+        );
         assert_eq!(error["beside"], json!(true));
         assert_eq!(error["invalid"], json!("true"));
         assert_eq!(error["described"], json!(true));
@@ -296,7 +326,10 @@ fn an_out_of_range_value_shows_an_error_next_to_its_field_and_the_charts_keep_th
 
         // A value beyond the slider that the API accepts is shown, the slider pinned at its end.
         field.clear().await.expect("clear");
-        field.send_keys("100\u{E007}").await.expect("type 100 and Enter");
+        field
+            .send_keys("100\u{E007}")
+            .await
+            .expect("type 100 and Enter");
         let solution = solve(&page, "8", "2", "100").await;
         wait_for_results_of(&page, &solution).await;
         let state = execute(
@@ -323,10 +356,15 @@ fn the_presets_load_their_cases() {
         let presets: Vec<[String; 4]> = serde_json::from_value(presets).expect("presets");
         let names: Vec<&str> = presets.iter().map(|p| p[0].as_str()).collect();
         // The presets of the general problem (options set) have their own test, in options.rs.
-        assert_eq!(&names[..4], ["example-a", "example-b", "on-curve", "origin"]);
+        assert_eq!(
+            &names[..4],
+            ["example-a", "example-b", "on-curve", "origin"]
+        );
         for [name, x0, v0, u_max] in &presets[..4] {
             page.client
-                .find(fantoccini::Locator::Css(&format!("[data-preset=\"{name}\"]")))
+                .find(fantoccini::Locator::Css(&format!(
+                    "[data-preset=\"{name}\"]"
+                )))
                 .await
                 .expect("the preset button")
                 .click()
@@ -610,7 +648,9 @@ fn screenshots_at_desktop_and_phone_width_in_light_and_dark_are_saved() {
                 json!({ "features": [{ "name": "prefers-color-scheme", "value": scheme }] }),
             )
             .await;
-            for (device, width, height, ratio) in [("desktop", 1280, 900, 1), ("phone", 390, 844, 2)] {
+            for (device, width, height, ratio) in
+                [("desktop", 1280, 900, 1), ("phone", 390, 844, 2)]
+            {
                 page.cdp(
                     "Emulation.setDeviceMetricsOverride",
                     json!({ "width": width, "height": height, "deviceScaleFactor": ratio, "mobile": device == "phone" }),
@@ -629,9 +669,15 @@ fn screenshots_at_desktop_and_phone_width_in_light_and_dark_are_saved() {
                     vec![],
                 )
                 .await;
-                assert!(layout["overflow"].as_f64() <= Some(0.0), "{device} {scheme}: sideways scroll {layout}");
+                assert!(
+                    layout["overflow"].as_f64() <= Some(0.0),
+                    "{device} {scheme}: sideways scroll {layout}"
+                );
                 let crisp = layout["ratio"].as_f64().unwrap_or(0.0);
-                assert!((crisp - f64::from(ratio)).abs() < 0.05, "{device}: canvas not at device pixels {layout}");
+                assert!(
+                    (crisp - f64::from(ratio)).abs() < 0.05,
+                    "{device}: canvas not at device pixels {layout}"
+                );
                 let background = layout["background"].as_f64().unwrap_or(f64::NAN);
                 if scheme == "dark" {
                     assert!(background < 80.0, "dark charts: {layout}");
@@ -639,13 +685,22 @@ fn screenshots_at_desktop_and_phone_width_in_light_and_dark_are_saved() {
                     assert!(background > 200.0, "light charts: {layout}");
                 }
                 save_screenshot(&page, &format!("{device}-{scheme}.png")).await;
-                execute(&page, "document.querySelector('.charts').scrollIntoView();", vec![]).await;
+                execute(
+                    &page,
+                    "document.querySelector('.charts').scrollIntoView();",
+                    vec![],
+                )
+                .await;
                 wait_for(&page, "the scroll", "window.scrollY > 100").await;
                 save_screenshot(&page, &format!("{device}-{scheme}-charts.png")).await;
             }
         }
         let log = page.browser_log().await;
-        assert_eq!(severe(&log), Vec::<String>::new(), "console errors: {log:#?}");
+        assert_eq!(
+            severe(&log),
+            Vec::<String>::new(),
+            "console errors: {log:#?}"
+        );
         // Every result key is on the page.
         for key in RESULT_KEYS {
             assert!(!result(&page, key).await.is_empty(), "{key}");

@@ -106,8 +106,7 @@ async fn solve_requests(page: &Page) -> Vec<(f64, f64)> {
 }
 
 #[test]
-fn a_click_on_the_phase_plane_moves_the_start_there_and_the_boxes_sliders_and_address_follow()
-{
+fn a_click_on_the_phase_plane_moves_the_start_there_and_the_boxes_sliders_and_address_follow() {
     with_page(|page| async move {
         open(&page, "/?x0=8&v0=2&u_max=3").await;
         pause(&page).await;
@@ -213,12 +212,18 @@ fn dragging_the_start_with_a_mouse_moves_it_live_with_one_request_in_flight_at_m
         let (from_x, from_y) = (ax, ay);
         for k in 1..=10 {
             let f = f64::from(k) / 10.0;
-            rest = rest.then(move_to(from_x + (bx - from_x) * f, from_y + (by - from_y) * f));
+            rest = rest.then(move_to(
+                from_x + (bx - from_x) * f,
+                from_y + (by - from_y) * f,
+            ));
         }
         rest = rest.then(PointerAction::Up {
             button: MOUSE_BUTTON_LEFT,
         });
-        page.client.perform_actions(rest).await.expect("the drag's end");
+        page.client
+            .perform_actions(rest)
+            .await
+            .expect("the drag's end");
         wait_for_box(&page, "x0", b_x, 2.0 * per_x).await;
         wait_for_box(&page, "v0", b_v, 2.0 * per_v).await;
         let values = shown(&page, &["x0", "v0"]).await;
@@ -242,7 +247,10 @@ fn dragging_the_start_with_a_mouse_moves_it_live_with_one_request_in_flight_at_m
 
         // 30 moves: no flood. Each request starts after the one before has been answered.
         let requests = solve_requests(&page).await;
-        eprintln!("a drag of 30 moves asked {} /solve requests", requests.len());
+        eprintln!(
+            "a drag of 30 moves asked {} /solve requests",
+            requests.len()
+        );
         assert!(
             requests.len() >= 2 && requests.len() <= 31,
             "{} /solve requests for 30 moves",
@@ -279,13 +287,22 @@ fn dragging_the_target_with_a_finger_moves_it_and_does_not_scroll_the_page() {
             finger = finger.then(move_to(tx + (bx - tx) * f, ty + (by - ty) * f));
         }
         finger = finger.then(PointerAction::Up { button: 0 });
-        page.client.perform_actions(finger).await.expect("a touch drag");
+        page.client
+            .perform_actions(finger)
+            .await
+            .expect("a touch drag");
         wait_for_box(&page, "x_target", 2.5, 2.0 * per_x).await;
         wait_for_box(&page, "v_target", 1.0, 2.0 * per_v).await;
         let values = shown(&page, &["x_target", "v_target"]).await;
         let (x_target, v_target) = (
-            values["x_target"]["box"].as_str().unwrap_or_default().to_owned(),
-            values["v_target"]["box"].as_str().unwrap_or_default().to_owned(),
+            values["x_target"]["box"]
+                .as_str()
+                .unwrap_or_default()
+                .to_owned(),
+            values["v_target"]["box"]
+                .as_str()
+                .unwrap_or_default()
+                .to_owned(),
         );
         let solution = page
             .api_json(&format!(
@@ -309,8 +326,17 @@ fn dragging_the_target_with_a_finger_moves_it_and_does_not_scroll_the_page() {
             scrolled,
             "the page scrolled under the finger"
         );
-        let open_options = execute(&page, "return document.querySelector('#options').open;", vec![]).await;
-        assert_eq!(open_options, json!(true), "the options the drag set are shown");
+        let open_options = execute(
+            &page,
+            "return document.querySelector('#options').open;",
+            vec![],
+        )
+        .await;
+        assert_eq!(
+            open_options,
+            json!(true),
+            "the options the drag set are shown"
+        );
     });
 }
 

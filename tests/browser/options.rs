@@ -42,7 +42,12 @@ async fn shown_options(page: &Page) -> Value {
 fn the_options_are_closed_by_default_and_each_preset_of_the_general_problem_shows_its_case() {
     with_page(|page| async move {
         open(&page, "/?x0=8&v0=2&u_max=3").await;
-        let closed = execute(&page, "return !document.querySelector('#options').open;", vec![]).await;
+        let closed = execute(
+            &page,
+            "return !document.querySelector('#options').open;",
+            vec![],
+        )
+        .await;
         assert_eq!(closed, json!(true), "the Options disclosure starts closed");
         // Each empty box shows what empty means, short enough to fit: a value where there is
         // one, "none" for no velocity limit.
@@ -85,12 +90,25 @@ fn the_options_are_closed_by_default_and_each_preset_of_the_general_problem_show
             // Every switch instant, and the options the preset sets, in their boxes.
             let times: Vec<String> = solution["switch_times"]
                 .as_array()
-                .map(|a| a.iter().filter_map(Value::as_f64).map(|t| format!("{} s", crate::page::fixed3(t))).collect())
+                .map(|a| {
+                    a.iter()
+                        .filter_map(Value::as_f64)
+                        .map(|t| format!("{} s", crate::page::fixed3(t)))
+                        .collect()
+                })
                 .unwrap_or_default();
-            assert_eq!(result(&page, "switch_times").await, times.join(", "), "{name}");
+            assert_eq!(
+                result(&page, "switch_times").await,
+                times.join(", "),
+                "{name}"
+            );
             let shown = shown_options(&page).await;
             for option in OPTIONS {
-                let set = params.iter().find(|(n, _)| n == option).map(|(_, v)| v.as_str()).unwrap_or("");
+                let set = params
+                    .iter()
+                    .find(|(n, _)| n == option)
+                    .map(|(_, v)| v.as_str())
+                    .unwrap_or("");
                 assert_eq!(shown[option], json!(set), "{name}: {option}");
             }
             let pressed = execute(
@@ -121,7 +139,12 @@ fn the_options_are_closed_by_default_and_each_preset_of_the_general_problem_show
 fn an_option_typed_in_updates_the_case_live_and_its_permalink_restores_it() {
     with_page(|page| async move {
         open(&page, "/?x0=8&v0=2&u_max=3").await;
-        execute(&page, "document.querySelector('#options').open = true;", vec![]).await;
+        execute(
+            &page,
+            "document.querySelector('#options').open = true;",
+            vec![],
+        )
+        .await;
         let field = page
             .client
             .find(fantoccini::Locator::Css("input[name=\"v_max\"]"))
@@ -151,7 +174,11 @@ fn an_option_typed_in_updates_the_case_live_and_its_permalink_restores_it() {
             vec![],
         )
         .await;
-        assert_eq!(restored, json!([true, "3"]), "the permalink opens the options it sets");
+        assert_eq!(
+            restored,
+            json!([true, "3"]),
+            "the permalink opens the options it sets"
+        );
     });
 }
 
@@ -160,7 +187,12 @@ fn a_bad_option_gets_its_message_beside_it_from_the_page_or_from_the_api() {
     with_page(|page| async move {
         open(&page, "/?x0=8&v0=2&u_max=3").await;
         let t_final = result(&page, "t_final").await;
-        execute(&page, "document.querySelector('#options').open = true;", vec![]).await;
+        execute(
+            &page,
+            "document.querySelector('#options').open = true;",
+            vec![],
+        )
+        .await;
         let error_of = |name: &'static str| {
             let page = page.clone();
             async move {
@@ -174,23 +206,55 @@ fn a_bad_option_gets_its_message_beside_it_from_the_page_or_from_the_api() {
             }
         };
         // A positive u_min: the page knows the rule from the API's table.
-        let u_min = page.client.find(fantoccini::Locator::Css("input[name=\"u_min\"]")).await.expect("u_min");
+        let u_min = page
+            .client
+            .find(fantoccini::Locator::Css("input[name=\"u_min\"]"))
+            .await
+            .expect("u_min");
         u_min.send_keys("1").await.expect("type 1");
-        wait_for(&page, "the u_min message", "!document.querySelector('[data-error-for=\"u_min\"]').hidden").await;
+        wait_for(
+            &page,
+            "the u_min message",
+            "!document.querySelector('[data-error-for=\"u_min\"]').hidden",
+        )
+        .await;
         let shown = error_of("u_min").await;
-        assert!(shown[0].as_str().unwrap_or_default().contains("less than 0"), "{shown}");
+        assert!(
+            shown[0]
+                .as_str()
+                .unwrap_or_default()
+                .contains("less than 0"),
+            "{shown}"
+        );
         assert_eq!(shown[1], json!("true"));
-        assert_eq!(result(&page, "t_final").await, t_final, "the last valid case stays");
+        assert_eq!(
+            result(&page, "t_final").await,
+            t_final,
+            "the last valid case stays"
+        );
         u_min.clear().await.expect("clear");
-        execute(&page, "document.querySelector('input[name=\"u_min\"]').dispatchEvent(new Event('input'));", vec![]).await;
+        execute(
+            &page,
+            "document.querySelector('input[name=\"u_min\"]').dispatchEvent(new Event('input'));",
+            vec![],
+        )
+        .await;
 
         // v_min without v_max: a rule between fields, judged by the API, which names v_min.
         let rejected = page.api_json("/solve?x0=8&v0=2&u_max=3&v_min=-1").await;
         assert_eq!(rejected["parameter"], json!("v_min"));
-        let v_min = page.client.find(fantoccini::Locator::Css("input[name=\"v_min\"]")).await.expect("v_min");
+        let v_min = page
+            .client
+            .find(fantoccini::Locator::Css("input[name=\"v_min\"]"))
+            .await
+            .expect("v_min");
         v_min.send_keys("-1").await.expect("type -1");
         // Typed key by key, "-" alone is briefly a field of its own error: wait for the API's.
-        let detail = rejected["detail"].as_str().unwrap_or_default().replace('\\', "\\\\").replace('\'', "\\'");
+        let detail = rejected["detail"]
+            .as_str()
+            .unwrap_or_default()
+            .replace('\\', "\\\\")
+            .replace('\'', "\\'");
         wait_for(
             &page,
             "the v_min message",
@@ -199,13 +263,15 @@ fn a_bad_option_gets_its_message_beside_it_from_the_page_or_from_the_api() {
         .await;
         let shown = error_of("v_min").await;
         assert_eq!(shown[0], rejected["detail"], "the API's own message");
-        assert!(error_of("u_min").await.is_null(), "the fixed field is clear");
+        assert!(
+            error_of("u_min").await.is_null(),
+            "the fixed field is clear"
+        );
     });
 }
 
 #[test]
-fn screenshots_of_the_general_presets_at_desktop_and_phone_width_in_light_and_dark_are_saved()
-{
+fn screenshots_of_the_general_presets_at_desktop_and_phone_width_in_light_and_dark_are_saved() {
     with_page(|page| async move {
         for scheme in ["light", "dark"] {
             page.cdp(
@@ -213,7 +279,9 @@ fn screenshots_of_the_general_presets_at_desktop_and_phone_width_in_light_and_da
                 json!({ "features": [{ "name": "prefers-color-scheme", "value": scheme }] }),
             )
             .await;
-            for (device, width, height, ratio) in [("desktop", 1280, 800, 1), ("phone", 390, 844, 2)] {
+            for (device, width, height, ratio) in
+                [("desktop", 1280, 800, 1), ("phone", 390, 844, 2)]
+            {
                 page.cdp(
                     "Emulation.setDeviceMetricsOverride",
                     json!({ "width": width, "height": height, "deviceScaleFactor": ratio, "mobile": device == "phone" }),
@@ -225,9 +293,23 @@ fn screenshots_of_the_general_presets_at_desktop_and_phone_width_in_light_and_da
                     let solution = page.api_json(&format!("/solve?{}", query(&params))).await;
                     wait_for_results_of(&page, &solution).await;
                     crate::page::pause(&page).await;
-                    let overflow = execute(&page, "return document.documentElement.scrollWidth - window.innerWidth;", vec![]).await;
-                    assert!(overflow.as_f64() <= Some(0.0), "{name} {device}: sideways scroll {overflow}");
-                    crate::page::save_region(&page, ".results", ".charts", &format!("general-{name}-{device}-{scheme}.png")).await;
+                    let overflow = execute(
+                        &page,
+                        "return document.documentElement.scrollWidth - window.innerWidth;",
+                        vec![],
+                    )
+                    .await;
+                    assert!(
+                        overflow.as_f64() <= Some(0.0),
+                        "{name} {device}: sideways scroll {overflow}"
+                    );
+                    crate::page::save_region(
+                        &page,
+                        ".results",
+                        ".charts",
+                        &format!("general-{name}-{device}-{scheme}.png"),
+                    )
+                    .await;
                 }
             }
         }
@@ -240,11 +322,7 @@ fn screenshots_of_the_general_presets_at_desktop_and_phone_width_in_light_and_da
 #[test]
 fn beyond_a_velocity_limit_the_plane_is_shaded_by_the_brake() {
     with_page(|page| async move {
-        open(
-            &page,
-            "/?x0=8&v0=2&u_max=3&u_min=-1&x_target=-3&v_max=2",
-        )
-        .await;
+        open(&page, "/?x0=8&v0=2&u_max=3&u_min=-1&x_target=-3&v_max=2").await;
         crate::page::pause(&page).await;
         // Pixels of the phase plane at fractions of its view across and at velocities up, clear of
         // the grid, the labels and the paths; and the view.

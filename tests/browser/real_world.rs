@@ -227,7 +227,13 @@ fn each_preset_draws_its_simulation_over_the_ideal_case_with_the_metrics_of_simu
         let names: Vec<&str> = presets.iter().map(|(name, _)| name.as_str()).collect();
         assert_eq!(
             names,
-            ["model-error", "chattering", "boundary-layer", "hybrid", "fhan"]
+            [
+                "model-error",
+                "chattering",
+                "boundary-layer",
+                "hybrid",
+                "fhan"
+            ]
         );
         let mut switches = std::collections::HashMap::new();
         for (name, settings) in &presets {
@@ -244,14 +250,22 @@ fn each_preset_draws_its_simulation_over_the_ideal_case_with_the_metrics_of_simu
             )
             .await;
             assert_eq!(pressed, json!([name]), "{name}");
-            let controller = execute(&page, "return document.querySelector('#controller').value;", vec![]).await;
+            let controller = execute(
+                &page,
+                "return document.querySelector('#controller').value;",
+                vec![],
+            )
+            .await;
             assert_eq!(controller, simulation["controller"], "{name}");
 
             // The simulated path is drawn over the ideal one, on all three charts.
             let hashes = chart_hashes(&page).await;
             let pixels = overlay_pixels(&page).await;
             for (k, chart) in CHARTS.iter().enumerate() {
-                assert_ne!(hashes[k], ideal_only[k], "{name}: the {chart} chart did not change");
+                assert_ne!(
+                    hashes[k], ideal_only[k],
+                    "{name}: the {chart} chart did not change"
+                );
                 assert!(
                     pixels[k] > 200 && pixels[k] > 20 * ideal_pixels[k],
                     "{name}: no overlay on the {chart} chart ({} overlay-coloured pixels, {} without the panel)",
@@ -267,15 +281,27 @@ fn each_preset_draws_its_simulation_over_the_ideal_case_with_the_metrics_of_simu
                 vec![json!(simulation["controller"].as_str().unwrap_or_default().replace('_', " "))],
             )
             .await;
-            assert_eq!(legends, json!({ "shown": true, "named": 3 }), "{name}: the legends");
-            let explanation = execute(&page, "return document.querySelector('#sim-explain').textContent;", vec![]).await;
+            assert_eq!(
+                legends,
+                json!({ "shown": true, "named": 3 }),
+                "{name}: the legends"
+            );
+            let explanation = execute(
+                &page,
+                "return document.querySelector('#sim-explain').textContent;",
+                vec![],
+            )
+            .await;
             let explanation = explanation.as_str().unwrap_or_default();
             let settle = expected_metric(&simulation["metrics"], "settle_time");
             assert!(
                 explanation.contains(&settle),
                 "{name}: the explanation quotes the run ({settle}): {explanation}"
             );
-            switches.insert(name.clone(), simulation["metrics"]["switches"].as_u64().unwrap_or(0));
+            switches.insert(
+                name.clone(),
+                simulation["metrics"]["switches"].as_u64().unwrap_or(0),
+            );
             println!("{name}: {}", shown_metrics(&page).await);
         }
         let (chattering, fhan) = (switches["chattering"], switches["fhan"]);
@@ -286,7 +312,12 @@ fn each_preset_draws_its_simulation_over_the_ideal_case_with_the_metrics_of_simu
 
         // Off again: the ideal case exactly as before.
         click(&page, "#real-world-toggle").await;
-        wait_for(&page, "the panel to close", "document.querySelector('#sim-results').hidden").await;
+        wait_for(
+            &page,
+            "the panel to close",
+            "document.querySelector('#sim-results').hidden",
+        )
+        .await;
         rewind(&page).await;
         assert_eq!(
             pixel_hashes(&page).await,
@@ -294,7 +325,11 @@ fn each_preset_draws_its_simulation_over_the_ideal_case_with_the_metrics_of_simu
             "the ideal-only view came back"
         );
         let log = page.browser_log().await;
-        assert_eq!(severe(&log), Vec::<String>::new(), "console errors: {log:#?}");
+        assert_eq!(
+            severe(&log),
+            Vec::<String>::new(),
+            "console errors: {log:#?}"
+        );
     });
 }
 
@@ -307,7 +342,9 @@ fn the_permalink_holds_the_non_default_settings_and_restores_the_panel() {
         click(&page, "[data-sim-preset=\"boundary-layer\"]").await;
         // From the keyboard: the gain slider one step down, then a seed and a noise level typed.
         page.client
-            .find(fantoccini::Locator::Css(r#"input[type="range"][name="gain"]"#))
+            .find(fantoccini::Locator::Css(
+                r#"input[type="range"][name="gain"]"#,
+            ))
             .await
             .expect("the gain slider")
             .send_keys("\u{E012}")
@@ -316,11 +353,16 @@ fn the_permalink_holds_the_non_default_settings_and_restores_the_panel() {
         for (field, value) in [("noise_std", "0.01"), ("seed", "7")] {
             let input = page
                 .client
-                .find(fantoccini::Locator::Css(&format!("input[type=\"number\"][data-sim-param=\"{field}\"]")))
+                .find(fantoccini::Locator::Css(&format!(
+                    "input[type=\"number\"][data-sim-param=\"{field}\"]"
+                )))
                 .await
                 .expect("the field");
             input.clear().await.expect("clear");
-            input.send_keys(&format!("{value}\u{E007}")).await.expect("type and Enter");
+            input
+                .send_keys(&format!("{value}\u{E007}"))
+                .await
+                .expect("type and Enter");
         }
         let expected = "real_world=1&controller=boundary_layer&sample_period=0.02&gain=0.99&noise_std=0.01&seed=7&width=0.1";
         wait_for(
@@ -329,7 +371,10 @@ fn the_permalink_holds_the_non_default_settings_and_restores_the_panel() {
             &format!("location.search === '?{START}&{expected}'"),
         )
         .await;
-        assert_eq!(execute(&page, "return history.length;", vec![]).await, history);
+        assert_eq!(
+            execute(&page, "return history.length;", vec![]).await,
+            history
+        );
 
         // A fresh load of that address shows the same panel and the same simulation.
         let url = page.client.current_url().await.expect("current URL");
@@ -383,12 +428,16 @@ fn an_out_of_range_sample_period_shows_the_api_error_next_to_its_field() {
         wait_for_metrics_of(&page, &simulation["metrics"]).await;
         pause(&page).await;
         let charts = chart_hashes(&page).await;
-        let rejected = page.api_json(&format!("/simulate?{START}&sample_period=5")).await;
+        let rejected = page
+            .api_json(&format!("/simulate?{START}&sample_period=5"))
+            .await;
         assert_eq!(rejected["parameter"], json!("sample_period"), "{rejected}");
 
         let field = page
             .client
-            .find(fantoccini::Locator::Css(r#"input[type="number"][data-sim-param="sample_period"]"#))
+            .find(fantoccini::Locator::Css(
+                r#"input[type="number"][data-sim-param="sample_period"]"#,
+            ))
             .await
             .expect("the sample period field");
         // Select all and type over it, so no empty value is sent on the way.
@@ -421,7 +470,11 @@ fn an_out_of_range_sample_period_shows_the_api_error_next_to_its_field() {
             error,
             json!({ "beside": true, "invalid": "true", "described": true, "others": 1 })
         );
-        assert_eq!(chart_hashes(&page).await, charts, "the charts keep the last simulation");
+        assert_eq!(
+            chart_hashes(&page).await,
+            charts,
+            "the charts keep the last simulation"
+        );
         assert_eq!(
             shown_metrics(&page).await["switches"],
             json!(expected_metric(&simulation["metrics"], "switches"))
@@ -500,15 +553,25 @@ fn a_drag_keeps_one_simulation_in_flight_and_ends_on_the_latest_settings() {
             vec![],
         )
         .await;
-        println!("2 s drag of the gain slider, {} frames: /simulate {runs}", drag["frames"]);
+        println!(
+            "2 s drag of the gain slider, {} frames: /simulate {runs}",
+            drag["frames"]
+        );
         assert_eq!(runs["overlapping"], json!(0), "{runs}");
         assert!(runs["requests"].as_u64() > Some(1), "{runs}");
         assert!(
             runs["requests"].as_u64() <= drag["frames"].as_u64().map(|f| f + 1),
             "{runs} for {drag}"
         );
-        let expected_last = if last == "1" { Value::Null } else { json!(last) };
-        assert_eq!(runs["last"], expected_last, "the last request sent the last value");
+        let expected_last = if last == "1" {
+            Value::Null
+        } else {
+            json!(last)
+        };
+        assert_eq!(
+            runs["last"], expected_last,
+            "the last request sent the last value"
+        );
     });
 }
 
@@ -521,7 +584,9 @@ fn screenshots_of_each_preset_at_desktop_and_phone_width_in_light_and_dark_are_s
                 json!({ "features": [{ "name": "prefers-color-scheme", "value": scheme }] }),
             )
             .await;
-            for (device, width, height, ratio) in [("desktop", 1280, 900, 1), ("phone", 360, 800, 2)] {
+            for (device, width, height, ratio) in
+                [("desktop", 1280, 900, 1), ("phone", 360, 800, 2)]
+            {
                 page.cdp(
                     "Emulation.setDeviceMetricsOverride",
                     json!({ "width": width, "height": height, "deviceScaleFactor": ratio, "mobile": device == "phone" }),
@@ -548,7 +613,10 @@ fn screenshots_of_each_preset_at_desktop_and_phone_width_in_light_and_dark_are_s
                         vec![],
                     )
                     .await;
-                    assert!(overflow.as_f64() <= Some(0.0), "{device} {scheme} {name}: sideways scroll {overflow}");
+                    assert!(
+                        overflow.as_f64() <= Some(0.0),
+                        "{device} {scheme} {name}: sideways scroll {overflow}"
+                    );
                     save_region(
                         &page,
                         "#sim-results",
@@ -557,10 +625,20 @@ fn screenshots_of_each_preset_at_desktop_and_phone_width_in_light_and_dark_are_s
                     )
                     .await;
                 }
-                save_region(&page, "#real-world", "#real-world", &format!("real-world-panel-{device}-{scheme}.png")).await;
+                save_region(
+                    &page,
+                    "#real-world",
+                    "#real-world",
+                    &format!("real-world-panel-{device}-{scheme}.png"),
+                )
+                .await;
             }
         }
         let log = page.browser_log().await;
-        assert_eq!(severe(&log), Vec::<String>::new(), "console errors: {log:#?}");
+        assert_eq!(
+            severe(&log),
+            Vec::<String>::new(),
+            "console errors: {log:#?}"
+        );
     });
 }

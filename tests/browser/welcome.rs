@@ -52,10 +52,17 @@ fn the_welcome_chart_shows_that_doubling_u_max_does_not_halve_the_time() {
         wait_for(
             &page,
             "the welcome sentence",
-            &format!("document.querySelector('[data-welcome-text]').textContent === {}", json!(expected)),
+            &format!(
+                "document.querySelector('[data-welcome-text]').textContent === {}",
+                json!(expected)
+            ),
         )
         .await;
-        assert_eq!(requests_to(&page, "/solve/batch").await, 1, "one batch for the curve");
+        assert_eq!(
+            requests_to(&page, "/solve/batch").await,
+            1,
+            "one batch for the curve"
+        );
         let ink = crate::page::ink_fraction(&page, "welcome").await;
         assert!(ink > 0.02, "the welcome chart is nearly empty ({ink})");
 
@@ -64,7 +71,11 @@ fn the_welcome_chart_shows_that_doubling_u_max_does_not_halve_the_time() {
         slide(&page, "v0", 0.0).await;
         let solution: Value = page.api_json("/solve?x0=4&v0=0&u_max=3").await;
         crate::page::wait_for_results_of(&page, &solution).await;
-        assert_eq!(requests_to(&page, "/solve/batch").await, 1, "no batch while dragging");
+        assert_eq!(
+            requests_to(&page, "/solve/batch").await,
+            1,
+            "no batch while dragging"
+        );
         execute(
             &page,
             "document.querySelector('input[type=\"range\"][name=\"v0\"]').dispatchEvent(new Event('change', { bubbles: true }));",
@@ -81,10 +92,18 @@ fn the_welcome_chart_shows_that_doubling_u_max_does_not_halve_the_time() {
         wait_for(
             &page,
             "the sentence for the start at rest",
-            &format!("document.querySelector('[data-welcome-text]').textContent === {}", json!(expected)),
+            &format!(
+                "document.querySelector('[data-welcome-text]').textContent === {}",
+                json!(expected)
+            ),
         )
         .await;
-        assert_eq!(requests_to(&page, "/solve/batch").await, 2, "{}", welcome_text(&page).await);
+        assert_eq!(
+            requests_to(&page, "/solve/batch").await,
+            2,
+            "{}",
+            welcome_text(&page).await
+        );
     });
 }
 

@@ -38,7 +38,10 @@ async fn every_operation_conforms_to_the_committed_openapi_spec() {
     // the checkout.
     let scratch = std::env::temp_dir().join(format!("bangbang-schemathesis-{}", address.port()));
     std::fs::create_dir_all(&scratch).expect("a scratch directory");
-    let config = concat!(env!("CARGO_MANIFEST_DIR"), "/tests/contract/schemathesis.toml");
+    let config = concat!(
+        env!("CARGO_MANIFEST_DIR"),
+        "/tests/contract/schemathesis.toml"
+    );
     let run = tokio::process::Command::new("schemathesis")
         .args(["--config-file", config])
         .args(["run", spec, "--url", &format!("http://{address}")])
@@ -51,7 +54,10 @@ async fn every_operation_conforms_to_the_committed_openapi_spec() {
         .args(["--generation-database", "none", "--no-color"])
         // NDJSON bodies of /solve/batch are written by tests/contract/schemathesis_hooks.py.
         .env("SCHEMATHESIS_HOOKS", "schemathesis_hooks")
-        .env("PYTHONPATH", concat!(env!("CARGO_MANIFEST_DIR"), "/tests/contract"))
+        .env(
+            "PYTHONPATH",
+            concat!(env!("CARGO_MANIFEST_DIR"), "/tests/contract"),
+        )
         .current_dir(&scratch)
         .kill_on_drop(true)
         .output();

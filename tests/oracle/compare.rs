@@ -4,9 +4,9 @@
 //! control is admissible) and a continuous-time dual bound (a lower bound by weak
 //! duality). The tolerances and why are in the script's docstring.
 
+use crate::driver::{Draw, Report, ask, python_has};
 use bangbang::control::compare::compare;
 use bangbang::control::{ControlBounds, PhaseState, Problem};
-use crate::driver::{Draw, Report, ask, python_has};
 
 const INSTALL: &str = "pip install scipy";
 
@@ -73,7 +73,11 @@ fn least_fuel_and_least_energy_lie_between_a_discretized_optimum_and_a_dual_boun
         });
         cases.push(case);
     }
-    let Report { text: report, summary, agreed } = ask("compare.py", &cases);
+    let Report {
+        text: report,
+        summary,
+        agreed,
+    } = ask("compare.py", &cases);
     assert_eq!(summary["cases"], CASES, "{report}");
     assert!(agreed, "disagreements: {report}");
     assert_eq!(summary["failure_count"], 0, "{report}");

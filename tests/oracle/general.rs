@@ -3,9 +3,9 @@
 //! relative), and Ruckig (second order, max_jerk = inf), whose agreement is counted and
 //! printed.
 
+use crate::driver::{Draw, Report, ask, python_has};
 use bangbang::control::{ControlBounds, PhaseState, Problem, VelocityLimits, solve};
 use bangbang::http::solve::SolveRequest;
-use crate::driver::{Draw, Report, ask, python_has};
 
 const INSTALL: &str = "pip install mpmath ruckig";
 
@@ -115,7 +115,11 @@ fn general_answers_agree_with_a_60_digit_enumeration_and_with_ruckig() {
         let case = serde_json::json!({"problem": body, "t_final": solution.t_final()});
         cases.push(case);
     }
-    let Report { text: report, summary, agreed } = ask("general.py", &cases);
+    let Report {
+        text: report,
+        summary,
+        agreed,
+    } = ask("general.py", &cases);
     assert_eq!(summary["cases"], CASES, "{report}");
     assert!(agreed, "disagreements: {report}");
     assert_eq!(summary["failures"], 0, "{report}");

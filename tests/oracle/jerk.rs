@@ -11,8 +11,8 @@
 //! dropped by a 1-ulp comparison), #27 and #194 (large limits), #100 (a moving start
 //! with limits), and #80/#109/#201 (durations past Ruckig's 7.6e3 s cap).
 
-use bangbang::control::jerk::{Problem, Solution, solve};
 use crate::driver::{Draw, Report, ask, python_has};
+use bangbang::control::jerk::{Problem, Solution, solve};
 
 const INSTALL: &str = "pip install mpmath ruckig";
 
@@ -158,7 +158,11 @@ fn jerk_answers_agree_with_a_50_digit_computation_and_with_ruckig() {
         });
         cases.push(case);
     }
-    let Report { text: report, summary, agreed } = ask("jerk.py", &cases);
+    let Report {
+        text: report,
+        summary,
+        agreed,
+    } = ask("jerk.py", &cases);
     println!("refused by bangbang: {}", refused.len());
     for case in refused.iter().take(10) {
         println!("  {case}");
