@@ -5,7 +5,7 @@
 //! duality). The tolerances and why are in the script's docstring.
 
 use crate::driver::{Draw, Report, ask, python_has};
-use bangbang::control::compare::compare;
+use bangbang::control::double::compare::compare;
 use bangbang::control::{ControlBounds, PhaseState, Problem};
 
 const INSTALL: &str = "pip install scipy";

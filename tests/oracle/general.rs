@@ -5,7 +5,7 @@
 
 use crate::driver::{Draw, Report, ask, python_has};
 use bangbang::control::{ControlBounds, PhaseState, Problem, VelocityLimits, solve};
-use bangbang::http::solve::SolveRequest;
+use bangbang::http::endpoints::solve::SolveRequest;
 
 const INSTALL: &str = "pip install mpmath ruckig";
 
@@ -105,7 +105,7 @@ fn general_answers_agree_with_a_60_digit_enumeration_and_with_ruckig() {
         let problem = random_problem(&mut draw);
         let solution = solve(&problem).expect("solvable in this domain");
         // The answer exactly as /solve sends it.
-        let body = bangbang::http::solve::solve_body(&SolveRequest {
+        let body = bangbang::http::endpoints::solve::solve_body(&SolveRequest {
             problem,
             curve: false,
         })
