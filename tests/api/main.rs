@@ -9,6 +9,7 @@ mod compare;
 mod embed;
 mod errors;
 mod field;
+mod figure;
 mod jerk;
 mod service;
 mod simulate;
