@@ -11,11 +11,14 @@
 //! schedules beside the time-optimal one at a chosen duration.
 
 pub mod compare;
+pub mod crane;
 mod dd;
 pub mod field;
 pub mod general;
 pub mod jerk;
+pub mod oscillator;
 mod problem;
+mod sampler;
 pub mod simulate;
 pub mod solve;
 mod trajectory;

@@ -1,0 +1,16 @@
+//! The swing-free crane: a trolley p'' = u, |u| ≤ a_max, carrying a pendulum load
+//! q'' + ω²·q = −u (q = L·θ, ω = √(g/L)), moved from rest to rest with no sway left, in
+//! least time; beside it the plain bang-bang move and the zero-vibration shaped one.
+//!
+//! A [`Problem`] is valid by construction; [`solve()`] returns the [`Solution`] as its
+//! list of [`Arc`]s (see [the `solve` module](mod@solve) for the math, the proof of
+//! optimality and the degenerate cases); [`Solution::state_at`] and
+//! [`Solution::sample`] evaluate the move.
+
+mod problem;
+pub mod solve;
+mod trajectory;
+
+pub use problem::{Field, G, Problem, ProblemError};
+pub use solve::{Arc, BangBang, CraneState, Solution, SolveError, solve};
+pub use trajectory::{Samples, State};

@@ -1,0 +1,120 @@
+//! The oscillator problem: a start (x0, v0), the natural frequency ω and the bound
+//! u_max, each valid by construction.
+
+use std::fmt;
+
+/// The fields of an oscillator [`Problem`], used to name which one an error is about.
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub enum Field {
+    X0,
+    V0,
+    Omega,
+    UMax,
+}
+
+impl Field {
+    /// The parameter name as the API spells it.
+    pub fn name(self) -> &'static str {
+        match self {
+            Field::X0 => "x0",
+            Field::V0 => "v0",
+            Field::Omega => "omega",
+            Field::UMax => "u_max",
+        }
+    }
+}
+
+/// Why an oscillator [`Problem`] could not be built: which field, and the rule it broke.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub enum ProblemError {
+    /// The field is NaN or infinite.
+    NotFinite { field: Field, value: f64 },
+    /// `omega` or `u_max` is zero or negative.
+    NotPositive { field: Field, value: f64 },
+}
+
+impl ProblemError {
+    /// The field the error is about.
+    pub fn field(&self) -> Field {
+        match self {
+            ProblemError::NotFinite { field, .. } | ProblemError::NotPositive { field, .. } => {
+                *field
+            }
+        }
+    }
+}
+
+impl fmt::Display for ProblemError {
+    fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
+        match self {
+            ProblemError::NotFinite { field, value } => {
+                write!(f, "{} must be a finite number (got {value})", field.name())
+            }
+            ProblemError::NotPositive { field, value } => {
+                write!(f, "{} must be greater than 0 (got {value})", field.name())
+            }
+        }
+    }
+}
+
+impl std::error::Error for ProblemError {}
+
+fn finite(field: Field, value: f64) -> Result<f64, ProblemError> {
+    if value.is_finite() {
+        Ok(value)
+    } else {
+        Err(ProblemError::NotFinite { field, value })
+    }
+}
+
+fn positive(field: Field, value: f64) -> Result<f64, ProblemError> {
+    if finite(field, value)? > 0.0 {
+        Ok(value)
+    } else {
+        Err(ProblemError::NotPositive { field, value })
+    }
+}
+
+/// A time-optimal problem for the harmonic oscillator x'' + ω²·x = u, |u| ≤ u_max:
+/// drive (x0, v0) to rest at the origin in minimum time. Every number is finite, ω and
+/// u_max strictly positive.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct Problem {
+    x0: f64,
+    v0: f64,
+    omega: f64,
+    u_max: f64,
+}
+
+impl Problem {
+    /// ```
+    /// use bangbang::control::oscillator::Problem;
+    /// assert!(Problem::new(1.0, 0.0, 2.0, 1.0).is_ok());
+    /// assert!(Problem::new(1.0, 0.0, 0.0, 1.0).is_err());
+    /// assert!(Problem::new(f64::NAN, 0.0, 1.0, 1.0).is_err());
+    /// ```
+    pub fn new(x0: f64, v0: f64, omega: f64, u_max: f64) -> Result<Problem, ProblemError> {
+        Ok(Problem {
+            x0: finite(Field::X0, x0)?,
+            v0: finite(Field::V0, v0)?,
+            omega: positive(Field::Omega, omega)?,
+            u_max: positive(Field::UMax, u_max)?,
+        })
+    }
+
+    pub fn x0(&self) -> f64 {
+        self.x0
+    }
+
+    pub fn v0(&self) -> f64 {
+        self.v0
+    }
+
+    pub fn omega(&self) -> f64 {
+        self.omega
+    }
+
+    pub fn u_max(&self) -> f64 {
+        self.u_max
+    }
+}
