@@ -277,11 +277,12 @@ pub fn solve(problem: &Problem) -> Result<Solution, SolveError> {
         });
     }
     let sign = problem.x_target().signum();
+    // Adding 0 turns a −0 of the mirrored rest state into 0.
     let scale = |state: CraneState| CraneState {
-        p: sign * unit * state.p,
-        v: sign * a_max / omega * state.v,
-        q: sign * unit * state.q,
-        w: sign * a_max / omega * state.w,
+        p: sign * unit * state.p + 0.0,
+        v: sign * a_max / omega * state.v + 0.0,
+        q: sign * unit * state.q + 0.0,
+        w: sign * a_max / omega * state.w + 0.0,
     };
     let rest = CraneState::default();
     let target = CraneState {
@@ -304,7 +305,7 @@ pub fn solve(problem: &Problem) -> Result<Solution, SolveError> {
         normalized.push((1.0, h, h + r, s2, s3));
         normalized.push((-1.0, h + r, 2.0 * h, s3, target));
     }
-    let arcs = normalized
+    let mut arcs: Vec<Arc> = normalized
         .into_iter()
         .map(|(mu, start, end, from, to)| Arc {
             u: sign * mu * a_max,
@@ -314,6 +315,9 @@ pub fn solve(problem: &Problem) -> Result<Solution, SolveError> {
             end: scale(to),
         })
         .collect();
+    if let Some(last) = arcs.last_mut() {
+        last.end.p = problem.x_target();
+    }
     Ok(Solution {
         problem: *problem,
         arcs,
