@@ -29,7 +29,10 @@ fn check_arcs(solution: &Solution) -> Result<(), TestCaseError> {
     let problem = solution.problem();
     let (a, omega) = (problem.a_max(), problem.omega());
     let t_final = solution.t_final();
-    let (p_scale, v_scale) = (problem.x_target().abs() + a / (omega * omega), a * t_final + a / omega);
+    let (p_scale, v_scale) = (
+        problem.x_target().abs() + a / (omega * omega),
+        a * t_final + a / omega,
+    );
     let mut state = CraneState::default();
     let mut t = 0.0;
     for arc in solution.arcs() {
@@ -51,7 +54,10 @@ fn check_arcs(solution: &Solution) -> Result<(), TestCaseError> {
     }
     prop_assert_eq!(
         state,
-        CraneState { p: problem.x_target(), ..CraneState::default() }
+        CraneState {
+            p: problem.x_target(),
+            ..CraneState::default()
+        }
     );
     Ok(())
 }
@@ -93,7 +99,10 @@ fn check_certificate(solution: &Solution) -> Result<(), TestCaseError> {
         other => return Err(TestCaseError::fail(format!("switches {other:?}"))),
     };
     let phi = |t: f64| {
-        coefficients[0] + coefficients[1] * t + coefficients[2] * t.sin() + coefficients[3] * t.cos()
+        coefficients[0]
+            + coefficients[1] * t
+            + coefficients[2] * t.sin()
+            + coefficients[3] * t.cos()
     };
     let size = coefficients.iter().map(|c| c.abs()).fold(0.0, f64::max) * (1.0 + t_final);
     let sign = solution.arcs()[0].u.signum() * phi(0.5 * switches[0]).signum();
@@ -112,11 +121,13 @@ fn check_certificate(solution: &Solution) -> Result<(), TestCaseError> {
 }
 
 fn crane() -> impl Strategy<Value = Problem> {
-    (-3.0..3.0f64, -2.0..2.0f64, -2.0..2.0f64, any::<bool>()).prop_map(|(log_d, log_a, log_w, forward)| {
-        let (a, omega) = (10f64.powf(log_a), 10f64.powf(log_w));
-        let x = 10f64.powf(log_d) * a / (omega * omega) * if forward { 1.0 } else { -1.0 };
-        Problem::with_omega(x, a, omega).expect("valid")
-    })
+    (-3.0..3.0f64, -2.0..2.0f64, -2.0..2.0f64, any::<bool>()).prop_map(
+        |(log_d, log_a, log_w, forward)| {
+            let (a, omega) = (10f64.powf(log_a), 10f64.powf(log_w));
+            let x = 10f64.powf(log_d) * a / (omega * omega) * if forward { 1.0 } else { -1.0 };
+            Problem::with_omega(x, a, omega).expect("valid")
+        },
+    )
 }
 
 proptest! {

@@ -14,8 +14,11 @@ pub mod docs;
 pub mod embed;
 pub mod error;
 // /field (issue 9)
+pub mod columns;
+pub mod crane;
 pub mod field;
 pub mod jerk;
+pub mod oscillator;
 mod panic;
 pub mod params;
 pub mod ratelimit;
@@ -94,7 +97,9 @@ impl Default for Config {
     ),
     tags(
         (name = "solver", description = "The exact time-optimal solution"),
-        (name = "jerk", description = "Jerk-limited time-optimal motion (the triple integrator)")
+        (name = "jerk", description = "Jerk-limited time-optimal motion (the triple integrator)"),
+        (name = "oscillator", description = "The harmonic oscillator x'' + ω²x = u: more switches the farther from rest"),
+        (name = "crane", description = "The swing-free crane: a trolley with a pendulum load, moved from rest to rest with no sway")
     )
 )]
 struct ApiDoc;
@@ -107,6 +112,8 @@ fn api() -> (Router, utoipa::openapi::OpenApi) {
         .merge(embed::router())
         .merge(simulate::router())
         .merge(jerk::router())
+        .merge(oscillator::router())
+        .merge(crane::router())
         // /field (issue 9)
         .merge(field::router())
         // /compare (issue 9)

@@ -779,8 +779,123 @@ pub static COMPARE: Operation = Operation {
 
 // ---- end of /compare.
 
+// ---- The harmonic oscillator (/oscillator/solve, /oscillator/trajectory) and the
+// swing-free crane (/crane/solve, /crane/trajectory). Bounds in [1e-12, 1e12] as above.
+
+pub static OSC_X0: Spec = Spec::number("x0", -STATE_LIMIT, STATE_LIMIT)
+    .required()
+    .unit("m")
+    .describe("Initial position x0 (m). A start needing more than 100000 switches is refused (422 naming x0, with the count).")
+    .example(5.0)
+    .slider(-20.0, 20.0, 0.1);
+pub static OSC_V0: Spec = Spec::number("v0", -STATE_LIMIT, STATE_LIMIT)
+    .required()
+    .unit("m/s")
+    .describe("Initial velocity v0 (m/s).")
+    .example(0.0)
+    .slider(-20.0, 20.0, 0.1);
+pub static OMEGA: Spec = Spec::number("omega", BOUND_MIN, STATE_LIMIT)
+    .required()
+    .unit("rad/s")
+    .describe("Natural frequency ω (rad/s), > 0: the system is x'' + ω²·x = u.")
+    .example(1.0)
+    .slider(0.1, 5.0, 0.05);
+pub static OSC_U_MAX: Spec = Spec::number("u_max", BOUND_MIN, STATE_LIMIT)
+    .required()
+    .unit("m/s²")
+    .describe("Control bound u_max (m/s²), > 0: |u| ≤ u_max.")
+    .example(1.0)
+    .slider(0.1, 10.0, 0.1);
+pub static OSC_CURVE: Spec = Spec::of("curve", Kind::Flag)
+    .default(Default::Flag(false))
+    .describe("Add the switching curve: its semicircles in the (x, v/ω) plane, far enough to cover the start.");
+pub static OSC_SAMPLES: Spec = Spec {
+    description: "Number of evenly spaced samples over [0, t_final]; every switch instant is added exactly when it is not one of them.",
+    ..SAMPLES
+};
+pub static OSC_FORMAT: Spec = Spec {
+    description: "json, or csv (header t,x,v,u, one row per sample).",
+    ..FORMAT
+};
+
+const OSC_PROBLEM: [&Spec; 4] = [&OSC_X0, &OSC_V0, &OMEGA, &OSC_U_MAX];
+
+pub static OSC_SOLVE: Operation = Operation {
+    name: "oscillator/solve",
+    params: &[
+        OSC_PROBLEM[0],
+        OSC_PROBLEM[1],
+        OSC_PROBLEM[2],
+        OSC_PROBLEM[3],
+        &OSC_CURVE,
+    ],
+};
+
+pub static OSC_TRAJECTORY: Operation = Operation {
+    name: "oscillator/trajectory",
+    params: &[
+        OSC_PROBLEM[0],
+        OSC_PROBLEM[1],
+        OSC_PROBLEM[2],
+        OSC_PROBLEM[3],
+        &OSC_SAMPLES,
+        &OSC_FORMAT,
+    ],
+};
+
+pub static CRANE_X_TARGET: Spec = Spec::number("x_target", -STATE_LIMIT, STATE_LIMIT)
+    .required()
+    .unit("m")
+    .describe("The distance to move the trolley (m), not 0: from rest at 0 to rest at x_target, with no sway left.")
+    .example(10.0)
+    .slider(-30.0, 30.0, 0.5);
+pub static CRANE_A_MAX: Spec = Spec::number("a_max", BOUND_MIN, STATE_LIMIT)
+    .required()
+    .unit("m/s²")
+    .describe("The trolley's acceleration bound a_max (m/s²), > 0.")
+    .example(1.0)
+    .slider(0.1, 5.0, 0.1);
+pub static LENGTH: Spec = Spec::number("length", BOUND_MIN, STATE_LIMIT)
+    .absent("omega is given instead; exactly one of length and omega is required")
+    .unit("m")
+    .describe("The rope length L (m), > 0: the pendulum's frequency is ω = √(g/L), g = 9.80665 m/s². Give length or omega, not both. With length the trajectory adds theta = q/L.")
+    .slider(0.5, 30.0, 0.5);
+pub static CRANE_OMEGA: Spec = Spec::number("omega", BOUND_MIN, STATE_LIMIT)
+    .absent("length is given instead; exactly one of length and omega is required")
+    .unit("rad/s")
+    .describe("The pendulum's frequency ω (rad/s), > 0. Give length or omega, not both.");
+pub static CRANE_SAMPLES: Spec = Spec {
+    description: "Number of evenly spaced samples over [0, t_final]; every switch instant is added exactly when it is not one of them.",
+    ..SAMPLES
+};
+pub static CRANE_FORMAT: Spec = Spec {
+    description: "json, or csv (header t,p,v,q,w,u, and theta when length is given; one row per sample).",
+    ..FORMAT
+};
+
+const CRANE_PROBLEM: [&Spec; 4] = [&CRANE_X_TARGET, &CRANE_A_MAX, &LENGTH, &CRANE_OMEGA];
+
+pub static CRANE_SOLVE: Operation = Operation {
+    name: "crane/solve",
+    params: &CRANE_PROBLEM,
+};
+
+pub static CRANE_TRAJECTORY: Operation = Operation {
+    name: "crane/trajectory",
+    params: &[
+        CRANE_PROBLEM[0],
+        CRANE_PROBLEM[1],
+        CRANE_PROBLEM[2],
+        CRANE_PROBLEM[3],
+        &CRANE_SAMPLES,
+        &CRANE_FORMAT,
+    ],
+};
+
+// ---- end of the oscillator and the crane.
+
 /// Every operation the page may call.
-pub static OPERATIONS: [&Operation; 7] = [
+pub static OPERATIONS: [&Operation; 11] = [
     &SOLVE,
     &TRAJECTORY,
     &SIMULATE,
@@ -788,6 +903,10 @@ pub static OPERATIONS: [&Operation; 7] = [
     &JERK_TRAJECTORY,
     &FIELD,
     &COMPARE,
+    &OSC_SOLVE,
+    &OSC_TRAJECTORY,
+    &CRANE_SOLVE,
+    &CRANE_TRAJECTORY,
 ];
 
 /// The ES module served at `/js/spec.js`: `export const OPERATIONS = {solve: {x0:

@@ -3,11 +3,13 @@
 mod batch;
 mod caching;
 mod compare;
+mod crane;
 mod embed;
 mod errors;
 mod field;
 mod helpers;
 mod jerk;
+mod oscillator;
 mod service;
 mod solve;
 mod trajectory;

@@ -1,0 +1,361 @@
+//! `/crane/solve` and `/crane/trajectory`: the time-optimal swing-free move of a crane's
+//! trolley with a pendulum load, beside the plain bang-bang move and the ZV-shaped one.
+
+use super::columns::{csv_bytes, csv_response};
+use super::error::{ApiError, ProblemBody, ProblemKind};
+use super::params::{FromJson, FromParams, FromQuery, Params};
+use super::solve::{documented_by_spec, json_response};
+use super::spec::{self, Operation};
+use crate::control::crane::{self, Arc, Problem, Solution};
+use axum::response::Response;
+use serde::Serialize;
+use std::borrow::Cow;
+use utoipa::openapi::path::{Parameter, ParameterIn};
+use utoipa::openapi::{RefOr, schema::Schema};
+use utoipa::{IntoParams, PartialSchema, ToSchema};
+use utoipa_axum::router::OpenApiRouter;
+use utoipa_axum::routes;
+
+pub fn router() -> OpenApiRouter {
+    OpenApiRouter::new()
+        .routes(routes!(crane_solve_get, crane_solve_post))
+        .routes(routes!(crane_trajectory_get, crane_trajectory_post))
+}
+
+/// Reads the crane's parameters: exactly one of `length` and `omega`.
+fn problem_params(params: &mut Params) -> Result<Problem, ApiError> {
+    let x_target = params.number(&spec::CRANE_X_TARGET)?;
+    let a_max = params.number(&spec::CRANE_A_MAX)?;
+    let length = params.optional_number(&spec::LENGTH)?;
+    let omega = params.optional_number(&spec::CRANE_OMEGA)?;
+    let problem = match (length, omega) {
+        (Some(length), None) => Problem::with_length(x_target, a_max, length),
+        (None, Some(omega)) => Problem::with_omega(x_target, a_max, omega),
+        (Some(_), Some(_)) => {
+            return Err(ApiError::parameter(
+                ProblemKind::OutOfRange,
+                spec::LENGTH.name,
+                "give one of length and omega, not both: omega = sqrt(9.80665/length)",
+            ));
+        }
+        (None, None) => {
+            return Err(ApiError::parameter(
+                ProblemKind::MissingParameter,
+                spec::LENGTH.name,
+                "one of length (the rope length, m) and omega (the pendulum frequency, rad/s) is required",
+            ));
+        }
+    };
+    problem.map_err(|err| {
+        ApiError::parameter(ProblemKind::OutOfRange, err.field().name(), err.to_string())
+    })
+}
+
+fn solved(problem: &Problem) -> Result<Solution, ApiError> {
+    crane::solve(problem)
+        .map_err(|err| ApiError::new(ProblemKind::Unrepresentable, err.to_string()))
+}
+
+/// The parameters of `/crane/solve`.
+#[derive(Debug, Clone, Copy)]
+pub struct CraneSolveRequest {
+    pub problem: Problem,
+}
+
+impl FromParams for CraneSolveRequest {
+    const OPERATION: &'static Operation = &spec::CRANE_SOLVE;
+    fn from_params(params: &mut Params) -> Result<CraneSolveRequest, ApiError> {
+        Ok(CraneSolveRequest {
+            problem: problem_params(params)?,
+        })
+    }
+}
+documented_by_spec!(CraneSolveRequest, "CraneSolveRequest");
+
+/// The parameters of `/crane/trajectory`: the problem and how to sample it.
+#[derive(Debug, Clone, Copy)]
+pub struct CraneTrajectoryRequest {
+    pub problem: Problem,
+    pub samples: usize,
+    pub csv: bool,
+}
+
+impl FromParams for CraneTrajectoryRequest {
+    const OPERATION: &'static Operation = &spec::CRANE_TRAJECTORY;
+    fn from_params(params: &mut Params) -> Result<CraneTrajectoryRequest, ApiError> {
+        let problem = problem_params(params)?;
+        let samples = params
+            .optional_count(&spec::CRANE_SAMPLES)?
+            .unwrap_or_else(|| spec::count_default(&spec::CRANE_SAMPLES));
+        let format = params
+            .optional_choice(&spec::CRANE_FORMAT)?
+            .unwrap_or_else(|| spec::choice_default(&spec::CRANE_FORMAT));
+        Ok(CraneTrajectoryRequest {
+            problem,
+            samples: usize::try_from(samples).unwrap_or(usize::MAX),
+            csv: format == "csv",
+        })
+    }
+}
+documented_by_spec!(CraneTrajectoryRequest, "CraneTrajectoryRequest");
+
+/// One piece under constant trolley acceleration u: with τ = t − t_start,
+/// p = p_start + v_start·τ + u·τ²/2, and the load's offset q (w = q′) turns about
+/// −u/ω²: q = −u/ω² + (q_start + u/ω²)·cos ωτ + (w_start/ω)·sin ωτ.
+#[derive(Debug, Serialize, ToSchema)]
+pub struct CraneArcBody {
+    /// The trolley's acceleration on this arc: ±a_max.
+    u: f64,
+    t_start: f64,
+    t_end: f64,
+    p_start: f64,
+    v_start: f64,
+    q_start: f64,
+    w_start: f64,
+    p_end: f64,
+    v_end: f64,
+    q_end: f64,
+    w_end: f64,
+}
+
+impl From<&Arc> for CraneArcBody {
+    fn from(arc: &Arc) -> CraneArcBody {
+        CraneArcBody {
+            u: arc.u,
+            t_start: arc.t_start,
+            t_end: arc.t_end,
+            p_start: arc.start.p,
+            v_start: arc.start.v,
+            q_start: arc.start.q,
+            w_start: arc.start.w,
+            p_end: arc.end.p,
+            v_end: arc.end.v,
+            q_end: arc.end.q,
+            w_end: arc.end.w,
+        }
+    }
+}
+
+/// The plain bang-bang move, which ignores the load.
+#[derive(Debug, Serialize, ToSchema)]
+pub struct BangBangBody {
+    /// 2·√(|x_target|/a_max) (s).
+    t_final: f64,
+    /// The amplitude of the sway q left after it (m): 4·(a_max/ω²)·sin²(ω·t_final/4).
+    residual_sway: f64,
+}
+
+/// The plain move passed through a zero-vibration input shaper.
+#[derive(Debug, Serialize, ToSchema)]
+pub struct ZvShapedBody {
+    /// The plain move's time plus half a sway period, π/ω (s).
+    t_final: f64,
+}
+
+/// The time-optimal swing-free move: the inputs echoed, the arcs, what is read off
+/// them, and the two moves it lies between.
+#[derive(Debug, Serialize, ToSchema)]
+#[schema(as = CraneSolution)]
+pub struct CraneSolutionBody {
+    x_target: f64,
+    a_max: f64,
+    /// The pendulum's frequency (rad/s), given or √(g/length).
+    omega: f64,
+    /// The rope length (m); null when omega was given.
+    #[schema(required = true)]
+    length: Option<f64>,
+    /// Least time to rest at x_target with no sway (s).
+    t_final: f64,
+    /// 3, or 1 where the plain bang-bang move leaves no sway.
+    #[schema(minimum = 1, maximum = 3)]
+    switches: usize,
+    /// Every switch instant (s), ascending, symmetric about t_final/2.
+    switch_times: Vec<f64>,
+    /// Arcs of the trolley's acceleration ±a_max, contiguous from 0 to t_final.
+    arcs: Vec<CraneArcBody>,
+    bang_bang: BangBangBody,
+    zv_shaped: ZvShapedBody,
+    /// Where t_final lies between the plain and the shaped move, with the numbers.
+    summary: String,
+}
+
+impl From<&Solution> for CraneSolutionBody {
+    fn from(solution: &Solution) -> CraneSolutionBody {
+        let problem = solution.problem();
+        let plain = solution.bang_bang();
+        let shaped = solution.zv_shaped_time();
+        let t_final = solution.t_final();
+        let summary = format!(
+            "The swing-free move takes {t_final:.4} s: {:.1}% longer than the plain bang-bang move \
+             ({:.4} s, which leaves {:.4} m of sway) and {:.1}% shorter than the ZV-shaped move ({shaped:.4} s).",
+            100.0 * (t_final / plain.t_final - 1.0),
+            plain.t_final,
+            plain.residual_sway,
+            100.0 * (1.0 - t_final / shaped),
+        );
+        CraneSolutionBody {
+            x_target: problem.x_target(),
+            a_max: problem.a_max(),
+            omega: problem.omega(),
+            length: problem.length(),
+            t_final,
+            switches: solution.switches(),
+            switch_times: solution.switch_times().collect(),
+            arcs: solution.arcs().iter().map(CraneArcBody::from).collect(),
+            bang_bang: BangBangBody {
+                t_final: plain.t_final,
+                residual_sway: plain.residual_sway,
+            },
+            zv_shaped: ZvShapedBody { t_final: shaped },
+            summary,
+        }
+    }
+}
+
+/// A sampled crane move: columnar arrays of equal length and the solution.
+#[derive(Debug, Serialize, ToSchema)]
+#[schema(as = CraneTrajectory)]
+pub struct CraneTrajectoryBody<'a> {
+    solution: CraneSolutionBody,
+    /// Times (s), from 0 to t_final, ascending, every switch instant included.
+    t: &'a [f64],
+    /// The trolley's position (m).
+    p: &'a [f64],
+    /// The trolley's velocity (m/s).
+    v: &'a [f64],
+    /// The load's horizontal offset from below the trolley, q = L·θ (m).
+    q: &'a [f64],
+    /// Its rate q′ (m/s).
+    w: &'a [f64],
+    /// The trolley's acceleration applied from each time on (m/s²); 0 at t_final.
+    u: &'a [f64],
+    /// The rope's angle θ = q/L (rad), only when length is given.
+    #[serde(skip_serializing_if = "<[f64]>::is_empty")]
+    theta: &'a [f64],
+}
+
+fn solve_answer(request: &CraneSolveRequest) -> Result<Response, ApiError> {
+    Ok(json_response(&CraneSolutionBody::from(&solved(
+        &request.problem,
+    )?)))
+}
+
+fn trajectory_answer(request: &CraneTrajectoryRequest) -> Result<Response, ApiError> {
+    let solution = solved(&request.problem)?;
+    let s = solution.sample(request.samples);
+    if request.csv {
+        let bytes = if s.theta.is_empty() {
+            let columns: [&[f64]; 6] = [&s.t, &s.p, &s.v, &s.q, &s.w, &s.u];
+            csv_bytes("t,p,v,q,w,u", &columns)
+        } else {
+            let columns: [&[f64]; 7] = [&s.t, &s.p, &s.v, &s.q, &s.w, &s.u, &s.theta];
+            csv_bytes("t,p,v,q,w,u,theta", &columns)
+        };
+        return Ok(csv_response(bytes, "crane-trajectory.csv"));
+    }
+    Ok(json_response(&CraneTrajectoryBody {
+        solution: CraneSolutionBody::from(&solution),
+        t: &s.t,
+        p: &s.p,
+        v: &s.v,
+        q: &s.q,
+        w: &s.w,
+        u: &s.u,
+        theta: &s.theta,
+    }))
+}
+
+/// Swing-free crane move by query string.
+///
+/// The least-time move of a trolley (p'' = u, |u| ≤ a_max) carrying a pendulum load
+/// (q'' + ω²·q = −u) from rest to rest at x_target with no sway left: three switches
+/// (one where the plain move leaves no sway), with the plain bang-bang move and the
+/// ZV-shaped move beside it.
+#[utoipa::path(
+    get,
+    path = "/crane/solve",
+    tag = "crane",
+    params(CraneSolveRequest),
+    responses(
+        (status = 200, description = "The solution", body = CraneSolutionBody),
+        (status = 400, description = "Malformed query, duplicate or unknown parameter", body = ProblemBody, content_type = "application/problem+json"),
+        (status = 422, description = "Missing, mistyped or out-of-range parameter (x_target 0; both or neither of length and omega)", body = ProblemBody, content_type = "application/problem+json"),
+    )
+)]
+pub async fn crane_solve_get(
+    FromQuery(request): FromQuery<CraneSolveRequest>,
+) -> Result<Response, ApiError> {
+    solve_answer(&request)
+}
+
+/// Swing-free crane move by JSON body.
+///
+/// Same parameters and rules as the GET form, as one JSON object.
+#[utoipa::path(
+    post,
+    path = "/crane/solve",
+    tag = "crane",
+    request_body(content = CraneSolveRequest, content_type = "application/json"),
+    responses(
+        (status = 200, description = "The solution", body = CraneSolutionBody),
+        (status = 400, description = "Malformed JSON, duplicate or unknown parameter", body = ProblemBody, content_type = "application/problem+json"),
+        (status = 413, description = "Body larger than 16 KiB", body = ProblemBody, content_type = "application/problem+json"),
+        (status = 415, description = "Body not sent as application/json", body = ProblemBody, content_type = "application/problem+json"),
+        (status = 422, description = "Missing, mistyped or out-of-range parameter (x_target 0; both or neither of length and omega)", body = ProblemBody, content_type = "application/problem+json"),
+    )
+)]
+pub async fn crane_solve_post(
+    FromJson(request): FromJson<CraneSolveRequest>,
+) -> Result<Response, ApiError> {
+    solve_answer(&request)
+}
+
+/// Swing-free crane trajectory by query string.
+///
+/// Samples of p, v, q, w and u (and theta = q/L when length is given) over
+/// [0, t_final], every switch instant included, and the solution; or CSV with
+/// `format=csv`.
+#[utoipa::path(
+    get,
+    path = "/crane/trajectory",
+    tag = "crane",
+    params(CraneTrajectoryRequest),
+    responses(
+        (status = 200, description = "The sampled move", content(
+            (CraneTrajectoryBody = "application/json"),
+            (String = "text/csv", example = "t,p,v,q,w,u\n0,0,0,0,0,1\n")
+        )),
+        (status = 400, description = "Malformed query, duplicate or unknown parameter", body = ProblemBody, content_type = "application/problem+json"),
+        (status = 422, description = "Missing, mistyped or out-of-range parameter (x_target 0; both or neither of length and omega)", body = ProblemBody, content_type = "application/problem+json"),
+    )
+)]
+pub async fn crane_trajectory_get(
+    FromQuery(request): FromQuery<CraneTrajectoryRequest>,
+) -> Result<Response, ApiError> {
+    trajectory_answer(&request)
+}
+
+/// Swing-free crane trajectory by JSON body.
+///
+/// Same parameters and rules as the GET form, as one JSON object.
+#[utoipa::path(
+    post,
+    path = "/crane/trajectory",
+    tag = "crane",
+    request_body(content = CraneTrajectoryRequest, content_type = "application/json"),
+    responses(
+        (status = 200, description = "The sampled move", content(
+            (CraneTrajectoryBody = "application/json"),
+            (String = "text/csv", example = "t,p,v,q,w,u\n0,0,0,0,0,1\n")
+        )),
+        (status = 400, description = "Malformed JSON, duplicate or unknown parameter", body = ProblemBody, content_type = "application/problem+json"),
+        (status = 413, description = "Body larger than 16 KiB", body = ProblemBody, content_type = "application/problem+json"),
+        (status = 415, description = "Body not sent as application/json", body = ProblemBody, content_type = "application/problem+json"),
+        (status = 422, description = "Missing, mistyped or out-of-range parameter (x_target 0; both or neither of length and omega)", body = ProblemBody, content_type = "application/problem+json"),
+    )
+)]
+pub async fn crane_trajectory_post(
+    FromJson(request): FromJson<CraneTrajectoryRequest>,
+) -> Result<Response, ApiError> {
+    trajectory_answer(&request)
+}

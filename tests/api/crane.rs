@@ -1,0 +1,202 @@
+//! `/crane/solve` and `/crane/trajectory`: the answers with the plain and shaped moves
+//! beside them, theta with a rope length, CSV, and the errors.
+
+use crate::helpers::{expect_problem, number, spawn_app};
+use serde_json::Value;
+use std::f64::consts::PI;
+
+fn column(body: &Value, name: &str) -> Vec<f64> {
+    body[name]
+        .as_array()
+        .unwrap_or_else(|| panic!("{name} is an array"))
+        .iter()
+        .map(number)
+        .collect()
+}
+
+#[tokio::test]
+async fn a_move_has_three_switches_between_the_plain_and_the_shaped_times() {
+    let app = spawn_app().await;
+    let by_get = app
+        .get_json("/crane/solve?x_target=10&a_max=1&length=9.80665")
+        .await;
+    let response = app
+        .post_json(
+            "/crane/solve",
+            r#"{"x_target": 10, "a_max": 1, "length": 9.80665}"#,
+        )
+        .await;
+    assert_eq!(response.status(), 200);
+    let by_post: Value = response.json().await.unwrap();
+    assert_eq!(by_get, by_post);
+    assert_eq!(by_get["omega"], 1.0);
+    assert_eq!(by_get["length"], 9.80665);
+    assert_eq!(by_get["switches"], 3);
+    let t = number(&by_get["t_final"]);
+    let plain = number(&by_get["bang_bang"]["t_final"]);
+    let shaped = number(&by_get["zv_shaped"]["t_final"]);
+    assert!((plain - 2.0 * 10f64.sqrt()).abs() < 1e-14);
+    assert!((shaped - plain - PI).abs() < 1e-14);
+    assert!(plain < t && t < shaped, "{plain} < {t} < {shaped}");
+    // 4·(a/ω²)·sin²(ω·√(d/a)/2), the plain move's sway.
+    let sway = 4.0 * (10f64.sqrt() / 2.0).sin().powi(2);
+    assert!((number(&by_get["bang_bang"]["residual_sway"]) - sway).abs() < 1e-13);
+    let summary = by_get["summary"].as_str().unwrap();
+    assert!(summary.contains("longer than the plain") && summary.contains("shorter than the ZV"));
+    let arcs = by_get["arcs"].as_array().unwrap();
+    assert_eq!(arcs.len(), 4);
+    let last = &arcs[3];
+    assert_eq!(
+        [
+            &last["p_end"],
+            &last["v_end"],
+            &last["q_end"],
+            &last["w_end"]
+        ],
+        [
+            &Value::from(10.0),
+            &Value::from(0.0),
+            &Value::from(0.0),
+            &Value::from(0.0)
+        ]
+    );
+    // Antisymmetric about T/2.
+    let switches = column(&by_get, "switch_times");
+    assert!((switches[1] - t / 2.0).abs() < 1e-13);
+    assert!((switches[0] + switches[2] - t).abs() < 1e-13);
+}
+
+#[tokio::test]
+async fn where_the_plain_move_leaves_no_sway_there_is_one_switch() {
+    let app = spawn_app().await;
+    // ω = 2π/√(d/a) for d = a = 1: omega = 2π.
+    let body = app
+        .get_json(&format!(
+            "/crane/solve?x_target=-1&a_max=1&omega={}",
+            2.0 * PI
+        ))
+        .await;
+    assert_eq!(body["switches"], 1);
+    assert!(body["length"].is_null());
+    assert!(number(&body["bang_bang"]["residual_sway"]) < 1e-14);
+    assert_eq!(body["arcs"][0]["u"], -1.0);
+}
+
+#[tokio::test]
+async fn the_trajectory_has_theta_with_a_length_and_every_switch() {
+    let app = spawn_app().await;
+    let body = app
+        .get_json("/crane/trajectory?x_target=5&a_max=2&length=3&samples=40")
+        .await;
+    let t = column(&body, "t");
+    let q = column(&body, "q");
+    let theta = column(&body, "theta");
+    for name in ["p", "v", "w", "u"] {
+        assert_eq!(column(&body, name).len(), t.len());
+    }
+    assert!(t.windows(2).all(|w| w[0] < w[1]));
+    for switch in body["solution"]["switch_times"].as_array().unwrap() {
+        assert!(t.contains(&number(switch)));
+    }
+    for (theta, q) in theta.iter().zip(&q) {
+        assert_eq!(*theta, q / 3.0);
+    }
+    let by_omega = app
+        .get_json("/crane/trajectory?x_target=5&a_max=2&omega=1.5&samples=10")
+        .await;
+    assert!(by_omega.get("theta").is_none());
+}
+
+#[tokio::test]
+async fn trajectory_csv_has_the_header_t_p_v_q_w_u_and_theta_with_a_length() {
+    let app = spawn_app().await;
+    let response = app
+        .get("/crane/trajectory?x_target=5&a_max=2&omega=1.5&samples=4&format=csv")
+        .await;
+    assert_eq!(response.status(), 200);
+    assert!(
+        response.headers()["content-type"]
+            .to_str()
+            .unwrap()
+            .starts_with("text/csv")
+    );
+    let text = response.text().await.unwrap();
+    let mut lines = text.lines();
+    assert_eq!(lines.next(), Some("t,p,v,q,w,u"));
+    let first: Vec<f64> = lines
+        .next()
+        .unwrap()
+        .split(',')
+        .map(|c| c.parse().unwrap())
+        .collect();
+    assert_eq!(first, vec![0.0, 0.0, 0.0, 0.0, 0.0, 2.0]);
+    let text = app
+        .get("/crane/trajectory?x_target=5&a_max=2&length=3&samples=4&format=csv")
+        .await
+        .text()
+        .await
+        .unwrap();
+    assert_eq!(text.lines().next(), Some("t,p,v,q,w,u,theta"));
+    let last: Vec<f64> = text
+        .lines()
+        .last()
+        .unwrap()
+        .split(',')
+        .map(|c| c.parse().unwrap())
+        .collect();
+    assert_eq!(last[1..], [5.0, 0.0, 0.0, 0.0, 0.0, 0.0]);
+}
+
+#[tokio::test]
+async fn bad_input_gets_a_problem_naming_the_parameter() {
+    let app = spawn_app().await;
+    for (query, status, parameter) in [
+        ("/crane/solve?a_max=1&length=1", 422, "x_target"),
+        ("/crane/solve?x_target=0&a_max=1&length=1", 422, "x_target"),
+        (
+            "/crane/solve?x_target=NaN&a_max=1&length=1",
+            422,
+            "x_target",
+        ),
+        ("/crane/solve?x_target=1&length=1", 422, "a_max"),
+        ("/crane/solve?x_target=1&a_max=0&length=1", 422, "a_max"),
+        ("/crane/solve?x_target=1&a_max=1", 422, "length"),
+        (
+            "/crane/solve?x_target=1&a_max=1&length=1&omega=1",
+            422,
+            "length",
+        ),
+        ("/crane/solve?x_target=1&a_max=1&length=0", 422, "length"),
+        ("/crane/solve?x_target=1&a_max=1&length=-2", 422, "length"),
+        ("/crane/solve?x_target=1&a_max=1&omega=0", 422, "omega"),
+        (
+            "/crane/solve?x_target=1&a_max=1&omega=1&u_max=1",
+            400,
+            "u_max",
+        ),
+        (
+            "/crane/solve?x_target=1&a_max=1&omega=1&omega=2",
+            400,
+            "omega",
+        ),
+        (
+            "/crane/trajectory?x_target=1&a_max=1&omega=1&samples=0",
+            422,
+            "samples",
+        ),
+        (
+            "/crane/trajectory?x_target=1&a_max=1&omega=1&format=pdf",
+            422,
+            "format",
+        ),
+    ] {
+        expect_problem(app.get(query).await, status, Some(parameter)).await;
+    }
+    let response = app
+        .post_json(
+            "/crane/solve",
+            r#"{"x_target": 1, "a_max": 1, "length": "long"}"#,
+        )
+        .await;
+    expect_problem(response, 422, Some("length")).await;
+}

@@ -1,0 +1,206 @@
+//! `/oscillator/solve` and `/oscillator/trajectory`: the answers, the switching curve,
+//! the samples, CSV, caching, and the errors.
+
+use crate::helpers::{expect_problem, number, spawn_app};
+use serde_json::Value;
+use std::f64::consts::PI;
+
+fn column(body: &Value, name: &str) -> Vec<f64> {
+    body[name]
+        .as_array()
+        .unwrap_or_else(|| panic!("{name} is an array"))
+        .iter()
+        .map(number)
+        .collect()
+}
+
+#[tokio::test]
+async fn from_4_0_it_takes_a_full_period_with_one_switch_by_get_and_post() {
+    let app = spawn_app().await;
+    // By hand: half a turn about (1, 0) to (−2, 0), then the upper semicircle about
+    // (−1, 0) to the origin: 2π, one switch at π.
+    let by_get = app
+        .get_json("/oscillator/solve?x0=4&v0=0&omega=1&u_max=1")
+        .await;
+    let response = app
+        .post_json(
+            "/oscillator/solve",
+            r#"{"x0": 4, "v0": 0, "omega": 1, "u_max": 1}"#,
+        )
+        .await;
+    assert_eq!(response.status(), 200);
+    let by_post: Value = response.json().await.unwrap();
+    assert_eq!(by_get, by_post);
+    assert!((number(&by_get["t_final"]) - 2.0 * PI).abs() < 1e-14);
+    assert_eq!(by_get["switches"], 1);
+    assert!((number(&by_get["switch_times"][0]) - PI).abs() < 1e-14);
+    let arcs = by_get["arcs"].as_array().unwrap();
+    assert_eq!(arcs.len(), 2);
+    assert_eq!(arcs[0]["u"], 1.0);
+    assert_eq!(arcs[1]["u"], -1.0);
+    assert_eq!(
+        (arcs[1]["x_end"].clone(), arcs[1]["v_end"].clone()),
+        (0.0.into(), 0.0.into())
+    );
+    assert!(by_get.get("switching_curve").is_none());
+}
+
+#[tokio::test]
+async fn a_far_start_needs_many_switches_pi_over_omega_apart() {
+    let app = spawn_app().await;
+    let body = app
+        .get_json("/oscillator/solve?x0=30&v0=-5&omega=2&u_max=4&curve=true")
+        .await;
+    let switches = column(&body, "switch_times");
+    assert_eq!(body["switches"], switches.len());
+    // R = u_max/ω² = 1; the start is about 30.4 R from the origin: about 15 switches.
+    assert!((14..=16).contains(&switches.len()), "{}", switches.len());
+    for pair in switches.windows(2) {
+        assert!((pair[1] - pair[0] - PI / 2.0).abs() < 1e-12);
+    }
+    let curve = body["switching_curve"].as_array().unwrap();
+    let reach = curve
+        .iter()
+        .map(|arc| number(&arc["x_center"]).abs() + number(&arc["radius"]))
+        .fold(0.0, f64::max);
+    assert!(reach >= 30.0);
+    assert_eq!(curve[0]["radius"], 1.0);
+}
+
+#[tokio::test]
+async fn trajectory_samples_include_every_switch_and_reach_the_origin() {
+    let app = spawn_app().await;
+    let body = app
+        .get_json("/oscillator/trajectory?x0=7&v0=3&omega=1.5&u_max=2&samples=60")
+        .await;
+    let (t, x, v, u) = (
+        column(&body, "t"),
+        column(&body, "x"),
+        column(&body, "v"),
+        column(&body, "u"),
+    );
+    assert!(t.len() >= 60);
+    assert!([&x, &v, &u].iter().all(|c| c.len() == t.len()));
+    assert!(t.windows(2).all(|w| w[0] < w[1]));
+    for switch in body["solution"]["switch_times"].as_array().unwrap() {
+        assert!(t.contains(&number(switch)), "switch {switch} sampled");
+    }
+    assert_eq!(
+        (x[x.len() - 1], v[v.len() - 1], u[u.len() - 1]),
+        (0.0, 0.0, 0.0)
+    );
+    // Each sample follows from the one before under its control (the textbook solution).
+    let omega: f64 = 1.5;
+    for i in 1..t.len() {
+        let tau = t[i] - t[i - 1];
+        let c = u[i - 1] / (omega * omega);
+        let expected =
+            c + (x[i - 1] - c) * (omega * tau).cos() + v[i - 1] / omega * (omega * tau).sin();
+        assert!((x[i] - expected).abs() < 1e-9, "x at {}", t[i]);
+    }
+}
+
+#[tokio::test]
+async fn trajectory_csv_has_the_header_t_x_v_u() {
+    let app = spawn_app().await;
+    let response = app
+        .get("/oscillator/trajectory?x0=2&v0=0&omega=1&u_max=1&samples=3&format=csv")
+        .await;
+    assert_eq!(response.status(), 200);
+    assert!(
+        response.headers()["content-type"]
+            .to_str()
+            .unwrap()
+            .starts_with("text/csv")
+    );
+    assert!(
+        response.headers().get("etag").is_some(),
+        "a GET answer has an ETag"
+    );
+    let text = response.text().await.unwrap();
+    let mut lines = text.lines();
+    assert_eq!(lines.next(), Some("t,x,v,u"));
+    let rows: Vec<Vec<f64>> = lines
+        .map(|line| line.split(',').map(|cell| cell.parse().unwrap()).collect())
+        .collect();
+    assert_eq!(rows.len(), 3);
+    assert_eq!(rows[0], vec![0.0, 2.0, 0.0, 1.0]);
+    assert_eq!(rows[2][1..], [0.0, 0.0, 0.0]);
+}
+
+#[tokio::test]
+async fn bad_input_gets_a_problem_naming_the_parameter() {
+    let app = spawn_app().await;
+    for (query, status, parameter) in [
+        ("/oscillator/solve?x0=1&v0=0&omega=1", 422, "u_max"),
+        ("/oscillator/solve?x0=1&v0=0&u_max=1", 422, "omega"),
+        ("/oscillator/solve?v0=0&omega=1&u_max=1", 422, "x0"),
+        ("/oscillator/solve?x0=1&omega=1&u_max=1", 422, "v0"),
+        ("/oscillator/solve?x0=1&v0=0&omega=0&u_max=1", 422, "omega"),
+        ("/oscillator/solve?x0=1&v0=0&omega=-1&u_max=1", 422, "omega"),
+        ("/oscillator/solve?x0=1&v0=0&omega=1&u_max=0", 422, "u_max"),
+        ("/oscillator/solve?x0=NaN&v0=0&omega=1&u_max=1", 422, "x0"),
+        ("/oscillator/solve?x0=1&v0=inf&omega=1&u_max=1", 422, "v0"),
+        (
+            "/oscillator/solve?x0=1&v0=0&omega=1&u_max=1&curve=maybe",
+            422,
+            "curve",
+        ),
+        (
+            "/oscillator/solve?x0=1&v0=0&omega=1&u_max=1&j_max=1",
+            400,
+            "j_max",
+        ),
+        (
+            "/oscillator/solve?x0=1&x0=2&v0=0&omega=1&u_max=1",
+            400,
+            "x0",
+        ),
+        (
+            "/oscillator/trajectory?x0=1&v0=0&omega=1&u_max=1&samples=1",
+            422,
+            "samples",
+        ),
+        (
+            "/oscillator/trajectory?x0=1&v0=0&omega=1&u_max=1&format=xml",
+            422,
+            "format",
+        ),
+        (
+            "/oscillator/trajectory?x0=1&v0=0&omega=1&u_max=1&curve=true",
+            400,
+            "curve",
+        ),
+    ] {
+        expect_problem(app.get(query).await, status, Some(parameter)).await;
+    }
+    let response = app
+        .post_json(
+            "/oscillator/solve",
+            r#"{"x0": 1, "v0": 0, "omega": "fast", "u_max": 1}"#,
+        )
+        .await;
+    expect_problem(response, 422, Some("omega")).await;
+}
+
+#[tokio::test]
+async fn a_start_needing_more_than_100000_switches_is_refused_with_the_count() {
+    let app = spawn_app().await;
+    // About one switch per 2·u_max/ω² = 2 of distance.
+    let body = expect_problem(
+        app.get("/oscillator/solve?x0=1e6&v0=0&omega=1&u_max=1")
+            .await,
+        422,
+        Some("x0"),
+    )
+    .await;
+    let detail = body["detail"].as_str().unwrap();
+    assert!(
+        detail.contains("v0") && detail.contains("499999"),
+        "{detail}"
+    );
+    let ok = app
+        .get("/oscillator/solve?x0=1e5&v0=0&omega=1&u_max=1")
+        .await;
+    assert_eq!(ok.status(), 200);
+}
