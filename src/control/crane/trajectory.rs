@@ -2,7 +2,7 @@
 //! switch instant included exactly.
 
 use super::solve::{Arc, CraneState, Solution};
-use crate::control::sampler;
+use crate::control::numeric::sampler;
 
 /// The state and the trolley's acceleration applied from that instant on.
 #[derive(Debug, Clone, Copy, PartialEq)]

@@ -59,7 +59,7 @@
 //! rounding units of the path's radius.
 
 use super::problem::Problem;
-use crate::control::dd::Dd;
+use crate::control::numeric::dd::Dd;
 use std::f64::consts::PI;
 use std::fmt;
 

@@ -2,7 +2,7 @@
 //! with every switch instant included exactly.
 
 use super::solve::{Arc, Solution};
-use crate::control::sampler;
+use crate::control::numeric::sampler;
 
 /// The state and the control applied from that instant on.
 #[derive(Debug, Clone, Copy, PartialEq)]

@@ -1,18 +1,15 @@
 //! `/oscillator/solve` and `/oscillator/trajectory`: the harmonic oscillator
 //! x'' + ω²·x = u, its exact time-optimal solution and its samples for charts.
 
-use super::columns::{csv_bytes, csv_response};
-use super::error::{ApiError, ProblemBody, ProblemKind};
-use super::params::{FromJson, FromParams, FromQuery, Params};
-use super::solve::{documented_by_spec, json_response};
-use super::spec::{self, Operation};
 use crate::control::oscillator::{self, Arc, Problem, Solution, SolveError, SwitchingArc};
+use crate::http::contract::columns::{csv_bytes, csv_response};
+use crate::http::contract::error::{ApiError, ProblemBody, ProblemKind};
+use crate::http::contract::params::{FromJson, FromParams, FromQuery, Params};
+use crate::http::contract::response::{documented_by_spec, json_response};
+use crate::http::contract::spec::{self, Operation};
 use axum::response::Response;
 use serde::Serialize;
-use std::borrow::Cow;
-use utoipa::openapi::path::{Parameter, ParameterIn};
-use utoipa::openapi::{RefOr, schema::Schema};
-use utoipa::{IntoParams, PartialSchema, ToSchema};
+use utoipa::ToSchema;
 use utoipa_axum::router::OpenApiRouter;
 use utoipa_axum::routes;
 

@@ -1,18 +1,15 @@
 //! `/crane/solve` and `/crane/trajectory`: the time-optimal swing-free move of a crane's
 //! trolley with a pendulum load, beside the plain bang-bang move and the ZV-shaped one.
 
-use super::columns::{csv_bytes, csv_response};
-use super::error::{ApiError, ProblemBody, ProblemKind};
-use super::params::{FromJson, FromParams, FromQuery, Params};
-use super::solve::{documented_by_spec, json_response};
-use super::spec::{self, Operation};
 use crate::control::crane::{self, Arc, Problem, Solution};
+use crate::http::contract::columns::{csv_bytes, csv_response};
+use crate::http::contract::error::{ApiError, ProblemBody, ProblemKind};
+use crate::http::contract::params::{FromJson, FromParams, FromQuery, Params};
+use crate::http::contract::response::{documented_by_spec, json_response};
+use crate::http::contract::spec::{self, Operation};
 use axum::response::Response;
 use serde::Serialize;
-use std::borrow::Cow;
-use utoipa::openapi::path::{Parameter, ParameterIn};
-use utoipa::openapi::{RefOr, schema::Schema};
-use utoipa::{IntoParams, PartialSchema, ToSchema};
+use utoipa::ToSchema;
 use utoipa_axum::router::OpenApiRouter;
 use utoipa_axum::routes;
 
