@@ -247,6 +247,396 @@ paths:
             application/problem+json:
               schema:
                 $ref: '#/components/schemas/Problem'
+  /crane/solve:
+    get:
+      tags:
+      - crane
+      summary: Swing-free crane move by query string.
+      description: |-
+        The least-time move of a trolley (p'' = u, |u| ≤ a_max) carrying a pendulum load
+        (q'' + ω²·q = −u) from rest to rest at x_target with no sway left: three switches
+        (one where the plain move leaves no sway), with the plain bang-bang move and the
+        ZV-shaped move beside it.
+      operationId: crane_solve_get
+      parameters:
+      - name: x_target
+        in: query
+        description: 'The distance to move the trolley (m), not 0: from rest at 0 to rest at x_target, with no sway left.'
+        required: true
+        schema:
+          type: number
+          format: double
+          maximum: 1000000000000
+          minimum: -1000000000000
+        example: 10.0
+      - name: a_max
+        in: query
+        description: The trolley's acceleration bound a_max (m/s²), > 0.
+        required: true
+        schema:
+          type: number
+          format: double
+          maximum: 1000000000000
+          minimum: 1.0e-12
+        example: 1.0
+      - name: length
+        in: query
+        description: 'The rope length L (m), > 0: the pendulum''s frequency is ω = √(g/L), g = 9.80665 m/s². Give length or omega, not both. With length the trajectory adds theta = q/L. Absent: omega is given instead; exactly one of length and omega is required.'
+        required: false
+        schema:
+          type: number
+          format: double
+          maximum: 1000000000000
+          minimum: 1.0e-12
+      - name: omega
+        in: query
+        description: 'The pendulum''s frequency ω (rad/s), > 0. Give length or omega, not both. Absent: length is given instead; exactly one of length and omega is required.'
+        required: false
+        schema:
+          type: number
+          format: double
+          maximum: 1000000000000
+          minimum: 1.0e-12
+      responses:
+        '200':
+          description: The solution
+          headers:
+            Cache-Control:
+              schema:
+                type: string
+              description: '`public, max-age=N`, N the server''s `--cache-max-age` (a day unless configured), or `no-cache` when that is 0'
+            ETag:
+              schema:
+                type: string
+              description: 'A strong tag of this answer: the XXH3-128 hash of its uncompressed body, in hex, quoted; with `-br` or `-gzip` inside the quotes when the body is so encoded. Send it back in `If-None-Match` to be answered 304 while the answer is unchanged.'
+          content:
+            application/json:
+              schema:
+                $ref: '#/components/schemas/CraneSolution'
+        '304':
+          description: 'Not Modified: `If-None-Match` lists this answer''s current ETag; no body'
+          headers:
+            Cache-Control:
+              schema:
+                type: string
+              description: '`public, max-age=N`, N the server''s `--cache-max-age` (a day unless configured), or `no-cache` when that is 0'
+            ETag:
+              schema:
+                type: string
+              description: 'A strong tag of this answer: the XXH3-128 hash of its uncompressed body, in hex, quoted; with `-br` or `-gzip` inside the quotes when the body is so encoded. Send it back in `If-None-Match` to be answered 304 while the answer is unchanged.'
+        '400':
+          description: Malformed query, duplicate or unknown parameter
+          content:
+            application/problem+json:
+              schema:
+                $ref: '#/components/schemas/Problem'
+        '422':
+          description: Missing, mistyped or out-of-range parameter (x_target 0; both or neither of length and omega)
+          content:
+            application/problem+json:
+              schema:
+                $ref: '#/components/schemas/Problem'
+        '429':
+          description: Too many requests from this client address; only when the server runs with --rate-limit
+          headers:
+            Retry-After:
+              schema:
+                type: integer
+                minimum: 1
+              description: Seconds to wait before retrying
+          content:
+            application/problem+json:
+              schema:
+                $ref: '#/components/schemas/Problem'
+        '503':
+          description: The server is at capacity or the request took too long; retry later
+          headers:
+            Retry-After:
+              schema:
+                type: integer
+                minimum: 1
+              description: Seconds to wait before retrying
+          content:
+            application/problem+json:
+              schema:
+                $ref: '#/components/schemas/Problem'
+    post:
+      tags:
+      - crane
+      summary: Swing-free crane move by JSON body.
+      description: Same parameters and rules as the GET form, as one JSON object.
+      operationId: crane_solve_post
+      requestBody:
+        content:
+          application/json:
+            schema:
+              $ref: '#/components/schemas/CraneSolveRequest'
+        required: true
+      responses:
+        '200':
+          description: The solution
+          content:
+            application/json:
+              schema:
+                $ref: '#/components/schemas/CraneSolution'
+        '400':
+          description: Malformed JSON, duplicate or unknown parameter
+          content:
+            application/problem+json:
+              schema:
+                $ref: '#/components/schemas/Problem'
+        '413':
+          description: Body larger than 16 KiB
+          content:
+            application/problem+json:
+              schema:
+                $ref: '#/components/schemas/Problem'
+        '415':
+          description: Body not sent as application/json
+          content:
+            application/problem+json:
+              schema:
+                $ref: '#/components/schemas/Problem'
+        '422':
+          description: Missing, mistyped or out-of-range parameter (x_target 0; both or neither of length and omega)
+          content:
+            application/problem+json:
+              schema:
+                $ref: '#/components/schemas/Problem'
+        '429':
+          description: Too many requests from this client address; only when the server runs with --rate-limit
+          headers:
+            Retry-After:
+              schema:
+                type: integer
+                minimum: 1
+              description: Seconds to wait before retrying
+          content:
+            application/problem+json:
+              schema:
+                $ref: '#/components/schemas/Problem'
+        '503':
+          description: The server is at capacity or the request took too long; retry later
+          headers:
+            Retry-After:
+              schema:
+                type: integer
+                minimum: 1
+              description: Seconds to wait before retrying
+          content:
+            application/problem+json:
+              schema:
+                $ref: '#/components/schemas/Problem'
+  /crane/trajectory:
+    get:
+      tags:
+      - crane
+      summary: Swing-free crane trajectory by query string.
+      description: |-
+        Samples of p, v, q, w and u (and theta = q/L when length is given) over
+        [0, t_final], every switch instant included, and the solution; or CSV with
+        `format=csv`.
+      operationId: crane_trajectory_get
+      parameters:
+      - name: x_target
+        in: query
+        description: 'The distance to move the trolley (m), not 0: from rest at 0 to rest at x_target, with no sway left.'
+        required: true
+        schema:
+          type: number
+          format: double
+          maximum: 1000000000000
+          minimum: -1000000000000
+        example: 10.0
+      - name: a_max
+        in: query
+        description: The trolley's acceleration bound a_max (m/s²), > 0.
+        required: true
+        schema:
+          type: number
+          format: double
+          maximum: 1000000000000
+          minimum: 1.0e-12
+        example: 1.0
+      - name: length
+        in: query
+        description: 'The rope length L (m), > 0: the pendulum''s frequency is ω = √(g/L), g = 9.80665 m/s². Give length or omega, not both. With length the trajectory adds theta = q/L. Absent: omega is given instead; exactly one of length and omega is required.'
+        required: false
+        schema:
+          type: number
+          format: double
+          maximum: 1000000000000
+          minimum: 1.0e-12
+      - name: omega
+        in: query
+        description: 'The pendulum''s frequency ω (rad/s), > 0. Give length or omega, not both. Absent: length is given instead; exactly one of length and omega is required.'
+        required: false
+        schema:
+          type: number
+          format: double
+          maximum: 1000000000000
+          minimum: 1.0e-12
+      - name: samples
+        in: query
+        description: Number of evenly spaced samples over [0, t_final]; every switch instant is added exactly when it is not one of them.
+        required: false
+        schema:
+          type: integer
+          default: 200
+          maximum: 10000
+          minimum: 2
+      - name: format
+        in: query
+        description: json, or csv (header t,p,v,q,w,u, and theta when length is given; one row per sample).
+        required: false
+        schema:
+          type: string
+          default: json
+          enum:
+          - json
+          - csv
+      responses:
+        '200':
+          description: The sampled move
+          headers:
+            Cache-Control:
+              schema:
+                type: string
+              description: '`public, max-age=N`, N the server''s `--cache-max-age` (a day unless configured), or `no-cache` when that is 0'
+            ETag:
+              schema:
+                type: string
+              description: 'A strong tag of this answer: the XXH3-128 hash of its uncompressed body, in hex, quoted; with `-br` or `-gzip` inside the quotes when the body is so encoded. Send it back in `If-None-Match` to be answered 304 while the answer is unchanged.'
+          content:
+            application/json:
+              schema:
+                $ref: '#/components/schemas/CraneTrajectory'
+            text/csv:
+              schema:
+                type: string
+              example: |
+                t,p,v,q,w,u
+                0,0,0,0,0,1
+        '304':
+          description: 'Not Modified: `If-None-Match` lists this answer''s current ETag; no body'
+          headers:
+            Cache-Control:
+              schema:
+                type: string
+              description: '`public, max-age=N`, N the server''s `--cache-max-age` (a day unless configured), or `no-cache` when that is 0'
+            ETag:
+              schema:
+                type: string
+              description: 'A strong tag of this answer: the XXH3-128 hash of its uncompressed body, in hex, quoted; with `-br` or `-gzip` inside the quotes when the body is so encoded. Send it back in `If-None-Match` to be answered 304 while the answer is unchanged.'
+        '400':
+          description: Malformed query, duplicate or unknown parameter
+          content:
+            application/problem+json:
+              schema:
+                $ref: '#/components/schemas/Problem'
+        '422':
+          description: Missing, mistyped or out-of-range parameter (x_target 0; both or neither of length and omega)
+          content:
+            application/problem+json:
+              schema:
+                $ref: '#/components/schemas/Problem'
+        '429':
+          description: Too many requests from this client address; only when the server runs with --rate-limit
+          headers:
+            Retry-After:
+              schema:
+                type: integer
+                minimum: 1
+              description: Seconds to wait before retrying
+          content:
+            application/problem+json:
+              schema:
+                $ref: '#/components/schemas/Problem'
+        '503':
+          description: The server is at capacity or the request took too long; retry later
+          headers:
+            Retry-After:
+              schema:
+                type: integer
+                minimum: 1
+              description: Seconds to wait before retrying
+          content:
+            application/problem+json:
+              schema:
+                $ref: '#/components/schemas/Problem'
+    post:
+      tags:
+      - crane
+      summary: Swing-free crane trajectory by JSON body.
+      description: Same parameters and rules as the GET form, as one JSON object.
+      operationId: crane_trajectory_post
+      requestBody:
+        content:
+          application/json:
+            schema:
+              $ref: '#/components/schemas/CraneTrajectoryRequest'
+        required: true
+      responses:
+        '200':
+          description: The sampled move
+          content:
+            application/json:
+              schema:
+                $ref: '#/components/schemas/CraneTrajectory'
+            text/csv:
+              schema:
+                type: string
+              example: |
+                t,p,v,q,w,u
+                0,0,0,0,0,1
+        '400':
+          description: Malformed JSON, duplicate or unknown parameter
+          content:
+            application/problem+json:
+              schema:
+                $ref: '#/components/schemas/Problem'
+        '413':
+          description: Body larger than 16 KiB
+          content:
+            application/problem+json:
+              schema:
+                $ref: '#/components/schemas/Problem'
+        '415':
+          description: Body not sent as application/json
+          content:
+            application/problem+json:
+              schema:
+                $ref: '#/components/schemas/Problem'
+        '422':
+          description: Missing, mistyped or out-of-range parameter (x_target 0; both or neither of length and omega)
+          content:
+            application/problem+json:
+              schema:
+                $ref: '#/components/schemas/Problem'
+        '429':
+          description: Too many requests from this client address; only when the server runs with --rate-limit
+          headers:
+            Retry-After:
+              schema:
+                type: integer
+                minimum: 1
+              description: Seconds to wait before retrying
+          content:
+            application/problem+json:
+              schema:
+                $ref: '#/components/schemas/Problem'
+        '503':
+          description: The server is at capacity or the request took too long; retry later
+          headers:
+            Retry-After:
+              schema:
+                type: integer
+                minimum: 1
+              description: Seconds to wait before retrying
+          content:
+            application/problem+json:
+              schema:
+                $ref: '#/components/schemas/Problem'
   /field:
     get:
       tags:
@@ -1140,6 +1530,405 @@ paths:
                 $ref: '#/components/schemas/Problem'
         '501':
           description: A format other than json
+          content:
+            application/problem+json:
+              schema:
+                $ref: '#/components/schemas/Problem'
+        '503':
+          description: The server is at capacity or the request took too long; retry later
+          headers:
+            Retry-After:
+              schema:
+                type: integer
+                minimum: 1
+              description: Seconds to wait before retrying
+          content:
+            application/problem+json:
+              schema:
+                $ref: '#/components/schemas/Problem'
+  /oscillator/solve:
+    get:
+      tags:
+      - oscillator
+      summary: Harmonic oscillator solve by query string.
+      description: |-
+        The time-optimal control of x'' + ω²·x = u, |u| ≤ u_max, from (x0, v0) to rest at
+        the origin: arcs of ±u_max whose switches are π/ω apart, as many as the start is far
+        from rest; the switch instants; the final time; with curve=true the switching curve.
+      operationId: oscillator_solve_get
+      parameters:
+      - name: x0
+        in: query
+        description: Initial position x0 (m). A start needing more than 100000 switches is refused (422 naming x0, with the count).
+        required: true
+        schema:
+          type: number
+          format: double
+          maximum: 1000000000000
+          minimum: -1000000000000
+        example: 5.0
+      - name: v0
+        in: query
+        description: Initial velocity v0 (m/s).
+        required: true
+        schema:
+          type: number
+          format: double
+          maximum: 1000000000000
+          minimum: -1000000000000
+        example: 0.0
+      - name: omega
+        in: query
+        description: 'Natural frequency ω (rad/s), > 0: the system is x'''' + ω²·x = u.'
+        required: true
+        schema:
+          type: number
+          format: double
+          maximum: 1000000000000
+          minimum: 1.0e-12
+        example: 1.0
+      - name: u_max
+        in: query
+        description: 'Control bound u_max (m/s²), > 0: |u| ≤ u_max.'
+        required: true
+        schema:
+          type: number
+          format: double
+          maximum: 1000000000000
+          minimum: 1.0e-12
+        example: 1.0
+      - name: curve
+        in: query
+        description: 'Add the switching curve: its semicircles in the (x, v/ω) plane, far enough to cover the start.'
+        required: false
+        schema:
+          type: boolean
+          default: false
+      responses:
+        '200':
+          description: The solution
+          headers:
+            Cache-Control:
+              schema:
+                type: string
+              description: '`public, max-age=N`, N the server''s `--cache-max-age` (a day unless configured), or `no-cache` when that is 0'
+            ETag:
+              schema:
+                type: string
+              description: 'A strong tag of this answer: the XXH3-128 hash of its uncompressed body, in hex, quoted; with `-br` or `-gzip` inside the quotes when the body is so encoded. Send it back in `If-None-Match` to be answered 304 while the answer is unchanged.'
+          content:
+            application/json:
+              schema:
+                $ref: '#/components/schemas/OscillatorSolution'
+        '304':
+          description: 'Not Modified: `If-None-Match` lists this answer''s current ETag; no body'
+          headers:
+            Cache-Control:
+              schema:
+                type: string
+              description: '`public, max-age=N`, N the server''s `--cache-max-age` (a day unless configured), or `no-cache` when that is 0'
+            ETag:
+              schema:
+                type: string
+              description: 'A strong tag of this answer: the XXH3-128 hash of its uncompressed body, in hex, quoted; with `-br` or `-gzip` inside the quotes when the body is so encoded. Send it back in `If-None-Match` to be answered 304 while the answer is unchanged.'
+        '400':
+          description: Malformed query, duplicate or unknown parameter
+          content:
+            application/problem+json:
+              schema:
+                $ref: '#/components/schemas/Problem'
+        '422':
+          description: Missing, mistyped or out-of-range parameter, or a start needing more than 100000 switches (naming x0)
+          content:
+            application/problem+json:
+              schema:
+                $ref: '#/components/schemas/Problem'
+        '429':
+          description: Too many requests from this client address; only when the server runs with --rate-limit
+          headers:
+            Retry-After:
+              schema:
+                type: integer
+                minimum: 1
+              description: Seconds to wait before retrying
+          content:
+            application/problem+json:
+              schema:
+                $ref: '#/components/schemas/Problem'
+        '503':
+          description: The server is at capacity or the request took too long; retry later
+          headers:
+            Retry-After:
+              schema:
+                type: integer
+                minimum: 1
+              description: Seconds to wait before retrying
+          content:
+            application/problem+json:
+              schema:
+                $ref: '#/components/schemas/Problem'
+    post:
+      tags:
+      - oscillator
+      summary: Harmonic oscillator solve by JSON body.
+      description: Same parameters and rules as the GET form, as one JSON object.
+      operationId: oscillator_solve_post
+      requestBody:
+        content:
+          application/json:
+            schema:
+              $ref: '#/components/schemas/OscillatorSolveRequest'
+        required: true
+      responses:
+        '200':
+          description: The solution
+          content:
+            application/json:
+              schema:
+                $ref: '#/components/schemas/OscillatorSolution'
+        '400':
+          description: Malformed JSON, duplicate or unknown parameter
+          content:
+            application/problem+json:
+              schema:
+                $ref: '#/components/schemas/Problem'
+        '413':
+          description: Body larger than 16 KiB
+          content:
+            application/problem+json:
+              schema:
+                $ref: '#/components/schemas/Problem'
+        '415':
+          description: Body not sent as application/json
+          content:
+            application/problem+json:
+              schema:
+                $ref: '#/components/schemas/Problem'
+        '422':
+          description: Missing, mistyped or out-of-range parameter, or a start needing more than 100000 switches (naming x0)
+          content:
+            application/problem+json:
+              schema:
+                $ref: '#/components/schemas/Problem'
+        '429':
+          description: Too many requests from this client address; only when the server runs with --rate-limit
+          headers:
+            Retry-After:
+              schema:
+                type: integer
+                minimum: 1
+              description: Seconds to wait before retrying
+          content:
+            application/problem+json:
+              schema:
+                $ref: '#/components/schemas/Problem'
+        '503':
+          description: The server is at capacity or the request took too long; retry later
+          headers:
+            Retry-After:
+              schema:
+                type: integer
+                minimum: 1
+              description: Seconds to wait before retrying
+          content:
+            application/problem+json:
+              schema:
+                $ref: '#/components/schemas/Problem'
+  /oscillator/trajectory:
+    get:
+      tags:
+      - oscillator
+      summary: Harmonic oscillator trajectory by query string.
+      description: |-
+        Samples of x, v and u over [0, t_final] (every switch instant included) and the
+        solution; or CSV with `format=csv`.
+      operationId: oscillator_trajectory_get
+      parameters:
+      - name: x0
+        in: query
+        description: Initial position x0 (m). A start needing more than 100000 switches is refused (422 naming x0, with the count).
+        required: true
+        schema:
+          type: number
+          format: double
+          maximum: 1000000000000
+          minimum: -1000000000000
+        example: 5.0
+      - name: v0
+        in: query
+        description: Initial velocity v0 (m/s).
+        required: true
+        schema:
+          type: number
+          format: double
+          maximum: 1000000000000
+          minimum: -1000000000000
+        example: 0.0
+      - name: omega
+        in: query
+        description: 'Natural frequency ω (rad/s), > 0: the system is x'''' + ω²·x = u.'
+        required: true
+        schema:
+          type: number
+          format: double
+          maximum: 1000000000000
+          minimum: 1.0e-12
+        example: 1.0
+      - name: u_max
+        in: query
+        description: 'Control bound u_max (m/s²), > 0: |u| ≤ u_max.'
+        required: true
+        schema:
+          type: number
+          format: double
+          maximum: 1000000000000
+          minimum: 1.0e-12
+        example: 1.0
+      - name: samples
+        in: query
+        description: Number of evenly spaced samples over [0, t_final]; every switch instant is added exactly when it is not one of them.
+        required: false
+        schema:
+          type: integer
+          default: 200
+          maximum: 10000
+          minimum: 2
+      - name: format
+        in: query
+        description: json, or csv (header t,x,v,u, one row per sample).
+        required: false
+        schema:
+          type: string
+          default: json
+          enum:
+          - json
+          - csv
+      responses:
+        '200':
+          description: The sampled trajectory
+          headers:
+            Cache-Control:
+              schema:
+                type: string
+              description: '`public, max-age=N`, N the server''s `--cache-max-age` (a day unless configured), or `no-cache` when that is 0'
+            ETag:
+              schema:
+                type: string
+              description: 'A strong tag of this answer: the XXH3-128 hash of its uncompressed body, in hex, quoted; with `-br` or `-gzip` inside the quotes when the body is so encoded. Send it back in `If-None-Match` to be answered 304 while the answer is unchanged.'
+          content:
+            application/json:
+              schema:
+                $ref: '#/components/schemas/OscillatorTrajectory'
+            text/csv:
+              schema:
+                type: string
+              example: |
+                t,x,v,u
+                0,2,0,1
+        '304':
+          description: 'Not Modified: `If-None-Match` lists this answer''s current ETag; no body'
+          headers:
+            Cache-Control:
+              schema:
+                type: string
+              description: '`public, max-age=N`, N the server''s `--cache-max-age` (a day unless configured), or `no-cache` when that is 0'
+            ETag:
+              schema:
+                type: string
+              description: 'A strong tag of this answer: the XXH3-128 hash of its uncompressed body, in hex, quoted; with `-br` or `-gzip` inside the quotes when the body is so encoded. Send it back in `If-None-Match` to be answered 304 while the answer is unchanged.'
+        '400':
+          description: Malformed query, duplicate or unknown parameter
+          content:
+            application/problem+json:
+              schema:
+                $ref: '#/components/schemas/Problem'
+        '422':
+          description: Missing, mistyped or out-of-range parameter, or a start needing more than 100000 switches (naming x0)
+          content:
+            application/problem+json:
+              schema:
+                $ref: '#/components/schemas/Problem'
+        '429':
+          description: Too many requests from this client address; only when the server runs with --rate-limit
+          headers:
+            Retry-After:
+              schema:
+                type: integer
+                minimum: 1
+              description: Seconds to wait before retrying
+          content:
+            application/problem+json:
+              schema:
+                $ref: '#/components/schemas/Problem'
+        '503':
+          description: The server is at capacity or the request took too long; retry later
+          headers:
+            Retry-After:
+              schema:
+                type: integer
+                minimum: 1
+              description: Seconds to wait before retrying
+          content:
+            application/problem+json:
+              schema:
+                $ref: '#/components/schemas/Problem'
+    post:
+      tags:
+      - oscillator
+      summary: Harmonic oscillator trajectory by JSON body.
+      description: Same parameters and rules as the GET form, as one JSON object.
+      operationId: oscillator_trajectory_post
+      requestBody:
+        content:
+          application/json:
+            schema:
+              $ref: '#/components/schemas/OscillatorTrajectoryRequest'
+        required: true
+      responses:
+        '200':
+          description: The sampled trajectory
+          content:
+            application/json:
+              schema:
+                $ref: '#/components/schemas/OscillatorTrajectory'
+            text/csv:
+              schema:
+                type: string
+              example: |
+                t,x,v,u
+                0,2,0,1
+        '400':
+          description: Malformed JSON, duplicate or unknown parameter
+          content:
+            application/problem+json:
+              schema:
+                $ref: '#/components/schemas/Problem'
+        '413':
+          description: Body larger than 16 KiB
+          content:
+            application/problem+json:
+              schema:
+                $ref: '#/components/schemas/Problem'
+        '415':
+          description: Body not sent as application/json
+          content:
+            application/problem+json:
+              schema:
+                $ref: '#/components/schemas/Problem'
+        '422':
+          description: Missing, mistyped or out-of-range parameter, or a start needing more than 100000 switches (naming x0)
+          content:
+            application/problem+json:
+              schema:
+                $ref: '#/components/schemas/Problem'
+        '429':
+          description: Too many requests from this client address; only when the server runs with --rate-limit
+          headers:
+            Retry-After:
+              schema:
+                type: integer
+                minimum: 1
+              description: Seconds to wait before retrying
           content:
             application/problem+json:
               schema:
@@ -2070,6 +2859,21 @@ components:
         x_start:
           type: number
           format: double
+    BangBangBody:
+      type: object
+      description: The plain bang-bang move, which ignores the load.
+      required:
+      - t_final
+      - residual_sway
+      properties:
+        residual_sway:
+          type: number
+          format: double
+          description: 'The amplitude of the sway q left after it (m): 4·(a_max/ω²)·sin²(ω·t_final/4).'
+        t_final:
+          type: number
+          format: double
+          description: 2·√(|x_target|/a_max) (s).
     BatchAnswer:
       type: object
       description: The answer to a batch in JSON.
@@ -2279,6 +3083,259 @@ components:
       - boundary_layer
       - hybrid
       - fhan
+    CraneArcBody:
+      type: object
+      description: |-
+        One piece under constant trolley acceleration u: with τ = t − t_start,
+        p = p_start + v_start·τ + u·τ²/2, and the load's offset q (w = q′) turns about
+        −u/ω²: q = −u/ω² + (q_start + u/ω²)·cos ωτ + (w_start/ω)·sin ωτ.
+      required:
+      - u
+      - t_start
+      - t_end
+      - p_start
+      - v_start
+      - q_start
+      - w_start
+      - p_end
+      - v_end
+      - q_end
+      - w_end
+      properties:
+        p_end:
+          type: number
+          format: double
+        p_start:
+          type: number
+          format: double
+        q_end:
+          type: number
+          format: double
+        q_start:
+          type: number
+          format: double
+        t_end:
+          type: number
+          format: double
+        t_start:
+          type: number
+          format: double
+        u:
+          type: number
+          format: double
+          description: 'The trolley''s acceleration on this arc: ±a_max.'
+        v_end:
+          type: number
+          format: double
+        v_start:
+          type: number
+          format: double
+        w_end:
+          type: number
+          format: double
+        w_start:
+          type: number
+          format: double
+    CraneSolution:
+      type: object
+      description: |-
+        The time-optimal swing-free move: the inputs echoed, the arcs, what is read off
+        them, and the two moves it lies between.
+      required:
+      - x_target
+      - a_max
+      - omega
+      - length
+      - t_final
+      - switches
+      - switch_times
+      - arcs
+      - bang_bang
+      - zv_shaped
+      - summary
+      properties:
+        a_max:
+          type: number
+          format: double
+        arcs:
+          type: array
+          items:
+            $ref: '#/components/schemas/CraneArcBody'
+          description: Arcs of the trolley's acceleration ±a_max, contiguous from 0 to t_final.
+        bang_bang:
+          $ref: '#/components/schemas/BangBangBody'
+        length:
+          type:
+          - number
+          - 'null'
+          format: double
+          description: The rope length (m); null when omega was given.
+        omega:
+          type: number
+          format: double
+          description: The pendulum's frequency (rad/s), given or √(g/length).
+        summary:
+          type: string
+          description: Where t_final lies between the plain and the shaped move, with the numbers.
+        switch_times:
+          type: array
+          items:
+            type: number
+            format: double
+          description: Every switch instant (s), ascending, symmetric about t_final/2.
+        switches:
+          type: integer
+          description: 3, or 1 where the plain bang-bang move leaves no sway.
+          maximum: 3
+          minimum: 1
+        t_final:
+          type: number
+          format: double
+          description: Least time to rest at x_target with no sway (s).
+        x_target:
+          type: number
+          format: double
+        zv_shaped:
+          $ref: '#/components/schemas/ZvShapedBody'
+    CraneSolveRequest:
+      type: object
+      required:
+      - x_target
+      - a_max
+      properties:
+        a_max:
+          type: number
+          format: double
+          description: The trolley's acceleration bound a_max (m/s²), > 0.
+          examples:
+          - 1.0
+          maximum: 1000000000000
+          minimum: 1.0e-12
+        length:
+          type: number
+          format: double
+          description: 'The rope length L (m), > 0: the pendulum''s frequency is ω = √(g/L), g = 9.80665 m/s². Give length or omega, not both. With length the trajectory adds theta = q/L. Absent: omega is given instead; exactly one of length and omega is required.'
+          maximum: 1000000000000
+          minimum: 1.0e-12
+        omega:
+          type: number
+          format: double
+          description: 'The pendulum''s frequency ω (rad/s), > 0. Give length or omega, not both. Absent: length is given instead; exactly one of length and omega is required.'
+          maximum: 1000000000000
+          minimum: 1.0e-12
+        x_target:
+          type: number
+          format: double
+          description: 'The distance to move the trolley (m), not 0: from rest at 0 to rest at x_target, with no sway left.'
+          examples:
+          - 10.0
+          maximum: 1000000000000
+          minimum: -1000000000000
+      additionalProperties: false
+    CraneTrajectory:
+      type: object
+      description: 'A sampled crane move: columnar arrays of equal length and the solution.'
+      required:
+      - solution
+      - t
+      - p
+      - v
+      - q
+      - w
+      - u
+      properties:
+        p:
+          type: array
+          items:
+            type: number
+            format: double
+          description: The trolley's position (m).
+        q:
+          type: array
+          items:
+            type: number
+            format: double
+          description: The load's horizontal offset from below the trolley, q = L·θ (m).
+        solution:
+          $ref: '#/components/schemas/CraneSolution'
+        t:
+          type: array
+          items:
+            type: number
+            format: double
+          description: Times (s), from 0 to t_final, ascending, every switch instant included.
+        theta:
+          type: array
+          items:
+            type: number
+            format: double
+          description: The rope's angle θ = q/L (rad), only when length is given.
+        u:
+          type: array
+          items:
+            type: number
+            format: double
+          description: The trolley's acceleration applied from each time on (m/s²); 0 at t_final.
+        v:
+          type: array
+          items:
+            type: number
+            format: double
+          description: The trolley's velocity (m/s).
+        w:
+          type: array
+          items:
+            type: number
+            format: double
+          description: Its rate q′ (m/s).
+    CraneTrajectoryRequest:
+      type: object
+      required:
+      - x_target
+      - a_max
+      properties:
+        a_max:
+          type: number
+          format: double
+          description: The trolley's acceleration bound a_max (m/s²), > 0.
+          examples:
+          - 1.0
+          maximum: 1000000000000
+          minimum: 1.0e-12
+        format:
+          type: string
+          description: json, or csv (header t,p,v,q,w,u, and theta when length is given; one row per sample).
+          default: json
+          enum:
+          - json
+          - csv
+        length:
+          type: number
+          format: double
+          description: 'The rope length L (m), > 0: the pendulum''s frequency is ω = √(g/L), g = 9.80665 m/s². Give length or omega, not both. With length the trajectory adds theta = q/L. Absent: omega is given instead; exactly one of length and omega is required.'
+          maximum: 1000000000000
+          minimum: 1.0e-12
+        omega:
+          type: number
+          format: double
+          description: 'The pendulum''s frequency ω (rad/s), > 0. Give length or omega, not both. Absent: length is given instead; exactly one of length and omega is required.'
+          maximum: 1000000000000
+          minimum: 1.0e-12
+        samples:
+          type: integer
+          description: Number of evenly spaced samples over [0, t_final]; every switch instant is added exactly when it is not one of them.
+          default: 200
+          maximum: 10000
+          minimum: 2
+        x_target:
+          type: number
+          format: double
+          description: 'The distance to move the trolley (m), not 0: from rest at 0 to rest at x_target, with no sway left.'
+          examples:
+          - 10.0
+          maximum: 1000000000000
+          minimum: -1000000000000
+      additionalProperties: false
     CurveBody:
       type: object
       description: |-
@@ -2883,6 +3940,234 @@ components:
           format: int64
           description: 'The iframe''s width (px): 800, or less to fit maxwidth.'
           minimum: 0
+    OscillatorArcBody:
+      type: object
+      description: |-
+        One constant-control piece: with c = u/ω² and τ = t − t_start,
+        x = c + (x_start − c)·cos ωτ + (v_start/ω)·sin ωτ (a clockwise circle about (c, 0)
+        in the (x, v/ω) plane).
+      required:
+      - u
+      - t_start
+      - t_end
+      - x_start
+      - v_start
+      - x_end
+      - v_end
+      properties:
+        t_end:
+          type: number
+          format: double
+        t_start:
+          type: number
+          format: double
+        u:
+          type: number
+          format: double
+          description: 'The control on this arc: ±u_max.'
+        v_end:
+          type: number
+          format: double
+        v_start:
+          type: number
+          format: double
+        x_end:
+          type: number
+          format: double
+        x_start:
+          type: number
+          format: double
+    OscillatorSolution:
+      type: object
+      description: 'The time-optimal solution: the inputs echoed, the arcs, and what is read off them.'
+      required:
+      - x0
+      - v0
+      - omega
+      - u_max
+      - t_final
+      - switches
+      - switch_times
+      - arcs
+      properties:
+        arcs:
+          type: array
+          items:
+            $ref: '#/components/schemas/OscillatorArcBody'
+          description: Arcs of u = ±u_max, contiguous from 0 to t_final; empty at the origin.
+        omega:
+          type: number
+          format: double
+        switch_times:
+          type: array
+          items:
+            type: number
+            format: double
+          description: Every switch instant (s), ascending; consecutive ones are π/ω apart.
+        switches:
+          type: integer
+          description: |-
+            Number of switches: it grows with the distance from the origin (about one per
+            2·u_max/ω²).
+          maximum: 100000
+          minimum: 0
+        switching_curve:
+          type:
+          - array
+          - 'null'
+          items:
+            $ref: '#/components/schemas/SwitchingArcBody'
+          description: |-
+            With curve=true: the switching curve's semicircles, nearest the origin first,
+            alternating sides, out past the start.
+        t_final:
+          type: number
+          format: double
+          description: Minimum time to reach rest at the origin (s).
+        u_max:
+          type: number
+          format: double
+        v0:
+          type: number
+          format: double
+        x0:
+          type: number
+          format: double
+    OscillatorSolveRequest:
+      type: object
+      required:
+      - x0
+      - v0
+      - omega
+      - u_max
+      properties:
+        curve:
+          type: boolean
+          description: 'Add the switching curve: its semicircles in the (x, v/ω) plane, far enough to cover the start.'
+          default: false
+        omega:
+          type: number
+          format: double
+          description: 'Natural frequency ω (rad/s), > 0: the system is x'''' + ω²·x = u.'
+          examples:
+          - 1.0
+          maximum: 1000000000000
+          minimum: 1.0e-12
+        u_max:
+          type: number
+          format: double
+          description: 'Control bound u_max (m/s²), > 0: |u| ≤ u_max.'
+          examples:
+          - 1.0
+          maximum: 1000000000000
+          minimum: 1.0e-12
+        v0:
+          type: number
+          format: double
+          description: Initial velocity v0 (m/s).
+          examples:
+          - 0.0
+          maximum: 1000000000000
+          minimum: -1000000000000
+        x0:
+          type: number
+          format: double
+          description: Initial position x0 (m). A start needing more than 100000 switches is refused (422 naming x0, with the count).
+          examples:
+          - 5.0
+          maximum: 1000000000000
+          minimum: -1000000000000
+      additionalProperties: false
+    OscillatorTrajectory:
+      type: object
+      description: 'A sampled trajectory: columnar arrays of equal length and the solution.'
+      required:
+      - solution
+      - t
+      - x
+      - v
+      - u
+      properties:
+        solution:
+          $ref: '#/components/schemas/OscillatorSolution'
+        t:
+          type: array
+          items:
+            type: number
+            format: double
+          description: Times (s), from 0 to t_final, ascending, every switch instant included.
+        u:
+          type: array
+          items:
+            type: number
+            format: double
+          description: Control applied from each time on (m/s²); 0 at t_final.
+        v:
+          type: array
+          items:
+            type: number
+            format: double
+          description: Velocity at each time (m/s).
+        x:
+          type: array
+          items:
+            type: number
+            format: double
+          description: Position at each time (m).
+    OscillatorTrajectoryRequest:
+      type: object
+      required:
+      - x0
+      - v0
+      - omega
+      - u_max
+      properties:
+        format:
+          type: string
+          description: json, or csv (header t,x,v,u, one row per sample).
+          default: json
+          enum:
+          - json
+          - csv
+        omega:
+          type: number
+          format: double
+          description: 'Natural frequency ω (rad/s), > 0: the system is x'''' + ω²·x = u.'
+          examples:
+          - 1.0
+          maximum: 1000000000000
+          minimum: 1.0e-12
+        samples:
+          type: integer
+          description: Number of evenly spaced samples over [0, t_final]; every switch instant is added exactly when it is not one of them.
+          default: 200
+          maximum: 10000
+          minimum: 2
+        u_max:
+          type: number
+          format: double
+          description: 'Control bound u_max (m/s²), > 0: |u| ≤ u_max.'
+          examples:
+          - 1.0
+          maximum: 1000000000000
+          minimum: 1.0e-12
+        v0:
+          type: number
+          format: double
+          description: Initial velocity v0 (m/s).
+          examples:
+          - 0.0
+          maximum: 1000000000000
+          minimum: -1000000000000
+        x0:
+          type: number
+          format: double
+          description: Initial position x0 (m). A start needing more than 100000 switches is refused (422 naming x0, with the count).
+          examples:
+          - 5.0
+          maximum: 1000000000000
+          minimum: -1000000000000
+      additionalProperties: false
     Problem:
       type: object
       description: An RFC 9457 problem details object.
@@ -3467,6 +4752,27 @@ components:
         x0:
           type: number
           format: double
+    SwitchingArcBody:
+      type: object
+      description: |-
+        One semicircle of the switching curve in the (x, v/ω) plane: centre (x_center, 0),
+        radius u_max/ω², on the side where v has the sign of −u.
+      required:
+      - u
+      - x_center
+      - radius
+      properties:
+        radius:
+          type: number
+          format: double
+          description: 'The radius in the (x, v/ω) plane (m): u_max/ω².'
+        u:
+          type: number
+          format: double
+          description: The control a path switches to on this semicircle.
+        x_center:
+          type: number
+          format: double
     Trajectory:
       type: object
       description: |-
@@ -3585,8 +4891,22 @@ components:
           maximum: 1000000000000
           minimum: -1000000000000
       additionalProperties: false
+    ZvShapedBody:
+      type: object
+      description: The plain move passed through a zero-vibration input shaper.
+      required:
+      - t_final
+      properties:
+        t_final:
+          type: number
+          format: double
+          description: The plain move's time plus half a sway period, π/ω (s).
 tags:
 - name: solver
   description: The exact time-optimal solution
 - name: jerk
   description: Jerk-limited time-optimal motion (the triple integrator)
+- name: oscillator
+  description: 'The harmonic oscillator x'''' + ω²x = u: more switches the farther from rest'
+- name: crane
+  description: 'The swing-free crane: a trolley with a pendulum load, moved from rest to rest with no sway'

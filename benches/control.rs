@@ -3,7 +3,8 @@
 //! solver (jerk only from a moving start; the S-curve with both limits; moving starts
 //! with limits, inside them and braked), the time-to-go field: 201 × 201 nodes over the
 //! page's ranges (issue 9 asks for at most 2 ms), alone and with its default isochrones,
-//! and `/compare`'s three schedules at a chosen duration.
+//! and `/compare`'s three schedules at a chosen duration; the harmonic oscillator (10 and
+//! 1,000 switches) and the swing-free crane.
 //!
 //! `cargo bench --bench control`; the figures are in `bench/README.md`.
 
@@ -153,5 +154,32 @@ fn field(c: &mut Criterion) {
     );
 }
 
-criterion_group!(benches, control, jerk, field, criteria);
+fn oscillator_and_crane(c: &mut Criterion) {
+    use bangbang::control::{crane, oscillator};
+    // R = u_max/ω² = 1: about one switch per 2 of distance from the origin.
+    let few = oscillator::Problem::new(19.0, 3.0, 1.0, 1.0).expect("valid");
+    assert_eq!(oscillator::solve(&few).expect("solvable").switches(), 10);
+    c.bench_function("oscillator solve, 10 switches", |b| {
+        b.iter(|| oscillator::solve(black_box(&few)))
+    });
+    let many = oscillator::Problem::new(1999.0, 3.0, 1.0, 1.0).expect("valid");
+    assert_eq!(oscillator::solve(&many).expect("solvable").switches(), 1000);
+    c.bench_function("oscillator solve, 1000 switches", |b| {
+        b.iter(|| oscillator::solve(black_box(&many)))
+    });
+    let solution = oscillator::solve(&few).expect("solvable");
+    c.bench_function("oscillator sample 1000 points (10 switches)", |b| {
+        b.iter(|| black_box(&solution).sample(1000))
+    });
+    let move_ = crane::Problem::with_length(10.0, 1.0, 5.0).expect("valid");
+    c.bench_function("crane solve (10 m, 1 m/s², L 5 m)", |b| {
+        b.iter(|| crane::solve(black_box(&move_)))
+    });
+    let short = crane::Problem::with_omega(1e-6, 1.0, 1.0).expect("valid");
+    c.bench_function("crane solve, a short move (series)", |b| {
+        b.iter(|| crane::solve(black_box(&short)))
+    });
+}
+
+criterion_group!(benches, control, jerk, field, criteria, oscillator_and_crane);
 criterion_main!(benches);

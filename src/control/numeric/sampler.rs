@@ -24,7 +24,7 @@ pub(crate) fn instants(
     n: usize,
     boundaries: impl Iterator<Item = f64>,
 ) -> Vec<Instant> {
-    if !(t_final > 0.0) {
+    if t_final.is_nan() || t_final <= 0.0 {
         return vec![Instant {
             t: 0.0,
             boundary: None,

@@ -216,7 +216,7 @@ fn candidate(a: f64, b: f64, sigma: f64) -> Result<Candidate, f64> {
     let q = -sigma * b;
     let rho2 = p * p + Dd::from(q) * Dd::from(q);
     let rho = rho2.value().sqrt();
-    if !(rho < 4.0e15) {
+    if rho.is_nan() || rho >= 4.0e15 {
         return Err(if rho.is_finite() {
             (rho / 2.0).round()
         } else {
@@ -343,7 +343,7 @@ pub fn solve(problem: &Problem) -> Result<Solution, SolveError> {
     let (one_minus_cos, sin_delta) = (2.0 * s * s, 2.0 * s * c);
     // The k-th switch point, k = 1 … N, in physical units.
     let switch_point = |k: usize| {
-        let sign = if k % 2 == 0 { sigma } else { -sigma };
+        let sign = if k.is_multiple_of(2) { sigma } else { -sigma };
         let re = sign * ((2 * (n - k)) as f64 + one_minus_cos);
         let im = -sign * sin_delta;
         (radius * re, omega * radius * im)
@@ -353,7 +353,7 @@ pub fn solve(problem: &Problem) -> Result<Solution, SolveError> {
     // Arc j (0 … N) runs under σ·(−1)^j from switch point j (the start for j = 0) to
     // switch point j + 1 (the origin for j = N).
     for j in 0..=n {
-        let u = if j % 2 == 0 { sigma } else { -sigma } * u_max;
+        let u = if j.is_multiple_of(2) { sigma } else { -sigma } * u_max;
         let (x_start, v_start) = if j == 0 {
             (problem.x0(), problem.v0())
         } else {
@@ -390,14 +390,14 @@ pub fn solve(problem: &Problem) -> Result<Solution, SolveError> {
         arcs[0].x_start = dropped.x_start;
         arcs[0].v_start = dropped.v_start;
     }
-    if !last && arcs.len() > 1 {
-        if let Some(dropped) = arcs.pop() {
-            if let Some(previous) = arcs.last_mut() {
-                previous.t_end = dropped.t_end;
-                previous.x_end = 0.0;
-                previous.v_end = 0.0;
-            }
-        }
+    if !last
+        && arcs.len() > 1
+        && let Some(dropped) = arcs.pop()
+        && let Some(previous) = arcs.last_mut()
+    {
+        previous.t_end = dropped.t_end;
+        previous.x_end = 0.0;
+        previous.v_end = 0.0;
     }
     Ok(Solution {
         problem: *problem,
