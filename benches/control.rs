@@ -181,5 +181,12 @@ fn oscillator_and_crane(c: &mut Criterion) {
     });
 }
 
-criterion_group!(benches, control, jerk, field, criteria, oscillator_and_crane);
+criterion_group!(
+    benches,
+    control,
+    jerk,
+    field,
+    criteria,
+    oscillator_and_crane
+);
 criterion_main!(benches);
