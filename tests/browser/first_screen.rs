@@ -72,8 +72,8 @@ const DOUBLE_WHOLE: [&str; 5] = [
 ];
 const PHASE: &str = "canvas[data-chart=\"phase\"]";
 
-#[tokio::test(flavor = "multi_thread", worker_threads = 2)]
-async fn on_a_laptop_the_sliders_the_times_and_the_phase_plane_open_the_page_together() {
+#[test]
+fn on_a_laptop_the_sliders_the_times_and_the_phase_plane_open_the_page_together() {
     with_page(|page| async move {
         for (width, height) in LAPTOPS {
             set_laptop(&page, width, height).await;
@@ -99,8 +99,7 @@ async fn on_a_laptop_the_sliders_the_times_and_the_phase_plane_open_the_page_tog
         for pair in order.as_array().into_iter().flatten() {
             assert_eq!(pair[1], json!(true), "{pair} is not on the page after the sliders");
         }
-    })
-    .await;
+    });
 }
 
 const JERK_SLIDERS: [&str; 4] = ["x0", "v0", "a0", "j_max"];
@@ -128,8 +127,8 @@ async fn open_jerk(page: &Page, query: &str) -> Value {
     page.api_json(&format!("/jerk/solve{search}")).await
 }
 
-#[tokio::test(flavor = "multi_thread", worker_threads = 2)]
-async fn the_jerk_model_opens_on_its_sliders_its_time_its_switches_and_its_acceleration() {
+#[test]
+fn the_jerk_model_opens_on_its_sliders_its_time_its_switches_and_its_acceleration() {
     with_page(|page| async move {
         for (width, height) in LAPTOPS {
             set_laptop(&page, width, height).await;
@@ -187,8 +186,7 @@ async fn the_jerk_model_opens_on_its_sliders_its_time_its_switches_and_its_accel
             ),
         )
         .await;
-    })
-    .await;
+    });
 }
 
 /// The slider's thumb for `value`, in viewport pixels (the thumb's travel is the track less
@@ -374,8 +372,8 @@ async fn slider_value(page: &Page, name: &str) -> String {
     value.as_str().unwrap_or_default().to_owned()
 }
 
-#[tokio::test(flavor = "multi_thread", worker_threads = 2)]
-async fn a_mouse_drag_of_each_slider_keeps_the_phase_plane_in_view_and_redraws_it_for_each_answer()
+#[test]
+fn a_mouse_drag_of_each_slider_keeps_the_phase_plane_in_view_and_redraws_it_for_each_answer()
 {
     with_page(|page| async move {
         set_laptop(&page, 1366, 768).await;
@@ -388,12 +386,11 @@ async fn a_mouse_drag_of_each_slider_keeps_the_phase_plane_in_view_and_redraws_i
         ] {
             drag_slider(&page, name, from, &to).await;
         }
-    })
-    .await;
+    });
 }
 
-#[tokio::test(flavor = "multi_thread", worker_threads = 2)]
-async fn with_the_field_on_each_answer_of_a_drag_stays_under_20_kb_and_letting_go_asks_the_full_grid()
+#[test]
+fn with_the_field_on_each_answer_of_a_drag_stays_under_20_kb_and_letting_go_asks_the_full_grid()
  {
     with_page(|page| async move {
         set_laptop(&page, 1366, 768).await;
@@ -426,6 +423,5 @@ async fn with_the_field_on_each_answer_of_a_drag_stays_under_20_kb_and_letting_g
         let full = answers.iter().rev().find(|(query, _)| query.contains("nx=101")).expect("a full grid");
         assert!(full.1 > 20_000.0, "the full grid is {} bytes: {full:?}", full.1);
         eprintln!("field on the wire: while dragging {:?} bytes; released {} bytes", during.iter().map(|(_, b)| *b).collect::<Vec<_>>(), full.1);
-    })
-    .await;
+    });
 }

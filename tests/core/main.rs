@@ -3,9 +3,11 @@
 //! closed-loop simulation. One binary, one module per model or job.
 
 mod compare;
+mod crane;
 mod field;
 mod general;
 mod jerk;
+mod oscillator;
 mod simulate;
 mod solver;
 

@@ -10,6 +10,8 @@
 mod support;
 
 mod compare;
+mod crane;
 mod driver;
 mod general;
 mod jerk;
+mod oscillator;

@@ -5,11 +5,13 @@
 pub mod assets;
 pub mod batch;
 pub mod compare;
+pub mod crane;
 pub mod docs;
 pub mod embed;
 pub mod field;
 pub mod figure;
 pub mod jerk;
+pub mod oscillator;
 pub mod service;
 pub mod simulate;
 pub mod solve;

@@ -1,0 +1,53 @@
+//! The swing-free crane's parameters (`/crane/solve`, `/crane/trajectory`).
+
+use super::double::{FORMAT, SAMPLES};
+use super::parameter::{BOUND_MIN, Operation, STATE_LIMIT, Spec};
+
+pub static CRANE_X_TARGET: Spec = Spec::number("x_target", -STATE_LIMIT, STATE_LIMIT)
+    .required()
+    .unit("m")
+    .describe("The distance to move the trolley (m), not 0: from rest at 0 to rest at x_target, with no sway left.")
+    .example(10.0)
+    .slider(-30.0, 30.0, 0.5);
+pub static CRANE_A_MAX: Spec = Spec::number("a_max", BOUND_MIN, STATE_LIMIT)
+    .required()
+    .unit("m/s²")
+    .describe("The trolley's acceleration bound a_max (m/s²), > 0.")
+    .example(1.0)
+    .slider(0.1, 5.0, 0.1);
+pub static LENGTH: Spec = Spec::number("length", BOUND_MIN, STATE_LIMIT)
+    .absent("omega is given instead; exactly one of length and omega is required")
+    .unit("m")
+    .describe("The rope length L (m), > 0: the pendulum's frequency is ω = √(g/L), g = 9.80665 m/s². Give length or omega, not both. With length the trajectory adds theta = q/L.")
+    .slider(0.5, 30.0, 0.5);
+pub static CRANE_OMEGA: Spec = Spec::number("omega", BOUND_MIN, STATE_LIMIT)
+    .absent("length is given instead; exactly one of length and omega is required")
+    .unit("rad/s")
+    .describe("The pendulum's frequency ω (rad/s), > 0. Give length or omega, not both.");
+pub static CRANE_SAMPLES: Spec = Spec {
+    description: "Number of evenly spaced samples over [0, t_final]; every switch instant is added exactly when it is not one of them.",
+    ..SAMPLES
+};
+pub static CRANE_FORMAT: Spec = Spec {
+    description: "json, or csv (header t,p,v,q,w,u, and theta when length is given; one row per sample).",
+    ..FORMAT
+};
+
+const CRANE_PROBLEM: [&Spec; 4] = [&CRANE_X_TARGET, &CRANE_A_MAX, &LENGTH, &CRANE_OMEGA];
+
+pub static CRANE_SOLVE: Operation = Operation {
+    name: "crane/solve",
+    params: &CRANE_PROBLEM,
+};
+
+pub static CRANE_TRAJECTORY: Operation = Operation {
+    name: "crane/trajectory",
+    params: &[
+        CRANE_PROBLEM[0],
+        CRANE_PROBLEM[1],
+        CRANE_PROBLEM[2],
+        CRANE_PROBLEM[3],
+        &CRANE_SAMPLES,
+        &CRANE_FORMAT,
+    ],
+};
