@@ -1,5 +1,6 @@
-//! The API documentation: the OpenAPI document at `/openapi.json` and Swagger UI at
-//! `/docs/`.
+//! The API documentation: the OpenAPI document at `/openapi.json`, the reference
+//! rendered from it at `/docs/` ([`super::reference`]), and the interactive explorer,
+//! Swagger UI, at `/docs/explorer/`.
 //!
 //! Swagger UI's own files (scripts, stylesheet) are the ones `utoipa-swagger-ui`
 //! vendors; the page that wraps them is ours (`static/docs/`): a viewport for phones,
@@ -30,8 +31,11 @@ pub fn router(openapi: &utoipa::openapi::OpenApi) -> Router {
         Ok(json) => Ok(Bytes::from(json)),
         Err(err) => Err(err.to_string()),
     };
+    let reference = match serde_json::to_value(openapi) {
+        Ok(document) => Ok(Bytes::from(super::reference::render(&document))),
+        Err(err) => Err(err.to_string()),
+    };
     let config = Arc::new(utoipa_swagger_ui::Config::new([OPENAPI_JSON]));
-    let file_config = config.clone();
     Router::new()
         .route(
             OPENAPI_JSON,
@@ -62,24 +66,48 @@ pub fn router(openapi: &utoipa::openapi::OpenApi) -> Router {
         )
         .route(
             &format!("{DOCS_PREFIX}/"),
-            get(move || docs_file(String::new(), config.clone())),
+            get(move || {
+                let reference = reference.clone();
+                async move {
+                    match reference {
+                        Ok(html) => (
+                            [(
+                                header::CONTENT_TYPE,
+                                HeaderValue::from_static("text/html; charset=utf-8"),
+                            )],
+                            html,
+                        )
+                            .into_response(),
+                        Err(err) => ApiError::new(
+                            ProblemKind::Internal,
+                            format!("cannot render the API reference: {err}"),
+                        )
+                        .into_response(),
+                    }
+                }
+            }),
         )
         .route(
             &format!("{DOCS_PREFIX}/{{*file}}"),
-            get(move |Path(file): Path<String>| docs_file(file, file_config.clone())),
+            get(move |Path(file): Path<String>| docs_file(file, config.clone())),
         )
 }
 
-/// A file of the docs: ours from `static/docs/` if there is one by that name, else
-/// one of Swagger UI's.
+/// A file of the docs: ours from `static/docs/` if there is one by that name (a folder's
+/// `index.html` for a name ending in `/`, a redirect there for the folder's bare name),
+/// else one of Swagger UI's.
 async fn docs_file(file: String, config: Arc<utoipa_swagger_ui::Config<'static>>) -> Response {
-    let file = if file.is_empty() {
-        "index.html"
+    let file = file.as_str();
+    let ours = if file.is_empty() || file.ends_with('/') {
+        format!("docs/{file}index.html")
     } else {
-        file.as_str()
+        format!("docs/{file}")
     };
-    if let Some(ours) = assets::embedded(&format!("docs/{file}")) {
+    if let Some(ours) = assets::embedded(&ours) {
         return ours;
+    }
+    if assets::embedded_file(&format!("docs/{file}/index.html")).is_some() {
+        return Redirect::permanent(&format!("{DOCS_PREFIX}/{file}/")).into_response();
     }
     match utoipa_swagger_ui::serve(file, config) {
         Ok(Some(vendored)) => {

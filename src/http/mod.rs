@@ -19,6 +19,7 @@ pub mod jerk;
 mod panic;
 pub mod params;
 pub mod ratelimit;
+pub mod reference;
 pub mod security;
 pub mod simulate;
 pub mod solve;

@@ -232,12 +232,15 @@ async fn a_cache_max_age_of_zero_asks_caches_to_revalidate_every_time() {
 }
 
 #[tokio::test]
-async fn the_swagger_ui_assets_and_the_spec_are_tagged_and_revalidated() {
+async fn the_docs_files_and_the_spec_are_tagged_and_revalidated() {
     let app = spawn_app().await;
-    // Swagger UI's files and the spec are tagged by the XXH3 of their body; the page
-    // that wraps Swagger UI, like the other page files, by its SHA-256.
+    // Swagger UI's files, the reference rendered from the spec and the spec are tagged by
+    // the XXH3 of their body; the page that wraps Swagger UI, like the other page files,
+    // by its SHA-256.
     for (path, tagged_by_xxh3) in [
-        ("/docs/", false),
+        ("/docs/", true),
+        ("/docs/explorer/", false),
+        ("/docs/reference.css", false),
         ("/docs/docs.js", false),
         ("/docs/swagger-ui.css", true),
         ("/docs/swagger-ui-bundle.js", true),

@@ -117,14 +117,100 @@ fn capitalized(name: &str) -> String {
 }
 
 #[tokio::test]
-async fn the_api_docs_page_is_served_offline() {
+async fn the_api_reference_states_every_operation_parameter_answer_and_schema_without_script() {
     let app = spawn_app().await;
     let response = app.get("/docs/").await;
+    assert_eq!(response.status(), 200);
+    assert_eq!(
+        response.headers()["content-type"],
+        "text/html; charset=utf-8"
+    );
+    let html = response.text().await.unwrap();
+    assert!(!html.contains("<script"), "the reference needs no script");
+    assert!(!html.contains("https://"), "no assets from elsewhere");
+    assert!(
+        html.contains("href=\"/docs/explorer/\""),
+        "a link to the explorer"
+    );
+    let document = app.get_json("/openapi.json").await;
+    let mut operations = 0;
+    for (path, item) in document["paths"].as_object().expect("paths") {
+        for (method, operation) in item.as_object().expect("a path item") {
+            let id = operation["operationId"].as_str().expect("an operationId");
+            // The operation's own section: from its heading to the next operation's.
+            let start = html
+                .find(&format!("<h3 id=\"op-{id}\">"))
+                .unwrap_or_else(|| panic!("no section for {method} {path}"));
+            let section = &html[start..];
+            let section = &section[..section[1..]
+                .find("<h3 ")
+                .map_or(section.len(), |end| end + 1)];
+            assert!(
+                section.contains(&format!(
+                    "{}</span> <code>{path}</code>",
+                    method.to_uppercase()
+                )),
+                "{id}: {method} {path} in the heading"
+            );
+            for parameter in operation["parameters"].as_array().into_iter().flatten() {
+                let name = parameter["name"].as_str().expect("a name");
+                assert!(
+                    section.contains(&format!("<dt><code>{name}</code>")),
+                    "{id}: {name}"
+                );
+            }
+            for status in operation["responses"]
+                .as_object()
+                .expect("responses")
+                .keys()
+            {
+                assert!(
+                    section.contains(&format!("<dt><code>{status}</code>")),
+                    "{id}: {status}"
+                );
+            }
+            if operation.get("requestBody").is_some() {
+                assert!(section.contains("<h4>Request body</h4>"), "{id}: its body");
+            }
+            operations += 1;
+        }
+    }
+    assert!(operations >= 17, "{operations} operations");
+    for name in document["components"]["schemas"]
+        .as_object()
+        .expect("schemas")
+        .keys()
+    {
+        assert!(
+            html.contains(&format!("<h3 id=\"schema-{name}\">")),
+            "schema {name}"
+        );
+    }
+    // Ranges and defaults as the README's table states them.
+    let samples = &html[html
+        .find("<h3 id=\"op-trajectory_get\">")
+        .expect("/trajectory")..];
+    let samples = &samples[samples.find("<dt><code>samples</code>").expect("samples")..];
+    let samples = &samples[..samples.find("</dd>").expect("its description")];
+    assert!(samples.contains("from 2 to 10000"), "{samples}");
+    assert!(samples.contains("default <code>200</code>"), "{samples}");
+    assert!(html.contains("from -1e12 to 1e12"), "the start's range");
+    assert_eq!(app.get("/docs/reference.css").await.status(), 200);
+}
+
+#[tokio::test]
+async fn the_api_explorer_is_swagger_ui_served_offline() {
+    let app = spawn_app().await;
+    let response = app.get("/docs/explorer/").await;
     assert_eq!(response.status(), 200);
     let html = response.text().await.unwrap();
     assert!(html.contains("swagger"), "a Swagger UI page");
     assert!(!html.contains("https://"), "no assets from elsewhere");
     assert_eq!(app.get("/docs/swagger-ui-bundle.js").await.status(), 200);
+    // The folder's bare name redirects to it (reqwest follows the redirect).
+    let bare = app.get("/docs/explorer").await;
+    assert_eq!(bare.status(), 200);
+    assert_eq!(bare.url().path(), "/docs/explorer/");
 }
 
 #[tokio::test]

@@ -3,7 +3,8 @@
 //! axe-core comes from npm (`.ci/run` installs it into `.ci/node_modules`; the
 //! `AXE_CORE_JS` environment variable may point at another `axe.min.js`) and is
 //! injected through WebDriver, so the page itself carries nothing for the test.
-//! [`axe_findings`] is meant for every page: `/docs/` here, `/` and `/embed` too.
+//! [`axe_findings`] is meant for every page: the API reference `/docs/` and its explorer
+//! here, `/` and `/embed` in their own files.
 
 use crate::harness::{Page, with_page};
 use crate::page::{execute, execute_async, save_screenshot, wait_for};
@@ -77,7 +78,42 @@ pub async fn axe_findings(page: &Page, axe: &str, url: &str, ready: &str) -> Vec
 }
 
 #[tokio::test(flavor = "multi_thread", worker_threads = 2)]
-async fn the_api_docs_have_no_serious_axe_findings_at_desktop_or_phone_width() {
+async fn the_api_reference_has_no_serious_axe_findings_at_desktop_or_phone_width() {
+    let Some(axe) = axe_source() else {
+        return;
+    };
+    with_page(|page| async move {
+        let mut all = Vec::new();
+        for (device, width, height, mobile) in VIEWPORTS {
+            set_viewport(&page, width, height, mobile).await;
+            let findings = axe_findings(
+                &page,
+                &axe,
+                "/docs/",
+                "document.readyState === 'complete' && document.querySelector('h1') !== null",
+            )
+            .await;
+            save_screenshot(&page, &format!("docs-reference-{device}.png")).await;
+            all.extend(
+                findings
+                    .into_iter()
+                    .map(|finding| json!({ "at": device, "finding": finding })),
+            );
+        }
+        assert_eq!(all, Vec::<Value>::new(), "{all:#?}");
+        let errors: Vec<Value> = page
+            .browser_log()
+            .await
+            .into_iter()
+            .filter(|entry| entry["level"] == json!("SEVERE"))
+            .collect();
+        assert_eq!(errors, Vec::<Value>::new(), "console errors on /docs/");
+    })
+    .await;
+}
+
+#[tokio::test(flavor = "multi_thread", worker_threads = 2)]
+async fn the_api_explorer_has_no_serious_axe_findings_at_desktop_or_phone_width() {
     let Some(axe) = axe_source() else {
         return;
     };
@@ -88,7 +124,7 @@ async fn the_api_docs_have_no_serious_axe_findings_at_desktop_or_phone_width() {
             let mut findings = axe_findings(
                 &page,
                 &axe,
-                "/docs/",
+                "/docs/explorer/",
                 "document.querySelectorAll('.swagger-ui .opblock').length > 0",
             )
             .await;
@@ -108,7 +144,7 @@ async fn the_api_docs_have_no_serious_axe_findings_at_desktop_or_phone_width() {
             )
             .await;
             findings.extend(axe_findings_here(&page, &axe).await);
-            save_screenshot(&page, &format!("docs-{device}.png")).await;
+            save_screenshot(&page, &format!("docs-explorer-{device}.png")).await;
             all.extend(
                 findings
                     .into_iter()
@@ -123,7 +159,11 @@ async fn the_api_docs_have_no_serious_axe_findings_at_desktop_or_phone_width() {
             .into_iter()
             .filter(|entry| entry["level"] == json!("SEVERE"))
             .collect();
-        assert_eq!(errors, Vec::<Value>::new(), "console errors on /docs/");
+        assert_eq!(
+            errors,
+            Vec::<Value>::new(),
+            "console errors on /docs/explorer/"
+        );
     })
     .await;
 }
