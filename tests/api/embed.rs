@@ -188,3 +188,27 @@ async fn the_embed_is_at_the_scheme_and_host_the_page_url_names() {
         assert_eq!(query_pairs(&src), query_pairs(url));
     }
 }
+
+#[tokio::test]
+async fn the_embed_tells_crawlers_it_is_no_search_result_and_stays_embeddable() {
+    let app = spawn_app().await;
+    let robots = |html: &str| {
+        let head = &html[..html.find("</head>").expect("a head")];
+        head.contains("<meta name=\"robots\" content=\"noindex\">")
+    };
+    let embed = app.get("/embed?x0=8&v0=2&u_max=3").await;
+    assert_eq!(embed.status(), 200);
+    // Framing is the CSP's frame-ancestors (any site by default), not X-Frame-Options.
+    assert!(embed.headers().get("x-frame-options").is_none());
+    let csp = embed.headers()["content-security-policy"]
+        .to_str()
+        .unwrap()
+        .to_owned();
+    assert!(csp.ends_with("frame-ancestors *"), "{csp}");
+    assert!(robots(&embed.text().await.unwrap()), "/embed is noindex");
+    let page = app.get("/?x0=8&v0=2&u_max=3").await;
+    assert!(
+        !robots(&page.text().await.unwrap()),
+        "the page is a search result"
+    );
+}
