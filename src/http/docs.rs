@@ -3,7 +3,7 @@
 //! Swagger UI, at `/docs/explorer/`.
 //!
 //! Swagger UI's own files (scripts, stylesheet) are the ones `utoipa-swagger-ui`
-//! vendors; the page that wraps them is ours (`static/docs/`): a viewport for phones,
+//! vendors; the page that wraps them is ours (`static/docs/explorer/`): a viewport for phones,
 //! the layout without the "explore" bar (its URL box is unlabelled and the spec is
 //! fixed anyway), no deep links inside the operation buttons (a link in a button is a
 //! control nested in a control), a stylesheet that gives the badges enough contrast,
@@ -19,14 +19,14 @@ use axum::routing::get;
 use bytes::Bytes;
 use std::sync::Arc;
 
-/// Where Swagger UI is served.
+/// Where the reference, the explorer and Swagger UI's files are served.
 pub const DOCS_PREFIX: &str = "/docs";
 /// The OpenAPI document, as JSON.
 pub const OPENAPI_JSON: &str = "/openapi.json";
 
 /// `/openapi.json`, `/docs` (a redirect to `/docs/`) and everything under `/docs/`.
 pub fn router(openapi: &utoipa::openapi::OpenApi) -> Router {
-    // Serialized once: the document does not change while the server runs.
+    // Serialized and rendered once: the document does not change while the server runs.
     let document = match serde_json::to_vec(openapi) {
         Ok(json) => Ok(Bytes::from(json)),
         Err(err) => Err(err.to_string()),
