@@ -12,6 +12,7 @@ pub mod field;
 pub mod figure;
 pub mod jerk;
 pub mod oscillator;
+pub mod reference;
 pub mod service;
 pub mod simulate;
 pub mod solve;
