@@ -288,6 +288,7 @@ paths:
           format: double
           maximum: 1000000000000
           minimum: 1.0e-12
+        example: 5.0
       - name: omega
         in: query
         description: 'The pendulum''s frequency ω (rad/s), > 0. Give length or omega, not both. Absent: length is given instead; exactly one of length and omega is required.'
@@ -467,6 +468,7 @@ paths:
           format: double
           maximum: 1000000000000
           minimum: 1.0e-12
+        example: 5.0
       - name: omega
         in: query
         description: 'The pendulum''s frequency ω (rad/s), > 0. Give length or omega, not both. Absent: length is given instead; exactly one of length and omega is required.'
@@ -960,7 +962,15 @@ paths:
         description: 'The chart and the format: phase, motion or control, .svg or .png'
         required: true
         schema:
-          $ref: '#/components/schemas/FigureFile'
+          type: string
+          description: The chart and the image format
+          enum:
+          - phase.svg
+          - phase.png
+          - motion.svg
+          - motion.png
+          - control.svg
+          - control.png
       - name: x0
         in: query
         description: Initial position x0 (m).
@@ -1190,7 +1200,17 @@ paths:
         description: 'The chart and the format: phase, motion, acceleration or control, .svg or .png'
         required: true
         schema:
-          $ref: '#/components/schemas/JerkFigureFile'
+          type: string
+          description: The chart and the image format
+          enum:
+          - phase.svg
+          - phase.png
+          - motion.svg
+          - motion.png
+          - acceleration.svg
+          - acceleration.png
+          - control.svg
+          - control.png
       - name: x0
         in: query
         description: Initial position x0 (m).
@@ -3605,6 +3625,8 @@ components:
           type: number
           format: double
           description: 'The rope length L (m), > 0: the pendulum''s frequency is ω = √(g/L), g = 9.80665 m/s². Give length or omega, not both. With length the trajectory adds theta = q/L. Absent: omega is given instead; exactly one of length and omega is required.'
+          examples:
+          - 5.0
           maximum: 1000000000000
           minimum: 1.0e-12
         omega:
@@ -3703,6 +3725,8 @@ components:
           type: number
           format: double
           description: 'The rope length L (m), > 0: the pendulum''s frequency is ω = √(g/L), g = 9.80665 m/s². Give length or omega, not both. With length the trajectory adds theta = q/L. Absent: omega is given instead; exactly one of length and omega is required.'
+          examples:
+          - 5.0
           maximum: 1000000000000
           minimum: 1.0e-12
         omega:

@@ -7,6 +7,7 @@
 //! meet, P₀ + (T/2)·P₀′: (x₀ + v₀T/2, v₀ + uT/2) in the phase plane, (t₀ + T/2, x₀ + v₀T/2)
 //! for x(t). v(t) and u(t) are straight lines.
 
+use super::parts::{self, control_colour};
 use super::ticks::fixed3;
 use super::{Axis, Chart, Dash, LegendEntry, Marker, Path, Point, Segment, Stroke};
 use crate::control::{Arc, Solution};
@@ -42,17 +43,6 @@ impl DoubleChart {
             DoubleChart::Motion => motion(solution),
             DoubleChart::Control => control(solution),
         }
-    }
-}
-
-/// The palette's colour for a control: pushing, braking, or coasting.
-pub fn control_colour(u: f64) -> &'static str {
-    if u > 0.0 {
-        "c-plus"
-    } else if u < 0.0 {
-        "c-minus"
-    } else {
-        "c-curve"
     }
 }
 
@@ -182,11 +172,7 @@ fn phase(solution: &Solution) -> Chart {
         colour: "c-curve",
         dash: Dash::Dashed,
     }];
-    legend.extend(controls_in_use(solution).into_iter().map(|u| LegendEntry {
-        label: control_label(u),
-        colour: control_colour(u),
-        dash: Dash::Solid,
-    }));
+    legend.extend(controls(solution));
     Chart {
         title: headline(solution.t_final(), &switch_times(solution)),
         description: describe(solution, "The phase plane (position across, velocity up)"),
@@ -205,57 +191,27 @@ fn phase(solution: &Solution) -> Chart {
     }
 }
 
-/// The controls the solution uses, in order of first use, each once.
-fn controls_in_use(solution: &Solution) -> Vec<f64> {
-    let mut controls: Vec<f64> = Vec::new();
-    for arc in solution.arcs() {
-        if !controls.contains(&arc.u) {
-            controls.push(arc.u);
-        }
-    }
-    controls
+/// The controls the solution uses, as a legend.
+fn controls(solution: &Solution) -> Vec<LegendEntry> {
+    parts::control_legend(
+        solution.arcs().iter().map(|arc| arc.u),
+        "u",
+        "m/s²",
+        "coast, u = 0",
+    )
 }
 
-fn control_label(u: f64) -> String {
-    if u == 0.0 {
-        "coast, u = 0".to_owned()
-    } else if u > 0.0 {
-        format!("u = +{} m/s²", fixed3(u))
-    } else {
-        format!("u = {} m/s²", fixed3(u))
-    }
-}
-
-/// Thin vertical lines at the switch instants, across the values in `span`.
-fn switch_guides(solution: &Solution) -> Vec<Stroke> {
-    // The lines run far past any value the chart shows; the plot clips them.
-    let reach = solution
-        .arcs()
-        .iter()
-        .flat_map(|arc| [arc.x_start, arc.v_start, arc.x_end, arc.v_end, arc.u])
-        .fold(1.0f64, |reach, value| reach.max(value.abs()))
-        * 4.0;
-    solution
-        .switches_iter()
-        .map(|switch| Stroke {
-            path: Path::line(Point::new(switch.t, -reach), Point::new(switch.t, reach)),
-            colour: "c-switch",
-            width: 1.0,
-            dash: Dash::Dotted,
-        })
-        .collect()
-}
-
-fn zero_line(solution: &Solution) -> Stroke {
-    Stroke {
-        path: Path::line(
-            Point::new(-solution.t_final().max(1.0), 0.0),
-            Point::new(2.0 * solution.t_final().max(1.0), 0.0),
-        ),
-        colour: "chart-axis",
-        width: 1.0,
-        dash: Dash::Solid,
-    }
+/// The guides of a chart over time: the zero line and the switch instants.
+fn time_guides(solution: &Solution) -> Vec<Stroke> {
+    let reach = parts::reach(
+        solution
+            .arcs()
+            .iter()
+            .flat_map(|arc| [arc.x_start, arc.v_start, arc.x_end, arc.v_end, arc.u]),
+    );
+    let mut guides = vec![parts::zero_line(solution.t_final())];
+    guides.extend(parts::switch_guides(switch_times(solution), reach));
+    guides
 }
 
 fn motion(solution: &Solution) -> Chart {
@@ -272,6 +228,7 @@ fn motion(solution: &Solution) -> Chart {
             .segments
             .push(Segment::Line(Point::new(arc.t_end, arc.v_end)));
     }
+    let (strokes, legend) = parts::motion_series(position, velocity);
     Chart {
         title: headline(solution.t_final(), &switch_times(solution)),
         description: describe(solution, "Position x(t) and velocity v(t) over time"),
@@ -283,72 +240,15 @@ fn motion(solution: &Solution) -> Chart {
             label: "x (m), v (m/s)".to_owned(),
             include: vec![0.0],
         },
-        guides: [zero_line(solution)]
-            .into_iter()
-            .chain(switch_guides(solution))
-            .collect(),
-        strokes: vec![
-            Stroke {
-                path: position,
-                colour: "c-x",
-                width: 2.5,
-                dash: Dash::Solid,
-            },
-            Stroke {
-                path: velocity,
-                colour: "c-v",
-                width: 2.5,
-                dash: Dash::Dashed,
-            },
-        ],
+        guides: time_guides(solution),
+        strokes,
         markers: vec![],
-        legend: vec![
-            LegendEntry {
-                label: "position x (m)".to_owned(),
-                colour: "c-x",
-                dash: Dash::Solid,
-            },
-            LegendEntry {
-                label: "velocity v (m/s)".to_owned(),
-                colour: "c-v",
-                dash: Dash::Dashed,
-            },
-        ],
+        legend,
     }
 }
 
 fn control(solution: &Solution) -> Chart {
     let problem = solution.problem();
-    let mut strokes = Vec::new();
-    let mut previous: Option<&Arc> = None;
-    for arc in solution.arcs() {
-        if let Some(before) = previous {
-            strokes.push(Stroke {
-                path: Path::line(
-                    Point::new(arc.t_start, before.u),
-                    Point::new(arc.t_start, arc.u),
-                ),
-                colour: "c-switch",
-                width: 1.5,
-                dash: Dash::Solid,
-            });
-        }
-        strokes.push(Stroke {
-            path: Path::line(Point::new(arc.t_start, arc.u), Point::new(arc.t_end, arc.u)),
-            colour: control_colour(arc.u),
-            width: 3.0,
-            dash: Dash::Solid,
-        });
-        previous = Some(arc);
-    }
-    let legend = controls_in_use(solution)
-        .into_iter()
-        .map(|u| LegendEntry {
-            label: control_label(u),
-            colour: control_colour(u),
-            dash: Dash::Solid,
-        })
-        .collect();
     Chart {
         title: headline(solution.t_final(), &switch_times(solution)),
         description: describe(solution, "The control u(t) over time"),
@@ -360,13 +260,15 @@ fn control(solution: &Solution) -> Chart {
             label: "control u (m/s²)".to_owned(),
             include: vec![problem.u_min(), problem.u_max(), 0.0],
         },
-        guides: [zero_line(solution)]
-            .into_iter()
-            .chain(switch_guides(solution))
-            .collect(),
-        strokes,
+        guides: time_guides(solution),
+        strokes: parts::steps(
+            solution
+                .arcs()
+                .iter()
+                .map(|arc| (arc.t_start, arc.t_end, arc.u)),
+        ),
         markers: vec![],
-        legend,
+        legend: controls(solution),
     }
 }
 

@@ -5,7 +5,8 @@
 //! t₀ + 2T/3; v(τ) = v₀ + a₀τ + jτ²/2 is a parabola, one quadratic Bézier over time and in
 //! the (v, a) plane (a is linear in τ), with control point P₀ + (T/2)·P₀′; a(t) is a line.
 
-use super::double::{control_colour, headline};
+use super::double::headline;
+use super::parts::{self, control_colour};
 use super::ticks::fixed3;
 use super::{Axis, Chart, Dash, LegendEntry, Marker, Path, Point, Segment, Stroke};
 use crate::control::jerk::Solution;
@@ -96,21 +97,13 @@ fn axis(label: &str, include: Vec<f64>) -> Axis {
 }
 
 fn switch_guides(solution: &Solution) -> Vec<Stroke> {
-    let reach = solution
-        .arcs()
-        .iter()
-        .flat_map(|arc| [arc.x_start, arc.v_start, arc.a_start, arc.x_end, arc.j])
-        .fold(1.0f64, |reach, value| reach.max(value.abs()))
-        * 4.0;
-    solution
-        .switch_times()
-        .map(|t| Stroke {
-            path: Path::line(Point::new(t, -reach), Point::new(t, reach)),
-            colour: "c-switch",
-            width: 1.0,
-            dash: Dash::Dotted,
-        })
-        .collect()
+    let reach = parts::reach(
+        solution
+            .arcs()
+            .iter()
+            .flat_map(|arc| [arc.x_start, arc.v_start, arc.a_start, arc.x_end, arc.j]),
+    );
+    parts::switch_guides(solution.switch_times(), reach)
 }
 
 fn phase(solution: &Solution) -> Chart {
@@ -162,25 +155,12 @@ fn phase(solution: &Solution) -> Chart {
 }
 
 fn jerk_legend(solution: &Solution) -> Vec<LegendEntry> {
-    let mut seen: Vec<f64> = Vec::new();
-    for arc in solution.arcs() {
-        if !seen.contains(&arc.j) {
-            seen.push(arc.j);
-        }
-    }
-    seen.into_iter()
-        .map(|j| LegendEntry {
-            label: if j == 0.0 {
-                "j = 0 (at a limit)".to_owned()
-            } else if j > 0.0 {
-                format!("j = +{} m/s³", fixed3(j))
-            } else {
-                format!("j = {} m/s³", fixed3(j))
-            },
-            colour: control_colour(j),
-            dash: Dash::Solid,
-        })
-        .collect()
+    parts::control_legend(
+        solution.arcs().iter().map(|arc| arc.j),
+        "j",
+        "m/s³",
+        "j = 0 (at a limit)",
+    )
 }
 
 fn motion(solution: &Solution) -> Chart {
@@ -200,36 +180,13 @@ fn motion(solution: &Solution) -> Chart {
             end: Point::new(arc.t_end, arc.v_end),
         });
     }
+    let (strokes, legend) = parts::motion_series(position, velocity);
     Chart {
         description: "Position x(t) and velocity v(t) over time".to_owned(),
         x_axis: axis("time t (s)", vec![0.0]),
         y_axis: axis("x (m), v (m/s)", vec![0.0]),
-        strokes: vec![
-            Stroke {
-                path: position,
-                colour: "c-x",
-                width: 2.5,
-                dash: Dash::Solid,
-            },
-            Stroke {
-                path: velocity,
-                colour: "c-v",
-                width: 2.5,
-                dash: Dash::Dashed,
-            },
-        ],
-        legend: vec![
-            LegendEntry {
-                label: "position x (m)".to_owned(),
-                colour: "c-x",
-                dash: Dash::Solid,
-            },
-            LegendEntry {
-                label: "velocity v (m/s)".to_owned(),
-                colour: "c-v",
-                dash: Dash::Dashed,
-            },
-        ],
+        strokes,
+        legend,
         ..Chart::default()
     }
 }
@@ -266,28 +223,12 @@ fn acceleration(solution: &Solution) -> Chart {
 
 fn control(solution: &Solution) -> Chart {
     let problem = solution.problem();
-    let mut strokes = Vec::new();
-    let mut previous: Option<f64> = None;
-    for arc in solution.arcs() {
-        if let Some(before) = previous {
-            strokes.push(Stroke {
-                path: Path::line(
-                    Point::new(arc.t_start, before),
-                    Point::new(arc.t_start, arc.j),
-                ),
-                colour: "c-switch",
-                width: 1.5,
-                dash: Dash::Solid,
-            });
-        }
-        strokes.push(Stroke {
-            path: Path::line(Point::new(arc.t_start, arc.j), Point::new(arc.t_end, arc.j)),
-            colour: control_colour(arc.j),
-            width: 3.0,
-            dash: Dash::Solid,
-        });
-        previous = Some(arc.j);
-    }
+    let strokes = parts::steps(
+        solution
+            .arcs()
+            .iter()
+            .map(|arc| (arc.t_start, arc.t_end, arc.j)),
+    );
     Chart {
         description: "The jerk j(t), the control, over time".to_owned(),
         x_axis: axis("time t (s)", vec![0.0, solution.t_final()]),

@@ -18,6 +18,7 @@
 pub mod double;
 pub mod jerk;
 pub mod palette;
+mod parts;
 pub mod png;
 mod svg;
 mod ticks;

@@ -8,7 +8,7 @@ pub const MINUS: char = '\u{2212}';
 /// power of ten. A span that is empty or not finite gets the one tick `min` (step 1).
 pub fn nice_ticks(min: f64, max: f64, count: usize) -> (f64, Vec<f64>) {
     let span = max - min;
-    if !(span > 0.0) || !span.is_finite() {
+    if !span.is_finite() || span <= 0.0 {
         return (1.0, vec![min]);
     }
     let raw = span / count.max(1) as f64;
@@ -45,7 +45,8 @@ pub fn tick_label(value: f64, step: f64) -> String {
         if value == 0.0 {
             "0".to_owned()
         } else {
-            let digits = (-(step / magnitude).log10().floor() - 1.0).clamp(0.0, 3.0) as usize;
+            let digits =
+                (magnitude.log10().floor() - step.log10().floor()).clamp(0.0, 3.0) as usize;
             exponent(value, digits)
         }
     } else {

@@ -56,6 +56,9 @@ pub struct Config {
     /// How many finished GET API answers are kept for repeated questions (0 for none).
     /// See [`answers`].
     pub answer_cache_entries: usize,
+    /// How many PNG figures are rasterized at once; a PNG asked for past it is refused
+    /// with 503 and `Retry-After`. See [`endpoints::figure`].
+    pub png_renderers: usize,
 }
 
 impl Default for Config {
@@ -68,6 +71,7 @@ impl Default for Config {
             rate_limit: None,
             cache_max_age: Duration::from_secs(86_400),
             answer_cache_entries: 4096,
+            png_renderers: endpoints::figure::default_renderers(),
         }
     }
 }
@@ -116,7 +120,9 @@ pub fn app(config: Config) -> Router {
         security::csp_header(security::docs_csp, &config.frame_ancestors),
     ));
     let routes = Router::new()
-        .merge(api)
+        .merge(api.layer(axum::Extension(figure::RenderPool::new(
+            config.png_renderers,
+        ))))
         .merge(docs)
         .route("/", get(embed::page))
         .route("/embed", get(embed::page))

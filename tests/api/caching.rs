@@ -334,10 +334,29 @@ async fn the_spec_documents_the_304_and_the_caching_headers_of_exactly_the_cache
             // The server's own behaviour decides what "cached" means here: each GET
             // is asked with its required parameters' documented examples.
             let cached = method == "get" && {
-                let query: Vec<String> = operation["parameters"]
+                let parameters: Vec<&serde_json::Value> = operation["parameters"]
                     .as_array()
                     .into_iter()
                     .flatten()
+                    .collect();
+                // A path parameter (a figure's file) is its first documented value.
+                let mut path = path.clone();
+                for parameter in parameters.iter().filter(|p| p["in"] == "path") {
+                    let name = parameter["name"].as_str().unwrap_or("");
+                    let schema = &parameter["schema"];
+                    let schema = match schema["$ref"].as_str() {
+                        Some(reference) => {
+                            let name = reference.rsplit('/').next().unwrap_or("");
+                            &spec["components"]["schemas"][name]
+                        }
+                        None => schema,
+                    };
+                    let value = schema["enum"][0].as_str().unwrap_or("");
+                    path = path.replace(&format!("{{{name}}}"), value);
+                }
+                let mut query: Vec<String> = parameters
+                    .iter()
+                    .filter(|parameter| parameter["in"] == "query")
                     .filter(|parameter| parameter["required"] == true)
                     .map(|parameter| {
                         let name = parameter["name"].as_str().unwrap_or("");
@@ -354,7 +373,23 @@ async fn the_spec_documents_the_304_and_the_caching_headers_of_exactly_the_cache
                         format!("{name}={value}")
                     })
                     .collect();
-                let answer = get(&app, &format!("{path}?{}", query.join("&")), &[]).await;
+                let mut answer = get(&app, &format!("{path}?{}", query.join("&")), &[]).await;
+                // Where one of two optional parameters is required (the crane's length
+                // or omega), the 422 names one: ask again with its example.
+                if answer.status == 422 {
+                    let problem: serde_json::Value =
+                        serde_json::from_slice(&answer.body).unwrap_or_default();
+                    let named = problem["parameter"].as_str().unwrap_or("");
+                    if let Some(example) = parameters
+                        .iter()
+                        .find(|p| p["name"] == named)
+                        .map(|p| &p["example"])
+                        .filter(|example| !example.is_null())
+                    {
+                        query.push(format!("{named}={example}"));
+                        answer = get(&app, &format!("{path}?{}", query.join("&")), &[]).await;
+                    }
+                }
                 assert_eq!(answer.status, 200, "GET {path}?{}", query.join("&"));
                 answer.header("etag").is_some()
             };

@@ -97,7 +97,7 @@ async fn a_hostile_query_in_the_url_stays_inside_the_src_attribute() {
 }
 
 #[tokio::test]
-async fn a_url_that_is_not_this_servers_page_is_404_and_another_format_is_501() {
+async fn a_url_that_is_not_this_servers_page_is_404_and_a_format_other_than_json_or_xml_is_422() {
     let app = spawn_app().await;
     let here = app.address;
     for url in [
@@ -113,8 +113,8 @@ async fn a_url_that_is_not_this_servers_page_is_404_and_another_format_is_501() 
     }
     let url = format!("http://{here}/");
     expect_problem(
-        app.get(&format!("/oembed?url={url}&format=xml")).await,
-        501,
+        app.get(&format!("/oembed?url={url}&format=yaml")).await,
+        422,
         Some("format"),
     )
     .await;

@@ -2,7 +2,7 @@
 //! checked against the exact states of the solution's arcs, the PNG decoded, bad input,
 //! caching; and the pages' link previews and `/oembed`'s thumbnail and XML form.
 
-use crate::support::{TestApp, expect_problem, spawn_app};
+use crate::support::{TestApp, expect_problem, spawn_app, spawn_app_with};
 use serde_json::Value;
 
 /// A path's `d` as commands with their numbers: `[('M', [x, y]), ('Q', [cx, cy, x, y])…]`.
@@ -312,9 +312,12 @@ async fn a_figure_is_cached_like_every_get_answer() {
 
 #[tokio::test]
 async fn png_requests_past_the_render_pool_are_refused_with_retry_after() {
-    let app = spawn_app().await;
-    let cores = std::thread::available_parallelism().map_or(1, usize::from);
-    let requests: Vec<_> = (0..2 * cores + 4)
+    let app = spawn_app_with(bangbang::http::Config {
+        png_renderers: 1,
+        ..bangbang::http::Config::default()
+    })
+    .await;
+    let requests: Vec<_> = (0..6)
         .map(|i| {
             let url = app.url(&format!(
                 "/figure/phase.png?x0={}&v0=2&u_max=3&width=2048&height=2048",

@@ -34,12 +34,30 @@ async fn the_spec_states_the_parameter_table_the_parser_enforces() {
     let app = spawn_app().await;
     let document = app.get_json("/openapi.json").await;
     for operation in OPERATIONS {
-        let path = format!("/{}", operation.name);
-        let get = document["paths"][&path]["get"]["parameters"]
+        // A figure's operation is a path with its file in it, asked for one of its files.
+        let figure = operation.name.ends_with("figure");
+        let (documented_path, path) = if figure {
+            (
+                format!("/{}/{{file}}", operation.name),
+                format!("/{}/phase.svg", operation.name),
+            )
+        } else {
+            (
+                format!("/{}", operation.name),
+                format!("/{}", operation.name),
+            )
+        };
+        let get: Vec<serde_json::Value> = document["paths"][&documented_path]["get"]["parameters"]
             .as_array()
-            .unwrap_or_else(|| panic!("{path} GET has parameters"));
+            .unwrap_or_else(|| panic!("{documented_path} GET has parameters"))
+            .iter()
+            .filter(|p| p["in"] == "query")
+            .cloned()
+            .collect();
         let post =
             &document["components"]["schemas"][format!("{}Request", capitalized(operation.name))];
+        // A figure is asked by GET only: its parameters have no body schema to check.
+        let has_body = !figure;
         let documented: Vec<_> = get
             .iter()
             .map(|p| p["name"].as_str().unwrap_or(""))
@@ -56,9 +74,16 @@ async fn the_spec_states_the_parameter_table_the_parser_enforces() {
             let required_in_body = post["required"]
                 .as_array()
                 .is_some_and(|names| names.iter().any(|n| n == spec.name));
-            assert_eq!(required_in_body, spec.required, "{path} {}", spec.name);
+            if has_body {
+                assert_eq!(required_in_body, spec.required, "{path} {}", spec.name);
+            }
             if let Kind::Number { min, max } = spec.kind {
-                for schema in [&query["schema"], body] {
+                let schemas = if has_body {
+                    vec![&query["schema"], body]
+                } else {
+                    vec![&query["schema"]]
+                };
+                for schema in schemas {
                     assert_eq!(
                         schema["minimum"].as_f64(),
                         Some(min),

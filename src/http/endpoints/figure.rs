@@ -5,10 +5,10 @@
 //! The parameters are those of the model's `/solve` with `width`, `height` and `theme`;
 //! bad input gets the same problem+json as `/solve`, never an image of an error.
 //!
-//! A PNG is rasterized on the blocking pool, at most one per core but one at once (at
-//! least one), so that rendering cannot take every core from the solver; a PNG asked
-//! for while every permit is out is refused at once with 503 and `Retry-After` rather
-//! than queued.
+//! A PNG is rasterized on the blocking pool, at most [`crate::http::Config::png_renderers`]
+//! at once (by default one fewer than the cores), so that rendering cannot take every
+//! core from the solver; a PNG asked for while every renderer is busy is refused at once
+//! with 503 and `Retry-After` rather than queued.
 
 use crate::control::double::Problem;
 use crate::control::jerk;
@@ -21,11 +21,12 @@ use crate::http::contract::problem::{jerk_problem, jerk_solved, problem_params, 
 use crate::http::contract::response::documented_by_spec;
 use crate::http::contract::spec::{self, Operation};
 use crate::http::middleware::security::RETRY_AFTER_SECONDS;
+use axum::Extension;
 use axum::extract::Path;
 use axum::http::{HeaderValue, header};
 use axum::response::{IntoResponse, Response};
 use std::borrow::Cow;
-use std::sync::{Arc, OnceLock};
+use std::sync::Arc;
 use tokio::sync::Semaphore;
 use utoipa::openapi::RefOr;
 use utoipa::openapi::schema::{ObjectBuilder, Schema, SchemaType, Type};
@@ -95,7 +96,7 @@ fn parse_file<C: Copy>(
             ProblemKind::NotFound,
             "file",
             format!(
-                "no figure named {file:?}: the figures are {}, each .svg or .png",
+                "file {file:?} is not a figure: the figures are {}, each .svg or .png",
                 names.join(", ")
             ),
         )
@@ -205,13 +206,21 @@ impl ToSchema for JerkFigureFile {
     }
 }
 
-/// The permits of the PNG renderer: one fewer than the cores, at least one.
-fn render_permits() -> &'static Arc<Semaphore> {
-    static PERMITS: OnceLock<Arc<Semaphore>> = OnceLock::new();
-    PERMITS.get_or_init(|| {
-        let cores = std::thread::available_parallelism().map_or(1, usize::from);
-        Arc::new(Semaphore::new(cores.saturating_sub(1).max(1)))
-    })
+/// The PNG renderers of one application: permits for rasterizing, one a PNG in progress.
+#[derive(Debug, Clone)]
+pub struct RenderPool(Arc<Semaphore>);
+
+impl RenderPool {
+    /// A pool of `renderers` permits (at least one).
+    pub fn new(renderers: usize) -> RenderPool {
+        RenderPool(Arc::new(Semaphore::new(renderers.max(1))))
+    }
+}
+
+/// One fewer renderer than the cores, at least one, so a core is left for the solver.
+pub fn default_renderers() -> usize {
+    let cores = std::thread::available_parallelism().map_or(1, usize::from);
+    cores.saturating_sub(1).max(1)
 }
 
 fn image_response(format: Format, file: &str, body: Vec<u8>) -> Response {
@@ -231,12 +240,18 @@ fn image_response(format: Format, file: &str, body: Vec<u8>) -> Response {
 }
 
 /// The chart in the asked format: the SVG at once, the PNG on the render pool.
-async fn answer(chart: Chart, format: Format, frame: Frame, file: &str) -> Response {
+async fn answer(
+    chart: Chart,
+    format: Format,
+    frame: Frame,
+    file: &str,
+    pool: &RenderPool,
+) -> Response {
     let svg = chart.svg(frame);
     if format == Format::Svg {
         return image_response(format, file, svg.into_bytes());
     }
-    let Ok(permit) = render_permits().clone().try_acquire_owned() else {
+    let Ok(permit) = pool.0.clone().try_acquire_owned() else {
         return error::retry_later(
             &ApiError::new(
                 ProblemKind::Unavailable,
@@ -269,7 +284,7 @@ async fn answer(chart: Chart, format: Format, frame: Frame, file: &str) -> Respo
     path = "/figure/{file}",
     tag = "figures",
     params(
-        ("file" = FigureFile, Path, description = "The chart and the format: phase, motion or control, .svg or .png"),
+        ("file" = inline(FigureFile), Path, description = "The chart and the format: phase, motion or control, .svg or .png"),
         FigureRequest
     ),
     responses(
@@ -285,6 +300,7 @@ async fn answer(chart: Chart, format: Format, frame: Frame, file: &str) -> Respo
 )]
 pub async fn figure(
     Path(file): Path<String>,
+    Extension(pool): Extension<RenderPool>,
     FromQuery(request): FromQuery<FigureRequest>,
 ) -> Response {
     let (chart, format) = match parse_file(&file, &DoubleChart::ALL, DoubleChart::name) {
@@ -292,7 +308,7 @@ pub async fn figure(
         Err(err) => return err.into_response(),
     };
     match solved(&request.problem) {
-        Ok(solution) => answer(chart.chart(&solution), format, request.frame, &file).await,
+        Ok(solution) => answer(chart.chart(&solution), format, request.frame, &file, &pool).await,
         Err(err) => err.into_response(),
     }
 }
@@ -307,7 +323,7 @@ pub async fn figure(
     path = "/jerk/figure/{file}",
     tag = "figures",
     params(
-        ("file" = JerkFigureFile, Path, description = "The chart and the format: phase, motion, acceleration or control, .svg or .png"),
+        ("file" = inline(JerkFigureFile), Path, description = "The chart and the format: phase, motion, acceleration or control, .svg or .png"),
         JerkFigureRequest
     ),
     responses(
@@ -323,6 +339,7 @@ pub async fn figure(
 )]
 pub async fn jerk_figure(
     Path(file): Path<String>,
+    Extension(pool): Extension<RenderPool>,
     FromQuery(request): FromQuery<JerkFigureRequest>,
 ) -> Response {
     let (chart, format) = match parse_file(&file, &JerkChart::ALL, JerkChart::name) {
@@ -330,7 +347,7 @@ pub async fn jerk_figure(
         Err(err) => return err.into_response(),
     };
     match jerk_solved(&request.problem) {
-        Ok(solution) => answer(chart.chart(&solution), format, request.frame, &file).await,
+        Ok(solution) => answer(chart.chart(&solution), format, request.frame, &file, &pool).await,
         Err(err) => err.into_response(),
     }
 }
@@ -380,7 +397,12 @@ pub fn preview(page_query: &str, max_width: u64, max_height: u64) -> Option<Prev
     let height = ((PREVIEW_HEIGHT as f64 * scale).floor() as u64).max(min_side);
     let mut query = form_urlencoded::Serializer::new(String::new());
     for spec in operation.params {
-        if [&spec::FIGURE_WIDTH, &spec::FIGURE_HEIGHT, &spec::THEME].contains(&spec) {
+        let frame_names = [
+            spec::FIGURE_WIDTH.name,
+            spec::FIGURE_HEIGHT.name,
+            spec::THEME.name,
+        ];
+        if frame_names.contains(&spec.name) {
             continue;
         }
         match pairs.iter().find(|(name, _)| name == spec.name) {

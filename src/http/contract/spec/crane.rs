@@ -19,6 +19,7 @@ pub static LENGTH: Spec = Spec::number("length", BOUND_MIN, STATE_LIMIT)
     .absent("omega is given instead; exactly one of length and omega is required")
     .unit("m")
     .describe("The rope length L (m), > 0: the pendulum's frequency is ω = √(g/L), g = 9.80665 m/s². Give length or omega, not both. With length the trajectory adds theta = q/L.")
+    .example(5.0)
     .slider(0.5, 30.0, 0.5);
 pub static CRANE_OMEGA: Spec = Spec::number("omega", BOUND_MIN, STATE_LIMIT)
     .absent("length is given instead; exactly one of length and omega is required")
