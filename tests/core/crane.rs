@@ -111,6 +111,13 @@ fn check_certificate(solution: &Solution) -> Result<(), TestCaseError> {
         let steps = 400;
         for i in 1..steps {
             let t = lo + (hi - lo) * i as f64 / steps as f64;
+            // Within a milliradian of a switch φ is within rounding of its zero there (near
+            // the one-switch distances the three switches almost coincide, and the fitted φ
+            // is tiny on the short arcs between them): its sign says nothing, and those
+            // arcs are checked by integrating them instead (check_arcs).
+            if switches.iter().any(|switch| (t - switch).abs() < 1e-3) {
+                continue;
+            }
             let value = sign * phi(t) * arc.u.signum();
             // Away from the switches φ keeps the sign of u.
             let margin = 1e-9 * size;
