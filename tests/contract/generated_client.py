@@ -28,11 +28,23 @@ def t_final(x0, v0, u_max):
     return (s * v0 + 2 * r) / u_max
 
 
+# The crane takes exactly one of length and omega, neither required on its own: the
+# client gives length, with its example.
+ONE_OF = {"length"}
+
+
+def example_of(parameter):
+    schema = parameter.get("schema", {})
+    if "enum" in schema and parameter.get("in") == "path":
+        return schema["enum"][0]
+    return parameter.get("example", schema.get("example"))
+
+
 def examples_of(operation):
     return {
-        parameter["name"]: parameter.get("example", parameter.get("schema", {}).get("example"))
+        parameter["name"]: example_of(parameter)
         for parameter in operation.get("parameters", [])
-        if parameter.get("required")
+        if parameter.get("required") or parameter["name"] in ONE_OF
     }
 
 
@@ -52,6 +64,9 @@ def build(spec, schema, examples):
             value[name] = [build(spec, schema_of(spec, "#/components/schemas/SolveRequest"), examples)]
         else:
             assert examples.get(name) is not None, f"no example for {name}"
+            value[name] = examples[name]
+    for name in ONE_OF & set(schema.get("properties", {})):
+        if examples.get(name) is not None:
             value[name] = examples[name]
     return value
 
@@ -84,6 +99,7 @@ def main(spec_path, base_url):
     with open(spec_path, encoding="utf-8") as spec_file:
         spec = yaml.safe_load(spec_file)
     client = bangbang_client.Client(base_url=base_url, raise_on_unexpected_status=True)
+    lenient = bangbang_client.Client(base_url=base_url, raise_on_unexpected_status=False)
     paths = spec["paths"]
     called = 0
     for path, item in paths.items():
@@ -111,7 +127,17 @@ def main(spec_path, base_url):
                 model = getattr(models, schema_ref.rsplit("/", 1)[-1])
                 kwargs["body"] = model.from_dict(body)
                 asked = body["items"][0] if "items" in body else body
-            response = module.sync_detailed(client=client, **kwargs)
+            # An image answer is bytes the client has no model for: its status is checked,
+            # its content type too.
+            content = operation["responses"]["200"].get("content", {})
+            images = [kind for kind in content if kind.startswith("image/")]
+            response = module.sync_detailed(client=lenient if images else client, **kwargs)
+            if images:
+                assert response.status_code == 200, (operation_id, response.status_code)
+                assert response.headers["content-type"] in images, response.headers
+                print(f"{method.upper()} {path} ({operation_id}): an image")
+                called += 1
+                continue
             assert response.status_code == 200, (operation_id, response.status_code, response.content)
             check_answer(operation_id, response.parsed, asked)
             print(f"{method.upper()} {path} ({operation_id}): {type(response.parsed).__name__}")
