@@ -126,19 +126,40 @@ fn the_api_explorer_has_no_serious_axe_findings_at_desktop_or_phone_width() {
                 "document.querySelectorAll('.swagger-ui .opblock').length > 0",
             )
             .await;
-            // And with every operation and schema open: parameters, answers, forms.
+            // And with every operation open (parameters, answers, forms), then each
+            // schema of the list (open by default) one level deep. Opening every
+            // nested accordion at once renders the spec recursively and stalls
+            // Chromium's renderer for minutes.
             execute(
                 &page,
-                "document.querySelectorAll('.opblock-summary-control, .models-control, \
-                   .json-schema-2020-12-accordion').forEach((b) => b.click());",
+                "document.querySelectorAll('.opblock-summary-control').forEach((b) => b.click());",
                 vec![],
             )
             .await;
             wait_for(
                 &page,
-                "the operations to open",
-                "document.querySelectorAll('.opblock.is-open .parameters-container, \
-                   .opblock.is-open .opblock-section').length > 0",
+                "every operation to open",
+                "document.querySelectorAll('.opblock.is-open .opblock-section').length > 0 \
+                 && document.querySelectorAll('.opblock.is-open').length \
+                    === document.querySelectorAll('.opblock').length",
+            )
+            .await;
+            let closed: u64 = execute(
+                &page,
+                "const closed = document.querySelectorAll('.models.is-open .json-schema-2020-12-accordion');\
+                 closed.forEach((b) => b.click()); return closed.length;",
+                vec![],
+            )
+            .await
+            .as_u64()
+            .expect("a count of the schemas");
+            assert!(closed > 10, "the schemas list shows {closed} schemas");
+            wait_for(
+                &page,
+                "the schemas to open",
+                &format!(
+                    "document.querySelectorAll('.models.is-open .json-schema-2020-12-accordion').length > {closed}"
+                ),
             )
             .await;
             findings.extend(axe_findings_here(&page, &axe).await);
