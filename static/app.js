@@ -6,6 +6,7 @@
 //   js/page/results.js   the results, legends and chart descriptions, read off the arcs
 //   js/page/animation.js Play, speed, scrubber and clock around js/player.js
 //   js/page/examples.js  the worked examples' numbers and buttons
+//   js/page/downloads.js each chart's SVG/PNG/CSV menu and the share snippets
 //   js/charts/set.js     the phase plane and the two time charts, kept in step
 //   js/drag.js, js/field.js, js/compare.js, js/realworld.js, js/welcome.js   the panels
 //
@@ -21,6 +22,7 @@ import { Compare } from "./js/compare.js";
 import { PhaseDrag } from "./js/drag.js";
 import { TimeField } from "./js/field.js";
 import { Animation } from "./js/page/animation.js";
+import { Downloads } from "./js/page/downloads.js";
 import { mountExamples, whenIdle } from "./js/page/examples.js";
 import { PARAMETERS, ProblemForm } from "./js/page/problem.js";
 import { Results } from "./js/page/results.js";
@@ -54,6 +56,16 @@ export function mount(root) {
   const animation = new Animation(root, charts, reducedMotion);
   player = animation.player;
   const results = new Results(root);
+  const downloads = new Downloads(root, {
+    charts: [
+      [$('[data-downloads="phase"]'), "phase", "the phase plane"],
+      [$('[data-downloads="state"]'), "motion", "position and velocity over time"],
+      [$('[data-downloads="control"]'), "control", "the control over time"],
+    ],
+    share: $("[data-share]"),
+    base: "",
+    file: "bangbang",
+  });
   let shown = null;
 
   const settledHooks = [];
@@ -103,6 +115,7 @@ export function mount(root) {
     field.setCase(params);
     compare.setSolution(solution, params);
     form.writeAddress(params);
+    downloads.update(params);
     form.markPreset();
     realWorld.setIdeal(solution);
     // The answer may be older than the inputs, which may have become invalid meanwhile.

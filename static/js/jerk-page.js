@@ -15,6 +15,7 @@ import {
   accelerationSegments, jerkSegments, phaseSegments, positionSegments, spanOf, stepSegments,
   velocitySegments,
 } from "./jerk-arcs.js";
+import { Downloads } from "./page/downloads.js";
 import { startValues } from "./page/start.js";
 import { checkTyped } from "./validate.js";
 import { OPERATIONS } from "/js/spec.js";
@@ -65,10 +66,14 @@ function fieldHtml([name, labelHtml]) {
     </div>`;
 }
 
+/** The server's figure of each chart that has one (position and velocity share `motion`). */
+const FIGURES = { acceleration: "acceleration", jerk: "control", position: "motion", velocity: "motion", phase: "phase" };
+
 function chartHtml(name, title, caption) {
   return `<figure class="panel jerk-chart">
       <figcaption><span class="jerk-chart-title">${title}</span> <span class="jerk-chart-sub">${caption}</span></figcaption>
       <div class="jerk-canvas-box"><canvas data-chart="${name}" role="img" aria-label="${title}"></canvas></div>
+      ${FIGURES[name] ? `<div class="downloads-slot" data-downloads="${name}"></div>` : ""}
     </figure>`;
 }
 
@@ -100,6 +105,11 @@ const SECTION_HTML = `
         ${chartHtml("phase", "Phase view (v, a)", "acceleration up, velocity across; dots are the switches")}
         ${chartHtml("compare", "The price of smoothness", "acceleration over time: bang-bang (steps) against the S-curve")}
       </div>
+      <section class="panel share" aria-labelledby="jerk-share-title">
+        <h3 class="panel-title" id="jerk-share-title">Share the figure</h3>
+        <p class="panel-intro">The phase view as an image that follows its numbers: paste a line into a page, a README or a notebook.</p>
+        <div class="share-snippets" data-share></div>
+      </section>
       <ul class="jerk-legend" aria-label="Legend of the comparison">
         <li><span class="jerk-swatch jerk-swatch-scurve"></span> S-curve acceleration a(t)</li>
         <li><span class="jerk-swatch jerk-swatch-bang"></span> double integrator, bang-bang u(t) with u<sub>max</sub> = the same acceleration limit</li>
@@ -130,6 +140,12 @@ class JerkPage {
     this.canvases = Object.fromEntries([...section.querySelectorAll("canvas[data-chart]")].map((c) => [c.dataset.chart, c]));
     this.solution = null;
     this.bangBang = null;
+    this.downloads = new Downloads(section, {
+      charts: Object.entries(FIGURES).map(([name, figure]) => [section.querySelector(`[data-downloads="${name}"]`), figure, section.querySelector(`canvas[data-chart="${name}"]`).getAttribute("aria-label")]),
+      share: section.querySelector("[data-share]"),
+      base: "/jerk",
+      file: "bangbang-jerk",
+    });
     this.addressWritten = 0;
     this.addressTimer = 0;
     this.addressParams = null;
@@ -261,6 +277,7 @@ class JerkPage {
     }
     this.status.textContent = "";
     this.writeAddress(params);
+    this.downloads.update(params, "Phase view (v, a)");
     this.draw();
   }
 

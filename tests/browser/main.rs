@@ -14,6 +14,7 @@
 mod axe;
 mod classroom;
 mod compare;
+mod downloads;
 mod embed;
 mod field;
 mod first_screen;

@@ -1,0 +1,313 @@
+//! Each chart's download menu and the share snippets (js/page/downloads.js): the links are the
+//! server's figure and CSV addresses for the case on screen, follow a slider or a typed box, and
+//! answer with the right kind of file; the menus work from the keyboard, are big enough to tap on a
+//! phone, and opening one moves nothing on the page.
+
+use crate::harness::{Page, with_page};
+use crate::page::{execute, execute_async, open, pause, save_screenshot, slide, wait_for};
+use serde_json::{Value, json};
+
+/// Every menu on the page: its slot, and each link's format, path, query, `download` and name.
+async fn menus(page: &Page) -> Value {
+    execute(
+        page,
+        "return [...document.querySelectorAll('[data-downloads]')].map((slot) => ({ \
+           slot: slot.dataset.downloads, \
+           summary: slot.querySelector('details > summary')?.textContent ?? null, \
+           links: [...slot.querySelectorAll('details a[data-format]')].map((a) => { \
+             const url = new URL(a.href); \
+             return { format: a.dataset.format, origin: url.origin === location.origin, path: url.pathname, \
+                      query: Object.fromEntries(url.searchParams), download: a.download, \
+                      name: a.getAttribute('aria-label'), href: a.href }; }) }));",
+        vec![],
+    )
+    .await
+}
+
+async fn snippets(page: &Page) -> Value {
+    execute(
+        page,
+        "return Object.fromEntries([...document.querySelectorAll('[data-snippet]')] \
+           .map((input) => [input.dataset.snippet, input.value]));",
+        vec![],
+    )
+    .await
+}
+
+/// Checks every menu of `expected` ([slot, figure file stem]) against the case `query`.
+fn assert_menus(menus: &Value, base: &str, expected: &[(&str, &str)], query: &Value) {
+    let menus = menus.as_array().expect("a list of menus");
+    assert_eq!(
+        menus.len(),
+        expected.len(),
+        "one menu for each chart with a figure: {menus:#?}"
+    );
+    for (slot, chart) in expected {
+        let menu = menus
+            .iter()
+            .find(|menu| menu["slot"] == json!(slot))
+            .unwrap_or_else(|| panic!("no download menu for {slot}: {menus:#?}"));
+        assert!(
+            menu["summary"]
+                .as_str()
+                .is_some_and(|text| text.starts_with("Download")),
+            "{slot}: no Download button: {menu}"
+        );
+        let links = menu["links"].as_array().expect("links");
+        let formats: Vec<&str> = links.iter().filter_map(|l| l["format"].as_str()).collect();
+        assert_eq!(formats, ["svg", "png", "csv"], "{slot}: {menu}");
+        for link in links {
+            let format = link["format"].as_str().unwrap_or_default();
+            let (path, mut want) = if format == "csv" {
+                (format!("{base}/trajectory"), query.clone())
+            } else {
+                (format!("{base}/figure/{chart}.{format}"), query.clone())
+            };
+            if format == "csv" {
+                want["format"] = json!("csv");
+            }
+            assert_eq!(link["origin"], json!(true), "{slot} {format}: {link}");
+            assert_eq!(link["path"], json!(path), "{slot} {format}: {link}");
+            assert_eq!(link["query"], want, "{slot} {format}: {link}");
+            let download = link["download"].as_str().unwrap_or_default();
+            assert!(
+                download.ends_with(&format!(".{format}")),
+                "{slot} {format}: download attribute {download:?}"
+            );
+            let name = link["name"].as_str().unwrap_or_default();
+            assert!(
+                name.starts_with(&format.to_uppercase()),
+                "{slot} {format}: the accessible name {name:?} should start with the visible text"
+            );
+        }
+    }
+}
+
+/// Fetches each link from the page and checks the status, the content type and the first bytes.
+async fn assert_links_answer(page: &Page, menus: &Value) {
+    let mut hrefs: Vec<(String, String)> = Vec::new();
+    for menu in menus.as_array().into_iter().flatten() {
+        for link in menu["links"].as_array().into_iter().flatten() {
+            let pair = (
+                link["format"].as_str().unwrap_or_default().to_owned(),
+                link["href"].as_str().unwrap_or_default().to_owned(),
+            );
+            if !hrefs.contains(&pair) {
+                hrefs.push(pair);
+            }
+        }
+    }
+    let answers = execute_async(
+        page,
+        "const done = arguments[arguments.length - 1]; \
+         Promise.all(arguments[0].map(async ([format, href]) => { \
+           const answer = await fetch(href); \
+           const bytes = new Uint8Array(await answer.arrayBuffer()).slice(0, 64); \
+           return { format, href, status: answer.status, type: answer.headers.get('content-type'), \
+                    head: String.fromCharCode(...bytes) }; })) \
+           .then(done, (error) => done([{ error: String(error) }]));",
+        vec![json!(hrefs)],
+    )
+    .await;
+    let answers = answers.as_array().expect("the answers");
+    assert_eq!(answers.len(), hrefs.len(), "{answers:#?}");
+    for answer in answers {
+        let format = answer["format"].as_str().unwrap_or_default();
+        let kind = answer["type"].as_str().unwrap_or_default();
+        let head = answer["head"].as_str().unwrap_or_default();
+        assert_eq!(answer["status"], json!(200), "{answer}");
+        match format {
+            "svg" => {
+                assert!(kind.starts_with("image/svg+xml"), "{answer}");
+                assert!(head.contains("<svg") || head.starts_with("<?xml"), "{answer}");
+            }
+            "png" => {
+                assert!(kind.starts_with("image/png"), "{answer}");
+                assert!(head.starts_with("\u{89}PNG"), "{answer}");
+            }
+            "csv" => {
+                assert!(kind.starts_with("text/csv"), "{answer}");
+                assert!(head.starts_with('t'), "a header row first: {answer}");
+            }
+            other => panic!("unexpected format {other}: {answer}"),
+        }
+    }
+}
+
+/// The snippets embed the phase figure's SVG address for `query`.
+async fn assert_snippets(page: &Page, base: &str, query: &str) {
+    let url = page.url(&format!("{base}/figure/phase.svg?{query}"));
+    let snippets = snippets(page).await;
+    let markdown = snippets["markdown"].as_str().unwrap_or_default();
+    assert!(
+        markdown.starts_with("![") && markdown.ends_with(&format!("]({url})")),
+        "Markdown {markdown:?} should embed {url}"
+    );
+    let html = snippets["html"].as_str().unwrap_or_default();
+    let escaped = url.replace('&', "&amp;");
+    assert!(
+        html.starts_with("<img ")
+            && html.contains(&format!("src=\"{escaped}\""))
+            && html.contains("alt=\""),
+        "HTML {html:?} should embed {escaped}"
+    );
+    let jupyter = snippets["jupyter"].as_str().unwrap_or_default();
+    assert_eq!(jupyter, format!("IPython.display.SVG(url=\"{url}\")"));
+}
+
+const DOUBLE: [(&str, &str); 3] = [("phase", "phase"), ("state", "motion"), ("control", "control")];
+
+#[tokio::test(flavor = "multi_thread", worker_threads = 2)]
+async fn every_chart_offers_its_figure_and_the_trajectory_for_the_case_on_screen() {
+    with_page(|page| async move {
+        open(&page, "/?x0=8&v0=2&u_max=3").await;
+        let first = menus(&page).await;
+        let query = json!({ "x0": "8", "v0": "2", "u_max": "3" });
+        assert_menus(&first, "", &DOUBLE, &query);
+        assert_snippets(&page, "", "x0=8&v0=2&u_max=3").await;
+        assert_links_answer(&page, &first).await;
+
+        // A slider moves the links along.
+        slide(&page, "v0", -1.0).await;
+        wait_for(
+            &page,
+            "the links to follow the slider",
+            "new URL(document.querySelector('[data-downloads=\"phase\"] a[data-format=\"svg\"]').href).searchParams.get('v0') === '-1'",
+        )
+        .await;
+        let query = json!({ "x0": "8", "v0": "-1", "u_max": "3" });
+        assert_menus(&menus(&page).await, "", &DOUBLE, &query);
+        assert_snippets(&page, "", "x0=8&v0=-1&u_max=3").await;
+
+        // So does a typed box.
+        let field = page
+            .client
+            .find(fantoccini::Locator::Id("u_max-number"))
+            .await
+            .expect("the u_max box");
+        field.clear().await.expect("clear");
+        field.send_keys("2.5\u{E007}").await.expect("type and Enter");
+        wait_for(
+            &page,
+            "the links to follow the box",
+            "new URL(document.querySelector('[data-downloads=\"control\"] a[data-format=\"csv\"]').href).searchParams.get('u_max') === '2.5'",
+        )
+        .await;
+        let last = menus(&page).await;
+        let query = json!({ "x0": "8", "v0": "-1", "u_max": "2.5" });
+        assert_menus(&last, "", &DOUBLE, &query);
+        assert_snippets(&page, "", "x0=8&v0=-1&u_max=2.5").await;
+        assert_links_answer(&page, &last).await;
+    })
+    .await;
+}
+
+#[tokio::test(flavor = "multi_thread", worker_threads = 2)]
+async fn the_jerk_models_charts_offer_their_figures_for_the_move_on_screen() {
+    with_page(|page| async move {
+        page.client
+            .goto(&page.url("/?model=jerk&x0=8&v0=0&j_max=3"))
+            .await
+            .expect("the jerk page");
+        let expected = [
+            ("acceleration", "acceleration"),
+            ("jerk", "control"),
+            ("position", "motion"),
+            ("velocity", "motion"),
+            ("phase", "phase"),
+        ];
+        wait_for(
+            &page,
+            "the jerk model's links",
+            "document.querySelector('[data-downloads=\"phase\"] a[data-format=\"svg\"]')?.href.includes('/jerk/figure/')",
+        )
+        .await;
+        let query = json!({ "x0": "8", "v0": "0", "j_max": "3" });
+        assert_menus(&menus(&page).await, "/jerk", &expected, &query);
+        assert_snippets(&page, "/jerk", "x0=8&v0=0&j_max=3").await;
+
+        execute(
+            &page,
+            "const box = document.getElementById('jerk-x0'); box.value = '6'; \
+             box.dispatchEvent(new Event('input', { bubbles: true }));",
+            vec![],
+        )
+        .await;
+        wait_for(
+            &page,
+            "the links to follow the box",
+            "new URL(document.querySelector('[data-downloads=\"jerk\"] a[data-format=\"png\"]').href).searchParams.get('x0') === '6'",
+        )
+        .await;
+        let last = menus(&page).await;
+        let query = json!({ "x0": "6", "v0": "0", "j_max": "3" });
+        assert_menus(&last, "/jerk", &expected, &query);
+        assert_snippets(&page, "/jerk", "x0=6&v0=0&j_max=3").await;
+        assert_links_answer(&page, &last).await;
+    })
+    .await;
+}
+
+/// The phase plane's top and the menu's state, read in the page.
+async fn phase_menu_state(page: &Page) -> Value {
+    execute(
+        page,
+        "const details = document.querySelector('[data-downloads=\"phase\"] details'); \
+         const link = details.querySelector('a'); \
+         const box = (e) => { const r = e.getBoundingClientRect(); return { top: r.top, width: r.width, height: r.height }; }; \
+         return { open: details.open, plane: box(document.querySelector('canvas[data-chart=\"phase\"]')), \
+                  legend: box(document.querySelector('.legend-phase')), summary: box(details.querySelector('summary')), \
+                  link: details.open ? box(link) : null, focused: document.activeElement === details.querySelector('summary') };",
+        vec![],
+    )
+    .await
+}
+
+#[tokio::test(flavor = "multi_thread", worker_threads = 2)]
+async fn a_menu_opens_from_the_keyboard_moves_nothing_and_is_big_enough_to_tap_on_a_phone() {
+    with_page(|page| async move {
+        for (device, width, height, mobile) in [("laptop", 1366, 768, false), ("phone", 390, 844, true)] {
+            crate::axe::set_viewport(&page, width, height, mobile).await;
+            open(&page, "/?x0=8&v0=2&u_max=3").await;
+            pause(&page).await;
+            save_screenshot(&page, &format!("downloads-{device}-light.png")).await;
+            let closed = phase_menu_state(&page).await;
+            let summary = page
+                .client
+                .find(fantoccini::Locator::Css("[data-downloads=\"phase\"] summary"))
+                .await
+                .expect("the phase plane's Download button");
+            execute(&page, "arguments[0].focus();", vec![json!(summary)]).await;
+            summary.send_keys("\u{E007}").await.expect("Enter");
+            wait_for(
+                &page,
+                "the menu to open",
+                "document.querySelector('[data-downloads=\"phase\"] details').open",
+            )
+            .await;
+            let opened = phase_menu_state(&page).await;
+            assert_eq!(opened["plane"], closed["plane"], "{device}: the phase plane moved");
+            assert_eq!(opened["legend"], closed["legend"], "{device}: the legend moved");
+            if device == "phone" {
+                for part in ["summary", "link"] {
+                    for side in ["width", "height"] {
+                        let size = opened[part][side].as_f64().unwrap_or(0.0);
+                        assert!(size >= 44.0, "{device}: the {part}'s {side} is {size} px");
+                    }
+                }
+            }
+            execute(
+                &page,
+                "document.querySelector('[data-downloads=\"phase\"]').scrollIntoView({ block: 'center' });",
+                vec![],
+            )
+            .await;
+            save_screenshot(&page, &format!("downloads-{device}-menu-open-light.png")).await;
+            summary.send_keys("\u{E00C}").await.expect("Escape");
+            let shut = phase_menu_state(&page).await;
+            assert_eq!(shut["open"], json!(false), "{device}: Escape leaves it open");
+            assert_eq!(shut["focused"], json!(true), "{device}: the focus left the button");
+        }
+    })
+    .await;
+}
