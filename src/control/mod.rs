@@ -6,15 +6,19 @@
 //! with its exact isochrones, and [`double::compare`], which puts the minimum-fuel and
 //! minimum-energy schedules beside the time-optimal one at a chosen duration. [`jerk`] is
 //! the jerk-limited problem (the triple integrator), in the same style; [`simulate`] runs
-//! the closed loop on a plant that is not the model. `numeric` holds what the models
+//! the closed loop on a plant that is not the model. [`oscillator`] is the harmonic
+//! oscillator, where a second-order system needs many switches, and [`crane`] the
+//! swing-free crane (a trolley with a pendulum load). `numeric` holds what the models
 //! share: double-double arithmetic, power-of-two units, the sampler and the checks that
 //! make a value valid.
 //!
 //! The double integrator's types are also re-exported here, as the crate's first model.
 
+pub mod crane;
 pub mod double;
 pub mod jerk;
 pub(crate) mod numeric;
+pub mod oscillator;
 pub mod simulate;
 
 pub use double::{

@@ -4,7 +4,7 @@
 //! received (XXH3-128, a published algorithm); compressed bodies are decoded here with
 //! independent decoders (flate2, brotli) and compared with the identity body.
 
-use crate::helpers::{spawn_app, spawn_app_with};
+use crate::support::{spawn_app, spawn_app_with};
 use std::io::Read;
 use std::time::Duration;
 
@@ -25,7 +25,7 @@ impl Answer {
 }
 
 async fn fetch(
-    app: &crate::helpers::TestApp,
+    app: &crate::support::TestApp,
     method: reqwest::Method,
     path: &str,
     headers: &[(&str, &str)],
@@ -42,7 +42,7 @@ async fn fetch(
     }
 }
 
-async fn get(app: &crate::helpers::TestApp, path: &str, headers: &[(&str, &str)]) -> Answer {
+async fn get(app: &crate::support::TestApp, path: &str, headers: &[(&str, &str)]) -> Answer {
     fetch(app, reqwest::Method::GET, path, headers).await
 }
 
@@ -232,12 +232,15 @@ async fn a_cache_max_age_of_zero_asks_caches_to_revalidate_every_time() {
 }
 
 #[tokio::test]
-async fn the_swagger_ui_assets_and_the_spec_are_tagged_and_revalidated() {
+async fn the_docs_files_and_the_spec_are_tagged_and_revalidated() {
     let app = spawn_app().await;
-    // Swagger UI's files and the spec are tagged by the XXH3 of their body; the page
-    // that wraps Swagger UI, like the other page files, by its SHA-256.
+    // Swagger UI's files, the reference rendered from the spec and the spec are tagged by
+    // the XXH3 of their body; the page that wraps Swagger UI, like the other page files,
+    // by its SHA-256.
     for (path, tagged_by_xxh3) in [
-        ("/docs/", false),
+        ("/docs/", true),
+        ("/docs/explorer/", false),
+        ("/docs/reference.css", false),
         ("/docs/docs.js", false),
         ("/docs/swagger-ui.css", true),
         ("/docs/swagger-ui-bundle.js", true),

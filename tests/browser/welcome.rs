@@ -35,8 +35,8 @@ async fn t_final(page: &Page, query: &str) -> f64 {
     solution["t_final"].as_f64().expect("a t_final")
 }
 
-#[tokio::test(flavor = "multi_thread", worker_threads = 2)]
-async fn the_welcome_chart_shows_that_doubling_u_max_does_not_halve_the_time() {
+#[test]
+fn the_welcome_chart_shows_that_doubling_u_max_does_not_halve_the_time() {
     with_page(|page| async move {
         open(&page, "/?x0=8&v0=2&u_max=3").await;
         let (t3, t6) = (
@@ -52,10 +52,17 @@ async fn the_welcome_chart_shows_that_doubling_u_max_does_not_halve_the_time() {
         wait_for(
             &page,
             "the welcome sentence",
-            &format!("document.querySelector('[data-welcome-text]').textContent === {}", json!(expected)),
+            &format!(
+                "document.querySelector('[data-welcome-text]').textContent === {}",
+                json!(expected)
+            ),
         )
         .await;
-        assert_eq!(requests_to(&page, "/solve/batch").await, 1, "one batch for the curve");
+        assert_eq!(
+            requests_to(&page, "/solve/batch").await,
+            1,
+            "one batch for the curve"
+        );
         let ink = crate::page::ink_fraction(&page, "welcome").await;
         assert!(ink > 0.02, "the welcome chart is nearly empty ({ink})");
 
@@ -64,7 +71,11 @@ async fn the_welcome_chart_shows_that_doubling_u_max_does_not_halve_the_time() {
         slide(&page, "v0", 0.0).await;
         let solution: Value = page.api_json("/solve?x0=4&v0=0&u_max=3").await;
         crate::page::wait_for_results_of(&page, &solution).await;
-        assert_eq!(requests_to(&page, "/solve/batch").await, 1, "no batch while dragging");
+        assert_eq!(
+            requests_to(&page, "/solve/batch").await,
+            1,
+            "no batch while dragging"
+        );
         execute(
             &page,
             "document.querySelector('input[type=\"range\"][name=\"v0\"]').dispatchEvent(new Event('change', { bubbles: true }));",
@@ -81,19 +92,26 @@ async fn the_welcome_chart_shows_that_doubling_u_max_does_not_halve_the_time() {
         wait_for(
             &page,
             "the sentence for the start at rest",
-            &format!("document.querySelector('[data-welcome-text]').textContent === {}", json!(expected)),
+            &format!(
+                "document.querySelector('[data-welcome-text]').textContent === {}",
+                json!(expected)
+            ),
         )
         .await;
-        assert_eq!(requests_to(&page, "/solve/batch").await, 2, "{}", welcome_text(&page).await);
-    })
-    .await;
+        assert_eq!(
+            requests_to(&page, "/solve/batch").await,
+            2,
+            "{}",
+            welcome_text(&page).await
+        );
+    });
 }
 
 /// In the jerk model the double integrator's simulator is gone, and with it the start the
 /// welcome's chart is about: the chart is not shown (not a "waiting" placeholder forever), and
 /// its batch is not asked.
-#[tokio::test(flavor = "multi_thread", worker_threads = 2)]
-async fn in_the_jerk_model_the_welcome_chart_is_not_shown() {
+#[test]
+fn in_the_jerk_model_the_welcome_chart_is_not_shown() {
     with_page(|page| async move {
         page.client
             .goto(&page.url("/?model=jerk"))
@@ -118,15 +136,14 @@ async fn in_the_jerk_model_the_welcome_chart_is_not_shown() {
             "the welcome chart is on screen in the jerk model"
         );
         assert_eq!(requests_to(&page, "/solve/batch").await, 0);
-    })
-    .await;
+    });
 }
 
 /// With u_min set the curve scales both bounds, and the sentence says so with both bounds'
 /// numbers (the simulator's u_max slider moves u_max alone, so "doubling u_max" would be
 /// another problem): the times are /solve's at (u_max, u_min) and twice both.
-#[tokio::test(flavor = "multi_thread", worker_threads = 2)]
-async fn with_u_min_set_the_welcome_says_both_bounds_are_doubled() {
+#[test]
+fn with_u_min_set_the_welcome_says_both_bounds_are_doubled() {
     with_page(|page| async move {
         open(&page, "/?x0=8&v0=2&u_max=3&u_min=-1").await;
         let (t1, t2) = (
@@ -149,6 +166,5 @@ async fn with_u_min_set_the_welcome_says_both_bounds_are_doubled() {
             ),
         )
         .await;
-    })
-    .await;
+    });
 }

@@ -2,9 +2,10 @@
 //! parameter's name, range, default and description, stated once), strict parsing
 //! behind typed extractors ([`params`]), the double integrator's problem as the
 //! operations read it ([`problem`]), the one error type ([`error`], RFC 9457), the JSON
-//! writers ([`response`], [`solution`]) and the OpenAPI document's frame ([`openapi`],
-//! [`yaml`]).
+//! writers ([`response`], [`solution`]), the CSV writer of columns ([`columns`]) and
+//! the OpenAPI document's frame ([`openapi`], [`yaml`]).
 
+pub mod columns;
 pub mod error;
 pub mod openapi;
 pub mod params;

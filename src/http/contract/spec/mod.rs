@@ -8,22 +8,26 @@
 //! module served at `/js/spec.js`, [`page_module`]). The simulation's ranges are the
 //! core's own ([`Param::range`]), read here rather than written again.
 
+mod crane;
 mod double;
 mod figure;
 mod jerk;
+mod oscillator;
 mod parameter;
 mod simulate;
 
+pub use crane::*;
 pub use double::*;
 pub use figure::*;
 pub use jerk::*;
+pub use oscillator::*;
 pub use parameter::*;
 pub use simulate::*;
 
 use serde_json::Value;
 
 /// Every operation the page may call.
-pub static OPERATIONS: [&Operation; 9] = [
+pub static OPERATIONS: [&Operation; 13] = [
     &SOLVE,
     &TRAJECTORY,
     &SIMULATE,
@@ -33,6 +37,10 @@ pub static OPERATIONS: [&Operation; 9] = [
     &COMPARE,
     &FIGURE,
     &JERK_FIGURE,
+    &OSC_SOLVE,
+    &OSC_TRAJECTORY,
+    &CRANE_SOLVE,
+    &CRANE_TRAJECTORY,
 ];
 
 /// The ES module served at `/js/spec.js`: `export const OPERATIONS = {solve: {x0:
