@@ -157,8 +157,8 @@ async fn assert_snippets(page: &Page, base: &str, query: &str) {
 
 const DOUBLE: [(&str, &str); 3] = [("phase", "phase"), ("state", "motion"), ("control", "control")];
 
-#[tokio::test(flavor = "multi_thread", worker_threads = 2)]
-async fn every_chart_offers_its_figure_and_the_trajectory_for_the_case_on_screen() {
+#[test]
+fn every_chart_offers_its_figure_and_the_trajectory_for_the_case_on_screen() {
     with_page(|page| async move {
         open(&page, "/?x0=8&v0=2&u_max=3").await;
         let first = menus(&page).await;
@@ -198,12 +198,11 @@ async fn every_chart_offers_its_figure_and_the_trajectory_for_the_case_on_screen
         assert_menus(&last, "", &DOUBLE, &query);
         assert_snippets(&page, "", "x0=8&v0=-1&u_max=2.5").await;
         assert_links_answer(&page, &last).await;
-    })
-    .await;
+    });
 }
 
-#[tokio::test(flavor = "multi_thread", worker_threads = 2)]
-async fn the_jerk_models_charts_offer_their_figures_for_the_move_on_screen() {
+#[test]
+fn the_jerk_models_charts_offer_their_figures_for_the_move_on_screen() {
     with_page(|page| async move {
         page.client
             .goto(&page.url("/?model=jerk&x0=8&v0=0&j_max=3"))
@@ -244,8 +243,7 @@ async fn the_jerk_models_charts_offer_their_figures_for_the_move_on_screen() {
         assert_menus(&last, "/jerk", &expected, &query);
         assert_snippets(&page, "/jerk", "x0=6&v0=0&j_max=3").await;
         assert_links_answer(&page, &last).await;
-    })
-    .await;
+    });
 }
 
 /// The phase plane's top and the menu's state, read in the page.
@@ -263,8 +261,8 @@ async fn phase_menu_state(page: &Page) -> Value {
     .await
 }
 
-#[tokio::test(flavor = "multi_thread", worker_threads = 2)]
-async fn a_menu_opens_from_the_keyboard_moves_nothing_and_is_big_enough_to_tap_on_a_phone() {
+#[test]
+fn a_menu_opens_from_the_keyboard_moves_nothing_and_is_big_enough_to_tap_on_a_phone() {
     with_page(|page| async move {
         for (device, width, height, mobile) in [("laptop", 1366, 768, false), ("phone", 390, 844, true)] {
             crate::axe::set_viewport(&page, width, height, mobile).await;
@@ -308,6 +306,5 @@ async fn a_menu_opens_from_the_keyboard_moves_nothing_and_is_big_enough_to_tap_o
             assert_eq!(shut["open"], json!(false), "{device}: Escape leaves it open");
             assert_eq!(shut["focused"], json!(true), "{device}: the focus left the button");
         }
-    })
-    .await;
+    });
 }
