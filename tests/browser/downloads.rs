@@ -83,7 +83,8 @@ fn assert_menus(menus: &Value, base: &str, expected: &[(&str, &str)], query: &Va
     }
 }
 
-/// Fetches each link from the page and checks the status, the content type and the first bytes.
+/// Fetches each link from the page, one after the other as a reader clicks them (PNGs asked all
+/// at once may meet the renderer's bound and a 503), and checks the status, the content type and the first bytes.
 async fn assert_links_answer(page: &Page, menus: &Value) {
     let mut hrefs: Vec<(String, String)> = Vec::new();
     for menu in menus.as_array().into_iter().flatten() {
@@ -100,12 +101,13 @@ async fn assert_links_answer(page: &Page, menus: &Value) {
     let answers = execute_async(
         page,
         "const done = arguments[arguments.length - 1]; \
-         Promise.all(arguments[0].map(async ([format, href]) => { \
-           const answer = await fetch(href); \
-           const bytes = new Uint8Array(await answer.arrayBuffer()).slice(0, 64); \
-           return { format, href, status: answer.status, type: answer.headers.get('content-type'), \
-                    head: String.fromCharCode(...bytes) }; })) \
-           .then(done, (error) => done([{ error: String(error) }]));",
+         (async () => { const answers = []; \
+           for (const [format, href] of arguments[0]) { \
+             const answer = await fetch(href); \
+             const bytes = new Uint8Array(await answer.arrayBuffer()).slice(0, 64); \
+             answers.push({ format, href, status: answer.status, type: answer.headers.get('content-type'), \
+                            head: String.fromCharCode(...bytes) }); } \
+           return answers; })().then(done, (error) => done([{ error: String(error) }]));",
         vec![json!(hrefs)],
     )
     .await;
