@@ -17,6 +17,7 @@ mod support;
 mod axe;
 mod classroom;
 mod compare;
+mod downloads;
 mod embed;
 mod field;
 mod first_screen;
