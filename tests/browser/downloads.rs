@@ -248,13 +248,14 @@ fn the_jerk_models_charts_offer_their_figures_for_the_move_on_screen() {
     });
 }
 
-/// The phase plane's top and the menu's state, read in the page.
+/// The phase plane's top (in the document, since focusing the button may scroll it into view)
+/// and the menu's state, read in the page.
 async fn phase_menu_state(page: &Page) -> Value {
     execute(
         page,
         "const details = document.querySelector('[data-downloads=\"phase\"] details'); \
          const link = details.querySelector('a'); \
-         const box = (e) => { const r = e.getBoundingClientRect(); return { top: r.top, width: r.width, height: r.height }; }; \
+         const box = (e) => { const r = e.getBoundingClientRect(); return { top: r.top + window.scrollY, width: r.width, height: r.height }; }; \
          return { open: details.open, plane: box(document.querySelector('canvas[data-chart=\"phase\"]')), \
                   legend: box(document.querySelector('.legend-phase')), summary: box(details.querySelector('summary')), \
                   link: details.open ? box(link) : null, focused: document.activeElement === details.querySelector('summary') };",
