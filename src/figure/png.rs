@@ -67,7 +67,27 @@ pub fn render(svg: &str) -> Result<Vec<u8>, RenderError> {
     let mut pixmap =
         tiny_skia::Pixmap::new(width, height).ok_or(RenderError::Size { width, height })?;
     resvg::render(&tree, tiny_skia::Transform::default(), &mut pixmap.as_mut());
-    pixmap
-        .encode_png()
-        .map_err(|why| RenderError::Encode(why.to_string()))
+    encode(&pixmap).map_err(|why| RenderError::Encode(why.to_string()))
+}
+
+/// The pixmap as an 8-bit RGBA PNG, with the `png` crate's fast DEFLATE (fdeflate).
+/// tiny-skia's own `encode_png` uses the crate's default, `Balanced`, which took most of
+/// a 1200×630 figure's time (bench/README.md); on these flat-coloured charts `Fast`
+/// gives files of about the same size. The pixels are the same either way.
+fn encode(pixmap: &tiny_skia::Pixmap) -> Result<Vec<u8>, png::EncodingError> {
+    // tiny-skia keeps premultiplied alpha; PNG wants it straight.
+    let mut straight = Vec::with_capacity(pixmap.data().len());
+    for pixel in pixmap.pixels() {
+        let color = pixel.demultiply();
+        straight.extend_from_slice(&[color.red(), color.green(), color.blue(), color.alpha()]);
+    }
+    let mut out = Vec::new();
+    let mut encoder = png::Encoder::new(&mut out, pixmap.width(), pixmap.height());
+    encoder.set_color(png::ColorType::Rgba);
+    encoder.set_depth(png::BitDepth::Eight);
+    encoder.set_compression(png::Compression::Fast);
+    let mut writer = encoder.write_header()?;
+    writer.write_image_data(&straight)?;
+    writer.finish()?;
+    Ok(out)
 }

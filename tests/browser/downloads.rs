@@ -121,7 +121,10 @@ async fn assert_links_answer(page: &Page, menus: &Value) {
         match format {
             "svg" => {
                 assert!(kind.starts_with("image/svg+xml"), "{answer}");
-                assert!(head.contains("<svg") || head.starts_with("<?xml"), "{answer}");
+                assert!(
+                    head.contains("<svg") || head.starts_with("<?xml"),
+                    "{answer}"
+                );
             }
             "png" => {
                 assert!(kind.starts_with("image/png"), "{answer}");
@@ -157,7 +160,11 @@ async fn assert_snippets(page: &Page, base: &str, query: &str) {
     assert_eq!(jupyter, format!("IPython.display.SVG(url=\"{url}\")"));
 }
 
-const DOUBLE: [(&str, &str); 3] = [("phase", "phase"), ("state", "motion"), ("control", "control")];
+const DOUBLE: [(&str, &str); 3] = [
+    ("phase", "phase"),
+    ("state", "motion"),
+    ("control", "control"),
+];
 
 #[test]
 fn every_chart_offers_its_figure_and_the_trajectory_for_the_case_on_screen() {
@@ -188,7 +195,10 @@ fn every_chart_offers_its_figure_and_the_trajectory_for_the_case_on_screen() {
             .await
             .expect("the u_max box");
         field.clear().await.expect("clear");
-        field.send_keys("2.5\u{E007}").await.expect("type and Enter");
+        field
+            .send_keys("2.5\u{E007}")
+            .await
+            .expect("type and Enter");
         wait_for(
             &page,
             "the links to follow the box",
@@ -267,7 +277,9 @@ async fn phase_menu_state(page: &Page) -> Value {
 #[test]
 fn a_menu_opens_from_the_keyboard_moves_nothing_and_is_big_enough_to_tap_on_a_phone() {
     with_page(|page| async move {
-        for (device, width, height, mobile) in [("laptop", 1366, 768, false), ("phone", 390, 844, true)] {
+        for (device, width, height, mobile) in
+            [("laptop", 1366, 768, false), ("phone", 390, 844, true)]
+        {
             crate::axe::set_viewport(&page, width, height, mobile).await;
             open(&page, "/?x0=8&v0=2&u_max=3").await;
             pause(&page).await;
@@ -275,7 +287,9 @@ fn a_menu_opens_from_the_keyboard_moves_nothing_and_is_big_enough_to_tap_on_a_ph
             let closed = phase_menu_state(&page).await;
             let summary = page
                 .client
-                .find(fantoccini::Locator::Css("[data-downloads=\"phase\"] summary"))
+                .find(fantoccini::Locator::Css(
+                    "[data-downloads=\"phase\"] summary",
+                ))
                 .await
                 .expect("the phase plane's Download button");
             execute(&page, "arguments[0].focus();", vec![json!(summary)]).await;
@@ -287,8 +301,14 @@ fn a_menu_opens_from_the_keyboard_moves_nothing_and_is_big_enough_to_tap_on_a_ph
             )
             .await;
             let opened = phase_menu_state(&page).await;
-            assert_eq!(opened["plane"], closed["plane"], "{device}: the phase plane moved");
-            assert_eq!(opened["legend"], closed["legend"], "{device}: the legend moved");
+            assert_eq!(
+                opened["plane"], closed["plane"],
+                "{device}: the phase plane moved"
+            );
+            assert_eq!(
+                opened["legend"], closed["legend"],
+                "{device}: the legend moved"
+            );
             if device == "phone" {
                 for part in ["summary", "link"] {
                     for side in ["width", "height"] {
@@ -306,8 +326,16 @@ fn a_menu_opens_from_the_keyboard_moves_nothing_and_is_big_enough_to_tap_on_a_ph
             save_screenshot(&page, &format!("downloads-{device}-menu-open-light.png")).await;
             summary.send_keys("\u{E00C}").await.expect("Escape");
             let shut = phase_menu_state(&page).await;
-            assert_eq!(shut["open"], json!(false), "{device}: Escape leaves it open");
-            assert_eq!(shut["focused"], json!(true), "{device}: the focus left the button");
+            assert_eq!(
+                shut["open"],
+                json!(false),
+                "{device}: Escape leaves it open"
+            );
+            assert_eq!(
+                shut["focused"],
+                json!(true),
+                "{device}: the focus left the button"
+            );
         }
     });
 }

@@ -1,6 +1,5 @@
 //! Columnar samples as CSV: a header line, then one row per sample, floats in their
-//! shortest round-trip form. Shared by the trajectories whose columns are not the
-//! double integrator's.
+//! shortest round-trip form. Every model's `/…/trajectory?format=csv` is written here.
 
 use axum::http::{HeaderValue, header};
 use axum::response::{IntoResponse, Response};

@@ -239,17 +239,19 @@ fn image_response(format: Format, file: &str, body: Vec<u8>) -> Response {
         .into_response()
 }
 
-/// The chart in the asked format: the SVG at once, the PNG on the render pool.
+/// The chart in the asked format: the SVG at once, the PNG on the render pool. A PNG asks
+/// the pool first and lays out and writes its chart on the blocking thread, so a refused PNG (503) costs
+/// the async workers next to nothing: under a flood of PNG requests they stay free for
+/// `/solve` (bench/figures_load.sh).
 async fn answer(
-    chart: Chart,
+    chart: impl FnOnce() -> Chart + Send + 'static,
     format: Format,
     frame: Frame,
     file: &str,
     pool: &RenderPool,
 ) -> Response {
-    let svg = chart.svg(frame);
     if format == Format::Svg {
-        return image_response(format, file, svg.into_bytes());
+        return image_response(format, file, chart().svg(frame).into_bytes());
     }
     let Ok(permit) = pool.0.clone().try_acquire_owned() else {
         return error::retry_later(
@@ -263,7 +265,7 @@ async fn answer(
     };
     let rendered = tokio::task::spawn_blocking(move || {
         let _permit = permit;
-        png::render(&svg)
+        png::render(&chart().svg(frame))
     })
     .await;
     match rendered {
@@ -308,7 +310,16 @@ pub async fn figure(
         Err(err) => return err.into_response(),
     };
     match solved(&request.problem) {
-        Ok(solution) => answer(chart.chart(&solution), format, request.frame, &file, &pool).await,
+        Ok(solution) => {
+            answer(
+                move || chart.chart(&solution),
+                format,
+                request.frame,
+                &file,
+                &pool,
+            )
+            .await
+        }
         Err(err) => err.into_response(),
     }
 }
@@ -347,7 +358,16 @@ pub async fn jerk_figure(
         Err(err) => return err.into_response(),
     };
     match jerk_solved(&request.problem) {
-        Ok(solution) => answer(chart.chart(&solution), format, request.frame, &file, &pool).await,
+        Ok(solution) => {
+            answer(
+                move || chart.chart(&solution),
+                format,
+                request.frame,
+                &file,
+                &pool,
+            )
+            .await
+        }
         Err(err) => err.into_response(),
     }
 }

@@ -2,13 +2,13 @@
 //! its exact solution and its samples for charts.
 
 use crate::control::jerk::{Arc, Problem, Samples, Solution};
+use crate::http::contract::columns;
 use crate::http::contract::error::{ApiError, ProblemBody};
 use crate::http::contract::params::{FromJson, FromParams, FromQuery, Params};
 use crate::http::contract::problem::{jerk_problem, jerk_solved};
 use crate::http::contract::response::{documented_by_spec, json_response};
 use crate::http::contract::spec::{self, Operation};
-use axum::http::{HeaderValue, header};
-use axum::response::{IntoResponse, Response};
+use axum::response::Response;
 use serde::Serialize;
 use utoipa::ToSchema;
 use utoipa_axum::router::OpenApiRouter;
@@ -187,45 +187,18 @@ fn trajectory_answer(request: &JerkTrajectoryRequest) -> Result<Response, ApiErr
     }))
 }
 
-/// `t,x,v,a,j` rows, floats in their shortest round-trip form.
-pub fn csv_bytes(samples: &Samples) -> Vec<u8> {
-    let mut out = Vec::with_capacity(16 + samples.len() * 80);
-    out.extend_from_slice(b"t,x,v,a,j\n");
-    let mut buffer = ryu::Buffer::new();
-    for i in 0..samples.len() {
-        let row = [
-            samples.t[i],
-            samples.x[i],
-            samples.v[i],
-            samples.a[i],
-            samples.j[i],
-        ];
-        for (column, value) in row.into_iter().enumerate() {
-            if column > 0 {
-                out.push(b',');
-            }
-            out.extend_from_slice(buffer.format(value).as_bytes());
-        }
-        out.push(b'\n');
-    }
-    out
-}
-
 fn csv_response(samples: &Samples) -> Response {
-    (
-        [
-            (
-                header::CONTENT_TYPE,
-                HeaderValue::from_static("text/csv; charset=utf-8; header=present"),
-            ),
-            (
-                header::CONTENT_DISPOSITION,
-                HeaderValue::from_static("inline; filename=\"jerk-trajectory.csv\""),
-            ),
+    let bytes = columns::csv_bytes(
+        "t,x,v,a,j",
+        &[
+            &samples.t[..],
+            &samples.x[..],
+            &samples.v[..],
+            &samples.a[..],
+            &samples.j[..],
         ],
-        csv_bytes(samples),
-    )
-        .into_response()
+    );
+    columns::csv_response(bytes, "jerk-trajectory.csv")
 }
 
 /// Jerk-limited solve by query string.

@@ -1,14 +1,14 @@
 //! `/solve` and `/trajectory`: the exact solution, and its samples for charts.
 
 use crate::control::double::{CurvePoints, Problem, Samples, Solution};
+use crate::http::contract::columns;
 use crate::http::contract::error::ApiError;
 use crate::http::contract::params::{FromJson, FromParams, FromQuery, Params};
 use crate::http::contract::problem::{problem_params, solved};
 use crate::http::contract::response::{documented_by_spec, json_bytes_response};
 use crate::http::contract::solution::SolutionBody;
 use crate::http::contract::spec::{self, Operation};
-use axum::http::{HeaderValue, header};
-use axum::response::{IntoResponse, Response};
+use axum::response::Response;
 use serde::Serialize;
 use utoipa::ToSchema;
 use utoipa_axum::router::OpenApiRouter;
@@ -154,41 +154,17 @@ pub fn trajectory_json(
     Ok(out)
 }
 
-/// `t,x,v,u` rows, floats in their shortest round-trip form.
-pub fn csv_bytes(samples: &Samples) -> Vec<u8> {
-    let mut out = Vec::with_capacity(12 + samples.len() * 64);
-    out.extend_from_slice(b"t,x,v,u\n");
-    let mut buffer = ryu::Buffer::new();
-    for i in 0..samples.len() {
-        for (column, value) in [samples.t[i], samples.x[i], samples.v[i], samples.u[i]]
-            .into_iter()
-            .enumerate()
-        {
-            if column > 0 {
-                out.push(b',');
-            }
-            out.extend_from_slice(buffer.format(value).as_bytes());
-        }
-        out.push(b'\n');
-    }
-    out
-}
-
 fn csv_response(samples: &Samples) -> Response {
-    (
-        [
-            (
-                header::CONTENT_TYPE,
-                HeaderValue::from_static("text/csv; charset=utf-8; header=present"),
-            ),
-            (
-                header::CONTENT_DISPOSITION,
-                HeaderValue::from_static("inline; filename=\"trajectory.csv\""),
-            ),
+    let bytes = columns::csv_bytes(
+        "t,x,v,u",
+        &[
+            &samples.t[..],
+            &samples.x[..],
+            &samples.v[..],
+            &samples.u[..],
         ],
-        csv_bytes(samples),
-    )
-        .into_response()
+    );
+    columns::csv_response(bytes, "trajectory.csv")
 }
 
 /// Solve by query string.
