@@ -379,3 +379,166 @@ proptest! {
         }
     }
 }
+
+mod min_jerk {
+    use super::problem;
+    use bangbang::control::double::compare::{Quintic, compare, least_duration};
+
+    /// Composite Simpson on `n` (even) intervals: exact for the cubic u, and for the
+    /// quartic (T − t)·u to O(h⁴).
+    fn simpson(f: impl Fn(f64) -> f64, duration: f64, n: usize) -> f64 {
+        let h = duration / n as f64;
+        let inner: f64 = (1..n)
+            .map(|i| f(h * i as f64) * if i % 2 == 1 { 4.0 } else { 2.0 })
+            .sum();
+        (f(0.0) + inner + f(duration)) * h / 3.0
+    }
+
+    fn u(quintic: &Quintic, t: f64) -> f64 {
+        quintic.state_at(t).2
+    }
+
+    /// ∫(u + ε·g)'² dt with the derivative by central differences: the same
+    /// discretization for every ε, so the comparison is fair.
+    fn jerk_cost(quintic: &Quintic, g: impl Fn(f64) -> f64, epsilon: f64) -> f64 {
+        let duration = quintic.duration;
+        let delta = duration * 1e-5;
+        let w = |t: f64| u(quintic, t) + epsilon * g(t);
+        simpson(
+            |t| {
+                let (a, b) = ((t - delta).max(0.0), (t + delta).min(duration));
+                ((w(b) - w(a)) / (b - a)).powi(2)
+            },
+            duration,
+            4000,
+        )
+    }
+
+    const CASES: [(f64, f64, f64, f64, f64); 6] = [
+        (-10.0, 0.0, -1.0, 1.0, 0.0),
+        (8.0, 2.0, -3.0, 3.0, 0.0),
+        (0.0, -4.0, -2.0, 0.5, 1.0),
+        (3.0, 5.0, -1.5, 2.5, -7.0),
+        (0.0, 3.0, -1.0, 1.0, 0.0),
+        (-2.0, 0.5, -0.3, 4.0, 2.0),
+    ];
+
+    #[test]
+    fn the_quintic_integrates_to_the_target_at_rest_with_no_control_at_either_end() {
+        for (x0, v0, u_min, u_max, x_target) in CASES {
+            let problem = problem(x0, v0, u_min, u_max, x_target);
+            let comparison = compare(&problem, 30.0).expect("30 s is enough");
+            let quintic = comparison.min_jerk.quintic;
+            let duration = quintic.duration;
+            let scale = x0.abs() + x_target.abs() + v0.abs() * duration;
+            // v(T) = v0 + ∫u and x(T) = x0 + v0·T + ∫(T − t)·u, integrated here.
+            let v_end = v0 + simpson(|t| u(&quintic, t), duration, 2000);
+            let x_end =
+                x0 + v0 * duration + simpson(|t| (duration - t) * u(&quintic, t), duration, 2000);
+            assert!(v_end.abs() <= 1e-12 * scale, "{v_end}");
+            assert!((x_end - x_target).abs() <= 1e-10 * scale, "{x_end}");
+            assert!(
+                u(&quintic, 0.0).abs() <= 1e-15 * scale
+                    && u(&quintic, duration).abs() <= 1e-15 * scale
+            );
+            // The columns' states are those of the integration, at every sample.
+            let samples = quintic.sample(41);
+            for (i, &t) in samples.t.iter().enumerate() {
+                let v = v0 + simpson(|s| u(&quintic, s), t, 2000);
+                let x = x0 + v0 * t + simpson(|s| (t - s) * u(&quintic, s), t, 2000);
+                assert!((samples.v[i] - v).abs() <= 1e-11 * scale, "v at {t}");
+                assert!((samples.x[i] - x).abs() <= 1e-10 * scale, "x at {t}");
+            }
+            assert_eq!(samples.x.last(), Some(&x_target));
+            assert_eq!(samples.v.last(), Some(&0.0));
+            // The costs against quadrature of the samples' u.
+            let energy = simpson(|t| u(&quintic, t).powi(2), duration, 4000);
+            let fuel = simpson(|t| u(&quintic, t).abs(), duration, 200_000);
+            let peak = (0..=100_000)
+                .map(|i| u(&quintic, duration * i as f64 / 100_000.0).abs())
+                .fold(0.0, f64::max);
+            let jerk = jerk_cost(&quintic, |_| 0.0, 0.0);
+            let relative = |a: f64, b: f64| (a - b).abs() / b.abs().max(1e-300);
+            assert!(relative(quintic.energy(), energy) < 1e-10, "energy");
+            assert!(relative(quintic.fuel(), fuel) < 1e-6, "fuel");
+            assert!(
+                quintic.peak_u() >= peak && relative(quintic.peak_u(), peak) < 1e-8,
+                "peak"
+            );
+            assert!(relative(quintic.jerk_cost(), jerk) < 1e-6, "jerk");
+            // Less energy than ∫u² of the least-energy schedule is impossible.
+            assert!(quintic.energy() >= comparison.min_energy.energy() * (1.0 - 1e-12));
+        }
+    }
+
+    #[test]
+    fn any_perturbation_keeping_the_boundary_conditions_costs_more_jerk() {
+        // g = h'' for h = τ³(1 − τ)³·τ^k: h, h' and h'' vanish at both ends, so u + ε·g
+        // still starts and ends with u = 0 and reaches the target at rest.
+        let g0 =
+            |tau: f64| 6.0 * tau - 36.0 * tau.powi(2) + 60.0 * tau.powi(3) - 30.0 * tau.powi(4);
+        let g1 = |tau: f64| {
+            12.0 * tau.powi(2) - 60.0 * tau.powi(3) + 90.0 * tau.powi(4) - 42.0 * tau.powi(5)
+        };
+        for (x0, v0, u_min, u_max, x_target) in CASES {
+            let problem = problem(x0, v0, u_min, u_max, x_target);
+            let quintic = compare(&problem, 30.0).expect("enough").min_jerk.quintic;
+            let duration = quintic.duration;
+            let base = jerk_cost(&quintic, |_| 0.0, 0.0);
+            let size = quintic.peak_u().max(1e-3);
+            for epsilon in [-0.1, -0.01, 0.01, 0.1] {
+                for g in [&g0 as &dyn Fn(f64) -> f64, &g1] {
+                    let perturbed = jerk_cost(&quintic, |t| g(t / duration), epsilon * size);
+                    assert!(perturbed > base, "ε = {epsilon}: {perturbed} ≤ {base}");
+                }
+            }
+        }
+    }
+
+    fn fits(problem: &bangbang::control::Problem, duration: f64) -> bool {
+        Quintic::new(problem.x0(), problem.v0(), problem.target().x(), duration)
+            .fits(problem.u_min(), problem.u_max())
+    }
+
+    #[test]
+    fn a_short_duration_has_no_columns_and_the_least_duration_is_where_it_starts_to_fit() {
+        for (x0, v0, u_min, u_max, x_target) in CASES {
+            let problem = problem(x0, v0, u_min, u_max, x_target);
+            let t_min = compare(&problem, 1e6).expect("enough").t_min;
+            let comparison = compare(&problem, t_min).expect("t_min is enough");
+            let min_jerk = &comparison.min_jerk;
+            assert!(!min_jerk.fits, "at t_min only bang-bang is admissible");
+            let least = min_jerk.least_duration.expect("a least duration");
+            assert!(fits(&problem, least), "fits at {least}");
+            let below = f64::from_bits(least.to_bits() - 1);
+            assert!(!fits(&problem, below), "does not fit just below {least}");
+            // No fitting duration below it, on a scan a hundred times as fine as the
+            // library's, nor within a rounding band either side.
+            for i in 0..25_600 {
+                let t = t_min + (least - t_min) * i as f64 / 25_600.0;
+                assert!(!fits(&problem, t), "fits at {t} < {least}");
+            }
+            // And every duration above it fits, up to ten times it.
+            for i in 1..=10_000 {
+                let t = least * (1.0 + 9.0 * i as f64 / 10_000.0);
+                assert!(fits(&problem, t), "does not fit at {t} > {least}");
+            }
+            let again = compare(&problem, least).expect("enough");
+            assert!(again.min_jerk.fits);
+        }
+    }
+
+    #[test]
+    fn from_rest_the_least_duration_is_the_closed_form_of_the_peak() {
+        // From rest with bounds ±m, peak |u| = (10/√3)·|D|/T², so T* = √(10|D|/(√3·m)).
+        for (d, m) in [(10.0, 1.0), (0.5, 3.0), (1e4, 0.25)] {
+            let expected = (10.0 * d / (3f64.sqrt() * m)).sqrt();
+            let t_min = 2.0 * (d / m).sqrt();
+            let least = least_duration(0.0, 0.0, d, -m, m, t_min).expect("finite");
+            assert!(
+                (least - expected).abs() <= 4.0 * f64::EPSILON * expected,
+                "{least} vs {expected}"
+            );
+        }
+    }
+}

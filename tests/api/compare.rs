@@ -143,3 +143,62 @@ async fn duration_and_samples_are_required_and_bounded() {
         assert_eq!(problem["parameter"], name, "{query}");
     }
 }
+
+#[tokio::test]
+async fn min_jerk_is_the_fourth_schedule_with_columns_and_costs_where_it_fits() {
+    // From rest 10 m with |u| ≤ 1 over 10 s: peak (10/√3)·10/100 ≈ 0.577, it fits.
+    let app = spawn_app().await;
+    let body = app
+        .get_json("/compare?x0=-10&v0=0&u_max=1&duration=10&samples=21")
+        .await;
+    let min_jerk = &body["schedules"]["min_jerk"];
+    let (t, x, v, u) = (
+        column(min_jerk, "t"),
+        column(min_jerk, "x"),
+        column(min_jerk, "v"),
+        column(min_jerk, "u"),
+    );
+    assert_eq!(t.len(), 21);
+    assert!(x.len() == 21 && v.len() == 21 && u.len() == 21);
+    assert_eq!((t[0], x[0], v[0], u[0]), (0.0, -10.0, 0.0, 0.0));
+    assert_eq!((t[20], x[20], v[20]), (10.0, 0.0, 0.0));
+    assert!(u[20].abs() < 1e-15);
+    // The quintic 10τ³ − 15τ⁴ + 6τ⁵ of the 10 m move at mid-time: x = −5, u = 0.
+    assert!((x[10] + 5.0).abs() < 1e-12 && u[10].abs() < 1e-15);
+    let number = |name: &str| min_jerk[name].as_f64().unwrap_or_else(|| panic!("{name}"));
+    assert!((number("peak_u") - 10.0 / 3f64.sqrt() / 10.0).abs() < 1e-12);
+    // ∫u'² = 720·D²/T⁵, ∫u² = (120/7)·D²/T³ for the rest-to-rest quintic.
+    assert!((number("jerk_cost") - 720.0 * 100.0 / 1e5).abs() < 1e-12);
+    assert!((number("energy") - 120.0 / 7.0 * 100.0 / 1e3).abs() < 1e-12);
+    assert!((number("fuel") - 2.0 * 15.0 / 8.0 * 10.0 / 10.0).abs() < 1e-12);
+    assert_eq!(number("t_final"), 10.0);
+    assert!(min_jerk.get("least_duration").is_none());
+    assert!(
+        min_jerk["method"]
+            .as_str()
+            .is_some_and(|m| m.contains("quintic"))
+    );
+}
+
+#[tokio::test]
+async fn min_jerk_that_leaves_the_bounds_has_no_columns_and_says_when_it_would_fit() {
+    // Over 7 s the peak is (10/√3)·10/49 ≈ 1.18 > 1; it fits from √(100/√3) s.
+    let app = spawn_app().await;
+    let body = app
+        .get_json("/compare?x0=-10&v0=0&u_max=1&duration=7")
+        .await;
+    let min_jerk = &body["schedules"]["min_jerk"];
+    for name in ["t", "x", "v", "u", "fuel", "energy", "peak_u", "jerk_cost"] {
+        assert!(min_jerk.get(name).is_none(), "{name} present");
+    }
+    let least = min_jerk["least_duration"].as_f64().expect("least_duration");
+    let expected = (100.0 / 3f64.sqrt()).sqrt();
+    assert!((least - expected).abs() < 1e-12, "{least} vs {expected}");
+    assert!(
+        min_jerk["method"]
+            .as_str()
+            .is_some_and(|m| m.contains("bounds"))
+    );
+    // The other three are still answered.
+    assert!(body["schedules"]["min_energy"]["t"].is_array());
+}

@@ -1,7 +1,9 @@
-//! `/compare`: the time-optimal, minimum-fuel and minimum-energy schedules at a chosen
-//! duration, side by side (see [`crate::control::double::compare`]).
+//! `/compare`: the time-optimal, minimum-fuel, minimum-energy and minimum-jerk schedules
+//! at a chosen duration, side by side (see [`crate::control::double::compare`]).
 
-use crate::control::double::compare::{self, CompareError, Comparison, LinearArc, Schedule};
+use crate::control::double::compare::{
+    self, CompareError, Comparison, LinearArc, MinJerk, Schedule,
+};
 use crate::control::double::{Field, Problem};
 use crate::http::contract::error::{ApiError, ProblemBody, ProblemKind};
 use crate::http::contract::params::{FromJson, FromParams, FromQuery, Params};
@@ -123,7 +125,79 @@ impl ScheduleBody {
     }
 }
 
-/// The three schedules, each the least of the three on its own criterion.
+/// The minimum-jerk schedule. Its u is cubic in t, so it is one quintic, not arcs of
+/// linear u: with τ = t/duration and w = v0·duration,
+/// x = x0 + w·τ + a3·τ³ + a4·τ⁴ + a5·τ⁵. Where the quintic leaves the bounds there
+/// are no columns and no costs: only `method` (the reason) and `least_duration`.
+#[derive(Debug, Serialize, ToSchema)]
+#[schema(as = MinJerkSchedule)]
+pub struct MinJerkBody {
+    /// Times (s), from 0 to duration, ascending (absent where it does not fit).
+    #[serde(skip_serializing_if = "Option::is_none")]
+    t: Option<Vec<f64>>,
+    /// Position at each time (m), samples of the quintic; the last is the target.
+    #[serde(skip_serializing_if = "Option::is_none")]
+    x: Option<Vec<f64>>,
+    /// Velocity at each time (m/s); the last is 0.
+    #[serde(skip_serializing_if = "Option::is_none")]
+    v: Option<Vec<f64>>,
+    /// Control at each time (m/s²), cubic in t; 0 at both ends.
+    #[serde(skip_serializing_if = "Option::is_none")]
+    u: Option<Vec<f64>>,
+    /// When the target is reached (s): the duration.
+    #[serde(skip_serializing_if = "Option::is_none")]
+    t_final: Option<f64>,
+    /// ∫|u| dt over [0, duration] (m/s).
+    #[serde(skip_serializing_if = "Option::is_none")]
+    fuel: Option<f64>,
+    /// ∫u² dt over [0, duration] (m²/s³).
+    #[serde(skip_serializing_if = "Option::is_none")]
+    energy: Option<f64>,
+    /// The largest |u| (m/s²).
+    #[serde(skip_serializing_if = "Option::is_none")]
+    peak_u: Option<f64>,
+    /// ∫u'² dt over [0, duration] (m²/s⁵), the least of any move with u = 0 at both ends.
+    #[serde(skip_serializing_if = "Option::is_none")]
+    jerk_cost: Option<f64>,
+    /// [a3, a4, a5], the quintic's coefficients of τ³, τ⁴, τ⁵ (m).
+    #[serde(skip_serializing_if = "Option::is_none")]
+    quintic: Option<[f64; 3]>,
+    /// Where it does not fit: the least duration (s) at which its peak |u| is within
+    /// the bounds.
+    #[serde(skip_serializing_if = "Option::is_none")]
+    least_duration: Option<f64>,
+    /// How the schedule was computed, or why there is none.
+    method: &'static str,
+}
+
+impl MinJerkBody {
+    fn new(min_jerk: &MinJerk, samples: usize) -> MinJerkBody {
+        let quintic = &min_jerk.quintic;
+        let fits = min_jerk.fits;
+        let columns = fits.then(|| quintic.sample(samples));
+        let (t, x, v, u) = match columns {
+            Some(c) => (Some(c.t), Some(c.x), Some(c.v), Some(c.u)),
+            None => (None, None, None, None),
+        };
+        let when = |value: f64| fits.then_some(value);
+        MinJerkBody {
+            t,
+            x,
+            v,
+            u,
+            t_final: when(quintic.duration),
+            fuel: when(quintic.fuel()),
+            energy: when(quintic.energy()),
+            peak_u: when(quintic.peak_u()),
+            jerk_cost: when(quintic.jerk_cost()),
+            quintic: fits.then_some(quintic.a),
+            least_duration: min_jerk.least_duration,
+            method: min_jerk.method,
+        }
+    }
+}
+
+/// The four schedules, each the least of the four on its own criterion.
 #[derive(Debug, Serialize, ToSchema)]
 #[schema(as = Schedules)]
 pub struct SchedulesBody {
@@ -133,9 +207,11 @@ pub struct SchedulesBody {
     min_fuel: ScheduleBody,
     /// u linear in t where no bound is active, saturated where one is; the least ∫u² dt.
     min_energy: ScheduleBody,
+    /// The quintic of least ∫u'² dt, where it fits the bounds.
+    min_jerk: MinJerkBody,
 }
 
-/// The inputs echoed, the minimum time, and the three schedules.
+/// The inputs echoed, the minimum time, and the four schedules.
 #[derive(Debug, Serialize, ToSchema)]
 #[schema(as = Comparison)]
 pub struct ComparisonBody {
@@ -170,6 +246,7 @@ impl ComparisonBody {
                 time_optimal: schedule(&comparison.time_optimal),
                 min_fuel: schedule(&comparison.min_fuel),
                 min_energy: schedule(&comparison.min_energy),
+                min_jerk: MinJerkBody::new(&comparison.min_jerk, request.samples),
             },
         }
     }
@@ -197,17 +274,18 @@ fn compare_answer(request: &CompareRequest) -> Result<Response, ApiError> {
 
 /// Compare criteria by query string.
 ///
-/// At a chosen duration T ≥ t_min, three schedules from (x0, v0) to rest at x_target
+/// At a chosen duration T ≥ t_min, four schedules from (x0, v0) to rest at x_target
 /// under u_min ≤ u ≤ u_max: the time-optimal one (bang-bang, then rest), the least fuel
 /// ∫|u| dt (bang-off-bang) and the least energy ∫u² dt (u linear in t, clipped by the
-/// bounds: not bang-bang). Each is sampled over [0, T] with its arcs and its costs.
+/// bounds: not bang-bang), and the least jerk ∫u'² dt (the quintic, where it fits the
+/// bounds; otherwise the least duration at which it does). Each is sampled over [0, T] with its arcs and its costs.
 #[utoipa::path(
     get,
     path = "/compare",
     tag = "solver",
     params(CompareRequest),
     responses(
-        (status = 200, description = "The three schedules", body = ComparisonBody),
+        (status = 200, description = "The four schedules", body = ComparisonBody),
         (status = 422, description = "Missing, mistyped or out-of-range parameter; a duration below the minimum time (naming duration, with t_min in the detail); v_target other than 0, or a velocity limit (naming it)", body = ProblemBody, content_type = "application/problem+json"),
     )
 )]
@@ -226,7 +304,7 @@ pub async fn compare_get(
     tag = "solver",
     request_body(content = CompareRequest, content_type = "application/json"),
     responses(
-        (status = 200, description = "The three schedules", body = ComparisonBody),
+        (status = 200, description = "The four schedules", body = ComparisonBody),
         (status = 422, description = "Missing, mistyped or out-of-range parameter; a duration below the minimum time (naming duration, with t_min in the detail); v_target other than 0, or a velocity limit (naming it)", body = ProblemBody, content_type = "application/problem+json"),
     )
 )]

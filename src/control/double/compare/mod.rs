@@ -1,4 +1,5 @@
-//! Other criteria at a chosen duration: minimum fuel and minimum energy, side by side
+//! Other criteria at a chosen duration: minimum fuel, minimum energy and minimum jerk,
+//! side by side
 //! with the time-optimal schedule.
 //!
 //! Bang-bang is the answer to one question only, "how fast?". Fix the duration T
@@ -23,7 +24,8 @@
 //! that arrives before T rests there (u = 0) until T (`schedule.rs`). One file per
 //! schedule: `time_optimal.rs` (the solver's arcs, and the push-first orientation the
 //! others are written in), `min_fuel.rs` (bang-off-bang) and `min_energy.rs` (the
-//! clipped line), each with its formulas.
+//! clipped line), each with its formulas; `min_jerk.rs` (the quintic, u cubic in t, so
+//! not a list of [`LinearArc`]s: a [`MinJerk`] of its own, present only where it fits).
 //!
 //! # Degenerate cases
 //!
@@ -40,9 +42,11 @@
 
 mod min_energy;
 mod min_fuel;
+mod min_jerk;
 mod schedule;
 mod time_optimal;
 
+pub use min_jerk::{MinJerk, Quintic, least_duration};
 pub use schedule::{Criterion, LinearArc, Schedule};
 
 use super::problem::{Field, Problem};
@@ -60,6 +64,8 @@ pub struct Comparison {
     pub time_optimal: Schedule,
     pub min_fuel: Schedule,
     pub min_energy: Schedule,
+    /// Least ∫u'² dt: a quintic, not arcs of linear u (`min_jerk.rs`).
+    pub min_jerk: MinJerk,
 }
 
 impl Comparison {
@@ -153,6 +159,7 @@ pub fn compare(problem: &Problem, duration: f64) -> Result<Comparison, CompareEr
     };
 
     let time_optimal = time_optimal::schedule(&solution, target, duration);
+    let min_jerk = min_jerk::min_jerk(problem, t_min, duration);
 
     if solution.arcs().is_empty() {
         // At the target: nothing to spend on any criterion.
@@ -163,6 +170,7 @@ pub fn compare(problem: &Problem, duration: f64) -> Result<Comparison, CompareEr
             time_optimal,
             min_fuel: schedule(Criterion::MinFuel, "rest at the target", &rest)?,
             min_energy: schedule(Criterion::MinEnergy, "rest at the target", &rest)?,
+            min_jerk,
         });
     }
 
@@ -179,6 +187,7 @@ pub fn compare(problem: &Problem, duration: f64) -> Result<Comparison, CompareEr
             min_fuel: only(Criterion::MinFuel),
             min_energy: only(Criterion::MinEnergy),
             time_optimal,
+            min_jerk,
         });
     }
     let reference = Reference::new(problem, &solution, duration);
@@ -197,5 +206,6 @@ pub fn compare(problem: &Problem, duration: f64) -> Result<Comparison, CompareEr
         time_optimal,
         min_fuel,
         min_energy,
+        min_jerk,
     })
 }
