@@ -15,10 +15,11 @@ paths:
       - solver
       summary: Compare criteria by query string.
       description: |-
-        At a chosen duration T ≥ t_min, three schedules from (x0, v0) to rest at x_target
+        At a chosen duration T ≥ t_min, four schedules from (x0, v0) to rest at x_target
         under u_min ≤ u ≤ u_max: the time-optimal one (bang-bang, then rest), the least fuel
         ∫|u| dt (bang-off-bang) and the least energy ∫u² dt (u linear in t, clipped by the
-        bounds: not bang-bang). Each is sampled over [0, T] with its arcs and its costs.
+        bounds: not bang-bang), and the least jerk ∫u'² dt (the quintic, where it fits the
+        bounds; otherwise the least duration at which it does). Each is sampled over [0, T] with its arcs and its costs.
       operationId: compare_get
       parameters:
       - name: x0
@@ -119,7 +120,7 @@ paths:
           minimum: 2
       responses:
         '200':
-          description: The three schedules
+          description: The four schedules
           headers:
             Cache-Control:
               schema:
@@ -194,7 +195,7 @@ paths:
         required: true
       responses:
         '200':
-          description: The three schedules
+          description: The four schedules
           content:
             application/json:
               schema:
@@ -553,6 +554,199 @@ paths:
             application/problem+json:
               schema:
                 $ref: '#/components/schemas/Problem'
+  /figure/{file}:
+    get:
+      tags:
+      - figures
+      summary: A chart of the double integrator's solution, as SVG or PNG.
+      description: |-
+        `phase` (the phase plane with the switching curve, the path, the start, the switch
+        and the target), `motion` (x(t) and v(t)) or `control` (u(t)), drawn exactly from the
+        solution's arcs (a parabola is one SVG `Q`), with the headline numbers in its title.
+        The parameters are `/solve`'s, with the image's `width`, `height` and `theme`.
+      operationId: figure
+      parameters:
+      - name: file
+        in: path
+        description: 'The chart and the format: phase, motion or control, .svg or .png'
+        required: true
+        schema:
+          $ref: '#/components/schemas/FigureFile'
+      - name: x0
+        in: query
+        description: Initial position x0 (m).
+        required: true
+        schema:
+          type: number
+          format: double
+          maximum: 1000000000000
+          minimum: -1000000000000
+        example: 8.0
+      - name: v0
+        in: query
+        description: Initial velocity v0 (m/s).
+        required: true
+        schema:
+          type: number
+          format: double
+          maximum: 1000000000000
+          minimum: -1000000000000
+        example: 2.0
+      - name: u_max
+        in: query
+        description: 'Upper control bound u_max (m/s²): the largest push, > 0.'
+        required: true
+        schema:
+          type: number
+          format: double
+          maximum: 1000000000000
+          minimum: 1.0e-12
+        example: 3.0
+      - name: u_min
+        in: query
+        description: 'Lower control bound u_min (m/s²), < 0: the strongest push the other way. Absent: −u_max (symmetric bounds).'
+        required: false
+        schema:
+          type: number
+          format: double
+          maximum: -1.0e-12
+          minimum: -1000000000000
+      - name: x_target
+        in: query
+        description: Target position (m).
+        required: false
+        schema:
+          type: number
+          format: double
+          default: 0.0
+          maximum: 1000000000000
+          minimum: -1000000000000
+      - name: v_target
+        in: query
+        description: 'Target velocity (m/s): the velocity on arrival; within [v_min, v_max] when limits are given.'
+        required: false
+        schema:
+          type: number
+          format: double
+          default: 0.0
+          maximum: 1000000000000
+          minimum: -1000000000000
+      - name: v_max
+        in: query
+        description: 'Upper velocity limit v_max (m/s), > 0. A start faster than the limits is braked at full effort back to the limit first. Absent: no velocity limit.'
+        required: false
+        schema:
+          type: number
+          format: double
+          maximum: 1000000000000
+          minimum: 1.0e-12
+      - name: v_min
+        in: query
+        description: 'Lower velocity limit v_min (m/s), < 0; only together with v_max. Absent: −v_max; allowed only with v_max.'
+        required: false
+        schema:
+          type: number
+          format: double
+          maximum: -1.0e-12
+          minimum: -1000000000000
+      - name: width
+        in: query
+        description: Width of the image in px, 16 … 4096.
+        required: false
+        schema:
+          type: integer
+          default: 800
+          maximum: 4096
+          minimum: 16
+      - name: height
+        in: query
+        description: Height of the image in px, 16 … 4096.
+        required: false
+        schema:
+          type: integer
+          default: 500
+          maximum: 4096
+          minimum: 16
+      - name: theme
+        in: query
+        description: 'light or dark: the page''s palette in either colour scheme.'
+        required: false
+        schema:
+          type: string
+          default: light
+          enum:
+          - light
+          - dark
+      responses:
+        '200':
+          description: The figure
+          headers:
+            Cache-Control:
+              schema:
+                type: string
+              description: '`public, max-age=N`, N the server''s `--cache-max-age` (a day unless configured), or `no-cache` when that is 0'
+            ETag:
+              schema:
+                type: string
+              description: 'A strong tag of this answer: the XXH3-128 hash of its uncompressed body, in hex, quoted; with `-br` or `-gzip` inside the quotes when the body is so encoded. Send it back in `If-None-Match` to be answered 304 while the answer is unchanged.'
+          content:
+            image/svg+xml:
+              schema:
+                type: string
+            image/png:
+              schema:
+                type: array
+                items:
+                  type: integer
+                  format: int32
+                  minimum: 0
+        '304':
+          description: 'Not Modified: `If-None-Match` lists this answer''s current ETag; no body'
+          headers:
+            Cache-Control:
+              schema:
+                type: string
+              description: '`public, max-age=N`, N the server''s `--cache-max-age` (a day unless configured), or `no-cache` when that is 0'
+            ETag:
+              schema:
+                type: string
+              description: 'A strong tag of this answer: the XXH3-128 hash of its uncompressed body, in hex, quoted; with `-br` or `-gzip` inside the quotes when the body is so encoded. Send it back in `If-None-Match` to be answered 304 while the answer is unchanged.'
+        '400':
+          description: Malformed query, duplicate or unknown parameter
+          content:
+            application/problem+json:
+              schema:
+                $ref: '#/components/schemas/Problem'
+        '404':
+          description: No figure of that name
+          content:
+            application/problem+json:
+              schema:
+                $ref: '#/components/schemas/Problem'
+        '422':
+          description: Missing, mistyped or out-of-range parameter, or an answer too large to represent
+          content:
+            application/problem+json:
+              schema:
+                $ref: '#/components/schemas/Problem'
+        '429':
+          description: Too many requests from this client address; only when the server runs with --rate-limit
+          headers:
+            Retry-After:
+              schema:
+                type: integer
+                minimum: 1
+              description: Seconds to wait before retrying
+          content:
+            application/problem+json:
+              schema:
+                $ref: '#/components/schemas/Problem'
+        '503':
+          description: Every PNG renderer is busy (Retry-After)
+          content:
+            application/problem+json:
+              schema:
+                $ref: '#/components/schemas/Problem'
   /healthz:
     get:
       tags:
@@ -587,6 +781,191 @@ paths:
                 type: integer
                 minimum: 1
               description: Seconds to wait before retrying
+          content:
+            application/problem+json:
+              schema:
+                $ref: '#/components/schemas/Problem'
+  /jerk/figure/{file}:
+    get:
+      tags:
+      - figures
+      summary: A chart of the jerk-limited solution, as SVG or PNG.
+      description: |-
+        `phase` (the (v, a) plane), `motion` (x(t) and v(t): a cubic is one SVG `C`),
+        `acceleration` (a(t)) or `control` (the jerk j(t)). The parameters are
+        `/jerk/solve`'s, with the image's `width`, `height` and `theme`.
+      operationId: jerk_figure
+      parameters:
+      - name: file
+        in: path
+        description: 'The chart and the format: phase, motion, acceleration or control, .svg or .png'
+        required: true
+        schema:
+          $ref: '#/components/schemas/JerkFigureFile'
+      - name: x0
+        in: query
+        description: Initial position x0 (m).
+        required: true
+        schema:
+          type: number
+          format: double
+          maximum: 1000000000000
+          minimum: -1000000000000
+        example: 8.0
+      - name: v0
+        in: query
+        description: Initial velocity v0 (m/s).
+        required: true
+        schema:
+          type: number
+          format: double
+          maximum: 1000000000000
+          minimum: -1000000000000
+        example: 0.0
+      - name: a0
+        in: query
+        description: Initial acceleration a0 (m/s²).
+        required: false
+        schema:
+          type: number
+          format: double
+          default: 0.0
+          maximum: 1000000000000
+          minimum: -1000000000000
+      - name: j_max
+        in: query
+        description: 'Jerk bound j_max (m/s³), > 0: the jerk (rate of change of acceleration) is within ±j_max.'
+        required: true
+        schema:
+          type: number
+          format: double
+          maximum: 1000000000000
+          minimum: 1.0e-12
+        example: 3.0
+      - name: x_target
+        in: query
+        description: 'Target position (m): the move ends there at rest (v = a = 0).'
+        required: false
+        schema:
+          type: number
+          format: double
+          default: 0.0
+          maximum: 1000000000000
+          minimum: -1000000000000
+      - name: a_max
+        in: query
+        description: 'Acceleration limit a_max (m/s²), > 0: |a| ≤ a_max. A start beyond it (or carried past it by its acceleration) is braked back first, as Ruckig does. Absent: no acceleration limit.'
+        required: false
+        schema:
+          type: number
+          format: double
+          maximum: 1000000000000
+          minimum: 1.0e-12
+        example: 2.0
+      - name: v_max
+        in: query
+        description: 'Velocity limit v_max (m/s), > 0: |v| ≤ v_max. A start beyond it (or carried past it by its acceleration) is braked back first, as Ruckig does. Absent: no velocity limit.'
+        required: false
+        schema:
+          type: number
+          format: double
+          maximum: 1000000000000
+          minimum: 1.0e-12
+        example: 2.0
+      - name: width
+        in: query
+        description: Width of the image in px, 16 … 4096.
+        required: false
+        schema:
+          type: integer
+          default: 800
+          maximum: 4096
+          minimum: 16
+      - name: height
+        in: query
+        description: Height of the image in px, 16 … 4096.
+        required: false
+        schema:
+          type: integer
+          default: 500
+          maximum: 4096
+          minimum: 16
+      - name: theme
+        in: query
+        description: 'light or dark: the page''s palette in either colour scheme.'
+        required: false
+        schema:
+          type: string
+          default: light
+          enum:
+          - light
+          - dark
+      responses:
+        '200':
+          description: The figure
+          headers:
+            Cache-Control:
+              schema:
+                type: string
+              description: '`public, max-age=N`, N the server''s `--cache-max-age` (a day unless configured), or `no-cache` when that is 0'
+            ETag:
+              schema:
+                type: string
+              description: 'A strong tag of this answer: the XXH3-128 hash of its uncompressed body, in hex, quoted; with `-br` or `-gzip` inside the quotes when the body is so encoded. Send it back in `If-None-Match` to be answered 304 while the answer is unchanged.'
+          content:
+            image/svg+xml:
+              schema:
+                type: string
+            image/png:
+              schema:
+                type: array
+                items:
+                  type: integer
+                  format: int32
+                  minimum: 0
+        '304':
+          description: 'Not Modified: `If-None-Match` lists this answer''s current ETag; no body'
+          headers:
+            Cache-Control:
+              schema:
+                type: string
+              description: '`public, max-age=N`, N the server''s `--cache-max-age` (a day unless configured), or `no-cache` when that is 0'
+            ETag:
+              schema:
+                type: string
+              description: 'A strong tag of this answer: the XXH3-128 hash of its uncompressed body, in hex, quoted; with `-br` or `-gzip` inside the quotes when the body is so encoded. Send it back in `If-None-Match` to be answered 304 while the answer is unchanged.'
+        '400':
+          description: Malformed query, duplicate or unknown parameter
+          content:
+            application/problem+json:
+              schema:
+                $ref: '#/components/schemas/Problem'
+        '404':
+          description: No figure of that name
+          content:
+            application/problem+json:
+              schema:
+                $ref: '#/components/schemas/Problem'
+        '422':
+          description: Missing, mistyped or out-of-range parameter, or an answer too large to represent
+          content:
+            application/problem+json:
+              schema:
+                $ref: '#/components/schemas/Problem'
+        '429':
+          description: Too many requests from this client address; only when the server runs with --rate-limit
+          headers:
+            Retry-After:
+              schema:
+                type: integer
+                minimum: 1
+              description: Seconds to wait before retrying
+          content:
+            application/problem+json:
+              schema:
+                $ref: '#/components/schemas/Problem'
+        '503':
+          description: Every PNG renderer is busy (Retry-After)
           content:
             application/problem+json:
               schema:
@@ -1051,8 +1430,9 @@ paths:
       summary: oEmbed for a page.
       description: |-
         How to embed a page of this server: an `<iframe>` of `/embed` with the same query
-        parameters (oEmbed 1.0, `rich`). A `url` that is not this server's `/` or `/embed`
-        is 404; a `format` other than `json` is 501, as oEmbed says.
+        parameters (oEmbed 1.0, `rich`), and a thumbnail, the page's phase plane as a PNG.
+        `format=xml` answers the same fields as oEmbed's XML. A `url` that is not this
+        server's `/` or `/embed` is 404, as oEmbed says.
       operationId: oembed
       parameters:
       - name: url
@@ -1064,11 +1444,14 @@ paths:
           maxLength: 4096
       - name: format
         in: query
-        description: 'The address of this server''s page (`/`) or embed (`/embed`), with its query parameters. Absent: json, the only format answered (any other: 501).'
+        description: json or xml, as oEmbed 1.0 describes them.
         required: false
         schema:
           type: string
-          maxLength: 64
+          default: json
+          enum:
+          - json
+          - xml
       - name: maxwidth
         in: query
         description: 'The widest embed the consumer can show (px). Absent: 800.'
@@ -1101,6 +1484,15 @@ paths:
             application/json:
               schema:
                 $ref: '#/components/schemas/Oembed'
+            text/xml:
+              schema:
+                type: string
+              example: |
+                <?xml version="1.0" encoding="utf-8" standalone="yes"?>
+                <oembed>
+                  <type>rich</type>
+                  <version>1.0</version>
+                </oembed>
         '304':
           description: 'Not Modified: `If-None-Match` lists this answer''s current ETag; no body'
           headers:
@@ -1138,12 +1530,6 @@ paths:
                 type: integer
                 minimum: 1
               description: Seconds to wait before retrying
-          content:
-            application/problem+json:
-              schema:
-                $ref: '#/components/schemas/Problem'
-        '501':
-          description: A format other than json
           content:
             application/problem+json:
               schema:
@@ -2232,7 +2618,7 @@ components:
       additionalProperties: false
     Comparison:
       type: object
-      description: The inputs echoed, the minimum time, and the three schedules.
+      description: The inputs echoed, the minimum time, and the four schedules.
       required:
       - x0
       - v0
@@ -2858,6 +3244,97 @@ components:
         x_start:
           type: number
           format: double
+    MinJerkSchedule:
+      type: object
+      description: |-
+        The minimum-jerk schedule. Its u is cubic in t, so it is one quintic, not arcs of
+        linear u: with τ = t/duration and w = v0·duration,
+        x = x0 + w·τ + a3·τ³ + a4·τ⁴ + a5·τ⁵. Where the quintic leaves the bounds there
+        are no columns and no costs: only `method` (the reason) and `least_duration`.
+      required:
+      - method
+      properties:
+        energy:
+          type:
+          - number
+          - 'null'
+          format: double
+          description: ∫u² dt over [0, duration] (m²/s³).
+        fuel:
+          type:
+          - number
+          - 'null'
+          format: double
+          description: ∫|u| dt over [0, duration] (m/s).
+        jerk_cost:
+          type:
+          - number
+          - 'null'
+          format: double
+          description: ∫u'² dt over [0, duration] (m²/s⁵), the least of any move with u = 0 at both ends.
+        least_duration:
+          type:
+          - number
+          - 'null'
+          format: double
+          description: |-
+            Where it does not fit: the least duration (s) at which its peak |u| is within
+            the bounds.
+        method:
+          type: string
+          description: How the schedule was computed, or why there is none.
+        peak_u:
+          type:
+          - number
+          - 'null'
+          format: double
+          description: The largest |u| (m/s²).
+        quintic:
+          type:
+          - array
+          - 'null'
+          items:
+            type: number
+            format: double
+          description: '[a3, a4, a5], the quintic''s coefficients of τ³, τ⁴, τ⁵ (m).'
+        t:
+          type:
+          - array
+          - 'null'
+          items:
+            type: number
+            format: double
+          description: Times (s), from 0 to duration, ascending (absent where it does not fit).
+        t_final:
+          type:
+          - number
+          - 'null'
+          format: double
+          description: 'When the target is reached (s): the duration.'
+        u:
+          type:
+          - array
+          - 'null'
+          items:
+            type: number
+            format: double
+          description: Control at each time (m/s²), cubic in t; 0 at both ends.
+        v:
+          type:
+          - array
+          - 'null'
+          items:
+            type: number
+            format: double
+          description: Velocity at each time (m/s); the last is 0.
+        x:
+          type:
+          - array
+          - 'null'
+          items:
+            type: number
+            format: double
+          description: Position at each time (m), samples of the quintic; the last is the target.
     Oembed:
       type: object
       description: An oEmbed 1.0 `rich` response.
@@ -2883,6 +3360,26 @@ components:
           type: string
         provider_url:
           type: string
+        thumbnail_height:
+          type:
+          - integer
+          - 'null'
+          format: int64
+          minimum: 0
+        thumbnail_url:
+          type:
+          - string
+          - 'null'
+          description: |-
+            The page's phase plane as a PNG (`/figure/phase.png` with its parameters),
+            1200×630 or less to fit maxwidth and maxheight; absent when the page's problem
+            has no answer.
+        thumbnail_width:
+          type:
+          - integer
+          - 'null'
+          format: int64
+          minimum: 0
         title:
           type: string
         type:
@@ -2996,11 +3493,12 @@ components:
           description: Position at each time (m); the last is the target.
     Schedules:
       type: object
-      description: The three schedules, each the least of the three on its own criterion.
+      description: The four schedules, each the least of the four on its own criterion.
       required:
       - time_optimal
       - min_fuel
       - min_energy
+      - min_jerk
       properties:
         min_energy:
           $ref: '#/components/schemas/Schedule'
@@ -3008,6 +3506,9 @@ components:
         min_fuel:
           $ref: '#/components/schemas/Schedule'
           description: 'Bang-off-bang: full push, coast, full brake; the least ∫|u| dt.'
+        min_jerk:
+          $ref: '#/components/schemas/MinJerkSchedule'
+          description: The quintic of least ∫u'² dt, where it fits the bounds.
         time_optimal:
           $ref: '#/components/schemas/Schedule'
           description: Bang-bang, arriving at t_min, then resting at the target.
