@@ -19,7 +19,8 @@ use axum::routing::get;
 use contract::params::BODY_LIMIT_BYTES;
 use contract::{openapi as document, yaml};
 use endpoints::{
-    assets, batch, compare, docs, embed, field, figure, jerk, service, simulate, solve,
+    assets, batch, compare, crane, docs, embed, field, figure, jerk, oscillator, service, simulate,
+    solve,
 };
 use middleware::{answers, cache, compression, panic, problems, ratelimit, security};
 use std::sync::Arc;
@@ -79,6 +80,8 @@ fn api() -> (Router, utoipa::openapi::OpenApi) {
         .merge(embed::router())
         .merge(simulate::router())
         .merge(jerk::router())
+        .merge(oscillator::router())
+        .merge(crane::router())
         .merge(field::router())
         .merge(compare::router())
         .merge(figure::router())

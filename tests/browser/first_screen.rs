@@ -72,8 +72,8 @@ const DOUBLE_WHOLE: [&str; 5] = [
 ];
 const PHASE: &str = "canvas[data-chart=\"phase\"]";
 
-#[tokio::test(flavor = "multi_thread", worker_threads = 2)]
-async fn on_a_laptop_the_sliders_the_times_and_the_phase_plane_open_the_page_together() {
+#[test]
+fn on_a_laptop_the_sliders_the_times_and_the_phase_plane_open_the_page_together() {
     with_page(|page| async move {
         for (width, height) in LAPTOPS {
             set_laptop(&page, width, height).await;
@@ -81,9 +81,18 @@ async fn on_a_laptop_the_sliders_the_times_and_the_phase_plane_open_the_page_tog
                 open(&page, path).await;
                 execute(&page, "window.scrollTo(0, 0);", vec![]).await;
                 let seen = in_view(&page, &[&DOUBLE_WHOLE[..], &[PHASE]].concat()).await;
-                assert_in_view(&seen, &DOUBLE_WHOLE, &[PHASE], &format!("{width}×{height} {path}"));
+                assert_in_view(
+                    &seen,
+                    &DOUBLE_WHOLE,
+                    &[PHASE],
+                    &format!("{width}×{height} {path}"),
+                );
                 if path == "/" {
-                    crate::page::save_screenshot(&page, &format!("first-screen-{width}x{height}.png")).await;
+                    crate::page::save_screenshot(
+                        &page,
+                        &format!("first-screen-{width}x{height}.png"),
+                    )
+                    .await;
                 }
             }
         }
@@ -97,10 +106,13 @@ async fn on_a_laptop_the_sliders_the_times_and_the_phase_plane_open_the_page_tog
         )
         .await;
         for pair in order.as_array().into_iter().flatten() {
-            assert_eq!(pair[1], json!(true), "{pair} is not on the page after the sliders");
+            assert_eq!(
+                pair[1],
+                json!(true),
+                "{pair} is not on the page after the sliders"
+            );
         }
-    })
-    .await;
+    });
 }
 
 const JERK_SLIDERS: [&str; 4] = ["x0", "v0", "a0", "j_max"];
@@ -128,8 +140,8 @@ async fn open_jerk(page: &Page, query: &str) -> Value {
     page.api_json(&format!("/jerk/solve{search}")).await
 }
 
-#[tokio::test(flavor = "multi_thread", worker_threads = 2)]
-async fn the_jerk_model_opens_on_its_sliders_its_time_its_switches_and_its_acceleration() {
+#[test]
+fn the_jerk_model_opens_on_its_sliders_its_time_its_switches_and_its_acceleration() {
     with_page(|page| async move {
         for (width, height) in LAPTOPS {
             set_laptop(&page, width, height).await;
@@ -152,18 +164,35 @@ async fn the_jerk_model_opens_on_its_sliders_its_time_its_switches_and_its_accel
                 for name in JERK_SLIDERS {
                     let slider = &seen[format!("#jerk-{name}-range")]["box"];
                     let number = &seen[format!("#jerk input[name=\"{name}\"]")]["box"];
-                    let (sx, sy, sw, sh) = (slider[0].as_f64(), slider[1].as_f64(), slider[2].as_f64(), slider[3].as_f64());
+                    let (sx, sy, sw, sh) = (
+                        slider[0].as_f64(),
+                        slider[1].as_f64(),
+                        slider[2].as_f64(),
+                        slider[3].as_f64(),
+                    );
                     let (nx, ny, nh) = (number[0].as_f64(), number[1].as_f64(), number[3].as_f64());
-                    let (Some(sx), Some(sy), Some(sw), Some(sh), Some(nx), Some(ny), Some(nh)) = (sx, sy, sw, sh, nx, ny, nh) else {
+                    let (Some(sx), Some(sy), Some(sw), Some(sh), Some(nx), Some(ny), Some(nh)) =
+                        (sx, sy, sw, sh, nx, ny, nh)
+                    else {
                         panic!("{at}: no boxes for {name}: {slider} {number}");
                     };
-                    assert!(nx >= sx + sw - 1.0, "{at}: the {name} box is not right of its slider");
-                    assert!((sy + sh / 2.0 - (ny + nh / 2.0)).abs() < sh.max(nh) / 2.0, "{at}: the {name} box is not beside its slider");
+                    assert!(
+                        nx >= sx + sw - 1.0,
+                        "{at}: the {name} box is not right of its slider"
+                    );
+                    assert!(
+                        (sy + sh / 2.0 - (ny + nh / 2.0)).abs() < sh.max(nh) / 2.0,
+                        "{at}: the {name} box is not beside its slider"
+                    );
                 }
                 let switches = execute(&page, "return document.querySelector('#jerk [data-result=\"switches\"]').textContent;", vec![]).await;
                 assert_eq!(switches, json!(solution["switches"].to_string()), "{at}");
                 if query.is_empty() {
-                    crate::page::save_screenshot(&page, &format!("first-screen-jerk-{width}x{height}.png")).await;
+                    crate::page::save_screenshot(
+                        &page,
+                        &format!("first-screen-jerk-{width}x{height}.png"),
+                    )
+                    .await;
                 }
             }
         }
@@ -187,8 +216,7 @@ async fn the_jerk_model_opens_on_its_sliders_its_time_its_switches_and_its_accel
             ),
         )
         .await;
-    })
-    .await;
+    });
 }
 
 /// The slider's thumb for `value`, in viewport pixels (the thumb's travel is the track less
@@ -374,9 +402,8 @@ async fn slider_value(page: &Page, name: &str) -> String {
     value.as_str().unwrap_or_default().to_owned()
 }
 
-#[tokio::test(flavor = "multi_thread", worker_threads = 2)]
-async fn a_mouse_drag_of_each_slider_keeps_the_phase_plane_in_view_and_redraws_it_for_each_answer()
-{
+#[test]
+fn a_mouse_drag_of_each_slider_keeps_the_phase_plane_in_view_and_redraws_it_for_each_answer() {
     with_page(|page| async move {
         set_laptop(&page, 1366, 768).await;
         open(&page, "/?x0=8&v0=2&u_max=3").await;
@@ -388,21 +415,27 @@ async fn a_mouse_drag_of_each_slider_keeps_the_phase_plane_in_view_and_redraws_i
         ] {
             drag_slider(&page, name, from, &to).await;
         }
-    })
-    .await;
+    });
 }
 
-#[tokio::test(flavor = "multi_thread", worker_threads = 2)]
-async fn with_the_field_on_each_answer_of_a_drag_stays_under_20_kb_and_letting_go_asks_the_full_grid()
- {
+#[test]
+fn with_the_field_on_each_answer_of_a_drag_stays_under_20_kb_and_letting_go_asks_the_full_grid() {
     with_page(|page| async move {
         set_laptop(&page, 1366, 768).await;
         open(&page, "/?x0=8&v0=2&u_max=3&field=1").await;
         pause(&page).await;
-        wait_for(&page, "the field", "document.querySelector('[data-field-top]').textContent.endsWith(' s')").await;
+        wait_for(
+            &page,
+            "the field",
+            "document.querySelector('[data-field-top]').textContent.endsWith(' s')",
+        )
+        .await;
         let released = field_answers(&page).await;
         assert_eq!(released.len(), 1, "{released:?}");
-        assert!(released[0].0.contains("nx=101") && released[0].0.contains("nv=101"), "{released:?}");
+        assert!(
+            released[0].0.contains("nx=101") && released[0].0.contains("nv=101"),
+            "{released:?}"
+        );
 
         drag_slider(&page, "u_max", 3.0, &[6.0, 9.0, 12.0, 15.0]).await;
         let last = slider_value(&page, "u_max").await;
@@ -417,15 +450,35 @@ async fn with_the_field_on_each_answer_of_a_drag_stays_under_20_kb_and_letting_g
         )
         .await;
         let answers = field_answers(&page).await;
-        let during: Vec<&(String, f64)> = answers[1..].iter().filter(|(query, _)| !query.contains("nx=101")).collect();
-        assert!(during.len() >= 2, "coarse fields while dragging: {answers:?}");
+        let during: Vec<&(String, f64)> = answers[1..]
+            .iter()
+            .filter(|(query, _)| !query.contains("nx=101"))
+            .collect();
+        assert!(
+            during.len() >= 2,
+            "coarse fields while dragging: {answers:?}"
+        );
         for (query, bytes) in &during {
-            assert!(*bytes > 0.0 && *bytes <= 20_000.0, "{bytes} bytes on the wire for {query}");
+            assert!(
+                *bytes > 0.0 && *bytes <= 20_000.0,
+                "{bytes} bytes on the wire for {query}"
+            );
         }
         // What a full grid costs, measured the same way, so the bound above is not vacuous.
-        let full = answers.iter().rev().find(|(query, _)| query.contains("nx=101")).expect("a full grid");
-        assert!(full.1 > 20_000.0, "the full grid is {} bytes: {full:?}", full.1);
-        eprintln!("field on the wire: while dragging {:?} bytes; released {} bytes", during.iter().map(|(_, b)| *b).collect::<Vec<_>>(), full.1);
-    })
-    .await;
+        let full = answers
+            .iter()
+            .rev()
+            .find(|(query, _)| query.contains("nx=101"))
+            .expect("a full grid");
+        assert!(
+            full.1 > 20_000.0,
+            "the full grid is {} bytes: {full:?}",
+            full.1
+        );
+        eprintln!(
+            "field on the wire: while dragging {:?} bytes; released {} bytes",
+            during.iter().map(|(_, b)| *b).collect::<Vec<_>>(),
+            full.1
+        );
+    });
 }

@@ -5,7 +5,7 @@
 //!
 //! Without node the test prints a notice and passes, except under `CI`, where it fails.
 
-use crate::harness::App;
+use crate::support::{missing_tool, spawn_app};
 use std::path::{Path, PathBuf};
 use std::process::Command;
 
@@ -14,9 +14,7 @@ fn node_available() -> bool {
     match Command::new("node").arg("--version").output() {
         Ok(output) if output.status.success() => true,
         _ => {
-            let message = "node is not installed, so the JS unit tests (tests/js) did not run";
-            assert!(std::env::var_os("CI").is_none(), "{message}, and CI is set");
-            eprintln!("notice: {message}");
+            missing_tool("node is not installed, so the JS unit tests (tests/js) did not run");
             false
         }
     }
@@ -38,9 +36,9 @@ async fn the_front_ends_pure_modules_pass_their_node_unit_tests() {
     if !node_available() {
         return;
     }
-    let app = App::start().await;
+    let app = spawn_app().await;
     let answer = reqwest::Client::new()
-        .get(format!("http://{}/js/spec.js", app.addr))
+        .get(app.url("/js/spec.js"))
         .send()
         .await
         .expect("GET /js/spec.js");

@@ -16,7 +16,9 @@ use utoipa::openapi::{ContentBuilder, Ref, RefOr, Response, ResponseBuilder};
     ),
     tags(
         (name = "solver", description = "The exact time-optimal solution"),
-        (name = "jerk", description = "Jerk-limited time-optimal motion (the triple integrator)")
+        (name = "jerk", description = "Jerk-limited time-optimal motion (the triple integrator)"),
+        (name = "oscillator", description = "The harmonic oscillator x'' + ω²x = u: more switches the farther from rest"),
+        (name = "crane", description = "The swing-free crane: a trolley with a pendulum load, moved from rest to rest with no sway")
     )
 )]
 struct ApiDoc;

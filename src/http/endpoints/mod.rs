@@ -5,11 +5,14 @@
 pub mod assets;
 pub mod batch;
 pub mod compare;
+pub mod crane;
 pub mod docs;
 pub mod embed;
 pub mod field;
 pub mod figure;
 pub mod jerk;
+pub mod oscillator;
+pub mod reference;
 pub mod service;
 pub mod simulate;
 pub mod solve;
