@@ -15,10 +15,11 @@ paths:
       - solver
       summary: Compare criteria by query string.
       description: |-
-        At a chosen duration T ≥ t_min, three schedules from (x0, v0) to rest at x_target
+        At a chosen duration T ≥ t_min, four schedules from (x0, v0) to rest at x_target
         under u_min ≤ u ≤ u_max: the time-optimal one (bang-bang, then rest), the least fuel
         ∫|u| dt (bang-off-bang) and the least energy ∫u² dt (u linear in t, clipped by the
-        bounds: not bang-bang). Each is sampled over [0, T] with its arcs and its costs.
+        bounds: not bang-bang), and the least jerk ∫u'² dt (the quintic, where it fits the
+        bounds; otherwise the least duration at which it does). Each is sampled over [0, T] with its arcs and its costs.
       operationId: compare_get
       parameters:
       - name: x0
@@ -119,7 +120,7 @@ paths:
           minimum: 2
       responses:
         '200':
-          description: The three schedules
+          description: The four schedules
           headers:
             Cache-Control:
               schema:
@@ -194,7 +195,7 @@ paths:
         required: true
       responses:
         '200':
-          description: The three schedules
+          description: The four schedules
           content:
             application/json:
               schema:
@@ -3421,7 +3422,7 @@ components:
       additionalProperties: false
     Comparison:
       type: object
-      description: The inputs echoed, the minimum time, and the three schedules.
+      description: The inputs echoed, the minimum time, and the four schedules.
       required:
       - x0
       - v0
@@ -4300,6 +4301,97 @@ components:
         x_start:
           type: number
           format: double
+    MinJerkSchedule:
+      type: object
+      description: |-
+        The minimum-jerk schedule. Its u is cubic in t, so it is one quintic, not arcs of
+        linear u: with τ = t/duration and w = v0·duration,
+        x = x0 + w·τ + a3·τ³ + a4·τ⁴ + a5·τ⁵. Where the quintic leaves the bounds there
+        are no columns and no costs: only `method` (the reason) and `least_duration`.
+      required:
+      - method
+      properties:
+        energy:
+          type:
+          - number
+          - 'null'
+          format: double
+          description: ∫u² dt over [0, duration] (m²/s³).
+        fuel:
+          type:
+          - number
+          - 'null'
+          format: double
+          description: ∫|u| dt over [0, duration] (m/s).
+        jerk_cost:
+          type:
+          - number
+          - 'null'
+          format: double
+          description: ∫u'² dt over [0, duration] (m²/s⁵), the least of any move with u = 0 at both ends.
+        least_duration:
+          type:
+          - number
+          - 'null'
+          format: double
+          description: |-
+            Where it does not fit: the least duration (s) at which its peak |u| is within
+            the bounds.
+        method:
+          type: string
+          description: How the schedule was computed, or why there is none.
+        peak_u:
+          type:
+          - number
+          - 'null'
+          format: double
+          description: The largest |u| (m/s²).
+        quintic:
+          type:
+          - array
+          - 'null'
+          items:
+            type: number
+            format: double
+          description: '[a3, a4, a5], the quintic''s coefficients of τ³, τ⁴, τ⁵ (m).'
+        t:
+          type:
+          - array
+          - 'null'
+          items:
+            type: number
+            format: double
+          description: Times (s), from 0 to duration, ascending (absent where it does not fit).
+        t_final:
+          type:
+          - number
+          - 'null'
+          format: double
+          description: 'When the target is reached (s): the duration.'
+        u:
+          type:
+          - array
+          - 'null'
+          items:
+            type: number
+            format: double
+          description: Control at each time (m/s²), cubic in t; 0 at both ends.
+        v:
+          type:
+          - array
+          - 'null'
+          items:
+            type: number
+            format: double
+          description: Velocity at each time (m/s); the last is 0.
+        x:
+          type:
+          - array
+          - 'null'
+          items:
+            type: number
+            format: double
+          description: Position at each time (m), samples of the quintic; the last is the target.
     Oembed:
       type: object
       description: An oEmbed 1.0 `rich` response.
@@ -4686,11 +4778,12 @@ components:
           description: Position at each time (m); the last is the target.
     Schedules:
       type: object
-      description: The three schedules, each the least of the three on its own criterion.
+      description: The four schedules, each the least of the four on its own criterion.
       required:
       - time_optimal
       - min_fuel
       - min_energy
+      - min_jerk
       properties:
         min_energy:
           $ref: '#/components/schemas/Schedule'
@@ -4698,6 +4791,9 @@ components:
         min_fuel:
           $ref: '#/components/schemas/Schedule'
           description: 'Bang-off-bang: full push, coast, full brake; the least ∫|u| dt.'
+        min_jerk:
+          $ref: '#/components/schemas/MinJerkSchedule'
+          description: The quintic of least ∫u'² dt, where it fits the bounds.
         time_optimal:
           $ref: '#/components/schemas/Schedule'
           description: Bang-bang, arriving at t_min, then resting at the target.
