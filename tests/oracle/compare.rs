@@ -3,10 +3,16 @@
 //! fuel, a QP for energy, both with scipy: an upper bound, since every piecewise-constant
 //! control is admissible) and a continuous-time dual bound (a lower bound by weak
 //! duality). The tolerances and why are in the script's docstring.
+//!
+//! And /compare's minimum-jerk schedule against `tests/oracle/compare_min_jerk.py`: where it
+//! fits, a discretized QP (piecewise-linear u, its KKT system solved with scipy) at two grids,
+//! extrapolated; where it does not, the least fitting duration found in mpmath from every
+//! duration at which the quintic's extreme touches a bound.
 
 use crate::driver::{Draw, Report, ask, python_has};
 use bangbang::control::double::compare::compare;
 use bangbang::control::{ControlBounds, PhaseState, Problem};
+use serde_json::{Value, json};
 
 const INSTALL: &str = "pip install scipy";
 
@@ -86,5 +92,127 @@ fn least_fuel_and_least_energy_lie_between_a_discretized_optimum_and_a_dual_boun
     for checked in ["checked_fuel", "checked_energy"] {
         let count = summary[checked].as_u64().unwrap_or(0) as usize;
         assert!(count * 20 >= CASES * 19, "{checked}: {report}");
+    }
+}
+
+/// The minimum-jerk cases: random starts, durations from just above the minimum time to
+/// eight times it (so both sides of the fit), and starts moving either way, where the set
+/// of fitting durations need not be one interval.
+const JERK_CASES: usize = 160;
+
+/// Starts whose fitting durations are two intervals with a gap (found by a scan in python:
+/// fits on [2.938, 10.030] and from 12.892 on, for the first), asked in the gap and in the
+/// first interval.
+const GAPPED: [(f64, f64, f64, f64, f64); 4] = [
+    (
+        -8.267612530060838,
+        4.12551146693589,
+        0.346565479699567,
+        -4.517087895933316,
+        11.0,
+    ),
+    (
+        -8.267612530060838,
+        4.12551146693589,
+        0.346565479699567,
+        -4.517087895933316,
+        2.9,
+    ),
+    (
+        -13.040996523420546,
+        5.3613848317791515,
+        0.2901779579316832,
+        -2.1034279040409816,
+        20.0,
+    ),
+    (
+        -3.993593046074494,
+        3.6622896502468443,
+        0.5633371839201553,
+        -2.2135296180952797,
+        6.0,
+    ),
+];
+
+/// How long a case is asked for.
+enum Duration {
+    TimesTMin(f64),
+    Seconds(f64),
+}
+
+#[tokio::test]
+async fn the_least_jerk_matches_a_discretized_qp_and_its_least_duration_an_exact_search() {
+    if !python_has("numpy, scipy, mpmath", INSTALL) {
+        return;
+    }
+    let app = crate::support::spawn_app().await;
+    let mut draw = Draw(0x00C0_FFEE_0000_1E4C);
+    let mut problems = Vec::new();
+    for index in 0..JERK_CASES {
+        let v0 = if index % 4 == 0 {
+            0.0
+        } else {
+            draw.within(-6.0, 6.0)
+        };
+        let u_max = draw.within(0.2, 5.0);
+        let u_min = if index % 3 == 0 {
+            -u_max
+        } else {
+            -draw.within(0.2, 5.0)
+        };
+        let x_target = if index % 2 == 0 {
+            0.0
+        } else {
+            draw.within(-20.0, 20.0)
+        };
+        let x0 = draw.within(-20.0, 20.0);
+        // Two in five near the minimum time, where the quintic rarely fits.
+        let factor = if index % 5 < 2 {
+            draw.within(1.02, 2.0)
+        } else {
+            draw.within(1.02, 8.0)
+        };
+        problems.push((x0, v0, u_max, u_min, x_target, Duration::TimesTMin(factor)));
+    }
+    for (x0, v0, u_max, u_min, duration) in GAPPED {
+        problems.push((x0, v0, u_max, u_min, 0.0, Duration::Seconds(duration)));
+    }
+    let mut cases = Vec::new();
+    for (x0, v0, u_max, u_min, x_target, how_long) in problems {
+        let base = format!("x0={x0}&v0={v0}&u_max={u_max}&u_min={u_min}&x_target={x_target}");
+        let duration = match how_long {
+            Duration::Seconds(duration) => duration,
+            Duration::TimesTMin(factor) => {
+                let solution = app.get_json(&format!("/solve?{base}")).await;
+                crate::support::number(&solution["t_final"]) * factor
+            }
+        };
+        // 101 samples: every 20th node of the oracle's 2000 steps.
+        let answer: Value = app
+            .get_json(&format!("/compare?{base}&duration={duration}&samples=101"))
+            .await;
+        cases.push(json!({
+            "problem": {"x0": x0, "v0": v0, "u_max": u_max, "u_min": u_min, "x_target": x_target},
+            "duration": answer["duration"],
+            "min_jerk": answer["schedules"]["min_jerk"],
+        }));
+    }
+    app.stop().await;
+    let Report {
+        text: report,
+        summary,
+        agreed,
+    } = ask("compare_min_jerk.py", &cases);
+    assert_eq!(summary["cases"], cases.len(), "{report}");
+    assert!(agreed, "disagreements: {report}");
+    assert_eq!(summary["failure_count"], 0, "{report}");
+    // Both sides of the fit, and least durations of moving starts, are really checked.
+    for (checked, least) in [
+        ("checked_fitting", 40),
+        ("checked_not_fitting", 40),
+        ("checked_least_moving", 25),
+    ] {
+        let count = summary[checked].as_u64().unwrap_or(0);
+        assert!(count >= least, "{checked}: {report}");
     }
 }

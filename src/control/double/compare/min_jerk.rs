@@ -39,13 +39,29 @@
 //! the proven upper end. Every T < t_min fails (a fitting quintic would be an admissible
 //! control arriving before the minimum time), and so does t_min itself unless the start
 //! is the target (the only admissible control there is bang-bang, which jumps at 0). With
-//! v0 = 0, u ∝ D/T², so the peak falls as 1/T² and the fitting durations are [T*, ∞).
-//! With v0 ≠ 0 the peak is not monotone in T in general (for one τ the constraint is a
-//! quadratic in 1/T that may dip and recover), so the set of fitting T is only proven
-//! to contain [T_hi, ∞): the least fitting T is found by a scan of [t_min, T_hi] at
-//! `SCAN` points for the first fitting one, then bisection to adjacent `f64`s between it
-//! and the point before. A gap in the fitting set narrower than the scan's step could be
-//! missed; the tests check the answer against a scan a hundred times as fine.
+//! v0 = 0, u ∝ D/T², so the peak falls as 1/T² and the fitting durations are [T*, ∞);
+//! with D = 0, u ∝ v0/T and likewise.
+//!
+//! With both nonzero the peak is not monotone in T (for one τ the constraint is a
+//! quadratic in s = 1/T that may dip and recover), and the fitting durations can be two
+//! intervals with a gap between them (x0 = −8.27, v0 = 4.13, u_max = 0.347,
+//! u_min = −4.52: [2.94, 10.03] and [12.89, ∞)). Their ends are where an interior
+//! extreme of u touches a bound c ∈ {u_max, u_min}: ∂u/∂τ = D·p'·s + v0·q' = 0 and
+//! u = c. Eliminating s = −v0·q'/(D·p') leaves one polynomial of degree 7 in τ,
+//!
+//! ```text
+//! p·q'² − q·q'·p' − k·p'² = 0,   k = c·D/v0²,
+//! ```
+//!
+//! whose roots in (0, 1) (isolated between the roots of its derivatives, each found by
+//! bisection) give every candidate end T = 1/s. Between consecutive candidates the fit
+//! is the same throughout, so one test per gap finds the first fitting one, and a
+//! bisection to adjacent `f64`s between the gaps on either side of its left end gives
+//! the least fitting T, as `fits` decides it. As a guard against a root lost to
+//! rounding (a double root, where the extreme touches a bound without crossing), a scan
+//! of [t_min, T_hi] at `SCAN` points with the same bisection is also run, and the least
+//! of the two fitting durations is the answer. `tests/oracle/compare.rs` checks it
+//! against the same construction in mpmath at 40 digits.
 
 use crate::control::double::problem::Problem;
 use crate::control::double::trajectory::Samples;
@@ -259,8 +275,9 @@ pub fn min_jerk(problem: &Problem, t_min: f64, duration: f64) -> MinJerk {
     }
 }
 
-/// The least T ≥ t_min at which the quintic fits (see the module documentation for
-/// what is proven): a scan of [t_min, T_hi], then bisection to adjacent `f64`s.
+/// The least T > 0 at which the quintic fits (see the module documentation): the least
+/// of the candidates' answer and a scan's, both refined by bisection to adjacent `f64`s.
+/// None if even the proven upper end T_hi does not fit in `f64` (an overflow).
 pub fn least_duration(
     x0: f64,
     v0: f64,
@@ -271,8 +288,8 @@ pub fn least_duration(
 ) -> Option<f64> {
     let fits = |t: f64| t > 0.0 && Quintic::new(x0, v0, target, t).fits(u_min, u_max);
     let m = u_max.min(-u_min);
-    let d = (target - x0).abs();
-    let mut high = (4.0 * v0.abs() + (16.0 * v0 * v0 + 24.0 * m * d).sqrt()) / (2.0 * m);
+    let d = target - x0;
+    let mut high = (4.0 * v0.abs() + (16.0 * v0 * v0 + 24.0 * m * d.abs()).sqrt()) / (2.0 * m);
     // The bound is proven; rounding at the boundary is allowed for by a little slack.
     for _ in 0..8 {
         if fits(high) {
@@ -283,28 +300,151 @@ pub fn least_duration(
     if !high.is_finite() || !fits(high) {
         return None;
     }
-    let low = t_min.max(0.0).min(high);
+    let scanned = by_scan(&fits, t_min.max(0.0).min(high), high);
+    let touched = if d != 0.0 && v0 != 0.0 {
+        by_touching(&fits, d, v0, [u_max, u_min], high)
+    } else {
+        None
+    };
+    Some(touched.map_or(scanned, |t| t.min(scanned)))
+}
+
+/// The first fitting point of a scan of [low, high] (high fits) at `SCAN` points,
+/// refined by bisection against the point before it.
+fn by_scan(fits: &impl Fn(f64) -> bool, low: f64, high: f64) -> f64 {
     let step = (high - low) / SCAN as f64;
-    let (mut below, mut above) = (low, high);
-    for i in 1..=SCAN {
-        let t = if i == SCAN {
+    let point = |i: usize| {
+        if i == SCAN {
             high
         } else {
             low + step * i as f64
-        };
-        if fits(t) {
-            above = t;
-            below = if i == 1 {
-                low
-            } else {
-                low + step * (i - 1) as f64
-            };
-            break;
+        }
+    };
+    if fits(low) {
+        return low;
+    }
+    let first = (1..=SCAN).find(|&i| fits(point(i))).unwrap_or(SCAN);
+    bisect(fits, point(first - 1), point(first))
+}
+
+/// The least fitting T from the durations at which an interior extreme of u touches a
+/// bound (the module documentation's polynomial), or None if no gap between them fits
+/// or the least is not bracketed by a failing gap below it.
+fn by_touching(
+    fits: &impl Fn(f64) -> bool,
+    d: f64,
+    v0: f64,
+    bounds: [f64; 2],
+    high: f64,
+) -> Option<f64> {
+    let mut ends: Vec<f64> = bounds
+        .iter()
+        .flat_map(|&c| touching_durations(d, v0, c))
+        .filter(|&t| t < high)
+        .collect();
+    ends.sort_by(f64::total_cmp);
+    ends.dedup();
+    ends.push(high);
+    let mut below = 0.5 * ends[0];
+    if fits(below) {
+        return None;
+    }
+    for pair in ends.windows(2) {
+        let inside = pair[0] + 0.5 * (pair[1] - pair[0]);
+        if fits(inside) {
+            return Some(bisect(fits, below, inside));
+        }
+        below = inside;
+    }
+    None
+}
+
+/// The durations 1/s at which ∂u/∂τ = 0 and u = c at one τ in (0, 1), D and v0 nonzero.
+fn touching_durations(d: f64, v0: f64, c: f64) -> Vec<f64> {
+    const P: [f64; 4] = [0.0, 60.0, -180.0, 120.0];
+    const Q: [f64; 4] = [0.0, -36.0, 96.0, -60.0];
+    const DP: [f64; 3] = [60.0, -360.0, 360.0];
+    const DQ: [f64; 3] = [-36.0, 192.0, -180.0];
+    let k = c * d / (v0 * v0);
+    if !k.is_finite() {
+        return Vec::new();
+    }
+    // Integer coefficients: exact in f64.
+    let first = multiply(&P, &multiply(&DQ, &DQ));
+    let second = multiply(&Q, &multiply(&DQ, &DP));
+    let third = multiply(&DP, &DP);
+    let touching: Vec<f64> = (0..first.len())
+        .map(|i| first[i] - second[i] - k * third.get(i).copied().unwrap_or(0.0))
+        .collect();
+    roots_of_polynomial_in_unit(&touching)
+        .into_iter()
+        .filter_map(|tau| {
+            let s = -v0 * horner(&DQ, tau) / (d * horner(&DP, tau));
+            let t = 1.0 / s;
+            (s > 0.0 && t.is_finite()).then_some(t)
+        })
+        .collect()
+}
+
+/// The product of two polynomials (coefficients in ascending powers).
+fn multiply(a: &[f64], b: &[f64]) -> Vec<f64> {
+    let mut product = vec![0.0; a.len() + b.len() - 1];
+    for (i, x) in a.iter().enumerate() {
+        for (j, y) in b.iter().enumerate() {
+            product[i + j] += x * y;
         }
     }
-    if fits(below) {
-        return Some(below);
+    product
+}
+
+fn horner(coefficients: &[f64], x: f64) -> f64 {
+    coefficients.iter().rev().fold(0.0, |sum, c| sum * x + c)
+}
+
+/// The real roots in (0, 1) of a polynomial (ascending powers), ascending: between
+/// consecutive roots of its derivative it is monotone, so each such piece holds at most
+/// one root, found by bisection. A root where the polynomial touches zero without
+/// changing sign is found only if it is hit exactly.
+fn roots_of_polynomial_in_unit(coefficients: &[f64]) -> Vec<f64> {
+    let degree = coefficients.iter().rposition(|&c| c != 0.0).unwrap_or(0);
+    if degree == 0 {
+        return Vec::new();
     }
+    let derivative: Vec<f64> = (1..=degree).map(|i| i as f64 * coefficients[i]).collect();
+    let mut knots = vec![0.0];
+    knots.extend(roots_of_polynomial_in_unit(&derivative));
+    knots.push(1.0);
+    let value = |x: f64| horner(&coefficients[..=degree], x);
+    let mut roots = Vec::new();
+    for pair in knots.windows(2) {
+        let (mut low, mut high) = (pair[0], pair[1]);
+        let (f_low, f_high) = (value(low), value(high));
+        if f_high == 0.0 && high < 1.0 {
+            roots.push(high);
+            continue;
+        }
+        if !(f_low.signum() != f_high.signum() && f_low != 0.0) {
+            continue;
+        }
+        loop {
+            let mid = low + 0.5 * (high - low);
+            if !(low < mid && mid < high) {
+                break;
+            }
+            if value(mid).signum() == f_low.signum() {
+                low = mid;
+            } else {
+                high = mid;
+            }
+        }
+        roots.push(low + 0.5 * (high - low));
+    }
+    roots
+}
+
+/// Bisection to adjacent `f64`s between `below` (not fitting) and `above` (fitting):
+/// the fitting end.
+fn bisect(fits: &impl Fn(f64) -> bool, mut below: f64, mut above: f64) -> f64 {
     for _ in 0..2100 {
         let mid = below + 0.5 * (above - below);
         if !(below < mid && mid < above) {
@@ -316,7 +456,7 @@ pub fn least_duration(
             below = mid;
         }
     }
-    Some(above)
+    above
 }
 
 #[cfg(test)]
@@ -331,5 +471,21 @@ mod tests {
         assert!((quintic.peak_u() - 10.0 / 3f64.sqrt()).abs() < 1e-12);
         assert!((quintic.jerk_cost() - 720.0).abs() < 1e-9);
         assert_eq!(quintic.state_at(1.0), (1.0, 0.0, 0.0));
+    }
+
+    #[test]
+    fn the_least_duration_of_a_start_with_a_gap_is_the_first_interval_s_start() {
+        // Fits on [2.938, 10.030] and from 12.892 on (mpmath, tests/oracle/compare.rs):
+        // asked in the gap, the least fitting duration is the first interval's start.
+        let (x0, v0, u_max, u_min) = (
+            -8.267612530060838,
+            4.12551146693589,
+            0.346565479699567,
+            -4.517087895933316,
+        );
+        let least = least_duration(x0, v0, 0.0, u_min, u_max, 0.0).expect("finite");
+        assert!((least - 2.938460395669296).abs() < 1e-12, "{least}");
+        let fits = |t: f64| Quintic::new(x0, v0, 0.0, t).fits(u_min, u_max);
+        assert!(fits(least) && !fits(11.0) && fits(13.0));
     }
 }
