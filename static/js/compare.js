@@ -1,9 +1,11 @@
 // compare.js — the "Other criteria" panel: the case's move given a chosen duration T, from its
 // minimum time to three times it, done three ways by GET /compare: the time-optimal schedule
 // (bang-bang, then rest), the least fuel ∫|u| dt (bang-off-bang) and the least energy ∫u² dt
-// (u linear in t, clipped at the bounds). A chart of their u(t) (compare-chart.js, drawn from
-// the arcs), a table of their arrival, fuel, energy and peak |u|, and a sentence that puts this
-// case's numbers into words. Part of the front end mapped in the README.
+// (u linear in t, clipped at the bounds), and the least jerk ∫u'² dt (the smooth quintic, where
+// its peak fits the bounds; otherwise the API's least duration at which it does). A chart of
+// their u(t) (compare-chart.js, drawn from the arcs; the quintic from its samples), a table of
+// their arrival, fuel, energy and peak |u|, and a sentence that puts this case's numbers into
+// words. Part of the front end mapped in the README.
 //
 // The panel is off by default and asks nothing while off; on, it asks once per answer of the
 // case (LatestOnly: one in flight, the newest next). The duration is kept as a multiple of the
@@ -19,6 +21,7 @@ const SCHEDULES = [
   { key: "time_optimal", name: "Least time (bang-bang)", colour: "c-curve", dash: [], width: 3 },
   { key: "min_fuel", name: "Least fuel (bang-off-bang)", colour: "c-plus", dash: [9, 5], width: 2.75 },
   { key: "min_energy", name: "Least energy", colour: "c-v", dash: [1, 5], width: 3.5 },
+  { key: "min_jerk", name: "Least jerk (smooth)", colour: "c-minus", dash: [12, 4, 2, 4], width: 2.5 },
 ];
 /** What the table shows of each schedule, with the unit. */
 const COLUMNS = [
@@ -32,6 +35,8 @@ const FIRST_FACTOR = 1.5;
 const MAX_FACTOR = 3;
 /** The slider's steps between the minimum time and three times it. */
 const STEPS = 200;
+/** Samples of each schedule: the quintic's u is drawn from them (the others from their arcs). */
+const SAMPLES = 81;
 
 /** The address's parameter: compare=F, the panel on at F times the minimum time. */
 const ADDRESS_PARAM = "compare";
@@ -143,7 +148,7 @@ export class Compare {
     this.slider.step = String((t * (MAX_FACTOR - 1)) / STEPS);
     this.slider.value = String(duration);
     this.#showDuration(duration, t);
-    this.#live.submit({ ...this.#params, duration, samples: 2 });
+    this.#live.submit({ ...this.#params, duration, samples: SAMPLES });
   }
 
   #showDuration(duration, t) {
@@ -162,7 +167,9 @@ export class Compare {
     this.#chart.setIdeal({
       duration: answer.duration,
       bounds: [answer.u_min, answer.u_max],
-      series: schedules.map((s) => ({ ...schedulePath(s.arcs), colour: s.colour, dash: s.dash, width: s.width })),
+      series: schedules
+        .filter((s) => s.arcs || s.u)
+        .map((s) => ({ ...(s.arcs ? schedulePath(s.arcs) : { t: s.t, u: s.u }), colour: s.colour, dash: s.dash, width: s.width })),
     });
     this.#paint();
     this.#fillTable(schedules);
@@ -171,7 +178,9 @@ export class Compare {
 
   #fillTable(schedules) {
     const labels = [...this.table.tHead.rows[0].cells].slice(1).map((cell) => cell.textContent.replace(/\s+/g, " ").trim());
-    const least = Object.fromEntries(COLUMNS.map(([key]) => [key, Math.min(...schedules.map((s) => s[key]))]));
+    const least = Object.fromEntries(
+      COLUMNS.map(([key]) => [key, Math.min(...schedules.map((s) => s[key]).filter((value) => Number.isFinite(value)))]),
+    );
     const rows = schedules.map((s) => {
       const row = document.createElement("tr");
       row.dataset.schedule = s.key;
@@ -182,12 +191,26 @@ export class Compare {
       swatch.setAttribute("aria-hidden", "true");
       head.append(swatch, ` ${s.name}`);
       row.append(head);
+      if (!Number.isFinite(s.peak_u)) {
+        // The quintic leaves the bounds at this duration: the reason, and where it fits.
+        const cell = document.createElement("td");
+        cell.colSpan = COLUMNS.length;
+        cell.className = "compare-reason";
+        cell.dataset.value = "least_duration";
+        cell.dataset.label = "Within the bounds";
+        cell.title = s.method;
+        cell.textContent = Number.isFinite(s.least_duration)
+          ? `Its peak |u| leaves the bounds at this T; the least duration at which it fits is ${quantity(s.least_duration, "s")}`
+          : "Its peak |u| leaves the bounds at this T";
+        row.append(cell);
+        return row;
+      }
       for (const [index, [key, unit]] of COLUMNS.entries()) {
         const cell = document.createElement("td");
         cell.dataset.value = key;
         cell.dataset.label = labels[index];
         cell.textContent = quantity(s[key], unit);
-        // The least of the three (equal to three decimals counts as equal).
+        // The least of the four (equal to three decimals counts as equal).
         if (fixed3(s[key]) === fixed3(least[key])) cell.classList.add("is-least");
         row.append(cell);
       }
@@ -201,6 +224,7 @@ export class Compare {
     const fast = s.time_optimal;
     const fuel = s.min_fuel;
     const energy = s.min_energy;
+    const jerk = s.min_jerk;
     const T = quantity(answer.duration, "s");
     if (answer.duration === answer.t_min || fixed3(answer.duration) === fixed3(answer.t_min)) {
       this.sentence.replaceChildren(richText(`With no time to spare (T = ${T}, the minimum), all three are the same bang-bang push: fuel ${quantity(fast.fuel, "m/s")}, energy ${quantity(fast.energy, "m²/s³")}. Give the move more time and they part.`));
@@ -213,6 +237,11 @@ export class Compare {
         ? `The least-fuel schedule pushes just as hard but coasts for ${quantity(coast, "s")} in between, arriving at T on ${percent(fuel.fuel, fast.fuel)} of that fuel.`
         : `The least-fuel schedule arrives at T on ${percent(fuel.fuel, fast.fuel)} of that fuel.`,
       `The least-energy schedule never jumps: it needs ${percent(energy.energy, fast.energy)} of the energy, and its push peaks at ${quantity(energy.peak_u, "m/s²")} of the ${quantity(answer.u_max, "m/s²")} allowed${energy.peak_u < answer.u_max ? ", so it is not bang-bang at all" : ", held at the bound only where its straight line would pass it"}.`,
+      Number.isFinite(jerk.jerk_cost)
+        ? `The least-jerk schedule starts and ends with no push at all and changes it smoothly (∫u′² dt = ${quantity(jerk.jerk_cost, "m²/s⁵")}), peaking at ${quantity(jerk.peak_u, "m/s²")}.`
+        : Number.isFinite(jerk.least_duration)
+          ? `The least-jerk schedule would push past the bounds in this time; it fits in ${quantity(jerk.least_duration, "s")}.`
+          : "The least-jerk schedule would push past the bounds in this time.",
     ];
     this.sentence.replaceChildren(richText(parts.join(" ")));
   }

@@ -1,13 +1,14 @@
 //! The Other criteria panel (issue 9): off by default and silent; on, the duration slider runs
 //! from the minimum time to three times it, and the table shows what GET /compare answers for
-//! the chosen duration, asked here outside the browser. An option /compare does not support
-//! gets the API's message.
+//! the chosen duration, asked here outside the browser, all four rows: the least jerk's
+//! numbers where its quintic fits, otherwise its least duration. An option /compare does not
+//! support gets the API's message.
 
 use crate::harness::{Page, with_page};
 use crate::page::{execute, fixed3, open, wait_for};
 use serde_json::{Value, json};
 
-const SCHEDULES: [&str; 3] = ["time_optimal", "min_fuel", "min_energy"];
+const SCHEDULES: [&str; 4] = ["time_optimal", "min_fuel", "min_energy", "min_jerk"];
 const COLUMNS: [(&str, &str); 4] = [
     ("t_final", "s"),
     ("fuel", "m/s"),
@@ -31,6 +32,19 @@ fn expected_table(answer: &Value) -> Value {
     let mut rows = serde_json::Map::new();
     for schedule in SCHEDULES {
         let mut row = serde_json::Map::new();
+        let shown = &answer["schedules"][schedule];
+        if shown.get("peak_u").is_none() {
+            // The quintic does not fit: one cell, the reason with the least duration.
+            let least = fixed3(shown["least_duration"].as_f64().unwrap_or(f64::NAN));
+            row.insert(
+                "least_duration".into(),
+                json!(format!(
+                    "Its peak |u| leaves the bounds at this T; the least duration at which it fits is {least} s"
+                )),
+            );
+            rows.insert(schedule.into(), Value::Object(row));
+            continue;
+        }
         for (column, unit) in COLUMNS {
             let value = answer["schedules"][schedule][column]
                 .as_f64()
@@ -68,7 +82,8 @@ async fn wait_for_table(page: &Page, answer: &Value) {
         page,
         &format!("the table of /compare's answer {expected}"),
         &format!(
-            "((want, got) => Object.keys(got).length === 3 && Object.keys(want).every((s) => \
+            "((want, got) => Object.keys(got).length === 4 && Object.keys(want).every((s) => \
+               Object.keys(want[s]).length === Object.keys(got[s] || {{}}).length && \
                Object.keys(want[s]).every((c) => got[s] && got[s][c] === want[s][c]))) \
              ({expected}, Object.fromEntries([...document.querySelectorAll('#compare-table tbody tr')].map((row) => \
                [row.dataset.schedule, Object.fromEntries([...row.querySelectorAll('td')].map((td) => [td.dataset.value, td.textContent]))])))"
@@ -107,7 +122,7 @@ fn the_compare_panel_shows_what_compare_answers_from_the_minimum_time_to_three_t
         let solution: Value = page.api_json("/solve?x0=8&v0=2&u_max=3").await;
         let t_min = solution["t_final"].as_f64().expect("t_final");
         let query =
-            |duration: f64| format!("/compare?x0=8&v0=2&u_max=3&duration={duration}&samples=2");
+            |duration: f64| format!("/compare?x0=8&v0=2&u_max=3&duration={duration}&samples=81");
         // It opens half-way up the slider: 1.5 times the minimum time.
         let answer = page.api_json(&query(t_min * 1.5)).await;
         wait_for_table(&page, &answer).await;
@@ -159,12 +174,23 @@ fn the_compare_panel_shows_what_compare_answers_from_the_minimum_time_to_three_t
         let ink = crate::page::ink_fraction(&page, "compare").await;
         assert!(ink > 0.02, "the compare chart is nearly empty ({ink})");
 
-        // At three times the minimum time.
+        // At three times the minimum time, where the quintic fits: its row has numbers, and
+        // its line is drawn in its own colour.
         set_duration(&page, slider[1].as_f64().unwrap_or(0.0)).await;
         let answer = page
             .api_json(&query(slider[1].as_f64().unwrap_or(0.0)))
             .await;
+        assert!(
+            answer["schedules"]["min_jerk"]["peak_u"].is_number(),
+            "the quintic fits at three times the minimum time: {}",
+            answer["schedules"]["min_jerk"]
+        );
         wait_for_table(&page, &answer).await;
+        let jerk_ink = crate::page::colour_fraction(&page, "compare", "c-minus").await;
+        assert!(
+            jerk_ink > 0.001,
+            "the least jerk's line is drawn ({jerk_ink})"
+        );
 
         // At the minimum itself the three are one bang-bang schedule.
         set_duration(&page, t_min).await;
@@ -173,6 +199,11 @@ fn the_compare_panel_shows_what_compare_answers_from_the_minimum_time_to_three_t
         let rows = table(&page).await;
         assert_eq!(rows["min_fuel"], rows["time_optimal"], "{rows}");
         assert_eq!(rows["min_energy"], rows["time_optimal"], "{rows}");
+        // No quintic fits at the minimum time: the row gives the least duration instead.
+        assert!(
+            answer["schedules"]["min_jerk"]["least_duration"].is_number(),
+            "{answer}"
+        );
 
         // A case /compare does not take (the API would answer 422): the panel says why in the
         // student's terms, naming the option, asks nothing, and shows no chart or table of
@@ -229,7 +260,7 @@ fn the_compare_panel_shows_what_compare_answers_from_the_minimum_time_to_three_t
         wait_for(
             &page,
             "the comparison without v_target",
-            "document.querySelectorAll('#compare-table tbody tr').length === 3 \
+            "document.querySelectorAll('#compare-table tbody tr').length === 4 \
              && document.querySelector('#compare-status').textContent === '' \
              && document.querySelector('#compare-table').getClientRects().length > 0",
         )
@@ -247,7 +278,7 @@ fn on_a_phone_the_comparison_table_fits_the_screen() {
         wait_for(
             &page,
             "the table",
-            "document.querySelectorAll('#compare-table tbody tr').length === 3",
+            "document.querySelectorAll('#compare-table tbody tr').length === 4",
         )
         .await;
         let fit = execute(
@@ -264,7 +295,8 @@ fn on_a_phone_the_comparison_table_fits_the_screen() {
         assert!(fit["sideways"].as_f64() <= Some(0.0), "{fit}");
         assert!(fit["caption"].as_f64() <= Some(0.5), "{fit}");
         let labels = fit["labels"].as_array().cloned().unwrap_or_default();
-        assert_eq!(labels.len(), 12, "{fit}");
+        // Three rows of four values, and the least jerk's: four values, or its reason.
+        assert!(labels.len() == 16 || labels.len() == 13, "{fit}");
         assert!(
             labels
                 .iter()

@@ -207,6 +207,27 @@ pub async fn ink_fraction(page: &Page, chart: &str) -> f64 {
     .unwrap_or(0.0)
 }
 
+/// The fraction of `chart`'s pixels painted in the palette colour `variable` (a `:root`
+/// custom property of styles.css, such as "c-minus"), within a little of anti-aliasing.
+pub async fn colour_fraction(page: &Page, chart: &str, variable: &str) -> f64 {
+    execute(
+        page,
+        "const canvas = document.querySelector(`canvas[data-chart=\"${arguments[0]}\"]`); \
+         const probe = document.createElement('span'); \
+         probe.style.color = `var(--${arguments[1]})`; document.body.append(probe); \
+         const [r, g, b] = getComputedStyle(probe).color.match(/[\\d.]+/g).map(Number); probe.remove(); \
+         const { data } = canvas.getContext('2d').getImageData(0, 0, canvas.width, canvas.height); \
+         let hits = 0; \
+         for (let i = 0; i < data.length; i += 4) { \
+           if (Math.abs(data[i] - r) + Math.abs(data[i + 1] - g) + Math.abs(data[i + 2] - b) < 30) hits += 1; } \
+         return hits / (data.length / 4);",
+        vec![json!(chart), json!(variable)],
+    )
+    .await
+    .as_f64()
+    .unwrap_or(0.0)
+}
+
 /// Moves the range slider `name` to `value` the way a drag does: set it, fire `input`.
 pub async fn slide(page: &Page, name: &str, value: f64) {
     execute(

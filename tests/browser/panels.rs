@@ -19,7 +19,7 @@ async fn open_panels(page: &Page) {
         page,
         "the field and the comparison",
         "document.querySelector('[data-field-top]').textContent.endsWith(' s') \
-         && document.querySelectorAll('#compare-table tbody tr').length === 3 \
+         && document.querySelectorAll('#compare-table tbody tr').length === 4 \
          && document.querySelector('[data-welcome-text]').textContent !== '…'",
     )
     .await;

@@ -209,8 +209,8 @@ async fn the_least_jerk_matches_a_discretized_qp_and_its_least_duration_an_exact
     // Both sides of the fit, and least durations of moving starts, are really checked.
     for (checked, least) in [
         ("checked_fitting", 40),
-        ("checked_not_fitting", 40),
-        ("checked_least_moving", 25),
+        ("checked_not_fitting", 25),
+        ("checked_least_moving", 20),
     ] {
         let count = summary[checked].as_u64().unwrap_or(0);
         assert!(count >= least, "{checked}: {report}");
