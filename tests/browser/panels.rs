@@ -116,7 +116,7 @@ fn the_field_and_the_compare_panel_are_kept_in_the_address() {
             "document.getElementById('field-toggle').checked \
              && document.getElementById('compare-toggle').checked \
              && document.querySelector('[data-field-top]').textContent.endsWith(' s') \
-             && document.querySelectorAll('#compare-table tbody tr').length === 3",
+             && document.querySelectorAll('#compare-table tbody tr').length === 4",
         )
         .await;
         // The duration asked for is twice the minimum time, to the slider's own precision.

@@ -163,7 +163,9 @@ pub struct MinJerkBody {
     #[serde(skip_serializing_if = "Option::is_none")]
     quintic: Option<[f64; 3]>,
     /// Where it does not fit: the least duration (s) at which its peak |u| is within
-    /// the bounds.
+    /// the bounds, to rounding. With v0 ≠ 0 the durations at which it fits can have a gap,
+    /// so this can be below the requested duration (found from every duration at which an
+    /// extreme of u touches a bound, not by a scan).
     #[serde(skip_serializing_if = "Option::is_none")]
     least_duration: Option<f64>,
     /// How the schedule was computed, or why there is none.
@@ -278,7 +280,8 @@ fn compare_answer(request: &CompareRequest) -> Result<Response, ApiError> {
 /// under u_min ≤ u ≤ u_max: the time-optimal one (bang-bang, then rest), the least fuel
 /// ∫|u| dt (bang-off-bang) and the least energy ∫u² dt (u linear in t, clipped by the
 /// bounds: not bang-bang), and the least jerk ∫u'² dt (the quintic, where it fits the
-/// bounds; otherwise the least duration at which it does). Each is sampled over [0, T] with its arcs and its costs.
+/// bounds; otherwise the least duration at which it does). Each is sampled over [0, T]
+/// with its costs; the first three with their arcs, the quintic with its coefficients.
 #[utoipa::path(
     get,
     path = "/compare",
