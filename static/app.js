@@ -22,6 +22,7 @@ import { PhaseDrag } from "./js/drag.js";
 import { TimeField } from "./js/field.js";
 import { Animation } from "./js/page/animation.js";
 import { mountExamples, whenIdle } from "./js/page/examples.js";
+import { modelOf } from "./js/page/models.js";
 import { PARAMETERS, ProblemForm } from "./js/page/problem.js";
 import { Results } from "./js/page/results.js";
 import { RealWorld } from "./js/realworld.js";
@@ -32,7 +33,8 @@ export let charts = null;
 export let player = null;
 
 /** Composes the double integrator's page under `root` (a document). With ?model=jerk the
- *  simulator is left to js/jerk-page.js, and only the shared parts are mounted. */
+ *  simulator is left to js/jerk-page.js (and another model to its own module, js/page/models.js),
+ *  and only the shared parts are mounted. */
 export function mount(root) {
   const $ = (selector) => root.querySelector(selector);
   const $$ = (selector) => [...root.querySelectorAll(selector)];
@@ -185,7 +187,7 @@ export function mount(root) {
   for (const element of $$("[data-origin]")) element.textContent = window.location.origin;
   if (reducedMotion.matches) $(".chart-sub").textContent = "position x across, velocity v up; press Play to animate";
 
-  if (new URLSearchParams(window.location.search).get("model") !== "jerk") {
+  if (!modelOf().key) {
     const search = new URLSearchParams(window.location.search);
     form.readAddress(search);
     form.writeInputs();

@@ -71,6 +71,16 @@ export function fetchSolution(params) {
   return getJson("/solve", params);
 }
 
+/** GET /oscillator/solve: the oscillator's arcs, switch instants and switching curve. */
+export function fetchOscillator(params) {
+  return getJson("/oscillator/solve", { ...params, curve: true });
+}
+
+/** GET /crane/solve: the swing-free move's arcs, and the bang-bang and ZV-shaped moves' numbers. */
+export function fetchCrane(params) {
+  return getJson("/crane/solve", params);
+}
+
 /** GET /field: the time to go over a grid, { x, v, t_final, t_min, t_max, isochrones }. */
 export function fetchField(params) {
   return getJson("/field", params);

@@ -2,19 +2,22 @@
 // for the double integrator) once the page has painted its first content, so that on a slow
 // phone link the text and the controls show first and the script does not compete with the
 // stylesheet for the link. Modules do nothing when imported: each page is composed by its
-// mount(root). The jerk model (?model=jerk) also mounts js/jerk-page.js, after app.js.
+// mount(root). Another model (?model=jerk, oscillator or crane: js/page/models.js) also mounts
+// its own module, after app.js.
 
-const jerk = new URLSearchParams(window.location.search).get("model") === "jerk";
+import { modelOf } from "./page/models.js";
+
+const model = modelOf();
 // Set before the first paint, so that what belongs to the double integrator's simulator (the
 // welcome's chart) is hidden by styles.css from the start rather than once the modules run.
-if (jerk) document.documentElement.dataset.model = "jerk";
+if (model.key) document.documentElement.dataset.model = model.key;
 let started = false;
 
 function start() {
   if (started) return;
   started = true;
   const loaded = import("/app.js").then(({ mount }) => mount(document));
-  if (jerk) loaded.then(() => import("/js/jerk-page.js")).then(({ mount }) => mount(document));
+  if (model.module) loaded.then(() => import(model.module)).then(({ mount }) => mount(document));
 }
 
 // The first contentful paint is the signal; a tab opened in the background paints nothing until

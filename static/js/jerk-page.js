@@ -15,6 +15,7 @@ import {
   accelerationSegments, jerkSegments, phaseSegments, positionSegments, spanOf, stepSegments,
   velocitySegments,
 } from "./jerk-arcs.js";
+import { pointLinks, writeSwitch } from "./page/models.js";
 import { startValues } from "./page/start.js";
 import { checkTyped } from "./validate.js";
 import { OPERATIONS } from "/js/spec.js";
@@ -116,10 +117,8 @@ const SECTION_HTML = `
 
 /** The model switch (in index.html, for the double integrator) turned round for this model. */
 function turnSwitch(root) {
-  const nav = root.querySelector("#model-switch");
-  if (nav) nav.innerHTML = `Model: <a href="/">double integrator</a> · <strong aria-current="page">jerk-limited (S-curve)</strong>`;
-  const simulatorLink = root.querySelector('.nav-list a[href="#simulator"]');
-  if (simulatorLink) Object.assign(simulatorLink, { href: "#jerk", textContent: "S-curve" });
+  writeSwitch(root, "jerk");
+  pointLinks(root, "jerk", "S-curve");
 }
 
 class JerkPage {
@@ -340,8 +339,6 @@ export function mount(root) {
   if (!isJerkModel()) return;
   turnSwitch(root);
   root.documentElement.dataset.model = "jerk";
-  const skip = root.querySelector(".skip-link");
-  if (skip) Object.assign(skip, { href: "#jerk", textContent: "Skip to the jerk model" });
   root.title = "Jerk-limited motion: the S-curve · bangbang";
   const section = document.createElement("section");
   section.id = "jerk";

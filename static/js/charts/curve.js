@@ -7,6 +7,7 @@
 //           c2y, x1, y1 } columns, colour a palette key ("c-x")
 //   points  [{ x, y, fill, ring, r = 4 }], fill and ring palette keys
 //   x, y    { domain: [lo, hi], title }; a zero line where 0 is in range
+//   cursor  true: a line at the time render(time) is given
 
 import { CanvasChart } from "./base.js";
 import { cubic, dot } from "./draw.js";
@@ -59,6 +60,20 @@ export class CurveChart extends CanvasChart {
     context.restore();
   }
 
-  /** Nothing moves: the jerk model's charts have no animation. */
-  paintCursor() {}
+  /** With `cursor` in the options, a line at the animation's time (the crane's charts); without
+   *  it nothing moves (the jerk model's charts have no animation). */
+  paintCursor(context, time) {
+    if (!this.ideal.cursor) return;
+    const f = this.frame();
+    const x = Math.round(this.sx(Math.min(time, this.sx.domain[1]))) + 0.5;
+    context.save();
+    context.strokeStyle = this.palette["chart-title"];
+    context.globalAlpha = 0.55;
+    context.lineWidth = 1;
+    context.beginPath();
+    context.moveTo(x, f.top);
+    context.lineTo(x, f.bottom);
+    context.stroke();
+    context.restore();
+  }
 }

@@ -1,0 +1,104 @@
+// charts/crane-drawing.js — the crane as a student would sketch it: the rail, the start and the
+// target, the trolley at p(t) and its load on the rope, hanging at the angle θ = q/L, on one
+// scale in both directions (metres), so a long rope looks long and a wide swing wide. The static
+// layer is the rail and the marks; each frame draws the trolley, the rope and the load.
+//
+// setIdeal({ x_target, length, state(t) → { p, q, u }, label }) (state from crane-arcs.js stateAt).
+
+import { fixed3 } from "../format.js";
+import { loadPosition } from "../crane-arcs.js";
+import { CanvasChart } from "./base.js";
+import { controlColour } from "./palette.js";
+
+const RAIL_TOP = 34;
+const LOAD_RADIUS = 0.045;
+
+export class CraneDrawing extends CanvasChart {
+  layout() {
+    if (!this.ideal) return;
+    const { x_target, length, reach } = this.ideal;
+    const lo = Math.min(0, x_target);
+    const hi = Math.max(0, x_target);
+    const margin = Math.max(0.12 * (hi - lo), reach + 0.3);
+    const span = hi - lo + 2 * margin;
+    const k = Math.min((this.width - 24) / span, (this.height - RAIL_TOP - 40) / (length * 1.08));
+    this.k = k;
+    this.left = (this.width - span * k) / 2 - (lo - margin) * k;
+    this.px = (x) => this.left + x * k;
+  }
+
+  paintStatic(context) {
+    const p = this.palette;
+    const { x_target } = this.ideal;
+    const y = RAIL_TOP;
+    context.save();
+    context.strokeStyle = p["chart-axis"];
+    context.lineWidth = 4;
+    context.beginPath();
+    context.moveTo(12, y);
+    context.lineTo(this.width - 12, y);
+    context.stroke();
+    for (const [x, text] of [[0, "start 0 m"], [x_target, `target ${fixed3(x_target)} m`]]) {
+      context.strokeStyle = p["c-switch"];
+      context.lineWidth = 1.25;
+      context.setLineDash([3, 4]);
+      context.beginPath();
+      context.moveTo(this.px(x), y - 14);
+      context.lineTo(this.px(x), this.height - 10);
+      context.stroke();
+      context.setLineDash([]);
+      context.fillStyle = p["chart-text"];
+      context.font = this.font(12, 600);
+      // The leftmost mark's name to the right of its line, the rightmost's to its left: between them.
+      const leftmost = x === Math.min(0, x_target);
+      context.textAlign = leftmost ? "left" : "right";
+      context.textBaseline = "alphabetic";
+      context.fillText(text, this.px(x) + (context.textAlign === "right" ? -5 : 5), y - 14);
+    }
+    context.restore();
+  }
+
+  paintCursor(context, time) {
+    const p = this.palette;
+    const { length, state, label } = this.ideal;
+    const now = state(time);
+    const load = loadPosition(now.p, now.q, length);
+    const [tx, ty] = [this.px(now.p), RAIL_TOP];
+    const [lx, ly] = [this.px(load.x), RAIL_TOP + load.depth * this.k];
+    context.save();
+    // The plumb line under the trolley: the sway is the load's distance from it.
+    context.strokeStyle = p["chart-grid"];
+    context.lineWidth = 1.5;
+    context.setLineDash([4, 4]);
+    context.beginPath();
+    context.moveTo(tx, ty);
+    context.lineTo(tx, ty + length * this.k);
+    context.stroke();
+    context.setLineDash([]);
+    context.strokeStyle = p["chart-title"];
+    context.lineWidth = 2;
+    context.beginPath();
+    context.moveTo(tx, ty);
+    context.lineTo(lx, ly);
+    context.stroke();
+    const r = Math.max(9, LOAD_RADIUS * length * this.k);
+    context.fillStyle = p["c-x"];
+    context.beginPath();
+    context.arc(lx, ly, r, 0, Math.PI * 2);
+    context.fill();
+    context.strokeStyle = p["c-marker-ring"];
+    context.stroke();
+    context.fillStyle = controlColour(p, now.u);
+    context.fillRect(tx - 22, ty - 11, 44, 22);
+    context.strokeStyle = p["chart-title"];
+    context.lineWidth = 1.5;
+    context.strokeRect(tx - 22, ty - 11, 44, 22);
+    context.restore();
+    this.label(context, `${label}: t = ${fixed3(time)} s, sway q = ${fixed3(now.q)} m`, 12, this.height - 10, p["chart-title"], "left", "bottom");
+  }
+
+  /** The drawing has no axes: its frame is the whole canvas (for the halo labels). */
+  frame() {
+    return { left: 0, top: 0, right: this.width, bottom: this.height };
+  }
+}

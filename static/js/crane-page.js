@@ -1,0 +1,205 @@
+// crane-page.js — the page's swing-free crane (?model=crane): a trolley p″ = u, |u| ≤ a_max,
+// carrying a load on a rope of length L, moved from rest at 0 to rest at x_target with no sway
+// left, in least time (/crane/solve); beside it the plain bang-bang move, which is faster but
+// leaves the load swinging, and the ZV-shaped move. A drawing of the trolley and its load is
+// animated along the move (with reduced motion it waits for Play); one toggle plays the plain
+// move instead, built from the API's own numbers (crane-arcs.js bangBangArcs).
+
+import { LatestOnly, fetchCrane } from "./api.js";
+import { observeSizes } from "./charts/base.js";
+import { CraneDrawing } from "./charts/crane-drawing.js";
+import { CurveChart } from "./charts/curve.js";
+import { readPalette } from "./charts/palette.js";
+import { arcFrom, bangBangArcs, endOf, overTime, stateAt, swayAmplitude } from "./crane-arcs.js";
+import { fixed3, quantity } from "./format.js";
+import { spanOf, stepSegments } from "./jerk-arcs.js";
+import { ModelForm, fieldsHtml } from "./page/model-form.js";
+import { pointLinks, replaceSimulator, writeSwitch } from "./page/models.js";
+import { Player } from "./player.js";
+import { OPERATIONS } from "/js/spec.js";
+
+const SPEC = OPERATIONS["crane/solve"];
+const FIELDS = [
+  ["x_target", "Distance to move <var>x</var><sub>target</sub>"],
+  ["a_max", "Acceleration bound <var>a</var><sub>max</sub>"],
+  ["length", "Rope length <var>L</var>"],
+];
+const NAMES = FIELDS.map(([name]) => name);
+/** How long the load is watched after the move ends, in sway periods. */
+const WATCH_PERIODS = 1.5;
+
+function chartHtml(name, title, caption) {
+  return `<figure class="panel model-chart model-chart-${name}">
+      <figcaption><span class="model-chart-title">${title}</span> <span class="model-chart-sub">${caption}</span></figcaption>
+      <div class="model-canvas-box"><canvas data-chart="${name}" role="img" aria-label="${title}"></canvas></div>
+    </figure>`;
+}
+
+const SECTION_HTML = `
+  <h2 id="crane-title" class="visually-hidden">The swing-free crane</h2>
+  <div class="model-grid">
+    <form class="panel model-controls" novalidate aria-labelledby="crane-controls-title">
+      <h3 class="panel-title" id="crane-controls-title">Move and crane</h3>
+      ${fieldsHtml("crane", SPEC, FIELDS)}
+      <label class="check crane-toggle"><input type="checkbox" name="bang_bang" id="crane-bang-bang"> Play the plain bang-bang move instead</label>
+      <p class="status" role="status"></p>
+    </form>
+    <figure class="panel model-chart model-chart-drawing">
+      <figcaption><span class="model-chart-title" id="crane-move-title">The swing-free move</span> <span class="model-chart-sub">the trolley on its rail and the load on its rope, to scale</span></figcaption>
+      <div class="model-canvas-box model-canvas-main"><canvas data-chart="drawing" role="img" aria-label="The trolley and its load, animated along the move"></canvas></div>
+      <div class="player crane-player">
+        <button type="button" class="button button-icon" id="crane-play" aria-pressed="false"><span class="play-label">Play</span></button>
+        <span class="clock" id="crane-clock" aria-live="off"></span>
+      </div>
+    </figure>
+    <div class="model-side">
+      <section class="panel model-results" aria-labelledby="crane-results-title">
+        <h3 class="panel-title" id="crane-results-title">Least time, no sway left</h3>
+        <dl class="result-grid" aria-live="polite">
+          <div class="result result-primary"><dt>Swing-free move</dt><dd data-result="t_final">…</dd></div>
+          <div class="result"><dt>Switches</dt><dd data-result="switches">…</dd></div>
+          <div class="result"><dt>Plain bang-bang</dt><dd data-result="bang_bang_t_final">…</dd></div>
+          <div class="result"><dt>Sway it leaves</dt><dd data-result="residual_sway">…</dd></div>
+          <div class="result"><dt>ZV-shaped move</dt><dd data-result="zv_t_final">…</dd></div>
+        </dl>
+      </section>
+      ${chartHtml("sway", "Sway q(t)", "the load's offset from below the trolley, m")}
+    </div>
+  </div>
+  <div class="model-row">
+    ${chartHtml("position", "Trolley position p(t)", "m over s")}
+    ${chartHtml("control", "Control u(t)", "the trolley's acceleration, m/s²")}
+  </div>
+  <section class="panel model-why" aria-labelledby="crane-why-title">
+    <h3 class="panel-title" id="crane-why-title">Why three switches</h3>
+    <p data-result="summary">…</p>
+    <p>The plain move pushes for half the time and brakes for the other half, ignoring the load: the load lags behind, then swings on when the trolley stops. The swing-free move brakes briefly in the middle and pushes again, so that the load's swing is cancelled exactly when the trolley arrives. It costs a little time against bang-bang, and less than an input shaper, which adds half a sway period.</p>
+  </section>`;
+
+class CranePage {
+  constructor(section, reducedMotion) {
+    this.section = section;
+    this.solution = null;
+    this.toggle = section.querySelector("#crane-bang-bang");
+    this.toggle.checked = new URLSearchParams(window.location.search).get("move") === "bang_bang";
+    const canvas = (name) => section.querySelector(`canvas[data-chart="${name}"]`);
+    this.drawing = new CraneDrawing(canvas("drawing"));
+    this.charts = [this.drawing, ...["sway", "position", "control"].map((name) => new CurveChart(canvas(name)))];
+    [, this.sway, this.position, this.control] = this.charts;
+    this.time = 0;
+    this.applyPalette();
+    observeSizes(this.charts, () => this.render());
+    window.matchMedia("(prefers-color-scheme: dark)").addEventListener("change", () => {
+      this.applyPalette();
+      this.render();
+    });
+    const play = section.querySelector("#crane-play");
+    this.clock = section.querySelector("#crane-clock");
+    this.player = new Player(
+      (time) => {
+        this.time = time;
+        this.render();
+      },
+      (playing) => {
+        play.setAttribute("aria-pressed", String(playing));
+        play.querySelector(".play-label").textContent = playing ? "Pause" : "Play";
+      },
+    );
+    this.player.held = reducedMotion.matches;
+    this.reducedMotion = reducedMotion;
+    play.addEventListener("click", () => this.player.toggle());
+    new IntersectionObserver((entries) => this.player.setVisible(entries[entries.length - 1].isIntersecting)).observe(canvas("drawing"));
+    this.live = new LatestOnly((params) => fetchCrane(params), (solution, params) => this.show(solution, params), (error) => this.form.showError(error));
+    this.form = new ModelForm(section, {
+      model: "crane",
+      spec: SPEC,
+      names: NAMES,
+      submit: (params) => this.live.submit(params),
+      entries: () => (this.toggle.checked ? [["move", "bang_bang"]] : []),
+    });
+    this.toggle.addEventListener("change", () => {
+      this.form.writeAddress();
+      this.draw();
+      this.replay();
+    });
+    this.form.request();
+  }
+
+  applyPalette() {
+    const palette = readPalette();
+    for (const chart of this.charts) chart.setPalette(palette);
+  }
+
+  render() {
+    for (const chart of this.charts) chart.render(this.time);
+    const duration = this.player.duration;
+    this.clock.textContent = duration > 0 ? `t = ${fixed3(this.time)} s of ${fixed3(duration)} s` : "";
+  }
+
+  replay() {
+    if (this.reducedMotion.matches) this.player.seek(0);
+    else this.player.restart();
+  }
+
+  show(solution, params) {
+    const first = this.solution === null;
+    this.solution = solution;
+    const set = (key, text) => {
+      this.section.querySelector(`[data-result="${key}"]`).textContent = text;
+    };
+    set("t_final", quantity(solution.t_final, "s"));
+    set("switches", String(solution.switches));
+    set("bang_bang_t_final", quantity(solution.bang_bang.t_final, "s"));
+    set("residual_sway", quantity(solution.bang_bang.residual_sway, "m"));
+    set("zv_t_final", quantity(solution.zv_shaped.t_final, "s"));
+    set("summary", solution.summary);
+    this.form.shown(params);
+    this.draw();
+    if (first) this.replay();
+    else this.player.nudge();
+  }
+
+  /** The move on screen: the swing-free one (the API's arcs) or the plain one, and then the load
+   *  watched for WATCH_PERIODS sway periods with the trolley at rest. */
+  draw() {
+    const s = this.solution;
+    if (!s) return;
+    const plain = this.toggle.checked;
+    const period = (2 * Math.PI) / s.omega;
+    const end = plain ? s.bang_bang.t_final : s.t_final;
+    const watch = WATCH_PERIODS * period;
+    // After the swing-free move the load hangs still: an arc of u = 0 shows it.
+    const last = s.arcs[s.arcs.length - 1];
+    const arcs = plain ? bangBangArcs(s, end, watch) : [...s.arcs, arcFrom({ ...endOf(last), v: 0 }, 0, end, end + watch, s.omega)];
+    const omega = s.omega;
+    const horizon = end + watch;
+    const swing = plain ? swayAmplitude({ q: arcs[1].q_end, w: arcs[1].w_end }, omega) : 0;
+    const sway = overTime(arcs, omega, "q");
+    const reach = Math.max(...sway.y0.map(Math.abs), swing);
+    const label = plain ? "bang-bang" : "swing-free";
+    this.drawing.setIdeal({ x_target: s.x_target, length: s.length, reach, label, state: (t) => stateAt(arcs, omega, t) });
+    const time = { domain: [0, horizon], title: "t (s)" };
+    this.sway.setIdeal({ series: [{ segments: sway, colour: "c-x" }], x: time, y: { domain: spanOf([sway], "y", [0, swing, -swing]), title: "q (m)" }, cursor: true });
+    const p = overTime(arcs, omega, "p");
+    this.position.setIdeal({ series: [{ segments: p, colour: "c-x" }], x: time, y: { domain: spanOf([p], "y", [0, s.x_target]), title: "p (m)" }, cursor: true });
+    const u = stepSegments(arcs.filter((arc) => arc.u !== 0));
+    this.control.setIdeal({ series: [{ segments: u, colour: "c-minus" }], x: time, y: { domain: spanOf([u], "y", [0, s.a_max, -s.a_max]), title: "u (m/s²)" }, cursor: true });
+    this.section.querySelector("#crane-move-title").textContent = plain
+      ? `The plain bang-bang move: ${fixed3(end)} s, then the load swings ±${fixed3(swing)} m`
+      : `The swing-free move: ${fixed3(end)} s, the load still at the end`;
+    this.player.setDuration(horizon);
+    this.render();
+    const root = document.documentElement;
+    root.dataset.renderCount = String(Number(root.dataset.renderCount || 0) + 1);
+    root.dataset.craneMove = plain ? "bang_bang" : "swing_free";
+  }
+}
+
+/** Composes the crane in the simulator's place (only with ?model=crane). */
+export function mount(root) {
+  writeSwitch(root, "crane");
+  pointLinks(root, "crane", "crane");
+  root.title = "The swing-free crane: three switches, no sway · bangbang";
+  const section = replaceSimulator(root, "crane", SECTION_HTML);
+  new CranePage(section, window.matchMedia("(prefers-reduced-motion: reduce)"));
+}

@@ -1,0 +1,124 @@
+// oscillator-page.js — the page's harmonic oscillator (?model=oscillator): x″ + ω²x = u,
+// |u| ≤ u_max, to rest at the origin in least time, from /oscillator/solve with its switching
+// curve. The (x, v/ω) plane shows the curve's semicircles and the path's circle arcs, exactly;
+// beside it the numbers, the motion x(t), v(t) and the control u(t), and why this second-order
+// system switches more than once. Like every page it computes no control: the arcs are the API's.
+
+import { LatestOnly, fetchOscillator } from "./api.js";
+import { mountChart } from "./charts/base.js";
+import { CirclePhaseChart } from "./charts/circle-phase.js";
+import { CurveChart } from "./charts/curve.js";
+import { quantity } from "./format.js";
+import { spanOf, stepSegments } from "./jerk-arcs.js";
+import { boxOf, circleOf, overTime } from "./oscillator-arcs.js";
+import { ModelForm, fieldsHtml } from "./page/model-form.js";
+import { pointLinks, replaceSimulator, writeSwitch } from "./page/models.js";
+import { OPERATIONS } from "/js/spec.js";
+
+const SPEC = OPERATIONS["oscillator/solve"];
+const FIELDS = [
+  ["x0", "Start position <var>x</var><sub>0</sub>"],
+  ["v0", "Start velocity <var>v</var><sub>0</sub>"],
+  ["omega", "Natural frequency <var>ω</var>"],
+  ["u_max", "Control bound <var>u</var><sub>max</sub>"],
+];
+const NAMES = FIELDS.map(([name]) => name);
+
+function chartHtml(name, title, caption, box = "model-canvas-box") {
+  return `<figure class="panel model-chart model-chart-${name}">
+      <figcaption><span class="model-chart-title">${title}</span> <span class="model-chart-sub">${caption}</span></figcaption>
+      <div class="${box}"><canvas data-chart="${name}" role="img" aria-label="${title}"></canvas></div>
+    </figure>`;
+}
+
+const SECTION_HTML = `
+  <h2 id="oscillator-title" class="visually-hidden">The harmonic oscillator</h2>
+  <div class="model-grid">
+    <form class="panel model-controls" novalidate aria-labelledby="oscillator-controls-title">
+      <h3 class="panel-title" id="oscillator-controls-title">Start and system</h3>
+      ${fieldsHtml("oscillator", SPEC, FIELDS)}
+      <p class="status" role="status"></p>
+    </form>
+    ${chartHtml("phase", "Phase plane (x, v/ω)", "semicircles: the switching curve; arcs: the path, blue u = +u<sub>max</sub>, orange u = −u<sub>max</sub>", "model-canvas-box model-canvas-main")}
+    <div class="model-side">
+      <section class="panel model-results" aria-labelledby="oscillator-results-title">
+        <h3 class="panel-title" id="oscillator-results-title">Least time to rest</h3>
+        <dl class="result-grid" aria-live="polite">
+          <div class="result result-primary"><dt>Time to rest at the origin</dt><dd data-result="t_final">…</dd></div>
+          <div class="result"><dt>Switches</dt><dd data-result="switches">…</dd></div>
+        </dl>
+      </section>
+      ${chartHtml("motion", "Motion x(t), v(t)", "x solid, v dashed")}
+      ${chartHtml("control", "Control u(t)", "switched every π/ω")}
+    </div>
+  </div>
+  <section class="panel model-why" aria-labelledby="oscillator-why-title">
+    <h3 class="panel-title" id="oscillator-why-title">Why not at most one switch?</h3>
+    <p>For a linear system of order <var>n</var> whose eigenvalues are all real, the time-optimal control switches at most <var>n</var> − 1 times: once for a second-order system such as the double integrator. That rule needs real eigenvalues. The oscillator's are ±<var>iω</var>: the costate that decides the sign of <var>u</var> is a sinusoid, sin(<var>ωt</var> + <var>φ</var>), which changes sign every π/<var>ω</var> seconds for as long as the move lasts. Each half-turn can take the state only about 2<var>u</var><sub>max</sub>/<var>ω</var>² closer to rest, so the farther the start, the more switches: <strong data-result="switches_text">…</strong>.</p>
+  </section>`;
+
+class OscillatorPage {
+  constructor(section) {
+    this.section = section;
+    this.charts = Object.fromEntries(["phase", "motion", "control"].map((name) => {
+      const canvas = section.querySelector(`canvas[data-chart="${name}"]`);
+      const chart = name === "phase" ? new CirclePhaseChart(canvas) : new CurveChart(canvas);
+      return [name, { chart, paint: mountChart(chart) }];
+    }));
+    this.live = new LatestOnly(
+      (params) => fetchOscillator(params),
+      (solution, params) => this.show(solution, params),
+      (error) => this.form.showError(error),
+    );
+    this.form = new ModelForm(section, { model: "oscillator", spec: SPEC, names: NAMES, submit: (params) => this.live.submit(params) });
+    this.form.request();
+  }
+
+  show(solution, params) {
+    const set = (key, text) => {
+      this.section.querySelector(`[data-result="${key}"]`).textContent = text;
+    };
+    set("t_final", quantity(solution.t_final, "s"));
+    set("switches", String(solution.switches));
+    const n = solution.switches;
+    set("switches_text", `from this start, ${n} switch${n === 1 ? "" : "es"}`);
+    this.form.shown(params);
+    this.draw(solution);
+  }
+
+  draw(solution) {
+    const { omega, arcs } = solution;
+    const circles = arcs.map((arc) => ({ ...circleOf(arc, omega), u: arc.u }));
+    const box = arcs.length ? boxOf(arcs, omega) : { x: [-1, 1], y: [-1, 1] };
+    const reach = Math.max(Math.abs(box.x[0]), Math.abs(box.x[1]), 0);
+    const curve = (solution.switching_curve || [])
+      .filter((arc) => Math.abs(arc.x_center) - arc.radius <= reach * 1.1)
+      .map((arc) => ({ cx: arc.x_center, r: arc.radius, upper: arc.u < 0 }));
+    const switches = arcs.slice(1).map((arc) => [arc.x_start, arc.v_start / omega]);
+    this.set("phase", { arcs: circles, curve, start: [solution.x0, solution.v0 / omega], switches, box: { x: [Math.min(box.x[0], 0), Math.max(box.x[1], 0)], y: [Math.min(box.y[0], 0), Math.max(box.y[1], 0)] } });
+    const end = Math.max(solution.t_final, 1e-9);
+    const time = { domain: [0, end * 1.02], title: "t (s)" };
+    const x = overTime(arcs, omega, "x");
+    const v = overTime(arcs, omega, "v");
+    this.set("motion", { series: [{ segments: x, colour: "c-x" }, { segments: v, colour: "c-v", dash: [7, 4] }], x: time, y: { domain: spanOf([x, v], "y", [0]), title: "x (m), v (m/s)" } });
+    const u = stepSegments(arcs);
+    this.set("control", { series: [{ segments: u, colour: "c-minus" }], x: time, y: { domain: spanOf([u], "y", [0, solution.u_max, -solution.u_max]), title: "u (m/s²)" } });
+    const root = document.documentElement;
+    root.dataset.renderCount = String(Number(root.dataset.renderCount || 0) + 1);
+  }
+
+  set(name, ideal) {
+    const { chart, paint } = this.charts[name];
+    chart.setIdeal(ideal);
+    paint();
+  }
+}
+
+/** Composes the oscillator in the simulator's place (only with ?model=oscillator). */
+export function mount(root) {
+  writeSwitch(root, "oscillator");
+  pointLinks(root, "oscillator", "oscillator");
+  root.title = "The harmonic oscillator: many switches · bangbang";
+  const section = replaceSimulator(root, "oscillator", SECTION_HTML);
+  new OscillatorPage(section);
+}

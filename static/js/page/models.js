@@ -1,0 +1,49 @@
+// page/models.js — the page's models, stated once: the address's ?model= value, the name in the
+// model switch, and the module that composes its section (none for the double integrator, which
+// is app.js itself). boot.js, app.js and each model's page read it; adding a model is a line here.
+
+export const MODELS = [
+  { key: "", name: "double integrator", hint: "one switch", module: null },
+  { key: "jerk", name: "jerk-limited (S-curve)", hint: "the triple integrator, with two switches", module: "/js/jerk-page.js" },
+  { key: "oscillator", name: "harmonic oscillator", hint: "many switches", module: "/js/oscillator-page.js" },
+  { key: "crane", name: "swing-free crane", hint: "a trolley and its swinging load", module: "/js/crane-page.js" },
+];
+
+/** The model the address asks for (the double integrator's for none or an unknown one). */
+export function modelOf(search = window.location.search) {
+  const key = new URLSearchParams(search).get("model") ?? "";
+  return MODELS.find((model) => model.key === key) ?? MODELS[0];
+}
+
+/** The model switch (#model-switch, in index.html) for the model on screen: its name, and a
+ *  link to each other one. */
+export function writeSwitch(root, current) {
+  const nav = root.querySelector("#model-switch");
+  if (!nav) return;
+  const parts = MODELS.map((model) => {
+    if (model.key === current) return `<strong aria-current="page">${model.name}</strong>`;
+    return `<a href="/${model.key ? `?model=${model.key}` : ""}">${model.name}</a>`;
+  });
+  nav.innerHTML = `Model: ${parts.join(" · ")}`;
+}
+
+/** The simulator link of the header and the skip link, pointed at the model's section. */
+export function pointLinks(root, id, name) {
+  const simulatorLink = root.querySelector('.nav-list a[href="#simulator"]');
+  if (simulatorLink) Object.assign(simulatorLink, { href: `#${id}`, textContent: name });
+  const skip = root.querySelector(".skip-link");
+  if (skip) Object.assign(skip, { href: `#${id}`, textContent: `Skip to the ${name}` });
+}
+
+/** Puts a model's section in the simulator's place (the double integrator's), and returns it. */
+export function replaceSimulator(root, id, html) {
+  const section = document.createElement("section");
+  section.id = id;
+  section.className = `${id} model-page wrap`;
+  section.setAttribute("aria-labelledby", `${id}-title`);
+  section.innerHTML = html;
+  const simulator = root.querySelector("#simulator");
+  if (simulator) simulator.replaceWith(section);
+  else root.querySelector("main")?.prepend(section);
+  return section;
+}

@@ -1,0 +1,296 @@
+//! The page's swing-free crane (`?model=crane`): its times and the plain move's sway read from
+//! /crane/solve for a permalink, a slider that updates the answer and the address, the toggle that
+//! plays the plain bang-bang move (its sway chart then swings on after the move), the API's own
+//! refusal shown beside its field, no console errors, no request off the origin, and screenshots.
+
+use crate::harness::{Page, with_page};
+use crate::page::{execute, fixed3, ink_fraction, save_region, wait_for};
+use serde_json::{Value, json};
+
+/// Loads `path` and waits for the crane's first answer on screen.
+pub async fn open_crane(page: &Page, path: &str) {
+    page.client
+        .goto(&page.url(path))
+        .await
+        .unwrap_or_else(|error| panic!("cannot load {path}: {error}"));
+    wait_for(
+        page,
+        "the crane's first answer",
+        "document.documentElement.dataset.model === 'crane' \
+         && document.querySelector('#crane') !== null \
+         && Number(document.documentElement.dataset.renderCount || 0) > 0 \
+         && document.querySelector('#crane [data-result=\"t_final\"]').textContent.endsWith(' s')",
+    )
+    .await;
+}
+
+fn seconds(value: &Value) -> String {
+    format!("{} s", fixed3(value.as_f64().expect("a number")))
+}
+
+/// Waits until every number the page shows is the one of `answer` (a /crane/solve body).
+async fn wait_for_answer(page: &Page, answer: &Value) {
+    let expected = json!([
+        ["t_final", seconds(&answer["t_final"])],
+        ["switches", answer["switches"].to_string()],
+        ["bang_bang_t_final", seconds(&answer["bang_bang"]["t_final"])],
+        [
+            "residual_sway",
+            format!(
+                "{} m",
+                fixed3(answer["bang_bang"]["residual_sway"].as_f64().unwrap())
+            )
+        ],
+        ["zv_t_final", seconds(&answer["zv_shaped"]["t_final"])],
+        ["summary", answer["summary"]],
+    ]);
+    wait_for(
+        page,
+        &format!("the answer {expected}"),
+        &format!(
+            "{expected}.every(([key, text]) => \
+               document.querySelector(`#crane [data-result=\"${{key}}\"]`).textContent === text)"
+        ),
+    )
+    .await;
+}
+
+/// A fingerprint of the sway chart's pixels.
+async fn sway_hash(page: &Page) -> String {
+    execute(
+        page,
+        "const url = document.querySelector('canvas[data-chart=\"sway\"]').toDataURL(); \
+         let hash = 0x811c9dc5; \
+         for (let i = 0; i < url.length; i += 1) { hash ^= url.charCodeAt(i); hash = Math.imul(hash, 0x01000193) >>> 0; } \
+         return `${url.length}:${hash.toString(16)}`;",
+        vec![],
+    )
+    .await
+    .as_str()
+    .unwrap_or_default()
+    .to_owned()
+}
+
+#[test]
+fn a_crane_permalink_shows_the_apis_times_and_the_plain_moves_sway_with_no_console_error() {
+    with_page(|page| async move {
+        let query = "x_target=10&a_max=1&length=5";
+        open_crane(&page, &format!("/?model=crane&{query}")).await;
+        let answer = page.api_json(&format!("/crane/solve?{query}")).await;
+        wait_for_answer(&page, &answer).await;
+        let values = execute(
+            &page,
+            "return ['x_target', 'a_max', 'length'].map((n) => document.querySelector(`input.number[name=\"${n}\"]`).value);",
+            vec![],
+        )
+        .await;
+        assert_eq!(values, json!(["10", "1", "5"]));
+        for chart in ["drawing", "sway", "position", "control"] {
+            let ink = ink_fraction(&page, chart).await;
+            assert!(ink > 0.005, "{chart}: {ink}");
+        }
+        let log = page.browser_log().await;
+        let errors: Vec<&Value> = log
+            .iter()
+            .filter(|entry| entry["level"] == json!("SEVERE"))
+            .collect();
+        assert!(errors.is_empty(), "console errors: {errors:#?}");
+        let origins = execute(
+            &page,
+            "return performance.getEntriesByType('resource').concat(performance.getEntriesByType('navigation')) \
+               .map((entry) => new URL(entry.name).origin);",
+            vec![],
+        )
+        .await;
+        for origin in origins.as_array().into_iter().flatten() {
+            assert_eq!(origin, &json!(page.base), "a request left the origin");
+        }
+    });
+}
+
+#[test]
+fn the_crane_toggle_plays_the_plain_bang_bang_move_and_its_sway_stays_in_the_permalink() {
+    with_page(|page| async move {
+        let query = "x_target=10&a_max=1&length=5";
+        open_crane(&page, &format!("/?model=crane&{query}")).await;
+        let answer = page.api_json(&format!("/crane/solve?{query}")).await;
+        wait_for_answer(&page, &answer).await;
+        let swing_free = crate::page::result(&page, "residual_sway").await;
+        let rendered = crate::page::render_count(&page).await;
+        // Paused, so that the sway chart's cursor holds still and only the move changes it.
+        execute(&page, "const b = document.querySelector('#crane-play'); if (b.getAttribute('aria-pressed') === 'true') b.click();", vec![]).await;
+        let before = sway_hash(&page).await;
+        page.client
+            .find(fantoccini::Locator::Css("#crane-bang-bang"))
+            .await
+            .expect("the toggle")
+            .click()
+            .await
+            .expect("click the toggle");
+        let sway = answer["bang_bang"]["residual_sway"].as_f64().unwrap();
+        wait_for(
+            &page,
+            "the plain move on screen",
+            &format!(
+                "document.documentElement.dataset.craneMove === 'bang_bang' \
+                 && Number(document.documentElement.dataset.renderCount) > {rendered} \
+                 && document.querySelector('#crane-move-title').textContent.includes({}) \
+                 && new URLSearchParams(location.search).get('move') === 'bang_bang'",
+                json!(format!("{} s", fixed3(answer["bang_bang"]["t_final"].as_f64().unwrap())))
+            ),
+        )
+        .await;
+        assert_ne!(sway_hash(&page).await, before, "the sway chart follows the plain move");
+        // The sway the plain move leaves is the API's, shown as a result and in the title.
+        assert_eq!(
+            crate::page::result(&page, "residual_sway").await,
+            format!("{} m", fixed3(sway))
+        );
+        assert_eq!(swing_free, format!("{} m", fixed3(sway)));
+        let title = execute(
+            &page,
+            "return document.querySelector('#crane-move-title').textContent;",
+            vec![],
+        )
+        .await;
+        assert!(
+            title
+                .as_str()
+                .unwrap_or_default()
+                .contains(&format!("±{} m", fixed3(sway))),
+            "{title}"
+        );
+        // Reloaded, the permalink plays the plain move again.
+        let url = page.client.current_url().await.expect("the address");
+        open_crane(&page, &format!("/?{}", url.query().unwrap_or_default())).await;
+        wait_for(
+            &page,
+            "the plain move restored",
+            "document.documentElement.dataset.craneMove === 'bang_bang' \
+             && document.querySelector('#crane-bang-bang').checked",
+        )
+        .await;
+    });
+}
+
+#[test]
+fn moving_a_crane_slider_updates_the_answer_and_the_permalink() {
+    with_page(|page| async move {
+        open_crane(&page, "/?model=crane&x_target=10&a_max=1&length=5").await;
+        execute(
+            &page,
+            "const s = document.querySelector('input[type=\"range\"][name=\"length\"]'); s.value = '12'; \
+             s.dispatchEvent(new Event('input', { bubbles: true }));",
+            vec![],
+        )
+        .await;
+        let answer = page
+            .api_json("/crane/solve?x_target=10&a_max=1&length=12")
+            .await;
+        wait_for_answer(&page, &answer).await;
+        wait_for(
+            &page,
+            "the address to carry length",
+            "new URLSearchParams(location.search).get('length') === '12' \
+             && document.querySelector('input.number[name=\"length\"]').value === '12'",
+        )
+        .await;
+        let slider = page
+            .client
+            .find(fantoccini::Locator::Css(
+                "input[type=\"range\"][name=\"x_target\"]",
+            ))
+            .await
+            .expect("the x_target slider");
+        slider
+            .send_keys(&format!("{}", fantoccini::key::Key::Left))
+            .await
+            .expect("an arrow key");
+        let answer = page
+            .api_json("/crane/solve?x_target=9.5&a_max=1&length=12")
+            .await;
+        wait_for_answer(&page, &answer).await;
+        wait_for(
+            &page,
+            "the address to carry x_target",
+            "new URLSearchParams(location.search).get('x_target') === '9.5'",
+        )
+        .await;
+    });
+}
+
+#[test]
+fn the_apis_refusal_of_a_crane_move_is_shown_beside_its_field() {
+    with_page(|page| async move {
+        open_crane(&page, "/?model=crane").await;
+        let t_final = crate::page::result(&page, "t_final").await;
+        // x_target 0 is in the table's range, but no move: only the API refuses it (422).
+        let problem = page
+            .api_json("/crane/solve?x_target=0&a_max=1&length=5")
+            .await;
+        assert_eq!(problem["parameter"], json!("x_target"), "{problem}");
+        let field = page
+            .client
+            .find(fantoccini::Locator::Css("input.number[name=\"x_target\"]"))
+            .await
+            .expect("the x_target box");
+        field.clear().await.expect("clear");
+        field.send_keys("0").await.expect("type 0");
+        wait_for(
+            &page,
+            "the API's message beside x_target",
+            &format!(
+                "document.querySelector('[data-error-for=\"x_target\"]').textContent === {} \
+                 && !document.querySelector('[data-error-for=\"x_target\"]').hidden",
+                json!(problem["detail"])
+            ),
+        )
+        .await;
+        assert_eq!(crate::page::result(&page, "t_final").await, t_final);
+    });
+}
+
+#[test]
+fn the_crane_page_has_no_serious_axe_findings_and_is_photographed_at_desktop_and_phone_width() {
+    let axe = crate::axe::axe_source();
+    with_page(|page| async move {
+        let mut all = Vec::new();
+        for scheme in ["light", "dark"] {
+            page.cdp(
+                "Emulation.setEmulatedMedia",
+                json!({ "features": [{ "name": "prefers-color-scheme", "value": scheme }] }),
+            )
+            .await;
+            for (device, width, height, mobile) in crate::axe::VIEWPORTS {
+                crate::axe::set_viewport(&page, width, height, mobile).await;
+                open_crane(&page, "/?model=crane&move=bang_bang").await;
+                let overflow = execute(
+                    &page,
+                    "return document.documentElement.scrollWidth - window.innerWidth;",
+                    vec![],
+                )
+                .await;
+                assert!(
+                    overflow.as_f64() <= Some(0.0),
+                    "{device}: sideways scroll {overflow}"
+                );
+                if let Some(axe) = &axe {
+                    let findings = crate::axe::axe_findings_here(&page, axe).await;
+                    all.extend(
+                        findings
+                            .into_iter()
+                            .map(|f| json!({ "device": device, "scheme": scheme, "finding": f })),
+                    );
+                }
+                save_region(
+                    &page,
+                    ".site-header",
+                    "#crane",
+                    &format!("crane-{device}-{scheme}.png"),
+                )
+                .await;
+            }
+        }
+        assert_eq!(all, Vec::<Value>::new(), "{all:#?}");
+    });
+}

@@ -1,0 +1,270 @@
+//! The page's harmonic oscillator (`?model=oscillator`): its time and switch count read from
+//! /oscillator/solve for a permalink, the "N switches" sentence, a slider that updates the answer
+//! and the address, the API's own refusal shown beside its field, no console errors, no request
+//! off the origin, and screenshots at desktop and phone width.
+
+use crate::harness::{Page, with_page};
+use crate::page::{execute, fixed3, ink_fraction, save_region, wait_for};
+use serde_json::{Value, json};
+
+/// Loads `path` and waits for the oscillator's first answer on screen.
+pub async fn open_oscillator(page: &Page, path: &str) {
+    page.client
+        .goto(&page.url(path))
+        .await
+        .unwrap_or_else(|error| panic!("cannot load {path}: {error}"));
+    wait_for(
+        page,
+        "the oscillator's first answer",
+        "document.documentElement.dataset.model === 'oscillator' \
+         && document.querySelector('#oscillator') !== null \
+         && Number(document.documentElement.dataset.renderCount || 0) > 0 \
+         && document.querySelector('#oscillator [data-result=\"t_final\"]').textContent.endsWith(' s')",
+    )
+    .await;
+}
+
+/// Waits until the page shows `answer` (an /oscillator/solve body): its time, its count and the
+/// sentence with its count.
+async fn wait_for_answer(page: &Page, answer: &Value) {
+    let t_final = format!("{} s", fixed3(answer["t_final"].as_f64().expect("t_final")));
+    let switches = answer["switches"].as_u64().expect("switches");
+    let text = format!(
+        "from this start, {switches} switch{}",
+        if switches == 1 { "" } else { "es" }
+    );
+    wait_for(
+        page,
+        &format!("t_final {t_final}, {text}"),
+        &format!(
+            "document.querySelector('#oscillator [data-result=\"t_final\"]').textContent === {} \
+             && document.querySelector('#oscillator [data-result=\"switches\"]').textContent === '{switches}' \
+             && document.querySelector('[data-result=\"switches_text\"]').textContent === {}",
+            json!(t_final),
+            json!(text)
+        ),
+    )
+    .await;
+}
+
+fn severe(log: &[Value]) -> Vec<Value> {
+    log.iter()
+        .filter(|entry| entry["level"] == json!("SEVERE"))
+        .cloned()
+        .collect()
+}
+
+#[test]
+fn an_oscillator_permalink_shows_the_apis_time_and_switches_with_no_console_error_or_foreign_request()
+ {
+    with_page(|page| async move {
+        let query = "x0=20&v0=0&omega=1&u_max=1";
+        open_oscillator(&page, &format!("/?model=oscillator&{query}")).await;
+        let answer = page.api_json(&format!("/oscillator/solve?{query}")).await;
+        assert!(answer["switches"].as_u64() > Some(1), "{answer}");
+        wait_for_answer(&page, &answer).await;
+        // Each input is named as its API parameter and holds the permalink's value.
+        let values = execute(
+            &page,
+            "return ['x0', 'v0', 'omega', 'u_max'].map((n) => \
+               [document.querySelector(`input.number[name=\"${n}\"]`).value, \
+                document.querySelector(`input[type=\"range\"][name=\"${n}\"]`).value]);",
+            vec![],
+        )
+        .await;
+        assert_eq!(
+            values,
+            json!([["20", "20"], ["0", "0"], ["1", "1"], ["1", "1"]])
+        );
+        for chart in ["phase", "motion", "control"] {
+            let ink = ink_fraction(&page, chart).await;
+            assert!(ink > 0.01, "{chart}: {ink}");
+        }
+        // The model switch names this model and leads to the others.
+        let switch = execute(
+            &page,
+            "const nav = document.querySelector('#model-switch'); \
+             return [nav.querySelector('[aria-current]').textContent, \
+               [...nav.querySelectorAll('a')].map((a) => a.getAttribute('href'))];",
+            vec![],
+        )
+        .await;
+        assert_eq!(
+            switch,
+            json!(["harmonic oscillator", ["/", "/?model=jerk", "/?model=crane"]])
+        );
+        let log = page.browser_log().await;
+        assert_eq!(severe(&log), Vec::<Value>::new(), "console errors");
+        let origins = execute(
+            &page,
+            "return performance.getEntriesByType('resource').concat(performance.getEntriesByType('navigation')) \
+               .map((entry) => new URL(entry.name).origin);",
+            vec![],
+        )
+        .await;
+        for origin in origins.as_array().into_iter().flatten() {
+            assert_eq!(origin, &json!(page.base), "a request left the origin");
+        }
+    });
+}
+
+#[test]
+fn moving_an_oscillator_slider_updates_the_answer_and_the_permalink_which_restores_it() {
+    with_page(|page| async move {
+        open_oscillator(&page, "/?model=oscillator&x0=5&v0=0&omega=1&u_max=1").await;
+        // The keyboard's arrow steps the slider, as a student would.
+        let slider = page
+            .client
+            .find(fantoccini::Locator::Css(
+                "input[type=\"range\"][name=\"omega\"]",
+            ))
+            .await
+            .expect("the omega slider");
+        slider
+            .send_keys(&format!("{}", fantoccini::key::Key::Right))
+            .await
+            .expect("an arrow key");
+        let step = execute(
+            &page,
+            "return document.querySelector('input[type=\"range\"][name=\"omega\"]').value;",
+            vec![],
+        )
+        .await;
+        let omega = step.as_str().unwrap_or_default().to_owned();
+        assert_ne!(omega, "1", "the arrow moved the slider");
+        let answer = page
+            .api_json(&format!(
+                "/oscillator/solve?x0=5&v0=0&omega={omega}&u_max=1"
+            ))
+            .await;
+        wait_for_answer(&page, &answer).await;
+        wait_for(
+            &page,
+            "the address to carry omega",
+            &format!(
+                "new URLSearchParams(location.search).get('omega') === {} \
+                 && new URLSearchParams(location.search).get('model') === 'oscillator'",
+                json!(omega)
+            ),
+        )
+        .await;
+        // Setting a value and firing input, as a drag does.
+        execute(
+            &page,
+            "const s = document.querySelector('input[type=\"range\"][name=\"x0\"]'); s.value = '12'; \
+             s.dispatchEvent(new Event('input', { bubbles: true }));",
+            vec![],
+        )
+        .await;
+        let answer = page
+            .api_json(&format!(
+                "/oscillator/solve?x0=12&v0=0&omega={omega}&u_max=1"
+            ))
+            .await;
+        wait_for_answer(&page, &answer).await;
+        wait_for(
+            &page,
+            "the address to carry x0",
+            "new URLSearchParams(location.search).get('x0') === '12'",
+        )
+        .await;
+        let url = page.client.current_url().await.expect("the address");
+        open_oscillator(&page, &format!("/?{}", url.query().unwrap_or_default())).await;
+        wait_for_answer(&page, &answer).await;
+    });
+}
+
+#[test]
+fn the_apis_refusal_of_an_oscillator_start_is_shown_beside_its_field() {
+    with_page(|page| async move {
+        open_oscillator(&page, "/?model=oscillator&x0=5&v0=0&omega=5&u_max=0.1").await;
+        let t_final = crate::page::result(&page, "t_final").await;
+        // In range for every field, but too many switches: only the API can say so (422, x0).
+        let refused = "/oscillator/solve?x0=100000&v0=0&omega=5&u_max=0.1";
+        let problem = page.api_json(refused).await;
+        assert_eq!(problem["parameter"], json!("x0"), "{problem}");
+        let field = page
+            .client
+            .find(fantoccini::Locator::Css("input.number[name=\"x0\"]"))
+            .await
+            .expect("the x0 box");
+        field.clear().await.expect("clear");
+        field.send_keys("100000").await.expect("type");
+        wait_for(
+            &page,
+            "the API's message beside x0",
+            &format!(
+                "document.querySelector('[data-error-for=\"x0\"]').textContent === {} \
+                 && !document.querySelector('[data-error-for=\"x0\"]').hidden \
+                 && document.querySelector('input.number[name=\"x0\"]').getAttribute('aria-invalid') === 'true'",
+                json!(problem["detail"])
+            ),
+        )
+        .await;
+        assert_eq!(
+            crate::page::result(&page, "t_final").await,
+            t_final,
+            "the last valid case stays"
+        );
+        // A value the table refuses is caught beside its field before any request.
+        let field = page
+            .client
+            .find(fantoccini::Locator::Css("input.number[name=\"omega\"]"))
+            .await
+            .expect("the omega box");
+        field.clear().await.expect("clear");
+        field.send_keys("0").await.expect("type 0");
+        wait_for(
+            &page,
+            "the omega message",
+            "document.querySelector('[data-error-for=\"omega\"]').textContent.includes('greater than 0')",
+        )
+        .await;
+    });
+}
+
+#[test]
+fn the_oscillator_page_has_no_serious_axe_findings_and_is_photographed_at_desktop_and_phone_width()
+ {
+    let axe = crate::axe::axe_source();
+    with_page(|page| async move {
+        let mut all = Vec::new();
+        for scheme in ["light", "dark"] {
+            page.cdp(
+                "Emulation.setEmulatedMedia",
+                json!({ "features": [{ "name": "prefers-color-scheme", "value": scheme }] }),
+            )
+            .await;
+            for (device, width, height, mobile) in crate::axe::VIEWPORTS {
+                crate::axe::set_viewport(&page, width, height, mobile).await;
+                open_oscillator(&page, "/?model=oscillator&x0=8&v0=2&omega=1&u_max=1").await;
+                let overflow = execute(
+                    &page,
+                    "return document.documentElement.scrollWidth - window.innerWidth;",
+                    vec![],
+                )
+                .await;
+                assert!(
+                    overflow.as_f64() <= Some(0.0),
+                    "{device}: sideways scroll {overflow}"
+                );
+                if let Some(axe) = &axe {
+                    let findings = crate::axe::axe_findings_here(&page, axe).await;
+                    all.extend(
+                        findings
+                            .into_iter()
+                            .map(|f| json!({ "device": device, "scheme": scheme, "finding": f })),
+                    );
+                }
+                save_region(
+                    &page,
+                    ".site-header",
+                    "#oscillator",
+                    &format!("oscillator-{device}-{scheme}.png"),
+                )
+                .await;
+            }
+        }
+        assert_eq!(all, Vec::<Value>::new(), "{all:#?}");
+    });
+}
