@@ -482,3 +482,87 @@ fn with_the_field_on_each_answer_of_a_drag_stays_under_20_kb_and_letting_go_asks
         );
     });
 }
+
+/// For the oscillator and the crane: the page at `path` (of `model`) once its answer is shown.
+async fn open_model(page: &Page, model: &str, path: &str) {
+    page.client
+        .goto(&page.url(path))
+        .await
+        .unwrap_or_else(|error| panic!("cannot load {path}: {error}"));
+    wait_for(
+        page,
+        &format!("the {model}'s first answer"),
+        &format!(
+            "document.documentElement.dataset.model === '{model}' \
+             && Number(document.documentElement.dataset.renderCount || 0) > 0 \
+             && document.querySelector('#{model} [data-result=\"t_final\"]')?.textContent.endsWith(' s')"
+        ),
+    )
+    .await;
+}
+
+/// The oscillator and the crane on a laptop: each slider and its box, the time, and the main
+/// picture (and for the oscillator its two time charts) in view together, with no sideways
+/// scroll on a phone.
+#[test]
+fn the_oscillator_and_the_crane_open_on_their_sliders_their_time_and_their_main_picture() {
+    let cases: [(&str, &[&str], &[&str], &[&str]); 2] = [
+        (
+            "oscillator",
+            &["x0", "v0", "omega", "u_max"],
+            &["", "&x0=-12&v0=3&omega=2&u_max=4"],
+            &[
+                "canvas[data-chart=\"phase\"]",
+                "canvas[data-chart=\"motion\"]",
+                "canvas[data-chart=\"control\"]",
+            ],
+        ),
+        (
+            "crane",
+            &["x_target", "a_max", "length"],
+            &["", "&x_target=-20&a_max=2&length=20&move=bang_bang"],
+            &["canvas[data-chart=\"drawing\"]", "canvas[data-chart=\"sway\"]"],
+        ),
+    ];
+    with_page(move |page| async move {
+        for (model, sliders, queries, pictures) in cases {
+            for (width, height) in LAPTOPS {
+                set_laptop(&page, width, height).await;
+                for query in queries {
+                    open_model(&page, model, &format!("/?model={model}{query}")).await;
+                    execute(&page, "window.scrollTo(0, 0);", vec![]).await;
+                    let mut whole: Vec<String> = Vec::new();
+                    for name in sliders {
+                        whole.push(format!("input[type=\"range\"][name=\"{name}\"]"));
+                        whole.push(format!("input.number[name=\"{name}\"]"));
+                    }
+                    whole.push(format!("#{model} [data-result=\"t_final\"]"));
+                    let whole: Vec<&str> = whole.iter().map(String::as_str).collect();
+                    let seen = in_view(&page, &[&whole[..], pictures].concat()).await;
+                    let at = format!("{width}×{height} ?model={model}{query}");
+                    assert_in_view(&seen, &whole, pictures, &at);
+                    if query.is_empty() {
+                        crate::page::save_screenshot(
+                            &page,
+                            &format!("first-screen-{model}-{width}x{height}.png"),
+                        )
+                        .await;
+                    }
+                }
+            }
+            crate::axe::set_viewport(&page, 390, 844, true).await;
+            open_model(&page, model, &format!("/?model={model}")).await;
+            let overflow = execute(
+                &page,
+                "return document.documentElement.scrollWidth - window.innerWidth;",
+                vec![],
+            )
+            .await;
+            assert!(
+                overflow.as_f64() <= Some(0.0),
+                "{model} on a phone: sideways scroll {overflow}"
+            );
+            crate::page::save_screenshot(&page, &format!("first-screen-{model}-phone.png")).await;
+        }
+    });
+}

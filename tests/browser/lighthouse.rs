@@ -47,6 +47,16 @@ const PAGES: &[Audited] = &[
         late: &["x0=-5&v0=-1&u_max=10"],
     },
     Audited {
+        path: "/?model=oscillator",
+        categories: ALL,
+        late: &["x0=-5&v0=-1&u_max=10"],
+    },
+    Audited {
+        path: "/?model=crane",
+        categories: ALL,
+        late: &["x0=-5&v0=-1&u_max=10"],
+    },
+    Audited {
         path: "/embed?x0=8&v0=2&u_max=3",
         categories: &["accessibility", "best-practices"],
         late: &[],
