@@ -33,7 +33,10 @@ async fn wait_for_answer(page: &Page, answer: &Value) {
     let expected = json!([
         ["t_final", seconds(&answer["t_final"])],
         ["switches", answer["switches"].to_string()],
-        ["bang_bang_t_final", seconds(&answer["bang_bang"]["t_final"])],
+        [
+            "bang_bang_t_final",
+            seconds(&answer["bang_bang"]["t_final"])
+        ],
         [
             "residual_sway",
             format!(
@@ -136,11 +139,18 @@ fn the_crane_toggle_plays_the_plain_bang_bang_move_and_its_sway_stays_in_the_per
                  && Number(document.documentElement.dataset.renderCount) > {rendered} \
                  && document.querySelector('#crane-move-title').textContent.includes({}) \
                  && new URLSearchParams(location.search).get('move') === 'bang_bang'",
-                json!(format!("{} s", fixed3(answer["bang_bang"]["t_final"].as_f64().unwrap())))
+                json!(format!(
+                    "{} s",
+                    fixed3(answer["bang_bang"]["t_final"].as_f64().unwrap())
+                ))
             ),
         )
         .await;
-        assert_ne!(sway_hash(&page).await, before, "the sway chart follows the plain move");
+        assert_ne!(
+            sway_hash(&page).await,
+            before,
+            "the sway chart follows the plain move"
+        );
         // The sway the plain move leaves is the API's, shown as a result and in the title.
         assert_eq!(
             crate::page::result(&page, "residual_sway").await,

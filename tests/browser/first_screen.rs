@@ -521,7 +521,10 @@ fn the_oscillator_and_the_crane_open_on_their_sliders_their_time_and_their_main_
             "crane",
             &["x_target", "a_max", "length"],
             &["", "&x_target=-20&a_max=2&length=20&move=bang_bang"],
-            &["canvas[data-chart=\"drawing\"]", "canvas[data-chart=\"sway\"]"],
+            &[
+                "canvas[data-chart=\"drawing\"]",
+                "canvas[data-chart=\"sway\"]",
+            ],
         ),
     ];
     with_page(move |page| async move {

@@ -91,7 +91,10 @@ fn an_oscillator_permalink_shows_the_apis_time_and_switches_with_no_console_erro
         .await;
         assert_eq!(
             switch,
-            json!(["harmonic oscillator", ["/", "/?model=jerk", "/?model=crane"]])
+            json!([
+                "harmonic oscillator",
+                ["/", "/?model=jerk", "/?model=crane"]
+            ])
         );
         let log = page.browser_log().await;
         assert_eq!(severe(&log), Vec::<Value>::new(), "console errors");
@@ -225,7 +228,7 @@ fn the_apis_refusal_of_an_oscillator_start_is_shown_beside_its_field() {
 
 #[test]
 fn the_oscillator_page_has_no_serious_axe_findings_and_is_photographed_at_desktop_and_phone_width()
- {
+{
     let axe = crate::axe::axe_source();
     with_page(|page| async move {
         let mut all = Vec::new();
