@@ -501,12 +501,20 @@ async fn open_model(page: &Page, model: &str, path: &str) {
     .await;
 }
 
+/// A model, its sliders, the addresses to open (after `?model=…`) and its main pictures.
+type ModelCase = (
+    &'static str,
+    &'static [&'static str],
+    &'static [&'static str],
+    &'static [&'static str],
+);
+
 /// The oscillator and the crane on a laptop: each slider and its box, the time, and the main
 /// picture (and for the oscillator its two time charts) in view together, with no sideways
 /// scroll on a phone.
 #[test]
 fn the_oscillator_and_the_crane_open_on_their_sliders_their_time_and_their_main_picture() {
-    let cases: [(&str, &[&str], &[&str], &[&str]); 2] = [
+    let cases: [ModelCase; 2] = [
         (
             "oscillator",
             &["x0", "v0", "omega", "u_max"],
