@@ -186,13 +186,14 @@ fn the_apis_refusal_of_an_oscillator_start_is_shown_beside_its_field() {
         let refused = "/oscillator/solve?x0=100000&v0=0&omega=5&u_max=0.1";
         let problem = page.api_json(refused).await;
         assert_eq!(problem["parameter"], json!("x0"), "{problem}");
-        let field = page
-            .client
-            .find(fantoccini::Locator::Css("input.number[name=\"x0\"]"))
-            .await
-            .expect("the x0 box");
-        field.clear().await.expect("clear");
-        field.send_keys("100000").await.expect("type");
+        // Pasted at once, so that no shorter start on the way is answered first.
+        execute(
+            &page,
+            "const box = document.querySelector('input.number[name=\"x0\"]'); box.value = '100000'; \
+             box.dispatchEvent(new Event('input', { bubbles: true }));",
+            vec![],
+        )
+        .await;
         wait_for(
             &page,
             "the API's message beside x0",
