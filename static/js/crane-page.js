@@ -14,7 +14,7 @@ import { arcFrom, bangBangArcs, endOf, overTime, stateAt, swayAmplitude } from "
 import { fixed3, quantity } from "./format.js";
 import { spanOf, stepSegments } from "./jerk-arcs.js";
 import { ModelForm, fieldsHtml } from "./page/model-form.js";
-import { pointLinks, replaceSimulator, writeSwitch } from "./page/models.js";
+import { pointLinks, replaceSimulator, writeHowTo, writeSwitch } from "./page/models.js";
 import { Player } from "./player.js";
 import { OPERATIONS } from "/js/spec.js";
 
@@ -202,4 +202,11 @@ export function mount(root) {
   root.title = "The swing-free crane: three switches, no sway · bangbang";
   const section = replaceSimulator(root, "crane", SECTION_HTML);
   new CranePage(section, window.matchMedia("(prefers-reduced-motion: reduce)"));
+  writeHowTo(root, HOW_TO_HTML);
 }
+
+const HOW_TO_HTML = `
+  <li><strong>Set the move.</strong> Drag or type the distance <var>x</var><sub>target</sub> (m), the trolley's acceleration bound <var>a</var><sub>max</sub> (m/s²) and the rope length <var>L</var> (m).</li>
+  <li><strong>Watch it.</strong> The drawing plays the swing-free move: the trolley on its rail, the load on its rope, to scale. Play/Pause runs it again (with reduced motion it waits for Play).</li>
+  <li><strong>Compare.</strong> Tick <em>Play the plain bang-bang move instead</em>: faster, but the load swings on after the trolley stops, by the sway shown in the results. The ZV-shaped move is the input-shaping answer, slower still.</li>
+  <li><strong>Share or bookmark it.</strong> The address bar holds the case and the move shown, for example <a href="/?model=crane&amp;x_target=10&amp;a_max=1&amp;length=5&amp;move=bang_bang"><code>/?model=crane&amp;x_target=10&amp;a_max=1&amp;length=5&amp;move=bang_bang</code></a>.</li>`;

@@ -12,7 +12,7 @@ import { quantity } from "./format.js";
 import { spanOf, stepSegments } from "./jerk-arcs.js";
 import { boxOf, circleOf, overTime } from "./oscillator-arcs.js";
 import { ModelForm, fieldsHtml } from "./page/model-form.js";
-import { pointLinks, replaceSimulator, writeSwitch } from "./page/models.js";
+import { pointLinks, replaceSimulator, writeHowTo, writeSwitch } from "./page/models.js";
 import { OPERATIONS } from "/js/spec.js";
 
 const SPEC = OPERATIONS["oscillator/solve"];
@@ -121,4 +121,12 @@ export function mount(root) {
   root.title = "The harmonic oscillator: many switches · bangbang";
   const section = replaceSimulator(root, "oscillator", SECTION_HTML);
   new OscillatorPage(section);
+  writeHowTo(root, HOW_TO_HTML);
 }
+
+const HOW_TO_HTML = `
+  <li><strong>Set the start.</strong> Drag or type <var>x</var><sub>0</sub> (m) and <var>v</var><sub>0</sub> (m/s): the mass on its spring, to be brought to rest at <var>x</var> = 0.</li>
+  <li><strong>Set the system.</strong> <var>ω</var> (rad/s) is the spring's natural frequency, <var>u</var><sub>max</sub> (m/s²) the strongest push either way.</li>
+  <li><strong>Read the plane.</strong> In (<var>x</var>, <var>v</var>/<var>ω</var>) each push is a circle arc about (±<var>u</var><sub>max</sub>/<var>ω</var>², 0); the dashed semicircles are the switching curve, and the diamonds the switches, π/<var>ω</var> apart.</li>
+  <li><strong>Read the answer.</strong> The least time to rest and the number of switches; below, why this second-order system switches more than once.</li>
+  <li><strong>Share or bookmark it.</strong> The address bar holds the case, for example <a href="/?model=oscillator&amp;x0=20&amp;v0=0&amp;omega=1&amp;u_max=1"><code>/?model=oscillator&amp;x0=20&amp;v0=0&amp;omega=1&amp;u_max=1</code></a>.</li>`;

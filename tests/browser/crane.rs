@@ -92,6 +92,18 @@ fn a_crane_permalink_shows_the_apis_times_and_the_plain_moves_sway_with_no_conso
             let ink = ink_fraction(&page, chart).await;
             assert!(ink > 0.005, "{chart}: {ink}");
         }
+        // "How to use this page" is this model's, not the double integrator's sliders.
+        let how_to = execute(
+            &page,
+            "return document.querySelector('#how-to .steps').textContent;",
+            vec![],
+        )
+        .await;
+        let how_to = how_to.as_str().unwrap_or_default();
+        assert!(
+            how_to.contains("plain bang-bang move instead") && !how_to.contains("Drag x0"),
+            "{how_to}"
+        );
         let log = page.browser_log().await;
         let errors: Vec<&Value> = log
             .iter()

@@ -96,6 +96,18 @@ fn an_oscillator_permalink_shows_the_apis_time_and_switches_with_no_console_erro
                 ["/", "/?model=jerk", "/?model=crane"]
             ])
         );
+        // "How to use this page" is this model's, not the double integrator's sliders.
+        let how_to = execute(
+            &page,
+            "return document.querySelector('#how-to .steps').textContent;",
+            vec![],
+        )
+        .await;
+        let how_to = how_to.as_str().unwrap_or_default();
+        assert!(
+            how_to.contains("switching curve") && !how_to.contains("Drag x0"),
+            "{how_to}"
+        );
         let log = page.browser_log().await;
         assert_eq!(severe(&log), Vec::<Value>::new(), "console errors");
         let origins = execute(

@@ -35,6 +35,12 @@ export function pointLinks(root, id, name) {
   if (skip) Object.assign(skip, { href: `#${id}`, textContent: `Skip to the ${name}` });
 }
 
+/** The steps of "How to use this page" (index.html's are the double integrator's) for a model. */
+export function writeHowTo(root, stepsHtml) {
+  const steps = root.querySelector("#how-to .steps");
+  if (steps) steps.innerHTML = stepsHtml;
+}
+
 /** Puts a model's section in the simulator's place (the double integrator's), and returns it. */
 export function replaceSimulator(root, id, html) {
   const section = document.createElement("section");
