@@ -316,3 +316,44 @@ fn the_crane_page_has_no_serious_axe_findings_and_is_photographed_at_desktop_and
         assert_eq!(all, Vec::<Value>::new(), "{all:#?}");
     });
 }
+
+#[test]
+fn with_reduced_motion_the_crane_waits_for_play() {
+    with_page(|page| async move {
+        page.cdp(
+            "Emulation.setEmulatedMedia",
+            json!({ "features": [{ "name": "prefers-reduced-motion", "value": "reduce" }] }),
+        )
+        .await;
+        open_crane(&page, "/?model=crane").await;
+        tokio::time::sleep(std::time::Duration::from_millis(600)).await;
+        let still = execute(
+            &page,
+            "return [document.querySelector('#crane-play').getAttribute('aria-pressed'), \
+                     document.querySelector('#crane-clock').textContent];",
+            vec![],
+        )
+        .await;
+        assert_eq!(still[0], json!("false"), "{still}");
+        assert!(
+            still[1]
+                .as_str()
+                .unwrap_or_default()
+                .starts_with("t = 0.000 s"),
+            "{still}"
+        );
+        execute(
+            &page,
+            "document.querySelector('#crane-play').click();",
+            vec![],
+        )
+        .await;
+        wait_for(
+            &page,
+            "the move to play",
+            "document.querySelector('#crane-play').getAttribute('aria-pressed') === 'true' \
+             && !document.querySelector('#crane-clock').textContent.startsWith('t = 0.000 s')",
+        )
+        .await;
+    });
+}
