@@ -132,7 +132,7 @@ export class Compare {
     if (!solution || !this.#params) return;
     const unsupported = unsupportedBy(this.#params);
     if (unsupported) {
-      this.#unavailable(`The other criteria are compared for an arrival at rest with no speed limit; this case has ${unsupported}. Take it out under Options to compare the three.`);
+      this.#unavailable(`The other criteria are compared for an arrival at rest with no speed limit; this case has ${unsupported}. Take it out under Options to compare the four.`);
       return;
     }
     this.#blocked = false;

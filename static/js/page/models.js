@@ -1,12 +1,17 @@
 // page/models.js — the page's models, stated once: the address's ?model= value, the name in the
-// model switch, and the module that composes its section (none for the double integrator, which
-// is app.js itself). boot.js, app.js and each model's page read it; adding a model is a line here.
+// model switch, the page's headline, and the module that composes its section (none for the double
+// integrator, which is app.js itself). boot.js, app.js and each model's page read it; adding a
+// model is a line here.
 
 export const MODELS = [
-  { key: "", name: "double integrator", hint: "one switch", module: null },
-  { key: "jerk", name: "jerk-limited (S-curve)", hint: "the triple integrator, with two switches", module: "/js/jerk-page.js" },
-  { key: "oscillator", name: "harmonic oscillator", hint: "many switches", module: "/js/oscillator-page.js" },
-  { key: "crane", name: "swing-free crane", hint: "a trolley and its swinging load", module: "/js/crane-page.js" },
+  { key: "", name: "double integrator", hint: "one switch", module: null,
+    headline: "Reach the origin in the least possible time" },
+  { key: "jerk", name: "jerk-limited (S-curve)", hint: "the triple integrator, with two switches", module: "/js/jerk-page.js",
+    headline: "Reach the target at rest in the least time" },
+  { key: "oscillator", name: "harmonic oscillator", hint: "many switches", module: "/js/oscillator-page.js",
+    headline: "Stop the oscillator in the least time" },
+  { key: "crane", name: "swing-free crane", hint: "a trolley and its swinging load", module: "/js/crane-page.js",
+    headline: "Move the load in least time, no sway left" },
 ];
 
 /** The model the address asks for (the double integrator's for none or an unknown one). */
@@ -16,8 +21,11 @@ export function modelOf(search = window.location.search) {
 }
 
 /** The model switch (#model-switch, in index.html) for the model on screen: its name, and a
- *  link to each other one. */
+ *  link to each other one; and the page's headline for that model. */
 export function writeSwitch(root, current) {
+  const title = root.querySelector("#page-title");
+  const model = MODELS.find((entry) => entry.key === current);
+  if (title && model && title.textContent !== model.headline) title.textContent = model.headline;
   const nav = root.querySelector("#model-switch");
   if (!nav) return;
   const parts = MODELS.map((model) => {
