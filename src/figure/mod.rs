@@ -20,6 +20,7 @@ pub mod jerk;
 pub mod palette;
 mod parts;
 pub mod png;
+pub mod pool;
 mod svg;
 mod ticks;
 

@@ -70,10 +70,10 @@ pub fn render(svg: &str) -> Result<Vec<u8>, RenderError> {
     encode(&pixmap).map_err(|why| RenderError::Encode(why.to_string()))
 }
 
-/// The pixmap as an 8-bit RGBA PNG, with the `png` crate's fast DEFLATE (fdeflate).
-/// tiny-skia's own `encode_png` uses the crate's default, `Balanced`, which took most of
-/// a 1200×630 figure's time (bench/README.md); on these flat-coloured charts `Fast`
-/// gives files of about the same size. The pixels are the same either way.
+/// The pixmap as an 8-bit RGBA PNG, with the `png` crate's fastest settings: fdeflate's
+/// ultra-fast mode and the Up filter on every row. tiny-skia's own `encode_png` uses the
+/// crate's default (`Balanced`: zlib level 6 and a filter chosen row by row), which took
+/// half of a 1200×630 figure's time (bench/README.md). The pixels are the same either way.
 fn encode(pixmap: &tiny_skia::Pixmap) -> Result<Vec<u8>, png::EncodingError> {
     // tiny-skia keeps premultiplied alpha; PNG wants it straight.
     let mut straight = Vec::with_capacity(pixmap.data().len());
@@ -85,7 +85,7 @@ fn encode(pixmap: &tiny_skia::Pixmap) -> Result<Vec<u8>, png::EncodingError> {
     let mut encoder = png::Encoder::new(&mut out, pixmap.width(), pixmap.height());
     encoder.set_color(png::ColorType::Rgba);
     encoder.set_depth(png::BitDepth::Eight);
-    encoder.set_compression(png::Compression::Fast);
+    encoder.set_compression(png::Compression::Fastest);
     let mut writer = encoder.write_header()?;
     writer.write_image_data(&straight)?;
     writer.finish()?;

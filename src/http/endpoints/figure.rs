@@ -5,15 +5,16 @@
 //! The parameters are those of the model's `/solve` with `width`, `height` and `theme`;
 //! bad input gets the same problem+json as `/solve`, never an image of an error.
 //!
-//! A PNG is rasterized on the blocking pool, at most [`crate::http::Config::png_renderers`]
-//! at once (by default one fewer than the cores), so that rendering cannot take every
-//! core from the solver; a PNG asked for while every renderer is busy is refused at once
+//! A PNG is rasterized on the render pool ([`crate::figure::pool`]: threads of its own at
+//! a lower priority), at most [`crate::http::Config::png_renderers`] at once (by default
+//! one fewer than the cores), so that rendering cannot take every core from the solver; a PNG asked for while every renderer is busy is refused at once
 //! with 503 and `Retry-After` rather than queued.
 
 use crate::control::double::Problem;
 use crate::control::jerk;
 use crate::figure::double::DoubleChart;
 use crate::figure::jerk::JerkChart;
+use crate::figure::pool::Refused;
 use crate::figure::{Chart, Frame, Theme, png};
 use crate::http::contract::error::{self, ApiError, ProblemBody, ProblemKind};
 use crate::http::contract::params::{FromParams, FromQuery, Params};
@@ -26,8 +27,6 @@ use axum::extract::Path;
 use axum::http::{HeaderValue, header};
 use axum::response::{IntoResponse, Response};
 use std::borrow::Cow;
-use std::sync::Arc;
-use tokio::sync::Semaphore;
 use utoipa::openapi::RefOr;
 use utoipa::openapi::schema::{ObjectBuilder, Schema, SchemaType, Type};
 use utoipa::{PartialSchema, ToSchema};
@@ -206,16 +205,7 @@ impl ToSchema for JerkFigureFile {
     }
 }
 
-/// The PNG renderers of one application: permits for rasterizing, one a PNG in progress.
-#[derive(Debug, Clone)]
-pub struct RenderPool(Arc<Semaphore>);
-
-impl RenderPool {
-    /// A pool of `renderers` permits (at least one).
-    pub fn new(renderers: usize) -> RenderPool {
-        RenderPool(Arc::new(Semaphore::new(renderers.max(1))))
-    }
-}
+pub use crate::figure::pool::RenderPool;
 
 /// One fewer renderer than the cores, at least one, so a core is left for the solver.
 pub fn default_renderers() -> usize {
@@ -240,9 +230,9 @@ fn image_response(format: Format, file: &str, body: Vec<u8>) -> Response {
 }
 
 /// The chart in the asked format: the SVG at once, the PNG on the render pool. A PNG asks
-/// the pool first and lays out and writes its chart on the blocking thread, so a refused PNG (503) costs
-/// the async workers next to nothing: under a flood of PNG requests they stay free for
-/// `/solve` (bench/figures_load.sh).
+/// the pool first and lays out and writes its chart on a renderer thread, so a refused
+/// PNG (503) costs the async workers next to nothing: under a flood of PNG requests they
+/// stay free for `/solve` (bench/figures_load.sh).
 async fn answer(
     chart: impl FnOnce() -> Chart + Send + 'static,
     format: Format,
@@ -253,25 +243,20 @@ async fn answer(
     if format == Format::Svg {
         return image_response(format, file, chart().svg(frame).into_bytes());
     }
-    let Ok(permit) = pool.0.clone().try_acquire_owned() else {
-        return error::retry_later(
+    match pool.run(move || png::render(&chart().svg(frame))).await {
+        Ok(Ok(bytes)) => image_response(format, file, bytes),
+        Ok(Err(err)) => ApiError::new(ProblemKind::Internal, err.to_string()).into_response(),
+        Err(Refused::Busy) => error::retry_later(
             &ApiError::new(
                 ProblemKind::Unavailable,
                 "every PNG renderer is busy; retry after the time in the Retry-After header, \
                  or ask for the SVG",
             ),
             RETRY_AFTER_SECONDS,
-        );
-    };
-    let rendered = tokio::task::spawn_blocking(move || {
-        let _permit = permit;
-        png::render(&chart().svg(frame))
-    })
-    .await;
-    match rendered {
-        Ok(Ok(bytes)) => image_response(format, file, bytes),
-        Ok(Err(err)) => ApiError::new(ProblemKind::Internal, err.to_string()).into_response(),
-        Err(err) => ApiError::new(ProblemKind::Internal, err.to_string()).into_response(),
+        ),
+        Err(Refused::Failed) => {
+            ApiError::new(ProblemKind::Internal, "the PNG renderer failed").into_response()
+        }
     }
 }
 
