@@ -351,23 +351,15 @@ pub fn solve(problem: &Problem) -> Result<Solution, SolveError> {
     let t_final = time_of(chosen.tau1, chosen.n - 1.0, omega) + chosen.delta / omega;
     let mut arcs = Vec::with_capacity(n + 1);
     // Arc j (0 … N) runs under σ·(−1)^j from switch point j (the start for j = 0) to
-    // switch point j + 1 (the origin for j = N).
+    // switch point j + 1 (the origin for j = N). Each arc starts where the one before
+    // ended, so every switch's time and point is computed once.
+    let (mut t_start, (mut x_start, mut v_start)) = (0.0, (problem.x0(), problem.v0()));
     for j in 0..=n {
         let u = if j.is_multiple_of(2) { sigma } else { -sigma } * u_max;
-        let (x_start, v_start) = if j == 0 {
-            (problem.x0(), problem.v0())
-        } else {
-            switch_point(j)
-        };
         let (x_end, v_end) = if j == n {
             (0.0, 0.0)
         } else {
             switch_point(j + 1)
-        };
-        let t_start = if j == 0 {
-            0.0
-        } else {
-            time_of(chosen.tau1, (j - 1) as f64, omega)
         };
         let t_end = if j == n {
             t_final
@@ -383,6 +375,7 @@ pub fn solve(problem: &Problem) -> Result<Solution, SolveError> {
             x_end,
             v_end,
         });
+        (t_start, x_start, v_start) = (t_end, x_end, v_end);
     }
     if !first && arcs.len() > 1 {
         let dropped = arcs.remove(0);
