@@ -7,7 +7,7 @@
 //! here, `/` and `/embed` in their own files.
 
 use crate::harness::{Page, with_page};
-use crate::page::{execute, execute_async, save_screenshot, wait_for};
+use crate::page::{execute, execute_async, save_region, save_screenshot, wait_for};
 use serde_json::{Value, json};
 use std::path::PathBuf;
 
@@ -74,6 +74,57 @@ pub async fn axe_findings(page: &Page, axe: &str, url: &str, ready: &str) -> Vec
         .unwrap_or_else(|error| panic!("cannot load {url}: {error}"));
     wait_for(page, &format!("{url} to be ready"), ready).await;
     axe_findings_here(page, axe).await
+}
+
+/// A model's page in light and dark, at desktop and phone width: no sideways scroll, no
+/// serious axe finding (when axe-core is there), and a screenshot of the header down to
+/// `section`, named `{stem}-{device}-{scheme}.png`. `open` loads `path` and waits for it.
+pub async fn audit_model_page(
+    page: &Page,
+    open: impl AsyncFn(&Page, &str),
+    path: &str,
+    section: &str,
+    stem: &str,
+) {
+    let axe = axe_source();
+    let mut all = Vec::new();
+    for scheme in ["light", "dark"] {
+        page.cdp(
+            "Emulation.setEmulatedMedia",
+            json!({ "features": [{ "name": "prefers-color-scheme", "value": scheme }] }),
+        )
+        .await;
+        for (device, width, height, mobile) in VIEWPORTS {
+            set_viewport(page, width, height, mobile).await;
+            open(page, path).await;
+            let overflow = execute(
+                page,
+                "return document.documentElement.scrollWidth - window.innerWidth;",
+                vec![],
+            )
+            .await;
+            assert!(
+                overflow.as_f64() <= Some(0.0),
+                "{device}: sideways scroll {overflow}"
+            );
+            if let Some(axe) = &axe {
+                let findings = axe_findings_here(page, axe).await;
+                all.extend(
+                    findings
+                        .into_iter()
+                        .map(|f| json!({ "device": device, "scheme": scheme, "finding": f })),
+                );
+            }
+            save_region(
+                page,
+                ".site-header",
+                section,
+                &format!("{stem}-{device}-{scheme}.png"),
+            )
+            .await;
+        }
+    }
+    assert_eq!(all, Vec::<Value>::new(), "{all:#?}");
 }
 
 #[test]

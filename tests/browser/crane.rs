@@ -4,7 +4,7 @@
 //! refusal shown beside its field, no console errors, no request off the origin, and screenshots.
 
 use crate::harness::{Page, with_page};
-use crate::page::{execute, fixed3, ink_fraction, save_region, wait_for};
+use crate::page::{execute, fixed3, ink_fraction, wait_for};
 use serde_json::{Value, json};
 
 /// Loads `path` and waits for the crane's first answer on screen.
@@ -274,46 +274,15 @@ fn the_apis_refusal_of_a_crane_move_is_shown_beside_its_field() {
 
 #[test]
 fn the_crane_page_has_no_serious_axe_findings_and_is_photographed_at_desktop_and_phone_width() {
-    let axe = crate::axe::axe_source();
     with_page(|page| async move {
-        let mut all = Vec::new();
-        for scheme in ["light", "dark"] {
-            page.cdp(
-                "Emulation.setEmulatedMedia",
-                json!({ "features": [{ "name": "prefers-color-scheme", "value": scheme }] }),
-            )
-            .await;
-            for (device, width, height, mobile) in crate::axe::VIEWPORTS {
-                crate::axe::set_viewport(&page, width, height, mobile).await;
-                open_crane(&page, "/?model=crane&move=bang_bang").await;
-                let overflow = execute(
-                    &page,
-                    "return document.documentElement.scrollWidth - window.innerWidth;",
-                    vec![],
-                )
-                .await;
-                assert!(
-                    overflow.as_f64() <= Some(0.0),
-                    "{device}: sideways scroll {overflow}"
-                );
-                if let Some(axe) = &axe {
-                    let findings = crate::axe::axe_findings_here(&page, axe).await;
-                    all.extend(
-                        findings
-                            .into_iter()
-                            .map(|f| json!({ "device": device, "scheme": scheme, "finding": f })),
-                    );
-                }
-                save_region(
-                    &page,
-                    ".site-header",
-                    "#crane",
-                    &format!("crane-{device}-{scheme}.png"),
-                )
-                .await;
-            }
-        }
-        assert_eq!(all, Vec::<Value>::new(), "{all:#?}");
+        crate::axe::audit_model_page(
+            &page,
+            open_crane,
+            "/?model=crane&move=bang_bang",
+            "#crane",
+            "crane",
+        )
+        .await;
     });
 }
 
