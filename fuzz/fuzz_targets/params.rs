@@ -7,8 +7,8 @@ use axum::http::{HeaderMap, HeaderValue, header};
 use bangbang::control::solve;
 use bangbang::http::contract::error::ApiError;
 use bangbang::http::contract::params::{FromParams, Params};
-use bangbang::http::endpoints::solve::TrajectoryRequest;
 use bangbang::http::contract::spec;
+use bangbang::http::endpoints::solve::TrajectoryRequest;
 use libfuzzer_sys::fuzz_target;
 
 fn answer(params: Result<Params, ApiError>) {

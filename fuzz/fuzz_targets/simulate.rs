@@ -9,8 +9,8 @@
 use axum::http::{HeaderMap, HeaderValue, header};
 use bangbang::control::simulate::{Controller, MAX_STEPS, Param, Settings, SimConfig, simulate};
 use bangbang::http::contract::params::Params;
-use bangbang::http::endpoints::simulate::config_params;
 use bangbang::http::contract::spec;
+use bangbang::http::endpoints::simulate::config_params;
 use libfuzzer_sys::fuzz_target;
 
 const STEP_BUDGET: u64 = 20_000;
