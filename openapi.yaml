@@ -249,6 +249,170 @@ paths:
             application/problem+json:
               schema:
                 $ref: '#/components/schemas/Problem'
+  /crane/figure/{file}:
+    get:
+      tags:
+      - figures
+      summary: A chart of the swing-free crane's move, as SVG or PNG.
+      description: |-
+        `position` (the trolley's p(t): a parabola is one SVG `Q`), `sway` (the load's
+        q(t), beside the plain bang-bang move's, which leaves it swinging) or `control`
+        (the trolley's acceleration u(t)), each run on for a sway period and a half after
+        the move. The parameters are `/crane/solve`'s, with the image's `width`, `height`
+        and `theme`.
+      operationId: crane_figure
+      parameters:
+      - name: file
+        in: path
+        description: 'The chart and the format: position, sway or control, .svg or .png'
+        required: true
+        schema:
+          type: string
+          description: The chart and the image format
+          enum:
+          - position.svg
+          - position.png
+          - sway.svg
+          - sway.png
+          - control.svg
+          - control.png
+      - name: x_target
+        in: query
+        description: 'The distance to move the trolley (m), not 0: from rest at 0 to rest at x_target, with no sway left.'
+        required: true
+        schema:
+          type: number
+          format: double
+          maximum: 1000000000000
+          minimum: -1000000000000
+        example: 10.0
+      - name: a_max
+        in: query
+        description: The trolley's acceleration bound a_max (m/s²), > 0.
+        required: true
+        schema:
+          type: number
+          format: double
+          maximum: 1000000000000
+          minimum: 1.0e-12
+        example: 1.0
+      - name: length
+        in: query
+        description: 'The rope length L (m), > 0: the pendulum''s frequency is ω = √(g/L), g = 9.80665 m/s². Give length or omega, not both. With length the trajectory adds theta = q/L. Absent: omega is given instead; exactly one of length and omega is required.'
+        required: false
+        schema:
+          type: number
+          format: double
+          maximum: 1000000000000
+          minimum: 1.0e-12
+        example: 5.0
+      - name: omega
+        in: query
+        description: 'The pendulum''s frequency ω (rad/s), > 0. Give length or omega, not both. Absent: length is given instead; exactly one of length and omega is required.'
+        required: false
+        schema:
+          type: number
+          format: double
+          maximum: 1000000000000
+          minimum: 1.0e-12
+      - name: width
+        in: query
+        description: Width of the image in px, 16 … 4096.
+        required: false
+        schema:
+          type: integer
+          default: 800
+          maximum: 4096
+          minimum: 16
+      - name: height
+        in: query
+        description: Height of the image in px, 16 … 4096.
+        required: false
+        schema:
+          type: integer
+          default: 500
+          maximum: 4096
+          minimum: 16
+      - name: theme
+        in: query
+        description: 'light or dark: the page''s palette in either colour scheme.'
+        required: false
+        schema:
+          type: string
+          default: light
+          enum:
+          - light
+          - dark
+      responses:
+        '200':
+          description: The figure
+          headers:
+            Cache-Control:
+              schema:
+                type: string
+              description: '`public, max-age=N`, N the server''s `--cache-max-age` (a day unless configured), or `no-cache` when that is 0'
+            ETag:
+              schema:
+                type: string
+              description: 'A strong tag of this answer: the XXH3-128 hash of its uncompressed body, in hex, quoted; with `-br` or `-gzip` inside the quotes when the body is so encoded. Send it back in `If-None-Match` to be answered 304 while the answer is unchanged.'
+          content:
+            image/svg+xml:
+              schema:
+                type: string
+            image/png:
+              schema:
+                type: array
+                items:
+                  type: integer
+                  format: int32
+                  minimum: 0
+        '304':
+          description: 'Not Modified: `If-None-Match` lists this answer''s current ETag; no body'
+          headers:
+            Cache-Control:
+              schema:
+                type: string
+              description: '`public, max-age=N`, N the server''s `--cache-max-age` (a day unless configured), or `no-cache` when that is 0'
+            ETag:
+              schema:
+                type: string
+              description: 'A strong tag of this answer: the XXH3-128 hash of its uncompressed body, in hex, quoted; with `-br` or `-gzip` inside the quotes when the body is so encoded. Send it back in `If-None-Match` to be answered 304 while the answer is unchanged.'
+        '400':
+          description: Malformed query, duplicate or unknown parameter
+          content:
+            application/problem+json:
+              schema:
+                $ref: '#/components/schemas/Problem'
+        '404':
+          description: No figure of that name
+          content:
+            application/problem+json:
+              schema:
+                $ref: '#/components/schemas/Problem'
+        '422':
+          description: Missing, mistyped or out-of-range parameter, or an answer too large to represent or to draw
+          content:
+            application/problem+json:
+              schema:
+                $ref: '#/components/schemas/Problem'
+        '429':
+          description: Too many requests from this client address; only when the server runs with --rate-limit
+          headers:
+            Retry-After:
+              schema:
+                type: integer
+                minimum: 1
+              description: Seconds to wait before retrying
+          content:
+            application/problem+json:
+              schema:
+                $ref: '#/components/schemas/Problem'
+        '503':
+          description: Every PNG renderer is busy (Retry-After)
+          content:
+            application/problem+json:
+              schema:
+                $ref: '#/components/schemas/Problem'
   /crane/solve:
     get:
       tags:
@@ -954,9 +1118,9 @@ paths:
       summary: A chart of the double integrator's solution, as SVG or PNG.
       description: |-
         `phase` (the phase plane with the switching curve, the path, the start, the switch
-        and the target), `motion` (x(t) and v(t)) or `control` (u(t)), drawn exactly from the
-        solution's arcs (a parabola is one SVG `Q`), with the headline numbers in its title.
-        The parameters are `/solve`'s, with the image's `width`, `height` and `theme`.
+        and the target), `motion` (x(t) and v(t)) or `control` (u(t)), drawn exactly from
+        the solution's arcs (a parabola is one SVG `Q`), with the headline numbers in its
+        title. The parameters are `/solve`'s, with the image's `width`, `height` and `theme`.
       operationId: figure
       parameters:
       - name: file
@@ -1125,7 +1289,7 @@ paths:
               schema:
                 $ref: '#/components/schemas/Problem'
         '422':
-          description: Missing, mistyped or out-of-range parameter, or an answer too large to represent
+          description: Missing, mistyped or out-of-range parameter, or an answer too large to represent or to draw
           content:
             application/problem+json:
               schema:
@@ -1358,7 +1522,7 @@ paths:
               schema:
                 $ref: '#/components/schemas/Problem'
         '422':
-          description: Missing, mistyped or out-of-range parameter, or an answer too large to represent
+          description: Missing, mistyped or out-of-range parameter, or an answer too large to represent or to draw
           content:
             application/problem+json:
               schema:
@@ -1953,6 +2117,170 @@ paths:
                 type: integer
                 minimum: 1
               description: Seconds to wait before retrying
+          content:
+            application/problem+json:
+              schema:
+                $ref: '#/components/schemas/Problem'
+  /oscillator/figure/{file}:
+    get:
+      tags:
+      - figures
+      summary: A chart of the harmonic oscillator's solution, as SVG or PNG.
+      description: |-
+        `phase` (the (x, v/ω) plane: the switching curve's semicircles and the path's
+        circle arcs, each one SVG `A`), `motion` (x(t) and v(t)) or `control` (u(t)). The
+        parameters are `/oscillator/solve`'s, with the image's `width`, `height` and
+        `theme`; a start needing more than 1000 switches is refused (422 naming x0).
+      operationId: oscillator_figure
+      parameters:
+      - name: file
+        in: path
+        description: 'The chart and the format: phase, motion or control, .svg or .png'
+        required: true
+        schema:
+          type: string
+          description: The chart and the image format
+          enum:
+          - phase.svg
+          - phase.png
+          - motion.svg
+          - motion.png
+          - control.svg
+          - control.png
+      - name: x0
+        in: query
+        description: Initial position x0 (m). A start needing more than 100000 switches is refused (422 naming x0, with the count).
+        required: true
+        schema:
+          type: number
+          format: double
+          maximum: 1000000000000
+          minimum: -1000000000000
+        example: 5.0
+      - name: v0
+        in: query
+        description: Initial velocity v0 (m/s).
+        required: true
+        schema:
+          type: number
+          format: double
+          maximum: 1000000000000
+          minimum: -1000000000000
+        example: 0.0
+      - name: omega
+        in: query
+        description: 'Natural frequency ω (rad/s), > 0: the system is x'''' + ω²·x = u.'
+        required: true
+        schema:
+          type: number
+          format: double
+          maximum: 1000000000000
+          minimum: 1.0e-12
+        example: 1.0
+      - name: u_max
+        in: query
+        description: 'Control bound u_max (m/s²), > 0: |u| ≤ u_max.'
+        required: true
+        schema:
+          type: number
+          format: double
+          maximum: 1000000000000
+          minimum: 1.0e-12
+        example: 1.0
+      - name: width
+        in: query
+        description: Width of the image in px, 16 … 4096.
+        required: false
+        schema:
+          type: integer
+          default: 800
+          maximum: 4096
+          minimum: 16
+      - name: height
+        in: query
+        description: Height of the image in px, 16 … 4096.
+        required: false
+        schema:
+          type: integer
+          default: 500
+          maximum: 4096
+          minimum: 16
+      - name: theme
+        in: query
+        description: 'light or dark: the page''s palette in either colour scheme.'
+        required: false
+        schema:
+          type: string
+          default: light
+          enum:
+          - light
+          - dark
+      responses:
+        '200':
+          description: The figure
+          headers:
+            Cache-Control:
+              schema:
+                type: string
+              description: '`public, max-age=N`, N the server''s `--cache-max-age` (a day unless configured), or `no-cache` when that is 0'
+            ETag:
+              schema:
+                type: string
+              description: 'A strong tag of this answer: the XXH3-128 hash of its uncompressed body, in hex, quoted; with `-br` or `-gzip` inside the quotes when the body is so encoded. Send it back in `If-None-Match` to be answered 304 while the answer is unchanged.'
+          content:
+            image/svg+xml:
+              schema:
+                type: string
+            image/png:
+              schema:
+                type: array
+                items:
+                  type: integer
+                  format: int32
+                  minimum: 0
+        '304':
+          description: 'Not Modified: `If-None-Match` lists this answer''s current ETag; no body'
+          headers:
+            Cache-Control:
+              schema:
+                type: string
+              description: '`public, max-age=N`, N the server''s `--cache-max-age` (a day unless configured), or `no-cache` when that is 0'
+            ETag:
+              schema:
+                type: string
+              description: 'A strong tag of this answer: the XXH3-128 hash of its uncompressed body, in hex, quoted; with `-br` or `-gzip` inside the quotes when the body is so encoded. Send it back in `If-None-Match` to be answered 304 while the answer is unchanged.'
+        '400':
+          description: Malformed query, duplicate or unknown parameter
+          content:
+            application/problem+json:
+              schema:
+                $ref: '#/components/schemas/Problem'
+        '404':
+          description: No figure of that name
+          content:
+            application/problem+json:
+              schema:
+                $ref: '#/components/schemas/Problem'
+        '422':
+          description: Missing, mistyped or out-of-range parameter, or an answer too large to represent or to draw
+          content:
+            application/problem+json:
+              schema:
+                $ref: '#/components/schemas/Problem'
+        '429':
+          description: Too many requests from this client address; only when the server runs with --rate-limit
+          headers:
+            Retry-After:
+              schema:
+                type: integer
+                minimum: 1
+              description: Seconds to wait before retrying
+          content:
+            application/problem+json:
+              schema:
+                $ref: '#/components/schemas/Problem'
+        '503':
+          description: Every PNG renderer is busy (Retry-After)
           content:
             application/problem+json:
               schema:

@@ -36,7 +36,7 @@ fn requests(c: &mut Criterion) {
             "/solve?x0=8&v0=2&u_max=3",
             "identity",
         ),
-        // What every browser sends: issue 12 asks for at least 0.9x the above.
+        // What every browser sends: at least 0.9x the above is asked.
         (
             "GET /solve, br (in process)",
             "/solve?x0=8&v0=2&u_max=3",
@@ -82,8 +82,8 @@ fn requests(c: &mut Criterion) {
 }
 
 /// `/solve` asking a new question every time, so the answer cache never holds it: the
-/// parse, the solve, the serialization, the tag and the cache's bookkeeping (issue 12's
-/// goal 4, against `GET /healthz (in process)` above).
+/// parse, the solve, the serialization, the tag and the cache's bookkeeping
+/// (to compare with `GET /healthz (in process)` above).
 fn new_questions(c: &mut Criterion) {
     let runtime = tokio::runtime::Builder::new_current_thread()
         .enable_all()
@@ -180,7 +180,7 @@ fn batch(c: &mut Criterion) {
     group.finish();
 }
 
-/// `/field` (issue 9): the page's default grid (101 x 101) and levels with a start,
+/// `/field`: the page's default grid (101 x 101) and levels with a start,
 /// computed every time (the answer cache off: a repeated question would be a hit).
 fn field(c: &mut Criterion) {
     let runtime = tokio::runtime::Builder::new_current_thread()

@@ -2,7 +2,7 @@
 //! switching curve sent with it, a default closed-loop simulation, and the jerk-limited
 //! solver (jerk only from a moving start; the S-curve with both limits; moving starts
 //! with limits, inside them and braked), the time-to-go field: 201 × 201 nodes over the
-//! page's ranges (issue 9 asks for at most 2 ms), alone and with its default isochrones,
+//! page's ranges (at most 2 ms asked), alone and with its default isochrones,
 //! and `/compare`'s three schedules at a chosen duration; the harmonic oscillator (10 and
 //! 1,000 switches) and the swing-free crane.
 //!
@@ -84,7 +84,7 @@ fn jerk(c: &mut Criterion) {
     });
 }
 
-/// `/compare`'s core: the three schedules at a chosen duration (issue 9), for the
+/// `/compare`'s core: the three schedules at a chosen duration, for the
 /// patterns of minimum energy (saturated, unsaturated) and a start on the
 /// curve, against one solve of the same problem; and sampling all three as `/compare`
 /// does by default.

@@ -2,8 +2,9 @@
 //!
 //! `cargo bench --bench figure`; the figures go to bench/README.md.
 
-use bangbang::control::{Problem, solve};
+use bangbang::control::{Problem, oscillator, solve};
 use bangbang::figure::double::DoubleChart;
+use bangbang::figure::oscillator::OscillatorChart;
 use bangbang::figure::{Frame, Theme, png};
 use criterion::{Criterion, criterion_group, criterion_main};
 use std::hint::black_box;
@@ -33,6 +34,33 @@ fn figures(c: &mut Criterion) {
     c.bench_function("png phase 1200x630", |b| {
         b.iter(|| png::render(black_box(&svg)))
     });
+    // Where a PNG's time goes: reading the SVG (text shaped into outlines), drawing the
+    // pixels, and encoding them.
+    c.bench_function("png phase 1200x630: parse", |b| {
+        b.iter(|| png::parse(black_box(&svg)))
+    });
+    if let Ok(tree) = png::parse(&svg) {
+        c.bench_function("png phase 1200x630: rasterize", |b| {
+            b.iter(|| png::rasterize(black_box(&tree)))
+        });
+        if let Ok(pixmap) = png::rasterize(&tree) {
+            c.bench_function("png phase 1200x630: encode", |b| {
+                b.iter(|| png::encode(black_box(&pixmap)))
+            });
+        }
+    }
+    // The oscillator's phase plane: circle arcs (SVG `A`), ten switches.
+    if let Ok(Ok(oscillator)) =
+        oscillator::Problem::new(20.0, 3.0, 1.0, 1.0).map(|p| oscillator::solve(&p))
+    {
+        c.bench_function("svg oscillator phase 800x500", |b| {
+            b.iter(|| {
+                OscillatorChart::Phase
+                    .chart(black_box(&oscillator))
+                    .svg(small)
+            })
+        });
+    }
 }
 
 criterion_group! {

@@ -1,6 +1,6 @@
 //! Figures: a chart of a solution as an SVG document, and that SVG as a PNG.
 //!
-//! Nothing here knows about HTTP. A model's module ([`double`], [`jerk`]) turns a solution
+//! Nothing here knows about HTTP. A model's module ([`double`], [`jerk`], [`oscillator`], [`crane`]) turns a solution
 //! into a [`Chart`]: paths in the chart's own coordinates, markers, a legend, a title that
 //! carries the headline numbers. [`Chart::svg`] lays it out and writes it; [`png::render`]
 //! rasterizes that same SVG with a font bundled into the binary.
@@ -15,8 +15,10 @@
 //! The colours are the page's ([`palette`], read from `static/styles.css`), so a figure
 //! looks like the chart it stands for.
 
+pub mod crane;
 pub mod double;
 pub mod jerk;
+pub mod oscillator;
 pub mod palette;
 mod parts;
 pub mod png;

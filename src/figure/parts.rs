@@ -3,7 +3,7 @@
 //! controls used, and the position-and-velocity pair of series.
 
 use super::ticks::fixed3;
-use super::{Dash, LegendEntry, Path, Point, Stroke};
+use super::{Dash, LegendEntry, Path, Point, Segment, Stroke};
 
 /// The palette's colour for a control: pushing, braking, or at rest on a limit.
 pub fn control_colour(value: f64) -> &'static str {
@@ -126,4 +126,97 @@ pub fn motion_series(position: Path, velocity: Path) -> (Vec<Stroke>, Vec<Legend
         })
         .collect();
     (strokes, legend)
+}
+
+/// The most pieces one arc of a sinusoid is cut into.
+const MAX_PIECES: usize = 4096;
+
+/// The pieces a sinusoid of angular frequency `omega` needs over `duration`: at most π/8
+/// of its phase each, so the Hermite cubics of [`hermite`] stay within 6.2·10⁻⁵ of its
+/// amplitude (h⁴/384 for a piece of phase h), under a pixel at any size a figure may have.
+pub fn sinusoid_pieces(omega: f64, duration: f64) -> usize {
+    let pieces = (omega * duration / (std::f64::consts::PI / 8.0)).ceil();
+    if pieces.is_finite() && pieces >= 1.0 {
+        (pieces as usize).min(MAX_PIECES)
+    } else {
+        1
+    }
+}
+
+/// Appends to `path` the smooth quantity `at(t) = (value, slope)` over [t0, t1] as `pieces`
+/// cubic Béziers: on each piece the cubic Hermite curve through both ends with both
+/// slopes, whose control points are y₀ + h·y₀′/3 and y₁ − h·y₁′/3 at a third of the way
+/// in from each end. It is exact for a polynomial of degree three or less.
+pub fn hermite(path: &mut Path, t0: f64, t1: f64, pieces: usize, at: impl Fn(f64) -> (f64, f64)) {
+    let count = pieces.max(1);
+    let mut a = t0;
+    let (mut ya, mut da) = at(a);
+    for k in 1..=count {
+        let b = if k == count {
+            t1
+        } else {
+            t0 + (t1 - t0) * k as f64 / count as f64
+        };
+        let (yb, db) = at(b);
+        let third = (b - a) / 3.0;
+        path.segments.push(Segment::Cubic {
+            c1: Point::new(a + third, ya + third * da),
+            c2: Point::new(b - third, yb - third * db),
+            end: Point::new(b, yb),
+        });
+        (a, ya, da) = (b, yb, db);
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    /// The point of a cubic Bézier from `p0` at the parameter `s`.
+    fn on_cubic(p0: Point, segment: &Segment, s: f64) -> Point {
+        let Segment::Cubic { c1, c2, end } = *segment else {
+            panic!("a cubic");
+        };
+        let r = 1.0 - s;
+        let mix = |a: f64, b: f64, c: f64, d: f64| {
+            r * r * r * a + 3.0 * r * r * s * b + 3.0 * r * s * s * c + s * s * s * d
+        };
+        Point::new(mix(p0.x, c1.x, c2.x, end.x), mix(p0.y, c1.y, c2.y, end.y))
+    }
+
+    #[test]
+    fn hermite_pieces_of_a_sinusoid_stay_within_its_bound_and_a_cubic_is_exact() {
+        let omega = 3.0;
+        let duration = 5.0;
+        let pieces = sinusoid_pieces(omega, duration);
+        assert_eq!(
+            pieces,
+            (omega * duration / (std::f64::consts::PI / 8.0)).ceil() as usize
+        );
+        let mut path = Path::new(Point::new(0.0, 0.0));
+        hermite(&mut path, 0.0, duration, pieces, |t| {
+            ((omega * t).sin(), omega * (omega * t).cos())
+        });
+        assert_eq!(path.segments.len(), pieces);
+        let mut from = path.start;
+        let mut worst: f64 = 0.0;
+        for segment in &path.segments {
+            for k in 1..8 {
+                let p = on_cubic(from, segment, f64::from(k) / 8.0);
+                worst = worst.max((p.y - (omega * p.x).sin()).abs());
+            }
+            from = segment.end();
+        }
+        assert!(worst < 6.3e-5, "{worst}");
+        assert!((path.end().x - duration).abs() < 1e-15);
+
+        let cubic = |t: f64| (t * t * t - 2.0 * t, 3.0 * t * t - 2.0);
+        let mut path = Path::new(Point::new(-1.0, cubic(-1.0).0));
+        hermite(&mut path, -1.0, 2.0, 1, cubic);
+        let p = on_cubic(path.start, &path.segments[0], 0.3);
+        assert!((p.y - cubic(p.x).0).abs() < 1e-12, "{p:?}");
+        assert_eq!(sinusoid_pieces(1.0, 0.0), 1);
+        assert_eq!(sinusoid_pieces(f64::INFINITY, 1.0), 1);
+        assert_eq!(sinusoid_pieces(1e9, 1e9), 4096);
+    }
 }

@@ -177,8 +177,9 @@ fn path_data(path: &Path, plot: &Plot) -> String {
                 large,
                 ..
             } => {
-                // y is flipped on the screen, so a counter-clockwise arc of the chart is
-                // drawn clockwise in SVG's coordinates: sweep-flag 1.
+                // SVG's sweep-flag 1 turns toward +y, which is down on the screen:
+                // clockwise as the reader sees it. The chart's y is up, so its
+                // counter-clockwise arc (as the reader sees it too) is sweep-flag 0.
                 let (x, y) = plot.px(end);
                 let _ = write!(
                     d,
@@ -186,7 +187,7 @@ fn path_data(path: &Path, plot: &Plot) -> String {
                     n(radius * sx),
                     n(radius * sy),
                     u8::from(large),
-                    u8::from(counter_clockwise),
+                    u8::from(!counter_clockwise),
                     n(x),
                     n(y)
                 );

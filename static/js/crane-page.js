@@ -14,6 +14,7 @@ import { arcFrom, bangBangArcs, endOf, overTime, stateAt, swayAmplitude } from "
 import { fixed3, quantity } from "./format.js";
 import { spanOf, stepSegments } from "./jerk-arcs.js";
 import { ModelForm, fieldsHtml } from "./page/model-form.js";
+import { chartHtml, modelDownloads } from "./page/model-charts.js";
 import { pointLinks, replaceSimulator, writeHowTo, writeSwitch } from "./page/models.js";
 import { Player } from "./player.js";
 import { OPERATIONS } from "/js/spec.js";
@@ -27,13 +28,6 @@ const FIELDS = [
 const NAMES = FIELDS.map(([name]) => name);
 /** How long the load is watched after the move ends, in sway periods. */
 const WATCH_PERIODS = 1.5;
-
-function chartHtml(name, title, caption) {
-  return `<figure class="panel model-chart model-chart-${name}">
-      <figcaption><span class="model-chart-title">${title}</span> <span class="model-chart-sub">${caption}</span></figcaption>
-      <div class="model-canvas-box"><canvas data-chart="${name}" role="img" aria-label="${title}"></canvas></div>
-    </figure>`;
-}
 
 const SECTION_HTML = `
   <h2 id="crane-title" class="visually-hidden">The swing-free crane</h2>
@@ -63,12 +57,12 @@ const SECTION_HTML = `
           <div class="result"><dt>ZV-shaped move</dt><dd data-result="zv_t_final">…</dd></div>
         </dl>
       </section>
-      ${chartHtml("sway", "Sway q(t)", "the load's offset from below the trolley, m")}
+      ${chartHtml("sway", "Sway q(t)", "the load's offset from below the trolley, m", { download: true })}
     </div>
   </div>
   <div class="model-row">
-    ${chartHtml("position", "Trolley position p(t)", "m over s")}
-    ${chartHtml("control", "Control u(t)", "the trolley's acceleration, m/s²")}
+    ${chartHtml("position", "Trolley position p(t)", "m over s", { download: true })}
+    ${chartHtml("control", "Control u(t)", "the trolley's acceleration, m/s²", { download: true })}
   </div>
   <section class="panel model-why" aria-labelledby="crane-why-title">
     <h3 class="panel-title" id="crane-why-title">Why three switches</h3>
@@ -109,6 +103,7 @@ class CranePage {
     this.reducedMotion = reducedMotion;
     play.addEventListener("click", () => this.player.toggle());
     new IntersectionObserver((entries) => this.player.setVisible(entries[entries.length - 1].isIntersecting)).observe(canvas("drawing"));
+    this.downloads = modelDownloads(section, "crane", ["sway", "position", "control"]);
     this.live = new LatestOnly((params) => fetchCrane(params), (solution, params) => this.show(solution, params), (error) => this.form.showError(error));
     this.form = new ModelForm(section, {
       model: "crane",
@@ -154,6 +149,7 @@ class CranePage {
     set("zv_t_final", quantity(solution.zv_shaped.t_final, "s"));
     set("summary", solution.summary);
     this.form.shown(params);
+    this.downloads.update(params);
     this.draw();
     if (first) this.replay();
     else this.player.nudge();

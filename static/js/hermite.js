@@ -2,7 +2,7 @@
 // draws), from its exact value and slope: on each piece the cubic Hermite curve through both ends
 // with both slopes, which is the Bézier with control points at y0 + h·y0′/3 and y1 − h·y1′/3. It
 // is exact for a polynomial of degree 3 or less (a trolley's position); for a sinusoid (the
-// oscillator, the load's sway) pieces of at most π/8 of its phase keep it within 4·10⁻⁵ of the
+// oscillator, the load's sway) pieces of at most π/8 of its phase keep it within 6.2·10⁻⁵ of the
 // amplitude, under a pixel on any chart. Pure (no DOM).
 
 export function columns() {

@@ -12,6 +12,7 @@ import { quantity } from "./format.js";
 import { spanOf, stepSegments } from "./jerk-arcs.js";
 import { boxOf, circleOf, overTime } from "./oscillator-arcs.js";
 import { ModelForm, fieldsHtml } from "./page/model-form.js";
+import { chartHtml, modelDownloads } from "./page/model-charts.js";
 import { pointLinks, replaceSimulator, writeHowTo, writeSwitch } from "./page/models.js";
 import { OPERATIONS } from "/js/spec.js";
 
@@ -24,13 +25,6 @@ const FIELDS = [
 ];
 const NAMES = FIELDS.map(([name]) => name);
 
-function chartHtml(name, title, caption, box = "model-canvas-box") {
-  return `<figure class="panel model-chart model-chart-${name}">
-      <figcaption><span class="model-chart-title">${title}</span> <span class="model-chart-sub">${caption}</span></figcaption>
-      <div class="${box}"><canvas data-chart="${name}" role="img" aria-label="${title}"></canvas></div>
-    </figure>`;
-}
-
 const SECTION_HTML = `
   <h2 id="oscillator-title" class="visually-hidden">The harmonic oscillator</h2>
   <div class="model-grid">
@@ -39,7 +33,7 @@ const SECTION_HTML = `
       ${fieldsHtml("oscillator", SPEC, FIELDS)}
       <p class="status" role="status"></p>
     </form>
-    ${chartHtml("phase", "Phase plane (x, v/ω)", "semicircles: the switching curve; arcs: the path, blue u = +u<sub>max</sub>, orange u = −u<sub>max</sub>", "model-canvas-box model-canvas-main")}
+    ${chartHtml("phase", "Phase plane (x, v/ω)", "semicircles: the switching curve; arcs: the path, blue u = +u<sub>max</sub>, orange u = −u<sub>max</sub>", { box: "model-canvas-box model-canvas-main", download: true })}
     <div class="model-side">
       <section class="panel model-results" aria-labelledby="oscillator-results-title">
         <h3 class="panel-title" id="oscillator-results-title">Least time to rest</h3>
@@ -48,8 +42,8 @@ const SECTION_HTML = `
           <div class="result"><dt>Switches</dt><dd data-result="switches">…</dd></div>
         </dl>
       </section>
-      ${chartHtml("motion", "Motion x(t), v(t)", "x solid, v dashed")}
-      ${chartHtml("control", "Control u(t)", "switched every π/ω")}
+      ${chartHtml("motion", "Motion x(t), v(t)", "x solid, v dashed", { download: true })}
+      ${chartHtml("control", "Control u(t)", "switched every π/ω", { download: true })}
     </div>
   </div>
   <section class="panel model-why" aria-labelledby="oscillator-why-title">
@@ -65,6 +59,7 @@ class OscillatorPage {
       const chart = name === "phase" ? new CirclePhaseChart(canvas) : new CurveChart(canvas);
       return [name, { chart, paint: mountChart(chart) }];
     }));
+    this.downloads = modelDownloads(section, "oscillator", ["phase", "motion", "control"]);
     this.live = new LatestOnly(
       (params) => fetchOscillator(params),
       (solution, params) => this.show(solution, params),
@@ -83,6 +78,7 @@ class OscillatorPage {
     const n = solution.switches;
     set("switches_text", `from this start, ${n} switch${n === 1 ? "" : "es"}`);
     this.form.shown(params);
+    this.downloads.update(params);
     this.draw(solution);
   }
 

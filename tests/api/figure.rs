@@ -6,7 +6,7 @@ use crate::support::{TestApp, expect_problem, spawn_app, spawn_app_with};
 use serde_json::Value;
 
 /// A path's `d` as commands with their numbers: `[('M', [x, y]), ('Q', [cx, cy, x, y])…]`.
-fn commands(d: &str) -> Vec<(char, Vec<f64>)> {
+pub fn commands(d: &str) -> Vec<(char, Vec<f64>)> {
     let mut out: Vec<(char, Vec<f64>)> = Vec::new();
     let mut number = String::new();
     let flush = |number: &mut String, out: &mut Vec<(char, Vec<f64>)>| {
@@ -33,7 +33,7 @@ fn commands(d: &str) -> Vec<(char, Vec<f64>)> {
     out
 }
 
-async fn svg(app: &TestApp, path: &str) -> String {
+pub async fn svg(app: &TestApp, path: &str) -> String {
     let response = app.get(path).await;
     assert_eq!(response.status(), 200, "GET {path}");
     assert_eq!(response.headers()["content-type"], "image/svg+xml");
@@ -201,7 +201,7 @@ async fn the_jerk_motion_svg_draws_position_as_exact_cubic_beziers() {
     }
 }
 
-/// A decoded PNG: its size and RGBA pixels.
+/// A decoded PNG: its size and RGBA pixels (an RGB one made opaque RGBA).
 fn decode(bytes: &[u8]) -> (u32, u32, Vec<u8>) {
     let mut reader = png::Decoder::new(std::io::Cursor::new(bytes))
         .read_info()
@@ -209,6 +209,14 @@ fn decode(bytes: &[u8]) -> (u32, u32, Vec<u8>) {
     let mut pixels = vec![0; reader.output_buffer_size().expect("a size")];
     let info = reader.next_frame(&mut pixels).expect("a PNG frame");
     pixels.truncate(info.buffer_size());
+    let pixels = match info.color_type {
+        png::ColorType::Rgba => pixels,
+        png::ColorType::Rgb => pixels
+            .chunks(3)
+            .flat_map(|rgb| [rgb[0], rgb[1], rgb[2], u8::MAX])
+            .collect(),
+        other => panic!("an RGB or RGBA PNG, not {other:?}"),
+    };
     (info.width, info.height, pixels)
 }
 

@@ -12,6 +12,7 @@ mod errors;
 mod field;
 mod figure;
 mod jerk;
+mod model_figures;
 mod oscillator;
 mod service;
 mod simulate;

@@ -1,4 +1,4 @@
-//! The page as a whole classroom uses it (issue 12): what a slider move asks of the server,
+//! The page as a whole classroom uses it: what a slider move asks of the server,
 //! an idle page asking for no animation frames, a phone showing the answer beside the slider,
 //! and what a screen reader hears.
 

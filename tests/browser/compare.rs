@@ -1,4 +1,4 @@
-//! The Other criteria panel (issue 9): off by default and silent; on, the duration slider runs
+//! The Other criteria panel: off by default and silent; on, the duration slider runs
 //! from the minimum time to three times it, and the table shows what GET /compare answers for
 //! the chosen duration, asked here outside the browser, all four rows: the least jerk's
 //! numbers where its quintic fits, otherwise its least duration. An option /compare does not

@@ -260,6 +260,44 @@ fn the_jerk_models_charts_offer_their_figures_for_the_move_on_screen() {
 
 /// The phase plane's top (in the document, since focusing the button may scroll it into view)
 /// and the menu's state, read in the page.
+#[test]
+fn the_oscillators_and_the_cranes_charts_offer_their_figures_for_the_case_on_screen() {
+    with_page(|page| async move {
+        for (path, base, charts, query) in [
+            (
+                "/?model=oscillator&x0=5&v0=1&omega=1&u_max=1",
+                "/oscillator",
+                ["phase", "motion", "control"],
+                json!({ "x0": "5", "v0": "1", "omega": "1", "u_max": "1" }),
+            ),
+            (
+                "/?model=crane&x_target=10&a_max=1&length=5",
+                "/crane",
+                ["sway", "position", "control"],
+                json!({ "x_target": "10", "a_max": "1", "length": "5" }),
+            ),
+        ] {
+            page.client
+                .goto(&page.url(path))
+                .await
+                .expect("the model's page");
+            wait_for(
+                &page,
+                "the model's links",
+                &format!(
+                    "document.querySelector('[data-downloads=\"{}\"] a[data-format=\"svg\"]')?.href.includes('{base}/figure/')",
+                    charts[0]
+                ),
+            )
+            .await;
+            let expected: Vec<(&str, &str)> = charts.iter().map(|chart| (*chart, *chart)).collect();
+            let found = menus(&page).await;
+            assert_menus(&found, base, &expected, &query);
+            assert_links_answer(&page, &found).await;
+        }
+    });
+}
+
 async fn phase_menu_state(page: &Page) -> Value {
     execute(
         page,

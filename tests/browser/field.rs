@@ -1,4 +1,4 @@
-//! The time-to-go field on the phase plane (issue 9): the toggle input[name=field] asks /field
+//! The time-to-go field on the phase plane: the toggle input[name=field] asks /field
 //! once for the problem (not the start), shades the plane darker where the time to go is longer,
 //! lists the field in the legend in place of the two regions, and a hovering pointer reads the
 //! time to go, bilinear from the grid: checked here against a bilinear interpolation of the same

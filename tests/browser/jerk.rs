@@ -1,4 +1,4 @@
-//! The page's jerk model (`?model=jerk`, issue 10): its answer read from /jerk/solve and the
+//! The page's jerk model (`?model=jerk`): its answer read from /jerk/solve and the
 //! double integrator's from /solve, the charts drawn, live updates with a permalink, per-field
 //! errors, no animation frames while idle, axe at desktop and phone width, and screenshots.
 

@@ -1,4 +1,4 @@
-//! Direct manipulation of the phase plane (issue 9): a click moves the start there, and the start
+//! Direct manipulation of the phase plane: a click moves the start there, and the start
 //! and target markers drag live with a mouse and with a finger. Real input is sent through
 //! WebDriver actions (mouse and touch pointers); what the page shows is checked against /solve
 //! for the values the boxes, the sliders and the address hold.

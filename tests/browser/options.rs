@@ -1,4 +1,4 @@
-//! The general problem on the page (issue 8): the Options disclosure, its presets and its
+//! The general problem on the page: the Options disclosure, its presets and its
 //! permalink. What the page shows is checked against /solve; what each preset is meant to show
 //! (a trapezoid, weaker braking, a moving target, a start too fast) is checked on the answer.
 

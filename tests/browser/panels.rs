@@ -1,4 +1,4 @@
-//! The page with issue 9's panels open (the time-to-go field on the phase plane, the Other
+//! The page with its panels open (the time-to-go field on the phase plane, the Other
 //! criteria panel) at desktop and phone width: no serious or critical axe finding, no sideways
 //! scroll, and screenshots in light and dark to look at (target/browser-artifacts/).
 

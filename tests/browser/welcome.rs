@@ -1,4 +1,4 @@
-//! The welcome's chart (issue 9): t_final against u_max for the current start, asked in one
+//! The welcome's chart: t_final against u_max for the current start, asked in one
 //! batch once the user lets go, with a sentence showing that doubling u_max does not halve the
 //! time. The numbers are checked against /solve at the bound and at twice it, and from rest
 //! against the closed form t_final = 2√(|x0|/u_max).

@@ -50,14 +50,23 @@ impl Arc {
         } else {
             (self.end, t - self.t_end)
         };
-        let rest = -self.u / (omega * omega);
+        from.after(self.u, tau, omega)
+    }
+}
+
+impl CraneState {
+    /// The state `tau` seconds later (or earlier, for `tau` < 0) under the constant
+    /// trolley acceleration `u`, exactly: the trolley's parabola, and the load's rotation
+    /// by ω·τ about its rest offset −u/ω² in the (q, w/ω) plane.
+    pub fn after(self, u: f64, tau: f64, omega: f64) -> CraneState {
+        let rest = -u / (omega * omega);
         let (sin, cos) = (omega * tau).sin_cos();
-        let centered = from.q - rest;
+        let centered = self.q - rest;
         CraneState {
-            p: from.p + tau * (from.v + 0.5 * self.u * tau),
-            v: from.v + self.u * tau,
-            q: rest + centered.mul_add(cos, from.w / omega * sin),
-            w: from.w.mul_add(cos, -centered * omega * sin),
+            p: self.p + tau * (self.v + 0.5 * u * tau),
+            v: self.v + u * tau,
+            q: rest + centered.mul_add(cos, self.w / omega * sin),
+            w: self.w.mul_add(cos, -centered * omega * sin),
         }
     }
 }

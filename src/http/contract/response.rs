@@ -9,7 +9,7 @@ use serde::Serialize;
 /// Declares a request type's OpenAPI parameters and body schema from its operation's
 /// specs (see [`super::spec`]), so the document states what the parser enforces.
 macro_rules! documented_by_spec {
-    ($request:ty, $schema_name:literal) => {
+    ($request:ty, $schema_name:expr) => {
         impl utoipa::IntoParams for $request {
             fn into_params(
                 _: impl Fn() -> Option<utoipa::openapi::path::ParameterIn>,

@@ -1,10 +1,11 @@
 //! `/crane/solve` and `/crane/trajectory`: the time-optimal swing-free move of a crane's
 //! trolley with a pendulum load, beside the plain bang-bang move and the ZV-shaped one.
 
-use crate::control::crane::{self, Arc, Problem, Solution};
+use crate::control::crane::{Arc, Problem, Solution};
 use crate::http::contract::columns::{csv_bytes, csv_response};
-use crate::http::contract::error::{ApiError, ProblemBody, ProblemKind};
+use crate::http::contract::error::{ApiError, ProblemBody};
 use crate::http::contract::params::{FromJson, FromParams, FromQuery, Params};
+use crate::http::contract::problem::{crane_problem, crane_solved};
 use crate::http::contract::response::{documented_by_spec, json_response};
 use crate::http::contract::spec::{self, Operation};
 use axum::response::Response;
@@ -19,40 +20,6 @@ pub fn router() -> OpenApiRouter {
         .routes(routes!(crane_trajectory_get, crane_trajectory_post))
 }
 
-/// Reads the crane's parameters: exactly one of `length` and `omega`.
-fn problem_params(params: &mut Params) -> Result<Problem, ApiError> {
-    let x_target = params.number(&spec::CRANE_X_TARGET)?;
-    let a_max = params.number(&spec::CRANE_A_MAX)?;
-    let length = params.optional_number(&spec::LENGTH)?;
-    let omega = params.optional_number(&spec::CRANE_OMEGA)?;
-    let problem = match (length, omega) {
-        (Some(length), None) => Problem::with_length(x_target, a_max, length),
-        (None, Some(omega)) => Problem::with_omega(x_target, a_max, omega),
-        (Some(_), Some(_)) => {
-            return Err(ApiError::parameter(
-                ProblemKind::OutOfRange,
-                spec::LENGTH.name,
-                "give one of length and omega, not both: omega = sqrt(9.80665/length)",
-            ));
-        }
-        (None, None) => {
-            return Err(ApiError::parameter(
-                ProblemKind::MissingParameter,
-                spec::LENGTH.name,
-                "one of length (the rope length, m) and omega (the pendulum frequency, rad/s) is required",
-            ));
-        }
-    };
-    problem.map_err(|err| {
-        ApiError::parameter(ProblemKind::OutOfRange, err.field().name(), err.to_string())
-    })
-}
-
-fn solved(problem: &Problem) -> Result<Solution, ApiError> {
-    crane::solve(problem)
-        .map_err(|err| ApiError::new(ProblemKind::Unrepresentable, err.to_string()))
-}
-
 /// The parameters of `/crane/solve`.
 #[derive(Debug, Clone, Copy)]
 pub struct CraneSolveRequest {
@@ -63,7 +30,7 @@ impl FromParams for CraneSolveRequest {
     const OPERATION: &'static Operation = &spec::CRANE_SOLVE;
     fn from_params(params: &mut Params) -> Result<CraneSolveRequest, ApiError> {
         Ok(CraneSolveRequest {
-            problem: problem_params(params)?,
+            problem: crane_problem(params)?,
         })
     }
 }
@@ -80,7 +47,7 @@ pub struct CraneTrajectoryRequest {
 impl FromParams for CraneTrajectoryRequest {
     const OPERATION: &'static Operation = &spec::CRANE_TRAJECTORY;
     fn from_params(params: &mut Params) -> Result<CraneTrajectoryRequest, ApiError> {
-        let problem = problem_params(params)?;
+        let problem = crane_problem(params)?;
         let samples = params
             .optional_count(&spec::CRANE_SAMPLES)?
             .unwrap_or_else(|| spec::count_default(&spec::CRANE_SAMPLES));
@@ -232,13 +199,13 @@ pub struct CraneTrajectoryBody<'a> {
 }
 
 fn solve_answer(request: &CraneSolveRequest) -> Result<Response, ApiError> {
-    Ok(json_response(&CraneSolutionBody::from(&solved(
+    Ok(json_response(&CraneSolutionBody::from(&crane_solved(
         &request.problem,
     )?)))
 }
 
 fn trajectory_answer(request: &CraneTrajectoryRequest) -> Result<Response, ApiError> {
-    let solution = solved(&request.problem)?;
+    let solution = crane_solved(&request.problem)?;
     let s = solution.sample(request.samples);
     if request.csv {
         let bytes = if s.theta.is_empty() {

@@ -1,4 +1,4 @@
-//! `/field`: the time-to-go over a grid of starts, and its isochrones (issue 9).
+//! `/field`: the time-to-go over a grid of starts, and its isochrones.
 //!
 //! The handler reads the request, calls [`crate::control::double::field`] and writes the
 //! answer; the math, and what an isochrone is toward a moving target, are documented

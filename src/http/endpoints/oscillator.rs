@@ -1,10 +1,11 @@
 //! `/oscillator/solve` and `/oscillator/trajectory`: the harmonic oscillator
 //! x'' + ω²·x = u, its exact time-optimal solution and its samples for charts.
 
-use crate::control::oscillator::{self, Arc, Problem, Solution, SolveError, SwitchingArc};
+use crate::control::oscillator::{Arc, Problem, Solution, SwitchingArc};
 use crate::http::contract::columns::{csv_bytes, csv_response};
-use crate::http::contract::error::{ApiError, ProblemBody, ProblemKind};
+use crate::http::contract::error::{ApiError, ProblemBody};
 use crate::http::contract::params::{FromJson, FromParams, FromQuery, Params};
+use crate::http::contract::problem::{oscillator_problem, oscillator_solved};
 use crate::http::contract::response::{documented_by_spec, json_response};
 use crate::http::contract::spec::{self, Operation};
 use axum::response::Response;
@@ -22,25 +23,6 @@ pub fn router() -> OpenApiRouter {
         ))
 }
 
-fn problem_params(params: &mut Params) -> Result<Problem, ApiError> {
-    let x0 = params.number(&spec::OSC_X0)?;
-    let v0 = params.number(&spec::OSC_V0)?;
-    let omega = params.number(&spec::OMEGA)?;
-    let u_max = params.number(&spec::OSC_U_MAX)?;
-    Problem::new(x0, v0, omega, u_max).map_err(|err| {
-        ApiError::parameter(ProblemKind::OutOfRange, err.field().name(), err.to_string())
-    })
-}
-
-fn solved(problem: &Problem) -> Result<Solution, ApiError> {
-    oscillator::solve(problem).map_err(|err| match err {
-        SolveError::TooManySwitches { .. } => {
-            ApiError::parameter(ProblemKind::OutOfRange, "x0", err.to_string())
-        }
-        SolveError::Overflow => ApiError::new(ProblemKind::Unrepresentable, err.to_string()),
-    })
-}
-
 /// The parameters of `/oscillator/solve`.
 #[derive(Debug, Clone, Copy)]
 pub struct OscillatorSolveRequest {
@@ -51,7 +33,7 @@ pub struct OscillatorSolveRequest {
 impl FromParams for OscillatorSolveRequest {
     const OPERATION: &'static Operation = &spec::OSC_SOLVE;
     fn from_params(params: &mut Params) -> Result<OscillatorSolveRequest, ApiError> {
-        let problem = problem_params(params)?;
+        let problem = oscillator_problem(params)?;
         let curve = params
             .optional_flag(&spec::OSC_CURVE)?
             .unwrap_or_else(|| spec::flag_default(&spec::OSC_CURVE));
@@ -71,7 +53,7 @@ pub struct OscillatorTrajectoryRequest {
 impl FromParams for OscillatorTrajectoryRequest {
     const OPERATION: &'static Operation = &spec::OSC_TRAJECTORY;
     fn from_params(params: &mut Params) -> Result<OscillatorTrajectoryRequest, ApiError> {
-        let problem = problem_params(params)?;
+        let problem = oscillator_problem(params)?;
         let samples = params
             .optional_count(&spec::OSC_SAMPLES)?
             .unwrap_or_else(|| spec::count_default(&spec::OSC_SAMPLES));
@@ -204,7 +186,7 @@ pub struct OscillatorTrajectoryBody<'a> {
 }
 
 fn solve_answer(request: &OscillatorSolveRequest) -> Result<Response, ApiError> {
-    let solution = solved(&request.problem)?;
+    let solution = oscillator_solved(&request.problem)?;
     Ok(json_response(&OscillatorSolutionBody::new(
         &solution,
         request.curve,
@@ -212,7 +194,7 @@ fn solve_answer(request: &OscillatorSolveRequest) -> Result<Response, ApiError> 
 }
 
 fn trajectory_answer(request: &OscillatorTrajectoryRequest) -> Result<Response, ApiError> {
-    let solution = solved(&request.problem)?;
+    let solution = oscillator_solved(&request.problem)?;
     let samples = solution.sample(request.samples);
     if request.csv {
         let columns: [&[f64]; 4] = [&samples.t, &samples.x, &samples.v, &samples.u];

@@ -35,10 +35,12 @@ export function writeSwitch(root, current) {
   nav.innerHTML = `Model: ${parts.join(" · ")}`;
 }
 
-/** The simulator link of the header and the skip link, pointed at the model's section. */
+/** The simulator link of the header and the skip link, pointed at the model's section: the
+ *  header names it as its neighbours are named ("Oscillator"), the skip link in a sentence. */
 export function pointLinks(root, id, name) {
   const simulatorLink = root.querySelector('.nav-list a[href="#simulator"]');
-  if (simulatorLink) Object.assign(simulatorLink, { href: `#${id}`, textContent: name });
+  const title = name.charAt(0).toUpperCase() + name.slice(1);
+  if (simulatorLink) Object.assign(simulatorLink, { href: `#${id}`, textContent: title });
   const skip = root.querySelector(".skip-link");
   if (skip) Object.assign(skip, { href: `#${id}`, textContent: `Skip to the ${name}` });
 }

@@ -34,7 +34,7 @@ pub static CRANE_FORMAT: Spec = Spec {
     ..FORMAT
 };
 
-const CRANE_PROBLEM: [&Spec; 4] = [&CRANE_X_TARGET, &CRANE_A_MAX, &LENGTH, &CRANE_OMEGA];
+pub(super) const CRANE_PROBLEM: [&Spec; 4] = [&CRANE_X_TARGET, &CRANE_A_MAX, &LENGTH, &CRANE_OMEGA];
 
 pub static CRANE_SOLVE: Operation = Operation {
     name: "crane/solve",

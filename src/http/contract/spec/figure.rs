@@ -1,8 +1,11 @@
-//! The figures' parameters (`/figure/{file}`, `/jerk/figure/{file}`): a model's
-//! problem, and the image's size and theme.
+//! The figures' parameters (`/figure/{file}`, `/jerk/figure/{file}`,
+//! `/oscillator/figure/{file}`, `/crane/figure/{file}`): a model's problem, and the
+//! image's size and theme.
 
+use super::crane::CRANE_PROBLEM;
 use super::double::PROBLEM;
 use super::jerk::JERK_PROBLEM;
+use super::oscillator::OSC_PROBLEM;
 use super::parameter::{Default, Kind, Operation, Spec};
 
 pub static FIGURE_WIDTH: Spec = Spec::of(
@@ -56,6 +59,32 @@ pub static JERK_FIGURE: Operation = Operation {
         JERK_PROBLEM[4],
         JERK_PROBLEM[5],
         JERK_PROBLEM[6],
+        &FIGURE_WIDTH,
+        &FIGURE_HEIGHT,
+        &THEME,
+    ],
+};
+
+pub static OSC_FIGURE: Operation = Operation {
+    name: "oscillator/figure",
+    params: &[
+        OSC_PROBLEM[0],
+        OSC_PROBLEM[1],
+        OSC_PROBLEM[2],
+        OSC_PROBLEM[3],
+        &FIGURE_WIDTH,
+        &FIGURE_HEIGHT,
+        &THEME,
+    ],
+};
+
+pub static CRANE_FIGURE: Operation = Operation {
+    name: "crane/figure",
+    params: &[
+        CRANE_PROBLEM[0],
+        CRANE_PROBLEM[1],
+        CRANE_PROBLEM[2],
+        CRANE_PROBLEM[3],
         &FIGURE_WIDTH,
         &FIGURE_HEIGHT,
         &THEME,

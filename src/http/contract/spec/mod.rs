@@ -27,7 +27,7 @@ pub use simulate::*;
 use serde_json::Value;
 
 /// Every operation the page may call.
-pub static OPERATIONS: [&Operation; 13] = [
+pub static OPERATIONS: [&Operation; 15] = [
     &SOLVE,
     &TRAJECTORY,
     &SIMULATE,
@@ -41,6 +41,8 @@ pub static OPERATIONS: [&Operation; 13] = [
     &OSC_TRAJECTORY,
     &CRANE_SOLVE,
     &CRANE_TRAJECTORY,
+    &OSC_FIGURE,
+    &CRANE_FIGURE,
 ];
 
 /// The ES module served at `/js/spec.js`: `export const OPERATIONS = {solve: {x0:

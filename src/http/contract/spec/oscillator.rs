@@ -39,7 +39,7 @@ pub static OSC_FORMAT: Spec = Spec {
     ..FORMAT
 };
 
-const OSC_PROBLEM: [&Spec; 4] = [&OSC_X0, &OSC_V0, &OMEGA, &OSC_U_MAX];
+pub(super) const OSC_PROBLEM: [&Spec; 4] = [&OSC_X0, &OSC_V0, &OMEGA, &OSC_U_MAX];
 
 pub static OSC_SOLVE: Operation = Operation {
     name: "oscillator/solve",

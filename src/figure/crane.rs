@@ -1,0 +1,249 @@
+//! The swing-free crane's figures, drawn from a [`Solution`]'s arcs: the trolley's
+//! position p(t), the load's sway q(t) beside the plain bang-bang move's, and the
+//! trolley's acceleration u(t).
+//!
+//! On an arc of constant u the trolley's p(τ) = p₀ + v₀τ + uτ²/2 is a parabola, one
+//! quadratic Bézier (`Q`) with its control point at (t₀ + T/2, p₀ + v₀T/2). The sway q is a
+//! sinusoid about −u/ω², drawn as cubic Hermite pieces of at most π/8 of phase
+//! ([`parts::hermite`]), as the page draws it. Each chart runs on past the move for a
+//! sway period and a half, with the trolley at rest, as the page shows it: the swing-free
+//! load hangs still, and the plain move's load swings on.
+
+use super::double::headline;
+use super::parts;
+use super::ticks::fixed3;
+use super::{Axis, Chart, Dash, LegendEntry, Path, Point, Segment, Stroke};
+use crate::control::crane::{CraneState, Solution};
+use std::f64::consts::TAU;
+
+/// How long the load is watched after the move ends, in sway periods (as the page does).
+const WATCH_PERIODS: f64 = 1.5;
+
+/// The crane's charts.
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub enum CraneChart {
+    /// The trolley's position p(t).
+    Position,
+    /// The load's offset q(t) from below the trolley, and the plain move's.
+    Sway,
+    /// The trolley's acceleration u(t), the control.
+    Control,
+}
+
+impl CraneChart {
+    pub const ALL: [CraneChart; 3] = [CraneChart::Position, CraneChart::Sway, CraneChart::Control];
+
+    pub fn name(self) -> &'static str {
+        match self {
+            CraneChart::Position => "position",
+            CraneChart::Sway => "sway",
+            CraneChart::Control => "control",
+        }
+    }
+
+    pub fn chart(self, solution: &Solution) -> Chart {
+        let switch_times: Vec<f64> = solution.switch_times().collect();
+        let mut chart = match self {
+            CraneChart::Position => position(solution),
+            CraneChart::Sway => sway(solution),
+            CraneChart::Control => control(solution),
+        };
+        chart.title = headline(solution.t_final(), &switch_times);
+        chart.description = describe(solution, &chart.description);
+        let reach = parts::reach(
+            solution
+                .arcs()
+                .iter()
+                .flat_map(|arc| [arc.start.p, arc.start.v, arc.start.q, arc.end.p, arc.u]),
+        );
+        chart.guides.push(parts::zero_line(horizon(solution)));
+        chart
+            .guides
+            .extend(parts::switch_guides(switch_times, reach));
+        chart.x_axis = Axis {
+            label: "time t (s)".to_owned(),
+            include: vec![0.0, horizon(solution)],
+        };
+        chart
+    }
+}
+
+/// The end of every chart's time axis: the later of the two moves, and the watch after.
+fn horizon(solution: &Solution) -> f64 {
+    let end = solution.t_final().max(solution.bang_bang().t_final);
+    end + WATCH_PERIODS * TAU / solution.problem().omega()
+}
+
+fn describe(solution: &Solution, chart: &str) -> String {
+    let problem = solution.problem();
+    let pieces: Vec<String> = solution
+        .arcs()
+        .iter()
+        .map(|arc| {
+            format!(
+                "u = {} m/s² from {} s to {} s",
+                fixed3(arc.u),
+                fixed3(arc.t_start),
+                fixed3(arc.t_end)
+            )
+        })
+        .collect();
+    let plain = solution.bang_bang();
+    let rope = problem.length().map_or(String::new(), |length| {
+        format!(", a rope of {} m", fixed3(length))
+    });
+    format!(
+        "{chart} of the time-optimal swing-free move of a crane's trolley by x_target = {} m, \
+         |u| ≤ {} m/s²{rope}, a sway frequency ω = {} rad/s: from rest to rest with no sway \
+         left. The trolley's acceleration is {}. It arrives at t_final = {} s. The plain \
+         bang-bang move takes {} s and leaves the load swinging ±{} m.",
+        fixed3(problem.x_target()),
+        fixed3(problem.a_max()),
+        fixed3(problem.omega()),
+        pieces.join(", then "),
+        fixed3(solution.t_final()),
+        fixed3(plain.t_final),
+        fixed3(plain.residual_sway)
+    )
+}
+
+fn position(solution: &Solution) -> Chart {
+    let problem = solution.problem();
+    let mut path = Path::new(Point::new(0.0, 0.0));
+    for arc in solution.arcs() {
+        let half = (arc.t_end - arc.t_start) / 2.0;
+        path.segments.push(Segment::Quad {
+            control: Point::new(arc.t_start + half, arc.start.p + arc.start.v * half),
+            end: Point::new(arc.t_end, arc.end.p),
+        });
+    }
+    let end = path.end();
+    path.segments
+        .push(Segment::Line(Point::new(horizon(solution), end.y)));
+    Chart {
+        description: "The trolley's position p(t) over time".to_owned(),
+        y_axis: Axis {
+            label: "trolley position p (m)".to_owned(),
+            include: vec![0.0, problem.x_target()],
+        },
+        strokes: vec![Stroke {
+            path,
+            colour: "c-x",
+            width: 2.5,
+            dash: Dash::Solid,
+        }],
+        legend: vec![LegendEntry {
+            label: "trolley position p (m)".to_owned(),
+            colour: "c-x",
+            dash: Dash::Solid,
+        }],
+        ..Chart::default()
+    }
+}
+
+/// q(t) over pieces of constant acceleration `(t_start, t_end, u, state at t_start)`.
+fn sway_path(pieces: &[(f64, f64, f64, CraneState)], omega: f64) -> Path {
+    let mut path = Path::new(Point::new(0.0, 0.0));
+    for &(t_start, t_end, u, from) in pieces {
+        let count = parts::sinusoid_pieces(omega, t_end - t_start);
+        parts::hermite(&mut path, t_start, t_end, count, |t| {
+            let state = from.after(u, t - t_start, omega);
+            (state.q, state.w)
+        });
+    }
+    path
+}
+
+fn sway(solution: &Solution) -> Chart {
+    let problem = solution.problem();
+    let omega = problem.omega();
+    let end = horizon(solution);
+    let mut swing_free: Vec<(f64, f64, f64, CraneState)> = solution
+        .arcs()
+        .iter()
+        .map(|arc| (arc.t_start, arc.t_end, arc.u, arc.start))
+        .collect();
+    if let Some(last) = solution.arcs().last() {
+        // At rest at the target with no sway: the load hangs still.
+        let rest = CraneState { v: 0.0, ..last.end };
+        swing_free.push((last.t_end, end, 0.0, rest));
+    }
+    // The plain move: full push for half its time, full brake for the other half, then
+    // the trolley at rest and the load swinging freely.
+    let plain = solution.bang_bang().t_final;
+    let push = problem.x_target().signum() * problem.a_max();
+    let rest = CraneState::default();
+    let middle = rest.after(push, plain / 2.0, omega);
+    let stop = middle.after(-push, plain / 2.0, omega);
+    let bang_bang = [
+        (0.0, plain / 2.0, push, rest),
+        (plain / 2.0, plain, -push, middle),
+        (plain, end, 0.0, CraneState { v: 0.0, ..stop }),
+    ];
+    let residual = solution.bang_bang().residual_sway;
+    let series = [
+        (
+            sway_path(&swing_free, omega),
+            "c-x",
+            Dash::Solid,
+            "swing-free move",
+        ),
+        (
+            sway_path(&bang_bang, omega),
+            "c-overlay",
+            Dash::Dashed,
+            "plain bang-bang move",
+        ),
+    ];
+    Chart {
+        description: "The load's sway q(t), its offset from below the trolley, over time, \
+                      beside the plain bang-bang move's"
+            .to_owned(),
+        y_axis: Axis {
+            label: "sway q (m)".to_owned(),
+            include: vec![0.0, -residual, residual],
+        },
+        legend: series
+            .iter()
+            .map(|(_, colour, dash, label)| LegendEntry {
+                label: (*label).to_owned(),
+                colour,
+                dash: *dash,
+            })
+            .collect(),
+        strokes: series
+            .into_iter()
+            .map(|(path, colour, dash, _)| Stroke {
+                path,
+                colour,
+                width: 2.5,
+                dash,
+            })
+            .collect(),
+        ..Chart::default()
+    }
+}
+
+fn control(solution: &Solution) -> Chart {
+    let a_max = solution.problem().a_max();
+    Chart {
+        description: "The trolley's acceleration u(t), the control, over time".to_owned(),
+        y_axis: Axis {
+            label: "acceleration u (m/s²)".to_owned(),
+            include: vec![-a_max, a_max, 0.0],
+        },
+        strokes: parts::steps(
+            solution
+                .arcs()
+                .iter()
+                .map(|arc| (arc.t_start, arc.t_end, arc.u)),
+        ),
+        legend: parts::control_legend(
+            solution.arcs().iter().map(|arc| arc.u),
+            "u",
+            "m/s²",
+            "u = 0",
+        ),
+        ..Chart::default()
+    }
+}
