@@ -2,7 +2,7 @@ openapi: 3.1.0
 info:
   title: bangbang
   description: |-
-    Exact time-optimal (bang-bang) control of the double integrator ẍ = u, |u| ≤ u_max, from (x0, v0) to the origin.
+    Exact time-optimal (bang-bang) control, as numbers and as figures: the double integrator ẍ = u with any target, asymmetric bounds and velocity limits; jerk-limited S-curves; the harmonic oscillator x'' + ω²x = u, which switches more the farther it starts from rest; and the swing-free crane, three switches and no sway left. Every answer is exact to floating-point accuracy.
 
     Every operation takes its parameters either as a query string (GET) or as one JSON object (POST, application/json), with the same names and rules. Errors are RFC 9457 application/problem+json objects whose `detail` names the parameter and what is allowed.
   license:
@@ -5774,10 +5774,18 @@ components:
           description: The plain move's time plus half a sway period, π/ω (s).
 tags:
 - name: solver
-  description: The exact time-optimal solution
+  description: 'The double integrator ẍ = u: the exact time-optimal solution, its trajectory, the time-to-go field and the other criteria'
 - name: jerk
   description: Jerk-limited time-optimal motion (the triple integrator)
 - name: oscillator
   description: 'The harmonic oscillator x'''' + ω²x = u: more switches the farther from rest'
 - name: crane
   description: 'The swing-free crane: a trolley with a pendulum load, moved from rest to rest with no sway'
+- name: figures
+  description: Every model's charts as SVG or PNG, at an address that names the problem
+- name: simulation
+  description: 'The real-world simulator: the ideal control against friction, delay, noise and a sampled controller'
+- name: embedding
+  description: oEmbed, for sites that embed the page
+- name: service
+  description: Whether the server is up

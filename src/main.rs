@@ -20,7 +20,7 @@ Flags win over environment variables. SECS may have a fraction (0.5).
 Logs go to stderr; set RUST_LOG (e.g. RUST_LOG=debug for one line per request) to change
 the level.";
 
-/// bangbang — exact time-optimal (bang-bang) control of the double integrator
+/// bangbang — exact time-optimal (bang-bang) control, served as a JSON API, figures and a page
 #[derive(Debug, Parser)]
 #[command(
     name = "bangbang",

@@ -31,5 +31,15 @@ function repair() {
     box.setAttribute('tabindex', '0');
   }
 }
-new MutationObserver(repair).observe(document.body, { childList: true, subtree: true });
+// Once per frame at most: Swagger UI redraws in many small steps when operations open, and
+// a pass over the whole document for each of them made opening them all take a minute.
+let repairQueued = false;
+new MutationObserver(() => {
+  if (repairQueued) return;
+  repairQueued = true;
+  requestAnimationFrame(() => {
+    repairQueued = false;
+    repair();
+  });
+}).observe(document.body, { childList: true, subtree: true });
 repair();

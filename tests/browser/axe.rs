@@ -168,57 +168,79 @@ fn the_api_explorer_has_no_serious_axe_findings_at_desktop_or_phone_width() {
     };
     with_page(|page| async move {
         let mut all = Vec::new();
+        // As it opens, at each width.
         for (device, width, height, mobile) in VIEWPORTS {
             set_viewport(&page, width, height, mobile).await;
-            let mut findings = axe_findings(
+            let findings = axe_findings(
                 &page,
                 &axe,
                 "/docs/explorer/",
                 "document.querySelectorAll('.swagger-ui .opblock').length > 0",
             )
             .await;
-            // And with every operation open (parameters, answers, forms), then each
-            // schema of the list (open by default) one level deep. Opening every
-            // nested accordion at once renders the spec recursively and stalls
-            // Chromium's renderer for minutes.
-            execute(
-                &page,
-                "document.querySelectorAll('.opblock-summary-control').forEach((b) => b.click());",
-                vec![],
-            )
-            .await;
-            wait_for(
-                &page,
-                "every operation to open",
-                "document.querySelectorAll('.opblock.is-open .opblock-section').length > 0 \
-                 && document.querySelectorAll('.opblock.is-open').length \
-                    === document.querySelectorAll('.opblock').length",
-            )
-            .await;
-            let closed: u64 = execute(
-                &page,
-                "const closed = document.querySelectorAll('.models.is-open .json-schema-2020-12-accordion');\
-                 closed.forEach((b) => b.click()); return closed.length;",
-                vec![],
-            )
-            .await
-            .as_u64()
-            .expect("a count of the schemas");
-            assert!(closed > 10, "the schemas list shows {closed} schemas");
-            wait_for(
-                &page,
-                "the schemas to open",
-                &format!(
-                    "document.querySelectorAll('.models.is-open .json-schema-2020-12-accordion').length > {closed}"
-                ),
-            )
-            .await;
-            findings.extend(axe_findings_here(&page, &axe).await);
-            save_screenshot(&page, &format!("docs-explorer-{device}.png")).await;
             all.extend(
                 findings
                     .into_iter()
                     .map(|finding| json!({ "at": device, "finding": finding })),
+            );
+        }
+        // And with every operation open (parameters, answers, forms), then each schema
+        // of the list (open by default) one level deep, audited at each width without
+        // opening it all again: a width is a layout of the same document. Opening every
+        // nested accordion at once renders the spec recursively and stalls Chromium's
+        // renderer for minutes; opening these takes about a minute and a half on two
+        // cores, so it is done once.
+        execute(
+            &page,
+            "document.querySelectorAll('.opblock-summary-control').forEach((b) => b.click());",
+            vec![],
+        )
+        .await;
+        wait_for(
+            &page,
+            "every operation to open",
+            "document.querySelectorAll('.opblock.is-open .opblock-section').length > 0 \
+             && document.querySelectorAll('.opblock.is-open').length \
+                === document.querySelectorAll('.opblock').length",
+        )
+        .await;
+        let closed: u64 = execute(
+            &page,
+            "const closed = document.querySelectorAll('.models.is-open .json-schema-2020-12-accordion');\
+             closed.forEach((b) => b.click()); return closed.length;",
+            vec![],
+        )
+        .await
+        .as_u64()
+        .expect("a count of the schemas");
+        assert!(closed > 10, "the schemas list shows {closed} schemas");
+        wait_for(
+            &page,
+            "the schemas to open",
+            &format!(
+                "document.querySelectorAll('.models.is-open .json-schema-2020-12-accordion').length > {closed}"
+            ),
+        )
+        .await;
+        for (device, width, height, mobile) in VIEWPORTS {
+            set_viewport(&page, width, height, mobile).await;
+            let narrow = execute(
+                &page,
+                "return window.matchMedia('(max-width: 600px)').matches;",
+                vec![],
+            )
+            .await;
+            assert_eq!(
+                narrow,
+                json!(mobile),
+                "{device}: the width {width} is in effect"
+            );
+            let findings = axe_findings_here(&page, &axe).await;
+            save_screenshot(&page, &format!("docs-explorer-{device}.png")).await;
+            all.extend(
+                findings.into_iter().map(
+                    |finding| json!({ "at": format!("{device}, all open"), "finding": finding }),
+                ),
             );
         }
         assert_eq!(all, Vec::<Value>::new(), "{all:#?}");

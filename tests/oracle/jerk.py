@@ -27,6 +27,7 @@ Prints one JSON object: counts, the worst relative errors, and the failing cases
 
 import json
 import math
+import multiprocessing
 import sys
 
 import mpmath
@@ -170,7 +171,26 @@ def classify(p, ours, other):
     return f"{faster}, {where}"
 
 
+def oracle_time(case):
+    """The independent answer for a case of level 1 or 2 (None for level 3, which has no
+    closed form and is compared with Ruckig alone). Run on every core (main)."""
+    p = case["problem"]
+    at_rest = p["v0"] == 0 and p["a0"] == 0
+    limited = p["a_max"] is not None or p["v_max"] is not None
+    if limited and not at_rest:
+        return None
+    if at_rest:
+        return s_curve_time(abs(p["x_target"] - p["x0"]), p["j_max"], p["a_max"], p["v_max"])
+    return moving_time(mpf(p["x0"]), mpf(p["v0"]), mpf(p["a0"]), mpf(p["j_max"]),
+                       mpf(p["x_target"]), case["t_final"])
+
+
 def main():
+    all_cases = [json.loads(line) for line in sys.stdin if line.strip()]
+    # The 50-digit root finding is the oracle's cost: one process per core, the cases in
+    # their order, so the report is the same as from one process.
+    with multiprocessing.Pool() as pool:
+        oracle_times = pool.map(oracle_time, all_cases, chunksize=16)
     cases = failures = 0
     worst = 0.0
     bad = []
@@ -181,10 +201,7 @@ def main():
     refused = []
     level3 = {"cases": 0, "agree": 0, "differ": 0, "ruckig_faster": 0, "refused": 0,
               "worst_relative_difference": 0.0, "reasons": {}, "differs": []}
-    for line in sys.stdin:
-        if not line.strip():
-            continue
-        case = json.loads(line)
+    for case, oracle in zip(all_cases, oracle_times):
         p = case["problem"]
         ours = case["t_final"]
         at_rest = p["v0"] == 0 and p["a0"] == 0
@@ -217,13 +234,8 @@ def main():
                         level3["differs"].append({"problem": p, "ours": ours, "ruckig": other})
             continue
         cases += 1
-        if at_rest:
-            expected = s_curve_time(abs(p["x_target"] - p["x0"]), p["j_max"], p["a_max"], p["v_max"])
-            tolerance = 1e-12
-        else:
-            expected = moving_time(mpf(p["x0"]), mpf(p["v0"]), mpf(p["a0"]), mpf(p["j_max"]),
-                                   mpf(p["x_target"]), ours)
-            tolerance = 1e-11
+        expected = oracle
+        tolerance = 1e-12 if at_rest else 1e-11
         if expected is None:
             relative = math.inf
         elif expected == 0:

@@ -14,6 +14,7 @@ Prints one JSON object (counts, worst errors, failures); exits 1 on any disagree
 """
 
 import json
+import multiprocessing
 import sys
 
 import mpmath
@@ -106,22 +107,30 @@ def schedules(x0, v0, w, umax, s, n):
     return found
 
 
+def best_schedule(case):
+    """The least-time schedule found by the search, (total, t1, n), or None."""
+    x0, v0, w, umax = (mpf(case[k]) for k in ("x0", "v0", "omega", "u_max"))
+    k = len(case["switch_times"])
+    best = None
+    for s in (1, -1):
+        for n in range(max(1, k - 1), k + 2):
+            for total, t1 in schedules(x0, v0, w, umax, s, n):
+                if best is None or total < best[0]:
+                    best = (total, t1, n)
+    return best
+
+
 def main():
     cases = failures = 0
     worst_t = worst_switch = mpf(0)
     failed = []
-    for line in sys.stdin:
-        if not line.strip():
-            continue
-        case = json.loads(line)
+    all_cases = [json.loads(line) for line in sys.stdin if line.strip()]
+    # The 40-digit search is the cost: one process per core, the cases in their order.
+    with multiprocessing.Pool() as pool:
+        bests = pool.map(best_schedule, all_cases, chunksize=4)
+    for case, best in zip(all_cases, bests):
         x0, v0, w, umax = (mpf(case[k]) for k in ("x0", "v0", "omega", "u_max"))
         k = len(case["switch_times"])
-        best = None
-        for s in (1, -1):
-            for n in range(max(1, k - 1), k + 2):
-                for total, t1 in schedules(x0, v0, w, umax, s, n):
-                    if best is None or total < best[0]:
-                        best = (total, t1, n)
         cases += 1
         if best is None:
             failures += 1
@@ -149,4 +158,5 @@ def main():
     sys.exit(1 if failures else 0)
 
 
-main()
+if __name__ == "__main__":
+    main()

@@ -11,14 +11,18 @@ use utoipa::openapi::{ContentBuilder, Ref, RefOr, Response, ResponseBuilder};
 #[openapi(
     info(
         title = "bangbang",
-        description = "Exact time-optimal (bang-bang) control of the double integrator ẍ = u, |u| ≤ u_max, from (x0, v0) to the origin.\n\nEvery operation takes its parameters either as a query string (GET) or as one JSON object (POST, application/json), with the same names and rules. Errors are RFC 9457 application/problem+json objects whose `detail` names the parameter and what is allowed.",
+        description = "Exact time-optimal (bang-bang) control, as numbers and as figures: the double integrator ẍ = u with any target, asymmetric bounds and velocity limits; jerk-limited S-curves; the harmonic oscillator x'' + ω²x = u, which switches more the farther it starts from rest; and the swing-free crane, three switches and no sway left. Every answer is exact to floating-point accuracy.\n\nEvery operation takes its parameters either as a query string (GET) or as one JSON object (POST, application/json), with the same names and rules. Errors are RFC 9457 application/problem+json objects whose `detail` names the parameter and what is allowed.",
         license(name = "MIT OR Apache-2.0")
     ),
     tags(
-        (name = "solver", description = "The exact time-optimal solution"),
+        (name = "solver", description = "The double integrator ẍ = u: the exact time-optimal solution, its trajectory, the time-to-go field and the other criteria"),
         (name = "jerk", description = "Jerk-limited time-optimal motion (the triple integrator)"),
         (name = "oscillator", description = "The harmonic oscillator x'' + ω²x = u: more switches the farther from rest"),
-        (name = "crane", description = "The swing-free crane: a trolley with a pendulum load, moved from rest to rest with no sway")
+        (name = "crane", description = "The swing-free crane: a trolley with a pendulum load, moved from rest to rest with no sway"),
+        (name = "figures", description = "Every model's charts as SVG or PNG, at an address that names the problem"),
+        (name = "simulation", description = "The real-world simulator: the ideal control against friction, delay, noise and a sampled controller"),
+        (name = "embedding", description = "oEmbed, for sites that embed the page"),
+        (name = "service", description = "Whether the server is up")
     )
 )]
 struct ApiDoc;
