@@ -223,6 +223,56 @@ fn stroke_element(out: &mut String, stroke: &Stroke, plot: &Plot, palette: &Pale
     );
 }
 
+/// A guide cut to the plot's data range.
+enum Clipped {
+    Inside(Stroke),
+    Outside,
+    NotALine,
+}
+
+/// A one-piece straight guide cut to the plot's data range (Liang–Barsky).
+fn clipped_line(stroke: &Stroke, plot: &Plot) -> Clipped {
+    let [Segment::Line(end)] = stroke.path.segments.as_slice() else {
+        return Clipped::NotALine;
+    };
+    let (from, end) = (stroke.path.start, *end);
+    if ![from.x, from.y, end.x, end.y].iter().all(|v| v.is_finite()) {
+        return Clipped::Outside;
+    }
+    let (dx, dy) = (end.x - from.x, end.y - from.y);
+    let (mut t0, mut t1) = (0.0f64, 1.0f64);
+    for (p, q) in [
+        (-dx, from.x - plot.x.0),
+        (dx, plot.x.1 - from.x),
+        (-dy, from.y - plot.y.0),
+        (dy, plot.y.1 - from.y),
+    ] {
+        if p == 0.0 {
+            if q < 0.0 {
+                return Clipped::Outside;
+            }
+        } else if p < 0.0 {
+            t0 = t0.max(q / p);
+        } else {
+            t1 = t1.min(q / p);
+        }
+    }
+    if t0.is_nan() || t1.is_nan() || t0 > t1 {
+        return Clipped::Outside;
+    }
+    let at = |t: f64| Point::new(from.x + t * dx, from.y + t * dy);
+    Clipped::Inside(Stroke {
+        path: Path::line(at(t0), at(t1)),
+        ..stroke.clone()
+    })
+}
+
+/// Whether a path lies within the plot's data range.
+fn within(path: &Path, plot: &Plot) -> bool {
+    let (x_lo, x_hi, y_lo, y_hi) = path_box(path);
+    x_lo >= plot.x.0 && x_hi <= plot.x.1 && y_lo >= plot.y.0 && y_hi <= plot.y.1
+}
+
 /// A rough width of a line of text in the bundled font, to place the legend's entries.
 fn text_width(text: &str, size: f64) -> f64 {
     text.chars().count() as f64 * size * 0.6
@@ -386,22 +436,44 @@ pub fn write(chart: &Chart, frame: Frame) -> String {
     }
     let _ = writeln!(out, "</g>");
 
-    // The plot itself, clipped to its frame.
-    let _ = writeln!(
-        out,
-        r#"<clipPath id="plot-area"><rect x="{}" y="{}" width="{}" height="{}"/></clipPath>"#,
-        n(plot.left),
-        n(plot.top),
-        n(plot.width),
-        n(plot.height)
-    );
-    let _ = writeln!(out, r#"<g clip-path="url(#plot-area)">"#);
-    for stroke in chart.guides.iter().chain(&chart.strokes) {
-        stroke_element(&mut out, stroke, &plot, palette, k);
+    // The plot itself, inside its frame. The data range holds every stroke, and a guide's
+    // straight line is cut to the range here, so a clip path is needed only for what is
+    // neither (none of the charts draws such a thing today): resvg draws a clipped group
+    // into a layer the size of the whole image and masks it, which took two thirds of a
+    // 1200×630 PNG's time (bench/README.md).
+    let mut outside: Vec<Stroke> = Vec::new();
+    for guide in &chart.guides {
+        match clipped_line(guide, &plot) {
+            Clipped::Inside(line) => stroke_element(&mut out, &line, &plot, palette, k),
+            Clipped::Outside => {}
+            Clipped::NotALine => outside.push(guide.clone()),
+        }
     }
-    let _ = writeln!(out, "</g>");
+    for stroke in &chart.strokes {
+        if within(&stroke.path, &plot) {
+            stroke_element(&mut out, stroke, &plot, palette, k);
+        } else {
+            outside.push(stroke.clone());
+        }
+    }
+    if !outside.is_empty() {
+        let _ = writeln!(
+            out,
+            r#"<clipPath id="plot-area"><rect x="{}" y="{}" width="{}" height="{}"/></clipPath>"#,
+            n(plot.left),
+            n(plot.top),
+            n(plot.width),
+            n(plot.height)
+        );
+        let _ = writeln!(out, r#"<g clip-path="url(#plot-area)">"#);
+        for stroke in &outside {
+            stroke_element(&mut out, stroke, &plot, palette, k);
+        }
+        let _ = writeln!(out, "</g>");
+    }
 
     let ring = palette.paint("c-marker-ring");
+    let mut labels: Vec<(f64, f64, f64, f64)> = Vec::new();
     for marker in &chart.markers {
         if !(marker.at.x.is_finite() && marker.at.y.is_finite()) {
             continue;
@@ -431,21 +503,49 @@ pub fn write(chart: &Chart, frame: Frame) -> String {
             );
         }
         if !marker.label.is_empty() {
-            // The label goes to the side with more room, inside the frame.
+            // The label goes to the side with more room inside the frame, else to the
+            // other side or below the marker; where all three would cover a label already
+            // written (switches close together), it is left out.
+            let width = text_width(&marker.label, text_size);
             let right_side = px < plot.left + plot.width * 0.7;
-            let _ = writeln!(
-                out,
-                r#"<text x="{}" y="{}" font-size="{}" {text} text-anchor="{}">{}</text>"#,
-                n(if right_side {
-                    px + 9.0 * k
-                } else {
-                    px - 9.0 * k
-                }),
-                n(py - 8.0 * k),
-                n(text_size),
-                if right_side { "start" } else { "end" },
-                escape(&marker.label)
-            );
+            let places = [
+                (right_side, py - 8.0 * k),
+                (!right_side, py - 8.0 * k),
+                (right_side, py + 8.0 * k + text_size),
+            ];
+            let free = places
+                .into_iter()
+                .map(|(right, baseline)| {
+                    let x = if right { px + 9.0 * k } else { px - 9.0 * k };
+                    let left = if right { x } else { x - width };
+                    let area = (
+                        left,
+                        left + width,
+                        baseline - text_size,
+                        baseline + 0.25 * text_size,
+                    );
+                    (right, x, baseline, area)
+                })
+                .find(|(_, _, _, area)| {
+                    labels.iter().all(|other: &(f64, f64, f64, f64)| {
+                        area.1 <= other.0
+                            || area.0 >= other.1
+                            || area.3 <= other.2
+                            || area.2 >= other.3
+                    })
+                });
+            if let Some((right, x, baseline, area)) = free {
+                labels.push(area);
+                let _ = writeln!(
+                    out,
+                    r#"<text x="{}" y="{}" font-size="{}" {text} text-anchor="{}">{}</text>"#,
+                    n(x),
+                    n(baseline),
+                    n(text_size),
+                    if right { "start" } else { "end" },
+                    escape(&marker.label)
+                );
+            }
         }
     }
     out.push_str("</svg>\n");
@@ -476,5 +576,94 @@ mod tests {
         assert_eq!(padded((f64::INFINITY, f64::NEG_INFINITY), 0.1), (-1.0, 1.0));
         let (lo, hi) = padded((-f64::MAX, f64::MAX), 0.1);
         assert!(lo.is_finite() && hi.is_finite());
+    }
+
+    #[test]
+    fn labels_of_markers_close_together_do_not_cover_each_other() {
+        use crate::figure::{Marker, Point, Theme};
+        let marker = |x: f64, label: &str| Marker {
+            at: Point::new(x, 0.0),
+            colour: "c-switch",
+            label: label.to_owned(),
+            ring: false,
+        };
+        let chart = Chart {
+            x_axis: crate::figure::Axis {
+                label: "x".into(),
+                include: vec![0.0, 10.0],
+            },
+            y_axis: crate::figure::Axis {
+                label: "y".into(),
+                include: vec![-1.0, 1.0],
+            },
+            markers: vec![
+                marker(5.0, "first label"),
+                marker(5.01, "second label"),
+                marker(5.02, "third label"),
+                marker(5.03, "fourth label"),
+            ],
+            ..Chart::default()
+        };
+        let svg = write(
+            &chart,
+            Frame {
+                width: 800,
+                height: 500,
+                theme: Theme::Light,
+            },
+        );
+        let drawn = ["first", "second", "third", "fourth"]
+            .iter()
+            .filter(|word| svg.contains(&format!(">{word} label<")))
+            .count();
+        // Right, left and below: three places, and the fourth label is left out.
+        assert_eq!(drawn, 3, "{svg}");
+    }
+
+    #[test]
+    fn a_guide_is_cut_to_the_data_range_and_one_outside_it_is_left_out() {
+        let plot = Plot {
+            left: 0.0,
+            top: 0.0,
+            width: 100.0,
+            height: 100.0,
+            x: (0.0, 10.0),
+            y: (-1.0, 1.0),
+        };
+        let guide = |from: Point, to: Point| Stroke {
+            path: Path::line(from, to),
+            colour: "c-switch",
+            width: 1.0,
+            dash: Dash::Dotted,
+        };
+        let Clipped::Inside(cut) =
+            clipped_line(&guide(Point::new(3.0, -50.0), Point::new(3.0, 50.0)), &plot)
+        else {
+            panic!("a vertical guide across the plot is inside it");
+        };
+        assert_eq!(
+            cut.path,
+            Path::line(Point::new(3.0, -1.0), Point::new(3.0, 1.0))
+        );
+        let Clipped::Inside(cut) =
+            clipped_line(&guide(Point::new(-5.0, 0.0), Point::new(20.0, 0.0)), &plot)
+        else {
+            panic!("the zero line is inside");
+        };
+        assert_eq!(
+            cut.path,
+            Path::line(Point::new(0.0, 0.0), Point::new(10.0, 0.0))
+        );
+        assert!(matches!(
+            clipped_line(&guide(Point::new(11.0, -5.0), Point::new(11.0, 5.0)), &plot),
+            Clipped::Outside
+        ));
+        assert!(matches!(
+            clipped_line(
+                &guide(Point::new(f64::NAN, 0.0), Point::new(1.0, 0.0)),
+                &plot
+            ),
+            Clipped::Outside
+        ));
     }
 }

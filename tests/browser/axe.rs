@@ -37,11 +37,13 @@ pub fn axe_source() -> Option<String> {
 }
 
 /// Emulates a viewport of `width` x `height` CSS pixels (`mobile` also emulates a
-/// phone's handling of the viewport meta tag).
+/// phone's handling of the viewport meta tag, at two device pixels to the CSS pixel, as the
+/// page's other phone checks: a third would draw more than twice the pixels, and the
+/// browser tests are bound by the CPU).
 pub async fn set_viewport(page: &Page, width: u32, height: u32, mobile: bool) {
     page.cdp(
         "Emulation.setDeviceMetricsOverride",
-        json!({ "width": width, "height": height, "deviceScaleFactor": if mobile { 3 } else { 1 }, "mobile": mobile }),
+        json!({ "width": width, "height": height, "deviceScaleFactor": if mobile { 2 } else { 1 }, "mobile": mobile }),
     )
     .await;
 }
