@@ -37,6 +37,20 @@ fn rk4(
     state
 }
 
+/// The text of an SVG's `<title>` and `<desc>`.
+fn title_and_desc(text: &str) -> (String, String) {
+    let document = roxmltree::Document::parse(text).expect("well-formed XML");
+    let text_of = |tag: &str| {
+        document
+            .descendants()
+            .find(|node| node.has_tag_name(tag))
+            .and_then(|node| node.text())
+            .unwrap_or_default()
+            .to_owned()
+    };
+    (text_of("title"), text_of("desc"))
+}
+
 /// The paths of an SVG, each as its commands.
 fn paths(text: &str) -> Vec<Vec<(char, Vec<f64>)>> {
     let document = roxmltree::Document::parse(text).expect("well-formed XML");
@@ -92,6 +106,16 @@ async fn the_oscillator_phase_svg_draws_each_arc_as_one_circle_arc_of_the_motion
     let omega = 1.5;
     let arcs = solution["arcs"].as_array().expect("arcs");
     assert!(arcs.len() >= 3, "a start with several switches");
+    let t_final = number(&solution["t_final"]);
+    let (title, desc) = title_and_desc(&text);
+    assert!(
+        title.starts_with(&format!("t_final {t_final:.3} s, ")),
+        "{title}"
+    );
+    assert!(
+        desc.contains(&format!("t_final = {t_final:.3} s")),
+        "{desc}"
+    );
     let all = paths(&text);
     // The plot's map, from two arcs' ends: the first arc's start and the last's end (the
     // origin) in chart units (x, v/ω) and in px.
@@ -294,6 +318,13 @@ async fn the_crane_figures_draw_the_trolley_exactly_and_the_sway_on_the_integrat
         &format!("/crane/figure/sway.svg?{query}&width=1000&height=600"),
     )
     .await;
+    let (title, desc) = title_and_desc(&text);
+    assert!(
+        title.starts_with(&format!("t_final {t_final:.3} s, three switches")),
+        "{title}"
+    );
+    let residual = number(&solution["bang_bang"]["residual_sway"]);
+    assert!(desc.contains(&format!("±{residual:.3} m")), "{desc}");
     let sways: Vec<Vec<(char, Vec<f64>)>> = paths(&text)
         .into_iter()
         .filter(|p| p.len() > 8 && p.iter().skip(1).all(|(c, _)| *c == 'C'))
@@ -331,7 +362,6 @@ async fn the_crane_figures_draw_the_trolley_exactly_and_the_sway_on_the_integrat
         }
         state[0]
     };
-    let residual = number(&solution["bang_bang"]["residual_sway"]);
     for (path, schedule) in sways.iter().zip(&schedules) {
         let first = &path[0].1;
         let last = &path[path.len() - 1].1;

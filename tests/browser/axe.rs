@@ -80,13 +80,16 @@ pub async fn axe_findings(page: &Page, axe: &str, url: &str, ready: &str) -> Vec
 
 /// A model's page in light and dark, at desktop and phone width: no sideways scroll, no
 /// serious axe finding (when axe-core is there), and a screenshot of the header down to
-/// `section`, named `{stem}-{device}-{scheme}.png`. `open` loads `path` and waits for it.
+/// `section`, named `{stem}-{device}-{scheme}.png`, and on the phone, where the page is
+/// tall, each of `phone_pieces` (from, to, name) as `{stem}-phone-{scheme}-{name}.png`.
+/// `open` loads `path` and waits for it.
 pub async fn audit_model_page(
     page: &Page,
     open: impl AsyncFn(&Page, &str),
     path: &str,
     section: &str,
     stem: &str,
+    phone_pieces: &[(&str, &str, &str)],
 ) {
     let axe = axe_source();
     let mut all = Vec::new();
@@ -124,6 +127,17 @@ pub async fn audit_model_page(
                 &format!("{stem}-{device}-{scheme}.png"),
             )
             .await;
+            if mobile {
+                for (from, to, name) in phone_pieces {
+                    save_region(
+                        page,
+                        from,
+                        to,
+                        &format!("{stem}-{device}-{scheme}-{name}.png"),
+                    )
+                    .await;
+                }
+            }
         }
     }
     assert_eq!(all, Vec::<Value>::new(), "{all:#?}");

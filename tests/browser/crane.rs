@@ -281,6 +281,7 @@ fn the_crane_page_has_no_serious_axe_findings_and_is_photographed_at_desktop_and
             "/?model=crane&move=bang_bang",
             "#crane",
             "crane",
+            &[],
         )
         .await;
     });

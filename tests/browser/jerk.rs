@@ -3,7 +3,7 @@
 //! errors, no animation frames while idle, axe at desktop and phone width, and screenshots.
 
 use crate::harness::{Page, with_page};
-use crate::page::{execute, fixed3, ink_fraction, save_region, wait_for};
+use crate::page::{execute, fixed3, ink_fraction, wait_for};
 use serde_json::{Value, json};
 use std::time::Duration;
 
@@ -265,62 +265,19 @@ fn the_idle_jerk_page_asks_for_no_animation_frames() {
 
 #[test]
 fn the_jerk_page_has_no_serious_axe_findings_and_is_photographed_at_desktop_and_phone_width() {
-    let axe = crate::axe::axe_source();
     with_page(|page| async move {
-        let mut all = Vec::new();
-        for scheme in ["light", "dark"] {
-            page.cdp(
-                "Emulation.setEmulatedMedia",
-                json!({ "features": [{ "name": "prefers-color-scheme", "value": scheme }] }),
-            )
-            .await;
-            for (device, width, height, mobile) in crate::axe::VIEWPORTS {
-                crate::axe::set_viewport(&page, width, height, mobile).await;
-                open_jerk(&page, "/?model=jerk").await;
-                let overflow = execute(
-                    &page,
-                    "return document.documentElement.scrollWidth - window.innerWidth;",
-                    vec![],
-                )
-                .await;
-                assert!(
-                    overflow.as_f64() <= Some(0.0),
-                    "{device}: sideways scroll {overflow}"
-                );
-                if let Some(axe) = &axe {
-                    let findings = crate::axe::axe_findings_here(&page, axe).await;
-                    all.extend(
-                        findings
-                            .into_iter()
-                            .map(|f| json!({ "device": device, "scheme": scheme, "finding": f })),
-                    );
-                }
-                save_region(
-                    &page,
-                    "#jerk",
-                    "#jerk",
-                    &format!("jerk-{device}-{scheme}.png"),
-                )
-                .await;
-                if mobile {
-                    // The tall phone page in pieces a reader can look at.
-                    save_region(
-                        &page,
-                        ".jerk-results",
-                        ".jerk-chart:nth-child(2)",
-                        &format!("jerk-{device}-{scheme}-results.png"),
-                    )
-                    .await;
-                    save_region(
-                        &page,
-                        ".jerk-chart:nth-child(5)",
-                        ".jerk-legend",
-                        &format!("jerk-{device}-{scheme}-phase.png"),
-                    )
-                    .await;
-                }
-            }
-        }
-        assert_eq!(all, Vec::<Value>::new(), "{all:#?}");
+        crate::axe::audit_model_page(
+            &page,
+            open_jerk,
+            "/?model=jerk",
+            "#jerk",
+            "jerk",
+            // The tall phone page in pieces a reader can look at.
+            &[
+                (".jerk-results", ".jerk-chart:nth-child(2)", "results"),
+                (".jerk-chart:nth-child(5)", ".jerk-legend", "phase"),
+            ],
+        )
+        .await;
     });
 }

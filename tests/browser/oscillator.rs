@@ -249,6 +249,7 @@ fn the_oscillator_page_has_no_serious_axe_findings_and_is_photographed_at_deskto
             "/?model=oscillator&x0=8&v0=2&omega=1&u_max=1",
             "#oscillator",
             "oscillator",
+            &[],
         )
         .await;
     });
