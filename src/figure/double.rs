@@ -9,7 +9,7 @@
 
 use super::parts::{self, control_colour};
 use super::ticks::fixed3;
-use super::{Axis, Chart, Dash, LegendEntry, Marker, Path, Point, Segment, Stroke};
+use super::{Axis, Chart, Dash, LegendEntry, Path, Point, Segment, Stroke};
 use crate::control::{Arc, Solution};
 
 /// The double integrator's charts.
@@ -149,30 +149,14 @@ fn phase(solution: &Solution) -> Chart {
         width: 3.0,
         dash: Dash::Solid,
     }));
-    let mut markers = vec![Marker {
-        at: Point::new(start.x(), start.v()),
-        colour: "c-x",
-        label: "start".to_owned(),
-        ring: false,
-    }];
-    markers.extend(solution.switches_iter().map(|switch| Marker {
-        at: Point::new(switch.x, switch.v),
-        colour: "c-switch",
-        label: format!("switch, t = {} s", fixed3(switch.t)),
-        ring: false,
-    }));
-    markers.push(Marker {
-        at: Point::new(target.x(), target.v()),
-        colour: "c-curve",
-        label: "target".to_owned(),
-        ring: true,
-    });
-    let mut legend = vec![LegendEntry {
-        label: "switching curve".to_owned(),
-        colour: "c-curve",
-        dash: Dash::Dashed,
-    }];
-    legend.extend(controls(solution));
+    let markers = parts::phase_markers(
+        Point::new(start.x(), start.v()),
+        solution
+            .switches_iter()
+            .map(|switch| (switch.t, Point::new(switch.x, switch.v))),
+        Point::new(target.x(), target.v()),
+    );
+    let legend = parts::phase_legend(controls(solution));
     Chart {
         title: headline(solution.t_final(), &switch_times(solution)),
         description: describe(solution, "The phase plane (position across, velocity up)"),

@@ -15,6 +15,7 @@
 //! The colours are the page's ([`palette`], read from `static/styles.css`), so a figure
 //! looks like the chart it stands for.
 
+mod clip;
 pub mod crane;
 pub mod double;
 pub mod jerk;

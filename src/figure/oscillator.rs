@@ -9,7 +9,7 @@
 use super::double::headline;
 use super::parts::{self, control_colour};
 use super::ticks::fixed3;
-use super::{Axis, Chart, Dash, LegendEntry, Marker, Path, Point, Segment, Stroke};
+use super::{Axis, Chart, Dash, LegendEntry, Path, Point, Segment, Stroke};
 use crate::control::oscillator::{Arc, Solution};
 
 /// The most switches a figure draws: past it a chart is a blur of arcs, and its SVG
@@ -171,30 +171,16 @@ fn phase(solution: &Solution) -> Chart {
         width: 3.0,
         dash: Dash::Solid,
     }));
-    let mut markers = vec![Marker {
-        at: Point::new(problem.x0(), problem.v0() / omega),
-        colour: "c-x",
-        label: "start".to_owned(),
-        ring: false,
-    }];
-    markers.extend(solution.arcs().iter().skip(1).map(|arc| Marker {
-        at: Point::new(arc.x_start, arc.v_start / omega),
-        colour: "c-switch",
-        label: format!("switch, t = {} s", fixed3(arc.t_start)),
-        ring: false,
-    }));
-    markers.push(Marker {
-        at: Point::new(0.0, 0.0),
-        colour: "c-curve",
-        label: "target".to_owned(),
-        ring: true,
-    });
-    let mut legend = vec![LegendEntry {
-        label: "switching curve".to_owned(),
-        colour: "c-curve",
-        dash: Dash::Dashed,
-    }];
-    legend.extend(controls(solution));
+    let markers = parts::phase_markers(
+        Point::new(problem.x0(), problem.v0() / omega),
+        solution
+            .arcs()
+            .iter()
+            .skip(1)
+            .map(|arc| (arc.t_start, Point::new(arc.x_start, arc.v_start / omega))),
+        Point::new(0.0, 0.0),
+    );
+    let legend = parts::phase_legend(controls(solution));
     Chart {
         description: "The phase plane (position x across, v/ω up)".to_owned(),
         x_axis: axis("position x (m)", vec![0.0]),

@@ -3,7 +3,7 @@
 //! controls used, and the position-and-velocity pair of series.
 
 use super::ticks::fixed3;
-use super::{Dash, LegendEntry, Path, Point, Segment, Stroke};
+use super::{Dash, LegendEntry, Marker, Path, Point, Segment, Stroke};
 
 /// The palette's colour for a control: pushing, braking, or at rest on a limit.
 pub fn control_colour(value: f64) -> &'static str {
@@ -126,6 +126,45 @@ pub fn motion_series(position: Path, velocity: Path) -> (Vec<Stroke>, Vec<Legend
         })
         .collect();
     (strokes, legend)
+}
+
+/// A phase plane's markers: the start, each switch `(t, point)` labelled with its
+/// instant, and the target as a ring.
+pub fn phase_markers(
+    start: Point,
+    switches: impl IntoIterator<Item = (f64, Point)>,
+    target: Point,
+) -> Vec<Marker> {
+    let mut markers = vec![Marker {
+        at: start,
+        colour: "c-x",
+        label: "start".to_owned(),
+        ring: false,
+    }];
+    markers.extend(switches.into_iter().map(|(t, at)| Marker {
+        at,
+        colour: "c-switch",
+        label: format!("switch, t = {} s", fixed3(t)),
+        ring: false,
+    }));
+    markers.push(Marker {
+        at: target,
+        colour: "c-curve",
+        label: "target".to_owned(),
+        ring: true,
+    });
+    markers
+}
+
+/// A phase plane's legend: the switching curve, dashed, then the controls used.
+pub fn phase_legend(controls: Vec<LegendEntry>) -> Vec<LegendEntry> {
+    let mut legend = vec![LegendEntry {
+        label: "switching curve".to_owned(),
+        colour: "c-curve",
+        dash: Dash::Dashed,
+    }];
+    legend.extend(controls);
+    legend
 }
 
 /// The most pieces one arc of a sinusoid is cut into.

@@ -5,6 +5,7 @@
 //! so a figure reads the same at any size. Coordinates are written to a thousandth of a
 //! pixel.
 
+use super::clip;
 use super::palette::{Paint, Palette};
 use super::ticks::{nice_ticks, tick_label};
 use super::{Chart, Dash, Frame, Path, Point, Segment, Stroke, path_box};
@@ -223,56 +224,6 @@ fn stroke_element(out: &mut String, stroke: &Stroke, plot: &Plot, palette: &Pale
     );
 }
 
-/// A guide cut to the plot's data range.
-enum Clipped {
-    Inside(Stroke),
-    Outside,
-    NotALine,
-}
-
-/// A one-piece straight guide cut to the plot's data range (Liang–Barsky).
-fn clipped_line(stroke: &Stroke, plot: &Plot) -> Clipped {
-    let [Segment::Line(end)] = stroke.path.segments.as_slice() else {
-        return Clipped::NotALine;
-    };
-    let (from, end) = (stroke.path.start, *end);
-    if ![from.x, from.y, end.x, end.y].iter().all(|v| v.is_finite()) {
-        return Clipped::Outside;
-    }
-    let (dx, dy) = (end.x - from.x, end.y - from.y);
-    let (mut t0, mut t1) = (0.0f64, 1.0f64);
-    for (p, q) in [
-        (-dx, from.x - plot.x.0),
-        (dx, plot.x.1 - from.x),
-        (-dy, from.y - plot.y.0),
-        (dy, plot.y.1 - from.y),
-    ] {
-        if p == 0.0 {
-            if q < 0.0 {
-                return Clipped::Outside;
-            }
-        } else if p < 0.0 {
-            t0 = t0.max(q / p);
-        } else {
-            t1 = t1.min(q / p);
-        }
-    }
-    if t0.is_nan() || t1.is_nan() || t0 > t1 {
-        return Clipped::Outside;
-    }
-    let at = |t: f64| Point::new(from.x + t * dx, from.y + t * dy);
-    Clipped::Inside(Stroke {
-        path: Path::line(at(t0), at(t1)),
-        ..stroke.clone()
-    })
-}
-
-/// Whether a path lies within the plot's data range.
-fn within(path: &Path, plot: &Plot) -> bool {
-    let (x_lo, x_hi, y_lo, y_hi) = path_box(path);
-    x_lo >= plot.x.0 && x_hi <= plot.x.1 && y_lo >= plot.y.0 && y_hi <= plot.y.1
-}
-
 /// A rough width of a line of text in the bundled font, to place the legend's entries.
 fn text_width(text: &str, size: f64) -> f64 {
     text.chars().count() as f64 * size * 0.6
@@ -438,19 +389,17 @@ pub fn write(chart: &Chart, frame: Frame) -> String {
 
     // The plot itself, inside its frame. The data range holds every stroke, and a guide's
     // straight line is cut to the range here, so a clip path is needed only for what is
-    // neither (none of the charts draws such a thing today): resvg draws a clipped group
-    // into a layer the size of the whole image and masks it, which took two thirds of a
-    // 1200×630 PNG's time (bench/README.md).
+    // neither (none of the charts draws such a thing today; see [`clip`] for why).
     let mut outside: Vec<Stroke> = Vec::new();
     for guide in &chart.guides {
-        match clipped_line(guide, &plot) {
-            Clipped::Inside(line) => stroke_element(&mut out, &line, &plot, palette, k),
-            Clipped::Outside => {}
-            Clipped::NotALine => outside.push(guide.clone()),
+        match clip::clipped_line(guide, plot.x, plot.y) {
+            clip::Clipped::Inside(line) => stroke_element(&mut out, &line, &plot, palette, k),
+            clip::Clipped::Outside => {}
+            clip::Clipped::NotALine => outside.push(guide.clone()),
         }
     }
     for stroke in &chart.strokes {
-        if within(&stroke.path, &plot) {
+        if clip::within(&stroke.path, plot.x, plot.y) {
             stroke_element(&mut out, stroke, &plot, palette, k);
         } else {
             outside.push(stroke.clone());
@@ -618,52 +567,5 @@ mod tests {
             .count();
         // Right, left and below: three places, and the fourth label is left out.
         assert_eq!(drawn, 3, "{svg}");
-    }
-
-    #[test]
-    fn a_guide_is_cut_to_the_data_range_and_one_outside_it_is_left_out() {
-        let plot = Plot {
-            left: 0.0,
-            top: 0.0,
-            width: 100.0,
-            height: 100.0,
-            x: (0.0, 10.0),
-            y: (-1.0, 1.0),
-        };
-        let guide = |from: Point, to: Point| Stroke {
-            path: Path::line(from, to),
-            colour: "c-switch",
-            width: 1.0,
-            dash: Dash::Dotted,
-        };
-        let Clipped::Inside(cut) =
-            clipped_line(&guide(Point::new(3.0, -50.0), Point::new(3.0, 50.0)), &plot)
-        else {
-            panic!("a vertical guide across the plot is inside it");
-        };
-        assert_eq!(
-            cut.path,
-            Path::line(Point::new(3.0, -1.0), Point::new(3.0, 1.0))
-        );
-        let Clipped::Inside(cut) =
-            clipped_line(&guide(Point::new(-5.0, 0.0), Point::new(20.0, 0.0)), &plot)
-        else {
-            panic!("the zero line is inside");
-        };
-        assert_eq!(
-            cut.path,
-            Path::line(Point::new(0.0, 0.0), Point::new(10.0, 0.0))
-        );
-        assert!(matches!(
-            clipped_line(&guide(Point::new(11.0, -5.0), Point::new(11.0, 5.0)), &plot),
-            Clipped::Outside
-        ));
-        assert!(matches!(
-            clipped_line(
-                &guide(Point::new(f64::NAN, 0.0), Point::new(1.0, 0.0)),
-                &plot
-            ),
-            Clipped::Outside
-        ));
     }
 }
