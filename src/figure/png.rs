@@ -1,13 +1,19 @@
 //! A figure's SVG as a PNG, rasterized by resvg with the fonts bundled into the binary
 //! (DejaVu Sans, regular and bold, under `static/vendor/fonts/`), so a PNG is the same
 //! on every machine, one without any system font included.
+//!
+//! All of it is behind the default `png` feature. A build without it (the fuzz build)
+//! keeps [`render`], which then answers [`RenderError::NotBuilt`].
 
-use resvg::tiny_skia;
-use resvg::usvg;
+#[cfg(feature = "png")]
+use resvg::{tiny_skia, usvg};
 use std::fmt;
+#[cfg(feature = "png")]
 use std::sync::{Arc, OnceLock};
 
+#[cfg(feature = "png")]
 const REGULAR: &[u8] = include_bytes!("../../static/vendor/fonts/DejaVuSans.ttf");
+#[cfg(feature = "png")]
 const BOLD: &[u8] = include_bytes!("../../static/vendor/fonts/DejaVuSans-Bold.ttf");
 
 /// Why an SVG could not be made a PNG (never expected for the SVG this module's
@@ -15,8 +21,13 @@ const BOLD: &[u8] = include_bytes!("../../static/vendor/fonts/DejaVuSans-Bold.tt
 #[derive(Debug, Clone, PartialEq, Eq)]
 pub enum RenderError {
     Parse(String),
-    Size { width: u32, height: u32 },
+    Size {
+        width: u32,
+        height: u32,
+    },
     Encode(String),
+    /// This build has no rasterizer (it was built without the `png` feature).
+    NotBuilt,
 }
 
 impl fmt::Display for RenderError {
@@ -27,6 +38,9 @@ impl fmt::Display for RenderError {
                 write!(f, "a {width}×{height} image could not be allocated")
             }
             RenderError::Encode(why) => write!(f, "the PNG could not be encoded: {why}"),
+            RenderError::NotBuilt => f.write_str(
+                "this server was built without PNG figures (the `png` feature); ask for the SVG",
+            ),
         }
     }
 }
@@ -34,6 +48,7 @@ impl fmt::Display for RenderError {
 impl std::error::Error for RenderError {}
 
 /// The bundled fonts, loaded once, on the first PNG.
+#[cfg(feature = "png")]
 fn fonts() -> &'static usvg::FontdbResolver {
     static FONTS: OnceLock<usvg::FontdbResolver> = OnceLock::new();
     FONTS.get_or_init(|| {
@@ -46,6 +61,7 @@ fn fonts() -> &'static usvg::FontdbResolver {
     })
 }
 
+#[cfg(feature = "png")]
 fn options() -> &'static usvg::Options {
     static OPTIONS: OnceLock<usvg::Options> = OnceLock::new();
     OPTIONS.get_or_init(|| usvg::Options {
@@ -56,6 +72,7 @@ fn options() -> &'static usvg::Options {
 
 /// The SVG document `svg` as PNG bytes, at the size the document states: [`parse`],
 /// [`rasterize`], [`encode`].
+#[cfg(feature = "png")]
 pub fn render(svg: &str) -> Result<Vec<u8>, RenderError> {
     let tree = parse(svg)?;
     let pixmap = rasterize(&tree)?;
@@ -63,6 +80,7 @@ pub fn render(svg: &str) -> Result<Vec<u8>, RenderError> {
 }
 
 /// The SVG read into resvg's tree, its text shaped with the bundled fonts into outlines.
+#[cfg(feature = "png")]
 pub fn parse(svg: &str) -> Result<usvg::Tree, RenderError> {
     let resolvers = usvg::Resolvers {
         font: fonts(),
@@ -73,6 +91,7 @@ pub fn parse(svg: &str) -> Result<usvg::Tree, RenderError> {
 }
 
 /// The tree drawn into pixels, anti-aliased, at the document's size.
+#[cfg(feature = "png")]
 pub fn rasterize(tree: &usvg::Tree) -> Result<tiny_skia::Pixmap, RenderError> {
     let size = tree.size().to_int_size();
     let (width, height) = (size.width(), size.height());
@@ -88,6 +107,7 @@ pub fn rasterize(tree: &usvg::Tree) -> Result<tiny_skia::Pixmap, RenderError> {
 /// half of a 1200×630 figure's time (bench/README.md). A figure paints its background, so
 /// every pixel is opaque: it is written as RGB, a quarter fewer bytes to filter and pack,
 /// and RGBA only if some pixel is not. The pixels are the same either way.
+#[cfg(feature = "png")]
 pub fn encode(pixmap: &tiny_skia::Pixmap) -> Result<Vec<u8>, png::EncodingError> {
     let opaque = pixmap.pixels().iter().all(|pixel| pixel.alpha() == u8::MAX);
     let (colour, channels) = if opaque {
@@ -114,4 +134,10 @@ pub fn encode(pixmap: &tiny_skia::Pixmap) -> Result<Vec<u8>, png::EncodingError>
     writer.write_image_data(&data)?;
     writer.finish()?;
     Ok(out)
+}
+
+/// Without the `png` feature there is no rasterizer: every PNG is [`RenderError::NotBuilt`].
+#[cfg(not(feature = "png"))]
+pub fn render(_svg: &str) -> Result<Vec<u8>, RenderError> {
+    Err(RenderError::NotBuilt)
 }

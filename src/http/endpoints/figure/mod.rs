@@ -178,6 +178,9 @@ async fn answer(
     }
     match pool.run(move || png::render(&chart().svg(frame))).await {
         Ok(Ok(bytes)) => image_response(format, file, bytes),
+        Ok(Err(err @ png::RenderError::NotBuilt)) => {
+            ApiError::new(ProblemKind::NotImplemented, err.to_string()).into_response()
+        }
         Ok(Err(err)) => ApiError::new(ProblemKind::Internal, err.to_string()).into_response(),
         Err(Refused::Busy) => error::retry_later(
             &ApiError::new(
