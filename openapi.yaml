@@ -822,6 +822,464 @@ paths:
             application/problem+json:
               schema:
                 $ref: '#/components/schemas/Problem'
+  /exercise:
+    post:
+      tags:
+      - exercises
+      summary: Create an exercise.
+      description: |-
+        Checks a definition (each fault a 4xx naming its field, such as `ranges.x0`) and
+        answers its code, with the play page's address, an iframe snippet and the SCORM
+        package's address. A definition whose ranges give only degenerate problems is refused.
+      operationId: create
+      requestBody:
+        content:
+          application/json:
+            schema:
+              $ref: '#/components/schemas/ExerciseDefinition'
+        required: true
+      responses:
+        '200':
+          description: The exercise
+          content:
+            application/json:
+              schema:
+                $ref: '#/components/schemas/CreatedBody'
+        '400':
+          description: Malformed JSON, duplicate or unknown parameter
+          content:
+            application/problem+json:
+              schema:
+                $ref: '#/components/schemas/Problem'
+        '413':
+          description: Body larger than 16 KiB
+          content:
+            application/problem+json:
+              schema:
+                $ref: '#/components/schemas/Problem'
+        '415':
+          description: Body not sent as application/json
+          content:
+            application/problem+json:
+              schema:
+                $ref: '#/components/schemas/Problem'
+        '422':
+          description: Missing, mistyped or out-of-range parameter
+          content:
+            application/problem+json:
+              schema:
+                $ref: '#/components/schemas/Problem'
+        '429':
+          description: Too many requests from this client address; only when the server runs with --rate-limit
+          headers:
+            Retry-After:
+              schema:
+                type: integer
+                minimum: 1
+              description: Seconds to wait before retrying
+          content:
+            application/problem+json:
+              schema:
+                $ref: '#/components/schemas/Problem'
+        '503':
+          description: The server is at capacity or the request took too long; retry later
+          headers:
+            Retry-After:
+              schema:
+                type: integer
+                minimum: 1
+              description: Seconds to wait before retrying
+          content:
+            application/problem+json:
+              schema:
+                $ref: '#/components/schemas/Problem'
+  /exercise/check:
+    post:
+      tags:
+      - exercises
+      summary: Check answers.
+      description: |-
+        Checks each asked part exactly: a number within the exercise's relative tolerance,
+        a count equal, a sign the same, a point within the tolerance on each coordinate
+        (relative to the larger of its own magnitude and the start's). Each part says why,
+        and the answer carries a signed receipt of the score.
+      operationId: check_answers
+      requestBody:
+        content:
+          application/json:
+            schema:
+              $ref: '#/components/schemas/ExerciseAnswers'
+        required: true
+      responses:
+        '200':
+          description: The checked answers
+          content:
+            application/json:
+              schema:
+                $ref: '#/components/schemas/CheckedBody'
+        '400':
+          description: Malformed JSON, duplicate or unknown parameter
+          content:
+            application/problem+json:
+              schema:
+                $ref: '#/components/schemas/Problem'
+        '413':
+          description: Body larger than 16 KiB
+          content:
+            application/problem+json:
+              schema:
+                $ref: '#/components/schemas/Problem'
+        '415':
+          description: Body not sent as application/json
+          content:
+            application/problem+json:
+              schema:
+                $ref: '#/components/schemas/Problem'
+        '422':
+          description: Missing, mistyped or out-of-range parameter
+          content:
+            application/problem+json:
+              schema:
+                $ref: '#/components/schemas/Problem'
+        '429':
+          description: Too many requests from this client address; only when the server runs with --rate-limit
+          headers:
+            Retry-After:
+              schema:
+                type: integer
+                minimum: 1
+              description: Seconds to wait before retrying
+          content:
+            application/problem+json:
+              schema:
+                $ref: '#/components/schemas/Problem'
+        '503':
+          description: The server is at capacity or the request took too long; retry later
+          headers:
+            Retry-After:
+              schema:
+                type: integer
+                minimum: 1
+              description: Seconds to wait before retrying
+          content:
+            application/problem+json:
+              schema:
+                $ref: '#/components/schemas/Problem'
+  /exercise/models:
+    get:
+      tags:
+      - exercises
+      summary: The models and their parts.
+      description: |-
+        Every model that takes exercises, the parts a definition may ask of it, and its
+        solve operation, whose parameters a definition ranges or fixes.
+      operationId: models
+      responses:
+        '200':
+          description: The models
+          headers:
+            Cache-Control:
+              schema:
+                type: string
+              description: '`public, max-age=N`, N the server''s `--cache-max-age` (a day unless configured), or `no-cache` when that is 0'
+            ETag:
+              schema:
+                type: string
+              description: 'A strong tag of this answer: the XXH3-128 hash of its uncompressed body, in hex, quoted; with `-br` or `-gzip` inside the quotes when the body is so encoded. Send it back in `If-None-Match` to be answered 304 while the answer is unchanged.'
+          content:
+            application/json:
+              schema:
+                type: array
+                items:
+                  $ref: '#/components/schemas/ExerciseModelBody'
+        '304':
+          description: 'Not Modified: `If-None-Match` lists this answer''s current ETag; no body'
+          headers:
+            Cache-Control:
+              schema:
+                type: string
+              description: '`public, max-age=N`, N the server''s `--cache-max-age` (a day unless configured), or `no-cache` when that is 0'
+            ETag:
+              schema:
+                type: string
+              description: 'A strong tag of this answer: the XXH3-128 hash of its uncompressed body, in hex, quoted; with `-br` or `-gzip` inside the quotes when the body is so encoded. Send it back in `If-None-Match` to be answered 304 while the answer is unchanged.'
+        '429':
+          description: Too many requests from this client address; only when the server runs with --rate-limit
+          headers:
+            Retry-After:
+              schema:
+                type: integer
+                minimum: 1
+              description: Seconds to wait before retrying
+          content:
+            application/problem+json:
+              schema:
+                $ref: '#/components/schemas/Problem'
+        '503':
+          description: The server is at capacity or the request took too long; retry later
+          headers:
+            Retry-After:
+              schema:
+                type: integer
+                minimum: 1
+              description: Seconds to wait before retrying
+          content:
+            application/problem+json:
+              schema:
+                $ref: '#/components/schemas/Problem'
+  /exercise/problem:
+    get:
+      tags:
+      - exercises
+      summary: A student's problem.
+      description: |-
+        The problem of one seed (or of one learner's id, hashed to a seed): the parameters,
+        on the definition's grid inside its ranges, and the parts asked. The same code and
+        seed always give the same problem; nothing in it gives the answer away.
+      operationId: problem
+      parameters:
+      - name: e
+        in: query
+        description: The exercise's code, as POST /exercise gave it.
+        required: true
+        schema:
+          type: string
+          maxLength: 4096
+      - name: seed
+        in: query
+        description: 'The problem''s seed: the same code and seed give the same problem. Absent: learner is given instead; exactly one of seed and learner is required.'
+        required: false
+        schema:
+          type: integer
+          maximum: 4294967295
+          minimum: 0
+      - name: learner
+        in: query
+        description: 'A learner''s id (a learning platform''s student id), hashed stably to their seed. Absent: seed is given instead; exactly one of seed and learner is required.'
+        required: false
+        schema:
+          type: string
+          maxLength: 200
+      responses:
+        '200':
+          description: The problem
+          headers:
+            Cache-Control:
+              schema:
+                type: string
+              description: '`public, max-age=N`, N the server''s `--cache-max-age` (a day unless configured), or `no-cache` when that is 0'
+            ETag:
+              schema:
+                type: string
+              description: 'A strong tag of this answer: the XXH3-128 hash of its uncompressed body, in hex, quoted; with `-br` or `-gzip` inside the quotes when the body is so encoded. Send it back in `If-None-Match` to be answered 304 while the answer is unchanged.'
+          content:
+            application/json:
+              schema:
+                $ref: '#/components/schemas/ProblemBodyOut'
+        '304':
+          description: 'Not Modified: `If-None-Match` lists this answer''s current ETag; no body'
+          headers:
+            Cache-Control:
+              schema:
+                type: string
+              description: '`public, max-age=N`, N the server''s `--cache-max-age` (a day unless configured), or `no-cache` when that is 0'
+            ETag:
+              schema:
+                type: string
+              description: 'A strong tag of this answer: the XXH3-128 hash of its uncompressed body, in hex, quoted; with `-br` or `-gzip` inside the quotes when the body is so encoded. Send it back in `If-None-Match` to be answered 304 while the answer is unchanged.'
+        '400':
+          description: Malformed query, duplicate or unknown parameter
+          content:
+            application/problem+json:
+              schema:
+                $ref: '#/components/schemas/Problem'
+        '422':
+          description: Missing, mistyped or out-of-range parameter
+          content:
+            application/problem+json:
+              schema:
+                $ref: '#/components/schemas/Problem'
+        '429':
+          description: Too many requests from this client address; only when the server runs with --rate-limit
+          headers:
+            Retry-After:
+              schema:
+                type: integer
+                minimum: 1
+              description: Seconds to wait before retrying
+          content:
+            application/problem+json:
+              schema:
+                $ref: '#/components/schemas/Problem'
+        '503':
+          description: The server is at capacity or the request took too long; retry later
+          headers:
+            Retry-After:
+              schema:
+                type: integer
+                minimum: 1
+              description: Seconds to wait before retrying
+          content:
+            application/problem+json:
+              schema:
+                $ref: '#/components/schemas/Problem'
+  /exercise/scorm.zip:
+    get:
+      tags:
+      - exercises
+      summary: The SCORM 1.2 package.
+      description: |-
+        A zip a learning platform imports as it is: `imsmanifest.xml` (one SCO), `index.html`
+        and `scorm.js`. The page frames this server's play page with `learner` set to the
+        platform's `cmi.core.student_id`, so each student gets their own problem, and reports
+        the score (`cmi.core.score.raw`, `min`, `max`, and `cmi.core.lesson_status` `passed` at
+        full marks, else `failed`). The server's address is `--public-url`, or the request's.
+      operationId: scorm_zip
+      parameters:
+      - name: e
+        in: query
+        description: The exercise's code, as POST /exercise gave it.
+        required: true
+        schema:
+          type: string
+          maxLength: 4096
+      responses:
+        '200':
+          description: The package
+          headers:
+            Cache-Control:
+              schema:
+                type: string
+              description: '`public, max-age=N`, N the server''s `--cache-max-age` (a day unless configured), or `no-cache` when that is 0'
+            ETag:
+              schema:
+                type: string
+              description: 'A strong tag of this answer: the XXH3-128 hash of its uncompressed body, in hex, quoted; with `-br` or `-gzip` inside the quotes when the body is so encoded. Send it back in `If-None-Match` to be answered 304 while the answer is unchanged.'
+          content:
+            application/zip:
+              schema:
+                type: array
+                items:
+                  type: integer
+                  format: int32
+                  minimum: 0
+        '304':
+          description: 'Not Modified: `If-None-Match` lists this answer''s current ETag; no body'
+          headers:
+            Cache-Control:
+              schema:
+                type: string
+              description: '`public, max-age=N`, N the server''s `--cache-max-age` (a day unless configured), or `no-cache` when that is 0'
+            ETag:
+              schema:
+                type: string
+              description: 'A strong tag of this answer: the XXH3-128 hash of its uncompressed body, in hex, quoted; with `-br` or `-gzip` inside the quotes when the body is so encoded. Send it back in `If-None-Match` to be answered 304 while the answer is unchanged.'
+        '400':
+          description: Malformed query, duplicate or unknown parameter
+          content:
+            application/problem+json:
+              schema:
+                $ref: '#/components/schemas/Problem'
+        '422':
+          description: Missing, mistyped or out-of-range parameter
+          content:
+            application/problem+json:
+              schema:
+                $ref: '#/components/schemas/Problem'
+        '429':
+          description: Too many requests from this client address; only when the server runs with --rate-limit
+          headers:
+            Retry-After:
+              schema:
+                type: integer
+                minimum: 1
+              description: Seconds to wait before retrying
+          content:
+            application/problem+json:
+              schema:
+                $ref: '#/components/schemas/Problem'
+        '503':
+          description: The server is at capacity or the request took too long; retry later
+          headers:
+            Retry-After:
+              schema:
+                type: integer
+                minimum: 1
+              description: Seconds to wait before retrying
+          content:
+            application/problem+json:
+              schema:
+                $ref: '#/components/schemas/Problem'
+  /exercise/verify:
+    post:
+      tags:
+      - exercises
+      summary: Verify a receipt.
+      description: |-
+        Whether this server (or one sharing its `--secret`) signed the receipt, unaltered;
+        with its claims when it did. A forged or altered receipt is `{"valid": false}`.
+      operationId: verify
+      requestBody:
+        content:
+          application/json:
+            schema:
+              $ref: '#/components/schemas/ExerciseReceipt'
+        required: true
+      responses:
+        '200':
+          description: Whether it is genuine
+          content:
+            application/json:
+              schema:
+                $ref: '#/components/schemas/VerifiedBody'
+        '400':
+          description: Malformed JSON, duplicate or unknown parameter
+          content:
+            application/problem+json:
+              schema:
+                $ref: '#/components/schemas/Problem'
+        '413':
+          description: Body larger than 16 KiB
+          content:
+            application/problem+json:
+              schema:
+                $ref: '#/components/schemas/Problem'
+        '415':
+          description: Body not sent as application/json
+          content:
+            application/problem+json:
+              schema:
+                $ref: '#/components/schemas/Problem'
+        '422':
+          description: Missing, mistyped or out-of-range parameter
+          content:
+            application/problem+json:
+              schema:
+                $ref: '#/components/schemas/Problem'
+        '429':
+          description: Too many requests from this client address; only when the server runs with --rate-limit
+          headers:
+            Retry-After:
+              schema:
+                type: integer
+                minimum: 1
+              description: Seconds to wait before retrying
+          content:
+            application/problem+json:
+              schema:
+                $ref: '#/components/schemas/Problem'
+        '503':
+          description: The server is at capacity or the request took too long; retry later
+          headers:
+            Retry-After:
+              schema:
+                type: integer
+                minimum: 1
+              description: Seconds to wait before retrying
+          content:
+            application/problem+json:
+              schema:
+                $ref: '#/components/schemas/Problem'
   /field:
     get:
       tags:
@@ -3806,6 +4264,50 @@ components:
             With certificate=true and a null certificate: why there is none (the start is
             the target, a velocity or acceleration limit is active, or the costate is beyond
             floating point at the problem's scale).
+    CheckedBody:
+      type: object
+      description: The checked answers.
+      required:
+      - model
+      - seed
+      - params
+      - score
+      - max
+      - scaled
+      - parts
+      - receipt
+      properties:
+        max:
+          type: integer
+          description: Parts asked.
+          minimum: 0
+        model:
+          type: string
+        params:
+          type: object
+          description: The problem's parameters, to play its solution.
+        parts:
+          type: array
+          items:
+            $ref: '#/components/schemas/PartResult'
+        receipt:
+          type: string
+          description: |-
+            A compact JWS (HS256) over the code, the seed, the score and the time, signed
+            with the server's secret; `POST /exercise/verify` tells whether it is genuine.
+        scaled:
+          type: number
+          format: double
+          description: score / max, to three decimals.
+        score:
+          type: integer
+          description: Parts right.
+          minimum: 0
+        seed:
+          type: integer
+          format: int64
+          maximum: 4294967295
+          minimum: 0
     CompareRequest:
       type: object
       required:
@@ -4367,6 +4869,27 @@ components:
           maximum: 1000000000000
           minimum: -1000000000000
       additionalProperties: false
+    CreatedBody:
+      type: object
+      description: A new exercise's code and the three ways to give it to students.
+      required:
+      - code
+      - url
+      - embed
+      - scorm
+      properties:
+        code:
+          type: string
+          description: 'The definition, encoded: the exercise itself (no state is kept).'
+        embed:
+          type: string
+          description: An `<iframe>` of the play page, 800×600.
+        scorm:
+          type: string
+          description: 'The SCORM 1.2 package: `/exercise/scorm.zip?e=CODE`.'
+        url:
+          type: string
+          description: 'The play page: `/exercise/play?e=CODE`; each visitor draws a seed of their own.'
     CurveBody:
       type: object
       description: |-
@@ -4386,6 +4909,120 @@ components:
           items:
             type: number
             format: double
+    ExerciseAnswers:
+      type: object
+      description: Answers to check, as `POST /exercise/check` takes them.
+      required:
+      - e
+      - answers
+      properties:
+        answers:
+          type: object
+          description: |-
+            Each asked part's answer: a number, a whole number, `"+"`/`"-"`, or `{"x", "v"}`;
+            a part left out, or null, counts as wrong.
+        e:
+          type: string
+          description: The exercise's code.
+          maxLength: 4096
+        learner:
+          type:
+          - string
+          - 'null'
+          description: A learner's id, hashed to the seed (or `seed`; exactly one).
+          maxLength: 200
+        seed:
+          type:
+          - integer
+          - 'null'
+          format: int64
+          description: The problem's seed (or `learner`; exactly one).
+          maximum: 4294967295
+          minimum: 0
+    ExerciseDefinition:
+      type: object
+      description: An exercise definition, as `POST /exercise` takes it.
+      required:
+      - model
+      - ask
+      - ranges
+      - fixed
+      - step
+      properties:
+        ask:
+          type: array
+          items:
+            type: string
+          description: The parts asked, from the model's list (`GET /exercise/models`), each once.
+          minItems: 1
+        fixed:
+          type: object
+          description: 'Fixed parameters: `{"u_max": 2}`. Every required parameter is drawn or fixed.'
+        model:
+          type: string
+          description: 'The model: `double`, `jerk`, `oscillator` or `crane`.'
+        ranges:
+          type: object
+          description: |-
+            Drawn parameters: `{"x0": [-10, 10]}`, each within the parameter's allowed range
+            and holding a multiple of `step`.
+        step:
+          type: number
+          format: double
+          description: The grid the drawn values lie on (> 0, at most 1e6).
+          maximum: 1000000
+          exclusiveMinimum: 0
+        title:
+          type:
+          - string
+          - 'null'
+          description: Up to 120 characters.
+          maxLength: 120
+        tolerance:
+          type:
+          - number
+          - 'null'
+          format: double
+          description: 'The relative tolerance of a number: in (0, 0.5]; 0.01 when absent.'
+          maximum: 0.5
+          exclusiveMinimum: 0
+    ExerciseModelBody:
+      type: object
+      description: A model that takes exercises, and its parts.
+      required:
+      - model
+      - name
+      - operation
+      - page
+      - parts
+      properties:
+        model:
+          type: string
+          description: Its name in a definition.
+        name:
+          type: string
+        operation:
+          type: string
+          description: |-
+            Its solve operation in the parameter table (`/js/spec.js`), whose numbers a
+            definition ranges or fixes.
+        page:
+          type: string
+          description: Its page.
+        parts:
+          type: array
+          items:
+            $ref: '#/components/schemas/Part'
+    ExerciseReceipt:
+      type: object
+      description: A receipt to verify.
+      required:
+      - receipt
+      properties:
+        receipt:
+          type: string
+          description: A receipt from `POST /exercise/check`.
+          maxLength: 8192
     Field:
       type: object
       description: |-
@@ -5344,6 +5981,61 @@ components:
           maximum: 1000000000000
           minimum: -1000000000000
       additionalProperties: false
+    Part:
+      type: object
+      description: One part a model can ask.
+      required:
+      - ask
+      - kind
+      - label
+      - unit
+      properties:
+        ask:
+          type: string
+          description: Its name in `ask`, in the answers and in the page's input names.
+        kind:
+          $ref: '#/components/schemas/PartKind'
+        label:
+          type: string
+          description: What it asks, in words.
+        unit:
+          type:
+          - string
+          - 'null'
+          description: The unit of its value, if it has one.
+    PartKind:
+      type: string
+      description: The shape of a part's answer.
+      enum:
+      - number
+      - count
+      - sign
+      - point
+    PartResult:
+      type: object
+      description: The outcome of one part.
+      required:
+      - ask
+      - correct
+      - expected
+      - given
+      - feedback
+      properties:
+        ask:
+          type: string
+        correct:
+          type: boolean
+        expected:
+          type: object
+          description: The exact answer, in the part's shape (a number, a count, "+"/"-", or {x, v}).
+        feedback:
+          type: string
+          description: Why the exact answer is what it is, and what a wrong one missed.
+        given:
+          type:
+          - object
+          - 'null'
+          description: The answer given, in the same shape; null when the part was left out.
     Problem:
       type: object
       description: An RFC 9457 problem details object.
@@ -5377,6 +6069,42 @@ components:
           type: string
           description: A URI reference that identifies the problem class, e.g. `/problems/out-of-range`.
           example: /problems/out-of-range
+    ProblemBodyOut:
+      type: object
+      description: A student's problem.
+      required:
+      - model
+      - title
+      - params
+      - ask
+      - parts
+      - tolerance
+      - seed
+      properties:
+        ask:
+          type: array
+          items:
+            type: string
+          description: The parts asked, in order.
+        model:
+          type: string
+        params:
+          type: object
+          description: Every drawn and fixed parameter of the model's solve.
+        parts:
+          type: array
+          items:
+            $ref: '#/components/schemas/Part'
+        seed:
+          type: integer
+          format: int64
+          maximum: 4294967295
+          minimum: 0
+        title:
+          type: string
+        tolerance:
+          type: number
+          format: double
     Schedule:
       type: object
       description: 'One schedule over [0, duration]: columns of equal length, its arcs and its costs.'
@@ -6085,6 +6813,19 @@ components:
           maximum: 1000000000000
           minimum: -1000000000000
       additionalProperties: false
+    VerifiedBody:
+      type: object
+      description: Whether a receipt is genuine, and what it says.
+      required:
+      - valid
+      properties:
+        claims:
+          type: object
+          description: |-
+            The receipt's claims (`iss`, `code`, `seed`, `score`, `max`, `iat`) when it is
+            genuine.
+        valid:
+          type: boolean
     ZvShapedBody:
       type: object
       description: The plain move passed through a zero-vibration input shaper.

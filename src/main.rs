@@ -153,6 +153,51 @@ struct ServeArgs {
         allow_negative_numbers = true
     )]
     answer_cache: usize,
+    /// The secret the exercises' receipts are signed with (HMAC-SHA-256). Without it a
+    /// random key is drawn at start: receipts then verify only on this process, so
+    /// replicas behind one address need the same secret
+    #[arg(long, env = "BANGBANG_SECRET", value_name = "TEXT", hide_env_values = true, value_parser = secret)]
+    secret: Option<String>,
+    /// The address this server is reached at, as the exercises' links and SCORM
+    /// packages name it (https://bangbang.school.example); without it, the request's own
+    #[arg(long, env = "BANGBANG_PUBLIC_URL", value_name = "URL", value_parser = public_url)]
+    public_url: Option<String>,
+}
+
+/// A receipt secret: at least 16 bytes, so that it is not guessed.
+fn secret(text: &str) -> Result<String, String> {
+    if text.len() >= 16 {
+        Ok(text.to_owned())
+    } else {
+        Err(format!(
+            "the secret must be at least 16 bytes long (got {})",
+            text.len()
+        ))
+    }
+}
+
+/// A public address: http or https, a host, an optional path; no query, no fragment.
+/// A trailing slash is dropped.
+fn public_url(text: &str) -> Result<String, String> {
+    let url = text.trim().trim_end_matches('/');
+    let rest = url
+        .strip_prefix("https://")
+        .or_else(|| url.strip_prefix("http://"))
+        .ok_or("the public URL must start with http:// or https://")?;
+    let host = rest.split('/').next().unwrap_or("");
+    let host_ok = !host.is_empty()
+        && host
+            .chars()
+            .all(|c| c.is_ascii_alphanumeric() || ".-:[]_".contains(c));
+    if !host_ok {
+        return Err(format!("the public URL names no valid host (got {host:?})"));
+    }
+    if rest.contains(['?', '#', ' ', '"', '<', '>']) {
+        return Err(
+            "the public URL takes no query, fragment, space, quote or angle bracket".to_owned(),
+        );
+    }
+    Ok(url.to_owned())
 }
 
 /// A duration given in seconds, possibly with a fraction.
@@ -236,6 +281,13 @@ impl From<ServeArgs> for ServeOptions {
                 rate_limit,
                 cache_max_age: args.cache_max_age.0,
                 answer_cache_entries: args.answer_cache,
+                exercise: http::exercise::Settings {
+                    receipt_key: args.secret.as_deref().map_or_else(
+                        http::exercise::receipt::ReceiptKey::random,
+                        http::exercise::receipt::ReceiptKey::from_secret,
+                    ),
+                    public_url: args.public_url,
+                },
                 ..http::Config::default()
             },
             server: server::ServerConfig {

@@ -9,6 +9,7 @@
 
 pub mod contract;
 pub mod endpoints;
+pub mod exercise;
 pub mod middleware;
 pub mod models;
 
@@ -57,6 +58,8 @@ pub struct Config {
     /// How many PNG figures are rasterized at once; a PNG asked for past it is refused
     /// with 503 and `Retry-After`. See [`endpoints::figure`].
     pub png_renderers: usize,
+    /// The exercises' receipt key and public address. See [`exercise`].
+    pub exercise: exercise::Settings,
 }
 
 impl Default for Config {
@@ -70,6 +73,10 @@ impl Default for Config {
             cache_max_age: Duration::from_secs(86_400),
             answer_cache_entries: 4096,
             png_renderers: endpoints::figure::default_renderers(),
+            exercise: exercise::Settings {
+                receipt_key: exercise::receipt::ReceiptKey::random(),
+                public_url: None,
+            },
         }
     }
 }
@@ -88,6 +95,7 @@ fn api() -> (Router, utoipa::openapi::OpenApi) {
         .merge(simulate::router())
         .merge(field::router())
         .merge(compare::router())
+        .merge(exercise::router())
         .merge(service::router())
         .split_for_parts();
     document::tag_models(&mut doc);
@@ -120,12 +128,17 @@ pub fn app(config: Config) -> Router {
         security::csp_header(security::docs_csp, &config.frame_ancestors),
     ));
     let routes = Router::new()
-        .merge(api.layer(axum::Extension(figure::RenderPool::new(
-            config.png_renderers,
-        ))))
+        .merge(
+            api.layer(axum::Extension(figure::RenderPool::new(
+                config.png_renderers,
+            )))
+            .layer(axum::Extension(config.exercise.clone())),
+        )
         .merge(docs)
         .route("/", get(embed::page))
         .route("/embed", get(embed::page))
+        .route("/exercise/play", get(exercise::page_file))
+        .route("/exercise/new", get(exercise::page_file))
         .route("/js/spec.js", get(assets::spec_module))
         .fallback(assets::static_file);
     with_middleware(&config, cache, routes)

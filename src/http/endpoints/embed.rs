@@ -264,7 +264,7 @@ async fn oembed(
 
 /// `scheme://host[:port]` as the client reached this server, when the request names
 /// a host made only of the characters a host may hold.
-fn origin(uri: &Uri, headers: &HeaderMap) -> Option<String> {
+pub(crate) fn origin(uri: &Uri, headers: &HeaderMap) -> Option<String> {
     let host = headers
         .get(header::HOST)
         .and_then(|value| value.to_str().ok())
@@ -313,7 +313,7 @@ fn page_address(url: &str, host: &str) -> Option<(String, String)> {
 }
 
 /// Text made safe inside a double-quoted HTML attribute.
-fn escape_attribute(text: &str) -> String {
+pub(crate) fn escape_attribute(text: &str) -> String {
     let mut out = String::with_capacity(text.len() + 16);
     for c in text.chars() {
         match c {

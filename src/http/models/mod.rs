@@ -10,10 +10,12 @@ use crate::figure::Chart;
 use crate::http::contract::params::Params;
 use crate::http::contract::spec::{self, Operation};
 use crate::http::endpoints::solve;
+use crate::http::exercise::Exercise;
 use utoipa_axum::router::OpenApiRouter;
 
 mod columns;
 pub mod crane;
+pub mod double;
 pub mod jerk;
 pub mod oscillator;
 
@@ -34,6 +36,8 @@ pub struct Model {
     pub operations: [&'static Operation; 3],
     /// Its page's link preview.
     pub preview: LinkPreview,
+    /// What an exercise may ask of it, and the exact answers.
+    pub exercise: &'static Exercise,
 }
 
 /// What a page's link preview draws.
@@ -66,6 +70,7 @@ pub static MODELS: [Model; 4] = [
             page_fields: &[],
             chart: solve::preview_chart,
         },
+        exercise: &double::exercise::EXERCISE,
     },
     Model {
         name: "jerk",
@@ -85,6 +90,7 @@ pub static MODELS: [Model; 4] = [
             page_fields: &[],
             chart: jerk::preview_chart,
         },
+        exercise: &jerk::exercise::EXERCISE,
     },
     Model {
         name: "oscillator",
@@ -105,6 +111,7 @@ pub static MODELS: [Model; 4] = [
             page_fields: &[],
             chart: oscillator::preview_chart,
         },
+        exercise: &oscillator::exercise::EXERCISE,
     },
     Model {
         name: "crane",
@@ -125,6 +132,7 @@ pub static MODELS: [Model; 4] = [
             page_fields: &["length"],
             chart: crane::preview_chart,
         },
+        exercise: &crane::exercise::EXERCISE,
     },
 ];
 

@@ -2,6 +2,7 @@
 //! trolley with a pendulum load, beside the plain bang-bang move and the ZV-shaped one.
 
 pub mod chart;
+pub mod exercise;
 pub mod parameters;
 
 use crate::control::crane;

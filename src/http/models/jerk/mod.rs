@@ -2,6 +2,7 @@
 //! its exact solution and its samples for charts.
 
 pub mod chart;
+pub mod exercise;
 pub mod parameters;
 
 use crate::control::jerk;

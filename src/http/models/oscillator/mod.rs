@@ -2,6 +2,7 @@
 //! x'' + ω²·x = u, its exact time-optimal solution and its samples for charts.
 
 pub mod chart;
+pub mod exercise;
 pub mod parameters;
 
 use crate::control::oscillator;

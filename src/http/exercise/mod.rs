@@ -1,0 +1,672 @@
+//! Exercises: a teacher's definition becomes a code (`POST /exercise`); a code and a seed
+//! (or a learner id) give each student a problem of their own (`GET /exercise/problem`);
+//! the answers are checked exactly, with feedback and a signed receipt
+//! (`POST /exercise/check`, `POST /exercise/verify`); and the exercise goes to a learning
+//! platform as a SCORM 1.2 package (`GET /exercise/scorm.zip`). Nothing is stored: the code
+//! is the definition, the problem a pure function of the code and the seed.
+//!
+//! Each model says what it can ask, and the exact answers, in its registry entry
+//! ([`crate::http::models::Model::exercise`]).
+
+pub mod check;
+pub mod definition;
+pub mod draw;
+pub mod parts;
+pub mod receipt;
+pub mod scorm;
+
+use crate::http::contract::error::{ApiError, ProblemKind};
+use crate::http::contract::params::{
+    BODY_LIMIT_BYTES, FromParams, FromQuery, JsonItem, Params, body_bytes, has_content_type,
+    refuse_query,
+};
+use crate::http::contract::response::{documented_by_spec, json_response};
+use crate::http::contract::spec::{Kind, Operation, Spec};
+use crate::http::endpoints::assets;
+use crate::http::endpoints::embed::{escape_attribute, origin};
+use crate::http::models::{MODELS, Model};
+use axum::extract::{Extension, Request};
+use axum::http::{HeaderMap, HeaderValue, Uri, header};
+use axum::response::{IntoResponse, Response};
+use check::PartResult;
+use definition::{Definition, MAX_CODE_CHARS};
+use draw::{Drawn, MAX_LEARNER_CHARS, MAX_SEED};
+use parts::{Answer, Part};
+use receipt::ReceiptKey;
+use serde::Serialize;
+use serde_json::{Map, Value, json};
+use utoipa::ToSchema;
+use utoipa_axum::router::OpenApiRouter;
+use utoipa_axum::routes;
+
+/// What a model gives the exercises (its registry entry's `exercise`).
+pub struct Exercise {
+    /// Its name in a definition's `model`.
+    pub key: &'static str,
+    /// The parts a definition may ask.
+    pub parts: &'static [Part],
+    /// The exact answer of every part for the problem of these parameters (those of the
+    /// model's solve); a part the problem makes degenerate (no switch to ask about, a start
+    /// at the target) is left out.
+    pub answers: fn(&mut Params) -> Result<Vec<Answer>, ApiError>,
+}
+
+/// The exercises' settings: the receipts' key and the address the links name.
+#[derive(Debug, Clone)]
+pub struct Settings {
+    pub receipt_key: ReceiptKey,
+    /// `--public-url`: the origin (and path prefix) the links and the SCORM package name;
+    /// without it, the request's own.
+    pub public_url: Option<String>,
+}
+
+impl Settings {
+    /// The origin the links name, without a trailing slash.
+    fn origin(&self, uri: &Uri, headers: &HeaderMap) -> String {
+        self.public_url
+            .clone()
+            .or_else(|| origin(uri, headers))
+            .unwrap_or_default()
+    }
+}
+
+pub fn router() -> OpenApiRouter {
+    OpenApiRouter::new()
+        .routes(routes!(create))
+        .routes(routes!(models))
+        .routes(routes!(problem))
+        .routes(routes!(check_answers))
+        .routes(routes!(verify))
+        .routes(routes!(scorm_zip))
+}
+
+/// The pages: the student's play page and the teacher's builder.
+pub async fn page_file(uri: Uri) -> Response {
+    let name = match uri.path() {
+        "/exercise/new" => "exercise/new.html",
+        _ => "exercise/play.html",
+    };
+    assets::embedded(name).unwrap_or_else(|| {
+        ApiError::new(
+            ProblemKind::NotFound,
+            format!("no resource at {}", uri.path()),
+        )
+        .into_response()
+    })
+}
+
+static CODE: Spec = Spec {
+    name: "e",
+    kind: Kind::Text {
+        max_len: MAX_CODE_CHARS,
+    },
+    required: true,
+    default: None,
+    absent: None,
+    unit: "",
+    description: "The exercise's code, as POST /exercise gave it.",
+    example: None,
+    slider: None,
+};
+
+static SEED: Spec = Spec {
+    name: "seed",
+    kind: Kind::Count {
+        min: 0,
+        max: MAX_SEED,
+    },
+    required: false,
+    absent: Some("learner is given instead; exactly one of seed and learner is required"),
+    description: "The problem's seed: the same code and seed give the same problem.",
+    ..CODE
+};
+
+static LEARNER: Spec = Spec {
+    name: "learner",
+    kind: Kind::Text {
+        max_len: MAX_LEARNER_CHARS,
+    },
+    required: false,
+    absent: Some("seed is given instead; exactly one of seed and learner is required"),
+    description: "A learner's id (a learning platform's student id), hashed stably to their seed.",
+    ..CODE
+};
+
+static PROBLEM: Operation = Operation {
+    name: "exercise/problem",
+    params: &[&CODE, &SEED, &LEARNER],
+};
+
+static SCORM: Operation = Operation {
+    name: "exercise/scorm.zip",
+    params: &[&CODE],
+};
+
+/// A code, read and decoded.
+fn definition_of(params: &mut Params) -> Result<(String, Definition), ApiError> {
+    let code = params.optional_text(&CODE)?.ok_or_else(|| {
+        ApiError::parameter(
+            ProblemKind::MissingParameter,
+            CODE.name,
+            "e is required: the exercise's code, as POST /exercise gave it",
+        )
+    })?;
+    let definition = Definition::decode(&code, CODE.name)?;
+    Ok((code, definition))
+}
+
+/// The seed from `seed` or `learner`, exactly one of them.
+fn seed_of(code: &str, seed: Option<u64>, learner: Option<String>) -> Result<u64, ApiError> {
+    match (seed, learner) {
+        (Some(seed), None) => Ok(seed),
+        (None, Some(learner)) if !learner.is_empty() => Ok(draw::learner_seed(code, &learner)),
+        (Some(_), Some(_)) => Err(ApiError::parameter(
+            ProblemKind::OutOfRange,
+            LEARNER.name,
+            "give one of seed and learner, not both",
+        )),
+        _ => Err(ApiError::parameter(
+            ProblemKind::MissingParameter,
+            SEED.name,
+            format!("one of seed (0 to {MAX_SEED}) and learner (a non-empty id) is required"),
+        )),
+    }
+}
+
+/// The parameters of `GET /exercise/problem`.
+#[derive(Debug)]
+pub struct ProblemRequest {
+    code: String,
+    definition: Definition,
+    seed: u64,
+}
+
+impl FromParams for ProblemRequest {
+    const OPERATION: &'static Operation = &PROBLEM;
+    fn from_params(params: &mut Params) -> Result<ProblemRequest, ApiError> {
+        let (code, definition) = definition_of(params)?;
+        let seed = params.optional_count(&SEED)?;
+        let learner = params.optional_text(&LEARNER)?;
+        let seed = seed_of(&code, seed, learner)?;
+        Ok(ProblemRequest {
+            code,
+            definition,
+            seed,
+        })
+    }
+}
+documented_by_spec!(ProblemRequest, "ExerciseProblemRequest");
+
+/// The parameters of `GET /exercise/scorm.zip`.
+#[derive(Debug)]
+pub struct ScormRequest {
+    code: String,
+    definition: Definition,
+}
+
+impl FromParams for ScormRequest {
+    const OPERATION: &'static Operation = &SCORM;
+    fn from_params(params: &mut Params) -> Result<ScormRequest, ApiError> {
+        let (code, definition) = definition_of(params)?;
+        Ok(ScormRequest { code, definition })
+    }
+}
+documented_by_spec!(ScormRequest, "ExerciseScormRequest");
+
+/// The entries of a POST's JSON object body.
+async fn object_body(request: Request) -> Result<JsonItem, ApiError> {
+    refuse_query(&request)?;
+    if !has_content_type(request.headers(), "application/json") {
+        return Err(ApiError::new(
+            ProblemKind::UnsupportedMediaType,
+            "a POST body must be a JSON object sent with Content-Type: application/json",
+        ));
+    }
+    let body = body_bytes(request, &(), BODY_LIMIT_BYTES).await?;
+    let item: JsonItem = serde_json::from_slice(&body).map_err(|err| {
+        ApiError::new(
+            ProblemKind::MalformedRequest,
+            format!("the body is not valid JSON: {err}"),
+        )
+    })?;
+    match item {
+        JsonItem::Object(_) => Ok(item),
+        JsonItem::NotAnObject(kind) => Err(ApiError::new(
+            ProblemKind::MalformedRequest,
+            format!("the body must be a JSON object (got {kind})"),
+        )),
+    }
+}
+
+/// How many seeds a new definition is tried on: a definition whose first seeds give no
+/// problem is refused when it is made, not when a student opens it.
+const TRIED_SEEDS: u64 = 8;
+
+/// A new exercise's code and the three ways to give it to students.
+#[derive(Debug, Serialize, ToSchema)]
+pub struct CreatedBody {
+    /// The definition, encoded: the exercise itself (no state is kept).
+    code: String,
+    /// The play page: `/exercise/play?e=CODE`; each visitor draws a seed of their own.
+    url: String,
+    /// An `<iframe>` of the play page, 800×600.
+    embed: String,
+    /// The SCORM 1.2 package: `/exercise/scorm.zip?e=CODE`.
+    scorm: String,
+}
+
+/// An exercise definition, as `POST /exercise` takes it.
+#[derive(Debug, ToSchema)]
+#[schema(as = ExerciseDefinition)]
+#[allow(dead_code)]
+pub struct DefinitionDoc {
+    /// The model: `double`, `jerk`, `oscillator` or `crane`.
+    model: String,
+    /// The parts asked, from the model's list (`GET /exercise/models`), each once.
+    #[schema(min_items = 1)]
+    ask: Vec<String>,
+    /// Drawn parameters: `{"x0": [-10, 10]}`, each within the parameter's allowed range
+    /// and holding a multiple of `step`.
+    #[schema(value_type = Object)]
+    ranges: Option<Map<String, Value>>,
+    /// Fixed parameters: `{"u_max": 2}`. Every required parameter is drawn or fixed.
+    #[schema(value_type = Object)]
+    fixed: Option<Map<String, Value>>,
+    /// The grid the drawn values lie on (> 0, at most 1e6).
+    #[schema(exclusive_minimum = 0, maximum = 1e6)]
+    step: f64,
+    /// The relative tolerance of a number: in (0, 0.5]; 0.01 when absent.
+    #[schema(exclusive_minimum = 0, maximum = 0.5)]
+    tolerance: Option<f64>,
+    /// Up to 120 characters.
+    #[schema(max_length = 120)]
+    title: Option<String>,
+}
+
+/// Create an exercise.
+///
+/// Checks a definition (each fault a 4xx naming its field, such as `ranges.x0`) and
+/// answers its code, with the play page's address, an iframe snippet and the SCORM
+/// package's address. A definition whose ranges give only degenerate problems is refused.
+#[utoipa::path(
+    post,
+    path = "/exercise",
+    tag = "exercises",
+    request_body(content = DefinitionDoc, content_type = "application/json"),
+    responses((status = 200, description = "The exercise", body = CreatedBody))
+)]
+async fn create(
+    Extension(settings): Extension<Settings>,
+    request: Request,
+) -> Result<Response, ApiError> {
+    let (uri, headers) = (request.uri().clone(), request.headers().clone());
+    let definition = Definition::read(object_body(request).await?)?;
+    for seed in 0..TRIED_SEEDS {
+        draw::draw(&definition, seed)?;
+    }
+    let code = definition.code();
+    let origin = settings.origin(&uri, &headers);
+    let url = format!("{origin}/exercise/play?e={code}");
+    let embed = format!(
+        "<iframe src=\"{}\" title=\"{}\" width=\"800\" height=\"600\" style=\"border: 0\"></iframe>",
+        escape_attribute(&url),
+        escape_attribute(&definition.title)
+    );
+    Ok(json_response(&CreatedBody {
+        scorm: format!("{origin}/exercise/scorm.zip?e={code}"),
+        code,
+        url,
+        embed,
+    }))
+}
+
+/// A model that takes exercises, and its parts.
+#[derive(Debug, Serialize, ToSchema)]
+pub struct ExerciseModelBody {
+    /// Its name in a definition.
+    model: &'static str,
+    name: &'static str,
+    /// Its solve operation in the parameter table (`/js/spec.js`), whose numbers a
+    /// definition ranges or fixes.
+    operation: &'static str,
+    /// Its page.
+    page: String,
+    parts: &'static [Part],
+}
+
+fn model_body(model: &'static Model) -> ExerciseModelBody {
+    ExerciseModelBody {
+        model: model.exercise.key,
+        name: model.name,
+        operation: model.operations[0].name,
+        page: if model.page_key.is_empty() {
+            "/".to_owned()
+        } else {
+            format!("/?model={}", model.page_key)
+        },
+        parts: model.exercise.parts,
+    }
+}
+
+/// The models and their parts.
+///
+/// Every model that takes exercises, the parts a definition may ask of it, and its
+/// solve operation, whose parameters a definition ranges or fixes.
+#[utoipa::path(
+    get,
+    path = "/exercise/models",
+    tag = "exercises",
+    responses((status = 200, description = "The models", body = Vec<ExerciseModelBody>))
+)]
+async fn models() -> Response {
+    json_response(&MODELS.iter().map(model_body).collect::<Vec<_>>())
+}
+
+/// A student's problem.
+#[derive(Debug, Serialize, ToSchema)]
+pub struct ProblemBodyOut {
+    model: &'static str,
+    title: String,
+    /// Every drawn and fixed parameter of the model's solve.
+    #[schema(value_type = Object)]
+    params: Map<String, Value>,
+    /// The parts asked, in order.
+    ask: Vec<&'static str>,
+    parts: Vec<&'static Part>,
+    tolerance: f64,
+    #[schema(minimum = 0, maximum = 4294967295_u64)]
+    seed: u64,
+}
+
+fn params_json(drawn: &Drawn) -> Map<String, Value> {
+    drawn
+        .params
+        .iter()
+        .map(|(name, value)| ((*name).to_owned(), json!(value)))
+        .collect()
+}
+
+/// A student's problem.
+///
+/// The problem of one seed (or of one learner's id, hashed to a seed): the parameters,
+/// on the definition's grid inside its ranges, and the parts asked. The same code and
+/// seed always give the same problem; nothing in it gives the answer away.
+#[utoipa::path(
+    get,
+    path = "/exercise/problem",
+    tag = "exercises",
+    params(ProblemRequest),
+    responses((status = 200, description = "The problem", body = ProblemBodyOut))
+)]
+async fn problem(FromQuery(request): FromQuery<ProblemRequest>) -> Result<Response, ApiError> {
+    let drawn = draw::draw(&request.definition, request.seed)?;
+    let definition = &request.definition;
+    Ok(json_response(&ProblemBodyOut {
+        model: definition.model.exercise.key,
+        title: definition.title.clone(),
+        params: params_json(&drawn),
+        ask: definition.ask.iter().map(|part| part.ask).collect(),
+        parts: definition.ask.clone(),
+        tolerance: definition.tolerance,
+        seed: request.seed,
+    }))
+}
+
+/// Answers to check, as `POST /exercise/check` takes them.
+#[derive(Debug, ToSchema)]
+#[schema(as = ExerciseAnswers)]
+#[allow(dead_code)]
+pub struct AnswersDoc {
+    /// The exercise's code.
+    #[schema(max_length = 4096)]
+    e: String,
+    /// The problem's seed (or `learner`; exactly one).
+    #[schema(minimum = 0, maximum = 4294967295_u64)]
+    seed: Option<u64>,
+    /// A learner's id, hashed to the seed (or `seed`; exactly one).
+    #[schema(max_length = 200)]
+    learner: Option<String>,
+    /// Each asked part's answer: a number, a whole number, `"+"`/`"-"`, or `{"x", "v"}`;
+    /// a part left out, or null, counts as wrong.
+    #[schema(value_type = Object)]
+    answers: Map<String, Value>,
+}
+
+/// The checked answers.
+#[derive(Debug, Serialize, ToSchema)]
+pub struct CheckedBody {
+    model: &'static str,
+    #[schema(minimum = 0, maximum = 4294967295_u64)]
+    seed: u64,
+    /// The problem's parameters, to play its solution.
+    #[schema(value_type = Object)]
+    params: Map<String, Value>,
+    /// Parts right.
+    score: usize,
+    /// Parts asked.
+    max: usize,
+    /// score / max, to three decimals.
+    scaled: f64,
+    parts: Vec<PartResult>,
+    /// A compact JWS (HS256) over the code, the seed, the score and the time, signed
+    /// with the server's secret; `POST /exercise/verify` tells whether it is genuine.
+    receipt: String,
+}
+
+/// Takes the named field out of a body's entries.
+fn take(entries: &mut Vec<(String, Value)>, name: &str) -> Option<Value> {
+    let index = entries.iter().position(|(key, _)| key == name)?;
+    Some(entries.swap_remove(index).1)
+}
+
+/// Refuses a field a body does not take.
+fn refuse_unknown(entries: &[(String, Value)], known: &[&str]) -> Result<(), ApiError> {
+    for (index, (name, _)) in entries.iter().enumerate() {
+        if entries[..index].iter().any(|(earlier, _)| earlier == name) {
+            return Err(ApiError::parameter(
+                ProblemKind::DuplicateParameter,
+                name,
+                format!("{name} is given more than once"),
+            ));
+        }
+        if !known.contains(&name.as_str()) {
+            return Err(ApiError::parameter(
+                ProblemKind::UnknownParameter,
+                name,
+                format!("unknown field {name:?}; this takes: {}", known.join(", ")),
+            ));
+        }
+    }
+    Ok(())
+}
+
+/// Reads `e`, `seed` or `learner` from a body through the query rules.
+fn body_problem(entries: &mut Vec<(String, Value)>) -> Result<ProblemRequest, ApiError> {
+    let fields: Vec<(String, Value)> = ["e", "seed", "learner"]
+        .into_iter()
+        .filter_map(|name| take(entries, name).map(|value| (name.to_owned(), value)))
+        .filter(|(_, value)| !value.is_null())
+        .collect();
+    let mut params = Params::from_json_item(JsonItem::Object(fields), &PROBLEM)?;
+    ProblemRequest::from_params(&mut params)
+}
+
+/// The seconds since the epoch.
+fn now() -> u64 {
+    std::time::SystemTime::now()
+        .duration_since(std::time::UNIX_EPOCH)
+        .map_or(0, |elapsed| elapsed.as_secs())
+}
+
+/// Check answers.
+///
+/// Checks each asked part exactly: a number within the exercise's relative tolerance,
+/// a count equal, a sign the same, a point within the tolerance on each coordinate
+/// (relative to the larger of its own magnitude and the start's). Each part says why,
+/// and the answer carries a signed receipt of the score.
+#[utoipa::path(
+    post,
+    path = "/exercise/check",
+    tag = "exercises",
+    request_body(content = AnswersDoc, content_type = "application/json"),
+    responses((status = 200, description = "The checked answers", body = CheckedBody))
+)]
+async fn check_answers(
+    Extension(settings): Extension<Settings>,
+    request: Request,
+) -> Result<Response, ApiError> {
+    let JsonItem::Object(mut entries) = object_body(request).await? else {
+        return Err(ApiError::new(
+            ProblemKind::MalformedRequest,
+            "the body must be a JSON object",
+        ));
+    };
+    refuse_unknown(&entries, &["e", "seed", "learner", "answers"])?;
+    let answers = take(&mut entries, "answers").ok_or_else(|| {
+        ApiError::parameter(
+            ProblemKind::MissingParameter,
+            "answers",
+            "answers is required: an object of the asked parts and their values",
+        )
+    })?;
+    let request = body_problem(&mut entries)?;
+    let definition = &request.definition;
+    let given = check::read_answers(definition, answers)?;
+    let drawn = draw::draw(definition, request.seed)?;
+    let parts = check::check(definition, &drawn, &given);
+    let score = parts.iter().filter(|part| part.correct).count();
+    let max = parts.len();
+    let receipt = settings.receipt_key.sign(&json!({
+        "iss": receipt::ISSUER,
+        "code": request.code,
+        "seed": request.seed,
+        "score": score,
+        "max": max,
+        "iat": now(),
+    }));
+    Ok(json_response(&CheckedBody {
+        model: definition.model.exercise.key,
+        seed: request.seed,
+        params: params_json(&drawn),
+        score,
+        max,
+        scaled: (1000.0 * score as f64 / max as f64).round() / 1000.0,
+        parts,
+        receipt,
+    }))
+}
+
+/// A receipt to verify.
+#[derive(Debug, ToSchema)]
+#[schema(as = ExerciseReceipt)]
+#[allow(dead_code)]
+pub struct ReceiptDoc {
+    /// A receipt from `POST /exercise/check`.
+    #[schema(max_length = 8192)]
+    receipt: String,
+}
+
+/// Whether a receipt is genuine, and what it says.
+#[derive(Debug, Serialize, ToSchema)]
+pub struct VerifiedBody {
+    valid: bool,
+    /// The receipt's claims (`iss`, `code`, `seed`, `score`, `max`, `iat`) when it is
+    /// genuine.
+    #[serde(skip_serializing_if = "Option::is_none")]
+    #[schema(value_type = Object)]
+    claims: Option<Value>,
+}
+
+/// The longest receipt read.
+const MAX_RECEIPT_CHARS: usize = 8192;
+
+/// Verify a receipt.
+///
+/// Whether this server (or one sharing its `--secret`) signed the receipt, unaltered;
+/// with its claims when it did. A forged or altered receipt is `{"valid": false}`.
+#[utoipa::path(
+    post,
+    path = "/exercise/verify",
+    tag = "exercises",
+    request_body(content = ReceiptDoc, content_type = "application/json"),
+    responses((status = 200, description = "Whether it is genuine", body = VerifiedBody))
+)]
+async fn verify(
+    Extension(settings): Extension<Settings>,
+    request: Request,
+) -> Result<Response, ApiError> {
+    let JsonItem::Object(mut entries) = object_body(request).await? else {
+        return Err(ApiError::new(
+            ProblemKind::MalformedRequest,
+            "the body must be a JSON object",
+        ));
+    };
+    refuse_unknown(&entries, &["receipt"])?;
+    let receipt = match take(&mut entries, "receipt") {
+        Some(Value::String(receipt)) if receipt.len() <= MAX_RECEIPT_CHARS => receipt,
+        Some(_) => {
+            return Err(ApiError::parameter(
+                ProblemKind::InvalidType,
+                "receipt",
+                format!("receipt must be text of at most {MAX_RECEIPT_CHARS} characters"),
+            ));
+        }
+        None => {
+            return Err(ApiError::parameter(
+                ProblemKind::MissingParameter,
+                "receipt",
+                "receipt is required: a receipt from POST /exercise/check",
+            ));
+        }
+    };
+    let claims = settings.receipt_key.verify(&receipt);
+    Ok(json_response(&VerifiedBody {
+        valid: claims.is_some(),
+        claims,
+    }))
+}
+
+/// The SCORM 1.2 package.
+///
+/// A zip a learning platform imports as it is: `imsmanifest.xml` (one SCO), `index.html`
+/// and `scorm.js`. The page frames this server's play page with `learner` set to the
+/// platform's `cmi.core.student_id`, so each student gets their own problem, and reports
+/// the score (`cmi.core.score.raw`, `min`, `max`, and `cmi.core.lesson_status` `passed` at
+/// full marks, else `failed`). The server's address is `--public-url`, or the request's.
+#[utoipa::path(
+    get,
+    path = "/exercise/scorm.zip",
+    tag = "exercises",
+    params(ScormRequest),
+    responses((status = 200, description = "The package", content_type = "application/zip", body = Vec<u8>))
+)]
+async fn scorm_zip(
+    Extension(settings): Extension<Settings>,
+    uri: Uri,
+    headers: HeaderMap,
+    FromQuery(request): FromQuery<ScormRequest>,
+) -> Result<Response, ApiError> {
+    let script = assets::embedded_file("exercise/scorm.js")
+        .ok_or_else(|| ApiError::new(ProblemKind::Internal, "the SCORM script is not built in"))?;
+    let play = format!(
+        "{}/exercise/play?e={}",
+        settings.origin(&uri, &headers),
+        request.code
+    );
+    let bytes = scorm::package(&request.definition.title, &play, &script.data)
+        .map_err(|err| ApiError::new(ProblemKind::Internal, format!("the package: {err}")))?;
+    Ok((
+        [
+            (
+                header::CONTENT_TYPE,
+                HeaderValue::from_static("application/zip"),
+            ),
+            (
+                header::CONTENT_DISPOSITION,
+                HeaderValue::from_static("attachment; filename=\"bangbang-exercise.zip\""),
+            ),
+        ],
+        bytes,
+    )
+        .into_response())
+}
