@@ -10,6 +10,7 @@ mod compare;
 mod crane;
 mod embed;
 mod errors;
+mod exercise;
 mod field;
 mod figure;
 mod jerk;

@@ -47,7 +47,7 @@ pub fn read_answers(
             ProblemKind::UnknownParameter,
             &format!("answers.{name}"),
             format!(
-                "{name} is not asked; the parts asked are: {}",
+                "answers.{name} is not asked; the parts asked are: {}",
                 asked.join(", ")
             ),
         ));

@@ -47,7 +47,14 @@ impl std::fmt::Debug for Definition {
     }
 }
 
+/// A 422 naming `field`, whose detail starts with the field when it does not name it.
 fn invalid(field: &str, detail: impl Into<String>) -> ApiError {
+    let detail = detail.into();
+    let detail = if detail.contains(field) {
+        detail
+    } else {
+        format!("{field}: {detail}")
+    };
     ApiError::parameter(ProblemKind::OutOfRange, field, detail)
 }
 
@@ -374,7 +381,7 @@ fn problem_spec(model: &Model, name: &str, field: &str) -> Result<&'static Spec,
                 ProblemKind::UnknownParameter,
                 field,
                 format!(
-                    "{name} is not a parameter of the {}; it has: {}",
+                    "{field}: {name} is not a parameter of the {}; it has: {}",
                     model.name,
                     names.join(", ")
                 ),
