@@ -1040,8 +1040,8 @@ paths:
       parameters:
       - name: e
         in: query
-        description: The exercise's code, as POST /exercise gave it.
-        required: true
+        description: 'The exercise''s code, as POST /exercise gave it. Absent: session is given instead.'
+        required: false
         schema:
           type: string
           maxLength: 4096
@@ -1060,6 +1060,13 @@ paths:
         schema:
           type: string
           maxLength: 200
+      - name: session
+        in: query
+        description: 'An LTI launch''s session token (the play page''s `bangbang-session` meta tag): the exercise and the learner, in place of e, seed and learner. Absent: e with seed or learner are given instead.'
+        required: false
+        schema:
+          type: string
+          maxLength: 8192
       responses:
         '200':
           description: The problem
@@ -1138,8 +1145,8 @@ paths:
       parameters:
       - name: e
         in: query
-        description: The exercise's code, as POST /exercise gave it.
-        required: true
+        description: 'The exercise''s code, as POST /exercise gave it. Absent: session is given instead.'
+        required: false
         schema:
           type: string
           maxLength: 4096
@@ -4277,6 +4284,13 @@ components:
       - parts
       - receipt
       properties:
+        lms:
+          oneOf:
+          - $ref: '#/components/schemas/Posted'
+            description: |-
+              For a check in an LTI session with a gradebook column: whether the score reached
+              the platform. Absent otherwise.
+          - type: 'null'
         max:
           type: integer
           description: Parts asked.
@@ -4913,7 +4927,6 @@ components:
       type: object
       description: Answers to check, as `POST /exercise/check` takes them.
       required:
-      - e
       - answers
       properties:
         answers:
@@ -4922,8 +4935,10 @@ components:
             Each asked part's answer: a number, a whole number, `"+"`/`"-"`, or `{"x", "v"}`;
             a part left out, or null, counts as wrong.
         e:
-          type: string
-          description: The exercise's code.
+          type:
+          - string
+          - 'null'
+          description: The exercise's code (or `session`).
           maxLength: 4096
         learner:
           type:
@@ -4939,6 +4954,12 @@ components:
           description: The problem's seed (or `learner`; exactly one).
           maximum: 4294967295
           minimum: 0
+        session:
+          type:
+          - string
+          - 'null'
+          description: An LTI session token, in place of e, seed and learner.
+          maxLength: 8192
     ExerciseDefinition:
       type: object
       description: An exercise definition, as `POST /exercise` takes it.
@@ -6036,6 +6057,19 @@ components:
           - object
           - 'null'
           description: The answer given, in the same shape; null when the part was left out.
+    Posted:
+      type: object
+      description: Whether a score reached the platform's gradebook.
+      required:
+      - posted
+      properties:
+        posted:
+          type: boolean
+        status:
+          type:
+          - string
+          - 'null'
+          description: Why not, when it did not (the platform's status, or the call's failure).
     Problem:
       type: object
       description: An RFC 9457 problem details object.

@@ -162,6 +162,16 @@ struct ServeArgs {
     /// packages name it (https://bangbang.school.example); without it, the request's own
     #[arg(long, env = "BANGBANG_PUBLIC_URL", value_name = "URL", value_parser = public_url)]
     public_url: Option<String>,
+    /// The LTI 1.3 configuration (TOML: the tool's key and the registered platforms);
+    /// without it the /lti/ routes answer 404
+    #[arg(long, env = "BANGBANG_LTI_CONFIG", value_name = "PATH", value_parser = lti_config)]
+    lti_config: Option<std::sync::Arc<http::lti::Lti>>,
+}
+
+/// The LTI configuration file, read and checked: a bad file names the key and the reason.
+fn lti_config(path: &str) -> Result<std::sync::Arc<http::lti::Lti>, String> {
+    let config = http::lti::config::load(std::path::Path::new(path))?;
+    http::lti::Lti::new(config).map(std::sync::Arc::new)
 }
 
 /// A receipt secret: at least 16 bytes, so that it is not guessed.
@@ -287,6 +297,7 @@ impl From<ServeArgs> for ServeOptions {
                         http::exercise::receipt::ReceiptKey::from_secret,
                     ),
                     public_url: args.public_url,
+                    lti: args.lti_config,
                 },
                 ..http::Config::default()
             },

@@ -10,6 +10,7 @@
 pub mod contract;
 pub mod endpoints;
 pub mod exercise;
+pub mod lti;
 pub mod middleware;
 pub mod models;
 
@@ -76,6 +77,7 @@ impl Default for Config {
             exercise: exercise::Settings {
                 receipt_key: exercise::receipt::ReceiptKey::random(),
                 public_url: None,
+                lti: None,
             },
         }
     }
@@ -139,6 +141,13 @@ pub fn app(config: Config) -> Router {
         .route("/embed", get(embed::page))
         .route("/exercise/play", get(exercise::page_file))
         .route("/exercise/new", get(exercise::page_file))
+        .merge(config.exercise.lti.clone().map_or_else(Router::new, |lti| {
+            lti::router(lti::Tool {
+                lti,
+                settings: config.exercise.clone(),
+                frame_ancestors: config.frame_ancestors.clone(),
+            })
+        }))
         .route("/js/spec.js", get(assets::spec_module))
         .fallback(assets::static_file);
     with_middleware(&config, cache, routes)

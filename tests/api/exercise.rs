@@ -289,6 +289,7 @@ async fn a_receipt_verifies_where_the_secret_is_shared_and_nowhere_once_altered(
         exercise: Settings {
             receipt_key: ReceiptKey::from_secret("a secret the replicas share"),
             public_url: Some("https://bangbang.school.example".to_owned()),
+            lti: None,
         },
         ..Config::default()
     };

@@ -14,6 +14,7 @@ mod exercise;
 mod field;
 mod figure;
 mod jerk;
+mod lti;
 mod model_figures;
 mod oscillator;
 mod service;

@@ -24,6 +24,7 @@ use crate::http::contract::response::{documented_by_spec, json_response};
 use crate::http::contract::spec::{Kind, Operation, Spec};
 use crate::http::endpoints::assets;
 use crate::http::endpoints::embed::{escape_attribute, origin};
+use crate::http::lti::Lti;
 use crate::http::models::{MODELS, Model};
 use axum::extract::{Extension, Request};
 use axum::http::{HeaderMap, HeaderValue, Uri, header};
@@ -35,6 +36,7 @@ use parts::{Answer, Part};
 use receipt::ReceiptKey;
 use serde::Serialize;
 use serde_json::{Map, Value, json};
+use std::sync::Arc;
 use utoipa::ToSchema;
 use utoipa_axum::router::OpenApiRouter;
 use utoipa_axum::routes;
@@ -51,18 +53,21 @@ pub struct Exercise {
     pub answers: fn(&mut Params) -> Result<Vec<Answer>, ApiError>,
 }
 
-/// The exercises' settings: the receipts' key and the address the links name.
+/// The exercises' settings: the receipts' key, the address the links name, and the LTI
+/// tool that grades go to.
 #[derive(Debug, Clone)]
 pub struct Settings {
     pub receipt_key: ReceiptKey,
     /// `--public-url`: the origin (and path prefix) the links and the SCORM package name;
     /// without it, the request's own.
     pub public_url: Option<String>,
+    /// `--lti-config`: the LTI tool, when one is configured.
+    pub lti: Option<Arc<Lti>>,
 }
 
 impl Settings {
     /// The origin the links name, without a trailing slash.
-    fn origin(&self, uri: &Uri, headers: &HeaderMap) -> String {
+    pub(crate) fn origin(&self, uri: &Uri, headers: &HeaderMap) -> String {
         self.public_url
             .clone()
             .or_else(|| origin(uri, headers))
@@ -100,9 +105,9 @@ static CODE: Spec = Spec {
     kind: Kind::Text {
         max_len: MAX_CODE_CHARS,
     },
-    required: true,
+    required: false,
     default: None,
-    absent: None,
+    absent: Some("session is given instead"),
     unit: "",
     description: "The exercise's code, as POST /exercise gave it.",
     example: None,
@@ -132,9 +137,18 @@ static LEARNER: Spec = Spec {
     ..CODE
 };
 
+static SESSION: Spec = Spec {
+    name: "session",
+    kind: Kind::Text { max_len: 8192 },
+    required: false,
+    absent: Some("e with seed or learner are given instead"),
+    description: "An LTI launch's session token (the play page's `bangbang-session` meta tag): the exercise and the learner, in place of e, seed and learner.",
+    ..CODE
+};
+
 static PROBLEM: Operation = Operation {
     name: "exercise/problem",
-    params: &[&CODE, &SEED, &LEARNER],
+    params: &[&CODE, &SEED, &LEARNER, &SESSION],
 };
 
 static SCORM: Operation = Operation {
@@ -173,22 +187,36 @@ fn seed_of(code: &str, seed: Option<u64>, learner: Option<String>) -> Result<u64
     }
 }
 
-/// The parameters of `GET /exercise/problem`.
+/// The parameters of `GET /exercise/problem` (and the problem of a check): a code with
+/// a seed or a learner, or an LTI session token.
 #[derive(Debug)]
-pub struct ProblemRequest {
-    code: String,
-    definition: Definition,
-    seed: u64,
+pub enum ProblemRequest {
+    Seeded {
+        code: String,
+        definition: Definition,
+        seed: u64,
+    },
+    Session(String),
 }
 
 impl FromParams for ProblemRequest {
     const OPERATION: &'static Operation = &PROBLEM;
     fn from_params(params: &mut Params) -> Result<ProblemRequest, ApiError> {
+        if let Some(session) = params.optional_text(&SESSION)? {
+            if [&CODE, &SEED, &LEARNER].iter().any(|spec| params.has(spec)) {
+                return Err(ApiError::parameter(
+                    ProblemKind::OutOfRange,
+                    SESSION.name,
+                    "a session names the exercise and the learner: give session alone",
+                ));
+            }
+            return Ok(ProblemRequest::Session(session));
+        }
         let (code, definition) = definition_of(params)?;
         let seed = params.optional_count(&SEED)?;
         let learner = params.optional_text(&LEARNER)?;
         let seed = seed_of(&code, seed, learner)?;
-        Ok(ProblemRequest {
+        Ok(ProblemRequest::Seeded {
             code,
             definition,
             seed,
@@ -196,6 +224,53 @@ impl FromParams for ProblemRequest {
     }
 }
 documented_by_spec!(ProblemRequest, "ExerciseProblemRequest");
+
+/// A problem request made concrete: the exercise, the seed, and the LTI session's claims.
+pub struct Resolved {
+    pub code: String,
+    pub definition: Definition,
+    pub seed: u64,
+    pub session: Option<Value>,
+}
+
+impl ProblemRequest {
+    fn resolve(self, settings: &Settings) -> Result<Resolved, ApiError> {
+        match self {
+            ProblemRequest::Seeded {
+                code,
+                definition,
+                seed,
+            } => Ok(Resolved {
+                code,
+                definition,
+                seed,
+                session: None,
+            }),
+            ProblemRequest::Session(token) => {
+                let claims = settings.receipt_key.verify("lti-session", &token).ok_or_else(|| {
+                    ApiError::parameter(
+                        ProblemKind::OutOfRange,
+                        SESSION.name,
+                        "session is not this server's, or it has expired: launch the activity again",
+                    )
+                })?;
+                let code = claims["code"].as_str().unwrap_or_default().to_owned();
+                let definition = Definition::decode(&code, SESSION.name)?;
+                let learner = format!(
+                    "{}\0{}",
+                    claims["platform"].as_str().unwrap_or_default(),
+                    claims["sub"].as_str().unwrap_or_default()
+                );
+                Ok(Resolved {
+                    seed: draw::learner_seed(&code, &learner),
+                    code,
+                    definition,
+                    session: Some(claims),
+                })
+            }
+        }
+    }
+}
 
 /// The parameters of `GET /exercise/scorm.zip`.
 #[derive(Debug)]
@@ -398,7 +473,11 @@ fn params_json(drawn: &Drawn) -> Map<String, Value> {
     params(ProblemRequest),
     responses((status = 200, description = "The problem", body = ProblemBodyOut))
 )]
-async fn problem(FromQuery(request): FromQuery<ProblemRequest>) -> Result<Response, ApiError> {
+async fn problem(
+    Extension(settings): Extension<Settings>,
+    FromQuery(request): FromQuery<ProblemRequest>,
+) -> Result<Response, ApiError> {
+    let request = request.resolve(&settings)?;
     let drawn = draw::draw(&request.definition, request.seed)?;
     let definition = &request.definition;
     Ok(json_response(&ProblemBodyOut {
@@ -417,9 +496,12 @@ async fn problem(FromQuery(request): FromQuery<ProblemRequest>) -> Result<Respon
 #[schema(as = ExerciseAnswers)]
 #[allow(dead_code)]
 pub struct AnswersDoc {
-    /// The exercise's code.
+    /// The exercise's code (or `session`).
     #[schema(max_length = 4096)]
-    e: String,
+    e: Option<String>,
+    /// An LTI session token, in place of e, seed and learner.
+    #[schema(max_length = 8192)]
+    session: Option<String>,
     /// The problem's seed (or `learner`; exactly one).
     #[schema(minimum = 0, maximum = 4294967295_u64)]
     seed: Option<u64>,
@@ -451,6 +533,10 @@ pub struct CheckedBody {
     /// A compact JWS (HS256) over the code, the seed, the score and the time, signed
     /// with the server's secret; `POST /exercise/verify` tells whether it is genuine.
     receipt: String,
+    /// For a check in an LTI session with a gradebook column: whether the score reached
+    /// the platform. Absent otherwise.
+    #[serde(skip_serializing_if = "Option::is_none")]
+    lms: Option<crate::http::lti::Posted>,
 }
 
 /// Takes the named field out of a body's entries.
@@ -482,7 +568,7 @@ fn refuse_unknown(entries: &[(String, Value)], known: &[&str]) -> Result<(), Api
 
 /// Reads `e`, `seed` or `learner` from a body through the query rules.
 fn body_problem(entries: &mut Vec<(String, Value)>) -> Result<ProblemRequest, ApiError> {
-    let fields: Vec<(String, Value)> = ["e", "seed", "learner"]
+    let fields: Vec<(String, Value)> = ["e", "seed", "learner", "session"]
         .into_iter()
         .filter_map(|name| take(entries, name).map(|value| (name.to_owned(), value)))
         .filter(|(_, value)| !value.is_null())
@@ -521,7 +607,7 @@ async fn check_answers(
             "the body must be a JSON object",
         ));
     };
-    refuse_unknown(&entries, &["e", "seed", "learner", "answers"])?;
+    refuse_unknown(&entries, &["e", "seed", "learner", "session", "answers"])?;
     let answers = take(&mut entries, "answers").ok_or_else(|| {
         ApiError::parameter(
             ProblemKind::MissingParameter,
@@ -529,21 +615,27 @@ async fn check_answers(
             "answers is required: an object of the asked parts and their values",
         )
     })?;
-    let request = body_problem(&mut entries)?;
+    let request = body_problem(&mut entries)?.resolve(&settings)?;
     let definition = &request.definition;
     let given = check::read_answers(definition, answers)?;
     let drawn = draw::draw(definition, request.seed)?;
     let parts = check::check(definition, &drawn, &given);
     let score = parts.iter().filter(|part| part.correct).count();
     let max = parts.len();
-    let receipt = settings.receipt_key.sign(&json!({
-        "iss": receipt::ISSUER,
-        "code": request.code,
-        "seed": request.seed,
-        "score": score,
-        "max": max,
-        "iat": now(),
-    }));
+    let receipt = settings.receipt_key.sign(
+        "receipt",
+        &json!({
+            "code": request.code,
+            "seed": request.seed,
+            "score": score,
+            "max": max,
+            "iat": now(),
+        }),
+    );
+    let lms = match (&settings.lti, &request.session) {
+        (Some(lti), Some(session)) => lti.post_score(session, score, max).await,
+        _ => None,
+    };
     Ok(json_response(&CheckedBody {
         model: definition.model.exercise.key,
         seed: request.seed,
@@ -553,6 +645,7 @@ async fn check_answers(
         scaled: (1000.0 * score as f64 / max as f64).round() / 1000.0,
         parts,
         receipt,
+        lms,
     }))
 }
 
@@ -619,7 +712,7 @@ async fn verify(
             ));
         }
     };
-    let claims = settings.receipt_key.verify(&receipt);
+    let claims = settings.receipt_key.verify("receipt", &receipt);
     Ok(json_response(&VerifiedBody {
         valid: claims.is_some(),
         claims,

@@ -14,13 +14,16 @@ pub(crate) async fn shaped(response: Response) -> Response {
 }
 
 /// Responses the framework makes itself (405 with its `Allow` header, for one) carry
-/// no body of ours: give them the problem+json shape, keeping their headers.
+/// no body of ours: give them the problem+json shape, keeping their headers. Ours are
+/// problem+json already, or an HTML page a browser shows (a refused LTI launch).
 fn framework_errors_as_problems(response: Response) -> Response {
     let status = response.status();
-    if !(status.is_client_error() || status.is_server_error())
-        || response.headers().contains_key(header::CONTENT_TYPE)
-            && response.headers()[header::CONTENT_TYPE] == error::PROBLEM_JSON
-    {
+    let ours = response
+        .headers()
+        .get(header::CONTENT_TYPE)
+        .and_then(|value| value.to_str().ok())
+        .is_some_and(|value| value == error::PROBLEM_JSON || value.starts_with("text/html"));
+    if !(status.is_client_error() || status.is_server_error()) || ours {
         return response;
     }
     let kind = match status {
