@@ -4981,7 +4981,7 @@ components:
           description: 'Fixed parameters: `{"u_max": 2}`. Every required parameter is drawn or fixed.'
         model:
           type: string
-          description: 'The model: `double`, `jerk`, `oscillator` or `crane`.'
+          description: The model, one of those `GET /exercise/models` lists.
         ranges:
           type: object
           description: |-

@@ -335,7 +335,7 @@ pub struct CreatedBody {
 #[schema(as = ExerciseDefinition)]
 #[allow(dead_code)]
 pub struct DefinitionDoc {
-    /// The model: `double`, `jerk`, `oscillator` or `crane`.
+    /// The model, one of those `GET /exercise/models` lists.
     model: String,
     /// The parts asked, from the model's list (`GET /exercise/models`), each once.
     #[schema(min_items = 1)]
