@@ -6047,15 +6047,11 @@ components:
         correct:
           type: boolean
         expected:
-          type: object
           description: The exact answer, in the part's shape (a number, a count, "+"/"-", or {x, v}).
         feedback:
           type: string
           description: Why the exact answer is what it is, and what a wrong one missed.
         given:
-          type:
-          - object
-          - 'null'
           description: The answer given, in the same shape; null when the part was left out.
     Posted:
       type: object

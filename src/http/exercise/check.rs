@@ -15,10 +15,10 @@ pub struct PartResult {
     pub ask: &'static str,
     pub correct: bool,
     /// The exact answer, in the part's shape (a number, a count, "+"/"-", or {x, v}).
-    #[schema(value_type = Object)]
+    #[schema(value_type = serde_json::Value)]
     pub expected: Value,
     /// The answer given, in the same shape; null when the part was left out.
-    #[schema(value_type = Option<Object>, required = true)]
+    #[schema(value_type = serde_json::Value, required = true)]
     pub given: Option<Value>,
     /// Why the exact answer is what it is, and what a wrong one missed.
     pub feedback: String,
