@@ -182,6 +182,7 @@ async fn start_browser() -> Browser {
         .stderr(Stdio::null())
         .spawn()
         .expect("start chromedriver");
+    bangbang::http::lti::outbound::install_tls();
     let http = reqwest::Client::builder()
         .no_proxy()
         .timeout(Duration::from_secs(30))

@@ -35,6 +35,7 @@ async fn the_front_ends_pure_modules_pass_their_node_unit_tests() {
         return;
     }
     let app = spawn_app().await;
+    bangbang::http::lti::outbound::install_tls();
     let answer = reqwest::Client::new()
         .get(app.url("/js/spec.js"))
         .send()

@@ -17,6 +17,7 @@ use tokio::net::TcpStream;
 const BODY: &str = r#"{"x0": 8, "v0": 2, "u_max": 3}"#;
 
 fn client_builder() -> reqwest::ClientBuilder {
+    bangbang::http::lti::outbound::install_tls();
     reqwest::Client::builder()
         .no_proxy()
         .timeout(Duration::from_secs(10))

@@ -158,6 +158,7 @@ pub async fn spawn_server(
         },
         settings,
     ));
+    bangbang::http::lti::outbound::install_tls();
     TestApp {
         address,
         client: reqwest::Client::builder()
