@@ -13,6 +13,7 @@ mod certificate;
 mod compare;
 mod crane;
 mod driver;
+mod exercise;
 mod general;
 mod jerk;
 mod oscillator;
