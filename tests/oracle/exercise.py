@@ -12,7 +12,7 @@ that model without bangbang's formulas:
 * jerk: Ruckig (third order) gives the profile's shape (which of its seven phases last,
   with which jerk, and which limit each zero-jerk phase rides); the durations are then
   solved again at 50 digits by findroot from the end conditions (rest at the target) and
-  the limits those phases ride. t_final is their sum, switches the phases less one. From
+  the limits those phases ride (see solve_square). t_final is their sum, switches the phases less one. From
   rest the answer is also compared with jerk.py's textbook S-curve candidates.
 * oscillator: oscillator.py's schedules (a first arc, arcs of pi/omega, a last arc), for
   each sign and each count of switches from 0 to past the state's radius over 2 u/omega^2,
@@ -31,8 +31,8 @@ null where the oracle failed], "failing": [...], "s_curve_worst": ...}; exits 1 
 case has no answer.
 """
 
+import itertools
 import json
-import math
 import multiprocessing
 import os
 import sys
@@ -96,6 +96,30 @@ def ruckig_profile(p):
     return trajectory.duration, profile
 
 
+def solve_square(residuals, start, tolerance):
+    """The durations that zero every residual, by findroot from start. When the shape has
+    more conditions than durations (a start on a border between shapes, as a limit reached
+    for an instant or a start on the braking curve), each square subset of them is solved
+    in turn and the root kept only where every condition holds; None if none does."""
+    count = len(start)
+    conditions = len(residuals(*start))
+    if conditions < count:
+        return None
+    for subset in itertools.combinations(range(conditions), count):
+        def square(*ts):
+            values = residuals(*ts)
+            return [values[i] for i in subset]
+
+        try:
+            root = mpmath.findroot(square, start, tol=mpf(10) ** -40, maxsteps=50)
+        except (ValueError, ZeroDivisionError):
+            continue
+        ts = [root[i] for i in range(count)] if count > 1 else [root]
+        if max(abs(value) for value in residuals(*ts)) <= tolerance:
+            return ts
+    return None
+
+
 def jerk(p):
     mpmath.mp.dps = 50
     found = ruckig_profile(p)
@@ -143,11 +167,8 @@ def jerk(p):
         return out + [x - xt, v, a]
 
     start = [mpf(phase["t"]) for phase in phases]
-    if len(residuals(*start)) != len(phases):
-        return None
-    root = mpmath.findroot(residuals, start, tol=mpf(10) ** -40, maxsteps=50)
-    ts = [root[i] for i in range(len(phases))] if len(phases) > 1 else [root]
-    if any(t < 0 for t in ts):
+    ts = solve_square(residuals, start, mpf(10) ** -30 * (1 + abs(x0) + abs(xt)))
+    if ts is None or any(t < 0 for t in ts):
         return None
     total = sum(ts)
     out = {"t_final": float(total), "switches": len(phases) - 1,

@@ -23,8 +23,10 @@ const AGREE: f64 = 1e-9;
 /// How many tolerances off a wrong answer is.
 const OFF: f64 = 3.0;
 
-/// One exercise per model asking every part, the double integrator also with asymmetric
-/// bounds and a moving target.
+/// Exercises asking every part of each model: with the round numbers a teacher picks (and
+/// starts on the grid that lie on a border between two shapes of answer), and with
+/// bounds apart from 1, so that no factor of a bound can hide; the double integrator
+/// also with asymmetric bounds and a moving target.
 fn definitions() -> Vec<Value> {
     let double = [
         "first_control",
@@ -42,12 +44,22 @@ fn definitions() -> Vec<Value> {
         json!({"model": "jerk", "ask": ["t_final", "switches"],
                "ranges": {"x0": [-10, 10], "v0": [-2, 2]},
                "fixed": {"j_max": 1, "a_max": 1, "v_max": 2}, "step": 0.5, "tolerance": 0.01}),
+        json!({"model": "jerk", "ask": ["switches", "t_final"],
+               "ranges": {"x0": [-10, 10], "v0": [-2.5, 2.5]},
+               "fixed": {"j_max": 2, "a_max": 1.5, "v_max": 2.5}, "step": 0.25,
+               "tolerance": 0.01}),
         json!({"model": "oscillator", "ask": ["t_final", "switches"],
                "ranges": {"x0": [-5, 5], "v0": [-5, 5]}, "fixed": {"omega": 1, "u_max": 1},
                "step": 0.5, "tolerance": 0.01}),
+        json!({"model": "oscillator", "ask": ["switches", "t_final"],
+               "ranges": {"x0": [-3, 3], "v0": [-6, 6]}, "fixed": {"omega": 2, "u_max": 3},
+               "step": 0.25, "tolerance": 0.01}),
         json!({"model": "crane", "ask": ["t_final", "residual_sway"],
                "ranges": {"x_target": [-20, 20]}, "fixed": {"a_max": 1, "length": 5},
                "step": 0.5, "tolerance": 0.05}),
+        json!({"model": "crane", "ask": ["residual_sway", "t_final"],
+               "ranges": {"x_target": [-40, 40]}, "fixed": {"a_max": 0.6, "length": 12},
+               "step": 0.1, "tolerance": 0.01}),
     ]
 }
 
