@@ -837,6 +837,24 @@ paths:
           application/json:
             schema:
               $ref: '#/components/schemas/ExerciseDefinition'
+            example:
+              ask:
+              - first_control
+              - t_switch
+              - t_final
+              fixed:
+                u_max: 2
+              model: double
+              ranges:
+                v0:
+                - -5
+                - 5
+                x0:
+                - -10
+                - 10
+              step: 0.5
+              title: Stop the cart
+              tolerance: 0.01
         required: true
       responses:
         '200':
@@ -909,6 +927,13 @@ paths:
           application/json:
             schema:
               $ref: '#/components/schemas/ExerciseAnswers'
+            example:
+              answers:
+                first_control: +
+                t_final: 3.5
+                t_switch: 1.2
+              e: 1.WyJkb3VibGUiLFswLDEsMl0seyJ2MCI6Wy01LjAsNS4wXSwieDAiOlstMTAuMCwxMC4wXX0seyJ1X21heCI6Mi4wfSwwLjUsMC4wMSwiU3RvcCB0aGUgY2FydCJd
+              seed: 7
         required: true
       responses:
         '200':
@@ -1044,7 +1069,8 @@ paths:
         required: false
         schema:
           type: string
-          maxLength: 4096
+          maxLength: 2048
+        example: 1.WyJkb3VibGUiLFswLDEsMl0seyJ2MCI6Wy01LjAsNS4wXSwieDAiOlstMTAuMCwxMC4wXX0seyJ1X21heCI6Mi4wfSwwLjUsMC4wMSwiU3RvcCB0aGUgY2FydCJd
       - name: seed
         in: query
         description: 'The problem''s seed: the same code and seed give the same problem. Absent: learner is given instead; exactly one of seed and learner is required.'
@@ -1053,6 +1079,7 @@ paths:
           type: integer
           maximum: 4294967295
           minimum: 0
+        example: 7
       - name: learner
         in: query
         description: 'A learner''s id (a learning platform''s student id), hashed stably to their seed. Absent: seed is given instead; exactly one of seed and learner is required.'
@@ -1066,7 +1093,7 @@ paths:
         required: false
         schema:
           type: string
-          maxLength: 8192
+          maxLength: 2048
       responses:
         '200':
           description: The problem
@@ -1149,7 +1176,8 @@ paths:
         required: false
         schema:
           type: string
-          maxLength: 4096
+          maxLength: 2048
+        example: 1.WyJkb3VibGUiLFswLDEsMl0seyJ2MCI6Wy01LjAsNS4wXSwieDAiOlstMTAuMCwxMC4wXX0seyJ1X21heCI6Mi4wfSwwLjUsMC4wMSwiU3RvcCB0aGUgY2FydCJd
       responses:
         '200':
           description: The package
@@ -1231,6 +1259,8 @@ paths:
           application/json:
             schema:
               $ref: '#/components/schemas/ExerciseReceipt'
+            example:
+              receipt: eyJhbGciOiJIUzI1NiIsInR5cCI6IkpXVCJ9.e30.c2lnbmF0dXJl
         required: true
       responses:
         '200':
@@ -4939,7 +4969,8 @@ components:
           - string
           - 'null'
           description: The exercise's code (or `session`).
-          maxLength: 4096
+          example: 1.WyJkb3VibGUiLFswLDEsMl0seyJ2MCI6Wy01LjAsNS4wXSwieDAiOlstMTAuMCwxMC4wXX0seyJ1X21heCI6Mi4wfSwwLjUsMC4wMSwiU3RvcCB0aGUgY2FydCJd
+          maxLength: 2048
         learner:
           type:
           - string
@@ -4952,6 +4983,7 @@ components:
           - 'null'
           format: int64
           description: The problem's seed (or `learner`; exactly one).
+          example: 7
           maximum: 4294967295
           minimum: 0
         session:
@@ -4959,15 +4991,14 @@ components:
           - string
           - 'null'
           description: An LTI session token, in place of e, seed and learner.
-          maxLength: 8192
+          maxLength: 2048
+      additionalProperties: false
     ExerciseDefinition:
       type: object
       description: An exercise definition, as `POST /exercise` takes it.
       required:
       - model
       - ask
-      - ranges
-      - fixed
       - step
       properties:
         ask:
@@ -4975,15 +5006,24 @@ components:
           items:
             type: string
           description: The parts asked, from the model's list (`GET /exercise/models`), each once.
+          example:
+          - first_control
+          - t_switch
+          - t_final
           minItems: 1
         fixed:
-          type: object
+          type:
+          - object
+          - 'null'
           description: 'Fixed parameters: `{"u_max": 2}`. Every required parameter is drawn or fixed.'
         model:
           type: string
           description: The model, one of those `GET /exercise/models` lists.
+          example: double
         ranges:
-          type: object
+          type:
+          - object
+          - 'null'
           description: |-
             Drawn parameters: `{"x0": [-10, 10]}`, each within the parameter's allowed range
             and holding a multiple of `step`.
@@ -4991,6 +5031,7 @@ components:
           type: number
           format: double
           description: The grid the drawn values lie on (> 0, at most 1e6).
+          example: 0.5
           maximum: 1000000
           exclusiveMinimum: 0
         title:
@@ -5007,6 +5048,7 @@ components:
           description: 'The relative tolerance of a number: in (0, 0.5]; 0.01 when absent.'
           maximum: 0.5
           exclusiveMinimum: 0
+      additionalProperties: false
     ExerciseModelBody:
       type: object
       description: A model that takes exercises, and its parts.
@@ -5043,7 +5085,9 @@ components:
         receipt:
           type: string
           description: A receipt from `POST /exercise/check`.
-          maxLength: 8192
+          example: eyJhbGciOiJIUzI1NiIsInR5cCI6IkpXVCJ9.e30.c2lnbmF0dXJl
+          maxLength: 2048
+      additionalProperties: false
     Field:
       type: object
       description: |-

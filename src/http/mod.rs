@@ -103,6 +103,7 @@ fn api() -> (Router, utoipa::openapi::OpenApi) {
     document::tag_models(&mut doc);
     document::document_service_responses(&mut doc);
     document::document_parameter_errors(&mut doc);
+    exercise::document_examples(&mut doc);
     cache::document(&mut doc);
     (router, doc)
 }

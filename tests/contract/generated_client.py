@@ -29,8 +29,14 @@ def t_final(x0, v0, u_max):
 
 
 # The crane takes exactly one of length and omega, neither required on its own: the
-# client gives length, with its example.
-ONE_OF = {"length"}
+# client gives length, with its example; an exercise's problem takes e with seed (or a
+# learner, or a session): the client gives e and seed.
+ONE_OF = {"length", "e", "seed", "ranges", "fixed"}
+
+
+def schema_example(prop):
+    """A property's own example (`example`, or the first of `examples`)."""
+    return prop.get("example", (prop.get("examples") or [None])[0])
 
 
 def example_of(parameter):
@@ -63,11 +69,14 @@ def build(spec, schema, examples):
             # A batch's items are any values (each is checked on its own): ask one /solve body.
             value[name] = [build(spec, schema_of(spec, "#/components/schemas/SolveRequest"), examples)]
         else:
-            assert examples.get(name) is not None, f"no example for {name}"
-            value[name] = examples[name]
+            # A body of its own (no GET twin) documents its examples in its schema.
+            example = examples.get(name, schema_example(prop))
+            assert example is not None, f"no example for {name}"
+            value[name] = example
     for name in ONE_OF & set(schema.get("properties", {})):
-        if examples.get(name) is not None:
-            value[name] = examples[name]
+        example = examples.get(name, schema_example(schema["properties"][name]))
+        if example is not None:
+            value[name] = example
     return value
 
 
@@ -123,19 +132,21 @@ def main(spec_path, base_url):
                 kwargs[python_name] = asked[name] = example
             if "requestBody" in operation:
                 schema_ref = operation["requestBody"]["content"]["application/json"]["schema"]["$ref"]
-                body = build(spec, schema_of(spec, schema_ref), examples)
+                media = operation["requestBody"]["content"]["application/json"]
+                # A body of its own (no GET twin) may document a whole example.
+                body = media.get("example") or build(spec, schema_of(spec, schema_ref), examples)
                 model = getattr(models, schema_ref.rsplit("/", 1)[-1])
                 kwargs["body"] = model.from_dict(body)
                 asked = body["items"][0] if "items" in body else body
-            # An image answer is bytes the client has no model for: its status is checked,
-            # its content type too.
+            # An image (or a zip) answer is bytes the client has no model for: its status
+            # is checked, its content type too.
             content = operation["responses"]["200"].get("content", {})
-            images = [kind for kind in content if kind.startswith("image/")]
+            images = [kind for kind in content if kind.startswith("image/") or kind == "application/zip"]
             response = module.sync_detailed(client=lenient if images else client, **kwargs)
             if images:
                 assert response.status_code == 200, (operation_id, response.status_code)
                 assert response.headers["content-type"] in images, response.headers
-                print(f"{method.upper()} {path} ({operation_id}): an image")
+                print(f"{method.upper()} {path} ({operation_id}): {response.headers['content-type']} bytes")
                 called += 1
                 continue
             assert response.status_code == 200, (operation_id, response.status_code, response.content)

@@ -20,7 +20,7 @@ pub const MAX_TITLE_CHARS: usize = 120;
 /// The most grid points a range may hold, so that a drawn index is exact.
 const MAX_GRID_POINTS: f64 = 1e12;
 /// The longest code read.
-pub const MAX_CODE_CHARS: usize = 4096;
+pub const MAX_CODE_CHARS: usize = 2048;
 /// The code's version prefix.
 const VERSION: &str = "1.";
 
@@ -272,9 +272,10 @@ impl Fields {
         Ok(Fields(entries))
     }
 
+    /// The field's value; a null is an absent field.
     fn take(&mut self, name: &str) -> Option<Value> {
         let index = self.0.iter().position(|(key, _)| key == name)?;
-        Some(self.0.swap_remove(index).1)
+        Some(self.0.swap_remove(index).1).filter(|value| !value.is_null())
     }
 }
 

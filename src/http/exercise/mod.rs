@@ -75,6 +75,38 @@ impl Settings {
     }
 }
 
+/// The code of the README's example exercise (the double integrator, "Stop the cart"):
+/// the OpenAPI document's example of `e`. A unit test checks that it is that definition's.
+pub const EXAMPLE_CODE: &str = "1.WyJkb3VibGUiLFswLDEsMl0seyJ2MCI6Wy01LjAsNS4wXSwieDAiOlstMTAuMCwxMC4wXX0seyJ1X21heCI6Mi4wfSwwLjUsMC4wMSwiU3RvcCB0aGUgY2FydCJd";
+
+/// Gives the exercise operations' `e` its example, a working code (the parameter table's
+/// examples are numbers).
+pub fn document_examples(doc: &mut utoipa::openapi::OpenApi) {
+    for path in ["/exercise/problem", "/exercise/scorm.zip"] {
+        let operation = doc
+            .paths
+            .paths
+            .get_mut(path)
+            .and_then(|item| item.get.as_mut());
+        let parameters = operation
+            .into_iter()
+            .flat_map(|op| op.parameters.iter_mut().flatten());
+        for parameter in parameters {
+            let utoipa::openapi::RefOr::T(parameter) = parameter else {
+                continue;
+            };
+            let example = match parameter.name.as_str() {
+                "e" => json!(EXAMPLE_CODE),
+                "seed" => json!(7),
+                _ => continue,
+            };
+            *parameter = utoipa::openapi::path::ParameterBuilder::from(parameter.clone())
+                .example(Some(example))
+                .build();
+        }
+    }
+}
+
 pub fn router() -> OpenApiRouter {
     OpenApiRouter::new()
         .routes(routes!(create))
@@ -137,9 +169,14 @@ static LEARNER: Spec = Spec {
     ..CODE
 };
 
+/// The longest session token or receipt read (they are under 1,000 characters).
+pub const MAX_TOKEN_CHARS: usize = 2048;
+
 static SESSION: Spec = Spec {
     name: "session",
-    kind: Kind::Text { max_len: 8192 },
+    kind: Kind::Text {
+        max_len: MAX_TOKEN_CHARS,
+    },
     required: false,
     absent: Some("e with seed or learner are given instead"),
     description: "An LTI launch's session token (the play page's `bangbang-session` meta tag): the exercise and the learner, in place of e, seed and learner.",
@@ -331,24 +368,26 @@ pub struct CreatedBody {
 }
 
 /// An exercise definition, as `POST /exercise` takes it.
-#[derive(Debug, ToSchema)]
+#[derive(Debug, ToSchema, serde::Deserialize)]
 #[schema(as = ExerciseDefinition)]
+#[serde(deny_unknown_fields)]
 #[allow(dead_code)]
 pub struct DefinitionDoc {
     /// The model, one of those `GET /exercise/models` lists.
+    #[schema(example = "double")]
     model: String,
     /// The parts asked, from the model's list (`GET /exercise/models`), each once.
-    #[schema(min_items = 1)]
+    #[schema(min_items = 1, example = json!(["first_control", "t_switch", "t_final"]))]
     ask: Vec<String>,
     /// Drawn parameters: `{"x0": [-10, 10]}`, each within the parameter's allowed range
     /// and holding a multiple of `step`.
-    #[schema(value_type = Object)]
+    #[schema(value_type = Option<Object>, example = json!({"x0": [-10, 10], "v0": [-5, 5]}))]
     ranges: Option<Map<String, Value>>,
     /// Fixed parameters: `{"u_max": 2}`. Every required parameter is drawn or fixed.
-    #[schema(value_type = Object)]
+    #[schema(value_type = Option<Object>, example = json!({"u_max": 2}))]
     fixed: Option<Map<String, Value>>,
     /// The grid the drawn values lie on (> 0, at most 1e6).
-    #[schema(exclusive_minimum = 0, maximum = 1e6)]
+    #[schema(exclusive_minimum = 0, maximum = 1e6, example = 0.5)]
     step: f64,
     /// The relative tolerance of a number: in (0, 0.5]; 0.01 when absent.
     #[schema(exclusive_minimum = 0, maximum = 0.5)]
@@ -367,7 +406,11 @@ pub struct DefinitionDoc {
     post,
     path = "/exercise",
     tag = "exercises",
-    request_body(content = DefinitionDoc, content_type = "application/json"),
+    request_body(content = DefinitionDoc, content_type = "application/json", example = json!({
+        "model": "double", "ask": ["first_control", "t_switch", "t_final"],
+        "ranges": {"x0": [-10, 10], "v0": [-5, 5]}, "fixed": {"u_max": 2},
+        "step": 0.5, "tolerance": 0.01, "title": "Stop the cart"
+    })),
     responses((status = 200, description = "The exercise", body = CreatedBody))
 )]
 async fn create(
@@ -492,25 +535,26 @@ async fn problem(
 }
 
 /// Answers to check, as `POST /exercise/check` takes them.
-#[derive(Debug, ToSchema)]
+#[derive(Debug, ToSchema, serde::Deserialize)]
 #[schema(as = ExerciseAnswers)]
+#[serde(deny_unknown_fields)]
 #[allow(dead_code)]
 pub struct AnswersDoc {
     /// The exercise's code (or `session`).
-    #[schema(max_length = 4096)]
+    #[schema(max_length = 2048, example = json!(EXAMPLE_CODE))]
     e: Option<String>,
     /// An LTI session token, in place of e, seed and learner.
-    #[schema(max_length = 8192)]
+    #[schema(max_length = 2048)]
     session: Option<String>,
     /// The problem's seed (or `learner`; exactly one).
-    #[schema(minimum = 0, maximum = 4294967295_u64)]
+    #[schema(minimum = 0, maximum = 4294967295_u64, example = 7)]
     seed: Option<u64>,
     /// A learner's id, hashed to the seed (or `seed`; exactly one).
     #[schema(max_length = 200)]
     learner: Option<String>,
     /// Each asked part's answer: a number, a whole number, `"+"`/`"-"`, or `{"x", "v"}`;
     /// a part left out, or null, counts as wrong.
-    #[schema(value_type = Object)]
+    #[schema(value_type = Object, example = json!({"first_control": "+", "t_switch": 1.2, "t_final": 3.5}))]
     answers: Map<String, Value>,
 }
 
@@ -594,7 +638,10 @@ fn now() -> u64 {
     post,
     path = "/exercise/check",
     tag = "exercises",
-    request_body(content = AnswersDoc, content_type = "application/json"),
+    request_body(content = AnswersDoc, content_type = "application/json", example = json!({
+        "e": EXAMPLE_CODE, "seed": 7,
+        "answers": {"first_control": "+", "t_switch": 1.2, "t_final": 3.5}
+    })),
     responses((status = 200, description = "The checked answers", body = CheckedBody))
 )]
 async fn check_answers(
@@ -650,12 +697,16 @@ async fn check_answers(
 }
 
 /// A receipt to verify.
-#[derive(Debug, ToSchema)]
+#[derive(Debug, ToSchema, serde::Deserialize)]
 #[schema(as = ExerciseReceipt)]
+#[serde(deny_unknown_fields)]
 #[allow(dead_code)]
 pub struct ReceiptDoc {
     /// A receipt from `POST /exercise/check`.
-    #[schema(max_length = 8192)]
+    #[schema(
+        max_length = 2048,
+        example = "eyJhbGciOiJIUzI1NiIsInR5cCI6IkpXVCJ9.e30.c2lnbmF0dXJl"
+    )]
     receipt: String,
 }
 
@@ -671,7 +722,7 @@ pub struct VerifiedBody {
 }
 
 /// The longest receipt read.
-const MAX_RECEIPT_CHARS: usize = 8192;
+const MAX_RECEIPT_CHARS: usize = MAX_TOKEN_CHARS;
 
 /// Verify a receipt.
 ///
@@ -681,7 +732,9 @@ const MAX_RECEIPT_CHARS: usize = 8192;
     post,
     path = "/exercise/verify",
     tag = "exercises",
-    request_body(content = ReceiptDoc, content_type = "application/json"),
+    request_body(content = ReceiptDoc, content_type = "application/json", example = json!({
+        "receipt": "eyJhbGciOiJIUzI1NiIsInR5cCI6IkpXVCJ9.e30.c2lnbmF0dXJl"
+    })),
     responses((status = 200, description = "Whether it is genuine", body = VerifiedBody))
 )]
 async fn verify(
@@ -762,4 +815,22 @@ async fn scorm_zip(
         bytes,
     )
         .into_response())
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    /// The documented example code is the README's example definition's.
+    #[test]
+    fn the_example_code_is_the_readmes_definition() {
+        let definition: JsonItem = serde_json::from_str(
+            r#"{"model": "double", "ask": ["first_control", "t_switch", "t_final"],
+                "ranges": {"x0": [-10, 10], "v0": [-5, 5]}, "fixed": {"u_max": 2},
+                "step": 0.5, "tolerance": 0.01, "title": "Stop the cart"}"#,
+        )
+        .unwrap();
+        let code = Definition::read(definition).unwrap().code();
+        assert_eq!(EXAMPLE_CODE, code);
+    }
 }

@@ -30,14 +30,19 @@ pub struct Outbound {
     tokens: Mutex<HashMap<String, (String, Instant)>>,
 }
 
+/// Installs the process's TLS provider (ring) for HTTP clients, once; later calls do
+/// nothing. Every `reqwest` client of this crate's build needs it first, the tests' too.
+pub fn install_tls() {
+    #[allow(
+        deprecated,
+        reason = "ring has no post-quantum key exchange, which the platforms called here do not need; aws-lc-rs, which has it, is a large C build"
+    )]
+    let _ = rustls::crypto::ring::default_provider().install_default();
+}
+
 impl Outbound {
     pub fn new() -> Result<Outbound, String> {
-        // One TLS provider for the process (ring); installing it twice is harmless.
-        #[allow(
-            deprecated,
-            reason = "ring has no post-quantum key exchange, which the platforms this calls do not need; aws-lc-rs, which has it, is a large C build"
-        )]
-        let _ = rustls::crypto::ring::default_provider().install_default();
+        install_tls();
         let client = reqwest::Client::builder()
             .timeout(TIMEOUT)
             .connect_timeout(TIMEOUT)
