@@ -29,7 +29,7 @@ import { mountExamples, whenIdle } from "./js/page/examples.js";
 import { MODELS, modelOf } from "./js/page/models.js";
 import { PARAMETERS, ProblemForm } from "./js/page/problem.js";
 import { Results } from "./js/page/results.js";
-import { SwitchingPanel } from "./js/page/switching.js";
+import { DOUBLE_INTEGRATOR, SwitchingPanel } from "./js/page/switching.js";
 import { RealWorld } from "./js/realworld.js";
 import { Welcome } from "./js/welcome.js";
 import { OPERATIONS } from "/js/spec.js";
@@ -111,7 +111,7 @@ function mountForm(page) {
     onRestart: () => (reducedMotion.matches ? player.seek(0) : player.restart()),
   });
   // The double integrator's "Why bang-bang?" (another model's page makes its own).
-  page.switching = modelOf().key ? null : new SwitchingPanel(page.root, "", writeAddress);
+  page.switching = modelOf().key ? null : new SwitchingPanel(page.root, DOUBLE_INTEGRATOR, writeAddress);
   const welcome = new Welcome($("#welcome"));
   settledHooks.push((params) => welcome.update(params));
 }

@@ -66,46 +66,24 @@ async function answerOf(send) {
   throw new ApiError(detail, parameter, response.status);
 }
 
-/** GET /solve: the solution, with its arcs (and, with curve: true, the switching curve's). */
+/** GET /<key>/<operation> of a model of js/page/models.js (its key; "" for the double
+ *  integrator, whose operations are /solve and /trajectory): the answer's JSON. A model's page
+ *  says which parameters it adds (a trajectory's samples, a solve's curve). */
+export function fetchModel(key, operation, params) {
+  return getJson(`${key ? `/${key}` : ""}/${operation}`, params);
+}
+
+/** GET /solve: the double integrator's solution, with its arcs (and, with curve: true, the
+ *  switching curve's). */
 export function fetchSolution(params) {
-  return getJson("/solve", params);
+  return fetchModel("", "solve", params);
 }
 
-/** GET /jerk/solve: the S-curve's constant-jerk arcs, its switch count and its profile. */
-export function fetchJerk(params) {
-  return getJson("/jerk/solve", params);
-}
-
-/** GET /oscillator/solve: the oscillator's arcs, switch instants and switching curve. */
-export function fetchOscillator(params) {
-  return getJson("/oscillator/solve", { ...params, curve: true });
-}
-
-/** GET /oscillator/trajectory: { solution, t, x, v, u }, sampled densely enough to draw x(t) and
- *  v(t) through the samples as Hermite pieces (400: under a quarter radian of phase each for up
- *  to 30 switches). */
-export function fetchOscillatorTrajectory(params, samples = 400) {
-  return getJson("/oscillator/trajectory", { ...params, samples });
-}
-
-/** GET /crane/solve: the swing-free move's arcs, and the bang-bang and ZV-shaped moves' numbers. */
-export function fetchCrane(params) {
-  return getJson("/crane/solve", params);
-}
-
-/** GET /crane/trajectory: { solution (the /crane/solve answer), t, p, v, q, w, u, bang_bang: the
- *  plain move and its free swing sampled to the figures' horizon }. The samples' values and slopes
- *  (p and v, q and w) draw the curves as Hermite pieces: 200 of them keep each piece under
- *  0.85 rad of the sway's phase on every slider's range (within 0.14 % of its amplitude). */
-export function fetchCraneTrajectory(params, samples = 200) {
-  return getJson("/crane/trajectory", { ...params, samples });
-}
-
-/** GET /…/trajectory with certificate=true for a model ("" for the double integrator, "jerk",
- *  "oscillator", "crane"): { solution (with certificate or certificate_reason), t, …, lambda_…,
- *  sigma, sigma_curve } — the fewest samples, since σ is drawn from sigma_curve. */
-export function fetchCertificate(model, params) {
-  return getJson(`${model ? `/${model}` : ""}/trajectory`, { ...params, certificate: true, samples: 2 });
+/** A model's trajectory with certificate=true: { solution (with certificate or
+ *  certificate_reason), t, …, lambda_…, sigma, sigma_curve }, with the fewest samples, since σ
+ *  is drawn from sigma_curve. */
+export function fetchCertificate(key, params) {
+  return fetchModel(key, "trajectory", { ...params, certificate: true, samples: 2 });
 }
 
 /** GET /field: the time to go over a grid, { x, v, t_final, t_min, t_max, isochrones }. */

@@ -7,7 +7,7 @@
 // (the swing-free move's, and the plain move's with the swing it leaves): the page integrates
 // nothing.
 
-import { LatestOnly, fetchCraneTrajectory } from "./api.js";
+import { LatestOnly, fetchModel } from "./api.js";
 import { observeSizes } from "./charts/base.js";
 import { CraneDrawing } from "./charts/crane-drawing.js";
 import { CurveChart } from "./charts/curve.js";
@@ -26,6 +26,18 @@ import { Player } from "./player.js";
 import { OPERATIONS } from "/js/spec.js";
 
 const SPEC = OPERATIONS["crane/solve"];
+// GET /crane/trajectory answers { solution (the /crane/solve answer), t, p, v, q, w, u, bang_bang:
+// the plain move and its free swing sampled to the figures' horizon }. The samples' values and
+// slopes (p and v, q and w) draw the curves as Hermite pieces: 200 of them keep each piece under
+// 0.85 rad of the sway's phase on every slider's range (within 0.14 % of its amplitude).
+const SAMPLES = 200;
+/** The "Why bang-bang?" panel's reading of this model: its control and what σ's shape implies. */
+const SWITCHING = {
+  key: "crane",
+  control: "u",
+  controlTitle: "u (m/s²)",
+  shape: "For the crane σ = λ_v − λ_w is a line plus a sinusoid (the trolley's costate and the swing's): it crosses zero three times, so the trolley's push switches three times.",
+};
 const FIELDS = [
   ["x_target", "Distance to move <var>x</var><sub>target</sub>"],
   ["a_max", "Acceleration bound <var>a</var><sub>max</sub>"],
@@ -110,12 +122,12 @@ class CranePage {
     new IntersectionObserver((entries) => this.player.setVisible(entries[entries.length - 1].isIntersecting)).observe(canvas("drawing"));
     this.glance = mountGlance(section, CurveChart);
     this.downloads = modelDownloads(section, "crane", ["sway", "position", "control"]);
-    this.live = new LatestOnly((params) => fetchCraneTrajectory(params), (trajectory, params) => this.show(trajectory, params), (error, params) => {
+    this.live = new LatestOnly((params) => fetchModel("crane", "trajectory", { ...params, samples: SAMPLES }), (trajectory, params) => this.show(trajectory, params), (error, params) => {
       // The API refuses a distance of 0, naming x_target: there is no move, as a page would say.
       if (error.parameter === "x_target" && Number(params.x_target) === 0) this.showNoMove(params);
       else this.form.showError(error);
     });
-    this.switching = new SwitchingPanel(document, "crane", () => this.form.writeAddress());
+    this.switching = new SwitchingPanel(document, SWITCHING, () => this.form.writeAddress());
     this.form = new ModelForm(section, {
       model: "crane",
       spec: SPEC,

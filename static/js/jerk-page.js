@@ -6,7 +6,7 @@
 // switch): it takes the simulator's place (app.js leaves the page to it) and owns the address
 // bar. Like app.js it computes no control: every number comes from an API answer.
 
-import { LatestOnly, fetchJerk, fetchSolution } from "./api.js";
+import { LatestOnly, fetchModel, fetchSolution } from "./api.js";
 import { fixed3, quantity, richText } from "./format.js";
 import { mountChart } from "./charts/base.js";
 import { CurveChart } from "./charts/curve.js";
@@ -21,6 +21,13 @@ import { SwitchingPanel } from "./page/switching.js";
 import { OPERATIONS } from "/js/spec.js";
 
 const SPEC = OPERATIONS["jerk/solve"];
+/** The "Why bang-bang?" panel's reading of this model: its control and what σ's shape implies. */
+const SWITCHING = {
+  key: "jerk",
+  control: "j",
+  controlTitle: "j (m/s³)",
+  shape: "For the jerk-limited model σ = λ_a is quadratic in time: a parabola crosses zero at most twice, so the jerk switches at most twice.",
+};
 /** The fields, in the order shown; the start and the bound move with a slider beside the box,
  *  as the double integrator's do, and the options may be left empty. */
 const OPTION = { slider: false, optional: true };
@@ -118,7 +125,7 @@ class JerkPage {
       base: "/jerk",
       file: "bangbang-jerk",
     });
-    this.switching = new SwitchingPanel(document, "jerk", () => this.form.writeAddress());
+    this.switching = new SwitchingPanel(document, SWITCHING, () => this.form.writeAddress());
     this.live = new LatestOnly(
       (params) => this.fetchBoth(params),
       (answer, params) => this.show(answer, params),
@@ -145,7 +152,7 @@ class JerkPage {
   /** The S-curve, then the double integrator for the same move with u_max = the S-curve's
    *  acceleration limit (its peak |a| when no a_max is given). */
   async fetchBoth(params) {
-    const body = await fetchJerk(params);
+    const body = await fetchModel("jerk", "solve", params);
     const peak = body.arcs.reduce((m, arc) => Math.max(m, Math.abs(arc.a_start), Math.abs(arc.a_end)), 0);
     const uMax = params.a_max ?? (peak > 0 ? String(peak) : null);
     let bangBang = null;

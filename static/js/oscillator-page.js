@@ -5,7 +5,7 @@
 // system switches more than once. Like every page it computes no control: the arcs are the API's,
 // and x(t), v(t) are drawn through the samples of /oscillator/trajectory.
 
-import { LatestOnly, fetchOscillator, fetchOscillatorTrajectory } from "./api.js";
+import { LatestOnly, fetchModel } from "./api.js";
 import { mountChart } from "./charts/base.js";
 import { CirclePhaseChart } from "./charts/circle-phase.js";
 import { CurveChart } from "./charts/curve.js";
@@ -22,6 +22,16 @@ import { SwitchingPanel } from "./page/switching.js";
 import { OPERATIONS } from "/js/spec.js";
 
 const SPEC = OPERATIONS["oscillator/solve"];
+// The trajectory's samples: enough to draw x(t) and v(t) through them as Hermite pieces, each
+// under a quarter radian of phase for up to 30 switches.
+const SAMPLES = 400;
+/** The "Why bang-bang?" panel's reading of this model: its control and what σ's shape implies. */
+const SWITCHING = {
+  key: "oscillator",
+  control: "u",
+  controlTitle: "u (m/s²)",
+  shape: "For the oscillator σ = λ_v is a sinusoid of frequency ω: it crosses zero every π/ω, so the control switches every π/ω for as long as the move lasts.",
+};
 const FIELDS = [
   ["x0", "Start position <var>x</var><sub>0</sub>"],
   ["v0", "Start velocity <var>v</var><sub>0</sub>"],
@@ -68,11 +78,14 @@ class OscillatorPage {
     this.glance = mountGlance(section, CirclePhaseChart);
     this.downloads = modelDownloads(section, "oscillator", ["phase", "motion", "control"]);
     this.live = new LatestOnly(
-      (params) => Promise.all([fetchOscillator(params), fetchOscillatorTrajectory(params)]),
+      (params) => Promise.all([
+        fetchModel("oscillator", "solve", { ...params, curve: true }),
+        fetchModel("oscillator", "trajectory", { ...params, samples: SAMPLES }),
+      ]),
       ([solution, samples], params) => this.show(solution, samples, params),
       (error) => this.form.showError(error),
     );
-    this.switching = new SwitchingPanel(document, "oscillator", () => this.form.writeAddress());
+    this.switching = new SwitchingPanel(document, SWITCHING, () => this.form.writeAddress());
     this.form = new ModelForm(section, { model: "oscillator", spec: SPEC, names: NAMES, submit: (params) => this.live.submit(params), entries: () => this.switching.addressEntries() });
     this.form.request();
   }

@@ -98,7 +98,7 @@ fn on_a_laptop_the_sliders_the_times_and_the_phase_plane_open_the_page_together(
         }
         // What moved down stays on the page, after the simulator.
         let order = page.eval("const after = (a, b) => Boolean(document.querySelector(a).compareDocumentPosition(document.querySelector(b)) & Node.DOCUMENT_POSITION_FOLLOWING); \
-             return ['.lede-double-integrator', '#welcome', 'canvas[data-chart=\"state\"]', '#options', '[data-preset]', '#real-world', '#compare', '#theory'] \
+             return ['.lede[data-for=\"\"]', '#welcome', 'canvas[data-chart=\"state\"]', '#options', '[data-preset]', '#real-world', '#compare', '#theory'] \
                .map((s) => [s, Boolean(document.querySelector(s)) && after('#x0-range', s)]);").await;
         for pair in order.as_array().into_iter().flatten() {
             assert_eq!(

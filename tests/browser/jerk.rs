@@ -75,7 +75,7 @@ fn the_jerk_model_shows_the_s_curve_and_the_price_of_smoothness_from_the_api() {
         // The page's opening paragraph is this model's.
         let ledes = page
             .eval(
-                "return ['.lede-double-integrator', '.lede-jerk'] \
+                "return ['.lede[data-for=\"\"]', '.lede[data-for=\"jerk\"]'] \
                .map((s) => document.querySelector(s).getClientRects().length > 0);",
             )
             .await;

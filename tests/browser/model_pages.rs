@@ -137,8 +137,8 @@ fn every_show_in_the_simulator_button_of_a_model_loads_its_case_keeps_model_and_
     });
 }
 
-/// What a header link leads to: its href, the hash after a click, and the target's classes,
-/// whether it is displayed and where its top is in the window.
+/// What a header link leads to: its href, the hash after a click, and the model the target is
+/// for (its `data-for`), whether it is displayed and where its top is in the window.
 async fn follow(page: &Page, text: &str) -> Value {
     let link = page
         .client
@@ -156,7 +156,7 @@ async fn follow(page: &Page, text: &str) -> Value {
     .await;
     page.execute(
         "const target = document.querySelector(location.hash); \
-         return { href: arguments[0], classes: target ? [...target.classList] : null, \
+         return { href: arguments[0], model: target ? target.dataset.for : null, \
                   displayed: target ? target.getClientRects().length > 0 : false, \
                   top: target ? target.getBoundingClientRect().top : null, height: innerHeight };",
         vec![json!(href)],
@@ -173,11 +173,6 @@ fn each_models_theory_examples_and_faq_links_land_on_its_own_content() {
             } else {
                 open_model(&page, key).await;
             }
-            let own = if key.is_empty() {
-                "for-double-integrator".to_owned()
-            } else {
-                format!("for-{key}")
-            };
             for (text, part) in [
                 ("Theory", "theory"),
                 ("Examples", "examples"),
@@ -190,12 +185,7 @@ fn each_models_theory_examples_and_faq_links_land_on_its_own_content() {
                     format!("#{key}-{part}")
                 };
                 assert_eq!(landed["href"], json!(id), "{key} {text}: {landed}");
-                assert!(
-                    landed["classes"]
-                        .as_array()
-                        .is_some_and(|classes| classes.contains(&json!(own))),
-                    "{key} {text}: {landed}"
-                );
+                assert_eq!(landed["model"], json!(key), "{key} {text}: {landed}");
                 assert_eq!(landed["displayed"], json!(true), "{key} {text}: {landed}");
                 let top = landed["top"].as_f64().unwrap_or(f64::NAN);
                 assert!(
@@ -205,10 +195,10 @@ fn each_models_theory_examples_and_faq_links_land_on_its_own_content() {
             }
             // Of the explanation, only this model's parts are displayed.
             let others = page.execute(
-                "return [...document.querySelectorAll('.for-double-integrator, .for-jerk, .for-oscillator, .for-crane')] \
-                   .filter((e) => e.getClientRects().length > 0 && !e.classList.contains(arguments[0])) \
-                   .map((e) => e.id || e.className);",
-                vec![json!(own)],
+                "return [...document.querySelectorAll('[data-for]')] \
+                   .filter((e) => e.getClientRects().length > 0 && e.dataset.for !== arguments[0]) \
+                   .map((e) => e.id || e.dataset.for);",
+                vec![json!(key)],
             )
             .await;
             assert_eq!(

@@ -1,5 +1,5 @@
 // page/model-examples.js — the worked examples of a model other than the double integrator
-// (index.html's sections of class for-<model>): each example's numbers asked from that model's
+// (index.html's sections of data-for="<key>"): each example's numbers asked from that model's
 // API when the browser is idle, and its "Show in the simulator" button, which loads the
 // example's parameters into the model's own fields (the address keeps its model=).
 //
@@ -8,11 +8,9 @@
 // ("t_final", "bang_bang.residual_sway"), or one read off its arcs (ANSWERS). The page computes
 // nothing: every number is the API's, or an arc's end as the API sent it.
 
-import { ApiError, fetchCrane, fetchJerk, fetchOscillator } from "../api.js";
+import { ApiError, fetchModel } from "../api.js";
 import { MINUS, fixed3, quantity } from "../format.js";
 import { whenIdle } from "./examples.js";
-
-const FETCH = { jerk: fetchJerk, oscillator: fetchOscillator, crane: fetchCrane };
 
 const listOf = (values, unit) => (values.length ? `${values.map(fixed3).join(", ")} ${unit}` : "none");
 
@@ -24,7 +22,7 @@ const ANSWERS = {
   durations: (answer, unit) => listOf(answer.arcs.map((arc) => arc.t_end - arc.t_start), unit),
   // The sign of the control on each piece, in order: "− + −".
   signs: (answer) => answer.arcs.map((arc) => (arc.u ?? arc.j) > 0 ? "+" : (arc.u ?? arc.j) < 0 ? MINUS : "0").join(" "),
-  // The jerk model's largest |a| along the move, at a piece's end.
+  // The largest |a| along the move of a model whose arcs carry the acceleration, at a piece's end.
   peak_acceleration: (answer, unit) => quantity(Math.max(0, ...answer.arcs.map((arc) => Math.abs(arc.a_end))), unit),
 };
 
@@ -40,8 +38,8 @@ export function paramsOf(article) {
   return Object.fromEntries(new URLSearchParams(article.dataset.params));
 }
 
-async function fill(article, fetchAnswer) {
-  const answer = await fetchAnswer(paramsOf(article));
+async function fill(article, model) {
+  const answer = await fetchModel(model, "solve", paramsOf(article));
   for (const element of article.querySelectorAll("[data-answer]")) {
     element.textContent = answerText(answer, element.dataset.answer, element.dataset.unit);
   }
@@ -53,10 +51,10 @@ async function fill(article, fetchAnswer) {
  */
 export function mountModelExamples(root, model, section, load) {
   const container = root.querySelector(`#${model}-examples`);
-  if (!container || !FETCH[model]) return;
+  if (!container || !model) return;
   const articles = [...container.querySelectorAll("[data-model-example]")];
   whenIdle(() =>
-    Promise.allSettled(articles.map((article) => fill(article, FETCH[model]))).then((outcomes) => {
+    Promise.allSettled(articles.map((article) => fill(article, model))).then((outcomes) => {
       const failed = outcomes.find((outcome) => outcome.status === "rejected");
       if (failed) {
         const detail = failed.reason instanceof ApiError ? failed.reason.detail : "unknown error";

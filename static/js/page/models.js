@@ -1,23 +1,45 @@
 // page/models.js — the page's models, stated once: the address's ?model= value, the name in the
-// model switch, the page's headline, and the module that composes its section (none for the double
-// integrator, which is app.js itself). boot.js, app.js and each model's page read it; adding a
-// model is a line here.
+// model switch, the page's headline, the module that composes its section (none for the double
+// integrator, which is app.js itself) and that section's own stylesheet, if any. boot.js, app.js,
+// api.js's callers and each model's page read it; adding a model is a line here. This is the one
+// shared file of static/ that names the models (tests/js/model-names.test.mjs keeps it so).
 
 export const MODELS = [
   { key: "", name: "double integrator", hint: "one switch", module: null,
     headline: "Reach the origin in the least possible time" },
   { key: "jerk", name: "jerk-limited (S-curve)", hint: "the triple integrator", module: "/js/jerk-page.js",
-    headline: "Reach the target at rest in the least time" },
+    styles: "/jerk.css", headline: "Reach the target at rest in the least time" },
   { key: "oscillator", name: "harmonic oscillator", hint: "many switches", module: "/js/oscillator-page.js",
     headline: "Stop the oscillator in the least time" },
   { key: "crane", name: "swing-free crane", hint: "a trolley and its swinging load", module: "/js/crane-page.js",
-    headline: "Move the load in least time, no sway left" },
+    styles: "/crane.css", headline: "Move the load in least time, no sway left" },
 ];
 
 /** The model the address asks for (the double integrator's for none or an unknown one). */
 export function modelOf(search = window.location.search) {
   const key = new URLSearchParams(search).get("model") ?? "";
   return MODELS.find((model) => model.key === key) ?? MODELS[0];
+}
+
+/** Shows the parts of the page that are the model's (index.html's data-for="<key>"; styles.css
+ *  shows a part marked data-shown once data-model is set, and hides the other models'). */
+export function showParts(root, key) {
+  for (const part of root.querySelectorAll("[data-for]")) {
+    if (part.dataset.for === key) part.dataset.shown = "";
+  }
+}
+
+/** Links a model's own stylesheet; the promise settles once it is loaded (or has failed, so the
+ *  page is still composed). A linked sheet does not hold back the first paint as the head's does. */
+export function linkStyles(root, href) {
+  const link = root.createElement("link");
+  Object.assign(link, { rel: "stylesheet", href });
+  const loaded = new Promise((resolve) => {
+    link.addEventListener("load", resolve, { once: true });
+    link.addEventListener("error", resolve, { once: true });
+  });
+  root.head.append(link);
+  return loaded;
 }
 
 /** The model switch (#model-switch, in index.html) for the model on screen: its name, and a

@@ -32,28 +32,13 @@ function subscripted(text) {
 /** The address's parameter: certificate=1, the panel on. */
 const ADDRESS_PARAM = "certificate";
 
-/** Each model's control (its arcs' key, its axis) and what σ's shape implies, once. */
-const MODELS = {
-  "": {
-    control: "u",
-    controlTitle: "u (m/s²)",
-    shape: "For the double integrator σ = λ_v is linear in time: a straight line crosses zero at most once, so the control switches at most once.",
-  },
-  oscillator: {
-    control: "u",
-    controlTitle: "u (m/s²)",
-    shape: "For the oscillator σ = λ_v is a sinusoid of frequency ω: it crosses zero every π/ω, so the control switches every π/ω for as long as the move lasts.",
-  },
-  jerk: {
-    control: "j",
-    controlTitle: "j (m/s³)",
-    shape: "For the jerk-limited model σ = λ_a is quadratic in time: a parabola crosses zero at most twice, so the jerk switches at most twice.",
-  },
-  crane: {
-    control: "u",
-    controlTitle: "u (m/s²)",
-    shape: "For the crane σ = λ_v − λ_w is a line plus a sinusoid (the trolley's costate and the swing's): it crosses zero three times, so the trolley's push switches three times.",
-  },
+/** The double integrator's control (its arcs' key, its axis) and what σ's shape implies; another
+ *  model's page gives its own (a SwitchingPanel's `model`). */
+export const DOUBLE_INTEGRATOR = {
+  key: "",
+  control: "u",
+  controlTitle: "u (m/s²)",
+  shape: "For the double integrator σ = λ_v is linear in time: a straight line crosses zero at most once, so the control switches at most once.",
 };
 
 /** Where σ changes sign: the end of each piece after which the next lies on the other side of
@@ -81,12 +66,14 @@ function timesText(times) {
 export class SwitchingPanel {
   /**
    * @param {Document} root  the page
-   * @param {string} model  the model's key ("" for the double integrator; page/models.js)
+   * @param {{key: string, control: string, controlTitle: string, shape: string}} model  the
+   *   model's key (page/models.js), its arcs' control key and axis title, and what σ's shape
+   *   implies for it (DOUBLE_INTEGRATOR, or the model page's own)
    * @param {function} onAddress  called when what the address should hold has changed
    */
   constructor(root, model, onAddress = () => {}) {
     this.section = root.querySelector("#switching");
-    this.model = MODELS[model] ? model : "";
+    this.model = model;
     this.onAddress = onAddress;
     this.params = null;
     this.on = new URLSearchParams(window.location.search).get(ADDRESS_PARAM) === "1";
@@ -99,10 +86,10 @@ export class SwitchingPanel {
     this.status = $("[data-switching-status]");
     this.reading = $("[data-switching-reading]");
     this.principle = $("[data-switching-principle]");
-    $("[data-switching-shape]").replaceChildren(subscripted(MODELS[this.model].shape));
-    $("[data-switching-control]").replaceChildren(subscripted(`control ${MODELS[this.model].controlTitle}`));
+    $("[data-switching-shape]").replaceChildren(subscripted(model.shape));
+    $("[data-switching-control]").replaceChildren(subscripted(`control ${model.controlTitle}`));
     this.chart = null;
-    this.live = new LatestOnly((params) => fetchCertificate(this.model, params), (answer, params) => this.show(answer, params), (error) => this.showError(error));
+    this.live = new LatestOnly((params) => fetchCertificate(this.model.key, params), (answer, params) => this.show(answer, params), (error) => this.showError(error));
     this.toggle.checked = this.on;
     this.body.hidden = !this.on;
     this.toggle.addEventListener("change", () => {
@@ -133,7 +120,7 @@ export class SwitchingPanel {
     this.status.textContent = "";
     for (const element of this.figures) element.hidden = false;
     this.principle.hidden = false;
-    const { control, controlTitle } = MODELS[this.model];
+    const { control, controlTitle } = this.model;
     const controls = solution.arcs.map((arc) => ({ t0: arc.t_start, t1: arc.t_end, u: arc[control] }));
     const levels = controls.map((arc) => arc.u);
     const zeros = zeroCrossings(sigma);
@@ -152,7 +139,7 @@ export class SwitchingPanel {
     this.writePrinciple(certificate, columns);
     const query = new URLSearchParams(params);
     for (const link of this.section.querySelectorAll("[data-switching-file]")) {
-      link.href = `${this.model ? `/${this.model}` : ""}/figure/switching.${link.dataset.switchingFile}?${query}`;
+      link.href = `${this.model.key ? `/${this.model.key}` : ""}/figure/switching.${link.dataset.switchingFile}?${query}`;
     }
   }
 
