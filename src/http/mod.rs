@@ -125,6 +125,7 @@ pub fn app(config: Config) -> Router {
         ))))
         .merge(docs)
         .route("/", get(embed::page))
+        .route("/index.html", get(embed::page))
         .route("/embed", get(embed::page))
         .route("/js/spec.js", get(assets::spec_module))
         .fallback(assets::static_file);

@@ -194,13 +194,14 @@ fn each_models_theory_examples_and_faq_links_land_on_its_own_content() {
                 );
             }
             // Of the explanation, only this model's parts are displayed.
-            let others = page.execute(
-                "return [...document.querySelectorAll('[data-for]')] \
+            let others = page
+                .execute(
+                    "return [...document.querySelectorAll('[data-for]')] \
                    .filter((e) => e.getClientRects().length > 0 && e.dataset.for !== arguments[0]) \
                    .map((e) => e.id || e.dataset.for);",
-                vec![json!(key)],
-            )
-            .await;
+                    vec![json!(key)],
+                )
+                .await;
             assert_eq!(
                 others,
                 json!([]),

@@ -13,6 +13,7 @@ use crate::http::contract::params::{FromParams, FromQuery, Params};
 use crate::http::contract::response::{documented_by_spec, json_response};
 use crate::http::contract::spec::{self, Kind, Operation, Spec};
 use crate::http::endpoints::figure::{self, Preview};
+use crate::http::models::MODELS;
 use axum::http::{HeaderMap, HeaderValue, Uri, header};
 use axum::response::{IntoResponse, Response};
 use serde::Serialize;
@@ -373,9 +374,41 @@ fn preview_tags(origin: &str, query: &str) -> String {
         .collect()
 }
 
+/// Where a page file takes the models' parts: `<!-- models: NAME -->`.
+const MODEL_PARTS: &str = "<!-- models: ";
+/// What opens a part in a model's own file, `models/<page_key>.html`: `<!-- part: NAME -->`.
+const PART: &str = "<!-- part: ";
+
+/// `page` with each `<!-- models: NAME -->` replaced by part NAME of every model's own
+/// file (`files`, in the registry's order), so that a model's theory, examples and
+/// address lines are its own file and the page names no model. A model without the part
+/// adds nothing.
+fn with_model_parts(page: &str, files: &[String]) -> String {
+    let part = |file: &str, name: &str| -> Option<String> {
+        file.split(PART).skip(1).find_map(|chunk| {
+            let (part_name, body) = chunk.split_once(" -->")?;
+            (part_name == name).then(|| body.trim_matches('\n').to_owned())
+        })
+    };
+    let mut out = String::with_capacity(page.len() + files.iter().map(String::len).sum::<usize>());
+    let mut rest = page;
+    while let Some((before, after)) = rest.split_once(MODEL_PARTS) {
+        let Some((name, after)) = after.split_once(" -->") else {
+            break;
+        };
+        out.push_str(before);
+        let parts: Vec<String> = files.iter().filter_map(|file| part(file, name)).collect();
+        out.push_str(&parts.join("\n"));
+        rest = after;
+    }
+    out.push_str(rest);
+    out
+}
+
 /// `/` and `/embed`: the page files with the oEmbed discovery link for this very
-/// address in their head (absolute, as oEmbed requires), revalidated like the other
-/// files (`no-cache` and a strong ETag of what is sent; [`crate::http::middleware::cache`] answers
+/// address in their head (absolute, as oEmbed requires), and each model's parts from its
+/// own file ([`with_model_parts`]), revalidated like the other files (`no-cache` and a
+/// strong ETag of what is sent; [`crate::http::middleware::cache`] answers
 /// `If-None-Match`).
 pub async fn page(uri: Uri, headers: HeaderMap) -> Response {
     let name = if uri.path() == "/embed" {
@@ -413,13 +446,26 @@ pub async fn page(uri: Uri, headers: HeaderMap) -> Response {
         let origin = origin(&uri, &headers).unwrap_or_default();
         format!("{link}{}", preview_tags(&origin, query))
     });
-    let text = String::from_utf8_lossy(&file.data);
+    let model_files: Vec<_> = MODELS
+        .iter()
+        .filter_map(|model| {
+            super::assets::embedded_file(&format!("models/{}.html", model.page_key))
+        })
+        .collect();
+    let model_texts: Vec<String> = model_files
+        .iter()
+        .map(|file| String::from_utf8_lossy(&file.data).into_owned())
+        .collect();
+    let text = with_model_parts(&String::from_utf8_lossy(&file.data), &model_texts);
     let body = match (&link, text.find("</head>")) {
         (Some(link), Some(at)) => format!("{}{link}{}", &text[..at], &text[at..]),
-        _ => text.into_owned(),
+        _ => text,
     };
     let mut hasher = std::collections::hash_map::DefaultHasher::new();
     file.metadata.sha256_hash().hash(&mut hasher);
+    for model_file in &model_files {
+        model_file.metadata.sha256_hash().hash(&mut hasher);
+    }
     link.hash(&mut hasher);
     let etag = HeaderValue::from_str(&format!("\"page-{:016x}\"", hasher.finish()))
         .unwrap_or(HeaderValue::from_static("\"0\""));
@@ -441,6 +487,23 @@ pub async fn page(uri: Uri, headers: HeaderMap) -> Response {
 #[cfg(test)]
 mod tests {
     use super::*;
+
+    #[test]
+    fn each_marker_takes_that_part_of_every_model_in_order() {
+        let files = [
+            "<!-- note -->\n<!-- part: lede -->\n<p>one</p>\n<!-- part: api -->\n<pre>1</pre>\n"
+                .to_owned(),
+            "<!-- part: lede -->\n<p>two</p>\n".to_owned(),
+        ];
+        let page =
+            "<main><!-- models: lede --><hr><!-- models: api --><!-- models: none --></main>";
+        assert_eq!(
+            with_model_parts(page, &files),
+            "<main><p>one</p>\n<p>two</p><hr><pre>1</pre></main>"
+        );
+        let unclosed = "<p>a</p><!-- models: lede";
+        assert_eq!(with_model_parts(unclosed, &files), unclosed);
+    }
 
     #[test]
     fn only_this_servers_pages_have_a_query() {
