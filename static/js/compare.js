@@ -224,7 +224,7 @@ export class Compare {
     const fast = s.time_optimal;
     const fuel = s.min_fuel;
     const energy = s.min_energy;
-    const jerk = s.min_jerk;
+    const smooth = s.min_jerk;
     const T = quantity(answer.duration, "s");
     if (answer.duration === answer.t_min || fixed3(answer.duration) === fixed3(answer.t_min)) {
       this.sentence.replaceChildren(richText(`With no time to spare (T = ${T}, the minimum), all three are the same bang-bang push: fuel ${quantity(fast.fuel, "m/s")}, energy ${quantity(fast.energy, "m²/s³")}. Give the move more time and they part.`));
@@ -237,10 +237,10 @@ export class Compare {
         ? `The least-fuel schedule pushes just as hard but coasts for ${quantity(coast, "s")} in between, arriving at T on ${percent(fuel.fuel, fast.fuel)} of that fuel.`
         : `The least-fuel schedule arrives at T on ${percent(fuel.fuel, fast.fuel)} of that fuel.`,
       `The least-energy schedule never jumps: it needs ${percent(energy.energy, fast.energy)} of the energy, and its push peaks at ${quantity(energy.peak_u, "m/s²")} of the ${quantity(answer.u_max, "m/s²")} allowed${energy.peak_u < answer.u_max ? ", so it is not bang-bang at all" : ", held at the bound only where its straight line would pass it"}.`,
-      Number.isFinite(jerk.jerk_cost)
-        ? `The least-jerk schedule starts and ends with no push at all and changes it smoothly (∫u′² dt = ${quantity(jerk.jerk_cost, "m²/s⁵")}), peaking at ${quantity(jerk.peak_u, "m/s²")}.`
-        : Number.isFinite(jerk.least_duration)
-          ? `The least-jerk schedule would push past the bounds in this time; it fits in ${quantity(jerk.least_duration, "s")}.`
+      Number.isFinite(smooth.jerk_cost)
+        ? `The least-jerk schedule starts and ends with no push at all and changes it smoothly (∫u′² dt = ${quantity(smooth.jerk_cost, "m²/s⁵")}), peaking at ${quantity(smooth.peak_u, "m/s²")}.`
+        : Number.isFinite(smooth.least_duration)
+          ? `The least-jerk schedule would push past the bounds in this time; it fits in ${quantity(smooth.least_duration, "s")}.`
           : "The least-jerk schedule would push past the bounds in this time.",
     ];
     this.sentence.replaceChildren(richText(parts.join(" ")));
