@@ -78,6 +78,31 @@ pub async fn axe_findings(page: &Page, axe: &str, url: &str, ready: &str) -> Vec
     axe_findings_here(page, axe).await
 }
 
+/// The findings of `url` at each of [`VIEWPORTS`], once `ready` holds, each as
+/// `{at: device, finding}`, with a screenshot `{shot}-{device}.png` when `shot` is given.
+async fn findings_at_each_width(
+    page: &Page,
+    axe: &str,
+    url: &str,
+    ready: &str,
+    shot: Option<&str>,
+) -> Vec<Value> {
+    let mut all = Vec::new();
+    for (device, width, height, mobile) in VIEWPORTS {
+        set_viewport(page, width, height, mobile).await;
+        let findings = axe_findings(page, axe, url, ready).await;
+        if let Some(shot) = shot {
+            save_screenshot(page, &format!("{shot}-{device}.png")).await;
+        }
+        all.extend(
+            findings
+                .into_iter()
+                .map(|finding| json!({ "at": device, "finding": finding })),
+        );
+    }
+    all
+}
+
 /// A model's page at `path` in light and dark, at desktop and phone width: no sideways scroll,
 /// no serious axe finding (when axe-core is there), and a screenshot of the header down to
 /// `#{model}`, named `{model}-{device}-{scheme}.png`, and on the phone, where the page is
@@ -155,23 +180,14 @@ fn the_api_reference_has_no_serious_axe_findings_at_desktop_or_phone_width() {
         return;
     };
     with_page(|page| async move {
-        let mut all = Vec::new();
-        for (device, width, height, mobile) in VIEWPORTS {
-            set_viewport(&page, width, height, mobile).await;
-            let findings = axe_findings(
-                &page,
-                &axe,
-                "/docs/",
-                "document.readyState === 'complete' && document.querySelector('h1') !== null",
-            )
-            .await;
-            save_screenshot(&page, &format!("docs-reference-{device}.png")).await;
-            all.extend(
-                findings
-                    .into_iter()
-                    .map(|finding| json!({ "at": device, "finding": finding })),
-            );
-        }
+        let all = findings_at_each_width(
+            &page,
+            &axe,
+            "/docs/",
+            "document.readyState === 'complete' && document.querySelector('h1') !== null",
+            Some("docs-reference"),
+        )
+        .await;
         assert_eq!(all, Vec::<Value>::new(), "{all:#?}");
         assert_no_console_errors(&page).await;
     });
@@ -183,23 +199,15 @@ fn the_api_explorer_has_no_serious_axe_findings_at_desktop_or_phone_width() {
         return;
     };
     with_page(|page| async move {
-        let mut all = Vec::new();
         // As it opens, at each width.
-        for (device, width, height, mobile) in VIEWPORTS {
-            set_viewport(&page, width, height, mobile).await;
-            let findings = axe_findings(
-                &page,
-                &axe,
-                "/docs/explorer/",
-                "document.querySelectorAll('.swagger-ui .opblock').length > 0",
-            )
-            .await;
-            all.extend(
-                findings
-                    .into_iter()
-                    .map(|finding| json!({ "at": device, "finding": finding })),
-            );
-        }
+        let mut all = findings_at_each_width(
+            &page,
+            &axe,
+            "/docs/explorer/",
+            "document.querySelectorAll('.swagger-ui .opblock').length > 0",
+            None,
+        )
+        .await;
         // And with every operation open (parameters, answers, forms), then each schema
         // of the list (open by default) one level deep, audited at each width without
         // opening it all again: a width is a layout of the same document. Opening every

@@ -2,41 +2,17 @@
 //! an idle page asking for no animation frames, a phone showing the answer beside the slider,
 //! and what a screen reader hears.
 
-use crate::harness::{Page, with_page};
-use crate::page::{emulate_media, goto, open, text_of, wait_for_text};
+use crate::harness::with_page;
+use crate::page::{count_frames, emulate_media, frames_over, goto, open, text_of, wait_for_text};
 use serde_json::{Value, json};
 use std::time::Duration;
-
-/// Counts the page's calls of requestAnimationFrame; installed before any page script runs
-/// (the page's CSP does not apply to DevTools).
-const COUNT_FRAMES: &str = "window.__frames = 0; \
-     const request = window.requestAnimationFrame.bind(window); \
-     window.requestAnimationFrame = (callback) => { window.__frames += 1; return request(callback); };";
-
-async fn frames(page: &Page) -> u64 {
-    page.eval("return window.__frames;")
-        .await
-        .as_u64()
-        .expect("the frame counter is installed")
-}
-
-async fn frames_over(page: &Page, window: Duration) -> u64 {
-    let before = frames(page).await;
-    // A measuring window, not a wait for a condition.
-    tokio::time::sleep(window).await;
-    frames(page).await - before
-}
 
 const PLAYING: &str = "document.querySelector('#play').getAttribute('aria-pressed') === 'true'";
 
 #[test]
 fn after_the_motion_has_played_an_untouched_page_asks_for_no_animation_frames() {
     with_page(|page| async move {
-        page.cdp(
-            "Page.addScriptToEvaluateOnNewDocument",
-            json!({ "source": COUNT_FRAMES }),
-        )
-        .await;
+        count_frames(&page).await;
         open(&page, "/?x0=8&v0=2&u_max=3").await;
         page.wait_for("the motion to start", PLAYING).await;
         // A bounded number of runs, then it rests: the wait times out at 20 s.
@@ -87,11 +63,7 @@ fn after_the_motion_has_played_an_untouched_page_asks_for_no_animation_frames() 
 fn with_reduced_motion_a_change_does_not_start_the_motion() {
     with_page(|page| async move {
         emulate_media(&page, "prefers-reduced-motion", "reduce").await;
-        page.cdp(
-            "Page.addScriptToEvaluateOnNewDocument",
-            json!({ "source": COUNT_FRAMES }),
-        )
-        .await;
+        count_frames(&page).await;
         open(&page, "/?x0=8&v0=2&u_max=3").await;
         crate::page::slide(&page, "v0", -1.0).await;
         let solution: Value = page.api_json("/solve?x0=8&v0=-1&u_max=3").await;
@@ -155,11 +127,7 @@ fn assert_in_view(seen: &Value, at: &str, [answer, chart]: [&str; 2], least: f64
 #[test]
 fn on_a_phone_the_answer_stays_in_view_while_the_u_max_slider_moves() {
     with_page(|page| async move {
-        page.cdp(
-            "Emulation.setDeviceMetricsOverride",
-            json!({ "width": 390, "height": 844, "deviceScaleFactor": 2, "mobile": true }),
-        )
-        .await;
+        crate::axe::set_viewport(&page, 390, 844, true).await;
         open(&page, "/?x0=8&v0=2&u_max=3").await;
         let solution: Value = page.api_json("/solve?x0=8&v0=2&u_max=3").await;
         let t_final = crate::page::expected_result(&solution, "t_final");
@@ -198,11 +166,7 @@ const MODEL_IN_VIEW: &str = concat!(
 #[test]
 fn on_a_phone_every_models_answer_stays_in_view_while_its_last_slider_moves() {
     with_page(|page| async move {
-        page.cdp(
-            "Emulation.setDeviceMetricsOverride",
-            json!({ "width": 390, "height": 844, "deviceScaleFactor": 2, "mobile": true }),
-        )
-        .await;
+        crate::axe::set_viewport(&page, 390, 844, true).await;
         // [page, the slider furthest down the controls, a new value, the API for the start and
         // for the new value]
         for (path, slider, value, api, moved) in [

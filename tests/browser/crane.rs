@@ -6,8 +6,8 @@
 
 use crate::harness::{Page, with_page};
 use crate::page::{
-    assert_no_console_errors, assert_own_how_to, assert_same_origin, click, emulate_media, find,
-    fixed3, ink_fraction, open_model, retype, text_of, wait_for_address,
+    assert_own_how_to, click, emulate_media, fixed3, ink_fraction, open_model, open_model_answer,
+    retype, text_of, wait_for_address,
 };
 use serde_json::{Value, json};
 
@@ -64,8 +64,7 @@ async fn sway_hash(page: &Page) -> String {
 fn a_crane_permalink_shows_the_apis_times_and_the_plain_moves_sway_with_no_console_error() {
     with_page(|page| async move {
         let query = "x_target=10&a_max=1&length=5";
-        open_crane(&page, &format!("/?model=crane&{query}")).await;
-        let answer = page.api_json(&format!("/crane/solve?{query}")).await;
+        let answer = open_model_answer(&page, "crane", query).await;
         wait_for_answer(&page, &answer).await;
         let values = page.eval("return ['x_target', 'a_max', 'length'].map((n) => document.querySelector(`input.number[name=\"${n}\"]`).value);").await;
         assert_eq!(values, json!(["10", "1", "5"]));
@@ -75,8 +74,7 @@ fn a_crane_permalink_shows_the_apis_times_and_the_plain_moves_sway_with_no_conso
         }
         // "How to use this page" is this model's, not the double integrator's sliders.
         assert_own_how_to(&page, "plain bang-bang move instead").await;
-        assert_no_console_errors(&page).await;
-        assert_same_origin(&page).await;
+        crate::page::assert_clean(&page).await;
     });
 }
 
@@ -84,8 +82,7 @@ fn a_crane_permalink_shows_the_apis_times_and_the_plain_moves_sway_with_no_conso
 fn the_crane_toggle_plays_the_plain_bang_bang_move_and_its_sway_stays_in_the_permalink() {
     with_page(|page| async move {
         let query = "x_target=10&a_max=1&length=5";
-        open_crane(&page, &format!("/?model=crane&{query}")).await;
-        let answer = page.api_json(&format!("/crane/solve?{query}")).await;
+        let answer = open_model_answer(&page, "crane", query).await;
         wait_for_answer(&page, &answer).await;
         let swing_free = crate::page::result(&page, "residual_sway").await;
         let rendered = crate::page::render_count(&page).await;
@@ -149,11 +146,7 @@ fn moving_a_crane_slider_updates_the_answer_and_the_permalink() {
              && document.querySelector('input.number[name=\"length\"]').value === '12'",
         )
         .await;
-        let slider = find(&page, "input[type=\"range\"][name=\"x_target\"]").await;
-        slider
-            .send_keys(&format!("{}", fantoccini::key::Key::Left))
-            .await
-            .expect("an arrow key");
+        crate::page::press_on_slider(&page, "x_target", fantoccini::key::Key::Left).await;
         let answer = page
             .api_json("/crane/solve?x_target=9.5&a_max=1&length=12")
             .await;
@@ -283,11 +276,7 @@ const RECORD_MARKS: &str = "window.__marks = []; \
 #[test]
 fn the_drawings_start_and_target_names_never_cover_each_other() {
     with_page(|page| async move {
-        page.cdp(
-            "Page.addScriptToEvaluateOnNewDocument",
-            json!({ "source": RECORD_MARKS }),
-        )
-        .await;
+        crate::page::before_page_scripts(&page, RECORD_MARKS).await;
         for (width, height, mobile) in [(1366, 768, false), (390, 844, true)] {
             crate::axe::set_viewport(&page, width, height, mobile).await;
             for query in [

@@ -3,9 +3,8 @@
 
 use crate::harness::{Page, with_page};
 use crate::page::{
-    CHARTS, assert_no_console_errors, assert_same_origin, chart_hashes, click, expected_result,
-    find, ink_fraction, open, pause, render_count, result, slide, solve, wait_for_address,
-    wait_for_results_of,
+    CHARTS, assert_no_console_errors, chart_hashes, click, expected_result, find, ink_fraction,
+    open, render_count, result, slide, solve, wait_for_address,
 };
 use serde_json::{Value, json};
 
@@ -32,9 +31,7 @@ fn the_page_loads_with_no_console_errors_and_no_request_leaves_the_origin() {
         )
         .await;
 
-        assert_no_console_errors(&page).await;
-
-        assert_same_origin(&page).await;
+        crate::page::assert_clean(&page).await;
 
         // What lets `default-src 'self'` hold: no inline script, style or handler in the page.
         let inline = page.eval("return { \
@@ -65,8 +62,7 @@ fn a_permalink_shows_its_case_and_the_results_match_solve() {
         ];
         for (x0, v0, u_max, case) in cases {
             open(&page, &format!("/?x0={x0}&v0={v0}&u_max={u_max}")).await;
-            let solution = solve(&page, x0, v0, u_max).await;
-            wait_for_results_of(&page, &solution).await;
+            crate::page::shows_solve(&page, x0, v0, u_max).await;
             assert!(
                 result(&page, "case").await.starts_with(case),
                 "{x0}, {v0}, {u_max}: {}",
@@ -120,8 +116,7 @@ fn the_worked_example_shows_t_final_4_066_for_8_2_3() {
 #[test]
 fn moving_a_slider_changes_the_results_and_the_charts() {
     with_page(|page| async move {
-        open(&page, "/?x0=8&v0=2&u_max=3").await;
-        pause(&page).await;
+        crate::page::open_paused(&page, "/?x0=8&v0=2&u_max=3").await;
         let before = chart_hashes(&page).await;
         assert_eq!(
             before,
@@ -131,8 +126,7 @@ fn moving_a_slider_changes_the_results_and_the_charts() {
         let t_final = result(&page, "t_final").await;
 
         slide(&page, "x0", -3.0).await;
-        let solution = solve(&page, "-3", "2", "3").await;
-        wait_for_results_of(&page, &solution).await;
+        crate::page::shows_solve(&page, "-3", "2", "3").await;
         assert_ne!(result(&page, "t_final").await, t_final);
         let after = chart_hashes(&page).await;
         for ((name, old), new) in CHARTS.iter().zip(&before).zip(&after) {
@@ -144,8 +138,7 @@ fn moving_a_slider_changes_the_results_and_the_charts() {
 #[test]
 fn the_charts_have_drawn() {
     with_page(|page| async move {
-        open(&page, "/?x0=8&v0=2&u_max=3").await;
-        pause(&page).await;
+        crate::page::open_paused(&page, "/?x0=8&v0=2&u_max=3").await;
         for chart in CHARTS {
             let ink = ink_fraction(&page, chart).await;
             assert!(ink > 0.02, "the {chart} chart is nearly empty ({ink})");
@@ -163,8 +156,7 @@ fn the_charts_have_drawn() {
 #[test]
 fn an_overlay_trajectory_draws_on_all_three_charts() {
     with_page(|page| async move {
-        open(&page, "/?x0=8&v0=2&u_max=3").await;
-        pause(&page).await;
+        crate::page::open_paused(&page, "/?x0=8&v0=2&u_max=3").await;
         let before = chart_hashes(&page).await;
         // What the closed-loop panel will do: hand the chart set another trajectory.
         page.execute_async(
@@ -198,8 +190,7 @@ fn the_presets_load_their_cases() {
         );
         for [name, x0, v0, u_max] in &presets[..4] {
             click(&page, &format!("[data-preset=\"{name}\"]")).await;
-            let solution = solve(&page, x0, v0, u_max).await;
-            wait_for_results_of(&page, &solution).await;
+            let solution = crate::page::shows_solve(&page, x0, v0, u_max).await;
             let expected_case = match name.as_str() {
                 "example-a" => "above_curve",
                 "example-b" => "below_curve",
@@ -237,8 +228,7 @@ fn moving_a_slider_updates_the_url_in_place() {
         // The address is a permalink: loading it shows the same case.
         let url = page.client.current_url().await.expect("current URL");
         open(&page, &format!("/?{}", url.query().unwrap_or_default())).await;
-        let solution = solve(&page, "8", "1.9", "7.5").await;
-        wait_for_results_of(&page, &solution).await;
+        crate::page::shows_solve(&page, "8", "1.9", "7.5").await;
     });
 }
 
@@ -297,9 +287,7 @@ fn the_legends_list_only_what_the_charts_draw() {
         // a target away from the origin. The legend names each control the path takes, and
         // the lower bound and the target by their names.
         let query = "x0=8&v0=2&u_max=3&u_min=-1&x_target=-1&v_max=1";
-        open(&page, &format!("/?{query}")).await;
-        let solution = page.api_json(&format!("/solve?{query}")).await;
-        wait_for_results_of(&page, &solution).await;
+        let solution = crate::page::open_answered(&page, query).await;
         let shown = legends(&page).await;
         let controls: Vec<f64> = solution["arcs"]
             .as_array()
@@ -327,8 +315,7 @@ fn the_legends_list_only_what_the_charts_draw() {
 
         // On the curve: one braking arc with u = −1, no switch.
         open(&page, "/?x0=-2&v0=2&u_max=1").await;
-        let solution = solve(&page, "-2", "2", "1").await;
-        wait_for_results_of(&page, &solution).await;
+        crate::page::shows_solve(&page, "-2", "2", "1").await;
         let shown = legends(&page).await;
         assert!(has(&shown[phase], "start"), "{shown}");
         assert!(
@@ -351,8 +338,7 @@ fn the_legends_list_only_what_the_charts_draw() {
 
         // At the origin: no start marker apart from the origin, no switch, u = 0 throughout.
         open(&page, "/?x0=0&v0=0&u_max=1").await;
-        let solution = solve(&page, "0", "0", "1").await;
-        wait_for_results_of(&page, &solution).await;
+        crate::page::shows_solve(&page, "0", "0", "1").await;
         let shown = legends(&page).await;
         assert!(has(&shown[phase], "origin"), "{shown}");
         for text in ["start", "switch"] {

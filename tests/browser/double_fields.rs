@@ -4,15 +4,14 @@
 use crate::harness::{Page, with_page};
 use crate::page::{
     assert_no_console_errors, chart_hashes, expected_result, find, goto, open, pause, result,
-    retype, solve, wait_for_address, wait_for_results_of,
+    retype, wait_for_address,
 };
 use serde_json::{Value, json};
 
 #[test]
 fn an_out_of_range_value_shows_an_error_next_to_its_field_and_the_charts_keep_the_last_answer() {
     with_page(|page| async move {
-        open(&page, "/?x0=8&v0=2&u_max=3").await;
-        pause(&page).await;
+        crate::page::open_paused(&page, "/?x0=8&v0=2&u_max=3").await;
         let charts = chart_hashes(&page).await;
         let t_final = result(&page, "t_final").await;
         let rejected = page.api_json("/solve?x0=8&v0=2&u_max=0").await;
@@ -55,8 +54,7 @@ fn an_out_of_range_value_shows_an_error_next_to_its_field_and_the_charts_keep_th
             .send_keys("100\u{E007}")
             .await
             .expect("type 100 and Enter");
-        let solution = solve(&page, "8", "2", "100").await;
-        wait_for_results_of(&page, &solution).await;
+        crate::page::shows_solve(&page, "8", "2", "100").await;
         let state = page
             .eval(
                 "return [document.querySelector('[data-error-for=\"u_max\"]').hidden, \
@@ -158,8 +156,7 @@ fn every_invalid_start_field_gets_its_own_message_and_the_status_says_what_to_do
         for (name, value) in [("x0", "8"), ("u_max", "3")] {
             type_into_box(&page, name, value).await;
         }
-        let solution = solve(&page, "8", "2", "3").await;
-        wait_for_results_of(&page, &solution).await;
+        let solution = crate::page::shows_solve(&page, "8", "2", "3").await;
         let fields = start_fields(&page).await;
         for name in ["x0", "v0", "u_max"] {
             assert_eq!(fields[name]["shown"], json!(false), "{name}: {fields}");
@@ -212,16 +209,14 @@ fn every_invalid_start_field_gets_its_own_message_and_the_status_says_what_to_do
 fn the_arrow_keys_step_a_start_box_and_the_results_follow() {
     with_page(|page| async move {
         open(&page, "/?x0=8&v0=2&u_max=3").await;
-        let solution = solve(&page, "8", "2", "3").await;
-        wait_for_results_of(&page, &solution).await;
+        crate::page::shows_solve(&page, "8", "2", "3").await;
         let field = find(&page, "#x0-number").await;
         // ArrowUp twice and ArrowDown once: 8 → 8.1 → 8.2 → 8.1 (step 0.1).
         field
             .send_keys("\u{E013}\u{E013}\u{E015}")
             .await
             .expect("arrow keys");
-        let solution = solve(&page, "8.1", "2", "3").await;
-        wait_for_results_of(&page, &solution).await;
+        crate::page::shows_solve(&page, "8.1", "2", "3").await;
         let values = page
             .eval(
                 "return ['x0-number', 'x0-range'].map((id) => document.getElementById(id).value);",

@@ -4,8 +4,7 @@
 use crate::axe::set_viewport;
 use crate::harness::with_page;
 use crate::page::{
-    RESULT_KEYS, assert_no_console_errors, click, emulate_media, open, pause, result,
-    save_screenshot,
+    RESULT_KEYS, assert_no_console_errors, click, emulate_media, open, result, save_screenshot,
 };
 use serde_json::{Value, json};
 
@@ -120,37 +119,37 @@ const done = arguments[arguments.length - 1];
   });
   performance.setResourceTimingBufferSize(10000);
   performance.clearResourceTimings();
+  // One slider move to `value`, its input right after a frame starts (or `wait` ms into it):
+  // [ms to the chart's repaint, ms to the next frame].
+  const sleep = (ms) => new Promise((resolve) => setTimeout(resolve, ms));
+  const timeMove = async (value, wait) => {
+    await frame();
+    if (wait !== null) await sleep(wait);
+    const painted = repainted(count());
+    const start = performance.now();
+    slider.value = String(value);
+    slider.dispatchEvent(new Event('input', { bubbles: true }));
+    const paint = (await painted) - start;
+    await frame();
+    return [paint, performance.now() - start];
+  };
   const drawn = [];
   const nextFrame = [];
   for (let k = 0; k < MOVES; k += 1) {
-    await frame();
-    const before = count();
-    const painted = repainted(before);
-    const start = performance.now();
-    slider.value = String((k % 2 ? 6 : -6) + k * 0.1);
-    slider.dispatchEvent(new Event('input', { bubbles: true }));
-    drawn.push((await painted) - start);
-    await frame();
-    nextFrame.push(performance.now() - start);
+    const [paint, next] = await timeMove((k % 2 ? 6 : -6) + k * 0.1, null);
+    drawn.push(paint);
+    nextFrame.push(next);
   }
   // The same moves with the input at a random moment of the frame, as a hand's input arrives:
   // the results show in the first frame that starts after they are drawn.
-  const sleep = (ms) => new Promise((resolve) => setTimeout(resolve, ms));
   const anyPhase = [];
   const anyPhaseDrawn = [];
   let seed = 12345;
   const random = () => { seed = (seed * 1103515245 + 12345) % 2147483648; return seed / 2147483648; };
   for (let k = 0; k < MOVES; k += 1) {
-    await frame();
-    await sleep(random() * 14);
-    const before = count();
-    const painted = repainted(before);
-    const start = performance.now();
-    slider.value = String((k % 2 ? 5 : -5) + k * 0.1);
-    slider.dispatchEvent(new Event('input', { bubbles: true }));
-    anyPhaseDrawn.push((await painted) - start);
-    await frame();
-    anyPhase.push(performance.now() - start);
+    const [paint, next] = await timeMove((k % 2 ? 5 : -5) + k * 0.1, random() * 14);
+    anyPhaseDrawn.push(paint);
+    anyPhase.push(next);
   }
 
   const answers = performance.getEntriesByType('resource').filter(isAnswer);
@@ -208,8 +207,7 @@ fn screenshots_at_desktop_and_phone_width_in_light_and_dark_are_saved() {
                 [("desktop", 1280, 900, 1), ("phone", 390, 844, 2)]
             {
                 set_viewport(&page, width, height, device == "phone").await;
-                open(&page, "/?x0=8&v0=2&u_max=3").await;
-                pause(&page).await;
+                crate::page::open_paused(&page, "/?x0=8&v0=2&u_max=3").await;
                 let layout = page.eval("const c = document.querySelector('canvas[data-chart=\"phase\"]'); \
                      const [r, g, b] = c.getContext('2d').getImageData(2, 2, 1, 1).data; \
                      return { overflow: document.documentElement.scrollWidth - window.innerWidth, \

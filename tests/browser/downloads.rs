@@ -4,7 +4,7 @@
 //! phone, and opening one moves nothing on the page.
 
 use crate::harness::{Page, with_page};
-use crate::page::{find, goto, open, pause, save_screenshot, slide};
+use crate::page::{find, goto, open, save_screenshot, slide};
 use serde_json::{Value, json};
 
 /// Every menu on the page: its slot, and each link's format, path, query, `download` and name.
@@ -173,6 +173,31 @@ const DOUBLE: [(&str, &str); 3] = [
     ("control", "control"),
 ];
 
+/// Once the `chart` menu's `format` link carries `param=value` (`link`: the page has followed a
+/// change), every menu offers `expected` for `query` and the share snippets say `snippet`;
+/// returns the menus found.
+async fn assert_links_follow(
+    page: &Page,
+    link: [&str; 4],
+    (base, model): (&str, &str),
+    expected: &[(&str, &str)],
+    query: &Value,
+    snippet: &str,
+) -> Value {
+    let [chart, format, param, value] = link;
+    page.wait_for(
+        &format!("the links to carry {param}={value}"),
+        &format!(
+            "new URL(document.querySelector('[data-downloads=\"{chart}\"] a[data-format=\"{format}\"]').href).searchParams.get('{param}') === '{value}'"
+        ),
+    )
+    .await;
+    let found = menus(page).await;
+    assert_menus(&found, base, model, expected, query);
+    assert_snippets(page, base, snippet).await;
+    found
+}
+
 #[test]
 fn every_chart_offers_its_figure_and_the_trajectory_for_the_case_on_screen() {
     with_page(|page| async move {
@@ -185,20 +210,15 @@ fn every_chart_offers_its_figure_and_the_trajectory_for_the_case_on_screen() {
 
         // A slider moves the links along.
         slide(&page, "v0", -1.0).await;
-        page.wait_for(
-            "the links to follow the slider",
-            "new URL(document.querySelector('[data-downloads=\"phase\"] a[data-format=\"svg\"]').href).searchParams.get('v0') === '-1'",
+        assert_links_follow(
+            &page,
+            ["phase", "svg", "v0", "-1"],
+            ("", "double-integrator"),
+            &DOUBLE,
+            &json!({ "x0": "8", "v0": "-1", "u_max": "3" }),
+            "x0=8&v0=-1&u_max=3",
         )
         .await;
-        let query = json!({ "x0": "8", "v0": "-1", "u_max": "3" });
-        assert_menus(
-            &menus(&page).await,
-            "",
-            "double-integrator",
-            &DOUBLE,
-            &query,
-        );
-        assert_snippets(&page, "", "x0=8&v0=-1&u_max=3").await;
 
         // So does a typed box.
         let field = find(&page, "#u_max-number").await;
@@ -207,15 +227,15 @@ fn every_chart_offers_its_figure_and_the_trajectory_for_the_case_on_screen() {
             .send_keys("2.5\u{E007}")
             .await
             .expect("type and Enter");
-        page.wait_for(
-            "the links to follow the box",
-            "new URL(document.querySelector('[data-downloads=\"control\"] a[data-format=\"csv\"]').href).searchParams.get('u_max') === '2.5'",
+        let last = assert_links_follow(
+            &page,
+            ["control", "csv", "u_max", "2.5"],
+            ("", "double-integrator"),
+            &DOUBLE,
+            &json!({ "x0": "8", "v0": "-1", "u_max": "2.5" }),
+            "x0=8&v0=-1&u_max=2.5",
         )
         .await;
-        let last = menus(&page).await;
-        let query = json!({ "x0": "8", "v0": "-1", "u_max": "2.5" });
-        assert_menus(&last, "", "double-integrator", &DOUBLE, &query);
-        assert_snippets(&page, "", "x0=8&v0=-1&u_max=2.5").await;
         assert_links_answer(&page, &last).await;
     });
 }
@@ -246,15 +266,15 @@ fn the_jerk_models_charts_offer_their_figures_for_the_move_on_screen() {
              box.dispatchEvent(new Event('input', { bubbles: true }));",
         )
         .await;
-        page.wait_for(
-            "the links to follow the box",
-            "new URL(document.querySelector('[data-downloads=\"jerk\"] a[data-format=\"png\"]').href).searchParams.get('x0') === '6'",
+        let last = assert_links_follow(
+            &page,
+            ["jerk", "png", "x0", "6"],
+            ("/jerk", "jerk"),
+            &expected,
+            &json!({ "x0": "6", "v0": "0", "j_max": "3" }),
+            "x0=6&v0=0&j_max=3",
         )
         .await;
-        let last = menus(&page).await;
-        let query = json!({ "x0": "6", "v0": "0", "j_max": "3" });
-        assert_menus(&last, "/jerk", "jerk", &expected, &query);
-        assert_snippets(&page, "/jerk", "x0=6&v0=0&j_max=3").await;
         assert_links_answer(&page, &last).await;
     });
 }
@@ -311,8 +331,7 @@ fn a_menu_opens_from_the_keyboard_moves_nothing_and_is_big_enough_to_tap_on_a_ph
             [("laptop", 1366, 768, false), ("phone", 390, 844, true)]
         {
             crate::axe::set_viewport(&page, width, height, mobile).await;
-            open(&page, "/?x0=8&v0=2&u_max=3").await;
-            pause(&page).await;
+            crate::page::open_paused(&page, "/?x0=8&v0=2&u_max=3").await;
             save_screenshot(&page, &format!("downloads-{device}-light.png")).await;
             let closed = phase_menu_state(&page).await;
             let summary = find(&page, "[data-downloads=\"phase\"] summary").await;

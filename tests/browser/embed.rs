@@ -54,11 +54,7 @@ fn in_an_800_by_600_frame_the_slider_the_results_and_the_phase_plane_are_all_in_
         let solution = page.api_json("/solve?x0=-6&v0=3&u_max=2").await;
         for scheme in ["light", "dark"] {
             emulate_media(&page, "prefers-color-scheme", scheme).await;
-            page.cdp(
-                "Emulation.setDeviceMetricsOverride",
-                json!({ "width": 800, "height": 600, "deviceScaleFactor": 1, "mobile": false }),
-            )
-            .await;
+            crate::axe::set_viewport(&page, 800, 600, false).await;
             open(&page, "/embed?x0=-6&v0=3&u_max=2").await;
             let t_final = expected_result(&solution, "t_final");
             wait_for_text(&page, "[data-result=\"t_final\"]", &t_final).await;
@@ -140,11 +136,7 @@ const EMBED_LAYOUT: &str = "const box = (e) => { const r = e.getBoundingClientRe
 #[test]
 fn in_an_800_by_600_frame_each_chart_is_150_px_tall_with_its_legend_and_the_pages_sliders() {
     with_page(|page| async move {
-        page.cdp(
-            "Emulation.setDeviceMetricsOverride",
-            json!({ "width": 800, "height": 600, "deviceScaleFactor": 1, "mobile": false }),
-        )
-        .await;
+        crate::axe::set_viewport(&page, 800, 600, false).await;
         open(&page, "/embed?x0=8&v0=2&u_max=3").await;
         let layout = page.eval(EMBED_LAYOUT).await;
         for name in ["phase", "state", "control"] {
@@ -182,11 +174,7 @@ fn in_an_800_by_600_frame_each_chart_is_150_px_tall_with_its_legend_and_the_page
 #[test]
 fn in_a_phones_500_px_frame_the_phase_plane_stays_in_view_beside_each_slider() {
     with_page(|page| async move {
-        page.cdp(
-            "Emulation.setDeviceMetricsOverride",
-            json!({ "width": 360, "height": 500, "deviceScaleFactor": 2, "mobile": true }),
-        )
-        .await;
+        crate::axe::set_viewport(&page, 360, 500, true).await;
         open(&page, "/embed?x0=8&v0=2&u_max=3").await;
         for name in ["x0", "v0", "u_max"] {
             page.execute(

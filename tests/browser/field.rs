@@ -6,7 +6,7 @@
 
 use crate::harness::{Page, with_page};
 use crate::manipulation::{move_to, pixel_of};
-use crate::page::{chart_hashes, open, pause, slide, text_of, wait_for_results_of};
+use crate::page::{chart_hashes, slide, text_of, wait_for_results_of};
 use fantoccini::actions::{InputSource, MouseActions};
 use serde_json::{Value, json};
 
@@ -74,8 +74,7 @@ fn parse_number(text: &str) -> f64 {
 #[test]
 fn the_field_toggle_shades_the_plane_by_time_to_go_and_the_pointer_reads_it() {
     with_page(|page| async move {
-        open(&page, "/?x0=8&v0=2&u_max=3").await;
-        pause(&page).await;
+        crate::page::open_paused(&page, "/?x0=8&v0=2&u_max=3").await;
         assert_eq!(
             field_requests(&page).await,
             Vec::<String>::new(),

@@ -7,7 +7,7 @@
 //! the browser's own Accept-Encoding), and letting go asks the full grid.
 
 use crate::harness::{Page, with_page};
-use crate::page::{assert_no_sideways_scroll, open, open_model, pause, text_of};
+use crate::page::{assert_no_sideways_scroll, open, open_model, text_of};
 use fantoccini::actions::{InputSource, MOUSE_BUTTON_LEFT, MouseActions, PointerAction};
 use serde_json::{Value, json};
 use std::time::Duration;
@@ -30,11 +30,7 @@ const IN_VIEW: &str = "return Object.fromEntries(arguments[0].map((selector) => 
        return [selector, { fraction, box }]; }));";
 
 async fn set_laptop(page: &Page, width: u32, height: u32) {
-    page.cdp(
-        "Emulation.setDeviceMetricsOverride",
-        json!({ "width": width, "height": height, "deviceScaleFactor": 1, "mobile": false }),
-    )
-    .await;
+    crate::axe::set_viewport(page, width, height, false).await;
 }
 
 async fn in_view(page: &Page, selectors: &[&str]) -> Value {
@@ -374,8 +370,7 @@ async fn slider_value(page: &Page, name: &str) -> String {
 fn a_mouse_drag_of_each_slider_keeps_the_phase_plane_in_view_and_redraws_it_for_each_answer() {
     with_page(|page| async move {
         set_laptop(&page, 1366, 768).await;
-        open(&page, "/?x0=8&v0=2&u_max=3").await;
-        pause(&page).await;
+        crate::page::open_paused(&page, "/?x0=8&v0=2&u_max=3").await;
         for (name, from, to) in [
             ("x0", 8.0, [6.5, 5.0, 3.5, 2.0]),
             ("v0", 2.0, [1.0, 0.0, -1.0, -2.0]),
@@ -390,8 +385,7 @@ fn a_mouse_drag_of_each_slider_keeps_the_phase_plane_in_view_and_redraws_it_for_
 fn with_the_field_on_each_answer_of_a_drag_stays_under_20_kb_and_letting_go_asks_the_full_grid() {
     with_page(|page| async move {
         set_laptop(&page, 1366, 768).await;
-        open(&page, "/?x0=8&v0=2&u_max=3&field=1").await;
-        pause(&page).await;
+        crate::page::open_paused(&page, "/?x0=8&v0=2&u_max=3&field=1").await;
         page.wait_for(
             "the field",
             "document.querySelector('[data-field-top]').textContent.endsWith(' s')",

@@ -27,6 +27,17 @@ use std::time::{Duration, Instant};
 
 const CHROMEDRIVER: &str = "/usr/bin/chromedriver";
 pub const CHROMIUM: &str = "/usr/bin/chromium";
+/// The flags every headless Chromium of these tests starts with: no window, no sandbox (a
+/// container), and nothing that reaches the network or the disk on its own.
+pub const HEADLESS: [&str; 7] = [
+    "--headless",
+    "--no-sandbox",
+    "--disable-gpu",
+    "--disable-background-networking",
+    "--disable-component-update",
+    "--disable-sync",
+    "--no-first-run",
+];
 const STARTUP_TIMEOUT: Duration = Duration::from_secs(30);
 const WINDOW: (u32, u32) = (1280, 900);
 
@@ -223,22 +234,16 @@ async fn start_browser() -> Browser {
 }
 
 fn capabilities(profile: &Path) -> serde_json::Map<String, Value> {
-    let args = [
-        "--headless",
-        "--no-sandbox",
-        "--disable-gpu",
-        "--disable-background-networking",
-        "--disable-component-update",
-        "--disable-sync",
-        "--no-first-run",
-        "--disable-quic",
-        "--disable-extensions",
-        "--window-size=1280,900",
-    ]
-    .iter()
-    .map(|arg| (*arg).to_owned())
-    .chain([format!("--user-data-dir={}", profile.display())])
-    .collect::<Vec<_>>();
+    let args = HEADLESS
+        .iter()
+        .chain(&[
+            "--disable-quic",
+            "--disable-extensions",
+            "--window-size=1280,900",
+        ])
+        .map(|arg| (*arg).to_owned())
+        .chain([format!("--user-data-dir={}", profile.display())])
+        .collect::<Vec<_>>();
     let value = json!({
         "browserName": "chrome",
         "goog:chromeOptions": { "binary": CHROMIUM, "args": args },

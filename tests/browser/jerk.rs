@@ -4,8 +4,8 @@
 
 use crate::harness::{Page, with_page};
 use crate::page::{
-    assert_no_console_errors, fixed3, goto, ink_fraction, open_model, retype, text_of,
-    wait_for_address,
+    assert_no_console_errors, count_frames, fixed3, frames, frames_over, goto, ink_fraction,
+    open_model, open_model_answer, retype, text_of, wait_for_address,
 };
 use serde_json::{Value, json};
 use std::time::Duration;
@@ -42,8 +42,7 @@ async fn wait_for_answer(page: &Page, answer: &Value) {
 fn the_jerk_model_shows_the_s_curve_and_the_price_of_smoothness_from_the_api() {
     with_page(|page| async move {
         let query = "x0=8&v0=0&j_max=3&a_max=2&v_max=2";
-        open_jerk(&page, &format!("/?model=jerk&{query}")).await;
-        let answer = page.api_json(&format!("/jerk/solve?{query}")).await;
+        let answer = open_model_answer(&page, "jerk", query).await;
         wait_for_answer(&page, &answer).await;
         // The double integrator for the same move: u_max = a_max, the same speed limit.
         let bang_bang = page
@@ -197,36 +196,16 @@ fn a_bad_field_gets_its_message_beside_it_and_the_last_move_stays() {
     });
 }
 
-/// Counts the page's calls of requestAnimationFrame, installed before any page script runs.
-const COUNT_FRAMES: &str = "window.__frames = 0; \
-     const request = window.requestAnimationFrame.bind(window); \
-     window.requestAnimationFrame = (callback) => { window.__frames += 1; return request(callback); };";
-
 #[test]
 fn the_idle_jerk_page_asks_for_no_animation_frames() {
     with_page(|page| async move {
-        page.cdp(
-            "Page.addScriptToEvaluateOnNewDocument",
-            json!({ "source": COUNT_FRAMES }),
-        )
-        .await;
+        count_frames(&page).await;
         open_jerk(&page, "/?model=jerk").await;
         // Let the first answer's own frame pass, then measure a quiet window.
-        let settle = page.eval("return window.__frames;").await;
+        let settle = frames(&page).await;
         tokio::time::sleep(Duration::from_millis(500)).await;
-        let before = page
-            .eval("return window.__frames;")
-            .await
-            .as_u64()
-            .unwrap_or(0);
-        tokio::time::sleep(Duration::from_secs(2)).await;
-        let after = page
-            .eval("return window.__frames;")
-            .await
-            .as_u64()
-            .unwrap_or(0);
         assert_eq!(
-            after - before,
+            frames_over(&page, Duration::from_secs(2)).await,
             0,
             "frames asked for while idle (after {settle} at load)"
         );

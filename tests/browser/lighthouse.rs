@@ -14,7 +14,7 @@
 //! `LIGHTHOUSE_CLI` environment variable may point at another `cli/index.js`) and drives a
 //! Chromium (`/usr/bin/chromium`, headless, a fresh profile) that the test starts once.
 
-use crate::harness::CHROMIUM;
+use crate::harness::{CHROMIUM, HEADLESS};
 use crate::support::spawn_app;
 use serde_json::Value;
 use std::path::{Path, PathBuf};
@@ -116,14 +116,8 @@ impl Browser {
         let profile = scratch.join("profile");
         std::fs::create_dir_all(&profile).expect("a profile directory");
         let child = Command::new(CHROMIUM)
+            .args(HEADLESS)
             .args([
-                "--headless",
-                "--no-sandbox",
-                "--disable-gpu",
-                "--disable-background-networking",
-                "--disable-component-update",
-                "--disable-sync",
-                "--no-first-run",
                 "--remote-debugging-address=127.0.0.1",
                 "--remote-debugging-port=0",
             ])

@@ -4,7 +4,7 @@
 //! for the values the boxes, the sliders and the address hold.
 
 use crate::harness::{Page, with_page};
-use crate::page::{open, pause, wait_for_address, wait_for_results_of};
+use crate::page::{wait_for_address, wait_for_results_of};
 use fantoccini::actions::{
     InputSource, MOUSE_BUTTON_LEFT, MouseActions, PointerAction, TouchActions,
 };
@@ -123,8 +123,7 @@ async fn solve_requests(page: &Page) -> Vec<(f64, f64)> {
 #[test]
 fn a_click_on_the_phase_plane_moves_the_start_there_and_the_boxes_sliders_and_address_follow() {
     with_page(|page| async move {
-        open(&page, "/?x0=8&v0=2&u_max=3").await;
-        pause(&page).await;
+        crate::page::open_paused(&page, "/?x0=8&v0=2&u_max=3").await;
         page.eval("document.querySelector('canvas[data-chart=\"phase\"]').scrollIntoView({ block: 'center' });").await;
         let (x, v) = in_view(&page, 0.2, 0.75).await;
         let (px, py, per_x, per_v) = pixel_of(&page, x, v).await;
@@ -153,8 +152,7 @@ fn a_click_on_the_phase_plane_moves_the_start_there_and_the_boxes_sliders_and_ad
 #[test]
 fn dragging_the_start_with_a_mouse_moves_it_live_with_one_request_in_flight_at_most() {
     with_page(|page| async move {
-        open(&page, "/?x0=8&v0=2&u_max=3").await;
-        pause(&page).await;
+        crate::page::open_paused(&page, "/?x0=8&v0=2&u_max=3").await;
         page.eval("document.querySelector('canvas[data-chart=\"phase\"]').scrollIntoView({ block: 'center' }); \
              performance.setResourceTimingBufferSize(10000); performance.clearResourceTimings();").await;
         let (sx, sy, _, _) = pixel_of(&page, 8.0, 2.0).await;
@@ -229,8 +227,7 @@ fn dragging_the_start_with_a_mouse_moves_it_live_with_one_request_in_flight_at_m
 #[test]
 fn dragging_the_target_with_a_finger_moves_it_and_does_not_scroll_the_page() {
     with_page(|page| async move {
-        open(&page, "/?x0=8&v0=2&u_max=3").await;
-        pause(&page).await;
+        crate::page::open_paused(&page, "/?x0=8&v0=2&u_max=3").await;
         page.eval("document.querySelector('canvas[data-chart=\"phase\"]').scrollIntoView({ block: 'center' });").await;
         let scrolled = page.eval("return window.scrollY;").await;
         let (tx, ty, _, _) = pixel_of(&page, 0.0, 0.0).await;
@@ -274,8 +271,7 @@ fn dragging_the_target_with_a_finger_moves_it_and_does_not_scroll_the_page() {
 #[test]
 fn fifty_moves_in_one_frame_ask_one_request_now_and_one_for_the_latest() {
     with_page(|page| async move {
-        open(&page, "/?x0=8&v0=2&u_max=3").await;
-        pause(&page).await;
+        crate::page::open_paused(&page, "/?x0=8&v0=2&u_max=3").await;
         let (to_x, to_v) = in_view(&page, 0.3, 0.6).await;
         let (_, _, per_x, per_v) = pixel_of(&page, to_x, to_v).await;
         // Pointer events as a fast hand makes them, all in one task: press on the start, fifty
@@ -334,8 +330,7 @@ async fn phase_view(page: &Page) -> (String, Vec<f64>) {
 #[test]
 fn the_phase_plane_keeps_its_view_while_a_slider_is_dragged_and_fits_the_case_once_let_go() {
     with_page(|page| async move {
-        open(&page, "/?x0=8&v0=2&u_max=3").await;
-        pause(&page).await;
+        crate::page::open_paused(&page, "/?x0=8&v0=2&u_max=3").await;
         let (stated, before) = phase_view(&page).await;
         assert_eq!(before.len(), 4, "the canvas states its view: {stated:?}");
         // Where the x0 slider's thumb sits for a value (the thumb is about 16 px wide).

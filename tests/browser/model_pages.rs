@@ -214,37 +214,28 @@ fn each_models_theory_examples_and_faq_links_land_on_its_own_content() {
 #[test]
 fn the_double_integrators_headline_names_the_target_the_options_set() {
     with_page(|page| async move {
-        let origin = |page: Page| async move {
-            page.eval("return document.querySelector('#page-title').textContent;")
-                .await
-        };
-        crate::page::open(&page, "/?x0=8&v0=2&u_max=3").await;
-        let at_origin = origin(page.clone()).await;
-        assert!(
-            at_origin.as_str().unwrap_or_default().contains("origin"),
-            "{at_origin}"
-        );
-
-        let query = "x0=0&v0=0&u_max=2&x_target=5&v_target=1.5";
-        crate::page::open(&page, &format!("/?{query}")).await;
-        let solution = page.api_json(&format!("/solve?{query}")).await;
-        crate::page::wait_for_results_of(&page, &solution).await;
-        let moving = origin(page.clone()).await;
-        let moving = moving.as_str().unwrap_or_default().to_owned();
-        assert!(
-            !moving.contains("origin") && moving.contains("x = 5 m") && moving.contains("1.5 m/s"),
-            "{moving}"
-        );
-
-        let query = "x0=8&v0=2&u_max=3&x_target=-2";
-        crate::page::open(&page, &format!("/?{query}")).await;
-        let solution = page.api_json(&format!("/solve?{query}")).await;
-        crate::page::wait_for_results_of(&page, &solution).await;
-        let at_rest = origin(page.clone()).await;
-        let at_rest = at_rest.as_str().unwrap_or_default().to_owned();
-        assert!(
-            at_rest.contains("rest") && at_rest.contains("x = \u{2212}2 m"),
-            "{at_rest}"
-        );
+        // [the case, what its headline says, what it does not say]
+        for (query, says, lacks) in [
+            ("x0=8&v0=2&u_max=3", &["origin"][..], &[][..]),
+            (
+                "x0=0&v0=0&u_max=2&x_target=5&v_target=1.5",
+                &["x = 5 m", "1.5 m/s"],
+                &["origin"],
+            ),
+            (
+                "x0=8&v0=2&u_max=3&x_target=-2",
+                &["rest", "x = \u{2212}2 m"],
+                &[],
+            ),
+        ] {
+            crate::page::open_answered(&page, query).await;
+            let headline = crate::page::text_of(&page, "#page-title").await;
+            for part in says {
+                assert!(headline.contains(part), "{query}: {headline}");
+            }
+            for part in lacks {
+                assert!(!headline.contains(part), "{query}: {headline}");
+            }
+        }
     });
 }

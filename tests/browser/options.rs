@@ -243,9 +243,7 @@ fn screenshots_of_the_general_presets_at_desktop_and_phone_width_in_light_and_da
                 set_viewport(&page, width, height, device == "phone").await;
                 open(&page, "/").await;
                 for (name, params) in presets(&page).await.into_iter().skip(4) {
-                    open(&page, &format!("/?{}", query(&params))).await;
-                    let solution = page.api_json(&format!("/solve?{}", query(&params))).await;
-                    wait_for_results_of(&page, &solution).await;
+                    crate::page::open_answered(&page, &query(&params)).await;
                     crate::page::pause(&page).await;
                     assert_no_sideways_scroll(&page, &format!("{name} {device}")).await;
                     crate::page::save_region(
@@ -267,8 +265,7 @@ fn screenshots_of_the_general_presets_at_desktop_and_phone_width_in_light_and_da
 #[test]
 fn beyond_a_velocity_limit_the_plane_is_shaded_by_the_brake() {
     with_page(|page| async move {
-        open(&page, "/?x0=8&v0=2&u_max=3&u_min=-1&x_target=-3&v_max=2").await;
-        crate::page::pause(&page).await;
+        crate::page::open_paused(&page, "/?x0=8&v0=2&u_max=3&u_min=-1&x_target=-3&v_max=2").await;
         // Pixels of the phase plane at fractions of its view across and at velocities up, clear of
         // the grid, the labels and the paths; and the view.
         let probe = page.execute_async(

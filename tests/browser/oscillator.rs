@@ -5,8 +5,8 @@
 
 use crate::harness::{Page, with_page};
 use crate::page::{
-    assert_no_console_errors, assert_own_how_to, assert_same_origin, find, fixed3, ink_fraction,
-    open_model, retype, wait_for_address,
+    assert_own_how_to, fixed3, ink_fraction, open_model, open_model_answer, retype,
+    wait_for_address,
 };
 use serde_json::{Value, json};
 
@@ -42,8 +42,7 @@ fn an_oscillator_permalink_shows_the_apis_time_and_switches_with_no_console_erro
  {
     with_page(|page| async move {
         let query = "x0=20&v0=0&omega=1&u_max=1";
-        open_oscillator(&page, &format!("/?model=oscillator&{query}")).await;
-        let answer = page.api_json(&format!("/oscillator/solve?{query}")).await;
+        let answer = open_model_answer(&page, "oscillator", query).await;
         assert!(answer["switches"].as_u64() > Some(1), "{answer}");
         wait_for_answer(&page, &answer).await;
         // Each input is named as its API parameter and holds the permalink's value.
@@ -79,8 +78,7 @@ fn an_oscillator_permalink_shows_the_apis_time_and_switches_with_no_console_erro
         );
         // "How to use this page" is this model's, not the double integrator's sliders.
         assert_own_how_to(&page, "switching curve").await;
-        assert_no_console_errors(&page).await;
-        assert_same_origin(&page).await;
+        crate::page::assert_clean(&page).await;
     });
 }
 
@@ -89,11 +87,7 @@ fn moving_an_oscillator_slider_updates_the_answer_and_the_permalink_which_restor
     with_page(|page| async move {
         open_oscillator(&page, "/?model=oscillator&x0=5&v0=0&omega=1&u_max=1").await;
         // The keyboard's arrow steps the slider, as a student would.
-        let slider = find(&page, "input[type=\"range\"][name=\"omega\"]").await;
-        slider
-            .send_keys(&format!("{}", fantoccini::key::Key::Right))
-            .await
-            .expect("an arrow key");
+        crate::page::press_on_slider(&page, "omega", fantoccini::key::Key::Right).await;
         let step = page
             .eval("return document.querySelector('input[type=\"range\"][name=\"omega\"]').value;")
             .await;

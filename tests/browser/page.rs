@@ -61,6 +61,14 @@ pub async fn solve(page: &Page, x0: &str, v0: &str, u_max: &str) -> Value {
         .await
 }
 
+/// Waits until the page shows `/solve`'s answer for (x0, v0, u_max) ([`wait_for_results_of`]);
+/// returns that answer.
+pub async fn shows_solve(page: &Page, x0: &str, v0: &str, u_max: &str) -> Value {
+    let solution = solve(page, x0, v0, u_max).await;
+    wait_for_results_of(page, &solution).await;
+    solution
+}
+
 /// Asserts that the console has logged no error since its log was last read: chromedriver's
 /// SEVERE entries, which include script errors, CSP violations and failed loads.
 pub async fn assert_no_console_errors(page: &Page) {
@@ -84,6 +92,13 @@ pub async fn assert_same_origin(page: &Page) {
     for origin in &origins {
         assert_eq!(origin, &page.base, "a request left the page's origin");
     }
+}
+
+/// Asserts that a page has stayed clean: no console error ([`assert_no_console_errors`]) and
+/// no request beyond its origin ([`assert_same_origin`]).
+pub async fn assert_clean(page: &Page) {
+    assert_no_console_errors(page).await;
+    assert_same_origin(page).await;
 }
 
 impl Page {
@@ -154,6 +169,13 @@ pub async fn open_model(page: &Page, model: &str, path: &str) {
         ),
     )
     .await;
+}
+
+/// Opens the model's page at `query` ([`open_model`]) and returns the API's answer to the same
+/// query (`/{model}/solve`), what the page is read against.
+pub async fn open_model_answer(page: &Page, model: &str, query: &str) -> Value {
+    open_model(page, model, &format!("/?model={model}&{query}")).await;
+    page.api_json(&format!("/{model}/solve?{query}")).await
 }
 
 /// The text of the element that `selector` (CSS) finds; the script fails when it finds none.
@@ -282,15 +304,18 @@ pub async fn open(page: &Page, path: &str) {
     .await;
 }
 
+/// Opens the double integrator's page at `query` ([`open`]) and waits until every result reads
+/// as the API's answer to it says ([`wait_for_results_of`]); returns that answer.
+pub async fn open_answered(page: &Page, query: &str) -> Value {
+    open(page, &format!("/?{query}")).await;
+    let solution = page.api_json(&format!("/solve?{query}")).await;
+    wait_for_results_of(page, &solution).await;
+    solution
+}
+
+/// The text of the result `key` (its `data-result`).
 pub async fn result(page: &Page, key: &str) -> String {
-    page.execute(
-        "return document.querySelector(`[data-result=\"${arguments[0]}\"]`).textContent;",
-        vec![json!(key)],
-    )
-    .await
-    .as_str()
-    .unwrap_or_default()
-    .to_owned()
+    text_of(page, &format!("[data-result=\"{key}\"]")).await
 }
 
 /// Waits until every result on the page reads as `solution` says it should.
@@ -330,6 +355,22 @@ pub async fn pause(page: &Page) {
         "document.querySelector('#play').getAttribute('aria-pressed') === 'false'",
     )
     .await;
+}
+
+/// Presses `key` (an arrow, as a student steps a slider from the keyboard) on the slider `name`.
+pub async fn press_on_slider(page: &Page, name: &str, key: fantoccini::key::Key) {
+    find(page, &format!("input[type=\"range\"][name=\"{name}\"]"))
+        .await
+        .send_keys(&key.to_string())
+        .await
+        .expect("an arrow key");
+}
+
+/// Opens the page at `path` ([`open`]) and pauses its motion ([`pause`]), so that the charts
+/// hold still for what the test reads of them.
+pub async fn open_paused(page: &Page, path: &str) {
+    open(page, path).await;
+    pause(page).await;
 }
 
 /// A fingerprint of each chart's pixels (FNV-1a of its PNG data URL).
@@ -451,4 +492,40 @@ fn decode_base64(text: &str) -> Vec<u8> {
         }
     }
     out
+}
+
+/// Counts the page's calls of requestAnimationFrame in `window.__frames`; installed before any
+/// page script runs (the page's CSP does not apply to DevTools).
+const COUNT_FRAMES: &str = "window.__frames = 0; \
+     const request = window.requestAnimationFrame.bind(window); \
+     window.requestAnimationFrame = (callback) => { window.__frames += 1; return request(callback); };";
+
+/// Runs `source` in every document the page opens from now on, before the page's own scripts.
+pub async fn before_page_scripts(page: &Page, source: &str) {
+    page.cdp(
+        "Page.addScriptToEvaluateOnNewDocument",
+        json!({ "source": source }),
+    )
+    .await;
+}
+
+/// From now on, counts the animation frames each document of the page asks for ([`frames`]).
+pub async fn count_frames(page: &Page) {
+    before_page_scripts(page, COUNT_FRAMES).await;
+}
+
+/// The animation frames the document has asked for since it opened (after [`count_frames`]).
+pub async fn frames(page: &Page) -> u64 {
+    page.eval("return window.__frames;")
+        .await
+        .as_u64()
+        .expect("the frame counter is installed")
+}
+
+/// The animation frames the document asks for over `window` from now.
+pub async fn frames_over(page: &Page, window: Duration) -> u64 {
+    let before = frames(page).await;
+    // A measuring window, not a wait for a condition.
+    tokio::time::sleep(window).await;
+    frames(page).await - before
 }

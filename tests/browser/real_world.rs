@@ -183,8 +183,7 @@ fn the_real_world_panel_is_off_by_default_and_asks_for_no_simulation() {
 #[test]
 fn each_preset_draws_its_simulation_over_the_ideal_case_with_the_metrics_of_simulate() {
     with_page(|page| async move {
-        open(&page, &format!("/?{START}")).await;
-        pause(&page).await;
+        crate::page::open_paused(&page, &format!("/?{START}")).await;
         rewind(&page).await;
         let ideal_only = chart_hashes(&page).await;
         let ideal_pixels_hash = pixel_hashes(&page).await;
@@ -287,8 +286,7 @@ fn each_preset_draws_its_simulation_over_the_ideal_case_with_the_metrics_of_simu
 fn with_a_speed_limit_the_run_of_a_plant_without_one_is_not_drawn_over_the_ideal_case() {
     with_page(|page| async move {
         // Issue 29: the panel said the run ignored the limit, and drew it through the limit line.
-        open(&page, &format!("/?{START}&v_max=2")).await;
-        pause(&page).await;
+        crate::page::open_paused(&page, &format!("/?{START}&v_max=2")).await;
         rewind(&page).await;
         let ideal_pixels = overlay_pixels(&page).await;
         switch_on(&page).await;

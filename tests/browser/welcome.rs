@@ -20,21 +20,30 @@ async fn t_final(page: &Page, query: &str) -> f64 {
     solution["t_final"].as_f64().expect("a t_final")
 }
 
+/// Opens the page at `query` and waits until the welcome's sentence is `doubling` and then
+/// the two times, /solve's at `query` and at `doubled`, and their ratio.
+async fn wait_for_welcome(page: &Page, query: &str, doubled: &str, doubling: &str) {
+    open(page, &format!("/?{query}")).await;
+    let (before, after) = (t_final(page, query).await, t_final(page, doubled).await);
+    let expected = format!(
+        "{doubling} takes tfinal from {} s to {} s: ×{:.2}, not ×0.5.",
+        fixed3(before),
+        fixed3(after),
+        after / before
+    );
+    wait_for_text(page, "[data-welcome-text]", &expected).await;
+}
+
 #[test]
 fn the_welcome_chart_shows_that_doubling_u_max_does_not_halve_the_time() {
     with_page(|page| async move {
-        open(&page, "/?x0=8&v0=2&u_max=3").await;
-        let (t3, t6) = (
-            t_final(&page, "x0=8&v0=2&u_max=3").await,
-            t_final(&page, "x0=8&v0=2&u_max=6").await,
-        );
-        let expected = format!(
-            "Doubling umax from 3 to 6 m/s² takes tfinal from {} s to {} s: ×{:.2}, not ×0.5.",
-            fixed3(t3),
-            fixed3(t6),
-            t6 / t3
-        );
-        wait_for_text(&page, "[data-welcome-text]", &expected).await;
+        wait_for_welcome(
+            &page,
+            "x0=8&v0=2&u_max=3",
+            "x0=8&v0=2&u_max=6",
+            "Doubling umax from 3 to 6 m/s²",
+        )
+        .await;
         assert_eq!(
             requests_to(&page, "/solve/batch").await,
             1,
@@ -102,18 +111,12 @@ fn in_the_jerk_model_the_welcome_chart_is_not_shown() {
 #[test]
 fn with_u_min_set_the_welcome_says_both_bounds_are_doubled() {
     with_page(|page| async move {
-        open(&page, "/?x0=8&v0=2&u_max=3&u_min=-1").await;
-        let (t1, t2) = (
-            t_final(&page, "x0=8&v0=2&u_max=3&u_min=-1").await,
-            t_final(&page, "x0=8&v0=2&u_max=6&u_min=-2").await,
-        );
-        let expected = format!(
-            "Doubling both bounds (umax from 3 to 6 m/s², umin from −1 to −2 m/s²) takes tfinal \
-             from {} s to {} s: ×{:.2}, not ×0.5.",
-            fixed3(t1),
-            fixed3(t2),
-            t2 / t1
-        );
-        wait_for_text(&page, "[data-welcome-text]", &expected).await;
+        wait_for_welcome(
+            &page,
+            "x0=8&v0=2&u_max=3&u_min=-1",
+            "x0=8&v0=2&u_max=6&u_min=-2",
+            "Doubling both bounds (umax from 3 to 6 m/s², umin from −1 to −2 m/s²)",
+        )
+        .await;
     });
 }
