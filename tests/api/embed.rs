@@ -128,6 +128,49 @@ async fn a_url_that_is_not_this_servers_page_is_404_and_a_format_other_than_json
     .await;
 }
 
+/// The page names no model itself: each model's parts (its switch link, lede, sections and
+/// curl lines) come from its own file, `static/models/<key>.html`, in the registry's order.
+#[tokio::test]
+async fn the_page_holds_every_models_own_parts_in_the_registrys_order() {
+    let app = spawn_app().await;
+    for path in ["/", "/index.html", "/?model=crane"] {
+        let response = app.get(path).await;
+        assert_eq!(response.status(), 200, "{path}");
+        let html = response.text().await.expect("a page");
+        assert!(!html.contains("<!-- models:"), "{path}: a marker is left");
+        assert!(
+            !html.contains("<!-- part:"),
+            "{path}: a part's heading is left"
+        );
+        let at = |needle: &str| {
+            html.find(needle)
+                .unwrap_or_else(|| panic!("{path}: no {needle}"))
+        };
+        for part in ["theory", "examples", "faq", "applications"] {
+            let ids = ["jerk", "oscillator", "crane"]
+                .map(|key| at(&format!("<section id=\"{key}-{part}\" data-for=\"{key}\"")));
+            assert!(
+                ids.is_sorted(),
+                "{path}: the {part} sections in order: {ids:?}"
+            );
+        }
+        // Each part where index.html asks for it: the switch in the headline, the ledes
+        // before the double integrator's how-to, the curl lines in the API section.
+        assert!(
+            at("href=\"/?model=crane\"") < at("id=\"simulator\""),
+            "{path}"
+        );
+        assert!(
+            at("class=\"lede\" data-for=\"jerk\"") < at("id=\"how-to\""),
+            "{path}"
+        );
+        assert!(
+            at("class=\"code\" data-for=\"oscillator\"") > at("id=\"api\""),
+            "{path}"
+        );
+    }
+}
+
 #[tokio::test]
 async fn each_page_links_its_own_absolute_oembed_address() {
     let app = spawn_app().await;
