@@ -139,6 +139,7 @@ pub fn app(config: Config) -> Router {
         )
         .merge(docs)
         .route("/", get(embed::page))
+        .route("/index.html", get(embed::page))
         .route("/embed", get(embed::page))
         .route("/exercise/play", get(exercise::page_file))
         .route("/exercise/new", get(exercise::page_file))

@@ -137,8 +137,8 @@ fn every_show_in_the_simulator_button_of_a_model_loads_its_case_keeps_model_and_
     });
 }
 
-/// What a header link leads to: its href, the hash after a click, and the target's classes,
-/// whether it is displayed and where its top is in the window.
+/// What a header link leads to: its href, the hash after a click, and the model the target is
+/// for (its `data-for`), whether it is displayed and where its top is in the window.
 async fn follow(page: &Page, text: &str) -> Value {
     let link = page
         .client
@@ -156,7 +156,7 @@ async fn follow(page: &Page, text: &str) -> Value {
     .await;
     page.execute(
         "const target = document.querySelector(location.hash); \
-         return { href: arguments[0], classes: target ? [...target.classList] : null, \
+         return { href: arguments[0], model: target ? target.dataset.for : null, \
                   displayed: target ? target.getClientRects().length > 0 : false, \
                   top: target ? target.getBoundingClientRect().top : null, height: innerHeight };",
         vec![json!(href)],
@@ -173,11 +173,6 @@ fn each_models_theory_examples_and_faq_links_land_on_its_own_content() {
             } else {
                 open_model(&page, key).await;
             }
-            let own = if key.is_empty() {
-                "for-double-integrator".to_owned()
-            } else {
-                format!("for-{key}")
-            };
             for (text, part) in [
                 ("Theory", "theory"),
                 ("Examples", "examples"),
@@ -190,12 +185,7 @@ fn each_models_theory_examples_and_faq_links_land_on_its_own_content() {
                     format!("#{key}-{part}")
                 };
                 assert_eq!(landed["href"], json!(id), "{key} {text}: {landed}");
-                assert!(
-                    landed["classes"]
-                        .as_array()
-                        .is_some_and(|classes| classes.contains(&json!(own))),
-                    "{key} {text}: {landed}"
-                );
+                assert_eq!(landed["model"], json!(key), "{key} {text}: {landed}");
                 assert_eq!(landed["displayed"], json!(true), "{key} {text}: {landed}");
                 let top = landed["top"].as_f64().unwrap_or(f64::NAN);
                 assert!(
@@ -204,13 +194,14 @@ fn each_models_theory_examples_and_faq_links_land_on_its_own_content() {
                 );
             }
             // Of the explanation, only this model's parts are displayed.
-            let others = page.execute(
-                "return [...document.querySelectorAll('.for-double-integrator, .for-jerk, .for-oscillator, .for-crane')] \
-                   .filter((e) => e.getClientRects().length > 0 && !e.classList.contains(arguments[0])) \
-                   .map((e) => e.id || e.className);",
-                vec![json!(own)],
-            )
-            .await;
+            let others = page
+                .execute(
+                    "return [...document.querySelectorAll('[data-for]')] \
+                   .filter((e) => e.getClientRects().length > 0 && e.dataset.for !== arguments[0]) \
+                   .map((e) => e.id || e.dataset.for);",
+                    vec![json!(key)],
+                )
+                .await;
             assert_eq!(
                 others,
                 json!([]),
@@ -223,37 +214,28 @@ fn each_models_theory_examples_and_faq_links_land_on_its_own_content() {
 #[test]
 fn the_double_integrators_headline_names_the_target_the_options_set() {
     with_page(|page| async move {
-        let origin = |page: Page| async move {
-            page.eval("return document.querySelector('#page-title').textContent;")
-                .await
-        };
-        crate::page::open(&page, "/?x0=8&v0=2&u_max=3").await;
-        let at_origin = origin(page.clone()).await;
-        assert!(
-            at_origin.as_str().unwrap_or_default().contains("origin"),
-            "{at_origin}"
-        );
-
-        let query = "x0=0&v0=0&u_max=2&x_target=5&v_target=1.5";
-        crate::page::open(&page, &format!("/?{query}")).await;
-        let solution = page.api_json(&format!("/solve?{query}")).await;
-        crate::page::wait_for_results_of(&page, &solution).await;
-        let moving = origin(page.clone()).await;
-        let moving = moving.as_str().unwrap_or_default().to_owned();
-        assert!(
-            !moving.contains("origin") && moving.contains("x = 5 m") && moving.contains("1.5 m/s"),
-            "{moving}"
-        );
-
-        let query = "x0=8&v0=2&u_max=3&x_target=-2";
-        crate::page::open(&page, &format!("/?{query}")).await;
-        let solution = page.api_json(&format!("/solve?{query}")).await;
-        crate::page::wait_for_results_of(&page, &solution).await;
-        let at_rest = origin(page.clone()).await;
-        let at_rest = at_rest.as_str().unwrap_or_default().to_owned();
-        assert!(
-            at_rest.contains("rest") && at_rest.contains("x = \u{2212}2 m"),
-            "{at_rest}"
-        );
+        // [the case, what its headline says, what it does not say]
+        for (query, says, lacks) in [
+            ("x0=8&v0=2&u_max=3", &["origin"][..], &[][..]),
+            (
+                "x0=0&v0=0&u_max=2&x_target=5&v_target=1.5",
+                &["x = 5 m", "1.5 m/s"],
+                &["origin"],
+            ),
+            (
+                "x0=8&v0=2&u_max=3&x_target=-2",
+                &["rest", "x = \u{2212}2 m"],
+                &[],
+            ),
+        ] {
+            crate::page::open_answered(&page, query).await;
+            let headline = crate::page::text_of(&page, "#page-title").await;
+            for part in says {
+                assert!(headline.contains(part), "{query}: {headline}");
+            }
+            for part in lacks {
+                assert!(!headline.contains(part), "{query}: {headline}");
+            }
+        }
     });
 }
