@@ -376,8 +376,12 @@ async fn the_spec_documents_the_304_and_the_caching_headers_of_exactly_the_cache
                     .collect();
                 let mut answer = get(&app, &format!("{path}?{}", query.join("&")), &[]).await;
                 // Where one of two optional parameters is required (the crane's length
-                // or omega), the 422 names one: ask again with its example.
-                if answer.status == 422 {
+                // or omega; an exercise's e, then its seed), the 422 names one: ask again
+                // with its example, for each one named.
+                for _ in 0..3 {
+                    if answer.status != 422 {
+                        break;
+                    }
                     let problem: serde_json::Value =
                         serde_json::from_slice(&answer.body).unwrap_or_default();
                     let named = problem["parameter"].as_str().unwrap_or("");
@@ -387,6 +391,9 @@ async fn the_spec_documents_the_304_and_the_caching_headers_of_exactly_the_cache
                         .map(|p| &p["example"])
                         .filter(|example| !example.is_null())
                     {
+                        let example = example
+                            .as_str()
+                            .map_or_else(|| example.to_string(), str::to_owned);
                         query.push(format!("{named}={example}"));
                         answer = get(&app, &format!("{path}?{}", query.join("&")), &[]).await;
                     }
