@@ -20,7 +20,10 @@ pub mod double;
 pub mod jerk;
 pub(crate) mod numeric;
 pub mod oscillator;
+pub mod problem;
 pub mod simulate;
+
+pub use problem::ProblemParameter;
 
 pub use double::{
     Arc, Case, ControlBounds, CurvePoints, MAX_ARCS, Parameter, PathBox, PhaseState, Piece,

@@ -2,7 +2,7 @@
 //! cases, exact integration of the returned arcs, re-solving along the path, and a
 //! brute-force search over switch times.
 
-use bangbang::control::{Case, Problem, Solution, solve};
+use bangbang::control::{Case, Problem, ProblemParameter, Solution, solve};
 use proptest::prelude::*;
 
 fn solved(x0: f64, v0: f64, u_max: f64) -> Solution {

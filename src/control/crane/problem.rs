@@ -1,7 +1,8 @@
 //! The crane problem: the distance to move, the trolley's acceleration bound and the
 //! pendulum's frequency (from the rope length or given), each valid by construction.
 
-use std::fmt;
+use crate::control::numeric::checks::{finite, positive};
+use crate::control::problem::ProblemParameter;
 
 /// Standard gravity (m/s²), for ω = √(g/L).
 pub const G: f64 = 9.80665;
@@ -15,9 +16,8 @@ pub enum Parameter {
     Omega,
 }
 
-impl Parameter {
-    /// The parameter name as the API spells it.
-    pub fn name(self) -> &'static str {
+impl ProblemParameter for Parameter {
+    fn name(self) -> &'static str {
         match self {
             Parameter::XTarget => "x_target",
             Parameter::AMax => "a_max",
@@ -28,67 +28,7 @@ impl Parameter {
 }
 
 /// Why a crane [`Problem`] could not be built: which field, and the rule it broke.
-#[derive(Debug, Clone, Copy, PartialEq)]
-pub enum ProblemError {
-    /// The field is NaN or infinite.
-    NotFinite { field: Parameter, value: f64 },
-    /// `a_max`, `length` or `omega` is zero or negative.
-    NotPositive { field: Parameter, value: f64 },
-    /// `x_target` is 0: there is no move.
-    Zero { field: Parameter },
-    /// ω = √(g/L) is not a positive finite `f64` for this length.
-    OmegaOutOfRange { length: f64 },
-}
-
-impl ProblemError {
-    /// The field the error is about.
-    pub fn field(&self) -> Parameter {
-        match self {
-            ProblemError::NotFinite { field, .. }
-            | ProblemError::NotPositive { field, .. }
-            | ProblemError::Zero { field } => *field,
-            ProblemError::OmegaOutOfRange { .. } => Parameter::Length,
-        }
-    }
-}
-
-impl fmt::Display for ProblemError {
-    fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
-        match self {
-            ProblemError::NotFinite { field, value } => {
-                write!(f, "{} must be a finite number (got {value})", field.name())
-            }
-            ProblemError::NotPositive { field, value } => {
-                write!(f, "{} must be greater than 0 (got {value})", field.name())
-            }
-            ProblemError::Zero { field } => {
-                write!(f, "{} must not be 0: there is no move", field.name())
-            }
-            ProblemError::OmegaOutOfRange { length } => write!(
-                f,
-                "length {length} gives a pendulum frequency sqrt(g/length) outside the range of a 64-bit float"
-            ),
-        }
-    }
-}
-
-impl std::error::Error for ProblemError {}
-
-fn finite(field: Parameter, value: f64) -> Result<f64, ProblemError> {
-    if value.is_finite() {
-        Ok(value)
-    } else {
-        Err(ProblemError::NotFinite { field, value })
-    }
-}
-
-fn positive(field: Parameter, value: f64) -> Result<f64, ProblemError> {
-    if finite(field, value)? > 0.0 {
-        Ok(value)
-    } else {
-        Err(ProblemError::NotPositive { field, value })
-    }
-}
+pub type ProblemError = crate::control::problem::ProblemError<Parameter>;
 
 /// A swing-free, time-optimal move of a crane: the trolley p'' = u, |u| ≤ a_max,
 /// carries a load whose offset q = L·θ obeys q'' + ω²·q = −u. From rest at p = 0 with
@@ -119,7 +59,13 @@ impl Problem {
         let length = positive(Parameter::Length, length)?;
         let omega = (G / length).sqrt();
         if !(omega.is_finite() && omega > 0.0) {
-            return Err(ProblemError::OmegaOutOfRange { length });
+            return Err(ProblemError::Rule {
+                field: Parameter::Length,
+                value: length,
+                message: format!(
+                    "length {length} gives a pendulum frequency sqrt(g/length) outside the range of a 64-bit float"
+                ),
+            });
         }
         Ok(Problem {
             x_target,
@@ -160,8 +106,10 @@ impl Problem {
 
 fn target(x_target: f64) -> Result<f64, ProblemError> {
     if finite(Parameter::XTarget, x_target)? == 0.0 {
-        Err(ProblemError::Zero {
+        Err(ProblemError::Rule {
             field: Parameter::XTarget,
+            value: x_target,
+            message: "x_target must not be 0: there is no move".to_owned(),
         })
     } else {
         Ok(x_target)

@@ -1,8 +1,8 @@
 //! The problem: a start state, a target state, the control bounds and optional velocity
 //! limits, each valid by construction.
 
-use crate::control::numeric::checks::{ProblemField, finite, positive};
-use std::fmt;
+use crate::control::numeric::checks::{finite, negative, positive};
+use crate::control::problem::ProblemParameter;
 
 /// A point of the phase plane: position `x` and velocity `v`, both finite.
 #[derive(Debug, Clone, Copy, PartialEq)]
@@ -54,9 +54,8 @@ pub enum Parameter {
     VMin,
 }
 
-impl Parameter {
-    /// The parameter name as the API spells it.
-    pub fn name(self) -> &'static str {
+impl ProblemParameter for Parameter {
+    fn name(self) -> &'static str {
         match self {
             Parameter::X0 => "x0",
             Parameter::V0 => "v0",
@@ -71,73 +70,7 @@ impl Parameter {
 }
 
 /// Why a part of a [`Problem`] could not be built: which field, and the rule it broke.
-#[derive(Debug, Clone, Copy, PartialEq)]
-pub enum ProblemError {
-    /// The field is NaN or infinite.
-    NotFinite { field: Parameter, value: f64 },
-    /// `u_max` or `v_max` is zero or negative.
-    NotPositive { field: Parameter, value: f64 },
-    /// `u_min` or `v_min` is zero or positive.
-    NotNegative { field: Parameter, value: f64 },
-    /// The target velocity is outside [v_min, v_max]: no admissible path ends there.
-    TargetOutsideLimits { value: f64, v_min: f64, v_max: f64 },
-}
-
-impl ProblemError {
-    /// The field the error is about.
-    pub fn field(&self) -> Parameter {
-        match self {
-            ProblemError::NotFinite { field, .. }
-            | ProblemError::NotPositive { field, .. }
-            | ProblemError::NotNegative { field, .. } => *field,
-            ProblemError::TargetOutsideLimits { .. } => Parameter::VTarget,
-        }
-    }
-}
-
-impl fmt::Display for ProblemError {
-    fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
-        match self {
-            ProblemError::NotFinite { field, value } => {
-                write!(f, "{} must be a finite number (got {value})", field.name())
-            }
-            ProblemError::NotPositive { field, value } => {
-                write!(f, "{} must be greater than 0 (got {value})", field.name())
-            }
-            ProblemError::NotNegative { field, value } => {
-                write!(f, "{} must be less than 0 (got {value})", field.name())
-            }
-            ProblemError::TargetOutsideLimits {
-                value,
-                v_min,
-                v_max,
-            } => write!(
-                f,
-                "v_target must be within the velocity limits [v_min, v_max] = [{v_min}, {v_max}] (got {value})"
-            ),
-        }
-    }
-}
-
-impl std::error::Error for ProblemError {}
-
-impl ProblemField for Parameter {
-    type Error = ProblemError;
-    fn not_finite(self, value: f64) -> ProblemError {
-        ProblemError::NotFinite { field: self, value }
-    }
-    fn not_positive(self, value: f64) -> ProblemError {
-        ProblemError::NotPositive { field: self, value }
-    }
-}
-
-fn negative(field: Parameter, value: f64) -> Result<f64, ProblemError> {
-    if finite(field, value)? < 0.0 {
-        Ok(value)
-    } else {
-        Err(ProblemError::NotNegative { field, value })
-    }
-}
+pub type ProblemError = crate::control::problem::ProblemError<Parameter>;
 
 impl PhaseState {
     /// A start state: `x` and `v` must be finite (reported as `x0`, `v0`).
@@ -264,10 +197,13 @@ impl Problem {
         if let Some(limits) = limits
             && !limits.contains(target.v)
         {
-            return Err(ProblemError::TargetOutsideLimits {
-                value: target.v,
-                v_min: limits.v_min,
-                v_max: limits.v_max,
+            let (value, v_min, v_max) = (target.v, limits.v_min, limits.v_max);
+            return Err(ProblemError::Rule {
+                field: Parameter::VTarget,
+                value,
+                message: format!(
+                    "v_target must be within the velocity limits [v_min, v_max] = [{v_min}, {v_max}] (got {value})"
+                ),
             });
         }
         Ok(Problem {

@@ -1,8 +1,8 @@
 //! The jerk-limited problem: a start state (x0, v0, a0), a target position, the jerk
 //! bound and optional acceleration and velocity limits, each valid by construction.
 
-use crate::control::numeric::checks::{ProblemField, finite, positive};
-use std::fmt;
+use crate::control::numeric::checks::{finite, positive};
+use crate::control::problem::ProblemParameter;
 
 /// The fields of a jerk [`Problem`], used to name which one an error is about.
 #[derive(Debug, Clone, Copy, PartialEq, Eq)]
@@ -16,9 +16,8 @@ pub enum Parameter {
     VMax,
 }
 
-impl Parameter {
-    /// The parameter name as the API spells it.
-    pub fn name(self) -> &'static str {
+impl ProblemParameter for Parameter {
+    fn name(self) -> &'static str {
         match self {
             Parameter::X0 => "x0",
             Parameter::V0 => "v0",
@@ -32,49 +31,7 @@ impl Parameter {
 }
 
 /// Why a jerk [`Problem`] could not be built: which field, and the rule it broke.
-#[derive(Debug, Clone, Copy, PartialEq)]
-pub enum ProblemError {
-    /// The field is NaN or infinite.
-    NotFinite { field: Parameter, value: f64 },
-    /// `j_max`, `a_max` or `v_max` is zero or negative.
-    NotPositive { field: Parameter, value: f64 },
-}
-
-impl ProblemError {
-    /// The field the error is about.
-    pub fn field(&self) -> Parameter {
-        match self {
-            ProblemError::NotFinite { field, .. } | ProblemError::NotPositive { field, .. } => {
-                *field
-            }
-        }
-    }
-}
-
-impl fmt::Display for ProblemError {
-    fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
-        match self {
-            ProblemError::NotFinite { field, value } => {
-                write!(f, "{} must be a finite number (got {value})", field.name())
-            }
-            ProblemError::NotPositive { field, value } => {
-                write!(f, "{} must be greater than 0 (got {value})", field.name())
-            }
-        }
-    }
-}
-
-impl std::error::Error for ProblemError {}
-
-impl ProblemField for Parameter {
-    type Error = ProblemError;
-    fn not_finite(self, value: f64) -> ProblemError {
-        ProblemError::NotFinite { field: self, value }
-    }
-    fn not_positive(self, value: f64) -> ProblemError {
-        ProblemError::NotPositive { field: self, value }
-    }
-}
+pub type ProblemError = crate::control::problem::ProblemError<Parameter>;
 
 /// A time-optimal problem for the triple integrator x''' = j, |j| ≤ j_max, optionally
 /// |a| ≤ a_max and |v| ≤ v_max: drive (x0, v0, a0) to rest (v = a = 0) at x_target in

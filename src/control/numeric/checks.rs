@@ -1,31 +1,32 @@
 //! The checks that make a model's problem valid by construction: a number is finite, a
-//! bound is strictly positive. Each model names its fields and its error; the rules are
-//! stated once, here.
+//! bound is strictly positive (or strictly negative). Each model names its parameters;
+//! the rules are stated once, here, and refused with the one [`ProblemError`].
 
-/// A field of a model's problem, and the errors that name it.
-pub(crate) trait ProblemField: Copy {
-    /// The model's problem error.
-    type Error;
-    /// `value` (NaN or infinite) is not a number the field takes.
-    fn not_finite(self, value: f64) -> Self::Error;
-    /// `value` is zero or negative where the field is a bound.
-    fn not_positive(self, value: f64) -> Self::Error;
-}
+use crate::control::problem::ProblemError;
 
 /// `value`, if it is finite.
-pub(crate) fn finite<F: ProblemField>(field: F, value: f64) -> Result<f64, F::Error> {
+pub(crate) fn finite<P>(field: P, value: f64) -> Result<f64, ProblemError<P>> {
     if value.is_finite() {
         Ok(value)
     } else {
-        Err(field.not_finite(value))
+        Err(ProblemError::NotFinite { field, value })
     }
 }
 
 /// `value`, if it is finite and greater than 0.
-pub(crate) fn positive<F: ProblemField>(field: F, value: f64) -> Result<f64, F::Error> {
+pub(crate) fn positive<P: Copy>(field: P, value: f64) -> Result<f64, ProblemError<P>> {
     if finite(field, value)? > 0.0 {
         Ok(value)
     } else {
-        Err(field.not_positive(value))
+        Err(ProblemError::NotPositive { field, value })
+    }
+}
+
+/// `value`, if it is finite and less than 0.
+pub(crate) fn negative<P: Copy>(field: P, value: f64) -> Result<f64, ProblemError<P>> {
+    if finite(field, value)? < 0.0 {
+        Ok(value)
+    } else {
+        Err(ProblemError::NotNegative { field, value })
     }
 }

@@ -1,7 +1,8 @@
 //! The oscillator problem: a start (x0, v0), the natural frequency ω and the bound
 //! u_max, each valid by construction.
 
-use std::fmt;
+use crate::control::numeric::checks::{finite, positive};
+use crate::control::problem::ProblemParameter;
 
 /// The fields of an oscillator [`Problem`], used to name which one an error is about.
 #[derive(Debug, Clone, Copy, PartialEq, Eq)]
@@ -12,9 +13,8 @@ pub enum Parameter {
     UMax,
 }
 
-impl Parameter {
-    /// The parameter name as the API spells it.
-    pub fn name(self) -> &'static str {
+impl ProblemParameter for Parameter {
+    fn name(self) -> &'static str {
         match self {
             Parameter::X0 => "x0",
             Parameter::V0 => "v0",
@@ -25,55 +25,7 @@ impl Parameter {
 }
 
 /// Why an oscillator [`Problem`] could not be built: which field, and the rule it broke.
-#[derive(Debug, Clone, Copy, PartialEq)]
-pub enum ProblemError {
-    /// The field is NaN or infinite.
-    NotFinite { field: Parameter, value: f64 },
-    /// `omega` or `u_max` is zero or negative.
-    NotPositive { field: Parameter, value: f64 },
-}
-
-impl ProblemError {
-    /// The field the error is about.
-    pub fn field(&self) -> Parameter {
-        match self {
-            ProblemError::NotFinite { field, .. } | ProblemError::NotPositive { field, .. } => {
-                *field
-            }
-        }
-    }
-}
-
-impl fmt::Display for ProblemError {
-    fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
-        match self {
-            ProblemError::NotFinite { field, value } => {
-                write!(f, "{} must be a finite number (got {value})", field.name())
-            }
-            ProblemError::NotPositive { field, value } => {
-                write!(f, "{} must be greater than 0 (got {value})", field.name())
-            }
-        }
-    }
-}
-
-impl std::error::Error for ProblemError {}
-
-fn finite(field: Parameter, value: f64) -> Result<f64, ProblemError> {
-    if value.is_finite() {
-        Ok(value)
-    } else {
-        Err(ProblemError::NotFinite { field, value })
-    }
-}
-
-fn positive(field: Parameter, value: f64) -> Result<f64, ProblemError> {
-    if finite(field, value)? > 0.0 {
-        Ok(value)
-    } else {
-        Err(ProblemError::NotPositive { field, value })
-    }
-}
+pub type ProblemError = crate::control::problem::ProblemError<Parameter>;
 
 /// A time-optimal problem for the harmonic oscillator x'' + ω²·x = u, |u| ≤ u_max:
 /// drive (x0, v0) to rest at the origin in minimum time. Every number is finite, ω and

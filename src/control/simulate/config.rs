@@ -197,11 +197,12 @@ impl From<ProblemError> for SimError {
             crate::control::double::Parameter::V0 => Param::V0,
             _ => Param::UMax,
         };
+        let value = error.value();
         match error {
-            ProblemError::NotFinite { value, .. } => SimError::NotFinite { param, value },
-            ProblemError::NotPositive { value, .. }
-            | ProblemError::NotNegative { value, .. }
-            | ProblemError::TargetOutsideLimits { value, .. } => SimError::OutOfRange {
+            ProblemError::NotFinite { .. } => SimError::NotFinite { param, value },
+            ProblemError::NotPositive { .. }
+            | ProblemError::NotNegative { .. }
+            | ProblemError::Rule { .. } => SimError::OutOfRange {
                 param,
                 value,
                 range: param.range().unwrap_or(Range {

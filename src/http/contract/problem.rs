@@ -6,7 +6,8 @@
 use super::error::{ApiError, ProblemKind};
 use super::params::Params;
 use super::spec;
-use crate::control::double::{ControlBounds, PhaseState, Problem, ProblemError, VelocityLimits};
+use crate::control::double::{ControlBounds, PhaseState, Problem, VelocityLimits};
+use crate::control::problem::{ProblemError, ProblemParameter};
 
 /// Reads the problem's parameters (those of [`spec::SOLVE`] before `curve`) into a
 /// [`Problem`]: u_min defaults to −u_max, the target to rest at the origin, v_min to
@@ -14,7 +15,7 @@ use crate::control::double::{ControlBounds, PhaseState, Problem, ProblemError, V
 pub fn problem_params(params: &mut Params) -> Result<Problem, ApiError> {
     let x0 = params.number(&spec::X0)?;
     let v0 = params.number(&spec::V0)?;
-    let start = PhaseState::start(x0, v0).map_err(invalid)?;
+    let start = PhaseState::start(x0, v0).map_err(refused)?;
     problem_from(params, start)
 }
 
@@ -38,13 +39,13 @@ pub fn problem_from(params: &mut Params, start: PhaseState) -> Result<Problem, A
         x_target.unwrap_or_else(|| spec::number_default(&spec::X_TARGET)),
         v_target.unwrap_or_else(|| spec::number_default(&spec::V_TARGET)),
     )
-    .map_err(invalid)?;
-    let bounds = ControlBounds::new(u_min.unwrap_or(-u_max), u_max).map_err(invalid)?;
+    .map_err(refused)?;
+    let bounds = ControlBounds::new(u_min.unwrap_or(-u_max), u_max).map_err(refused)?;
     let limits = v_max
         .map(|v_max| VelocityLimits::new(v_min.unwrap_or(-v_max), v_max))
         .transpose()
-        .map_err(invalid)?;
-    Problem::general(start, target, bounds, limits).map_err(invalid)
+        .map_err(refused)?;
+    Problem::general(start, target, bounds, limits).map_err(refused)
 }
 
 /// The double integrator's problem solved; an answer too large to represent is a 422.
@@ -52,15 +53,10 @@ pub fn solved(problem: &Problem) -> Result<crate::control::double::Solution, Api
     crate::control::double::solve(problem).map_err(|err| unrepresentable(&err))
 }
 
-/// A part of the problem that could not be built: 422 naming its field.
-fn invalid(err: ProblemError) -> ApiError {
-    refused(err.field().name(), &err)
-}
-
 /// A model's problem refused by its core: 422 naming the parameter, with the core's
 /// reason (every model's problem error says what is allowed).
-pub fn refused(parameter: &'static str, err: &dyn std::fmt::Display) -> ApiError {
-    ApiError::parameter(ProblemKind::OutOfRange, parameter, err.to_string())
+pub fn refused<P: ProblemParameter>(err: ProblemError<P>) -> ApiError {
+    ApiError::parameter(ProblemKind::OutOfRange, err.field().name(), err.to_string())
 }
 
 /// An answer that floating point cannot hold: 422 with the core's reason.

@@ -1,6 +1,7 @@
 //! `/compare`: the time-optimal, minimum-fuel, minimum-energy and minimum-jerk schedules
 //! at a chosen duration, side by side (see [`crate::control::double::compare`]).
 
+use crate::control::ProblemParameter;
 use crate::control::double::compare::{
     self, CompareError, Comparison, LinearArc, MinJerk, Schedule,
 };

@@ -8,7 +8,7 @@ use crate::control::double::field::{self, FieldError, Grid, TimeToGo};
 use crate::control::double::{CurvePoints, PhaseState, Problem, time_to_go};
 use crate::http::contract::error::{ApiError, ProblemBody, ProblemKind};
 use crate::http::contract::params::{FromJson, FromParams, FromQuery, Params};
-use crate::http::contract::problem::problem_from;
+use crate::http::contract::problem::{problem_from, refused};
 use crate::http::contract::response::{documented_by_spec, json_bytes_response};
 use crate::http::contract::spec::{self, Operation};
 use axum::response::Response;
@@ -39,9 +39,7 @@ impl FromParams for FieldRequest {
         let x0 = params.optional_number(&spec::FIELD_X0)?;
         let v0 = params.optional_number(&spec::FIELD_V0)?;
         let start = match (x0, v0) {
-            (Some(x0), Some(v0)) => Some(PhaseState::start(x0, v0).map_err(|err| {
-                ApiError::parameter(ProblemKind::OutOfRange, err.field().name(), err.to_string())
-            })?),
+            (Some(x0), Some(v0)) => Some(PhaseState::start(x0, v0).map_err(refused)?),
             (None, None) => None,
             (Some(_), None) => return Err(together(&spec::FIELD_V0, &spec::FIELD_X0)),
             (None, Some(_)) => return Err(together(&spec::FIELD_X0, &spec::FIELD_V0)),

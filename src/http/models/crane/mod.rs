@@ -44,7 +44,7 @@ pub fn crane_problem(params: &mut Params) -> Result<Problem, ApiError> {
             ));
         }
     };
-    problem.map_err(|err| refused(err.field().name(), &err))
+    problem.map_err(refused)
 }
 
 /// The crane solved; an answer outside the range of an `f64` is a 422.

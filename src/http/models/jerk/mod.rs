@@ -34,8 +34,7 @@ pub fn jerk_problem(params: &mut Params) -> Result<Problem, ApiError> {
         .unwrap_or_else(|| spec::number_default(&parameters::JERK_X_TARGET));
     let a_max = params.optional_number(&parameters::A_MAX)?;
     let v_max = params.optional_number(&parameters::JERK_V_MAX)?;
-    Problem::general(x0, v0, a0, j_max, x_target, a_max, v_max)
-        .map_err(|err| refused(err.field().name(), &err))
+    Problem::general(x0, v0, a0, j_max, x_target, a_max, v_max).map_err(refused)
 }
 
 /// The jerk problem solved; a failure of the solver is a 422 that says why.

@@ -26,7 +26,7 @@ pub fn oscillator_problem(params: &mut Params) -> Result<Problem, ApiError> {
     let v0 = params.number(&parameters::OSC_V0)?;
     let omega = params.number(&parameters::OMEGA)?;
     let u_max = params.number(&parameters::OSC_U_MAX)?;
-    Problem::new(x0, v0, omega, u_max).map_err(|err| refused(err.field().name(), &err))
+    Problem::new(x0, v0, omega, u_max).map_err(refused)
 }
 
 /// The oscillator solved; a start needing too many switches is a 422 naming `x0`.
