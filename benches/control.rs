@@ -9,6 +9,7 @@
 //!
 //! `cargo bench --bench control`; the figures are in `bench/README.md`.
 
+use bangbang::control::Arcs;
 use bangbang::control::simulate::{Settings, SimConfig, simulate};
 use bangbang::control::{ControlBounds, PhaseState, Problem, VelocityLimits, solve};
 use criterion::{Criterion, criterion_group, criterion_main};

@@ -14,6 +14,7 @@
 //!
 //! The double integrator's types are also re-exported here, as the crate's first model.
 
+pub mod arc;
 pub mod certificate;
 pub mod crane;
 pub mod double;
@@ -23,6 +24,7 @@ pub mod oscillator;
 pub mod problem;
 pub mod simulate;
 
+pub use arc::{Arcs, ModelState, Sample};
 pub use problem::ProblemParameter;
 
 pub use double::{

@@ -8,6 +8,7 @@
 //!
 //! The high-precision comparison is in `tests/oscillator_oracle.rs`.
 
+use bangbang::control::Arcs;
 use bangbang::control::oscillator::{MAX_SWITCHES, Problem, Solution, SolveError, solve};
 use proptest::prelude::*;
 use std::f64::consts::PI;
@@ -55,14 +56,14 @@ fn check(solution: &Solution) -> Result<(), TestCaseError> {
                 "inner arc {index}: {duration}"
             );
         }
-        prop_assert_eq!((arc.x_start, arc.v_start), state);
+        prop_assert_eq!((arc.start.x, arc.start.v), state);
         let end = textbook(state, arc.u, omega, duration);
-        prop_assert!((end.0 - arc.x_end).abs() <= tolerance, "{end:?} vs {arc:?}");
+        prop_assert!((end.0 - arc.end.x).abs() <= tolerance, "{end:?} vs {arc:?}");
         prop_assert!(
-            (end.1 - arc.v_end).abs() / omega <= tolerance,
+            (end.1 - arc.end.v).abs() / omega <= tolerance,
             "{end:?} vs {arc:?}"
         );
-        state = (arc.x_end, arc.v_end);
+        state = (arc.end.x, arc.end.v);
         t = arc.t_end;
     }
     prop_assert_eq!(state, (0.0, 0.0));
@@ -92,7 +93,7 @@ proptest! {
     fn the_time_to_go_falls_at_rate_one_along_the_path(problem in start(), f in 0.0..1.0f64) {
         let solution = solve(&problem).expect("solvable");
         let t = f * solution.t_final();
-        let state = solution.state_at(t);
+        let state = solution.state_at(t).state;
         let rest = solve(&Problem::new(state.x, state.v, problem.omega(), problem.u_max())
             .expect("valid")).expect("solvable");
         let want = solution.t_final() - t;
@@ -125,7 +126,7 @@ proptest! {
             prop_assert!(samples.t.contains(&t), "switch {t} missing");
         }
         prop_assert_eq!(*samples.t.last().unwrap(), solution.t_final());
-        prop_assert_eq!((*samples.x.last().unwrap(), *samples.v.last().unwrap()), (0.0, 0.0));
+        prop_assert_eq!((*samples.state.x.last().unwrap(), *samples.state.v.last().unwrap()), (0.0, 0.0));
     }
 }
 
@@ -153,7 +154,7 @@ fn from_the_end_of_the_second_semicircle_it_takes_a_full_period_with_one_switch(
     assert!((solution.t_final() - 2.0 * PI).abs() <= 1e-14);
     let arcs = solution.arcs();
     assert_eq!(arcs[0].u, 1.0);
-    assert!((arcs[0].x_end + 2.0).abs() <= 1e-14 && arcs[0].v_end.abs() <= 1e-14);
+    assert!((arcs[0].end.x + 2.0).abs() <= 1e-14 && arcs[0].end.v.abs() <= 1e-14);
 }
 
 #[test]

@@ -9,6 +9,7 @@
 
 use crate::driver::{Draw, ask, python_has};
 use crate::general::random_problem;
+use bangbang::control::Arcs;
 use bangbang::control::certificate::{Costate, Uncertified};
 use bangbang::control::{crane, jerk, oscillator, solve};
 use serde_json::{Value, json};

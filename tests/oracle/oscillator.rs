@@ -8,6 +8,7 @@
 //! `CI` is set: then it fails.
 
 use crate::driver::{Draw, ask, python_has};
+use bangbang::control::Arcs;
 use bangbang::control::oscillator::{Problem, solve};
 
 const CASES: usize = 100;

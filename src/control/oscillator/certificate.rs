@@ -18,7 +18,9 @@
 //!   to u when u·D(τ) > 0; u·D is a sinusoid in ωτ, and the τ in that range where it is
 //!   largest is taken.
 
-use super::solve::{Arc, Solution};
+use super::solve::Solution;
+use super::trajectory::Arc;
+use crate::control::Arcs;
 use crate::control::certificate::{Costate, Uncertified, representable};
 use std::f64::consts::PI;
 
@@ -51,7 +53,7 @@ impl Solution {
         if arcs.len() > 1 {
             return Ok(OscillatorCostate {
                 omega,
-                c: -1.0 / (omega * first.v_end),
+                c: -1.0 / (omega * first.end.v),
                 tau: first.t_end,
                 later: &arcs[2..],
             });

@@ -5,8 +5,8 @@
 //! A [`Problem`] is valid by construction; [`solve()`] returns the closed-form
 //! [`Solution`] as its list of [`Arc`]s (see [the `solve` module](mod@solve) for the
 //! math and the degenerate cases); [`Solution::switching_curve`] is the chain of
-//! semicircles where the control switches; [`Solution::state_at`] and
-//! [`Solution::sample`] evaluate the path.
+//! semicircles where the control switches; the shared [`Arcs`](crate::control::Arcs)
+//! interface evaluates the path.
 
 mod certificate;
 mod problem;
@@ -15,5 +15,5 @@ mod trajectory;
 
 pub use certificate::OscillatorCostate;
 pub use problem::{Parameter, Problem, ProblemError};
-pub use solve::{Arc, MAX_SWITCHES, Solution, SolveError, SwitchingArc, solve};
-pub use trajectory::{Samples, State};
+pub use solve::{MAX_SWITCHES, Solution, SolveError, SwitchingArc, solve};
+pub use trajectory::{Arc, OscillatorColumns, OscillatorState, Samples, State, rotate};

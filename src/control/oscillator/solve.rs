@@ -59,6 +59,7 @@
 //! rounding units of the path's radius.
 
 use super::problem::Problem;
+use super::trajectory::{Arc, OscillatorState};
 use crate::control::numeric::dd::Dd;
 use std::f64::consts::PI;
 use std::fmt;
@@ -68,19 +69,6 @@ pub const MAX_SWITCHES: u64 = 100_000;
 
 /// The low part of π in double-double (π − PI).
 const PI_LO: f64 = 1.2246467991473532e-16;
-
-/// A piece of the trajectory under constant control `u` = ±u_max, from `t_start` to
-/// `t_end`, with the state (x, v) at both ends.
-#[derive(Debug, Clone, Copy, PartialEq)]
-pub struct Arc {
-    pub u: f64,
-    pub t_start: f64,
-    pub t_end: f64,
-    pub x_start: f64,
-    pub v_start: f64,
-    pub x_end: f64,
-    pub v_end: f64,
-}
 
 /// One semicircle of the switching curve in the (x, v/ω) plane: centre (x_center, 0),
 /// radius `radius` (m), on the side where v has the sign of −u; `u` is the control
@@ -124,32 +112,12 @@ impl std::error::Error for SolveError {}
 #[derive(Debug, Clone, PartialEq)]
 pub struct Solution {
     problem: Problem,
-    arcs: Vec<Arc>,
+    pub(super) arcs: Vec<Arc>,
 }
 
 impl Solution {
     pub fn problem(&self) -> &Problem {
         &self.problem
-    }
-
-    /// The constant-control pieces, contiguous from 0 to t_final; empty at the origin.
-    pub fn arcs(&self) -> &[Arc] {
-        &self.arcs
-    }
-
-    /// Minimum time to reach rest at the origin.
-    pub fn t_final(&self) -> f64 {
-        self.arcs.last().map_or(0.0, |arc| arc.t_end)
-    }
-
-    /// The instants at which the control changes sign, ascending.
-    pub fn switch_times(&self) -> impl Iterator<Item = f64> + '_ {
-        self.arcs.windows(2).map(|pair| pair[0].t_end)
-    }
-
-    /// Number of switches.
-    pub fn switches(&self) -> usize {
-        self.arcs.len().saturating_sub(1)
     }
 
     /// The switching curve's semicircles, on both sides, out to |x| ≥ |x0| + |z0 − σ|
@@ -305,6 +273,7 @@ fn time_of(tau1: f64, k: f64, omega: f64) -> f64 {
 /// Solves an oscillator [`Problem`] in closed form (see the module documentation).
 ///
 /// ```
+/// use bangbang::control::Arcs;
 /// use bangbang::control::oscillator::{Problem, solve};
 /// use std::f64::consts::PI;
 /// // From (2, 0) with ω = u_max = 1: the lower semicircle about (1, 0), in π.
@@ -370,18 +339,18 @@ pub fn solve(problem: &Problem) -> Result<Solution, SolveError> {
             u,
             t_start,
             t_end,
-            x_start,
-            v_start,
-            x_end,
-            v_end,
+            start: OscillatorState {
+                x: x_start,
+                v: v_start,
+            },
+            end: OscillatorState { x: x_end, v: v_end },
         });
         (t_start, x_start, v_start) = (t_end, x_end, v_end);
     }
     if !first && arcs.len() > 1 {
         let dropped = arcs.remove(0);
         arcs[0].t_start = 0.0;
-        arcs[0].x_start = dropped.x_start;
-        arcs[0].v_start = dropped.v_start;
+        arcs[0].start = dropped.start;
     }
     if !last
         && arcs.len() > 1
@@ -389,8 +358,7 @@ pub fn solve(problem: &Problem) -> Result<Solution, SolveError> {
         && let Some(previous) = arcs.last_mut()
     {
         previous.t_end = dropped.t_end;
-        previous.x_end = 0.0;
-        previous.v_end = 0.0;
+        previous.end = OscillatorState::default();
     }
     Ok(Solution {
         problem: *problem,

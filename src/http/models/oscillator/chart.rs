@@ -6,8 +6,9 @@
 //! Bézier is exactly: they are cubic Hermite pieces of at most π/8 of phase, within
 //! 6.2·10⁻⁵ of the amplitude ([`parts::hermite`]), as the page draws them.
 
+use crate::control::Arcs;
 use crate::control::certificate::Uncertified;
-use crate::control::oscillator::{Arc, Solution};
+use crate::control::oscillator::{Arc, Solution, rotate};
 use crate::figure::double::headline;
 use crate::figure::parts::{self, control_colour};
 use crate::figure::switching;
@@ -84,7 +85,7 @@ impl OscillatorChart {
                 solution
                     .arcs()
                     .iter()
-                    .flat_map(|arc| [arc.x_start, arc.v_start, arc.x_end, arc.v_end, arc.u]),
+                    .flat_map(|arc| [arc.start.x, arc.start.v, arc.end.x, arc.end.v, arc.u]),
             );
             chart.guides.push(parts::zero_line(solution.t_final()));
             chart
@@ -145,13 +146,13 @@ fn axis(label: &str, include: Vec<f64>) -> Axis {
 /// The arc in the (x, v/ω) plane: clockwise about (u/ω², 0), by ω·(t_end − t_start).
 fn circle(arc: &Arc, omega: f64) -> Path {
     let centre = Point::new(arc.u / (omega * omega), 0.0);
-    let start = Point::new(arc.x_start, arc.v_start / omega);
+    let start = Point::new(arc.start.x, arc.start.v / omega);
     Path {
         start,
         segments: vec![Segment::Circle {
             centre,
             radius: (start.x - centre.x).hypot(start.y),
-            end: Point::new(arc.x_end, arc.v_end / omega),
+            end: Point::new(arc.end.x, arc.end.v / omega),
             counter_clockwise: false,
             large: omega * (arc.t_end - arc.t_start) > std::f64::consts::PI,
         }],
@@ -167,7 +168,7 @@ fn phase(solution: &Solution) -> Chart {
         (problem.x0().min(0.0), problem.x0().max(0.0)),
         |(lo, hi), arc| {
             let c = arc.u / (omega * omega);
-            let r = (arc.x_start - c).hypot(arc.v_start / omega);
+            let r = (arc.start.x - c).hypot(arc.start.v / omega);
             (lo.min(c - r), hi.max(c + r))
         },
     );
@@ -205,7 +206,7 @@ fn phase(solution: &Solution) -> Chart {
             .arcs()
             .iter()
             .skip(1)
-            .map(|arc| (arc.t_start, Point::new(arc.x_start, arc.v_start / omega))),
+            .map(|arc| (arc.t_start, Point::new(arc.start.x, arc.start.v / omega))),
         Point::new(0.0, 0.0),
     );
     let legend = parts::phase_legend(controls(solution));
@@ -237,11 +238,12 @@ fn motion(solution: &Solution) -> Chart {
     for arc in solution.arcs() {
         let pieces = parts::sinusoid_pieces(omega, arc.t_end - arc.t_start);
         parts::hermite(&mut position, arc.t_start, arc.t_end, pieces, |t| {
-            arc.state_at(t, omega)
+            let state = rotate(arc, t, omega);
+            (state.x, state.v)
         });
         parts::hermite(&mut velocity, arc.t_start, arc.t_end, pieces, |t| {
-            let (x, v) = arc.state_at(t, omega);
-            (v, arc.u - omega * omega * x)
+            let state = rotate(arc, t, omega);
+            (state.v, arc.u - omega * omega * state.x)
         });
     }
     let (strokes, legend) = parts::motion_series(position, velocity);

@@ -4,6 +4,7 @@
 pub mod chart;
 pub mod parameters;
 
+use crate::control::Arcs;
 use crate::control::oscillator;
 use crate::control::oscillator::{Arc, Problem, Solution, SwitchingArc};
 use crate::figure::Chart;
@@ -91,10 +92,10 @@ impl From<&Arc> for OscillatorArcBody {
             u: arc.u,
             t_start: arc.t_start,
             t_end: arc.t_end,
-            x_start: arc.x_start,
-            v_start: arc.v_start,
-            x_end: arc.x_end,
-            v_end: arc.v_end,
+            x_start: arc.start.x,
+            v_start: arc.start.v,
+            x_end: arc.end.x,
+            v_end: arc.end.v,
         }
     }
 }
@@ -210,7 +211,7 @@ fn trajectory_answer(request: &OscillatorTrajectoryRequest) -> Result<Response, 
         solution.arcs().iter().map(|a| (a.t_start, a.t_end)),
     );
     if request.csv {
-        let columns: [&[f64]; 4] = [&samples.t, &samples.x, &samples.v, &samples.u];
+        let columns: [&[f64]; 4] = [&samples.t, &samples.state.x, &samples.state.v, &samples.u];
         return Ok(csv_response(
             csv_bytes(
                 &costate.csv_header("t,x,v,u"),
@@ -222,8 +223,8 @@ fn trajectory_answer(request: &OscillatorTrajectoryRequest) -> Result<Response, 
     Ok(json_response(&OscillatorTrajectoryBody {
         solution: OscillatorSolutionBody::new(&solution, false, request.certificate),
         t: &samples.t,
-        x: &samples.x,
-        v: &samples.v,
+        x: &samples.state.x,
+        v: &samples.state.v,
         u: &samples.u,
         costate,
     }))
