@@ -10,6 +10,7 @@
 //! The linear-programming bound and the 50-digit comparison are in
 //! `tests/crane_oracle.rs`.
 
+use bangbang::control::Arcs;
 use bangbang::control::crane::{CraneState, G, Problem, Solution, solve};
 use proptest::prelude::*;
 use std::f64::consts::PI;
@@ -174,7 +175,7 @@ proptest! {
         for t in solution.switch_times() {
             prop_assert!(samples.t.contains(&t));
         }
-        prop_assert!(samples.theta.is_empty());
+        prop_assert!(samples.state.theta.is_empty());
     }
 }
 
@@ -212,8 +213,8 @@ fn a_short_move_takes_the_fourth_root_of_twenty_four_distances() {
 fn theta_is_the_sway_over_the_rope_length() {
     let solution = solve(&Problem::with_length(-3.0, 0.8, 2.5).unwrap()).unwrap();
     let samples = solution.sample(50);
-    assert_eq!(samples.theta.len(), samples.len());
-    for (theta, q) in samples.theta.iter().zip(&samples.q) {
+    assert_eq!(samples.state.theta.len(), samples.len());
+    for (theta, q) in samples.state.theta.iter().zip(&samples.state.q) {
         assert_eq!(*theta, q / 2.5);
     }
 }

@@ -9,6 +9,7 @@
 //! notice and passes, unless `CI` is set: then it fails.
 
 use crate::driver::{ask, python_has};
+use bangbang::control::Arcs;
 use bangbang::control::crane::{Problem, solve};
 
 #[test]

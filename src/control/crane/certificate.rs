@@ -21,6 +21,7 @@
 //! switch, r = 0), σ has a triple zero at t2: the limit of the three-switch form.
 
 use super::solve::Solution;
+use crate::control::Arcs;
 use crate::control::certificate::{Costate, Uncertified, representable};
 
 /// The crane's costate along one move.

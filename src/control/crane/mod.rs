@@ -4,8 +4,8 @@
 //!
 //! A [`Problem`] is valid by construction; [`solve()`] returns the [`Solution`] as its
 //! list of [`Arc`]s (see [the `solve` module](mod@solve) for the math, the proof of
-//! optimality and the degenerate cases); [`Solution::state_at`] and
-//! [`Solution::sample`] evaluate the move; [`Solution::sample_bang_bang`] samples the
+//! optimality and the degenerate cases); the shared
+//! [`Arcs`](crate::control::Arcs) interface evaluates the move; [`Solution::sample_bang_bang`] samples the
 //! plain bang-bang move and the swing it leaves.
 
 mod certificate;
@@ -17,5 +17,5 @@ mod trajectory;
 pub use certificate::CraneCostate;
 pub use plain::WATCH_PERIODS;
 pub use problem::{G, Parameter, Problem, ProblemError};
-pub use solve::{Arc, BangBang, CraneState, Solution, SolveError, solve};
-pub use trajectory::{Samples, State};
+pub use solve::{BangBang, Solution, SolveError, solve};
+pub use trajectory::{Arc, CraneColumns, CraneState, Samples, State};

@@ -5,9 +5,9 @@
 //! ([`CraneState::after`]), forward from rest; the move's end is snapped to rest at
 //! x_target, which it reaches in exact arithmetic.
 
-use super::solve::{Arc, CraneState, Solution};
-use super::trajectory::{Samples, State};
-use crate::control::numeric::sampler;
+use super::solve::Solution;
+use super::trajectory::{Arc, CraneState, Samples, State, along};
+use crate::control::arc::{Arcs, sample_arcs};
 use std::f64::consts::TAU;
 
 /// How long the crane's moves are watched after the later of them ends, in sway periods:
@@ -67,32 +67,18 @@ impl Solution {
         let horizon = self.watch_horizon();
         let arcs = self.bang_bang_arcs(horizon);
         let omega = self.problem().omega();
-        let length = self.problem().length();
-        let state = |arc: &Arc, at: CraneState| State {
-            p: at.p,
-            v: at.v,
-            q: at.q,
-            w: at.w,
-            u: arc.u,
-        };
-        let mut samples = Samples::default();
-        sampler::sample(
-            n,
-            horizon,
-            true,
-            arcs.iter()
-                .skip(1)
-                .map(|arc| (arc.t_start, state(arc, arc.start))),
-            |t| {
-                let arc = arcs
-                    .iter()
-                    .find(|arc| t < arc.t_end)
-                    .or(arcs.last())
-                    .unwrap_or(&arcs[0]);
-                state(arc, arc.state_at(t, omega))
-            },
-            |t, state| samples.push(t, state, length),
-        );
-        samples
+        let samples = sample_arcs(&arcs, horizon, n, |t| {
+            match arcs.iter().find(|arc| t < arc.t_end).or(arcs.last()) {
+                Some(arc) => State {
+                    state: along(arc, t, omega),
+                    u: arc.u,
+                },
+                None => State {
+                    state: CraneState::default(),
+                    u: 0.0,
+                },
+            }
+        });
+        self.with_theta(samples)
     }
 }

@@ -50,29 +50,9 @@
 //! π/ω. The time-optimal move takes no longer than the shaped one, which is feasible.
 
 use super::problem::Problem;
+use super::trajectory::{Arc, CraneState};
 use std::f64::consts::{FRAC_1_SQRT_2, PI, SQRT_2};
 use std::fmt;
-
-/// A piece of the move under constant trolley acceleration `u` = ±a_max, from
-/// `t_start` to `t_end`, with the trolley's (p, v) and the load's (q, w = q′) at both
-/// ends.
-#[derive(Debug, Clone, Copy, PartialEq)]
-pub struct Arc {
-    pub u: f64,
-    pub t_start: f64,
-    pub t_end: f64,
-    pub start: CraneState,
-    pub end: CraneState,
-}
-
-/// The trolley's position and velocity and the load's offset and its rate.
-#[derive(Debug, Clone, Copy, PartialEq, Default)]
-pub struct CraneState {
-    pub p: f64,
-    pub v: f64,
-    pub q: f64,
-    pub w: f64,
-}
 
 /// The plain bang-bang move that ignores the load.
 #[derive(Debug, Clone, Copy, PartialEq)]
@@ -107,31 +87,12 @@ impl std::error::Error for SolveError {}
 #[derive(Debug, Clone, PartialEq)]
 pub struct Solution {
     problem: Problem,
-    arcs: Vec<Arc>,
+    pub(super) arcs: Vec<Arc>,
 }
 
 impl Solution {
     pub fn problem(&self) -> &Problem {
         &self.problem
-    }
-
-    /// The constant-acceleration pieces, contiguous from 0 to t_final.
-    pub fn arcs(&self) -> &[Arc] {
-        &self.arcs
-    }
-
-    pub fn t_final(&self) -> f64 {
-        self.arcs.last().map_or(0.0, |arc| arc.t_end)
-    }
-
-    /// The instants at which the trolley's acceleration changes sign, ascending.
-    pub fn switch_times(&self) -> impl Iterator<Item = f64> + '_ {
-        self.arcs.windows(2).map(|pair| pair[0].t_end)
-    }
-
-    /// Number of switches: 3, or 1 where the plain move leaves no sway.
-    pub fn switches(&self) -> usize {
-        self.arcs.len().saturating_sub(1)
     }
 
     /// The plain bang-bang move over the same distance.
@@ -243,6 +204,7 @@ fn advance(state: CraneState, mu: f64, tau: f64) -> CraneState {
 /// Solves a crane [`Problem`] (see the module documentation).
 ///
 /// ```
+/// use bangbang::control::Arcs;
 /// use bangbang::control::crane::{Problem, solve};
 /// // ω = 1, a_max = 1, over (2π)²: the plain move's half-time is one period, no sway.
 /// let d = 4.0 * std::f64::consts::PI.powi(2);

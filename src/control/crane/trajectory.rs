@@ -1,70 +1,72 @@
-//! Sampling a crane move: the state at any time, and evenly spaced samples with every
-//! switch instant included exactly.
+//! The crane's state and its motion along an arc: the state at any time and the samples
+//! come from the shared [`Arcs`] interface, with the rope's angle added where the rope
+//! length is known.
 
-use super::solve::{Arc, CraneState, Solution};
-use crate::control::numeric::sampler;
+use super::solve::Solution;
+use crate::control::arc::{self, Arcs, ModelState};
 
-/// The state and the trolley's acceleration applied from that instant on.
-#[derive(Debug, Clone, Copy, PartialEq)]
-pub struct State {
+/// The trolley's position and velocity and the load's offset and its rate.
+#[derive(Debug, Clone, Copy, PartialEq, Default)]
+pub struct CraneState {
     pub p: f64,
     pub v: f64,
     pub q: f64,
     pub w: f64,
-    /// The acceleration applied from this instant (0 once at rest at the target).
-    pub u: f64,
 }
 
-/// Columnar samples: `t`, the trolley's `p` and `v`, the load's `q` and `w`, the
-/// acceleration `u` applied from each instant, and `theta` = q/L when the rope length
-/// is known (empty otherwise).
+/// The columns of sampled [`CraneState`]s, and `theta` = q/L when the rope length is
+/// known (empty otherwise).
 #[derive(Debug, Clone, Default, PartialEq)]
-pub struct Samples {
-    pub t: Vec<f64>,
+pub struct CraneColumns {
     pub p: Vec<f64>,
     pub v: Vec<f64>,
     pub q: Vec<f64>,
     pub w: Vec<f64>,
-    pub u: Vec<f64>,
     pub theta: Vec<f64>,
 }
 
-impl Samples {
-    pub fn len(&self) -> usize {
-        self.t.len()
-    }
+impl ModelState for CraneState {
+    type Columns = CraneColumns;
 
-    pub fn is_empty(&self) -> bool {
-        self.t.is_empty()
-    }
-
-    /// Appends the sample at `t`, with theta = q/`length` when the length is known.
-    pub(super) fn push(&mut self, t: f64, state: State, length: Option<f64>) {
-        self.t.push(t);
-        self.p.push(state.p);
-        self.v.push(state.v);
-        self.q.push(state.q);
-        self.w.push(state.w);
-        self.u.push(state.u);
-        if let Some(length) = length {
-            self.theta.push(state.q / length);
+    fn columns(capacity: usize) -> CraneColumns {
+        CraneColumns {
+            p: Vec::with_capacity(capacity),
+            v: Vec::with_capacity(capacity),
+            q: Vec::with_capacity(capacity),
+            w: Vec::with_capacity(capacity),
+            theta: Vec::new(),
         }
+    }
+
+    fn push_to(self, columns: &mut CraneColumns) {
+        columns.p.push(self.p);
+        columns.v.push(self.v);
+        columns.q.push(self.q);
+        columns.w.push(self.w);
     }
 }
 
-impl Arc {
-    /// The state at time `t` within this arc, integrated exactly under constant u:
-    /// forward from the start in the arc's first half, backward from its end in the
-    /// second, so both ends are met exactly.
-    pub fn state_at(&self, t: f64, omega: f64) -> CraneState {
-        let midpoint = self.t_start + 0.5 * (self.t_end - self.t_start);
-        let (from, tau) = if t <= midpoint {
-            (self.start, t - self.t_start)
-        } else {
-            (self.end, t - self.t_end)
-        };
-        from.after(self.u, tau, omega)
-    }
+/// A piece of the move under constant trolley acceleration `u` = ±a_max (0 for the
+/// free swing after the plain move), with the trolley's (p, v) and the load's
+/// (q, w = q′) at both ends.
+pub type Arc = arc::Arc<CraneState>;
+/// The crane's state at an instant and the trolley's acceleration applied from it.
+pub type State = arc::Sample<CraneState>;
+/// Columnar samples: `t`, the state's columns, and `u`, the acceleration applied from
+/// each instant.
+pub type Samples = arc::Samples<CraneState>;
+
+/// The state at time `t` within `arc`, integrated exactly under constant u: forward
+/// from the start in the arc's first half, backward from its end in the second, so both
+/// ends are met exactly.
+pub(super) fn along(arc: &Arc, t: f64, omega: f64) -> CraneState {
+    let midpoint = arc.t_start + 0.5 * (arc.t_end - arc.t_start);
+    let (from, tau) = if t <= midpoint {
+        (arc.start, t - arc.t_start)
+    } else {
+        (arc.end, t - arc.t_end)
+    };
+    from.after(arc.u, tau, omega)
 }
 
 impl CraneState {
@@ -85,57 +87,36 @@ impl CraneState {
 }
 
 impl Solution {
-    /// The state at time `t`, clamped to [0, t_final] (NaN is taken as 0).
-    pub fn state_at(&self, t: f64) -> State {
-        let t = if t.is_nan() {
-            0.0
-        } else {
-            t.clamp(0.0, self.t_final())
-        };
-        let arcs = self.arcs();
-        let Some(arc) = arcs.iter().find(|arc| t < arc.t_end).or(arcs.last()) else {
-            return State {
-                p: 0.0,
-                v: 0.0,
-                q: 0.0,
-                w: 0.0,
-                u: 0.0,
-            };
-        };
-        let state = arc.state_at(t, self.problem().omega());
-        let u = if t >= self.t_final() { 0.0 } else { arc.u };
-        State {
-            p: state.p,
-            v: state.v,
-            q: state.q,
-            w: state.w,
-            u,
+    /// Fills in the rope's angle θ = q/L of `samples` when the rope length is known.
+    pub(super) fn with_theta(&self, mut samples: Samples) -> Samples {
+        if let Some(length) = self.problem().length() {
+            let columns = &mut samples.state;
+            columns.theta = columns.q.iter().map(|q| q / length).collect();
         }
+        samples
+    }
+}
+
+impl Arcs for Solution {
+    type State = CraneState;
+
+    /// The constant-acceleration pieces, contiguous from 0 to t_final: 4, or 2 where
+    /// the plain move leaves no sway.
+    fn arcs(&self) -> &[Arc] {
+        &self.arcs
     }
 
-    /// `n` samples evenly spaced over [0, t_final] plus every switch instant, exactly
-    /// (the shared sampler's rule).
-    pub fn sample(&self, n: usize) -> Samples {
-        let arcs = self.arcs();
-        let mut samples = Samples::default();
-        let length = self.problem().length();
-        sampler::sample(
-            n,
-            self.t_final(),
-            !arcs.is_empty(),
-            arcs.iter().skip(1).map(|arc| {
-                let state = State {
-                    p: arc.start.p,
-                    v: arc.start.v,
-                    q: arc.start.q,
-                    w: arc.start.w,
-                    u: arc.u,
-                };
-                (arc.t_start, state)
-            }),
-            |t| self.state_at(t),
-            |t, state| samples.push(t, state, length),
-        );
-        samples
+    fn state_on(&self, arc: &Arc, t: f64) -> CraneState {
+        along(arc, t, self.problem().omega())
+    }
+
+    fn at_rest(&self) -> CraneState {
+        CraneState::default()
+    }
+
+    /// The shared sampler's samples, with θ = q/L when the rope length is known.
+    fn sample(&self, n: usize) -> Samples {
+        let samples = arc::sample_arcs(self.arcs(), self.t_final(), n, |t| self.state_at(t));
+        self.with_theta(samples)
     }
 }

@@ -9,6 +9,7 @@
 //! [`Solution::watch_horizon`], with the trolley at rest, as the page shows it: the
 //! swing-free load hangs still, and the plain move's load swings on.
 
+use crate::control::Arcs;
 use crate::control::certificate::Uncertified;
 use crate::control::crane::{CraneState, Solution};
 use crate::figure::double::headline;

@@ -4,6 +4,7 @@
 pub mod chart;
 pub mod parameters;
 
+use crate::control::Arcs;
 use crate::control::crane;
 use crate::control::crane::{Arc, Problem, Samples, Solution};
 use crate::figure::Chart;
@@ -255,12 +256,12 @@ impl<'a> From<&'a Samples> for BangBangSamplesBody<'a> {
     fn from(s: &'a Samples) -> BangBangSamplesBody<'a> {
         BangBangSamplesBody {
             t: &s.t,
-            p: &s.p,
-            v: &s.v,
-            q: &s.q,
-            w: &s.w,
+            p: &s.state.p,
+            v: &s.state.v,
+            q: &s.state.q,
+            w: &s.state.w,
             u: &s.u,
-            theta: &s.theta,
+            theta: &s.state.theta,
         }
     }
 }
@@ -292,14 +293,22 @@ fn trajectory_answer(request: &CraneTrajectoryRequest) -> Result<Response, ApiEr
         solution.arcs().iter().map(|a| (a.t_start, a.t_end)),
     );
     if request.csv {
-        let bytes = if s.theta.is_empty() {
-            let columns: [&[f64]; 6] = [&s.t, &s.p, &s.v, &s.q, &s.w, &s.u];
+        let bytes = if s.state.theta.is_empty() {
+            let columns: [&[f64]; 6] = [&s.t, &s.state.p, &s.state.v, &s.state.q, &s.state.w, &s.u];
             csv_bytes(
                 &costate.csv_header("t,p,v,q,w,u"),
                 &costate.csv_columns(&columns),
             )
         } else {
-            let columns: [&[f64]; 7] = [&s.t, &s.p, &s.v, &s.q, &s.w, &s.u, &s.theta];
+            let columns: [&[f64]; 7] = [
+                &s.t,
+                &s.state.p,
+                &s.state.v,
+                &s.state.q,
+                &s.state.w,
+                &s.u,
+                &s.state.theta,
+            ];
             csv_bytes(
                 &costate.csv_header("t,p,v,q,w,u,theta"),
                 &costate.csv_columns(&columns),
@@ -312,12 +321,12 @@ fn trajectory_answer(request: &CraneTrajectoryRequest) -> Result<Response, ApiEr
         bang_bang: BangBangSamplesBody::from(&plain),
         solution: CraneSolutionBody::certified(&solution, request.certificate),
         t: &s.t,
-        p: &s.p,
-        v: &s.v,
-        q: &s.q,
-        w: &s.w,
+        p: &s.state.p,
+        v: &s.state.v,
+        q: &s.state.q,
+        w: &s.state.w,
         u: &s.u,
-        theta: &s.theta,
+        theta: &s.state.theta,
         costate,
     }))
 }
