@@ -7,6 +7,7 @@
 //!
 //! The high-precision and Ruckig comparisons are in `tests/jerk_oracle.rs`.
 
+use bangbang::control::Arcs;
 use bangbang::control::jerk::{Problem, Solution, SolveError, solve};
 use proptest::prelude::*;
 
@@ -19,9 +20,9 @@ fn scale(solution: &Solution) -> (f64, f64, f64, f64) {
     let mut v = problem.v0().abs().max(a * t);
     let mut x = problem.x0().abs().max(problem.x_target().abs()).max(v * t);
     for arc in solution.arcs() {
-        a = a.max(arc.a_start.abs());
-        v = v.max(arc.v_start.abs());
-        x = x.max(arc.x_start.abs());
+        a = a.max(arc.start.a.abs());
+        v = v.max(arc.start.v.abs());
+        x = x.max(arc.start.x.abs());
     }
     (x, v, a, t)
 }
@@ -56,29 +57,29 @@ fn check_structure(solution: &Solution) -> Result<(), TestCaseError> {
     for arc in arcs {
         prop_assert_eq!(arc.t_start, t);
         prop_assert!(arc.t_end > arc.t_start);
-        prop_assert_eq!((arc.x_start, arc.v_start, arc.a_start), state);
-        let end = taylor(state, arc.j, arc.t_end - arc.t_start);
-        close(end.0, arc.x_end, xs, "x_end")?;
-        close(end.1, arc.v_end, vs, "v_end")?;
-        close(end.2, arc.a_end, as_, "a_end")?;
-        if arc.j == 0.0 {
+        prop_assert_eq!((arc.start.x, arc.start.v, arc.start.a), state);
+        let end = taylor(state, arc.u, arc.t_end - arc.t_start);
+        close(end.0, arc.end.x, xs, "x_end")?;
+        close(end.1, arc.end.v, vs, "v_end")?;
+        close(end.2, arc.end.a, as_, "a_end")?;
+        if arc.u == 0.0 {
             let at_a_limit = problem.a_max().is_some_and(|a| {
-                (arc.a_start.abs() - a).abs() <= 1e-12 * a && arc.a_end == arc.a_start
+                (arc.start.a.abs() - a).abs() <= 1e-12 * a && arc.end.a == arc.start.a
             });
             let at_v_limit = problem.v_max().is_some_and(|v| {
-                arc.a_start == 0.0 && arc.a_end == 0.0 && (arc.v_start.abs() - v).abs() <= 1e-12 * v
+                arc.start.a == 0.0 && arc.end.a == 0.0 && (arc.start.v.abs() - v).abs() <= 1e-12 * v
             });
             prop_assert!(at_a_limit || at_v_limit, "j = 0 away from a limit: {arc:?}");
         } else {
-            prop_assert_eq!(arc.j.abs(), j_max);
+            prop_assert_eq!(arc.u.abs(), j_max);
         }
         if let Some(a_max) = problem.a_max() {
-            prop_assert!(arc.a_end.abs() <= a_max * (1.0 + 1e-12), "a_max: {arc:?}");
+            prop_assert!(arc.end.a.abs() <= a_max * (1.0 + 1e-12), "a_max: {arc:?}");
         }
         if let Some(v_max) = problem.v_max() {
             check_velocity_band(arc, v_max, vs, &mut band)?;
         }
-        state = (arc.x_end, arc.v_end, arc.a_end);
+        state = (arc.end.x, arc.end.v, arc.end.a);
         t = arc.t_end;
     }
     prop_assert_eq!(state, (problem.x_target(), 0.0, 0.0));
@@ -106,12 +107,12 @@ fn check_velocity_band(
     let slack = v_max * (1.0 + 1e-9) + 1e-12 * v_scale;
     for step in 0..=32 {
         let tau = (arc.t_end - arc.t_start) * f64::from(step) / 32.0;
-        let (_, v, _) = taylor((arc.x_start, arc.v_start, arc.a_start), arc.j, tau);
+        let (_, v, _) = taylor((arc.start.x, arc.start.v, arc.start.a), arc.u, tau);
         if v.abs() <= slack {
             band.beyond = None;
             continue;
         }
-        let braking = arc.j * v < 0.0;
+        let braking = arc.u * v < 0.0;
         if let Some(previous) = band.beyond {
             prop_assert!(
                 braking || v.abs() < previous || tau == 0.0,
@@ -129,7 +130,7 @@ fn check_bang_bang(solution: &Solution) -> Result<(), TestCaseError> {
     prop_assert!(arcs.len() <= 3);
     prop_assert!(solution.switches() <= 2);
     for pair in arcs.windows(2) {
-        prop_assert_eq!(pair[0].j, -pair[1].j);
+        prop_assert_eq!(pair[0].u, -pair[1].u);
     }
     Ok(())
 }
@@ -143,9 +144,9 @@ fn check_time_to_go(solution: &Solution, fraction: f64) -> Result<(), TestCaseEr
     let mut state = (problem.x0(), problem.v0(), problem.a0());
     for arc in solution.arcs() {
         if t >= arc.t_end {
-            state = (arc.x_end, arc.v_end, arc.a_end);
+            state = (arc.end.x, arc.end.v, arc.end.a);
         } else {
-            state = taylor(state, arc.j, t - arc.t_start);
+            state = taylor(state, arc.u, t - arc.t_start);
             break;
         }
     }
@@ -314,7 +315,7 @@ fn a_start_on_the_last_arc_takes_that_arc_alone() {
     let solution = solve(&problem).unwrap();
     assert_eq!(solution.arcs().len(), 1, "{:?}", solution.arcs());
     assert!((solution.t_final() - 1.5).abs() < 1e-12);
-    assert_eq!(solution.arcs()[0].j, 2.0);
+    assert_eq!(solution.arcs()[0].u, 2.0);
 }
 
 #[test]
@@ -377,9 +378,9 @@ fn a_start_beyond_v_max_is_braked_back_to_it_first() {
     let problem = Problem::general(0.0, 2.0, 0.0, 1.0, 50.0, None, Some(1.0)).unwrap();
     let solution = solve(&problem).unwrap();
     let brake = solution.arcs()[0];
-    assert_eq!(brake.j, -1.0);
+    assert_eq!(brake.u, -1.0);
     assert!((brake.t_end - 2f64.sqrt()).abs() < 1e-12, "{brake:?}");
-    assert!((brake.v_end - 1.0).abs() < 1e-12 && (brake.a_end + 2f64.sqrt()).abs() < 1e-12);
+    assert!((brake.end.v - 1.0).abs() < 1e-12 && (brake.end.a + 2f64.sqrt()).abs() < 1e-12);
     check_structure(&solution).unwrap();
 }
 
@@ -398,7 +399,7 @@ fn huge_and_tiny_magnitudes_are_solved_or_refused_never_infinite() {
                 assert!(solution.t_final().is_finite());
                 for arc in solution.arcs() {
                     assert!(
-                        arc.x_end.is_finite() && arc.v_end.is_finite() && arc.a_end.is_finite()
+                        arc.end.x.is_finite() && arc.end.v.is_finite() && arc.end.a.is_finite()
                     );
                 }
             }
@@ -482,12 +483,12 @@ proptest! {
         };
         prop_assert!(solution.t_final().is_finite());
         for arc in solution.arcs() {
-            for value in [arc.t_end, arc.x_end, arc.v_end, arc.a_end] {
+            for value in [arc.t_end, arc.end.x, arc.end.v, arc.end.a] {
                 prop_assert!(value.is_finite(), "{:?}", arc);
             }
         }
         let samples = solution.sample(64);
-        for column in [&samples.t, &samples.x, &samples.v, &samples.a, &samples.j] {
+        for column in [&samples.t, &samples.state.x, &samples.state.v, &samples.state.a, &samples.u] {
             prop_assert!(column.iter().all(|value| value.is_finite()), "{:?}", problem);
         }
         prop_assert!(samples.t.windows(2).all(|pair| pair[0] < pair[1]), "{:?}", samples.t);

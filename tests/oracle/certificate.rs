@@ -161,7 +161,7 @@ fn jerk_cases(draw: &mut Draw, cases: &mut Vec<Value>) -> usize {
         let Ok(solution) = jerk::solve(&problem) else {
             continue;
         };
-        let coasts = solution.arcs().iter().any(|arc| arc.j == 0.0);
+        let coasts = solution.arcs().iter().any(|arc| arc.u == 0.0);
         match solution.certificate() {
             Ok(certificate) => {
                 assert!(!coasts, "{problem:?}: a limit is active, yet certified");
@@ -170,7 +170,7 @@ fn jerk_cases(draw: &mut Draw, cases: &mut Vec<Value>) -> usize {
                     "model": "jerk",
                     "start": [x0, v0, a0],
                     "target": [xt, 0.0, 0.0],
-                    "arcs": arcs(solution.arcs().iter().map(|a| (a.j, a.t_start, a.t_end))),
+                    "arcs": arcs(solution.arcs().iter().map(|a| (a.u, a.t_start, a.t_end))),
                     "costate": costate(&certificate),
                 }));
             }

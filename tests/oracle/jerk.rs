@@ -12,6 +12,7 @@
 //! with limits), and #80/#109/#201 (durations past Ruckig's 7.6e3 s cap).
 
 use crate::driver::{Draw, Report, ask, python_has};
+use bangbang::control::Arcs;
 use bangbang::control::jerk::{Problem, Solution, solve};
 
 const INSTALL: &str = "pip install mpmath ruckig";
@@ -111,10 +112,10 @@ fn peaks(solution: &Solution) -> (f64, f64) {
     let mut a = problem.a0().abs();
     let mut v = problem.v0().abs();
     for arc in solution.arcs() {
-        a = a.max(arc.a_end.abs());
-        v = v.max(arc.v_end.abs());
-        if arc.a_start * arc.a_end < 0.0 {
-            let (_, v_turn, _) = arc.state_at(arc.t_start - arc.a_start / arc.j);
+        a = a.max(arc.end.a.abs());
+        v = v.max(arc.end.v.abs());
+        if arc.start.a * arc.end.a < 0.0 {
+            let (_, v_turn, _) = arc.state_at(arc.t_start - arc.start.a / arc.u);
             v = v.max(v_turn.abs());
         }
     }

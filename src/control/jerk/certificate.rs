@@ -20,6 +20,7 @@
 //! the limits, braked back first) has no certificate of this form.
 
 use super::solution::Solution;
+use crate::control::Arcs;
 use crate::control::certificate::{Costate, Uncertified, representable};
 
 /// The jerk model's costate along one answer: σ as a product of its roots.
@@ -48,24 +49,24 @@ impl Solution {
         };
         let outside = |value: f64, limit: Option<f64>| limit.is_some_and(|l| value.abs() > l);
         if outside(problem.a0(), problem.a_max())
-            || arcs.iter().any(|arc| arc.j == 0.0 && arc.a_start != 0.0)
+            || arcs.iter().any(|arc| arc.u == 0.0 && arc.start.a != 0.0)
         {
             return Err(Uncertified::StateLimit {
                 limit: "acceleration",
             });
         }
-        if outside(problem.v0(), problem.v_max()) || arcs.iter().any(|arc| arc.j == 0.0) {
+        if outside(problem.v0(), problem.v_max()) || arcs.iter().any(|arc| arc.u == 0.0) {
             return Err(Uncertified::StateLimit { limit: "velocity" });
         }
         Ok(match arcs {
-            [only] => JerkCostate::Constant { j: only.j },
+            [only] => JerkCostate::Constant { j: only.u },
             [one, _] => JerkCostate::OneSwitch {
                 t1: one.t_end,
-                a1: one.a_end,
+                a1: one.end.a,
             },
             [one, two, _] => {
                 let (t1, t2) = (one.t_end, two.t_end);
-                let g = 2.0 * first.v_start + (t1 + t2) * first.a_start + t1 * t2 * first.j;
+                let g = 2.0 * first.start.v + (t1 + t2) * first.start.a + t1 * t2 * first.u;
                 JerkCostate::TwoSwitches {
                     k: -1.0 / g,
                     t1,

@@ -4,8 +4,8 @@
 //! Like the double integrator's core, nothing here knows about HTTP. A [`Problem`] is
 //! valid by construction; [`solve()`] returns the [`Solution`] as its list of
 //! constant-jerk [`Arc`]s (see [the `solve` module](mod@solve) for the math, the
-//! numerics and the degenerate cases); [`Solution::state_at`] and [`Solution::sample`]
-//! evaluate it.
+//! numerics and the degenerate cases); the shared [`Arcs`](crate::control::Arcs)
+//! interface evaluates it.
 
 mod certificate;
 mod jerk_only;
@@ -17,6 +17,6 @@ mod trajectory;
 
 pub use certificate::JerkCostate;
 pub use problem::{Parameter, Problem, ProblemError};
-pub use solution::{Arc, Solution, SolveError};
+pub use solution::{Solution, SolveError};
 pub use solve::solve;
-pub use trajectory::{Samples, State};
+pub use trajectory::{Arc, JerkColumns, JerkState, Samples, State};

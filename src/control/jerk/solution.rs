@@ -2,22 +2,8 @@
 //! pieces they are built from, and the exact motion under constant jerk.
 
 use super::problem::Problem;
+use super::trajectory::Arc;
 use std::fmt;
-
-/// A piece of the trajectory under constant jerk `j`, from `t_start` to `t_end`, with
-/// the state (x, v, a) at both ends. `j` is ±j_max, or 0 while a limit holds.
-#[derive(Debug, Clone, Copy, PartialEq)]
-pub struct Arc {
-    pub j: f64,
-    pub t_start: f64,
-    pub t_end: f64,
-    pub x_start: f64,
-    pub v_start: f64,
-    pub a_start: f64,
-    pub x_end: f64,
-    pub v_end: f64,
-    pub a_end: f64,
-}
 
 /// Why there is no answer.
 #[derive(Debug, Clone, Copy, PartialEq)]
@@ -61,27 +47,6 @@ impl Solution {
         &self.problem
     }
 
-    /// The constant-jerk pieces, contiguous from 0 to t_final; empty at the target.
-    pub fn arcs(&self) -> &[Arc] {
-        &self.arcs
-    }
-
-    /// Minimum time to reach rest at the target.
-    pub fn t_final(&self) -> f64 {
-        self.arcs.last().map_or(0.0, |arc| arc.t_end)
-    }
-
-    /// The instants at which the jerk changes, ascending.
-    pub fn switch_times(&self) -> impl Iterator<Item = f64> + '_ {
-        self.arcs.windows(2).map(|pair| pair[0].t_end)
-    }
-
-    /// Number of jerk changes: at most 2 without limits, at most 8 with them
-    /// (two of them braking).
-    pub fn switches(&self) -> usize {
-        self.arcs.len().saturating_sub(1)
-    }
-
     /// The profile's name: one sign per arc, `+`, `-` or `0` for its jerk (`+-+`,
     /// `+0-0-0+`, …), or `rest` when there are no arcs.
     pub fn profile(&self) -> String {
@@ -90,7 +55,7 @@ impl Solution {
         }
         self.arcs
             .iter()
-            .map(|arc| match arc.j {
+            .map(|arc| match arc.u {
                 j if j > 0.0 => '+',
                 j if j < 0.0 => '-',
                 _ => '0',

@@ -84,12 +84,14 @@
 
 use super::jerk_only::jerk_only;
 use super::problem::Problem;
-use super::solution::{Arc, MAX_PIECES, Pieces, Solution, SolveError, advance, held};
+use super::solution::{MAX_PIECES, Pieces, Solution, SolveError, advance, held};
+use super::trajectory::{Arc, JerkState};
 
 /// Solves a jerk [`Problem`]: closed form from rest (the S-curve), the bracketed root
 /// of F otherwise (see the module documentation).
 ///
 /// ```
+/// use bangbang::control::Arcs;
 /// use bangbang::control::jerk::{Problem, solve};
 /// // Rest to rest over d = 4 with j_max = 1: t_final = ∛(32·4) = ∛128.
 /// let solution = solve(&Problem::new(-4.0, 0.0, 0.0, 1.0)?)?;
@@ -226,15 +228,11 @@ fn forward(problem: &Problem, merged: &[(f64, f64)]) -> Vec<Arc> {
             (0.0, 0.0, 0.0)
         };
         arcs.push(Arc {
-            j,
+            u: j,
             t_start: t,
             t_end,
-            x_start: state.0,
-            v_start: state.1,
-            a_start: state.2,
-            x_end: end.0,
-            v_end: end.1,
-            a_end: end.2,
+            start: JerkState::from_tuple(state),
+            end: JerkState::from_tuple(end),
         });
         state = end;
         t = t_end;
@@ -250,17 +248,13 @@ fn backward(problem: &Problem, merged: &[(f64, f64)], arcs: &mut [Arc]) {
     for index in (middle..merged.len()).rev() {
         let (j, duration) = merged[index];
         let arc = &mut arcs[index];
-        arc.x_end = state.0;
-        arc.v_end = state.1;
-        arc.a_end = state.2;
+        arc.end = JerkState::from_tuple(state);
         if index > middle {
             if j == 0.0 {
                 state = held(state, problem.a_max(), problem.v_max());
             }
             state = advance(state, j, -duration);
-            arc.x_start = state.0;
-            arc.v_start = state.1;
-            arc.a_start = state.2;
+            arc.start = JerkState::from_tuple(state);
         }
     }
 }
@@ -268,11 +262,7 @@ fn backward(problem: &Problem, merged: &[(f64, f64)], arcs: &mut [Arc]) {
 /// Each arc ends where the next starts.
 fn join(arcs: &mut [Arc]) {
     for pair in 1..arcs.len() {
-        let (x, v, a) = (arcs[pair].x_start, arcs[pair].v_start, arcs[pair].a_start);
-        let previous = &mut arcs[pair - 1];
-        previous.x_end = x;
-        previous.v_end = v;
-        previous.a_end = a;
+        arcs[pair - 1].end = arcs[pair].start;
     }
 }
 
@@ -282,32 +272,28 @@ fn join(arcs: &mut [Arc]) {
 fn hold_limits(problem: &Problem, arcs: &mut [Arc]) {
     let n = arcs.len();
     for index in 0..n {
-        if arcs[index].j != 0.0 {
+        if arcs[index].u != 0.0 {
             continue;
         }
         let arc = arcs[index];
-        let (_, v, a) = held(
-            (arc.x_start, arc.v_start, arc.a_start),
-            problem.a_max(),
-            problem.v_max(),
-        );
+        let (_, v, a) = held(arc.start.tuple(), problem.a_max(), problem.v_max());
         let cruise = a == 0.0;
-        arcs[index].a_start = a;
-        arcs[index].a_end = a;
+        arcs[index].start.a = a;
+        arcs[index].end.a = a;
         if index > 0 {
-            arcs[index - 1].a_end = a;
+            arcs[index - 1].end.a = a;
         }
         if index + 1 < n {
-            arcs[index + 1].a_start = a;
+            arcs[index + 1].start.a = a;
         }
         if cruise {
-            arcs[index].v_start = v;
-            arcs[index].v_end = v;
+            arcs[index].start.v = v;
+            arcs[index].end.v = v;
             if index > 0 {
-                arcs[index - 1].v_end = v;
+                arcs[index - 1].end.v = v;
             }
             if index + 1 < n {
-                arcs[index + 1].v_start = v;
+                arcs[index + 1].start.v = v;
             }
         }
     }
@@ -319,12 +305,12 @@ fn finite(arcs: &[Arc]) -> bool {
     arcs.iter().all(|arc| {
         let ends = [
             arc.t_end,
-            arc.x_start,
-            arc.v_start,
-            arc.a_start,
-            arc.x_end,
-            arc.v_end,
-            arc.a_end,
+            arc.start.x,
+            arc.start.v,
+            arc.start.a,
+            arc.end.x,
+            arc.end.v,
+            arc.end.a,
         ];
         let turns = arc.turning_times().into_iter().flatten().map(|t| {
             let (x, v, a) = arc.integrate_plain(t);
@@ -338,10 +324,6 @@ impl Arc {
     /// The state at `t` from the arc's start, with no fallback: non-finite when any
     /// intermediate leaves the f64 range (then the answer is refused as an overflow).
     fn integrate_plain(&self, t: f64) -> (f64, f64, f64) {
-        advance(
-            (self.x_start, self.v_start, self.a_start),
-            self.j,
-            t - self.t_start,
-        )
+        advance(self.start.tuple(), self.u, t - self.t_start)
     }
 }

@@ -1,57 +1,61 @@
 //! Sampling a jerk-limited solution: the state at any time, and evenly spaced samples
 //! with every switch instant included exactly.
 
-use super::solution::{Arc, Solution, advance};
-use crate::control::numeric::sampler;
+use super::solution::{Solution, advance};
+use crate::control::arc::{self, Arcs, ModelState};
 
-/// The state and the jerk applied from that instant on.
-#[derive(Debug, Clone, Copy, PartialEq)]
-pub struct State {
+/// The jerk model's position `x`, velocity `v` and acceleration `a`.
+#[derive(Debug, Clone, Copy, PartialEq, Default)]
+pub struct JerkState {
     pub x: f64,
     pub v: f64,
     pub a: f64,
-    /// The jerk applied from this instant (0 once at rest at the target).
-    pub j: f64,
 }
 
-/// Columnar samples of a trajectory: `t[i]`, `x[i]`, `v[i]`, `a[i]`, and `j[i]`, the
-/// jerk applied from `t[i]`.
+impl JerkState {
+    pub(crate) fn tuple(self) -> (f64, f64, f64) {
+        (self.x, self.v, self.a)
+    }
+
+    pub(crate) fn from_tuple((x, v, a): (f64, f64, f64)) -> JerkState {
+        JerkState { x, v, a }
+    }
+}
+
+/// The columns of sampled [`JerkState`]s.
 #[derive(Debug, Clone, Default, PartialEq)]
-pub struct Samples {
-    pub t: Vec<f64>,
+pub struct JerkColumns {
     pub x: Vec<f64>,
     pub v: Vec<f64>,
     pub a: Vec<f64>,
-    pub j: Vec<f64>,
 }
 
-impl Samples {
-    fn with_capacity(n: usize) -> Samples {
-        Samples {
-            t: Vec::with_capacity(n),
-            x: Vec::with_capacity(n),
-            v: Vec::with_capacity(n),
-            a: Vec::with_capacity(n),
-            j: Vec::with_capacity(n),
+impl ModelState for JerkState {
+    type Columns = JerkColumns;
+
+    fn columns(capacity: usize) -> JerkColumns {
+        JerkColumns {
+            x: Vec::with_capacity(capacity),
+            v: Vec::with_capacity(capacity),
+            a: Vec::with_capacity(capacity),
         }
     }
 
-    fn push(&mut self, t: f64, state: State) {
-        self.t.push(t);
-        self.x.push(state.x);
-        self.v.push(state.v);
-        self.a.push(state.a);
-        self.j.push(state.j);
-    }
-
-    pub fn len(&self) -> usize {
-        self.t.len()
-    }
-
-    pub fn is_empty(&self) -> bool {
-        self.t.is_empty()
+    fn push_to(self, columns: &mut JerkColumns) {
+        columns.x.push(self.x);
+        columns.v.push(self.v);
+        columns.a.push(self.a);
     }
 }
+
+/// A piece of the trajectory under constant jerk `u` (±j_max, or 0 while a limit
+/// holds), from `t_start` to `t_end`, with the state (x, v, a) at both ends.
+pub type Arc = arc::Arc<JerkState>;
+/// The state at an instant and the jerk applied from it (0 once at rest at the target).
+pub type State = arc::Sample<JerkState>;
+/// Columnar samples: `t`, the state's `x`, `v` and `a`, and `u`, the jerk applied from
+/// each instant.
+pub type Samples = arc::Samples<JerkState>;
 
 impl Arc {
     /// (x, v, a) at time `t` within this arc, integrated exactly under constant jerk:
@@ -76,16 +80,14 @@ impl Arc {
     #[inline(always)]
     fn integrate(&self, t: f64, scale: f64) -> (f64, f64, f64) {
         let midpoint = self.t_start + 0.5 * (self.t_end - self.t_start);
-        let j = self.j * scale;
+        let j = self.u * scale;
         if t <= midpoint {
-            let start = (
-                self.x_start * scale,
-                self.v_start * scale,
-                self.a_start * scale,
-            );
+            let start = self.start;
+            let start = (start.x * scale, start.v * scale, start.a * scale);
             advance(start, j, t - self.t_start)
         } else {
-            let end = (self.x_end * scale, self.v_end * scale, self.a_end * scale);
+            let end = self.end;
+            let end = (end.x * scale, end.v * scale, end.a * scale);
             advance(end, j, t - self.t_end)
         }
     }
@@ -94,7 +96,7 @@ impl Arc {
     /// of v_start + a_start·τ + j·τ²/2, in the stable form, computed in units where
     /// |a_start| or √|j·v_start| is 1 so no square overflows.
     pub(crate) fn turning_times(&self) -> [Option<f64>; 2] {
-        let (v, a, j) = (self.v_start, self.a_start, self.j);
+        let (v, a, j) = (self.start.v, self.start.a, self.u);
         let duration = self.t_end - self.t_start;
         let inside = |tau: f64| (tau > 0.0 && tau < duration).then_some(self.t_start + tau);
         if j == 0.0 {
@@ -118,55 +120,24 @@ impl Arc {
     }
 }
 
-impl Solution {
-    /// The state at time `t`, clamped to [0, t_final] (NaN is taken as 0).
-    pub fn state_at(&self, t: f64) -> State {
-        let t = if t.is_nan() {
-            0.0
-        } else {
-            t.clamp(0.0, self.t_final())
-        };
-        let arcs = self.arcs();
-        let Some(arc) = arcs.iter().find(|arc| t < arc.t_end).or(arcs.last()) else {
-            let problem = self.problem();
-            return State {
-                x: problem.x0(),
-                v: problem.v0(),
-                a: problem.a0(),
-                j: 0.0,
-            };
-        };
-        let (x, v, a) = arc.state_at(t);
-        let j = if t >= self.t_final() { 0.0 } else { arc.j };
-        State { x, v, a, j }
+impl Arcs for Solution {
+    type State = JerkState;
+
+    /// The constant-jerk pieces, contiguous from 0 to t_final; empty at the target.
+    fn arcs(&self) -> &[Arc] {
+        &self.arcs
     }
 
-    /// `n` samples evenly spaced over [0, t_final], plus every instant where one arc
-    /// ends and the next begins, exactly (an interior grid time within rounding of one
-    /// is replaced by it), strictly ascending. At the target the trajectory is the
-    /// single point t = 0. `n` below 2 is taken as 2.
-    pub fn sample(&self, n: usize) -> Samples {
-        let arcs = self.arcs();
-        let mut samples = Samples::with_capacity(n.max(2) + arcs.len());
-        let boundaries = arcs.iter().skip(1).map(|arc| {
-            (
-                arc.t_start,
-                State {
-                    x: arc.x_start,
-                    v: arc.v_start,
-                    a: arc.a_start,
-                    j: arc.j,
-                },
-            )
-        });
-        sampler::sample(
-            n,
-            self.t_final(),
-            !arcs.is_empty(),
-            boundaries,
-            |t| self.state_at(t),
-            |t, state| samples.push(t, state),
-        );
-        samples
+    fn state_on(&self, arc: &Arc, t: f64) -> JerkState {
+        JerkState::from_tuple(arc.state_at(t))
+    }
+
+    fn at_rest(&self) -> JerkState {
+        let problem = self.problem();
+        JerkState {
+            x: problem.x0(),
+            v: problem.v0(),
+            a: problem.a0(),
+        }
     }
 }

@@ -6,6 +6,7 @@
 //! the (v, a) plane (a is linear in τ), with control point P₀ + (T/2)·P₀′; a(t) is a line.
 //! The comparison sets a(t) beside the double integrator's bang-bang u(t) for the same move.
 
+use crate::control::Arcs;
 use crate::control::certificate::Uncertified;
 use crate::control::jerk::Solution;
 use crate::control::{self, ControlBounds, PhaseState, VelocityLimits};
@@ -69,7 +70,7 @@ impl JerkChart {
                 solution
                     .arcs()
                     .iter()
-                    .map(|a| (a.t_start, a.t_end, a.j))
+                    .map(|a| (a.t_start, a.t_end, a.u))
                     .collect(),
                 JerkChart::Control.chart(solution),
                 |words| describe(solution, words),
@@ -101,7 +102,7 @@ fn describe(solution: &Solution, chart: &str) -> String {
         .map(|arc| {
             format!(
                 "j = {} m/s³ from {} s to {} s",
-                fixed3(arc.j),
+                fixed3(arc.u),
                 fixed3(arc.t_start),
                 fixed3(arc.t_end)
             )
@@ -136,7 +137,7 @@ fn switch_guides(solution: &Solution) -> Vec<Stroke> {
         solution
             .arcs()
             .iter()
-            .flat_map(|arc| [arc.x_start, arc.v_start, arc.a_start, arc.x_end, arc.j]),
+            .flat_map(|arc| [arc.start.x, arc.start.v, arc.start.a, arc.end.x, arc.u]),
     );
     parts::switch_guides(solution.switch_times(), reach)
 }
@@ -150,16 +151,16 @@ fn phase(solution: &Solution) -> Chart {
             let half = (arc.t_end - arc.t_start) / 2.0;
             Stroke {
                 path: Path {
-                    start: Point::new(arc.v_start, arc.a_start),
+                    start: Point::new(arc.start.v, arc.start.a),
                     segments: vec![Segment::Quad {
                         control: Point::new(
-                            arc.v_start + arc.a_start * half,
-                            arc.a_start + arc.j * half,
+                            arc.start.v + arc.start.a * half,
+                            arc.start.a + arc.u * half,
                         ),
-                        end: Point::new(arc.v_end, arc.a_end),
+                        end: Point::new(arc.end.v, arc.end.a),
                     }],
                 },
-                colour: control_colour(arc.j),
+                colour: control_colour(arc.u),
                 width: 3.0,
                 dash: Dash::Solid,
             }
@@ -193,7 +194,7 @@ fn phase(solution: &Solution) -> Chart {
 
 fn jerk_legend(solution: &Solution) -> Vec<LegendEntry> {
     parts::control_legend(
-        solution.arcs().iter().map(|arc| arc.j),
+        solution.arcs().iter().map(|arc| arc.u),
         "j",
         "m/s³",
         "j = 0 (at a limit)",
@@ -208,13 +209,13 @@ fn motion(solution: &Solution) -> Chart {
         let duration = arc.t_end - arc.t_start;
         let (third, half) = (duration / 3.0, duration / 2.0);
         position.segments.push(Segment::Cubic {
-            c1: Point::new(arc.t_start + third, arc.x_start + arc.v_start * third),
-            c2: Point::new(arc.t_end - third, arc.x_end - arc.v_end * third),
-            end: Point::new(arc.t_end, arc.x_end),
+            c1: Point::new(arc.t_start + third, arc.start.x + arc.start.v * third),
+            c2: Point::new(arc.t_end - third, arc.end.x - arc.end.v * third),
+            end: Point::new(arc.t_end, arc.end.x),
         });
         velocity.segments.push(Segment::Quad {
-            control: Point::new(arc.t_start + half, arc.v_start + arc.a_start * half),
-            end: Point::new(arc.t_end, arc.v_end),
+            control: Point::new(arc.t_start + half, arc.start.v + arc.start.a * half),
+            end: Point::new(arc.t_end, arc.end.v),
         });
     }
     let (strokes, legend) = parts::motion_series(position, velocity);
@@ -233,7 +234,7 @@ fn acceleration(solution: &Solution) -> Chart {
     let mut path = Path::new(Point::new(0.0, problem.a0()));
     for arc in solution.arcs() {
         path.segments
-            .push(Segment::Line(Point::new(arc.t_end, arc.a_end)));
+            .push(Segment::Line(Point::new(arc.t_end, arc.end.a)));
     }
     let mut include = vec![0.0];
     if let Some(a_max) = problem.a_max() {
@@ -264,7 +265,7 @@ fn control(solution: &Solution) -> Chart {
         solution
             .arcs()
             .iter()
-            .map(|arc| (arc.t_start, arc.t_end, arc.j)),
+            .map(|arc| (arc.t_start, arc.t_end, arc.u)),
     );
     Chart {
         description: "The jerk j(t), the control, over time".to_owned(),
@@ -287,7 +288,7 @@ pub fn bang_bang(solution: &Solution) -> Option<control::Solution> {
     let peak = solution
         .arcs()
         .iter()
-        .flat_map(|arc| [arc.a_start.abs(), arc.a_end.abs()])
+        .flat_map(|arc| [arc.start.a.abs(), arc.end.a.abs()])
         .fold(0.0, f64::max);
     let u_max = problem.a_max().unwrap_or(peak);
     let limits = match problem.v_max() {

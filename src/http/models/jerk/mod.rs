@@ -4,6 +4,7 @@
 pub mod chart;
 pub mod parameters;
 
+use crate::control::Arcs;
 use crate::control::jerk;
 use crate::control::jerk::{Arc, Problem, Samples, Solution};
 use crate::figure::Chart;
@@ -94,15 +95,15 @@ pub struct JerkArcBody {
 impl From<&Arc> for JerkArcBody {
     fn from(arc: &Arc) -> JerkArcBody {
         JerkArcBody {
-            j: arc.j,
+            j: arc.u,
             t_start: arc.t_start,
             t_end: arc.t_end,
-            x_start: arc.x_start,
-            v_start: arc.v_start,
-            a_start: arc.a_start,
-            x_end: arc.x_end,
-            v_end: arc.v_end,
-            a_end: arc.a_end,
+            x_start: arc.start.x,
+            v_start: arc.start.v,
+            a_start: arc.start.a,
+            x_end: arc.end.x,
+            v_end: arc.end.v,
+            a_end: arc.end.a,
         }
     }
 }
@@ -213,10 +214,10 @@ fn trajectory_answer(request: &JerkTrajectoryRequest) -> Result<Response, ApiErr
     Ok(json_response(&JerkTrajectoryBody {
         solution: JerkSolutionBody::certified(&solution, request.certificate),
         t: &samples.t,
-        x: &samples.x,
-        v: &samples.v,
-        a: &samples.a,
-        j: &samples.j,
+        x: &samples.state.x,
+        v: &samples.state.v,
+        a: &samples.state.a,
+        j: &samples.u,
         costate,
     }))
 }
@@ -224,7 +225,13 @@ fn trajectory_answer(request: &JerkTrajectoryRequest) -> Result<Response, ApiErr
 fn csv_response(samples: &Samples, costate: &CostateColumns) -> Response {
     let bytes = columns::csv_bytes(
         &costate.csv_header("t,x,v,a,j"),
-        &costate.csv_columns(&[&samples.t, &samples.x, &samples.v, &samples.a, &samples.j]),
+        &costate.csv_columns(&[
+            &samples.t,
+            &samples.state.x,
+            &samples.state.v,
+            &samples.state.a,
+            &samples.u,
+        ]),
     );
     columns::csv_response(bytes, "bangbang-jerk-trajectory.csv")
 }
