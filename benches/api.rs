@@ -5,6 +5,7 @@
 
 use axum::body::Body;
 use axum::http::Request;
+use bangbang::control::Arcs;
 use bangbang::control::{Problem, solve};
 use bangbang::http::contract::certificate::CostateColumns;
 use bangbang::http::endpoints::solve::{CURVE_POINTS, trajectory_json};

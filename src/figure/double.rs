@@ -11,6 +11,7 @@ use super::parts::{self, control_colour};
 use super::switching;
 use super::ticks::fixed3;
 use super::{Axis, Chart, Dash, LegendEntry, Path, Point, Segment, Stroke};
+use crate::control::Arcs;
 use crate::control::certificate::Uncertified;
 use crate::control::{Arc, Solution};
 
@@ -74,12 +75,12 @@ impl DoubleChart {
 /// The arc in the phase plane, one quadratic Bézier (a straight line while coasting).
 fn phase_segment(arc: &Arc) -> Segment {
     let half = (arc.t_end - arc.t_start) / 2.0;
-    let end = Point::new(arc.x_end, arc.v_end);
+    let end = Point::new(arc.end.x, arc.end.v);
     if arc.u == 0.0 {
         return Segment::Line(end);
     }
     Segment::Quad {
-        control: Point::new(arc.x_start + arc.v_start * half, arc.v_start + arc.u * half),
+        control: Point::new(arc.start.x + arc.start.v * half, arc.start.v + arc.u * half),
         end,
     }
 }
@@ -157,7 +158,7 @@ fn phase(solution: &Solution) -> Chart {
         .iter()
         .map(|arc| Stroke {
             path: Path {
-                start: Point::new(arc.x_start, arc.v_start),
+                start: Point::new(arc.start.x, arc.start.v),
                 segments: vec![phase_segment(arc)],
             },
             colour: "c-curve",
@@ -167,7 +168,7 @@ fn phase(solution: &Solution) -> Chart {
         .collect();
     strokes.extend(solution.arcs().iter().map(|arc| Stroke {
         path: Path {
-            start: Point::new(arc.x_start, arc.v_start),
+            start: Point::new(arc.start.x, arc.start.v),
             segments: vec![phase_segment(arc)],
         },
         colour: control_colour(arc.u),
@@ -218,7 +219,7 @@ fn time_guides(solution: &Solution) -> Vec<Stroke> {
         solution
             .arcs()
             .iter()
-            .flat_map(|arc| [arc.x_start, arc.v_start, arc.x_end, arc.v_end, arc.u]),
+            .flat_map(|arc| [arc.start.x, arc.start.v, arc.end.x, arc.end.v, arc.u]),
     );
     let mut guides = vec![parts::zero_line(solution.t_final())];
     guides.extend(parts::switch_guides(switch_times(solution), reach));
@@ -232,12 +233,12 @@ fn motion(solution: &Solution) -> Chart {
     for arc in solution.arcs() {
         let half = (arc.t_end - arc.t_start) / 2.0;
         position.segments.push(Segment::Quad {
-            control: Point::new(arc.t_start + half, arc.x_start + arc.v_start * half),
-            end: Point::new(arc.t_end, arc.x_end),
+            control: Point::new(arc.t_start + half, arc.start.x + arc.start.v * half),
+            end: Point::new(arc.t_end, arc.end.x),
         });
         velocity
             .segments
-            .push(Segment::Line(Point::new(arc.t_end, arc.v_end)));
+            .push(Segment::Line(Point::new(arc.t_end, arc.end.v)));
     }
     let (strokes, legend) = parts::motion_series(position, velocity);
     Chart {

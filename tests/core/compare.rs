@@ -379,7 +379,7 @@ proptest! {
                     prop_assert!(!value.is_nan(), "{}: {value}", schedule.criterion().name());
                 }
                 let samples = schedule.sample(20);
-                prop_assert!(samples.t.iter().chain(&samples.x).chain(&samples.v).all(|value| value.is_finite()));
+                prop_assert!(samples.t.iter().chain(&samples.state.x).chain(&samples.state.v).all(|value| value.is_finite()));
             }
         }
     }
@@ -451,11 +451,11 @@ mod min_jerk {
             for (i, &t) in samples.t.iter().enumerate() {
                 let v = v0 + simpson(|s| u(&quintic, s), t, 2000);
                 let x = x0 + v0 * t + simpson(|s| (t - s) * u(&quintic, s), t, 2000);
-                assert!((samples.v[i] - v).abs() <= 1e-11 * scale, "v at {t}");
-                assert!((samples.x[i] - x).abs() <= 1e-10 * scale, "x at {t}");
+                assert!((samples.state.v[i] - v).abs() <= 1e-11 * scale, "v at {t}");
+                assert!((samples.state.x[i] - x).abs() <= 1e-10 * scale, "x at {t}");
             }
-            assert_eq!(samples.x.last(), Some(&x_target));
-            assert_eq!(samples.v.last(), Some(&0.0));
+            assert_eq!(samples.state.x.last(), Some(&x_target));
+            assert_eq!(samples.state.v.last(), Some(&0.0));
             // The costs against quadrature of the samples' u.
             let energy = simpson(|t| u(&quintic, t).powi(2), duration, 4000);
             let fuel = simpson(|t| u(&quintic, t).abs(), duration, 200_000);

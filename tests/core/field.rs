@@ -14,6 +14,7 @@
 //!   once round the target at rest;
 //! * every value of the field is a solve from its node, bit for bit.
 
+use bangbang::control::Arcs;
 use bangbang::control::double::field::{
     ARC_POINTS, Axis, DEFAULT_LEVELS, FieldError, Grid, default_levels, isochrone, time_to_go_field,
 };

@@ -14,6 +14,7 @@
 //!
 //! The high-precision and Ruckig comparisons are in `tests/oracle.rs`.
 
+use bangbang::control::Arcs;
 use bangbang::control::{
     ControlBounds, PhaseState, Piece, Problem, Solution, VelocityLimits, solve,
 };
@@ -79,7 +80,7 @@ fn check_structure(solution: &Solution) -> Result<(), TestCaseError> {
     prop_assert!(arcs.len() <= 4);
     prop_assert_eq!(solution.t_final(), arcs.last().map_or(0.0, |arc| arc.t_end));
     if let Some(last) = arcs.last() {
-        prop_assert_eq!((last.x_end, last.v_end), (target.x(), target.v()));
+        prop_assert_eq!((last.end.x, last.end.v), (target.x(), target.v()));
     }
     let mut previous: Option<&bangbang::control::Arc> = None;
     for (index, arc) in arcs.iter().enumerate() {
@@ -87,11 +88,11 @@ fn check_structure(solution: &Solution) -> Result<(), TestCaseError> {
         match previous {
             Some(before) => {
                 prop_assert_eq!(arc.t_start, before.t_end);
-                prop_assert_eq!((arc.x_start, arc.v_start), (before.x_end, before.v_end));
+                prop_assert_eq!((arc.start.x, arc.start.v), (before.end.x, before.end.v));
             }
             None => {
                 prop_assert_eq!(arc.t_start, 0.0);
-                prop_assert_eq!((arc.x_start, arc.v_start), (problem.x0(), problem.v0()));
+                prop_assert_eq!((arc.start.x, arc.start.v), (problem.x0(), problem.v0()));
             }
         }
         prop_assert!(
@@ -100,23 +101,23 @@ fn check_structure(solution: &Solution) -> Result<(), TestCaseError> {
         );
         // Each arc is a parabola: its stored end is its start integrated.
         let tau = arc.t_end - arc.t_start;
-        let v_end = arc.v_start + arc.u * tau;
-        prop_assert!((v_end - arc.v_end).abs() <= 1e-12 * speed, "{arc:?}");
-        let x_end = arc.x_start + arc.v_start * tau + 0.5 * arc.u * tau * tau;
-        prop_assert!((x_end - arc.x_end).abs() <= 1e-12 * length, "{arc:?}");
+        let v_end = arc.start.v + arc.u * tau;
+        prop_assert!((v_end - arc.end.v).abs() <= 1e-12 * speed, "{arc:?}");
+        let x_end = arc.start.x + arc.start.v * tau + 0.5 * arc.u * tau * tau;
+        prop_assert!((x_end - arc.end.x).abs() <= 1e-12 * length, "{arc:?}");
         let braking = index == 0 && solution.pieces().next() == Some(Piece::Brake);
         if let Some(limits) = problem.limits() {
             if braking {
                 // Full effort, toward the limits, ending exactly on one.
-                prop_assert!(arc.v_end == limits.v_max() || arc.v_end == limits.v_min());
+                prop_assert!(arc.end.v == limits.v_max() || arc.end.v == limits.v_min());
             } else {
-                for v in [arc.v_start, arc.v_end] {
+                for v in [arc.start.v, arc.end.v] {
                     prop_assert!(limits.contains(v), "{arc:?} leaves the limits {limits:?}");
                 }
             }
             if arc.u == 0.0 {
                 prop_assert!(
-                    arc.v_start == limits.v_max() || arc.v_start == limits.v_min(),
+                    arc.start.v == limits.v_max() || arc.start.v == limits.v_min(),
                     "a coast away from the limits: {arc:?}"
                 );
             }
@@ -191,7 +192,7 @@ fn check_time_to_go(solution: &Solution, fraction: f64) -> Result<(), TestCaseEr
     };
     // Also on the braking arc: from any of its states the schedule brakes on to the
     // same limit.
-    let state = solution.state_at(t);
+    let state = solution.state_at(t).state;
     let rest = Problem::general(
         PhaseState::start(state.x, state.v).expect("finite"),
         problem.target(),
@@ -339,7 +340,7 @@ fn a_peak_exactly_at_the_limit_has_no_coast() {
     .expect("solvable");
     assert_eq!(solution.profile(), "bang_bang");
     assert_eq!(solution.t_final(), 4.0);
-    assert_eq!(solution.arcs()[0].v_end, 2.0);
+    assert_eq!(solution.arcs()[0].end.v, 2.0);
 }
 
 #[test]
@@ -353,9 +354,9 @@ fn a_start_faster_than_the_limit_brakes_back_to_it_first() {
     .expect("solvable");
     assert_eq!(solution.profile(), "brake_then_coast_bang");
     let brake = solution.arcs()[0];
-    assert_eq!((brake.u, brake.t_end, brake.v_end), (-1.0, 3.0, 2.0));
+    assert_eq!((brake.u, brake.t_end, brake.end.v), (-1.0, 3.0, 2.0));
     // Braking from 5 to 2 m/s covers (25 − 4)/2 = 10.5 m; braking from 2 to 0 covers 2.
-    assert_eq!(brake.x_end, 10.5);
+    assert_eq!(brake.end.x, 10.5);
     assert_eq!(solution.t_final(), 3.0 + (100.0 - 10.5 - 2.0) / 2.0 + 2.0);
     check_structure(&solution).expect("consistent");
 }
@@ -383,7 +384,7 @@ fn a_start_past_the_target_and_too_fast_brakes_then_comes_back() {
 #[test]
 fn a_moving_target_is_met_at_its_velocity() {
     let solution = solve(&problem((0.0, 0.0), (5.0, 3.0), (-2.0, 2.0), None)).expect("solvable");
-    assert_eq!(solution.arcs().last().map(|arc| arc.v_end), Some(3.0));
+    assert_eq!(solution.arcs().last().map(|arc| arc.end.v), Some(3.0));
     check_structure(&solution).expect("consistent");
     check_no_faster_schedule(&solution).expect("optimal");
 }
@@ -463,7 +464,7 @@ fn the_switching_curve_of_an_extreme_problem_is_finite() {
         return;
     };
     for arc in solution.switching_curve_arcs() {
-        for value in [arc.t_end, arc.x_start, arc.v_start, arc.x_end, arc.v_end] {
+        for value in [arc.t_end, arc.start.x, arc.start.v, arc.end.x, arc.end.v] {
             assert!(value.is_finite(), "{arc:?}");
         }
     }
@@ -488,7 +489,7 @@ fn the_switching_curve_reaches_a_speed_limit_near_the_path_and_lies_on_the_curve
     let coasts: Vec<f64> = arcs
         .iter()
         .filter(|arc| arc.u == 0.0)
-        .map(|arc| arc.v_start)
+        .map(|arc| arc.start.v)
         .collect();
     assert!(
         coasts.contains(&3.0) && coasts.contains(&-3.0),
@@ -497,11 +498,11 @@ fn the_switching_curve_reaches_a_speed_limit_near_the_path_and_lies_on_the_curve
     for arc in arcs.iter().filter(|arc| arc.u != 0.0) {
         // Each half-parabola ends at the target, and its far end is on x = −v|v|/(2·u_max),
         // reached at a limit.
-        assert!(arc.x_end == 0.0 && arc.v_end == 0.0, "{arc:?}");
-        assert_eq!(arc.v_start.abs(), 3.0, "{arc:?}");
-        let x = -arc.v_start * arc.v_start.abs() / 6.0;
+        assert!(arc.end.x == 0.0 && arc.end.v == 0.0, "{arc:?}");
+        assert_eq!(arc.start.v.abs(), 3.0, "{arc:?}");
+        let x = -arc.start.v * arc.start.v.abs() / 6.0;
         assert!(
-            (arc.x_start - x).abs() <= 1e-12,
+            (arc.start.x - x).abs() <= 1e-12,
             "{arc:?} is off the curve at {x}"
         );
     }
@@ -510,7 +511,7 @@ fn the_switching_curve_reaches_a_speed_limit_near_the_path_and_lies_on_the_curve
     let arcs = solve(&far).expect("a solution").switching_curve_arcs();
     assert!(
         arcs.iter()
-            .all(|arc| arc.u != 0.0 && arc.v_start.abs() < 40.0),
+            .all(|arc| arc.u != 0.0 && arc.start.v.abs() < 40.0),
         "{arcs:?}"
     );
 }

@@ -2,6 +2,7 @@
 //! closed forms and RK4, the controllers' behaviour under sampling, and determinism.
 //! The `/simulate` API is tested in `tests/api/simulate.rs`.
 
+use bangbang::control::Arcs;
 use bangbang::control::simulate::{
     Controller, MAX_SEED, MAX_STEPS, MAX_STEPS_WITH_FRICTION, Param, Settings, SimConfig, SimError,
     Simulation, simulate,
@@ -239,8 +240,8 @@ fn a_mass_at_rest_that_cannot_overcome_coulomb_friction_never_moves() {
         disturbance: 0.4,
         ..Settings::new(1.0, 0.0, 1.0)
     });
-    assert!(sim.samples.x.iter().all(|&x| x == 1.0));
-    assert!(sim.samples.v.iter().all(|&v| v == 0.0));
+    assert!(sim.samples.state.x.iter().all(|&x| x == 1.0));
+    assert!(sim.samples.state.v.iter().all(|&v| v == 0.0));
     assert_eq!((sim.metrics.final_x, sim.metrics.final_v), (1.0, 0.0));
     assert_eq!(sim.metrics.settle_time, None);
 }
@@ -272,7 +273,7 @@ fn a_coulomb_stop_happens_at_the_analytic_instant() {
         let mut seen_after = false;
         for i in 0..samples.t.len() {
             let t = samples.t[i];
-            let (x, v) = (samples.x[i], samples.v[i]);
+            let (x, v) = (samples.state.x[i], samples.state.v[i]);
             if t < t_stop {
                 let v_exact = v_inf + (v0 - v_inf) * (-c * t).exp();
                 assert!(v > 0.0 && (v - v_exact).abs() <= 1e-12, "t {t}: v {v}");
@@ -307,7 +308,7 @@ fn the_same_seed_gives_the_same_answer_and_another_seed_another() {
         })
     };
     assert_eq!(noisy(7), noisy(7));
-    assert_ne!(noisy(7).samples.x, noisy(8).samples.x);
+    assert_ne!(noisy(7).samples.state.x, noisy(8).samples.state.x);
 }
 
 #[test]
@@ -442,11 +443,11 @@ proptest! {
         let sim = simulate(&config);
         let s = &sim.samples;
         prop_assert_eq!(s.t.len(), settings.samples);
-        prop_assert!(s.x.len() == s.t.len() && s.v.len() == s.t.len() && s.u.len() == s.t.len());
+        prop_assert!(s.state.x.len() == s.t.len() && s.state.v.len() == s.t.len() && s.u.len() == s.t.len());
         prop_assert_eq!(s.t[0], 0.0);
         prop_assert_eq!(*s.t.last().expect("points"), config.duration());
         prop_assert!(s.t.windows(2).all(|pair| pair[0] < pair[1]));
-        for column in [&s.t, &s.x, &s.v, &s.u] {
+        for column in [&s.t, &s.state.x, &s.state.v, &s.u] {
             prop_assert!(column.iter().all(|value| value.is_finite()));
         }
         prop_assert!(s.u.iter().all(|u| u.abs() <= settings.u_max));

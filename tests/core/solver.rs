@@ -2,6 +2,7 @@
 //! cases, exact integration of the returned arcs, re-solving along the path, and a
 //! brute-force search over switch times.
 
+use bangbang::control::Arcs;
 use bangbang::control::{Case, Problem, ProblemParameter, Solution, solve};
 use proptest::prelude::*;
 
@@ -110,7 +111,10 @@ fn at_the_origin_nothing_is_done() {
     assert!(solution.arcs().is_empty());
     let samples = solution.sample(50);
     assert_eq!(samples.t, vec![0.0]);
-    assert_eq!((samples.x[0], samples.v[0], samples.u[0]), (0.0, 0.0, 0.0));
+    assert_eq!(
+        (samples.state.x[0], samples.state.v[0], samples.u[0]),
+        (0.0, 0.0, 0.0)
+    );
 }
 
 #[test]
@@ -212,10 +216,10 @@ fn times_below_the_f64_range_round_to_zero() {
 fn path_scale(solution: &Solution) -> (f64, f64) {
     let (mut x, mut v) = (0f64, 0f64);
     for arc in solution.arcs() {
-        x = x.max(arc.x_start.abs()).max(arc.x_end.abs());
-        v = v.max(arc.v_start.abs()).max(arc.v_end.abs());
-        if arc.v_start * arc.v_end < 0.0 {
-            let (x_turn, _) = integrate(arc.x_start, arc.v_start, arc.u, -arc.v_start / arc.u);
+        x = x.max(arc.start.x.abs()).max(arc.end.x.abs());
+        v = v.max(arc.start.v.abs()).max(arc.end.v.abs());
+        if arc.start.v * arc.end.v < 0.0 {
+            let (x_turn, _) = integrate(arc.start.x, arc.start.v, arc.u, -arc.start.v / arc.u);
             x = x.max(x_turn.abs());
         }
     }
@@ -232,17 +236,17 @@ fn check_arcs_reach_the_origin(solution: &Solution, tolerance: f64) -> Result<()
         prop_assert_eq!(arc.t_start, t);
         prop_assert!(arc.t_end >= arc.t_start);
         prop_assert_eq!(arc.u.abs(), problem.u_max());
-        prop_assert!((arc.x_start - x).abs() <= tolerance * x_scale);
-        prop_assert!((arc.v_start - v).abs() <= tolerance * v_scale);
+        prop_assert!((arc.start.x - x).abs() <= tolerance * x_scale);
+        prop_assert!((arc.start.v - v).abs() <= tolerance * v_scale);
         (x, v) = integrate(x, v, arc.u, arc.t_end - arc.t_start);
         t = arc.t_end;
         prop_assert!(
-            (arc.x_end - x).abs() <= tolerance * x_scale,
+            (arc.end.x - x).abs() <= tolerance * x_scale,
             "arc end x {} vs integrated {}",
-            arc.x_end,
+            arc.end.x,
             x
         );
-        prop_assert!((arc.v_end - v).abs() <= tolerance * v_scale);
+        prop_assert!((arc.end.v - v).abs() <= tolerance * v_scale);
     }
     prop_assert_eq!(t, solution.t_final());
     prop_assert!(
@@ -275,7 +279,7 @@ fn states_near_the_top_of_the_range_do_not_overflow_mid_arc() {
     let samples = solution.sample(1000);
     let mut checked = 0;
     for i in 0..samples.len() {
-        let (t, x, v) = (samples.t[i], samples.x[i], samples.v[i]);
+        let (t, x, v) = (samples.t[i], samples.state.x[i], samples.state.v[i]);
         assert!(x.is_finite() && v.is_finite(), "t = {t}: ({x}, {v})");
         if t > arc.t_end {
             continue;
@@ -304,7 +308,7 @@ fn check_samples_in_scaled_units(solution: &Solution, n: usize) {
     let scale = 2f64.powi(-600);
     let samples = solution.sample(n);
     for i in 0..samples.len() {
-        let (t, x, v) = (samples.t[i], samples.x[i], samples.v[i]);
+        let (t, x, v) = (samples.t[i], samples.state.x[i], samples.state.v[i]);
         assert!(x.is_finite() && v.is_finite(), "t = {t}: ({x}, {v})");
         let arc = solution
             .arcs()
@@ -312,15 +316,15 @@ fn check_samples_in_scaled_units(solution: &Solution, n: usize) {
             .find(|arc| t <= arc.t_end)
             .expect("an arc");
         let (x_ref, v_ref) = integrate(
-            arc.x_start * scale,
-            arc.v_start * scale,
+            arc.start.x * scale,
+            arc.start.v * scale,
             arc.u * scale,
             t - arc.t_start,
         );
         // Forward integration over the arc cancels down to the arc's own size: errors
         // are relative to it.
-        let v_size = arc.v_start.abs().max(arc.v_end.abs()) * scale;
-        let x_size = arc.x_start.abs().max(arc.x_end.abs()).max(x.abs()) * scale;
+        let v_size = arc.start.v.abs().max(arc.end.v.abs()) * scale;
+        let x_size = arc.start.x.abs().max(arc.end.x.abs()).max(x.abs()) * scale;
         assert!(
             (x * scale - x_ref).abs() <= 1e-12 * x_size,
             "t = {t}: x {x} vs {}",
@@ -480,7 +484,7 @@ proptest! {
                 let values = [solution.t_final()]
                     .into_iter()
                     .chain(solution.arcs().iter().flat_map(|arc| {
-                        [arc.u, arc.t_start, arc.t_end, arc.x_start, arc.v_start, arc.x_end, arc.v_end]
+                        [arc.u, arc.t_start, arc.t_end, arc.start.x, arc.start.v, arc.end.x, arc.end.v]
                     }));
                 for value in values {
                     prop_assert!(value.is_finite());
@@ -492,7 +496,7 @@ proptest! {
                 // A solved problem's path is inside the f64 range, so every sample on it
                 // is finite, including those where the formula's intermediates are not.
                 let samples = solution.sample(64);
-                for value in samples.x.iter().chain(&samples.v).chain(&samples.t) {
+                for value in samples.state.x.iter().chain(&samples.state.v).chain(&samples.t) {
                     prop_assert!(value.is_finite(), "{:?}", problem);
                 }
                 // Durations below the normal f64 range are rounded (to subnormals or 0),
@@ -536,10 +540,10 @@ proptest! {
             let samples = solution.sample(257);
             for i in 0..samples.len() {
                 prop_assert!(
-                    samples.x[i].is_finite() && samples.v[i].is_finite(),
+                    samples.state.x[i].is_finite() && samples.state.v[i].is_finite(),
                     "{:?} at t = {}", problem, samples.t[i]
                 );
-                prop_assert!(samples.x[i].abs() <= x_extent && samples.v[i].abs() <= v_extent);
+                prop_assert!(samples.state.x[i].abs() <= x_extent && samples.state.v[i].abs() <= v_extent);
             }
             check_switching_curve(&solution)?;
         }
@@ -574,7 +578,7 @@ proptest! {
             let samples = solution.sample(101);
             for i in 0..samples.len() {
                 prop_assert!(
-                    samples.x[i].is_finite() && samples.v[i].is_finite(),
+                    samples.state.x[i].is_finite() && samples.state.v[i].is_finite(),
                     "{:?} at t = {}", problem, samples.t[i]
                 );
             }
@@ -609,7 +613,7 @@ proptest! {
     ) {
         let solution = solved(x0, v0, u_max);
         let t = solution.t_final() * fraction;
-        let state = solution.state_at(t);
+        let state = solution.state_at(t).state;
         let rest = solved(state.x, state.v, u_max);
         let reach = state.x.abs() + state.v * state.v / (2.0 * u_max);
         let tolerance = 1e-9 * solution.t_final() + 2.0 * (16.0 * f64::EPSILON * reach / u_max).sqrt();
@@ -649,8 +653,8 @@ proptest! {
         let samples = solution.sample(n);
         let len = samples.len();
         prop_assert!(len == n || len == n + 1);
-        prop_assert_eq!(samples.x.len(), len);
-        prop_assert_eq!(samples.v.len(), len);
+        prop_assert_eq!(samples.state.x.len(), len);
+        prop_assert_eq!(samples.state.v.len(), len);
         prop_assert_eq!(samples.u.len(), len);
         prop_assert_eq!(samples.t[0], 0.0);
         prop_assert_eq!(samples.t[len - 1], solution.t_final());
@@ -665,9 +669,9 @@ proptest! {
             let arc = solution.arcs().iter().find(|arc| t < arc.t_end);
             let Some(arc) = arc else { continue };
             prop_assert_eq!(samples.u[i], arc.u);
-            let (x, v) = integrate(arc.x_start, arc.v_start, arc.u, t - arc.t_start);
-            prop_assert!((samples.x[i] - x).abs() <= 1e-9 * x_scale);
-            prop_assert!((samples.v[i] - v).abs() <= 1e-9 * v_scale);
+            let (x, v) = integrate(arc.start.x, arc.start.v, arc.u, t - arc.t_start);
+            prop_assert!((samples.state.x[i] - x).abs() <= 1e-9 * x_scale);
+            prop_assert!((samples.state.v[i] - v).abs() <= 1e-9 * v_scale);
         }
     }
 }

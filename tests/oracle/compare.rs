@@ -10,6 +10,7 @@
 //! duration at which the quintic's extreme touches a bound.
 
 use crate::driver::{Draw, Report, ask, python_has};
+use bangbang::control::Arcs;
 use bangbang::control::double::compare::compare;
 use bangbang::control::{ControlBounds, PhaseState, Problem};
 use serde_json::{Value, json};

@@ -4,6 +4,7 @@
 //! printed.
 
 use crate::driver::{Draw, Report, ask, python_has};
+use bangbang::control::Arcs;
 use bangbang::control::{ControlBounds, PhaseState, Problem, VelocityLimits, solve};
 use bangbang::http::endpoints::solve::SolveRequest;
 

@@ -16,6 +16,7 @@
 //! of this form ([`Uncertified::StateLimit`]).
 
 use super::solution::{Piece, Solution};
+use crate::control::Arcs;
 use crate::control::certificate::{Costate, Uncertified, representable};
 
 /// The double integrator's costate along one answer.
@@ -45,7 +46,7 @@ impl Solution {
         Ok(match arcs.get(1) {
             Some(_) => DoubleCostate::Switching {
                 t1: first.t_end,
-                v1: first.v_end,
+                v1: first.end.v,
             },
             None => DoubleCostate::Constant { u: first.u },
         })

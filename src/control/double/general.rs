@@ -76,7 +76,8 @@
 //!   [`SolveError::Overflow`], never as an infinity or a NaN.
 
 use super::problem::Problem;
-use super::solution::{Arc, EMPTY_ARC, MAX_ARCS, Solution, SolveError, check_finite};
+use super::solution::{EMPTY_ARC, MAX_ARCS, Solution, SolveError, check_finite};
+use super::trajectory::{Arc, DoubleState};
 use crate::control::numeric::dd::Dd;
 use crate::control::numeric::units::Units;
 
@@ -513,10 +514,11 @@ fn arcs_from_pieces(
             u: piece.u,
             t_start,
             t_end,
-            x_start,
-            v_start,
-            x_end,
-            v_end,
+            start: DoubleState {
+                x: x_start,
+                v: v_start,
+            },
+            end: DoubleState { x: x_end, v: v_end },
         };
         (x_start, v_start, t_start) = (x_end, v_end, t_end);
         (x_scaled, v_scaled) = (piece.x_end, piece.v_end);

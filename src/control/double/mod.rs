@@ -5,7 +5,7 @@
 //! [`Solution`], a list of constant-control arcs (see [the `solve` module](mod@solve)
 //! for the textbook case and the [`general`] module for any target, asymmetric bounds
 //! and velocity limits: the math, the numerics and the degenerate cases);
-//! [`Solution::state_at`] and [`Solution::sample`] evaluate it. [`time_to_go`] is the
+//! the shared [`Arcs`](crate::control::Arcs) interface evaluates it. [`time_to_go`] is the
 //! minimum time alone, and [`field`] the time-to-go over a grid with its exact
 //! isochrones. [`compare`] puts the minimum-fuel and minimum-energy schedules beside the
 //! time-optimal one at a chosen duration.
@@ -21,6 +21,6 @@ mod trajectory;
 
 pub use certificate::DoubleCostate;
 pub use problem::{ControlBounds, Parameter, PhaseState, Problem, ProblemError, VelocityLimits};
-pub use solution::{Arc, Case, MAX_ARCS, Piece, Solution, SolveError, Switch};
+pub use solution::{Case, MAX_ARCS, Piece, Solution, SolveError, Switch};
 pub use solve::{solve, time_to_go};
-pub use trajectory::{CurvePoints, PathBox, Samples, State};
+pub use trajectory::{Arc, CurvePoints, DoubleColumns, DoubleState, PathBox, Samples, State};

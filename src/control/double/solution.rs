@@ -3,6 +3,8 @@
 //! the profile's name). Sampling it is in `trajectory.rs`.
 
 use super::problem::Problem;
+use super::trajectory::{Arc, DoubleState};
+use crate::control::arc::Arcs;
 use std::fmt;
 
 /// Where the start state lies relative to the switching curve through the target (after
@@ -29,19 +31,6 @@ impl Case {
             Case::BelowCurve => "below_curve",
         }
     }
-}
-
-/// A piece of the trajectory under constant control `u`, from `t_start` to `t_end`.
-/// `u` is u_max, u_min, or 0 while coasting at a velocity limit.
-#[derive(Debug, Clone, Copy, PartialEq)]
-pub struct Arc {
-    pub u: f64,
-    pub t_start: f64,
-    pub t_end: f64,
-    pub x_start: f64,
-    pub v_start: f64,
-    pub x_end: f64,
-    pub v_end: f64,
 }
 
 /// An instant at which the control changes, and the state there.
@@ -82,7 +71,6 @@ pub const MAX_ARCS: usize = 4;
 #[derive(Debug, Clone, PartialEq)]
 pub struct Solution {
     problem: Problem,
-    t_final: f64,
     arcs: [Arc; MAX_ARCS],
     arc_count: usize,
 }
@@ -105,7 +93,6 @@ impl Solution {
         stored[..arc_count].copy_from_slice(&arcs[..arc_count]);
         Solution {
             problem,
-            t_final: stored[..arc_count].last().map_or(0.0, |arc| arc.t_end),
             arcs: stored,
             arc_count,
         }
@@ -115,13 +102,8 @@ impl Solution {
         &self.problem
     }
 
-    /// Minimum time to reach the target.
-    pub fn t_final(&self) -> f64 {
-        self.t_final
-    }
-
-    /// The constant-control pieces, contiguous from 0 to t_final; empty at the target.
-    pub fn arcs(&self) -> &[Arc] {
+    /// The arcs, for [`Arcs::arcs`]: contiguous from 0 to t_final, empty at the target.
+    pub(super) fn stored_arcs(&self) -> &[Arc] {
         &self.arcs[..self.arc_count]
     }
 
@@ -132,8 +114,8 @@ impl Solution {
         self.arcs().windows(2).filter_map(|pair| {
             (pair[0].u != pair[1].u).then_some(Switch {
                 t: pair[0].t_end,
-                x: pair[0].x_end,
-                v: pair[0].v_end,
+                x: pair[0].end.x,
+                v: pair[0].end.v,
             })
         })
     }
@@ -141,16 +123,6 @@ impl Solution {
     /// The first switch, if the control changes at all.
     pub fn switch(&self) -> Option<Switch> {
         self.switches_iter().next()
-    }
-
-    /// Number of control switches: 0, 1 or 2.
-    pub fn switches(&self) -> u8 {
-        self.switches_iter().count() as u8
-    }
-
-    /// The control applied from t = 0 (`None` at the target).
-    pub fn first_control(&self) -> Option<f64> {
-        self.arcs().first().map(|arc| arc.u)
     }
 
     /// The control applied after the first switch (`None` when there is none).
@@ -162,7 +134,7 @@ impl Solution {
     /// Whether the first arc brakes back into the velocity limits.
     fn brakes_first(&self) -> bool {
         match (self.problem.limits(), self.arcs().first()) {
-            (Some(limits), Some(arc)) => !limits.contains(arc.v_start),
+            (Some(limits), Some(arc)) => !limits.contains(arc.start.v),
             _ => false,
         }
     }
@@ -193,7 +165,7 @@ impl Solution {
             [] if skip == 0 => Case::Origin,
             [] | [_] => Case::OnCurve,
             [first, ..] => {
-                let pushes = first.u > 0.0 || (first.u == 0.0 && first.v_start > 0.0);
+                let pushes = first.u > 0.0 || (first.u == 0.0 && first.start.v > 0.0);
                 if pushes {
                     Case::BelowCurve
                 } else {
@@ -239,10 +211,8 @@ pub(crate) const EMPTY_ARC: Arc = Arc {
     u: 0.0,
     t_start: 0.0,
     t_end: 0.0,
-    x_start: 0.0,
-    v_start: 0.0,
-    x_end: 0.0,
-    v_end: 0.0,
+    start: DoubleState { x: 0.0, v: 0.0 },
+    end: DoubleState { x: 0.0, v: 0.0 },
 };
 
 /// `Ok` when `value` is finite; otherwise the answer overflowed at `quantity`.

@@ -55,7 +55,8 @@
 //!   negligible part were zero, which is the rounded exact answer.
 
 use super::problem::{PhaseState, Problem};
-use super::solution::{Arc, Solution, SolveError, check_finite};
+use super::solution::{Solution, SolveError, check_finite};
+use super::trajectory::{Arc, DoubleState};
 use crate::control::numeric::units::Units;
 
 /// Solves the problem exactly (to rounding). See the module documentation for the
@@ -95,10 +96,8 @@ fn solve_classic(problem: &Problem) -> Result<Solution, SolveError> {
             u: -v.signum() * u_max,
             t_start: 0.0,
             t_end: t_final,
-            x_start: x0,
-            v_start: v0,
-            x_end: 0.0,
-            v_end: 0.0,
+            start: DoubleState { x: x0, v: v0 },
+            end: DoubleState { x: 0.0, v: 0.0 },
         };
         return Ok(Solution::from_arcs(*problem, &[arc]));
     }
@@ -128,19 +127,21 @@ fn solve_classic(problem: &Problem) -> Result<Solution, SolveError> {
             u: first,
             t_start: 0.0,
             t_end: t_switch,
-            x_start: x0,
-            v_start: v0,
-            x_end: x_switch,
-            v_end: v_switch,
+            start: DoubleState { x: x0, v: v0 },
+            end: DoubleState {
+                x: x_switch,
+                v: v_switch,
+            },
         },
         Arc {
             u: -first,
             t_start: t_switch,
             t_end: t_final,
-            x_start: x_switch,
-            v_start: v_switch,
-            x_end: 0.0,
-            v_end: 0.0,
+            start: DoubleState {
+                x: x_switch,
+                v: v_switch,
+            },
+            end: DoubleState { x: 0.0, v: 0.0 },
         },
     ];
     Ok(Solution::from_arcs(*problem, &arcs))

@@ -1,51 +1,70 @@
 //! Sampling a solution: the state and control at any time, evenly spaced samples with
 //! the switch instant included exactly, and points of the switching curve.
 
-use super::solution::{Arc, Solution};
-use crate::control::numeric::sampler;
+use super::solution::Solution;
+use crate::control::arc::{self, Arcs, ModelState};
 
-/// The state and the control applied from that instant on.
-#[derive(Debug, Clone, Copy, PartialEq)]
-pub struct State {
+/// The double integrator's position `x` and velocity `v`.
+#[derive(Debug, Clone, Copy, PartialEq, Default)]
+pub struct DoubleState {
     pub x: f64,
     pub v: f64,
-    /// The control applied from this instant (0 once the origin is reached).
-    pub u: f64,
 }
 
-/// Columnar samples of a trajectory, ready to be charted: `t[i]`, `x[i]`, `v[i]`, and
-/// `u[i]`, the control applied from `t[i]`.
+/// The columns of sampled [`DoubleState`]s.
 #[derive(Debug, Clone, Default, PartialEq)]
-pub struct Samples {
-    pub t: Vec<f64>,
+pub struct DoubleColumns {
     pub x: Vec<f64>,
     pub v: Vec<f64>,
-    pub u: Vec<f64>,
 }
 
-impl Samples {
-    fn with_capacity(n: usize) -> Samples {
-        Samples {
-            t: Vec::with_capacity(n),
-            x: Vec::with_capacity(n),
-            v: Vec::with_capacity(n),
-            u: Vec::with_capacity(n),
+impl ModelState for DoubleState {
+    type Columns = DoubleColumns;
+
+    fn columns(capacity: usize) -> DoubleColumns {
+        DoubleColumns {
+            x: Vec::with_capacity(capacity),
+            v: Vec::with_capacity(capacity),
         }
     }
 
-    fn push(&mut self, t: f64, state: State) {
-        self.t.push(t);
-        self.x.push(state.x);
-        self.v.push(state.v);
-        self.u.push(state.u);
+    fn push_to(self, columns: &mut DoubleColumns) {
+        columns.x.push(self.x);
+        columns.v.push(self.v);
+    }
+}
+
+/// A piece of the trajectory under constant control `u`, from `t_start` to `t_end`:
+/// u_max, u_min, or 0 while coasting at a velocity limit.
+pub type Arc = arc::Arc<DoubleState>;
+/// The state at an instant and the control applied from it (0 once at the target).
+pub type State = arc::Sample<DoubleState>;
+/// Columnar samples of a trajectory, ready to be charted: `t`, the state's `x` and
+/// `v`, and `u`, the control applied from each instant.
+pub type Samples = arc::Samples<DoubleState>;
+
+impl Arcs for Solution {
+    type State = DoubleState;
+
+    /// The constant-control pieces, contiguous from 0 to t_final; empty at the target.
+    fn arcs(&self) -> &[Arc] {
+        self.stored_arcs()
     }
 
-    pub fn len(&self) -> usize {
-        self.t.len()
+    /// Each arc is integrated exactly: forward from its start in its first half, and
+    /// backward from its end in its second half. Products are ordered (u·τ first) so
+    /// that no intermediate overflows unless the state itself does.
+    fn state_on(&self, arc: &Arc, t: f64) -> DoubleState {
+        let (x, v) = arc.state_at(t);
+        DoubleState { x, v }
     }
 
-    pub fn is_empty(&self) -> bool {
-        self.t.is_empty()
+    fn at_rest(&self) -> DoubleState {
+        let problem = self.problem();
+        DoubleState {
+            x: problem.x0(),
+            v: problem.v0(),
+        }
     }
 }
 
@@ -57,79 +76,16 @@ pub struct CurvePoints {
 }
 
 impl Solution {
-    /// The state at time `t`, clamped to [0, t_final].
-    ///
-    /// Each arc is integrated exactly: forward from its start in its first half, and
-    /// backward from its end in its second half, so both ends of every arc are met
-    /// exactly. Products are ordered (u·τ first) so that no intermediate overflows
-    /// unless the state itself does.
-    pub fn state_at(&self, t: f64) -> State {
-        let t = if t.is_nan() {
-            0.0
-        } else {
-            t.clamp(0.0, self.t_final())
-        };
-        let Some(arc) = self.arc_at(t) else {
-            let problem = self.problem();
-            return State {
-                x: problem.x0(),
-                v: problem.v0(),
-                u: 0.0,
-            };
-        };
-        let (x, v) = arc.state_at(t);
-        let u = if t >= self.t_final() { 0.0 } else { arc.u };
-        State { x, v, u }
-    }
-
-    fn arc_at(&self, t: f64) -> Option<&Arc> {
-        let arcs = self.arcs();
-        arcs.iter().find(|arc| t < arc.t_end).or(arcs.last())
-    }
-
-    /// `n` samples evenly spaced over [0, t_final], plus every instant where one arc
-    /// ends and the next begins (the switches, and the end of a braking arc), exactly,
-    /// when it is not already one of them (an interior grid time within rounding of it
-    /// is replaced by it; the first and last never are). So the result has at least `n`
-    /// points, strictly ascending. A boundary that rounds to t = 0, to t_final or to the
-    /// boundary before it (its arc lasts less than a rounding unit) adds no point. At
-    /// the target (t_final = 0) the trajectory is the single point t = 0. `n` below 2
-    /// is taken as 2.
-    pub fn sample(&self, n: usize) -> Samples {
-        let arcs = self.arcs();
-        let mut samples = Samples::with_capacity(n.max(2) + arcs.len());
-        // The state at a boundary is the next arc's start, with the next arc's control.
-        let boundaries = arcs.iter().skip(1).map(|arc| {
-            (
-                arc.t_start,
-                State {
-                    x: arc.x_start,
-                    v: arc.v_start,
-                    u: arc.u,
-                },
-            )
-        });
-        sampler::sample(
-            n,
-            self.t_final(),
-            !arcs.is_empty(),
-            boundaries,
-            |t| self.state_at(t),
-            |t, state| samples.push(t, state),
-        );
-        samples
-    }
-
     /// The largest |x| and |v| reached along the optimal trajectory.
     pub fn extent(&self) -> (f64, f64) {
         let mut x_max: f64 = 0.0;
         let mut v_max: f64 = 0.0;
         for arc in self.arcs() {
-            x_max = x_max.max(arc.x_start.abs()).max(arc.x_end.abs());
-            v_max = v_max.max(arc.v_start.abs()).max(arc.v_end.abs());
+            x_max = x_max.max(arc.start.x.abs()).max(arc.end.x.abs());
+            v_max = v_max.max(arc.start.v.abs()).max(arc.end.v.abs());
             // The velocity changes sign inside the arc: x peaks where v = 0.
-            if arc.v_start * arc.v_end < 0.0 {
-                let t_turn = arc.t_start + arc.v_start / (-arc.u);
+            if arc.start.v * arc.end.v < 0.0 {
+                let t_turn = arc.t_start + arc.start.v / (-arc.u);
                 x_max = x_max.max(arc.state_at(t_turn).0.abs());
             }
         }
@@ -183,9 +139,9 @@ impl Solution {
             v_hi: start.v().max(target.v()),
         };
         for arc in self.arcs() {
-            area.include(arc.x_end, arc.v_end);
-            if arc.u != 0.0 && arc.v_start * arc.v_end < 0.0 {
-                let t_turn = arc.t_start + arc.v_start / (-arc.u);
+            area.include(arc.end.x, arc.end.v);
+            if arc.u != 0.0 && arc.start.v * arc.end.v < 0.0 {
+                let t_turn = arc.t_start + arc.start.v / (-arc.u);
                 area.include(arc.state_at(t_turn).0, 0.0);
             }
         }
@@ -243,17 +199,15 @@ impl Solution {
             }
         }
         let mut arcs = Vec::with_capacity(4);
-        let arc = |u: f64,
-                   (x_start, v_start): (f64, f64),
-                   (x_end, v_end): (f64, f64),
-                   duration: f64| Arc {
+        let arc = |u: f64, (x_start, v_start): (f64, f64), (x, v): (f64, f64), duration: f64| Arc {
             u,
             t_start: 0.0,
             t_end: clamp(duration),
-            x_start,
-            v_start,
-            x_end,
-            v_end,
+            start: DoubleState {
+                x: x_start,
+                v: v_start,
+            },
+            end: DoubleState { x, v },
         };
         let low = (x_on_push(v_lo), v_lo);
         let high = (x_on_brake(v_hi), v_hi);
@@ -280,7 +234,7 @@ impl Solution {
         // At the extremes of the f64 range a piece can be out of reach (an intermediate
         // is not a number): it is left out rather than drawn wrong.
         arcs.retain(|arc| {
-            [arc.t_end, arc.x_start, arc.v_start, arc.x_end, arc.v_end]
+            [arc.t_end, arc.start.x, arc.start.v, arc.end.x, arc.end.v]
                 .iter()
                 .all(|value| value.is_finite())
         });
@@ -305,12 +259,12 @@ impl Solution {
                 points.v.push(v);
             }
         };
-        let coast_low = arcs.iter().find(|arc| arc.u == 0.0 && arc.v_start < 0.0);
-        let coast_high = arcs.iter().find(|arc| arc.u == 0.0 && arc.v_start > 0.0);
+        let coast_low = arcs.iter().find(|arc| arc.u == 0.0 && arc.start.v < 0.0);
+        let coast_high = arcs.iter().find(|arc| arc.u == 0.0 && arc.start.v > 0.0);
         let push_branch = arcs.iter().find(|arc| arc.u > 0.0);
         let brake_branch = arcs.iter().find(|arc| arc.u < 0.0);
         if let Some(coast) = coast_low {
-            push(coast.x_start, coast.v_start);
+            push(coast.start.x, coast.start.v);
         }
         // The push branch from its low end up to the target, then the brake branch from
         // the target up to its high end: v ascends along both.
@@ -331,7 +285,7 @@ impl Solution {
             }
         }
         if let Some(coast) = coast_high {
-            push(coast.x_start, coast.v_start);
+            push(coast.start.x, coast.start.v);
         }
         points
     }
@@ -396,12 +350,12 @@ impl Arc {
         let midpoint = self.t_start + 0.5 * (self.t_end - self.t_start);
         if t <= midpoint {
             let tau = t - self.t_start;
-            let (x_start, v_start) = (self.x_start * scale, self.v_start * scale);
+            let (x_start, v_start) = (self.start.x * scale, self.start.v * scale);
             let du = u * tau;
             (x_start + tau * (v_start + 0.5 * du), v_start + du)
         } else {
             let tau = self.t_end - t;
-            let (x_end, v_end) = (self.x_end * scale, self.v_end * scale);
+            let (x_end, v_end) = (self.end.x * scale, self.end.v * scale);
             let du = u * tau;
             (x_end - tau * (v_end - 0.5 * du), v_end - du)
         }

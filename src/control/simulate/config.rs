@@ -2,6 +2,7 @@
 //! [`SimConfig`] built from them.
 
 use super::controller::{Controller, Schedule};
+use crate::control::Arcs;
 use crate::control::double::{Problem, ProblemError, SolveError, solve};
 use std::fmt;
 

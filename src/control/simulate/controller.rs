@@ -59,6 +59,7 @@
 //!
 //! Every feedback law returns a value in [−U, U].
 
+use crate::control::Arcs;
 use crate::control::double::Solution;
 
 /// h₀ / sample_period for `fhan`; see the module documentation.

@@ -126,7 +126,7 @@ pub fn simulate(config: &SimConfig) -> Simulation {
     // The run went to the origin from x0 − x_target; put it back where the target is.
     let offset = config.x_target;
     if offset != 0.0 {
-        for x in &mut simulation.samples.x {
+        for x in &mut simulation.samples.state.x {
             *x += offset;
         }
         simulation.metrics.final_x += offset;
@@ -183,12 +183,7 @@ impl<'a> Run<'a> {
             t: 0.0,
             state: Motion { x: s.x0, v: s.v0 },
             applied: 0.0,
-            outputs: Samples {
-                t: Vec::with_capacity(samples),
-                x: Vec::with_capacity(samples),
-                v: Vec::with_capacity(samples),
-                u: Vec::with_capacity(samples),
-            },
+            outputs: Samples::with_capacity(samples),
             next_output: 0,
             switches: 0,
             last_sign: 0.0,
@@ -287,8 +282,8 @@ impl<'a> Run<'a> {
 
     fn record(&mut self) {
         self.outputs.t.push(self.t);
-        self.outputs.x.push(self.state.x);
-        self.outputs.v.push(self.state.v);
+        self.outputs.state.x.push(self.state.x);
+        self.outputs.state.v.push(self.state.v);
         self.outputs.u.push(self.applied);
     }
 

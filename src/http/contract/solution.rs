@@ -1,6 +1,7 @@
 //! The double integrator's solution on the wire (`Solution` in the OpenAPI document),
 //! as `/solve`, `/trajectory` and `/solve/batch` answer it, and its direct JSON writer.
 
+use crate::control::Arcs;
 use crate::control::double::{Arc, Case, Solution};
 use crate::http::contract::certificate::CertificateFields;
 use serde::Serialize;
@@ -26,10 +27,10 @@ impl From<&Arc> for ArcBody {
             u: arc.u,
             t_start: arc.t_start,
             t_end: arc.t_end,
-            x_start: arc.x_start,
-            v_start: arc.v_start,
-            x_end: arc.x_end,
-            v_end: arc.v_end,
+            x_start: arc.start.x,
+            v_start: arc.start.v,
+            x_end: arc.end.x,
+            v_end: arc.end.v,
         }
     }
 }
@@ -125,7 +126,8 @@ impl SolutionBody {
             profile: solution.profile(),
             t_final: solution.t_final(),
             t_switch: switch.map(|s| s.t),
-            switches: solution.switches(),
+            // At most 2 (the body's type says so in the schema).
+            switches: solution.switches() as u8,
             switch_times: solution.switches_iter().map(|s| s.t).collect(),
             first_control: solution.first_control(),
             second_control: solution.second_control(),

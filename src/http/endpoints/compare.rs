@@ -113,8 +113,8 @@ impl ScheduleBody {
         let columns = schedule.sample(samples);
         ScheduleBody {
             t: columns.t,
-            x: columns.x,
-            v: columns.v,
+            x: columns.state.x,
+            v: columns.state.v,
             u: columns.u,
             t_final: schedule.t_final(),
             fuel: schedule.fuel(),
@@ -179,7 +179,7 @@ impl MinJerkBody {
         let fits = min_jerk.fits;
         let columns = fits.then(|| quintic.sample(samples));
         let (t, x, v, u) = match columns {
-            Some(c) => (Some(c.t), Some(c.x), Some(c.v), Some(c.u)),
+            Some(c) => (Some(c.t), Some(c.state.x), Some(c.state.v), Some(c.u)),
             None => (None, None, None, None),
         };
         let when = |value: f64| fits.then_some(value);

@@ -133,8 +133,8 @@ impl<'a> SimulationBody<'a> {
         SimulationBody {
             controller: controller.into(),
             t: &samples.t,
-            x: &samples.x,
-            v: &samples.v,
+            x: &samples.state.x,
+            v: &samples.state.v,
             u: &samples.u,
             metrics: MetricsBody {
                 switches: m.switches,

@@ -1,5 +1,6 @@
 //! `/solve` and `/trajectory`: the exact solution, and its samples for charts.
 
+use crate::control::Arcs;
 use crate::control::double::{CurvePoints, Problem, Samples, Solution};
 use crate::figure::Chart;
 use crate::figure::double::DoubleChart;
@@ -129,8 +130,8 @@ pub fn trajectory_json(
         &TrajectoryBody {
             solution: SolutionBody::from(solution).certified(solution, certificate),
             t: &samples.t,
-            x: &samples.x,
-            v: &samples.v,
+            x: &samples.state.x,
+            v: &samples.state.v,
             u: &samples.u,
             switching_curve: CurveBody {
                 x: &curve.x,
@@ -145,7 +146,7 @@ pub fn trajectory_json(
 fn csv_response(samples: &Samples, costate: &CostateColumns) -> Response {
     let bytes = columns::csv_bytes(
         &costate.csv_header("t,x,v,u"),
-        &costate.csv_columns(&[&samples.t, &samples.x, &samples.v, &samples.u]),
+        &costate.csv_columns(&[&samples.t, &samples.state.x, &samples.state.v, &samples.u]),
     );
     columns::csv_response(bytes, "bangbang-double-integrator-trajectory.csv")
 }

@@ -63,8 +63,9 @@
 //! of the two fitting durations is the answer. `tests/oracle/compare.rs` checks it
 //! against the same construction in mpmath at 40 digits.
 
+use crate::control::arc::Sample;
 use crate::control::double::problem::Problem;
-use crate::control::double::trajectory::Samples;
+use crate::control::double::trajectory::{DoubleState, Samples};
 use crate::control::numeric::sampler;
 
 /// The points of the scan over [t_min, T_hi] before the bisection.
@@ -132,10 +133,8 @@ impl Quintic {
             std::iter::empty(),
             |t| self.state_at(t),
             |t, (x, v, u)| {
-                samples.t.push(t);
-                samples.x.push(x);
-                samples.v.push(v);
-                samples.u.push(u);
+                let state = DoubleState { x, v };
+                samples.push(t, Sample { state, u });
             },
         );
         samples

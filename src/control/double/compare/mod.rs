@@ -52,6 +52,7 @@ pub use schedule::{Criterion, LinearArc, Schedule};
 use super::problem::{Parameter, Problem};
 use super::solution::SolveError;
 use super::solve::solve;
+use crate::control::Arcs;
 use crate::control::ProblemParameter;
 use schedule::{Piece, build};
 use std::fmt;

@@ -2,8 +2,9 @@
 //! each), what is measured on them (fuel, energy, the arrival time), its samples, and
 //! how pieces of control are placed from the start into arcs.
 
+use crate::control::arc::Sample;
 use crate::control::double::solution::SolveError;
-use crate::control::double::trajectory::Samples;
+use crate::control::double::trajectory::{DoubleState, Samples};
 use crate::control::numeric::sampler;
 
 /// A piece of a schedule on which the control is linear in t, from `u_start` at
@@ -191,10 +192,8 @@ impl Schedule {
             boundaries,
             |t| self.state_at(t),
             |t, (x, v, u)| {
-                samples.t.push(t);
-                samples.x.push(x);
-                samples.v.push(v);
-                samples.u.push(u);
+                let state = DoubleState { x, v };
+                samples.push(t, Sample { state, u });
             },
         );
         samples

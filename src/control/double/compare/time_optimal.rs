@@ -3,6 +3,7 @@
 //! written in (the orientation in which it pushes first).
 
 use super::schedule::{Criterion, LinearArc, Schedule};
+use crate::control::Arcs;
 use crate::control::double::problem::Problem;
 use crate::control::double::solution::{Case, Solution};
 
@@ -18,10 +19,10 @@ pub(super) fn schedule(solution: &Solution, target: f64, duration: f64) -> Sched
             u_end: arc.u,
             t_start: arc.t_start,
             t_end: arc.t_end,
-            x_start: arc.x_start,
-            v_start: arc.v_start,
-            x_end: arc.x_end,
-            v_end: arc.v_end,
+            x_start: arc.start.x,
+            v_start: arc.start.v,
+            x_end: arc.end.x,
+            v_end: arc.end.v,
         })
         .collect();
     if duration > t_min {
@@ -85,8 +86,8 @@ impl Reference {
         let arcs = solution.arcs();
         let t_min = solution.t_final();
         let (frame, peak, push) = match (solution.case(), arcs) {
-            (Case::AboveCurve, [first, ..]) => (mirror, -first.v_end, first.t_end),
-            (Case::BelowCurve, [first, ..]) => (plain, first.v_end, first.t_end),
+            (Case::AboveCurve, [first, ..]) => (mirror, -first.end.v, first.t_end),
+            (Case::BelowCurve, [first, ..]) => (plain, first.end.v, first.t_end),
             // On the curve: one arc into the target, a push from v0 ≤ 0 (peak 0) or a
             // brake from v0 > 0 (peak v0, nothing pushed): both push-first.
             (_, [arc]) if arc.u > 0.0 => (plain, 0.0, arc.t_end),
