@@ -32,7 +32,7 @@
 //! * [`server`] — binding, serving and graceful shutdown, shared by `main` and tests.
 //!
 //! ```
-//! use bangbang::control::{solve, ControlBounds, PhaseState, Problem, VelocityLimits};
+//! use bangbang::control::{Arcs, ControlBounds, PhaseState, Problem, VelocityLimits, solve};
 //!
 //! // The textbook problem: from (8, 2) to rest at the origin under |u| ≤ 3.
 //! let solution = solve(&Problem::new(8.0, 2.0, 3.0)?)?;

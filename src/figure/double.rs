@@ -119,18 +119,7 @@ fn switch_times(solution: &Solution) -> Vec<f64> {
 fn describe(solution: &Solution, chart: &str) -> String {
     let problem = solution.problem();
     let (start, target) = (problem.start(), problem.target());
-    let controls: Vec<String> = solution
-        .arcs()
-        .iter()
-        .map(|arc| {
-            format!(
-                "u = {} m/s² from {} s to {} s",
-                fixed3(arc.u),
-                fixed3(arc.t_start),
-                fixed3(arc.t_end)
-            )
-        })
-        .collect();
+    let controls = parts::control_words(solution.arcs(), "u", "m/s²");
     let plan = if controls.is_empty() {
         "The start is the target: nothing to do.".to_owned()
     } else {

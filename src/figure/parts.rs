@@ -1,9 +1,14 @@
 //! The pieces every model's charts are built from: the colour of a control, the guides at
 //! the switch instants, a piecewise-constant control drawn as steps, a legend of the
-//! controls used, and the position-and-velocity pair of series.
+//! controls used, the position-and-velocity pair of series, the controls in words, the
+//! headline and the switching chart.
 
+use super::double::headline;
+use super::switching;
 use super::ticks::fixed3;
-use super::{Dash, LegendEntry, Marker, Path, Point, Segment, Stroke};
+use super::{Chart, Dash, LegendEntry, Marker, Path, Point, Segment, Stroke};
+use crate::control::arc::{Arc, Arcs};
+use crate::control::certificate::{Costate, Uncertified};
 
 /// The palette's colour for a control: pushing, braking, or at rest on a limit.
 pub fn control_colour(value: f64) -> &'static str {
@@ -208,6 +213,47 @@ pub fn hermite(path: &mut Path, t0: f64, t1: f64, pieces: usize, at: impl Fn(f64
         });
         (a, ya, da) = (b, yb, db);
     }
+}
+
+/// Each arc's control in words for a chart's `<desc>`:
+/// `{symbol} = {u} {unit} from {t_start} s to {t_end} s`.
+pub fn control_words<'a, S: 'a>(
+    arcs: impl IntoIterator<Item = &'a Arc<S>>,
+    symbol: &str,
+    unit: &str,
+) -> Vec<String> {
+    arcs.into_iter()
+        .map(|arc| {
+            format!(
+                "{symbol} = {} {unit} from {} s to {} s",
+                fixed3(arc.u),
+                fixed3(arc.t_start),
+                fixed3(arc.t_end)
+            )
+        })
+        .collect()
+}
+
+/// The switching chart of `solution`: its certificate's switching function drawn over
+/// the model's `control` chart, described by `describe`.
+pub fn switching_chart<A: Arcs, const N: usize, C: Costate<N>>(
+    solution: &A,
+    certificate: Result<C, Uncertified>,
+    control: Chart,
+    describe: impl Fn(&str) -> String,
+) -> Chart {
+    let arcs = solution.arcs().iter();
+    let controls = arcs.map(|arc| (arc.t_start, arc.t_end, arc.u)).collect();
+    switching::of(certificate, controls, control, describe)
+}
+
+/// `chart` with the headline every model's charts share (t_final and the switch
+/// instants of `solution`) and its description put in words by `describe`.
+pub fn titled<A: Arcs>(solution: &A, mut chart: Chart, describe: impl Fn(&str) -> String) -> Chart {
+    let switch_times: Vec<f64> = solution.switch_times().collect();
+    chart.title = headline(solution.t_final(), &switch_times);
+    chart.description = describe(&chart.description);
+    chart
 }
 
 #[cfg(test)]

@@ -63,7 +63,7 @@ use crate::control::numeric::units::Units;
 /// formulas and the degenerate cases.
 ///
 /// ```
-/// use bangbang::control::{solve, Problem};
+/// use bangbang::control::{Arcs, Problem, solve};
 /// let solution = solve(&Problem::new(8.0, 2.0, 3.0).unwrap()).unwrap();
 /// let root26 = 26f64.sqrt();
 /// assert!((solution.t_final() - (2.0 + 2.0 * root26) / 3.0).abs() < 1e-12);
@@ -167,7 +167,7 @@ fn classic_switch(sigma: f64, v: f64, u: f64) -> (f64, f64) {
 /// range. The time-to-go field ([`super::field`]) asks it of every node.
 ///
 /// ```
-/// use bangbang::control::{solve, time_to_go, Problem};
+/// use bangbang::control::{Arcs, Problem, solve, time_to_go};
 /// let problem = Problem::new(8.0, 2.0, 3.0).unwrap();
 /// assert_eq!(time_to_go(&problem), Ok(solve(&problem).unwrap().t_final()));
 /// ```

@@ -12,9 +12,7 @@
 use crate::control::Arcs;
 use crate::control::certificate::Uncertified;
 use crate::control::crane::{CraneState, Solution};
-use crate::figure::double::headline;
 use crate::figure::parts;
-use crate::figure::switching;
 use crate::figure::ticks::fixed3;
 use crate::figure::{Axis, Chart, Dash, LegendEntry, Path, Point, Segment, Stroke};
 
@@ -58,27 +56,17 @@ impl CraneChart {
     }
 
     pub fn chart(self, solution: &Solution) -> Chart {
-        if self == CraneChart::Switching {
-            return switching::of(
-                solution.certificate(),
-                solution
-                    .arcs()
-                    .iter()
-                    .map(|a| (a.t_start, a.t_end, a.u))
-                    .collect(),
-                CraneChart::Control.chart(solution),
-                |words| describe(solution, words),
-            );
-        }
-        let switch_times: Vec<f64> = solution.switch_times().collect();
-        let mut chart = match self {
+        let words = |chart: &str| describe(solution, chart);
+        let chart = match self {
             CraneChart::Position => position(solution),
             CraneChart::Sway => sway(solution),
-            // The switching chart returned above.
-            CraneChart::Control | CraneChart::Switching => control(solution),
+            CraneChart::Control => control(solution),
+            CraneChart::Switching => {
+                let control = CraneChart::Control.chart(solution);
+                return parts::switching_chart(solution, solution.certificate(), control, words);
+            }
         };
-        chart.title = headline(solution.t_final(), &switch_times);
-        chart.description = describe(solution, &chart.description);
+        let mut chart = parts::titled(solution, chart, words);
         let reach = parts::reach(
             solution
                 .arcs()
@@ -88,7 +76,7 @@ impl CraneChart {
         chart.guides.push(parts::zero_line(horizon(solution)));
         chart
             .guides
-            .extend(parts::switch_guides(switch_times, reach));
+            .extend(parts::switch_guides(solution.switch_times(), reach));
         chart.x_axis = Axis {
             label: "time t (s)".to_owned(),
             include: vec![0.0, horizon(solution)],
@@ -104,18 +92,7 @@ fn horizon(solution: &Solution) -> f64 {
 
 fn describe(solution: &Solution, chart: &str) -> String {
     let problem = solution.problem();
-    let pieces: Vec<String> = solution
-        .arcs()
-        .iter()
-        .map(|arc| {
-            format!(
-                "u = {} m/s² from {} s to {} s",
-                fixed3(arc.u),
-                fixed3(arc.t_start),
-                fixed3(arc.t_end)
-            )
-        })
-        .collect();
+    let pieces = parts::control_words(solution.arcs(), "u", "m/s²");
     let plain = solution.bang_bang();
     let rope = problem.length().map_or(String::new(), |length| {
         format!(", a rope of {} m", fixed3(length))

@@ -10,9 +10,7 @@ use crate::control::Arcs;
 use crate::control::certificate::Uncertified;
 use crate::control::jerk::Solution;
 use crate::control::{self, ControlBounds, PhaseState, VelocityLimits};
-use crate::figure::double::headline;
 use crate::figure::parts::{self, control_colour};
-use crate::figure::switching;
 use crate::figure::ticks::fixed3;
 use crate::figure::{Axis, Chart, Dash, LegendEntry, Marker, Path, Point, Segment, Stroke};
 
@@ -64,29 +62,19 @@ impl JerkChart {
     }
 
     pub fn chart(self, solution: &Solution) -> Chart {
-        if self == JerkChart::Switching {
-            return switching::of(
-                solution.certificate(),
-                solution
-                    .arcs()
-                    .iter()
-                    .map(|a| (a.t_start, a.t_end, a.u))
-                    .collect(),
-                JerkChart::Control.chart(solution),
-                |words| describe(solution, words),
-            );
-        }
-        let switch_times: Vec<f64> = solution.switch_times().collect();
-        let mut chart = match self {
+        let words = |chart: &str| describe(solution, chart);
+        let chart = match self {
             JerkChart::Phase => phase(solution),
             JerkChart::Motion => motion(solution),
             JerkChart::Acceleration => acceleration(solution),
             JerkChart::Compare => compare(solution),
-            // The switching chart returned above.
-            JerkChart::Control | JerkChart::Switching => control(solution),
+            JerkChart::Control => control(solution),
+            JerkChart::Switching => {
+                let control = JerkChart::Control.chart(solution);
+                return parts::switching_chart(solution, solution.certificate(), control, words);
+            }
         };
-        chart.title = headline(solution.t_final(), &switch_times);
-        chart.description = describe(solution, &chart.description);
+        let mut chart = parts::titled(solution, chart, words);
         if !matches!(self, JerkChart::Phase) {
             chart.guides.extend(switch_guides(solution));
         }
@@ -96,18 +84,7 @@ impl JerkChart {
 
 fn describe(solution: &Solution, chart: &str) -> String {
     let problem = solution.problem();
-    let pieces: Vec<String> = solution
-        .arcs()
-        .iter()
-        .map(|arc| {
-            format!(
-                "j = {} m/s³ from {} s to {} s",
-                fixed3(arc.u),
-                fixed3(arc.t_start),
-                fixed3(arc.t_end)
-            )
-        })
-        .collect();
+    let pieces = parts::control_words(solution.arcs(), "j", "m/s³");
     let plan = if pieces.is_empty() {
         "The start is the target at rest: nothing to do.".to_owned()
     } else {

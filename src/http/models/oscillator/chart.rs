@@ -9,9 +9,7 @@
 use crate::control::Arcs;
 use crate::control::certificate::Uncertified;
 use crate::control::oscillator::{Arc, Solution, rotate};
-use crate::figure::double::headline;
 use crate::figure::parts::{self, control_colour};
-use crate::figure::switching;
 use crate::figure::ticks::fixed3;
 use crate::figure::{Axis, Chart, Dash, LegendEntry, Path, Point, Segment, Stroke};
 
@@ -59,27 +57,17 @@ impl OscillatorChart {
     }
 
     pub fn chart(self, solution: &Solution) -> Chart {
-        if self == OscillatorChart::Switching {
-            return switching::of(
-                solution.certificate(),
-                solution
-                    .arcs()
-                    .iter()
-                    .map(|a| (a.t_start, a.t_end, a.u))
-                    .collect(),
-                OscillatorChart::Control.chart(solution),
-                |words| describe(solution, words),
-            );
-        }
-        let switch_times: Vec<f64> = solution.switch_times().collect();
-        let mut chart = match self {
+        let words = |chart: &str| describe(solution, chart);
+        let chart = match self {
             OscillatorChart::Phase => phase(solution),
             OscillatorChart::Motion => motion(solution),
-            // The switching chart returned above.
-            OscillatorChart::Control | OscillatorChart::Switching => control(solution),
+            OscillatorChart::Control => control(solution),
+            OscillatorChart::Switching => {
+                let control = OscillatorChart::Control.chart(solution);
+                return parts::switching_chart(solution, solution.certificate(), control, words);
+            }
         };
-        chart.title = headline(solution.t_final(), &switch_times);
-        chart.description = describe(solution, &chart.description);
+        let mut chart = parts::titled(solution, chart, words);
         if !matches!(self, OscillatorChart::Phase) {
             let reach = parts::reach(
                 solution
@@ -90,7 +78,7 @@ impl OscillatorChart {
             chart.guides.push(parts::zero_line(solution.t_final()));
             chart
                 .guides
-                .extend(parts::switch_guides(switch_times, reach));
+                .extend(parts::switch_guides(solution.switch_times(), reach));
         }
         chart
     }
@@ -102,18 +90,7 @@ const SPELLED_OUT: usize = 6;
 fn describe(solution: &Solution, chart: &str) -> String {
     let problem = solution.problem();
     let arcs = solution.arcs();
-    let pieces: Vec<String> = arcs
-        .iter()
-        .take(SPELLED_OUT)
-        .map(|arc| {
-            format!(
-                "u = {} m/s² from {} s to {} s",
-                fixed3(arc.u),
-                fixed3(arc.t_start),
-                fixed3(arc.t_end)
-            )
-        })
-        .collect();
+    let pieces = parts::control_words(arcs.iter().take(SPELLED_OUT), "u", "m/s²");
     let plan = match arcs.len() {
         0 => "The start is the origin at rest: nothing to do.".to_owned(),
         n if n <= SPELLED_OUT => format!("The time-optimal control is {}.", pieces.join(", then ")),
