@@ -179,3 +179,44 @@ pub(crate) fn sample_arcs<S: ModelState>(
     );
     samples
 }
+
+/// Declares a model's state of plain `f64` components, the columns its samples are kept
+/// in (one `Vec` a component, then any `extra` columns that the model fills in after
+/// sampling) and their [`ModelState`] impl, so each model names its components once.
+macro_rules! model_state {
+    (
+        $(#[$state_doc:meta])* $state:ident,
+        $(#[$columns_doc:meta])* $columns:ident,
+        { $($field:ident),+ $(,)? }
+        $(extra { $($(#[$extra_doc:meta])* $extra:ident),+ $(,)? })?
+    ) => {
+        $(#[$state_doc])*
+        #[derive(Debug, Clone, Copy, PartialEq, Default)]
+        pub struct $state {
+            $(pub $field: f64,)+
+        }
+
+        $(#[$columns_doc])*
+        #[derive(Debug, Clone, Default, PartialEq)]
+        pub struct $columns {
+            $(pub $field: Vec<f64>,)+
+            $($($(#[$extra_doc])* pub $extra: Vec<f64>,)+)?
+        }
+
+        impl $crate::control::arc::ModelState for $state {
+            type Columns = $columns;
+
+            fn columns(capacity: usize) -> $columns {
+                $columns {
+                    $($field: Vec::with_capacity(capacity),)+
+                    $($($extra: Vec::new(),)+)?
+                }
+            }
+
+            fn push_to(self, columns: &mut $columns) {
+                $(columns.$field.push(self.$field);)+
+            }
+        }
+    };
+}
+pub(crate) use model_state;

@@ -3,47 +3,17 @@
 //! length is known.
 
 use super::solve::Solution;
-use crate::control::arc::{self, Arcs, ModelState};
+use crate::control::arc::{self, Arcs, model_state};
 
-/// The trolley's position and velocity and the load's offset and its rate.
-#[derive(Debug, Clone, Copy, PartialEq, Default)]
-pub struct CraneState {
-    pub p: f64,
-    pub v: f64,
-    pub q: f64,
-    pub w: f64,
-}
-
-/// The columns of sampled [`CraneState`]s, and `theta` = q/L when the rope length is
-/// known (empty otherwise).
-#[derive(Debug, Clone, Default, PartialEq)]
-pub struct CraneColumns {
-    pub p: Vec<f64>,
-    pub v: Vec<f64>,
-    pub q: Vec<f64>,
-    pub w: Vec<f64>,
-    pub theta: Vec<f64>,
-}
-
-impl ModelState for CraneState {
-    type Columns = CraneColumns;
-
-    fn columns(capacity: usize) -> CraneColumns {
-        CraneColumns {
-            p: Vec::with_capacity(capacity),
-            v: Vec::with_capacity(capacity),
-            q: Vec::with_capacity(capacity),
-            w: Vec::with_capacity(capacity),
-            theta: Vec::new(),
-        }
-    }
-
-    fn push_to(self, columns: &mut CraneColumns) {
-        columns.p.push(self.p);
-        columns.v.push(self.v);
-        columns.q.push(self.q);
-        columns.w.push(self.w);
-    }
+model_state! {
+    /// The trolley's position `p` and velocity `v`, and the load's offset `q` and its
+    /// rate `w`.
+    CraneState,
+    /// The columns of sampled [`CraneState`]s, and `theta` = q/L when the rope length
+    /// is known (empty otherwise).
+    CraneColumns,
+    { p, v, q, w }
+    extra { theta }
 }
 
 /// A piece of the move under constant trolley acceleration `u` = ±a_max (0 for the

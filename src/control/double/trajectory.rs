@@ -2,36 +2,14 @@
 //! the switch instant included exactly, and points of the switching curve.
 
 use super::solution::Solution;
-use crate::control::arc::{self, Arcs, ModelState};
+use crate::control::arc::{self, Arcs, model_state};
 
-/// The double integrator's position `x` and velocity `v`.
-#[derive(Debug, Clone, Copy, PartialEq, Default)]
-pub struct DoubleState {
-    pub x: f64,
-    pub v: f64,
-}
-
-/// The columns of sampled [`DoubleState`]s.
-#[derive(Debug, Clone, Default, PartialEq)]
-pub struct DoubleColumns {
-    pub x: Vec<f64>,
-    pub v: Vec<f64>,
-}
-
-impl ModelState for DoubleState {
-    type Columns = DoubleColumns;
-
-    fn columns(capacity: usize) -> DoubleColumns {
-        DoubleColumns {
-            x: Vec::with_capacity(capacity),
-            v: Vec::with_capacity(capacity),
-        }
-    }
-
-    fn push_to(self, columns: &mut DoubleColumns) {
-        columns.x.push(self.x);
-        columns.v.push(self.v);
-    }
+model_state! {
+    /// The double integrator's position `x` and velocity `v`.
+    DoubleState,
+    /// The columns of sampled [`DoubleState`]s.
+    DoubleColumns,
+    { x, v }
 }
 
 /// A piece of the trajectory under constant control `u`, from `t_start` to `t_end`:

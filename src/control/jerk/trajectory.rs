@@ -2,14 +2,14 @@
 //! with every switch instant included exactly.
 
 use super::solution::{Solution, advance};
-use crate::control::arc::{self, Arcs, ModelState};
+use crate::control::arc::{self, Arcs, model_state};
 
-/// The jerk model's position `x`, velocity `v` and acceleration `a`.
-#[derive(Debug, Clone, Copy, PartialEq, Default)]
-pub struct JerkState {
-    pub x: f64,
-    pub v: f64,
-    pub a: f64,
+model_state! {
+    /// The jerk model's position `x`, velocity `v` and acceleration `a`.
+    JerkState,
+    /// The columns of sampled [`JerkState`]s.
+    JerkColumns,
+    { x, v, a }
 }
 
 impl JerkState {
@@ -19,32 +19,6 @@ impl JerkState {
 
     pub(crate) fn from_tuple((x, v, a): (f64, f64, f64)) -> JerkState {
         JerkState { x, v, a }
-    }
-}
-
-/// The columns of sampled [`JerkState`]s.
-#[derive(Debug, Clone, Default, PartialEq)]
-pub struct JerkColumns {
-    pub x: Vec<f64>,
-    pub v: Vec<f64>,
-    pub a: Vec<f64>,
-}
-
-impl ModelState for JerkState {
-    type Columns = JerkColumns;
-
-    fn columns(capacity: usize) -> JerkColumns {
-        JerkColumns {
-            x: Vec::with_capacity(capacity),
-            v: Vec::with_capacity(capacity),
-            a: Vec::with_capacity(capacity),
-        }
-    }
-
-    fn push_to(self, columns: &mut JerkColumns) {
-        columns.x.push(self.x);
-        columns.v.push(self.v);
-        columns.a.push(self.a);
     }
 }
 

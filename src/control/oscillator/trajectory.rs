@@ -2,36 +2,14 @@
 //! samples come from the shared [`Arcs`] interface.
 
 use super::solve::Solution;
-use crate::control::arc::{self, Arcs, ModelState};
+use crate::control::arc::{self, Arcs, model_state};
 
-/// The oscillator's position `x` and velocity `v`.
-#[derive(Debug, Clone, Copy, PartialEq, Default)]
-pub struct OscillatorState {
-    pub x: f64,
-    pub v: f64,
-}
-
-/// The columns of sampled [`OscillatorState`]s.
-#[derive(Debug, Clone, Default, PartialEq)]
-pub struct OscillatorColumns {
-    pub x: Vec<f64>,
-    pub v: Vec<f64>,
-}
-
-impl ModelState for OscillatorState {
-    type Columns = OscillatorColumns;
-
-    fn columns(capacity: usize) -> OscillatorColumns {
-        OscillatorColumns {
-            x: Vec::with_capacity(capacity),
-            v: Vec::with_capacity(capacity),
-        }
-    }
-
-    fn push_to(self, columns: &mut OscillatorColumns) {
-        columns.x.push(self.x);
-        columns.v.push(self.v);
-    }
+model_state! {
+    /// The oscillator's position `x` and velocity `v`.
+    OscillatorState,
+    /// The columns of sampled [`OscillatorState`]s.
+    OscillatorColumns,
+    { x, v }
 }
 
 /// An oscillator arc: constant control `u` = ±u_max, the state (x, v) at both ends.
