@@ -256,6 +256,21 @@ pub fn titled<A: Arcs>(solution: &A, mut chart: Chart, describe: impl Fn(&str) -
     chart
 }
 
+/// The guides of a chart over time: the zero line out to `zero_until` (when given),
+/// then the verticals at the switches of `solution`, reaching past every value that
+/// `values` reads off its arcs.
+pub fn time_guides<A: Arcs, const K: usize>(
+    solution: &A,
+    values: impl Fn(&Arc<A::State>) -> [f64; K],
+    zero_until: Option<f64>,
+) -> Vec<Stroke> {
+    let reach = reach(solution.arcs().iter().flat_map(values));
+    let zero = zero_until.map(zero_line);
+    zero.into_iter()
+        .chain(switch_guides(solution.switch_times(), reach))
+        .collect()
+}
+
 #[cfg(test)]
 mod tests {
     use super::*;

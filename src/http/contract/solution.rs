@@ -7,32 +7,46 @@ use crate::http::contract::certificate::CertificateFields;
 use serde::Serialize;
 use utoipa::ToSchema;
 
-/// One constant-control piece: x(t) = x_start + v_start·τ + u·τ²/2,
-/// v(t) = v_start + u·τ, τ = t − t_start.
-#[derive(Debug, Serialize, ToSchema)]
-pub struct ArcBody {
-    /// The control on this arc (m/s²): u_max, u_min, or 0 while coasting at a limit.
-    u: f64,
-    t_start: f64,
-    t_end: f64,
-    x_start: f64,
-    v_start: f64,
-    x_end: f64,
-    v_end: f64,
-}
-
-impl From<&Arc> for ArcBody {
-    fn from(arc: &Arc) -> ArcBody {
-        ArcBody {
-            u: arc.u,
-            t_start: arc.t_start,
-            t_end: arc.t_end,
-            x_start: arc.start.x,
-            v_start: arc.start.v,
-            x_end: arc.end.x,
-            v_end: arc.end.v,
+/// Declares the wire body of an arc in the (x, v) plane (the double integrator's, the
+/// oscillator's): `u`, the times and the state at both ends, in the order the API
+/// answers them, and its conversion from the model's core arc.
+macro_rules! phase_arc_body {
+    ($(#[$doc:meta])* $name:ident from $arc:ty, $(#[$u_doc:meta])*) => {
+        $(#[$doc])*
+        #[derive(Debug, serde::Serialize, utoipa::ToSchema)]
+        pub struct $name {
+            $(#[$u_doc])*
+            u: f64,
+            t_start: f64,
+            t_end: f64,
+            x_start: f64,
+            v_start: f64,
+            x_end: f64,
+            v_end: f64,
         }
-    }
+
+        impl From<&$arc> for $name {
+            fn from(arc: &$arc) -> $name {
+                $name {
+                    u: arc.u,
+                    t_start: arc.t_start,
+                    t_end: arc.t_end,
+                    x_start: arc.start.x,
+                    v_start: arc.start.v,
+                    x_end: arc.end.x,
+                    v_end: arc.end.v,
+                }
+            }
+        }
+    };
+}
+pub(crate) use phase_arc_body;
+
+phase_arc_body! {
+    /// One constant-control piece: x(t) = x_start + v_start·τ + u·τ²/2,
+    /// v(t) = v_start + u·τ, τ = t − t_start.
+    ArcBody from Arc,
+    /// The control on this arc (m/s²): u_max, u_min, or 0 while coasting at a limit.
 }
 
 /// Where the start lies relative to the switching curve through the target (after

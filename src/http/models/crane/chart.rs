@@ -11,7 +11,7 @@
 
 use crate::control::Arcs;
 use crate::control::certificate::Uncertified;
-use crate::control::crane::{CraneState, Solution};
+use crate::control::crane::{Arc, CraneState, Solution};
 use crate::figure::parts;
 use crate::figure::ticks::fixed3;
 use crate::figure::{Axis, Chart, Dash, LegendEntry, Path, Point, Segment, Stroke};
@@ -67,16 +67,9 @@ impl CraneChart {
             }
         };
         let mut chart = parts::titled(solution, chart, words);
-        let reach = parts::reach(
-            solution
-                .arcs()
-                .iter()
-                .flat_map(|arc| [arc.start.p, arc.start.v, arc.start.q, arc.end.p, arc.u]),
-        );
-        chart.guides.push(parts::zero_line(horizon(solution)));
-        chart
-            .guides
-            .extend(parts::switch_guides(solution.switch_times(), reach));
+        let ends = |arc: &Arc| [arc.start.p, arc.start.v, arc.start.q, arc.end.p, arc.u];
+        let guides = parts::time_guides(solution, ends, Some(horizon(solution)));
+        chart.guides.extend(guides);
         chart.x_axis = Axis {
             label: "time t (s)".to_owned(),
             include: vec![0.0, horizon(solution)],

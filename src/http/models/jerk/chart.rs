@@ -8,7 +8,7 @@
 
 use crate::control::Arcs;
 use crate::control::certificate::Uncertified;
-use crate::control::jerk::Solution;
+use crate::control::jerk::{Arc, Solution};
 use crate::control::{self, ControlBounds, PhaseState, VelocityLimits};
 use crate::figure::parts::{self, control_colour};
 use crate::figure::ticks::fixed3;
@@ -110,13 +110,8 @@ fn axis(label: &str, include: Vec<f64>) -> Axis {
 }
 
 fn switch_guides(solution: &Solution) -> Vec<Stroke> {
-    let reach = parts::reach(
-        solution
-            .arcs()
-            .iter()
-            .flat_map(|arc| [arc.start.x, arc.start.v, arc.start.a, arc.end.x, arc.u]),
-    );
-    parts::switch_guides(solution.switch_times(), reach)
+    let ends = |arc: &Arc| [arc.start.x, arc.start.v, arc.start.a, arc.end.x, arc.u];
+    parts::time_guides(solution, ends, None)
 }
 
 fn phase(solution: &Solution) -> Chart {

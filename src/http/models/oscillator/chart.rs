@@ -69,16 +69,9 @@ impl OscillatorChart {
         };
         let mut chart = parts::titled(solution, chart, words);
         if !matches!(self, OscillatorChart::Phase) {
-            let reach = parts::reach(
-                solution
-                    .arcs()
-                    .iter()
-                    .flat_map(|arc| [arc.start.x, arc.start.v, arc.end.x, arc.end.v, arc.u]),
-            );
-            chart.guides.push(parts::zero_line(solution.t_final()));
-            chart
-                .guides
-                .extend(parts::switch_guides(solution.switch_times(), reach));
+            let ends = |arc: &Arc| [arc.start.x, arc.start.v, arc.end.x, arc.end.v, arc.u];
+            let guides = parts::time_guides(solution, ends, Some(solution.t_final()));
+            chart.guides.extend(guides);
         }
         chart
     }

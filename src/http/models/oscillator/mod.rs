@@ -14,6 +14,7 @@ use crate::http::contract::error::{ApiError, ProblemKind};
 use crate::http::contract::params::{FromParams, Params};
 use crate::http::contract::problem::{refused, unrepresentable};
 use crate::http::contract::response::json_response;
+use crate::http::contract::solution::phase_arc_body;
 use crate::http::endpoints::figure::models::figure_endpoint;
 use crate::http::endpoints::model::model_endpoints;
 use axum::response::Response;
@@ -71,33 +72,12 @@ model_endpoints! {
     },
 }
 
-/// One constant-control piece: with c = u/ω² and τ = t − t_start,
-/// x = c + (x_start − c)·cos ωτ + (v_start/ω)·sin ωτ (a clockwise circle about (c, 0)
-/// in the (x, v/ω) plane).
-#[derive(Debug, Serialize, ToSchema)]
-pub struct OscillatorArcBody {
+phase_arc_body! {
+    /// One constant-control piece: with c = u/ω² and τ = t − t_start,
+    /// x = c + (x_start − c)·cos ωτ + (v_start/ω)·sin ωτ (a clockwise circle about (c, 0)
+    /// in the (x, v/ω) plane).
+    OscillatorArcBody from Arc,
     /// The control on this arc: ±u_max.
-    u: f64,
-    t_start: f64,
-    t_end: f64,
-    x_start: f64,
-    v_start: f64,
-    x_end: f64,
-    v_end: f64,
-}
-
-impl From<&Arc> for OscillatorArcBody {
-    fn from(arc: &Arc) -> OscillatorArcBody {
-        OscillatorArcBody {
-            u: arc.u,
-            t_start: arc.t_start,
-            t_end: arc.t_end,
-            x_start: arc.start.x,
-            v_start: arc.start.v,
-            x_end: arc.end.x,
-            v_end: arc.end.v,
-        }
-    }
 }
 
 /// One semicircle of the switching curve in the (x, v/ω) plane: centre (x_center, 0),
