@@ -8,9 +8,12 @@
 //! the jerk-limited problem (the triple integrator), in the same style; [`simulate`] runs
 //! the closed loop on a plant that is not the model. [`oscillator`] is the harmonic
 //! oscillator, where a second-order system needs many switches, and [`crane`] the
-//! swing-free crane (a trolley with a pendulum load). `numeric` holds what the models
-//! share: double-double arithmetic, power-of-two units, the sampler and the checks that
-//! make a value valid.
+//! swing-free crane (a trolley with a pendulum load). Every model's solution is a list
+//! of [`arc::Arc`]s over its own state, read through the one [`Arcs`] interface (the
+//! final time, the switches, the state at any time, [`arc::Samples`]), and every
+//! model's problem is refused with the one [`problem::ProblemError`]. `numeric` holds
+//! the numerics the models share: double-double arithmetic, power-of-two units, the
+//! sampler and the checks that make a value valid.
 //!
 //! The double integrator's types are also re-exported here, as the crate's first model.
 

@@ -109,10 +109,17 @@ pub fn control_legend(
 
 /// x(t) solid and v(t) dashed, in the page's colours for them, and their legend.
 pub fn motion_series(position: Path, velocity: Path) -> (Vec<Stroke>, Vec<LegendEntry>) {
-    let series = [
+    series([
         (position, "c-x", Dash::Solid, "position x (m)"),
         (velocity, "c-v", Dash::Dashed, "velocity v (m/s)"),
-    ];
+    ])
+}
+
+/// Series of a chart, each a path in a colour and dash with its label, as strokes and
+/// their legend.
+pub fn series<const N: usize>(
+    series: [(Path, &'static str, Dash, &str); N],
+) -> (Vec<Stroke>, Vec<LegendEntry>) {
     let legend = series
         .iter()
         .map(|(_, colour, dash, label)| LegendEntry {

@@ -173,7 +173,7 @@ fn sway(solution: &Solution) -> Chart {
         .map(|arc| (arc.t_start, arc.t_end, arc.u, arc.start))
         .collect();
     let residual = solution.bang_bang().residual_sway;
-    let series = [
+    let (strokes, legend) = parts::series([
         (
             sway_path(&swing_free, omega),
             "c-x",
@@ -186,7 +186,7 @@ fn sway(solution: &Solution) -> Chart {
             Dash::Dashed,
             "plain bang-bang move",
         ),
-    ];
+    ]);
     Chart {
         description: "The load's sway q(t), its offset from below the trolley, over time, \
                       beside the plain bang-bang move's"
@@ -195,23 +195,8 @@ fn sway(solution: &Solution) -> Chart {
             label: "sway q (m)".to_owned(),
             include: vec![0.0, -residual, residual],
         },
-        legend: series
-            .iter()
-            .map(|(_, colour, dash, label)| LegendEntry {
-                label: (*label).to_owned(),
-                colour,
-                dash: *dash,
-            })
-            .collect(),
-        strokes: series
-            .into_iter()
-            .map(|(path, colour, dash, _)| Stroke {
-                path,
-                colour,
-                width: 2.5,
-                dash,
-            })
-            .collect(),
+        legend,
+        strokes,
         ..Chart::default()
     }
 }
