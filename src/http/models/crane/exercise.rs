@@ -1,6 +1,7 @@
 //! What an exercise may ask of the swing-free crane, and the exact answers.
 
 use super::{crane_problem, crane_solved};
+use crate::control::Arcs;
 use crate::http::contract::error::ApiError;
 use crate::http::contract::params::Params;
 use crate::http::exercise::Exercise;

@@ -1,5 +1,6 @@
 //! What an exercise may ask of the double integrator, and the exact answers.
 
+use crate::control::Arcs;
 use crate::control::double::{Case, Solution};
 use crate::http::contract::error::ApiError;
 use crate::http::contract::params::Params;
@@ -80,10 +81,10 @@ fn answers(params: &mut Params) -> Result<Vec<Answer>, ApiError> {
         ),
         Answer::new(
             "switches",
-            Value::Count(solution.switches().into()),
+            Value::Count(solution.switches() as u64),
             format!(
                 "The control switches {}{}: the arcs are {}.",
-                how_often(solution.switches().into()),
+                how_often(solution.switches()),
                 match solution.switches() {
                     0 => String::new(),
                     _ => format!(", at {}", instants(solution.switches_iter().map(|s| s.t))),

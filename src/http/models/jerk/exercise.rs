@@ -1,6 +1,7 @@
 //! What an exercise may ask of the jerk-limited model, and the exact answers.
 
 use super::{jerk_problem, jerk_solved};
+use crate::control::Arcs;
 use crate::http::contract::error::ApiError;
 use crate::http::contract::params::Params;
 use crate::http::exercise::Exercise;

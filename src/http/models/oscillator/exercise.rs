@@ -1,6 +1,7 @@
 //! What an exercise may ask of the harmonic oscillator, and the exact answers.
 
 use super::{oscillator_problem, oscillator_solved};
+use crate::control::Arcs;
 use crate::http::contract::error::ApiError;
 use crate::http::contract::params::Params;
 use crate::http::exercise::Exercise;
