@@ -325,7 +325,7 @@ impl FromParams for ScormRequest {
 }
 documented_by_spec!(ScormRequest, "ExerciseScormRequest");
 
-/// The entries of a POST's JSON object body.
+/// A POST's JSON object body.
 async fn object_body(request: Request) -> Result<JsonItem, ApiError> {
     refuse_query(&request)?;
     if !has_content_type(request.headers(), "application/json") {
@@ -343,6 +343,17 @@ async fn object_body(request: Request) -> Result<JsonItem, ApiError> {
     })?;
     match item {
         JsonItem::Object(_) => Ok(item),
+        JsonItem::NotAnObject(kind) => Err(ApiError::new(
+            ProblemKind::MalformedRequest,
+            format!("the body must be a JSON object (got {kind})"),
+        )),
+    }
+}
+
+/// The entries of a POST's JSON object body.
+async fn object_entries(request: Request) -> Result<Vec<(String, Value)>, ApiError> {
+    match object_body(request).await? {
+        JsonItem::Object(entries) => Ok(entries),
         JsonItem::NotAnObject(kind) => Err(ApiError::new(
             ProblemKind::MalformedRequest,
             format!("the body must be a JSON object (got {kind})"),
@@ -648,12 +659,7 @@ async fn check_answers(
     Extension(settings): Extension<Settings>,
     request: Request,
 ) -> Result<Response, ApiError> {
-    let JsonItem::Object(mut entries) = object_body(request).await? else {
-        return Err(ApiError::new(
-            ProblemKind::MalformedRequest,
-            "the body must be a JSON object",
-        ));
-    };
+    let mut entries = object_entries(request).await?;
     refuse_unknown(&entries, &["e", "seed", "learner", "session", "answers"])?;
     let answers = take(&mut entries, "answers").ok_or_else(|| {
         ApiError::parameter(
@@ -741,12 +747,7 @@ async fn verify(
     Extension(settings): Extension<Settings>,
     request: Request,
 ) -> Result<Response, ApiError> {
-    let JsonItem::Object(mut entries) = object_body(request).await? else {
-        return Err(ApiError::new(
-            ProblemKind::MalformedRequest,
-            "the body must be a JSON object",
-        ));
-    };
+    let mut entries = object_entries(request).await?;
     refuse_unknown(&entries, &["receipt"])?;
     let receipt = match take(&mut entries, "receipt") {
         Some(Value::String(receipt)) if receipt.len() <= MAX_RECEIPT_CHARS => receipt,

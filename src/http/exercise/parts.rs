@@ -115,6 +115,14 @@ pub fn how_often(count: usize) -> String {
     }
 }
 
+/// How often the control changes, and when: "never", "once, at t = 1.000 s".
+pub fn switched(count: usize, times: impl Iterator<Item = f64>) -> String {
+    match count {
+        0 => how_often(0),
+        _ => format!("{}, at {}", how_often(count), instants(times)),
+    }
+}
+
 /// Instants for a sentence: "t = 1.000 s", "t = 1.000, 2.000 and 3.000 s".
 pub fn instants(times: impl Iterator<Item = f64>) -> String {
     let shown: Vec<String> = times.map(shown).collect();

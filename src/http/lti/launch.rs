@@ -52,6 +52,14 @@ fn fields(text: &str) -> Vec<(String, String)> {
         .collect()
 }
 
+/// A posted form's fields, or the refusal of a form too large.
+fn form_of(body: &Bytes) -> Result<Vec<(String, String)>, Response> {
+    if body.len() > FORM_LIMIT {
+        return Err(refused("the form is too large"));
+    }
+    Ok(fields(&String::from_utf8_lossy(body)))
+}
+
 fn field<'a>(fields: &'a [(String, String)], name: &str) -> Option<&'a str> {
     fields
         .iter()
@@ -71,11 +79,10 @@ pub async fn login_post(
     headers: HeaderMap,
     body: Bytes,
 ) -> Response {
-    if body.len() > FORM_LIMIT {
-        return refused("the login request is too large");
+    match form_of(&body) {
+        Ok(form) => login(&tool, &uri, &headers, &form),
+        Err(refusal) => refusal,
     }
-    let form = fields(&String::from_utf8_lossy(&body));
-    login(&tool, &uri, &headers, &form)
 }
 
 /// OIDC login initiation: a 302 to the platform's authorization endpoint, with a state
@@ -189,10 +196,10 @@ fn token_error(kind: &ErrorKind) -> String {
 /// The launch: the id_token checked (signature, iss, aud/azp, exp, iat, nonce once,
 /// deployment, the LTI claims), then the exercise or the builder.
 pub async fn launch(State(tool): State<Tool>, headers: HeaderMap, body: Bytes) -> Response {
-    if body.len() > FORM_LIMIT {
-        return refused("the launch is too large");
-    }
-    let form = fields(&String::from_utf8_lossy(&body));
+    let form = match form_of(&body) {
+        Ok(form) => form,
+        Err(refusal) => return refusal,
+    };
     match verified_launch(&tool, &headers, &form).await {
         Ok((platform, claims)) => open(&tool, &platform, &claims),
         Err(reason) => refused(&reason),
@@ -418,10 +425,10 @@ pub async fn deep_link(
     headers: HeaderMap,
     body: Bytes,
 ) -> Response {
-    if body.len() > FORM_LIMIT {
-        return refused("the request is too large");
-    }
-    let form = fields(&String::from_utf8_lossy(&body));
+    let form = match form_of(&body) {
+        Ok(form) => form,
+        Err(refusal) => return refusal,
+    };
     let Some(session) = field(&form, "session")
         .and_then(|token| tool.settings.receipt_key.verify("lti-deep-link", token))
     else {

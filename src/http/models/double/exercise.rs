@@ -6,7 +6,7 @@ use crate::http::contract::error::ApiError;
 use crate::http::contract::params::Params;
 use crate::http::contract::problem::{problem_params, solved};
 use crate::http::exercise::Exercise;
-use crate::http::exercise::parts::{Answer, Part, PartKind, Value, how_often, instants, shown};
+use crate::http::exercise::parts::{Answer, Part, PartKind, Value, shown, switched};
 
 pub static EXERCISE: Exercise = Exercise {
     key: "double",
@@ -83,12 +83,8 @@ fn answers(params: &mut Params) -> Result<Vec<Answer>, ApiError> {
             "switches",
             Value::Count(solution.switches() as u64),
             format!(
-                "The control switches {}{}: the arcs are {}.",
-                how_often(solution.switches()),
-                match solution.switches() {
-                    0 => String::new(),
-                    _ => format!(", at {}", instants(solution.switches_iter().map(|s| s.t))),
-                },
+                "The control switches {}: the arcs are {}.",
+                switched(solution.switches(), solution.switches_iter().map(|s| s.t)),
                 arcs_in_words(&solution)
             ),
         ),

@@ -5,7 +5,7 @@ use crate::control::Arcs;
 use crate::http::contract::error::ApiError;
 use crate::http::contract::params::Params;
 use crate::http::exercise::Exercise;
-use crate::http::exercise::parts::{Answer, Part, PartKind, Value, how_often, instants, shown};
+use crate::http::exercise::parts::{Answer, Part, PartKind, Value, shown, switched};
 
 pub static EXERCISE: Exercise = Exercise {
     key: "jerk",
@@ -49,13 +49,8 @@ fn answers(params: &mut Params) -> Result<Vec<Answer>, ApiError> {
             "switches",
             Value::Count(switches as u64),
             format!(
-                "The jerk follows the profile {profile}, so it changes {}{}.",
-                how_often(switches),
-                if switches > 0 {
-                    format!(", at {}", instants(solution.switch_times()))
-                } else {
-                    String::new()
-                }
+                "The jerk follows the profile {profile}, so it changes {}.",
+                switched(switches, solution.switch_times()),
             ),
         )
         .slip(

@@ -5,7 +5,7 @@ use crate::control::Arcs;
 use crate::http::contract::error::ApiError;
 use crate::http::contract::params::Params;
 use crate::http::exercise::Exercise;
-use crate::http::exercise::parts::{Answer, Part, PartKind, Value, how_often, instants, shown};
+use crate::http::exercise::parts::{Answer, Part, PartKind, Value, how_often, shown, switched};
 use std::f64::consts::PI;
 
 pub static EXERCISE: Exercise = Exercise {
@@ -55,13 +55,8 @@ fn answers(params: &mut Params) -> Result<Vec<Answer>, ApiError> {
             "switches",
             Value::Count(switches as u64),
             format!(
-                "The control switches {}{}: {between}, so the farther from rest, the more switches.",
-                how_often(switches),
-                if switches > 0 {
-                    format!(", at {}", instants(solution.switch_times()))
-                } else {
-                    String::new()
-                }
+                "The control switches {}: {between}, so the farther from rest, the more switches.",
+                switched(switches, solution.switch_times()),
             ),
         ),
     ])
