@@ -207,3 +207,35 @@ export class LatestOnly {
     this.#timer = setTimeout(next, FRAME_FALLBACK_MS);
   }
 }
+
+// The exercises (issue #26; /work/EXERCISE_API.md is their contract): a definition's code, a
+// student's problem and the check of their answers. None of these reveals an answer before the
+// check: the play page calls only exerciseModels, exerciseProblem and checkExercise until then.
+
+/** GET /exercise/models: [{ model, name, operation, page, parts: [{ ask, kind, label, unit }] }]. */
+export function fetchExerciseModels() {
+  return getJson("/exercise/models", {});
+}
+
+/** GET /exercise/problem: { model, title, params, ask, parts, tolerance, seed } for the code
+ *  `e` and `{ seed }` or `{ learner }`. */
+export function fetchExerciseProblem(e, who) {
+  return getJson("/exercise/problem", { e, ...who });
+}
+
+/** POST /exercise: { code, url, embed, scorm } for a definition (422 naming the field at fault). */
+export function createExercise(definition) {
+  return postJson("/exercise", definition);
+}
+
+/** POST /exercise/check: { score, max, scaled, parts: [{ ask, correct, expected, given,
+ *  feedback }], receipt, seed, model, params }. */
+export function checkExercise(e, who, answers) {
+  return postJson("/exercise/check", { e, ...who, answers });
+}
+
+/** GET of a model's solve operation (`operation` as /exercise/models names it, e.g.
+ *  "jerk/solve"), after the check: the solution to play. */
+export function fetchModelSolution(operation, params) {
+  return getJson(`/${operation}`, params);
+}

@@ -143,8 +143,10 @@ export class PhasePlaneChart extends CanvasChart {
     this.paintCurves(context);
     this.paintMarkers(context, labels);
 
+    // The regions' names only where the regions are shaded: without a curve (an exercise's
+    // problem, exercise/plane.js) there are none.
     for (const corner of labels.corners) {
-      if (corner.clear) this.label(context, corner.text, corner.x, corner.y, this.palette[corner.colour], corner.align, corner.baseline);
+      if (corner.clear && this.ideal.curve) this.label(context, corner.text, corner.x, corner.y, this.palette[corner.colour], corner.align, corner.baseline);
     }
 
     this.inset = insetLayout(this);
