@@ -12,120 +12,144 @@ import { definitionOf, settableParams } from "./definition.js";
 import { element, showParams } from "./form.js";
 
 const PREVIEW_DELAY_MS = 250;
+const detailOf = (error) => (error instanceof ApiError ? error.detail : String(error));
 
-export async function mount(root) {
-  const $ = (selector) => root.querySelector(selector);
-  const form = $("form[data-builder]");
-  const select = $("#builder-model");
-  let models = [];
-  let model = null;
-  let names = [];
-  let seed = drawSeed();
-  let asked = 0;
-  let timer = 0;
+/** The builder's state: the models, the one picked, its settable parameters, the preview's seed. */
+class Builder {
+  constructor(root, models) {
+    this.root = root;
+    this.form = root.querySelector("form[data-builder]");
+    this.models = models;
+    this.model = models[0];
+    this.names = [];
+    this.seed = drawSeed();
+    this.asked = 0;
+    this.timer = 0;
+  }
 
-  const spec = () => OPERATIONS[model.operation] || {};
+  $(selector) {
+    return this.root.querySelector(selector);
+  }
 
-  function showModel() {
-    model = models.find((entry) => entry.model === select.value) || models[0];
-    names = settableParams(spec());
-    showPartChoices($("[data-parts]"), model.parts);
-    showParamRows($("[data-params]"), names, spec());
+  get spec() {
+    return OPERATIONS[this.model.operation] || {};
+  }
+
+  showModel(name) {
+    this.model = this.models.find((entry) => entry.model === name) || this.models[0];
+    this.names = settableParams(this.spec);
+    showPartChoices(this.$("[data-parts]"), this.model.parts);
+    showParamRows(this.$("[data-params]"), this.names, this.spec);
   }
 
   /** POSTs the form's definition: the answer, or null (its problems shown) when it is refused. */
-  async function create() {
-    const { definition, problems } = definitionOf(model.model, names, builderValues(form));
-    showFieldProblems(form, problems);
+  async create() {
+    const { definition, problems } = definitionOf(this.model.model, this.names, builderValues(this.form));
+    showFieldProblems(this.form, problems);
     if (problems.length > 0) return null;
     try {
       return await createExercise(definition);
     } catch (error) {
-      const detail = error instanceof ApiError ? error.detail : String(error);
-      showFieldProblems(form, [{ field: error instanceof ApiError ? error.parameter : null, detail }]);
+      showFieldProblems(this.form, [{ field: error instanceof ApiError ? error.parameter : null, detail: detailOf(error) }]);
       return null;
     }
   }
 
-  async function preview() {
-    const id = ++asked;
-    const status = $("[data-preview-status]");
-    const created = await create();
-    if (id !== asked) return;
+  clearPreview(text) {
+    this.$("[data-preview-status]").textContent = text;
+    this.$("[data-preview-params]").replaceChildren();
+    this.$("[data-preview-parts]").replaceChildren();
+    this.$("[data-try]").hidden = true;
+  }
+
+  /** A random problem of the definition (the newest asked wins). */
+  async preview() {
+    const id = ++this.asked;
+    const created = await this.create();
+    if (id !== this.asked) return;
     if (!created) {
-      status.textContent = "No preview until the definition is corrected (see the form).";
-      $("[data-preview-params]").replaceChildren();
-      $("[data-preview-parts]").replaceChildren();
-      $("[data-try]").hidden = true;
+      this.clearPreview("No preview until the definition is corrected (see the form).");
       return;
     }
     try {
-      const problem = await fetchExerciseProblem(created.code, { seed });
-      if (id !== asked) return;
-      status.textContent = `${problem.title || "Untitled"}: the problem of seed ${problem.seed}.`;
-      showParams($("[data-preview-params]"), problem.params, spec());
-      $("[data-preview-parts]").replaceChildren(...problem.parts.map((part) => element("li", {}, part.label)));
+      const problem = await fetchExerciseProblem(created.code, { seed: this.seed });
+      if (id !== this.asked) return;
+      this.$("[data-preview-status]").textContent = `${problem.title || "Untitled"}: the problem of seed ${problem.seed}.`;
+      showParams(this.$("[data-preview-params]"), problem.params, this.spec);
+      this.$("[data-preview-parts]").replaceChildren(...problem.parts.map((part) => element("li", {}, part.label)));
       const url = new URL(created.url, window.location.href);
       url.searchParams.set("seed", String(problem.seed));
-      $("[data-try]").href = url.href;
-      $("[data-try]").hidden = false;
+      this.$("[data-try]").href = url.href;
+      this.$("[data-try]").hidden = false;
     } catch (error) {
-      if (id === asked) status.textContent = error instanceof ApiError ? error.detail : String(error);
+      if (id === this.asked) this.clearPreview(detailOf(error));
     }
   }
 
-  const schedulePreview = () => {
-    clearTimeout(timer);
-    timer = setTimeout(preview, PREVIEW_DELAY_MS);
-  };
+  schedulePreview() {
+    clearTimeout(this.timer);
+    this.timer = setTimeout(() => this.preview(), PREVIEW_DELAY_MS);
+  }
 
-  function showCreated(created) {
-    const section = $("[data-created]");
-    $("[data-link]").href = created.url;
-    $("[data-link]").textContent = created.url;
-    $("[data-embed]").value = created.embed;
-    $("[data-scorm]").href = created.scorm;
-    $("[data-copied]").textContent = "";
+  showCreated(created) {
+    const section = this.$("[data-created]");
+    this.$("[data-link]").href = created.url;
+    this.$("[data-link]").textContent = created.url;
+    this.$("[data-embed]").value = created.embed;
+    this.$("[data-scorm]").href = created.scorm;
+    this.$("[data-copied]").textContent = "";
     section.hidden = false;
     section.focus();
   }
 
+  async copySnippet() {
+    const snippet = this.$("[data-embed]");
+    try {
+      await navigator.clipboard.writeText(snippet.value);
+      this.$("[data-copied]").textContent = "Copied.";
+    } catch {
+      snippet.select();
+      this.$("[data-copied]").textContent = "Selected: press Ctrl+C (⌘C) to copy.";
+    }
+  }
+
+  listen() {
+    const select = this.$("#builder-model");
+    const created = this.$("[data-created]");
+    select.addEventListener("change", () => {
+      this.showModel(select.value);
+      created.hidden = true;
+    });
+    this.form.addEventListener("input", () => {
+      created.hidden = true;
+      this.schedulePreview();
+    });
+    this.form.addEventListener("change", () => this.schedulePreview());
+    this.form.addEventListener("submit", async (event) => {
+      event.preventDefault();
+      clearTimeout(this.timer);
+      const answer = await this.create();
+      if (answer) this.showCreated(answer);
+    });
+    this.$("[data-reseed]").addEventListener("click", () => {
+      this.seed = drawSeed();
+      this.preview();
+    });
+    this.$("[data-copy]").addEventListener("click", () => this.copySnippet());
+  }
+}
+
+export async function mount(root) {
+  let models;
   try {
     models = await fetchExerciseModels();
   } catch (error) {
-    showFieldProblems(form, [{ field: null, detail: error instanceof ApiError ? error.detail : String(error) }]);
+    showFieldProblems(root.querySelector("form[data-builder]"), [{ field: null, detail: detailOf(error) }]);
     return;
   }
-  select.replaceChildren(...models.map((entry) => element("option", { value: entry.model }, entry.name)));
-  showModel();
-  select.addEventListener("change", () => {
-    showModel();
-    $("[data-created]").hidden = true;
-  });
-  form.addEventListener("input", () => {
-    $("[data-created]").hidden = true;
-    schedulePreview();
-  });
-  form.addEventListener("change", schedulePreview);
-  form.addEventListener("submit", async (event) => {
-    event.preventDefault();
-    clearTimeout(timer);
-    const created = await create();
-    if (created) showCreated(created);
-  });
-  $("[data-reseed]").addEventListener("click", () => {
-    seed = drawSeed();
-    preview();
-  });
-  $("[data-copy]").addEventListener("click", async () => {
-    const snippet = $("[data-embed]");
-    try {
-      await navigator.clipboard.writeText(snippet.value);
-      $("[data-copied]").textContent = "Copied.";
-    } catch {
-      snippet.select();
-      $("[data-copied]").textContent = "Selected: press Ctrl+C (⌘C) to copy.";
-    }
-  });
-  preview();
+  const builder = new Builder(root, models);
+  root.querySelector("#builder-model").replaceChildren(...models.map((entry) => element("option", { value: entry.model }, entry.name)));
+  builder.showModel(models[0].model);
+  builder.listen();
+  builder.preview();
 }
