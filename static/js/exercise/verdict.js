@@ -26,6 +26,8 @@ export function showVerdict(root, parts, checked) {
     if (input.type === "radio") input.disabled = true;
     else input.readOnly = true;
   }
+  const hint = root.querySelector("[data-hint]");
+  if (hint) hint.hidden = true;
   const right = checked.parts.filter((result) => result.correct).length;
   root.querySelector("[data-score]").textContent =
     `Score ${checked.score} of ${checked.max}: ${right} ${right === 1 ? "part" : "parts"} right, ${checked.parts.length - right} wrong.`;
