@@ -188,8 +188,14 @@ fn the_play_page_asks_nothing_that_gives_the_answer_away_before_check_and_exact_
         .await;
         let before = requested_paths(&page).await;
         let revealing: Vec<&String> = before.iter().filter(|p| reveals_answer(p)).collect();
-        assert!(revealing.is_empty(), "before Check: {revealing:?} in {before:?}");
-        assert!(before.iter().any(|p| p == "/exercise/problem"), "{before:?}");
+        assert!(
+            revealing.is_empty(),
+            "before Check: {revealing:?} in {before:?}"
+        );
+        assert!(
+            before.iter().any(|p| p == "/exercise/problem"),
+            "{before:?}"
+        );
 
         // A reload gives the same problem.
         page.client.refresh().await.expect("a reload");
@@ -313,9 +319,7 @@ fn the_switch_point_is_answered_by_a_click_on_the_plane_or_by_the_keyboard() {
             .send_keys("\u{E004}")
             .await
             .expect("Tab to the next box");
-        let focused = page
-            .eval("return document.activeElement.name;")
-            .await;
+        let focused = page.eval("return document.activeElement.name;").await;
         assert_eq!(focused, json!("switch_point_v"), "the focus order");
         page.eval("document.activeElement.select();").await;
         find_active_and_type(&page, "\u{2212}2.25").await;
@@ -393,7 +397,12 @@ async fn assert_score_message(page: &Page, message: &Value, max: u64) {
     )
     .expect("the response is JSON");
     assert!(response.is_object(), "{response}");
-    let (status, verified) = post(page, "/exercise/verify", &json!({ "receipt": message["receipt"] })).await;
+    let (status, verified) = post(
+        page,
+        "/exercise/verify",
+        &json!({ "receipt": message["receipt"] }),
+    )
+    .await;
     assert_eq!(status, 200);
     assert_eq!(verified["valid"], json!(true), "{verified}");
     assert_eq!(verified["claims"]["score"], score["raw"], "{verified}");
@@ -418,15 +427,27 @@ fn the_score_is_posted_to_the_page_that_frames_the_exercise_directly_and_through
             .await
             .expect("the parent page");
         let frame = crate::page::find(&page, "#frame").await;
-        frame.enter_frame().await.expect("into the exercise's frame");
-        page.wait_for("the form", "document.querySelector('form[data-exercise]')?.hidden === false").await;
-        let problem = page.api_json(&format!("/exercise/problem?e={code}&seed=99")).await;
+        frame
+            .enter_frame()
+            .await
+            .expect("into the exercise's frame");
+        page.wait_for(
+            "the form",
+            "document.querySelector('form[data-exercise]')?.hidden === false",
+        )
+        .await;
+        let problem = page
+            .api_json(&format!("/exercise/problem?e={code}&seed=99"))
+            .await;
         let exact = exact_answers(&page, &problem["params"]).await;
         // One right, one wrong: 1 of 2.
         let answers = json!({ "t_final": exact["t_final"], "switches": exact["switches"].as_u64().unwrap_or(0) + 1 });
         type_answers(&page, &answers).await;
         check(&page).await;
-        page.client.enter_parent_frame().await.expect("back to the parent");
+        page.client
+            .enter_parent_frame()
+            .await
+            .expect("back to the parent");
         page.wait_for(
             "the score message",
             "window.received.some((m) => m.data && m.data.type === 'bangbang:score')",
@@ -437,7 +458,11 @@ fn the_score_is_posted_to_the_page_that_frames_the_exercise_directly_and_through
             .await;
         assert_eq!(message["origin"], json!(page.base));
         let data = &message["data"];
-        assert_eq!(data["statement"]["result"]["score"]["raw"], json!(1), "{data}");
+        assert_eq!(
+            data["statement"]["result"]["score"]["raw"],
+            json!(1),
+            "{data}"
+        );
         assert_eq!(data["statement"]["object"]["id"], json!(play), "{data}");
         assert_score_message(&page, data, 2).await;
 
@@ -450,21 +475,60 @@ fn the_score_is_posted_to_the_page_that_frames_the_exercise_directly_and_through
             ))
             .await
             .expect("the parent page with embed.js");
-        page.wait_for("the exercise's frame", "document.querySelector('iframe') !== null").await;
-        let src = page.eval("return document.querySelector('iframe').src;").await;
-        assert_eq!(src, json!(format!("{}{PLAY}?e={code}&learner=s-42", page.base)));
+        page.wait_for(
+            "the exercise's frame",
+            "document.querySelector('iframe') !== null",
+        )
+        .await;
+        let src = page
+            .eval("return document.querySelector('iframe').src;")
+            .await;
+        assert_eq!(
+            src,
+            json!(format!("{}{PLAY}?e={code}&learner=s-42", page.base))
+        );
         let frame = crate::page::find(&page, "iframe").await;
-        frame.enter_frame().await.expect("into the exercise's frame");
-        page.wait_for("the form", "document.querySelector('form[data-exercise]')?.hidden === false").await;
-        let problem = page.api_json(&format!("/exercise/problem?e={code}&learner=s-42")).await;
+        frame
+            .enter_frame()
+            .await
+            .expect("into the exercise's frame");
+        page.wait_for(
+            "the form",
+            "document.querySelector('form[data-exercise]')?.hidden === false",
+        )
+        .await;
+        let problem = page
+            .api_json(&format!("/exercise/problem?e={code}&learner=s-42"))
+            .await;
         let exact = exact_answers(&page, &problem["params"]).await;
-        type_answers(&page, &json!({ "t_final": exact["t_final"], "switches": exact["switches"] })).await;
+        type_answers(
+            &page,
+            &json!({ "t_final": exact["t_final"], "switches": exact["switches"] }),
+        )
+        .await;
         check(&page).await;
-        page.client.enter_parent_frame().await.expect("back to the parent");
-        page.wait_for("the score event", "window.events.some((e) => e.name === 'score')").await;
-        let event = page.eval("return window.events.find((e) => e.name === 'score').detail;").await;
-        assert_eq!(event["statement"]["result"]["score"]["raw"], json!(2), "{event}");
-        assert_eq!(event["statement"]["result"]["success"], json!(true), "{event}");
+        page.client
+            .enter_parent_frame()
+            .await
+            .expect("back to the parent");
+        page.wait_for(
+            "the score event",
+            "window.events.some((e) => e.name === 'score')",
+        )
+        .await;
+        let event = page
+            .eval("return window.events.find((e) => e.name === 'score').detail;")
+            .await;
+        assert_eq!(
+            event["statement"]["result"]["score"]["raw"],
+            json!(2),
+            "{event}"
+        );
+        assert_eq!(
+            event["statement"]["result"]["success"],
+            json!(true),
+            "{event}"
+        );
         assert_score_message(&page, &event, 2).await;
         assert_no_console_errors(&page).await;
         parent.stop().await;
@@ -514,16 +578,25 @@ fn the_play_page_fits_an_800_by_600_frame_and_a_phone_in_light_and_dark() {
             };
             assert_eq!(layout["view"], json!([800, 600]), "{layout}");
             assert_eq!(layout["scroll"], json!([800, 600]), "{scheme}: {layout}");
-            assert!(inside(&layout["title"]) && inside(&layout["plane"]), "{scheme}: {layout}");
+            assert!(
+                inside(&layout["title"]) && inside(&layout["plane"]),
+                "{scheme}: {layout}"
+            );
             let parts = layout["parts"].as_array().expect("the inputs");
             assert!(parts.iter().all(inside), "{scheme}: {layout}");
             save_screenshot(&page, &format!("exercise-800x600-{scheme}.png")).await;
-            let problem = page.api_json(&format!("/exercise/problem?e={code}&seed=12345")).await;
+            let problem = page
+                .api_json(&format!("/exercise/problem?e={code}&seed=12345"))
+                .await;
             let exact = exact_answers(&page, &problem["params"]).await;
             type_answers(&page, &json!({ "first_control": exact["first_control"], "t_switch": 0.1, "t_final": exact["t_final"] })).await;
             check(&page).await;
             let layout = page.eval(FRAME_LAYOUT).await;
-            assert_eq!(layout["scroll"], json!([800, 600]), "{scheme}, checked: {layout}");
+            assert_eq!(
+                layout["scroll"],
+                json!([800, 600]),
+                "{scheme}, checked: {layout}"
+            );
             save_screenshot(&page, &format!("exercise-800x600-{scheme}-checked.png")).await;
 
             set_viewport(&page, 390, 844, true).await;
@@ -564,11 +637,36 @@ fn the_builder_makes_an_exercise_shows_a_refusal_beside_its_field_and_gives_the_
 
         // A step the server refuses: its problem shows beside the step.
         retype(&page, "#builder-step", "0").await;
-        page.wait_for("the step's refusal", "!document.querySelector('#error-step').hidden").await;
-        let invalid = page.eval("return document.querySelector('#builder-step').getAttribute('aria-invalid');").await;
+        page.wait_for(
+            "the server's refusal of the step, beside it",
+            "performance.getEntriesByType('resource').some((e) => new URL(e.name).pathname === '/exercise' && e.responseStatus === 422) \
+             && !document.querySelector('#error-step').hidden \
+             && !document.querySelector('#error-step').textContent.startsWith('Write a number')",
+        )
+        .await;
+        let invalid = page
+            .eval("return document.querySelector('#builder-step').getAttribute('aria-invalid');")
+            .await;
         assert_eq!(invalid, json!("true"));
         retype(&page, "#builder-step", "0.5").await;
-        page.wait_for("the step accepted", "document.querySelector('#error-step').hidden").await;
+        page.wait_for(
+            "the step accepted",
+            "document.querySelector('#error-step').hidden",
+        )
+        .await;
+        // The refusals are the only errors the browser logged (their 422s, as failed loads).
+        let refused: Vec<Value> = page
+            .browser_log()
+            .await
+            .into_iter()
+            .filter(|entry| entry["level"] == json!("SEVERE"))
+            .collect();
+        assert!(
+            refused.iter().all(|entry| entry["message"]
+                .as_str()
+                .is_some_and(|m| m.contains("/exercise - ") && m.contains("422"))),
+            "{refused:#?}"
+        );
 
         // Three parts, x0 fixed, a title.
         click(&page, "input[name=\"ask\"][value=\"switches\"]").await;
@@ -582,7 +680,11 @@ fn the_builder_makes_an_exercise_shows_a_refusal_beside_its_field_and_gives_the_
         retype(&page, "input[name=\"value-x0\"]", "4").await;
         retype(&page, "#builder-title", "Brake the cart").await;
         click(&page, "[data-create]").await;
-        page.wait_for("the created exercise", "!document.querySelector('[data-created]').hidden").await;
+        page.wait_for(
+            "the created exercise",
+            "!document.querySelector('[data-created]').hidden",
+        )
+        .await;
         let created = page
             .eval(
                 "return { link: document.querySelector('[data-link]').href, embed: document.querySelector('[data-embed]').value, \
@@ -591,18 +693,39 @@ fn the_builder_makes_an_exercise_shows_a_refusal_beside_its_field_and_gives_the_
             .await;
         let link = created["link"].as_str().expect("the link").to_owned();
         assert!(link.contains(&format!("{PLAY}?e=")), "{created}");
-        assert!(created["embed"].as_str().is_some_and(|e| e.starts_with("<iframe") && e.contains(PLAY)), "{created}");
-        assert!(created["scorm"].as_str().is_some_and(|s| s.contains("/exercise/scorm.zip?e=")), "{created}");
+        assert!(
+            created["embed"]
+                .as_str()
+                .is_some_and(|e| e.starts_with("<iframe") && e.contains(PLAY)),
+            "{created}"
+        );
+        assert!(
+            created["scorm"]
+                .as_str()
+                .is_some_and(|s| s.contains("/exercise/scorm.zip?e=")),
+            "{created}"
+        );
         save_screenshot(&page, "exercise-builder-created.png").await;
         assert_no_console_errors(&page).await;
 
         // The link is the exercise: its title, its parts, x0 fixed.
-        page.client.goto(&format!("{link}&seed=5")).await.expect("the link");
-        page.wait_for("the form", "document.querySelector('form[data-exercise]')?.hidden === false").await;
+        page.client
+            .goto(&format!("{link}&seed=5"))
+            .await
+            .expect("the link");
+        page.wait_for(
+            "the form",
+            "document.querySelector('form[data-exercise]')?.hidden === false",
+        )
+        .await;
         assert_eq!(text_of(&page, "#exercise-title").await, "Brake the cart");
         let asked = page.eval("return [...document.querySelectorAll('.exercise-part')].map((p) => p.dataset.part);").await;
         assert_eq!(asked, json!(["first_control", "t_switch", "t_final"]));
-        assert!(text_of(&page, "[data-param=\"x0\"]").await.contains("4.000 m"));
+        assert!(
+            text_of(&page, "[data-param=\"x0\"]")
+                .await
+                .contains("4.000 m")
+        );
     });
 }
 
@@ -624,12 +747,20 @@ fn the_exercise_pages_have_no_serious_axe_findings_before_and_after_the_check() 
                 check(&page).await;
                 found.extend(axe_findings_here(&page, &axe).await);
                 goto(&page, NEW).await;
-                page.wait_for("the preview", "document.querySelectorAll('[data-preview-params] [data-param]').length > 0").await;
+                page.wait_for(
+                    "the preview",
+                    "document.querySelectorAll('[data-preview-params] [data-param]').length > 0",
+                )
+                .await;
                 found.extend(axe_findings_here(&page, &axe).await);
                 if mobile {
                     save_screenshot(&page, &format!("exercise-builder-phone-{scheme}.png")).await;
                 }
-                all.extend(found.into_iter().map(|f| json!({ "device": device, "scheme": scheme, "finding": f })));
+                all.extend(
+                    found
+                        .into_iter()
+                        .map(|f| json!({ "device": device, "scheme": scheme, "finding": f })),
+                );
             }
         }
         assert_eq!(all, Vec::<Value>::new(), "{all:#?}");

@@ -23,6 +23,8 @@ mod double_fields;
 mod double_render;
 mod downloads;
 mod embed;
+mod exercise;
+mod exercise_scorm;
 mod field;
 mod first_screen;
 mod harness;
