@@ -1,23 +1,21 @@
 //! The exercise pages (issue #26): the student's `/exercise/play` and the teacher's
 //! `/exercise/new`, against the real server. The play page asks nothing that gives the answer
 //! away before "Check", takes the switch point by a click on the plane and by the keyboard, fits
-//! a course page's 800×600 frame and a phone, and posts its score to the page that frames it
-//! (directly, and through embed.js); the builder makes an exercise; axe finds nothing serious.
-//! The SCORM package under a real runtime is in [`crate::exercise_scorm`].
+//! a course page's 800×600 frame and a phone. The score posted to a framing page is in
+//! [`crate::exercise_frame`], the builder and axe in [`crate::exercise_builder`], the SCORM
+//! package under a real runtime in [`crate::exercise_scorm`]; their shared steps are here.
 
-use crate::axe::{VIEWPORTS, axe_findings_here, axe_source, set_viewport};
+use crate::axe::set_viewport;
 use crate::harness::{Page, with_page};
 use crate::page::{
     assert_no_console_errors, assert_no_sideways_scroll, click, emulate_media, goto, retype,
     save_screenshot, text_of,
 };
-use crate::support::{TestApp, spawn_server};
 use fantoccini::actions::{InputSource, MOUSE_BUTTON_LEFT, MouseActions, PointerAction};
 use serde_json::{Value, json};
 use std::time::Duration;
 
 pub const PLAY: &str = "/exercise/play";
-const NEW: &str = "/exercise/new";
 
 /// Every part of the double integrator, the contract's example otherwise.
 pub fn double_definition() -> Value {
@@ -238,6 +236,39 @@ fn the_play_page_asks_nothing_that_gives_the_answer_away_before_check_and_exact_
     });
 }
 
+#[test]
+fn a_model_without_a_plane_of_its_problem_shows_its_figures_only_after_the_check() {
+    with_page(|page| async move {
+        let definition = json!({
+            "model": "jerk", "ask": ["t_final", "switches"], "ranges": { "x0": [-10, 10] },
+            "fixed": { "v0": 0, "j_max": 3, "a_max": 2, "v_max": 2 }, "step": 0.5
+        });
+        let code = create(&page, &definition).await;
+        open_play(&page, &format!("{PLAY}?e={code}&seed=5")).await;
+        let plane = page
+            .eval("return document.querySelector('.exercise-plane').hidden;")
+            .await;
+        assert_eq!(plane, json!(true), "no phase plane of a jerk problem");
+        let before = requested_paths(&page).await;
+        let revealing: Vec<&String> = before.iter().filter(|p| reveals_answer(p)).collect();
+        assert!(revealing.is_empty(), "before Check: {revealing:?}");
+        type_answers(&page, &json!({ "t_final": 1, "switches": 1 })).await;
+        check(&page).await;
+        page.wait_for(
+            "the figures, loaded",
+            "document.querySelectorAll('img[data-figure]').length > 0 \
+             && [...document.querySelectorAll('img[data-figure]')].every((img) => img.complete && img.naturalWidth > 0)",
+        )
+        .await;
+        let figures = requested_paths(&page).await;
+        assert!(
+            figures.iter().any(|p| p.starts_with("/jerk/figure/")),
+            "{figures:?}"
+        );
+        assert_no_console_errors(&page).await;
+    });
+}
+
 fn move_to(x: f64, y: f64) -> PointerAction {
     PointerAction::MoveTo {
         duration: Some(Duration::from_millis(20)),
@@ -348,205 +379,6 @@ async fn find_active_and_type(page: &Page, text: &str) {
     active.send_keys(text).await.expect("typing");
 }
 
-/// Serves the teaching site's parent page (tests/browser/fixtures/embed-parent.*) on another
-/// origin, as the embed's tests do.
-async fn spawn_parent_site() -> TestApp {
-    use axum::http::header;
-    use axum::routing::get;
-    let routes = axum::Router::new()
-        .route(
-            "/parent.html",
-            get(|| async {
-                (
-                    [(header::CONTENT_TYPE, "text/html; charset=utf-8")],
-                    include_str!("fixtures/embed-parent.html"),
-                )
-            }),
-        )
-        .route(
-            "/embed-parent.js",
-            get(|| async {
-                (
-                    [(header::CONTENT_TYPE, "text/javascript")],
-                    include_str!("fixtures/embed-parent.js"),
-                )
-            }),
-        );
-    spawn_server(routes, Default::default()).await
-}
-
-/// Checks a bangbang:score message's statement against the check: the verb, the score, the
-/// success, the response, and a receipt the server says is genuine.
-async fn assert_score_message(page: &Page, message: &Value, max: u64) {
-    let statement = &message["statement"];
-    assert_eq!(
-        statement["verb"]["id"],
-        json!("http://adlnet.gov/expapi/verbs/answered")
-    );
-    let score = &statement["result"]["score"];
-    assert_eq!(score["max"], json!(max), "{message}");
-    assert_eq!(score["min"], json!(0), "{message}");
-    assert_eq!(
-        statement["result"]["success"],
-        json!(score["raw"] == score["max"])
-    );
-    let response: Value = serde_json::from_str(
-        statement["result"]["response"]
-            .as_str()
-            .expect("the response as a JSON string"),
-    )
-    .expect("the response is JSON");
-    assert!(response.is_object(), "{response}");
-    let (status, verified) = post(
-        page,
-        "/exercise/verify",
-        &json!({ "receipt": message["receipt"] }),
-    )
-    .await;
-    assert_eq!(status, 200);
-    assert_eq!(verified["valid"], json!(true), "{verified}");
-    assert_eq!(verified["claims"]["score"], score["raw"], "{verified}");
-}
-
-#[test]
-fn the_score_is_posted_to_the_page_that_frames_the_exercise_directly_and_through_embed_js() {
-    with_page(|page| async move {
-        let parent = spawn_parent_site().await;
-        let definition = json!({
-            "model": "double", "ask": ["t_final", "switches"], "ranges": { "x0": [-8, 8], "v0": [-4, 4] },
-            "fixed": { "u_max": 2 }, "step": 0.5, "title": "Homework 3"
-        });
-        let code = create(&page, &definition).await;
-        let play = page.url(&format!("{PLAY}?e={code}&seed=99"));
-        page.client
-            .goto(&format!(
-                "http://{}/parent.html?frame={}",
-                parent.address,
-                urlencode(&play)
-            ))
-            .await
-            .expect("the parent page");
-        let frame = crate::page::find(&page, "#frame").await;
-        frame
-            .enter_frame()
-            .await
-            .expect("into the exercise's frame");
-        page.wait_for(
-            "the form",
-            "document.querySelector('form[data-exercise]')?.hidden === false",
-        )
-        .await;
-        let problem = page
-            .api_json(&format!("/exercise/problem?e={code}&seed=99"))
-            .await;
-        let exact = exact_answers(&page, &problem["params"]).await;
-        // One right, one wrong: 1 of 2.
-        let answers = json!({ "t_final": exact["t_final"], "switches": exact["switches"].as_u64().unwrap_or(0) + 1 });
-        type_answers(&page, &answers).await;
-        check(&page).await;
-        page.client
-            .enter_parent_frame()
-            .await
-            .expect("back to the parent");
-        page.wait_for(
-            "the score message",
-            "window.received.some((m) => m.data && m.data.type === 'bangbang:score')",
-        )
-        .await;
-        let message = page
-            .eval("return window.received.find((m) => m.data.type === 'bangbang:score');")
-            .await;
-        assert_eq!(message["origin"], json!(page.base));
-        let data = &message["data"];
-        assert_eq!(
-            data["statement"]["result"]["score"]["raw"],
-            json!(1),
-            "{data}"
-        );
-        assert_eq!(data["statement"]["object"]["id"], json!(play), "{data}");
-        assert_score_message(&page, data, 2).await;
-
-        // Through embed.js: BangBang.exercise and its "score" event, for a learner.
-        page.client
-            .goto(&format!(
-                "http://{}/parent.html?exercise={}&code={code}&learner=s-42",
-                parent.address,
-                urlencode(&page.base)
-            ))
-            .await
-            .expect("the parent page with embed.js");
-        page.wait_for(
-            "the exercise's frame",
-            "document.querySelector('iframe') !== null",
-        )
-        .await;
-        let src = page
-            .eval("return document.querySelector('iframe').src;")
-            .await;
-        assert_eq!(
-            src,
-            json!(format!("{}{PLAY}?e={code}&learner=s-42", page.base))
-        );
-        let frame = crate::page::find(&page, "iframe").await;
-        frame
-            .enter_frame()
-            .await
-            .expect("into the exercise's frame");
-        page.wait_for(
-            "the form",
-            "document.querySelector('form[data-exercise]')?.hidden === false",
-        )
-        .await;
-        let problem = page
-            .api_json(&format!("/exercise/problem?e={code}&learner=s-42"))
-            .await;
-        let exact = exact_answers(&page, &problem["params"]).await;
-        type_answers(
-            &page,
-            &json!({ "t_final": exact["t_final"], "switches": exact["switches"] }),
-        )
-        .await;
-        check(&page).await;
-        page.client
-            .enter_parent_frame()
-            .await
-            .expect("back to the parent");
-        page.wait_for(
-            "the score event",
-            "window.events.some((e) => e.name === 'score')",
-        )
-        .await;
-        let event = page
-            .eval("return window.events.find((e) => e.name === 'score').detail;")
-            .await;
-        assert_eq!(
-            event["statement"]["result"]["score"]["raw"],
-            json!(2),
-            "{event}"
-        );
-        assert_eq!(
-            event["statement"]["result"]["success"],
-            json!(true),
-            "{event}"
-        );
-        assert_score_message(&page, &event, 2).await;
-        assert_no_console_errors(&page).await;
-        parent.stop().await;
-    });
-}
-
-/// `text` as a query value (RFC 3986 unreserved characters kept).
-pub fn urlencode(text: &str) -> String {
-    text.bytes()
-        .map(|byte| match byte {
-            b'A'..=b'Z' | b'a'..=b'z' | b'0'..=b'9' | b'-' | b'.' | b'_' | b'~' => {
-                (byte as char).to_string()
-            }
-            other => format!("%{other:02X}"),
-        })
-        .collect()
-}
-
 /// The boxes that must be in view in a frame, and the page's scroll size.
 const FRAME_LAYOUT: &str = "const box = (e) => { const r = e.getBoundingClientRect(); \
        return [r.left, r.top, r.right, r.bottom]; }; \
@@ -605,164 +437,5 @@ fn the_play_page_fits_an_800_by_600_frame_and_a_phone_in_light_and_dark() {
             save_screenshot(&page, &format!("exercise-phone-{scheme}.png")).await;
         }
         assert_no_console_errors(&page).await;
-    });
-}
-
-#[test]
-fn the_builder_makes_an_exercise_shows_a_refusal_beside_its_field_and_gives_the_link_the_iframe_and_the_package()
- {
-    with_page(|page| async move {
-        goto(&page, NEW).await;
-        page.wait_for(
-            "the models and a preview",
-            "document.querySelectorAll('#builder-model option').length >= 4 \
-             && document.querySelectorAll('[data-preview-params] [data-param]').length > 0",
-        )
-        .await;
-        // Its defaults come from the parameter table.
-        let spec = page
-            .execute_async(
-                "import('/js/spec.js').then((m) => arguments[0](m.OPERATIONS.solve.x0.slider));",
-                vec![],
-            )
-            .await;
-        let range = page
-            .eval("return ['min-x0', 'max-x0'].map((n) => Number(document.querySelector(`input[name=\"${n}\"]`).value));")
-            .await;
-        assert_eq!(range, json!([spec["min"], spec["max"]]));
-        let preview_requests = page
-            .eval("return performance.getEntriesByType('resource').filter((e) => new URL(e.name).pathname === '/exercise/problem').length;")
-            .await;
-        assert!(preview_requests.as_u64() >= Some(1));
-
-        // A step the server refuses: its problem shows beside the step.
-        retype(&page, "#builder-step", "0").await;
-        page.wait_for(
-            "the server's refusal of the step, beside it",
-            "performance.getEntriesByType('resource').some((e) => new URL(e.name).pathname === '/exercise' && e.responseStatus === 422) \
-             && !document.querySelector('#error-step').hidden \
-             && !document.querySelector('#error-step').textContent.startsWith('Write a number')",
-        )
-        .await;
-        let invalid = page
-            .eval("return document.querySelector('#builder-step').getAttribute('aria-invalid');")
-            .await;
-        assert_eq!(invalid, json!("true"));
-        retype(&page, "#builder-step", "0.5").await;
-        page.wait_for(
-            "the step accepted",
-            "document.querySelector('#error-step').hidden",
-        )
-        .await;
-        // The refusals are the only errors the browser logged (their 422s, as failed loads).
-        let refused: Vec<Value> = page
-            .browser_log()
-            .await
-            .into_iter()
-            .filter(|entry| entry["level"] == json!("SEVERE"))
-            .collect();
-        assert!(
-            refused.iter().all(|entry| entry["message"]
-                .as_str()
-                .is_some_and(|m| m.contains("/exercise - ") && m.contains("422"))),
-            "{refused:#?}"
-        );
-
-        // Three parts, x0 fixed, a title.
-        click(&page, "input[name=\"ask\"][value=\"switches\"]").await;
-        click(&page, "input[name=\"ask\"][value=\"switch_point\"]").await;
-        page.execute(
-            "const mode = document.querySelector('select[name=\"mode-x0\"]'); mode.value = 'fixed'; \
-             mode.dispatchEvent(new Event('change', { bubbles: true }));",
-            vec![],
-        )
-        .await;
-        retype(&page, "input[name=\"value-x0\"]", "4").await;
-        retype(&page, "#builder-title", "Brake the cart").await;
-        click(&page, "[data-create]").await;
-        page.wait_for(
-            "the created exercise",
-            "!document.querySelector('[data-created]').hidden",
-        )
-        .await;
-        let created = page
-            .eval(
-                "return { link: document.querySelector('[data-link]').href, embed: document.querySelector('[data-embed]').value, \
-                          scorm: document.querySelector('[data-scorm]').href };",
-            )
-            .await;
-        let link = created["link"].as_str().expect("the link").to_owned();
-        assert!(link.contains(&format!("{PLAY}?e=")), "{created}");
-        assert!(
-            created["embed"]
-                .as_str()
-                .is_some_and(|e| e.starts_with("<iframe") && e.contains(PLAY)),
-            "{created}"
-        );
-        assert!(
-            created["scorm"]
-                .as_str()
-                .is_some_and(|s| s.contains("/exercise/scorm.zip?e=")),
-            "{created}"
-        );
-        save_screenshot(&page, "exercise-builder-created.png").await;
-        assert_no_console_errors(&page).await;
-
-        // The link is the exercise: its title, its parts, x0 fixed.
-        page.client
-            .goto(&format!("{link}&seed=5"))
-            .await
-            .expect("the link");
-        page.wait_for(
-            "the form",
-            "document.querySelector('form[data-exercise]')?.hidden === false",
-        )
-        .await;
-        assert_eq!(text_of(&page, "#exercise-title").await, "Brake the cart");
-        let asked = page.eval("return [...document.querySelectorAll('.exercise-part')].map((p) => p.dataset.part);").await;
-        assert_eq!(asked, json!(["first_control", "t_switch", "t_final"]));
-        assert!(
-            text_of(&page, "[data-param=\"x0\"]")
-                .await
-                .contains("4.000 m")
-        );
-    });
-}
-
-#[test]
-fn the_exercise_pages_have_no_serious_axe_findings_before_and_after_the_check() {
-    let Some(axe) = axe_source() else {
-        return;
-    };
-    with_page(|page| async move {
-        let code = create(&page, &double_definition()).await;
-        let mut all = Vec::new();
-        for scheme in ["light", "dark"] {
-            emulate_media(&page, "prefers-color-scheme", scheme).await;
-            for (device, width, height, mobile) in VIEWPORTS {
-                set_viewport(&page, width, height, mobile).await;
-                open_play(&page, &format!("{PLAY}?e={code}&seed=3")).await;
-                let mut found = axe_findings_here(&page, &axe).await;
-                type_answers(&page, &json!({ "first_control": "+", "t_switch": 1, "switch_point": { "x": 1, "v": -1 } })).await;
-                check(&page).await;
-                found.extend(axe_findings_here(&page, &axe).await);
-                goto(&page, NEW).await;
-                page.wait_for(
-                    "the preview",
-                    "document.querySelectorAll('[data-preview-params] [data-param]').length > 0",
-                )
-                .await;
-                found.extend(axe_findings_here(&page, &axe).await);
-                if mobile {
-                    save_screenshot(&page, &format!("exercise-builder-phone-{scheme}.png")).await;
-                }
-                all.extend(
-                    found
-                        .into_iter()
-                        .map(|f| json!({ "device": device, "scheme": scheme, "finding": f })),
-                );
-            }
-        }
-        assert_eq!(all, Vec::<Value>::new(), "{all:#?}");
     });
 }

@@ -24,6 +24,8 @@ mod double_render;
 mod downloads;
 mod embed;
 mod exercise;
+mod exercise_builder;
+mod exercise_frame;
 mod exercise_scorm;
 mod field;
 mod first_screen;

@@ -26,7 +26,12 @@ function replaceSearch(search) {
 
 /** The double integrator's charts, or null for a model without a phase plane of its problem. */
 function chartsFor(root, operation) {
-  if (operation !== "solve") return null;
+  if (operation !== "solve") {
+    // No plane of the problem: the solution's figures take its place after the check.
+    root.querySelector(".exercise-solution").hidden = false;
+    root.querySelector("[data-later]").hidden = false;
+    return null;
+  }
   root.querySelector(".exercise-plane").hidden = false;
   const charts = new ChartSet({
     phase: root.querySelector('canvas[data-chart="phase"]'),
@@ -57,7 +62,7 @@ function showProblem(root, e, who, problem, model) {
   const title = problem.title || `Time-optimal control: ${model.name}`;
   $("#exercise-title").textContent = title;
   root.title = `${title} — bangbang exercise`;
-  $("[data-model-name]").textContent = `The ${model.name}: reach the target in the least time. The parameters:`;
+  $("[data-model-name]").textContent = `Model: ${model.name}. Work out the time-optimal move for these parameters:`;
   showParams($(".exercise-params"), problem.params, spec);
   showParts($(".exercise-parts"), problem.parts);
   form.hidden = false;

@@ -55,6 +55,7 @@ async function playCharts(root, charts, params) {
  *  (/exercise/models), `charts` the double integrator's ChartSet (or null). */
 export async function playSolution(root, operation, params, charts) {
   root.querySelector(".exercise-solution").hidden = false;
+  root.querySelector("[data-later]").hidden = true;
   if (operation === "solve" && charts) return playCharts(root, charts, params);
   showFigures(root.querySelector("[data-figures]"), operation, params);
   return null;
