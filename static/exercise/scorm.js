@@ -2,7 +2,8 @@
 // in the zip as it is, beside an index.html whose <body data-play="https://host/exercise/play?e=…">
 // loads it). It finds the LMS's API object up the window chain, starts the session, frames the
 // play page for the learner (cmi.core.student_id, so each student gets their own problem), and
-// on the play page's bangbang:score message records the score and passed (full marks) or failed,
+// on the play page's bangbang:score message records the score (as a percentage) and passed (full
+// marks) or failed,
 // then commits. It finishes the session when the page goes away.
 //
 // A classic script, not a module: an LMS may serve the package from anywhere, under any policy.
@@ -68,9 +69,12 @@
       if (!started || typeof message !== "object" || message === null || message.type !== "bangbang:score") return;
       const score = message.statement && message.statement.result && message.statement.result.score;
       if (!score || !Number.isFinite(score.raw) || !Number.isFinite(score.max)) return;
-      api.LMSSetValue("cmi.core.score.raw", String(score.raw));
-      api.LMSSetValue("cmi.core.score.min", String(score.min ?? 0));
-      api.LMSSetValue("cmi.core.score.max", String(score.max));
+      // As a percentage: SCORM 1.2 bounds a raw score to 0…100, and the manifest's mastery
+      // score (100, full marks), which an LMS compares the raw score with, is one too.
+      const percent = score.max > 0 ? Math.round((10000 * score.raw) / score.max) / 100 : 0;
+      api.LMSSetValue("cmi.core.score.raw", String(percent));
+      api.LMSSetValue("cmi.core.score.min", "0");
+      api.LMSSetValue("cmi.core.score.max", "100");
       api.LMSSetValue("cmi.core.lesson_status", score.raw >= score.max ? "passed" : "failed");
       api.LMSCommit("");
     });

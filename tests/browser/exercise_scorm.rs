@@ -50,8 +50,9 @@ fn unzip(bytes: Vec<u8>) -> HashMap<String, Vec<u8>> {
     files
 }
 
-/// Checks the manifest as XML: SCORM 1.2, one SCO, launching index.html, with its files.
-fn assert_manifest(xml: &str) {
+/// Checks the manifest as XML: SCORM 1.2, one SCO, launching index.html, with its files; returns
+/// the item's mastery score (an LMS hands it to the runtime), if it has one.
+fn assert_manifest(xml: &str) -> Option<String> {
     const ADLCP: &str = "http://www.adlnet.org/xsd/adlcp_rootv1p2";
     let document = roxmltree::Document::parse(xml).expect("the manifest is XML");
     let root = document.root_element();
@@ -87,6 +88,10 @@ fn assert_manifest(xml: &str) {
         files.contains(&"index.html") && files.contains(&"scorm.js"),
         "{files:?}"
     );
+    item.children()
+        .find(|node| node.tag_name().name() == "masteryscore")
+        .and_then(|node| node.text())
+        .map(|text| text.trim().to_owned())
 }
 
 /// The learning platform: its launch page, scorm-again, and the package's files, on a port (an
@@ -211,7 +216,8 @@ fn the_scorm_package_reports_the_learners_score_and_status_to_a_scorm_1_2_runtim
         for name in ["imsmanifest.xml", "index.html", "scorm.js"] {
             assert!(files.contains_key(name), "{name} in {names:?}");
         }
-        assert_manifest(std::str::from_utf8(&files["imsmanifest.xml"]).expect("UTF-8"));
+        let mastery =
+            assert_manifest(std::str::from_utf8(&files["imsmanifest.xml"]).expect("UTF-8"));
         assert_eq!(
             files["scorm.js"],
             include_bytes!("../../static/exercise/scorm.js"),
@@ -220,7 +226,11 @@ fn the_scorm_package_reports_the_learners_score_and_status_to_a_scorm_1_2_runtim
 
         let platform = spawn_platform(files, runtime).await;
         page.client
-            .goto(&format!("http://{}/lms.html", platform.address))
+            .goto(&format!(
+                "http://{}/lms.html?mastery={}",
+                platform.address,
+                mastery.unwrap_or_default()
+            ))
             .await
             .expect("the platform's launch page");
         page.wait_for(
@@ -239,7 +249,7 @@ fn the_scorm_package_reports_the_learners_score_and_status_to_a_scorm_1_2_runtim
             .await;
         let exact = exact_answers(&page, &problem["params"]).await;
 
-        // Half right: failed, 1 of 2.
+        // Half right: failed, 50 %.
         let switches = exact["switches"].as_u64().unwrap_or(0);
         type_answers(
             &page,
@@ -249,10 +259,10 @@ fn the_scorm_package_reports_the_learners_score_and_status_to_a_scorm_1_2_runtim
         check(&page).await;
         assert_eq!(
             committed(&page, 1).await,
-            json!({ "raw": "1", "min": "0", "max": "2", "status": "failed" })
+            json!({ "raw": "50", "min": "0", "max": "100", "status": "failed" })
         );
 
-        // Answered again (the page reloaded for the learner), all right: passed, 2 of 2.
+        // Answered again (the page reloaded for the learner), all right: passed, 100 %.
         enter_play(&page).await;
         page.eval("location.reload();").await;
         page.wait_for(
@@ -269,7 +279,7 @@ fn the_scorm_package_reports_the_learners_score_and_status_to_a_scorm_1_2_runtim
         check(&page).await;
         assert_eq!(
             committed(&page, 2).await,
-            json!({ "raw": "2", "min": "0", "max": "2", "status": "passed" })
+            json!({ "raw": "100", "min": "0", "max": "100", "status": "passed" })
         );
         save_screenshot(&page, "exercise-scorm-passed.png").await;
 
@@ -280,6 +290,12 @@ fn the_scorm_package_reports_the_learners_score_and_status_to_a_scorm_1_2_runtim
             "window.calls.some((c) => c.name === 'LMSFinish')",
         )
         .await;
+        // What the platform keeps: at LMSFinish the runtime sets the status again from the raw
+        // score against the manifest's mastery score.
+        let kept = page
+            .eval("const core = window.API.cmi.core; return { raw: core.score.raw, status: core.lesson_status };")
+            .await;
+        assert_eq!(kept, json!({ "raw": "100", "status": "passed" }));
         let order: Vec<String> = serde_json::from_value(
             page.eval("return window.calls.map((c) => c.name).filter((n) => n !== 'LMSGetValue' && n !== 'LMSSetValue');")
                 .await,

@@ -67,7 +67,23 @@ const PAGES: &[Audited] = &[
         categories: ALL,
         late: &[],
     },
+    // The exercises: the student's problem ({exercise}: the code of [`EXERCISE`]) and the
+    // teacher's builder, each of which asks for its problem once loaded.
+    Audited {
+        path: "/exercise/play?e={exercise}&seed=7",
+        categories: ALL,
+        late: &["/exercise/problem"],
+    },
+    Audited {
+        path: "/exercise/new",
+        categories: ALL,
+        late: &["/exercise/problem"],
+    },
 ];
+
+/// The exercise the play page is audited with.
+const EXERCISE: &str = r#"{"model": "double", "ask": ["first_control", "t_switch", "switch_point"],
+    "ranges": {"x0": [-8, 8], "v0": [-4, 4]}, "fixed": {"u_max": 2}, "step": 0.5, "title": "Stop the cart"}"#;
 
 /// The largest cumulative layout shift allowed (Lighthouse's and Web Vitals' "good").
 const MAX_CLS: f64 = 0.1;
@@ -276,6 +292,13 @@ fn every_page_scores_100_for_accessibility_best_practices_and_seo_on_a_phone_wit
 async fn audit_every_page(cli: PathBuf) {
     let app = spawn_app().await;
     let base = format!("http://{}", app.address);
+    let created: Value = app
+        .post_json("/exercise", EXERCISE)
+        .await
+        .json()
+        .await
+        .expect("the exercise");
+    let exercise = created["code"].as_str().expect("its code").to_owned();
     let scratch = std::env::temp_dir().join(format!("bangbang-lighthouse-{}", std::process::id()));
     // Lighthouse runs in a blocking task while the server answers on this runtime.
     let run = tokio::task::spawn_blocking(move || {
@@ -285,7 +308,11 @@ async fn audit_every_page(cli: PathBuf) {
             .flat_map(|page| {
                 check(
                     page,
-                    &audit(&cli, &browser, &format!("{base}{}", page.path)),
+                    &audit(
+                        &cli,
+                        &browser,
+                        &format!("{base}{}", page.path.replace("{exercise}", &exercise)),
+                    ),
                 )
             })
             .collect::<Vec<String>>()

@@ -140,16 +140,22 @@ class Builder {
 }
 
 export async function mount(root) {
+  const status = root.querySelector("[data-builder-status]");
   let models;
   try {
     models = await fetchExerciseModels();
   } catch (error) {
-    showFieldProblems(root.querySelector("form[data-builder]"), [{ field: null, detail: detailOf(error) }]);
+    status.setAttribute("role", "alert");
+    status.textContent = detailOf(error);
     return;
   }
   const builder = new Builder(root, models);
   root.querySelector("#builder-model").replaceChildren(...models.map((entry) => element("option", { value: entry.model }, entry.name)));
   builder.showModel(models[0].model);
+  // Shown whole once built, so that nothing moves under the reader as it fills in.
+  status.remove();
+  builder.form.hidden = false;
+  root.querySelector("[data-preview-panel]").hidden = false;
   builder.listen();
   builder.preview();
 }
