@@ -65,6 +65,10 @@ function showProblem(root, e, who, problem, model) {
   $("[data-model-name]").textContent = `Model: ${model.name}. Work out the time-optimal move for these parameters:`;
   showParams($(".exercise-params"), problem.params, spec);
   showParts($(".exercise-parts"), problem.parts);
+  if (Number.isFinite(problem.tolerance)) {
+    const percent = Number((problem.tolerance * 100).toPrecision(3));
+    $("[data-hint]").textContent = `Work it out first, then check. A number within ${percent} % of the exact value counts as right; a part left empty counts as wrong.`;
+  }
   form.hidden = false;
 
   const charts = chartsFor(root, model.operation);
