@@ -30,12 +30,17 @@ pub fn double_definition() -> Value {
     })
 }
 
-/// POST `body` to `path` of the application; the status and the JSON answer.
-pub async fn post(page: &Page, path: &str, body: &Value) -> (u16, Value) {
-    let response = reqwest::Client::builder()
+/// An HTTP client for the application, outside the browser (no proxy: it is on loopback).
+pub fn client() -> reqwest::Client {
+    reqwest::Client::builder()
         .no_proxy()
         .build()
         .expect("an HTTP client")
+}
+
+/// POST `body` to `path` of the application; the status and the JSON answer.
+pub async fn post(page: &Page, path: &str, body: &Value) -> (u16, Value) {
+    let response = client()
         .post(page.url(path))
         .json(body)
         .send()

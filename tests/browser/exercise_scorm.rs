@@ -5,7 +5,7 @@
 //! `Scorm12API` and frames the unzipped package; the package frames the play page for the
 //! learner; the test answers it there and reads the score and the status from the runtime.
 
-use crate::exercise::{check, create, exact_answers, type_answers};
+use crate::exercise::{check, client, create, exact_answers, type_answers};
 use crate::harness::{Page, with_page};
 use crate::page::{assert_no_console_errors, find, save_screenshot};
 use crate::support::{TestApp, spawn_server};
@@ -196,6 +196,29 @@ async fn committed(page: &Page, count: usize) -> Value {
     .await
 }
 
+/// The package of the exercise `code`, unzipped: its files (the three it must hold, scorm.js as
+/// it is in static/) and the manifest's mastery score.
+async fn package(page: &Page, code: &str) -> (HashMap<String, Vec<u8>>, Option<String>) {
+    let response = client()
+        .get(page.url(&format!("/exercise/scorm.zip?e={code}")))
+        .send()
+        .await
+        .expect("the package");
+    assert_eq!(response.status(), 200);
+    let files = unzip(response.bytes().await.expect("its bytes").to_vec());
+    let names: Vec<&String> = files.keys().collect();
+    for name in ["imsmanifest.xml", "index.html", "scorm.js"] {
+        assert!(files.contains_key(name), "{name} in {names:?}");
+    }
+    let mastery = assert_manifest(std::str::from_utf8(&files["imsmanifest.xml"]).expect("UTF-8"));
+    assert_eq!(
+        files["scorm.js"],
+        include_bytes!("../../static/exercise/scorm.js"),
+        "scorm.js as it is"
+    );
+    (files, mastery)
+}
+
 #[test]
 fn the_scorm_package_reports_the_learners_score_and_status_to_a_scorm_1_2_runtime() {
     let Some(runtime) = scorm_again() else {
@@ -207,23 +230,7 @@ fn the_scorm_package_reports_the_learners_score_and_status_to_a_scorm_1_2_runtim
             "fixed": { "u_max": 2 }, "step": 0.5, "title": "Homework 4: <the cart>"
         });
         let code = create(&page, &definition).await;
-        let response = reqwest::get(page.url(&format!("/exercise/scorm.zip?e={code}")))
-            .await
-            .expect("the package");
-        assert_eq!(response.status(), 200);
-        let files = unzip(response.bytes().await.expect("its bytes").to_vec());
-        let names: Vec<&String> = files.keys().collect();
-        for name in ["imsmanifest.xml", "index.html", "scorm.js"] {
-            assert!(files.contains_key(name), "{name} in {names:?}");
-        }
-        let mastery =
-            assert_manifest(std::str::from_utf8(&files["imsmanifest.xml"]).expect("UTF-8"));
-        assert_eq!(
-            files["scorm.js"],
-            include_bytes!("../../static/exercise/scorm.js"),
-            "scorm.js as it is"
-        );
-
+        let (files, mastery) = package(&page, &code).await;
         let platform = spawn_platform(files, runtime).await;
         page.client
             .goto(&format!(
