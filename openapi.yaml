@@ -837,6 +837,24 @@ paths:
           application/json:
             schema:
               $ref: '#/components/schemas/ExerciseDefinition'
+            example:
+              ask:
+              - first_control
+              - t_switch
+              - t_final
+              fixed:
+                u_max: 2
+              model: double
+              ranges:
+                v0:
+                - -5
+                - 5
+                x0:
+                - -10
+                - 10
+              step: 0.5
+              title: Stop the cart
+              tolerance: 0.01
         required: true
       responses:
         '200':
@@ -909,6 +927,13 @@ paths:
           application/json:
             schema:
               $ref: '#/components/schemas/ExerciseAnswers'
+            example:
+              answers:
+                first_control: +
+                t_final: 3.5
+                t_switch: 1.2
+              e: 1.WyJkb3VibGUiLFswLDEsMl0seyJ2MCI6Wy01LjAsNS4wXSwieDAiOlstMTAuMCwxMC4wXX0seyJ1X21heCI6Mi4wfSwwLjUsMC4wMSwiU3RvcCB0aGUgY2FydCJd
+              seed: 7
         required: true
       responses:
         '200':
@@ -1040,11 +1065,12 @@ paths:
       parameters:
       - name: e
         in: query
-        description: The exercise's code, as POST /exercise gave it.
-        required: true
+        description: 'The exercise''s code, as POST /exercise gave it. Absent: session is given instead.'
+        required: false
         schema:
           type: string
-          maxLength: 4096
+          maxLength: 2048
+        example: 1.WyJkb3VibGUiLFswLDEsMl0seyJ2MCI6Wy01LjAsNS4wXSwieDAiOlstMTAuMCwxMC4wXX0seyJ1X21heCI6Mi4wfSwwLjUsMC4wMSwiU3RvcCB0aGUgY2FydCJd
       - name: seed
         in: query
         description: 'The problem''s seed: the same code and seed give the same problem. Absent: learner is given instead; exactly one of seed and learner is required.'
@@ -1053,6 +1079,7 @@ paths:
           type: integer
           maximum: 4294967295
           minimum: 0
+        example: 7
       - name: learner
         in: query
         description: 'A learner''s id (a learning platform''s student id), hashed stably to their seed. Absent: seed is given instead; exactly one of seed and learner is required.'
@@ -1060,6 +1087,13 @@ paths:
         schema:
           type: string
           maxLength: 200
+      - name: session
+        in: query
+        description: 'An LTI launch''s session token (the play page''s `bangbang-session` meta tag): the exercise and the learner, in place of e, seed and learner. Absent: e with seed or learner are given instead.'
+        required: false
+        schema:
+          type: string
+          maxLength: 2048
       responses:
         '200':
           description: The problem
@@ -1138,11 +1172,12 @@ paths:
       parameters:
       - name: e
         in: query
-        description: The exercise's code, as POST /exercise gave it.
-        required: true
+        description: 'The exercise''s code, as POST /exercise gave it. Absent: session is given instead.'
+        required: false
         schema:
           type: string
-          maxLength: 4096
+          maxLength: 2048
+        example: 1.WyJkb3VibGUiLFswLDEsMl0seyJ2MCI6Wy01LjAsNS4wXSwieDAiOlstMTAuMCwxMC4wXX0seyJ1X21heCI6Mi4wfSwwLjUsMC4wMSwiU3RvcCB0aGUgY2FydCJd
       responses:
         '200':
           description: The package
@@ -1224,6 +1259,8 @@ paths:
           application/json:
             schema:
               $ref: '#/components/schemas/ExerciseReceipt'
+            example:
+              receipt: eyJhbGciOiJIUzI1NiIsInR5cCI6IkpXVCJ9.e30.c2lnbmF0dXJl
         required: true
       responses:
         '200':
@@ -4277,6 +4314,13 @@ components:
       - parts
       - receipt
       properties:
+        lms:
+          oneOf:
+          - $ref: '#/components/schemas/Posted'
+            description: |-
+              For a check in an LTI session with a gradebook column: whether the score reached
+              the platform. Absent otherwise.
+          - type: 'null'
         max:
           type: integer
           description: Parts asked.
@@ -4913,7 +4957,6 @@ components:
       type: object
       description: Answers to check, as `POST /exercise/check` takes them.
       required:
-      - e
       - answers
       properties:
         answers:
@@ -4922,9 +4965,12 @@ components:
             Each asked part's answer: a number, a whole number, `"+"`/`"-"`, or `{"x", "v"}`;
             a part left out, or null, counts as wrong.
         e:
-          type: string
-          description: The exercise's code.
-          maxLength: 4096
+          type:
+          - string
+          - 'null'
+          description: The exercise's code (or `session`).
+          example: 1.WyJkb3VibGUiLFswLDEsMl0seyJ2MCI6Wy01LjAsNS4wXSwieDAiOlstMTAuMCwxMC4wXX0seyJ1X21heCI6Mi4wfSwwLjUsMC4wMSwiU3RvcCB0aGUgY2FydCJd
+          maxLength: 2048
         learner:
           type:
           - string
@@ -4937,16 +4983,22 @@ components:
           - 'null'
           format: int64
           description: The problem's seed (or `learner`; exactly one).
+          example: 7
           maximum: 4294967295
           minimum: 0
+        session:
+          type:
+          - string
+          - 'null'
+          description: An LTI session token, in place of e, seed and learner.
+          maxLength: 2048
+      additionalProperties: false
     ExerciseDefinition:
       type: object
       description: An exercise definition, as `POST /exercise` takes it.
       required:
       - model
       - ask
-      - ranges
-      - fixed
       - step
       properties:
         ask:
@@ -4954,15 +5006,24 @@ components:
           items:
             type: string
           description: The parts asked, from the model's list (`GET /exercise/models`), each once.
+          example:
+          - first_control
+          - t_switch
+          - t_final
           minItems: 1
         fixed:
-          type: object
+          type:
+          - object
+          - 'null'
           description: 'Fixed parameters: `{"u_max": 2}`. Every required parameter is drawn or fixed.'
         model:
           type: string
-          description: 'The model: `double`, `jerk`, `oscillator` or `crane`.'
+          description: The model, one of those `GET /exercise/models` lists.
+          example: double
         ranges:
-          type: object
+          type:
+          - object
+          - 'null'
           description: |-
             Drawn parameters: `{"x0": [-10, 10]}`, each within the parameter's allowed range
             and holding a multiple of `step`.
@@ -4970,6 +5031,7 @@ components:
           type: number
           format: double
           description: The grid the drawn values lie on (> 0, at most 1e6).
+          example: 0.5
           maximum: 1000000
           exclusiveMinimum: 0
         title:
@@ -4986,6 +5048,7 @@ components:
           description: 'The relative tolerance of a number: in (0, 0.5]; 0.01 when absent.'
           maximum: 0.5
           exclusiveMinimum: 0
+      additionalProperties: false
     ExerciseModelBody:
       type: object
       description: A model that takes exercises, and its parts.
@@ -5022,7 +5085,9 @@ components:
         receipt:
           type: string
           description: A receipt from `POST /exercise/check`.
-          maxLength: 8192
+          example: eyJhbGciOiJIUzI1NiIsInR5cCI6IkpXVCJ9.e30.c2lnbmF0dXJl
+          maxLength: 2048
+      additionalProperties: false
     Field:
       type: object
       description: |-
@@ -6026,16 +6091,25 @@ components:
         correct:
           type: boolean
         expected:
-          type: object
           description: The exact answer, in the part's shape (a number, a count, "+"/"-", or {x, v}).
         feedback:
           type: string
           description: Why the exact answer is what it is, and what a wrong one missed.
         given:
-          type:
-          - object
-          - 'null'
           description: The answer given, in the same shape; null when the part was left out.
+    Posted:
+      type: object
+      description: Whether a score reached the platform's gradebook.
+      required:
+      - posted
+      properties:
+        posted:
+          type: boolean
+        status:
+          type:
+          - string
+          - 'null'
+          description: Why not, when it did not (the platform's status, or the call's failure).
     Problem:
       type: object
       description: An RFC 9457 problem details object.

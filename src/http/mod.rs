@@ -10,6 +10,7 @@
 pub mod contract;
 pub mod endpoints;
 pub mod exercise;
+pub mod lti;
 pub mod middleware;
 pub mod models;
 
@@ -76,6 +77,7 @@ impl Default for Config {
             exercise: exercise::Settings {
                 receipt_key: exercise::receipt::ReceiptKey::random(),
                 public_url: None,
+                lti: None,
             },
         }
     }
@@ -101,6 +103,7 @@ fn api() -> (Router, utoipa::openapi::OpenApi) {
     document::tag_models(&mut doc);
     document::document_service_responses(&mut doc);
     document::document_parameter_errors(&mut doc);
+    exercise::document_examples(&mut doc);
     cache::document(&mut doc);
     (router, doc)
 }
@@ -136,9 +139,17 @@ pub fn app(config: Config) -> Router {
         )
         .merge(docs)
         .route("/", get(embed::page))
+        .route("/index.html", get(embed::page))
         .route("/embed", get(embed::page))
         .route("/exercise/play", get(exercise::page_file))
         .route("/exercise/new", get(exercise::page_file))
+        .merge(config.exercise.lti.clone().map_or_else(Router::new, |lti| {
+            lti::router(lti::Tool {
+                lti,
+                settings: config.exercise.clone(),
+                frame_ancestors: config.frame_ancestors.clone(),
+            })
+        }))
         .route("/js/spec.js", get(assets::spec_module))
         .fallback(assets::static_file);
     with_middleware(&config, cache, routes)

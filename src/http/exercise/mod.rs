@@ -24,6 +24,7 @@ use crate::http::contract::response::{documented_by_spec, json_response};
 use crate::http::contract::spec::{Kind, Operation, Spec};
 use crate::http::endpoints::assets;
 use crate::http::endpoints::embed::{escape_attribute, origin};
+use crate::http::lti::Lti;
 use crate::http::models::{MODELS, Model};
 use axum::extract::{Extension, Request};
 use axum::http::{HeaderMap, HeaderValue, Uri, header};
@@ -35,6 +36,7 @@ use parts::{Answer, Part};
 use receipt::ReceiptKey;
 use serde::Serialize;
 use serde_json::{Map, Value, json};
+use std::sync::Arc;
 use utoipa::ToSchema;
 use utoipa_axum::router::OpenApiRouter;
 use utoipa_axum::routes;
@@ -51,22 +53,57 @@ pub struct Exercise {
     pub answers: fn(&mut Params) -> Result<Vec<Answer>, ApiError>,
 }
 
-/// The exercises' settings: the receipts' key and the address the links name.
+/// The exercises' settings: the receipts' key, the address the links name, and the LTI
+/// tool that grades go to.
 #[derive(Debug, Clone)]
 pub struct Settings {
     pub receipt_key: ReceiptKey,
     /// `--public-url`: the origin (and path prefix) the links and the SCORM package name;
     /// without it, the request's own.
     pub public_url: Option<String>,
+    /// `--lti-config`: the LTI tool, when one is configured.
+    pub lti: Option<Arc<Lti>>,
 }
 
 impl Settings {
     /// The origin the links name, without a trailing slash.
-    fn origin(&self, uri: &Uri, headers: &HeaderMap) -> String {
+    pub(crate) fn origin(&self, uri: &Uri, headers: &HeaderMap) -> String {
         self.public_url
             .clone()
             .or_else(|| origin(uri, headers))
             .unwrap_or_default()
+    }
+}
+
+/// The code of the README's example exercise (the double integrator, "Stop the cart"):
+/// the OpenAPI document's example of `e`. A unit test checks that it is that definition's.
+pub const EXAMPLE_CODE: &str = "1.WyJkb3VibGUiLFswLDEsMl0seyJ2MCI6Wy01LjAsNS4wXSwieDAiOlstMTAuMCwxMC4wXX0seyJ1X21heCI6Mi4wfSwwLjUsMC4wMSwiU3RvcCB0aGUgY2FydCJd";
+
+/// Gives the exercise operations' `e` its example, a working code (the parameter table's
+/// examples are numbers).
+pub fn document_examples(doc: &mut utoipa::openapi::OpenApi) {
+    for path in ["/exercise/problem", "/exercise/scorm.zip"] {
+        let operation = doc
+            .paths
+            .paths
+            .get_mut(path)
+            .and_then(|item| item.get.as_mut());
+        let parameters = operation
+            .into_iter()
+            .flat_map(|op| op.parameters.iter_mut().flatten());
+        for parameter in parameters {
+            let utoipa::openapi::RefOr::T(parameter) = parameter else {
+                continue;
+            };
+            let example = match parameter.name.as_str() {
+                "e" => json!(EXAMPLE_CODE),
+                "seed" => json!(7),
+                _ => continue,
+            };
+            *parameter = utoipa::openapi::path::ParameterBuilder::from(parameter.clone())
+                .example(Some(example))
+                .build();
+        }
     }
 }
 
@@ -100,9 +137,9 @@ static CODE: Spec = Spec {
     kind: Kind::Text {
         max_len: MAX_CODE_CHARS,
     },
-    required: true,
+    required: false,
     default: None,
-    absent: None,
+    absent: Some("session is given instead"),
     unit: "",
     description: "The exercise's code, as POST /exercise gave it.",
     example: None,
@@ -132,9 +169,23 @@ static LEARNER: Spec = Spec {
     ..CODE
 };
 
+/// The longest session token or receipt read (they are under 1,000 characters).
+pub const MAX_TOKEN_CHARS: usize = 2048;
+
+static SESSION: Spec = Spec {
+    name: "session",
+    kind: Kind::Text {
+        max_len: MAX_TOKEN_CHARS,
+    },
+    required: false,
+    absent: Some("e with seed or learner are given instead"),
+    description: "An LTI launch's session token (the play page's `bangbang-session` meta tag): the exercise and the learner, in place of e, seed and learner.",
+    ..CODE
+};
+
 static PROBLEM: Operation = Operation {
     name: "exercise/problem",
-    params: &[&CODE, &SEED, &LEARNER],
+    params: &[&CODE, &SEED, &LEARNER, &SESSION],
 };
 
 static SCORM: Operation = Operation {
@@ -173,22 +224,36 @@ fn seed_of(code: &str, seed: Option<u64>, learner: Option<String>) -> Result<u64
     }
 }
 
-/// The parameters of `GET /exercise/problem`.
+/// The parameters of `GET /exercise/problem` (and the problem of a check): a code with
+/// a seed or a learner, or an LTI session token.
 #[derive(Debug)]
-pub struct ProblemRequest {
-    code: String,
-    definition: Definition,
-    seed: u64,
+pub enum ProblemRequest {
+    Seeded {
+        code: String,
+        definition: Definition,
+        seed: u64,
+    },
+    Session(String),
 }
 
 impl FromParams for ProblemRequest {
     const OPERATION: &'static Operation = &PROBLEM;
     fn from_params(params: &mut Params) -> Result<ProblemRequest, ApiError> {
+        if let Some(session) = params.optional_text(&SESSION)? {
+            if [&CODE, &SEED, &LEARNER].iter().any(|spec| params.has(spec)) {
+                return Err(ApiError::parameter(
+                    ProblemKind::OutOfRange,
+                    SESSION.name,
+                    "a session names the exercise and the learner: give session alone",
+                ));
+            }
+            return Ok(ProblemRequest::Session(session));
+        }
         let (code, definition) = definition_of(params)?;
         let seed = params.optional_count(&SEED)?;
         let learner = params.optional_text(&LEARNER)?;
         let seed = seed_of(&code, seed, learner)?;
-        Ok(ProblemRequest {
+        Ok(ProblemRequest::Seeded {
             code,
             definition,
             seed,
@@ -196,6 +261,53 @@ impl FromParams for ProblemRequest {
     }
 }
 documented_by_spec!(ProblemRequest, "ExerciseProblemRequest");
+
+/// A problem request made concrete: the exercise, the seed, and the LTI session's claims.
+pub struct Resolved {
+    pub code: String,
+    pub definition: Definition,
+    pub seed: u64,
+    pub session: Option<Value>,
+}
+
+impl ProblemRequest {
+    fn resolve(self, settings: &Settings) -> Result<Resolved, ApiError> {
+        match self {
+            ProblemRequest::Seeded {
+                code,
+                definition,
+                seed,
+            } => Ok(Resolved {
+                code,
+                definition,
+                seed,
+                session: None,
+            }),
+            ProblemRequest::Session(token) => {
+                let claims = settings.receipt_key.verify("lti-session", &token).ok_or_else(|| {
+                    ApiError::parameter(
+                        ProblemKind::OutOfRange,
+                        SESSION.name,
+                        "session is not this server's, or it has expired: launch the activity again",
+                    )
+                })?;
+                let code = claims["code"].as_str().unwrap_or_default().to_owned();
+                let definition = Definition::decode(&code, SESSION.name)?;
+                let learner = format!(
+                    "{}\0{}",
+                    claims["platform"].as_str().unwrap_or_default(),
+                    claims["sub"].as_str().unwrap_or_default()
+                );
+                Ok(Resolved {
+                    seed: draw::learner_seed(&code, &learner),
+                    code,
+                    definition,
+                    session: Some(claims),
+                })
+            }
+        }
+    }
+}
 
 /// The parameters of `GET /exercise/scorm.zip`.
 #[derive(Debug)]
@@ -256,24 +368,26 @@ pub struct CreatedBody {
 }
 
 /// An exercise definition, as `POST /exercise` takes it.
-#[derive(Debug, ToSchema)]
+#[derive(Debug, ToSchema, serde::Deserialize)]
 #[schema(as = ExerciseDefinition)]
+#[serde(deny_unknown_fields)]
 #[allow(dead_code)]
 pub struct DefinitionDoc {
-    /// The model: `double`, `jerk`, `oscillator` or `crane`.
+    /// The model, one of those `GET /exercise/models` lists.
+    #[schema(example = "double")]
     model: String,
     /// The parts asked, from the model's list (`GET /exercise/models`), each once.
-    #[schema(min_items = 1)]
+    #[schema(min_items = 1, example = json!(["first_control", "t_switch", "t_final"]))]
     ask: Vec<String>,
     /// Drawn parameters: `{"x0": [-10, 10]}`, each within the parameter's allowed range
     /// and holding a multiple of `step`.
-    #[schema(value_type = Object)]
+    #[schema(value_type = Option<Object>, example = json!({"x0": [-10, 10], "v0": [-5, 5]}))]
     ranges: Option<Map<String, Value>>,
     /// Fixed parameters: `{"u_max": 2}`. Every required parameter is drawn or fixed.
-    #[schema(value_type = Object)]
+    #[schema(value_type = Option<Object>, example = json!({"u_max": 2}))]
     fixed: Option<Map<String, Value>>,
     /// The grid the drawn values lie on (> 0, at most 1e6).
-    #[schema(exclusive_minimum = 0, maximum = 1e6)]
+    #[schema(exclusive_minimum = 0, maximum = 1e6, example = 0.5)]
     step: f64,
     /// The relative tolerance of a number: in (0, 0.5]; 0.01 when absent.
     #[schema(exclusive_minimum = 0, maximum = 0.5)]
@@ -292,7 +406,11 @@ pub struct DefinitionDoc {
     post,
     path = "/exercise",
     tag = "exercises",
-    request_body(content = DefinitionDoc, content_type = "application/json"),
+    request_body(content = DefinitionDoc, content_type = "application/json", example = json!({
+        "model": "double", "ask": ["first_control", "t_switch", "t_final"],
+        "ranges": {"x0": [-10, 10], "v0": [-5, 5]}, "fixed": {"u_max": 2},
+        "step": 0.5, "tolerance": 0.01, "title": "Stop the cart"
+    })),
     responses((status = 200, description = "The exercise", body = CreatedBody))
 )]
 async fn create(
@@ -398,7 +516,11 @@ fn params_json(drawn: &Drawn) -> Map<String, Value> {
     params(ProblemRequest),
     responses((status = 200, description = "The problem", body = ProblemBodyOut))
 )]
-async fn problem(FromQuery(request): FromQuery<ProblemRequest>) -> Result<Response, ApiError> {
+async fn problem(
+    Extension(settings): Extension<Settings>,
+    FromQuery(request): FromQuery<ProblemRequest>,
+) -> Result<Response, ApiError> {
+    let request = request.resolve(&settings)?;
     let drawn = draw::draw(&request.definition, request.seed)?;
     let definition = &request.definition;
     Ok(json_response(&ProblemBodyOut {
@@ -413,22 +535,26 @@ async fn problem(FromQuery(request): FromQuery<ProblemRequest>) -> Result<Respon
 }
 
 /// Answers to check, as `POST /exercise/check` takes them.
-#[derive(Debug, ToSchema)]
+#[derive(Debug, ToSchema, serde::Deserialize)]
 #[schema(as = ExerciseAnswers)]
+#[serde(deny_unknown_fields)]
 #[allow(dead_code)]
 pub struct AnswersDoc {
-    /// The exercise's code.
-    #[schema(max_length = 4096)]
-    e: String,
+    /// The exercise's code (or `session`).
+    #[schema(max_length = 2048, example = json!(EXAMPLE_CODE))]
+    e: Option<String>,
+    /// An LTI session token, in place of e, seed and learner.
+    #[schema(max_length = 2048)]
+    session: Option<String>,
     /// The problem's seed (or `learner`; exactly one).
-    #[schema(minimum = 0, maximum = 4294967295_u64)]
+    #[schema(minimum = 0, maximum = 4294967295_u64, example = 7)]
     seed: Option<u64>,
     /// A learner's id, hashed to the seed (or `seed`; exactly one).
     #[schema(max_length = 200)]
     learner: Option<String>,
     /// Each asked part's answer: a number, a whole number, `"+"`/`"-"`, or `{"x", "v"}`;
     /// a part left out, or null, counts as wrong.
-    #[schema(value_type = Object)]
+    #[schema(value_type = Object, example = json!({"first_control": "+", "t_switch": 1.2, "t_final": 3.5}))]
     answers: Map<String, Value>,
 }
 
@@ -451,6 +577,10 @@ pub struct CheckedBody {
     /// A compact JWS (HS256) over the code, the seed, the score and the time, signed
     /// with the server's secret; `POST /exercise/verify` tells whether it is genuine.
     receipt: String,
+    /// For a check in an LTI session with a gradebook column: whether the score reached
+    /// the platform. Absent otherwise.
+    #[serde(skip_serializing_if = "Option::is_none")]
+    lms: Option<crate::http::lti::Posted>,
 }
 
 /// Takes the named field out of a body's entries.
@@ -482,7 +612,7 @@ fn refuse_unknown(entries: &[(String, Value)], known: &[&str]) -> Result<(), Api
 
 /// Reads `e`, `seed` or `learner` from a body through the query rules.
 fn body_problem(entries: &mut Vec<(String, Value)>) -> Result<ProblemRequest, ApiError> {
-    let fields: Vec<(String, Value)> = ["e", "seed", "learner"]
+    let fields: Vec<(String, Value)> = ["e", "seed", "learner", "session"]
         .into_iter()
         .filter_map(|name| take(entries, name).map(|value| (name.to_owned(), value)))
         .filter(|(_, value)| !value.is_null())
@@ -508,7 +638,10 @@ fn now() -> u64 {
     post,
     path = "/exercise/check",
     tag = "exercises",
-    request_body(content = AnswersDoc, content_type = "application/json"),
+    request_body(content = AnswersDoc, content_type = "application/json", example = json!({
+        "e": EXAMPLE_CODE, "seed": 7,
+        "answers": {"first_control": "+", "t_switch": 1.2, "t_final": 3.5}
+    })),
     responses((status = 200, description = "The checked answers", body = CheckedBody))
 )]
 async fn check_answers(
@@ -521,7 +654,7 @@ async fn check_answers(
             "the body must be a JSON object",
         ));
     };
-    refuse_unknown(&entries, &["e", "seed", "learner", "answers"])?;
+    refuse_unknown(&entries, &["e", "seed", "learner", "session", "answers"])?;
     let answers = take(&mut entries, "answers").ok_or_else(|| {
         ApiError::parameter(
             ProblemKind::MissingParameter,
@@ -529,21 +662,27 @@ async fn check_answers(
             "answers is required: an object of the asked parts and their values",
         )
     })?;
-    let request = body_problem(&mut entries)?;
+    let request = body_problem(&mut entries)?.resolve(&settings)?;
     let definition = &request.definition;
     let given = check::read_answers(definition, answers)?;
     let drawn = draw::draw(definition, request.seed)?;
     let parts = check::check(definition, &drawn, &given);
     let score = parts.iter().filter(|part| part.correct).count();
     let max = parts.len();
-    let receipt = settings.receipt_key.sign(&json!({
-        "iss": receipt::ISSUER,
-        "code": request.code,
-        "seed": request.seed,
-        "score": score,
-        "max": max,
-        "iat": now(),
-    }));
+    let receipt = settings.receipt_key.sign(
+        "receipt",
+        &json!({
+            "code": request.code,
+            "seed": request.seed,
+            "score": score,
+            "max": max,
+            "iat": now(),
+        }),
+    );
+    let lms = match (&settings.lti, &request.session) {
+        (Some(lti), Some(session)) => lti.post_score(session, score, max).await,
+        _ => None,
+    };
     Ok(json_response(&CheckedBody {
         model: definition.model.exercise.key,
         seed: request.seed,
@@ -553,16 +692,21 @@ async fn check_answers(
         scaled: (1000.0 * score as f64 / max as f64).round() / 1000.0,
         parts,
         receipt,
+        lms,
     }))
 }
 
 /// A receipt to verify.
-#[derive(Debug, ToSchema)]
+#[derive(Debug, ToSchema, serde::Deserialize)]
 #[schema(as = ExerciseReceipt)]
+#[serde(deny_unknown_fields)]
 #[allow(dead_code)]
 pub struct ReceiptDoc {
     /// A receipt from `POST /exercise/check`.
-    #[schema(max_length = 8192)]
+    #[schema(
+        max_length = 2048,
+        example = "eyJhbGciOiJIUzI1NiIsInR5cCI6IkpXVCJ9.e30.c2lnbmF0dXJl"
+    )]
     receipt: String,
 }
 
@@ -578,7 +722,7 @@ pub struct VerifiedBody {
 }
 
 /// The longest receipt read.
-const MAX_RECEIPT_CHARS: usize = 8192;
+const MAX_RECEIPT_CHARS: usize = MAX_TOKEN_CHARS;
 
 /// Verify a receipt.
 ///
@@ -588,7 +732,9 @@ const MAX_RECEIPT_CHARS: usize = 8192;
     post,
     path = "/exercise/verify",
     tag = "exercises",
-    request_body(content = ReceiptDoc, content_type = "application/json"),
+    request_body(content = ReceiptDoc, content_type = "application/json", example = json!({
+        "receipt": "eyJhbGciOiJIUzI1NiIsInR5cCI6IkpXVCJ9.e30.c2lnbmF0dXJl"
+    })),
     responses((status = 200, description = "Whether it is genuine", body = VerifiedBody))
 )]
 async fn verify(
@@ -619,7 +765,7 @@ async fn verify(
             ));
         }
     };
-    let claims = settings.receipt_key.verify(&receipt);
+    let claims = settings.receipt_key.verify("receipt", &receipt);
     Ok(json_response(&VerifiedBody {
         valid: claims.is_some(),
         claims,
@@ -669,4 +815,22 @@ async fn scorm_zip(
         bytes,
     )
         .into_response())
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    /// The documented example code is the README's example definition's.
+    #[test]
+    fn the_example_code_is_the_readmes_definition() {
+        let definition: JsonItem = serde_json::from_str(
+            r#"{"model": "double", "ask": ["first_control", "t_switch", "t_final"],
+                "ranges": {"x0": [-10, 10], "v0": [-5, 5]}, "fixed": {"u_max": 2},
+                "step": 0.5, "tolerance": 0.01, "title": "Stop the cart"}"#,
+        )
+        .unwrap();
+        let code = Definition::read(definition).unwrap().code();
+        assert_eq!(EXAMPLE_CODE, code);
+    }
 }
