@@ -211,9 +211,3 @@ export function createExercise(definition) {
 export function checkExercise(e, who, answers) {
   return postJson("/exercise/check", { e, ...who, answers });
 }
-
-/** GET of a model's solve operation (`operation` as /exercise/models names it, e.g.
- *  "jerk/solve"), after the check: the solution to play. */
-export function fetchModelSolution(operation, params) {
-  return getJson(`/${operation}`, params);
-}

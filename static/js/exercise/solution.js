@@ -1,20 +1,14 @@
 // exercise/solution.js — after the check, the solution: for the double integrator the usual
 // charts (the phase plane with the path and the switching curve, x and v over time, u(t)) from
 // GET /solve, played by the page's Player; for the other models the server's own figures of the
-// case (SVG, the dark ones in a dark scheme). Only called once the answers are checked.
+// case that the registry (page/models.js) names (SVG, the dark ones in a dark scheme). Only
+// called once the answers are checked.
 
-import { fetchModelSolution } from "../api.js";
+import { fetchSolution } from "../api.js";
 import { idealOf } from "../arcs.js";
+import { MODELS } from "../page/models.js";
 import { Player } from "../player.js";
 import { element } from "./form.js";
-
-/** The figures that show each model's solution, by its solve operation (the charts its page
- *  draws; /…/figure/{name}.svg). */
-const FIGURES = {
-  "jerk/solve": [["motion", "Position, velocity and acceleration over time"], ["control", "The jerk over time"]],
-  "oscillator/solve": [["phase", "Phase plane: the optimal path"], ["control", "The control over time"]],
-  "crane/solve": [["position", "The trolley's position over time"], ["sway", "The load's sway over time"]],
-};
 
 function figureQuery(params, extra) {
   const query = new URLSearchParams();
@@ -24,8 +18,10 @@ function figureQuery(params, extra) {
 
 /** The figures of `operation` for `params` in `box`. */
 function showFigures(box, operation, params) {
-  const base = `/${operation.replace(/\/solve$/, "")}/figure`;
-  box.replaceChildren(...(FIGURES[operation] || []).map(([name, alt]) => {
+  const key = operation.replace(/\/?solve$/, "");
+  const base = `/${key}/figure`;
+  const figures = MODELS.find((model) => model.key === key)?.figures || [];
+  box.replaceChildren(...figures.map(([name, alt]) => {
     const light = `${base}/${name}.svg?${figureQuery(params, { width: 520, height: 260 })}`;
     const dark = `${base}/${name}.svg?${figureQuery(params, { width: 520, height: 260, theme: "dark" })}`;
     return element("picture", {},
@@ -38,7 +34,7 @@ function showFigures(box, operation, params) {
 /** The double integrator's solution on `charts`, looping a few times (held still under
  *  reduced motion, at the target). */
 async function playCharts(root, charts, params) {
-  const answer = await fetchModelSolution("solve", { ...params, curve: true });
+  const answer = await fetchSolution({ ...params, curve: true });
   root.querySelector("[data-times]").hidden = false;
   const phase = charts.phaseCharts[0];
   phase.holdView(false);

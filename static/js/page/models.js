@@ -1,6 +1,8 @@
 // page/models.js — the page's models, stated once: the address's ?model= value, the name in the
 // model switch, the page's headline, the module that composes its section (none for the double
-// integrator, which is app.js itself) and that section's own stylesheet, if any. boot.js, app.js,
+// integrator, which is app.js itself), that section's own stylesheet, if any, and the server's
+// figures (/<key>/figure/<name>.svg) that show a solution where the page's charts are not
+// (an exercise's, after its check: [name, alt text]). boot.js, app.js,
 // api.js's callers and each model's page read it; adding a model is a line here. This is the one
 // shared file of static/ that names the models (tests/js/model-names.test.mjs keeps it so).
 
@@ -8,11 +10,14 @@ export const MODELS = [
   { key: "", name: "double integrator", hint: "one switch", module: null,
     headline: "Reach the origin in the least possible time" },
   { key: "jerk", name: "jerk-limited (S-curve)", hint: "the triple integrator", module: "/js/jerk-page.js",
-    styles: "/jerk.css", headline: "Reach the target at rest in the least time" },
+    styles: "/jerk.css", headline: "Reach the target at rest in the least time",
+    figures: [["motion", "Position, velocity and acceleration over time"], ["control", "The jerk over time"]] },
   { key: "oscillator", name: "harmonic oscillator", hint: "many switches", module: "/js/oscillator-page.js",
-    headline: "Stop the oscillator in the least time" },
+    headline: "Stop the oscillator in the least time",
+    figures: [["phase", "Phase plane: the optimal path"], ["control", "The control over time"]] },
   { key: "crane", name: "swing-free crane", hint: "a trolley and its swinging load", module: "/js/crane-page.js",
-    styles: "/crane.css", headline: "Move the load in least time, no sway left" },
+    styles: "/crane.css", headline: "Move the load in least time, no sway left",
+    figures: [["position", "The trolley's position over time"], ["sway", "The load's sway over time"]] },
 ];
 
 /** The model the address asks for (the double integrator's for none or an unknown one). */
