@@ -9,11 +9,10 @@
 //! [`Solution::watch_horizon`], with the trolley at rest, as the page shows it: the
 //! swing-free load hangs still, and the plain move's load swings on.
 
+use crate::control::Arcs;
 use crate::control::certificate::Uncertified;
-use crate::control::crane::{CraneState, Solution};
-use crate::figure::double::headline;
+use crate::control::crane::{Arc, CraneState, Solution};
 use crate::figure::parts;
-use crate::figure::switching;
 use crate::figure::ticks::fixed3;
 use crate::figure::{Axis, Chart, Dash, LegendEntry, Path, Point, Segment, Stroke};
 
@@ -57,37 +56,20 @@ impl CraneChart {
     }
 
     pub fn chart(self, solution: &Solution) -> Chart {
-        if self == CraneChart::Switching {
-            return switching::of(
-                solution.certificate(),
-                solution
-                    .arcs()
-                    .iter()
-                    .map(|a| (a.t_start, a.t_end, a.u))
-                    .collect(),
-                CraneChart::Control.chart(solution),
-                |words| describe(solution, words),
-            );
-        }
-        let switch_times: Vec<f64> = solution.switch_times().collect();
-        let mut chart = match self {
+        let words = |chart: &str| describe(solution, chart);
+        let chart = match self {
             CraneChart::Position => position(solution),
             CraneChart::Sway => sway(solution),
-            // The switching chart returned above.
-            CraneChart::Control | CraneChart::Switching => control(solution),
+            CraneChart::Control => control(solution),
+            CraneChart::Switching => {
+                let control = CraneChart::Control.chart(solution);
+                return parts::switching_chart(solution, solution.certificate(), control, words);
+            }
         };
-        chart.title = headline(solution.t_final(), &switch_times);
-        chart.description = describe(solution, &chart.description);
-        let reach = parts::reach(
-            solution
-                .arcs()
-                .iter()
-                .flat_map(|arc| [arc.start.p, arc.start.v, arc.start.q, arc.end.p, arc.u]),
-        );
-        chart.guides.push(parts::zero_line(horizon(solution)));
-        chart
-            .guides
-            .extend(parts::switch_guides(switch_times, reach));
+        let mut chart = parts::titled(solution, chart, words);
+        let ends = |arc: &Arc| [arc.start.p, arc.start.v, arc.start.q, arc.end.p, arc.u];
+        let guides = parts::time_guides(solution, ends, Some(horizon(solution)));
+        chart.guides.extend(guides);
         chart.x_axis = Axis {
             label: "time t (s)".to_owned(),
             include: vec![0.0, horizon(solution)],
@@ -103,18 +85,7 @@ fn horizon(solution: &Solution) -> f64 {
 
 fn describe(solution: &Solution, chart: &str) -> String {
     let problem = solution.problem();
-    let pieces: Vec<String> = solution
-        .arcs()
-        .iter()
-        .map(|arc| {
-            format!(
-                "u = {} m/s² from {} s to {} s",
-                fixed3(arc.u),
-                fixed3(arc.t_start),
-                fixed3(arc.t_end)
-            )
-        })
-        .collect();
+    let pieces = parts::control_words(solution.arcs(), "u", "m/s²");
     let plain = solution.bang_bang();
     let rope = problem.length().map_or(String::new(), |length| {
         format!(", a rope of {} m", fixed3(length))
@@ -202,7 +173,7 @@ fn sway(solution: &Solution) -> Chart {
         .map(|arc| (arc.t_start, arc.t_end, arc.u, arc.start))
         .collect();
     let residual = solution.bang_bang().residual_sway;
-    let series = [
+    let (strokes, legend) = parts::series([
         (
             sway_path(&swing_free, omega),
             "c-x",
@@ -215,7 +186,7 @@ fn sway(solution: &Solution) -> Chart {
             Dash::Dashed,
             "plain bang-bang move",
         ),
-    ];
+    ]);
     Chart {
         description: "The load's sway q(t), its offset from below the trolley, over time, \
                       beside the plain bang-bang move's"
@@ -224,23 +195,8 @@ fn sway(solution: &Solution) -> Chart {
             label: "sway q (m)".to_owned(),
             include: vec![0.0, -residual, residual],
         },
-        legend: series
-            .iter()
-            .map(|(_, colour, dash, label)| LegendEntry {
-                label: (*label).to_owned(),
-                colour,
-                dash: *dash,
-            })
-            .collect(),
-        strokes: series
-            .into_iter()
-            .map(|(path, colour, dash, _)| Stroke {
-                path,
-                colour,
-                width: 2.5,
-                dash,
-            })
-            .collect(),
+        legend,
+        strokes,
         ..Chart::default()
     }
 }

@@ -6,11 +6,10 @@
 //! Bézier is exactly: they are cubic Hermite pieces of at most π/8 of phase, within
 //! 6.2·10⁻⁵ of the amplitude ([`parts::hermite`]), as the page draws them.
 
+use crate::control::Arcs;
 use crate::control::certificate::Uncertified;
-use crate::control::oscillator::{Arc, Solution};
-use crate::figure::double::headline;
+use crate::control::oscillator::{Arc, Solution, rotate};
 use crate::figure::parts::{self, control_colour};
-use crate::figure::switching;
 use crate::figure::ticks::fixed3;
 use crate::figure::{Axis, Chart, Dash, LegendEntry, Path, Point, Segment, Stroke};
 
@@ -58,38 +57,21 @@ impl OscillatorChart {
     }
 
     pub fn chart(self, solution: &Solution) -> Chart {
-        if self == OscillatorChart::Switching {
-            return switching::of(
-                solution.certificate(),
-                solution
-                    .arcs()
-                    .iter()
-                    .map(|a| (a.t_start, a.t_end, a.u))
-                    .collect(),
-                OscillatorChart::Control.chart(solution),
-                |words| describe(solution, words),
-            );
-        }
-        let switch_times: Vec<f64> = solution.switch_times().collect();
-        let mut chart = match self {
+        let words = |chart: &str| describe(solution, chart);
+        let chart = match self {
             OscillatorChart::Phase => phase(solution),
             OscillatorChart::Motion => motion(solution),
-            // The switching chart returned above.
-            OscillatorChart::Control | OscillatorChart::Switching => control(solution),
+            OscillatorChart::Control => control(solution),
+            OscillatorChart::Switching => {
+                let control = OscillatorChart::Control.chart(solution);
+                return parts::switching_chart(solution, solution.certificate(), control, words);
+            }
         };
-        chart.title = headline(solution.t_final(), &switch_times);
-        chart.description = describe(solution, &chart.description);
+        let mut chart = parts::titled(solution, chart, words);
         if !matches!(self, OscillatorChart::Phase) {
-            let reach = parts::reach(
-                solution
-                    .arcs()
-                    .iter()
-                    .flat_map(|arc| [arc.x_start, arc.v_start, arc.x_end, arc.v_end, arc.u]),
-            );
-            chart.guides.push(parts::zero_line(solution.t_final()));
-            chart
-                .guides
-                .extend(parts::switch_guides(switch_times, reach));
+            let ends = |arc: &Arc| [arc.start.x, arc.start.v, arc.end.x, arc.end.v, arc.u];
+            let guides = parts::time_guides(solution, ends, Some(solution.t_final()));
+            chart.guides.extend(guides);
         }
         chart
     }
@@ -101,18 +83,7 @@ const SPELLED_OUT: usize = 6;
 fn describe(solution: &Solution, chart: &str) -> String {
     let problem = solution.problem();
     let arcs = solution.arcs();
-    let pieces: Vec<String> = arcs
-        .iter()
-        .take(SPELLED_OUT)
-        .map(|arc| {
-            format!(
-                "u = {} m/s² from {} s to {} s",
-                fixed3(arc.u),
-                fixed3(arc.t_start),
-                fixed3(arc.t_end)
-            )
-        })
-        .collect();
+    let pieces = parts::control_words(arcs.iter().take(SPELLED_OUT), "u", "m/s²");
     let plan = match arcs.len() {
         0 => "The start is the origin at rest: nothing to do.".to_owned(),
         n if n <= SPELLED_OUT => format!("The time-optimal control is {}.", pieces.join(", then ")),
@@ -145,13 +116,13 @@ fn axis(label: &str, include: Vec<f64>) -> Axis {
 /// The arc in the (x, v/ω) plane: clockwise about (u/ω², 0), by ω·(t_end − t_start).
 fn circle(arc: &Arc, omega: f64) -> Path {
     let centre = Point::new(arc.u / (omega * omega), 0.0);
-    let start = Point::new(arc.x_start, arc.v_start / omega);
+    let start = Point::new(arc.start.x, arc.start.v / omega);
     Path {
         start,
         segments: vec![Segment::Circle {
             centre,
             radius: (start.x - centre.x).hypot(start.y),
-            end: Point::new(arc.x_end, arc.v_end / omega),
+            end: Point::new(arc.end.x, arc.end.v / omega),
             counter_clockwise: false,
             large: omega * (arc.t_end - arc.t_start) > std::f64::consts::PI,
         }],
@@ -167,7 +138,7 @@ fn phase(solution: &Solution) -> Chart {
         (problem.x0().min(0.0), problem.x0().max(0.0)),
         |(lo, hi), arc| {
             let c = arc.u / (omega * omega);
-            let r = (arc.x_start - c).hypot(arc.v_start / omega);
+            let r = (arc.start.x - c).hypot(arc.start.v / omega);
             (lo.min(c - r), hi.max(c + r))
         },
     );
@@ -205,7 +176,7 @@ fn phase(solution: &Solution) -> Chart {
             .arcs()
             .iter()
             .skip(1)
-            .map(|arc| (arc.t_start, Point::new(arc.x_start, arc.v_start / omega))),
+            .map(|arc| (arc.t_start, Point::new(arc.start.x, arc.start.v / omega))),
         Point::new(0.0, 0.0),
     );
     let legend = parts::phase_legend(controls(solution));
@@ -237,11 +208,12 @@ fn motion(solution: &Solution) -> Chart {
     for arc in solution.arcs() {
         let pieces = parts::sinusoid_pieces(omega, arc.t_end - arc.t_start);
         parts::hermite(&mut position, arc.t_start, arc.t_end, pieces, |t| {
-            arc.state_at(t, omega)
+            let state = rotate(arc, t, omega);
+            (state.x, state.v)
         });
         parts::hermite(&mut velocity, arc.t_start, arc.t_end, pieces, |t| {
-            let (x, v) = arc.state_at(t, omega);
-            (v, arc.u - omega * omega * x)
+            let state = rotate(arc, t, omega);
+            (state.v, arc.u - omega * omega * state.x)
         });
     }
     let (strokes, legend) = parts::motion_series(position, velocity);

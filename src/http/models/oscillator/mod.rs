@@ -5,6 +5,7 @@ pub mod chart;
 pub mod exercise;
 pub mod parameters;
 
+use crate::control::Arcs;
 use crate::control::oscillator;
 use crate::control::oscillator::{Arc, Problem, Solution, SwitchingArc};
 use crate::figure::Chart;
@@ -14,6 +15,7 @@ use crate::http::contract::error::{ApiError, ProblemKind};
 use crate::http::contract::params::{FromParams, Params};
 use crate::http::contract::problem::{refused, unrepresentable};
 use crate::http::contract::response::json_response;
+use crate::http::contract::solution::phase_arc_body;
 use crate::http::endpoints::figure::models::figure_endpoint;
 use crate::http::endpoints::model::model_endpoints;
 use axum::response::Response;
@@ -27,7 +29,7 @@ pub fn oscillator_problem(params: &mut Params) -> Result<Problem, ApiError> {
     let v0 = params.number(&parameters::OSC_V0)?;
     let omega = params.number(&parameters::OMEGA)?;
     let u_max = params.number(&parameters::OSC_U_MAX)?;
-    Problem::new(x0, v0, omega, u_max).map_err(|err| refused(err.field().name(), &err))
+    Problem::new(x0, v0, omega, u_max).map_err(refused)
 }
 
 /// The oscillator solved; a start needing too many switches is a 422 naming `x0`.
@@ -71,33 +73,12 @@ model_endpoints! {
     },
 }
 
-/// One constant-control piece: with c = u/ω² and τ = t − t_start,
-/// x = c + (x_start − c)·cos ωτ + (v_start/ω)·sin ωτ (a clockwise circle about (c, 0)
-/// in the (x, v/ω) plane).
-#[derive(Debug, Serialize, ToSchema)]
-pub struct OscillatorArcBody {
+phase_arc_body! {
+    /// One constant-control piece: with c = u/ω² and τ = t − t_start,
+    /// x = c + (x_start − c)·cos ωτ + (v_start/ω)·sin ωτ (a clockwise circle about (c, 0)
+    /// in the (x, v/ω) plane).
+    OscillatorArcBody from Arc,
     /// The control on this arc: ±u_max.
-    u: f64,
-    t_start: f64,
-    t_end: f64,
-    x_start: f64,
-    v_start: f64,
-    x_end: f64,
-    v_end: f64,
-}
-
-impl From<&Arc> for OscillatorArcBody {
-    fn from(arc: &Arc) -> OscillatorArcBody {
-        OscillatorArcBody {
-            u: arc.u,
-            t_start: arc.t_start,
-            t_end: arc.t_end,
-            x_start: arc.x_start,
-            v_start: arc.v_start,
-            x_end: arc.x_end,
-            v_end: arc.v_end,
-        }
-    }
 }
 
 /// One semicircle of the switching curve in the (x, v/ω) plane: centre (x_center, 0),
@@ -211,7 +192,7 @@ fn trajectory_answer(request: &OscillatorTrajectoryRequest) -> Result<Response, 
         solution.arcs().iter().map(|a| (a.t_start, a.t_end)),
     );
     if request.csv {
-        let columns: [&[f64]; 4] = [&samples.t, &samples.x, &samples.v, &samples.u];
+        let columns: [&[f64]; 4] = [&samples.t, &samples.state.x, &samples.state.v, &samples.u];
         return Ok(csv_response(
             csv_bytes(
                 &costate.csv_header("t,x,v,u"),
@@ -223,8 +204,8 @@ fn trajectory_answer(request: &OscillatorTrajectoryRequest) -> Result<Response, 
     Ok(json_response(&OscillatorTrajectoryBody {
         solution: OscillatorSolutionBody::new(&solution, false, request.certificate),
         t: &samples.t,
-        x: &samples.x,
-        v: &samples.v,
+        x: &samples.state.x,
+        v: &samples.state.v,
         u: &samples.u,
         costate,
     }))
