@@ -186,9 +186,15 @@ export class LatestOnly {
   }
 }
 
-// The exercises (issue #26; /work/EXERCISE_API.md is their contract): a definition's code, a
-// student's problem and the check of their answers. None of these reveals an answer before the
-// check: the play page calls only exerciseModels, exerciseProblem and checkExercise until then.
+// The exercises: a definition's code, a student's problem and the check of their answers. None of
+// these reveals an answer before the check: the play page calls only exerciseModels,
+// exerciseProblem and checkExercise until then. A student is `{ seed }`, `{ learner }` or, in an
+// LTI launch, `{ session }` (which names the exercise too, so `e` is then null).
+
+/** The exercise's code and the student, as the API takes them (without a null code). */
+function studentOf(e, who) {
+  return e ? { e, ...who } : { ...who };
+}
 
 /** GET /exercise/models: [{ model, name, operation, page, parts: [{ ask, kind, label, unit }] }]. */
 export function fetchExerciseModels() {
@@ -196,9 +202,9 @@ export function fetchExerciseModels() {
 }
 
 /** GET /exercise/problem: { model, title, params, ask, parts, tolerance, seed } for the code
- *  `e` and `{ seed }` or `{ learner }`. */
+ *  `e` and `{ seed }` or `{ learner }`, or for `{ session }`. */
 export function fetchExerciseProblem(e, who) {
-  return getJson("/exercise/problem", { e, ...who });
+  return getJson("/exercise/problem", studentOf(e, who));
 }
 
 /** POST /exercise: { code, url, embed, scorm } for a definition (422 naming the field at fault). */
@@ -209,5 +215,5 @@ export function createExercise(definition) {
 /** POST /exercise/check: { score, max, scaled, parts: [{ ask, correct, expected, given,
  *  feedback }], receipt, seed, model, params }. */
 export function checkExercise(e, who, answers) {
-  return postJson("/exercise/check", { e, ...who, answers });
+  return postJson("/exercise/check", { ...studentOf(e, who), answers });
 }

@@ -93,6 +93,7 @@ class Builder {
 
   showCreated(created) {
     const section = this.$("[data-created]");
+    this.offerToCourse(created.code);
     this.$("[data-link]").href = created.url;
     this.$("[data-link]").textContent = created.url;
     this.$("[data-embed]").value = created.embed;
@@ -100,6 +101,19 @@ class Builder {
     this.$("[data-copied]").textContent = "";
     section.hidden = false;
     section.focus();
+  }
+
+  /** In an LTI deep-linking launch (the server's bangbang-session and bangbang-deep-link meta
+   *  tags), "Add to course" posts the session and the code to /lti/deep-link, which answers the
+   *  platform. */
+  offerToCourse(code) {
+    const session = this.root.querySelector('meta[name="bangbang-session"]')?.content;
+    const deepLink = this.root.querySelector('meta[name="bangbang-deep-link"]')?.content === "true";
+    const form = this.$("[data-deep-link]");
+    if (!form || !session || !deepLink) return;
+    form.elements.session.value = session;
+    form.elements.code.value = code;
+    form.hidden = false;
   }
 
   async copySnippet() {

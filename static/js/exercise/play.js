@@ -90,8 +90,11 @@ function showProblem(root, e, who, problem, model) {
     try {
       const checked = await checkExercise(e, who, answers);
       showVerdict(root, problem.parts, checked);
-      $("[data-another]").hidden = false;
-      $("[data-another]").focus();
+      const another = $("[data-another]");
+      if (another) {
+        another.hidden = false;
+        another.focus();
+      }
       if (window.parent !== window) {
         window.parent.postMessage(scoreMessage({ checked, url: window.location.href, title, answers }), "*");
       }
@@ -123,9 +126,15 @@ function showError(root, detail) {
   box.hidden = !detail;
 }
 
+/** The LTI launch's session, when the server launched this page for a learning platform. */
+function sessionOf(root) {
+  return root.querySelector('meta[name="bangbang-session"]')?.content || null;
+}
+
 export async function mount(root) {
-  const { e, who: asked } = problemOf(window.location.search);
-  if (!e) {
+  const session = sessionOf(root);
+  const { e, who: asked } = session ? { e: null, who: { session } } : problemOf(window.location.search);
+  if (!e && !session) {
     showError(root, "This address names no exercise: it needs ?e= and the exercise's code, as the teacher's link gives it.");
     root.querySelector("[data-model-name]").textContent = "";
     return;
@@ -135,7 +144,9 @@ export async function mount(root) {
     who = { seed: drawSeed() };
     replaceSearch(searchWithSeed(window.location.search, who.seed));
   }
-  root.querySelector("[data-another]").addEventListener("click", () => {
+  // A learner's problem (a course's, or a launch's) is their own: no other one to draw.
+  if (who.learner || who.session) root.querySelector("[data-another]").remove();
+  root.querySelector("[data-another]")?.addEventListener("click", () => {
     window.location.replace(`${window.location.pathname}${searchWithSeed(window.location.search, drawSeed())}`);
   });
   try {
