@@ -323,6 +323,115 @@ async fn a_launched_student_solves_their_own_problem_and_the_score_reaches_the_g
     );
 }
 
+/// An attribute of the page's body, unescaped.
+fn attribute(page: &str, name: &str) -> Option<String> {
+    let prefix = format!("{name}=\"");
+    let start = page.find(&prefix)? + prefix.len();
+    let end = start + page[start..].find('"')?;
+    Some(page[start..end].replace("&amp;", "&"))
+}
+
+/// Where the browser blocks the tool's cookie in the platform's frame, the login's nonce
+/// goes through the platform's postMessage storage: the login's page stores it, the launch
+/// without the cookie gets a page that reads it back, and the launch posted again with it
+/// goes through; with another value, or none, it is refused.
+#[tokio::test]
+async fn without_the_cookie_the_platforms_storage_binds_the_launch() {
+    let Some((platform, app)) = start().await else {
+        return;
+    };
+    let code = code(&app).await;
+    let login = format!(
+        "/lti/login?iss={}&login_hint=student-5&target_link_uri=x&lti_message_hint={}&lti_storage_target=_parent",
+        urlencode(&platform.base),
+        urlencode(&resource(&app, &code).to_string())
+    );
+    let response = platform.client.get(app.url(&login)).send().await.unwrap();
+    assert_eq!(response.status(), 200);
+    let page = response.text().await.unwrap();
+    assert_eq!(
+        attribute(&page, "data-storage").as_deref(),
+        Some("put"),
+        "{page}"
+    );
+    assert_eq!(attribute(&page, "data-origin"), Some(platform.base.clone()));
+    assert!(page.contains("<script src=\"/lti/storage.js\"></script>"));
+    let nonce = attribute(&page, "data-value").unwrap();
+    let next = attribute(&page, "data-next").unwrap();
+    assert!(next.contains(&format!("nonce={nonce}")), "{next}");
+    let authorized: Value = platform
+        .client
+        .get(&next)
+        .send()
+        .await
+        .unwrap()
+        .json()
+        .await
+        .unwrap();
+    let (token, state) = (
+        authorized["id_token"].as_str().unwrap(),
+        authorized["state"].as_str().unwrap(),
+    );
+    let post = |extra: Vec<(&'static str, String)>| {
+        let mut form = vec![("id_token", token.to_owned()), ("state", state.to_owned())];
+        form.extend(extra);
+        platform
+            .client
+            .post(app.url("/lti/launch"))
+            .form(&form)
+            .send()
+    };
+    let first = post(vec![]).await.unwrap().text().await.unwrap();
+    assert_eq!(
+        attribute(&first, "data-storage").as_deref(),
+        Some("get"),
+        "{first}"
+    );
+    assert!(first.contains("name=\"lti_storage_nonce\""));
+    let tried = ("lti_storage_tried", "1".to_owned());
+    for (stored, reason) in [(Some("another"), "another login"), (None, "neither")] {
+        let mut extra = vec![tried.clone()];
+        extra.extend(stored.map(|value| ("lti_storage_nonce", value.to_owned())));
+        let refused = post(extra).await.unwrap();
+        assert_eq!(refused.status(), 401);
+        assert!(refused.text().await.unwrap().contains(reason));
+    }
+    let launched = post(vec![tried, ("lti_storage_nonce", nonce)])
+        .await
+        .unwrap();
+    assert_eq!(launched.status(), 200);
+    assert!(meta(&launched.text().await.unwrap(), "bangbang-session").is_some());
+}
+
+/// A gradebook that fails never fails the student's check: the answer says it was not
+/// posted, and why.
+#[tokio::test]
+async fn a_failing_gradebook_leaves_the_check_whole_and_says_so() {
+    let Some((platform, app)) = start().await else {
+        return;
+    };
+    let code = code(&app).await;
+    let (status, page) = launch(&platform, &app, "broken-1", resource(&app, &code)).await;
+    assert_eq!(status, 200, "{page}");
+    let session = meta(&page, "bangbang-session").unwrap();
+    let answers = json!({"t_final": 1.0});
+    let response = app
+        .post_json(
+            "/exercise/check",
+            &json!({"session": session, "answers": answers}).to_string(),
+        )
+        .await;
+    assert_eq!(response.status(), 200);
+    let checked: Value = response.json().await.unwrap();
+    assert_eq!(checked["max"], 3, "{checked}");
+    assert_eq!(checked["lms"]["posted"], false, "{checked}");
+    assert!(
+        checked["lms"]["status"].as_str().unwrap().contains("503"),
+        "{checked}"
+    );
+    assert!(platform.scores().await.is_empty());
+}
+
 #[tokio::test]
 async fn every_bad_launch_is_refused_with_401_and_nothing_is_posted() {
     let Some((platform, app)) = start().await else {
@@ -377,43 +486,25 @@ async fn every_bad_launch_is_refused_with_401_and_nothing_is_posted() {
     assert_eq!(replay.status(), 401);
     assert!(replay.text().await.unwrap().contains("already used"));
     // A missing state, and a state this tool did not sign.
-    let (status, page, _) = launch_with(
-        &platform,
-        &app,
-        "student-1",
-        resource(&app, &code),
-        |form| {
-            form.into_iter()
-                .filter(|(name, _)| name != "state")
-                .collect()
-        },
-    )
-    .await;
-    assert_eq!((status, page.contains("no state")), (401, true), "{page}");
-    let foreign = ReceiptKey::random().sign("lti-state", &json!({"nonce": "n", "platform": platform.base, "client_id": "bangbang", "exp": u64::MAX / 2}));
-    let (status, page, _) = launch_with(
-        &platform,
-        &app,
-        "student-1",
-        resource(&app, &code),
-        |form| {
-            form.into_iter()
-                .map(|(name, value)| {
-                    if name == "state" {
-                        (name, foreign.clone())
-                    } else {
-                        (name, value)
-                    }
-                })
-                .collect()
-        },
-    )
-    .await;
-    assert_eq!(
-        (status, page.contains("not this tool")),
-        (401, true),
-        "{page}"
+    let foreign = ReceiptKey::random().sign(
+        "lti-state",
+        &json!({"nonce": "n", "platform": platform.base, "client_id": "bangbang", "exp": u64::MAX / 2}),
     );
+    for (state, reason) in [(None, "no state"), (Some(foreign), "not this tool")] {
+        let (status, page, _) = launch_with(
+            &platform,
+            &app,
+            "student-1",
+            resource(&app, &code),
+            |form| {
+                let form = form.into_iter().filter(|(name, _)| name != "state");
+                form.chain(state.map(|state| ("state".to_owned(), state)))
+                    .collect()
+            },
+        )
+        .await;
+        assert_eq!((status, page.contains(reason)), (401, true), "{page}");
+    }
     // An unknown issuer at login.
     let response = platform
         .client

@@ -11,7 +11,8 @@ and prints {"port": N} on one line. It plays the platform's side of the flow:
                              (JSON: type "resource" or "deep", target, custom, tamper)
   POST /token                OAuth 2 client credentials with a client_assertion JWT, verified
                              against the tool's key set (GET {tool}/lti/jwks.json)
-  POST /lineitems/1/scores   AGS: records a score posted with a token it issued
+  POST /lineitems/1/scores   AGS: records a score posted with a token it issued (503 for a
+                             userId starting "broken": a gradebook that is down)
   GET  /scores               the scores received
   POST /verify-deep-link     {"jwt"}: a deep-linking response verified against the tool's keys
   POST /setup                {"tool": "http://127.0.0.1:PORT"}
@@ -159,8 +160,12 @@ class Handler(BaseHTTPRequestHandler):
                 return self.answer(401, {"error": "unknown token"})
             if self.headers.get("content-type") != "application/vnd.ims.lis.v1.score+json":
                 return self.answer(415, {"error": "content type"})
+            score = json.loads(self.body())
+            if score["userId"].startswith("broken"):
+                # A gradebook that is down, for the test that a check survives it.
+                return self.answer(503, {"error": "the gradebook is down"})
             with lock:
-                state["scores"].append(json.loads(self.body()))
+                state["scores"].append(score)
             return self.answer(200, {})
         if self.path == "/verify-deep-link":
             token = json.loads(self.body())["jwt"]

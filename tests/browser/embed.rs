@@ -9,9 +9,9 @@ use crate::page::{
 use crate::support::{TestApp, spawn_server};
 use serde_json::{Value, json};
 
-/// Serves the parent page on another port (so another origin) until the returned server
-/// is dropped, at the end of the test.
-async fn spawn_parent_site() -> TestApp {
+/// Serves the parent page (fixtures/embed-parent.*) on another port (so another origin)
+/// until the returned server is dropped, at the end of the test.
+pub(crate) async fn spawn_parent_site() -> TestApp {
     use axum::http::header;
     use axum::routing::get;
     let routes = axum::Router::new()

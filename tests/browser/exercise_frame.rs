@@ -3,38 +3,11 @@
 //! origin (tests/browser/fixtures/embed-parent.*), both to a plain iframe and through embed.js's
 //! `BangBang.exercise` and its "score" event.
 
+use crate::embed::spawn_parent_site;
 use crate::exercise::{PLAY, check, create, exact_answers, post, type_answers};
 use crate::harness::{Page, with_page};
 use crate::page::{assert_no_console_errors, find};
-use crate::support::{TestApp, spawn_server};
 use serde_json::{Value, json};
-
-/// Serves the teaching site's parent page (tests/browser/fixtures/embed-parent.*) on another
-/// origin, as the embed's tests do.
-async fn spawn_parent_site() -> TestApp {
-    use axum::http::header;
-    use axum::routing::get;
-    let routes = axum::Router::new()
-        .route(
-            "/parent.html",
-            get(|| async {
-                (
-                    [(header::CONTENT_TYPE, "text/html; charset=utf-8")],
-                    include_str!("fixtures/embed-parent.html"),
-                )
-            }),
-        )
-        .route(
-            "/embed-parent.js",
-            get(|| async {
-                (
-                    [(header::CONTENT_TYPE, "text/javascript")],
-                    include_str!("fixtures/embed-parent.js"),
-                )
-            }),
-        );
-    spawn_server(routes, Default::default()).await
-}
 
 /// Checks a bangbang:score message's statement against the check: the verb, the score, the
 /// success, the response, and a receipt the server says is genuine.

@@ -117,6 +117,7 @@ fn login(tool: &Tool, uri: &Uri, headers: &HeaderMap, fields: &[(String, String)
             "nonce": nonce,
             "platform": platform.issuer,
             "client_id": platform.client_id,
+            "storage": field(fields, "lti_storage_target"),
             "exp": now + STATE_FOR.as_secs(),
         }),
     );
@@ -152,10 +153,22 @@ fn login(tool: &Tool, uri: &Uri, headers: &HeaderMap, fields: &[(String, String)
         &nonce[..16],
         STATE_FOR.as_secs()
     );
-    let (Ok(location), Ok(cookie)) = (
-        HeaderValue::from_str(&location),
-        HeaderValue::from_str(&cookie),
-    ) else {
+    let Ok(cookie) = HeaderValue::from_str(&cookie) else {
+        return refused("the login's cookie cannot be sent");
+    };
+    // Where the platform offers its postMessage storage (cookies in frames are often
+    // blocked), the nonce is stored there too before going on.
+    if let Some(target) = field(fields, "lti_storage_target") {
+        let storage = Storage {
+            target,
+            origin: &origin_of(&platform.auth_login_url).unwrap_or_default(),
+            key: &format!("{COOKIE}{}", &nonce[..16]),
+        };
+        let mut page = storage.put(&nonce, &location);
+        page.headers_mut().insert(header::SET_COOKIE, cookie);
+        return page;
+    }
+    let Ok(location) = HeaderValue::from_str(&location) else {
         return refused("the platform's authorization URL cannot be sent");
     };
     (
@@ -163,6 +176,96 @@ fn login(tool: &Tool, uri: &Uri, headers: &HeaderMap, fields: &[(String, String)
         [(header::LOCATION, location), (header::SET_COOKIE, cookie)],
     )
         .into_response()
+}
+
+/// The platform's postMessage storage (LTI Client Side postMessage Storage): a page whose
+/// script (`/lti/storage.js`) puts the nonce there at login, or gets it back at a launch
+/// that came without the cookie, then goes on.
+struct Storage<'a> {
+    /// The frame that holds the storage: `_parent`, or a frame's name.
+    target: &'a str,
+    /// The platform's origin, the only one the messages go to and come from.
+    origin: &'a str,
+    key: &'a str,
+}
+
+impl Storage<'_> {
+    fn page(&self, data: &str, form: &str) -> Response {
+        let body = format!(
+            "<!doctype html>\n<html lang=\"en\">\n<head><meta charset=\"utf-8\"><title>Opening the activity · bangbang</title></head>\n\
+             <body data-target=\"{}\" data-origin=\"{}\" data-key=\"{}\" {data}><p>Opening the activity…</p>{form}\
+             <script src=\"/lti/storage.js\"></script></body>\n</html>\n",
+            escape_attribute(self.target),
+            escape_attribute(self.origin),
+            escape_attribute(self.key),
+        );
+        (
+            [
+                (
+                    header::CONTENT_TYPE,
+                    HeaderValue::from_static("text/html; charset=utf-8"),
+                ),
+                (header::CACHE_CONTROL, HeaderValue::from_static("no-store")),
+            ],
+            body,
+        )
+            .into_response()
+    }
+
+    /// Stores the nonce, then goes to the platform's authorization endpoint.
+    fn put(&self, nonce: &str, next: &str) -> Response {
+        let data = format!(
+            "data-storage=\"put\" data-value=\"{}\" data-next=\"{}\"",
+            escape_attribute(nonce),
+            escape_attribute(next)
+        );
+        self.page(&data, "")
+    }
+
+    /// Gets the nonce back, then posts the launch again with it.
+    fn get(&self, form: &[(String, String)]) -> Response {
+        let fields: String = form
+            .iter()
+            .filter(|(name, _)| name == "id_token" || name == "state")
+            .map(|(name, value)| {
+                format!(
+                    "<input type=\"hidden\" name=\"{}\" value=\"{}\">",
+                    escape_attribute(name),
+                    escape_attribute(value)
+                )
+            })
+            .collect();
+        let form = format!(
+            "<form method=\"post\" action=\"/lti/launch\" hidden>{fields}\
+             <input type=\"hidden\" name=\"lti_storage_nonce\"><input type=\"hidden\" name=\"lti_storage_tried\" value=\"1\"></form>"
+        );
+        self.page("data-storage=\"get\"", &form)
+    }
+}
+
+/// A launch without the login's cookie whose state names the platform's storage: the
+/// page that fetches the nonce from there first (once).
+fn storage_step(tool: &Tool, headers: &HeaderMap, form: &[(String, String)]) -> Option<Response> {
+    let state = tool
+        .settings
+        .receipt_key
+        .verify("lti-state", field(form, "state")?)?;
+    let target = state["storage"].as_str()?;
+    if !cookie_nonces(headers).is_empty() || field(form, "lti_storage_tried").is_some() {
+        return None;
+    }
+    let issuer = state["platform"].as_str().unwrap_or_default();
+    let platform = tool
+        .lti
+        .config
+        .platform(issuer, state["client_id"].as_str())?;
+    let nonce = state["nonce"].as_str().unwrap_or_default();
+    let storage = Storage {
+        target,
+        origin: &origin_of(&platform.auth_login_url).unwrap_or_default(),
+        key: &format!("{COOKIE}{}", nonce.get(..16).unwrap_or_default()),
+    };
+    Some(storage.get(form))
 }
 
 /// The nonces of this tool's cookies in the request.
@@ -200,6 +303,9 @@ pub async fn launch(State(tool): State<Tool>, headers: HeaderMap, body: Bytes) -
         Ok(form) => form,
         Err(refusal) => return refusal,
     };
+    if let Some(page) = storage_step(&tool, &headers, &form) {
+        return page;
+    }
     match verified_launch(&tool, &headers, &form).await {
         Ok((platform, claims)) => open(&tool, &platform, &claims),
         Err(reason) => refused(&reason),
@@ -221,6 +327,18 @@ async fn verified_launch(
     let cookies = cookie_nonces(headers);
     if !cookies.is_empty() && !cookies.contains(&nonce) {
         return Err("the state belongs to another browser's login".to_owned());
+    }
+    if cookies.is_empty() && state["storage"].is_string() {
+        match field(form, "lti_storage_nonce") {
+            Some(stored) if stored == nonce => {}
+            Some(_) => return Err("the platform's storage holds another login's state".to_owned()),
+            None => {
+                return Err(
+                    "this browser holds neither the login's cookie nor the platform's stored state"
+                        .to_owned(),
+                );
+            }
+        }
     }
     let token = field(form, "id_token").ok_or("the launch carries no id_token")?;
     let header =

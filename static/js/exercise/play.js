@@ -144,6 +144,9 @@ export async function mount(root) {
     who = { seed: drawSeed() };
     replaceSearch(searchWithSeed(window.location.search, who.seed));
   }
+  if (session && root.querySelector('meta[name="bangbang-role"]')?.content === "instructor") {
+    root.querySelector("[data-instructor]").hidden = false;
+  }
   // A learner's problem (a course's, or a launch's) is their own: no other one to draw.
   if (who.learner || who.session) root.querySelector("[data-another]").remove();
   root.querySelector("[data-another]")?.addEventListener("click", () => {
