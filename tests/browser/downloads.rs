@@ -387,9 +387,12 @@ fn a_menu_near_the_bottom_of_the_window_opens_upward_with_every_link_in_view() {
         page.eval("document.querySelector('[data-downloads=\"phase\"] summary').scrollIntoView({ block: 'end' });").await;
         let summary = find(&page, "[data-downloads=\"phase\"] summary").await;
         summary.click().await.expect("a click");
+        // Open, and placed: the menu's side is chosen on the details' toggle event, which
+        // comes after `open` is set.
         page.wait_for(
-            "the menu to open",
-            "document.querySelector('[data-downloads=\"phase\"] details').open",
+            "the menu to open upward",
+            "document.querySelector('[data-downloads=\"phase\"] details').open \
+             && document.querySelector('[data-downloads=\"phase\"] details').classList.contains('opens-up')",
         )
         .await;
         let links = page.eval("return [...document.querySelectorAll('[data-downloads=\"phase\"] a')].map((a) => { \
