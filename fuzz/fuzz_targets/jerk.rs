@@ -3,6 +3,7 @@
 //! a solution's arcs are contiguous and finite, its samples finite; nothing panics.
 #![no_main]
 
+use bangbang::control::Arcs;
 use bangbang::control::jerk::{Problem, solve};
 use libfuzzer_sys::fuzz_target;
 
@@ -44,13 +45,19 @@ fuzz_target!(|data: &[u8]| {
     for arc in solution.arcs() {
         assert_eq!(arc.t_start, t, "{problem:?}: contiguous");
         assert!(arc.t_end >= arc.t_start, "{problem:?}");
-        for value in [arc.x_end, arc.v_end, arc.a_end] {
+        for value in [arc.end.x, arc.end.v, arc.end.a] {
             assert!(value.is_finite(), "{problem:?}: {arc:?}");
         }
         t = arc.t_end;
     }
     let samples = solution.sample(64);
-    for column in [&samples.t, &samples.x, &samples.v, &samples.a, &samples.j] {
+    for column in [
+        &samples.t,
+        &samples.state.x,
+        &samples.state.v,
+        &samples.state.a,
+        &samples.u,
+    ] {
         assert!(column.iter().all(|value| value.is_finite()), "{problem:?}");
     }
 });

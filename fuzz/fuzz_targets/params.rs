@@ -4,7 +4,7 @@
 #![no_main]
 
 use axum::http::{HeaderMap, HeaderValue, header};
-use bangbang::control::solve;
+use bangbang::control::{Arcs, solve};
 use bangbang::http::contract::error::ApiError;
 use bangbang::http::contract::params::{FromParams, Params};
 use bangbang::http::contract::spec;
@@ -22,8 +22,8 @@ fn answer(params: Result<Params, ApiError>) {
             samples
                 .t
                 .iter()
-                .chain(&samples.x)
-                .chain(&samples.v)
+                .chain(&samples.state.x)
+                .chain(&samples.state.v)
                 .all(|n| n.is_finite())
         );
         Ok(())

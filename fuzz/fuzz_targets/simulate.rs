@@ -90,7 +90,7 @@ fn run(config: &SimConfig) {
     let run = simulate(config);
     let samples = &run.samples;
     assert_eq!(samples.len(), settings.samples, "{settings:?}");
-    for column in [&samples.t, &samples.x, &samples.v, &samples.u] {
+    for column in [&samples.t, &samples.state.x, &samples.state.v, &samples.u] {
         assert!(column.iter().all(|n| n.is_finite()), "{settings:?}");
     }
     assert!(

@@ -6,7 +6,7 @@
 //! start (`field`) are answered or refused; nothing panics.
 #![no_main]
 
-use bangbang::control::{ControlBounds, PhaseState, Problem, VelocityLimits, solve};
+use bangbang::control::{Arcs, ControlBounds, PhaseState, Problem, VelocityLimits, solve};
 use libfuzzer_sys::fuzz_target;
 
 fn float(bytes: &[u8]) -> f64 {
@@ -64,19 +64,19 @@ fuzz_target!(|data: &[u8]| {
     for arc in solution.arcs() {
         assert!(
             arc.t_start == clock
-                && arc.x_start == x
-                && arc.v_start == v
+                && arc.start.x == x
+                && arc.start.v == v
                 && arc.t_end >= arc.t_start,
             "{problem:?}: arcs not contiguous at {arc:?}"
         );
-        for value in [arc.t_end, arc.x_end, arc.v_end, arc.u] {
+        for value in [arc.t_end, arc.end.x, arc.end.v, arc.u] {
             assert!(value.is_finite(), "{problem:?}: {arc:?}");
         }
-        (clock, x, v) = (arc.t_end, arc.x_end, arc.v_end);
+        (clock, x, v) = (arc.t_end, arc.end.x, arc.end.v);
     }
     let _ = solution.profile();
     for arc in solution.switching_curve_arcs() {
-        for value in [arc.t_end, arc.x_start, arc.v_start, arc.x_end, arc.v_end] {
+        for value in [arc.t_end, arc.start.x, arc.start.v, arc.end.x, arc.end.v] {
             assert!(value.is_finite(), "{problem:?}: curve {arc:?}");
         }
     }
@@ -91,7 +91,7 @@ fuzz_target!(|data: &[u8]| {
         );
     }
     let samples = solution.sample(n);
-    for column in [&samples.t, &samples.x, &samples.v, &samples.u] {
+    for column in [&samples.t, &samples.state.x, &samples.state.v, &samples.u] {
         assert!(column.iter().all(|value| value.is_finite()), "{problem:?}");
     }
     assert!(
@@ -100,7 +100,7 @@ fuzz_target!(|data: &[u8]| {
     );
     let state = solution.state_at(t_final * fraction);
     assert!(
-        state.x.is_finite() && state.v.is_finite(),
+        state.state.x.is_finite() && state.state.v.is_finite(),
         "{problem:?}: {state:?}"
     );
     let curve = solution.switching_curve(n);
