@@ -870,7 +870,7 @@ paths:
               schema:
                 $ref: '#/components/schemas/Problem'
         '413':
-          description: Body larger than 16 KiB
+          description: Body larger than 64 KiB
           content:
             application/problem+json:
               schema:
@@ -949,7 +949,7 @@ paths:
               schema:
                 $ref: '#/components/schemas/Problem'
         '413':
-          description: Body larger than 16 KiB
+          description: Body larger than 64 KiB
           content:
             application/problem+json:
               schema:
@@ -1276,7 +1276,7 @@ paths:
               schema:
                 $ref: '#/components/schemas/Problem'
         '413':
-          description: Body larger than 16 KiB
+          description: Body larger than 64 KiB
           content:
             application/problem+json:
               schema:

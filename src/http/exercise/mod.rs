@@ -17,8 +17,7 @@ pub mod scorm;
 
 use crate::http::contract::error::{ApiError, ProblemKind};
 use crate::http::contract::params::{
-    BODY_LIMIT_BYTES, FromParams, FromQuery, JsonItem, Params, body_bytes, has_content_type,
-    refuse_query,
+    FromParams, FromQuery, JsonItem, Params, body_bytes, has_content_type, refuse_query,
 };
 use crate::http::contract::response::{documented_by_spec, json_response};
 use crate::http::contract::spec::{Kind, Operation, Spec};
@@ -80,8 +79,30 @@ impl Settings {
 pub const EXAMPLE_CODE: &str = "1.WyJkb3VibGUiLFswLDEsMl0seyJ2MCI6Wy01LjAsNS4wXSwieDAiOlstMTAuMCwxMC4wXX0seyJ1X21heCI6Mi4wfSwwLjUsMC4wMSwiU3RvcCB0aGUgY2FydCJd";
 
 /// Gives the exercise operations' `e` its example, a working code (the parameter table's
-/// examples are numbers).
+/// examples are numbers), and their POSTs' 413 their own body limit.
 pub fn document_examples(doc: &mut utoipa::openapi::OpenApi) {
+    for path in ["/exercise", "/exercise/check", "/exercise/verify"] {
+        let operation = doc
+            .paths
+            .paths
+            .get_mut(path)
+            .and_then(|item| item.post.as_mut());
+        if let Some(operation) = operation {
+            let too_large = utoipa::openapi::ResponseBuilder::new()
+                .description(format!("Body larger than {} KiB", BODY_LIMIT_BYTES / 1024))
+                .content(
+                    crate::http::contract::error::PROBLEM_JSON,
+                    utoipa::openapi::ContentBuilder::new()
+                        .schema(Some(utoipa::openapi::Ref::from_schema_name("Problem")))
+                        .build(),
+                )
+                .build();
+            operation
+                .responses
+                .responses
+                .insert("413".to_owned(), too_large.into());
+        }
+    }
     for path in ["/exercise/problem", "/exercise/scorm.zip"] {
         let operation = doc
             .paths
@@ -107,6 +128,10 @@ pub fn document_examples(doc: &mut utoipa::openapi::OpenApi) {
     }
 }
 
+/// The exercise operations' body limit: room for a code, a token and the answers even when
+/// every character is written as a JSON escape (12 bytes for one outside the BMP).
+pub const BODY_LIMIT_BYTES: usize = 64 * 1024;
+
 pub fn router() -> OpenApiRouter {
     OpenApiRouter::new()
         .routes(routes!(create))
@@ -115,6 +140,7 @@ pub fn router() -> OpenApiRouter {
         .routes(routes!(check_answers))
         .routes(routes!(verify))
         .routes(routes!(scorm_zip))
+        .layer(axum::extract::DefaultBodyLimit::max(BODY_LIMIT_BYTES))
 }
 
 /// The pages: the student's play page and the teacher's builder.
