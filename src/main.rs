@@ -176,14 +176,11 @@ fn lti_config(path: &str) -> Result<std::sync::Arc<http::lti::Lti>, String> {
 
 /// A receipt secret: at least 16 bytes, so that it is not guessed.
 fn secret(text: &str) -> Result<String, String> {
-    if text.len() >= 16 {
-        Ok(text.to_owned())
-    } else {
-        Err(format!(
-            "the secret must be at least 16 bytes long (got {})",
-            text.len()
-        ))
-    }
+    let short = format!(
+        "the secret must be at least 16 bytes long (got {})",
+        text.len()
+    );
+    (text.len() >= 16).then(|| text.to_owned()).ok_or(short)
 }
 
 /// A public address: http or https, a host, an optional path; no query, no fragment.

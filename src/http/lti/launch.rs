@@ -1,7 +1,7 @@
-//! The LTI handlers: login initiation, the launch, the deep-linking response, the tool's
-//! key set and the values a platform admin enters.
+//! The LTI handlers: login initiation and the launch.
 
 use super::config::{Platform, origin_of};
+use super::storage::{Storage, storage_step};
 use super::{SESSION_FOR, STATE_FOR, Tool, random_id};
 use crate::http::endpoints::assets;
 use crate::http::endpoints::embed::escape_attribute;
@@ -11,22 +11,22 @@ use axum::extract::State;
 use axum::http::{HeaderMap, HeaderValue, StatusCode, Uri, header};
 use axum::response::{IntoResponse, Response};
 use jsonwebtoken::errors::ErrorKind;
-use jsonwebtoken::{Algorithm, Header, Validation};
+use jsonwebtoken::{Algorithm, Validation};
 use serde_json::{Value, json};
 
-const LTI: &str = "https://purl.imsglobal.org/spec/lti/claim/";
+pub(super) const LTI: &str = "https://purl.imsglobal.org/spec/lti/claim/";
 const DEEP_LINKING_SETTINGS: &str =
     "https://purl.imsglobal.org/spec/lti-dl/claim/deep_linking_settings";
 const AGS_ENDPOINT: &str = "https://purl.imsglobal.org/spec/lti-ags/claim/endpoint";
 const INSTRUCTOR: &str = "http://purl.imsglobal.org/vocab/lis/v2/membership#Instructor";
 /// The cookie that binds a state to the browser that logged in: its name ends with the
 /// nonce's first 16 characters.
-const COOKIE: &str = "bangbang_lti_";
+pub(super) const COOKIE: &str = "bangbang_lti_";
 /// The longest form body read.
 const FORM_LIMIT: usize = 64 * 1024;
 
 /// A refused launch: a 401 page that says what, and nothing else happens.
-fn refused(reason: &str) -> Response {
+pub(super) fn refused(reason: &str) -> Response {
     let body = format!(
         "<!doctype html>\n<html lang=\"en\">\n<head><meta charset=\"utf-8\"><title>Launch refused · bangbang</title>\
          <link rel=\"stylesheet\" href=\"/styles.css\"></head>\n<body><main class=\"refusal\"><h1>This launch was refused</h1>\
@@ -53,14 +53,14 @@ fn fields(text: &str) -> Vec<(String, String)> {
 }
 
 /// A posted form's fields, or the refusal of a form too large.
-fn form_of(body: &Bytes) -> Result<Vec<(String, String)>, Response> {
+pub(super) fn form_of(body: &Bytes) -> Result<Vec<(String, String)>, Response> {
     if body.len() > FORM_LIMIT {
         return Err(refused("the form is too large"));
     }
     Ok(fields(&String::from_utf8_lossy(body)))
 }
 
-fn field<'a>(fields: &'a [(String, String)], name: &str) -> Option<&'a str> {
+pub(super) fn field<'a>(fields: &'a [(String, String)], name: &str) -> Option<&'a str> {
     fields
         .iter()
         .find(|(key, _)| key == name)
@@ -178,98 +178,8 @@ fn login(tool: &Tool, uri: &Uri, headers: &HeaderMap, fields: &[(String, String)
         .into_response()
 }
 
-/// The platform's postMessage storage (LTI Client Side postMessage Storage): a page whose
-/// script (`/lti/storage.js`) puts the nonce there at login, or gets it back at a launch
-/// that came without the cookie, then goes on.
-struct Storage<'a> {
-    /// The frame that holds the storage: `_parent`, or a frame's name.
-    target: &'a str,
-    /// The platform's origin, the only one the messages go to and come from.
-    origin: &'a str,
-    key: &'a str,
-}
-
-impl Storage<'_> {
-    fn page(&self, data: &str, form: &str) -> Response {
-        let body = format!(
-            "<!doctype html>\n<html lang=\"en\">\n<head><meta charset=\"utf-8\"><title>Opening the activity · bangbang</title></head>\n\
-             <body data-target=\"{}\" data-origin=\"{}\" data-key=\"{}\" {data}><p>Opening the activity…</p>{form}\
-             <script src=\"/lti/storage.js\"></script></body>\n</html>\n",
-            escape_attribute(self.target),
-            escape_attribute(self.origin),
-            escape_attribute(self.key),
-        );
-        (
-            [
-                (
-                    header::CONTENT_TYPE,
-                    HeaderValue::from_static("text/html; charset=utf-8"),
-                ),
-                (header::CACHE_CONTROL, HeaderValue::from_static("no-store")),
-            ],
-            body,
-        )
-            .into_response()
-    }
-
-    /// Stores the nonce, then goes to the platform's authorization endpoint.
-    fn put(&self, nonce: &str, next: &str) -> Response {
-        let data = format!(
-            "data-storage=\"put\" data-value=\"{}\" data-next=\"{}\"",
-            escape_attribute(nonce),
-            escape_attribute(next)
-        );
-        self.page(&data, "")
-    }
-
-    /// Gets the nonce back, then posts the launch again with it.
-    fn get(&self, form: &[(String, String)]) -> Response {
-        let fields: String = form
-            .iter()
-            .filter(|(name, _)| name == "id_token" || name == "state")
-            .map(|(name, value)| {
-                format!(
-                    "<input type=\"hidden\" name=\"{}\" value=\"{}\">",
-                    escape_attribute(name),
-                    escape_attribute(value)
-                )
-            })
-            .collect();
-        let form = format!(
-            "<form method=\"post\" action=\"/lti/launch\" hidden>{fields}\
-             <input type=\"hidden\" name=\"lti_storage_nonce\"><input type=\"hidden\" name=\"lti_storage_tried\" value=\"1\"></form>"
-        );
-        self.page("data-storage=\"get\"", &form)
-    }
-}
-
-/// A launch without the login's cookie whose state names the platform's storage: the
-/// page that fetches the nonce from there first (once).
-fn storage_step(tool: &Tool, headers: &HeaderMap, form: &[(String, String)]) -> Option<Response> {
-    let state = tool
-        .settings
-        .receipt_key
-        .verify("lti-state", field(form, "state")?)?;
-    let target = state["storage"].as_str()?;
-    if !cookie_nonces(headers).is_empty() || field(form, "lti_storage_tried").is_some() {
-        return None;
-    }
-    let issuer = state["platform"].as_str().unwrap_or_default();
-    let platform = tool
-        .lti
-        .config
-        .platform(issuer, state["client_id"].as_str())?;
-    let nonce = state["nonce"].as_str().unwrap_or_default();
-    let storage = Storage {
-        target,
-        origin: &origin_of(&platform.auth_login_url).unwrap_or_default(),
-        key: &format!("{COOKIE}{}", nonce.get(..16).unwrap_or_default()),
-    };
-    Some(storage.get(form))
-}
-
 /// The nonces of this tool's cookies in the request.
-fn cookie_nonces(headers: &HeaderMap) -> Vec<String> {
+pub(super) fn cookie_nonces(headers: &HeaderMap) -> Vec<String> {
     headers
         .get_all(header::COOKIE)
         .iter()
@@ -533,122 +443,4 @@ fn resource_link(
         "exercise/play.html",
         &[("bangbang-session", &session), ("bangbang-role", role)],
     )
-}
-
-/// "Add to course": an auto-submitting form that posts the signed deep-linking response
-/// to the platform.
-pub async fn deep_link(
-    State(tool): State<Tool>,
-    uri: Uri,
-    headers: HeaderMap,
-    body: Bytes,
-) -> Response {
-    let form = match form_of(&body) {
-        Ok(form) => form,
-        Err(refusal) => return refusal,
-    };
-    let Some(session) = field(&form, "session")
-        .and_then(|token| tool.settings.receipt_key.verify("lti-deep-link", token))
-    else {
-        return refused("the deep-linking session is not this tool's, or it has expired");
-    };
-    let Some(code) = field(&form, "code") else {
-        return refused("no exercise was chosen (code)");
-    };
-    let definition = match Definition::decode(code, "code") {
-        Ok(definition) => definition,
-        Err(err) => return refused(&err.detail),
-    };
-    let (issuer, client_id) = (
-        session["platform"].as_str().unwrap_or_default(),
-        session["client_id"].as_str().unwrap_or_default(),
-    );
-    let Some(platform) = tool.lti.config.platform(issuer, Some(client_id)) else {
-        return refused("the platform of the session is no longer registered");
-    };
-    let return_url = session["return_url"].as_str().unwrap_or_default();
-    if !platform.owns(return_url) {
-        return refused("the deep-linking return URL is not on the platform's registered origins");
-    }
-    let now = jsonwebtoken::get_current_timestamp();
-    let mut claims = json!({
-        "iss": platform.client_id,
-        "aud": platform.issuer,
-        "iat": now,
-        "exp": now + 600,
-        "nonce": random_id(),
-        format!("{LTI}message_type"): "LtiDeepLinkingResponse",
-        format!("{LTI}version"): "1.3.0",
-        format!("{LTI}deployment_id"): session["deployment"],
-        "https://purl.imsglobal.org/spec/lti-dl/claim/content_items": [{
-            "type": "ltiResourceLink",
-            "title": definition.title,
-            "url": format!("{}/lti/launch", tool.origin(&uri, &headers)),
-            "custom": {"exercise": code},
-            "lineItem": {"scoreMaximum": definition.ask.len(), "label": definition.title},
-        }],
-    });
-    if let Some(data) = session.get("data").filter(|data| !data.is_null()) {
-        claims["https://purl.imsglobal.org/spec/lti-dl/claim/data"] = data.clone();
-    }
-    let mut header = Header::new(Algorithm::RS256);
-    header.kid = Some(tool.lti.config.tool.key_id.clone());
-    let Ok(jwt) = jsonwebtoken::encode(&header, &claims, &tool.lti.config.tool.encoding) else {
-        return refused("the deep-linking response could not be signed");
-    };
-    let action = escape_attribute(return_url);
-    let body = format!(
-        "<!doctype html>\n<html lang=\"en\">\n<head><meta charset=\"utf-8\"><title>Adding to the course · bangbang</title></head>\n\
-         <body><form id=\"deep-link\" method=\"post\" action=\"{action}\"><input type=\"hidden\" name=\"JWT\" value=\"{}\">\
-         <p>Adding “{}” to the course…</p><button type=\"submit\">Continue</button></form>\
-         <script src=\"/lti/submit.js\"></script></body>\n</html>\n",
-        escape_attribute(&jwt),
-        escape_attribute(&definition.title)
-    );
-    let csp = format!(
-        "default-src 'self'; script-src 'self'; style-src 'self'; object-src 'none'; base-uri 'none'; form-action 'self' {}; frame-ancestors {}",
-        origin_of(return_url).unwrap_or_default(),
-        tool.frame_ancestors
-    );
-    let mut response = (
-        [
-            (
-                header::CONTENT_TYPE,
-                HeaderValue::from_static("text/html; charset=utf-8"),
-            ),
-            (header::CACHE_CONTROL, HeaderValue::from_static("no-store")),
-        ],
-        body,
-    )
-        .into_response();
-    if let Ok(csp) = HeaderValue::from_str(&csp) {
-        response
-            .headers_mut()
-            .insert(header::CONTENT_SECURITY_POLICY, csp);
-    }
-    response
-}
-
-/// The tool's public key set.
-pub async fn jwks(State(tool): State<Tool>) -> Response {
-    axum::Json(json!({"keys": [tool.lti.config.tool.jwk]})).into_response()
-}
-
-/// What a platform admin enters to register the tool.
-pub async fn registration(State(tool): State<Tool>, uri: Uri, headers: HeaderMap) -> Response {
-    let origin = tool.origin(&uri, &headers);
-    axum::Json(json!({
-        "title": "bangbang: time-optimal control exercises",
-        "description": "Each student gets their own time-optimal control problem, checked exactly; the score goes to the gradebook.",
-        "oidc_initiation_url": format!("{origin}/lti/login"),
-        "target_link_uri": format!("{origin}/lti/launch"),
-        "redirect_uris": [format!("{origin}/lti/launch")],
-        "deep_linking_url": format!("{origin}/lti/launch"),
-        "jwks_url": format!("{origin}/lti/jwks.json"),
-        "public_jwk": tool.lti.config.tool.jwk,
-        "scopes": [super::outbound::SCORE_SCOPE],
-        "messages": ["LtiResourceLinkRequest", "LtiDeepLinkingRequest"],
-        "custom_parameters": {"exercise": "the exercise code (POST /exercise), or leave it to deep linking"},
-    }))
-    .into_response()
 }

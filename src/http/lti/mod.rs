@@ -9,8 +9,10 @@
 //! or the builder, with a session token in `<meta name="bangbang-session">`.
 
 pub mod config;
+mod deep_link;
 mod launch;
 pub mod outbound;
+mod storage;
 
 use crate::http::exercise::Settings;
 use axum::Router;
@@ -134,8 +136,8 @@ pub fn router(tool: Tool) -> Router {
             get(launch::login_get).post(launch::login_post),
         )
         .route("/lti/launch", post(launch::launch))
-        .route("/lti/deep-link", post(launch::deep_link))
-        .route("/lti/jwks.json", get(launch::jwks))
-        .route("/lti/config", get(launch::registration))
+        .route("/lti/deep-link", post(deep_link::deep_link))
+        .route("/lti/jwks.json", get(deep_link::jwks))
+        .route("/lti/config", get(deep_link::registration))
         .with_state(tool)
 }
