@@ -9,6 +9,983 @@ info:
     name: MIT OR Apache-2.0
   version: 0.1.0
 paths:
+  /axes/figure/{file}:
+    get:
+      tags:
+      - figures
+      summary: A chart of the many-axes move, as SVG or PNG.
+      description: |-
+        `path` (the tool's path in the plane of axes 1 and 2, for none, time and phase
+        synchronization at once; a given duration applies to time and phase) or `motion`
+        (v(t) of axes 1 and 2 for the synchronization asked). The parameters are the GET
+        form of `/axes/solve`, with the image's `width`, `height` and `theme`.
+      operationId: axes_figure
+      parameters:
+      - name: file
+        in: path
+        description: 'The chart and the format: path or motion, .svg or .png'
+        required: true
+        schema:
+          type: string
+          description: The chart and the image format
+          enum:
+          - path.svg
+          - path.png
+          - motion.svg
+          - motion.png
+      - name: x0
+        in: query
+        description: The axis's start position (m).
+        required: true
+        schema:
+          type: array
+          items:
+            type: number
+            format: double
+            maximum: 1000000000000
+            minimum: -1000000000000
+          maxItems: 16
+        style: form
+        explode: false
+        example: 0.0
+      - name: v0
+        in: query
+        description: 'The axis''s start velocity (m/s), within its velocity limits. Third order moves from rest to rest in this version: 0. Absent: 0 on every axis.'
+        required: false
+        schema:
+          type: array
+          items:
+            type: number
+            format: double
+            maximum: 1000000000000
+            minimum: -1000000000000
+          maxItems: 16
+        style: form
+        explode: false
+      - name: a0
+        in: query
+        description: 'The axis''s start acceleration (m/s²): third order only, and 0 in this version. Absent: 0 on every axis.'
+        required: false
+        schema:
+          type: array
+          items:
+            type: number
+            format: double
+            maximum: 1000000000000
+            minimum: -1000000000000
+          maxItems: 16
+        style: form
+        explode: false
+      - name: x_target
+        in: query
+        description: The axis's target position (m).
+        required: true
+        schema:
+          type: array
+          items:
+            type: number
+            format: double
+            maximum: 1000000000000
+            minimum: -1000000000000
+          maxItems: 16
+        style: form
+        explode: false
+        example: 3.0
+      - name: v_target
+        in: query
+        description: 'The axis''s velocity at the target (m/s), within its velocity limits: second order; 0 in third order in this version. Absent: 0 on every axis.'
+        required: false
+        schema:
+          type: array
+          items:
+            type: number
+            format: double
+            maximum: 1000000000000
+            minimum: -1000000000000
+          maxItems: 16
+        style: form
+        explode: false
+      - name: a_target
+        in: query
+        description: 'The axis''s acceleration at the target (m/s²): third order only, and 0 in this version. Absent: 0 on every axis.'
+        required: false
+        schema:
+          type: array
+          items:
+            type: number
+            format: double
+            maximum: 1000000000000
+            minimum: -1000000000000
+          maxItems: 16
+        style: form
+        explode: false
+      - name: v_max
+        in: query
+        description: 'Velocity limit v_max (m/s), > 0. Absent: no velocity limit.'
+        required: false
+        schema:
+          type: array
+          items:
+            type: number
+            format: double
+            maximum: 1000000000000
+            minimum: 1.0e-12
+          maxItems: 16
+        style: form
+        explode: false
+        example: 1.0
+      - name: v_min
+        in: query
+        description: 'Lower velocity limit v_min (m/s), < 0. Absent: −v_max.'
+        required: false
+        schema:
+          type: array
+          items:
+            type: number
+            format: double
+            maximum: -1.0e-12
+            minimum: -1000000000000
+          maxItems: 16
+        style: form
+        explode: false
+      - name: a_max
+        in: query
+        description: 'Acceleration limit a_max (m/s²), > 0: the control''s bound in second order (required there), a limit in third. Absent: no acceleration limit (third order only).'
+        required: false
+        schema:
+          type: array
+          items:
+            type: number
+            format: double
+            maximum: 1000000000000
+            minimum: 1.0e-12
+          maxItems: 16
+        style: form
+        explode: false
+        example: 2.0
+      - name: a_min
+        in: query
+        description: 'Lower acceleration limit a_min (m/s²), < 0. Absent: −a_max.'
+        required: false
+        schema:
+          type: array
+          items:
+            type: number
+            format: double
+            maximum: -1.0e-12
+            minimum: -1000000000000
+          maxItems: 16
+        style: form
+        explode: false
+      - name: j_max
+        in: query
+        description: 'Jerk bound j_max (m/s³), > 0: on every axis for third order, on none for second order. Absent: second order (the acceleration is the control).'
+        required: false
+        schema:
+          type: array
+          items:
+            type: number
+            format: double
+            maximum: 1000000000000
+            minimum: 1.0e-12
+          maxItems: 16
+        style: form
+        explode: false
+        example: 5.0
+      - name: synchronization
+        in: query
+        description: 'time: every axis arrives at the least common time. phase: every axis follows one profile scaled, a straight path, when the start''s and target''s velocities lie along the line (rest to rest always does); otherwise time, with the reason. none: every axis in its own least time.'
+        required: false
+        schema:
+          type: string
+          default: time
+          enum:
+          - time
+          - phase
+          - none
+      - name: duration
+        in: query
+        description: 'A duration for the move (s), at least its least one and outside every axis''s blocked spans: every axis then arrives exactly then (time or phase). Absent: the least time.'
+        required: false
+        schema:
+          type: number
+          format: double
+          maximum: 1000000000000
+          minimum: 1.0e-12
+      - name: width
+        in: query
+        description: Width of the image in px, 16 … 4096.
+        required: false
+        schema:
+          type: integer
+          default: 800
+          maximum: 4096
+          minimum: 16
+      - name: height
+        in: query
+        description: Height of the image in px, 16 … 4096.
+        required: false
+        schema:
+          type: integer
+          default: 500
+          maximum: 4096
+          minimum: 16
+      - name: theme
+        in: query
+        description: 'light or dark: the page''s palette in either colour scheme.'
+        required: false
+        schema:
+          type: string
+          default: light
+          enum:
+          - light
+          - dark
+      responses:
+        '200':
+          description: The figure
+          headers:
+            Cache-Control:
+              schema:
+                type: string
+              description: '`public, max-age=N`, N the server''s `--cache-max-age` (a day unless configured), or `no-cache` when that is 0'
+            ETag:
+              schema:
+                type: string
+              description: 'A strong tag of this answer: the XXH3-128 hash of its uncompressed body, in hex, quoted; with `-br` or `-gzip` inside the quotes when the body is so encoded. Send it back in `If-None-Match` to be answered 304 while the answer is unchanged.'
+          content:
+            image/svg+xml:
+              schema:
+                type: string
+            image/png:
+              schema:
+                type: array
+                items:
+                  type: integer
+                  format: int32
+                  minimum: 0
+        '304':
+          description: 'Not Modified: `If-None-Match` lists this answer''s current ETag; no body'
+          headers:
+            Cache-Control:
+              schema:
+                type: string
+              description: '`public, max-age=N`, N the server''s `--cache-max-age` (a day unless configured), or `no-cache` when that is 0'
+            ETag:
+              schema:
+                type: string
+              description: 'A strong tag of this answer: the XXH3-128 hash of its uncompressed body, in hex, quoted; with `-br` or `-gzip` inside the quotes when the body is so encoded. Send it back in `If-None-Match` to be answered 304 while the answer is unchanged.'
+        '400':
+          description: Malformed query, duplicate or unknown parameter
+          content:
+            application/problem+json:
+              schema:
+                $ref: '#/components/schemas/Problem'
+        '404':
+          description: No figure of that name
+          content:
+            application/problem+json:
+              schema:
+                $ref: '#/components/schemas/Problem'
+        '422':
+          description: Missing, mistyped or out-of-range parameter, or a problem the axes cannot solve (see /axes/solve)
+          content:
+            application/problem+json:
+              schema:
+                $ref: '#/components/schemas/Problem'
+        '429':
+          description: Too many requests from this client address; only when the server runs with --rate-limit
+          headers:
+            Retry-After:
+              schema:
+                type: integer
+                minimum: 1
+              description: Seconds to wait before retrying
+          content:
+            application/problem+json:
+              schema:
+                $ref: '#/components/schemas/Problem'
+        '503':
+          description: Every PNG renderer is busy (Retry-After)
+          content:
+            application/problem+json:
+              schema:
+                $ref: '#/components/schemas/Problem'
+  /axes/solve:
+    get:
+      tags:
+      - axes
+      summary: Many axes by query string.
+      description: |-
+        Each per-axis parameter is a comma-separated list, one value per axis (`x0=0,1`),
+        or one value for every axis (`v_max=1`). Every axis arrives at the least common time
+        (`synchronization=time`), on a straight line (`phase`), or each in its own least time
+        (`none`). Second order (no j_max) takes any start and target velocity; third order
+        (j_max on every axis) moves from rest to rest.
+      operationId: axes_solve_get
+      parameters:
+      - name: x0
+        in: query
+        description: The axis's start position (m).
+        required: true
+        schema:
+          type: array
+          items:
+            type: number
+            format: double
+            maximum: 1000000000000
+            minimum: -1000000000000
+          maxItems: 16
+        style: form
+        explode: false
+        example: 0.0
+      - name: v0
+        in: query
+        description: 'The axis''s start velocity (m/s), within its velocity limits. Third order moves from rest to rest in this version: 0. Absent: 0 on every axis.'
+        required: false
+        schema:
+          type: array
+          items:
+            type: number
+            format: double
+            maximum: 1000000000000
+            minimum: -1000000000000
+          maxItems: 16
+        style: form
+        explode: false
+      - name: a0
+        in: query
+        description: 'The axis''s start acceleration (m/s²): third order only, and 0 in this version. Absent: 0 on every axis.'
+        required: false
+        schema:
+          type: array
+          items:
+            type: number
+            format: double
+            maximum: 1000000000000
+            minimum: -1000000000000
+          maxItems: 16
+        style: form
+        explode: false
+      - name: x_target
+        in: query
+        description: The axis's target position (m).
+        required: true
+        schema:
+          type: array
+          items:
+            type: number
+            format: double
+            maximum: 1000000000000
+            minimum: -1000000000000
+          maxItems: 16
+        style: form
+        explode: false
+        example: 3.0
+      - name: v_target
+        in: query
+        description: 'The axis''s velocity at the target (m/s), within its velocity limits: second order; 0 in third order in this version. Absent: 0 on every axis.'
+        required: false
+        schema:
+          type: array
+          items:
+            type: number
+            format: double
+            maximum: 1000000000000
+            minimum: -1000000000000
+          maxItems: 16
+        style: form
+        explode: false
+      - name: a_target
+        in: query
+        description: 'The axis''s acceleration at the target (m/s²): third order only, and 0 in this version. Absent: 0 on every axis.'
+        required: false
+        schema:
+          type: array
+          items:
+            type: number
+            format: double
+            maximum: 1000000000000
+            minimum: -1000000000000
+          maxItems: 16
+        style: form
+        explode: false
+      - name: v_max
+        in: query
+        description: 'Velocity limit v_max (m/s), > 0. Absent: no velocity limit.'
+        required: false
+        schema:
+          type: array
+          items:
+            type: number
+            format: double
+            maximum: 1000000000000
+            minimum: 1.0e-12
+          maxItems: 16
+        style: form
+        explode: false
+        example: 1.0
+      - name: v_min
+        in: query
+        description: 'Lower velocity limit v_min (m/s), < 0. Absent: −v_max.'
+        required: false
+        schema:
+          type: array
+          items:
+            type: number
+            format: double
+            maximum: -1.0e-12
+            minimum: -1000000000000
+          maxItems: 16
+        style: form
+        explode: false
+      - name: a_max
+        in: query
+        description: 'Acceleration limit a_max (m/s²), > 0: the control''s bound in second order (required there), a limit in third. Absent: no acceleration limit (third order only).'
+        required: false
+        schema:
+          type: array
+          items:
+            type: number
+            format: double
+            maximum: 1000000000000
+            minimum: 1.0e-12
+          maxItems: 16
+        style: form
+        explode: false
+        example: 2.0
+      - name: a_min
+        in: query
+        description: 'Lower acceleration limit a_min (m/s²), < 0. Absent: −a_max.'
+        required: false
+        schema:
+          type: array
+          items:
+            type: number
+            format: double
+            maximum: -1.0e-12
+            minimum: -1000000000000
+          maxItems: 16
+        style: form
+        explode: false
+      - name: j_max
+        in: query
+        description: 'Jerk bound j_max (m/s³), > 0: on every axis for third order, on none for second order. Absent: second order (the acceleration is the control).'
+        required: false
+        schema:
+          type: array
+          items:
+            type: number
+            format: double
+            maximum: 1000000000000
+            minimum: 1.0e-12
+          maxItems: 16
+        style: form
+        explode: false
+        example: 5.0
+      - name: synchronization
+        in: query
+        description: 'time: every axis arrives at the least common time. phase: every axis follows one profile scaled, a straight path, when the start''s and target''s velocities lie along the line (rest to rest always does); otherwise time, with the reason. none: every axis in its own least time.'
+        required: false
+        schema:
+          type: string
+          default: time
+          enum:
+          - time
+          - phase
+          - none
+      - name: duration
+        in: query
+        description: 'A duration for the move (s), at least its least one and outside every axis''s blocked spans: every axis then arrives exactly then (time or phase). Absent: the least time.'
+        required: false
+        schema:
+          type: number
+          format: double
+          maximum: 1000000000000
+          minimum: 1.0e-12
+      responses:
+        '200':
+          description: The solution
+          headers:
+            Cache-Control:
+              schema:
+                type: string
+              description: '`public, max-age=N`, N the server''s `--cache-max-age` (a day unless configured), or `no-cache` when that is 0'
+            ETag:
+              schema:
+                type: string
+              description: 'A strong tag of this answer: the XXH3-128 hash of its uncompressed body, in hex, quoted; with `-br` or `-gzip` inside the quotes when the body is so encoded. Send it back in `If-None-Match` to be answered 304 while the answer is unchanged.'
+          content:
+            application/json:
+              schema:
+                $ref: '#/components/schemas/AxesSolution'
+        '304':
+          description: 'Not Modified: `If-None-Match` lists this answer''s current ETag; no body'
+          headers:
+            Cache-Control:
+              schema:
+                type: string
+              description: '`public, max-age=N`, N the server''s `--cache-max-age` (a day unless configured), or `no-cache` when that is 0'
+            ETag:
+              schema:
+                type: string
+              description: 'A strong tag of this answer: the XXH3-128 hash of its uncompressed body, in hex, quoted; with `-br` or `-gzip` inside the quotes when the body is so encoded. Send it back in `If-None-Match` to be answered 304 while the answer is unchanged.'
+        '400':
+          description: Malformed query, duplicate or unknown parameter
+          content:
+            application/problem+json:
+              schema:
+                $ref: '#/components/schemas/Problem'
+        '422':
+          description: Missing, mistyped or out-of-range parameter, lists of different lengths, the two orders mixed (j_max on some axes only), a start or target outside an axis's limits, or a duration shorter than the least one or inside an axis's blocked span
+          content:
+            application/problem+json:
+              schema:
+                $ref: '#/components/schemas/Problem'
+        '429':
+          description: Too many requests from this client address; only when the server runs with --rate-limit
+          headers:
+            Retry-After:
+              schema:
+                type: integer
+                minimum: 1
+              description: Seconds to wait before retrying
+          content:
+            application/problem+json:
+              schema:
+                $ref: '#/components/schemas/Problem'
+        '503':
+          description: The server is at capacity or the request took too long; retry later
+          headers:
+            Retry-After:
+              schema:
+                type: integer
+                minimum: 1
+              description: Seconds to wait before retrying
+          content:
+            application/problem+json:
+              schema:
+                $ref: '#/components/schemas/Problem'
+    post:
+      tags:
+      - axes
+      summary: Many axes by JSON body.
+      description: |-
+        The axes as objects, `{"axes": [{"x0": 0, "x_target": 3, "v_max": 1, "a_max": 2,
+        "j_max": 5}, …], "synchronization": "time"}`; the rules are the GET form's, and a
+        fault inside an axis is named `axes[k].name` (k from 0).
+      operationId: axes_solve_post
+      requestBody:
+        content:
+          application/json:
+            schema:
+              $ref: '#/components/schemas/AxesSolveRequest'
+        required: true
+      responses:
+        '200':
+          description: The solution
+          content:
+            application/json:
+              schema:
+                $ref: '#/components/schemas/AxesSolution'
+        '400':
+          description: Malformed JSON, duplicate or unknown parameter
+          content:
+            application/problem+json:
+              schema:
+                $ref: '#/components/schemas/Problem'
+        '413':
+          description: Body larger than 16 KiB
+          content:
+            application/problem+json:
+              schema:
+                $ref: '#/components/schemas/Problem'
+        '415':
+          description: Body not sent as application/json
+          content:
+            application/problem+json:
+              schema:
+                $ref: '#/components/schemas/Problem'
+        '422':
+          description: Missing, mistyped or out-of-range parameter, lists of different lengths, the two orders mixed (j_max on some axes only), a start or target outside an axis's limits, or a duration shorter than the least one or inside an axis's blocked span
+          content:
+            application/problem+json:
+              schema:
+                $ref: '#/components/schemas/Problem'
+        '429':
+          description: Too many requests from this client address; only when the server runs with --rate-limit
+          headers:
+            Retry-After:
+              schema:
+                type: integer
+                minimum: 1
+              description: Seconds to wait before retrying
+          content:
+            application/problem+json:
+              schema:
+                $ref: '#/components/schemas/Problem'
+        '503':
+          description: The server is at capacity or the request took too long; retry later
+          headers:
+            Retry-After:
+              schema:
+                type: integer
+                minimum: 1
+              description: Seconds to wait before retrying
+          content:
+            application/problem+json:
+              schema:
+                $ref: '#/components/schemas/Problem'
+  /axes/trajectory:
+    get:
+      tags:
+      - axes
+      summary: Many-axes trajectory by query string.
+      description: |-
+        Samples of every axis on one time grid, every arc boundary of every axis included:
+        `t`, then `x_k`, `v_k` and `a_k` for each axis k from 1, and the solution; or CSV
+        with the same header (`format=csv`).
+      operationId: axes_trajectory_get
+      parameters:
+      - name: x0
+        in: query
+        description: The axis's start position (m).
+        required: true
+        schema:
+          type: array
+          items:
+            type: number
+            format: double
+            maximum: 1000000000000
+            minimum: -1000000000000
+          maxItems: 16
+        style: form
+        explode: false
+        example: 0.0
+      - name: v0
+        in: query
+        description: 'The axis''s start velocity (m/s), within its velocity limits. Third order moves from rest to rest in this version: 0. Absent: 0 on every axis.'
+        required: false
+        schema:
+          type: array
+          items:
+            type: number
+            format: double
+            maximum: 1000000000000
+            minimum: -1000000000000
+          maxItems: 16
+        style: form
+        explode: false
+      - name: a0
+        in: query
+        description: 'The axis''s start acceleration (m/s²): third order only, and 0 in this version. Absent: 0 on every axis.'
+        required: false
+        schema:
+          type: array
+          items:
+            type: number
+            format: double
+            maximum: 1000000000000
+            minimum: -1000000000000
+          maxItems: 16
+        style: form
+        explode: false
+      - name: x_target
+        in: query
+        description: The axis's target position (m).
+        required: true
+        schema:
+          type: array
+          items:
+            type: number
+            format: double
+            maximum: 1000000000000
+            minimum: -1000000000000
+          maxItems: 16
+        style: form
+        explode: false
+        example: 3.0
+      - name: v_target
+        in: query
+        description: 'The axis''s velocity at the target (m/s), within its velocity limits: second order; 0 in third order in this version. Absent: 0 on every axis.'
+        required: false
+        schema:
+          type: array
+          items:
+            type: number
+            format: double
+            maximum: 1000000000000
+            minimum: -1000000000000
+          maxItems: 16
+        style: form
+        explode: false
+      - name: a_target
+        in: query
+        description: 'The axis''s acceleration at the target (m/s²): third order only, and 0 in this version. Absent: 0 on every axis.'
+        required: false
+        schema:
+          type: array
+          items:
+            type: number
+            format: double
+            maximum: 1000000000000
+            minimum: -1000000000000
+          maxItems: 16
+        style: form
+        explode: false
+      - name: v_max
+        in: query
+        description: 'Velocity limit v_max (m/s), > 0. Absent: no velocity limit.'
+        required: false
+        schema:
+          type: array
+          items:
+            type: number
+            format: double
+            maximum: 1000000000000
+            minimum: 1.0e-12
+          maxItems: 16
+        style: form
+        explode: false
+        example: 1.0
+      - name: v_min
+        in: query
+        description: 'Lower velocity limit v_min (m/s), < 0. Absent: −v_max.'
+        required: false
+        schema:
+          type: array
+          items:
+            type: number
+            format: double
+            maximum: -1.0e-12
+            minimum: -1000000000000
+          maxItems: 16
+        style: form
+        explode: false
+      - name: a_max
+        in: query
+        description: 'Acceleration limit a_max (m/s²), > 0: the control''s bound in second order (required there), a limit in third. Absent: no acceleration limit (third order only).'
+        required: false
+        schema:
+          type: array
+          items:
+            type: number
+            format: double
+            maximum: 1000000000000
+            minimum: 1.0e-12
+          maxItems: 16
+        style: form
+        explode: false
+        example: 2.0
+      - name: a_min
+        in: query
+        description: 'Lower acceleration limit a_min (m/s²), < 0. Absent: −a_max.'
+        required: false
+        schema:
+          type: array
+          items:
+            type: number
+            format: double
+            maximum: -1.0e-12
+            minimum: -1000000000000
+          maxItems: 16
+        style: form
+        explode: false
+      - name: j_max
+        in: query
+        description: 'Jerk bound j_max (m/s³), > 0: on every axis for third order, on none for second order. Absent: second order (the acceleration is the control).'
+        required: false
+        schema:
+          type: array
+          items:
+            type: number
+            format: double
+            maximum: 1000000000000
+            minimum: 1.0e-12
+          maxItems: 16
+        style: form
+        explode: false
+        example: 5.0
+      - name: synchronization
+        in: query
+        description: 'time: every axis arrives at the least common time. phase: every axis follows one profile scaled, a straight path, when the start''s and target''s velocities lie along the line (rest to rest always does); otherwise time, with the reason. none: every axis in its own least time.'
+        required: false
+        schema:
+          type: string
+          default: time
+          enum:
+          - time
+          - phase
+          - none
+      - name: duration
+        in: query
+        description: 'A duration for the move (s), at least its least one and outside every axis''s blocked spans: every axis then arrives exactly then (time or phase). Absent: the least time.'
+        required: false
+        schema:
+          type: number
+          format: double
+          maximum: 1000000000000
+          minimum: 1.0e-12
+      - name: samples
+        in: query
+        description: Number of evenly spaced samples over [0, t_final]; every arc boundary of every axis is added exactly when it is not one of them.
+        required: false
+        schema:
+          type: integer
+          default: 200
+          maximum: 10000
+          minimum: 2
+      - name: format
+        in: query
+        description: json, or csv (header t,x_1,v_1,a_1,x_2,…, one row per sample).
+        required: false
+        schema:
+          type: string
+          default: json
+          enum:
+          - json
+          - csv
+      responses:
+        '200':
+          description: The sampled move
+          headers:
+            Cache-Control:
+              schema:
+                type: string
+              description: '`public, max-age=N`, N the server''s `--cache-max-age` (a day unless configured), or `no-cache` when that is 0'
+            ETag:
+              schema:
+                type: string
+              description: 'A strong tag of this answer: the XXH3-128 hash of its uncompressed body, in hex, quoted; with `-br` or `-gzip` inside the quotes when the body is so encoded. Send it back in `If-None-Match` to be answered 304 while the answer is unchanged.'
+          content:
+            application/json:
+              schema:
+                $ref: '#/components/schemas/AxesTrajectory'
+            text/csv:
+              schema:
+                type: string
+              example: |
+                t,x_1,v_1,a_1,x_2,v_2,a_2
+                0,0,0,0,1,0,0
+        '304':
+          description: 'Not Modified: `If-None-Match` lists this answer''s current ETag; no body'
+          headers:
+            Cache-Control:
+              schema:
+                type: string
+              description: '`public, max-age=N`, N the server''s `--cache-max-age` (a day unless configured), or `no-cache` when that is 0'
+            ETag:
+              schema:
+                type: string
+              description: 'A strong tag of this answer: the XXH3-128 hash of its uncompressed body, in hex, quoted; with `-br` or `-gzip` inside the quotes when the body is so encoded. Send it back in `If-None-Match` to be answered 304 while the answer is unchanged.'
+        '400':
+          description: Malformed query, duplicate or unknown parameter
+          content:
+            application/problem+json:
+              schema:
+                $ref: '#/components/schemas/Problem'
+        '422':
+          description: Missing, mistyped or out-of-range parameter, lists of different lengths, the two orders mixed (j_max on some axes only), a start or target outside an axis's limits, or a duration shorter than the least one or inside an axis's blocked span
+          content:
+            application/problem+json:
+              schema:
+                $ref: '#/components/schemas/Problem'
+        '429':
+          description: Too many requests from this client address; only when the server runs with --rate-limit
+          headers:
+            Retry-After:
+              schema:
+                type: integer
+                minimum: 1
+              description: Seconds to wait before retrying
+          content:
+            application/problem+json:
+              schema:
+                $ref: '#/components/schemas/Problem'
+        '503':
+          description: The server is at capacity or the request took too long; retry later
+          headers:
+            Retry-After:
+              schema:
+                type: integer
+                minimum: 1
+              description: Seconds to wait before retrying
+          content:
+            application/problem+json:
+              schema:
+                $ref: '#/components/schemas/Problem'
+    post:
+      tags:
+      - axes
+      summary: Many-axes trajectory by JSON body.
+      description: The axes as objects, as `POST /axes/solve` takes them, with `samples` and `format`.
+      operationId: axes_trajectory_post
+      requestBody:
+        content:
+          application/json:
+            schema:
+              $ref: '#/components/schemas/AxesTrajectoryRequest'
+        required: true
+      responses:
+        '200':
+          description: The sampled move
+          content:
+            application/json:
+              schema:
+                $ref: '#/components/schemas/AxesTrajectory'
+            text/csv:
+              schema:
+                type: string
+              example: |
+                t,x_1,v_1,a_1,x_2,v_2,a_2
+                0,0,0,0,1,0,0
+        '400':
+          description: Malformed JSON, duplicate or unknown parameter
+          content:
+            application/problem+json:
+              schema:
+                $ref: '#/components/schemas/Problem'
+        '413':
+          description: Body larger than 16 KiB
+          content:
+            application/problem+json:
+              schema:
+                $ref: '#/components/schemas/Problem'
+        '415':
+          description: Body not sent as application/json
+          content:
+            application/problem+json:
+              schema:
+                $ref: '#/components/schemas/Problem'
+        '422':
+          description: Missing, mistyped or out-of-range parameter, lists of different lengths, the two orders mixed (j_max on some axes only), a start or target outside an axis's limits, or a duration shorter than the least one or inside an axis's blocked span
+          content:
+            application/problem+json:
+              schema:
+                $ref: '#/components/schemas/Problem'
+        '429':
+          description: Too many requests from this client address; only when the server runs with --rate-limit
+          headers:
+            Retry-After:
+              schema:
+                type: integer
+                minimum: 1
+              description: Seconds to wait before retrying
+          content:
+            application/problem+json:
+              schema:
+                $ref: '#/components/schemas/Problem'
+        '503':
+          description: The server is at capacity or the request took too long; retry later
+          headers:
+            Retry-After:
+              schema:
+                type: integer
+                minimum: 1
+              description: Seconds to wait before retrying
+          content:
+            application/problem+json:
+              schema:
+                $ref: '#/components/schemas/Problem'
   /compare:
     get:
       tags:
@@ -4163,6 +5140,355 @@ components:
         x_start:
           type: number
           format: double
+    AxesSolution:
+      type: object
+      description: The many-axes answer.
+      required:
+      - order
+      - synchronization
+      - reason
+      - t_final
+      - limiting_axis
+      - axes
+      properties:
+        axes:
+          type: array
+          items:
+            $ref: '#/components/schemas/AxisBody'
+          description: One entry per axis, in the request's order.
+        limiting_axis:
+          type: integer
+          description: The axis (from 1) whose least time, blocked span or limit sets t_final.
+          maximum: 16
+          minimum: 1
+        order:
+          type: integer
+          format: int32
+          description: '2 (no j_max: every axis a double integrator) or 3 (j_max on every axis).'
+          maximum: 3
+          minimum: 2
+        reason:
+          type:
+          - string
+          - 'null'
+          description: Why phase synchronization fell back to time; null otherwise.
+        synchronization:
+          type: string
+          description: |-
+            The synchronization used: the one asked for, or time when phase was asked and
+            the start or target does not allow a straight line.
+          example: time
+        t_final:
+          type: number
+          format: double
+          description: 'When the last axis arrives (s): with time or phase every axis arrives then.'
+    AxesSolveRequest:
+      type: object
+      required:
+      - axes
+      properties:
+        axes:
+          type: array
+          items:
+            type: object
+            required:
+            - x0
+            - x_target
+            properties:
+              a0:
+                type: number
+                format: double
+                description: 'The axis''s start acceleration (m/s²): third order only, and 0 in this version.'
+                default: 0.0
+                maximum: 1000000000000
+                minimum: -1000000000000
+              a_max:
+                type: number
+                format: double
+                description: 'Acceleration limit a_max (m/s²), > 0: the control''s bound in second order (required there), a limit in third. Absent: no acceleration limit (third order only).'
+                examples:
+                - 2.0
+                maximum: 1000000000000
+                minimum: 1.0e-12
+              a_min:
+                type: number
+                format: double
+                description: 'Lower acceleration limit a_min (m/s²), < 0. Absent: −a_max.'
+                maximum: -1.0e-12
+                minimum: -1000000000000
+              a_target:
+                type: number
+                format: double
+                description: 'The axis''s acceleration at the target (m/s²): third order only, and 0 in this version.'
+                default: 0.0
+                maximum: 1000000000000
+                minimum: -1000000000000
+              j_max:
+                type: number
+                format: double
+                description: 'Jerk bound j_max (m/s³), > 0: on every axis for third order, on none for second order. Absent: second order (the acceleration is the control).'
+                examples:
+                - 5.0
+                maximum: 1000000000000
+                minimum: 1.0e-12
+              v0:
+                type: number
+                format: double
+                description: 'The axis''s start velocity (m/s), within its velocity limits. Third order moves from rest to rest in this version: 0.'
+                default: 0.0
+                maximum: 1000000000000
+                minimum: -1000000000000
+              v_max:
+                type: number
+                format: double
+                description: 'Velocity limit v_max (m/s), > 0. Absent: no velocity limit.'
+                examples:
+                - 1.0
+                maximum: 1000000000000
+                minimum: 1.0e-12
+              v_min:
+                type: number
+                format: double
+                description: 'Lower velocity limit v_min (m/s), < 0. Absent: −v_max.'
+                maximum: -1.0e-12
+                minimum: -1000000000000
+              v_target:
+                type: number
+                format: double
+                description: 'The axis''s velocity at the target (m/s), within its velocity limits: second order; 0 in third order in this version.'
+                default: 0.0
+                maximum: 1000000000000
+                minimum: -1000000000000
+              x0:
+                type: number
+                format: double
+                description: The axis's start position (m).
+                examples:
+                - 0.0
+                maximum: 1000000000000
+                minimum: -1000000000000
+              x_target:
+                type: number
+                format: double
+                description: The axis's target position (m).
+                examples:
+                - 3.0
+                maximum: 1000000000000
+                minimum: -1000000000000
+            additionalProperties: false
+          description: The axes, from 1 to 16, each its start, target and limits.
+          maxItems: 16
+          minItems: 1
+        duration:
+          type: number
+          format: double
+          description: 'A duration for the move (s), at least its least one and outside every axis''s blocked spans: every axis then arrives exactly then (time or phase). Absent: the least time.'
+          maximum: 1000000000000
+          minimum: 1.0e-12
+        synchronization:
+          type: string
+          description: 'time: every axis arrives at the least common time. phase: every axis follows one profile scaled, a straight path, when the start''s and target''s velocities lie along the line (rest to rest always does); otherwise time, with the reason. none: every axis in its own least time.'
+          default: time
+          enum:
+          - time
+          - phase
+          - none
+      additionalProperties: false
+    AxesTrajectory:
+      type: object
+      description: 'A sampled many-axes move: the solution, `t` (s, from 0 to t_final, every arc boundary of every axis included) and, for each axis k from 1, its columns `x_k` (m), `v_k` (m/s) and `a_k` (m/s²). An axis that arrives before t_final continues at its target velocity.'
+      required:
+      - solution
+      - t
+      properties:
+        a_1:
+          type: array
+          items:
+            type: number
+        solution:
+          $ref: '#/components/schemas/AxesSolution'
+        t:
+          type: array
+          items:
+            type: number
+        v_1:
+          type: array
+          items:
+            type: number
+        x_1:
+          type: array
+          items:
+            type: number
+      additionalProperties:
+        type: array
+        items:
+          type: number
+    AxesTrajectoryRequest:
+      type: object
+      required:
+      - axes
+      properties:
+        axes:
+          type: array
+          items:
+            type: object
+            required:
+            - x0
+            - x_target
+            properties:
+              a0:
+                type: number
+                format: double
+                description: 'The axis''s start acceleration (m/s²): third order only, and 0 in this version.'
+                default: 0.0
+                maximum: 1000000000000
+                minimum: -1000000000000
+              a_max:
+                type: number
+                format: double
+                description: 'Acceleration limit a_max (m/s²), > 0: the control''s bound in second order (required there), a limit in third. Absent: no acceleration limit (third order only).'
+                examples:
+                - 2.0
+                maximum: 1000000000000
+                minimum: 1.0e-12
+              a_min:
+                type: number
+                format: double
+                description: 'Lower acceleration limit a_min (m/s²), < 0. Absent: −a_max.'
+                maximum: -1.0e-12
+                minimum: -1000000000000
+              a_target:
+                type: number
+                format: double
+                description: 'The axis''s acceleration at the target (m/s²): third order only, and 0 in this version.'
+                default: 0.0
+                maximum: 1000000000000
+                minimum: -1000000000000
+              j_max:
+                type: number
+                format: double
+                description: 'Jerk bound j_max (m/s³), > 0: on every axis for third order, on none for second order. Absent: second order (the acceleration is the control).'
+                examples:
+                - 5.0
+                maximum: 1000000000000
+                minimum: 1.0e-12
+              v0:
+                type: number
+                format: double
+                description: 'The axis''s start velocity (m/s), within its velocity limits. Third order moves from rest to rest in this version: 0.'
+                default: 0.0
+                maximum: 1000000000000
+                minimum: -1000000000000
+              v_max:
+                type: number
+                format: double
+                description: 'Velocity limit v_max (m/s), > 0. Absent: no velocity limit.'
+                examples:
+                - 1.0
+                maximum: 1000000000000
+                minimum: 1.0e-12
+              v_min:
+                type: number
+                format: double
+                description: 'Lower velocity limit v_min (m/s), < 0. Absent: −v_max.'
+                maximum: -1.0e-12
+                minimum: -1000000000000
+              v_target:
+                type: number
+                format: double
+                description: 'The axis''s velocity at the target (m/s), within its velocity limits: second order; 0 in third order in this version.'
+                default: 0.0
+                maximum: 1000000000000
+                minimum: -1000000000000
+              x0:
+                type: number
+                format: double
+                description: The axis's start position (m).
+                examples:
+                - 0.0
+                maximum: 1000000000000
+                minimum: -1000000000000
+              x_target:
+                type: number
+                format: double
+                description: The axis's target position (m).
+                examples:
+                - 3.0
+                maximum: 1000000000000
+                minimum: -1000000000000
+            additionalProperties: false
+          description: The axes, from 1 to 16, each its start, target and limits.
+          maxItems: 16
+          minItems: 1
+        duration:
+          type: number
+          format: double
+          description: 'A duration for the move (s), at least its least one and outside every axis''s blocked spans: every axis then arrives exactly then (time or phase). Absent: the least time.'
+          maximum: 1000000000000
+          minimum: 1.0e-12
+        format:
+          type: string
+          description: json, or csv (header t,x_1,v_1,a_1,x_2,…, one row per sample).
+          default: json
+          enum:
+          - json
+          - csv
+        samples:
+          type: integer
+          description: Number of evenly spaced samples over [0, t_final]; every arc boundary of every axis is added exactly when it is not one of them.
+          default: 200
+          maximum: 10000
+          minimum: 2
+        synchronization:
+          type: string
+          description: 'time: every axis arrives at the least common time. phase: every axis follows one profile scaled, a straight path, when the start''s and target''s velocities lie along the line (rest to rest always does); otherwise time, with the reason. none: every axis in its own least time.'
+          default: time
+          enum:
+          - time
+          - phase
+          - none
+      additionalProperties: false
+    AxisArcBody:
+      oneOf:
+      - $ref: '#/components/schemas/SecondArcBody'
+      - $ref: '#/components/schemas/ThirdArcBody'
+      description: An arc, shaped by the order.
+    AxisBody:
+      type: object
+      description: One axis of the answer.
+      required:
+      - t_min
+      - blocked
+      - switch_times
+      - arcs
+      properties:
+        arcs:
+          type: array
+          items:
+            $ref: '#/components/schemas/AxisArcBody'
+          description: |-
+            Its arcs, contiguous from 0 to its arrival: `{u, …, x, v}` in second order,
+            `{j, …, x, v, a}` in third.
+        blocked:
+          type: array
+          items:
+            type: array
+            items:
+              type: number
+              format: double
+          description: |-
+            The spans of time (s) longer than t_min in which this axis cannot arrive, each
+            `[from, to]`: a synchronized move ends at neither inside one. Empty for most axes.
+        switch_times:
+          type: array
+          items:
+            type: number
+            format: double
+          description: The instants its control changes (s), ascending.
+        t_min:
+          type: number
+          format: double
+          description: The axis's own least time, alone (s).
     BangBangBody:
       type: object
       description: The plain bang-bang move, which ignores the load.
@@ -4512,7 +5838,7 @@ components:
           items:
             type: number
             format: double
-          description: λv at each sample (every model).
+          description: λv at each sample (double integrator, jerk, oscillator, crane).
         lambda_w:
           type: array
           items:
@@ -6265,6 +7591,42 @@ components:
         time_optimal:
           $ref: '#/components/schemas/Schedule'
           description: Bang-bang, arriving at t_min, then resting at the target.
+    SecondArcBody:
+      type: object
+      description: 'A second-order arc: constant acceleration `u` from `t_start` to `t_end`.'
+      required:
+      - u
+      - t_start
+      - t_end
+      - x_start
+      - v_start
+      - x_end
+      - v_end
+      properties:
+        t_end:
+          type: number
+          format: double
+        t_start:
+          type: number
+          format: double
+        u:
+          type: number
+          format: double
+          description: |-
+            The acceleration on this arc (m/s²): a_max, a_min, or between them while the
+            axis waits for the others, or 0 on a cruise.
+        v_end:
+          type: number
+          format: double
+        v_start:
+          type: number
+          format: double
+        x_end:
+          type: number
+          format: double
+        x_start:
+          type: number
+          format: double
     SimulateRequest:
       type: object
       required:
@@ -6763,6 +8125,50 @@ components:
         x_center:
           type: number
           format: double
+    ThirdArcBody:
+      type: object
+      description: 'A third-order arc: constant jerk `j` from `t_start` to `t_end`.'
+      required:
+      - j
+      - t_start
+      - t_end
+      - x_start
+      - v_start
+      - a_start
+      - x_end
+      - v_end
+      - a_end
+      properties:
+        a_end:
+          type: number
+          format: double
+        a_start:
+          type: number
+          format: double
+        j:
+          type: number
+          format: double
+          description: |-
+            The jerk on this arc (m/s³): ±j_max on the fastest axis, less on one slowed down,
+            0 while a limit holds.
+        t_end:
+          type: number
+          format: double
+        t_start:
+          type: number
+          format: double
+        v_end:
+          type: number
+          format: double
+        v_start:
+          type: number
+          format: double
+        x_end:
+          type: number
+          format: double
+        x_start:
+          type: number
+          format: double
     Trajectory:
       allOf:
       - $ref: '#/components/schemas/CostateColumns'
@@ -6919,6 +8325,8 @@ tags:
   description: 'The harmonic oscillator x'''' + ω²x = u: more switches the farther from rest'
 - name: crane
   description: 'The swing-free crane: a trolley with a pendulum load, moved from rest to rest with no sway'
+- name: axes
+  description: 'Many axes at once: time-optimal motion of 1 to 16 axes, each a double integrator or jerk-limited, timed together (time or phase synchronization) or each alone'
 - name: figures
   description: Every model's charts as SVG or PNG, at an address that names the problem
 - name: simulation

@@ -18,6 +18,7 @@
 //! The double integrator's types are also re-exported here, as the crate's first model.
 
 pub mod arc;
+pub mod axes;
 pub mod certificate;
 pub mod crane;
 pub mod double;

@@ -70,9 +70,12 @@ async fn the_spec_states_the_parameter_table_the_parser_enforces() {
                 .iter()
                 .find(|p| p["name"] == spec.name)
                 .expect("documented");
-            let body = &post["properties"][spec.name];
+            // A parameter listed per item in the query (one value per axis) is a property
+            // of the body's list items.
+            let holder = body_holder(post, spec.name);
+            let body = &holder["properties"][spec.name];
             assert_eq!(query["required"], spec.required, "{path} {}", spec.name);
-            let required_in_body = post["required"]
+            let required_in_body = holder["required"]
                 .as_array()
                 .is_some_and(|names| names.iter().any(|n| n == spec.name));
             if has_body {
@@ -127,6 +130,23 @@ async fn the_spec_states_the_parameter_table_the_parser_enforces() {
             }
         }
     }
+}
+
+/// The body schema that holds `name`: the body itself, or the items of its list
+/// property whose items have it.
+fn body_holder<'a>(post: &'a serde_json::Value, name: &str) -> &'a serde_json::Value {
+    if !post["properties"][name].is_null() {
+        return post;
+    }
+    post["properties"]
+        .as_object()
+        .and_then(|properties| {
+            properties
+                .values()
+                .map(|property| &property["items"])
+                .find(|items| !items["properties"][name].is_null())
+        })
+        .unwrap_or(post)
 }
 
 /// The schema name's stem of an operation: `solve` → `Solve`, `jerk/solve` → `JerkSolve`.

@@ -10,6 +10,7 @@
 #[path = "../support/mod.rs"]
 mod support;
 
+mod axes;
 mod certificate;
 mod compare;
 mod crane;

@@ -17,6 +17,7 @@ mod trajectory;
 
 pub use certificate::JerkCostate;
 pub use problem::{Parameter, Problem, ProblemError};
+pub(crate) use solution::advance;
 pub use solution::{Solution, SolveError};
 pub use solve::solve;
 pub use trajectory::{Arc, JerkColumns, JerkState, Samples, State};

@@ -142,6 +142,15 @@ impl ApiError {
         self.kind.status()
     }
 
+    /// The same error about a parameter of item `index` of the list `list`: named
+    /// `list[index].name`, its detail said of that item.
+    pub fn inside(mut self, list: &str, index: usize) -> ApiError {
+        let name = self.parameter.take().unwrap_or_default();
+        self.parameter = Some(format!("{list}[{index}].{name}"));
+        self.detail = format!("{list}[{index}]: {}", self.detail);
+        self
+    }
+
     /// The RFC 9457 body.
     pub fn body(&self) -> ProblemBody<'_> {
         ProblemBody {

@@ -6,7 +6,8 @@ use super::parts::Part;
 use crate::http::contract::error::{ApiError, ProblemKind};
 use crate::http::contract::params::JsonItem;
 use crate::http::contract::spec::{Kind, Spec};
-use crate::http::models::{MODELS, Model};
+use crate::http::exercise::Exercise;
+use crate::http::models::{Model, exercised};
 use base64::Engine;
 use base64::engine::general_purpose::URL_SAFE_NO_PAD;
 use serde_json::{Map, Value, json};
@@ -28,6 +29,8 @@ const VERSION: &str = "1.";
 #[derive(Clone)]
 pub struct Definition {
     pub model: &'static Model,
+    /// The model's exercise: its parts and answers.
+    pub exercise: &'static Exercise,
     /// The asked parts, in the order given.
     pub ask: Vec<&'static Part>,
     /// The drawn parameters with their ranges, in the model's parameter order.
@@ -68,7 +71,7 @@ fn mistyped(field: &str, wanted: &str) -> ApiError {
 
 /// The models that take exercises, by their exercise key.
 pub fn model_keys() -> Vec<&'static str> {
-    MODELS.iter().map(|model| model.exercise.key).collect()
+    exercised().map(|(_, exercise)| exercise.key).collect()
 }
 
 /// The problem parameters of `model` a definition may range or fix: its solve's numbers.
@@ -90,8 +93,8 @@ impl Definition {
             ));
         };
         let mut fields = Fields::new(entries)?;
-        let model = read_model(fields.take("model"))?;
-        let ask = read_ask(model, fields.take("ask"))?;
+        let (model, exercise) = read_model(fields.take("model"))?;
+        let ask = read_ask(model, exercise, fields.take("ask"))?;
         let step = read_step(fields.take("step"))?;
         let ranges = read_ranges(model, fields.take("ranges"), step)?;
         let fixed = read_fixed(model, fields.take("fixed"), &ranges)?;
@@ -99,6 +102,7 @@ impl Definition {
         let title = read_title(model, fields.take("title"))?;
         let definition = Definition {
             model,
+            exercise,
             ask,
             ranges,
             fixed,
@@ -146,7 +150,7 @@ impl Definition {
             .map(|(spec, value)| (spec.name.to_owned(), json!(value)))
             .collect();
         json!({
-            "model": self.model.exercise.key,
+            "model": self.exercise.key,
             "ask": self.ask.iter().map(|part| part.ask).collect::<Vec<_>>(),
             "ranges": ranges,
             "fixed": fixed,
@@ -160,14 +164,14 @@ impl Definition {
     /// array, `[model, [part indices], ranges, fixed, step, tolerance, title]`.
     pub fn code(&self) -> String {
         let full = self.to_json();
-        let parts = self.model.exercise.parts;
+        let parts = self.exercise.parts;
         let asked: Vec<usize> = self
             .ask
             .iter()
             .filter_map(|part| parts.iter().position(|other| other.ask == part.ask))
             .collect();
         let compact = json!([
-            self.model.exercise.key,
+            self.exercise.key,
             asked,
             full["ranges"],
             full["fixed"],
@@ -195,10 +199,9 @@ impl Definition {
         };
         let [model, asked, ranges, fixed, step, tolerance, title]: [Value; 7] =
             items.try_into().map_err(|_| bad("not seven fields"))?;
-        let parts = MODELS
-            .iter()
-            .find(|candidate| Some(candidate.exercise.key) == model.as_str())
-            .map(|model| model.exercise.parts)
+        let parts = exercised()
+            .find(|(_, exercise)| Some(exercise.key) == model.as_str())
+            .map(|(_, exercise)| exercise.parts)
             .ok_or_else(|| bad("no such model"))?;
         let ask = asked
             .as_array()
@@ -279,7 +282,7 @@ impl Fields {
     }
 }
 
-fn read_model(value: Option<Value>) -> Result<&'static Model, ApiError> {
+fn read_model(value: Option<Value>) -> Result<(&'static Model, &'static Exercise), ApiError> {
     let keys = model_keys().join(", ");
     let Some(value) = value else {
         return Err(ApiError::parameter(
@@ -291,9 +294,8 @@ fn read_model(value: Option<Value>) -> Result<&'static Model, ApiError> {
     let key = value
         .as_str()
         .ok_or_else(|| mistyped("model", &format!("one of {keys}")))?;
-    MODELS
-        .iter()
-        .find(|model| model.exercise.key == key)
+    exercised()
+        .find(|(_, exercise)| exercise.key == key)
         .ok_or_else(|| {
             invalid(
                 "model",
@@ -302,8 +304,12 @@ fn read_model(value: Option<Value>) -> Result<&'static Model, ApiError> {
         })
 }
 
-fn read_ask(model: &Model, value: Option<Value>) -> Result<Vec<&'static Part>, ApiError> {
-    let parts = model.exercise.parts;
+fn read_ask(
+    model: &Model,
+    exercise: &'static Exercise,
+    value: Option<Value>,
+) -> Result<Vec<&'static Part>, ApiError> {
+    let parts = exercise.parts;
     let names = parts
         .iter()
         .map(|part| part.ask)

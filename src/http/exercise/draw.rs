@@ -131,7 +131,7 @@ fn answers(
         .collect();
     let mut params =
         Params::from_json_item(JsonItem::Object(entries), definition.model.operations[0])?;
-    let all = (definition.model.exercise.answers)(&mut params)?;
+    let all = (definition.exercise.answers)(&mut params)?;
     let mut asked = Vec::with_capacity(definition.ask.len());
     for part in &definition.ask {
         match all.iter().find(|answer| answer.ask == part.ask) {

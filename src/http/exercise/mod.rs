@@ -22,7 +22,7 @@ use crate::http::contract::response::json_response;
 use crate::http::endpoints::assets;
 use crate::http::endpoints::embed::{escape_attribute, origin};
 use crate::http::lti::Lti;
-use crate::http::models::{MODELS, Model};
+use crate::http::models::{Model, exercised};
 use axum::extract::{Extension, Request};
 use axum::http::{HeaderMap, HeaderValue, Uri, header};
 use axum::response::{IntoResponse, Response};
@@ -262,9 +262,9 @@ pub struct ExerciseModelBody {
     parts: &'static [Part],
 }
 
-fn model_body(model: &'static Model) -> ExerciseModelBody {
+fn model_body(model: &'static Model, exercise: &'static Exercise) -> ExerciseModelBody {
     ExerciseModelBody {
-        model: model.exercise.key,
+        model: exercise.key,
         name: model.name,
         operation: model.operations[0].name,
         page: if model.page_key.is_empty() {
@@ -272,7 +272,7 @@ fn model_body(model: &'static Model) -> ExerciseModelBody {
         } else {
             format!("/?model={}", model.page_key)
         },
-        parts: model.exercise.parts,
+        parts: exercise.parts,
     }
 }
 
@@ -287,7 +287,11 @@ fn model_body(model: &'static Model) -> ExerciseModelBody {
     responses((status = 200, description = "The models", body = Vec<ExerciseModelBody>))
 )]
 async fn models() -> Response {
-    json_response(&MODELS.iter().map(model_body).collect::<Vec<_>>())
+    json_response(
+        &exercised()
+            .map(|(model, exercise)| model_body(model, exercise))
+            .collect::<Vec<_>>(),
+    )
 }
 
 /// A student's problem.
@@ -334,7 +338,7 @@ async fn problem(
     let drawn = draw::draw(&request.definition, request.seed)?;
     let definition = &request.definition;
     Ok(json_response(&ProblemBodyOut {
-        model: definition.model.exercise.key,
+        model: definition.exercise.key,
         title: definition.title.clone(),
         params: params_json(&drawn),
         ask: definition.ask.iter().map(|part| part.ask).collect(),
@@ -451,7 +455,7 @@ async fn check_answers(
         _ => None,
     };
     Ok(json_response(&CheckedBody {
-        model: definition.model.exercise.key,
+        model: definition.exercise.key,
         seed: request.seed,
         params: params_json(&drawn),
         score,

@@ -13,6 +13,7 @@ use crate::http::endpoints::solve;
 use crate::http::exercise::Exercise;
 use utoipa_axum::router::OpenApiRouter;
 
+pub mod axes;
 mod columns;
 pub mod crane;
 pub mod double;
@@ -36,8 +37,9 @@ pub struct Model {
     pub operations: [&'static Operation; 3],
     /// Its page's link preview.
     pub preview: LinkPreview,
-    /// What an exercise may ask of it, and the exact answers.
-    pub exercise: &'static Exercise,
+    /// What an exercise may ask of it, and the exact answers (`None` for a model that
+    /// takes no exercises yet).
+    pub exercise: Option<&'static Exercise>,
 }
 
 /// What a page's link preview draws.
@@ -54,7 +56,7 @@ pub struct LinkPreview {
 }
 
 /// Every model, the page's default first.
-pub static MODELS: [Model; 4] = [
+pub static MODELS: [Model; 5] = [
     Model {
         name: "double integrator",
         costate: &<control::double::DoubleCostate as Costate<2>>::STATE,
@@ -70,7 +72,7 @@ pub static MODELS: [Model; 4] = [
             page_fields: &[],
             chart: solve::preview_chart,
         },
-        exercise: &double::exercise::EXERCISE,
+        exercise: Some(&double::exercise::EXERCISE),
     },
     Model {
         name: "jerk",
@@ -90,7 +92,7 @@ pub static MODELS: [Model; 4] = [
             page_fields: &[],
             chart: jerk::preview_chart,
         },
-        exercise: &jerk::exercise::EXERCISE,
+        exercise: Some(&jerk::exercise::EXERCISE),
     },
     Model {
         name: "oscillator",
@@ -111,7 +113,7 @@ pub static MODELS: [Model; 4] = [
             page_fields: &[],
             chart: oscillator::preview_chart,
         },
-        exercise: &oscillator::exercise::EXERCISE,
+        exercise: Some(&oscillator::exercise::EXERCISE),
     },
     Model {
         name: "crane",
@@ -132,9 +134,38 @@ pub static MODELS: [Model; 4] = [
             page_fields: &["length"],
             chart: crane::preview_chart,
         },
-        exercise: &crane::exercise::EXERCISE,
+        exercise: Some(&crane::exercise::EXERCISE),
+    },
+    Model {
+        name: "many axes",
+        costate: &[],
+        page_key: "axes",
+        tag: "axes",
+        tag_description: "Many axes at once: time-optimal motion of 1 to 16 axes, each a double \
+                          integrator or jerk-limited, timed together (time or phase \
+                          synchronization) or each alone",
+        router: axes::router,
+        operations: [
+            &axes::parameters::AXES_SOLVE,
+            &axes::parameters::AXES_TRAJECTORY,
+            &axes::parameters::AXES_FIGURE,
+        ],
+        preview: LinkPreview {
+            path: "/axes/figure/path.png",
+            operation: &axes::parameters::AXES_FIGURE,
+            page_fields: &[],
+            chart: axes::chart::preview_chart,
+        },
+        exercise: None,
     },
 ];
+
+/// The models that take exercises, each with its exercise.
+pub fn exercised() -> impl Iterator<Item = (&'static Model, &'static Exercise)> {
+    MODELS
+        .iter()
+        .filter_map(|model| model.exercise.map(|exercise| (model, exercise)))
+}
 
 /// The model whose page `?model=` names, or the page's default.
 pub fn for_page(key: &str) -> &'static Model {

@@ -283,6 +283,67 @@ impl Params {
             .map(Some)
     }
 
+    /// An optional list of objects (a POST body's), each read as the parameters of the
+    /// spec's item operation with the same rules. A fault inside item k is named
+    /// `name[k].field` (k from 0, as in JSON).
+    pub fn optional_objects(&mut self, spec: &Spec) -> Result<Option<Vec<Params>>, ApiError> {
+        let name = spec.name;
+        let Kind::Objects { item, max_len } = spec.kind else {
+            return Ok(None);
+        };
+        let Some(raw) = self.take(name) else {
+            return Ok(None);
+        };
+        let values = match raw {
+            Raw::Json(serde_json::Value::Array(values)) => values,
+            other => {
+                return Err(ApiError::parameter(
+                    ProblemKind::InvalidType,
+                    name,
+                    format!(
+                        "{name} must be a JSON array of 1 to {max_len} objects, in a POST body (got {})",
+                        display_raw(&other)
+                    ),
+                ));
+            }
+        };
+        if values.is_empty() || values.len() > max_len {
+            return Err(ApiError::parameter(
+                ProblemKind::OutOfRange,
+                name,
+                format!(
+                    "{name} must hold from 1 to {max_len} objects (got {})",
+                    values.len()
+                ),
+            ));
+        }
+        values
+            .into_iter()
+            .enumerate()
+            .map(|(index, value)| {
+                let serde_json::Value::Object(object) = value else {
+                    return Err(ApiError::parameter(
+                        ProblemKind::InvalidType,
+                        &format!("{name}[{index}]"),
+                        format!(
+                            "{name}[{index}] must be a JSON object of {}",
+                            item.names().collect::<Vec<_>>().join(", ")
+                        ),
+                    ));
+                };
+                Params::checked(
+                    object
+                        .into_iter()
+                        .map(|(key, value)| (key, Raw::Json(value)))
+                        .collect(),
+                    item,
+                )
+                .map_err(|error| error.inside(name, index))
+            })
+            .collect::<Result<Vec<_>, _>>()
+            .map(Some)
+    }
+
     /// An optional text of at most the spec's length.
     pub fn optional_text(&mut self, spec: &Spec) -> Result<Option<String>, ApiError> {
         let name = spec.name;

@@ -24,6 +24,12 @@ pub enum Kind {
     /// A list of at most `max_len` finite numbers, each in [min, max]: comma-separated
     /// in a query (`1,2.5,4`; empty for none), an array in JSON.
     Numbers { min: f64, max: f64, max_len: usize },
+    /// A JSON array (in a POST body only) of 1 to `max_len` objects, each of `item`'s
+    /// parameters with its rules.
+    Objects {
+        item: &'static Operation,
+        max_len: usize,
+    },
 }
 
 /// A parameter's default, when it has one that a client could also send.
@@ -117,6 +123,26 @@ impl Spec {
         self
     }
 
+    /// The same number parameter as a list of at most `max_len` values (one per item
+    /// of a list parameter), with the same range. A list has no default value: a
+    /// default of 0 becomes "0 on every axis" in words.
+    pub(crate) const fn listed(self, max_len: usize) -> Spec {
+        let Kind::Number { min, max } = self.kind else {
+            return self;
+        };
+        let absent = match (self.absent, self.default) {
+            (Some(absent), _) => Some(absent),
+            (None, Some(DefaultValue::Number(zero))) if zero == 0.0 => Some("0 on every axis"),
+            _ => None,
+        };
+        Spec {
+            kind: Kind::Numbers { min, max, max_len },
+            default: None,
+            absent,
+            ..self
+        }
+    }
+
     /// A number parameter of the simulation, with the core's range.
     pub(crate) const fn simulation(param: Param) -> Spec {
         let (min, max) = match param.range() {
@@ -157,6 +183,17 @@ impl Spec {
             Kind::Text { max_len } => builder
                 .schema_type(SchemaType::new(Type::String))
                 .max_length(Some(max_len)),
+            Kind::Objects { item, max_len } => {
+                return Schema::Array(
+                    utoipa::openapi::schema::ArrayBuilder::new()
+                        .items(utoipa::openapi::schema::ArrayItems::RefOrSchema(Box::new(
+                            item.schema(),
+                        )))
+                        .min_items(Some(1))
+                        .max_items(Some(max_len))
+                        .build(),
+                );
+            }
             Kind::Numbers { min, max, max_len } => {
                 let item = ObjectBuilder::new()
                     .schema_type(SchemaType::new(Type::Number))
@@ -224,7 +261,7 @@ fn default_json(default: DefaultValue) -> Value {
 }
 
 /// One operation's parameters, in the order the API documents them.
-#[derive(Debug)]
+#[derive(Debug, PartialEq)]
 pub struct Operation {
     pub name: &'static str,
     pub params: &'static [&'static Spec],
@@ -326,6 +363,11 @@ impl Operation {
                     entry.insert("type".into(), json!("numbers"));
                     entry.insert("min".into(), json!(min));
                     entry.insert("max".into(), json!(max));
+                    entry.insert("max_items".into(), json!(max_len));
+                }
+                Kind::Objects { item, max_len } => {
+                    entry.insert("type".into(), json!("objects"));
+                    entry.insert("items".into(), item.page_json());
                     entry.insert("max_items".into(), json!(max_len));
                 }
             }
