@@ -3,6 +3,7 @@
 #[path = "../support/mod.rs"]
 mod support;
 
+mod axes;
 mod batch;
 mod caching;
 mod certificate;

@@ -30,8 +30,9 @@ def t_final(x0, v0, u_max):
 
 # The crane takes exactly one of length and omega, neither required on its own: the
 # client gives length, with its example; an exercise's problem takes e with seed (or a
-# learner, or a session): the client gives e and seed.
-ONE_OF = {"length", "e", "seed", "ranges", "fixed"}
+# learner, or a session): the client gives e and seed; the many axes take a_max or j_max
+# (second or third order): the client gives a_max.
+ONE_OF = {"length", "e", "seed", "ranges", "fixed", "a_max"}
 
 
 def schema_example(prop):
@@ -43,7 +44,11 @@ def example_of(parameter):
     schema = parameter.get("schema", {})
     if "enum" in schema and parameter.get("in") == "path":
         return schema["enum"][0]
-    return parameter.get("example", schema.get("example"))
+    example = parameter.get("example", schema.get("example"))
+    # A list's example is one value for every item (every axis): a list of one.
+    if schema.get("type") == "array" and example is not None and not isinstance(example, list):
+        return [example]
+    return example
 
 
 def examples_of(operation):
@@ -65,6 +70,9 @@ def build(spec, schema, examples):
         prop = schema["properties"][name]
         if prop.get("type") == "array" and "$ref" in prop.get("items", {}):
             value[name] = [build(spec, schema_of(spec, prop["items"]["$ref"]), examples)]
+        elif prop.get("type") == "array" and prop.get("items", {}).get("type") == "object":
+            # A list of objects (the many axes): one, from its own schema's examples.
+            value[name] = [build(spec, prop["items"], {})]
         elif prop.get("type") == "array" and name == "items":
             # A batch's items are any values (each is checked on its own): ask one /solve body.
             value[name] = [build(spec, schema_of(spec, "#/components/schemas/SolveRequest"), examples)]

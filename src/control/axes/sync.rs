@@ -14,9 +14,9 @@ pub fn solve(problem: &Problem) -> Result<Solution, AxesError> {
         .iter()
         .enumerate()
         .map(|(k, axis)| {
-            let (t_min, blocked) = timing(order, axis);
-            if t_min.is_finite() {
-                Ok((t_min, blocked))
+            let timing = timing(order, axis);
+            if timing.t_min.is_finite() {
+                Ok(timing)
             } else {
                 Err(too_large(k, axis))
             }
@@ -33,22 +33,40 @@ pub fn solve(problem: &Problem) -> Result<Solution, AxesError> {
     }
 }
 
-/// An axis's least time and blocked spans.
-fn timing(order: Order, axis: &Axis) -> (f64, Vec<Blocked>) {
+/// An axis's least time, its blocked spans, and in third order its fastest profile
+/// (which every later time slows down).
+struct Timing {
+    t_min: f64,
+    blocked: Vec<Blocked>,
+    fastest: Vec<(f64, f64)>,
+}
+
+fn timing(order: Order, axis: &Axis) -> Timing {
     match order {
-        Order::Second => second::timing(axis),
-        Order::Third => (
-            third::fastest(axis).iter().map(|&(_, d)| d).sum(),
-            Vec::new(),
-        ),
+        Order::Second => {
+            let (t_min, blocked) = second::timing(axis);
+            Timing {
+                t_min,
+                blocked,
+                fastest: Vec::new(),
+            }
+        }
+        Order::Third => {
+            let fastest = third::fastest(axis);
+            Timing {
+                t_min: fastest.iter().map(|&(_, d)| d).sum(),
+                blocked: Vec::new(),
+                fastest,
+            }
+        }
     }
 }
 
 /// An axis's profile that ends at exactly `t`.
-fn profile(order: Order, axis: &Axis, t: f64) -> Vec<(f64, f64)> {
+fn profile(order: Order, axis: &Axis, timing: &Timing, t: f64) -> Vec<(f64, f64)> {
     match order {
         Order::Second => second::profile(axis, t),
-        Order::Third => third::profile(axis, t),
+        Order::Third => third::slowed(&timing.fastest, timing.t_min, t),
     }
 }
 
@@ -61,9 +79,9 @@ fn too_large(k: usize, axis: &Axis) -> AxesError {
     )
 }
 
-fn limiting(timings: &[(f64, Vec<Blocked>)]) -> usize {
+fn limiting(timings: &[Timing]) -> usize {
     (0..timings.len()).fold(0, |best, k| {
-        if timings[k].0 > timings[best].0 {
+        if timings[k].t_min > timings[best].t_min {
             k
         } else {
             best
@@ -71,16 +89,23 @@ fn limiting(timings: &[(f64, Vec<Blocked>)]) -> usize {
     })
 }
 
-fn each_alone(problem: &Problem, timings: Vec<(f64, Vec<Blocked>)>) -> Solution {
+fn each_alone(problem: &Problem, timings: Vec<Timing>) -> Solution {
     let order = problem.order();
     let limiting_axis = limiting(&timings);
     let axes = problem
         .axes()
         .iter()
         .zip(timings)
-        .map(|(axis, (t_min, blocked))| {
-            let pieces = profile(order, axis, t_min);
-            AxisSolution::new(*axis, order, t_min, blocked, &pieces, t_min)
+        .map(|(axis, timing)| {
+            let pieces = profile(order, axis, &timing, timing.t_min);
+            AxisSolution::new(
+                *axis,
+                order,
+                timing.t_min,
+                timing.blocked,
+                &pieces,
+                timing.t_min,
+            )
         })
         .collect::<Vec<_>>();
     Solution {
@@ -98,15 +123,16 @@ fn each_alone(problem: &Problem, timings: Vec<(f64, Vec<Blocked>)>) -> Solution 
 /// past every blocked span it falls in; then the asked duration, checked against it.
 fn time(
     problem: &Problem,
-    timings: Vec<(f64, Vec<Blocked>)>,
+    timings: Vec<Timing>,
     requested: Synchronization,
     reason: Option<String>,
 ) -> Result<Solution, AxesError> {
     let order = problem.order();
     let mut limiting_axis = limiting(&timings);
-    let mut t = timings[limiting_axis].0;
-    while let Some((k, &(_, hi))) = timings.iter().enumerate().find_map(|(k, (_, blocked))| {
-        blocked
+    let mut t = timings[limiting_axis].t_min;
+    while let Some((k, &(_, hi))) = timings.iter().enumerate().find_map(|(k, timing)| {
+        timing
+            .blocked
             .iter()
             .find(|&&(lo, hi)| t > lo && t < hi)
             .map(|span| (k, span))
@@ -115,15 +141,19 @@ fn time(
         limiting_axis = k;
     }
     if let Some(duration) = problem.duration() {
-        t = checked_duration(duration, t, &timings, false)?;
+        let spans: Vec<&[Blocked]> = timings
+            .iter()
+            .map(|timing| timing.blocked.as_slice())
+            .collect();
+        t = checked_duration(duration, t, &spans, false)?;
     }
     let axes = problem
         .axes()
         .iter()
         .zip(timings)
-        .map(|(axis, (t_min, blocked))| {
-            let pieces = profile(order, axis, t);
-            AxisSolution::new(*axis, order, t_min, blocked, &pieces, t)
+        .map(|(axis, timing)| {
+            let pieces = profile(order, axis, &timing, t);
+            AxisSolution::new(*axis, order, timing.t_min, timing.blocked, &pieces, t)
         })
         .collect();
     Ok(Solution {
@@ -142,7 +172,7 @@ fn time(
 fn checked_duration(
     duration: f64,
     least: f64,
-    timings: &[(f64, Vec<Blocked>)],
+    spans: &[&[Blocked]],
     line: bool,
 ) -> Result<f64, AxesError> {
     let who = if line {
@@ -160,7 +190,7 @@ fn checked_duration(
             ),
         ));
     }
-    for (k, (_, blocked)) in timings.iter().enumerate() {
+    for (k, blocked) in spans.iter().enumerate() {
         if let Some(&(lo, hi)) = blocked
             .iter()
             .find(|&&(lo, hi)| duration > lo && duration < hi)
@@ -284,24 +314,20 @@ fn line_axis(axes: &[Axis], direction: &[f64], only: Option<usize>, along: [f64;
 }
 
 /// Every axis on the line's profile, scaled by its component of the direction.
-fn phase(
-    problem: &Problem,
-    timings: Vec<(f64, Vec<Blocked>)>,
-    line: &Line,
-) -> Result<Solution, AxesError> {
+fn phase(problem: &Problem, timings: Vec<Timing>, line: &Line) -> Result<Solution, AxesError> {
     let order = problem.order();
-    let (least, line_blocked) = timing(order, &line.axis);
+    let line_timing = timing(order, &line.axis);
     let least = if line.axis.x_target == 0.0 && line.axis.v0 == 0.0 && line.axis.v_target == 0.0 {
         0.0
     } else {
-        least
+        line_timing.t_min
     };
     let t = match problem.duration() {
-        Some(duration) => checked_duration(duration, least, &[(least, line_blocked)], true)?,
+        Some(duration) => checked_duration(duration, least, &[&line_timing.blocked], true)?,
         None => least,
     };
     let pieces = if t > 0.0 {
-        profile(order, &line.axis, t)
+        profile(order, &line.axis, &line_timing, t)
     } else {
         Vec::new()
     };
@@ -318,7 +344,7 @@ fn phase(
                 if line.direction[k] == 0.0 {
                     0.0
                 } else {
-                    timing(order, &alone).0
+                    timing(order, &alone).t_min
                 },
             )
         })
@@ -331,12 +357,12 @@ fn phase(
         .iter()
         .zip(timings)
         .zip(&line.direction)
-        .map(|((axis, (t_min, blocked)), &d)| {
+        .map(|((axis, timing), &d)| {
             let scaled: Vec<(f64, f64)> = pieces
                 .iter()
                 .map(|&(u, duration)| (u * d, duration))
                 .collect();
-            AxisSolution::new(*axis, order, t_min, blocked, &scaled, t)
+            AxisSolution::new(*axis, order, timing.t_min, timing.blocked, &scaled, t)
         })
         .collect();
     Ok(Solution {

@@ -101,32 +101,49 @@ pub(super) fn fastest(axis: &Axis) -> Pieces {
         .collect()
 }
 
-/// The peak velocity of a move over `d` with no cruise: D(p) = d by Newton's method
-/// from the root with no acceleration limit, an upper bound.
+/// The peak velocity of a move over `d` with no cruise. Below the velocity at which the
+/// first acceleration limit is reached (p = A²/J for the smaller A) neither is, and
+/// D(p) = 2·p^(3/2)/√J; above the second's both are, and D is a quadratic in p; between
+/// them one is, and D is a quartic in q = √p, increasing and convex for q > 0, solved by
+/// Newton's method from the root without acceleration limits, which lies above.
 fn peak(d: f64, j: f64, up: f64, down: f64) -> f64 {
-    let mut p = (j.sqrt() * d * 0.5).powf(2.0 / 3.0);
-    for _ in 0..200 {
-        let (reach, slope) = distance(p, j, up, down);
-        let next = p - (reach - d) / slope;
-        if next >= p || !next.is_finite() {
+    let unlimited = (j.sqrt() * d * 0.5).powf(2.0 / 3.0);
+    let (small, large) = if up <= down { (up, down) } else { (down, up) };
+    let first = small * small / j;
+    let second = large * large / j;
+    if d <= distance(first, j, up, down).0 {
+        return unlimited;
+    }
+    if second.is_finite() && d >= distance(second, j, up, down).0 {
+        let c2 = 0.5 * (1.0 / up + 1.0 / down);
+        let c1 = 0.5 * (up + down) / j;
+        return 2.0 * d / (c1 + c1.mul_add(c1, 4.0 * c2 * d).sqrt());
+    }
+    // D = q⁴/(2A) + q³/√J + q²·A/(2J) with A the smaller limit.
+    let (k4, k3, k2) = (0.5 / small, 1.0 / j.sqrt(), 0.5 * small / j);
+    let mut q = unlimited.sqrt();
+    for _ in 0..64 {
+        let f = q * q * (q * (q * k4 + k3) + k2) - d;
+        let slope = q * (q * (4.0 * q * k4 + 3.0 * k3) + 2.0 * k2);
+        let next = q - f / slope;
+        if next >= q || !next.is_finite() {
             break;
         }
-        p = next.max(0.0);
+        q = next;
     }
-    p
+    q * q
 }
 
-/// The least-time profile slowed to last exactly `t` (≥ the least time).
-pub(super) fn profile(axis: &Axis, t: f64) -> Pieces {
-    let pieces = fastest(axis);
-    let least: f64 = pieces.iter().map(|&(_, d)| d).sum();
+/// The least-time profile `fastest`, lasting `least`, slowed to last exactly `t`.
+pub(super) fn slowed(fastest: &[(f64, f64)], least: f64, t: f64) -> Pieces {
     if least == 0.0 || t == least {
-        return pieces;
+        return fastest.to_vec();
     }
     let k = t / least;
-    pieces
-        .into_iter()
-        .map(|(jerk, duration)| (jerk / (k * k * k), duration * k))
+    let jerk_scale = 1.0 / (k * k * k);
+    fastest
+        .iter()
+        .map(|&(jerk, duration)| (jerk * jerk_scale, duration * k))
         .collect()
 }
 
@@ -188,7 +205,7 @@ mod tests {
                 "{d}: {mine} vs the jerk model's {least}"
             );
             for t in [least, 1.7 * least] {
-                let pieces = profile(&axis, t);
+                let pieces = slowed(&fastest(&axis), mine, t);
                 let (x, v, a, total) = end(&axis, &pieces);
                 assert!((total - t).abs() <= 1e-13 * t, "{d}: {total} vs {t}");
                 assert!(

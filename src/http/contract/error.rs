@@ -146,8 +146,9 @@ impl ApiError {
     /// `list[index].name`, its detail said of that item.
     pub fn inside(mut self, list: &str, index: usize) -> ApiError {
         let name = self.parameter.take().unwrap_or_default();
-        self.parameter = Some(format!("{list}[{index}].{name}"));
-        self.detail = format!("{list}[{index}]: {}", self.detail);
+        let parameter = format!("{list}[{index}].{name}");
+        self.detail = format!("{parameter}: {}", self.detail);
+        self.parameter = Some(parameter);
         self
     }
 

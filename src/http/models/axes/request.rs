@@ -23,11 +23,14 @@ impl Naming {
     /// The core's refusal as a 422 that names the parameter this way.
     pub fn refused(self, error: &AxesError) -> ApiError {
         let name = error.field().name();
-        let parameter = match (self, error.axis) {
-            (Naming::Objects, Some(axis)) => format!("axes[{axis}].{name}"),
-            _ => name.to_owned(),
-        };
-        ApiError::parameter(ProblemKind::OutOfRange, &parameter, error.to_string())
+        match (self, error.axis) {
+            (Naming::Objects, Some(axis)) => {
+                let parameter = format!("axes[{axis}].{name}");
+                let detail = format!("{parameter}: {}", error.error);
+                ApiError::parameter(ProblemKind::OutOfRange, &parameter, detail)
+            }
+            _ => ApiError::parameter(ProblemKind::OutOfRange, name, error.to_string()),
+        }
     }
 }
 
