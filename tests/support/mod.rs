@@ -114,6 +114,33 @@ impl TestApp {
         expect_problem(self.post_json(path, body).await, status, parameter).await
     }
 
+    /// Sends each request of `table`, one a line (blank lines skipped), and asserts its problem
+    /// response (see [`expect_problem`]); returns the problems' bodies in order. A line is
+    /// `GET status parameter path?query` or `POST status parameter path body` (the body is the
+    /// rest of the line, JSON, possibly empty), with `-` where no parameter is named.
+    pub async fn refusals(&self, table: &str) -> Vec<serde_json::Value> {
+        let mut bodies = Vec::new();
+        for line in table.lines().map(str::trim).filter(|line| !line.is_empty()) {
+            let mut rest = line;
+            let mut word = || {
+                let (word, after) = rest.split_once(' ').unwrap_or((rest, ""));
+                rest = after.trim_start();
+                word
+            };
+            let (method, status, parameter, target) = (word(), word(), word(), word());
+            let status = status
+                .parse()
+                .unwrap_or_else(|_| panic!("a status: {line}"));
+            let parameter = Some(parameter).filter(|&name| name != "-");
+            bodies.push(match method {
+                "GET" if rest.is_empty() => self.get_problem(target, status, parameter).await,
+                "POST" => self.post_problem(target, rest, status, parameter).await,
+                _ => panic!("GET status parameter target, or POST … body: {line}"),
+            });
+        }
+        bodies
+    }
+
     /// Stops serving and waits for the server to finish.
     pub async fn stop(self) {
         let _ = self.shutdown.send(());
@@ -243,6 +270,25 @@ pub fn column(body: &serde_json::Value, name: &str) -> Vec<f64> {
 /// Several columns of a columnar answer at once: `let [t, x] = columns(&body, ["t", "x"]);`.
 pub fn columns<const N: usize>(body: &serde_json::Value, names: [&str; N]) -> [Vec<f64>; N] {
     names.map(|name| column(body, name))
+}
+
+/// The columns `names` of a trajectory answer, the first its times: asserts that every column
+/// has a sample at each time, that the times rise, and that each of the solution's
+/// `switch_times` is one of them.
+pub fn sampled_columns<const N: usize>(
+    body: &serde_json::Value,
+    names: [&str; N],
+) -> [Vec<f64>; N] {
+    let columns = columns(body, names);
+    let t = &columns[0];
+    for (name, column) in names.iter().zip(&columns) {
+        assert_eq!(column.len(), t.len(), "{name}: a sample at each time");
+    }
+    assert!(t.windows(2).all(|w| w[0] < w[1]), "the times rise");
+    for switch in column(&body["solution"], "switch_times") {
+        assert!(t.contains(&switch), "switch {switch} sampled");
+    }
+    columns
 }
 
 pub fn number(value: &serde_json::Value) -> f64 {
