@@ -304,11 +304,7 @@ proptest! {
             x0
         };
         let problem = problem(x0, v0, u_min, u_max, x_target);
-        let t_min = match compare(&problem, f64::INFINITY) {
-            Err(CompareError::Duration { t_min, .. }) => t_min,
-            other => panic!("an infinite duration is refused, got {other:?}"),
-        };
-        let duration = if t_min == 0.0 { factor } else { t_min * factor };
+        let duration = scaled_duration(&problem, factor).expect("a solvable problem");
         let comparison = compare(&problem, duration).expect("long enough");
         check_comparison(&problem, &comparison);
         let samples = comparison.min_energy.sample(50);
@@ -328,22 +324,34 @@ proptest! {
     /// 1e-6 to 1e6 and their ratio up to 1e12, v from 1e-4 to 1e4).
     #[test]
     fn the_accuracy_holds_from_nanometres_to_a_million_kilometres(
-        x0 in wide(9.0),
-        v0 in prop_oneof![Just(0.0), wide(4.0)],
-        x_target in prop_oneof![Just(0.0), wide(9.0)],
-        u_max in wide(6.0),
-        u_min in wide(6.0),
+        problem in wide_problem(9.0, 4.0, 6.0),
         factor in prop_oneof![1.0..1.01f64, 1.0..10.0f64],
     ) {
-        let problem = problem(x0, v0, -u_min.abs(), u_max.abs(), x_target);
-        let t_min = match compare(&problem, f64::INFINITY) {
-            Err(CompareError::Duration { t_min, .. }) => t_min,
-            other => panic!("an infinite duration is refused, got {other:?}"),
-        };
-        let duration = if t_min == 0.0 { factor } else { t_min * factor };
+        let duration = scaled_duration(&problem, factor).expect("a solvable problem");
         let comparison = compare(&problem, duration).expect("long enough");
         check_comparison(&problem, &comparison);
     }
+}
+
+/// `factor` times the least duration, read from the refusal of an infinite one (`factor`
+/// itself where the least is zero, at the target); `None` where the problem is refused.
+fn scaled_duration(problem: &Problem, factor: f64) -> Option<f64> {
+    match compare(problem, f64::INFINITY) {
+        Err(CompareError::Duration { t_min, .. }) => {
+            Some(if t_min == 0.0 { factor } else { t_min * factor })
+        }
+        Err(CompareError::Solve(_)) => None,
+        other => panic!("an infinite duration is refused, got {other:?}"),
+    }
+}
+
+/// A problem whose positions (the start's and the target's) spread over `x` decades, its
+/// velocity over `v` and its bounds over `u`; the velocity and the target are at times zero.
+fn wide_problem(x: f64, v: f64, u: f64) -> impl Strategy<Value = Problem> {
+    let or_zero = |decades| prop_oneof![Just(0.0), wide(decades)];
+    (wide(x), or_zero(v), or_zero(x), wide(u), wide(u)).prop_map(
+        |(x0, v0, x_target, u_max, u_min)| problem(x0, v0, -u_min.abs(), u_max.abs(), x_target),
+    )
 }
 
 /// A magnitude spread over many decades, with either sign.
@@ -359,20 +367,12 @@ proptest! {
 
     #[test]
     fn any_finite_input_is_answered_or_refused_never_with_a_panic_or_a_non_finite_number(
-        x0 in wide(150.0),
-        v0 in prop_oneof![Just(0.0), wide(150.0)],
-        x_target in prop_oneof![Just(0.0), wide(150.0)],
-        u_max in wide(100.0),
-        u_min in wide(100.0),
+        problem in wide_problem(150.0, 150.0, 100.0),
         factor in prop_oneof![Just(1.0), 1.0..1.1f64, 1.0..1e6f64],
     ) {
-        let problem = problem(x0, v0, -u_min.abs(), u_max.abs(), x_target);
-        let t_min = match compare(&problem, f64::INFINITY) {
-            Err(CompareError::Duration { t_min, .. }) => t_min,
-            Err(CompareError::Solve(_)) => return Ok(()),
-            other => panic!("an infinite duration is refused, got {other:?}"),
+        let Some(duration) = scaled_duration(&problem, factor) else {
+            return Ok(());
         };
-        let duration = if t_min == 0.0 { factor } else { t_min * factor };
         if let Ok(comparison) = compare(&problem, duration) {
             for schedule in comparison.schedules() {
                 for value in [schedule.fuel(), schedule.energy(), schedule.peak_u(), schedule.t_final()] {

@@ -35,6 +35,16 @@ fn problem(
     .expect("a valid problem")
 }
 
+/// The solution of [`problem`]`(start, target, bounds, limits)`, which must have one.
+fn solved(
+    start: (f64, f64),
+    target: (f64, f64),
+    bounds: (f64, f64),
+    limits: Option<(f64, f64)>,
+) -> Solution {
+    solve(&problem(start, target, bounds, limits)).expect("solvable")
+}
+
 /// The size of the problem's numbers: positions, braking distances, and times.
 fn scale(problem: &Problem) -> (f64, f64) {
     let (a, b) = (problem.u_max(), -problem.u_min());
@@ -250,7 +260,7 @@ proptest! {
     fn no_schedule_found_by_a_search_arrives_sooner(
         start in any_state(), target in any_state(), bounds in any_bounds(),
     ) {
-        let solution = solve(&problem(start, target, bounds, None)).expect("solvable");
+        let solution = solved(start, target, bounds, None);
         check_no_faster_schedule(&solution)?;
     }
 
@@ -268,8 +278,7 @@ proptest! {
     ) {
         let classic = solve(&Problem::new(x0, v0, u_max).expect("valid")).expect("solvable");
         // A limit too high to matter sends the classic problem through the general path.
-        let general = solve(&problem((x0, v0), (0.0, 0.0), (-u_max, u_max), Some((-1e300, 1e300))))
-            .expect("solvable");
+        let general = solved((x0, v0), (0.0, 0.0), (-u_max, u_max), Some((-1e300, 1e300)));
         let t = classic.t_final();
         prop_assert!((general.t_final() - t).abs() <= 4.0 * f64::EPSILON * t, "{} vs {t}", general.t_final());
         prop_assert_eq!(general.arcs().len(), classic.arcs().len());
@@ -314,13 +323,7 @@ proptest! {
 fn a_far_target_under_a_speed_limit_is_reached_by_a_trapezoid() {
     // From rest to rest 10 m away, |u| ≤ 1, |v| ≤ 2: 2 s up to 2 m/s (2 m), 3 s at
     // 2 m/s (6 m), 2 s down (2 m). (By hand: t = d/v_max + v_max/u.)
-    let solution = solve(&problem(
-        (0.0, 0.0),
-        (10.0, 0.0),
-        (-1.0, 1.0),
-        Some((-2.0, 2.0)),
-    ))
-    .expect("solvable");
+    let solution = solved((0.0, 0.0), (10.0, 0.0), (-1.0, 1.0), Some((-2.0, 2.0)));
     assert_eq!(solution.profile(), "bang_coast_bang");
     assert_eq!(solution.t_final(), 10.0 / 2.0 + 2.0 / 1.0);
     let switches: Vec<f64> = solution.switches_iter().map(|s| s.t).collect();
@@ -331,13 +334,7 @@ fn a_far_target_under_a_speed_limit_is_reached_by_a_trapezoid() {
 #[test]
 fn a_peak_exactly_at_the_limit_has_no_coast() {
     // Rest to rest over 4 m at |u| ≤ 1 peaks at √(u·d) = 2 m/s.
-    let solution = solve(&problem(
-        (0.0, 0.0),
-        (4.0, 0.0),
-        (-1.0, 1.0),
-        Some((-2.0, 2.0)),
-    ))
-    .expect("solvable");
+    let solution = solved((0.0, 0.0), (4.0, 0.0), (-1.0, 1.0), Some((-2.0, 2.0)));
     assert_eq!(solution.profile(), "bang_bang");
     assert_eq!(solution.t_final(), 4.0);
     assert_eq!(solution.arcs()[0].end.v, 2.0);
@@ -345,13 +342,7 @@ fn a_peak_exactly_at_the_limit_has_no_coast() {
 
 #[test]
 fn a_start_faster_than_the_limit_brakes_back_to_it_first() {
-    let solution = solve(&problem(
-        (0.0, 5.0),
-        (100.0, 0.0),
-        (-1.0, 1.0),
-        Some((-2.0, 2.0)),
-    ))
-    .expect("solvable");
+    let solution = solved((0.0, 5.0), (100.0, 0.0), (-1.0, 1.0), Some((-2.0, 2.0)));
     assert_eq!(solution.profile(), "brake_then_coast_bang");
     let brake = solution.arcs()[0];
     assert_eq!((brake.u, brake.t_end, brake.end.v), (-1.0, 3.0, 2.0));
@@ -364,13 +355,7 @@ fn a_start_faster_than_the_limit_brakes_back_to_it_first() {
 #[test]
 fn a_start_past_the_target_and_too_fast_brakes_then_comes_back() {
     // Braked to (10.5, 2): past the target, so it brakes on through 0 and returns.
-    let solution = solve(&problem(
-        (0.0, 5.0),
-        (10.0, 0.0),
-        (-1.0, 1.0),
-        Some((-2.0, 2.0)),
-    ))
-    .expect("solvable");
+    let solution = solved((0.0, 5.0), (10.0, 0.0), (-1.0, 1.0), Some((-2.0, 2.0)));
     assert_eq!(solution.profile(), "brake_then_bang_bang");
     assert_eq!(solution.switches(), 1);
     check_structure(&solution).expect("consistent");
@@ -383,7 +368,7 @@ fn a_start_past_the_target_and_too_fast_brakes_then_comes_back() {
 
 #[test]
 fn a_moving_target_is_met_at_its_velocity() {
-    let solution = solve(&problem((0.0, 0.0), (5.0, 3.0), (-2.0, 2.0), None)).expect("solvable");
+    let solution = solved((0.0, 0.0), (5.0, 3.0), (-2.0, 2.0), None);
     assert_eq!(solution.arcs().last().map(|arc| arc.end.v), Some(3.0));
     check_structure(&solution).expect("consistent");
     check_no_faster_schedule(&solution).expect("optimal");
@@ -391,13 +376,7 @@ fn a_moving_target_is_met_at_its_velocity() {
 
 #[test]
 fn the_target_equal_to_the_start_needs_nothing() {
-    let solution = solve(&problem(
-        (3.0, -1.0),
-        (3.0, -1.0),
-        (-1.0, 2.0),
-        Some((-2.0, 2.0)),
-    ))
-    .expect("solvable");
+    let solution = solved((3.0, -1.0), (3.0, -1.0), (-1.0, 2.0), Some((-2.0, 2.0)));
     assert!(solution.arcs().is_empty());
     assert_eq!((solution.t_final(), solution.profile()), (0.0, "rest"));
 }
@@ -406,7 +385,7 @@ fn the_target_equal_to_the_start_needs_nothing() {
 fn a_start_on_the_curve_through_the_target_takes_one_arc() {
     // Braking at 1 m/s² from 2 m/s stops after 2 m: (3, 2) is on the braking half of the
     // curve through (5, 0).
-    let solution = solve(&problem((3.0, 2.0), (5.0, 0.0), (-1.0, 4.0), None)).expect("solvable");
+    let solution = solved((3.0, 2.0), (5.0, 0.0), (-1.0, 4.0), None);
     assert_eq!(solution.profile(), "bang");
     assert_eq!(solution.t_final(), 2.0);
 }
@@ -421,13 +400,7 @@ fn the_general_solver_agrees_with_the_classic_one_on_the_classic_problem() {
         (-7.0, 9.0, 0.5),
     ] {
         let classic = solve(&Problem::new(x0, v0, u_max).expect("valid")).expect("solvable");
-        let general = solve(&problem(
-            (x0, v0),
-            (0.0, 0.0),
-            (-u_max, u_max),
-            Some((-1e300, 1e300)),
-        ))
-        .expect("solvable");
+        let general = solved((x0, v0), (0.0, 0.0), (-u_max, u_max), Some((-1e300, 1e300)));
         let relative = (classic.t_final() - general.t_final()).abs() / classic.t_final();
         assert!(
             relative <= 2.0 * f64::EPSILON,
@@ -442,7 +415,7 @@ fn the_general_solver_agrees_with_the_classic_one_on_the_classic_problem() {
 fn an_asymmetric_thruster_takes_longer_to_brake() {
     // Push at 3, brake at 1: rest to rest over d peaks at R² = 2·d·(a·b)/(a + b).
     let (a, b, d) = (3.0f64, 1.0f64, 6.0f64);
-    let solution = solve(&problem((0.0, 0.0), (d, 0.0), (-b, a), None)).expect("solvable");
+    let solution = solved((0.0, 0.0), (d, 0.0), (-b, a), None);
     let r = (2.0 * d * a * b / (a + b)).sqrt();
     let expected = r / a + r / b;
     assert!((solution.t_final() - expected).abs() <= 4.0 * f64::EPSILON * expected);
