@@ -18,13 +18,14 @@ Prints one JSON object (counts, worst errors, failures); exits 1 on any disagree
 """
 
 import json
-import math
 import sys
 
 import mpmath
 import numpy as np
 from mpmath import mpf
 from scipy.optimize import linprog
+
+from tally import Tally
 
 mpmath.mp.dps = 50
 
@@ -67,14 +68,12 @@ def lp_feasible(total, x, a, w, steps=400):
 
 
 def main():
-    cases = failures = 0
-    worst_t = worst_switch = mpf(0)
-    failed = []
+    tally = Tally()
     for line in sys.stdin:
         if not line.strip():
             continue
         case = json.loads(line)
-        cases += 1
+        tally.cases += 1
         x, a, w = mpf(case["x_target"]), mpf(case["a_max"]), mpf(case["omega"])
         sign = 1 if x > 0 else -1
         T = mpf(case["t_final"])
@@ -85,9 +84,7 @@ def main():
             want_t = 2 * mpmath.sqrt(abs(x) / a)
             end = end_state([want_t / 2], want_t, a, w, sign)
             sway = mpmath.sqrt(end[2] ** 2 + (end[3] / w) ** 2)
-            err = abs(T - want_t) / want_t
-            ok = err <= mpf("1e-12") and sway <= mpf("1e-9") * a / w**2
-            worst_t = max(worst_t, err)
+            ok = tally.t_final_agrees(abs(T - want_t) / want_t) and sway <= mpf("1e-9") * a / w**2
             why = "one switch: plain move"
         else:
             def equations(s1, s2, s3, total):
@@ -98,13 +95,8 @@ def main():
             try:
                 root = mpmath.findroot(equations, start, tol=mpf(10) ** -40, maxsteps=60)
                 root = [root[i] for i in range(4)]
-                err = abs(root[3] - T) / T
-                worst_t = max(worst_t, err)
-                for got, want in zip(switches, root[:3]):
-                    e = abs(got - want) / T
-                    worst_switch = max(worst_switch, e)
-                    ok = ok and e <= mpf("1e-12")
-                ok = ok and err <= mpf("1e-12")
+                t_ok = tally.t_final_agrees(abs(root[3] - T) / T)
+                ok = tally.switches_agree(switches, root[:3], T) and t_ok
                 why = "50 digits"
             except (ZeroDivisionError, ValueError) as exc:
                 ok = False
@@ -116,13 +108,8 @@ def main():
             elif not lp_feasible(tf * (1 + 4 / 400), xf, af, wf):
                 ok, why = False, "the LP finds no control even at T(1 + 1%)"
         if not ok:
-            failures += 1
-            if len(failed) < 20:
-                failed.append({"case": case, "why": why})
-    print(json.dumps({"cases": cases, "failures": failures,
-                      "worst_t_final_error": float(worst_t),
-                      "worst_switch_error": float(worst_switch), "failed": failed}))
-    sys.exit(1 if failures else 0)
+            tally.fail({"case": case, "why": why})
+    tally.report()
 
 
 if __name__ == "__main__":

@@ -46,6 +46,7 @@ import crane as crane_oracle  # noqa: E402
 import general  # noqa: E402
 import jerk as jerk_oracle  # noqa: E402
 import oscillator as oscillator_oracle  # noqa: E402
+from ruckig_move import ruckig_trajectory  # noqa: E402
 
 G = mpf("9.80665")
 
@@ -74,21 +75,11 @@ def double(p):
 
 
 def ruckig_profile(p):
-    from ruckig import InputParameter, Result, Ruckig, Trajectory
-
-    inp = InputParameter(1)
-    inp.current_position = [p["x0"]]
-    inp.current_velocity = [p["v0"]]
-    inp.current_acceleration = [p.get("a0", 0.0)]
-    inp.target_position = [p.get("x_target", 0.0)]
-    inp.target_velocity = [0.0]
-    inp.target_acceleration = [0.0]
-    inp.max_jerk = [p["j_max"]]
-    inp.max_acceleration = [p.get("a_max", 1e30)]
-    inp.max_velocity = [p.get("v_max", 1e30)]
-    trajectory = Trajectory(1)
-    result = Ruckig(1).calculate(inp, trajectory)
-    if result not in (Result.Working, Result.Finished):
+    trajectory = ruckig_trajectory(
+        (p["x0"], p["v0"], p.get("a0", 0.0)), (p.get("x_target", 0.0), 0.0), p["j_max"],
+        p.get("a_max", 1e30), p.get("v_max", 1e30),
+    )
+    if trajectory is None:
         return None
     profile = trajectory.profiles[0][0]
     if any(t > 0 for t in profile.brake.t):

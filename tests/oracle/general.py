@@ -23,6 +23,8 @@ import sys
 import mpmath
 from mpmath import mpf
 
+from ruckig_move import ruckig_duration
+
 mpmath.mp.dps = 60
 
 
@@ -105,34 +107,12 @@ def inputs(p):
 
 
 def ruckig_time(p):
-    try:
-        from ruckig import InputParameter, Result, Ruckig, Trajectory
-    except ImportError:
-        return "missing"
-    inp = InputParameter(1)
-    inp.current_position = [p["x0"]]
-    inp.current_velocity = [p["v0"]]
-    inp.current_acceleration = [0.0]
-    inp.target_position = [p["x_target"]]
-    inp.target_velocity = [p["v_target"]]
-    inp.target_acceleration = [0.0]
-    inp.max_acceleration = [p["u_max"]]
-    inp.min_acceleration = [p["u_min"]]
-    inp.max_jerk = [math.inf]
-    if p.get("v_max") is not None:
-        inp.max_velocity = [p["v_max"]]
-        inp.min_velocity = [p["v_min"]]
-    else:
-        inp.max_velocity = [1e30]
-    otg = Ruckig(1)
-    trajectory = Trajectory(1)
-    try:
-        result = otg.calculate(inp, trajectory)
-    except Exception:  # Ruckig raises RuckigError when it finds no profile.
-        return None
-    if result not in (Result.Working, Result.Finished):
-        return None
-    return trajectory.duration
+    limited = p.get("v_max") is not None
+    return ruckig_duration(
+        (p["x0"], p["v0"], 0.0), (p["x_target"], p["v_target"]), math.inf,
+        p["u_max"], p["v_max"] if limited else 1e30,
+        min_acceleration=p["u_min"], min_velocity=p["v_min"] if limited else None,
+    )
 
 
 def main():

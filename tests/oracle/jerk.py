@@ -33,6 +33,8 @@ import sys
 import mpmath
 from mpmath import mpf
 
+from ruckig_move import ruckig_duration
+
 mpmath.mp.dps = 50
 
 
@@ -138,28 +140,11 @@ def moving_time(x0, v0, a0, j, xt, t_hint):
 
 
 def ruckig_time(p, peak_a, peak_v):
-    try:
-        from ruckig import InputParameter, Result, Ruckig, Trajectory
-    except ImportError:
-        return "missing"
-    inp = InputParameter(1)
-    inp.current_position = [p["x0"]]
-    inp.current_velocity = [p["v0"]]
-    inp.current_acceleration = [p["a0"]]
-    inp.target_position = [p["x_target"]]
-    inp.target_velocity = [0.0]
-    inp.target_acceleration = [0.0]
-    inp.max_jerk = [p["j_max"]]
-    inp.max_acceleration = [p["a_max"] if p["a_max"] is not None else 100 * max(peak_a, 1e-300)]
-    inp.max_velocity = [p["v_max"] if p["v_max"] is not None else 100 * max(peak_v, 1e-300)]
-    trajectory = Trajectory(1)
-    try:
-        result = Ruckig(1).calculate(inp, trajectory)
-    except Exception:  # noqa: BLE001 - Ruckig raises on its own numerical failures
-        return None
-    if result not in (Result.Working, Result.Finished):
-        return None
-    return trajectory.duration
+    return ruckig_duration(
+        (p["x0"], p["v0"], p["a0"]), (p["x_target"], 0.0), p["j_max"],
+        p["a_max"] if p["a_max"] is not None else 100 * max(peak_a, 1e-300),
+        p["v_max"] if p["v_max"] is not None else 100 * max(peak_v, 1e-300),
+    )
 
 
 def classify(p, ours, other):

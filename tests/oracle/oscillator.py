@@ -20,6 +20,8 @@ import sys
 import mpmath
 from mpmath import mpf
 
+from tally import Tally
+
 mpmath.mp.dps = 40
 
 
@@ -121,41 +123,27 @@ def best_schedule(case):
 
 
 def main():
-    cases = failures = 0
-    worst_t = worst_switch = mpf(0)
-    failed = []
+    tally = Tally()
     all_cases = [json.loads(line) for line in sys.stdin if line.strip()]
     # The 40-digit search is the cost: one process per core, the cases in their order.
     with multiprocessing.Pool() as pool:
         bests = pool.map(best_schedule, all_cases, chunksize=4)
     for case, best in zip(all_cases, bests):
-        x0, v0, w, umax = (mpf(case[k]) for k in ("x0", "v0", "omega", "u_max"))
+        w = mpf(case["omega"])
         k = len(case["switch_times"])
-        cases += 1
+        tally.cases += 1
         if best is None:
-            failures += 1
-            failed.append({"case": case, "why": "no schedule found"})
+            tally.fail({"case": case, "why": "no schedule found"})
             continue
         total, t1, n = best
         want = [t1 + j * mpmath.pi / w for j in range(n)]
         want = [t for t in want if t > total * mpf(10) ** -14 and total - t > total * mpf(10) ** -14]
-        err_t = abs(mpf(case["t_final"]) - total) / total
-        worst_t = max(worst_t, err_t)
-        ok = err_t <= mpf("1e-12") and len(want) == k
+        ok = tally.t_final_agrees(abs(mpf(case["t_final"]) - total) / total) and len(want) == k
         if len(want) == k:
-            for got, ref in zip(case["switch_times"], want):
-                err = abs(mpf(got) - ref) / total
-                worst_switch = max(worst_switch, err)
-                ok = ok and err <= mpf("1e-12")
+            ok = tally.switches_agree(case["switch_times"], want, total) and ok
         if not ok:
-            failures += 1
-            if len(failed) < 20:
-                failed.append({"case": case, "oracle_t_final": float(total),
-                               "oracle_switches": len(want)})
-    print(json.dumps({"cases": cases, "failures": failures,
-                      "worst_t_final_error": float(worst_t),
-                      "worst_switch_error": float(worst_switch), "failed": failed}))
-    sys.exit(1 if failures else 0)
+            tally.fail({"case": case, "oracle_t_final": float(total), "oracle_switches": len(want)})
+    tally.report()
 
 
 if __name__ == "__main__":
