@@ -18,6 +18,12 @@ async fn create(app: &crate::support::TestApp, definition: &str) -> Value {
     response.json().await.expect("JSON")
 }
 
+/// The code of the exercise `definition` defines (see [`create`]).
+async fn exercise_code(app: &crate::support::TestApp, definition: &str) -> String {
+    let created = create(app, definition).await;
+    created["code"].as_str().expect("a code").to_owned()
+}
+
 async fn problem(app: &crate::support::TestApp, code: &str, seed: u64) -> Value {
     app.get_json(&format!("/exercise/problem?e={code}&seed={seed}"))
         .await
@@ -122,10 +128,7 @@ async fn each_seed_draws_its_own_problem_on_the_grid_and_the_same_seed_the_same(
 #[tokio::test]
 async fn the_exact_answers_score_full_marks_and_wrong_ones_zero_part_by_part() {
     let app = spawn_app().await;
-    let code = create(&app, DOUBLE).await["code"]
-        .as_str()
-        .unwrap()
-        .to_owned();
+    let code = exercise_code(&app, DOUBLE).await;
     for seed in [0, 7, 99, 4_000_000_000] {
         let params = problem(&app, &code, seed).await["params"].clone();
         let exact = solved(&app, &params).await;
@@ -184,10 +187,7 @@ async fn the_exact_answers_score_full_marks_and_wrong_ones_zero_part_by_part() {
 #[tokio::test]
 async fn feedback_names_the_slip_and_the_side_of_the_curve() {
     let app = spawn_app().await;
-    let code = create(&app, DOUBLE).await["code"]
-        .as_str()
-        .unwrap()
-        .to_owned();
+    let code = exercise_code(&app, DOUBLE).await;
     let params = problem(&app, &code, 3).await["params"].clone();
     let exact = solved(&app, &params).await;
     let answers = json!({"t_switch": exact["t_final"], "t_final": exact["t_switch"], "first_control": exact["first_control"]});
@@ -253,10 +253,7 @@ async fn every_model_takes_an_exercise_of_its_own_parts() {
             ["t_final", "bang_bang"],
         ),
     ] {
-        let code = create(&app, definition).await["code"]
-            .as_str()
-            .unwrap()
-            .to_owned();
+        let code = exercise_code(&app, definition).await;
         for seed in [1, 2, 3] {
             let params = problem(&app, &code, seed).await["params"].clone();
             let response = app.post_json(solve, &params.to_string()).await;
@@ -339,10 +336,7 @@ async fn a_receipt_verifies_where_the_secret_is_shared_and_nowhere_once_altered(
 #[tokio::test]
 async fn the_scorm_package_has_a_manifest_a_page_that_frames_the_exercise_and_the_script() {
     let app = spawn_app().await;
-    let code = create(&app, DOUBLE).await["code"]
-        .as_str()
-        .unwrap()
-        .to_owned();
+    let code = exercise_code(&app, DOUBLE).await;
     let response = app.get(&format!("/exercise/scorm.zip?e={code}")).await;
     assert_eq!(response.status(), 200);
     assert_eq!(response.headers()["content-type"], "application/zip");
@@ -484,10 +478,7 @@ async fn bad_definitions_are_refused_naming_the_field() {
 #[tokio::test]
 async fn bad_problem_and_check_requests_are_refused_naming_the_parameter() {
     let app = spawn_app().await;
-    let code = create(&app, DOUBLE).await["code"]
-        .as_str()
-        .unwrap()
-        .to_owned();
+    let code = exercise_code(&app, DOUBLE).await;
     for (query, status, parameter) in [
         (String::from("seed=1"), 422, "e"),
         (format!("e={code}"), 422, "seed"),
