@@ -1,7 +1,7 @@
 //! `/crane/solve` and `/crane/trajectory`: the answers with the plain and shaped moves
 //! beside them, theta with a rope length, CSV, and the errors.
 
-use crate::support::{column, number, spawn_app};
+use crate::support::{column, number, sampled_columns, spawn_app};
 use serde_json::Value;
 use std::f64::consts::PI;
 
@@ -70,16 +70,7 @@ async fn the_trajectory_has_theta_with_a_length_and_every_switch() {
     let body = app
         .get_json("/crane/trajectory?x_target=5&a_max=2&length=3&samples=40")
         .await;
-    let t = column(&body, "t");
-    let q = column(&body, "q");
-    let theta = column(&body, "theta");
-    for name in ["p", "v", "w", "u"] {
-        assert_eq!(column(&body, name).len(), t.len());
-    }
-    assert!(t.windows(2).all(|w| w[0] < w[1]));
-    for switch in body["solution"]["switch_times"].as_array().unwrap() {
-        assert!(t.contains(&number(switch)));
-    }
+    let [_t, q, theta, ..] = sampled_columns(&body, ["t", "q", "theta", "p", "v", "w", "u"]);
     for (theta, q) in theta.iter().zip(&q) {
         assert_eq!(*theta, q / 3.0);
     }

@@ -1,6 +1,6 @@
 //! `/jerk/solve` and `/jerk/trajectory`: the answers, the samples, CSV, and the errors.
 
-use crate::support::{columns, number, spawn_app};
+use crate::support::{number, sampled_columns, spawn_app};
 
 #[tokio::test]
 async fn rest_to_rest_takes_the_cube_root_of_32_d_over_j_by_get_and_post() {
@@ -72,15 +72,9 @@ async fn trajectory_samples_include_every_switch_and_reach_rest() {
     let body = app
         .get_json("/jerk/trajectory?x0=1&v0=0.5&a0=-1&j_max=3&samples=50")
         .await;
-    let [t, x, v, a, j] = columns(&body, ["t", "x", "v", "a", "j"]);
+    let [t, x, v, a, j] = sampled_columns(&body, ["t", "x", "v", "a", "j"]);
     assert!(t.len() >= 50);
-    assert!([&x, &v, &a, &j].iter().all(|c| c.len() == t.len()));
-    assert!(t.windows(2).all(|w| w[0] < w[1]));
-    let solution = &body["solution"];
-    for switch in solution["switch_times"].as_array().unwrap() {
-        assert!(t.contains(&number(switch)), "switch {switch} sampled");
-    }
-    assert_eq!(*t.last().unwrap(), number(&solution["t_final"]));
+    assert_eq!(*t.last().unwrap(), number(&body["solution"]["t_final"]));
     assert_eq!(
         (x[x.len() - 1], v[v.len() - 1], a[a.len() - 1]),
         (0.0, 0.0, 0.0)
