@@ -27,16 +27,63 @@ async fn snippets(page: &Page) -> Value {
     .await
 }
 
-/// Checks every menu of `expected` ([slot, figure file stem]) against the case `query`; each
-/// saved file is named after the model (`model`, as in `bangbang-crane-sway.svg`) and the chart.
-fn assert_menus(menus: &Value, base: &str, model: &str, expected: &[(&str, &str)], query: &Value) {
+/// A model's download menus: its API's base path, the name its saved files carry (as in
+/// `bangbang-crane-sway.svg`), and each chart's slot with the stem of its figure file.
+struct Menus<'a> {
+    base: &'a str,
+    model: &'a str,
+    charts: &'a [(&'a str, &'a str)],
+}
+
+const DOUBLE: Menus = Menus {
+    base: "",
+    model: "double-integrator",
+    charts: &[
+        ("phase", "phase"),
+        ("state", "motion"),
+        ("control", "control"),
+    ],
+};
+
+const JERK: Menus = Menus {
+    base: "/jerk",
+    model: "jerk",
+    charts: &[
+        ("acceleration", "acceleration"),
+        ("jerk", "control"),
+        ("position", "motion"),
+        ("velocity", "motion"),
+        ("phase", "phase"),
+        ("compare", "compare"),
+    ],
+};
+
+/// The case `query` (a query string) as the links carry it: each name with its text.
+fn parameters(query: &str) -> Value {
+    query
+        .split('&')
+        .map(|pair| {
+            let (name, value) = pair.split_once('=').expect("name=value");
+            (name.to_owned(), json!(value))
+        })
+        .collect::<serde_json::Map<_, _>>()
+        .into()
+}
+
+/// Checks every menu of `expected` against the case `query` (see [`parameters`]).
+fn assert_menus(menus: &Value, expected: &Menus<'_>, query: &Value) {
+    let Menus {
+        base,
+        model,
+        charts: expected,
+    } = expected;
     let menus = menus.as_array().expect("a list of menus");
     assert_eq!(
         menus.len(),
         expected.len(),
         "one menu for each chart with a figure: {menus:#?}"
     );
-    for (slot, chart) in expected {
+    for (slot, chart) in expected.iter() {
         let menu = menus
             .iter()
             .find(|menu| menu["slot"] == json!(slot))
@@ -167,34 +214,29 @@ async fn assert_snippets(page: &Page, base: &str, query: &str) {
     assert_eq!(jupyter, format!("IPython.display.SVG(url=\"{url}\")"));
 }
 
-const DOUBLE: [(&str, &str); 3] = [
-    ("phase", "phase"),
-    ("state", "motion"),
-    ("control", "control"),
-];
-
-/// Once the `chart` menu's `format` link carries `param=value` (`link`: the page has followed a
-/// change), every menu offers `expected` for `query` and the share snippets say `snippet`;
-/// returns the menus found.
-async fn assert_links_follow(
-    page: &Page,
-    link: [&str; 4],
-    (base, model): (&str, &str),
-    expected: &[(&str, &str)],
-    query: &Value,
-    snippet: &str,
-) -> Value {
-    let [chart, format, param, value] = link;
+/// Waits until the first chart's SVG link is `expected`'s and carries every parameter of
+/// `query` (the page has drawn the case, or followed a change to it).
+async fn wait_for_links(page: &Page, expected: &Menus<'_>, query: &str) {
+    let (slot, stem) = expected.charts[0];
+    let path = format!("{}/figure/{stem}.svg", expected.base);
     page.wait_for(
-        &format!("the links to carry {param}={value}"),
+        &format!("the links to carry {query}"),
         &format!(
-            "new URL(document.querySelector('[data-downloads=\"{chart}\"] a[data-format=\"{format}\"]').href).searchParams.get('{param}') === '{value}'"
+            "((link) => !!link?.href && ((url) => url.pathname === '{path}' \
+               && [...new URLSearchParams('{query}')].every(([name, value]) => url.searchParams.get(name) === value)) \
+               (new URL(link.href)))(document.querySelector('[data-downloads=\"{slot}\"] a[data-format=\"svg\"]'))"
         ),
     )
     .await;
+}
+
+/// Once the links carry the case `query` ([`wait_for_links`]), every menu offers `expected` for
+/// it and the share snippets embed it; returns the menus found.
+async fn assert_links_follow(page: &Page, expected: &Menus<'_>, query: &str) -> Value {
+    wait_for_links(page, expected, query).await;
     let found = menus(page).await;
-    assert_menus(&found, base, model, expected, query);
-    assert_snippets(page, base, snippet).await;
+    assert_menus(&found, expected, &parameters(query));
+    assert_snippets(page, expected.base, query).await;
     found
 }
 
@@ -202,23 +244,12 @@ async fn assert_links_follow(
 fn every_chart_offers_its_figure_and_the_trajectory_for_the_case_on_screen() {
     with_page(|page| async move {
         open(&page, "/?x0=8&v0=2&u_max=3").await;
-        let first = menus(&page).await;
-        let query = json!({ "x0": "8", "v0": "2", "u_max": "3" });
-        assert_menus(&first, "", "double-integrator", &DOUBLE, &query);
-        assert_snippets(&page, "", "x0=8&v0=2&u_max=3").await;
+        let first = assert_links_follow(&page, &DOUBLE, "x0=8&v0=2&u_max=3").await;
         assert_links_answer(&page, &first).await;
 
         // A slider moves the links along.
         slide(&page, "v0", -1.0).await;
-        assert_links_follow(
-            &page,
-            ["phase", "svg", "v0", "-1"],
-            ("", "double-integrator"),
-            &DOUBLE,
-            &json!({ "x0": "8", "v0": "-1", "u_max": "3" }),
-            "x0=8&v0=-1&u_max=3",
-        )
-        .await;
+        assert_links_follow(&page, &DOUBLE, "x0=8&v0=-1&u_max=3").await;
 
         // So does a typed box.
         let field = find(&page, "#u_max-number").await;
@@ -227,15 +258,7 @@ fn every_chart_offers_its_figure_and_the_trajectory_for_the_case_on_screen() {
             .send_keys("2.5\u{E007}")
             .await
             .expect("type and Enter");
-        let last = assert_links_follow(
-            &page,
-            ["control", "csv", "u_max", "2.5"],
-            ("", "double-integrator"),
-            &DOUBLE,
-            &json!({ "x0": "8", "v0": "-1", "u_max": "2.5" }),
-            "x0=8&v0=-1&u_max=2.5",
-        )
-        .await;
+        let last = assert_links_follow(&page, &DOUBLE, "x0=8&v0=-1&u_max=2.5").await;
         assert_links_answer(&page, &last).await;
     });
 }
@@ -244,77 +267,51 @@ fn every_chart_offers_its_figure_and_the_trajectory_for_the_case_on_screen() {
 fn the_jerk_models_charts_offer_their_figures_for_the_move_on_screen() {
     with_page(|page| async move {
         goto(&page, "/?model=jerk&x0=8&v0=0&j_max=3").await;
-        let expected = [
-            ("acceleration", "acceleration"),
-            ("jerk", "control"),
-            ("position", "motion"),
-            ("velocity", "motion"),
-            ("phase", "phase"),
-            ("compare", "compare"),
-        ];
-        page.wait_for(
-            "the jerk model's links",
-            "document.querySelector('[data-downloads=\"phase\"] a[data-format=\"svg\"]')?.href.includes('/jerk/figure/')",
-        )
-        .await;
-        let query = json!({ "x0": "8", "v0": "0", "j_max": "3" });
-        assert_menus(&menus(&page).await, "/jerk", "jerk", &expected, &query);
-        assert_snippets(&page, "/jerk", "x0=8&v0=0&j_max=3").await;
+        assert_links_follow(&page, &JERK, "x0=8&v0=0&j_max=3").await;
 
         page.eval(
             "const box = document.getElementById('jerk-x0'); box.value = '6'; \
              box.dispatchEvent(new Event('input', { bubbles: true }));",
         )
         .await;
-        let last = assert_links_follow(
-            &page,
-            ["jerk", "png", "x0", "6"],
-            ("/jerk", "jerk"),
-            &expected,
-            &json!({ "x0": "6", "v0": "0", "j_max": "3" }),
-            "x0=6&v0=0&j_max=3",
-        )
-        .await;
+        let last = assert_links_follow(&page, &JERK, "x0=6&v0=0&j_max=3").await;
         assert_links_answer(&page, &last).await;
     });
 }
 
-/// The phase plane's top (in the document, since focusing the button may scroll it into view)
-/// and the menu's state, read in the page.
 #[test]
 fn the_oscillators_and_the_cranes_charts_offer_their_figures_for_the_case_on_screen() {
     with_page(|page| async move {
-        for (path, base, charts, query) in [
+        for (model, query, charts) in [
             (
-                "/?model=oscillator&x0=5&v0=1&omega=1&u_max=1",
-                "/oscillator",
+                "oscillator",
+                "x0=5&v0=1&omega=1&u_max=1",
                 ["phase", "motion", "control"],
-                json!({ "x0": "5", "v0": "1", "omega": "1", "u_max": "1" }),
             ),
             (
-                "/?model=crane&x_target=10&a_max=1&length=5",
-                "/crane",
+                "crane",
+                "x_target=10&a_max=1&length=5",
                 ["sway", "position", "control"],
-                json!({ "x_target": "10", "a_max": "1", "length": "5" }),
             ),
         ] {
-            goto(&page, path).await;
-            page.wait_for(
-                "the model's links",
-                &format!(
-                    "document.querySelector('[data-downloads=\"{}\"] a[data-format=\"svg\"]')?.href.includes('{base}/figure/')",
-                    charts[0]
-                ),
-            )
-            .await;
-            let expected: Vec<(&str, &str)> = charts.iter().map(|chart| (*chart, *chart)).collect();
+            goto(&page, &format!("/?model={model}&{query}")).await;
+            let base = format!("/{model}");
+            let charts: Vec<(&str, &str)> = charts.iter().map(|chart| (*chart, *chart)).collect();
+            let expected = Menus {
+                base: &base,
+                model,
+                charts: &charts,
+            };
+            wait_for_links(&page, &expected, query).await;
             let found = menus(&page).await;
-            assert_menus(&found, base, &base[1..], &expected, &query);
+            assert_menus(&found, &expected, &parameters(query));
             assert_links_answer(&page, &found).await;
         }
     });
 }
 
+/// The phase plane's top (in the document, since focusing the button may scroll it into view)
+/// and the menu's state, read in the page.
 async fn phase_menu_state(page: &Page) -> Value {
     page.eval("const details = document.querySelector('[data-downloads=\"phase\"] details'); \
          const link = details.querySelector('a'); \
