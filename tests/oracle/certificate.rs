@@ -208,9 +208,5 @@ fn every_models_certificate_satisfies_the_maximum_principle_by_an_independent_ex
         "the refusals were not exercised"
     );
     let cases: Vec<Value> = [double, osc, crane, jerk].concat();
-    let report = ask("certificate.py", &cases);
-    let (summary, text) = (&report.summary, &report.text);
-    assert_eq!(summary["cases"], 4 * CASES, "{text}");
-    assert_eq!(summary["failures"], 0, "{text}");
-    assert!(report.agreed, "{text}");
+    ask("certificate.py", &cases).assert_agreed(4 * CASES, "failures");
 }

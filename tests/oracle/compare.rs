@@ -9,7 +9,7 @@
 //! extrapolated; where it does not, the least fitting duration found in mpmath from every
 //! duration at which the quintic's extreme touches a bound.
 
-use crate::driver::{Draw, Report, ask, python_has};
+use crate::driver::{Draw, ask, python_has};
 use bangbang::control::Arcs;
 use bangbang::control::double::compare::compare;
 use bangbang::control::{ControlBounds, PhaseState, Problem};
@@ -86,14 +86,9 @@ fn least_fuel_and_least_energy_lie_between_a_discretized_optimum_and_a_dual_boun
         });
         cases.push(case);
     }
-    let Report {
-        text: report,
-        summary,
-        agreed,
-    } = ask("compare.py", &cases);
-    assert_eq!(summary["cases"], CASES, "{report}");
-    assert!(agreed, "disagreements: {report}");
-    assert_eq!(summary["failure_count"], 0, "{report}");
+    let answer = ask("compare.py", &cases);
+    answer.assert_agreed(CASES, "failure_count");
+    let (summary, report) = (&answer.summary, &answer.text);
     // Nearly every case must be a real check (a discrete problem may, rarely, be
     // infeasible on its grid or its QP stop short).
     for checked in ["checked_fuel", "checked_energy"] {
@@ -190,14 +185,9 @@ async fn the_least_jerk_matches_a_discretized_qp_and_its_least_duration_an_exact
         }));
     }
     app.stop().await;
-    let Report {
-        text: report,
-        summary,
-        agreed,
-    } = ask("compare_min_jerk.py", &cases);
-    assert_eq!(summary["cases"], cases.len(), "{report}");
-    assert!(agreed, "disagreements: {report}");
-    assert_eq!(summary["failure_count"], 0, "{report}");
+    let answer = ask("compare_min_jerk.py", &cases);
+    answer.assert_agreed(cases.len(), "failure_count");
+    let (summary, report) = (&answer.summary, &answer.text);
     // Both sides of the fit, and least durations of moving starts, are really checked.
     for (checked, least) in [
         ("checked_fitting", 40),

@@ -45,9 +45,5 @@ fn crane_answers_agree_with_50_digits_and_no_discretized_control_beats_them() {
         });
         cases.push(case);
     }
-    let report = ask("crane.py", &cases);
-    let (summary, text) = (&report.summary, &report.text);
-    assert_eq!(summary["cases"], problems.len(), "{text}");
-    assert_eq!(summary["failures"], 0, "{text}");
-    assert!(report.agreed, "{text}");
+    ask("crane.py", &cases).assert_agreed(problems.len(), "failures");
 }

@@ -55,6 +55,17 @@ pub struct Report {
     pub agreed: bool,
 }
 
+impl Report {
+    /// Asserts that the script agreed on every one of its `cases`: it counted them all, its
+    /// summary's `failures` field is 0, and it exited 0.
+    pub fn assert_agreed(&self, cases: usize, failures: &str) {
+        let (summary, text) = (&self.summary, &self.text);
+        assert_eq!(summary["cases"], cases, "{text}");
+        assert_eq!(summary[failures], 0, "{text}");
+        assert!(self.agreed, "disagreements: {text}");
+    }
+}
+
 /// Runs `tests/oracle/<script>` on `cases`, one JSON line each, and reads its report.
 /// The report is printed, so a passing run still shows its counts.
 pub fn ask(script: &str, cases: &[Value]) -> Report {

@@ -3,7 +3,7 @@
 //! relative), and Ruckig (second order, max_jerk = inf), whose agreement is counted and
 //! printed.
 
-use crate::driver::{Draw, Report, ask, python_has};
+use crate::driver::{Draw, ask, python_has};
 use bangbang::control::Arcs;
 use bangbang::control::{ControlBounds, PhaseState, Problem, VelocityLimits, solve};
 use bangbang::http::endpoints::solve::SolveRequest;
@@ -117,13 +117,8 @@ fn general_answers_agree_with_a_60_digit_enumeration_and_with_ruckig() {
         let case = serde_json::json!({"problem": body, "t_final": solution.t_final()});
         cases.push(case);
     }
-    let Report {
-        text: report,
-        summary,
-        agreed,
-    } = ask("general.py", &cases);
-    assert_eq!(summary["cases"], CASES, "{report}");
-    assert!(agreed, "disagreements: {report}");
-    assert_eq!(summary["failures"], 0, "{report}");
+    let answer = ask("general.py", &cases);
+    answer.assert_agreed(CASES, "failures");
+    let (summary, report) = (&answer.summary, &answer.text);
     assert_eq!(summary["ruckig"]["missing"], 0, "{report}");
 }

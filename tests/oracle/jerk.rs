@@ -11,7 +11,7 @@
 //! dropped by a 1-ulp comparison), #27 and #194 (large limits), #100 (a moving start
 //! with limits), and #80/#109/#201 (durations past Ruckig's 7.6e3 s cap).
 
-use crate::driver::{Draw, Report, ask, python_has};
+use crate::driver::{Draw, ask, python_has};
 use bangbang::control::Arcs;
 use bangbang::control::jerk::{Problem, Solution, solve};
 
@@ -159,18 +159,13 @@ fn jerk_answers_agree_with_a_50_digit_computation_and_with_ruckig() {
         });
         cases.push(case);
     }
-    let Report {
-        text: report,
-        summary,
-        agreed,
-    } = ask("jerk.py", &cases);
+    let answer = ask("jerk.py", &cases);
     println!("refused by bangbang: {}", refused.len());
     for case in refused.iter().take(10) {
         println!("  {case}");
     }
-    assert_eq!(summary["cases"], answered, "{report}");
-    assert!(agreed, "disagreements: {report}");
-    assert_eq!(summary["failures"], 0, "{report}");
+    answer.assert_agreed(answered, "failures");
+    let (summary, report) = (&answer.summary, &answer.text);
     assert_eq!(summary["ruckig"]["missing"], 0, "{report}");
     assert!(refused.is_empty(), "{refused:#?}");
     // Level 3 is held to Ruckig: never slower than it (a profile we missed); where we

@@ -38,9 +38,5 @@ fn oscillator_answers_agree_with_a_40_digit_computation() {
         });
         cases.push(case);
     }
-    let report = ask("oscillator.py", &cases);
-    let (summary, text) = (&report.summary, &report.text);
-    assert_eq!(summary["cases"], CASES, "{text}");
-    assert_eq!(summary["failures"], 0, "{text}");
-    assert!(report.agreed, "{text}");
+    ask("oscillator.py", &cases).assert_agreed(CASES, "failures");
 }
