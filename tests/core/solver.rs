@@ -365,6 +365,39 @@ fn the_switching_curve_of_a_tiny_bound_stays_on_the_curve() {
     check_switching_curve(&solution).expect("the curve");
 }
 
+/// Where (x0, v0, u_max) is solved: its path's extent and `count` samples of it are finite,
+/// within the extent where `bounded`, and its switching curve passes [`check_switching_curve`].
+fn check_finite_path(
+    x0: f64,
+    v0: f64,
+    u_max: f64,
+    count: usize,
+    bounded: bool,
+) -> Result<(), TestCaseError> {
+    let problem = Problem::new(x0, v0, u_max).unwrap();
+    let Ok(solution) = solve(&problem) else {
+        return Ok(());
+    };
+    let (x_extent, v_extent) = solution.extent();
+    prop_assert!(
+        x_extent.is_finite() && v_extent.is_finite(),
+        "{:?}",
+        problem
+    );
+    let samples = solution.sample(count);
+    for i in 0..samples.len() {
+        let (x, v) = (samples.state.x[i], samples.state.v[i]);
+        prop_assert!(
+            x.is_finite() && v.is_finite(),
+            "{:?} at t = {}",
+            problem,
+            samples.t[i]
+        );
+        prop_assert!(!bounded || (x.abs() <= x_extent && v.abs() <= v_extent));
+    }
+    check_switching_curve(&solution)
+}
+
 /// The switching-curve points for the phase plane: finite, on the curve
 /// x = −v|v|/(2·u_max) (checked in logarithms, so nothing overflows in the check),
 /// symmetric, and spanning the trajectory's extent unless that part of the curve lies
@@ -533,20 +566,7 @@ proptest! {
         let x0 = x_fraction * f64::MAX;
         let speed = (2.0 * braking_fraction).sqrt() * u_max.sqrt() * f64::MAX.sqrt();
         let v0 = if forward { speed } else { -speed };
-        let problem = Problem::new(x0, v0, u_max).unwrap();
-        if let Ok(solution) = solve(&problem) {
-            let (x_extent, v_extent) = solution.extent();
-            prop_assert!(x_extent.is_finite() && v_extent.is_finite(), "{:?}", problem);
-            let samples = solution.sample(257);
-            for i in 0..samples.len() {
-                prop_assert!(
-                    samples.state.x[i].is_finite() && samples.state.v[i].is_finite(),
-                    "{:?} at t = {}", problem, samples.t[i]
-                );
-                prop_assert!(samples.state.x[i].abs() <= x_extent && samples.state.v[i].abs() <= v_extent);
-            }
-            check_switching_curve(&solution)?;
-        }
+        check_finite_path(x0, v0, u_max, 257, true)?;
     }
 
     /// The switching-curve points for the phase plane, over the whole f64 range.
@@ -571,19 +591,7 @@ proptest! {
         let x0 = -x_fraction * f64::MAX;
         // v0²/(2·u_max) = 2·MAX·f²: the turning point is near MAX.
         let v0 = 2.0 * u_max.sqrt() * f64::MAX.sqrt() * speed_fraction;
-        let problem = Problem::new(x0, v0, u_max).unwrap();
-        if let Ok(solution) = solve(&problem) {
-            let (x_extent, v_extent) = solution.extent();
-            prop_assert!(x_extent.is_finite() && v_extent.is_finite(), "{:?}", problem);
-            let samples = solution.sample(101);
-            for i in 0..samples.len() {
-                prop_assert!(
-                    samples.state.x[i].is_finite() && samples.state.v[i].is_finite(),
-                    "{:?} at t = {}", problem, samples.t[i]
-                );
-            }
-            check_switching_curve(&solution)?;
-        }
+        check_finite_path(x0, v0, u_max, 101, false)?;
     }
 
     #[test]
