@@ -4,7 +4,7 @@
 //! the null certificate and its reason, and the errors. The 30-digit check over random
 //! cases is `tests/oracle/certificate.rs`.
 
-use crate::support::{expect_problem, number, spawn_app};
+use crate::support::{number, spawn_app};
 use serde_json::Value;
 
 fn numbers(value: &Value) -> Vec<f64> {
@@ -237,24 +237,16 @@ async fn a_batch_item_may_ask_for_its_certificate() {
 #[tokio::test]
 async fn a_certificate_that_is_not_a_boolean_is_refused_naming_it() {
     let app = spawn_app().await;
-    for path in [
-        "/solve?x0=8&v0=2&u_max=3&certificate=yes",
-        "/oscillator/trajectory?x0=5&v0=0&omega=1&u_max=1&certificate=2",
-        "/crane/solve?x_target=4&a_max=1&length=9.8&certificate=",
-    ] {
-        app.get_problem(path, 422, Some("certificate")).await;
-    }
-    let response = app
-        .post_json(
-            "/jerk/solve",
-            r#"{"x0": -4, "v0": 0, "a0": 0, "j_max": 1, "certificate": "true"}"#,
-        )
-        .await;
-    expect_problem(response, 422, Some("certificate")).await;
-    let twice = app
-        .get("/solve?x0=8&v0=2&u_max=3&certificate=true&certificate=false")
-        .await;
-    expect_problem(twice, 400, Some("certificate")).await;
+    app.refusals(
+        r#"
+        GET 422 certificate /solve?x0=8&v0=2&u_max=3&certificate=yes
+        GET 422 certificate /oscillator/trajectory?x0=5&v0=0&omega=1&u_max=1&certificate=2
+        GET 422 certificate /crane/solve?x_target=4&a_max=1&length=9.8&certificate=
+        POST 422 certificate /jerk/solve {"x0": -4, "v0": 0, "a0": 0, "j_max": 1, "certificate": "true"}
+        GET 400 certificate /solve?x0=8&v0=2&u_max=3&certificate=true&certificate=false
+        "#,
+    )
+    .await;
 }
 
 /// At scales far from 1 (every parameter at 1e-300, 1e-12, 1 or 1e12, at or beyond the

@@ -36,36 +36,24 @@ async fn post_gives_the_same_answer_as_get() {
 #[tokio::test]
 async fn a_bad_gain_or_noise_or_an_unknown_parameter_is_rejected_naming_it() {
     let app = spawn_app().await;
-    for (extra, status, parameter) in [
-        ("gain=11", 422, "gain"),
-        ("noise_std=NaN", 422, "noise_std"),
-        ("friction=1", 400, "friction"),
-    ] {
-        app.get_problem(
-            &format!("/simulate?{START}&{extra}"),
-            status,
-            Some(parameter),
-        )
-        .await;
-    }
+    app.refusals(&format!(
+        "
+        GET 422 gain /simulate?{START}&gain=11
+        GET 422 noise_std /simulate?{START}&noise_std=NaN
+        GET 400 friction /simulate?{START}&friction=1
+        "
+    ))
+    .await;
 }
 
 #[tokio::test]
 async fn an_unknown_controller_is_rejected_naming_the_parameter() {
     let app = spawn_app().await;
-    let response = app
-        .post_json(
-            "/simulate",
-            r#"{"x0":1,"v0":0,"u_max":1,"controller":"pid"}"#,
-        )
+    let problems = app
+        .refusals(r#"POST 422 controller /simulate {"x0":1,"v0":0,"u_max":1,"controller":"pid"}"#)
         .await;
-    let body = expect_problem(response, 422, Some("controller")).await;
-    assert!(
-        body["detail"]
-            .as_str()
-            .unwrap_or("")
-            .contains("boundary_layer")
-    );
+    let detail = problems[0]["detail"].as_str().unwrap_or("");
+    assert!(detail.contains("boundary_layer"), "{detail}");
 }
 
 #[tokio::test]
