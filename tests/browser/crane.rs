@@ -6,8 +6,8 @@
 
 use crate::harness::{Page, with_page};
 use crate::page::{
-    assert_own_how_to, click, emulate_media, fixed3, ink_fraction, open_model, open_model_answer,
-    retype, text_of, wait_for_address,
+    assert_own_how_to, click, emulate_media, fixed3, ink_fraction, open_model, retype, text_of,
+    wait_for_address,
 };
 use serde_json::{Value, json};
 
@@ -60,12 +60,24 @@ async fn sway_hash(page: &Page) -> String {
     .to_owned()
 }
 
+/// Waits until the page shows /crane/solve's answer to `query` ([`wait_for_answer`]); returns it.
+async fn shows_answer(page: &Page, query: &str) -> Value {
+    let answer = page.api_json(&format!("/crane/solve?{query}")).await;
+    wait_for_answer(page, &answer).await;
+    answer
+}
+
+/// Opens the crane's page at `query` and waits until it shows /crane/solve's answer to it;
+/// returns that answer.
+async fn open_answered(page: &Page, query: &str) -> Value {
+    open_crane(page, &format!("/?model=crane&{query}")).await;
+    shows_answer(page, query).await
+}
+
 #[test]
 fn a_crane_permalink_shows_the_apis_times_and_the_plain_moves_sway_with_no_console_error() {
     with_page(|page| async move {
-        let query = "x_target=10&a_max=1&length=5";
-        let answer = open_model_answer(&page, "crane", query).await;
-        wait_for_answer(&page, &answer).await;
+        open_answered(&page, "x_target=10&a_max=1&length=5").await;
         let values = page.eval("return ['x_target', 'a_max', 'length'].map((n) => document.querySelector(`input.number[name=\"${n}\"]`).value);").await;
         assert_eq!(values, json!(["10", "1", "5"]));
         for chart in ["drawing", "sway", "position", "control"] {
@@ -81,9 +93,7 @@ fn a_crane_permalink_shows_the_apis_times_and_the_plain_moves_sway_with_no_conso
 #[test]
 fn the_crane_toggle_plays_the_plain_bang_bang_move_and_its_sway_stays_in_the_permalink() {
     with_page(|page| async move {
-        let query = "x_target=10&a_max=1&length=5";
-        let answer = open_model_answer(&page, "crane", query).await;
-        wait_for_answer(&page, &answer).await;
+        let answer = open_answered(&page, "x_target=10&a_max=1&length=5").await;
         let swing_free = crate::page::result(&page, "residual_sway").await;
         let rendered = crate::page::render_count(&page).await;
         // Paused, so that the sway chart's cursor holds still and only the move changes it.
@@ -136,10 +146,7 @@ fn moving_a_crane_slider_updates_the_answer_and_the_permalink() {
         open_crane(&page, "/?model=crane&x_target=10&a_max=1&length=5").await;
         page.eval("const s = document.querySelector('input[type=\"range\"][name=\"length\"]'); s.value = '12'; \
              s.dispatchEvent(new Event('input', { bubbles: true }));").await;
-        let answer = page
-            .api_json("/crane/solve?x_target=10&a_max=1&length=12")
-            .await;
-        wait_for_answer(&page, &answer).await;
+        shows_answer(&page, "x_target=10&a_max=1&length=12").await;
         page.wait_for(
             "the address to carry length",
             "new URLSearchParams(location.search).get('length') === '12' \
@@ -147,10 +154,7 @@ fn moving_a_crane_slider_updates_the_answer_and_the_permalink() {
         )
         .await;
         crate::page::press_on_slider(&page, "x_target", fantoccini::key::Key::Left).await;
-        let answer = page
-            .api_json("/crane/solve?x_target=9.5&a_max=1&length=12")
-            .await;
-        wait_for_answer(&page, &answer).await;
+        shows_answer(&page, "x_target=9.5&a_max=1&length=12").await;
         wait_for_address(&page, &[("x_target", "9.5")]).await;
     });
 }
@@ -185,10 +189,7 @@ fn a_crane_distance_of_0_says_there_is_nothing_to_do_rather_than_the_apis_refusa
         // A distance again is a move again.
         field.clear().await.expect("clear");
         field.send_keys("10").await.expect("type 10");
-        let answer = page
-            .api_json("/crane/solve?x_target=10&a_max=1&length=5")
-            .await;
-        wait_for_answer(&page, &answer).await;
+        shows_answer(&page, "x_target=10&a_max=1&length=5").await;
     });
 }
 
