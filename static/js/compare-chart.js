@@ -9,7 +9,7 @@
 
 import { CanvasChart } from "./charts/base.js";
 import { polyline } from "./charts/draw.js";
-import { niceTicks, scale } from "./charts/scale.js";
+import { scale } from "./charts/scale.js";
 import { fixed3 } from "./format.js";
 
 /** The knots of u(t) of a schedule's arcs: each arc's start and end, jumps included. */
@@ -42,18 +42,11 @@ export class ControlsChart extends CanvasChart {
     const f = this.frame();
     const { sx, sy } = this;
     const [lo, hi] = this.ideal.bounds;
-    const xTicks = niceTicks(sx.domain[0], sx.domain[1], Math.max(3, Math.floor((f.right - f.left) / 80)));
+    const xTicks = this.xTicks(sx);
     const yTicks = { step: Math.min(-lo, hi), values: [lo, 0, hi] };
     this.paintAxes(context, sx, sy, xTicks, yTicks, "time t (s)", "u (m/s²)", (value) => (value === 0 ? "0" : fixed3(value).replace(/\.?0+$/, "")));
 
-    context.save();
-    this.clipToFrame(context);
-    context.lineWidth = 1;
-    context.strokeStyle = p["chart-axis"];
-    context.beginPath();
-    context.moveTo(f.left, Math.round(sy(0)) + 0.5);
-    context.lineTo(f.right, Math.round(sy(0)) + 0.5);
-    context.stroke();
+    this.clipWithZeroLines(context);
     context.setLineDash([1.5, 3.5]);
     context.strokeStyle = p["c-switch"];
     context.beginPath();

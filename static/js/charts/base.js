@@ -7,6 +7,7 @@
 
 import { tick } from "../format.js";
 import { readPalette } from "./palette.js";
+import { niceTicks } from "./scale.js";
 
 /** Common machinery: device-pixel sizing, cached static layer, per-frame cursor. */
 export class CanvasChart {
@@ -41,19 +42,23 @@ export class CanvasChart {
     this.stale = true;
   }
 
-  setIdeal(ideal) {
-    this.ideal = ideal;
+  /** Takes what the static layer is painted from (the data, the overlays or the palette) and
+   *  marks the cache stale. */
+  restage(fields) {
+    Object.assign(this, fields);
     this.stale = true;
+  }
+
+  setIdeal(ideal) {
+    this.restage({ ideal });
   }
 
   setOverlays(overlays) {
-    this.overlays = overlays;
-    this.stale = true;
+    this.restage({ overlays });
   }
 
   setPalette(palette) {
-    this.palette = palette;
-    this.stale = true;
+    this.restage({ palette });
   }
 
   /** Paint the chart for animation time `time` (seconds); repaints the cache only if needed. */
@@ -105,6 +110,55 @@ export class CanvasChart {
     context.textBaseline = "middle";
     // A page may say why there is nothing to draw (the crane at distance 0: no move).
     context.fillText(this.emptyText || "Waiting for a valid case…", this.width / 2, this.height / 2);
+  }
+
+  /** Round ticks of `sx` across the frame, about one every 80 CSS pixels and at least `count`
+   *  (`least`: niceTicks'). */
+  xTicks(sx, count = 3, least = 0) {
+    const f = this.frame();
+    return niceTicks(sx.domain[0], sx.domain[1], Math.max(count, Math.floor((f.right - f.left) / 80)), least);
+  }
+
+  /** Round ticks of `sy` up the frame, about one every `spacing` CSS pixels and at least `count`. */
+  yTicks(sy, spacing, count = 3, least = 0) {
+    const f = this.frame();
+    return niceTicks(sy.domain[0], sy.domain[1], Math.max(count, Math.floor((f.bottom - f.top) / spacing)), least);
+  }
+
+  /** Saves the context and clips it to the frame (the caller restores it), then draws the axis
+   *  lines through zero of the chart's scales: the level one (y = 0) unless `level` is false, and
+   *  the upright one (x = 0) where `upright`. */
+  clipWithZeroLines(context, { level = true, upright = false } = {}) {
+    const f = this.frame();
+    context.save();
+    this.clipToFrame(context);
+    context.strokeStyle = this.palette["chart-axis"];
+    context.lineWidth = 1;
+    context.beginPath();
+    if (upright) {
+      context.moveTo(Math.round(this.sx(0)) + 0.5, f.top);
+      context.lineTo(Math.round(this.sx(0)) + 0.5, f.bottom);
+    }
+    if (level) {
+      context.moveTo(f.left, Math.round(this.sy(0)) + 0.5);
+      context.lineTo(f.right, Math.round(this.sy(0)) + 0.5);
+    }
+    context.stroke();
+  }
+
+  /** The cursor of a chart over time: a faint upright line at the animation's `time`. */
+  paintTimeCursor(context, time) {
+    const f = this.frame();
+    const x = Math.round(this.sx(Math.min(time, this.sx.domain[1]))) + 0.5;
+    context.save();
+    context.strokeStyle = this.palette["chart-title"];
+    context.globalAlpha = 0.55;
+    context.lineWidth = 1;
+    context.beginPath();
+    context.moveTo(x, f.top);
+    context.lineTo(x, f.bottom);
+    context.stroke();
+    context.restore();
   }
 
   /** Grid, tick labels and axis titles. */

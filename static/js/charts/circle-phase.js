@@ -10,9 +10,9 @@
 //   start     [x, y]; switches [[x, y]]; box { x: [lo, hi], y: [lo, hi] } to show
 
 import { CanvasChart } from "./base.js";
-import { dot } from "./draw.js";
+import { startMark, switchMark, targetMark } from "./draw.js";
 import { controlColour } from "./palette.js";
-import { niceTicks, pad, scale } from "./scale.js";
+import { pad, scale } from "./scale.js";
 
 export class CirclePhaseChart extends CanvasChart {
   layout() {
@@ -43,23 +43,13 @@ export class CirclePhaseChart extends CanvasChart {
 
   paintStatic(context) {
     const p = this.palette;
-    const f = this.frame();
     const { sx, sy } = this;
     const { arcs, curve, start, switches } = this.ideal;
-    const xTicks = niceTicks(sx.domain[0], sx.domain[1], Math.max(3, Math.floor((f.right - f.left) / 80)));
-    const yTicks = niceTicks(sy.domain[0], sy.domain[1], Math.max(3, Math.floor((f.bottom - f.top) / 48)));
+    const xTicks = this.xTicks(sx);
+    const yTicks = this.yTicks(sy, 48);
     this.paintAxes(context, sx, sy, xTicks, yTicks, "position x (m)", "v/ω (m)");
 
-    context.save();
-    this.clipToFrame(context);
-    context.strokeStyle = p["chart-axis"];
-    context.lineWidth = 1;
-    context.beginPath();
-    context.moveTo(Math.round(sx(0)) + 0.5, f.top);
-    context.lineTo(Math.round(sx(0)) + 0.5, f.bottom);
-    context.moveTo(f.left, Math.round(sy(0)) + 0.5);
-    context.lineTo(f.right, Math.round(sy(0)) + 0.5);
-    context.stroke();
+    this.clipWithZeroLines(context, { upright: true });
 
     // The switching curve: upper semicircles from angle π to 0 (clockwise), lower ones from 0 to −π.
     context.setLineDash([7, 5]);
@@ -81,37 +71,13 @@ export class CirclePhaseChart extends CanvasChart {
     context.restore();
 
     const ink = p["c-curve"];
-    for (const [x, y] of switches) {
-      const [px, py] = [sx(x), sy(y)];
-      context.beginPath();
-      context.moveTo(px, py - 6);
-      context.lineTo(px + 6, py);
-      context.lineTo(px, py + 6);
-      context.lineTo(px - 6, py);
-      context.closePath();
-      context.fillStyle = ink;
-      context.fill();
-      context.lineWidth = 1.5;
-      context.strokeStyle = p["chart-bg"];
-      context.stroke();
-    }
+    for (const [x, y] of switches) switchMark(context, sx(x), sy(y), 6, ink, p["chart-bg"]);
     const [ox, oy] = [sx(0), sy(0)];
-    context.lineWidth = 2;
-    context.strokeStyle = ink;
-    context.beginPath();
-    context.arc(ox, oy, 7, 0, Math.PI * 2);
-    context.stroke();
-    dot(context, ox, oy, 2.5, ink);
+    targetMark(context, ox, oy, ink);
     this.label(context, "origin", ox + 10, oy + 4, p["chart-title"], "left", "top");
     if (start) {
       const [px, py] = [sx(start[0]), sy(start[1])];
-      context.lineWidth = 2.5;
-      context.beginPath();
-      context.arc(px, py, 6, 0, Math.PI * 2);
-      context.fillStyle = p["chart-bg"];
-      context.fill();
-      context.strokeStyle = ink;
-      context.stroke();
+      startMark(context, px, py, ink, p["chart-bg"]);
       this.label(context, "start", px + 10, py - 6, p["chart-title"]);
     }
   }

@@ -13,7 +13,7 @@
 import { CanvasChart } from "./base.js";
 import { cubic, dot } from "./draw.js";
 import { tick } from "../format.js";
-import { niceTicks, scale } from "./scale.js";
+import { scale } from "./scale.js";
 
 /** At least this many ticks on each axis, so a short chart still shows a value either side of 0. */
 const LEAST_TICKS = 3;
@@ -29,10 +29,9 @@ export class CurveChart extends CanvasChart {
   paintStatic(context) {
     const { series, points = [], x, y } = this.ideal;
     const p = this.palette;
-    const f = this.frame();
     const { sx, sy } = this;
-    const xTicks = niceTicks(sx.domain[0], sx.domain[1], Math.max(2, Math.floor((f.right - f.left) / 80)), LEAST_TICKS);
-    const round = niceTicks(sy.domain[0], sy.domain[1], Math.max(2, Math.floor((f.bottom - f.top) / 45)), LEAST_TICKS);
+    const xTicks = this.xTicks(sx, 2, LEAST_TICKS);
+    const round = this.yTicks(sy, 45, 2, LEAST_TICKS);
     // A mark's tick replaces the round ones too close to it to be read apart.
     const marks = (y.marks || []).filter((value) => value >= sy.domain[0] && value <= sy.domain[1]);
     const kept = round.values.filter((value) => marks.every((mark) => Math.abs(sy(value) - sy(mark)) >= 24));
@@ -40,20 +39,8 @@ export class CurveChart extends CanvasChart {
     const yLabel = (value) => (marks.includes(value) ? String(Number(value.toPrecision(4))).replace("-", "\u2212") : tick(value, round.step));
     this.paintAxes(context, sx, sy, xTicks, yTicks, x.title, y.title, yLabel);
 
-    context.save();
-    this.clipToFrame(context);
-    context.strokeStyle = p["chart-axis"];
-    context.lineWidth = 1;
-    context.beginPath();
-    if (sy.domain[0] < 0 && sy.domain[1] > 0) {
-      context.moveTo(f.left, Math.round(sy(0)) + 0.5);
-      context.lineTo(f.right, Math.round(sy(0)) + 0.5);
-    }
-    if (sx.domain[0] < 0 && sx.domain[1] > 0) {
-      context.moveTo(Math.round(sx(0)) + 0.5, f.top);
-      context.lineTo(Math.round(sx(0)) + 0.5, f.bottom);
-    }
-    context.stroke();
+    const inside = ({ domain: [lo, hi] }) => lo < 0 && hi > 0;
+    this.clipWithZeroLines(context, { level: inside(sy), upright: inside(sx) });
     context.lineJoin = "round";
     for (const { segments, colour, width = 2.5, dash = [] } of series) {
       context.strokeStyle = p[colour];
@@ -70,17 +57,6 @@ export class CurveChart extends CanvasChart {
   /** With `cursor` in the options, a line at the animation's time (the crane's charts); without
    *  it nothing moves (the jerk model's charts have no animation). */
   paintCursor(context, time) {
-    if (!this.ideal.cursor) return;
-    const f = this.frame();
-    const x = Math.round(this.sx(Math.min(time, this.sx.domain[1]))) + 0.5;
-    context.save();
-    context.strokeStyle = this.palette["chart-title"];
-    context.globalAlpha = 0.55;
-    context.lineWidth = 1;
-    context.beginPath();
-    context.moveTo(x, f.top);
-    context.lineTo(x, f.bottom);
-    context.stroke();
-    context.restore();
+    if (this.ideal.cursor) this.paintTimeCursor(context, time);
   }
 }

@@ -8,7 +8,7 @@ import { CanvasChart } from "./base.js";
 import { bezier, dot, polyline } from "./draw.js";
 import { controlColour, overlayColour } from "./palette.js";
 import { interpolate, stepAt } from "./sampled.js";
-import { extent, niceTicks, pad, scale } from "./scale.js";
+import { extent, pad, scale } from "./scale.js";
 
 /** Shared time axis for the two time charts, so their cursors line up. */
 function timeDomain(ideal, overlays) {
@@ -55,20 +55,6 @@ export class TimeChart extends CanvasChart {
     context.restore();
   }
 
-  paintTimeCursor(context, time) {
-    const f = this.frame();
-    const x = Math.round(this.sx(Math.min(time, this.sx.domain[1]))) + 0.5;
-    context.save();
-    context.strokeStyle = this.palette["chart-title"];
-    context.globalAlpha = 0.55;
-    context.lineWidth = 1;
-    context.beginPath();
-    context.moveTo(x, f.top);
-    context.lineTo(x, f.bottom);
-    context.stroke();
-    context.restore();
-  }
-
   overlayColour(overlay) {
     return overlayColour(this.palette, overlay);
   }
@@ -94,20 +80,12 @@ export class StateChart extends TimeChart {
 
   paintStatic(context) {
     const p = this.palette;
-    const f = this.frame();
     const { sx, sy } = this;
-    const xTicks = niceTicks(sx.domain[0], sx.domain[1], Math.max(3, Math.floor((f.right - f.left) / 80)));
-    const yTicks = niceTicks(sy.domain[0], sy.domain[1], Math.max(2, Math.floor((f.bottom - f.top) / 40)));
+    const xTicks = this.xTicks(sx);
+    const yTicks = this.yTicks(sy, 40, 2);
     this.paintAxes(context, sx, sy, xTicks, yTicks, "time t (s)", "x (m), v (m/s)");
 
-    context.save();
-    this.clipToFrame(context);
-    context.strokeStyle = p["chart-axis"];
-    context.lineWidth = 1;
-    context.beginPath();
-    context.moveTo(f.left, Math.round(sy(0)) + 0.5);
-    context.lineTo(f.right, Math.round(sy(0)) + 0.5);
-    context.stroke();
+    this.clipWithZeroLines(context);
 
     context.lineWidth = 2.5;
     context.lineJoin = "round";
@@ -185,21 +163,13 @@ export class ControlChart extends TimeChart {
 
   paintStatic(context) {
     const p = this.palette;
-    const f = this.frame();
     const { sx, sy } = this;
     const { path, controls } = this.ideal;
-    const xTicks = niceTicks(sx.domain[0], sx.domain[1], Math.max(3, Math.floor((f.right - f.left) / 80)));
+    const xTicks = this.xTicks(sx);
     const yTicks = { step: Math.min(-controls[0], controls[1]), values: [controls[0], 0, controls[1]] };
     this.paintAxes(context, sx, sy, xTicks, yTicks, "time t (s)", "u (m/s²)", (value) => (value === 0 ? "0" : fixed3(value).replace(/\.?0+$/, "")));
 
-    context.save();
-    this.clipToFrame(context);
-    context.strokeStyle = p["chart-axis"];
-    context.lineWidth = 1;
-    context.beginPath();
-    context.moveTo(f.left, Math.round(sy(0)) + 0.5);
-    context.lineTo(f.right, Math.round(sy(0)) + 0.5);
-    context.stroke();
+    this.clipWithZeroLines(context);
 
     // Each arc: a tinted bar to zero and a thick line at its level; then zero to the end.
     const pieces = path.u.map((u, i) => ({ u, from: path.t[i], to: path.t[i + 1] }));
