@@ -1,5 +1,6 @@
 // charts/draw.js — canvas drawing primitives shared by the charts: polylines through scales,
-// quadratic and cubic Bézier columns (exact arcs, see arcs.js and hermite.js), arrowheads, dots.
+// quadratic and cubic Bézier columns (exact arcs, see arcs.js and hermite.js), arrowheads, dots,
+// and the phase planes' markers of the target, the start and a switch.
 
 export function polyline(context, xs, ys, sx, sy, from = 0, to = xs.length - 1) {
   context.beginPath();
@@ -64,4 +65,41 @@ export function dot(context, x, y, radius, fill, ring, ringWidth = 2) {
     context.strokeStyle = ring;
     context.stroke();
   }
+}
+
+/** The phase planes' mark of the target: a ring round a dot, in `ink`. */
+export function targetMark(context, x, y, ink) {
+  context.lineWidth = 2;
+  context.strokeStyle = ink;
+  context.beginPath();
+  context.arc(x, y, 7, 0, Math.PI * 2);
+  context.stroke();
+  dot(context, x, y, 2.5, ink);
+}
+
+/** The phase planes' mark of the start: a ring in `ink` filled with `fill` (the background). */
+export function startMark(context, x, y, ink, fill) {
+  context.lineWidth = 2.5;
+  context.beginPath();
+  context.arc(x, y, 6, 0, Math.PI * 2);
+  context.fillStyle = fill;
+  context.fill();
+  context.strokeStyle = ink;
+  context.stroke();
+}
+
+/** The phase planes' mark of a switch: a diamond `radius` from its centre to each corner, in
+ *  `ink`, rimmed in `rim` (the background). */
+export function switchMark(context, x, y, radius, ink, rim) {
+  context.beginPath();
+  context.moveTo(x, y - radius);
+  context.lineTo(x + radius, y);
+  context.lineTo(x, y + radius);
+  context.lineTo(x - radius, y);
+  context.closePath();
+  context.fillStyle = ink;
+  context.fill();
+  context.lineWidth = 1.5;
+  context.strokeStyle = rim;
+  context.stroke();
 }

@@ -5,10 +5,8 @@
 
 import { bounds } from "../arcs.js";
 import { MINUS } from "../format.js";
-import { bezier, polyline } from "./draw.js";
-import { overlayColour } from "./palette.js";
 import { scale } from "./scale.js";
-import { paintArcs } from "./phase-arcs.js";
+import { paintArcs, paintCurve, paintOverlays } from "./phase-arcs.js";
 
 /** A positive number to two significant digits, for the inset's extent: "0.35", "1.2", "40". */
 function twoDigits(value) {
@@ -82,25 +80,9 @@ export function paintInset(chart, context, inset) {
   context.moveTo(left, Math.round(zy(tv)) + 0.5);
   context.lineTo(left + width, Math.round(zy(tv)) + 0.5);
   context.stroke();
-  if (curve) {
-    context.setLineDash([7, 5]);
-    context.lineWidth = 1.5;
-    context.strokeStyle = p["c-curve"];
-    bezier(context, curve, zx, zy);
-    context.stroke();
-    context.setLineDash([]);
-  }
+  if (curve) paintCurve(context, p, curve, zx, zy, 1.5);
   paintArcs(context, p, chart.arcs, zx, zy, 3, false);
-  for (const overlay of chart.overlays) {
-    if (!overlay.x || !overlay.v) continue;
-    context.setLineDash([6, 4]);
-    context.lineWidth = 2;
-    context.lineCap = "butt";
-    context.strokeStyle = overlayColour(p, overlay);
-    polyline(context, overlay.x, overlay.v, zx, zy);
-    context.stroke();
-    context.setLineDash([]);
-  }
+  paintOverlays(context, p, chart.overlays, zx, zy, 2);
   context.lineWidth = 1.5;
   context.strokeStyle = p["c-curve"];
   context.beginPath();

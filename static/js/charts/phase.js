@@ -10,14 +10,14 @@
 import { phaseSegments, stateAt } from "../arcs.js";
 import { fixed3 } from "../format.js";
 import { CanvasChart } from "./base.js";
-import { bezier, bezierOn, dot, polyline } from "./draw.js";
+import { bezierOn, dot, startMark, switchMark, targetMark } from "./draw.js";
 import { controlColour, overlayColour } from "./palette.js";
-import { paintArcs } from "./phase-arcs.js";
+import { paintArcs, paintCurve, paintOverlays } from "./phase-arcs.js";
 import { insetLayout, paintInset, paintInsetText } from "./phase-inset.js";
 import { phaseLabels } from "./phase-labels.js";
 import { fitView, keepsCurve, viewHolds } from "./phase-view.js";
 import { interpolate } from "./sampled.js";
-import { niceTicks, scale } from "./scale.js";
+import { scale } from "./scale.js";
 
 /** Phase plane: x across, v up, switching curve, shaded regions, arcs, markers, moving state. */
 export class PhasePlaneChart extends CanvasChart {
@@ -125,8 +125,8 @@ export class PhasePlaneChart extends CanvasChart {
   paintStatic(context) {
     const f = this.frame();
     const { sx, sy } = this;
-    const xTicks = niceTicks(sx.domain[0], sx.domain[1], Math.max(3, Math.floor((f.right - f.left) / 80)));
-    const yTicks = niceTicks(sy.domain[0], sy.domain[1], Math.max(3, Math.floor((f.bottom - f.top) / 48)));
+    const xTicks = this.xTicks(sx);
+    const yTicks = this.yTicks(sy, 48);
 
     // Where the names go, worked out first: an underlay's labels keep clear of them.
     const labels = phaseLabels(this, context);
@@ -157,43 +157,17 @@ export class PhasePlaneChart extends CanvasChart {
    *  clipped to the frame. */
   paintCurves(context) {
     const p = this.palette;
-    const f = this.frame();
     const { sx, sy } = this;
     const { curve } = this.ideal;
-    context.save();
-    this.clipToFrame(context);
-    context.strokeStyle = p["chart-axis"];
-    context.lineWidth = 1;
-    context.beginPath();
-    context.moveTo(Math.round(sx(0)) + 0.5, f.top);
-    context.lineTo(Math.round(sx(0)) + 0.5, f.bottom);
-    context.moveTo(f.left, Math.round(sy(0)) + 0.5);
-    context.lineTo(f.right, Math.round(sy(0)) + 0.5);
-    context.stroke();
+    this.clipWithZeroLines(context, { upright: true });
 
-    if (curve) {
-      context.setLineDash([7, 5]);
-      context.lineWidth = 1.75;
-      context.strokeStyle = p["c-curve"];
-      bezier(context, curve, sx, sy);
-      context.stroke();
-      context.setLineDash([]);
-    }
+    if (curve) paintCurve(context, p, curve, sx, sy, 1.75);
 
     this.paintLimits(context);
     paintArcs(context, p, this.arcs, sx, sy, 3, true);
 
-    // Overlays go on top: dashed, so the ideal arc shows through the gaps where they coincide.
-    for (const overlay of this.overlays) {
-      if (!overlay.x || !overlay.v) continue;
-      context.setLineDash([6, 4]);
-      context.lineWidth = 2.5;
-      context.lineCap = "butt";
-      context.strokeStyle = overlayColour(p, overlay);
-      polyline(context, overlay.x, overlay.v, sx, sy);
-      context.stroke();
-      context.setLineDash([]);
-    }
+    // Overlays go on top.
+    paintOverlays(context, p, this.overlays, sx, sy, 2.5);
     context.restore();
   }
 
@@ -205,42 +179,19 @@ export class PhasePlaneChart extends CanvasChart {
     const ink = p["c-curve"];
     const ox = sx(target[0]);
     const oy = sy(target[1]);
-    context.lineWidth = 2;
-    context.strokeStyle = ink;
-    context.beginPath();
-    context.arc(ox, oy, 7, 0, Math.PI * 2);
-    context.stroke();
-    dot(context, ox, oy, 2.5, ink);
+    targetMark(context, ox, oy, ink);
     const atOrigin = target[0] === 0 && target[1] === 0;
     this.label(context, atOrigin ? "origin" : "target", ox + 10, oy + 4, p["chart-title"], "left", "top");
 
     if (start) {
       const startX = sx(start[0]);
       const startY = sy(start[1]);
-      context.lineWidth = 2.5;
-      context.beginPath();
-      context.arc(startX, startY, 6, 0, Math.PI * 2);
-      context.fillStyle = p["chart-bg"];
-      context.fill();
-      context.strokeStyle = ink;
-      context.stroke();
+      startMark(context, startX, startY, ink, p["chart-bg"]);
       this.label(context, "start", startX + 10, startY - 6, p["chart-title"]);
     }
 
     switches.forEach((point, k) => {
-      const switchX = sx(point.x);
-      const switchY = sy(point.v);
-      context.beginPath();
-      context.moveTo(switchX, switchY - 7);
-      context.lineTo(switchX + 7, switchY);
-      context.lineTo(switchX, switchY + 7);
-      context.lineTo(switchX - 7, switchY);
-      context.closePath();
-      context.fillStyle = ink;
-      context.fill();
-      context.lineWidth = 1.5;
-      context.strokeStyle = p["chart-bg"];
-      context.stroke();
+      switchMark(context, sx(point.x), sy(point.v), 7, ink, p["chart-bg"]);
       const name = labels.switches[k];
       if (name) this.label(context, "switch", name.x, name.y, p["chart-title"], name.align, name.baseline);
     });
