@@ -12,6 +12,8 @@
 // (x_start + v_start·T/2, v_start + u·T/2); over time it is (t_start + T/2, x_start + v_start·T/2),
 // and v(t) is a straight line. Nothing here decides a control: the arcs are the API's answer.
 
+import { pushRow } from "./charts/segments.js";
+
 /** The API's arcs as a path; no arcs (at rest on the target) is the single knot `start`. */
 export function pathOfArcs(arcs, start) {
   if (!arcs || arcs.length === 0) return { t: [0], x: [start[0]], v: [start[1]], u: [] };
@@ -53,14 +55,9 @@ function segments() {
   return { x0: [], y0: [], cx: [], cy: [], x1: [], y1: [], u: [] };
 }
 
+/** Appends one segment from (x0, y0) to (x1, y1) with control point (cx, cy), under control u. */
 function push(s, x0, y0, cx, cy, x1, y1, u) {
-  s.x0.push(x0);
-  s.y0.push(y0);
-  s.cx.push(cx);
-  s.cy.push(cy);
-  s.x1.push(x1);
-  s.y1.push(y1);
-  s.u.push(u);
+  pushRow(s, x0, y0, cx, cy, x1, y1, u);
 }
 
 /** The path in the phase plane (x across, v up), one segment per arc. */

@@ -8,16 +8,14 @@ export function columns() {
   return { x0: [], y0: [], c1x: [], c1y: [], c2x: [], c2y: [], x1: [], y1: [] };
 }
 
+/** Appends one row to the columns `s`: each value to its column, in the columns' order. */
+export function pushRow(s, ...values) {
+  Object.values(s).forEach((column, i) => column.push(values[i]));
+}
+
 /** Appends one cubic from (x0, y0) to (x1, y1) with control points (c1x, c1y), (c2x, c2y). */
 export function pushCubic(s, x0, y0, c1x, c1y, c2x, c2y, x1, y1) {
-  s.x0.push(x0);
-  s.y0.push(y0);
-  s.c1x.push(c1x);
-  s.c1y.push(c1y);
-  s.c2x.push(c2x);
-  s.c2y.push(c2y);
-  s.x1.push(x1);
-  s.y1.push(y1);
+  pushRow(s, x0, y0, c1x, c1y, c2x, c2y, x1, y1);
 }
 
 /** A straight line as a cubic, its control points at the thirds. */
