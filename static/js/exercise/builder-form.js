@@ -3,7 +3,7 @@
 // for the API's error about it; and the errors shown beside the field they name. DOM only.
 
 import { richText } from "../format.js";
-import { element } from "./form.js";
+import { clearProblems, element } from "./form.js";
 import { defaultSetting, modesOf } from "./definition.js";
 
 const MODE_WORDS = { range: "drawn from a range", fixed: "fixed", none: "not used" };
@@ -64,11 +64,7 @@ export function builderValues(form) {
 /** Shows each of `problems` ([{ field, detail }], fields as the API names them) beside its field
  *  (one no field takes goes to the form's general box); clears the rest. */
 export function showFieldProblems(form, problems) {
-  for (const note of form.querySelectorAll("[data-error-for]")) {
-    note.hidden = true;
-    note.textContent = "";
-  }
-  for (const input of form.querySelectorAll("[aria-invalid]")) input.removeAttribute("aria-invalid");
+  clearProblems(form, "[data-error-for]", "[aria-invalid]");
   for (const { field, detail } of problems) {
     const note = form.querySelector(`[data-error-for~="${CSS.escape(field || "")}"]`) || form.querySelector('[data-error-for=""]');
     note.textContent = note.textContent ? `${note.textContent} ${detail}` : detail;

@@ -85,14 +85,20 @@ export function formValues(form) {
   return values;
 }
 
-/** Shows `problems` ([{ name, detail }]) beside their inputs and clears the others'; focuses
- *  the first input at fault. */
-export function showInputProblems(form, problems) {
-  for (const box of form.querySelectorAll(".exercise-field-error")) {
+/** Clears the problems a form shows: hides and empties every message box `boxes` (a selector)
+ *  finds, and takes the marks off the inputs `invalid` finds. */
+export function clearProblems(form, boxes, invalid) {
+  for (const box of form.querySelectorAll(boxes)) {
     box.hidden = true;
     box.textContent = "";
   }
-  for (const input of form.querySelectorAll("input[aria-invalid]")) input.removeAttribute("aria-invalid");
+  for (const input of form.querySelectorAll(invalid)) input.removeAttribute("aria-invalid");
+}
+
+/** Shows `problems` ([{ name, detail }]) beside their inputs and clears the others'; focuses
+ *  the first input at fault. */
+export function showInputProblems(form, problems) {
+  clearProblems(form, ".exercise-field-error", "input[aria-invalid]");
   for (const { name, detail } of problems) {
     const input = form.querySelector(`input[name="${name}"]`);
     const box = form.querySelector(`#error-${name}`);
