@@ -132,7 +132,7 @@ impl Spec {
         };
         let absent = match (self.absent, self.default) {
             (Some(absent), _) => Some(absent),
-            (None, Some(DefaultValue::Number(zero))) if zero == 0.0 => Some("0 on every axis"),
+            (None, Some(DefaultValue::Number(0.0))) => Some("0 on every axis"),
             _ => None,
         };
         Spec {
