@@ -30,5 +30,5 @@ pub use problem::{
     AxesError, Axis, AxisInput, MAX_AXES, Order, Parameter, Problem, Synchronization,
 };
 pub use second::Blocked;
-pub use solution::{AxisSolution, Solution, Trajectory};
+pub use solution::{ArcList, AxisSolution, Solution, Trajectory};
 pub use sync::solve;

@@ -37,8 +37,7 @@ use super::problem::Axis;
 /// A span of time in which an axis cannot arrive.
 pub type Blocked = (f64, f64);
 
-/// The pieces of a second-order profile: (acceleration, duration), at most three.
-pub(super) type Pieces = Vec<(f64, f64)>;
+use super::solution::Pieces;
 
 /// The axis's least time and its blocked spans, ascending.
 pub(super) fn timing(axis: &Axis) -> (f64, Vec<Blocked>) {
@@ -153,20 +152,17 @@ pub(super) fn feasible(axis: &Axis, t: f64) -> bool {
 pub(super) fn profile(axis: &Axis, t: f64) -> Pieces {
     let (v0, vf) = (axis.v0, axis.v_target);
     let Some((w_lo, w_hi)) = cruise_range(axis, t) else {
-        return Vec::new();
+        return Pieces::default();
     };
     let w = cruise_velocity(axis, t, w_lo, w_hi);
     let up = |p: f64, q: f64| if q >= p { axis.a_max } else { axis.a_min };
     let t1 = tau(axis, v0, w);
     let t3 = tau(axis, w, vf);
     let t2 = (t - t1 - t3).max(0.0);
-    let mut pieces = Vec::with_capacity(3);
-    for (u, duration) in [(up(v0, w), t1), (0.0, t2), (up(w, vf), t3)] {
-        if duration > 0.0 {
-            pieces.push((u, duration));
-        }
-    }
-    pieces
+    [(up(v0, w), t1), (0.0, t2), (up(w, vf), t3)]
+        .into_iter()
+        .filter(|&(_, duration)| duration > 0.0)
+        .collect()
 }
 
 /// The cruise velocity w in [w_lo, w_hi] with X(w) = x_target: the piece of w's range

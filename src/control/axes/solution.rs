@@ -7,6 +7,73 @@ use crate::control::jerk::advance as jerk_advance;
 use crate::control::jerk::{Arc, JerkColumns, JerkState};
 use crate::control::numeric::sampler;
 
+/// A profile's (control, duration) pieces, at most seven, kept inline (a solve makes
+/// several per axis).
+#[derive(Debug, Clone, Copy, Default, PartialEq)]
+pub(super) struct Pieces {
+    items: [(f64, f64); 7],
+    len: usize,
+}
+
+impl FromIterator<(f64, f64)> for Pieces {
+    fn from_iter<I: IntoIterator<Item = (f64, f64)>>(iter: I) -> Pieces {
+        let mut pieces = Pieces::default();
+        for piece in iter.into_iter().take(pieces.items.len()) {
+            pieces.items[pieces.len] = piece;
+            pieces.len += 1;
+        }
+        pieces
+    }
+}
+
+impl std::ops::Deref for Pieces {
+    type Target = [(f64, f64)];
+    fn deref(&self) -> &[(f64, f64)] {
+        &self.items[..self.len]
+    }
+}
+
+/// An axis's arcs, at most seven, kept inline: a solve of many axes allocates once for
+/// the axes, not once per axis.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct ArcList {
+    items: [Arc; 7],
+    len: usize,
+}
+
+impl ArcList {
+    const EMPTY: Arc = Arc {
+        u: 0.0,
+        t_start: 0.0,
+        t_end: 0.0,
+        start: JerkState { x: 0.0, v: 0.0, a: 0.0 },
+        end: JerkState { x: 0.0, v: 0.0, a: 0.0 },
+    };
+
+    fn push(&mut self, arc: Arc) {
+        if self.len < self.items.len() {
+            self.items[self.len] = arc;
+            self.len += 1;
+        }
+    }
+}
+
+impl Default for ArcList {
+    fn default() -> ArcList {
+        ArcList {
+            items: [ArcList::EMPTY; 7],
+            len: 0,
+        }
+    }
+}
+
+impl std::ops::Deref for ArcList {
+    type Target = [Arc];
+    fn deref(&self) -> &[Arc] {
+        &self.items[..self.len]
+    }
+}
+
 /// One axis's part of the solution.
 #[derive(Debug, Clone, PartialEq)]
 pub struct AxisSolution {
@@ -17,7 +84,7 @@ pub struct AxisSolution {
     /// Its constant-jerk arcs, contiguous from 0: in third order `u` is the jerk; in
     /// second order `u` is 0 and the acceleration `a`, constant on each arc, is the
     /// control.
-    pub arcs: Vec<Arc>,
+    pub arcs: ArcList,
     pub(super) order: Order,
     pub(super) axis: Axis,
 }
@@ -33,7 +100,7 @@ impl AxisSolution {
         pieces: &[(f64, f64)],
         t_end: f64,
     ) -> Self {
-        let mut arcs = Vec::with_capacity(pieces.len());
+        let mut arcs = ArcList::default();
         let mut state = (axis.x0, axis.v0, 0.0);
         let mut t = 0.0;
         for (i, &(u, duration)) in pieces.iter().enumerate() {

@@ -3,7 +3,7 @@
 
 use super::problem::{AxesError, Axis, Order, Parameter, Problem, Synchronization};
 use super::second::{self, Blocked};
-use super::solution::{AxisSolution, Solution};
+use super::solution::{AxisSolution, Pieces, Solution};
 use super::third;
 
 /// Solves the problem: every axis's arcs, ending together unless `none`.
@@ -23,14 +23,30 @@ pub fn solve(problem: &Problem) -> Result<Solution, AxesError> {
         })
         .collect::<Result<Vec<_>, _>>()?;
     let requested = problem.synchronization();
-    match requested {
-        Synchronization::None => Ok(each_alone(problem, timings)),
-        Synchronization::Time => time(problem, timings, requested, None),
+    let solution = match requested {
+        Synchronization::None => each_alone(problem, timings),
+        Synchronization::Time => time(problem, timings, requested, None)?,
         Synchronization::Phase => match line(problem) {
-            Ok(line) => phase(problem, timings, &line),
-            Err(reason) => time(problem, timings, requested, Some(reason)),
+            Ok(line) => phase(problem, timings, &line)?,
+            Err(reason) => time(problem, timings, requested, Some(reason))?,
         },
+    };
+    // A move whose states floating point cannot hold (a huge move under a tiny bound) is
+    // refused, not answered with infinities.
+    for (k, axis) in solution.axes.iter().enumerate() {
+        let finite = |s: &crate::control::jerk::JerkState| {
+            s.x.is_finite() && s.v.is_finite() && s.a.is_finite()
+        };
+        if !solution.t_final.is_finite()
+            || axis
+                .arcs
+                .iter()
+                .any(|arc| !arc.t_end.is_finite() || !arc.u.is_finite() || !finite(&arc.end))
+        {
+            return Err(too_large(k, &problem.axes()[k]));
+        }
     }
+    Ok(solution)
 }
 
 /// An axis's least time, its blocked spans, and in third order its fastest profile
@@ -38,7 +54,7 @@ pub fn solve(problem: &Problem) -> Result<Solution, AxesError> {
 struct Timing {
     t_min: f64,
     blocked: Vec<Blocked>,
-    fastest: Vec<(f64, f64)>,
+    fastest: Pieces,
 }
 
 fn timing(order: Order, axis: &Axis) -> Timing {
@@ -48,7 +64,7 @@ fn timing(order: Order, axis: &Axis) -> Timing {
             Timing {
                 t_min,
                 blocked,
-                fastest: Vec::new(),
+                fastest: Pieces::default(),
             }
         }
         Order::Third => {
@@ -63,7 +79,7 @@ fn timing(order: Order, axis: &Axis) -> Timing {
 }
 
 /// An axis's profile that ends at exactly `t`.
-fn profile(order: Order, axis: &Axis, timing: &Timing, t: f64) -> Vec<(f64, f64)> {
+fn profile(order: Order, axis: &Axis, timing: &Timing, t: f64) -> Pieces {
     match order {
         Order::Second => second::profile(axis, t),
         Order::Third => third::slowed(&timing.fastest, timing.t_min, t),
@@ -329,7 +345,7 @@ fn phase(problem: &Problem, timings: Vec<Timing>, line: &Line) -> Result<Solutio
     let pieces = if t > 0.0 {
         profile(order, &line.axis, &line_timing, t)
     } else {
-        Vec::new()
+        Pieces::default()
     };
     let limiting_axis = (0..problem.axes().len())
         .map(|k| {
@@ -358,7 +374,7 @@ fn phase(problem: &Problem, timings: Vec<Timing>, line: &Line) -> Result<Solutio
         .zip(timings)
         .zip(&line.direction)
         .map(|((axis, timing), &d)| {
-            let scaled: Vec<(f64, f64)> = pieces
+            let scaled: Pieces = pieces
                 .iter()
                 .map(|&(u, duration)| (u * d, duration))
                 .collect();

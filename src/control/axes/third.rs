@@ -26,8 +26,7 @@
 
 use super::problem::Axis;
 
-/// The pieces of a third-order profile: (jerk, duration).
-pub(super) type Pieces = Vec<(f64, f64)>;
+use super::solution::Pieces;
 
 /// The rise from 0 to `p` under jerk `j` and acceleration limit `a`: the jerk phase,
 /// the plateau at the limit (0 when not reached), its duration.
@@ -75,7 +74,7 @@ fn forward(axis: &Axis) -> (f64, f64, f64, f64, f64, f64) {
 pub(super) fn fastest(axis: &Axis) -> Pieces {
     let (j, up, down, v_max, sign, d) = forward(axis);
     if d == 0.0 {
-        return Vec::new();
+        return Pieces::default();
     }
     let (reach_at_limit, _) = distance(v_max, j, up, down);
     let (peak, cruise) = if v_max.is_finite() && reach_at_limit <= d {
@@ -135,9 +134,9 @@ fn peak(d: f64, j: f64, up: f64, down: f64) -> f64 {
 }
 
 /// The least-time profile `fastest`, lasting `least`, slowed to last exactly `t`.
-pub(super) fn slowed(fastest: &[(f64, f64)], least: f64, t: f64) -> Pieces {
+pub(super) fn slowed(fastest: &Pieces, least: f64, t: f64) -> Pieces {
     if least == 0.0 || t == least {
-        return fastest.to_vec();
+        return *fastest;
     }
     let k = t / least;
     let jerk_scale = 1.0 / (k * k * k);
