@@ -1,8 +1,10 @@
 //! The double integrator's parameters: the problem (`/solve`, `/trajectory`), the
 //! time-to-go field (`/field`) and the comparison of criteria (`/compare`).
 
-use super::figure::{FIGURE_HEIGHT, FIGURE_WIDTH, THEME};
-use super::parameter::{BOUND_MIN, DefaultValue, Kind, Operation, STATE_LIMIT, Slider, Spec};
+use super::figure::FRAME;
+use super::parameter::{
+    BOUND_MIN, DefaultValue, Kind, Operation, STATE_LIMIT, Slider, Spec, params,
+};
 
 // The problem (/solve, /trajectory).
 
@@ -75,6 +77,9 @@ pub static SAMPLES: Spec = Spec::of("samples", Kind::Count {
     })
 .default(DefaultValue::Count(200))
 .describe("Number of evenly spaced samples over [0, t_final]; every arc boundary (the switch instants) is added when it is not one of them.");
+/// The samples of a model's trajectory, whose switches are instants rather than arc
+/// boundaries at a velocity limit.
+pub static SWITCH_SAMPLES: Spec = SAMPLES.describe("Number of evenly spaced samples over [0, t_final]; every switch instant is added exactly when it is not one of them.");
 pub static FORMAT: Spec = Spec::of("format", Kind::Choice(&["json", "csv"]))
     .default(DefaultValue::Choice("json"))
     .describe("json, or csv (header t,x,v,u, one row per sample).");
@@ -86,35 +91,12 @@ pub(super) const PROBLEM: [&Spec; 8] = [
 
 pub static SOLVE: Operation = Operation {
     name: "solve",
-    params: &[
-        PROBLEM[0],
-        PROBLEM[1],
-        PROBLEM[2],
-        PROBLEM[3],
-        PROBLEM[4],
-        PROBLEM[5],
-        PROBLEM[6],
-        PROBLEM[7],
-        &CURVE,
-        &CERTIFICATE,
-    ],
+    params: params![PROBLEM, [&CURVE, &CERTIFICATE]],
 };
 
 pub static TRAJECTORY: Operation = Operation {
     name: "trajectory",
-    params: &[
-        PROBLEM[0],
-        PROBLEM[1],
-        PROBLEM[2],
-        PROBLEM[3],
-        PROBLEM[4],
-        PROBLEM[5],
-        PROBLEM[6],
-        PROBLEM[7],
-        &SAMPLES,
-        &FORMAT,
-        &CERTIFICATE,
-    ],
+    params: params![PROBLEM, [&SAMPLES, &FORMAT, &CERTIFICATE]],
 };
 
 // /field: the time-to-go over a grid, and its isochrones.
@@ -236,17 +218,5 @@ pub static COMPARE: Operation = Operation {
 
 pub static FIGURE: Operation = Operation {
     name: "figure",
-    params: &[
-        PROBLEM[0],
-        PROBLEM[1],
-        PROBLEM[2],
-        PROBLEM[3],
-        PROBLEM[4],
-        PROBLEM[5],
-        PROBLEM[6],
-        PROBLEM[7],
-        &FIGURE_WIDTH,
-        &FIGURE_HEIGHT,
-        &THEME,
-    ],
+    params: params![PROBLEM, FRAME],
 };

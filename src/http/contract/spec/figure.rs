@@ -3,26 +3,20 @@
 
 use super::parameter::{DefaultValue, Kind, Spec};
 
-pub static FIGURE_WIDTH: Spec = Spec::of(
-    "width",
-    Kind::Count {
-        min: 16,
-        max: crate::figure::MAX_SIDE as u64,
-    },
-)
-.default(DefaultValue::Count(800))
-.unit("px")
-.describe("Width of the image in px, 16 … 4096.");
-pub static FIGURE_HEIGHT: Spec = Spec::of(
-    "height",
-    Kind::Count {
-        min: 16,
-        max: crate::figure::MAX_SIDE as u64,
-    },
-)
-.default(DefaultValue::Count(500))
-.unit("px")
-.describe("Height of the image in px, 16 … 4096.");
+/// A side of the image (px): from 16 to the largest a figure draws.
+const fn side(name: &'static str, default: u64) -> Spec {
+    let max = crate::figure::MAX_SIDE as u64;
+    Spec::of(name, Kind::Count { min: 16, max })
+        .default(DefaultValue::Count(default))
+        .unit("px")
+}
+
+pub static FIGURE_WIDTH: Spec = side("width", 800).describe("Width of the image in px, 16 … 4096.");
+pub static FIGURE_HEIGHT: Spec =
+    side("height", 500).describe("Height of the image in px, 16 … 4096.");
 pub static THEME: Spec = Spec::of("theme", Kind::Choice(&["light", "dark"]))
     .default(DefaultValue::Choice("light"))
     .describe("light or dark: the page's palette in either colour scheme.");
+
+/// The frame every figure takes after its problem.
+pub const FRAME: [&Spec; 3] = [&FIGURE_WIDTH, &FIGURE_HEIGHT, &THEME];

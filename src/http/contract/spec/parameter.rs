@@ -223,6 +223,88 @@ fn default_json(default: DefaultValue) -> Value {
     }
 }
 
+/// How many specs `parts` hold together.
+pub const fn total(parts: &[&[&'static Spec]]) -> usize {
+    let mut count = 0;
+    let mut index = 0;
+    while index < parts.len() {
+        count += parts[index].len();
+        index += 1;
+    }
+    count
+}
+
+/// `parts` one after another (`N` is their [`total`]): an operation's parameters from a
+/// problem's list, which several operations share, and the operation's own.
+pub const fn joined<const N: usize>(parts: &[&[&'static Spec]]) -> [&'static Spec; N] {
+    assert!(total(parts) == N && N > 0);
+    let mut out = [parts[0][0]; N];
+    let (mut at, mut part) = (0, 0);
+    while part < parts.len() {
+        let mut index = 0;
+        while index < parts[part].len() {
+            out[at] = parts[part][index];
+            at += 1;
+            index += 1;
+        }
+        part += 1;
+    }
+    out
+}
+
+/// An operation's parameter list made of parts, each written once:
+/// `params![PROBLEM, [&CURVE, &CERTIFICATE]]`.
+macro_rules! params {
+    ($($part:expr),+ $(,)?) => {{
+        const PARTS: &[&[&$crate::http::contract::spec::Spec]] = &[$(&$part),+];
+        const JOINED: [&$crate::http::contract::spec::Spec;
+            $crate::http::contract::spec::total(PARTS)] = $crate::http::contract::spec::joined(PARTS);
+        &JOINED
+    }};
+}
+pub(crate) use params;
+
+/// A model's three operations, `<slug>/solve`, `<slug>/trajectory` and `<slug>/figure`,
+/// each its problem's parameters and then its own: the solve `certificate` (after the
+/// model's `curve` where it has one), the trajectory `samples`, its `format` and
+/// `certificate`, the figure the image's `width`, `height` and `theme`.
+macro_rules! model_operations {
+    (
+        $slug:literal: $problem:ident $(+ $curve:ident)?, format: $format:ident
+        => $solve:ident, $trajectory:ident, $figure:ident
+    ) => {
+        pub static $solve: $crate::http::contract::spec::Operation =
+            $crate::http::contract::spec::Operation {
+                name: concat!($slug, "/solve"),
+                params: $crate::http::contract::spec::params![
+                    $problem,
+                    [$(&$curve,)? &$crate::http::contract::spec::CERTIFICATE]
+                ],
+            };
+        pub static $trajectory: $crate::http::contract::spec::Operation =
+            $crate::http::contract::spec::Operation {
+                name: concat!($slug, "/trajectory"),
+                params: $crate::http::contract::spec::params![
+                    $problem,
+                    [
+                        &$crate::http::contract::spec::SWITCH_SAMPLES,
+                        &$format,
+                        &$crate::http::contract::spec::CERTIFICATE,
+                    ]
+                ],
+            };
+        pub static $figure: $crate::http::contract::spec::Operation =
+            $crate::http::contract::spec::Operation {
+                name: concat!($slug, "/figure"),
+                params: $crate::http::contract::spec::params![
+                    $problem,
+                    $crate::http::contract::spec::FRAME
+                ],
+            };
+    };
+}
+pub(crate) use model_operations;
+
 /// One operation's parameters, in the order the API documents them.
 #[derive(Debug)]
 pub struct Operation {

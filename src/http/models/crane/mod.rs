@@ -15,6 +15,7 @@ use crate::http::contract::error::{ApiError, ProblemKind};
 use crate::http::contract::params::{FromParams, Params};
 use crate::http::contract::problem::{refused, unrepresentable};
 use crate::http::contract::response::json_response;
+use crate::http::contract::spec;
 use crate::http::endpoints::figure::models::figure_endpoint;
 use crate::http::endpoints::model::model_endpoints;
 use axum::response::Response;
@@ -80,7 +81,7 @@ model_endpoints! {
         /// `format=csv`.
         path: "/crane/trajectory",
         request: CraneTrajectoryRequest = parameters::CRANE_TRAJECTORY,
-        sampling: parameters::CRANE_SAMPLES, parameters::CRANE_FORMAT,
+        sampling: spec::SWITCH_SAMPLES, parameters::CRANE_FORMAT,
         handlers: crane_trajectory_get, crane_trajectory_post = "Swing-free crane trajectory by JSON body.",
         body: CraneTrajectoryBody,
         description: "The sampled move",

@@ -1,8 +1,7 @@
 //! The swing-free crane's parameters (`/crane/solve`, `/crane/trajectory`).
 
-use crate::http::contract::spec::{BOUND_MIN, Operation, STATE_LIMIT, Spec};
-use crate::http::contract::spec::{CERTIFICATE, FORMAT, SAMPLES};
-use crate::http::contract::spec::{FIGURE_HEIGHT, FIGURE_WIDTH, THEME};
+use crate::http::contract::spec::{BOUND_MIN, STATE_LIMIT, Spec};
+use crate::http::contract::spec::{FORMAT, model_operations};
 
 pub static CRANE_X_TARGET: Spec = Spec::number("x_target", -STATE_LIMIT, STATE_LIMIT)
     .required()
@@ -26,50 +25,10 @@ pub static CRANE_OMEGA: Spec = Spec::number("omega", BOUND_MIN, STATE_LIMIT)
     .absent("length is given instead; exactly one of length and omega is required")
     .unit("rad/s")
     .describe("The pendulum's frequency ω (rad/s), > 0. Give length or omega, not both.");
-pub static CRANE_SAMPLES: Spec = Spec {
-    description: "Number of evenly spaced samples over [0, t_final]; every switch instant is added exactly when it is not one of them.",
-    ..SAMPLES
-};
-pub static CRANE_FORMAT: Spec = Spec {
-    description: "json, or csv (header t,p,v,q,w,u, and theta when length is given; one row per sample).",
-    ..FORMAT
-};
+pub static CRANE_FORMAT: Spec = FORMAT.describe(
+    "json, or csv (header t,p,v,q,w,u, and theta when length is given; one row per sample).",
+);
 
 pub(crate) const CRANE_PROBLEM: [&Spec; 4] = [&CRANE_X_TARGET, &CRANE_A_MAX, &LENGTH, &CRANE_OMEGA];
 
-pub static CRANE_SOLVE: Operation = Operation {
-    name: "crane/solve",
-    params: &[
-        CRANE_PROBLEM[0],
-        CRANE_PROBLEM[1],
-        CRANE_PROBLEM[2],
-        CRANE_PROBLEM[3],
-        &CERTIFICATE,
-    ],
-};
-
-pub static CRANE_TRAJECTORY: Operation = Operation {
-    name: "crane/trajectory",
-    params: &[
-        CRANE_PROBLEM[0],
-        CRANE_PROBLEM[1],
-        CRANE_PROBLEM[2],
-        CRANE_PROBLEM[3],
-        &CRANE_SAMPLES,
-        &CRANE_FORMAT,
-        &CERTIFICATE,
-    ],
-};
-
-pub static CRANE_FIGURE: Operation = Operation {
-    name: "crane/figure",
-    params: &[
-        CRANE_PROBLEM[0],
-        CRANE_PROBLEM[1],
-        CRANE_PROBLEM[2],
-        CRANE_PROBLEM[3],
-        &FIGURE_WIDTH,
-        &FIGURE_HEIGHT,
-        &THEME,
-    ],
-};
+model_operations!("crane": CRANE_PROBLEM, format: CRANE_FORMAT => CRANE_SOLVE, CRANE_TRAJECTORY, CRANE_FIGURE);

@@ -25,7 +25,7 @@ use utoipa::ToSchema;
 
 /// Reads the jerk problem's parameters (those of [`parameters::JERK_SOLVE`]).
 pub fn jerk_problem(params: &mut Params) -> Result<Problem, ApiError> {
-    let x0 = params.number(&parameters::JERK_X0)?;
+    let x0 = params.number(&spec::X0)?;
     let v0 = params.number(&parameters::JERK_V0)?;
     let a0 = params
         .optional_number(&parameters::A0)?
@@ -68,7 +68,7 @@ model_endpoints! {
         /// solution; or CSV with `format=csv`.
         path: "/jerk/trajectory",
         request: JerkTrajectoryRequest = parameters::JERK_TRAJECTORY,
-        sampling: parameters::JERK_SAMPLES, parameters::JERK_FORMAT,
+        sampling: spec::SWITCH_SAMPLES, parameters::JERK_FORMAT,
         handlers: jerk_trajectory_get, jerk_trajectory_post = "Jerk-limited trajectory by JSON body.",
         body: JerkTrajectoryBody,
         description: "The sampled trajectory",
@@ -253,7 +253,7 @@ figure_endpoint! {
     saved_as: "bangbang-jerk",
     chart: JerkChart,
     solve: jerk_solved,
-    at_target: parameters::JERK_X0,
+    at_target: spec::X0,
     limits: ["velocity" => parameters::JERK_V_MAX, "acceleration" => parameters::A_MAX],
 }
 

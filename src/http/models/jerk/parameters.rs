@@ -1,24 +1,14 @@
 //! The jerk-limited problem's parameters (`/jerk/solve`, `/jerk/trajectory`).
 
-use crate::http::contract::spec::{BOUND_MIN, DefaultValue, Operation, STATE_LIMIT, Spec};
-use crate::http::contract::spec::{CERTIFICATE, FORMAT, SAMPLES};
-use crate::http::contract::spec::{FIGURE_HEIGHT, FIGURE_WIDTH, THEME};
+use crate::http::contract::spec::{BOUND_MIN, DefaultValue, STATE_LIMIT, Spec};
+use crate::http::contract::spec::{FORMAT, model_operations};
+use crate::http::contract::spec::{V0, X_TARGET, X0};
 
 // The jerk-limited problem (/jerk/solve, /jerk/trajectory). The same state range as the
 // problem above; bounds in [1e-12, 1e12] keep every answer a finite f64.
 
-pub static JERK_X0: Spec = Spec::number("x0", -STATE_LIMIT, STATE_LIMIT)
-    .required()
-    .unit("m")
-    .describe("Initial position x0 (m).")
-    .example(8.0)
-    .slider(-10.0, 10.0, 0.1);
-pub static JERK_V0: Spec = Spec::number("v0", -STATE_LIMIT, STATE_LIMIT)
-    .required()
-    .unit("m/s")
-    .describe("Initial velocity v0 (m/s).")
-    .example(0.0)
-    .slider(-5.0, 5.0, 0.1);
+// The start is the double integrator's, from rest by default.
+pub static JERK_V0: Spec = V0.example(0.0);
 pub static A0: Spec = Spec::number("a0", -STATE_LIMIT, STATE_LIMIT)
     .default(DefaultValue::Number(0.0))
     .unit("m/s²")
@@ -32,11 +22,8 @@ pub static J_MAX: Spec = Spec::number("j_max", BOUND_MIN, STATE_LIMIT)
     )
     .example(3.0)
     .slider(0.5, 50.0, 0.5);
-pub static JERK_X_TARGET: Spec = Spec::number("x_target", -STATE_LIMIT, STATE_LIMIT)
-    .default(DefaultValue::Number(0.0))
-    .unit("m")
-    .describe("Target position (m): the move ends there at rest (v = a = 0).")
-    .slider(-10.0, 10.0, 0.1);
+pub static JERK_X_TARGET: Spec =
+    X_TARGET.describe("Target position (m): the move ends there at rest (v = a = 0).");
 pub static A_MAX: Spec = Spec::number("a_max", BOUND_MIN, STATE_LIMIT)
     .absent("no acceleration limit")
     .unit("m/s²")
@@ -49,18 +36,12 @@ pub static JERK_V_MAX: Spec = Spec::number("v_max", BOUND_MIN, STATE_LIMIT)
     .describe("Velocity limit v_max (m/s), > 0: |v| ≤ v_max. A start beyond it (or carried past it by its acceleration) is braked back first, as Ruckig does.")
     .example(2.0)
     .slider(0.5, 10.0, 0.1);
-pub static JERK_SAMPLES: Spec = Spec {
-    description: "Number of evenly spaced samples over [0, t_final]; every switch instant is added exactly when it is not one of them.",
-    ..SAMPLES
-};
-pub static JERK_FORMAT: Spec = Spec {
-    description: "json, or csv (header t,x,v,a,j, one row per sample).",
-    ..FORMAT
-};
+pub static JERK_FORMAT: Spec =
+    FORMAT.describe("json, or csv (header t,x,v,a,j, one row per sample).");
 
 /// The jerk problem's parameters, shared by /jerk/solve and /jerk/trajectory.
 pub(crate) const JERK_PROBLEM: [&Spec; 7] = [
-    &JERK_X0,
+    &X0,
     &JERK_V0,
     &A0,
     &J_MAX,
@@ -69,48 +50,4 @@ pub(crate) const JERK_PROBLEM: [&Spec; 7] = [
     &JERK_V_MAX,
 ];
 
-pub static JERK_SOLVE: Operation = Operation {
-    name: "jerk/solve",
-    params: &[
-        JERK_PROBLEM[0],
-        JERK_PROBLEM[1],
-        JERK_PROBLEM[2],
-        JERK_PROBLEM[3],
-        JERK_PROBLEM[4],
-        JERK_PROBLEM[5],
-        JERK_PROBLEM[6],
-        &CERTIFICATE,
-    ],
-};
-
-pub static JERK_TRAJECTORY: Operation = Operation {
-    name: "jerk/trajectory",
-    params: &[
-        JERK_PROBLEM[0],
-        JERK_PROBLEM[1],
-        JERK_PROBLEM[2],
-        JERK_PROBLEM[3],
-        JERK_PROBLEM[4],
-        JERK_PROBLEM[5],
-        JERK_PROBLEM[6],
-        &JERK_SAMPLES,
-        &JERK_FORMAT,
-        &CERTIFICATE,
-    ],
-};
-
-pub static JERK_FIGURE: Operation = Operation {
-    name: "jerk/figure",
-    params: &[
-        JERK_PROBLEM[0],
-        JERK_PROBLEM[1],
-        JERK_PROBLEM[2],
-        JERK_PROBLEM[3],
-        JERK_PROBLEM[4],
-        JERK_PROBLEM[5],
-        JERK_PROBLEM[6],
-        &FIGURE_WIDTH,
-        &FIGURE_HEIGHT,
-        &THEME,
-    ],
-};
+model_operations!("jerk": JERK_PROBLEM, format: JERK_FORMAT => JERK_SOLVE, JERK_TRAJECTORY, JERK_FIGURE);

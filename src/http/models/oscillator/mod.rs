@@ -16,6 +16,7 @@ use crate::http::contract::params::{FromParams, Params};
 use crate::http::contract::problem::{refused, unrepresentable};
 use crate::http::contract::response::json_response;
 use crate::http::contract::solution::phase_arc_body;
+use crate::http::contract::spec;
 use crate::http::endpoints::figure::models::figure_endpoint;
 use crate::http::endpoints::model::model_endpoints;
 use axum::response::Response;
@@ -65,7 +66,7 @@ model_endpoints! {
         /// solution; or CSV with `format=csv`.
         path: "/oscillator/trajectory",
         request: OscillatorTrajectoryRequest = parameters::OSC_TRAJECTORY,
-        sampling: parameters::OSC_SAMPLES, parameters::OSC_FORMAT,
+        sampling: spec::SWITCH_SAMPLES, parameters::OSC_FORMAT,
         handlers: oscillator_trajectory_get, oscillator_trajectory_post = "Harmonic oscillator trajectory by JSON body.",
         body: OscillatorTrajectoryBody,
         description: "The sampled trajectory",
