@@ -8,67 +8,17 @@
 //! for x(t). v(t) and u(t) are straight lines.
 
 use super::parts::{self, control_colour};
-use super::switching;
 use super::ticks::fixed3;
 use super::{Axis, Chart, Dash, LegendEntry, Path, Point, Segment, Stroke};
 use crate::control::Arcs;
-use crate::control::certificate::Uncertified;
 use crate::control::{Arc, Solution};
 
-/// The double integrator's charts.
-#[derive(Debug, Clone, Copy, PartialEq, Eq)]
-pub enum DoubleChart {
-    Phase,
-    Motion,
-    Control,
-    /// The switching function σ(t) above u(t) (needs the answer's certificate).
-    Switching,
-}
-
-impl DoubleChart {
-    /// Every chart, by the name a figure's URL gives it.
-    pub const ALL: [DoubleChart; 4] = [
-        DoubleChart::Phase,
-        DoubleChart::Motion,
-        DoubleChart::Control,
-        DoubleChart::Switching,
-    ];
-
-    pub fn name(self) -> &'static str {
-        match self {
-            DoubleChart::Phase => "phase",
-            DoubleChart::Motion => "motion",
-            DoubleChart::Control => "control",
-            DoubleChart::Switching => "switching",
-        }
-    }
-
-    /// The chart of `solution`.
-    pub fn chart(self, solution: &Solution) -> Chart {
-        match self {
-            DoubleChart::Phase => phase(solution),
-            DoubleChart::Motion => motion(solution),
-            DoubleChart::Control => control(solution),
-            DoubleChart::Switching => switching::of(
-                solution.certificate(),
-                solution
-                    .arcs()
-                    .iter()
-                    .map(|a| (a.t_start, a.t_end, a.u))
-                    .collect(),
-                control(solution),
-                |words| describe(solution, words),
-            ),
-        }
-    }
-
-    /// Why this chart cannot be drawn for `solution`: the switching function needs the
-    /// answer's certificate.
-    pub fn drawable(self, solution: &Solution) -> Result<(), Uncertified> {
-        match self {
-            DoubleChart::Switching => solution.certificate().map(|_| ()),
-            _ => Ok(()),
-        }
+parts::model_charts! {
+    /// The double integrator's charts.
+    DoubleChart of Solution, described by describe {
+        Phase = "phase" => phase,
+        Motion = "motion" => motion,
+        Control = "control" => control,
     }
 }
 
@@ -120,11 +70,11 @@ fn describe(solution: &Solution, chart: &str) -> String {
     let problem = solution.problem();
     let (start, target) = (problem.start(), problem.target());
     let controls = parts::control_words(solution.arcs(), "u", "m/s²");
-    let plan = if controls.is_empty() {
-        "The start is the target: nothing to do.".to_owned()
-    } else {
-        format!("The time-optimal control is {}.", controls.join(", then "))
-    };
+    let plan = parts::plan(
+        &controls,
+        "control",
+        "The start is the target: nothing to do.",
+    );
     format!(
         "{chart} of the time-optimal move of the double integrator ẍ = u, {} ≤ u ≤ {} m/s², \
          from x0 = {} m, v0 = {} m/s to x = {} m, v = {} m/s. {plan} It arrives at \
@@ -194,12 +144,7 @@ fn phase(solution: &Solution) -> Chart {
 
 /// The controls the solution uses, as a legend.
 fn controls(solution: &Solution) -> Vec<LegendEntry> {
-    parts::control_legend(
-        solution.arcs().iter().map(|arc| arc.u),
-        "u",
-        "m/s²",
-        "coast, u = 0",
-    )
+    parts::control_legend(solution, "u", "m/s²", "coast, u = 0")
 }
 
 /// The guides of a chart over time: the zero line and the switch instants.
@@ -264,12 +209,7 @@ fn control(solution: &Solution) -> Chart {
             include: vec![problem.u_min(), problem.u_max(), 0.0],
         },
         guides: time_guides(solution),
-        strokes: parts::steps(
-            solution
-                .arcs()
-                .iter()
-                .map(|arc| (arc.t_start, arc.t_end, arc.u)),
-        ),
+        strokes: parts::control_steps(solution),
         markers: vec![],
         legend: controls(solution),
         fills: vec![],

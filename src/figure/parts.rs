@@ -53,6 +53,16 @@ pub fn zero_line(t_final: f64) -> Stroke {
     }
 }
 
+/// The control of `solution` over time, as [`steps`].
+pub fn control_steps<A: Arcs>(solution: &A) -> Vec<Stroke> {
+    steps(
+        solution
+            .arcs()
+            .iter()
+            .map(|arc| (arc.t_start, arc.t_end, arc.u)),
+    )
+}
+
 /// A piecewise-constant control from its pieces `(t_start, t_end, value)`: a bar of the
 /// control's colour per piece, joined at each switch by a thin vertical.
 pub fn steps(pieces: impl IntoIterator<Item = (f64, f64, f64)>) -> Vec<Stroke> {
@@ -80,14 +90,14 @@ pub fn steps(pieces: impl IntoIterator<Item = (f64, f64, f64)>) -> Vec<Stroke> {
 
 /// One legend entry per control used, in order of first use: `symbol = +3.000 unit`, or
 /// `at_rest` for 0.
-pub fn control_legend(
-    values: impl IntoIterator<Item = f64>,
+pub fn control_legend<A: Arcs>(
+    solution: &A,
     symbol: &str,
     unit: &str,
     at_rest: &str,
 ) -> Vec<LegendEntry> {
     let mut seen: Vec<f64> = Vec::new();
-    for value in values {
+    for value in solution.arcs().iter().map(|arc| arc.u) {
         if !seen.contains(&value) {
             seen.push(value);
         }
@@ -222,6 +232,15 @@ pub fn hermite(path: &mut Path, t0: f64, t1: f64, pieces: usize, at: impl Fn(f64
     }
 }
 
+/// The plan in words for a chart's `<desc>`: "The time-optimal {what} is {pieces, then
+/// …}.", or `nothing` where there are no pieces (the start is the target).
+pub fn plan(pieces: &[String], what: &str, nothing: &str) -> String {
+    if pieces.is_empty() {
+        return nothing.to_owned();
+    }
+    format!("The time-optimal {what} is {}.", pieces.join(", then "))
+}
+
 /// Each arc's control in words for a chart's `<desc>`:
 /// `{symbol} = {u} {unit} from {t_start} s to {t_end} s`.
 pub fn control_words<'a, S: 'a>(
@@ -277,6 +296,75 @@ pub fn time_guides<A: Arcs, const K: usize>(
         .chain(switch_guides(solution.switch_times(), reach))
         .collect()
 }
+
+/// A model's charts: the enum (its own charts, then `Switching`, the switching function
+/// σ(t) above the control), `ALL` in the order a figure's URL lists them, each one's
+/// `name` in that URL, `drawable` (the switching function needs the answer's certificate)
+/// and `chart`. Each own chart is drawn by its function; with `titled then finish`, it
+/// gets the headline ([`titled`]) and then `finish(chart, solution, drawn)` (the switch
+/// guides, say). The switching chart is drawn on the control chart ([`switching_chart`]).
+macro_rules! model_charts {
+    (
+        $(#[$meta:meta])*
+        $chart:ident of $solution:ty, described by $describe:path $(, titled then $finish:path)? {
+            $($(#[$doc:meta])* $variant:ident = $name:literal => $draw:path,)+
+        }
+    ) => {
+        $(#[$meta])*
+        #[derive(Debug, Clone, Copy, PartialEq, Eq)]
+        pub enum $chart {
+            $($(#[$doc])* $variant,)+
+            /// The switching function σ(t) above the control (needs the answer's certificate).
+            Switching,
+        }
+
+        impl $chart {
+            /// Every chart, by the name a figure's URL gives it.
+            pub const ALL: [$chart; [$($name,)+ "switching"].len()] =
+                [$($chart::$variant,)+ $chart::Switching];
+
+            pub fn name(self) -> &'static str {
+                match self {
+                    $($chart::$variant => $name,)+
+                    $chart::Switching => "switching",
+                }
+            }
+
+            /// Why this chart cannot be drawn for `solution`: the switching function needs
+            /// the answer's certificate.
+            pub fn drawable(
+                self,
+                solution: &$solution,
+            ) -> Result<(), $crate::control::certificate::Uncertified> {
+                match self {
+                    $chart::Switching => solution.certificate().map(|_| ()),
+                    _ => Ok(()),
+                }
+            }
+
+            /// The chart of `solution`.
+            pub fn chart(self, solution: &$solution) -> $crate::figure::Chart {
+                let words = |chart: &str| $describe(solution, chart);
+                let drawn = match self {
+                    $($chart::$variant => $draw(solution),)+
+                    $chart::Switching => {
+                        let control = $chart::Control.chart(solution);
+                        let certificate = solution.certificate();
+                        return $crate::figure::parts::switching_chart(
+                            solution,
+                            certificate,
+                            control,
+                            words,
+                        );
+                    }
+                };
+                $(let drawn = $finish(self, solution, $crate::figure::parts::titled(solution, drawn, words));)?
+                drawn
+            }
+        }
+    };
+}
+pub(crate) use model_charts;
 
 #[cfg(test)]
 mod tests {

@@ -10,72 +10,33 @@
 //! swing-free load hangs still, and the plain move's load swings on.
 
 use crate::control::Arcs;
-use crate::control::certificate::Uncertified;
 use crate::control::crane::{Arc, CraneState, Solution};
 use crate::figure::parts;
 use crate::figure::ticks::fixed3;
 use crate::figure::{Axis, Chart, Dash, LegendEntry, Path, Point, Segment, Stroke};
 
-/// The crane's charts.
-#[derive(Debug, Clone, Copy, PartialEq, Eq)]
-pub enum CraneChart {
-    /// The trolley's position p(t).
-    Position,
-    /// The load's offset q(t) from below the trolley, and the plain move's.
-    Sway,
-    /// The trolley's acceleration u(t), the control.
-    Control,
-    /// The switching function σ(t) above the control (needs the answer's certificate).
-    Switching,
+parts::model_charts! {
+    /// The crane's charts.
+    CraneChart of Solution, described by describe, titled then over_horizon {
+        /// The trolley's position p(t).
+        Position = "position" => position,
+        /// The load's offset q(t) from below the trolley, and the plain move's.
+        Sway = "sway" => sway,
+        /// The trolley's acceleration u(t), the control.
+        Control = "control" => control,
+    }
 }
 
-impl CraneChart {
-    pub const ALL: [CraneChart; 4] = [
-        CraneChart::Position,
-        CraneChart::Sway,
-        CraneChart::Control,
-        CraneChart::Switching,
-    ];
-
-    pub fn name(self) -> &'static str {
-        match self {
-            CraneChart::Position => "position",
-            CraneChart::Sway => "sway",
-            CraneChart::Control => "control",
-            CraneChart::Switching => "switching",
-        }
-    }
-
-    /// Why this chart cannot be drawn for `solution`: the switching function needs the
-    /// answer's certificate.
-    pub fn drawable(self, solution: &Solution) -> Result<(), Uncertified> {
-        match self {
-            CraneChart::Switching => solution.certificate().map(|_| ()),
-            _ => Ok(()),
-        }
-    }
-
-    pub fn chart(self, solution: &Solution) -> Chart {
-        let words = |chart: &str| describe(solution, chart);
-        let chart = match self {
-            CraneChart::Position => position(solution),
-            CraneChart::Sway => sway(solution),
-            CraneChart::Control => control(solution),
-            CraneChart::Switching => {
-                let control = CraneChart::Control.chart(solution);
-                return parts::switching_chart(solution, solution.certificate(), control, words);
-            }
-        };
-        let mut chart = parts::titled(solution, chart, words);
-        let ends = |arc: &Arc| [arc.start.p, arc.start.v, arc.start.q, arc.end.p, arc.u];
-        let guides = parts::time_guides(solution, ends, Some(horizon(solution)));
-        chart.guides.extend(guides);
-        chart.x_axis = Axis {
-            label: "time t (s)".to_owned(),
-            include: vec![0.0, horizon(solution)],
-        };
-        chart
-    }
+/// Every chart runs over time to the [`horizon`], with the switch guides.
+fn over_horizon(_: CraneChart, solution: &Solution, mut drawn: Chart) -> Chart {
+    let ends = |arc: &Arc| [arc.start.p, arc.start.v, arc.start.q, arc.end.p, arc.u];
+    let guides = parts::time_guides(solution, ends, Some(horizon(solution)));
+    drawn.guides.extend(guides);
+    drawn.x_axis = Axis {
+        label: "time t (s)".to_owned(),
+        include: vec![0.0, horizon(solution)],
+    };
+    drawn
 }
 
 /// The end of every chart's time axis: the later of the two moves, and the watch after.
@@ -209,18 +170,8 @@ fn control(solution: &Solution) -> Chart {
             label: "acceleration u (m/s²)".to_owned(),
             include: vec![-a_max, a_max, 0.0],
         },
-        strokes: parts::steps(
-            solution
-                .arcs()
-                .iter()
-                .map(|arc| (arc.t_start, arc.t_end, arc.u)),
-        ),
-        legend: parts::control_legend(
-            solution.arcs().iter().map(|arc| arc.u),
-            "u",
-            "m/s²",
-            "u = 0",
-        ),
+        strokes: parts::control_steps(solution),
+        legend: parts::control_legend(solution, "u", "m/s²", "u = 0"),
         ..Chart::default()
     }
 }

@@ -7,89 +7,41 @@
 //! The comparison sets a(t) beside the double integrator's bang-bang u(t) for the same move.
 
 use crate::control::Arcs;
-use crate::control::certificate::Uncertified;
 use crate::control::jerk::{Arc, Solution};
 use crate::control::{self, ControlBounds, PhaseState, VelocityLimits};
 use crate::figure::parts::{self, control_colour};
 use crate::figure::ticks::fixed3;
 use crate::figure::{Axis, Chart, Dash, LegendEntry, Marker, Path, Point, Segment, Stroke};
 
-/// The jerk model's charts.
-#[derive(Debug, Clone, Copy, PartialEq, Eq)]
-pub enum JerkChart {
-    /// The (v, a) plane.
-    Phase,
-    /// x(t) and v(t).
-    Motion,
-    /// a(t).
-    Acceleration,
-    /// The control, j(t).
-    Control,
-    /// a(t) beside the double integrator's bang-bang u(t) for the same move.
-    Compare,
-    /// The switching function σ(t) above the control (needs the answer's certificate).
-    Switching,
+parts::model_charts! {
+    /// The jerk model's charts.
+    JerkChart of Solution, described by describe, titled then with_guides {
+        /// The (v, a) plane.
+        Phase = "phase" => phase,
+        /// x(t) and v(t).
+        Motion = "motion" => motion,
+        /// a(t).
+        Acceleration = "acceleration" => acceleration,
+        /// The control, j(t).
+        Control = "control" => control,
+        /// a(t) beside the double integrator's bang-bang u(t) for the same move.
+        Compare = "compare" => compare,
+    }
 }
 
-impl JerkChart {
-    pub const ALL: [JerkChart; 6] = [
-        JerkChart::Phase,
-        JerkChart::Motion,
-        JerkChart::Acceleration,
-        JerkChart::Control,
-        JerkChart::Compare,
-        JerkChart::Switching,
-    ];
-
-    pub fn name(self) -> &'static str {
-        match self {
-            JerkChart::Phase => "phase",
-            JerkChart::Motion => "motion",
-            JerkChart::Acceleration => "acceleration",
-            JerkChart::Control => "control",
-            JerkChart::Compare => "compare",
-            JerkChart::Switching => "switching",
-        }
+/// The switch guides on every chart over time.
+fn with_guides(chart: JerkChart, solution: &Solution, mut drawn: Chart) -> Chart {
+    if chart != JerkChart::Phase {
+        drawn.guides.extend(switch_guides(solution));
     }
-
-    /// Why this chart cannot be drawn for `solution`: the switching function needs the
-    /// answer's certificate.
-    pub fn drawable(self, solution: &Solution) -> Result<(), Uncertified> {
-        match self {
-            JerkChart::Switching => solution.certificate().map(|_| ()),
-            _ => Ok(()),
-        }
-    }
-
-    pub fn chart(self, solution: &Solution) -> Chart {
-        let words = |chart: &str| describe(solution, chart);
-        let chart = match self {
-            JerkChart::Phase => phase(solution),
-            JerkChart::Motion => motion(solution),
-            JerkChart::Acceleration => acceleration(solution),
-            JerkChart::Compare => compare(solution),
-            JerkChart::Control => control(solution),
-            JerkChart::Switching => {
-                let control = JerkChart::Control.chart(solution);
-                return parts::switching_chart(solution, solution.certificate(), control, words);
-            }
-        };
-        let mut chart = parts::titled(solution, chart, words);
-        if !matches!(self, JerkChart::Phase) {
-            chart.guides.extend(switch_guides(solution));
-        }
-        chart
-    }
+    drawn
 }
 
 fn describe(solution: &Solution, chart: &str) -> String {
     let problem = solution.problem();
     let pieces = parts::control_words(solution.arcs(), "j", "m/s³");
-    let plan = if pieces.is_empty() {
-        "The start is the target at rest: nothing to do.".to_owned()
-    } else {
-        format!("The time-optimal jerk is {}.", pieces.join(", then "))
-    };
+    let nothing = "The start is the target at rest: nothing to do.";
+    let plan = parts::plan(&pieces, "jerk", nothing);
     format!(
         "{chart} of the time-optimal jerk-limited move, |j| ≤ {} m/s³, from x0 = {} m, \
          v0 = {} m/s, a0 = {} m/s² to rest at x = {} m. {plan} It arrives at t_final = {} s.",
@@ -165,12 +117,7 @@ fn phase(solution: &Solution) -> Chart {
 }
 
 fn jerk_legend(solution: &Solution) -> Vec<LegendEntry> {
-    parts::control_legend(
-        solution.arcs().iter().map(|arc| arc.u),
-        "j",
-        "m/s³",
-        "j = 0 (at a limit)",
-    )
+    parts::control_legend(solution, "j", "m/s³", "j = 0 (at a limit)")
 }
 
 fn motion(solution: &Solution) -> Chart {
@@ -233,12 +180,7 @@ fn acceleration(solution: &Solution) -> Chart {
 
 fn control(solution: &Solution) -> Chart {
     let problem = solution.problem();
-    let strokes = parts::steps(
-        solution
-            .arcs()
-            .iter()
-            .map(|arc| (arc.t_start, arc.t_end, arc.u)),
-    );
+    let strokes = parts::control_steps(solution);
     Chart {
         description: "The jerk j(t), the control, over time".to_owned(),
         x_axis: axis("time t (s)", vec![0.0, solution.t_final()]),

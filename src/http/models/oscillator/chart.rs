@@ -7,7 +7,6 @@
 //! 6.2·10⁻⁵ of the amplitude ([`parts::hermite`]), as the page draws them.
 
 use crate::control::Arcs;
-use crate::control::certificate::Uncertified;
 use crate::control::oscillator::{Arc, Solution, rotate};
 use crate::figure::parts::{self, control_colour};
 use crate::figure::ticks::fixed3;
@@ -17,64 +16,26 @@ use crate::figure::{Axis, Chart, Dash, LegendEntry, Path, Point, Segment, Stroke
 /// megabytes. The endpoint refuses larger ones with a 422 naming the start.
 pub const MAX_FIGURE_SWITCHES: usize = 1000;
 
-/// The oscillator's charts.
-#[derive(Debug, Clone, Copy, PartialEq, Eq)]
-pub enum OscillatorChart {
-    /// The (x, v/ω) plane with the switching curve.
-    Phase,
-    /// x(t) and v(t).
-    Motion,
-    /// u(t).
-    Control,
-    /// The switching function σ(t) above the control (needs the answer's certificate).
-    Switching,
+parts::model_charts! {
+    /// The oscillator's charts.
+    OscillatorChart of Solution, described by describe, titled then with_guides {
+        /// The (x, v/ω) plane with the switching curve.
+        Phase = "phase" => phase,
+        /// x(t) and v(t).
+        Motion = "motion" => motion,
+        /// u(t).
+        Control = "control" => control,
+    }
 }
 
-impl OscillatorChart {
-    pub const ALL: [OscillatorChart; 4] = [
-        OscillatorChart::Phase,
-        OscillatorChart::Motion,
-        OscillatorChart::Control,
-        OscillatorChart::Switching,
-    ];
-
-    pub fn name(self) -> &'static str {
-        match self {
-            OscillatorChart::Phase => "phase",
-            OscillatorChart::Motion => "motion",
-            OscillatorChart::Control => "control",
-            OscillatorChart::Switching => "switching",
-        }
+/// The zero line and the switch guides on every chart over time.
+fn with_guides(chart: OscillatorChart, solution: &Solution, mut drawn: Chart) -> Chart {
+    if chart != OscillatorChart::Phase {
+        let ends = |arc: &Arc| [arc.start.x, arc.start.v, arc.end.x, arc.end.v, arc.u];
+        let guides = parts::time_guides(solution, ends, Some(solution.t_final()));
+        drawn.guides.extend(guides);
     }
-
-    /// Why this chart cannot be drawn for `solution`: the switching function needs the
-    /// answer's certificate.
-    pub fn drawable(self, solution: &Solution) -> Result<(), Uncertified> {
-        match self {
-            OscillatorChart::Switching => solution.certificate().map(|_| ()),
-            _ => Ok(()),
-        }
-    }
-
-    pub fn chart(self, solution: &Solution) -> Chart {
-        let words = |chart: &str| describe(solution, chart);
-        let chart = match self {
-            OscillatorChart::Phase => phase(solution),
-            OscillatorChart::Motion => motion(solution),
-            OscillatorChart::Control => control(solution),
-            OscillatorChart::Switching => {
-                let control = OscillatorChart::Control.chart(solution);
-                return parts::switching_chart(solution, solution.certificate(), control, words);
-            }
-        };
-        let mut chart = parts::titled(solution, chart, words);
-        if !matches!(self, OscillatorChart::Phase) {
-            let ends = |arc: &Arc| [arc.start.x, arc.start.v, arc.end.x, arc.end.v, arc.u];
-            let guides = parts::time_guides(solution, ends, Some(solution.t_final()));
-            chart.guides.extend(guides);
-        }
-        chart
-    }
+    drawn
 }
 
 /// How many pieces of the control `<desc>` spells out before it summarizes the rest.
@@ -192,12 +153,7 @@ fn phase(solution: &Solution) -> Chart {
 }
 
 fn controls(solution: &Solution) -> Vec<LegendEntry> {
-    parts::control_legend(
-        solution.arcs().iter().map(|arc| arc.u),
-        "u",
-        "m/s²",
-        "u = 0",
-    )
+    parts::control_legend(solution, "u", "m/s²", "u = 0")
 }
 
 fn motion(solution: &Solution) -> Chart {
@@ -233,12 +189,7 @@ fn control(solution: &Solution) -> Chart {
         description: "The control u(t) over time".to_owned(),
         x_axis: axis("time t (s)", vec![0.0, solution.t_final()]),
         y_axis: axis("control u (m/s²)", vec![-u_max, u_max, 0.0]),
-        strokes: parts::steps(
-            solution
-                .arcs()
-                .iter()
-                .map(|arc| (arc.t_start, arc.t_end, arc.u)),
-        ),
+        strokes: parts::control_steps(solution),
         legend: controls(solution),
         ..Chart::default()
     }
