@@ -7,10 +7,11 @@ use crate::control::double::compare::{
 };
 use crate::control::double::{Parameter, Problem};
 use crate::http::contract::error::{ApiError, ProblemBody, ProblemKind};
-use crate::http::contract::params::{FromJson, FromParams, FromQuery, Params};
+use crate::http::contract::params::{FromParams, Params};
 use crate::http::contract::problem::problem_params;
 use crate::http::contract::response::{documented_by_spec, json_response};
 use crate::http::contract::spec::{self, Operation};
+use crate::http::endpoints::operation::get_and_post;
 use axum::response::Response;
 use serde::Serialize;
 use utoipa::ToSchema;
@@ -277,45 +278,22 @@ fn compare_answer(request: &CompareRequest) -> Result<Response, ApiError> {
     Ok(json_response(&ComparisonBody::new(request, &comparison)))
 }
 
-/// Compare criteria by query string.
-///
-/// At a chosen duration T ≥ t_min, four schedules from (x0, v0) to rest at x_target
-/// under u_min ≤ u ≤ u_max: the time-optimal one (bang-bang, then rest), the least fuel
-/// ∫|u| dt (bang-off-bang) and the least energy ∫u² dt (u linear in t, clipped by the
-/// bounds: not bang-bang), and the least jerk ∫u'² dt (the quintic, where it fits the
-/// bounds; otherwise the least duration at which it does). Each is sampled over [0, T]
-/// with its costs; the first three with their arcs, the quintic with its coefficients.
-#[utoipa::path(
-    get,
-    path = "/compare",
-    tag = "solver",
-    params(CompareRequest),
-    responses(
+get_and_post! {
+    /// Compare criteria by query string.
+    ///
+    /// At a chosen duration T ≥ t_min, four schedules from (x0, v0) to rest at x_target
+    /// under u_min ≤ u ≤ u_max: the time-optimal one (bang-bang, then rest), the least fuel
+    /// ∫|u| dt (bang-off-bang) and the least energy ∫u² dt (u linear in t, clipped by the
+    /// bounds: not bang-bang), and the least jerk ∫u'² dt (the quintic, where it fits the
+    /// bounds; otherwise the least duration at which it does). Each is sampled over [0, T]
+    /// with its costs; the first three with their arcs, the quintic with its coefficients.
+    handlers: compare_get, compare_post = "Compare criteria by JSON body.",
+    path: "/compare",
+    tag: "solver",
+    request: CompareRequest,
+    responses: [
         (status = 200, description = "The four schedules", body = ComparisonBody),
         (status = 422, description = "Missing, mistyped or out-of-range parameter; a duration below the minimum time (naming duration, with t_min in the detail); v_target other than 0, or a velocity limit (naming it)", body = ProblemBody, content_type = "application/problem+json"),
-    )
-)]
-pub async fn compare_get(
-    FromQuery(request): FromQuery<CompareRequest>,
-) -> Result<Response, ApiError> {
-    compare_answer(&request)
-}
-
-/// Compare criteria by JSON body.
-///
-/// Same parameters and rules as the GET form, as one JSON object.
-#[utoipa::path(
-    post,
-    path = "/compare",
-    tag = "solver",
-    request_body(content = CompareRequest, content_type = "application/json"),
-    responses(
-        (status = 200, description = "The four schedules", body = ComparisonBody),
-        (status = 422, description = "Missing, mistyped or out-of-range parameter; a duration below the minimum time (naming duration, with t_min in the detail); v_target other than 0, or a velocity limit (naming it)", body = ProblemBody, content_type = "application/problem+json"),
-    )
-)]
-pub async fn compare_post(
-    FromJson(request): FromJson<CompareRequest>,
-) -> Result<Response, ApiError> {
-    compare_answer(&request)
+    ],
+    answer: |request| compare_answer(&request),
 }

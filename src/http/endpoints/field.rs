@@ -7,10 +7,11 @@
 use crate::control::double::field::{self, FieldError, Grid, TimeToGo};
 use crate::control::double::{CurvePoints, PhaseState, Problem, time_to_go};
 use crate::http::contract::error::{ApiError, ProblemBody, ProblemKind};
-use crate::http::contract::params::{FromJson, FromParams, FromQuery, Params};
+use crate::http::contract::params::{FromParams, Params};
 use crate::http::contract::problem::{problem_from, refused};
 use crate::http::contract::response::{documented_by_spec, json_bytes_response};
 use crate::http::contract::spec::{self, Operation};
+use crate::http::endpoints::operation::get_and_post;
 use axum::response::Response;
 use serde::ser::{Serialize, SerializeSeq, Serializer};
 use utoipa::ToSchema;
@@ -288,53 +289,33 @@ fn field_answer(request: &FieldRequest) -> Result<Response, ApiError> {
     ))
 }
 
-/// Time-to-go field by query string.
-///
-/// The minimum time to the target from every node of a grid of starts (x from x_from
-/// to x_to in nx points, v from v_from to v_to in nv points; at most 250000 nodes),
-/// with the problem parameters of /solve (x0 and v0 optional: given together, they
-/// mark a start). Each value is the t_final of /solve from that node, exactly.
-///
-/// The isochrones are computed exactly, not contoured: the level set {T = t} is the
-/// set of starts whose optimal path reaches the target in time t, built by running the
-/// optimal paths (push then brake, possibly coasting at a velocity limit, braking first
-/// from beyond a limit, and the mirror images) backward from the target for a total
-/// time t. Each is a chain of parabolic arcs, sent as points ordered along the closed
-/// curve, every corner among them, the first point repeated at the end; none is
-/// clipped to the grid. Toward a moving target (v_target ≠ 0) the time-to-go jumps
-/// across the part of the switching curve where starts just beside it must loop round,
-/// so {T = t} is not closed: the curve sent is then the boundary of the starts that
-/// arrive within t, the level set closed by that stretch of the switching curve
-/// (through the target itself when it reaches it), where the time-to-go is less than
-/// t on the curve and jumps past t just beside it.
-#[utoipa::path(
-    get,
-    path = "/field",
-    tag = "solver",
-    params(FieldRequest),
-    responses(
+get_and_post! {
+    /// Time-to-go field by query string.
+    ///
+    /// The minimum time to the target from every node of a grid of starts (x from x_from
+    /// to x_to in nx points, v from v_from to v_to in nv points; at most 250000 nodes),
+    /// with the problem parameters of /solve (x0 and v0 optional: given together, they
+    /// mark a start). Each value is the t_final of /solve from that node, exactly.
+    ///
+    /// The isochrones are computed exactly, not contoured: the level set {T = t} is the
+    /// set of starts whose optimal path reaches the target in time t, built by running the
+    /// optimal paths (push then brake, possibly coasting at a velocity limit, braking first
+    /// from beyond a limit, and the mirror images) backward from the target for a total
+    /// time t. Each is a chain of parabolic arcs, sent as points ordered along the closed
+    /// curve, every corner among them, the first point repeated at the end; none is
+    /// clipped to the grid. Toward a moving target (v_target ≠ 0) the time-to-go jumps
+    /// across the part of the switching curve where starts just beside it must loop round,
+    /// so {T = t} is not closed: the curve sent is then the boundary of the starts that
+    /// arrive within t, the level set closed by that stretch of the switching curve
+    /// (through the target itself when it reaches it), where the time-to-go is less than
+    /// t on the curve and jumps past t just beside it.
+    handlers: field_get, field_post = "Time-to-go field by JSON body.", "Same parameters and rules as the GET form, as one JSON object (isochrones as an\narray of numbers).",
+    path: "/field",
+    tag: "solver",
+    request: FieldRequest,
+    responses: [
         (status = 200, description = "The time-to-go over the grid and its isochrones", body = FieldBody),
         (status = 422, description = "Missing, mistyped or out-of-range parameter, or a grid of more than 250000 nodes", body = ProblemBody, content_type = "application/problem+json"),
-    )
-)]
-pub async fn field_get(FromQuery(request): FromQuery<FieldRequest>) -> Result<Response, ApiError> {
-    field_answer(&request)
-}
-
-/// Time-to-go field by JSON body.
-///
-/// Same parameters and rules as the GET form, as one JSON object (isochrones as an
-/// array of numbers).
-#[utoipa::path(
-    post,
-    path = "/field",
-    tag = "solver",
-    request_body(content = FieldRequest, content_type = "application/json"),
-    responses(
-        (status = 200, description = "The time-to-go over the grid and its isochrones", body = FieldBody),
-        (status = 422, description = "Missing, mistyped or out-of-range parameter, or a grid of more than 250000 nodes", body = ProblemBody, content_type = "application/problem+json"),
-    )
-)]
-pub async fn field_post(FromJson(request): FromJson<FieldRequest>) -> Result<Response, ApiError> {
-    field_answer(&request)
+    ],
+    answer: |request| field_answer(&request),
 }

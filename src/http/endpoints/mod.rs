@@ -11,6 +11,7 @@ pub mod explorer;
 pub mod field;
 pub mod figure;
 pub mod model;
+pub mod operation;
 pub mod reference;
 pub mod service;
 pub mod simulate;

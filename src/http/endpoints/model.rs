@@ -1,7 +1,8 @@
 //! The one pattern of a model's `solve` and `trajectory` endpoints, written once by
 //! [`model_endpoints!`]: the two request types and their parsing (the problem, the
 //! `certificate` flag, `samples` and `format`, and `curve` where the model has one), the
-//! four handlers (GET by query string, POST by JSON body, each documented in OpenAPI)
+//! four handlers (GET by query string, POST by JSON body, each documented in OpenAPI,
+//! from [`get_and_post!`](crate::http::endpoints::operation::get_and_post))
 //! and the router, which also routes the model's figure (its own
 //! [`figure_endpoint!`](crate::http::endpoints::figure::models::figure_endpoint)). A model gives its answers, `solve_answer` and `trajectory_answer`.
 //!
@@ -146,82 +147,33 @@ macro_rules! model_endpoints {
             stringify!($trajectory_request)
         );
 
-        $(#[$solve_doc])*
-        #[utoipa::path(
-            get,
-            path = $solve_path,
-            tag = $tag,
-            params($solve_request),
-            responses(
-                (status = 200, description = "The solution", body = $solve_body),
-                $((status = 422, description = $rejects, body = $crate::http::contract::error::ProblemBody, content_type = "application/problem+json"),)?
-            )
-        )]
-        pub async fn $solve_get(
-            $crate::http::contract::params::FromQuery(request): $crate::http::contract::params::FromQuery<$solve_request>,
-        ) -> Result<axum::response::Response, $crate::http::contract::error::ApiError> {
-            solve_answer(&request)
+        $crate::http::endpoints::operation::get_and_post! {
+            $(#[$solve_doc])*
+            handlers: $solve_get, $solve_post = $solve_post_summary,
+            path: $solve_path,
+            tag: $tag,
+            request: $solve_request,
+            responses: [
+                (status = 200, description = "The solution", body = $solve_body)
+                $(, (status = 422, description = $rejects, body = $crate::http::contract::error::ProblemBody, content_type = "application/problem+json"))?
+            ],
+            answer: |request| solve_answer(&request),
         }
 
-        #[doc = $solve_post_summary]
-        #[doc = ""]
-        #[doc = "Same parameters and rules as the GET form, as one JSON object."]
-        #[utoipa::path(
-            post,
-            path = $solve_path,
-            tag = $tag,
-            request_body(content = $solve_request, content_type = "application/json"),
-            responses(
-                (status = 200, description = "The solution", body = $solve_body),
-                $((status = 422, description = $rejects, body = $crate::http::contract::error::ProblemBody, content_type = "application/problem+json"),)?
-            )
-        )]
-        pub async fn $solve_post(
-            $crate::http::contract::params::FromJson(request): $crate::http::contract::params::FromJson<$solve_request>,
-        ) -> Result<axum::response::Response, $crate::http::contract::error::ApiError> {
-            solve_answer(&request)
-        }
-
-        $(#[$trajectory_doc])*
-        #[utoipa::path(
-            get,
-            path = $trajectory_path,
-            tag = $tag,
-            params($trajectory_request),
-            responses(
+        $crate::http::endpoints::operation::get_and_post! {
+            $(#[$trajectory_doc])*
+            handlers: $trajectory_get, $trajectory_post = $trajectory_post_summary,
+            path: $trajectory_path,
+            tag: $tag,
+            request: $trajectory_request,
+            responses: [
                 (status = 200, description = $trajectory_description, content(
                     ($trajectory_body = "application/json"),
                     (String = "text/csv", example = $csv_example)
-                )),
-                $((status = 422, description = $rejects, body = $crate::http::contract::error::ProblemBody, content_type = "application/problem+json"),)?
-            )
-        )]
-        pub async fn $trajectory_get(
-            $crate::http::contract::params::FromQuery(request): $crate::http::contract::params::FromQuery<$trajectory_request>,
-        ) -> Result<axum::response::Response, $crate::http::contract::error::ApiError> {
-            trajectory_answer(&request)
-        }
-
-        #[doc = $trajectory_post_summary]
-        #[doc = ""]
-        #[doc = "Same parameters and rules as the GET form, as one JSON object."]
-        #[utoipa::path(
-            post,
-            path = $trajectory_path,
-            tag = $tag,
-            request_body(content = $trajectory_request, content_type = "application/json"),
-            responses(
-                (status = 200, description = $trajectory_description, content(
-                    ($trajectory_body = "application/json"),
-                    (String = "text/csv", example = $csv_example)
-                )),
-                $((status = 422, description = $rejects, body = $crate::http::contract::error::ProblemBody, content_type = "application/problem+json"),)?
-            )
-        )]
-        pub async fn $trajectory_post(
-            $crate::http::contract::params::FromJson(request): $crate::http::contract::params::FromJson<$trajectory_request>,
-        ) -> Result<axum::response::Response, $crate::http::contract::error::ApiError> {
-            trajectory_answer(&request)
+                ))
+                $(, (status = 422, description = $rejects, body = $crate::http::contract::error::ProblemBody, content_type = "application/problem+json"))?
+            ],
+            answer: |request| trajectory_answer(&request),
         }
     };
 }

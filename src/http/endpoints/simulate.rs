@@ -9,9 +9,10 @@
 
 use crate::control::simulate::{Controller, SimConfig, SimError, Simulation, simulate};
 use crate::http::contract::error::{ApiError, ProblemBody, ProblemKind};
-use crate::http::contract::params::{FromJson, FromParams, FromQuery, Params};
+use crate::http::contract::params::{FromParams, Params};
 use crate::http::contract::response::{documented_by_spec, json_response};
 use crate::http::contract::spec::{self, Operation, Spec};
+use crate::http::endpoints::operation::get_and_post;
 use axum::response::Response;
 use serde::Serialize;
 use utoipa::ToSchema;
@@ -208,45 +209,21 @@ async fn simulate_answer(request: SimulateRequest) -> Result<Response, ApiError>
     Ok(json_response(&SimulationBody::new(controller, &simulation)))
 }
 
-/// Simulate by query string.
-///
-/// A fixed-step simulation of ẍ = gain·u + disturbance − viscous·v − coulomb·sign(v)
-/// under the chosen controller, sampled every sample_period with a zero-order hold,
-/// optionally with measurement noise and delay and a rate-limited actuator; the
-/// trajectory downsampled to `samples` points and metrics on the full resolution.
-#[utoipa::path(
-    get,
-    path = "/simulate",
-    tag = "simulation",
-    params(SimulateRequest),
-    responses(
+get_and_post! {
+    /// Simulate by query string.
+    ///
+    /// A fixed-step simulation of ẍ = gain·u + disturbance − viscous·v − coulomb·sign(v)
+    /// under the chosen controller, sampled every sample_period with a zero-order hold,
+    /// optionally with measurement noise and delay and a rate-limited actuator; the
+    /// trajectory downsampled to `samples` points and metrics on the full resolution.
+    handlers: simulate_get, simulate_post = "Simulate by JSON body.",
+    path: "/simulate",
+    tag: "simulation",
+    request: SimulateRequest,
+    responses: [
         (status = 200, description = "The simulation", body = SimulationBody),
         (status = 422, description = "Missing, mistyped or out-of-range parameter, or too many steps (2000000; 250000 with friction)", body = ProblemBody, content_type = "application/problem+json"),
         (status = 503, description = "The server is at capacity or the simulation took too long; retry later", body = ProblemBody, content_type = "application/problem+json"),
-    )
-)]
-pub async fn simulate_get(
-    FromQuery(request): FromQuery<SimulateRequest>,
-) -> Result<Response, ApiError> {
-    simulate_answer(request).await
-}
-
-/// Simulate by JSON body.
-///
-/// Same parameters and rules as the GET form, as one JSON object.
-#[utoipa::path(
-    post,
-    path = "/simulate",
-    tag = "simulation",
-    request_body(content = SimulateRequest, content_type = "application/json"),
-    responses(
-        (status = 200, description = "The simulation", body = SimulationBody),
-        (status = 422, description = "Missing, mistyped or out-of-range parameter, or too many steps (2000000; 250000 with friction)", body = ProblemBody, content_type = "application/problem+json"),
-        (status = 503, description = "The server is at capacity or the simulation took too long; retry later", body = ProblemBody, content_type = "application/problem+json"),
-    )
-)]
-pub async fn simulate_post(
-    FromJson(request): FromJson<SimulateRequest>,
-) -> Result<Response, ApiError> {
-    simulate_answer(request).await
+    ],
+    answer: |request| simulate_answer(request).await,
 }
