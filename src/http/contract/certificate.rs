@@ -184,7 +184,5 @@ impl Serialize for CurveColumns<'_> {
 
 /// The `certificate` flag of a request (false when absent).
 pub fn asked(params: &mut crate::http::contract::params::Params) -> Result<bool, ApiError> {
-    Ok(params
-        .optional_flag(&spec::CERTIFICATE)?
-        .unwrap_or_else(|| spec::flag_default(&spec::CERTIFICATE)))
+    params.flag_or_default(&spec::CERTIFICATE)
 }

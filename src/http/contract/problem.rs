@@ -13,8 +13,7 @@ use crate::control::problem::{ProblemError, ProblemParameter};
 /// [`Problem`]: u_min defaults to −u_max, the target to rest at the origin, v_min to
 /// −v_max, and v_min is refused without v_max.
 pub fn problem_params(params: &mut Params) -> Result<Problem, ApiError> {
-    let x0 = params.number(&spec::X0)?;
-    let v0 = params.number(&spec::V0)?;
+    let [x0, v0] = params.numbers_of([&spec::X0, &spec::V0])?;
     let start = PhaseState::start(x0, v0).map_err(refused)?;
     problem_from(params, start)
 }
@@ -23,11 +22,13 @@ pub fn problem_params(params: &mut Params) -> Result<Problem, ApiError> {
 /// from `start`, with the defaults and rules of [`problem_params`].
 pub fn problem_from(params: &mut Params, start: PhaseState) -> Result<Problem, ApiError> {
     let u_max = params.number(&spec::U_MAX)?;
-    let u_min = params.optional_number(&spec::U_MIN)?;
-    let x_target = params.optional_number(&spec::X_TARGET)?;
-    let v_target = params.optional_number(&spec::V_TARGET)?;
-    let v_max = params.optional_number(&spec::V_MAX)?;
-    let v_min = params.optional_number(&spec::V_MIN)?;
+    let [u_min, x_target, v_target, v_max, v_min] = params.optional_numbers_of([
+        &spec::U_MIN,
+        &spec::X_TARGET,
+        &spec::V_TARGET,
+        &spec::V_MAX,
+        &spec::V_MIN,
+    ])?;
     if v_min.is_some() && v_max.is_none() {
         return Err(ApiError::parameter(
             ProblemKind::OutOfRange,

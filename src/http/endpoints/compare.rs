@@ -37,9 +37,7 @@ impl FromParams for CompareRequest {
         // them (a moving target, velocity limits) the core names.
         let problem = problem_params(params)?;
         let duration = params.number(&spec::COMPARE_DURATION)?;
-        let samples = params
-            .optional_count(&spec::COMPARE_SAMPLES)?
-            .unwrap_or_else(|| spec::count_default(&spec::COMPARE_SAMPLES));
+        let samples = params.count_or_default(&spec::COMPARE_SAMPLES)?;
         Ok(CompareRequest {
             problem,
             duration,

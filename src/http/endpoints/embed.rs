@@ -102,10 +102,7 @@ impl FromParams for OembedRequest {
         })?;
         Ok(OembedRequest {
             url,
-            xml: params
-                .optional_choice(&FORMAT)?
-                .unwrap_or_else(|| spec::choice_default(&FORMAT))
-                == "xml",
+            xml: params.choice_or_default(&FORMAT)? == "xml",
             max_width: params.optional_count(&MAXWIDTH)?,
             max_height: params.optional_count(&MAXHEIGHT)?,
         })

@@ -46,26 +46,10 @@ impl FromParams for FieldRequest {
             (None, Some(_)) => return Err(together(&spec::FIELD_X0, &spec::FIELD_V0)),
         };
         let problem = problem_from(params, start.unwrap_or(PhaseState::ORIGIN))?;
-        let number = |params: &mut Params, spec: &spec::Spec| {
-            Ok::<f64, ApiError>(
-                params
-                    .optional_number(spec)?
-                    .unwrap_or_else(|| spec::number_default(spec)),
-            )
-        };
-        let x_from = number(params, &spec::X_FROM)?;
-        let x_to = number(params, &spec::X_TO)?;
-        let v_from = number(params, &spec::V_FROM)?;
-        let v_to = number(params, &spec::V_TO)?;
-        let count = |params: &mut Params, spec: &spec::Spec| {
-            Ok::<u64, ApiError>(
-                params
-                    .optional_count(spec)?
-                    .unwrap_or_else(|| spec::count_default(spec)),
-            )
-        };
-        let nx = count(params, &spec::NX)?;
-        let nv = count(params, &spec::NV)?;
+        let [x_from, x_to, v_from, v_to] =
+            params.numbers_of([&spec::X_FROM, &spec::X_TO, &spec::V_FROM, &spec::V_TO])?;
+        let nx = params.count_or_default(&spec::NX)?;
+        let nv = params.count_or_default(&spec::NV)?;
         let levels = params.optional_numbers(&spec::ISOCHRONES)?;
         ascending(&spec::X_FROM, x_from, &spec::X_TO, x_to)?;
         ascending(&spec::V_FROM, v_from, &spec::V_TO, v_to)?;

@@ -13,16 +13,14 @@
 
 use crate::http::contract::error::ApiError;
 use crate::http::contract::params::Params;
-use crate::http::contract::spec::{self, Spec};
+use crate::http::contract::spec::Spec;
 
 /// The `curve` flag, for a model that has one (false otherwise).
 pub fn curve_flag(params: &mut Params, curve: Option<&Spec>) -> Result<bool, ApiError> {
     let Some(curve) = curve else {
         return Ok(false);
     };
-    Ok(params
-        .optional_flag(curve)?
-        .unwrap_or_else(|| spec::flag_default(curve)))
+    params.flag_or_default(curve)
 }
 
 /// `samples` and whether `format` asks for CSV.
@@ -31,12 +29,8 @@ pub fn sampling(
     samples: &Spec,
     format: &Spec,
 ) -> Result<(usize, bool), ApiError> {
-    let count = params
-        .optional_count(samples)?
-        .unwrap_or_else(|| spec::count_default(samples));
-    let format = params
-        .optional_choice(format)?
-        .unwrap_or_else(|| spec::choice_default(format));
+    let count = params.count_or_default(samples)?;
+    let format = params.choice_or_default(format)?;
     Ok((
         usize::try_from(count).unwrap_or(usize::MAX),
         format == "csv",

@@ -172,9 +172,7 @@ fn simulation_spec(name: &str) -> Option<&'static Spec> {
 
 /// Reads the settings from parsed parameters and checks them into a runnable config.
 pub fn config_params(params: &mut Params) -> Result<SimConfig, ApiError> {
-    let x0 = params.number(&spec::SIM_X0)?;
-    let v0 = params.number(&spec::SIM_V0)?;
-    let u_max = params.number(&spec::SIM_U_MAX)?;
+    let [x0, v0, u_max] = params.numbers_of([&spec::SIM_X0, &spec::SIM_V0, &spec::SIM_U_MAX])?;
     let mut settings = crate::control::simulate::Settings::new(x0, v0, u_max);
     if let Some(x_target) = params.optional_number(&spec::SIM_X_TARGET)? {
         settings.x_target = x_target;

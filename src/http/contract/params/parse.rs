@@ -3,7 +3,7 @@
 
 use super::json::{Entries, JsonItem};
 use crate::http::contract::error::{ApiError, ProblemKind};
-use crate::http::contract::spec::{Kind, Operation, Spec};
+use crate::http::contract::spec::{self, Kind, Operation, Spec};
 use axum::http::{HeaderMap, header};
 use std::fmt;
 
@@ -160,6 +160,60 @@ impl Params {
         self.take(spec.name)
             .map(|raw| parse_number(spec.name, raw, range))
             .transpose()
+    }
+
+    /// A number per spec, in order: a required one must be given, any other falls back
+    /// to its spec's default when absent.
+    pub fn numbers_of<const N: usize>(&mut self, specs: [&Spec; N]) -> Result<[f64; N], ApiError> {
+        let mut values = [0.0; N];
+        for (value, spec) in values.iter_mut().zip(specs) {
+            *value = if spec.required {
+                self.number(spec)?
+            } else {
+                self.number_or_default(spec)?
+            };
+        }
+        Ok(values)
+    }
+
+    /// An optional number per spec, in order (`None` for each one absent).
+    pub fn optional_numbers_of<const N: usize>(
+        &mut self,
+        specs: [&Spec; N],
+    ) -> Result<[Option<f64>; N], ApiError> {
+        let mut values = [None; N];
+        for (value, spec) in values.iter_mut().zip(specs) {
+            *value = self.optional_number(spec)?;
+        }
+        Ok(values)
+    }
+
+    /// An optional number, or the spec's default when absent.
+    pub fn number_or_default(&mut self, spec: &Spec) -> Result<f64, ApiError> {
+        Ok(self
+            .optional_number(spec)?
+            .unwrap_or_else(|| spec::number_default(spec)))
+    }
+
+    /// An optional count, or the spec's default when absent.
+    pub fn count_or_default(&mut self, spec: &Spec) -> Result<u64, ApiError> {
+        Ok(self
+            .optional_count(spec)?
+            .unwrap_or_else(|| spec::count_default(spec)))
+    }
+
+    /// An optional flag, or the spec's default when absent.
+    pub fn flag_or_default(&mut self, spec: &Spec) -> Result<bool, ApiError> {
+        Ok(self
+            .optional_flag(spec)?
+            .unwrap_or_else(|| spec::flag_default(spec)))
+    }
+
+    /// An optional choice, or the spec's default when absent.
+    pub fn choice_or_default(&mut self, spec: &Spec) -> Result<&'static str, ApiError> {
+        Ok(self
+            .optional_choice(spec)?
+            .unwrap_or_else(|| spec::choice_default(spec)))
     }
 
     /// Whether a parameter was given (without reading it).

@@ -107,9 +107,7 @@ pub(crate) fn frame(params: &mut Params) -> Result<Frame, ApiError> {
         params.optional_count(&spec::FIGURE_HEIGHT)?,
         &spec::FIGURE_HEIGHT,
     );
-    let theme = params
-        .optional_choice(&spec::THEME)?
-        .unwrap_or_else(|| spec::choice_default(&spec::THEME));
+    let theme = params.choice_or_default(&spec::THEME)?;
     Ok(Frame {
         width,
         height,

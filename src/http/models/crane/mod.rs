@@ -25,10 +25,10 @@ use utoipa::ToSchema;
 
 /// Reads the crane's parameters: exactly one of `length` and `omega`.
 pub fn crane_problem(params: &mut Params) -> Result<Problem, ApiError> {
-    let x_target = params.number(&parameters::CRANE_X_TARGET)?;
-    let a_max = params.number(&parameters::CRANE_A_MAX)?;
-    let length = params.optional_number(&parameters::LENGTH)?;
-    let omega = params.optional_number(&parameters::CRANE_OMEGA)?;
+    let [x_target, a_max] =
+        params.numbers_of([&parameters::CRANE_X_TARGET, &parameters::CRANE_A_MAX])?;
+    let [length, omega] =
+        params.optional_numbers_of([&parameters::LENGTH, &parameters::CRANE_OMEGA])?;
     let problem = match (length, omega) {
         (Some(length), None) => Problem::with_length(x_target, a_max, length),
         (None, Some(omega)) => Problem::with_omega(x_target, a_max, omega),

@@ -25,17 +25,15 @@ use utoipa::ToSchema;
 
 /// Reads the jerk problem's parameters (those of [`parameters::JERK_SOLVE`]).
 pub fn jerk_problem(params: &mut Params) -> Result<Problem, ApiError> {
-    let x0 = params.number(&spec::X0)?;
-    let v0 = params.number(&parameters::JERK_V0)?;
-    let a0 = params
-        .optional_number(&parameters::A0)?
-        .unwrap_or_else(|| spec::number_default(&parameters::A0));
-    let j_max = params.number(&parameters::J_MAX)?;
-    let x_target = params
-        .optional_number(&parameters::JERK_X_TARGET)?
-        .unwrap_or_else(|| spec::number_default(&parameters::JERK_X_TARGET));
-    let a_max = params.optional_number(&parameters::A_MAX)?;
-    let v_max = params.optional_number(&parameters::JERK_V_MAX)?;
+    let [x0, v0, a0, j_max, x_target] = params.numbers_of([
+        &spec::X0,
+        &parameters::JERK_V0,
+        &parameters::A0,
+        &parameters::J_MAX,
+        &parameters::JERK_X_TARGET,
+    ])?;
+    let [a_max, v_max] =
+        params.optional_numbers_of([&parameters::A_MAX, &parameters::JERK_V_MAX])?;
     Problem::general(x0, v0, a0, j_max, x_target, a_max, v_max).map_err(refused)
 }
 

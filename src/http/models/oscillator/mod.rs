@@ -26,10 +26,7 @@ use utoipa::ToSchema;
 
 /// Reads the oscillator's parameters (those of [`parameters::OSC_SOLVE`] before `curve`).
 pub fn oscillator_problem(params: &mut Params) -> Result<Problem, ApiError> {
-    let x0 = params.number(&parameters::OSC_X0)?;
-    let v0 = params.number(&parameters::OSC_V0)?;
-    let omega = params.number(&parameters::OMEGA)?;
-    let u_max = params.number(&parameters::OSC_U_MAX)?;
+    let [x0, v0, omega, u_max] = params.numbers_of(parameters::OSC_PROBLEM)?;
     Problem::new(x0, v0, omega, u_max).map_err(refused)
 }
 
