@@ -197,6 +197,23 @@ impl Chart {
     }
 }
 
+/// Text escaped for markup (SVG or HTML character data, or a quoted attribute value),
+/// `'` written as `apostrophe` (`&apos;` in XML, `&#39;` in HTML).
+pub(crate) fn escape_markup(text: &str, apostrophe: &str) -> String {
+    let mut out = String::with_capacity(text.len());
+    for c in text.chars() {
+        match c {
+            '&' => out.push_str("&amp;"),
+            '<' => out.push_str("&lt;"),
+            '>' => out.push_str("&gt;"),
+            '"' => out.push_str("&quot;"),
+            '\'' => out.push_str(apostrophe),
+            c => out.push(c),
+        }
+    }
+    out
+}
+
 /// The smallest and largest value of a coordinate of a quadratic Bézier (p0, p1, p2).
 fn quad_range(p0: f64, p1: f64, p2: f64) -> (f64, f64) {
     let (mut lo, mut hi) = (p0.min(p2), p0.max(p2));

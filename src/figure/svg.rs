@@ -138,18 +138,7 @@ fn extent(chart: &Chart) -> ((f64, f64), (f64, f64)) {
 
 /// Text as XML character data or an attribute value.
 fn escape(text: &str) -> String {
-    let mut out = String::with_capacity(text.len());
-    for c in text.chars() {
-        match c {
-            '&' => out.push_str("&amp;"),
-            '<' => out.push_str("&lt;"),
-            '>' => out.push_str("&gt;"),
-            '"' => out.push_str("&quot;"),
-            '\'' => out.push_str("&apos;"),
-            c => out.push(c),
-        }
-    }
-    out
+    super::escape_markup(text, "&apos;")
 }
 
 /// A number as an SVG coordinate: three decimals, no "-0".

@@ -60,18 +60,7 @@ pub(super) fn slug(name: &str) -> String {
 
 /// HTML-escapes text for an element or a quoted attribute.
 pub(super) fn esc(text: &str) -> String {
-    let mut out = String::with_capacity(text.len());
-    for c in text.chars() {
-        match c {
-            '&' => out.push_str("&amp;"),
-            '<' => out.push_str("&lt;"),
-            '>' => out.push_str("&gt;"),
-            '"' => out.push_str("&quot;"),
-            '\'' => out.push_str("&#39;"),
-            c => out.push(c),
-        }
-    }
-    out
+    crate::figure::escape_markup(text, "&#39;")
 }
 
 /// A description's paragraphs (blank-line separated), with code spans.
