@@ -1,6 +1,9 @@
 //! What a model gives the exercises: the parts a teacher may ask, and for one problem
 //! the exact answer of each part, why it is so, and the values common slips give.
 
+use crate::control::Arcs;
+use crate::http::contract::error::ApiError;
+use crate::http::contract::params::Params;
 use serde::Serialize;
 use serde::ser::{SerializeStruct, Serializer};
 use utoipa::ToSchema;
@@ -32,6 +35,52 @@ pub struct Part {
     #[schema(required = true)]
     pub unit: Option<&'static str>,
 }
+
+impl Part {
+    /// A number, in `unit`.
+    pub const fn number(ask: &'static str, label: &'static str, unit: &'static str) -> Part {
+        Part {
+            ask,
+            kind: PartKind::Number,
+            label,
+            unit: Some(unit),
+        }
+    }
+
+    /// A whole number of something, without a unit.
+    pub const fn count(ask: &'static str, label: &'static str) -> Part {
+        Part {
+            ask,
+            kind: PartKind::Count,
+            label,
+            unit: None,
+        }
+    }
+
+    /// The least time, which every model asks first (`label` says to what).
+    pub const fn t_final(label: &'static str) -> Part {
+        Part::number("t_final", label, "s")
+    }
+}
+
+/// The answers of a model's exercise for the problem in `params`: none for a start at
+/// the target (there is nothing to ask), else those `ask` reads off the solution.
+pub fn answered<P, S: Arcs>(
+    params: &mut Params,
+    problem: fn(&mut Params) -> Result<P, ApiError>,
+    solved: fn(&P) -> Result<S, ApiError>,
+    ask: fn(&P, &S) -> Vec<Answer>,
+) -> Result<Vec<Answer>, ApiError> {
+    let problem = problem(params)?;
+    let solution = solved(&problem)?;
+    if solution.t_final() <= 0.0 {
+        return Ok(Vec::new());
+    }
+    Ok(ask(&problem, &solution))
+}
+
+/// How many times the control switches.
+pub const SWITCHES: Part = Part::count("switches", "How many times the control switches");
 
 /// An answer's value, in the part's shape.
 #[derive(Debug, Clone, Copy, PartialEq)]

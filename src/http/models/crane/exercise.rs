@@ -2,41 +2,29 @@
 
 use super::{crane_problem, crane_solved};
 use crate::control::Arcs;
-use crate::http::contract::error::ApiError;
-use crate::http::contract::params::Params;
+use crate::control::crane::{Problem, Solution};
 use crate::http::exercise::Exercise;
-use crate::http::exercise::parts::{Answer, Part, PartKind, Value, how_often, shown};
+use crate::http::exercise::parts::{Answer, Part, Value, answered, how_often, shown};
 
 pub static EXERCISE: Exercise = Exercise {
     key: "crane",
     parts: &[
-        Part {
-            ask: "t_final",
-            kind: PartKind::Number,
-            label: "The least time of a swing-free move",
-            unit: Some("s"),
-        },
-        Part {
-            ask: "residual_sway",
-            kind: PartKind::Number,
-            label: "The sway the plain bang-bang move leaves",
-            unit: Some("m"),
-        },
+        Part::t_final("The least time of a swing-free move"),
+        Part::number(
+            "residual_sway",
+            "The sway the plain bang-bang move leaves",
+            "m",
+        ),
     ],
-    answers,
+    answers: |params| answered(params, crane_problem, crane_solved, answers),
 };
 
 /// Below this fraction of a_max/ω² the plain move's sway is treated as none, and the
 /// part is not asked (a relative tolerance around 0 would ask for exactly 0).
 const NO_SWAY: f64 = 1e-9;
 
-fn answers(params: &mut Params) -> Result<Vec<Answer>, ApiError> {
-    let problem = crane_problem(params)?;
-    let solution = crane_solved(&problem)?;
+fn answers(problem: &Problem, solution: &Solution) -> Vec<Answer> {
     let t_final = solution.t_final();
-    if t_final <= 0.0 {
-        return Ok(Vec::new());
-    }
     let plain = solution.bang_bang();
     let plain_move = format!(
         "The plain bang-bang move (full push, then full braking) takes {} s",
@@ -84,5 +72,5 @@ fn answers(params: &mut Params) -> Result<Vec<Answer>, ApiError> {
             ),
         );
     }
-    Ok(answers)
+    answers
 }

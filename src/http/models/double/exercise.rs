@@ -1,12 +1,12 @@
 //! What an exercise may ask of the double integrator, and the exact answers.
 
 use crate::control::Arcs;
-use crate::control::double::{Case, Solution};
-use crate::http::contract::error::ApiError;
-use crate::http::contract::params::Params;
+use crate::control::double::{Case, Problem, Solution};
 use crate::http::contract::problem::{problem_params, solved};
 use crate::http::exercise::Exercise;
-use crate::http::exercise::parts::{Answer, Part, PartKind, Value, shown, switched};
+use crate::http::exercise::parts::{
+    Answer, Part, PartKind, SWITCHES, Value, answered, shown, switched,
+};
 
 pub static EXERCISE: Exercise = Exercise {
     key: "double",
@@ -17,24 +17,9 @@ pub static EXERCISE: Exercise = Exercise {
             label: "The sign of the first push",
             unit: None,
         },
-        Part {
-            ask: "t_switch",
-            kind: PartKind::Number,
-            label: "When the control first switches",
-            unit: Some("s"),
-        },
-        Part {
-            ask: "t_final",
-            kind: PartKind::Number,
-            label: "The least time to the target",
-            unit: Some("s"),
-        },
-        Part {
-            ask: "switches",
-            kind: PartKind::Count,
-            label: "How many times the control switches",
-            unit: None,
-        },
+        Part::number("t_switch", "When the control first switches", "s"),
+        Part::t_final("The least time to the target"),
+        SWITCHES,
         Part {
             ask: "switch_point",
             kind: PartKind::Point,
@@ -42,7 +27,7 @@ pub static EXERCISE: Exercise = Exercise {
             unit: Some("m, m/s"),
         },
     ],
-    answers,
+    answers: |params| answered(params, problem_params, solved, answers),
 };
 
 /// The arcs in words: "u = −2.000 for 2.366 s, then u = 2.000 for 1.414 s".
@@ -61,13 +46,8 @@ fn arcs_in_words(solution: &Solution) -> String {
     arcs.join(", then ")
 }
 
-fn answers(params: &mut Params) -> Result<Vec<Answer>, ApiError> {
-    let problem = problem_params(params)?;
-    let solution = solved(&problem)?;
+fn answers(problem: &Problem, solution: &Solution) -> Vec<Answer> {
     let t_final = solution.t_final();
-    if t_final <= 0.0 {
-        return Ok(Vec::new());
-    }
     let start = format!("({}, {})", shown(problem.x0()), shown(problem.v0()));
     let mut answers = vec![
         Answer::new(
@@ -152,5 +132,5 @@ fn answers(params: &mut Params) -> Result<Vec<Answer>, ApiError> {
         point.scale = [problem.x0().abs(), problem.v0().abs()];
         answers.push(point);
     }
-    Ok(answers)
+    answers
 }

@@ -2,40 +2,25 @@
 
 use super::{jerk_problem, jerk_solved};
 use crate::control::Arcs;
-use crate::http::contract::error::ApiError;
-use crate::http::contract::params::Params;
+use crate::control::jerk::{Problem, Solution};
 use crate::http::exercise::Exercise;
-use crate::http::exercise::parts::{Answer, Part, PartKind, Value, shown, switched};
+use crate::http::exercise::parts::{Answer, Part, Value, answered, shown, switched};
 
 pub static EXERCISE: Exercise = Exercise {
     key: "jerk",
     parts: &[
-        Part {
-            ask: "t_final",
-            kind: PartKind::Number,
-            label: "The least time to rest at the target",
-            unit: Some("s"),
-        },
-        Part {
-            ask: "switches",
-            kind: PartKind::Count,
-            label: "How many times the jerk changes",
-            unit: None,
-        },
+        Part::t_final("The least time to rest at the target"),
+        Part::count("switches", "How many times the jerk changes"),
     ],
-    answers,
+    answers: |params| answered(params, jerk_problem, jerk_solved, answers),
 };
 
-fn answers(params: &mut Params) -> Result<Vec<Answer>, ApiError> {
-    let solution = jerk_solved(&jerk_problem(params)?)?;
+fn answers(_problem: &Problem, solution: &Solution) -> Vec<Answer> {
     let t_final = solution.t_final();
-    if t_final <= 0.0 {
-        return Ok(Vec::new());
-    }
     let profile = solution.profile();
     let arcs = solution.arcs().len();
     let switches = solution.switches();
-    Ok(vec![
+    vec![
         Answer::new(
             "t_final",
             Value::Number(t_final),
@@ -57,5 +42,5 @@ fn answers(params: &mut Params) -> Result<Vec<Answer>, ApiError> {
             arcs as f64,
             "that counts the arcs; a switch is where one arc ends and the next begins",
         ),
-    ])
+    ]
 }

@@ -2,45 +2,31 @@
 
 use super::{oscillator_problem, oscillator_solved};
 use crate::control::Arcs;
-use crate::http::contract::error::ApiError;
-use crate::http::contract::params::Params;
+use crate::control::oscillator::{Problem, Solution};
 use crate::http::exercise::Exercise;
-use crate::http::exercise::parts::{Answer, Part, PartKind, Value, how_often, shown, switched};
+use crate::http::exercise::parts::{
+    Answer, Part, SWITCHES, Value, answered, how_often, shown, switched,
+};
 use std::f64::consts::PI;
 
 pub static EXERCISE: Exercise = Exercise {
     key: "oscillator",
     parts: &[
-        Part {
-            ask: "t_final",
-            kind: PartKind::Number,
-            label: "The least time to rest at the origin",
-            unit: Some("s"),
-        },
-        Part {
-            ask: "switches",
-            kind: PartKind::Count,
-            label: "How many times the control switches",
-            unit: None,
-        },
+        Part::t_final("The least time to rest at the origin"),
+        SWITCHES,
     ],
-    answers,
+    answers: |params| answered(params, oscillator_problem, oscillator_solved, answers),
 };
 
-fn answers(params: &mut Params) -> Result<Vec<Answer>, ApiError> {
-    let problem = oscillator_problem(params)?;
-    let solution = oscillator_solved(&problem)?;
+fn answers(problem: &Problem, solution: &Solution) -> Vec<Answer> {
     let t_final = solution.t_final();
-    if t_final <= 0.0 {
-        return Ok(Vec::new());
-    }
     let half_period = PI / problem.omega();
     let switches = solution.switches();
     let between = format!(
         "between two switches the control holds for exactly half a period, π/ω = {} s",
         shown(half_period)
     );
-    Ok(vec![
+    vec![
         Answer::new(
             "t_final",
             Value::Number(t_final),
@@ -59,5 +45,5 @@ fn answers(params: &mut Params) -> Result<Vec<Answer>, ApiError> {
                 switched(switches, solution.switch_times()),
             ),
         ),
-    ])
+    ]
 }
