@@ -4,7 +4,11 @@
 //! four handlers (GET by query string, POST by JSON body, each documented in OpenAPI,
 //! from [`get_and_post!`](crate::http::endpoints::operation::get_and_post))
 //! and the router, which also routes the model's figure (its own
-//! [`figure_endpoint!`](crate::http::endpoints::figure::models::figure_endpoint)). A model gives its answers, `solve_answer` and `trajectory_answer`.
+//! [`figure_endpoint!`](crate::http::endpoints::figure::models::figure_endpoint)). The
+//! answers solve the problem (`solved`), sample the solution and add the costate columns
+//! when asked; a model writes what is its own: `solution_response(request, &solution)`,
+//! `trajectory_response(request, &solution, &samples, costate)` (the JSON) and
+//! `trajectory_csv(&samples, &costate)`.
 //!
 //! The errors every parameter parser shares (400 malformed, 413 too large, 415 not
 //! JSON, 422 out of range) are documented once for every operation
@@ -53,6 +57,7 @@ macro_rules! model_endpoints {
     (
         tag: $tag:literal,
         problem: $problem:ty = $read:path,
+        solved: $solved:path,
         figure: $figure:ident,
         rejects: [$($rejects:literal)?],
         solve: {
@@ -73,6 +78,32 @@ macro_rules! model_endpoints {
             csv: $csv_example:literal,
         },
     ) => {
+        fn solve_answer(
+            request: &$solve_request,
+        ) -> Result<axum::response::Response, $crate::http::contract::error::ApiError> {
+            let solution = $solved(&request.problem)?;
+            Ok(solution_response(request, &solution))
+        }
+
+        fn trajectory_answer(
+            request: &$trajectory_request,
+        ) -> Result<axum::response::Response, $crate::http::contract::error::ApiError> {
+            let solution = $solved(&request.problem)?;
+            let samples = solution.sample(request.samples);
+            let costate = $crate::http::contract::certificate::CostateColumns::of(
+                request.certificate,
+                || solution.certificate(),
+                &samples.t,
+                $crate::control::Arcs::arcs(&solution)
+                    .iter()
+                    .map(|a| (a.t_start, a.t_end)),
+            );
+            if request.csv {
+                return Ok(trajectory_csv(&samples, &costate));
+            }
+            Ok(trajectory_response(request, &solution, &samples, costate))
+        }
+
         pub fn router() -> utoipa_axum::router::OpenApiRouter {
             utoipa_axum::router::OpenApiRouter::new()
                 .routes(utoipa_axum::routes!($solve_get, $solve_post))

@@ -24,6 +24,7 @@ pub const CURVE_POINTS: usize = 201;
 model_endpoints! {
     tag: "solver",
     problem: Problem = problem_params,
+    solved: solved,
     figure: figure,
     rejects: [],
     solve: {
@@ -83,34 +84,31 @@ pub struct TrajectoryBody<'a> {
 
 /// The `/solve` answer for one request (also what `/solve/batch` answers per item).
 pub fn solve_body(request: &SolveRequest) -> Result<SolutionBody, ApiError> {
-    let solution = solved(&request.problem)?;
-    Ok(SolutionBody::new(&solution, request.curve).certified(&solution, request.certificate))
+    Ok(solution_body(request, &solved(&request.problem)?))
 }
 
-fn solve_answer(request: &SolveRequest) -> Result<Response, ApiError> {
-    Ok(json_bytes_response(solve_body(request)?.json()))
+fn solution_body(request: &SolveRequest, solution: &Solution) -> SolutionBody {
+    SolutionBody::new(solution, request.curve).certified(solution, request.certificate)
 }
 
-fn trajectory_answer(request: &TrajectoryRequest) -> Result<Response, ApiError> {
-    let solution = solved(&request.problem)?;
-    let samples = solution.sample(request.samples);
-    let costate = CostateColumns::of(
-        request.certificate,
-        || solution.certificate(),
-        &samples.t,
-        solution.arcs().iter().map(|a| (a.t_start, a.t_end)),
-    );
-    if request.csv {
-        return Ok(csv_response(&samples, &costate));
-    }
+fn solution_response(request: &SolveRequest, solution: &Solution) -> Response {
+    json_bytes_response(solution_body(request, solution).json())
+}
+
+fn trajectory_response(
+    request: &TrajectoryRequest,
+    solution: &Solution,
+    samples: &Samples,
+    costate: CostateColumns,
+) -> Response {
     let curve = solution.switching_curve(CURVE_POINTS);
-    Ok(json_bytes_response(trajectory_json(
-        &solution,
+    json_bytes_response(trajectory_json(
+        solution,
         request.certificate,
-        &samples,
+        samples,
         &curve,
         &costate,
-    )))
+    ))
 }
 
 /// The JSON body `/trajectory` sends: the solution, the samples, the switching curve.
@@ -143,7 +141,7 @@ pub fn trajectory_json(
     Ok(out)
 }
 
-fn csv_response(samples: &Samples, costate: &CostateColumns) -> Response {
+fn trajectory_csv(samples: &Samples, costate: &CostateColumns) -> Response {
     let bytes = columns::csv_bytes(
         &costate.csv_header("t,x,v,u"),
         &costate.csv_columns(&[&samples.t, &samples.state.x, &samples.state.v, &samples.u]),

@@ -58,6 +58,7 @@ pub fn crane_solved(problem: &Problem) -> Result<Solution, ApiError> {
 model_endpoints! {
     tag: "crane",
     problem: Problem = crane_problem,
+    solved: crane_solved,
     figure: crane_figure,
     rejects: ["Missing, mistyped or out-of-range parameter (x_target 0; both or neither of length and omega)"],
     solve: {
@@ -277,51 +278,20 @@ impl CraneSolutionBody {
     }
 }
 
-fn solve_answer(request: &CraneSolveRequest) -> Result<Response, ApiError> {
-    let solution = crane_solved(&request.problem)?;
-    Ok(json_response(&CraneSolutionBody::certified(
-        &solution,
-        request.certificate,
-    )))
+fn solution_response(request: &CraneSolveRequest, solution: &Solution) -> Response {
+    json_response(&CraneSolutionBody::certified(solution, request.certificate))
 }
 
-fn trajectory_answer(request: &CraneTrajectoryRequest) -> Result<Response, ApiError> {
-    let solution = crane_solved(&request.problem)?;
-    let s = solution.sample(request.samples);
-    let costate = CostateColumns::of(
-        request.certificate,
-        || solution.certificate(),
-        &s.t,
-        solution.arcs().iter().map(|a| (a.t_start, a.t_end)),
-    );
-    if request.csv {
-        let bytes = if s.state.theta.is_empty() {
-            let columns: [&[f64]; 6] = [&s.t, &s.state.p, &s.state.v, &s.state.q, &s.state.w, &s.u];
-            csv_bytes(
-                &costate.csv_header("t,p,v,q,w,u"),
-                &costate.csv_columns(&columns),
-            )
-        } else {
-            let columns: [&[f64]; 7] = [
-                &s.t,
-                &s.state.p,
-                &s.state.v,
-                &s.state.q,
-                &s.state.w,
-                &s.u,
-                &s.state.theta,
-            ];
-            csv_bytes(
-                &costate.csv_header("t,p,v,q,w,u,theta"),
-                &costate.csv_columns(&columns),
-            )
-        };
-        return Ok(csv_response(bytes, "bangbang-crane-trajectory.csv"));
-    }
+fn trajectory_response(
+    request: &CraneTrajectoryRequest,
+    solution: &Solution,
+    s: &Samples,
+    costate: CostateColumns,
+) -> Response {
     let plain = solution.sample_bang_bang(request.samples);
-    Ok(json_response(&CraneTrajectoryBody {
+    json_response(&CraneTrajectoryBody {
         bang_bang: BangBangSamplesBody::from(&plain),
-        solution: CraneSolutionBody::certified(&solution, request.certificate),
+        solution: CraneSolutionBody::certified(solution, request.certificate),
         t: &s.t,
         p: &s.state.p,
         v: &s.state.v,
@@ -330,7 +300,33 @@ fn trajectory_answer(request: &CraneTrajectoryRequest) -> Result<Response, ApiEr
         u: &s.u,
         theta: &s.state.theta,
         costate,
-    }))
+    })
+}
+
+/// The columns, and theta after them when the rope length is given.
+fn trajectory_csv(s: &Samples, costate: &CostateColumns) -> Response {
+    let bytes = if s.state.theta.is_empty() {
+        let columns: [&[f64]; 6] = [&s.t, &s.state.p, &s.state.v, &s.state.q, &s.state.w, &s.u];
+        csv_bytes(
+            &costate.csv_header("t,p,v,q,w,u"),
+            &costate.csv_columns(&columns),
+        )
+    } else {
+        let columns: [&[f64]; 7] = [
+            &s.t,
+            &s.state.p,
+            &s.state.v,
+            &s.state.q,
+            &s.state.w,
+            &s.u,
+            &s.state.theta,
+        ];
+        csv_bytes(
+            &costate.csv_header("t,p,v,q,w,u,theta"),
+            &costate.csv_columns(&columns),
+        )
+    };
+    csv_response(bytes, "bangbang-crane-trajectory.csv")
 }
 
 figure_endpoint! {

@@ -45,6 +45,7 @@ pub fn jerk_solved(problem: &Problem) -> Result<Solution, ApiError> {
 model_endpoints! {
     tag: "jerk",
     problem: Problem = jerk_problem,
+    solved: jerk_solved,
     figure: jerk_figure,
     rejects: ["Missing, mistyped or out-of-range parameter, or an answer too large to represent"],
     solve: {
@@ -190,38 +191,28 @@ impl JerkSolutionBody {
     }
 }
 
-fn solve_answer(request: &JerkSolveRequest) -> Result<Response, ApiError> {
-    let solution = jerk_solved(&request.problem)?;
-    Ok(json_response(&JerkSolutionBody::certified(
-        &solution,
-        request.certificate,
-    )))
+fn solution_response(request: &JerkSolveRequest, solution: &Solution) -> Response {
+    json_response(&JerkSolutionBody::certified(solution, request.certificate))
 }
 
-fn trajectory_answer(request: &JerkTrajectoryRequest) -> Result<Response, ApiError> {
-    let solution = jerk_solved(&request.problem)?;
-    let samples = solution.sample(request.samples);
-    let costate = CostateColumns::of(
-        request.certificate,
-        || solution.certificate(),
-        &samples.t,
-        solution.arcs().iter().map(|a| (a.t_start, a.t_end)),
-    );
-    if request.csv {
-        return Ok(csv_response(&samples, &costate));
-    }
-    Ok(json_response(&JerkTrajectoryBody {
-        solution: JerkSolutionBody::certified(&solution, request.certificate),
+fn trajectory_response(
+    request: &JerkTrajectoryRequest,
+    solution: &Solution,
+    samples: &Samples,
+    costate: CostateColumns,
+) -> Response {
+    json_response(&JerkTrajectoryBody {
+        solution: JerkSolutionBody::certified(solution, request.certificate),
         t: &samples.t,
         x: &samples.state.x,
         v: &samples.state.v,
         a: &samples.state.a,
         j: &samples.u,
         costate,
-    }))
+    })
 }
 
-fn csv_response(samples: &Samples, costate: &CostateColumns) -> Response {
+fn trajectory_csv(samples: &Samples, costate: &CostateColumns) -> Response {
     let bytes = columns::csv_bytes(
         &costate.csv_header("t,x,v,a,j"),
         &costate.csv_columns(&[

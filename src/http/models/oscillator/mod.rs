@@ -7,7 +7,7 @@ pub mod parameters;
 
 use crate::control::Arcs;
 use crate::control::oscillator;
-use crate::control::oscillator::{Arc, Problem, Solution, SwitchingArc};
+use crate::control::oscillator::{Arc, Problem, Samples, Solution, SwitchingArc};
 use crate::figure::Chart;
 use crate::http::contract::certificate::{CertificateFields, CostateColumns};
 use crate::http::contract::columns::{csv_bytes, csv_response};
@@ -43,6 +43,7 @@ pub fn oscillator_solved(problem: &Problem) -> Result<Solution, ApiError> {
 model_endpoints! {
     tag: "oscillator",
     problem: Problem = oscillator_problem,
+    solved: oscillator_solved,
     figure: oscillator_figure,
     rejects: ["Missing, mistyped or out-of-range parameter, or a start needing more than 100000 switches (naming x0)"],
     solve: {
@@ -171,42 +172,36 @@ pub struct OscillatorTrajectoryBody<'a> {
     costate: CostateColumns,
 }
 
-fn solve_answer(request: &OscillatorSolveRequest) -> Result<Response, ApiError> {
-    let solution = oscillator_solved(&request.problem)?;
-    Ok(json_response(&OscillatorSolutionBody::new(
-        &solution,
-        request.curve,
-        request.certificate,
-    )))
+fn solution_response(request: &OscillatorSolveRequest, solution: &Solution) -> Response {
+    let body = OscillatorSolutionBody::new(solution, request.curve, request.certificate);
+    json_response(&body)
 }
 
-fn trajectory_answer(request: &OscillatorTrajectoryRequest) -> Result<Response, ApiError> {
-    let solution = oscillator_solved(&request.problem)?;
-    let samples = solution.sample(request.samples);
-    let costate = CostateColumns::of(
-        request.certificate,
-        || solution.certificate(),
-        &samples.t,
-        solution.arcs().iter().map(|a| (a.t_start, a.t_end)),
-    );
-    if request.csv {
-        let columns: [&[f64]; 4] = [&samples.t, &samples.state.x, &samples.state.v, &samples.u];
-        return Ok(csv_response(
-            csv_bytes(
-                &costate.csv_header("t,x,v,u"),
-                &costate.csv_columns(&columns),
-            ),
-            "bangbang-oscillator-trajectory.csv",
-        ));
-    }
-    Ok(json_response(&OscillatorTrajectoryBody {
-        solution: OscillatorSolutionBody::new(&solution, false, request.certificate),
+fn trajectory_response(
+    request: &OscillatorTrajectoryRequest,
+    solution: &Solution,
+    samples: &Samples,
+    costate: CostateColumns,
+) -> Response {
+    json_response(&OscillatorTrajectoryBody {
+        solution: OscillatorSolutionBody::new(solution, false, request.certificate),
         t: &samples.t,
         x: &samples.state.x,
         v: &samples.state.v,
         u: &samples.u,
         costate,
-    }))
+    })
+}
+
+fn trajectory_csv(samples: &Samples, costate: &CostateColumns) -> Response {
+    let columns: [&[f64]; 4] = [&samples.t, &samples.state.x, &samples.state.v, &samples.u];
+    csv_response(
+        csv_bytes(
+            &costate.csv_header("t,x,v,u"),
+            &costate.csv_columns(&columns),
+        ),
+        "bangbang-oscillator-trajectory.csv",
+    )
 }
 
 figure_endpoint! {
