@@ -88,37 +88,46 @@ pub fn document_service_responses(doc: &mut utoipa::openapi::OpenApi) {
 /// 422 for a missing, mistyped or out-of-range value. An operation that can refuse a
 /// value for another reason documents its own 422.
 pub fn document_parameter_errors(doc: &mut utoipa::openapi::OpenApi) {
-    let problem =
-        |description: &str| -> RefOr<Response> { problem_builder(description).build().into() };
+    let out_of_range = "Missing, mistyped or out-of-range parameter";
+    let too_large = format!("Body larger than {} KiB", BODY_LIMIT_BYTES / 1024);
     for item in doc.paths.paths.values_mut() {
         if let Some(operation) = &mut item.get
             && operation.parameters.as_ref().is_some_and(|p| !p.is_empty())
         {
-            let responses = &mut operation.responses.responses;
-            responses
-                .entry("400".to_owned())
-                .or_insert_with(|| problem("Malformed query, duplicate or unknown parameter"));
-            responses
-                .entry("422".to_owned())
-                .or_insert_with(|| problem("Missing, mistyped or out-of-range parameter"));
+            undocumented(
+                &mut operation.responses.responses,
+                [
+                    ("400", "Malformed query, duplicate or unknown parameter"),
+                    ("422", out_of_range),
+                ],
+            );
         }
         if let Some(operation) = &mut item.post
             && operation.request_body.is_some()
         {
-            let responses = &mut operation.responses.responses;
-            responses
-                .entry("400".to_owned())
-                .or_insert_with(|| problem("Malformed JSON, duplicate or unknown parameter"));
-            responses.entry("413".to_owned()).or_insert_with(|| {
-                problem(&format!("Body larger than {} KiB", BODY_LIMIT_BYTES / 1024))
-            });
-            responses
-                .entry("415".to_owned())
-                .or_insert_with(|| problem("Body not sent as application/json"));
-            responses
-                .entry("422".to_owned())
-                .or_insert_with(|| problem("Missing, mistyped or out-of-range parameter"));
+            undocumented(
+                &mut operation.responses.responses,
+                [
+                    ("400", "Malformed JSON, duplicate or unknown parameter"),
+                    ("413", &too_large),
+                    ("415", "Body not sent as application/json"),
+                    ("422", out_of_range),
+                ],
+            );
         }
+    }
+}
+
+/// Adds each `(status, description)` problem+json response an operation does not
+/// document itself.
+fn undocumented<const N: usize>(
+    responses: &mut std::collections::BTreeMap<String, RefOr<Response>>,
+    problems: [(&str, &str); N],
+) {
+    for (status, description) in problems {
+        responses
+            .entry(status.to_owned())
+            .or_insert_with(|| problem_builder(description).build().into());
     }
 }
 

@@ -52,12 +52,7 @@ pub(super) fn schema_block(schema: &Value, depth: usize) -> String {
         out.push_str(&schema_block(items, depth + 1));
     }
     if let Some(properties) = schema["properties"].as_object() {
-        let required: Vec<&str> = schema["required"]
-            .as_array()
-            .into_iter()
-            .flatten()
-            .filter_map(Value::as_str)
-            .collect();
+        let required = required_names(schema);
         out.push_str("<dl class=\"fields\">\n");
         for (name, property) in properties {
             let mut head = type_of(property);
@@ -212,12 +207,7 @@ pub(super) fn body_example(doc: &Value, schema: &Value) -> Option<String> {
     let name = text(schema, "$ref")?.strip_prefix(SCHEMA_PREFIX)?;
     let target = &doc["components"]["schemas"][name];
     let properties = target["properties"].as_object()?;
-    let required: Vec<&str> = target["required"]
-        .as_array()
-        .into_iter()
-        .flatten()
-        .filter_map(Value::as_str)
-        .collect();
+    let required = required_names(target);
     let ordered = required
         .iter()
         .copied()
@@ -240,6 +230,16 @@ pub(super) fn body_example(doc: &Value, schema: &Value) -> Option<String> {
         }
     }
     (!parts.is_empty()).then(|| format!("{{{}}}", parts.join(", ")))
+}
+
+/// The names an object schema lists as required.
+fn required_names(schema: &Value) -> Vec<&str> {
+    schema["required"]
+        .as_array()
+        .into_iter()
+        .flatten()
+        .filter_map(Value::as_str)
+        .collect()
 }
 
 #[cfg(test)]
