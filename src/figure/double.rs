@@ -125,14 +125,8 @@ fn phase(solution: &Solution) -> Chart {
     Chart {
         title: headline(solution.t_final(), &switch_times(solution)),
         description: describe(solution, "The phase plane (position across, velocity up)"),
-        x_axis: Axis {
-            label: "position x (m)".to_owned(),
-            include: vec![],
-        },
-        y_axis: Axis {
-            label: "velocity v (m/s)".to_owned(),
-            include: vec![],
-        },
+        x_axis: Axis::new("position x (m)", vec![]),
+        y_axis: Axis::new("velocity v (m/s)", vec![]),
         guides: vec![],
         strokes,
         markers,
@@ -174,24 +168,12 @@ fn motion(solution: &Solution) -> Chart {
             .segments
             .push(Segment::Line(Point::new(arc.t_end, arc.end.v)));
     }
-    let (strokes, legend) = parts::motion_series(position, velocity);
+    let chart = parts::motion_chart(position, velocity);
     Chart {
         title: headline(solution.t_final(), &switch_times(solution)),
-        description: describe(solution, "Position x(t) and velocity v(t) over time"),
-        x_axis: Axis {
-            label: "time t (s)".to_owned(),
-            include: vec![0.0],
-        },
-        y_axis: Axis {
-            label: "x (m), v (m/s)".to_owned(),
-            include: vec![0.0],
-        },
+        description: describe(solution, &chart.description),
         guides: time_guides(solution),
-        strokes,
-        markers: vec![],
-        legend,
-        fills: vec![],
-        below: None,
+        ..chart
     }
 }
 
@@ -200,14 +182,11 @@ fn control(solution: &Solution) -> Chart {
     Chart {
         title: headline(solution.t_final(), &switch_times(solution)),
         description: describe(solution, "The control u(t) over time"),
-        x_axis: Axis {
-            label: "time t (s)".to_owned(),
-            include: vec![0.0, solution.t_final()],
-        },
-        y_axis: Axis {
-            label: "control u (m/s²)".to_owned(),
-            include: vec![problem.u_min(), problem.u_max(), 0.0],
-        },
+        x_axis: Axis::new("time t (s)", vec![0.0, solution.t_final()]),
+        y_axis: Axis::new(
+            "control u (m/s²)",
+            vec![problem.u_min(), problem.u_max(), 0.0],
+        ),
         guides: time_guides(solution),
         strokes: parts::control_steps(solution),
         markers: vec![],

@@ -160,6 +160,16 @@ pub struct Axis {
     pub include: Vec<f64>,
 }
 
+impl Axis {
+    /// An axis labelled `label`, showing at least the values in `include`.
+    pub fn new(label: &str, include: Vec<f64>) -> Axis {
+        Axis {
+            label: label.to_owned(),
+            include,
+        }
+    }
+}
+
 /// A chart, in its own coordinates: what to draw and what it says.
 #[derive(Debug, Clone, PartialEq, Default)]
 pub struct Chart {

@@ -6,7 +6,7 @@
 use super::double::headline;
 use super::switching;
 use super::ticks::fixed3;
-use super::{Chart, Dash, LegendEntry, Marker, Path, Point, Segment, Stroke};
+use super::{Axis, Chart, Dash, LegendEntry, Marker, Path, Point, Segment, Stroke};
 use crate::control::arc::{Arc, Arcs};
 use crate::control::certificate::{Costate, Uncertified};
 
@@ -117,12 +117,21 @@ pub fn control_legend<A: Arcs>(
         .collect()
 }
 
-/// x(t) solid and v(t) dashed, in the page's colours for them, and their legend.
-pub fn motion_series(position: Path, velocity: Path) -> (Vec<Stroke>, Vec<LegendEntry>) {
-    series([
+/// The motion chart: x(t) solid and v(t) dashed, in the page's colours for them, with
+/// their legend, over time from 0.
+pub fn motion_chart(position: Path, velocity: Path) -> Chart {
+    let (strokes, legend) = series([
         (position, "c-x", Dash::Solid, "position x (m)"),
         (velocity, "c-v", Dash::Dashed, "velocity v (m/s)"),
-    ])
+    ]);
+    Chart {
+        description: "Position x(t) and velocity v(t) over time".to_owned(),
+        x_axis: Axis::new("time t (s)", vec![0.0]),
+        y_axis: Axis::new("x (m), v (m/s)", vec![0.0]),
+        strokes,
+        legend,
+        ..Chart::default()
+    }
 }
 
 /// Series of a chart, each a path in a colour and dash with its label, as strokes and

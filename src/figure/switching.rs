@@ -96,10 +96,7 @@ fn chart(sigma: &Sigma, control: Chart, description: String) -> Chart {
         title: control.title.clone(),
         description,
         x_axis: control.x_axis.clone(),
-        y_axis: Axis {
-            label: "switching function σ".to_owned(),
-            include: vec![0.0],
-        },
+        y_axis: Axis::new("switching function σ", vec![0.0]),
         guides,
         strokes: vec![Stroke {
             path: curve(sigma.pieces),

@@ -32,10 +32,7 @@ fn over_horizon(_: CraneChart, solution: &Solution, mut drawn: Chart) -> Chart {
     let ends = |arc: &Arc| [arc.start.p, arc.start.v, arc.start.q, arc.end.p, arc.u];
     let guides = parts::time_guides(solution, ends, Some(horizon(solution)));
     drawn.guides.extend(guides);
-    drawn.x_axis = Axis {
-        label: "time t (s)".to_owned(),
-        include: vec![0.0, horizon(solution)],
-    };
+    drawn.x_axis = Axis::new("time t (s)", vec![0.0, horizon(solution)]);
     drawn
 }
 
@@ -81,10 +78,7 @@ fn position(solution: &Solution) -> Chart {
         .push(Segment::Line(Point::new(horizon(solution), end.y)));
     Chart {
         description: "The trolley's position p(t) over time".to_owned(),
-        y_axis: Axis {
-            label: "trolley position p (m)".to_owned(),
-            include: vec![0.0, problem.x_target()],
-        },
+        y_axis: Axis::new("trolley position p (m)", vec![0.0, problem.x_target()]),
         strokes: vec![Stroke {
             path,
             colour: "c-x",
@@ -152,10 +146,7 @@ fn sway(solution: &Solution) -> Chart {
         description: "The load's sway q(t), its offset from below the trolley, over time, \
                       beside the plain bang-bang move's"
             .to_owned(),
-        y_axis: Axis {
-            label: "sway q (m)".to_owned(),
-            include: vec![0.0, -residual, residual],
-        },
+        y_axis: Axis::new("sway q (m)", vec![0.0, -residual, residual]),
         legend,
         strokes,
         ..Chart::default()
@@ -166,10 +157,7 @@ fn control(solution: &Solution) -> Chart {
     let a_max = solution.problem().a_max();
     Chart {
         description: "The trolley's acceleration u(t), the control, over time".to_owned(),
-        y_axis: Axis {
-            label: "acceleration u (m/s²)".to_owned(),
-            include: vec![-a_max, a_max, 0.0],
-        },
+        y_axis: Axis::new("acceleration u (m/s²)", vec![-a_max, a_max, 0.0]),
         strokes: parts::control_steps(solution),
         legend: parts::control_legend(solution, "u", "m/s²", "u = 0"),
         ..Chart::default()

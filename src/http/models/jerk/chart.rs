@@ -54,13 +54,6 @@ fn describe(solution: &Solution, chart: &str) -> String {
     )
 }
 
-fn axis(label: &str, include: Vec<f64>) -> Axis {
-    Axis {
-        label: label.to_owned(),
-        include,
-    }
-}
-
 fn switch_guides(solution: &Solution) -> Vec<Stroke> {
     let ends = |arc: &Arc| [arc.start.x, arc.start.v, arc.start.a, arc.end.x, arc.u];
     parts::time_guides(solution, ends, None)
@@ -92,8 +85,8 @@ fn phase(solution: &Solution) -> Chart {
         .collect();
     Chart {
         description: "The (v, a) plane (velocity across, acceleration up)".to_owned(),
-        x_axis: axis("velocity v (m/s)", vec![0.0]),
-        y_axis: axis("acceleration a (m/s²)", vec![0.0]),
+        x_axis: Axis::new("velocity v (m/s)", vec![0.0]),
+        y_axis: Axis::new("acceleration a (m/s²)", vec![0.0]),
         strokes,
         markers: vec![
             Marker {
@@ -137,15 +130,7 @@ fn motion(solution: &Solution) -> Chart {
             end: Point::new(arc.t_end, arc.end.v),
         });
     }
-    let (strokes, legend) = parts::motion_series(position, velocity);
-    Chart {
-        description: "Position x(t) and velocity v(t) over time".to_owned(),
-        x_axis: axis("time t (s)", vec![0.0]),
-        y_axis: axis("x (m), v (m/s)", vec![0.0]),
-        strokes,
-        legend,
-        ..Chart::default()
-    }
+    parts::motion_chart(position, velocity)
 }
 
 fn acceleration(solution: &Solution) -> Chart {
@@ -161,8 +146,8 @@ fn acceleration(solution: &Solution) -> Chart {
     }
     Chart {
         description: "The acceleration a(t) over time".to_owned(),
-        x_axis: axis("time t (s)", vec![0.0]),
-        y_axis: axis("acceleration a (m/s²)", include),
+        x_axis: Axis::new("time t (s)", vec![0.0]),
+        y_axis: Axis::new("acceleration a (m/s²)", include),
         strokes: vec![Stroke {
             path,
             colour: "c-overlay",
@@ -183,8 +168,8 @@ fn control(solution: &Solution) -> Chart {
     let strokes = parts::control_steps(solution);
     Chart {
         description: "The jerk j(t), the control, over time".to_owned(),
-        x_axis: axis("time t (s)", vec![0.0, solution.t_final()]),
-        y_axis: axis(
+        x_axis: Axis::new("time t (s)", vec![0.0, solution.t_final()]),
+        y_axis: Axis::new(
             "jerk j (m/s³)",
             vec![-problem.j_max(), problem.j_max(), 0.0],
         ),

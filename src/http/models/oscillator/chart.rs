@@ -67,13 +67,6 @@ fn describe(solution: &Solution, chart: &str) -> String {
     )
 }
 
-fn axis(label: &str, include: Vec<f64>) -> Axis {
-    Axis {
-        label: label.to_owned(),
-        include,
-    }
-}
-
 /// The arc in the (x, v/ω) plane: clockwise about (u/ω², 0), by ω·(t_end − t_start).
 fn circle(arc: &Arc, omega: f64) -> Path {
     let centre = Point::new(arc.u / (omega * omega), 0.0);
@@ -143,8 +136,8 @@ fn phase(solution: &Solution) -> Chart {
     let legend = parts::phase_legend(controls(solution));
     Chart {
         description: "The phase plane (position x across, v/ω up)".to_owned(),
-        x_axis: axis("position x (m)", vec![0.0]),
-        y_axis: axis("v/ω (m)", vec![0.0]),
+        x_axis: Axis::new("position x (m)", vec![0.0]),
+        y_axis: Axis::new("v/ω (m)", vec![0.0]),
         strokes,
         markers,
         legend,
@@ -172,23 +165,15 @@ fn motion(solution: &Solution) -> Chart {
             (state.v, arc.u - omega * omega * state.x)
         });
     }
-    let (strokes, legend) = parts::motion_series(position, velocity);
-    Chart {
-        description: "Position x(t) and velocity v(t) over time".to_owned(),
-        x_axis: axis("time t (s)", vec![0.0]),
-        y_axis: axis("x (m), v (m/s)", vec![0.0]),
-        strokes,
-        legend,
-        ..Chart::default()
-    }
+    parts::motion_chart(position, velocity)
 }
 
 fn control(solution: &Solution) -> Chart {
     let u_max = solution.problem().u_max();
     Chart {
         description: "The control u(t) over time".to_owned(),
-        x_axis: axis("time t (s)", vec![0.0, solution.t_final()]),
-        y_axis: axis("control u (m/s²)", vec![-u_max, u_max, 0.0]),
+        x_axis: Axis::new("time t (s)", vec![0.0, solution.t_final()]),
+        y_axis: Axis::new("control u (m/s²)", vec![-u_max, u_max, 0.0]),
         strokes: parts::control_steps(solution),
         legend: controls(solution),
         ..Chart::default()
