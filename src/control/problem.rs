@@ -33,21 +33,21 @@ pub enum ProblemError<P> {
 impl<P: Copy> ProblemError<P> {
     /// The parameter the error is about.
     pub fn field(&self) -> P {
-        match self {
-            ProblemError::NotFinite { field, .. }
-            | ProblemError::NotPositive { field, .. }
-            | ProblemError::NotNegative { field, .. }
-            | ProblemError::Rule { field, .. } => *field,
-        }
+        self.subject().0
     }
 
     /// The value it was given.
     pub fn value(&self) -> f64 {
+        self.subject().1
+    }
+
+    /// The parameter and its value, which every kind of error names.
+    fn subject(&self) -> (P, f64) {
         match self {
-            ProblemError::NotFinite { value, .. }
-            | ProblemError::NotPositive { value, .. }
-            | ProblemError::NotNegative { value, .. }
-            | ProblemError::Rule { value, .. } => *value,
+            ProblemError::NotFinite { field, value }
+            | ProblemError::NotPositive { field, value }
+            | ProblemError::NotNegative { field, value }
+            | ProblemError::Rule { field, value, .. } => (*field, *value),
         }
     }
 }

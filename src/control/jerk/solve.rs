@@ -277,25 +277,22 @@ fn hold_limits(problem: &Problem, arcs: &mut [Arc]) {
         }
         let arc = arcs[index];
         let (_, v, a) = held(arc.start.tuple(), problem.a_max(), problem.v_max());
-        let cruise = a == 0.0;
-        arcs[index].start.a = a;
-        arcs[index].end.a = a;
-        if index > 0 {
-            arcs[index - 1].end.a = a;
+        pin(arcs, index, |state| state.a = a);
+        if a == 0.0 {
+            pin(arcs, index, |state| state.v = v);
         }
-        if index + 1 < n {
-            arcs[index + 1].start.a = a;
-        }
-        if cruise {
-            arcs[index].start.v = v;
-            arcs[index].end.v = v;
-            if index > 0 {
-                arcs[index - 1].end.v = v;
-            }
-            if index + 1 < n {
-                arcs[index + 1].start.v = v;
-            }
-        }
+    }
+}
+
+/// `set` applied to both ends of arc `index` and to its neighbours' ends that touch it.
+fn pin(arcs: &mut [Arc], index: usize, set: impl Fn(&mut JerkState)) {
+    set(&mut arcs[index].start);
+    set(&mut arcs[index].end);
+    if index > 0 {
+        set(&mut arcs[index - 1].end);
+    }
+    if let Some(next) = arcs.get_mut(index + 1) {
+        set(&mut next.start);
     }
 }
 
