@@ -60,21 +60,11 @@ pub fn router(openapi: &utoipa::openapi::OpenApi) -> Router {
             get(move || {
                 let reference = reference.clone();
                 async move {
-                    match reference {
-                        Ok(html) => (
-                            [(
-                                header::CONTENT_TYPE,
-                                HeaderValue::from_static("text/html; charset=utf-8"),
-                            )],
-                            html,
-                        )
-                            .into_response(),
-                        Err(err) => ApiError::new(
-                            ProblemKind::Internal,
-                            format!("cannot render the API reference: {err}"),
-                        )
-                        .into_response(),
-                    }
+                    prepared(
+                        reference,
+                        "text/html; charset=utf-8",
+                        "render the API reference",
+                    )
                 }
             }),
         )
@@ -86,20 +76,25 @@ pub fn router(openapi: &utoipa::openapi::OpenApi) -> Router {
 
 /// An OpenAPI document serialized at startup, or the error that prevented it.
 async fn json_document(json: Result<Bytes, String>) -> Response {
-    match json {
-        Ok(json) => (
-            [(
-                header::CONTENT_TYPE,
-                HeaderValue::from_static("application/json"),
-            )],
-            json,
+    prepared(json, "application/json", "serialize the OpenAPI document")
+}
+
+/// A document made at startup, sent as `content_type`; or a 500 saying what could not
+/// be made (`what`) and why.
+fn prepared<T: IntoResponse, E: std::fmt::Display>(
+    document: Result<T, E>,
+    content_type: &'static str,
+    what: &str,
+) -> Response {
+    match document {
+        Ok(body) => (
+            [(header::CONTENT_TYPE, HeaderValue::from_static(content_type))],
+            body,
         )
             .into_response(),
-        Err(err) => ApiError::new(
-            ProblemKind::Internal,
-            format!("cannot serialize the OpenAPI document: {err}"),
-        )
-        .into_response(),
+        Err(err) => {
+            ApiError::new(ProblemKind::Internal, format!("cannot {what}: {err}")).into_response()
+        }
     }
 }
 

@@ -22,6 +22,26 @@ pub struct LinearArc {
 }
 
 impl LinearArc {
+    /// A piece under the constant control `u` over `(t_start, t_end)`, from the state
+    /// `(x, v)` `start` to `end`.
+    pub(super) fn constant(
+        u: f64,
+        times: (f64, f64),
+        start: (f64, f64),
+        end: (f64, f64),
+    ) -> LinearArc {
+        LinearArc {
+            u_start: u,
+            u_end: u,
+            t_start: times.0,
+            t_end: times.1,
+            x_start: start.0,
+            v_start: start.1,
+            x_end: end.0,
+            v_end: end.1,
+        }
+    }
+
     fn duration(&self) -> f64 {
         self.t_end - self.t_start
     }

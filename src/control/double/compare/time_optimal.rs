@@ -14,28 +14,14 @@ pub(super) fn schedule(solution: &Solution, target: f64, duration: f64) -> Sched
     let mut arcs: Vec<LinearArc> = solution
         .arcs()
         .iter()
-        .map(|arc| LinearArc {
-            u_start: arc.u,
-            u_end: arc.u,
-            t_start: arc.t_start,
-            t_end: arc.t_end,
-            x_start: arc.start.x,
-            v_start: arc.start.v,
-            x_end: arc.end.x,
-            v_end: arc.end.v,
+        .map(|arc| {
+            let (start, end) = ((arc.start.x, arc.start.v), (arc.end.x, arc.end.v));
+            LinearArc::constant(arc.u, (arc.t_start, arc.t_end), start, end)
         })
         .collect();
     if duration > t_min {
-        arcs.push(LinearArc {
-            u_start: 0.0,
-            u_end: 0.0,
-            t_start: t_min,
-            t_end: duration,
-            x_start: target,
-            v_start: 0.0,
-            x_end: target,
-            v_end: 0.0,
-        });
+        let rest = (target, 0.0);
+        arcs.push(LinearArc::constant(0.0, (t_min, duration), rest, rest));
     }
     Schedule {
         criterion: Criterion::TimeOptimal,

@@ -55,7 +55,7 @@ fn answers(problem: &Problem, solution: &Solution) -> Vec<Answer> {
             Value::Number(t_final),
             format!(
                 "The arcs, {}, reach the target at t = {} s.",
-                arcs_in_words(&solution),
+                arcs_in_words(solution),
                 shown(t_final)
             ),
         ),
@@ -65,7 +65,7 @@ fn answers(problem: &Problem, solution: &Solution) -> Vec<Answer> {
             format!(
                 "The control switches {}: the arcs are {}.",
                 switched(solution.switches(), solution.switches_iter().map(|s| s.t)),
-                arcs_in_words(&solution)
+                arcs_in_words(solution)
             ),
         ),
     ];
