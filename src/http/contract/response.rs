@@ -31,6 +31,11 @@ macro_rules! documented_by_spec {
 }
 pub(crate) use documented_by_spec;
 
+/// The wire bodies of `items`, in order (a solution's arcs, a switching curve's pieces).
+pub fn bodies<'a, T: 'a, B: From<&'a T>>(items: &'a [T]) -> Vec<B> {
+    items.iter().map(B::from).collect()
+}
+
 /// Serializes a body as JSON (into one buffer big enough for a solution).
 pub fn json_response<T: Serialize>(body: &T) -> Response {
     let mut bytes = Vec::with_capacity(1024);

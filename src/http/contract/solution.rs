@@ -4,6 +4,7 @@
 use crate::control::Arcs;
 use crate::control::double::{Arc, Case, Solution};
 use crate::http::contract::certificate::CertificateFields;
+use crate::http::contract::response::bodies;
 use serde::Serialize;
 use utoipa::ToSchema;
 
@@ -147,14 +148,8 @@ impl SolutionBody {
             second_control: solution.second_control(),
             x_switch: switch.map(|s| s.x),
             v_switch: switch.map(|s| s.v),
-            arcs: solution.arcs().iter().map(ArcBody::from).collect(),
-            switching_curve: curve.then(|| {
-                solution
-                    .switching_curve_arcs()
-                    .iter()
-                    .map(ArcBody::from)
-                    .collect()
-            }),
+            arcs: bodies(solution.arcs()),
+            switching_curve: curve.then(|| bodies(&solution.switching_curve_arcs())),
             certified: CertificateFields::default(),
         }
     }

@@ -9,7 +9,7 @@ use crate::control::double::{Parameter, Problem};
 use crate::http::contract::error::{ApiError, ProblemBody, ProblemKind};
 use crate::http::contract::params::{FromParams, Params};
 use crate::http::contract::problem::problem_params;
-use crate::http::contract::response::{documented_by_spec, json_response};
+use crate::http::contract::response::{bodies, documented_by_spec, json_response};
 use crate::http::contract::spec::{self, Operation};
 use crate::http::endpoints::operation::get_and_post;
 use axum::response::Response;
@@ -119,7 +119,7 @@ impl ScheduleBody {
             fuel: schedule.fuel(),
             energy: schedule.energy(),
             peak_u: schedule.peak_u(),
-            arcs: schedule.arcs().iter().map(LinearArcBody::from).collect(),
+            arcs: bodies(schedule.arcs()),
             method: schedule.method(),
         }
     }

@@ -14,7 +14,7 @@ use crate::http::contract::columns::{csv_bytes, csv_response};
 use crate::http::contract::error::{ApiError, ProblemKind};
 use crate::http::contract::params::{FromParams, Params};
 use crate::http::contract::problem::{refused, unrepresentable};
-use crate::http::contract::response::json_response;
+use crate::http::contract::response::{bodies, json_response};
 use crate::http::contract::spec;
 use crate::http::endpoints::figure::models::figure_endpoint;
 use crate::http::endpoints::model::model_endpoints;
@@ -194,7 +194,7 @@ impl From<&Solution> for CraneSolutionBody {
             t_final,
             switches: solution.switches(),
             switch_times: solution.switch_times().collect(),
-            arcs: solution.arcs().iter().map(CraneArcBody::from).collect(),
+            arcs: bodies(solution.arcs()),
             bang_bang: BangBangBody {
                 t_final: plain.t_final,
                 residual_sway: plain.residual_sway,

@@ -14,7 +14,7 @@ use crate::http::contract::columns;
 use crate::http::contract::error::ApiError;
 use crate::http::contract::params::{FromParams, Params};
 use crate::http::contract::problem::{refused, unrepresentable};
-use crate::http::contract::response::json_response;
+use crate::http::contract::response::{bodies, json_response};
 use crate::http::contract::spec;
 use crate::http::endpoints::figure::models::figure_endpoint;
 use crate::http::endpoints::model::model_endpoints;
@@ -157,7 +157,7 @@ impl From<&Solution> for JerkSolutionBody {
             t_final: solution.t_final(),
             switches: solution.switches(),
             switch_times: solution.switch_times().collect(),
-            arcs: solution.arcs().iter().map(JerkArcBody::from).collect(),
+            arcs: bodies(solution.arcs()),
             certified: CertificateFields::default(),
         }
     }

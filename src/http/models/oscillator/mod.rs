@@ -14,7 +14,7 @@ use crate::http::contract::columns::{csv_bytes, csv_response};
 use crate::http::contract::error::{ApiError, ProblemKind};
 use crate::http::contract::params::{FromParams, Params};
 use crate::http::contract::problem::{refused, unrepresentable};
-use crate::http::contract::response::json_response;
+use crate::http::contract::response::{bodies, json_response};
 use crate::http::contract::solution::phase_arc_body;
 use crate::http::contract::spec;
 use crate::http::endpoints::figure::models::figure_endpoint;
@@ -138,18 +138,8 @@ impl OscillatorSolutionBody {
             t_final: solution.t_final(),
             switches: solution.switches(),
             switch_times: solution.switch_times().collect(),
-            arcs: solution
-                .arcs()
-                .iter()
-                .map(OscillatorArcBody::from)
-                .collect(),
-            switching_curve: curve.then(|| {
-                solution
-                    .switching_curve()
-                    .iter()
-                    .map(SwitchingArcBody::from)
-                    .collect()
-            }),
+            arcs: bodies(solution.arcs()),
+            switching_curve: curve.then(|| bodies(&solution.switching_curve())),
             certified: CertificateFields::of(certificate, || solution.certificate()),
         }
     }
