@@ -17,6 +17,21 @@ pub struct Arc<S> {
     pub end: S,
 }
 
+/// A model's answer as its arcs, contiguous from 0 to t_final, with the problem they
+/// solve: everything else is derived from them. Each model names its own
+/// (`type Solution = Solved<Problem, ItsState>`) and adds what it reads off the arcs.
+#[derive(Debug, Clone, PartialEq)]
+pub struct Solved<P, S> {
+    pub(crate) problem: P,
+    pub(crate) arcs: Vec<Arc<S>>,
+}
+
+impl<P, S> Solved<P, S> {
+    pub fn problem(&self) -> &P {
+        &self.problem
+    }
+}
+
 /// A model's state, and the columns its samples are kept in (one `Vec` a component).
 pub trait ModelState: Copy {
     /// One column per component of the state.

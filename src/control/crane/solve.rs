@@ -51,6 +51,7 @@
 
 use super::problem::Problem;
 use super::trajectory::{Arc, CraneState};
+use crate::control::arc::Solved;
 use std::f64::consts::{FRAC_1_SQRT_2, PI, SQRT_2};
 use std::fmt;
 
@@ -84,17 +85,9 @@ impl std::error::Error for SolveError {}
 
 /// The time-optimal swing-free move of a crane [`Problem`]: its arcs, contiguous from 0
 /// to t_final.
-#[derive(Debug, Clone, PartialEq)]
-pub struct Solution {
-    problem: Problem,
-    pub(super) arcs: Vec<Arc>,
-}
+pub type Solution = Solved<Problem, CraneState>;
 
 impl Solution {
-    pub fn problem(&self) -> &Problem {
-        &self.problem
-    }
-
     /// The plain bang-bang move over the same distance.
     pub fn bang_bang(&self) -> BangBang {
         let problem = self.problem;

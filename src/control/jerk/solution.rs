@@ -2,7 +2,8 @@
 //! pieces they are built from, and the exact motion under constant jerk.
 
 use super::problem::Problem;
-use super::trajectory::Arc;
+use super::trajectory::JerkState;
+use crate::control::arc::Solved;
 use std::fmt;
 
 /// Why there is no answer.
@@ -36,17 +37,9 @@ impl std::error::Error for SolveError {}
 
 /// The time-optimal solution of a jerk [`Problem`]: its arcs, contiguous from 0 to
 /// t_final. Everything else is derived from them.
-#[derive(Debug, Clone, PartialEq)]
-pub struct Solution {
-    pub(super) problem: Problem,
-    pub(super) arcs: Vec<Arc>,
-}
+pub type Solution = Solved<Problem, JerkState>;
 
 impl Solution {
-    pub fn problem(&self) -> &Problem {
-        &self.problem
-    }
-
     /// The profile's name: one sign per arc, `+`, `-` or `0` for its jerk (`+-+`,
     /// `+0-0-0+`, …), or `rest` when there are no arcs.
     pub fn profile(&self) -> String {

@@ -60,6 +60,7 @@
 
 use super::problem::Problem;
 use super::trajectory::{Arc, OscillatorState};
+use crate::control::arc::Solved;
 use crate::control::numeric::dd::Dd;
 use std::f64::consts::PI;
 use std::fmt;
@@ -109,17 +110,9 @@ impl std::error::Error for SolveError {}
 
 /// The time-optimal solution of an oscillator [`Problem`]: its arcs, contiguous from 0
 /// to t_final. Everything else is derived from them.
-#[derive(Debug, Clone, PartialEq)]
-pub struct Solution {
-    problem: Problem,
-    pub(super) arcs: Vec<Arc>,
-}
+pub type Solution = Solved<Problem, OscillatorState>;
 
 impl Solution {
-    pub fn problem(&self) -> &Problem {
-        &self.problem
-    }
-
     /// The switching curve's semicircles, on both sides, out to |x| ≥ |x0| + |z0 − σ|
     /// (the farthest the path reaches), nearest the origin first, alternating sides.
     pub fn switching_curve(&self) -> Vec<SwitchingArc> {
