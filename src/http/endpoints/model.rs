@@ -14,6 +14,15 @@
 //! JSON, 422 out of range) are documented once for every operation
 //! ([`crate::http::contract::openapi::document_parameter_errors`]); a model lists only a
 //! 422 of its own, `rejects`, when it refuses a value for another reason.
+//!
+//! A model's HTTP side, in its own folder `http/models/<model>/`: its parameter table
+//! (`parameters.rs`: its specs, `<MODEL>_PROBLEM`, and the three operations from
+//! [`model_operations!`](crate::http::contract::spec::model_operations)), its problem
+//! reader (with [`Params::numbers_of`]) and its `solved`, one `model_endpoints!` and one
+//! `figure_endpoint!`, its wire bodies and the three answer functions above, its charts
+//! ([`model_charts!`](crate::figure::parts::model_charts)) and its exercise
+//! ([`answered`](crate::http::exercise::parts::answered)); then one entry in
+//! [`MODELS`](crate::http::models::MODELS).
 
 use crate::http::contract::error::ApiError;
 use crate::http::contract::params::Params;

@@ -116,21 +116,20 @@ pub static FIELD_V0: Spec = Spec {
     description: "The start's velocity (m/s), with x0.",
     ..V0
 };
-pub static X_FROM: Spec = Spec::number("x_from", -STATE_LIMIT, STATE_LIMIT)
-    .default(DefaultValue::Number(X0_SLIDER.min))
-    .unit("m")
+/// An end of the grid along a state's axis: a state's range, `default` when absent.
+const fn grid_end(name: &'static str, default: f64, unit: &'static str) -> Spec {
+    Spec::number(name, -STATE_LIMIT, STATE_LIMIT)
+        .default(DefaultValue::Number(default))
+        .unit(unit)
+}
+
+pub static X_FROM: Spec = grid_end("x_from", X0_SLIDER.min, "m")
     .describe("The grid's first position (m); the default is the page's range of x0.");
-pub static X_TO: Spec = Spec::number("x_to", -STATE_LIMIT, STATE_LIMIT)
-    .default(DefaultValue::Number(X0_SLIDER.max))
-    .unit("m")
+pub static X_TO: Spec = grid_end("x_to", X0_SLIDER.max, "m")
     .describe("The grid's last position (m), greater than x_from.");
-pub static V_FROM: Spec = Spec::number("v_from", -STATE_LIMIT, STATE_LIMIT)
-    .default(DefaultValue::Number(V0_SLIDER.min))
-    .unit("m/s")
+pub static V_FROM: Spec = grid_end("v_from", V0_SLIDER.min, "m/s")
     .describe("The grid's first velocity (m/s); the default is the page's range of v0.");
-pub static V_TO: Spec = Spec::number("v_to", -STATE_LIMIT, STATE_LIMIT)
-    .default(DefaultValue::Number(V0_SLIDER.max))
-    .unit("m/s")
+pub static V_TO: Spec = grid_end("v_to", V0_SLIDER.max, "m/s")
     .describe("The grid's last velocity (m/s), greater than v_from.");
 pub static NX: Spec = Spec::of("nx", Kind::Count { min: 2, max: 1001 })
     .default(DefaultValue::Count(101))
