@@ -26,7 +26,12 @@
 
 use crate::http::contract::error::ApiError;
 use crate::http::contract::params::Params;
-use crate::http::contract::spec::Spec;
+use crate::http::contract::spec::{Operation, Spec};
+
+/// The route of an operation, `/` and its name (`/jerk/solve`).
+pub fn route(operation: &Operation) -> String {
+    format!("/{}", operation.name)
+}
 
 /// The `curve` flag, for a model that has one (false otherwise).
 pub fn curve_flag(params: &mut Params, curve: Option<&Spec>) -> Result<bool, ApiError> {
@@ -71,14 +76,12 @@ macro_rules! model_endpoints {
         rejects: [$($rejects:literal)?],
         solve: {
             $(#[$solve_doc:meta])*
-            path: $solve_path:literal,
             request: $solve_request:ident = $solve_operation:path $(, curve: $curve:path)?,
             handlers: $solve_get:ident, $solve_post:ident = $solve_post_summary:literal,
             body: $solve_body:ident,
         },
         trajectory: {
             $(#[$trajectory_doc:meta])*
-            path: $trajectory_path:literal,
             request: $trajectory_request:ident = $trajectory_operation:path,
             sampling: $samples:path, $format:path,
             handlers: $trajectory_get:ident, $trajectory_post:ident = $trajectory_post_summary:literal,
@@ -120,7 +123,7 @@ macro_rules! model_endpoints {
                 .routes(utoipa_axum::routes!($figure))
         }
 
-        #[doc = concat!("The parameters of `", $solve_path, "`.")]
+        /// The parameters of the model's solve.
         #[derive(Debug, Clone, Copy)]
         pub struct $solve_request {
             pub problem: $problem,
@@ -150,7 +153,7 @@ macro_rules! model_endpoints {
             stringify!($solve_request)
         );
 
-        #[doc = concat!("The parameters of `", $trajectory_path, "`: the problem and how to sample it.")]
+        /// The parameters of the model's trajectory: the problem and how to sample it.
         #[derive(Debug, Clone, Copy)]
         pub struct $trajectory_request {
             pub problem: $problem,
@@ -184,7 +187,7 @@ macro_rules! model_endpoints {
         $crate::http::endpoints::operation::get_and_post! {
             $(#[$solve_doc])*
             handlers: $solve_get, $solve_post = $solve_post_summary,
-            path: $solve_path,
+            path: $crate::http::endpoints::model::route(&$solve_operation),
             tag: $tag,
             request: $solve_request,
             responses: [
@@ -197,7 +200,7 @@ macro_rules! model_endpoints {
         $crate::http::endpoints::operation::get_and_post! {
             $(#[$trajectory_doc])*
             handlers: $trajectory_get, $trajectory_post = $trajectory_post_summary,
-            path: $trajectory_path,
+            path: $crate::http::endpoints::model::route(&$trajectory_operation),
             tag: $tag,
             request: $trajectory_request,
             responses: [

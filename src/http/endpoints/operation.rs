@@ -25,7 +25,7 @@ macro_rules! get_and_post {
     (
         $(#[$doc:meta])*
         handlers: $get:ident, $post:ident = $post_summary:literal $(, $post_description:literal)?,
-        path: $path:literal,
+        path: $path:expr,
         tag: $tag:literal,
         request: $request:ty,
         responses: [$($response:tt),+ $(,)?],

@@ -34,7 +34,6 @@ model_endpoints! {
         /// u_min ≤ u ≤ u_max, optionally v_min ≤ v ≤ v_max: the arcs (bang-bang, or
         /// bang-coast-bang at a velocity limit, after braking into the limits when the start
         /// is outside them), the switch instants, the final time.
-        path: "/solve",
         request: SolveRequest = spec::SOLVE, curve: spec::CURVE,
         handlers: solve_get, solve_post = "Solve by JSON body.",
         body: SolutionBody,
@@ -45,7 +44,6 @@ model_endpoints! {
         /// Samples of x, v and u over [0, t_final] (every switch instant included), the
         /// solution, and points of the switching curve through the target; or CSV with
         /// `format=csv`.
-        path: "/trajectory",
         request: TrajectoryRequest = spec::TRAJECTORY,
         sampling: spec::SAMPLES, spec::FORMAT,
         handlers: trajectory_get, trajectory_post = "Trajectory by JSON body.",

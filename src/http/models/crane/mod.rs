@@ -68,7 +68,6 @@ model_endpoints! {
         /// (q'' + ω²·q = −u) from rest to rest at x_target with no sway left: three switches
         /// (one where the plain move leaves no sway), with the plain bang-bang move and the
         /// ZV-shaped move beside it.
-        path: "/crane/solve",
         request: CraneSolveRequest = parameters::CRANE_SOLVE,
         handlers: crane_solve_get, crane_solve_post = "Swing-free crane move by JSON body.",
         body: CraneSolutionBody,
@@ -80,7 +79,6 @@ model_endpoints! {
         /// [0, t_final], every switch instant included, and the solution; in JSON also the
         /// plain bang-bang move's samples and the swing it leaves (`bang_bang`); or CSV with
         /// `format=csv`.
-        path: "/crane/trajectory",
         request: CraneTrajectoryRequest = parameters::CRANE_TRAJECTORY,
         sampling: spec::SWITCH_SAMPLES, parameters::CRANE_FORMAT,
         handlers: crane_trajectory_get, crane_trajectory_post = "Swing-free crane trajectory by JSON body.",

@@ -55,7 +55,6 @@ model_endpoints! {
         /// |v| ≤ v_max, from (x0, v0, a0) to rest at x_target: the constant-jerk arcs (at most
         /// two switches without limits; the 7-segment S-curve from rest with limits), the
         /// switch instants, the final time.
-        path: "/jerk/solve",
         request: JerkSolveRequest = parameters::JERK_SOLVE,
         handlers: jerk_solve_get, jerk_solve_post = "Jerk-limited solve by JSON body.",
         body: JerkSolutionBody,
@@ -65,7 +64,6 @@ model_endpoints! {
         ///
         /// Samples of x, v, a and j over [0, t_final] (every switch instant included) and the
         /// solution; or CSV with `format=csv`.
-        path: "/jerk/trajectory",
         request: JerkTrajectoryRequest = parameters::JERK_TRAJECTORY,
         sampling: spec::SWITCH_SAMPLES, parameters::JERK_FORMAT,
         handlers: jerk_trajectory_get, jerk_trajectory_post = "Jerk-limited trajectory by JSON body.",

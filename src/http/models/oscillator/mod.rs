@@ -52,7 +52,6 @@ model_endpoints! {
         /// The time-optimal control of x'' + ω²·x = u, |u| ≤ u_max, from (x0, v0) to rest at
         /// the origin: arcs of ±u_max whose switches are π/ω apart, as many as the start is far
         /// from rest; the switch instants; the final time; with curve=true the switching curve.
-        path: "/oscillator/solve",
         request: OscillatorSolveRequest = parameters::OSC_SOLVE, curve: parameters::OSC_CURVE,
         handlers: oscillator_solve_get, oscillator_solve_post = "Harmonic oscillator solve by JSON body.",
         body: OscillatorSolutionBody,
@@ -62,7 +61,6 @@ model_endpoints! {
         ///
         /// Samples of x, v and u over [0, t_final] (every switch instant included) and the
         /// solution; or CSV with `format=csv`.
-        path: "/oscillator/trajectory",
         request: OscillatorTrajectoryRequest = parameters::OSC_TRAJECTORY,
         sampling: spec::SWITCH_SAMPLES, parameters::OSC_FORMAT,
         handlers: oscillator_trajectory_get, oscillator_trajectory_post = "Harmonic oscillator trajectory by JSON body.",
