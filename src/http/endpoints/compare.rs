@@ -6,7 +6,7 @@ use crate::control::double::compare::{
     self, CompareError, Comparison, LinearArc, MinJerk, Schedule,
 };
 use crate::control::double::{Parameter, Problem};
-use crate::http::contract::error::{ApiError, ProblemBody, ProblemKind};
+use crate::http::contract::error::{ApiError, ProblemKind};
 use crate::http::contract::params::{FromParams, Params};
 use crate::http::contract::problem::problem_params;
 use crate::http::contract::response::{bodies, documented_by_spec, json_response};
@@ -289,9 +289,7 @@ get_and_post! {
     path: "/compare",
     tag: "solver",
     request: CompareRequest,
-    responses: [
-        (status = 200, description = "The four schedules", body = ComparisonBody),
-        (status = 422, description = "Missing, mistyped or out-of-range parameter; a duration below the minimum time (naming duration, with t_min in the detail); v_target other than 0, or a velocity limit (naming it)", body = ProblemBody, content_type = "application/problem+json"),
-    ],
+    ok: (status = 200, description = "The four schedules", body = ComparisonBody),
+    rejects: "Missing, mistyped or out-of-range parameter; a duration below the minimum time (naming duration, with t_min in the detail); v_target other than 0, or a velocity limit (naming it)",
     answer: |request| compare_answer(&request),
 }

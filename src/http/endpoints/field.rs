@@ -6,7 +6,7 @@
 
 use crate::control::double::field::{self, FieldError, Grid, TimeToGo};
 use crate::control::double::{CurvePoints, PhaseState, Problem, time_to_go};
-use crate::http::contract::error::{ApiError, ProblemBody, ProblemKind};
+use crate::http::contract::error::{ApiError, ProblemKind};
 use crate::http::contract::params::{FromParams, Params};
 use crate::http::contract::problem::{problem_from, refused};
 use crate::http::contract::response::{documented_by_spec, json_bytes_response};
@@ -297,9 +297,7 @@ get_and_post! {
     path: "/field",
     tag: "solver",
     request: FieldRequest,
-    responses: [
-        (status = 200, description = "The time-to-go over the grid and its isochrones", body = FieldBody),
-        (status = 422, description = "Missing, mistyped or out-of-range parameter, or a grid of more than 250000 nodes", body = ProblemBody, content_type = "application/problem+json"),
-    ],
+    ok: (status = 200, description = "The time-to-go over the grid and its isochrones", body = FieldBody),
+    rejects: "Missing, mistyped or out-of-range parameter, or a grid of more than 250000 nodes",
     answer: |request| field_answer(&request),
 }

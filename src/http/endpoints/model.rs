@@ -190,10 +190,8 @@ macro_rules! model_endpoints {
             path: $crate::http::endpoints::model::route(&$solve_operation),
             tag: $tag,
             request: $solve_request,
-            responses: [
-                (status = 200, description = "The solution", body = $solve_body)
-                $(, (status = 422, description = $rejects, body = $crate::http::contract::error::ProblemBody, content_type = "application/problem+json"))?
-            ],
+            ok: (status = 200, description = "The solution", body = $solve_body),
+            $(rejects: $rejects,)?
             answer: |request| solve_answer(&request),
         }
 
@@ -203,13 +201,11 @@ macro_rules! model_endpoints {
             path: $crate::http::endpoints::model::route(&$trajectory_operation),
             tag: $tag,
             request: $trajectory_request,
-            responses: [
-                (status = 200, description = $trajectory_description, content(
-                    ($trajectory_body = "application/json"),
-                    (String = "text/csv", example = $csv_example)
-                ))
-                $(, (status = 422, description = $rejects, body = $crate::http::contract::error::ProblemBody, content_type = "application/problem+json"))?
-            ],
+            ok: (status = 200, description = $trajectory_description, content(
+                ($trajectory_body = "application/json"),
+                (String = "text/csv", example = $csv_example)
+            )),
+            $(rejects: $rejects,)?
             answer: |request| trajectory_answer(&request),
         }
     };

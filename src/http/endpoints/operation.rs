@@ -19,8 +19,10 @@ pub(crate) use post_description;
 
 /// One operation's GET and POST handlers (module documentation). The doc comment is the
 /// GET form's summary and description; the POST form has its own summary and, where it
-/// says more than [`post_description!`]'s default, its own description. `answer` maps
-/// the request, by the name given, to the response.
+/// says more than [`post_description!`]'s default, its own description. `ok` is the 200
+/// response; `rejects` the 422 an operation documents for its own reasons and `busy`
+/// its 503, each a problem+json body. `answer` maps the request, by the name given, to
+/// the response.
 macro_rules! get_and_post {
     (
         $(#[$doc:meta])*
@@ -28,8 +30,33 @@ macro_rules! get_and_post {
         path: $path:expr,
         tag: $tag:literal,
         request: $request:ty,
-        responses: [$($response:tt),+ $(,)?],
+        ok: $ok:tt,
+        $(rejects: $rejects:expr,)?
+        $(busy: $busy:expr,)?
         answer: |$req:ident| $answer:expr $(,)?
+    ) => {
+        $crate::http::endpoints::operation::get_and_post! {
+            @responses [
+                $ok
+                $(, (status = 422, description = $rejects, body = $crate::http::contract::error::ProblemBody, content_type = "application/problem+json"))?
+                $(, (status = 503, description = $busy, body = $crate::http::contract::error::ProblemBody, content_type = "application/problem+json"))?
+            ]
+            $(#[$doc])*
+            handlers: $get, $post = $post_summary $(, $post_description)?,
+            path: $path,
+            tag: $tag,
+            request: $request,
+            answer: |$req| $answer,
+        }
+    };
+    (
+        @responses [$($response:tt),+]
+        $(#[$doc:meta])*
+        handlers: $get:ident, $post:ident = $post_summary:literal $(, $post_description:literal)?,
+        path: $path:expr,
+        tag: $tag:literal,
+        request: $request:ty,
+        answer: |$req:ident| $answer:expr,
     ) => {
         $(#[$doc])*
         #[utoipa::path(get, path = $path, tag = $tag, params($request), responses($($response),+))]

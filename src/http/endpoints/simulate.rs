@@ -8,7 +8,7 @@
 //! OpenAPI document states the same numbers.
 
 use crate::control::simulate::{Controller, SimConfig, SimError, Simulation, simulate};
-use crate::http::contract::error::{ApiError, ProblemBody, ProblemKind};
+use crate::http::contract::error::{ApiError, ProblemKind};
 use crate::http::contract::params::{FromParams, Params};
 use crate::http::contract::response::{documented_by_spec, json_response};
 use crate::http::contract::spec::{self, Operation, Spec};
@@ -218,10 +218,8 @@ get_and_post! {
     path: "/simulate",
     tag: "simulation",
     request: SimulateRequest,
-    responses: [
-        (status = 200, description = "The simulation", body = SimulationBody),
-        (status = 422, description = "Missing, mistyped or out-of-range parameter, or too many steps (2000000; 250000 with friction)", body = ProblemBody, content_type = "application/problem+json"),
-        (status = 503, description = "The server is at capacity or the simulation took too long; retry later", body = ProblemBody, content_type = "application/problem+json"),
-    ],
+    ok: (status = 200, description = "The simulation", body = SimulationBody),
+    rejects: "Missing, mistyped or out-of-range parameter, or too many steps (2000000; 250000 with friction)",
+    busy: "The server is at capacity or the simulation took too long; retry later",
     answer: |request| simulate_answer(request).await,
 }
