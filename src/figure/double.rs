@@ -8,67 +8,17 @@
 //! for x(t). v(t) and u(t) are straight lines.
 
 use super::parts::{self, control_colour};
-use super::switching;
 use super::ticks::fixed3;
 use super::{Axis, Chart, Dash, LegendEntry, Path, Point, Segment, Stroke};
 use crate::control::Arcs;
-use crate::control::certificate::Uncertified;
 use crate::control::{Arc, Solution};
 
-/// The double integrator's charts.
-#[derive(Debug, Clone, Copy, PartialEq, Eq)]
-pub enum DoubleChart {
-    Phase,
-    Motion,
-    Control,
-    /// The switching function σ(t) above u(t) (needs the answer's certificate).
-    Switching,
-}
-
-impl DoubleChart {
-    /// Every chart, by the name a figure's URL gives it.
-    pub const ALL: [DoubleChart; 4] = [
-        DoubleChart::Phase,
-        DoubleChart::Motion,
-        DoubleChart::Control,
-        DoubleChart::Switching,
-    ];
-
-    pub fn name(self) -> &'static str {
-        match self {
-            DoubleChart::Phase => "phase",
-            DoubleChart::Motion => "motion",
-            DoubleChart::Control => "control",
-            DoubleChart::Switching => "switching",
-        }
-    }
-
-    /// The chart of `solution`.
-    pub fn chart(self, solution: &Solution) -> Chart {
-        match self {
-            DoubleChart::Phase => phase(solution),
-            DoubleChart::Motion => motion(solution),
-            DoubleChart::Control => control(solution),
-            DoubleChart::Switching => switching::of(
-                solution.certificate(),
-                solution
-                    .arcs()
-                    .iter()
-                    .map(|a| (a.t_start, a.t_end, a.u))
-                    .collect(),
-                control(solution),
-                |words| describe(solution, words),
-            ),
-        }
-    }
-
-    /// Why this chart cannot be drawn for `solution`: the switching function needs the
-    /// answer's certificate.
-    pub fn drawable(self, solution: &Solution) -> Result<(), Uncertified> {
-        match self {
-            DoubleChart::Switching => solution.certificate().map(|_| ()),
-            _ => Ok(()),
-        }
+parts::model_charts! {
+    /// The double integrator's charts.
+    DoubleChart of Solution, described by describe {
+        Phase = "phase" => phase,
+        Motion = "motion" => motion,
+        Control = "control" => control,
     }
 }
 
@@ -120,11 +70,11 @@ fn describe(solution: &Solution, chart: &str) -> String {
     let problem = solution.problem();
     let (start, target) = (problem.start(), problem.target());
     let controls = parts::control_words(solution.arcs(), "u", "m/s²");
-    let plan = if controls.is_empty() {
-        "The start is the target: nothing to do.".to_owned()
-    } else {
-        format!("The time-optimal control is {}.", controls.join(", then "))
-    };
+    let plan = parts::plan(
+        &controls,
+        "control",
+        "The start is the target: nothing to do.",
+    );
     format!(
         "{chart} of the time-optimal move of the double integrator ẍ = u, {} ≤ u ≤ {} m/s², \
          from x0 = {} m, v0 = {} m/s to x = {} m, v = {} m/s. {plan} It arrives at \
@@ -175,14 +125,8 @@ fn phase(solution: &Solution) -> Chart {
     Chart {
         title: headline(solution.t_final(), &switch_times(solution)),
         description: describe(solution, "The phase plane (position across, velocity up)"),
-        x_axis: Axis {
-            label: "position x (m)".to_owned(),
-            include: vec![],
-        },
-        y_axis: Axis {
-            label: "velocity v (m/s)".to_owned(),
-            include: vec![],
-        },
+        x_axis: Axis::new("position x (m)", vec![]),
+        y_axis: Axis::new("velocity v (m/s)", vec![]),
         guides: vec![],
         strokes,
         markers,
@@ -194,12 +138,7 @@ fn phase(solution: &Solution) -> Chart {
 
 /// The controls the solution uses, as a legend.
 fn controls(solution: &Solution) -> Vec<LegendEntry> {
-    parts::control_legend(
-        solution.arcs().iter().map(|arc| arc.u),
-        "u",
-        "m/s²",
-        "coast, u = 0",
-    )
+    parts::control_legend(solution, "u", "m/s²", "coast, u = 0")
 }
 
 /// The guides of a chart over time: the zero line and the switch instants.
@@ -229,24 +168,12 @@ fn motion(solution: &Solution) -> Chart {
             .segments
             .push(Segment::Line(Point::new(arc.t_end, arc.end.v)));
     }
-    let (strokes, legend) = parts::motion_series(position, velocity);
+    let chart = parts::motion_chart(position, velocity);
     Chart {
         title: headline(solution.t_final(), &switch_times(solution)),
-        description: describe(solution, "Position x(t) and velocity v(t) over time"),
-        x_axis: Axis {
-            label: "time t (s)".to_owned(),
-            include: vec![0.0],
-        },
-        y_axis: Axis {
-            label: "x (m), v (m/s)".to_owned(),
-            include: vec![0.0],
-        },
+        description: describe(solution, &chart.description),
         guides: time_guides(solution),
-        strokes,
-        markers: vec![],
-        legend,
-        fills: vec![],
-        below: None,
+        ..chart
     }
 }
 
@@ -255,21 +182,13 @@ fn control(solution: &Solution) -> Chart {
     Chart {
         title: headline(solution.t_final(), &switch_times(solution)),
         description: describe(solution, "The control u(t) over time"),
-        x_axis: Axis {
-            label: "time t (s)".to_owned(),
-            include: vec![0.0, solution.t_final()],
-        },
-        y_axis: Axis {
-            label: "control u (m/s²)".to_owned(),
-            include: vec![problem.u_min(), problem.u_max(), 0.0],
-        },
-        guides: time_guides(solution),
-        strokes: parts::steps(
-            solution
-                .arcs()
-                .iter()
-                .map(|arc| (arc.t_start, arc.t_end, arc.u)),
+        x_axis: Axis::new("time t (s)", vec![0.0, solution.t_final()]),
+        y_axis: Axis::new(
+            "control u (m/s²)",
+            vec![problem.u_min(), problem.u_max(), 0.0],
         ),
+        guides: time_guides(solution),
+        strokes: parts::control_steps(solution),
         markers: vec![],
         legend: controls(solution),
         fills: vec![],

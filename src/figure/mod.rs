@@ -160,6 +160,16 @@ pub struct Axis {
     pub include: Vec<f64>,
 }
 
+impl Axis {
+    /// An axis labelled `label`, showing at least the values in `include`.
+    pub fn new(label: &str, include: Vec<f64>) -> Axis {
+        Axis {
+            label: label.to_owned(),
+            include,
+        }
+    }
+}
+
 /// A chart, in its own coordinates: what to draw and what it says.
 #[derive(Debug, Clone, PartialEq, Default)]
 pub struct Chart {
@@ -195,6 +205,23 @@ impl Chart {
     pub fn svg(&self, frame: Frame) -> String {
         svg::write(self, frame)
     }
+}
+
+/// Text escaped for markup (SVG or HTML character data, or a quoted attribute value),
+/// `'` written as `apostrophe` (`&apos;` in XML, `&#39;` in HTML).
+pub(crate) fn escape_markup(text: &str, apostrophe: &str) -> String {
+    let mut out = String::with_capacity(text.len());
+    for c in text.chars() {
+        match c {
+            '&' => out.push_str("&amp;"),
+            '<' => out.push_str("&lt;"),
+            '>' => out.push_str("&gt;"),
+            '"' => out.push_str("&quot;"),
+            '\'' => out.push_str(apostrophe),
+            c => out.push(c),
+        }
+    }
+    out
 }
 
 /// The smallest and largest value of a coordinate of a quadratic Bézier (p0, p1, p2).

@@ -1,27 +1,44 @@
 //! The one pattern of a model's `solve` and `trajectory` endpoints, written once by
 //! [`model_endpoints!`]: the two request types and their parsing (the problem, the
 //! `certificate` flag, `samples` and `format`, and `curve` where the model has one), the
-//! four handlers (GET by query string, POST by JSON body, each documented in OpenAPI)
+//! four handlers (GET by query string, POST by JSON body, each documented in OpenAPI,
+//! from [`get_and_post!`](crate::http::endpoints::operation::get_and_post))
 //! and the router, which also routes the model's figure (its own
-//! [`figure_endpoint!`](crate::http::endpoints::figure::models::figure_endpoint)). A model gives its answers, `solve_answer` and `trajectory_answer`.
+//! [`figure_endpoint!`](crate::http::endpoints::figure::models::figure_endpoint)). The
+//! answers solve the problem (`solved`), sample the solution and add the costate columns
+//! when asked; a model writes what is its own: `solution_response(request, &solution)`,
+//! `trajectory_response(request, &solution, &samples, costate)` (the JSON) and
+//! `trajectory_csv(&samples, &costate)`.
 //!
 //! The errors every parameter parser shares (400 malformed, 413 too large, 415 not
 //! JSON, 422 out of range) are documented once for every operation
 //! ([`crate::http::contract::openapi::document_parameter_errors`]); a model lists only a
 //! 422 of its own, `rejects`, when it refuses a value for another reason.
+//!
+//! A model's HTTP side, in its own folder `http/models/<model>/`: its parameter table
+//! (`parameters.rs`: its specs, `<MODEL>_PROBLEM`, and the three operations from
+//! [`model_operations!`](crate::http::contract::spec::model_operations)), its problem
+//! reader (with [`Params::numbers_of`]) and its `solved`, one `model_endpoints!` and one
+//! `figure_endpoint!`, its wire bodies and the three answer functions above, its charts
+//! ([`model_charts!`](crate::figure::parts::model_charts)) and its exercise
+//! ([`answered`](crate::http::exercise::parts::answered)); then one entry in
+//! [`MODELS`](crate::http::models::MODELS).
 
 use crate::http::contract::error::ApiError;
 use crate::http::contract::params::Params;
-use crate::http::contract::spec::{self, Spec};
+use crate::http::contract::spec::{Operation, Spec};
+
+/// The route of an operation, `/` and its name (`/jerk/solve`).
+pub fn route(operation: &Operation) -> String {
+    format!("/{}", operation.name)
+}
 
 /// The `curve` flag, for a model that has one (false otherwise).
 pub fn curve_flag(params: &mut Params, curve: Option<&Spec>) -> Result<bool, ApiError> {
     let Some(curve) = curve else {
         return Ok(false);
     };
-    Ok(params
-        .optional_flag(curve)?
-        .unwrap_or_else(|| spec::flag_default(curve)))
+    params.flag_or_default(curve)
 }
 
 /// `samples` and whether `format` asks for CSV.
@@ -30,12 +47,8 @@ pub fn sampling(
     samples: &Spec,
     format: &Spec,
 ) -> Result<(usize, bool), ApiError> {
-    let count = params
-        .optional_count(samples)?
-        .unwrap_or_else(|| spec::count_default(samples));
-    let format = params
-        .optional_choice(format)?
-        .unwrap_or_else(|| spec::choice_default(format));
+    let count = params.count_or_default(samples)?;
+    let format = params.choice_or_default(format)?;
     Ok((
         usize::try_from(count).unwrap_or(usize::MAX),
         format == "csv",
@@ -58,18 +71,17 @@ macro_rules! model_endpoints {
     (
         tag: $tag:literal,
         problem: $problem:ty = $read:path,
+        solved: $solved:path,
         figure: $figure:ident,
         rejects: [$($rejects:literal)?],
         solve: {
             $(#[$solve_doc:meta])*
-            path: $solve_path:literal,
             request: $solve_request:ident = $solve_operation:path $(, curve: $curve:path)?,
             handlers: $solve_get:ident, $solve_post:ident = $solve_post_summary:literal,
             body: $solve_body:ident,
         },
         trajectory: {
             $(#[$trajectory_doc:meta])*
-            path: $trajectory_path:literal,
             request: $trajectory_request:ident = $trajectory_operation:path,
             sampling: $samples:path, $format:path,
             handlers: $trajectory_get:ident, $trajectory_post:ident = $trajectory_post_summary:literal,
@@ -78,6 +90,32 @@ macro_rules! model_endpoints {
             csv: $csv_example:literal,
         },
     ) => {
+        fn solve_answer(
+            request: &$solve_request,
+        ) -> Result<axum::response::Response, $crate::http::contract::error::ApiError> {
+            let solution = $solved(&request.problem)?;
+            Ok(solution_response(request, &solution))
+        }
+
+        fn trajectory_answer(
+            request: &$trajectory_request,
+        ) -> Result<axum::response::Response, $crate::http::contract::error::ApiError> {
+            let solution = $solved(&request.problem)?;
+            let samples = solution.sample(request.samples);
+            let costate = $crate::http::contract::certificate::CostateColumns::of(
+                request.certificate,
+                || solution.certificate(),
+                &samples.t,
+                $crate::control::Arcs::arcs(&solution)
+                    .iter()
+                    .map(|a| (a.t_start, a.t_end)),
+            );
+            if request.csv {
+                return Ok(trajectory_csv(&samples, &costate));
+            }
+            Ok(trajectory_response(request, &solution, &samples, costate))
+        }
+
         pub fn router() -> utoipa_axum::router::OpenApiRouter {
             utoipa_axum::router::OpenApiRouter::new()
                 .routes(utoipa_axum::routes!($solve_get, $solve_post))
@@ -85,7 +123,7 @@ macro_rules! model_endpoints {
                 .routes(utoipa_axum::routes!($figure))
         }
 
-        #[doc = concat!("The parameters of `", $solve_path, "`.")]
+        /// The parameters of the model's solve.
         #[derive(Debug, Clone, Copy)]
         pub struct $solve_request {
             pub problem: $problem,
@@ -115,7 +153,7 @@ macro_rules! model_endpoints {
             stringify!($solve_request)
         );
 
-        #[doc = concat!("The parameters of `", $trajectory_path, "`: the problem and how to sample it.")]
+        /// The parameters of the model's trajectory: the problem and how to sample it.
         #[derive(Debug, Clone, Copy)]
         pub struct $trajectory_request {
             pub problem: $problem,
@@ -146,82 +184,29 @@ macro_rules! model_endpoints {
             stringify!($trajectory_request)
         );
 
-        $(#[$solve_doc])*
-        #[utoipa::path(
-            get,
-            path = $solve_path,
-            tag = $tag,
-            params($solve_request),
-            responses(
-                (status = 200, description = "The solution", body = $solve_body),
-                $((status = 422, description = $rejects, body = $crate::http::contract::error::ProblemBody, content_type = "application/problem+json"),)?
-            )
-        )]
-        pub async fn $solve_get(
-            $crate::http::contract::params::FromQuery(request): $crate::http::contract::params::FromQuery<$solve_request>,
-        ) -> Result<axum::response::Response, $crate::http::contract::error::ApiError> {
-            solve_answer(&request)
+        $crate::http::endpoints::operation::get_and_post! {
+            $(#[$solve_doc])*
+            handlers: $solve_get, $solve_post = $solve_post_summary,
+            path: $crate::http::endpoints::model::route(&$solve_operation),
+            tag: $tag,
+            request: $solve_request,
+            ok: (status = 200, description = "The solution", body = $solve_body),
+            $(rejects: $rejects,)?
+            answer: |request| solve_answer(&request),
         }
 
-        #[doc = $solve_post_summary]
-        #[doc = ""]
-        #[doc = "Same parameters and rules as the GET form, as one JSON object."]
-        #[utoipa::path(
-            post,
-            path = $solve_path,
-            tag = $tag,
-            request_body(content = $solve_request, content_type = "application/json"),
-            responses(
-                (status = 200, description = "The solution", body = $solve_body),
-                $((status = 422, description = $rejects, body = $crate::http::contract::error::ProblemBody, content_type = "application/problem+json"),)?
-            )
-        )]
-        pub async fn $solve_post(
-            $crate::http::contract::params::FromJson(request): $crate::http::contract::params::FromJson<$solve_request>,
-        ) -> Result<axum::response::Response, $crate::http::contract::error::ApiError> {
-            solve_answer(&request)
-        }
-
-        $(#[$trajectory_doc])*
-        #[utoipa::path(
-            get,
-            path = $trajectory_path,
-            tag = $tag,
-            params($trajectory_request),
-            responses(
-                (status = 200, description = $trajectory_description, content(
-                    ($trajectory_body = "application/json"),
-                    (String = "text/csv", example = $csv_example)
-                )),
-                $((status = 422, description = $rejects, body = $crate::http::contract::error::ProblemBody, content_type = "application/problem+json"),)?
-            )
-        )]
-        pub async fn $trajectory_get(
-            $crate::http::contract::params::FromQuery(request): $crate::http::contract::params::FromQuery<$trajectory_request>,
-        ) -> Result<axum::response::Response, $crate::http::contract::error::ApiError> {
-            trajectory_answer(&request)
-        }
-
-        #[doc = $trajectory_post_summary]
-        #[doc = ""]
-        #[doc = "Same parameters and rules as the GET form, as one JSON object."]
-        #[utoipa::path(
-            post,
-            path = $trajectory_path,
-            tag = $tag,
-            request_body(content = $trajectory_request, content_type = "application/json"),
-            responses(
-                (status = 200, description = $trajectory_description, content(
-                    ($trajectory_body = "application/json"),
-                    (String = "text/csv", example = $csv_example)
-                )),
-                $((status = 422, description = $rejects, body = $crate::http::contract::error::ProblemBody, content_type = "application/problem+json"),)?
-            )
-        )]
-        pub async fn $trajectory_post(
-            $crate::http::contract::params::FromJson(request): $crate::http::contract::params::FromJson<$trajectory_request>,
-        ) -> Result<axum::response::Response, $crate::http::contract::error::ApiError> {
-            trajectory_answer(&request)
+        $crate::http::endpoints::operation::get_and_post! {
+            $(#[$trajectory_doc])*
+            handlers: $trajectory_get, $trajectory_post = $trajectory_post_summary,
+            path: $crate::http::endpoints::model::route(&$trajectory_operation),
+            tag: $tag,
+            request: $trajectory_request,
+            ok: (status = 200, description = $trajectory_description, content(
+                ($trajectory_body = "application/json"),
+                (String = "text/csv", example = $csv_example)
+            )),
+            $(rejects: $rejects,)?
+            answer: |request| trajectory_answer(&request),
         }
     };
 }

@@ -1,8 +1,10 @@
 //! The double integrator's parameters: the problem (`/solve`, `/trajectory`), the
 //! time-to-go field (`/field`) and the comparison of criteria (`/compare`).
 
-use super::figure::{FIGURE_HEIGHT, FIGURE_WIDTH, THEME};
-use super::parameter::{BOUND_MIN, DefaultValue, Kind, Operation, STATE_LIMIT, Slider, Spec};
+use super::figure::FRAME;
+use super::parameter::{
+    BOUND_MIN, DefaultValue, Kind, Operation, STATE_LIMIT, Slider, Spec, params,
+};
 
 // The problem (/solve, /trajectory).
 
@@ -75,6 +77,9 @@ pub static SAMPLES: Spec = Spec::of("samples", Kind::Count {
     })
 .default(DefaultValue::Count(200))
 .describe("Number of evenly spaced samples over [0, t_final]; every arc boundary (the switch instants) is added when it is not one of them.");
+/// The samples of a model's trajectory, whose switches are instants rather than arc
+/// boundaries at a velocity limit.
+pub static SWITCH_SAMPLES: Spec = SAMPLES.describe("Number of evenly spaced samples over [0, t_final]; every switch instant is added exactly when it is not one of them.");
 pub static FORMAT: Spec = Spec::of("format", Kind::Choice(&["json", "csv"]))
     .default(DefaultValue::Choice("json"))
     .describe("json, or csv (header t,x,v,u, one row per sample).");
@@ -86,35 +91,12 @@ pub(super) const PROBLEM: [&Spec; 8] = [
 
 pub static SOLVE: Operation = Operation {
     name: "solve",
-    params: &[
-        PROBLEM[0],
-        PROBLEM[1],
-        PROBLEM[2],
-        PROBLEM[3],
-        PROBLEM[4],
-        PROBLEM[5],
-        PROBLEM[6],
-        PROBLEM[7],
-        &CURVE,
-        &CERTIFICATE,
-    ],
+    params: params![PROBLEM, [&CURVE, &CERTIFICATE]],
 };
 
 pub static TRAJECTORY: Operation = Operation {
     name: "trajectory",
-    params: &[
-        PROBLEM[0],
-        PROBLEM[1],
-        PROBLEM[2],
-        PROBLEM[3],
-        PROBLEM[4],
-        PROBLEM[5],
-        PROBLEM[6],
-        PROBLEM[7],
-        &SAMPLES,
-        &FORMAT,
-        &CERTIFICATE,
-    ],
+    params: params![PROBLEM, [&SAMPLES, &FORMAT, &CERTIFICATE]],
 };
 
 // /field: the time-to-go over a grid, and its isochrones.
@@ -134,21 +116,20 @@ pub static FIELD_V0: Spec = Spec {
     description: "The start's velocity (m/s), with x0.",
     ..V0
 };
-pub static X_FROM: Spec = Spec::number("x_from", -STATE_LIMIT, STATE_LIMIT)
-    .default(DefaultValue::Number(X0_SLIDER.min))
-    .unit("m")
+/// An end of the grid along a state's axis: a state's range, `default` when absent.
+const fn grid_end(name: &'static str, default: f64, unit: &'static str) -> Spec {
+    Spec::number(name, -STATE_LIMIT, STATE_LIMIT)
+        .default(DefaultValue::Number(default))
+        .unit(unit)
+}
+
+pub static X_FROM: Spec = grid_end("x_from", X0_SLIDER.min, "m")
     .describe("The grid's first position (m); the default is the page's range of x0.");
-pub static X_TO: Spec = Spec::number("x_to", -STATE_LIMIT, STATE_LIMIT)
-    .default(DefaultValue::Number(X0_SLIDER.max))
-    .unit("m")
+pub static X_TO: Spec = grid_end("x_to", X0_SLIDER.max, "m")
     .describe("The grid's last position (m), greater than x_from.");
-pub static V_FROM: Spec = Spec::number("v_from", -STATE_LIMIT, STATE_LIMIT)
-    .default(DefaultValue::Number(V0_SLIDER.min))
-    .unit("m/s")
+pub static V_FROM: Spec = grid_end("v_from", V0_SLIDER.min, "m/s")
     .describe("The grid's first velocity (m/s); the default is the page's range of v0.");
-pub static V_TO: Spec = Spec::number("v_to", -STATE_LIMIT, STATE_LIMIT)
-    .default(DefaultValue::Number(V0_SLIDER.max))
-    .unit("m/s")
+pub static V_TO: Spec = grid_end("v_to", V0_SLIDER.max, "m/s")
     .describe("The grid's last velocity (m/s), greater than v_from.");
 pub static NX: Spec = Spec::of("nx", Kind::Count { min: 2, max: 1001 })
     .default(DefaultValue::Count(101))
@@ -236,17 +217,5 @@ pub static COMPARE: Operation = Operation {
 
 pub static FIGURE: Operation = Operation {
     name: "figure",
-    params: &[
-        PROBLEM[0],
-        PROBLEM[1],
-        PROBLEM[2],
-        PROBLEM[3],
-        PROBLEM[4],
-        PROBLEM[5],
-        PROBLEM[6],
-        PROBLEM[7],
-        &FIGURE_WIDTH,
-        &FIGURE_HEIGHT,
-        &THEME,
-    ],
+    params: params![PROBLEM, FRAME],
 };

@@ -14,7 +14,8 @@ use crate::http::contract::columns::{csv_bytes, csv_response};
 use crate::http::contract::error::{ApiError, ProblemKind};
 use crate::http::contract::params::{FromParams, Params};
 use crate::http::contract::problem::{refused, unrepresentable};
-use crate::http::contract::response::json_response;
+use crate::http::contract::response::{bodies, json_response};
+use crate::http::contract::spec;
 use crate::http::endpoints::figure::models::figure_endpoint;
 use crate::http::endpoints::model::model_endpoints;
 use axum::response::Response;
@@ -24,10 +25,10 @@ use utoipa::ToSchema;
 
 /// Reads the crane's parameters: exactly one of `length` and `omega`.
 pub fn crane_problem(params: &mut Params) -> Result<Problem, ApiError> {
-    let x_target = params.number(&parameters::CRANE_X_TARGET)?;
-    let a_max = params.number(&parameters::CRANE_A_MAX)?;
-    let length = params.optional_number(&parameters::LENGTH)?;
-    let omega = params.optional_number(&parameters::CRANE_OMEGA)?;
+    let [x_target, a_max] =
+        params.numbers_of([&parameters::CRANE_X_TARGET, &parameters::CRANE_A_MAX])?;
+    let [length, omega] =
+        params.optional_numbers_of([&parameters::LENGTH, &parameters::CRANE_OMEGA])?;
     let problem = match (length, omega) {
         (Some(length), None) => Problem::with_length(x_target, a_max, length),
         (None, Some(omega)) => Problem::with_omega(x_target, a_max, omega),
@@ -57,6 +58,7 @@ pub fn crane_solved(problem: &Problem) -> Result<Solution, ApiError> {
 model_endpoints! {
     tag: "crane",
     problem: Problem = crane_problem,
+    solved: crane_solved,
     figure: crane_figure,
     rejects: ["Missing, mistyped or out-of-range parameter (x_target 0; both or neither of length and omega)"],
     solve: {
@@ -66,7 +68,6 @@ model_endpoints! {
         /// (q'' + ω²·q = −u) from rest to rest at x_target with no sway left: three switches
         /// (one where the plain move leaves no sway), with the plain bang-bang move and the
         /// ZV-shaped move beside it.
-        path: "/crane/solve",
         request: CraneSolveRequest = parameters::CRANE_SOLVE,
         handlers: crane_solve_get, crane_solve_post = "Swing-free crane move by JSON body.",
         body: CraneSolutionBody,
@@ -78,9 +79,8 @@ model_endpoints! {
         /// [0, t_final], every switch instant included, and the solution; in JSON also the
         /// plain bang-bang move's samples and the swing it leaves (`bang_bang`); or CSV with
         /// `format=csv`.
-        path: "/crane/trajectory",
         request: CraneTrajectoryRequest = parameters::CRANE_TRAJECTORY,
-        sampling: parameters::CRANE_SAMPLES, parameters::CRANE_FORMAT,
+        sampling: spec::SWITCH_SAMPLES, parameters::CRANE_FORMAT,
         handlers: crane_trajectory_get, crane_trajectory_post = "Swing-free crane trajectory by JSON body.",
         body: CraneTrajectoryBody,
         description: "The sampled move",
@@ -192,7 +192,7 @@ impl From<&Solution> for CraneSolutionBody {
             t_final,
             switches: solution.switches(),
             switch_times: solution.switch_times().collect(),
-            arcs: solution.arcs().iter().map(CraneArcBody::from).collect(),
+            arcs: bodies(solution.arcs()),
             bang_bang: BangBangBody {
                 t_final: plain.t_final,
                 residual_sway: plain.residual_sway,
@@ -276,51 +276,20 @@ impl CraneSolutionBody {
     }
 }
 
-fn solve_answer(request: &CraneSolveRequest) -> Result<Response, ApiError> {
-    let solution = crane_solved(&request.problem)?;
-    Ok(json_response(&CraneSolutionBody::certified(
-        &solution,
-        request.certificate,
-    )))
+fn solution_response(request: &CraneSolveRequest, solution: &Solution) -> Response {
+    json_response(&CraneSolutionBody::certified(solution, request.certificate))
 }
 
-fn trajectory_answer(request: &CraneTrajectoryRequest) -> Result<Response, ApiError> {
-    let solution = crane_solved(&request.problem)?;
-    let s = solution.sample(request.samples);
-    let costate = CostateColumns::of(
-        request.certificate,
-        || solution.certificate(),
-        &s.t,
-        solution.arcs().iter().map(|a| (a.t_start, a.t_end)),
-    );
-    if request.csv {
-        let bytes = if s.state.theta.is_empty() {
-            let columns: [&[f64]; 6] = [&s.t, &s.state.p, &s.state.v, &s.state.q, &s.state.w, &s.u];
-            csv_bytes(
-                &costate.csv_header("t,p,v,q,w,u"),
-                &costate.csv_columns(&columns),
-            )
-        } else {
-            let columns: [&[f64]; 7] = [
-                &s.t,
-                &s.state.p,
-                &s.state.v,
-                &s.state.q,
-                &s.state.w,
-                &s.u,
-                &s.state.theta,
-            ];
-            csv_bytes(
-                &costate.csv_header("t,p,v,q,w,u,theta"),
-                &costate.csv_columns(&columns),
-            )
-        };
-        return Ok(csv_response(bytes, "bangbang-crane-trajectory.csv"));
-    }
+fn trajectory_response(
+    request: &CraneTrajectoryRequest,
+    solution: &Solution,
+    s: &Samples,
+    costate: CostateColumns,
+) -> Response {
     let plain = solution.sample_bang_bang(request.samples);
-    Ok(json_response(&CraneTrajectoryBody {
+    json_response(&CraneTrajectoryBody {
         bang_bang: BangBangSamplesBody::from(&plain),
-        solution: CraneSolutionBody::certified(&solution, request.certificate),
+        solution: CraneSolutionBody::certified(solution, request.certificate),
         t: &s.t,
         p: &s.state.p,
         v: &s.state.v,
@@ -329,7 +298,33 @@ fn trajectory_answer(request: &CraneTrajectoryRequest) -> Result<Response, ApiEr
         u: &s.u,
         theta: &s.state.theta,
         costate,
-    }))
+    })
+}
+
+/// The columns, and theta after them when the rope length is given.
+fn trajectory_csv(s: &Samples, costate: &CostateColumns) -> Response {
+    let bytes = if s.state.theta.is_empty() {
+        let columns: [&[f64]; 6] = [&s.t, &s.state.p, &s.state.v, &s.state.q, &s.state.w, &s.u];
+        csv_bytes(
+            &costate.csv_header("t,p,v,q,w,u"),
+            &costate.csv_columns(&columns),
+        )
+    } else {
+        let columns: [&[f64]; 7] = [
+            &s.t,
+            &s.state.p,
+            &s.state.v,
+            &s.state.q,
+            &s.state.w,
+            &s.u,
+            &s.state.theta,
+        ];
+        csv_bytes(
+            &costate.csv_header("t,p,v,q,w,u,theta"),
+            &costate.csv_columns(&columns),
+        )
+    };
+    csv_response(bytes, "bangbang-crane-trajectory.csv")
 }
 
 figure_endpoint! {

@@ -14,7 +14,7 @@ use crate::http::contract::columns;
 use crate::http::contract::error::ApiError;
 use crate::http::contract::params::{FromParams, Params};
 use crate::http::contract::problem::{refused, unrepresentable};
-use crate::http::contract::response::json_response;
+use crate::http::contract::response::{bodies, json_response};
 use crate::http::contract::spec;
 use crate::http::endpoints::figure::models::figure_endpoint;
 use crate::http::endpoints::model::model_endpoints;
@@ -25,17 +25,15 @@ use utoipa::ToSchema;
 
 /// Reads the jerk problem's parameters (those of [`parameters::JERK_SOLVE`]).
 pub fn jerk_problem(params: &mut Params) -> Result<Problem, ApiError> {
-    let x0 = params.number(&parameters::JERK_X0)?;
-    let v0 = params.number(&parameters::JERK_V0)?;
-    let a0 = params
-        .optional_number(&parameters::A0)?
-        .unwrap_or_else(|| spec::number_default(&parameters::A0));
-    let j_max = params.number(&parameters::J_MAX)?;
-    let x_target = params
-        .optional_number(&parameters::JERK_X_TARGET)?
-        .unwrap_or_else(|| spec::number_default(&parameters::JERK_X_TARGET));
-    let a_max = params.optional_number(&parameters::A_MAX)?;
-    let v_max = params.optional_number(&parameters::JERK_V_MAX)?;
+    let [x0, v0, a0, j_max, x_target] = params.numbers_of([
+        &spec::X0,
+        &parameters::JERK_V0,
+        &parameters::A0,
+        &parameters::J_MAX,
+        &parameters::JERK_X_TARGET,
+    ])?;
+    let [a_max, v_max] =
+        params.optional_numbers_of([&parameters::A_MAX, &parameters::JERK_V_MAX])?;
     Problem::general(x0, v0, a0, j_max, x_target, a_max, v_max).map_err(refused)
 }
 
@@ -47,6 +45,7 @@ pub fn jerk_solved(problem: &Problem) -> Result<Solution, ApiError> {
 model_endpoints! {
     tag: "jerk",
     problem: Problem = jerk_problem,
+    solved: jerk_solved,
     figure: jerk_figure,
     rejects: ["Missing, mistyped or out-of-range parameter, or an answer too large to represent"],
     solve: {
@@ -56,7 +55,6 @@ model_endpoints! {
         /// |v| ≤ v_max, from (x0, v0, a0) to rest at x_target: the constant-jerk arcs (at most
         /// two switches without limits; the 7-segment S-curve from rest with limits), the
         /// switch instants, the final time.
-        path: "/jerk/solve",
         request: JerkSolveRequest = parameters::JERK_SOLVE,
         handlers: jerk_solve_get, jerk_solve_post = "Jerk-limited solve by JSON body.",
         body: JerkSolutionBody,
@@ -66,9 +64,8 @@ model_endpoints! {
         ///
         /// Samples of x, v, a and j over [0, t_final] (every switch instant included) and the
         /// solution; or CSV with `format=csv`.
-        path: "/jerk/trajectory",
         request: JerkTrajectoryRequest = parameters::JERK_TRAJECTORY,
-        sampling: parameters::JERK_SAMPLES, parameters::JERK_FORMAT,
+        sampling: spec::SWITCH_SAMPLES, parameters::JERK_FORMAT,
         handlers: jerk_trajectory_get, jerk_trajectory_post = "Jerk-limited trajectory by JSON body.",
         body: JerkTrajectoryBody,
         description: "The sampled trajectory",
@@ -158,7 +155,7 @@ impl From<&Solution> for JerkSolutionBody {
             t_final: solution.t_final(),
             switches: solution.switches(),
             switch_times: solution.switch_times().collect(),
-            arcs: solution.arcs().iter().map(JerkArcBody::from).collect(),
+            arcs: bodies(solution.arcs()),
             certified: CertificateFields::default(),
         }
     }
@@ -192,38 +189,28 @@ impl JerkSolutionBody {
     }
 }
 
-fn solve_answer(request: &JerkSolveRequest) -> Result<Response, ApiError> {
-    let solution = jerk_solved(&request.problem)?;
-    Ok(json_response(&JerkSolutionBody::certified(
-        &solution,
-        request.certificate,
-    )))
+fn solution_response(request: &JerkSolveRequest, solution: &Solution) -> Response {
+    json_response(&JerkSolutionBody::certified(solution, request.certificate))
 }
 
-fn trajectory_answer(request: &JerkTrajectoryRequest) -> Result<Response, ApiError> {
-    let solution = jerk_solved(&request.problem)?;
-    let samples = solution.sample(request.samples);
-    let costate = CostateColumns::of(
-        request.certificate,
-        || solution.certificate(),
-        &samples.t,
-        solution.arcs().iter().map(|a| (a.t_start, a.t_end)),
-    );
-    if request.csv {
-        return Ok(csv_response(&samples, &costate));
-    }
-    Ok(json_response(&JerkTrajectoryBody {
-        solution: JerkSolutionBody::certified(&solution, request.certificate),
+fn trajectory_response(
+    request: &JerkTrajectoryRequest,
+    solution: &Solution,
+    samples: &Samples,
+    costate: CostateColumns,
+) -> Response {
+    json_response(&JerkTrajectoryBody {
+        solution: JerkSolutionBody::certified(solution, request.certificate),
         t: &samples.t,
         x: &samples.state.x,
         v: &samples.state.v,
         a: &samples.state.a,
         j: &samples.u,
         costate,
-    }))
+    })
 }
 
-fn csv_response(samples: &Samples, costate: &CostateColumns) -> Response {
+fn trajectory_csv(samples: &Samples, costate: &CostateColumns) -> Response {
     let bytes = columns::csv_bytes(
         &costate.csv_header("t,x,v,a,j"),
         &costate.csv_columns(&[
@@ -253,7 +240,7 @@ figure_endpoint! {
     saved_as: "bangbang-jerk",
     chart: JerkChart,
     solve: jerk_solved,
-    at_target: parameters::JERK_X0,
+    at_target: spec::X0,
     limits: ["velocity" => parameters::JERK_V_MAX, "acceleration" => parameters::A_MAX],
 }
 

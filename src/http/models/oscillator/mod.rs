@@ -7,15 +7,16 @@ pub mod parameters;
 
 use crate::control::Arcs;
 use crate::control::oscillator;
-use crate::control::oscillator::{Arc, Problem, Solution, SwitchingArc};
+use crate::control::oscillator::{Arc, Problem, Samples, Solution, SwitchingArc};
 use crate::figure::Chart;
 use crate::http::contract::certificate::{CertificateFields, CostateColumns};
 use crate::http::contract::columns::{csv_bytes, csv_response};
 use crate::http::contract::error::{ApiError, ProblemKind};
 use crate::http::contract::params::{FromParams, Params};
 use crate::http::contract::problem::{refused, unrepresentable};
-use crate::http::contract::response::json_response;
+use crate::http::contract::response::{bodies, json_response};
 use crate::http::contract::solution::phase_arc_body;
+use crate::http::contract::spec;
 use crate::http::endpoints::figure::models::figure_endpoint;
 use crate::http::endpoints::model::model_endpoints;
 use axum::response::Response;
@@ -25,10 +26,7 @@ use utoipa::ToSchema;
 
 /// Reads the oscillator's parameters (those of [`parameters::OSC_SOLVE`] before `curve`).
 pub fn oscillator_problem(params: &mut Params) -> Result<Problem, ApiError> {
-    let x0 = params.number(&parameters::OSC_X0)?;
-    let v0 = params.number(&parameters::OSC_V0)?;
-    let omega = params.number(&parameters::OMEGA)?;
-    let u_max = params.number(&parameters::OSC_U_MAX)?;
+    let [x0, v0, omega, u_max] = params.numbers_of(parameters::OSC_PROBLEM)?;
     Problem::new(x0, v0, omega, u_max).map_err(refused)
 }
 
@@ -45,6 +43,7 @@ pub fn oscillator_solved(problem: &Problem) -> Result<Solution, ApiError> {
 model_endpoints! {
     tag: "oscillator",
     problem: Problem = oscillator_problem,
+    solved: oscillator_solved,
     figure: oscillator_figure,
     rejects: ["Missing, mistyped or out-of-range parameter, or a start needing more than 100000 switches (naming x0)"],
     solve: {
@@ -53,7 +52,6 @@ model_endpoints! {
         /// The time-optimal control of x'' + ω²·x = u, |u| ≤ u_max, from (x0, v0) to rest at
         /// the origin: arcs of ±u_max whose switches are π/ω apart, as many as the start is far
         /// from rest; the switch instants; the final time; with curve=true the switching curve.
-        path: "/oscillator/solve",
         request: OscillatorSolveRequest = parameters::OSC_SOLVE, curve: parameters::OSC_CURVE,
         handlers: oscillator_solve_get, oscillator_solve_post = "Harmonic oscillator solve by JSON body.",
         body: OscillatorSolutionBody,
@@ -63,9 +61,8 @@ model_endpoints! {
         ///
         /// Samples of x, v and u over [0, t_final] (every switch instant included) and the
         /// solution; or CSV with `format=csv`.
-        path: "/oscillator/trajectory",
         request: OscillatorTrajectoryRequest = parameters::OSC_TRAJECTORY,
-        sampling: parameters::OSC_SAMPLES, parameters::OSC_FORMAT,
+        sampling: spec::SWITCH_SAMPLES, parameters::OSC_FORMAT,
         handlers: oscillator_trajectory_get, oscillator_trajectory_post = "Harmonic oscillator trajectory by JSON body.",
         body: OscillatorTrajectoryBody,
         description: "The sampled trajectory",
@@ -139,18 +136,8 @@ impl OscillatorSolutionBody {
             t_final: solution.t_final(),
             switches: solution.switches(),
             switch_times: solution.switch_times().collect(),
-            arcs: solution
-                .arcs()
-                .iter()
-                .map(OscillatorArcBody::from)
-                .collect(),
-            switching_curve: curve.then(|| {
-                solution
-                    .switching_curve()
-                    .iter()
-                    .map(SwitchingArcBody::from)
-                    .collect()
-            }),
+            arcs: bodies(solution.arcs()),
+            switching_curve: curve.then(|| bodies(&solution.switching_curve())),
             certified: CertificateFields::of(certificate, || solution.certificate()),
         }
     }
@@ -173,42 +160,36 @@ pub struct OscillatorTrajectoryBody<'a> {
     costate: CostateColumns,
 }
 
-fn solve_answer(request: &OscillatorSolveRequest) -> Result<Response, ApiError> {
-    let solution = oscillator_solved(&request.problem)?;
-    Ok(json_response(&OscillatorSolutionBody::new(
-        &solution,
-        request.curve,
-        request.certificate,
-    )))
+fn solution_response(request: &OscillatorSolveRequest, solution: &Solution) -> Response {
+    let body = OscillatorSolutionBody::new(solution, request.curve, request.certificate);
+    json_response(&body)
 }
 
-fn trajectory_answer(request: &OscillatorTrajectoryRequest) -> Result<Response, ApiError> {
-    let solution = oscillator_solved(&request.problem)?;
-    let samples = solution.sample(request.samples);
-    let costate = CostateColumns::of(
-        request.certificate,
-        || solution.certificate(),
-        &samples.t,
-        solution.arcs().iter().map(|a| (a.t_start, a.t_end)),
-    );
-    if request.csv {
-        let columns: [&[f64]; 4] = [&samples.t, &samples.state.x, &samples.state.v, &samples.u];
-        return Ok(csv_response(
-            csv_bytes(
-                &costate.csv_header("t,x,v,u"),
-                &costate.csv_columns(&columns),
-            ),
-            "bangbang-oscillator-trajectory.csv",
-        ));
-    }
-    Ok(json_response(&OscillatorTrajectoryBody {
-        solution: OscillatorSolutionBody::new(&solution, false, request.certificate),
+fn trajectory_response(
+    request: &OscillatorTrajectoryRequest,
+    solution: &Solution,
+    samples: &Samples,
+    costate: CostateColumns,
+) -> Response {
+    json_response(&OscillatorTrajectoryBody {
+        solution: OscillatorSolutionBody::new(solution, false, request.certificate),
         t: &samples.t,
         x: &samples.state.x,
         v: &samples.state.v,
         u: &samples.u,
         costate,
-    }))
+    })
+}
+
+fn trajectory_csv(samples: &Samples, costate: &CostateColumns) -> Response {
+    let columns: [&[f64]; 4] = [&samples.t, &samples.state.x, &samples.state.v, &samples.u];
+    csv_response(
+        csv_bytes(
+            &costate.csv_header("t,x,v,u"),
+            &costate.csv_columns(&columns),
+        ),
+        "bangbang-oscillator-trajectory.csv",
+    )
 }
 
 figure_endpoint! {
