@@ -317,10 +317,10 @@ paths:
       summary: Many axes by query string.
       description: |-
         Each per-axis parameter is a comma-separated list, one value per axis (`x0=0,1`),
-        or one value for every axis (`v_max=1`). Every axis arrives at the least common time
-        (`synchronization=time`), on a straight line (`phase`), or each in its own least time
-        (`none`). Second order (no j_max) takes any start and target velocity; third order
-        (j_max on every axis) moves from rest to rest.
+        or one value for every axis (`v_max=1`). Every axis arrives at the least common
+        time (`synchronization=time`), on a straight line (`phase`), or each in its own
+        least time (`none`). Second order (no j_max) takes any start and target velocity;
+        third order (j_max on every axis) moves from rest to rest.
       operationId: axes_solve_get
       parameters:
       - name: x0
@@ -569,10 +569,7 @@ paths:
       tags:
       - axes
       summary: Many axes by JSON body.
-      description: |-
-        The axes as objects, `{"axes": [{"x0": 0, "x_target": 3, "v_max": 1, "a_max": 2,
-        "j_max": 5}, …], "synchronization": "time"}`; the rules are the GET form's, and a
-        fault inside an axis is named `axes[k].name` (k from 0).
+      description: 'The axes as objects, `{"axes": [{"x0": 0, "x_target": 3, "v_max": 1, "a_max": 2, "j_max": 5}, …], "synchronization": "time"}`; the rules are the GET form''s, and a fault inside an axis is named `axes[k].name` (k from 0).'
       operationId: axes_solve_post
       requestBody:
         content:

@@ -46,8 +46,16 @@ impl ArcList {
         u: 0.0,
         t_start: 0.0,
         t_end: 0.0,
-        start: JerkState { x: 0.0, v: 0.0, a: 0.0 },
-        end: JerkState { x: 0.0, v: 0.0, a: 0.0 },
+        start: JerkState {
+            x: 0.0,
+            v: 0.0,
+            a: 0.0,
+        },
+        end: JerkState {
+            x: 0.0,
+            v: 0.0,
+            a: 0.0,
+        },
     };
 
     fn push(&mut self, arc: Arc) {
@@ -71,6 +79,14 @@ impl std::ops::Deref for ArcList {
     type Target = [Arc];
     fn deref(&self) -> &[Arc] {
         &self.items[..self.len]
+    }
+}
+
+impl<'a> IntoIterator for &'a ArcList {
+    type Item = &'a Arc;
+    type IntoIter = std::slice::Iter<'a, Arc>;
+    fn into_iter(self) -> Self::IntoIter {
+        self.iter()
     }
 }
 

@@ -36,6 +36,33 @@ macro_rules! get_and_post {
         answer: |$req:ident| $answer:expr $(,)?
     ) => {
         $crate::http::endpoints::operation::get_and_post! {
+            $(#[$doc])*
+            handlers: $get, $post = $post_summary $(, $post_description)?,
+            path: $path,
+            tag: $tag,
+            request: $request,
+            post_request: $request,
+            ok: $ok,
+            $(rejects: $rejects,)?
+            $(busy: $busy,)?
+            answer: |$req| $answer,
+        }
+    };
+    // A POST form whose body is shaped unlike the query string (the many axes' array of
+    // objects) has a request type of its own.
+    (
+        $(#[$doc:meta])*
+        handlers: $get:ident, $post:ident = $post_summary:literal $(, $post_description:literal)?,
+        path: $path:expr,
+        tag: $tag:literal,
+        request: $request:ty,
+        post_request: $post_request:ty,
+        ok: $ok:tt,
+        $(rejects: $rejects:expr,)?
+        $(busy: $busy:expr,)?
+        answer: |$req:ident| $answer:expr $(,)?
+    ) => {
+        $crate::http::endpoints::operation::get_and_post! {
             @responses [
                 $ok
                 $(, (status = 422, description = $rejects, body = $crate::http::contract::error::ProblemBody, content_type = "application/problem+json"))?
@@ -46,6 +73,7 @@ macro_rules! get_and_post {
             path: $path,
             tag: $tag,
             request: $request,
+            post_request: $post_request,
             answer: |$req| $answer,
         }
     };
@@ -56,6 +84,7 @@ macro_rules! get_and_post {
         path: $path:expr,
         tag: $tag:literal,
         request: $request:ty,
+        post_request: $post_request:ty,
         answer: |$req:ident| $answer:expr,
     ) => {
         $(#[$doc])*
@@ -73,11 +102,11 @@ macro_rules! get_and_post {
             tag = $tag,
             summary = $post_summary,
             description = $crate::http::endpoints::operation::post_description!($($post_description)?),
-            request_body(content = $request, content_type = "application/json"),
+            request_body(content = $post_request, content_type = "application/json"),
             responses($($response),+)
         )]
         pub async fn $post(
-            $crate::http::contract::params::FromJson($req): $crate::http::contract::params::FromJson<$request>,
+            $crate::http::contract::params::FromJson($req): $crate::http::contract::params::FromJson<$post_request>,
         ) -> Result<axum::response::Response, $crate::http::contract::error::ApiError> {
             $answer
         }

@@ -10,9 +10,10 @@ pub mod request;
 
 use crate::control::axes::{self, Problem, Solution};
 use crate::http::contract::error::ApiError;
-use crate::http::contract::params::{FromJson, FromParams, FromQuery, Params};
+use crate::http::contract::params::{FromParams, Params};
 use crate::http::contract::response::{documented_by_spec, json_response};
 use crate::http::contract::spec::Operation;
+use crate::http::endpoints::operation::get_and_post;
 use axum::response::Response;
 use body::{AxesSolutionBody, AxesTrajectoryBody};
 use request::Naming;
@@ -89,92 +90,41 @@ fn trajectory_answer(request: &AxesRequest) -> Result<Response, ApiError> {
 
 const REFUSED: &str = "Missing, mistyped or out-of-range parameter, lists of different lengths, the two orders mixed (j_max on some axes only), a start or target outside an axis's limits, or a duration shorter than the least one or inside an axis's blocked span";
 
-/// Many axes by query string.
-///
-/// Each per-axis parameter is a comma-separated list, one value per axis (`x0=0,1`),
-/// or one value for every axis (`v_max=1`). Every axis arrives at the least common time
-/// (`synchronization=time`), on a straight line (`phase`), or each in its own least time
-/// (`none`). Second order (no j_max) takes any start and target velocity; third order
-/// (j_max on every axis) moves from rest to rest.
-#[utoipa::path(
-    get,
-    path = "/axes/solve",
-    tag = "axes",
-    params(AxesSolveQuery),
-    responses(
-        (status = 200, description = "The solution", body = AxesSolutionBody),
-        (status = 422, description = REFUSED, body = crate::http::contract::error::ProblemBody, content_type = "application/problem+json"),
-    )
-)]
-pub async fn axes_solve_get(
-    FromQuery(AxesSolveQuery(request)): FromQuery<AxesSolveQuery>,
-) -> Result<Response, ApiError> {
-    solve_answer(&request)
+get_and_post! {
+    /// Many axes by query string.
+    ///
+    /// Each per-axis parameter is a comma-separated list, one value per axis (`x0=0,1`),
+    /// or one value for every axis (`v_max=1`). Every axis arrives at the least common
+    /// time (`synchronization=time`), on a straight line (`phase`), or each in its own
+    /// least time (`none`). Second order (no j_max) takes any start and target velocity;
+    /// third order (j_max on every axis) moves from rest to rest.
+    handlers: axes_solve_get, axes_solve_post = "Many axes by JSON body.",
+        "The axes as objects, `{\"axes\": [{\"x0\": 0, \"x_target\": 3, \"v_max\": 1, \"a_max\": 2, \"j_max\": 5}, …], \"synchronization\": \"time\"}`; the rules are the GET form's, and a fault inside an axis is named `axes[k].name` (k from 0).",
+    path: "/axes/solve",
+    tag: "axes",
+    request: AxesSolveQuery,
+    post_request: AxesSolveBody,
+    ok: (status = 200, description = "The solution", body = AxesSolutionBody),
+    rejects: REFUSED,
+    answer: |request| solve_answer(&request.0),
 }
 
-/// Many axes by JSON body.
-///
-/// The axes as objects, `{"axes": [{"x0": 0, "x_target": 3, "v_max": 1, "a_max": 2,
-/// "j_max": 5}, …], "synchronization": "time"}`; the rules are the GET form's, and a
-/// fault inside an axis is named `axes[k].name` (k from 0).
-#[utoipa::path(
-    post,
-    path = "/axes/solve",
-    tag = "axes",
-    request_body(content = AxesSolveBody, content_type = "application/json"),
-    responses(
-        (status = 200, description = "The solution", body = AxesSolutionBody),
-        (status = 422, description = REFUSED, body = crate::http::contract::error::ProblemBody, content_type = "application/problem+json"),
-    )
-)]
-pub async fn axes_solve_post(
-    FromJson(AxesSolveBody(request)): FromJson<AxesSolveBody>,
-) -> Result<Response, ApiError> {
-    solve_answer(&request)
-}
-
-/// Many-axes trajectory by query string.
-///
-/// Samples of every axis on one time grid, every arc boundary of every axis included:
-/// `t`, then `x_k`, `v_k` and `a_k` for each axis k from 1, and the solution; or CSV
-/// with the same header (`format=csv`).
-#[utoipa::path(
-    get,
-    path = "/axes/trajectory",
-    tag = "axes",
-    params(AxesTrajectoryQuery),
-    responses(
-        (status = 200, description = "The sampled move", content(
-            (AxesTrajectoryBody = "application/json"),
-            (String = "text/csv", example = "t,x_1,v_1,a_1,x_2,v_2,a_2\n0,0,0,0,1,0,0\n")
-        )),
-        (status = 422, description = REFUSED, body = crate::http::contract::error::ProblemBody, content_type = "application/problem+json"),
-    )
-)]
-pub async fn axes_trajectory_get(
-    FromQuery(AxesTrajectoryQuery(request)): FromQuery<AxesTrajectoryQuery>,
-) -> Result<Response, ApiError> {
-    trajectory_answer(&request)
-}
-
-/// Many-axes trajectory by JSON body.
-///
-/// The axes as objects, as `POST /axes/solve` takes them, with `samples` and `format`.
-#[utoipa::path(
-    post,
-    path = "/axes/trajectory",
-    tag = "axes",
-    request_body(content = AxesTrajectoryBodyRequest, content_type = "application/json"),
-    responses(
-        (status = 200, description = "The sampled move", content(
-            (AxesTrajectoryBody = "application/json"),
-            (String = "text/csv", example = "t,x_1,v_1,a_1,x_2,v_2,a_2\n0,0,0,0,1,0,0\n")
-        )),
-        (status = 422, description = REFUSED, body = crate::http::contract::error::ProblemBody, content_type = "application/problem+json"),
-    )
-)]
-pub async fn axes_trajectory_post(
-    FromJson(AxesTrajectoryBodyRequest(request)): FromJson<AxesTrajectoryBodyRequest>,
-) -> Result<Response, ApiError> {
-    trajectory_answer(&request)
+get_and_post! {
+    /// Many-axes trajectory by query string.
+    ///
+    /// Samples of every axis on one time grid, every arc boundary of every axis included:
+    /// `t`, then `x_k`, `v_k` and `a_k` for each axis k from 1, and the solution; or CSV
+    /// with the same header (`format=csv`).
+    handlers: axes_trajectory_get, axes_trajectory_post = "Many-axes trajectory by JSON body.",
+        "The axes as objects, as `POST /axes/solve` takes them, with `samples` and `format`.",
+    path: "/axes/trajectory",
+    tag: "axes",
+    request: AxesTrajectoryQuery,
+    post_request: AxesTrajectoryBodyRequest,
+    ok: (status = 200, description = "The sampled move", content(
+        (AxesTrajectoryBody = "application/json"),
+        (String = "text/csv", example = "t,x_1,v_1,a_1,x_2,v_2,a_2\n0,0,0,0,1,0,0\n")
+    )),
+    rejects: REFUSED,
+    answer: |request| trajectory_answer(&request.0),
 }
