@@ -262,91 +262,40 @@ async fn the_get_lists_give_one_value_per_axis_or_one_for_all() {
 #[tokio::test]
 async fn every_rule_is_a_422_naming_its_parameter_by_get_and_by_post() {
     let app = spawn_app().await;
-    let base = "x0=0,1&x_target=3,-1";
-    for (query, parameter) in [
-        ("a_max=2&j_max=5,", "j_max"),
-        ("a_max=2&j_max=5,5&v0=0,0.5", "v0"),
-        ("a_max=2&j_max=5&a_target=0,1", "a_target"),
-        ("a_max=2&a0=1", "a0"),
-        ("v_max=1", "a_max"),
-        ("a_max=2&v0=2,0&v_max=1", "v0"),
-        ("a_max=2&v_target=0,-3&v_max=1", "v_target"),
-        ("a_max=2&v_min=1", "v_min"),
-        ("a_max=2&a_min=0", "a_min"),
-        ("a_max=0", "a_max"),
-        ("a_max=2&j_max=0", "j_max"),
-        ("a_max=2&synchronization=fast", "synchronization"),
-        ("a_max=2&duration=-1", "duration"),
-        ("a_max=2&duration=0.5", "duration"),
-        ("a_max=2&duration=9&synchronization=none", "duration"),
-        ("a_max=2&v_max=1e13", "v_max"),
-        ("a_max=2&speed=1", "speed"),
-    ] {
-        let status = if parameter == "speed" { 400 } else { 422 };
-        app.get_problem(
-            &format!("/axes/solve?{base}&{query}"),
-            status,
-            Some(parameter),
-        )
-        .await;
-    }
-    let axis = |extra: Value| {
-        let mut axis = json!({"x0": 0, "x_target": 3, "a_max": 2});
-        if let (Some(axis), Some(extra)) = (axis.as_object_mut(), extra.as_object()) {
-            axis.extend(extra.clone());
-        }
-        axis
-    };
-    for (axes, rest, parameter, status) in [
-        (
-            json!([axis(json!({})), axis(json!({"j_max": 5}))]),
-            json!({}),
-            "axes[1].j_max",
-            422,
-        ),
-        (
-            json!([axis(json!({"v0": "fast"}))]),
-            json!({}),
-            "axes[0].v0",
-            422,
-        ),
-        (
-            json!([axis(json!({"x0": null}))]),
-            json!({}),
-            "axes[0].x0",
-            422,
-        ),
-        (
-            json!([axis(json!({"speed": 1}))]),
-            json!({}),
-            "axes[0].speed",
-            400,
-        ),
-        (
-            json!([axis(json!({"v_max": 1, "v_target": 2}))]),
-            json!({}),
-            "axes[0].v_target",
-            422,
-        ),
-        (json!([1]), json!({}), "axes[0]", 422),
-        (json!([]), json!({}), "axes", 422),
-        (json!({"x0": 0}), json!({}), "axes", 422),
-        (
-            json!([axis(json!({}))]),
-            json!({"duration": 0.1}),
-            "duration",
-            422,
-        ),
-        (json!([axis(json!({}))]), json!({"x0": [0]}), "x0", 400),
-    ] {
-        app.post_problem("/axes/solve", &body_of(axes, rest), status, Some(parameter))
-            .await;
-    }
-    app.post_problem(
-        "/axes/solve",
-        r#"{"synchronization": "time"}"#,
-        422,
-        Some("axes"),
+    // Mixed orders, a moving start or a target acceleration in third order, a start
+    // acceleration in second, no bound, starts and targets outside the limits, bounds of
+    // the wrong sign, an unknown word, durations too short, negative or with none.
+    app.refusals(
+        r#"
+        GET 422 j_max /axes/solve?x0=0,1&x_target=3,-1&a_max=2&j_max=5,
+        GET 422 v0 /axes/solve?x0=0,1&x_target=3,-1&a_max=2&j_max=5,5&v0=0,0.5
+        GET 422 a_target /axes/solve?x0=0,1&x_target=3,-1&a_max=2&j_max=5&a_target=0,1
+        GET 422 a0 /axes/solve?x0=0,1&x_target=3,-1&a_max=2&a0=1
+        GET 422 a_max /axes/solve?x0=0,1&x_target=3,-1&v_max=1
+        GET 422 v0 /axes/solve?x0=0,1&x_target=3,-1&a_max=2&v0=2,0&v_max=1
+        GET 422 v_target /axes/solve?x0=0,1&x_target=3,-1&a_max=2&v_target=0,-3&v_max=1
+        GET 422 v_min /axes/solve?x0=0,1&x_target=3,-1&a_max=2&v_min=1
+        GET 422 a_min /axes/solve?x0=0,1&x_target=3,-1&a_max=2&a_min=0
+        GET 422 a_max /axes/solve?x0=0,1&x_target=3,-1&a_max=0
+        GET 422 j_max /axes/solve?x0=0,1&x_target=3,-1&a_max=2&j_max=0
+        GET 422 synchronization /axes/solve?x0=0,1&x_target=3,-1&a_max=2&synchronization=fast
+        GET 422 duration /axes/solve?x0=0,1&x_target=3,-1&a_max=2&duration=-1
+        GET 422 duration /axes/solve?x0=0,1&x_target=3,-1&a_max=2&duration=0.5
+        GET 422 duration /axes/solve?x0=0,1&x_target=3,-1&a_max=2&duration=9&synchronization=none
+        GET 422 v_max /axes/solve?x0=0,1&x_target=3,-1&a_max=2&v_max=1e13
+        GET 400 speed /axes/solve?x0=0,1&x_target=3,-1&a_max=2&speed=1
+        POST 422 axes[1].j_max /axes/solve {"axes": [{"x0": 0, "x_target": 3, "a_max": 2}, {"x0": 0, "x_target": 3, "a_max": 2, "j_max": 5}]}
+        POST 422 axes[0].v0 /axes/solve {"axes": [{"x0": 0, "x_target": 3, "a_max": 2, "v0": "fast"}]}
+        POST 422 axes[0].x0 /axes/solve {"axes": [{"x0": null, "x_target": 3, "a_max": 2}]}
+        POST 400 axes[0].speed /axes/solve {"axes": [{"x0": 0, "x_target": 3, "a_max": 2, "speed": 1}]}
+        POST 422 axes[0].v_target /axes/solve {"axes": [{"x0": 0, "x_target": 3, "a_max": 2, "v_max": 1, "v_target": 2}]}
+        POST 422 axes[0] /axes/solve {"axes": [1]}
+        POST 422 axes /axes/solve {"axes": []}
+        POST 422 axes /axes/solve {"axes": {"x0": 0}}
+        POST 422 axes /axes/solve {"synchronization": "time"}
+        POST 422 duration /axes/solve {"axes": [{"x0": 0, "x_target": 3, "a_max": 2}], "duration": 0.1}
+        POST 400 x0 /axes/solve {"axes": [{"x0": 0, "x_target": 3, "a_max": 2}], "x0": [0]}
+        "#,
     )
     .await;
 }

@@ -2,6 +2,7 @@
 //! general problem, the time field, the other criteria, the jerk-limited model and the
 //! closed-loop simulation. One binary, one module per model or job.
 
+mod axes;
 mod compare;
 mod crane;
 mod field;

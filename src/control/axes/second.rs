@@ -39,18 +39,18 @@ pub type Blocked = (f64, f64);
 
 use super::solution::Pieces;
 
-/// The axis's least time and its blocked spans, ascending.
-pub(super) fn timing(axis: &Axis) -> (f64, Vec<Blocked>) {
-    let mut candidates = extremal_durations(axis);
-    candidates.retain(|t| t.is_finite() && *t >= 0.0);
-    candidates.sort_by(f64::total_cmp);
-    candidates.dedup();
-    let Some(&t_min) = candidates.first() else {
-        return (f64::INFINITY, Vec::new());
+/// The axis's least time, its blocked spans (ascending), and its fastest profile.
+pub(super) fn timing(axis: &Axis) -> (f64, Vec<Blocked>, Pieces) {
+    let mut candidates = extremal_profiles(axis);
+    candidates.retain(|(t, _)| t.is_finite() && *t >= 0.0);
+    candidates.sort_by(|a, b| a.0.total_cmp(&b.0));
+    candidates.dedup_by(|a, b| a.0 == b.0);
+    let Some(&(t_min, fastest)) = candidates.first() else {
+        return (f64::INFINITY, Vec::new(), Pieces::default());
     };
     let mut blocked = Vec::new();
     for pair in candidates.windows(2) {
-        let (lo, hi) = (pair[0], pair[1]);
+        let (lo, hi) = (pair[0].0, pair[1].0);
         let mid = lo + 0.5 * (hi - lo);
         if mid > lo && mid < hi && !feasible(axis, mid) {
             match blocked.last_mut() {
@@ -59,7 +59,7 @@ pub(super) fn timing(axis: &Axis) -> (f64, Vec<Blocked>) {
             }
         }
     }
-    (t_min, blocked)
+    (t_min, blocked, fastest)
 }
 
 /// The time of a full-effort velocity change from `p` to `q`.
@@ -76,31 +76,61 @@ fn delta(axis: &Axis, p: f64, q: f64) -> f64 {
     0.5 * (p + q) * tau(axis, p, q)
 }
 
-/// The durations of the profiles at which the target is an extreme of what the axis can
-/// reach: no cruise (two quadratics in the peak velocity), or a cruise at a limit.
-fn extremal_durations(axis: &Axis) -> Vec<f64> {
+/// The control of a full-effort change from `p` to `q`.
+fn effort(axis: &Axis, p: f64, q: f64) -> f64 {
+    if q >= p { axis.a_max } else { axis.a_min }
+}
+
+/// The profiles at which the target is an extreme of what the axis can reach, with their
+/// durations: no cruise (a peak w ≥ max(v0, vf) or a trough w ≤ min(v0, vf), from a
+/// quadratic in w², two roots each), or a cruise at a velocity limit.
+///
+/// With a peak, w² = (2ab·d + b·v0² + a·vf²)/(a + b), so w² − v0² = a·(2b·d + vf² − v0²)/(a + b)
+/// and w² − vf² = b·(2a·d + v0² − vf²)/(a + b): the ramps (w − v0)/a and (w − vf)/b are
+/// taken as these over a·(w + v0) and b·(w + vf) where that sum has no cancellation (the
+/// start or target moving the way of the peak), since w − v0 itself cancels when v0 is
+/// near the peak, and dividing it by a small bound would multiply its error. A trough is
+/// the mirror image.
+fn extremal_profiles(axis: &Axis) -> Vec<(f64, Pieces)> {
     let (a, b) = (axis.a_max, -axis.a_min);
     let (v0, vf) = (axis.v0, axis.v_target);
     let d = axis.x_target - axis.x0;
-    let hi = v0.max(vf);
-    let lo = v0.min(vf);
-    let mut out = Vec::with_capacity(8);
-    // Up then down through a peak w ≥ max(v0, vf): (w² − v0²)/2a + (w² − vf²)/2b = d.
+    let (hi, lo) = (v0.max(vf), v0.min(vf));
+    let mut out = Vec::with_capacity(6);
     let up_down = (2.0 * a * b * d + b * v0 * v0 + a * vf * vf) / (a + b);
-    // Down then up through a trough w ≤ min(v0, vf): (v0² − w²)/2b + (vf² − w²)/2a = d.
     let down_up = (a * v0 * v0 + b * vf * vf - 2.0 * a * b * d) / (a + b);
+    // (2b·d + vf² − v0²) and (2a·d + v0² − vf²), over (a + b).
+    let first = (2.0 * b * d + vf * vf - v0 * v0) / (a + b);
+    let second = (2.0 * a * d + v0 * v0 - vf * vf) / (a + b);
+    let ramp = |w: f64, v: f64, difference_of_squares: f64, bound: f64| {
+        if v * w > 0.0 {
+            difference_of_squares / (w + v)
+        } else {
+            (w - v).abs() / bound
+        }
+    };
     for (square, peak) in [(up_down, true), (down_up, false)] {
         if square < 0.0 {
             continue;
         }
         for w in [square.sqrt(), -square.sqrt()] {
-            let inside = if peak {
-                w >= hi && w <= axis.v_max
+            let (inside, t1, t3) = if peak {
+                (
+                    w >= hi && w <= axis.v_max,
+                    ramp(w, v0, first, a),
+                    ramp(w, vf, second, b),
+                )
             } else {
-                w <= lo && w >= axis.v_min
+                // Mirrored: v0² − w² = b·(2a·d + v0² − vf²)/(a + b), vf² − w² = a·(…)/(a + b).
+                (
+                    w <= lo && w >= axis.v_min,
+                    ramp(w, v0, second, b),
+                    ramp(w, vf, first, a),
+                )
             };
             if inside {
-                out.push(tau(axis, v0, w) + tau(axis, w, vf));
+                let pieces = [(effort(axis, v0, w), t1), (effort(axis, w, vf), t3)];
+                out.push((t1 + t3, pieces.into_iter().filter(|p| p.1 > 0.0).collect()));
             }
         }
     }
@@ -108,10 +138,18 @@ fn extremal_durations(axis: &Axis) -> Vec<f64> {
         if !w.is_finite() || w == 0.0 {
             continue;
         }
-        let ramps = tau(axis, v0, w) + tau(axis, w, vf);
+        let (t1, t3) = (tau(axis, v0, w), tau(axis, w, vf));
         let cruise = (d - delta(axis, v0, w) - delta(axis, w, vf)) / w;
         if cruise >= 0.0 && (w >= hi || w <= lo) {
-            out.push(ramps + cruise);
+            let pieces = [
+                (effort(axis, v0, w), t1),
+                (0.0, cruise),
+                (effort(axis, w, vf), t3),
+            ];
+            out.push((
+                t1 + t3 + cruise,
+                pieces.into_iter().filter(|p| p.1 > 0.0).collect(),
+            ));
         }
     }
     out
@@ -155,14 +193,54 @@ pub(super) fn profile(axis: &Axis, t: f64) -> Pieces {
         return Pieces::default();
     };
     let w = cruise_velocity(axis, t, w_lo, w_hi);
-    let up = |p: f64, q: f64| if q >= p { axis.a_max } else { axis.a_min };
-    let t1 = tau(axis, v0, w);
-    let t3 = tau(axis, w, vf);
+    let (alpha1, alpha3) = (effort(axis, v0, w), effort(axis, w, vf));
+    let (t1, t3) = ramps(axis, t, w, alpha1, alpha3);
     let t2 = (t - t1 - t3).max(0.0);
-    [(up(v0, w), t1), (0.0, t2), (up(w, vf), t3)]
+    [(alpha1, t1), (0.0, t2), (alpha3, t3)]
         .into_iter()
         .filter(|&(_, duration)| duration > 0.0)
         .collect()
+}
+
+/// The two ramps' durations, the cruise velocity near `w` solved again as u = w − c from
+/// the nearer c of v0 and v_target, so that the short ramp is u over its bound with u
+/// accurate to itself (w − c would cancel, and a small bound multiply the error). In u,
+/// X − x_target = r + L·u + c₂·u² with c₂ = (1/α3 − 1/α1)/2 and, for c = v0,
+/// r = x0 − x_target + T·v0 + (v0 − vf)²/(2α3), L = T + (v0 − vf)/α3; for c = vf,
+/// r = x0 − x_target + T·vf − (v0 − vf)²/(2α1), L = T + (v0 − vf)/α1. The root is the one
+/// where X increases (L + 2c₂·u = t2 ≥ 0).
+fn ramps(axis: &Axis, t: f64, w: f64, alpha1: f64, alpha3: f64) -> (f64, f64) {
+    let (v0, vf) = (axis.v0, axis.v_target);
+    let dv = v0 - vf;
+    let from_start = (w - v0).abs() <= (w - vf).abs();
+    let gap = axis.x0 - axis.x_target;
+    let (r, l) = if from_start {
+        (gap + t * v0 + dv * dv / (2.0 * alpha3), t + dv / alpha3)
+    } else {
+        (gap + t * vf - dv * dv / (2.0 * alpha1), t + dv / alpha1)
+    };
+    let c2 = 0.5 * (1.0 / alpha3 - 1.0 / alpha1);
+    let disc = l.mul_add(l, -4.0 * c2 * r).max(0.0).sqrt();
+    let u = if c2 == 0.0 {
+        -r / l
+    } else if l >= 0.0 {
+        -2.0 * r / (l + disc)
+    } else {
+        (disc - l) / (2.0 * c2)
+    };
+    let u = if u.is_finite() {
+        u
+    } else if from_start {
+        w - v0
+    } else {
+        w - vf
+    };
+    let (t1, t3) = if from_start {
+        (u / alpha1, (-dv - u) / alpha3)
+    } else {
+        ((u - dv) / alpha1, -u / alpha3)
+    };
+    (t1.max(0.0), t3.max(0.0))
 }
 
 /// The cruise velocity w in [w_lo, w_hi] with X(w) = x_target: the piece of w's range
@@ -243,7 +321,7 @@ mod tests {
             axis(0.0, 1.0, 3.0, 1.0, 1.5),
         ];
         for axis in cases {
-            let (t_min, blocked) = timing(&axis);
+            let (t_min, blocked, _) = timing(&axis);
             use crate::control::double::{ControlBounds, PhaseState, Problem, VelocityLimits};
             let limits = axis
                 .v_max
@@ -293,7 +371,7 @@ mod tests {
             a_min: -1.0,
             ..axis(0.0, -2.0, -1.0, -2.0, f64::INFINITY)
         };
-        let (t_min, blocked) = timing(&axis);
+        let (t_min, blocked, _) = timing(&axis);
         let close = |a: f64, b: f64| (a - b).abs() <= 1e-14 * b.abs();
         assert!(close(t_min, 20f64.sqrt() - 4.0), "{t_min}");
         assert_eq!(blocked.len(), 1, "{blocked:?}");

@@ -49,8 +49,8 @@ pub fn solve(problem: &Problem) -> Result<Solution, AxesError> {
     Ok(solution)
 }
 
-/// An axis's least time, its blocked spans, and in third order its fastest profile
-/// (which every later time slows down).
+/// An axis's least time, its blocked spans, and its fastest profile (which, in third
+/// order, every later time slows down).
 struct Timing {
     t_min: f64,
     blocked: Vec<Blocked>,
@@ -60,11 +60,11 @@ struct Timing {
 fn timing(order: Order, axis: &Axis) -> Timing {
     match order {
         Order::Second => {
-            let (t_min, blocked) = second::timing(axis);
+            let (t_min, blocked, fastest) = second::timing(axis);
             Timing {
                 t_min,
                 blocked,
-                fastest: Pieces::default(),
+                fastest,
             }
         }
         Order::Third => {
@@ -81,6 +81,7 @@ fn timing(order: Order, axis: &Axis) -> Timing {
 /// An axis's profile that ends at exactly `t`.
 fn profile(order: Order, axis: &Axis, timing: &Timing, t: f64) -> Pieces {
     match order {
+        Order::Second if t == timing.t_min => timing.fastest,
         Order::Second => second::profile(axis, t),
         Order::Third => third::slowed(&timing.fastest, timing.t_min, t),
     }
