@@ -18,7 +18,7 @@ const CLICK_SLOP_PX = 6;
 const SNAP_PX = 8;
 
 /** The data value at pixel `pixel` of a linear scale (charts/scale.js `scale`). */
-function invert(map, pixel) {
+export function invert(map, pixel) {
   const [d0, d1] = map.domain;
   const [r0, r1] = map.range;
   return d0 + ((pixel - r0) * (d1 - d0)) / (r1 - r0);
@@ -26,7 +26,7 @@ function invert(map, pixel) {
 
 /** `value` rounded to the smallest decade at least one pixel wide, as short text a box takes:
  *  "2.3", "-0.05". */
-function rounded(value, perPixel) {
+export function rounded(value, perPixel) {
   const step = 10 ** Math.ceil(Math.log10(Math.abs(perPixel) || 1e-12));
   const text = String(Number((Math.round(value / step) * step).toPrecision(12)));
   return text === "-0" ? "0" : text;

@@ -39,6 +39,8 @@ export function namings(text, keys, { page = false } = {}) {
   const camel = new RegExp(`[a-z](${capitalized.join("|")})`);
   return (page ? tagsOf(text) : withoutComments(text))
     .replace(/\b(min|least|minimum|infinite)[-_\s]?jerk/gi, "")
+    // The charts' frame and ticks (charts/base.js paintAxes) are a chart's axes, not the model.
+    .replace(/\bpaintAxes\b/g, "")
     .split("\n")
     .flatMap((line, index) => (word.test(line) || camel.test(line) ? [{ line: index + 1, text: line.trim() }] : []));
 }

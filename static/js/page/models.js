@@ -18,6 +18,7 @@ export const MODELS = [
   { key: "crane", name: "swing-free crane", hint: "a trolley and its swinging load", module: "/js/crane-page.js",
     styles: "/crane.css", headline: "Move the load in least time, no sway left",
     figures: [["position", "The trolley's position over time"], ["sway", "The load's sway over time"]] },
+  { key: "axes", name: "many axes", hint: "an xy plotter, synchronized", module: "/js/axes-page.js", styles: "/axes.css", headline: "Bring every axis to its target in least time", figures: [["path", "The tool's path in the plane of the first two axes"], ["motion", "The first two axes' velocities over time"]] },
 ];
 
 /** The model the address asks for (the double integrator's for none or an unknown one). */
