@@ -79,13 +79,15 @@ function spread(search) {
 }
 
 export class AxesForm extends ModelForm {
-  /** `toggle` is the second-order checkbox; the rest as ModelForm's. */
+  /** `toggle` is the second-order checkbox; the rest as ModelForm's, but the address is written
+   *  from the API's lists (listsOf), as the page sends them. */
   constructor(section, options, toggle) {
     super(section, { ...options, names: NAMES, optional: JERK_NAMES });
     this.toggle = toggle;
     toggle.checked = this.secondOrder;
     this.showOrder();
-    this.address = new Address((params) => new URLSearchParams({ model: "axes", ...listsOf(params) }));
+    // Commas kept as they are typed, "x0=0,1", so the address reads as the API's query.
+    this.address = new Address((lists) => new URLSearchParams({ model: "axes", ...lists }).toString().replaceAll("%2C", ","));
     toggle.addEventListener("change", () => {
       this.secondOrder = toggle.checked;
       this.showOrder();
@@ -109,10 +111,15 @@ export class AxesForm extends ModelForm {
     this.secondOrder = !search.has("j_max");
     this.toggle.checked = this.secondOrder;
     this.showOrder();
-    const values = spread(search);
-    // Second order keeps the jerk boxes as they are, for the switch back.
-    for (const name of JERK_NAMES) if (this.secondOrder) values[name] = this.boxes[name].value;
-    this.load(values);
+    this.load(spread(search));
+  }
+
+  /** A case set from elsewhere (the dragged target, an example): the jerk boxes it leaves out
+   *  keep their values (ModelForm would empty an optional box), for third order or the switch
+   *  back to it. */
+  load(values) {
+    const kept = Object.fromEntries(JERK_NAMES.map((name) => [name, this.boxes[name].value]));
+    super.load({ ...kept, ...values });
   }
 
   /** The jerk row is out of the form in second order. */

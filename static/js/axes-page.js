@@ -182,6 +182,10 @@ class AxesPage {
   }
 }
 
+/** The page once mounted, for scripts and tests (the path chart's scales, as app.js exports the
+ *  double integrator's charts). */
+export const mounted = { page: null };
+
 /** Composes the many axes in the simulator's place (only with ?model=axes). */
 export function mount(root) {
   writeSwitch(root, "axes");
@@ -189,6 +193,7 @@ export function mount(root) {
   root.title = "Many axes: synchronized time-optimal motion · bangbang";
   const section = replaceSimulator(root, "axes", SECTION_HTML);
   const page = new AxesPage(section, window.matchMedia("(prefers-reduced-motion: reduce)"));
+  mounted.page = page;
   mountModelExamples(root, "axes", section, (values) => page.form.loadLists(values));
   writeHowTo(root, HOW_TO_HTML);
 }

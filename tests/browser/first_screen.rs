@@ -13,7 +13,7 @@ use serde_json::{Value, json};
 use std::time::Duration;
 
 /// The laptop screens the first screen is checked at.
-const LAPTOPS: [(u32, u32); 3] = [(1366, 768), (1280, 800), (1440, 900)];
+pub(crate) const LAPTOPS: [(u32, u32); 3] = [(1366, 768), (1280, 800), (1440, 900)];
 
 /// For each CSS selector, the fraction of its element's box inside the viewport (0 where the
 /// element at the middle of that part is another one, which covers it), and its box.
@@ -33,7 +33,7 @@ async fn set_laptop(page: &Page, width: u32, height: u32) {
     crate::axe::set_viewport(page, width, height, false).await;
 }
 
-async fn in_view(page: &Page, selectors: &[&str]) -> Value {
+pub(crate) async fn in_view(page: &Page, selectors: &[&str]) -> Value {
     page.execute(IN_VIEW, vec![json!(selectors)]).await
 }
 
@@ -42,7 +42,7 @@ fn fraction(seen: &Value, selector: &str) -> f64 {
 }
 
 /// Asserts each of `whole` fully in view and each of `mostly` at least 90 % in view.
-fn assert_in_view(seen: &Value, whole: &[&str], mostly: &[&str], at: &str) {
+pub(crate) fn assert_in_view(seen: &Value, whole: &[&str], mostly: &[&str], at: &str) {
     for selector in whole {
         assert!(
             fraction(seen, selector) > 0.999,

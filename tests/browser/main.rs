@@ -15,6 +15,7 @@
 mod support;
 
 mod axe;
+mod axes;
 mod classroom;
 mod compare;
 mod crane;
