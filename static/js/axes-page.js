@@ -192,6 +192,9 @@ export function mount(root) {
   pointLinks(root, "axes", "plotter");
   root.title = "Many axes: synchronized time-optimal motion · bangbang";
   const section = replaceSimulator(root, "axes", SECTION_HTML);
+  // The "Why bang-bang?" panel reads a model's certificate, which /axes/trajectory has none of;
+  // the theory below says why each axis alone is bang-bang.
+  root.querySelector("#switching")?.remove();
   const page = new AxesPage(section, window.matchMedia("(prefers-reduced-motion: reduce)"));
   mounted.page = page;
   mountModelExamples(root, "axes", section, (values) => page.form.loadLists(values));

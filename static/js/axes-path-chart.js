@@ -69,12 +69,21 @@ export class PathChart extends CanvasChart {
       context.stroke();
     }
     context.setLineDash([]);
-    dot(context, sx(start[0]), sy(start[1]), 5, p["c-curve"], p["chart-bg"]);
-    this.label(context, "start", sx(start[0]) + 8, sy(start[1]) - 4, p["chart-title"]);
-    dot(context, sx(target[0]), sy(target[1]), 8, p["c-marker-ring"], p["chart-title"], 2.5);
-    dot(context, sx(target[0]), sy(target[1]), 2.5, p["chart-title"]);
-    this.label(context, "target (drag it)", sx(target[0]) + 11, sy(target[1]) - 6, p["chart-title"]);
+    const [ax, ay, bx, by] = [sx(start[0]), sy(start[1]), sx(target[0]), sy(target[1])];
+    dot(context, ax, ay, 5, p["c-curve"], p["chart-bg"]);
+    dot(context, bx, by, 8, p["c-marker-ring"], p["chart-title"], 2.5);
+    dot(context, bx, by, 2.5, p["chart-title"]);
+    // Each label on the far side of its point from the other, where the paths are not.
+    this.endLabel(context, "start", ax, ay, ax - bx, ay - by, 9);
+    this.endLabel(context, "target (drag it)", bx, by, bx - ax, by - ay, 12);
     context.restore();
+  }
+
+  /** `text` beside the point (x, y), `gap` pixels off it in the direction (dx, dy). */
+  endLabel(context, text, x, y, dx, dy, gap) {
+    const below = dy >= 0;
+    const right = dx >= 0;
+    this.label(context, text, right ? x + gap : x - gap, below ? y + gap - 4 : y - gap + 4, this.palette["chart-title"], right ? "left" : "right", below ? "top" : "bottom");
   }
 
   /** A marker on each path where the tool is at `time` (at its end once that path is over). */

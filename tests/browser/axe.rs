@@ -168,6 +168,7 @@ fn each_model_page_has_no_serious_axe_findings_and_is_photographed_at_desktop_an
                 &[],
             ),
             ("crane", "/?model=crane&move=bang_bang", &[]),
+            ("axes", "/?model=axes", &[]),
         ] {
             audit_model_page(&page, model, path, phone_pieces).await;
         }

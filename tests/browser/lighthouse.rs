@@ -58,6 +58,11 @@ const PAGES: &[Audited] = &[
         late: &["/crane/solve?x_target=-4&a_max=0.5&length=2"],
     },
     Audited {
+        path: "/?model=axes",
+        categories: ALL,
+        late: &["/axes/solve?x0=0%2C0&x_target=2%2C2&v_max=2%2C2&a_max=1%2C3"],
+    },
+    Audited {
         path: "/embed?x0=8&v0=2&u_max=3",
         categories: &["accessibility", "best-practices"],
         late: &[],
