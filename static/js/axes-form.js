@@ -42,7 +42,7 @@ export function fieldsHtml(spec) {
       const name = `${base}_${k}`;
       const aria = `aria-labelledby="axes-${base}-label axes-${base}-axis-${k}" aria-describedby="${id}-error"`;
       return `<div class="axes-axis-inputs">
-          <span class="axes-axis-name" id="axes-${base}-axis-${k}" aria-label="axis ${k}">${k}</span>
+          <span class="axes-axis-name" id="axes-${base}-axis-${k}"><span class="visually-hidden">axis </span>${k}</span>
           <input type="range" name="${name}" id="${id}-range" data-range="${name}" ${aria}>
           <input type="text" class="number" name="${name}" id="${id}" data-param="${name}" inputmode="decimal" autocomplete="off" spellcheck="false" ${aria}>
         </div>`;

@@ -165,6 +165,8 @@ class AxesPage {
     this.path.setIdeal({ paths, start: [first.x_1[0], first.x_2[0]], target: [first.x_1[last], first.x_2[last]] });
     const canvas = this.path.canvas;
     for (const { key, segments } of paths) canvas.dataset[`pieces${key[0].toUpperCase()}${key.slice(1)}`] = String(segments.x0.length);
+    const times = SYNCS.map(({ key, name }) => `${name} ${quantity(answers[key].solution.t_final, "s")}`).join(", ");
+    canvas.setAttribute("aria-label", `The tool's path in the plane from the start to the target, for each synchronization: ${times}`);
     const time = { domain: [0, horizon], title: "t (s)" };
     for (const { q, k, chart } of this.motion) {
       const series = SYNCS.map(({ key, colour, dash }) => {
