@@ -262,3 +262,48 @@ fn dragging_the_target_moves_both_axes_targets_in_the_address_and_the_answer() {
         crate::page::assert_clean(&page).await;
     });
 }
+
+#[test]
+fn each_worked_example_shows_the_apis_times_and_loads_its_case_into_the_plotter() {
+    with_page(|page| async move {
+        open_model(&page, "axes", "/?model=axes").await;
+        page.wait_for(
+            "the examples' numbers",
+            "document.documentElement.dataset.examples === 'filled'",
+        )
+        .await;
+        let examples: Vec<String> = serde_json::from_value(
+            page.eval("return [...document.querySelectorAll('#axes-examples [data-model-example]')].map((a) => a.dataset.params);")
+                .await,
+        )
+        .expect("the examples' parameters");
+        assert!(examples.len() >= 3, "{examples:?}");
+        for (k, params) in examples.iter().enumerate() {
+            let answer = page.api_json(&format!("/axes/solve?{params}")).await;
+            let article = format!(
+                "#axes-examples .example-grid > article:nth-child({})",
+                k + 1
+            );
+            let shown = text_of(&page, &format!("{article} [data-answer=\"t_final\"]")).await;
+            assert_eq!(shown, seconds(&answer["t_final"]), "example {params}");
+            let alone = text_of(&page, &format!("{article} [data-answer=\"axes.1.t_min\"]")).await;
+            assert_eq!(
+                alone,
+                seconds(&answer["axes"][1]["t_min"]),
+                "example {params}"
+            );
+            crate::page::click(&page, &format!("{article} [data-load-model-example]")).await;
+            let wanted: Vec<(&str, &str)> = params
+                .split('&')
+                .filter_map(|pair| pair.split_once('='))
+                .collect();
+            crate::page::wait_for_address(&page, &wanted).await;
+            let query = params.replace(',', "%2C");
+            wait_for_answers(&page, &query).await;
+            let second = page
+                .eval("return document.querySelector('#axes-second-order').checked;")
+                .await;
+            assert_eq!(second, json!(!params.contains("j_max")), "example {params}");
+        }
+    });
+}

@@ -1,4 +1,5 @@
-//! Each model a page of its own (`?model=jerk`, `oscillator`, `crane`): its worked examples'
+//! Each model a page of its own (`?model=jerk`, `oscillator`, `crane`; the header links also
+//! `axes`, whose examples tests/browser/axes.rs reads, its fields being per axis): its worked examples'
 //! numbers are the model's API answers, every "Show in the simulator" button loads that model's
 //! case into its own fields, keeps `model=` in the address and shows the API's answer for it;
 //! the header's Theory, Examples and FAQ links land on the model's own sections, and no other
@@ -167,7 +168,7 @@ async fn follow(page: &Page, text: &str) -> Value {
 #[test]
 fn each_models_theory_examples_and_faq_links_land_on_its_own_content() {
     with_page(|page| async move {
-        for key in ["", "jerk", "oscillator", "crane"] {
+        for key in ["", "jerk", "oscillator", "crane", "axes"] {
             if key.is_empty() {
                 crate::page::open(&page, "/").await;
             } else {
