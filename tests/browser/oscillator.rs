@@ -73,7 +73,7 @@ fn an_oscillator_permalink_shows_the_apis_time_and_switches_with_no_console_erro
             switch,
             json!([
                 "harmonic oscillator",
-                ["/", "/?model=jerk", "/?model=crane"]
+                ["/", "/?model=jerk", "/?model=crane", "/?model=axes"]
             ])
         );
         // "How to use this page" is this model's, not the double integrator's sliders.
