@@ -147,7 +147,7 @@ async fn the_page_holds_every_models_own_parts_in_the_registrys_order() {
                 .unwrap_or_else(|| panic!("{path}: no {needle}"))
         };
         for part in ["theory", "examples", "faq", "applications"] {
-            let ids = ["jerk", "oscillator", "crane"]
+            let ids = ["jerk", "oscillator", "crane", "axes"]
                 .map(|key| at(&format!("<section id=\"{key}-{part}\" data-for=\"{key}\"")));
             assert!(
                 ids.is_sorted(),
