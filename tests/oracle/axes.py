@@ -34,7 +34,7 @@ import sys
 
 import mpmath
 from mpmath import mpf
-from ruckig import InputParameter, Result, Ruckig, Synchronization, Trajectory
+from ruckig import InputParameter, Result, Ruckig, RuckigError, Synchronization, Trajectory
 
 mpmath.mp.dps = 40
 TOL = 1e-12
@@ -133,7 +133,12 @@ def ruckig(axes, order, sync, min_duration=None, velocities=True):
     if min_duration is not None:
         inp.minimum_duration = min_duration
     trajectory = Trajectory(n)
-    result = Ruckig(n).calculate(inp, trajectory)
+    try:
+        result = Ruckig(n).calculate(inp, trajectory)
+    except (RuckigError, ValueError) as error:
+        # Ruckig raises on a failed step, and its binding on a result code its enum lacks
+        # (-101, a duration past its cap).
+        result = f"error: {str(error).strip().splitlines()[0]}"
     return result, trajectory
 
 
@@ -197,6 +202,17 @@ def compare(name, ours, theirs, stats, failures, case):
 
 
 def check_ruckig(case, stats, failures):
+    if case.get("ruckig_issue"):
+        # A case Ruckig is reported to fail on: bangbang's answer is held to the checks
+        # above; Ruckig's result is recorded.
+        result, trajectory = ruckig(case["axes"], case["order"], case["synchronization"], case["duration"])
+        working = result == Result.Working
+        stats["issues"].append({"issue": case["ruckig_issue"], "sync": case["synchronization"],
+                                "ruckig": str(result), "ruckig_duration": trajectory.duration if working else None,
+                                "bangbang": case["t_final"]})
+        if working:
+            compare("issues", case["t_final"], trajectory.duration, stats, failures, case)
+        return
     order, axes, used = case["order"], case["axes"], case["synchronization"]
     key = str(order)
     duration = case["duration"]
@@ -232,7 +248,7 @@ def check_ruckig(case, stats, failures):
 def main():
     worst, failures = {}, []
     stats = {"agree": {}, "disagree": 0, "worst": {}, "failed": [], "ruckig_phase": {"cases": 0, "curved": 0},
-             "past_a_blocked_span": 0}
+             "past_a_blocked_span": 0, "issues": []}
     cases = 0
     for line in sys.stdin:
         if not line.strip():

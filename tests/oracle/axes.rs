@@ -192,6 +192,49 @@ fn caps(solutions: &[&Solution], n: usize) -> Vec<(f64, f64)> {
         .collect()
 }
 
+/// Moves Ruckig is reported to fail on, as two third-order axes from rest to rest: the
+/// first axis is the issue's, the second a plain one (v = a = j = 1 over 1).
+/// pantor/ruckig#201 (and #80, #109): v = a = j = 1 over 7599 takes 7599 + 2 s, past
+/// Ruckig's duration cap; #141: a valid profile dropped by a one-ulp comparison; #194 and
+/// #27: large limits.
+// The inputs as the issues print them (more digits than an f64 keeps).
+#[allow(clippy::excessive_precision)]
+fn ruckig_issues() -> Vec<(&'static str, Vec<AxisInput>)> {
+    let axis = |x0: f64, x_target: f64, v: f64, a: f64, j: f64| AxisInput {
+        x0,
+        x_target,
+        v_max: Some(v),
+        a_max: Some(a),
+        j_max: Some(j),
+        ..AxisInput::default()
+    };
+    let plain = axis(0.0, 1.0, 1.0, 1.0, 1.0);
+    vec![
+        ("#201", vec![axis(0.0, 7599.0, 1.0, 1.0, 1.0), plain]),
+        (
+            "#141",
+            vec![axis(0.0049921875, 0.005, 0.1, 2.5, 2000.0), plain],
+        ),
+        (
+            "#194",
+            vec![
+                axis(
+                    0.0,
+                    719.0,
+                    546.454545454545,
+                    27272.72727272725,
+                    1363636.363636363,
+                ),
+                plain,
+            ],
+        ),
+        (
+            "#27",
+            vec![axis(100.0, 1000.0, 2000.0, 18000.0, 190000.0), plain],
+        ),
+    ]
+}
+
 #[test]
 fn many_axes_arrive_exactly_within_their_limits_and_agree_with_ruckig() {
     if !python_has("mpmath, ruckig", INSTALL) {
@@ -204,6 +247,21 @@ fn many_axes_arrive_exactly_within_their_limits_and_agree_with_ruckig() {
     let mut draw = Draw(0xA7E5_0028_5EED_0001);
     let mut cases = Vec::new();
     let mut refused = Vec::new();
+    let issues = ruckig_issues();
+    for (issue, inputs) in &issues {
+        for sync in [Synchronization::Time, Synchronization::Phase] {
+            let problem = Problem::new(inputs, sync, None).expect("valid");
+            let solution = solve(&problem).unwrap_or_else(|error| panic!("{issue}: {error}"));
+            let mut case = case_json(
+                inputs,
+                &problem,
+                &solution,
+                &caps(&[&solution], inputs.len()),
+            );
+            case["ruckig_issue"] = Value::from(*issue);
+            cases.push(case);
+        }
+    }
     for index in 0..count {
         let (inputs, sync, stretch) = random_case(&mut draw, index);
         let least = Problem::new(&inputs, sync, None).and_then(|p| solve(&p).map(|s| (p, s)));
@@ -239,6 +297,20 @@ fn many_axes_arrive_exactly_within_their_limits_and_agree_with_ruckig() {
     assert_eq!(summary["cases"], cases.len(), "{text}");
     assert!(agreed, "disagreements: {text}");
     assert_eq!(summary["ruckig"]["disagree"], 0, "{text}");
+    // Every reported case is solved and checked above; Ruckig 0.19.4 still fails on #201
+    // (past its duration cap), #141 and #194 (its step 1), in both synchronizations.
+    let reported = summary["ruckig"]["issues"]
+        .as_array()
+        .cloned()
+        .unwrap_or_default();
+    assert_eq!(reported.len(), 2 * issues.len(), "{text}");
+    for issue in ["#201", "#141", "#194"] {
+        let failed = reported
+            .iter()
+            .filter(|r| r["issue"] == issue && r["ruckig"] != "Result.Working")
+            .count();
+        assert_eq!(failed, 2, "{issue}: {text}");
+    }
     // Some time-synchronized moves end later than their slowest axis alone could,
     // because another axis is blocked then; Ruckig agrees on those too.
     assert!(
