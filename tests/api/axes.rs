@@ -173,19 +173,12 @@ async fn a_synchronized_move_waits_past_a_blocked_span_and_a_duration_inside_one
     let (x, v, _) = integrate(&both["axes"][0], 0.0, -2.0);
     assert!((x + 1.0).abs() < 1e-12 && (v + 2.0).abs() < 1e-12);
     let refused = app
-        .get_problem(
-            &format!("/axes/solve?{blocked}&duration=1"),
-            422,
-            Some("duration"),
-        )
+        .refusals(&format!(
+            "GET 422 duration /axes/solve?{blocked}&duration=1"
+        ))
         .await;
-    assert!(
-        refused["detail"]
-            .as_str()
-            .unwrap_or("")
-            .contains("cannot arrive between"),
-        "{refused}"
-    );
+    let detail = refused[0]["detail"].as_str().unwrap_or("");
+    assert!(detail.contains("cannot arrive between"), "{detail}");
     // Any other duration at least the least one is kept exactly.
     let kept = app
         .get_json(&format!("/axes/solve?{SECOND}&duration=5"))
@@ -304,23 +297,28 @@ async fn every_rule_is_a_422_naming_its_parameter_by_get_and_by_post() {
 async fn the_figures_draw_the_three_paths_and_the_velocities() {
     let app = spawn_app().await;
     let query = "x0=0,1&x_target=3,-1&v_max=1,2&a_max=2,1&j_max=5";
-    let path = app.get(&format!("/axes/figure/path.svg?{query}")).await;
-    assert_eq!(path.status(), 200);
-    assert_eq!(path.headers()["content-type"], "image/svg+xml");
-    let svg = path.text().await.expect("SVG");
-    for word in ["none", "time", "phase"] {
-        assert!(svg.contains(word), "{word}");
+    // The path names the three synchronizations; the velocities, the one asked.
+    for (file, words) in [
+        ("path.svg", vec!["none", "time", "phase"]),
+        ("motion.svg", vec!["phase synchronization", "axis 2"]),
+    ] {
+        let sync = if file == "motion.svg" {
+            "&synchronization=phase"
+        } else {
+            ""
+        };
+        let response = app.get(&format!("/axes/figure/{file}?{query}{sync}")).await;
+        let kind = response.headers()["content-type"].clone();
+        assert_eq!(
+            (response.status().as_u16(), kind.to_str().ok()),
+            (200, Some("image/svg+xml"))
+        );
+        let svg = response.text().await.expect("SVG");
+        assert!(
+            words.iter().all(|word| svg.contains(word)),
+            "{file}: {words:?}"
+        );
     }
-    let motion = app
-        .get(&format!(
-            "/axes/figure/motion.svg?{query}&synchronization=phase"
-        ))
+    app.refusals(&format!("GET 404 file /axes/figure/phase.svg?{query}"))
         .await;
-    assert_eq!(motion.status(), 200);
-    app.get_problem(
-        &format!("/axes/figure/phase.svg?{query}"),
-        404,
-        Some("file"),
-    )
-    .await;
 }
