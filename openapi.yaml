@@ -5465,7 +5465,9 @@ components:
             $ref: '#/components/schemas/AxisArcBody'
           description: |-
             Its arcs, contiguous from 0 to its arrival: `{u, …, x, v}` in second order,
-            `{j, …, x, v, a}` in third.
+            `{j, …, x, v, a}` in third. Their states are exact; `t_start` and `t_end` are
+            absolute times, so an arc much shorter than the move has its duration only to a
+            rounding unit of them: integrate an arc from its own start state.
         blocked:
           type: array
           items:

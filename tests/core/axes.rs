@@ -87,11 +87,12 @@ fn integrated(input: &AxisInput, axis: &AxisSolution) -> ((f64, f64, f64), bool,
     let a_max = input.a_max.unwrap_or(f64::INFINITY);
     let a_min = input.a_min.unwrap_or(-a_max);
     let slack = |limit: f64| 1e-9 * limit.abs();
-    // An arc's duration is t_end − t_start, each rounded: a state may be off by a few
-    // rounding units of t_end times its rate of change, beyond 1e-12 of its scale.
-    let close = |got: f64, want: f64, scale: f64, rate: f64, t_end: f64| {
+    // An arc's duration is t_end − t_start, each an f64: it is known to δ = a few
+    // rounding units of t_end, so a state may be off by δ times its sensitivity to the
+    // duration, beyond 1e-12 of its scale.
+    let close = |got: f64, want: f64, scale: f64, sensitivity: f64, t_end: f64| {
         (got - want).abs()
-            <= 1e-12 * scale.max(got.abs()) + 4.0 * f64::EPSILON * t_end * rate + 1e-300
+            <= 1e-12 * scale.max(got.abs()) + 4.0 * f64::EPSILON * t_end * sensitivity + 1e-300
     };
     let (mut kept, mut chained) = (true, true);
     for arc in axis.arcs.iter() {
@@ -112,11 +113,11 @@ fn integrated(input: &AxisInput, axis: &AxisSolution) -> ((f64, f64, f64), bool,
         }
         let scale_x = x.abs() + v.abs() * d + a.abs() * d * d + j.abs() * d * d * d;
         let scale_v = v.abs() + a.abs() * d + j.abs() * d * d;
-        // The rates at both ends, as reported (an arc too short for its times to tell
-        // apart still changes the acceleration).
+        // How x and v move with the duration, over [d, d + δ].
+        let long = d + 4.0 * f64::EPSILON * arc.t_end;
         let (rate_x, rate_v) = (
-            v.abs() + arc.end.v.abs(),
-            a.abs() + arc.end.a.abs() + arc.start.a.abs(),
+            v.abs() + a.abs() * long + 0.5 * j.abs() * long * long,
+            a.abs() + j.abs() * long,
         );
         x += d * (v + d * (a / 2.0 + j * d / 6.0));
         v += d * (a + j * d / 2.0);

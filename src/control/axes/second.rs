@@ -97,11 +97,14 @@ fn extremal_profiles(axis: &Axis) -> Vec<(f64, Pieces)> {
     let d = axis.x_target - axis.x0;
     let (hi, lo) = (v0.max(vf), v0.min(vf));
     let mut out = Vec::with_capacity(6);
-    let up_down = (2.0 * a * b * d + b * v0 * v0 + a * vf * vf) / (a + b);
-    let down_up = (a * v0 * v0 + b * vf * vf - 2.0 * a * b * d) / (a + b);
-    // (2b·d + vf² − v0²) and (2a·d + v0² − vf²), over (a + b).
-    let first = (2.0 * b * d + vf * vf - v0 * v0) / (a + b);
-    let second = (2.0 * a * d + v0 * v0 - vf * vf) / (a + b);
+    // (2b·d + vf² − v0²) and (2a·d + v0² − vf²), over (a + b), the difference of squares
+    // as a product so that a small 2b·d is not lost beside two large squares.
+    let squares = (vf - v0) * (vf + v0);
+    let first = (2.0 * b * d + squares) / (a + b);
+    let second = (2.0 * a * d - squares) / (a + b);
+    // w² = v0² + a·first (a peak) and v0² − b·second (a trough).
+    let up_down = v0 * v0 + a * first;
+    let down_up = v0 * v0 - b * second;
     let ramp = |w: f64, v: f64, difference_of_squares: f64, bound: f64| {
         if v * w > 0.0 {
             difference_of_squares / (w + v)
@@ -129,7 +132,11 @@ fn extremal_profiles(axis: &Axis) -> Vec<(f64, Pieces)> {
                 )
             };
             if inside {
-                let pieces = [(effort(axis, v0, w), t1), (effort(axis, w, vf), t3)];
+                // Up then down through a peak, down then up through a trough (w may round
+                // to v0 or vf, so the efforts come from the profile, not from w).
+                let (up, down) = (axis.a_max, axis.a_min);
+                let efforts = if peak { (up, down) } else { (down, up) };
+                let pieces = [(efforts.0, t1), (efforts.1, t3)];
                 out.push((t1 + t3, pieces.into_iter().filter(|p| p.1 > 0.0).collect()));
             }
         }

@@ -70,7 +70,7 @@ fn timing(order: Order, axis: &Axis) -> Timing {
         Order::Third => {
             let fastest = third::fastest(axis);
             Timing {
-                t_min: fastest.iter().map(|&(_, d)| d).sum(),
+                t_min: fastest.iter().map(|&(_, d)| d).sum::<f64>() + 0.0,
                 blocked: Vec::new(),
                 fastest,
             }

@@ -96,7 +96,7 @@ pub(super) fn fastest(axis: &Axis) -> Pieces {
     pieces
         .into_iter()
         .filter(|&(_, duration)| duration > 0.0)
-        .map(|(jerk, duration)| (sign * jerk, duration))
+        .map(|(jerk, duration)| (if jerk == 0.0 { 0.0 } else { sign * jerk }, duration))
         .collect()
 }
 

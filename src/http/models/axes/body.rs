@@ -83,7 +83,9 @@ pub struct AxisBody {
     /// The instants its control changes (s), ascending.
     switch_times: Vec<f64>,
     /// Its arcs, contiguous from 0 to its arrival: `{u, …, x, v}` in second order,
-    /// `{j, …, x, v, a}` in third.
+    /// `{j, …, x, v, a}` in third. Their states are exact; `t_start` and `t_end` are
+    /// absolute times, so an arc much shorter than the move has its duration only to a
+    /// rounding unit of them: integrate an arc from its own start state.
     arcs: Vec<AxisArcBody>,
 }
 

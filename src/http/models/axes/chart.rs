@@ -279,11 +279,17 @@ pub fn chart(kind: AxesChart, request: &AxesRequest) -> Result<Chart, ApiError> 
     match kind {
         AxesChart::Motion => Ok(motion_chart(&request.solved()?)),
         AxesChart::Path => {
+            // A duration one of the other synchronizations cannot keep (the straight line
+            // is slower) leaves that path out; the one asked must be solvable.
             let mut solutions = Vec::with_capacity(3);
             for (sync, _, _) in STYLES {
-                let solution =
-                    solved_as(problem, sync).map_err(|error| request.naming.refused(&error))?;
-                solutions.push((sync, solution));
+                match solved_as(problem, sync) {
+                    Ok(solution) => solutions.push((sync, solution)),
+                    Err(error) if sync == problem.synchronization() => {
+                        return Err(request.naming.refused(&error));
+                    }
+                    Err(_) => {}
+                }
             }
             Ok(path_chart(problem, &solutions))
         }
