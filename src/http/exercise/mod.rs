@@ -262,7 +262,7 @@ pub struct ExerciseModelBody {
     parts: &'static [Part],
 }
 
-fn model_body(model: &'static Model, exercise: &'static Exercise) -> ExerciseModelBody {
+fn model_body((model, exercise): (&'static Model, &'static Exercise)) -> ExerciseModelBody {
     ExerciseModelBody {
         model: exercise.key,
         name: model.name,
@@ -287,11 +287,7 @@ fn model_body(model: &'static Model, exercise: &'static Exercise) -> ExerciseMod
     responses((status = 200, description = "The models", body = Vec<ExerciseModelBody>))
 )]
 async fn models() -> Response {
-    json_response(
-        &exercised()
-            .map(|(model, exercise)| model_body(model, exercise))
-            .collect::<Vec<_>>(),
-    )
+    json_response(&exercised().map(model_body).collect::<Vec<_>>())
 }
 
 /// A student's problem.
