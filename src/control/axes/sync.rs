@@ -31,18 +31,20 @@ pub fn solve(problem: &Problem) -> Result<Solution, AxesError> {
             Err(reason) => time(problem, timings, requested, Some(reason))?,
         },
     };
-    // A move whose states floating point cannot hold (a huge move under a tiny bound) is
-    // refused, not answered with infinities.
+    // A move whose states or times floating point cannot hold (a huge move under a tiny
+    // bound, or bounds so small they are subnormal) is refused, not answered with
+    // infinities or arcs that run backward.
     for (k, axis) in solution.axes.iter().enumerate() {
         let finite = |s: &crate::control::jerk::JerkState| {
             s.x.is_finite() && s.v.is_finite() && s.a.is_finite()
         };
-        if !solution.t_final.is_finite()
-            || axis
-                .arcs
-                .iter()
-                .any(|arc| !arc.t_end.is_finite() || !arc.u.is_finite() || !finite(&arc.end))
-        {
+        let broken = axis.arcs.iter().any(|arc| {
+            !arc.t_end.is_finite()
+                || arc.t_end < arc.t_start
+                || !arc.u.is_finite()
+                || !finite(&arc.end)
+        });
+        if !solution.t_final.is_finite() || broken {
             return Err(too_large(k, &problem.axes()[k]));
         }
     }
@@ -92,7 +94,7 @@ fn too_large(k: usize, axis: &Axis) -> AxesError {
         Some(k),
         Parameter::XTarget,
         axis.x_target,
-        "the move is too large for its limits to be timed in floating point: bring x0 and x_target closer, or the limits up".to_owned(),
+        "the move is too large or its limits too small to be timed in floating point: bring x0 and x_target closer, or the limits up".to_owned(),
     )
 }
 
