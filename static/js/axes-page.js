@@ -20,7 +20,7 @@ import { SYNCS, accelerationSegments, planeAt, planePath, velocitySegments } fro
 import { chartHtml, modelDownloads } from "./page/model-charts.js";
 import { mountModelExamples } from "./page/model-examples.js";
 import { pointLinks, replaceSimulator, writeHowTo, writeSwitch } from "./page/models.js";
-import { Player } from "./player.js";
+import { playerFor } from "./player.js";
 import { OPERATIONS } from "/js/spec.js";
 
 const SPEC = OPERATIONS["axes/trajectory"];
@@ -104,22 +104,12 @@ class AxesPage {
   }
 
   mountPlayer(reducedMotion, canvas) {
-    const play = this.section.querySelector("#axes-play");
     this.clock = this.section.querySelector("#axes-clock");
-    this.player = new Player(
-      (time) => {
-        this.time = time;
-        this.render();
-      },
-      (playing) => {
-        play.setAttribute("aria-pressed", String(playing));
-        play.querySelector(".play-label").textContent = playing ? "Pause" : "Play";
-      },
-    );
-    this.player.held = reducedMotion.matches;
+    this.player = playerFor(this.section.querySelector("#axes-play"), canvas, reducedMotion, (time) => {
+      this.time = time;
+      this.render();
+    });
     this.reducedMotion = reducedMotion;
-    play.addEventListener("click", () => this.player.toggle());
-    new IntersectionObserver((entries) => this.player.setVisible(entries[entries.length - 1].isIntersecting)).observe(canvas);
   }
 
   applyPalette() {

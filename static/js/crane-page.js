@@ -22,7 +22,7 @@ import { chartHtml, modelDownloads } from "./page/model-charts.js";
 import { mountModelExamples } from "./page/model-examples.js";
 import { ModelForm, fieldsHtml } from "./page/model-form.js";
 import { pointLinks, replaceSimulator, writeHowTo, writeSwitch } from "./page/models.js";
-import { Player } from "./player.js";
+import { playerFor } from "./player.js";
 import { OPERATIONS } from "/js/spec.js";
 
 const SPEC = OPERATIONS["crane/solve"];
@@ -104,22 +104,12 @@ class CranePage {
       this.applyPalette();
       this.render();
     });
-    const play = section.querySelector("#crane-play");
     this.clock = section.querySelector("#crane-clock");
-    this.player = new Player(
-      (time) => {
-        this.time = time;
-        this.render();
-      },
-      (playing) => {
-        play.setAttribute("aria-pressed", String(playing));
-        play.querySelector(".play-label").textContent = playing ? "Pause" : "Play";
-      },
-    );
-    this.player.held = reducedMotion.matches;
+    this.player = playerFor(section.querySelector("#crane-play"), canvas("drawing"), reducedMotion, (time) => {
+      this.time = time;
+      this.render();
+    });
     this.reducedMotion = reducedMotion;
-    play.addEventListener("click", () => this.player.toggle());
-    new IntersectionObserver((entries) => this.player.setVisible(entries[entries.length - 1].isIntersecting)).observe(canvas("drawing"));
     this.glance = mountGlance(section, CurveChart);
     this.downloads = modelDownloads(section, "crane", ["sway", "position", "control"]);
     this.live = new LatestOnly((params) => fetchModel("crane", "trajectory", { ...params, samples: SAMPLES }), (trajectory, params) => this.show(trajectory, params), (error, params) => {

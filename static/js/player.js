@@ -155,3 +155,17 @@ export class Player {
     else this.#frame = requestAnimationFrame((next) => this.#tick(next));
   }
 }
+
+/** A Player behind a play button: the button's aria-pressed and its `.play-label` say the
+ *  state, a click toggles it; the motion is held under reduced motion and asks for no frames
+ *  while `canvas` is out of view. `onTime(time)` draws the moment. */
+export function playerFor(button, canvas, reducedMotion, onTime) {
+  const player = new Player(onTime, (playing) => {
+    button.setAttribute("aria-pressed", String(playing));
+    button.querySelector(".play-label").textContent = playing ? "Pause" : "Play";
+  });
+  player.held = reducedMotion.matches;
+  button.addEventListener("click", () => player.toggle());
+  new IntersectionObserver((entries) => player.setVisible(entries[entries.length - 1].isIntersecting)).observe(canvas);
+  return player;
+}
